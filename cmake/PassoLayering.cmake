@@ -1,0 +1,33 @@
+# The layering rule of style.md: passo_core links Eigen only and passo_io no Qt at all.
+# passo_assert_no_qt(target) walks the target's link libraries, transitively, at configure time and
+# stops the configure step when any of them is Qt. tests/ checks the built binaries as well.
+
+function(_passo_collect_links target out_var)
+  set(seen ${${out_var}})
+  if(NOT TARGET ${target})
+    return()
+  endif()
+  get_target_property(aliased ${target} ALIASED_TARGET)
+  if(aliased)
+    set(target ${aliased})
+  endif()
+  get_target_property(links ${target} LINK_LIBRARIES)
+  get_target_property(ilinks ${target} INTERFACE_LINK_LIBRARIES)
+  foreach(lib IN LISTS links ilinks)
+    if(lib AND NOT lib MATCHES "NOTFOUND$" AND NOT lib IN_LIST seen)
+      list(APPEND seen ${lib})
+      _passo_collect_links(${lib} seen)
+    endif()
+  endforeach()
+  set(${out_var} ${seen} PARENT_SCOPE)
+endfunction()
+
+function(passo_assert_no_qt target)
+  set(all "")
+  _passo_collect_links(${target} all)
+  foreach(lib IN LISTS all)
+    if(lib MATCHES "(^Qt[0-9]*::)|([Qq]t[56])")
+      message(FATAL_ERROR "Layering violation: ${target} links ${lib}; core/ estimation and io must not use Qt")
+    endif()
+  endforeach()
+endfunction()

@@ -1,0 +1,16 @@
+# One INTERFACE target carries the project's compile options; nothing is set globally.
+add_library(passo_options INTERFACE)
+target_compile_features(passo_options INTERFACE cxx_std_20)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(passo_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                                                 -Wno-sign-conversion)
+  if(PASSO_WARNINGS_AS_ERRORS)
+    target_compile_options(passo_options INTERFACE -Werror)
+  endif()
+endif()
+
+target_compile_definitions(passo_options INTERFACE
+  PASSO_VERSION="${PROJECT_VERSION}"
+  PASSO_ALGORITHM_VERSION="${PASSO_ALGORITHM_VERSION}")
