@@ -1,0 +1,13 @@
+# passo_core: the estimation core. Eigen only: no Qt, no I/O libraries.
+add_library(passo_core STATIC
+  decimation.cpp
+  error.cpp
+  foot_trajectory.cpp
+  recording.cpp
+  units.cpp
+  version.cpp
+  zero_velocity.cpp
+)
+target_include_directories(passo_core PUBLIC "${PROJECT_SOURCE_DIR}/core")
+target_include_directories(passo_core SYSTEM PUBLIC "${PASSO_TL_EXPECTED_INCLUDE}")
+target_link_libraries(passo_core PUBLIC Eigen3::Eigen passo_options)

@@ -1,0 +1,96 @@
+#include "estimation/recording.h"
+
+#include <algorithm>
+#include <array>
+
+namespace passo {
+
+double Recording::sampleRateHz() const {
+  if (headerSampleRateHz && *headerSampleRateHz > 0) return *headerSampleRateHz;
+  const double median = analyzeTiming(time_s).medianIntervalS;
+  return median > 0 ? 1.0 / median : 0.0;
+}
+
+TimingReport analyzeTiming(const std::vector<double>& time_s) {
+  TimingReport report;
+  if (time_s.size() < 2) return report;
+  std::vector<double> intervals;
+  intervals.reserve(time_s.size() - 1);
+  for (std::size_t i = 1; i < time_s.size(); ++i) {
+    const double dt = time_s[i] - time_s[i - 1];
+    if (dt == 0.0) {
+      ++report.repeatedTimestamps;
+    } else {
+      intervals.push_back(dt);
+    }
+  }
+  if (intervals.empty()) return report;
+  std::vector<double> sorted = intervals;
+  auto middle = sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2);
+  std::nth_element(sorted.begin(), middle, sorted.end());
+  report.medianIntervalS = *middle;
+  // A long interval beside a repeated timestamp is clock jitter, not lost data: the repeated sample
+  // fills it (x-io's NGIMU writes 0.0075 s then 0 s). Each adjacent zero interval allows one more period.
+  const std::size_t last = time_s.size() - 1;
+  auto isZero = [&](std::size_t i) { return i >= 1 && i <= last && time_s[i] == time_s[i - 1]; };
+  for (std::size_t i = 1; i <= last; ++i) {
+    const double dt = time_s[i] - time_s[i - 1];
+    const double allowance = 1.0 + (isZero(i - 1) ? 1.0 : 0.0) + (isZero(i + 1) ? 1.0 : 0.0);
+    if (dt > kGapFactor * allowance * report.medianIntervalS) {
+      report.gaps.push_back(Gap{i - 1, time_s[i - 1], dt});
+    }
+  }
+  return report;
+}
+
+bool isKnownPlacement(const std::string& placement) {
+  static const std::array<std::string, 7> known{"foot_left",  "foot_right",  "shank_left", "shank_right",
+                                                "thigh_left", "thigh_right", "waist"};
+  return std::find(known.begin(), known.end(), placement) != known.end();
+}
+
+namespace {
+
+// Scales one channel to SI in place, or says why it cannot be.
+Result<Unit> scaleChannel(std::vector<Eigen::Vector3d>& values, Unit unit, std::optional<double> nominalCounts,
+                          Quantity quantity, const char* name) {
+  // A normalised magnetometer keeps its units: heading needs only the field's direction.
+  if (unit == Unit::ArbitraryMagnetic) return unit;
+  std::optional<double> factor = siFactor(unit);
+  if (unit == Unit::Raw) {
+    if (!nominalCounts || *nominalCounts == 0.0) {
+      return fail(std::string(name) +
+                  " is in raw counts and the recording has no nominal_gain for it: "
+                  "apply a calibration file");
+    }
+    factor = 1.0 / *nominalCounts;
+  }
+  if (!factor) {
+    return fail(std::string(name) + " is in '" + std::string(unitName(unit)) +
+                "', which needs a calibration to become physical units");
+  }
+  if (*factor != 1.0) {
+    for (Eigen::Vector3d& v : values) v *= *factor;
+  }
+  return siUnit(quantity);
+}
+
+}  // namespace
+
+Result<Recording> toSi(const Recording& recording) {
+  Recording out = recording;
+  auto acc = scaleChannel(out.acc, out.accUnit, out.nominalGain.acc, Quantity::Acceleration, "acc");
+  if (!acc) return tl::unexpected(acc.error());
+  auto gyr = scaleChannel(out.gyr, out.gyrUnit, out.nominalGain.gyr, Quantity::AngularRate, "gyr");
+  if (!gyr) return tl::unexpected(gyr.error());
+  out.accUnit = *acc;
+  out.gyrUnit = *gyr;
+  if (out.hasMag()) {
+    auto mag = scaleChannel(out.mag, out.magUnit, out.nominalGain.mag, Quantity::MagneticField, "mag");
+    if (!mag) return tl::unexpected(mag.error());
+    out.magUnit = *mag;
+  }
+  return out;
+}
+
+}  // namespace passo

@@ -1,0 +1,80 @@
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "estimation/error.h"
+#include "estimation/units.h"
+
+namespace passo {
+
+// A column of the recording that Passo keeps but does not interpret (seq, device_time_s, vendor extras).
+struct ExtraColumn {
+  std::string name;
+  std::vector<double> values;
+};
+
+// Counts per physical unit for raw recordings, from the header's `nominal_gain` (datasheet values).
+struct NominalGain {
+  std::optional<double> acc;  // counts per m/s^2
+  std::optional<double> gyr;  // counts per rad/s
+  std::optional<double> mag;  // counts per uT
+};
+
+// One IMU's samples in the sensor frame, as the device reported them (interfaces.md, "Recording CSV").
+// Time is in seconds from the first sample; values are in `accUnit`, `gyrUnit`, `magUnit`.
+struct Recording {
+  std::vector<double> time_s;
+  std::vector<Eigen::Vector3d> acc;  // specific force f = a - g: +9.81 on z lying still z up
+  std::vector<Eigen::Vector3d> gyr;
+  std::vector<Eigen::Vector3d> mag;  // empty when the recording has no magnetometer
+
+  Unit accUnit = Unit::MetresPerSecond2;
+  Unit gyrUnit = Unit::RadiansPerSecond;
+  Unit magUnit = Unit::Microtesla;
+  NominalGain nominalGain;
+
+  std::optional<double> headerSampleRateHz;  // as declared; see sampleRateHz()
+  std::string placement;                     // foot_left, foot_right, shank_*, thigh_*, waist; may be empty
+  std::vector<std::pair<std::string, std::string>> metadata;  // other header keys, in file order
+  std::vector<ExtraColumn> extraColumns;
+
+  [[nodiscard]] std::size_t size() const { return time_s.size(); }
+  [[nodiscard]] bool hasMag() const { return !mag.empty(); }
+  [[nodiscard]] double durationS() const { return time_s.empty() ? 0.0 : time_s.back() - time_s.front(); }
+  // The declared rate, or the rate derived from the median sample interval.
+  [[nodiscard]] double sampleRateHz() const;
+};
+
+// A stretch where samples are missing: the interval between two samples exceeds kGapFactor times the
+// median interval (more beside a repeated timestamp, which is jitter). Gaps are reported and never
+// integrated across.
+struct Gap {
+  std::size_t beforeIndex = 0;  // the last sample before the gap
+  double start_s = 0;
+  double duration_s = 0;
+};
+
+struct TimingReport {
+  double medianIntervalS = 0;
+  std::size_t repeatedTimestamps = 0;  // intervals of exactly zero (e.g. x-io's short walk has 205)
+  std::vector<Gap> gaps;
+};
+
+inline constexpr double kGapFactor = 3.0;
+
+TimingReport analyzeTiming(const std::vector<double>& time_s);
+
+// The placements interfaces.md names; placement is metadata, never guessed from a file name.
+bool isKnownPlacement(const std::string& placement);
+
+// Converts every channel to SI units (m/s^2, rad/s, uT). Raw channels use the nominal gain; a raw
+// channel without one is an error naming the channel. A magnetometer in `au` stays in `au`.
+Result<Recording> toSi(const Recording& recording);
+
+}  // namespace passo

@@ -1,0 +1,63 @@
+#include "estimation/zero_velocity.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace passo {
+
+std::vector<bool> detectZeroVelocity(const Recording& si, const ZeroVelocitySettings& settings) {
+  const std::size_t n = si.size();
+  std::vector<bool> still(n, false);
+  if (n == 0) return still;
+  const double rate = si.sampleRateHz();
+  const auto half = static_cast<std::size_t>(std::max(1.0, std::round(0.5 * settings.windowS * rate)));
+  const double inv_a2 = 1.0 / (settings.accNoiseMps2 * settings.accNoiseMps2);
+  const double inv_w2 = 1.0 / (settings.gyrNoiseRadps * settings.gyrNoiseRadps);
+
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t begin = k > half ? k - half : 0;
+    const std::size_t end = std::min(n, k + half + 1);
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (std::size_t j = begin; j < end; ++j) mean += si.acc[j];
+    mean /= static_cast<double>(end - begin);
+    const double norm = mean.norm();
+    if (norm == 0.0) continue;
+    const Eigen::Vector3d gravity = settings.gravityMps2 * mean / norm;
+    double statistic = 0;
+    for (std::size_t j = begin; j < end; ++j) {
+      statistic += (si.acc[j] - gravity).squaredNorm() * inv_a2 + si.gyr[j].squaredNorm() * inv_w2;
+    }
+    still[k] = statistic / static_cast<double>(end - begin) < settings.threshold;
+  }
+
+  // The window smears each stance by up to half a window at both ends, into the slow start and end of
+  // the swing: erode each run by that much. Then drop runs too short to be a foot-flat (mid-swing
+  // coincidences).
+  const auto minRun = static_cast<std::size_t>(std::ceil(settings.minStanceS * rate));
+  std::size_t k = 0;
+  while (k < n) {
+    if (!still[k]) {
+      ++k;
+      continue;
+    }
+    std::size_t end = k;
+    while (end < n && still[end]) ++end;
+    const std::size_t first = k == 0 ? 0 : k + half;  // a recording's own ends are not edges
+    const std::size_t last = end == n ? n : (end > half ? end - half : 0);
+    const auto fillFalse = [&](std::size_t a, std::size_t b) {
+      if (a < b)
+        std::fill(still.begin() + static_cast<std::ptrdiff_t>(a), still.begin() + static_cast<std::ptrdiff_t>(b),
+                  false);
+    };
+    if (last <= first || last - first < minRun) {
+      fillFalse(k, end);
+    } else {
+      fillFalse(k, first);
+      fillFalse(last, end);
+    }
+    k = end;
+  }
+  return still;
+}
+
+}  // namespace passo

@@ -1,0 +1,10 @@
+# passo_io: formats, protocol decoders, workspace storage. No Qt.
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(SQLite3 REQUIRED)
+
+add_library(passo_io STATIC
+  recording_csv.cpp
+  text_file.cpp
+)
+target_include_directories(passo_io SYSTEM PRIVATE "${PASSO_FAST_FLOAT_INCLUDE}")
+target_link_libraries(passo_io PUBLIC passo_core nlohmann_json::nlohmann_json SQLite::SQLite3 passo_options)
