@@ -1,0 +1,102 @@
+// passo-cli: the headless command line of interfaces.md ("Command line: passo-cli").
+// Exit 0 on success, 2 on bad input or usage (one line on stderr), 1 on internal failure.
+#include <CLI/CLI.hpp>
+
+#include <exception>
+#include <iostream>
+#include <string>
+
+#include "estimation/version.h"
+
+namespace {
+
+constexpr int kExitOk = 0;
+constexpr int kExitInternal = 1;
+constexpr int kExitBadInput = 2;
+
+int notImplemented(const std::string& what) {
+  std::cerr << "passo-cli: " << what << ": not implemented yet\n";
+  return kExitBadInput;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Passo: clinical gait assessment with body-worn IMUs (headless)", "passo-cli"};
+  app.set_version_flag("--version", std::string("passo-cli ") + std::string(passo::programVersion()) + " (algorithm " +
+                                        std::string(passo::algorithmVersion()) + ")");
+  app.require_subcommand(1);
+
+  CLI::App* calibrate = app.add_subcommand("calibrate", "Calibrate a sensor from a calibration session");
+  std::string sensor;
+  std::string session;
+  std::string calibrationOut;
+  calibrate->add_option("sensor", sensor, "accel, gyro or mag")
+      ->required()
+      ->check(CLI::IsMember({"accel", "gyro", "mag"}));
+  calibrate->add_option("session", session, "Calibration session recording (.csv)")->required();
+  calibrate->add_option("-o,--output", calibrationOut, "Calibration file (.json); a block is added if it exists")
+      ->required();
+
+  CLI::App* analyze = app.add_subcommand("analyze", "Gait phases, strides and the 3D path of a walk");
+  std::string walk;
+  std::string calibrationIn;
+  std::string placement = "foot_right";
+  std::string jsonOut;
+  std::string csvOut;
+  std::string pdfOut;
+  analyze->add_option("walk", walk, "Recording (.csv)")->required();
+  analyze->add_option("--calibration", calibrationIn, "Calibration file (.json)");
+  analyze->add_option("--placement", placement, "foot_left, foot_right, shank_*, thigh_*, waist");
+  analyze->add_option("--json", jsonOut, "Analysis result (.json)");
+  analyze->add_option("--csv", csvOut, "Stride table (.csv)");
+  analyze->add_option("--pdf", pdfOut, "Report (.pdf)");
+
+  CLI::App* record = app.add_subcommand("record", "Record from a sensor on a serial port");
+  std::string port;
+  std::string protocol;
+  int baud = 115200;
+  double duration = 0;
+  std::string recordingOut;
+  record->add_option("--port", port, "Serial port, e.g. /dev/ttyUSB0")->required();
+  record->add_option("--protocol", protocol, "imuline, xbus or ximu3")
+      ->required()
+      ->check(CLI::IsMember({"imuline", "xbus", "ximu3"}));
+  record->add_option("--baud", baud, "Baud rate");
+  record->add_option("--duration", duration, "Seconds to record")->required()->check(CLI::PositiveNumber);
+  record->add_option("-o,--output", recordingOut, "Recording (.csv)")->required();
+
+  CLI::App* simulate = app.add_subcommand("simulate", "Synthetic sessions with ground truth");
+  std::string scenario;
+  std::string prefix;
+  simulate->add_option("scenario", scenario, "Scenario name")->required();
+  simulate->add_option("-o,--output", prefix, "Output prefix (PREFIX.csv, PREFIX.truth.json)")->required();
+
+  CLI::App* batch = app.add_subcommand("batch", "Analyse every recording in a folder, in parallel");
+  std::string batchIn;
+  std::string batchOut;
+  int jobs = 1;
+  batch->add_option("dir", batchIn, "Folder of recordings")->required();
+  batch->add_option("--jobs", jobs, "Parallel jobs")->check(CLI::PositiveNumber);
+  batch->add_option("--out", batchOut, "Output folder")->required();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    std::cerr << "passo-cli: " << e.what() << '\n';
+    return kExitBadInput;
+  }
+
+  try {
+    if (calibrate->parsed()) return notImplemented("calibrate " + sensor);
+    if (analyze->parsed()) return notImplemented("analyze");
+    if (record->parsed()) return notImplemented("record");
+    if (simulate->parsed()) return notImplemented("simulate");
+    if (batch->parsed()) return notImplemented("batch");
+  } catch (const std::exception& e) {
+    std::cerr << "passo-cli: internal error: " << e.what() << '\n';
+    return kExitInternal;
+  }
+  return kExitOk;
+}

@@ -1,0 +1,36 @@
+# passo_ui: Qt Widgets, Qt Charts and VTK over the core, io and device layers.
+# List VTK components: a bare find_package(VTK) asks for Debian's Qt 5 modules (platform-notes.md).
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonCore CommonDataModel CommonColor FiltersSources FiltersCore RenderingCore RenderingOpenGL2
+  RenderingUI InteractionStyle RenderingFreeType RenderingAnnotation IOImage)
+
+set(PASSO_UI_SOURCES
+  app_settings.cpp app_settings.h
+  main_window.cpp main_window.h
+  path_view.cpp path_view.h
+  review_page.cpp review_page.h
+  signal_chart.cpp signal_chart.h
+  step_intro_page.cpp step_intro_page.h
+  translations.cpp translations.h
+  vtk_view.cpp vtk_view.h
+  workflow.cpp workflow.h
+)
+add_library(passo_ui STATIC ${PASSO_UI_SOURCES})
+list(TRANSFORM PASSO_UI_SOURCES PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/")
+set(PASSO_UI_SOURCES ${PASSO_UI_SOURCES} PARENT_SCOPE)  # for lupdate (translations/)
+
+set_target_properties(passo_ui PROPERTIES AUTOMOC ON)
+target_include_directories(passo_ui PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(passo_ui PUBLIC
+  passo_device passo_io passo_core
+  Qt6::Widgets Qt6::Charts Qt6::OpenGL Qt6::OpenGLWidgets
+  ${VTK_LIBRARIES} passo_options)
+# Without the VTK auto-init the scene silently renders black (platform-notes.md).
+vtk_module_autoinit(TARGETS passo_ui MODULES ${VTK_LIBRARIES})
+
+# Translations: English source strings, Italian and German .ts in translations/, .qm embedded under
+# :/i18n. Without SOURCES lupdate would scan only this target's files (platform-notes.md).
+qt_add_translations(passo_ui
+  TS_FILES "${PROJECT_SOURCE_DIR}/translations/passo_it.ts" "${PROJECT_SOURCE_DIR}/translations/passo_de.ts"
+  SOURCES ${PASSO_UI_SOURCES}
+  RESOURCE_PREFIX "/i18n")

@@ -1,0 +1,137 @@
+#include "main_window.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QFileDialog>
+#include <QHBoxLayout>
+#include <QInputDialog>
+#include <QListWidget>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QStackedWidget>
+#include <QStatusBar>
+
+#include "app_settings.h"
+#include "estimation/version.h"
+#include "review_page.h"
+#include "step_intro_page.h"
+#include "translations.h"
+#include "workflow.h"
+
+namespace passo {
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+  setWindowTitle(tr("Passo — gait assessment"));
+  resize(1400, 860);
+
+  m_steps = new QListWidget;
+  m_steps->setObjectName(QStringLiteral("workflowList"));
+  m_steps->setMaximumWidth(230);
+  QFont stepFont = m_steps->font();
+  stepFont.setPointSizeF(stepFont.pointSizeF() * 1.25);  // large targets for a clinic
+  m_steps->setFont(stepFont);
+  m_steps->setSpacing(4);
+
+  m_pages = new QStackedWidget;
+  m_review = new ReviewPage;
+  for (WorkflowStep step : kWorkflowSteps) {
+    QString title = workflowStepTitle(step);
+    m_steps->addItem(title.replace(QStringLiteral("&&"), QStringLiteral("&")));
+    switch (step) {
+      case WorkflowStep::PatientSession:
+        m_pages->addWidget(new StepIntroPage(
+            step, tr("Choose or create the patient, then start a session: test protocol, sensor placement and "
+                     "device.")));
+        break;
+      case WorkflowStep::Calibration:
+        m_pages->addWidget(new StepIntroPage(
+            step, tr("Calibrate the sensor in the room: six accelerometer flips, a gyroscope rest and a "
+                     "magnetometer rotation.")));
+        break;
+      case WorkflowStep::Recording:
+        m_pages->addWidget(new StepIntroPage(
+            step, tr("Record the walk from the sensor on its serial port, with live signals and link statistics.")));
+        break;
+      case WorkflowStep::Review: m_pages->addWidget(m_review); break;
+      case WorkflowStep::Report:
+        m_pages->addWidget(new StepIntroPage(step, tr("Print the gait report as PDF or export the strides as CSV.")));
+        break;
+    }
+  }
+  connect(m_steps, &QListWidget::currentRowChanged, m_pages, &QStackedWidget::setCurrentIndex);
+
+  auto* central = new QWidget;
+  auto* layout = new QHBoxLayout(central);
+  layout->addWidget(m_steps);
+  layout->addWidget(m_pages, 1);
+  setCentralWidget(central);
+
+  buildMenus();
+  statusBar()->showMessage(tr("Ready"));
+  m_steps->setCurrentRow(0);
+}
+
+int MainWindow::currentStep() const {
+  return m_steps->currentRow();
+}
+
+void MainWindow::showStep(int index) {
+  m_steps->setCurrentRow(index);
+}
+
+void MainWindow::buildMenus() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  QAction* open = file->addAction(tr("&Open recording…"), this, &MainWindow::chooseRecording);
+  open->setShortcut(QKeySequence::Open);
+  file->addSeparator();
+  QAction* quit = file->addAction(tr("&Quit"), qApp, &QApplication::closeAllWindows);
+  quit->setShortcut(QKeySequence::Quit);
+
+  QMenu* settings = menuBar()->addMenu(tr("&Settings"));
+  settings->addAction(tr("&Language…"), this, &MainWindow::chooseLanguage);
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("&About Passo"), this, &MainWindow::showAbout);
+}
+
+bool MainWindow::openRecording(const QString& path) {
+  QString error;
+  if (!m_review->openRecording(path, &error)) {
+    statusBar()->showMessage(tr("Could not open the recording"));
+    QMessageBox::warning(this, tr("Could not open the recording"), error);
+    return false;
+  }
+  AppSettings::setLastRecordingPath(path);
+  showStep(static_cast<int>(WorkflowStep::Review));
+  statusBar()->showMessage(tr("Opened %1").arg(path));
+  return true;
+}
+
+void MainWindow::chooseRecording() {
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open recording"), AppSettings::lastRecordingPath(),
+                                                    tr("Passo recordings (*.csv)"));
+  if (!path.isEmpty()) openRecording(path);
+}
+
+void MainWindow::chooseLanguage() {
+  QStringList names;
+  const QStringList codes = availableLanguages();
+  for (const QString& code : codes) names << languageName(code);
+  const int current = std::max<int>(0, static_cast<int>(codes.indexOf(AppSettings::language())));
+  bool ok = false;
+  const QString chosen = QInputDialog::getItem(this, tr("Language"), tr("Language (applies at the next start):"), names,
+                                               current, false, &ok);
+  if (ok) AppSettings::setLanguage(codes.at(names.indexOf(chosen)));
+}
+
+void MainWindow::showAbout() {
+  QMessageBox::about(
+      this, tr("About Passo"),
+      tr("<h3>Passo %1</h3><p>Clinical gait assessment with body-worn inertial sensors.</p>"
+         "<p>Algorithm version %2</p><p>Open source. The demo walk is x-io Technologies' "
+         "Gait-Tracking recording (MIT licence).</p>")
+          .arg(QString::fromUtf8(programVersion().data(), static_cast<int>(programVersion().size())),
+               QString::fromUtf8(algorithmVersion().data(), static_cast<int>(algorithmVersion().size()))));
+}
+
+}  // namespace passo

@@ -1,0 +1,39 @@
+#pragma once
+
+#include <QMainWindow>
+
+class QListWidget;
+class QStackedWidget;
+
+namespace passo {
+
+class ReviewPage;
+
+// The main window: the clinician's workflow on the left, the current step's page on the right,
+// a status bar below.
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  explicit MainWindow(QWidget* parent = nullptr);
+
+  // Opens a recording in Review and shows that step; errors go to a message box and the status bar.
+  bool openRecording(const QString& path);
+  void showStep(int index);
+
+  [[nodiscard]] QListWidget* workflowList() const { return m_steps; }
+  [[nodiscard]] ReviewPage* reviewPage() const { return m_review; }
+  [[nodiscard]] int currentStep() const;
+
+ private:
+  void buildMenus();
+  void chooseRecording();
+  void chooseLanguage();
+  void showAbout();
+
+  QListWidget* m_steps = nullptr;
+  QStackedWidget* m_pages = nullptr;
+  ReviewPage* m_review = nullptr;
+};
+
+}  // namespace passo
