@@ -1,0 +1,62 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(PASSO_TEST_DEFINITIONS
+  PASSO_SHARED_DATA_DIR="${PASSO_SHARED_DATA_DIR}"
+  PASSO_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources"
+  PASSO_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+# Core and io tests: GoogleTest, no Qt anywhere in the binary.
+add_executable(core_tests
+  core/test_decimation.cpp
+  core/test_error.cpp
+  core/test_foot_trajectory.cpp
+  core/test_recording_csv.cpp
+  core/test_units.cpp
+  core/test_data.h
+)
+target_include_directories(core_tests PRIVATE core)
+target_compile_definitions(core_tests PRIVATE ${PASSO_TEST_DEFINITIONS})
+target_link_libraries(core_tests PRIVATE passo_io passo_core GTest::gtest GTest::gtest_main passo_options)
+gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
+passo_assert_no_qt(core_tests)
+
+# The layering rule, checked on the built binaries too: nothing Qt in the core's test program or the CLI.
+add_test(NAME layering.core_links_no_qt
+         COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:core_tests> -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/expect_no_qt.cmake)
+add_test(NAME layering.cli_links_no_qt
+         COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:passo-cli> -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/expect_no_qt.cmake)
+
+# passo-cli's exit-code convention (interfaces.md): 0 ok, 2 usage or bad input.
+function(passo_cli_test name expected_exit expected_output)
+  add_test(NAME cli.${name}
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:passo-cli> "-DARGS=${ARGN}"
+                   -DEXPECTED_EXIT=${expected_exit} "-DEXPECTED_OUTPUT=${expected_output}"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/expect_exit.cmake)
+endfunction()
+passo_cli_test(version 0 "passo-cli ${PROJECT_VERSION} \\(algorithm ${PASSO_ALGORITHM_VERSION}\\)" --version)
+passo_cli_test(help 0 "analyze" --help)
+passo_cli_test(no_subcommand 2 "passo-cli: .*subcommand" "")
+passo_cli_test(unknown_option 2 "passo-cli: .*--frobnicate" analyze walk.csv --frobnicate)
+passo_cli_test(bad_sensor 2 "passo-cli: .*sensor" calibrate compass s.csv -o c.json)
+passo_cli_test(analyze_pending 2 "passo-cli: analyze: not implemented yet" analyze walk.csv)
+
+if(PASSO_BUILD_GUI)
+  
+  # Widget tests without a display.
+  add_executable(ui_tests ui/test_main_window.cpp)
+  set_target_properties(ui_tests PROPERTIES AUTOMOC ON)
+  target_compile_definitions(ui_tests PRIVATE ${PASSO_TEST_DEFINITIONS})
+  target_link_libraries(ui_tests PRIVATE passo_ui Qt6::Test passo_options)
+  add_test(NAME ui.widgets COMMAND ui_tests)
+  set_tests_properties(ui.widgets PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+
+  # OpenGL tests: need an X server (xvfb-run); they skip with exit code 77 when there is none.
+  add_executable(gl_tests ui/test_review_gl.cpp)
+  set_target_properties(gl_tests PROPERTIES AUTOMOC ON)
+  target_compile_definitions(gl_tests PRIVATE ${PASSO_TEST_DEFINITIONS}
+                             PASSO_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/screenshots")
+  target_link_libraries(gl_tests PRIVATE passo_ui Qt6::Test passo_options)
+  add_test(NAME ui.review_gl COMMAND gl_tests)
+  set_tests_properties(ui.review_gl PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb" SKIP_RETURN_CODE 77)
+endif()

@@ -1,0 +1,11 @@
+# Fails when BINARY loads any Qt library: the layering rule of style.md, checked on what was built.
+execute_process(COMMAND ldd ${BINARY} RESULT_VARIABLE code OUTPUT_VARIABLE libs ERROR_VARIABLE err)
+if(NOT code EQUAL 0)
+  message(FATAL_ERROR "ldd ${BINARY} failed: ${err}")
+endif()
+if(libs MATCHES "libQt[0-9]")
+  message(FATAL_ERROR "${BINARY} links Qt:\n${libs}")
+endif()
+if(NOT libs MATCHES "libc\\.so")
+  message(FATAL_ERROR "ldd printed no libraries for ${BINARY}; the check would prove nothing:\n${libs}")
+endif()

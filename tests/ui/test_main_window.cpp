@@ -1,0 +1,94 @@
+// Widget tests that need no display (QT_QPA_PLATFORM=offscreen).
+#include <QApplication>
+#include <QListWidget>
+#include <QSettings>
+#include <QStackedWidget>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTranslator>
+
+#include "app_settings.h"
+#include "main_window.h"
+#include "review_page.h"
+#include "signal_chart.h"
+#include "translations.h"
+#include "workflow.h"
+
+using namespace passo;
+
+class MainWindowTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void initTestCase() {
+    QVERIFY(m_settingsDir.isValid());
+    QSettings::setDefaultFormat(QSettings::IniFormat);
+    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, m_settingsDir.path());
+  }
+
+  void listsTheClinicalWorkflow() {
+    MainWindow window;
+    QListWidget* steps = window.workflowList();
+    QCOMPARE(steps->count(), 5);
+    QCOMPARE(steps->item(0)->text(), QStringLiteral("Patient & session"));
+    QCOMPARE(steps->item(1)->text(), QStringLiteral("Calibration"));
+    QCOMPARE(steps->item(2)->text(), QStringLiteral("Recording"));
+    QCOMPARE(steps->item(3)->text(), QStringLiteral("Review"));
+    QCOMPARE(steps->item(4)->text(), QStringLiteral("Report"));
+    steps->setCurrentRow(3);
+    QCOMPARE(window.findChild<QStackedWidget*>()->currentIndex(), 3);
+  }
+
+  void settingsRoundTrip() {
+    AppSettings::setLanguage(QStringLiteral("de"));
+    QCOMPARE(AppSettings::language(), QStringLiteral("de"));
+    AppSettings::setLanguage(QString());
+    QCOMPARE(AppSettings::language(), QString());
+  }
+
+  void translationsAreEmbeddedAndLoad() {
+    for (const QString& code : {QStringLiteral("it"), QStringLiteral("de")}) {
+      QTranslator translator;
+      QVERIFY2(translator.load(QStringLiteral(":/i18n/passo_%1.qm").arg(code)), qPrintable(code));
+      QVERIFY(!translator.isEmpty());
+    }
+    QTranslator italian;
+    QVERIFY(italian.load(QStringLiteral(":/i18n/passo_it.qm")));
+    QCoreApplication::installTranslator(&italian);
+    QCOMPARE(workflowStepTitle(WorkflowStep::Review), QStringLiteral("Revisione"));
+    QCoreApplication::removeTranslator(&italian);
+    QCOMPARE(workflowStepTitle(WorkflowStep::Review), QStringLiteral("Review"));
+  }
+
+  void badRecordingIsReportedNotCrashed() {
+    MainWindow window;
+    QString error;
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("bad.csv"));
+    QFile file(path);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write("time_s,acc_x,acc_y,acc_z,gyr_x,gyr_y,gyr_z\n0,0,0,x,0,0,0\n");
+    file.close();
+    QVERIFY(!window.reviewPage()->openRecording(path, &error));
+    QCOMPARE(error, path + QStringLiteral(":2:4: not a number: 'x'"));
+  }
+
+  void chartDecimatesLongSignals() {
+    SignalChart chart;
+    std::vector<double> t(720000);
+    std::vector<Eigen::Vector3d> v(t.size());
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      t[i] = static_cast<double>(i) / 200.0;
+      v[i] = Eigen::Vector3d(std::sin(t[i]), std::cos(t[i]), 0.1 * t[i]);
+    }
+    chart.setSignal(t, v, QStringLiteral("gyro"), QStringLiteral("deg/s"));
+    QVERIFY(chart.seriesPointCount() > 3 * 1000);
+    QVERIFY(chart.seriesPointCount() <= 3 * 3000);
+  }
+
+ private:
+  QTemporaryDir m_settingsDir;
+};
+
+QTEST_MAIN(MainWindowTest)
+#include "test_main_window.moc"

@@ -1,0 +1,85 @@
+// OpenGL tests: the Review page on the demo walk, under a real X server (xvfb-run, QT_QPA_PLATFORM=xcb).
+// Without a display they exit 77, which ctest counts as skipped.
+#include <QApplication>
+#include <QDir>
+#include <QImage>
+#include <QListWidget>
+#include <QTest>
+
+#include <cstdlib>
+#include <iostream>
+#include <set>
+
+#include "main_window.h"
+#include "path_view.h"
+#include "review_page.h"
+#include "signal_chart.h"
+#include "vtk_view.h"
+
+using namespace passo;
+
+namespace {
+
+// Distinct colours in an image, sampled on a grid: a blank or single-colour frame has one or two.
+int distinctColours(const QImage& image) {
+  std::set<QRgb> colours;
+  for (int y = 0; y < image.height(); y += 4) {
+    for (int x = 0; x < image.width(); x += 4) colours.insert(image.pixel(x, y));
+  }
+  return static_cast<int>(colours.size());
+}
+
+}  // namespace
+
+class ReviewGlTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void demoShowsChartAndThreeDPath() {
+    MainWindow window;
+    window.resize(1500, 900);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    const QString demo = QStringLiteral(PASSO_RESOURCES_DIR) + QStringLiteral("/demo/xio_short_walk.csv");
+    QVERIFY(window.openRecording(demo));
+    QCOMPARE(window.currentStep(), 3);  // Review
+
+    ReviewPage* review = window.reviewPage();
+    QVERIFY(review->gyroChart()->seriesPointCount() > 1000);
+    QVERIFY(review->pathView()->pathPointCount() == 16539);
+    QVERIFY(review->summaryText().contains(QStringLiteral("xio_short_walk.csv")));
+    QTest::qWait(500);
+
+    // The 3D view's own framebuffer: a real render has the path, grid and background in many shades.
+    const QImage frame = review->pathView()->grabFramebuffer();
+    QVERIFY(!frame.isNull());
+    const int colours = distinctColours(frame);
+    QVERIFY2(colours > 20, qPrintable(QStringLiteral("only %1 colours in the 3D view").arg(colours)));
+
+    QDir().mkpath(QStringLiteral(PASSO_SCREENSHOT_DIR));
+    QVERIFY(window.grab().save(QStringLiteral(PASSO_SCREENSHOT_DIR "/review_demo.png")));
+    QVERIFY(frame.save(QStringLiteral(PASSO_SCREENSHOT_DIR "/review_demo_3d.png")));
+  }
+
+  void sideViewStillRendersThePath() {
+    MainWindow window;
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(window.openRecording(QStringLiteral(PASSO_RESOURCES_DIR) + QStringLiteral("/demo/xio_short_walk.csv")));
+    window.reviewPage()->pathView()->viewFromSide();
+    QTest::qWait(300);
+    QVERIFY(distinctColours(window.reviewPage()->pathView()->grabFramebuffer()) > 10);
+  }
+};
+
+int main(int argc, char** argv) {
+  if (qEnvironmentVariableIsEmpty("DISPLAY")) {
+    std::cout << "SKIP: no X display (run under xvfb-run)\n";
+    return 77;
+  }
+  passo::setDefaultSurfaceFormatForVtk();
+  QApplication app(argc, argv);
+  ReviewGlTest test;
+  return QTest::qExec(&test, argc, argv);
+}
+#include "test_review_gl.moc"
