@@ -11,6 +11,7 @@ add_executable(core_tests
   core/test_decimation.cpp
   core/test_error.cpp
   core/test_foot_trajectory.cpp
+  core/test_imucal_reference.cpp
   core/test_recording_csv.cpp
   core/test_units.cpp
   core/test_data.h

@@ -1,9 +1,14 @@
 # passo_core: the estimation core. Eigen only: no Qt, no I/O libraries.
 add_library(passo_core STATIC
+  accel_calibration.cpp
+  calibration.cpp
   decimation.cpp
   error.cpp
   foot_trajectory.cpp
+  gyro_calibration.cpp
   recording.cpp
+  sensor_model.cpp
+  static_segments.cpp
   units.cpp
   version.cpp
   zero_velocity.cpp

@@ -1,0 +1,69 @@
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "estimation/accel_calibration.h"
+#include "estimation/calibration.h"
+#include "estimation/error.h"
+#include "estimation/recording.h"
+#include "estimation/sensor_model.h"
+
+namespace passo {
+
+// A labelled Ferraris session (Ferraris et al. 1995; the seed's flips plus "method of controlled
+// rotations"): the six static faces, in Face order, and one turn about each axis, in x, y, z order.
+struct FerrarisSections {
+  std::array<std::vector<Eigen::Vector3d>, 6> staticAcc;
+  std::array<std::vector<Eigen::Vector3d>, 6> staticGyr;
+  std::array<std::vector<Eigen::Vector3d>, 3> turnAcc;
+  std::array<std::vector<Eigen::Vector3d>, 3> turnGyr;
+  double sampleRateHz = 0;
+};
+
+struct FerrarisCalibration {
+  AccelCalibration accel;
+  GyroCalibration gyro;
+};
+
+// Equation by equation (Ferraris 1995, as the seed and imucal state it): accelerometer from the faces;
+// gyro bias = mean over every static sample; g-sensitivity K_ga = (U_g+ - U_g-)/2g; gyro K R = W / angle,
+// with W the integrated bias- and g-corrected rate of each turn (sum / sample rate).
+FerrarisCalibration ferrarisCalibration(const FerrarisSections& sections, double gravity, double turnAngleRad);
+
+struct TurnReport {
+  Segment segment;
+  double start_s = 0;
+  int axis = -1;           // 0, 1, 2
+  double expectedDeg = 0;  // the known turn, signed
+  double measuredDeg = 0;  // integrated with the final calibration
+};
+
+struct GyroCalibrationResult {
+  GyroCalibration calibration;
+  ScaleAndMisalignment split;
+  std::vector<TurnReport> turns;
+  double restS = 0;           // still time the bias came from
+  double biasDriftRadps = 0;  // bias change from the first to the last static pose
+  std::vector<std::string> warnings;
+};
+
+struct GyroCalibrationSettings {
+  double turnDeg = 360;  // the known angle of a controlled turn (its sign comes from the data)
+  double warmupWarningRadps = 0.2 * 3.14159265358979 / 180;  // bias drift that suggests warm-up
+  double minRestS = 2;
+  StaticSegmentSettings segments;
+};
+
+// From a rest session: the bias (and its drift across the rest). From a session with a full turn about
+// each axis between still poses: the gain and misalignment too; with the six faces also g-sensitivity.
+// `accel` (when known) removes g-sensitivity with calibrated specific force.
+Result<GyroCalibrationResult> calibrateGyroscope(const Recording& session,
+                                                 const std::optional<AccelCalibration>& accel = std::nullopt,
+                                                 const GyroCalibrationSettings& settings = {});
+
+}  // namespace passo
