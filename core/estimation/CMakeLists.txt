@@ -2,10 +2,14 @@
 add_library(passo_core STATIC
   accel_calibration.cpp
   calibration.cpp
+  calibration_sessions.cpp
   decimation.cpp
   error.cpp
   foot_trajectory.cpp
   gyro_calibration.cpp
+  imu_simulator.cpp
+  mag_calibration.cpp
+  motion_script.cpp
   recording.cpp
   sensor_model.cpp
   static_segments.cpp

@@ -7,6 +7,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
+#include <Eigen/QR>
 
 namespace passo {
 
@@ -30,12 +31,13 @@ std::pair<int, double> nearestFace(const Eigen::Vector3d& mean) {
   return {face, offAxis};
 }
 
-// Levenberg-Marquardt on r_k = |A (u_k - b)| - g; parameters: A's six lower-triangular entries, then b.
+// Levenberg-Marquardt on r_k = |A (u_k - b)| - g; parameters: A's six upper-triangular entries (scale
+// and non-orthogonality; an upper-triangular A fixes the frame's free rotation), then b.
 AccelCalibration levenbergMarquardt(const std::vector<Eigen::Vector3d>& u, double g, Eigen::Matrix3d a,
                                     Eigen::Vector3d b) {
   using Vector9 = Eigen::Matrix<double, 9, 1>;
   using Matrix9 = Eigen::Matrix<double, 9, 9>;
-  constexpr std::array<std::pair<int, int>, 6> kEntries{{{0, 0}, {1, 0}, {1, 1}, {2, 0}, {2, 1}, {2, 2}}};
+  constexpr std::array<std::pair<int, int>, 6> kEntries{{{0, 0}, {0, 1}, {0, 2}, {1, 1}, {1, 2}, {2, 2}}};
   auto cost = [&](const Eigen::Matrix3d& aa, const Eigen::Vector3d& bb) {
     double c = 0;
     for (const Eigen::Vector3d& x : u) c += std::pow((aa * (x - bb)).norm() - g, 2);
@@ -89,6 +91,24 @@ AccelCalibration levenbergMarquardt(const std::vector<Eigen::Vector3d>& u, doubl
   return cal;
 }
 
+std::vector<Eigen::Vector3d> poseMeansOf(const std::vector<PoseReport>& poses) {
+  std::vector<Eigen::Vector3d> means;
+  for (const PoseReport& p : poses) means.push_back(p.meanRaw);
+  return means;
+}
+
+// Poses whose gravity directions differ by more than 10 degrees: only those constrain |f| = g.
+int distinctDirections(const std::vector<Eigen::Vector3d>& means) {
+  std::vector<Eigen::Vector3d> kept;
+  for (const Eigen::Vector3d& m : means) {
+    const Eigen::Vector3d u = m.normalized();
+    const bool seen = std::any_of(kept.begin(), kept.end(),
+                                  [&](const Eigen::Vector3d& k) { return k.dot(u) > std::cos(10.0 / kDeg); });
+    if (!seen) kept.push_back(u);
+  }
+  return static_cast<int>(kept.size());
+}
+
 }  // namespace
 
 const char* faceName(Face face) {
@@ -117,6 +137,25 @@ AccelCalibration sixPositionCalibration(const std::array<Eigen::Vector3d, 6>& fa
   cal.gain = uDiff / (2 * gravity);  // seed: K_a R_a = U_aD / 2g
   cal.method = "six-position";
   return cal;
+}
+
+AccelCalibration refineOnGravity(const std::vector<Eigen::Vector3d>& poseMeans, const AccelCalibration& start,
+                                 double gravity) {
+  // f = G^-1 (u - b) = Q A (u - b) with A upper triangular (QR of G^-1): refine A and b, keep Q, the
+  // rotation of the start's reference frame (the jig's faces), which |f| = g cannot see.
+  const Eigen::HouseholderQR<Eigen::Matrix3d> qr(start.gain.inverse());
+  Eigen::Matrix3d q = qr.householderQ();
+  Eigen::Matrix3d a = qr.matrixQR().triangularView<Eigen::Upper>();
+  for (int i = 0; i < 3; ++i) {
+    if (a(i, i) < 0) {  // positive scale factors
+      a.row(i) *= -1;
+      q.col(i) *= -1;
+    }
+  }
+  AccelCalibration refined = levenbergMarquardt(poseMeans, gravity, a, start.bias);
+  refined.gain = refined.gain * q.transpose();  // G = (Q A)^-1 = A^-1 Q^T
+  refined.method = start.method;
+  return refined;
 }
 
 Result<AccelCalibration> freeHandCalibration(const std::vector<Eigen::Vector3d>& poseMeans, double gravity) {
@@ -169,13 +208,19 @@ Result<AccelCalibrationResult> calibrateAccelerometer(const Recording& session,
                             std::to_string(settings.segments.minDurationS) + " s)";
   const bool sixFaces = std::all_of(best.begin(), best.end(), [](int i) { return i >= 0; });
 
-  if (sixFaces && (allNearAxes || static_cast<int>(result.poses.size()) < settings.minFreeHandPoses)) {
+  if (sixFaces && (allNearAxes || distinctDirections(poseMeansOf(result.poses)) < settings.minFreeHandPoses)) {
     std::array<Eigen::Vector3d, 6> means;
     for (std::size_t f = 0; f < 6; ++f) means[f] = result.poses[static_cast<std::size_t>(best[f])].meanRaw;
     result.calibration = sixPositionCalibration(means, settings.gravityMps2);
-  } else if (static_cast<int>(result.poses.size()) >= settings.minFreeHandPoses) {
-    std::vector<Eigen::Vector3d> means;
-    for (const PoseReport& p : result.poses) means.push_back(p.meanRaw);
+    // The seed's equations take each face as exactly along gravity; a pose placed by hand is a few
+    // degrees off. With enough poses, refine on |f| = g (Tedaldi et al. 2014) from that start.
+    const std::vector<Eigen::Vector3d> all = poseMeansOf(result.poses);
+    if (distinctDirections(all) >= settings.minFreeHandPoses) {
+      result.calibration = refineOnGravity(all, result.calibration, settings.gravityMps2);
+      result.calibration.method = "six-position+refined";
+    }
+  } else if (std::vector<Eigen::Vector3d> means = poseMeansOf(result.poses);
+             distinctDirections(means) >= settings.minFreeHandPoses) {
     auto cal = freeHandCalibration(means, settings.gravityMps2);
     if (!cal) return tl::unexpected(cal.error());
     result.calibration = *cal;
@@ -185,7 +230,7 @@ Result<AccelCalibrationResult> calibrateAccelerometer(const Recording& session,
       if (best[f] < 0) missing += std::string(missing.empty() ? "" : ", ") + faceName(static_cast<Face>(f));
     }
     return fail("not enough static poses: no pose with the " + missing + " axis along gravity, and fewer than " +
-                std::to_string(settings.minFreeHandPoses) + " poses for a free-hand calibration" + where);
+                std::to_string(settings.minFreeHandPoses) + " distinct poses for a free-hand calibration" + where);
   }
 
   std::vector<double> residuals;

@@ -50,8 +50,13 @@ struct AccelCalibrationSettings {
 // `faceMeans` in Face order.
 AccelCalibration sixPositionCalibration(const std::array<Eigen::Vector3d, 6>& faceMeans, double gravity);
 
+// Refines a calibration on |f_k| = g over static poses (Tedaldi et al. 2014), keeping the start's
+// reference frame: the six-position result made exact for poses placed a few degrees off their faces.
+AccelCalibration refineOnGravity(const std::vector<Eigen::Vector3d>& poseMeans, const AccelCalibration& start,
+                                 double gravity);
+
 // Free-hand multi-position calibration (Frosio et al. 2009; Tedaldi et al. 2014): f = A (u - b) with A
-// lower triangular (scale and non-orthogonality, no arbitrary rotation), found by Levenberg-Marquardt
+// upper triangular (scale and non-orthogonality, no arbitrary rotation), found by Levenberg-Marquardt
 // on |f_k| = g over nine or more static poses in any orientation.
 Result<AccelCalibration> freeHandCalibration(const std::vector<Eigen::Vector3d>& poseMeans, double gravity);
 

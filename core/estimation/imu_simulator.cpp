@@ -1,0 +1,129 @@
+#include "estimation/imu_simulator.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace passo {
+
+namespace {
+
+constexpr double kRad = std::numbers::pi / 180;
+
+Eigen::Vector3d gaussian(std::mt19937_64& rng, double sigma) {
+  std::normal_distribution<double> n(0.0, 1.0);
+  return Eigen::Vector3d(n(rng), n(rng), n(rng)) * sigma;
+}
+
+Eigen::Vector3d quantiseAndClip(const Eigen::Vector3d& counts, double lsb, double limit) {
+  Eigen::Vector3d out = counts;
+  for (int i = 0; i < 3; ++i) {
+    if (lsb > 0) out[i] = std::round(out[i] / lsb) * lsb;
+    out[i] = std::clamp(out[i], -limit, limit);
+  }
+  return out;
+}
+
+// Scale factors near `nominal` (relative spread `scaleSpread`) times unit rows near the axes (angle
+// spread `misalignRad`): a gain K R as a real triad has it.
+Eigen::Matrix3d randomGain(std::mt19937_64& rng, double nominal, double scaleSpread, double misalignRad) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::Matrix3d gain;
+  for (int i = 0; i < 3; ++i) {
+    Eigen::Vector3d row = Eigen::Vector3d::Unit(i);
+    for (int j = 0; j < 3; ++j) {
+      if (j != i) row[j] = u(rng) * misalignRad;
+    }
+    gain.row(i) = row.normalized().transpose() * nominal * (1 + scaleSpread * u(rng));
+  }
+  return gain;
+}
+
+}  // namespace
+
+Eigen::Vector3d SiteField::magneticFieldNav() const {
+  const double dip = dipDeg * kRad;
+  const double dec = declinationDeg * kRad;
+  const double horizontal = fieldUt * std::cos(dip);
+  return {horizontal * std::sin(dec), horizontal * std::cos(dec), -fieldUt * std::sin(dip)};
+}
+
+Eigen::Quaterniond randomOrientation(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double u1 = u(rng);
+  const double u2 = 2 * std::numbers::pi * u(rng);
+  const double u3 = 2 * std::numbers::pi * u(rng);
+  const double a = std::sqrt(1 - u1);
+  const double b = std::sqrt(u1);
+  return Eigen::Quaterniond(a * std::sin(u2), a * std::cos(u2), b * std::sin(u3), b * std::cos(u3)).normalized();
+}
+
+ImuModel randomImuModel(std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  ImuModel m;
+  // Accelerometer: 400 counts per m/s^2 (about 3920 per g), 3 % scale, 1 degree axes, 0.3 m/s^2 bias.
+  m.accel.gain = randomGain(rng, 400, 0.03, 1.0 * kRad);
+  m.accel.bias = m.accel.gain * Eigen::Vector3d(u(rng), u(rng), u(rng)) * 0.3;
+  m.accel.noiseMps2 = 0.02;
+  m.accel.lsbCounts = 1;
+  // Gyro: 938.7 counts per rad/s (16.4 per deg/s), 3 % scale, 1 degree axes, 2 deg/s bias, instability.
+  m.gyro.gain = randomGain(rng, 938.7, 0.03, 1.0 * kRad);
+  m.gyro.bias = m.gyro.gain * Eigen::Vector3d(u(rng), u(rng), u(rng)) * 2 * kRad;
+  m.gyro.gSensitivity = Eigen::Matrix3d::Random() * (938.7 * 0.002 * kRad);
+  m.gyro.biasInstability = GaussMarkov{0.02 * kRad, 100};
+  m.gyro.noiseRadps = 0.07 * kRad;
+  m.gyro.lsbCounts = 1;
+  // Magnetometer: 6.67 counts per uT, symmetric soft iron within 8 %, hard iron up to 30 uT.
+  Eigen::Matrix3d soft = Eigen::Matrix3d::Identity();
+  for (int i = 0; i < 3; ++i) {
+    soft(i, i) += 0.08 * u(rng);
+    for (int j = i + 1; j < 3; ++j) soft(i, j) = soft(j, i) = 0.04 * u(rng);
+  }
+  m.mag.softIron = soft * 6.67;
+  m.mag.hardIron = Eigen::Vector3d(u(rng), u(rng), u(rng)) * 30 * 6.67;
+  m.mag.noiseUt = 0.3;
+  m.mag.lsbCounts = 1;
+  return m;
+}
+
+Recording simulateImu(const std::vector<MotionSample>& motion, const ImuModel& model, const SiteField& site,
+                      std::uint64_t seed, bool withMag) {
+  std::mt19937_64 rng(seed);
+  Recording rec;
+  rec.accUnit = Unit::Raw;
+  rec.gyrUnit = Unit::Raw;
+  rec.magUnit = Unit::Raw;
+  rec.nominalGain.acc = model.accel.gain.diagonal().mean();
+  rec.nominalGain.gyr = model.gyro.gain.diagonal().mean();
+  rec.nominalGain.mag = model.mag.softIron.diagonal().mean();
+  const Eigen::Vector3d fieldNav = site.magneticFieldNav();
+  const double accLimit = model.accel.gain.cwiseAbs().rowwise().sum().maxCoeff() * model.accel.rangeMps2;
+  const double gyrLimit = model.gyro.gain.cwiseAbs().rowwise().sum().maxCoeff() * model.gyro.rangeRadps;
+  Eigen::Vector3d instability = gaussian(rng, model.gyro.biasInstability.sigma);
+  double previous = motion.empty() ? 0.0 : motion.front().time_s;
+  for (const MotionSample& s : motion) {
+    // First-order Gauss-Markov bias: b1 <- exp(-dt/tau) b1 + sigma sqrt(1 - exp(-2 dt/tau)) w.
+    const double dt = s.time_s - previous;
+    previous = s.time_s;
+    const double phi = std::exp(-dt / model.gyro.biasInstability.tauS);
+    instability = phi * instability + gaussian(rng, model.gyro.biasInstability.sigma * std::sqrt(1 - phi * phi));
+    const double warmup = model.gyro.warmupDriftRadps * (1 - std::exp(-s.time_s / model.gyro.warmupTauS));
+
+    Eigen::Vector3d f = s.specificForce_mps2.cwiseMax(-model.accel.rangeMps2).cwiseMin(model.accel.rangeMps2);
+    const Eigen::Vector3d accCounts = model.accel.gain * (f + gaussian(rng, model.accel.noiseMps2)) + model.accel.bias;
+    const Eigen::Vector3d w = s.angularRate_radps.cwiseMax(-model.gyro.rangeRadps).cwiseMin(model.gyro.rangeRadps);
+    const Eigen::Vector3d gyrCounts =
+        model.gyro.gain * (w + instability + Eigen::Vector3d::Constant(warmup) + gaussian(rng, model.gyro.noiseRadps)) +
+        model.gyro.gSensitivity * s.specificForce_mps2 + model.gyro.bias;
+    rec.time_s.push_back(s.time_s);
+    rec.acc.push_back(quantiseAndClip(accCounts, model.accel.lsbCounts, accLimit));
+    rec.gyr.push_back(quantiseAndClip(gyrCounts, model.gyro.lsbCounts, gyrLimit));
+    if (withMag) {
+      const Eigen::Vector3d m = s.sensorToNav.conjugate() * fieldNav + gaussian(rng, model.mag.noiseUt);
+      rec.mag.push_back(quantiseAndClip(model.mag.softIron * m + model.mag.hardIron, model.mag.lsbCounts, 1e9));
+    }
+  }
+  return rec;
+}
+
+}  // namespace passo

@@ -1,0 +1,36 @@
+#pragma once
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "estimation/motion_script.h"
+#include "estimation/recording.h"
+#include "estimation/sensor_model.h"
+
+namespace passo {
+
+// The Earth's field where the simulated session happens.
+struct SiteField {
+  double gravityMps2 = 9.81;
+  double fieldUt = 48;  // geomagnetic field strength
+  double dipDeg = 60;   // inclination: the field points down into the ground in the north
+  double declinationDeg = 0;
+  [[nodiscard]] Eigen::Vector3d magneticFieldNav() const;  // ENU, uT
+};
+
+// Turns true motion into what the sensor reports through its error models (sensor_model.h): gain and
+// misalignment, bias with Gauss-Markov instability and warm-up, g-sensitivity, white noise,
+// quantisation and saturation. Deterministic for a given seed. `raw` = true writes counts (units raw,
+// with the ideal datasheet gain as nominal_gain); false writes SI with the same errors applied in SI.
+Recording simulateImu(const std::vector<MotionSample>& motion, const ImuModel& model, const SiteField& site,
+                      std::uint64_t seed, bool withMag = true);
+
+// A plausible MEMS unit (datasheet-like counts per unit, a few percent of scale error, a degree of
+// misalignment, biases, noise), drawn at random: the "sensor unit" of a simulated session.
+ImuModel randomImuModel(std::uint64_t seed);
+
+// A uniformly random orientation (Shoemake 1992).
+Eigen::Quaterniond randomOrientation(std::mt19937_64& rng);
+
+}  // namespace passo

@@ -1,0 +1,220 @@
+#include "estimation/mag_calibration.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+
+namespace passo {
+
+namespace {
+
+using Vector10 = Eigen::Matrix<double, 10, 1>;
+
+// Symmetric square root of a symmetric positive definite matrix.
+Eigen::Matrix3d sqrtSpd(const Eigen::Matrix3d& m) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(m);
+  return eig.eigenvectors() * eig.eigenvalues().cwiseMax(0).cwiseSqrt().asDiagonal() * eig.eigenvectors().transpose();
+}
+
+double median(std::vector<double> v) {
+  auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  return *mid;
+}
+
+// Levenberg-Marquardt on r = |W (u - c)| - 1 over W (symmetric, 6) and c (3).
+Ellipsoid refine(const std::vector<Eigen::Vector3d>& u, Ellipsoid e) {
+  using Vector9 = Eigen::Matrix<double, 9, 1>;
+  using Matrix9 = Eigen::Matrix<double, 9, 9>;
+  constexpr std::array<std::pair<int, int>, 6> kEntries{{{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}}};
+  auto cost = [&](const Ellipsoid& x) {
+    double c = 0;
+    for (const Eigen::Vector3d& p : u) c += std::pow((x.shape * (p - x.centre)).norm() - 1, 2);
+    return c;
+  };
+  double lambda = 1e-3;
+  double current = cost(e);
+  for (int iteration = 0; iteration < 100; ++iteration) {
+    Matrix9 jtj = Matrix9::Zero();
+    Vector9 jtr = Vector9::Zero();
+    for (const Eigen::Vector3d& p : u) {
+      const Eigen::Vector3d d = p - e.centre;
+      const Eigen::Vector3d v = e.shape * d;
+      const double norm = v.norm();
+      Vector9 j;
+      for (std::size_t k = 0; k < kEntries.size(); ++k) {
+        const auto [a, b] = kEntries[k];
+        j[static_cast<Eigen::Index>(k)] = (a == b ? v[a] * d[a] : v[a] * d[b] + v[b] * d[a]) / norm;
+      }
+      j.tail<3>() = -(e.shape * v) / norm;
+      jtj += j * j.transpose();
+      jtr += j * (norm - 1);
+    }
+    bool improved = false;
+    while (lambda < 1e12) {
+      Matrix9 damped = jtj;
+      damped.diagonal() += lambda * jtj.diagonal().cwiseMax(1e-15);
+      const Vector9 step = damped.ldlt().solve(-jtr);
+      Ellipsoid next = e;
+      for (std::size_t k = 0; k < kEntries.size(); ++k) {
+        const auto [a, b] = kEntries[k];
+        next.shape(a, b) += step[static_cast<Eigen::Index>(k)];
+        if (a != b) next.shape(b, a) = next.shape(a, b);
+      }
+      next.centre += step.tail<3>();
+      const double c = cost(next);
+      if (c < current) {
+        improved = current - c > 1e-14 * std::max(1e-300, current);
+        e = next;
+        current = c;
+        lambda = std::max(lambda / 10, 1e-12);
+        break;
+      }
+      lambda *= 10;
+    }
+    if (!improved) break;
+  }
+  return e;
+}
+
+}  // namespace
+
+Result<Ellipsoid> fitEllipsoid(const std::vector<Eigen::Vector3d>& points) {
+  if (points.size() < 10) return fail("an ellipsoid fit needs at least 10 samples");
+  // Centre and scale the data first: the normal equations of raw counts are badly conditioned.
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& p : points) mean += p;
+  mean /= static_cast<double>(points.size());
+  double scale = 0;
+  for (const Eigen::Vector3d& p : points) scale += (p - mean).norm();
+  scale /= static_cast<double>(points.size());
+  if (scale <= 0) return fail("the magnetometer never changed: no rotation in the session");
+
+  Eigen::Matrix<double, 10, 10> s = Eigen::Matrix<double, 10, 10>::Zero();
+  for (const Eigen::Vector3d& raw : points) {
+    const Eigen::Vector3d p = (raw - mean) / scale;
+    Vector10 d;
+    d << p.x() * p.x(), p.y() * p.y(), p.z() * p.z(), 2 * p.y() * p.z(), 2 * p.x() * p.z(), 2 * p.x() * p.y(),
+        2 * p.x(), 2 * p.y(), 2 * p.z(), 1;
+    s += d * d.transpose();
+  }
+  const Eigen::Matrix<double, 6, 6> s11 = s.topLeftCorner<6, 6>();
+  const Eigen::Matrix<double, 6, 4> s12 = s.topRightCorner<6, 4>();
+  const Eigen::Matrix<double, 4, 4> s22 = s.bottomRightCorner<4, 4>();
+  const Eigen::Matrix<double, 4, 6> s22InvS21 = s22.ldlt().solve(s12.transpose());
+  const Eigen::Matrix<double, 6, 6> reduced = s11 - s12 * s22InvS21;
+  // The constraint matrix C1 of Li & Griffiths for k = 4.
+  Eigen::Matrix<double, 6, 6> c1 = Eigen::Matrix<double, 6, 6>::Zero();
+  c1.topLeftCorner<3, 3>() << -1, 1, 1, 1, -1, 1, 1, 1, -1;
+  c1.bottomRightCorner<3, 3>() = -4 * Eigen::Matrix3d::Identity();
+  const Eigen::EigenSolver<Eigen::Matrix<double, 6, 6>> eig(c1.inverse() * reduced);
+  Eigen::Index best = -1;
+  for (Eigen::Index i = 0; i < 6; ++i) {
+    if (eig.eigenvalues()[i].real() > 0 && (best < 0 || eig.eigenvalues()[i].real() > eig.eigenvalues()[best].real())) {
+      best = i;
+    }
+  }
+  if (best < 0) return fail("the magnetometer samples do not lie on an ellipsoid");
+  const Eigen::Matrix<double, 6, 1> v1 = eig.eigenvectors().col(best).real();
+  const Eigen::Matrix<double, 4, 1> v2 = -s22InvS21 * v1;
+
+  Eigen::Matrix3d m;
+  m << v1[0], v1[5], v1[4], v1[5], v1[1], v1[3], v1[4], v1[3], v1[2];
+  const Eigen::Vector3d n(v2[0], v2[1], v2[2]);
+  const double d = v2[3];
+  const Eigen::Vector3d centre = -m.lu().solve(n);
+  const double k = centre.dot(m * centre) - d;  // (x - c)^T M (x - c) = k
+  Eigen::Matrix3d normalised = m / k;
+  if (normalised.determinant() <= 0 || normalised.trace() <= 0) {
+    return fail("the magnetometer samples do not lie on an ellipsoid");
+  }
+  Ellipsoid out;
+  out.shape = sqrtSpd(normalised) / scale;  // back to the input units
+  out.centre = centre * scale + mean;
+  return out;
+}
+
+double sphereCoveragePct(const std::vector<Eigen::Vector3d>& vectors) {
+  // 10 bands equal in z (equal area, Archimedes) x 20 sectors in azimuth.
+  constexpr int kBands = 10;
+  constexpr int kSectors = 20;
+  std::array<bool, kBands * kSectors> hit{};
+  for (const Eigen::Vector3d& v : vectors) {
+    const Eigen::Vector3d u = v.normalized();
+    const int band = std::clamp(static_cast<int>((u.z() + 1) / 2 * kBands), 0, kBands - 1);
+    const double azimuth = std::atan2(u.y(), u.x()) + std::numbers::pi;
+    const int sector = std::clamp(static_cast<int>(azimuth / (2 * std::numbers::pi) * kSectors), 0, kSectors - 1);
+    hit[static_cast<std::size_t>(band * kSectors + sector)] = true;
+  }
+  return 100.0 * static_cast<double>(std::count(hit.begin(), hit.end(), true)) / (kBands * kSectors);
+}
+
+Result<MagCalibrationResult> calibrateMagnetometer(const Recording& session, const MagCalibrationSettings& settings) {
+  if (!session.hasMag()) return fail("the session has no magnetometer columns (mag_x, mag_y, mag_z)");
+  if (session.size() < settings.minSamples) {
+    return fail("too few magnetometer samples for a calibration: " + std::to_string(session.size()) + ", at least " +
+                std::to_string(settings.minSamples) + " needed");
+  }
+  auto first = fitEllipsoid(session.mag);
+  if (!first) return tl::unexpected(first.error());
+
+  // Reject samples far from the fitted surface (a passing phone, a metal table leg), robustly.
+  std::vector<double> residual(session.size());
+  for (std::size_t i = 0; i < session.size(); ++i) {
+    residual[i] = (first->shape * (session.mag[i] - first->centre)).norm() - 1;
+  }
+  std::vector<double> absolute(residual.size());
+  std::transform(residual.begin(), residual.end(), absolute.begin(), [](double r) { return std::abs(r); });
+  const double sigma = std::max(1.4826 * median(absolute), 1e-9);
+  std::vector<Eigen::Vector3d> inliers;
+  for (std::size_t i = 0; i < session.size(); ++i) {
+    if (std::abs(residual[i]) <= settings.outlierSigmas * sigma) inliers.push_back(session.mag[i]);
+  }
+  auto algebraic = fitEllipsoid(inliers);
+  if (!algebraic) return tl::unexpected(algebraic.error());
+  const Ellipsoid fit = refine(inliers, *algebraic);
+
+  MagCalibrationResult result;
+  result.used = inliers.size();
+  result.rejected = session.size() - inliers.size();
+  MagCalibration& cal = result.calibration;
+  cal.hardIron = fit.centre;
+  cal.softIron = fit.shape.inverse() / settings.fieldUt;  // |soft^-1 (u - h)| = field
+  cal.fieldUt = settings.fieldUt;
+  cal.method = "ellipsoid";
+  double sumSq = 0;
+  std::vector<Eigen::Vector3d> directions;
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (const Eigen::Vector3d& u : inliers) {
+    const Eigen::Vector3d m = applyMag(cal, u);
+    sumSq += std::pow(m.norm() - settings.fieldUt, 2);
+    directions.push_back(m);
+    scatter += m.normalized() * m.normalized().transpose();
+  }
+  cal.residualUt = std::sqrt(sumSq / static_cast<double>(inliers.size()));
+  result.coveragePct = sphereCoveragePct(directions);
+  result.planarity = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter / static_cast<double>(inliers.size()))
+                         .eigenvalues()
+                         .minCoeff();
+  if (result.coveragePct < settings.minCoveragePct) {
+    std::ostringstream w;
+    w << "the rotation covered only " << result.coveragePct << " % of the sphere (at least " << settings.minCoveragePct
+      << " % wanted): turn the sensor through every orientation and calibrate again";
+    result.warnings.push_back(w.str());
+  }
+  if (result.planarity < settings.minPlanarity) {
+    result.warnings.push_back("the rotation stayed mostly in one plane: the soft-iron fit is poorly determined");
+  }
+  if (result.rejected > session.size() / 10) {
+    result.warnings.push_back(std::to_string(result.rejected) +
+                              " samples were rejected as disturbed: calibrate away from metal and electronics");
+  }
+  return result;
+}
+
+}  // namespace passo

@@ -1,0 +1,226 @@
+// Calibration against known simulated truth: a random MEMS unit (randomImuModel), calibration sessions as
+// performed by hand (calibration_sessions.h), and independent check poses never used by the calibration.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "estimation/accel_calibration.h"
+#include "estimation/calibration_sessions.h"
+#include "estimation/gyro_calibration.h"
+#include "estimation/imu_simulator.h"
+#include "estimation/mag_calibration.h"
+
+namespace passo {
+
+namespace {
+
+constexpr double kRate = 200;
+constexpr double kDeg = 180 / std::numbers::pi;
+const SiteField kSite{};
+
+struct Session {
+  std::vector<MotionSample> truth;
+  Recording raw;
+};
+
+Session simulate(const MotionScript& script, const ImuModel& model, std::uint64_t seed) {
+  Session s;
+  s.truth = script.sample(kRate, kSite.gravityMps2);
+  s.raw = simulateImu(s.truth, model, kSite, seed);
+  return s;
+}
+
+// RMS of |f| - g over the check poses' means, with a calibration.
+double checkNormErrorRms(const AccelCalibration& cal, const Session& check) {
+  const auto poses = findStaticSegments(check.raw);
+  double sum = 0;
+  for (const Segment& p : poses)
+    sum += std::pow(applyAccel(cal, segmentMean(check.raw.acc, p)).norm() - kSite.gravityMps2, 2);
+  return std::sqrt(sum / static_cast<double>(poses.size()));
+}
+
+}  // namespace
+
+// The simulator's own consistency: integrating its angular rate gives back its orientation, and its
+// specific force is gravity rotated into the sensor frame.
+TEST(Simulator, MotionIsKinematicallyConsistent) {
+  const auto motion = magRotationScript(7, 20).sample(kRate, 9.81);
+  Eigen::Quaterniond q = motion.front().sensorToNav;
+  double worst = 0;
+  for (std::size_t k = 1; k < motion.size(); ++k) {
+    // Minimum-jerk rotation about a fixed axis: the midpoint rate integrates it to second order.
+    const Eigen::Vector3d w = 0.5 * (motion[k - 1].angularRate_radps + motion[k].angularRate_radps) / kRate;
+    if (w.norm() > 0) q = q * Eigen::Quaterniond(Eigen::AngleAxisd(w.norm(), w.normalized()));
+    worst = std::max(worst, q.angularDistance(motion[k].sensorToNav));
+    const Eigen::Vector3d f = motion[k].sensorToNav.conjugate() * Eigen::Vector3d(0, 0, 9.81);
+    ASSERT_LT((f - motion[k].specificForce_mps2).norm(), 1e-12);
+  }
+  EXPECT_LT(worst * kDeg, 0.01);  // after 20 s of rotation, 4000 steps
+}
+
+TEST(Simulator, SameSeedSameSession) {
+  const ImuModel model = randomImuModel(3);
+  const auto a = simulate(freeHandScript(5), model, 11);
+  const auto b = simulate(freeHandScript(5), model, 11);
+  EXPECT_EQ(a.raw.acc, b.raw.acc);
+  EXPECT_EQ(a.raw.gyr, b.raw.gyr);
+  EXPECT_NE(simulate(freeHandScript(5), model, 12).raw.acc, a.raw.acc);
+}
+
+TEST(AccelCalibrationSim, SixPositionFindsTheFacesAndIsExactOnAJig) {
+  for (std::uint64_t unit : {1u, 2u, 3u}) {
+    const ImuModel model = randomImuModel(unit);
+    const Session check = simulate(checkPosesScript(unit), model, 200 + unit);
+    // On a jig (faces exactly along gravity) the seed's equations are exact: only noise remains.
+    const Session jig = simulate(sixPositionScript(unit, true, 0.0), model, 100 + unit);
+    auto exact = calibrateAccelerometer(jig.raw);
+    ASSERT_TRUE(exact) << exact.error().describe();
+    EXPECT_EQ(exact->calibration.method, "six-position");
+    ASSERT_EQ(exact->poses.size(), 9u);  // six faces + three holds after the turns
+    for (const PoseReport& p : exact->poses) EXPECT_GE(p.face, 0);
+    const ScaleAndMisalignment truth = splitGain(model.accel.gain);
+    EXPECT_LT((exact->split.scale - truth.scale).cwiseQuotient(truth.scale).cwiseAbs().maxCoeff(), 2e-4);
+    EXPECT_LT((exact->calibration.gain - model.accel.gain).norm() / model.accel.gain.norm(), 2e-4);
+    EXPECT_LT(checkNormErrorRms(exact->calibration, check), 0.005);
+
+    // Placed by hand, 3 degrees off each face: the method's own limit (it takes each face as exact).
+    const Session hand = simulate(sixPositionScript(unit, true, 3.0), model, 100 + unit);
+    auto placed = calibrateAccelerometer(hand.raw);
+    ASSERT_TRUE(placed);
+    const double error = checkNormErrorRms(placed->calibration, check);
+    std::cout << "[ figures ] six-position unit " << unit << ": check |f| error RMS "
+              << checkNormErrorRms(exact->calibration, check) << " m/s^2 on a jig, " << error
+              << " m/s^2 placed by hand (3 deg)\n";
+    EXPECT_LT(error, 0.15);
+  }
+}
+
+TEST(AccelCalibrationSim, FreeHandFrom18PosesIsWithin5mmps2) {
+  double worst = 0;
+  for (std::uint64_t unit : {4u, 5u, 6u}) {
+    const ImuModel model = randomImuModel(unit);
+    const Session session = simulate(freeHandScript(unit, 18), model, 100 + unit);
+    auto result = calibrateAccelerometer(session.raw);
+    ASSERT_TRUE(result) << result.error().describe();
+    EXPECT_EQ(result->calibration.method, "free-hand");
+    EXPECT_EQ(result->poses.size(), 18u);
+    const Session check = simulate(checkPosesScript(unit), model, 200 + unit);
+    const double error = checkNormErrorRms(result->calibration, check);
+    worst = std::max(worst, error);
+    // The seed's flip method on the same unit, from its own six-face session, for comparison.
+    auto flips = calibrateAccelerometer(simulate(sixPositionScript(unit, false), model, 300 + unit).raw);
+    ASSERT_TRUE(flips);
+    const double seed = checkNormErrorRms(flips->calibration, check);
+    std::cout << "[ figures ] free-hand unit " << unit << ": check |f| error RMS " << error
+              << " m/s^2 (the seed's flip method: " << seed << ")\n";
+    EXPECT_LE(error, seed);
+  }
+  EXPECT_LE(worst, 0.005);
+}
+
+TEST(AccelCalibrationSim, TooFewPosesSaysWhatIsMissing) {
+  const ImuModel model = randomImuModel(8);
+  MotionScript script(Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitZ()));
+  script.hold(4).rotateTo(Eigen::Quaterniond::Identity(), 2).hold(4);  // +x and +z only
+  auto result = calibrateAccelerometer(simulate(script, model, 1).raw);
+  ASSERT_FALSE(result);
+  EXPECT_NE(result.error().message.find("no pose with the -x, +y, -y, -z axis along gravity"), std::string::npos)
+      << result.error().message;
+  EXPECT_NE(result.error().message.find("found 2 static poses"), std::string::npos) << result.error().message;
+}
+
+TEST(GyroCalibrationSim, TurnsGiveRatesWithinOnePercent) {
+  for (std::uint64_t unit : {1u, 2u}) {
+    const ImuModel model = randomImuModel(unit);
+    const Session session = simulate(sixPositionScript(unit, true), model, 100 + unit);
+    auto accel = calibrateAccelerometer(session.raw);
+    ASSERT_TRUE(accel);
+    auto gyro = calibrateGyroscope(session.raw, accel->calibration);
+    ASSERT_TRUE(gyro) << gyro.error().describe();
+    EXPECT_EQ(gyro->calibration.method, "rotations");
+    ASSERT_EQ(gyro->turns.size(), 3u);
+    // Check on motion the calibration never saw: a free rotation.
+    const Session check = simulate(magRotationScript(unit + 50, 20), model, 400 + unit);
+    double errSq = 0;
+    double rateSq = 0;
+    for (std::size_t i = 0; i < check.raw.size(); ++i) {
+      const Eigen::Vector3d acc = applyAccel(accel->calibration, check.raw.acc[i]);
+      const Eigen::Vector3d w = applyGyro(gyro->calibration, check.raw.gyr[i], acc);
+      errSq += (w - check.truth[i].angularRate_radps).squaredNorm();
+      rateSq += check.truth[i].angularRate_radps.squaredNorm();
+    }
+    const double relative = std::sqrt(errSq / rateSq);
+    std::cout << "[ figures ] gyro unit " << unit << ": rate error " << 100 * relative << " % RMS\n";
+    EXPECT_LT(relative, 0.01);
+  }
+}
+
+TEST(GyroCalibrationSim, RestGivesBiasAndWarnsOnWarmUp) {
+  ImuModel model = randomImuModel(9);
+  auto rest = calibrateGyroscope(simulate(restScript(30), model, 1).raw);
+  ASSERT_TRUE(rest) << rest.error().describe();
+  EXPECT_EQ(rest->calibration.method, "rest");
+  // Bias within 0.05 deg/s of truth (noise 0.07 deg/s per sample over 6000 samples, instability 0.02).
+  const Eigen::Vector3d truthBias =
+      model.gyro.bias + model.gyro.gSensitivity * Eigen::Vector3d(0, 0, kSite.gravityMps2);
+  EXPECT_LT(((rest->calibration.bias - truthBias) / 938.7).norm() * kDeg, 0.05);
+  EXPECT_TRUE(rest->warnings.empty());
+
+  model.gyro.warmupDriftRadps = 1.0 / kDeg;  // a cold sensor: 1 deg/s of drift over a minute
+  MotionScript warming;
+  warming.hold(10).rotate(Eigen::Vector3d::UnitX(), 0.3, 2).hold(10).rotate(Eigen::Vector3d::UnitX(), -0.3, 2).hold(10);
+  auto cold = calibrateGyroscope(simulate(warming, model, 2).raw);
+  ASSERT_TRUE(cold);
+  ASSERT_FALSE(cold->warnings.empty());
+  EXPECT_NE(cold->warnings[0].find("warm up"), std::string::npos);
+}
+
+TEST(GyroCalibrationSim, NoRestIsAnError) {
+  const ImuModel model = randomImuModel(10);
+  auto result = calibrateGyroscope(simulate(magRotationScript(3, 20), model, 1).raw);
+  ASSERT_FALSE(result);
+  EXPECT_NE(result.error().message.find("never still long enough"), std::string::npos);
+}
+
+TEST(MagCalibrationSim, FieldDirectionWithinAThirdOfADegree) {
+  for (std::uint64_t unit : {1u, 2u, 3u}) {
+    const ImuModel model = randomImuModel(unit);
+    const Session session = simulate(magRotationScript(unit, 60), model, 100 + unit);
+    MagCalibrationSettings settings;
+    settings.fieldUt = kSite.fieldUt;
+    auto result = calibrateMagnetometer(session.raw, settings);
+    ASSERT_TRUE(result) << result.error().describe();
+    EXPECT_GT(result->coveragePct, 80);
+    EXPECT_TRUE(result->warnings.empty());
+    const Session check = simulate(checkPosesScript(unit), model, 200 + unit);
+    double sumSq = 0;
+    const auto poses = findStaticSegments(check.raw);
+    ASSERT_GE(poses.size(), 10u);
+    for (const Segment& p : poses) {
+      const Eigen::Vector3d measured = applyMag(result->calibration, segmentMean(check.raw.mag, p));
+      const Eigen::Vector3d truth = check.truth[p.begin].sensorToNav.conjugate() * kSite.magneticFieldNav();
+      sumSq += std::pow(std::acos(std::clamp(measured.normalized().dot(truth.normalized()), -1.0, 1.0)) * kDeg, 2);
+    }
+    const double rms = std::sqrt(sumSq / static_cast<double>(poses.size()));
+    std::cout << "[ figures ] mag unit " << unit << ": direction error RMS " << rms << " deg, field residual "
+              << result->calibration.residualUt << " uT, coverage " << result->coveragePct << " %\n";
+    EXPECT_LT(rms, 0.3);
+  }
+}
+
+TEST(MagCalibrationSim, PlanarRotationIsFlagged) {
+  const ImuModel model = randomImuModel(4);
+  MotionScript flat;
+  flat.hold(1);
+  for (int k = 0; k < 4; ++k) flat.rotate(Eigen::Vector3d::UnitZ(), 2 * std::numbers::pi, 6);
+  auto result = calibrateMagnetometer(simulate(flat, model, 1).raw);
+  if (result) {
+    ASSERT_FALSE(result->warnings.empty());
+    EXPECT_LT(result->coveragePct, 35);
+  } else {
+    SUCCEED() << "refused outright: " << result.error().message;
+  }
+}
+
+}  // namespace passo
