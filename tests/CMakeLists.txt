@@ -8,6 +8,7 @@ set(PASSO_TEST_DEFINITIONS
 
 # Core and io tests: GoogleTest, no Qt anywhere in the binary.
 add_executable(core_tests
+  core/test_calibration_json.cpp
   core/test_calibration_simulated.cpp
   core/test_decimation.cpp
   core/test_error.cpp
@@ -41,6 +42,9 @@ passo_cli_test(help 0 "analyze" --help)
 passo_cli_test(no_subcommand 2 "passo-cli: .*subcommand" "")
 passo_cli_test(unknown_option 2 "passo-cli: .*--frobnicate" analyze walk.csv --frobnicate)
 passo_cli_test(bad_sensor 2 "passo-cli: .*sensor" calibrate compass s.csv -o c.json)
+add_test(NAME cli.simulate_and_calibrate
+         COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:passo-cli> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_calibration
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/cli_calibration.cmake)
 passo_cli_test(analyze_pending 2 "passo-cli: analyze: not implemented yet" analyze walk.csv)
 
 if(PASSO_BUILD_GUI)

@@ -2,21 +2,20 @@
 // Exit 0 on success, 2 on bad input or usage (one line on stderr), 1 on internal failure.
 #include <CLI/CLI.hpp>
 
+#include <cstdint>
 #include <exception>
 #include <iostream>
 #include <string>
 
+#include "commands.h"
 #include "estimation/version.h"
+
+using namespace passo::cli;
 
 namespace {
 
-constexpr int kExitOk = 0;
-constexpr int kExitInternal = 1;
-constexpr int kExitBadInput = 2;
-
 int notImplemented(const std::string& what) {
-  std::cerr << "passo-cli: " << what << ": not implemented yet\n";
-  return kExitBadInput;
+  return badInput(what + ": not implemented yet");
 }
 
 }  // namespace
@@ -37,6 +36,9 @@ int main(int argc, char** argv) {
   calibrate->add_option("session", session, "Calibration session recording (.csv)")->required();
   calibrate->add_option("-o,--output", calibrationOut, "Calibration file (.json); a block is added if it exists")
       ->required();
+  double fieldUt = 50;
+  calibrate->add_option("--field-ut", fieldUt, "Local geomagnetic field strength, uT (mag; 50 when unknown)")
+      ->check(CLI::PositiveNumber);
 
   CLI::App* analyze = app.add_subcommand("analyze", "Gait phases, strides and the 3D path of a walk");
   std::string walk;
@@ -69,8 +71,13 @@ int main(int argc, char** argv) {
   CLI::App* simulate = app.add_subcommand("simulate", "Synthetic sessions with ground truth");
   std::string scenario;
   std::string prefix;
+  std::uint64_t seed = 1;
+  double simRate = 200;
   simulate->add_option("scenario", scenario, "Scenario name")->required();
   simulate->add_option("-o,--output", prefix, "Output prefix (PREFIX.csv, PREFIX.truth.json)")->required();
+  simulate->add_option("--seed", seed, "Random seed (the sensor unit and the noise)");
+  simulate->add_option("--rate", simRate, "Sample rate, Hz")->check(CLI::Range(10.0, 2000.0));
+  simulate->footer(scenarioHelp());
 
   CLI::App* batch = app.add_subcommand("batch", "Analyse every recording in a folder, in parallel");
   std::string batchIn;
@@ -89,10 +96,10 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (calibrate->parsed()) return notImplemented("calibrate " + sensor);
+    if (calibrate->parsed()) return passo::cli::calibrate(sensor, session, calibrationOut, fieldUt);
     if (analyze->parsed()) return notImplemented("analyze");
     if (record->parsed()) return notImplemented("record");
-    if (simulate->parsed()) return notImplemented("simulate");
+    if (simulate->parsed()) return passo::cli::simulate(scenario, prefix, seed, simRate);
     if (batch->parsed()) return notImplemented("batch");
   } catch (const std::exception& e) {
     std::cerr << "passo-cli: internal error: " << e.what() << '\n';

@@ -12,6 +12,7 @@ add_library(passo_core STATIC
   motion_script.cpp
   recording.cpp
   sensor_model.cpp
+  simulation_scenarios.cpp
   static_segments.cpp
   units.cpp
   version.cpp

@@ -1,5 +1,6 @@
 #include "estimation/gyro_calibration.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -102,6 +103,29 @@ Result<GyroCalibrationResult> calibrateGyroscope(const Recording& session, const
     w << "the gyro bias changed by " << result.biasDriftRadps * kDeg
       << " deg/s during the session: let the sensor warm up and calibrate again";
     result.warnings.push_back(w.str());
+  }
+
+  // g-sensitivity when the session holds the six faces (Ferraris eq. 9): the rate change between each
+  // axis along and against gravity.
+  std::array<int, 6> faces{-1, -1, -1, -1, -1, -1};
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    const Eigen::Vector3d g = segmentMean(session.acc, poses[k]);
+    Eigen::Index axis = 0;
+    g.cwiseAbs().maxCoeff(&axis);
+    if (std::abs(g[axis]) < std::cos(25.0 / kDeg) * g.norm()) continue;
+    auto& slot = faces[static_cast<std::size_t>(2 * axis + (g[axis] < 0 ? 1 : 0))];
+    if (slot < 0 || poses[k].size() > poses[static_cast<std::size_t>(slot)].size()) slot = static_cast<int>(k);
+  }
+  if (accel && std::all_of(faces.begin(), faces.end(), [](int f) { return f >= 0; })) {
+    Eigen::Matrix3d sensitivity;
+    for (int axis = 0; axis < 3; ++axis) {
+      const Segment& plus = poses[static_cast<std::size_t>(faces[static_cast<std::size_t>(2 * axis)])];
+      const Segment& minus = poses[static_cast<std::size_t>(faces[static_cast<std::size_t>(2 * axis + 1)])];
+      const double span = (applyAccel(*accel, segmentMean(session.acc, plus)) -
+                           applyAccel(*accel, segmentMean(session.acc, minus)))[axis];
+      sensitivity.col(axis) = (segmentMean(session.gyr, plus) - segmentMean(session.gyr, minus)) / span;
+    }
+    cal.gSensitivity = sensitivity;
   }
 
   // Controlled turns: motion between two still poses with the same gravity direction, about one axis.

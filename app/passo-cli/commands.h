@@ -1,0 +1,20 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace passo::cli {
+
+// Exit codes of interfaces.md: 0 ok, 2 bad input or usage, 1 internal failure.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitInternal = 1;
+inline constexpr int kExitBadInput = 2;
+
+// Prints "passo-cli: <message>" as one line on stderr and returns kExitBadInput.
+int badInput(const std::string& message);
+
+int calibrate(const std::string& sensor, const std::string& session, const std::string& output, double fieldUt);
+int simulate(const std::string& scenario, const std::string& prefix, std::uint64_t seed, double rateHz);
+std::string scenarioHelp();
+
+}  // namespace passo::cli

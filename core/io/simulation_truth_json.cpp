@@ -1,0 +1,46 @@
+#include "io/simulation_truth_json.h"
+
+#include <cmath>
+
+#include "io/calibration_json.h"
+#include "io/json_util.h"
+
+namespace passo {
+
+nlohmann::ordered_json simulationTruthJson(const SimulatedSession& s) {
+  const ImuModel& m = s.model;
+  // The ideal calibration: exactly the unit's model (the gyro bias as the rest level at zero g).
+  Calibration ideal;
+  ideal.device = "passo-sim-unit-" + std::to_string(s.seed);
+  ideal.created = "simulated";
+  ideal.accel = AccelCalibration{m.accel.bias, m.accel.gain, 0.0, "truth"};
+  ideal.gyro = GyroCalibration{m.gyro.bias, m.gyro.gain, m.gyro.gSensitivity, "truth"};
+  ideal.mag = MagCalibration{m.mag.hardIron, m.mag.softIron, s.site.fieldUt, 0.0, "truth"};
+
+  nlohmann::ordered_json orientation = nlohmann::ordered_json::array();
+  const auto every = static_cast<std::size_t>(std::max(1.0, std::round(s.sampleRateHz / 10)));
+  for (std::size_t i = 0; i < s.truth.size(); i += every) {
+    const auto& q = s.truth[i].sensorToNav;
+    orientation.push_back({s.truth[i].time_s, q.w(), q.x(), q.y(), q.z()});
+  }
+  return {
+      {"format", "passo-truth"},
+      {"version", 1},
+      {"scenario", s.scenario},
+      {"seed", s.seed},
+      {"sample_rate_hz", s.sampleRateHz},
+      {"site", {{"gravity_mps2", s.site.gravityMps2}, {"field_uT", s.site.fieldUt}, {"dip_deg", s.site.dipDeg}}},
+      {"calibration", calibrationJson(ideal)},
+      {"model",
+       {{"accel", {{"noise_mps2", m.accel.noiseMps2}, {"lsb_counts", m.accel.lsbCounts}}},
+        {"gyro",
+         {{"noise_radps", m.gyro.noiseRadps},
+          {"bias_instability_radps", m.gyro.biasInstability.sigma},
+          {"bias_correlation_s", m.gyro.biasInstability.tauS},
+          {"warmup_drift_radps", m.gyro.warmupDriftRadps}}},
+        {"mag", {{"noise_uT", m.mag.noiseUt}}}}},
+      {"orientation_wxyz", {{"columns", {"time_s", "w", "x", "y", "z"}}, {"rows", orientation}}},
+  };
+}
+
+}  // namespace passo
