@@ -2,6 +2,7 @@
 add_library(passo_core STATIC
   accel_calibration.cpp
   calibration.cpp
+  calibration_comparison.cpp
   calibration_sessions.cpp
   decimation.cpp
   error.cpp
@@ -10,12 +11,14 @@ add_library(passo_core STATIC
   imu_simulator.cpp
   mag_calibration.cpp
   motion_script.cpp
+  quintic.cpp
   recording.cpp
   sensor_model.cpp
   simulation_scenarios.cpp
   static_segments.cpp
   units.cpp
   version.cpp
+  walk_simulator.cpp
   zero_velocity.cpp
 )
 target_include_directories(passo_core PUBLIC "${PROJECT_SOURCE_DIR}/core")

@@ -47,6 +47,15 @@ Eigen::Vector3d SiteField::magneticFieldNav() const {
   return {horizontal * std::sin(dec), horizontal * std::cos(dec), -fieldUt * std::sin(dip)};
 }
 
+Eigen::Vector3d SiteField::magneticFieldAt(const Eigen::Vector3d& position_m) const {
+  Eigen::Vector3d field = magneticFieldNav();
+  for (const MagneticDisturbance& d : disturbances) {
+    const double r2 = (position_m - d.position_m).squaredNorm();
+    field += d.field_uT * std::exp(-r2 / (2 * d.radius_m * d.radius_m));
+  }
+  return field;
+}
+
 Eigen::Quaterniond randomOrientation(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const double u1 = u(rng);
@@ -119,7 +128,8 @@ Recording simulateImu(const std::vector<MotionSample>& motion, const ImuModel& m
     rec.acc.push_back(quantiseAndClip(accCounts, model.accel.lsbCounts, accLimit));
     rec.gyr.push_back(quantiseAndClip(gyrCounts, model.gyro.lsbCounts, gyrLimit));
     if (withMag) {
-      const Eigen::Vector3d m = s.sensorToNav.conjugate() * fieldNav + gaussian(rng, model.mag.noiseUt);
+      const Eigen::Vector3d local = site.disturbances.empty() ? fieldNav : site.magneticFieldAt(s.position_m);
+      const Eigen::Vector3d m = s.sensorToNav.conjugate() * local + gaussian(rng, model.mag.noiseUt);
       rec.mag.push_back(quantiseAndClip(model.mag.softIron * m + model.mag.hardIron, model.mag.lsbCounts, 1e9));
     }
   }

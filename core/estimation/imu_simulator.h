@@ -10,13 +10,23 @@
 
 namespace passo {
 
-// The Earth's field where the simulated session happens.
+// A local magnetic disturbance (a ferrous object) near the path: adds `field_uT` (nav frame), fading as
+// a Gaussian of the distance with `radius_m`.
+struct MagneticDisturbance {
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d field_uT = Eigen::Vector3d::Zero();
+  double radius_m = 1;
+};
+
+// The Earth's field where the simulated session happens, with local disturbances.
 struct SiteField {
   double gravityMps2 = 9.81;
   double fieldUt = 48;  // geomagnetic field strength
   double dipDeg = 60;   // inclination: the field points down into the ground in the north
   double declinationDeg = 0;
-  [[nodiscard]] Eigen::Vector3d magneticFieldNav() const;  // ENU, uT
+  std::vector<MagneticDisturbance> disturbances;
+  [[nodiscard]] Eigen::Vector3d magneticFieldNav() const;  // undisturbed, ENU, uT
+  [[nodiscard]] Eigen::Vector3d magneticFieldAt(const Eigen::Vector3d& position_m) const;
 };
 
 // Turns true motion into what the sensor reports through its error models (sensor_model.h): gain and

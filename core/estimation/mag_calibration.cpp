@@ -201,14 +201,17 @@ Result<MagCalibrationResult> calibrateMagnetometer(const Recording& session, con
   result.planarity = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter / static_cast<double>(inliers.size()))
                          .eigenvalues()
                          .minCoeff();
+  // Too little of the sphere leaves the soft iron undetermined: refuse, and say what to do.
   if (result.coveragePct < settings.minCoveragePct) {
-    std::ostringstream w;
-    w << "the rotation covered only " << result.coveragePct << " % of the sphere (at least " << settings.minCoveragePct
-      << " % wanted): turn the sensor through every orientation and calibrate again";
-    result.warnings.push_back(w.str());
+    std::ostringstream why;
+    why << "the rotation covered only " << result.coveragePct << " % of the sphere (at least "
+        << settings.minCoveragePct << " % needed, " << inliers.size() << " samples over " << session.durationS()
+        << " s): turn the sensor through every orientation and calibrate again";
+    return fail(why.str());
   }
   if (result.planarity < settings.minPlanarity) {
-    result.warnings.push_back("the rotation stayed mostly in one plane: the soft-iron fit is poorly determined");
+    return fail("the rotation stayed mostly in one plane (" + std::to_string(session.durationS()) +
+                " s looked at): tilt the sensor through every orientation, not only about one axis");
   }
   if (result.rejected > session.size() / 10) {
     result.warnings.push_back(std::to_string(result.rejected) +

@@ -40,6 +40,7 @@ struct MagCalibrationResult {
 
 // Hard and soft iron from a free rotation: the algebraic fit, outlier rejection, then the seed's
 // non-linear refinement (Gauss-Newton on |W (u - c)| = field), scaled to the local field strength.
+// A rotation that covers too little of the sphere, or stays in one plane, is an error saying so.
 Result<MagCalibrationResult> calibrateMagnetometer(const Recording& session,
                                                    const MagCalibrationSettings& settings = {});
 

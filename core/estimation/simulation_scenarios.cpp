@@ -1,8 +1,99 @@
 #include "estimation/simulation_scenarios.h"
 
+#include <cmath>
+#include <numbers>
+#include <optional>
+
 #include "estimation/calibration_sessions.h"
 
 namespace passo {
+
+namespace {
+
+// A foot sensor strapped on the instep: turned 90 degrees on the foot and tilted 15 degrees (a sensor
+// is never mounted square; the analysis finds the foot frame itself).
+Eigen::Quaterniond instepMounting() {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitZ()) *
+                            Eigen::AngleAxisd(-15 * std::numbers::pi / 180, Eigen::Vector3d::UnitY()));
+}
+
+StrideSpec stride(double length, double duration) {
+  StrideSpec s;
+  s.length_m = length;
+  s.duration_s = duration;
+  return s;
+}
+
+}  // namespace
+
+WalkSpec straightWalkSpec(double cadence, int strides) {
+  WalkSpec spec;
+  spec.sensorToFoot = instepMounting();
+  for (int i = 0; i < strides; ++i) spec.strides.push_back(stride(seedStrideLengthM(cadence), 60.0 / cadence));
+  return spec;
+}
+
+WalkSpec inclineWalkSpec(double speedKmh, double inclinePct, int strides) {
+  WalkSpec spec;
+  spec.sensorToFoot = instepMounting();
+  const double length = 0.14 * speedKmh + 0.69;  // the seed: L_m = 0.14 V_m + 0.69
+  for (int i = 0; i < strides; ++i) {
+    StrideSpec s = stride(length, length / (speedKmh / 3.6));
+    s.slopePct = inclinePct;
+    s.rise_m = length * inclinePct / 100;
+    spec.strides.push_back(s);
+  }
+  return spec;
+}
+
+WalkSpec loopWalkSpec(int laps) {
+  WalkSpec spec;
+  spec.sensorToFoot = instepMounting();
+  const double length = 1.25;
+  for (int lap = 0; lap < laps; ++lap) {
+    for (int side = 0; side < 4; ++side) {
+      const int straight = side % 2 == 0 ? 6 : 2;  // 10 m and 4 m sides, the turns' strides included
+      for (int i = 0; i < straight; ++i) spec.strides.push_back(stride(length, 1.1));
+      for (int i = 0; i < 3; ++i) {
+        StrideSpec s = stride(0.8, 1.2);  // shorter, slower strides through a turn
+        s.turnDeg = 30;
+        spec.strides.push_back(s);
+      }
+    }
+  }
+  return spec;
+}
+
+WalkSpec stairsWalkSpec(int steps) {
+  WalkSpec spec;
+  spec.sensorToFoot = instepMounting();
+  spec.heelStrikePitchDeg = 5;  // on stairs the forefoot lands first: little heel rocker
+  for (int i = 0; i < steps / 2; ++i) {
+    StrideSpec s = stride(2 * 0.28, 1.3);
+    s.rise_m = 2 * 0.17;
+    s.clearance_m = 0.12;
+    spec.strides.push_back(s);
+  }
+  return spec;
+}
+
+WalkSpec outdoorWalkSpec() {
+  WalkSpec spec;
+  spec.sensorToFoot = instepMounting();
+  const double length = 1.33;
+  const double grade = 40.0 / 340.0 * 100;  // 40 m up over 340 m, then down again
+  for (int i = 0; i < 512; ++i) {
+    StrideSpec s = stride(length, 1.09);
+    const bool climbing = i < 256;
+    const bool hairpin = i >= 250 && i < 262;  // the turn back at the top, 180 degrees
+    s.slopePct = hairpin ? 0 : (climbing ? grade : -grade);
+    s.rise_m = length * s.slopePct / 100;
+    if (hairpin) s.turnDeg = 15;
+    if (!hairpin && i % 40 == 20) s.turnDeg = i < 256 ? 10 : -10;  // gentle bends
+    spec.strides.push_back(s);
+  }
+  return spec;
+}
 
 std::vector<std::pair<std::string, std::string>> simulationScenarios() {
   return {
@@ -12,10 +103,61 @@ std::vector<std::pair<std::string, std::string>> simulationScenarios() {
       {"gyro-rest", "30 s lying still (gyro bias)"},
       {"mag-rotation", "60 s of free rotation through every orientation (magnetometer)"},
       {"check-poses", "12 static poses to check a calibration against"},
+      {"walk-90", "20 strides on the level at 90 strides/min (the seed's table: 1.16 m)"},
+      {"walk-100", "20 strides at 100 strides/min (1.27 m)"},
+      {"walk-110", "20 strides at 110 strides/min (1.33 m)"},
+      {"walk-120", "20 strides at 120 strides/min (1.38 m)"},
+      {"treadmill", "40 strides at 4 km/h up a 5 % grade"},
+      {"loop", "a 10 m x 4 m rectangle walked twice, with turns"},
+      {"stairs", "up 16 steps of 17 cm"},
+      {"outdoor", "the seed's outdoor trial: 680 m, 40 m up and down, magnetic disturbances"},
   };
 }
 
+Result<SimulatedSession> simulateWalkSession(const std::string& name, const WalkSpec& spec, std::uint64_t seed,
+                                             double rateHz, bool disturbances) {
+  SimulatedSession s;
+  s.scenario = name;
+  s.seed = seed;
+  s.sampleRateHz = rateHz;
+  s.model = randomImuModel(seed);
+  WalkTruth walk = simulateWalk(spec, rateHz, s.site.gravityMps2);
+  if (disturbances) {
+    // Ferrous objects beside the path (a parked car, a lamp post): 30 uT within about 1.5 m.
+    for (std::size_t k = 40; k < walk.strides.size(); k += 100) {
+      MagneticDisturbance d;
+      d.position_m = walk.strides[k].endPosition_m + Eigen::Vector3d(0, 0.8, 0);
+      d.field_uT = Eigen::Vector3d(20, -15, 15);
+      d.radius_m = 1.5;
+      s.site.disturbances.push_back(d);
+    }
+  }
+  s.truth = std::move(walk.motion);
+  s.strides = std::move(walk.strides);
+  s.distance_m = walk.distance_m;
+  s.recording = simulateImu(s.truth, s.model, s.site, seed + 1);
+  s.recording.headerSampleRateHz = rateHz;
+  s.recording.placement = "foot_right";
+  s.recording.metadata.emplace_back("device", "passo-sim-unit-" + std::to_string(seed));
+  s.recording.metadata.emplace_back("scenario", name);
+  return s;
+}
+
 Result<SimulatedSession> simulateScenario(const std::string& name, std::uint64_t seed, double rateHz) {
+  std::optional<WalkSpec> walk;
+  if (name == "walk-90" || name == "walk-100" || name == "walk-110" || name == "walk-120") {
+    walk = straightWalkSpec(std::stod(name.substr(5)), 20);
+  } else if (name == "treadmill") {
+    walk = inclineWalkSpec(4, 5, 40);
+  } else if (name == "loop") {
+    walk = loopWalkSpec(2);
+  } else if (name == "stairs") {
+    walk = stairsWalkSpec(16);
+  } else if (name == "outdoor") {
+    walk = outdoorWalkSpec();
+  }
+  if (walk) return simulateWalkSession(name, *walk, seed, rateHz, name == "outdoor");
+
   MotionScript script;
   if (name == "six-position") {
     script = sixPositionScript(seed, false);

@@ -8,6 +8,7 @@
 #include "estimation/imu_simulator.h"
 #include "estimation/motion_script.h"
 #include "estimation/recording.h"
+#include "estimation/walk_simulator.h"
 
 namespace passo {
 
@@ -20,11 +21,30 @@ struct SimulatedSession {
   ImuModel model;
   SiteField site;
   std::vector<MotionSample> truth;
-  Recording recording;  // raw counts, nominal_gain in the header
+  std::vector<StrideTruth> strides;  // walking scenarios only
+  double distance_m = 0;             // walking scenarios only
+  Recording recording;               // raw counts, nominal_gain in the header
 };
+
+// Walking scenarios, as specifications (tests build variants of them).
+WalkSpec straightWalkSpec(double cadenceStridesPerMin, int strides);
+// Constant speed up or down a constant grade; stride length from the seed's treadmill regression
+// (L = 0.14 V + 0.69, V in km/h).
+WalkSpec inclineWalkSpec(double speedKmh, double inclinePct, int strides);
+// A closed rectangular loop (10 m x 4 m) walked `laps` times, with 90-degree turns over three strides.
+WalkSpec loopWalkSpec(int laps);
+// Up a staircase: `steps` steps of 0.17 m rise and 0.28 m going, two steps a stride.
+WalkSpec stairsWalkSpec(int steps);
+// The seed's outdoor trial: about 680 m with 40 m of climb and descent and gentle turns.
+WalkSpec outdoorWalkSpec();
 
 // The scenario names `passo-cli simulate` accepts, with a one-line description each.
 std::vector<std::pair<std::string, std::string>> simulationScenarios();
+
+// A walk of a foot-mounted sensor (right foot) through its unit's error models; `disturbances` adds
+// ferrous objects beside the path.
+Result<SimulatedSession> simulateWalkSession(const std::string& name, const WalkSpec& spec, std::uint64_t seed,
+                                             double rateHz = 200, bool disturbances = false);
 
 // Deterministic for (name, seed): the sensor unit is drawn from the seed too.
 Result<SimulatedSession> simulateScenario(const std::string& name, std::uint64_t seed, double rateHz = 200);

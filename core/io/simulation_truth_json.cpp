@@ -23,6 +23,25 @@ nlohmann::ordered_json simulationTruthJson(const SimulatedSession& s) {
     const auto& q = s.truth[i].sensorToNav;
     orientation.push_back({s.truth[i].time_s, q.w(), q.x(), q.y(), q.z()});
   }
+  nlohmann::ordered_json strides = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < s.strides.size(); ++i) {
+    const StrideTruth& t = s.strides[i];
+    auto time = [](double v) { return v >= 0 ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr); };
+    strides.push_back(
+        {{"index", i},
+         {"heel_strike_s", t.heelStrike_s},
+         {"foot_flat_s", t.footFlat_s},
+         {"heel_off_s", time(t.heelOff_s)},
+         {"toe_off_s", time(t.toeOff_s)},
+         {"length_m", t.length_m},
+         {"duration_s", t.duration_s > 0 ? nlohmann::ordered_json(t.duration_s) : nlohmann::ordered_json(nullptr)},
+         {"height_change_m", t.heightChange_m},
+         {"turn_deg", t.turnDeg},
+         {"start_position_m", toJson(t.startPosition_m)},
+         {"end_position_m", toJson(t.endPosition_m)}});
+  }
+  nlohmann::ordered_json path = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < s.truth.size(); i += every) path.push_back(toJson(s.truth[i].position_m));
   return {
       {"format", "passo-truth"},
       {"version", 1},
@@ -40,6 +59,9 @@ nlohmann::ordered_json simulationTruthJson(const SimulatedSession& s) {
           {"warmup_drift_radps", m.gyro.warmupDriftRadps}}},
         {"mag", {{"noise_uT", m.mag.noiseUt}}}}},
       {"orientation_wxyz", {{"columns", {"time_s", "w", "x", "y", "z"}}, {"rows", orientation}}},
+      {"position_m_10hz", path},
+      {"distance_m", s.distance_m},
+      {"strides", strides},
   };
 }
 

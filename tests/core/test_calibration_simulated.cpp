@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "estimation/accel_calibration.h"
+#include "estimation/calibration_comparison.h"
 #include "estimation/calibration_sessions.h"
 #include "estimation/gyro_calibration.h"
 #include "estimation/imu_simulator.h"
@@ -209,18 +210,36 @@ TEST(MagCalibrationSim, FieldDirectionWithinAThirdOfADegree) {
   }
 }
 
-TEST(MagCalibrationSim, PlanarRotationIsFlagged) {
+TEST(MagCalibrationSim, TooLittleRotationIsRefused) {
   const ImuModel model = randomImuModel(4);
   MotionScript flat;
   flat.hold(1);
   for (int k = 0; k < 4; ++k) flat.rotate(Eigen::Vector3d::UnitZ(), 2 * std::numbers::pi, 6);
-  auto result = calibrateMagnetometer(simulate(flat, model, 1).raw);
-  if (result) {
-    ASSERT_FALSE(result->warnings.empty());
-    EXPECT_LT(result->coveragePct, 35);
-  } else {
-    SUCCEED() << "refused outright: " << result.error().message;
-  }
+  auto planar = calibrateMagnetometer(simulate(flat, model, 1).raw);
+  ASSERT_FALSE(planar);
+  EXPECT_NE(planar.error().message.find("of the sphere"), std::string::npos) << planar.error().message;
+  MotionScript tilt;
+  tilt.hold(1).rotate(Eigen::Vector3d::UnitX(), 0.5, 3).rotate(Eigen::Vector3d::UnitY(), 0.5, 3);
+  auto small = calibrateMagnetometer(simulate(tilt, model, 2).raw);
+  ASSERT_FALSE(small);
+}
+
+}  // namespace passo
+
+namespace passo {
+
+TEST(CalibrationComparison, ReportsScaleAxisAndBiasChanges) {
+  AccelCalibration earlier{Eigen::Vector3d(10, 20, 30), Eigen::Matrix3d::Identity() * 400, 0, "six-position"};
+  AccelCalibration later = earlier;
+  later.gain(0, 0) *= 1.01;  // x scale up 1 %
+  later.gain.row(1) = Eigen::AngleAxisd(0.5 * std::numbers::pi / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+                      later.gain.row(1).transpose();  // y axis turned 0.5 degrees
+  later.bias += Eigen::Vector3d(0, 0, 40);            // 0.1 m/s^2 on z
+  const GainComparison c = compare(earlier, later);
+  EXPECT_NEAR(c.scaleChangePct.x(), 1.0, 1e-9);
+  EXPECT_NEAR(c.scaleChangePct.y(), 0.0, 1e-9);
+  EXPECT_NEAR(c.axisChangeDeg, 0.5, 1e-9);
+  EXPECT_NEAR(c.biasChangeSi.z(), 0.1, 1e-12);
 }
 
 }  // namespace passo

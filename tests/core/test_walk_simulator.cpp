@@ -1,0 +1,112 @@
+// The walking simulator's truth is kinematically consistent: its rate and specific force integrate back to
+// its own orientation and path (strapdown integration with the true initial state, no aiding).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "estimation/quintic.h"
+#include "estimation/walk_simulator.h"
+
+namespace passo {
+
+namespace {
+
+constexpr double kG = 9.81;
+
+WalkSpec straightWalk(int strides, double cadence) {
+  WalkSpec spec;
+  for (int i = 0; i < strides; ++i) {
+    StrideSpec s;
+    s.duration_s = 60.0 / cadence;
+    s.length_m = seedStrideLengthM(cadence);
+    spec.strides.push_back(s);
+  }
+  return spec;
+}
+
+// Strapdown integration of the truth's own signals (midpoint rate, trapezoid acceleration).
+void integrateBack(const WalkTruth& truth, double& worstAngleDeg, double& worstPositionM) {
+  const auto& m = truth.motion;
+  Eigen::Quaterniond q = m.front().sensorToNav;
+  Eigen::Vector3d v = Eigen::Vector3d::Zero();
+  Eigen::Vector3d p = m.front().position_m;
+  Eigen::Vector3d aPrev = q * m.front().specificForce_mps2 - Eigen::Vector3d(0, 0, kG);
+  worstAngleDeg = 0;
+  worstPositionM = 0;
+  for (std::size_t k = 1; k < m.size(); ++k) {
+    const double dt = m[k].time_s - m[k - 1].time_s;
+    const Eigen::Vector3d w = 0.5 * (m[k - 1].angularRate_radps + m[k].angularRate_radps) * dt;
+    if (w.norm() > 0) q = (q * Eigen::Quaterniond(Eigen::AngleAxisd(w.norm(), w.normalized()))).normalized();
+    const Eigen::Vector3d a = m[k].sensorToNav * m[k].specificForce_mps2 - Eigen::Vector3d(0, 0, kG);
+    const Eigen::Vector3d vNext = v + 0.5 * (aPrev + a) * dt;
+    p += 0.5 * (v + vNext) * dt;
+    v = vNext;
+    aPrev = a;
+    worstAngleDeg = std::max(worstAngleDeg, q.angularDistance(m[k].sensorToNav) * 180 / std::numbers::pi);
+    worstPositionM = std::max(worstPositionM, (p - m[k].position_m).norm());
+  }
+}
+
+}  // namespace
+
+TEST(Quintic, MatchesItsSixBoundaryConditions) {
+  const QuinticSegment q(0.7, 1.0, -2.0, 3.0, 4.0, 5.0, -6.0);
+  double p, v, a;
+  q.evaluate(0, p, v, a);
+  EXPECT_NEAR(p, 1.0, 1e-12);
+  EXPECT_NEAR(v, -2.0, 1e-12);
+  EXPECT_NEAR(a, 3.0, 1e-12);
+  q.evaluate(0.7, p, v, a);
+  EXPECT_NEAR(p, 4.0, 1e-10);
+  EXPECT_NEAR(v, 5.0, 1e-10);
+  EXPECT_NEAR(a, -6.0, 1e-9);
+}
+
+TEST(WalkSimulator, SignalsIntegrateBackToThePose) {
+  WalkSpec spec = straightWalk(10, 110);
+  spec.heelStrikeImpacts = false;  // impacts are velocity steps: checked separately below
+  spec.sensorToFoot = Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, -2, 0.5).normalized()));
+  spec.strides[4].turnDeg = 30;
+  spec.strides[6].rise_m = 0.17;
+  const WalkTruth truth = simulateWalk(spec, 1000, kG);
+  double angle = 0;
+  double position = 0;
+  integrateBack(truth, angle, position);
+  EXPECT_LT(angle, 0.01);      // degrees after ~20 s at 1 kHz
+  EXPECT_LT(position, 0.005);  // metres over ~13 m of walking (trapezoid error at 1 kHz)
+}
+
+TEST(WalkSimulator, ImpactsKeepOrientationAndAddOnlyVibration) {
+  // 4 kHz: the impact is a sharp pulse, and any velocity error of the check's own integration stays.
+  const WalkTruth truth = simulateWalk(straightWalk(6, 100), 4000, kG);
+  double angle = 0;
+  double position = 0;
+  integrateBack(truth, angle, position);
+  EXPECT_LT(angle, 0.01);
+  EXPECT_LT(position, 0.005);
+  double peak = 0;
+  for (const MotionSample& m : truth.motion) peak = std::max(peak, m.specificForce_mps2.norm());
+  EXPECT_GT(peak, 15.0);  // heel strikes are felt
+}
+
+TEST(WalkSimulator, StridesFollowTheSeedsTableAndStandStillAtFootFlat) {
+  const WalkTruth truth = simulateWalk(straightWalk(8, 90), 200, kG);
+  ASSERT_EQ(truth.strides.size(), 8u);
+  for (std::size_t k = 1; k < truth.strides.size(); ++k) {
+    EXPECT_NEAR(truth.strides[k].length_m, 1.16, 1e-9);
+    EXPECT_NEAR(truth.strides[k].duration_s, 60.0 / 90, 1e-9);
+  }
+  EXPECT_NEAR(truth.distance_m, 8 * 1.16, 1e-9);
+  // Still between foot-flat and heel-off: zero rate, gravity only.
+  for (const MotionSample& m : truth.motion) {
+    const StrideTruth& s = truth.strides[3];
+    if (m.time_s > s.footFlat_s + 0.01 && m.time_s < s.heelOff_s - 0.01) {
+      EXPECT_LT(m.angularRate_radps.norm(), 1e-9);
+      EXPECT_NEAR(m.specificForce_mps2.norm(), kG, 1e-9);
+    }
+  }
+  EXPECT_DOUBLE_EQ(seedStrideLengthM(105), (1.27 + 1.33) / 2);
+}
+
+}  // namespace passo
