@@ -12,6 +12,7 @@ add_executable(core_tests
   core/test_calibration_simulated.cpp
   core/test_decimation.cpp
   core/test_error.cpp
+  core/test_foot_analysis.cpp
   core/test_foot_trajectory.cpp
   core/test_imucal_reference.cpp
   core/test_recording_csv.cpp

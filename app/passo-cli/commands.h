@@ -13,6 +13,16 @@ inline constexpr int kExitBadInput = 2;
 // Prints "passo-cli: <message>" as one line on stderr and returns kExitBadInput.
 int badInput(const std::string& message);
 
+struct AnalyzeOptions {
+  std::string walk;
+  std::string calibration;
+  std::string placement;
+  std::string jsonOut;
+  std::string csvOut;
+  std::string pdfOut;
+};
+
+int analyze(const AnalyzeOptions& options);
 int calibrate(const std::string& sensor, const std::string& session, const std::string& output, double fieldUt);
 int simulate(const std::string& scenario, const std::string& prefix, std::uint64_t seed, double rateHz);
 std::string scenarioHelp();

@@ -41,18 +41,14 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
 
   CLI::App* analyze = app.add_subcommand("analyze", "Gait phases, strides and the 3D path of a walk");
-  std::string walk;
-  std::string calibrationIn;
-  std::string placement = "foot_right";
-  std::string jsonOut;
-  std::string csvOut;
-  std::string pdfOut;
-  analyze->add_option("walk", walk, "Recording (.csv)")->required();
-  analyze->add_option("--calibration", calibrationIn, "Calibration file (.json)");
-  analyze->add_option("--placement", placement, "foot_left, foot_right, shank_*, thigh_*, waist");
-  analyze->add_option("--json", jsonOut, "Analysis result (.json)");
-  analyze->add_option("--csv", csvOut, "Stride table (.csv)");
-  analyze->add_option("--pdf", pdfOut, "Report (.pdf)");
+  AnalyzeOptions analyzeOptions;
+  analyze->add_option("walk", analyzeOptions.walk, "Recording (.csv)")->required();
+  analyze->add_option("--calibration", analyzeOptions.calibration, "Calibration file (.json)");
+  analyze->add_option("--placement", analyzeOptions.placement,
+                      "foot_left, foot_right, shank_*, thigh_*, waist (default: the recording's, else foot_right)");
+  analyze->add_option("--json", analyzeOptions.jsonOut, "Analysis result (.json)");
+  analyze->add_option("--csv", analyzeOptions.csvOut, "Stride table (.csv)");
+  analyze->add_option("--pdf", analyzeOptions.pdfOut, "Report (.pdf)");
 
   CLI::App* record = app.add_subcommand("record", "Record from a sensor on a serial port");
   std::string port;
@@ -97,7 +93,7 @@ int main(int argc, char** argv) {
 
   try {
     if (calibrate->parsed()) return passo::cli::calibrate(sensor, session, calibrationOut, fieldUt);
-    if (analyze->parsed()) return notImplemented("analyze");
+    if (analyze->parsed()) return passo::cli::analyze(analyzeOptions);
     if (record->parsed()) return notImplemented("record");
     if (simulate->parsed()) return passo::cli::simulate(scenario, prefix, seed, simRate);
     if (batch->parsed()) return notImplemented("batch");

@@ -6,16 +6,21 @@ add_library(passo_core STATIC
   calibration_sessions.cpp
   decimation.cpp
   error.cpp
+  foot_analysis.cpp
+  foot_frame.cpp
   foot_trajectory.cpp
+  gait_events.cpp
   gyro_calibration.cpp
   imu_simulator.cpp
   mag_calibration.cpp
   motion_script.cpp
+  navigation_filter.cpp
   quintic.cpp
   recording.cpp
   sensor_model.cpp
   simulation_scenarios.cpp
   static_segments.cpp
+  stride_parameters.cpp
   units.cpp
   version.cpp
   walk_simulator.cpp

@@ -29,7 +29,8 @@ StrideSpec stride(double length, double duration) {
 WalkSpec straightWalkSpec(double cadence, int strides) {
   WalkSpec spec;
   spec.sensorToFoot = instepMounting();
-  for (int i = 0; i < strides; ++i) spec.strides.push_back(stride(seedStrideLengthM(cadence), 60.0 / cadence));
+  // The seed's cadence counts steps per minute (walk_simulator.h): a stride takes 120 / cadence seconds.
+  for (int i = 0; i < strides; ++i) spec.strides.push_back(stride(seedStrideLengthM(cadence), 120.0 / cadence));
   return spec;
 }
 
@@ -103,10 +104,10 @@ std::vector<std::pair<std::string, std::string>> simulationScenarios() {
       {"gyro-rest", "30 s lying still (gyro bias)"},
       {"mag-rotation", "60 s of free rotation through every orientation (magnetometer)"},
       {"check-poses", "12 static poses to check a calibration against"},
-      {"walk-90", "20 strides on the level at 90 strides/min (the seed's table: 1.16 m)"},
-      {"walk-100", "20 strides at 100 strides/min (1.27 m)"},
-      {"walk-110", "20 strides at 110 strides/min (1.33 m)"},
-      {"walk-120", "20 strides at 120 strides/min (1.38 m)"},
+      {"walk-90", "20 strides on the level at the seed's cadence 90 (1.16 m, 1.33 s)"},
+      {"walk-100", "20 strides at cadence 100 (1.27 m, 1.20 s)"},
+      {"walk-110", "20 strides at cadence 110 (1.33 m, 1.09 s)"},
+      {"walk-120", "20 strides at cadence 120 (1.38 m, 1.00 s)"},
       {"treadmill", "40 strides at 4 km/h up a 5 % grade"},
       {"loop", "a 10 m x 4 m rectangle walked twice, with turns"},
       {"stairs", "up 16 steps of 17 cm"},

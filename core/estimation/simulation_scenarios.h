@@ -27,7 +27,8 @@ struct SimulatedSession {
 };
 
 // Walking scenarios, as specifications (tests build variants of them).
-WalkSpec straightWalkSpec(double cadenceStridesPerMin, int strides);
+// Level walking at one of the seed's cadences (steps per minute, as its table counts them).
+WalkSpec straightWalkSpec(double cadence, int strides);
 // Constant speed up or down a constant grade; stride length from the seed's treadmill regression
 // (L = 0.14 V + 0.69, V in km/h).
 WalkSpec inclineWalkSpec(double speedKmh, double inclinePct, int strides);

@@ -115,13 +115,18 @@ WalkTruth simulateWalk(const WalkSpec& spec, double rateHz, double gravity) {
   for (std::size_t k = 0; k <= n; ++k) {
     const Stance& st = stances[k];
     if (st.heelStrike >= 0) {
-      pitch.add(st.heelStrike, st.slope + spec.heelStrikePitchDeg * kRad, spec.heelStrikeRateDps * kRad);
+      // The heel rocker as a smooth step of the pitch rate: r(HS) = 2 dtheta / duration makes heel
+      // strike the rate's negative peak (the event the seed's detector finds).
+      const double rocker = st.footFlat - st.heelStrike;
+      pitch.add(st.heelStrike, st.slope + spec.heelStrikePitchDeg * kRad, -2 * spec.heelStrikePitchDeg * kRad / rocker);
       pitch.add(st.footFlat, st.slope, 0);
       yaw.add(st.heelStrike, st.yaw, 0);
     }
     if (st.heelOff >= 0) {
       pitch.add(st.heelOff, st.slope, 0);
-      pitch.add(st.toeOff, st.slope + spec.toeOffPitchDeg * kRad, spec.toeOffRateDps * kRad);
+      // Likewise the toe rocker ends at its fastest plantarflexion: toe-off at the rate's negative peak.
+      const double push = st.toeOff - st.heelOff;
+      pitch.add(st.toeOff, st.slope + spec.toeOffPitchDeg * kRad, 2 * spec.toeOffPitchDeg * kRad / push);
       yaw.add(st.toeOff, st.yaw, 0);
     }
   }

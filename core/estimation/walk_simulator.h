@@ -28,8 +28,6 @@ struct WalkSpec {
   double footLength_m = 0.25;                                           // heel to toe pivot
   double heelStrikePitchDeg = 18;                                       // toes up at heel strike
   double toeOffPitchDeg = -45;                                          // toes down at toe-off
-  double heelStrikeRateDps = -150;  // pitch rate at heel strike (foot rotating flat)
-  double toeOffRateDps = -60;
   bool heelStrikeImpacts = true;  // a decaying 20 Hz vibration of the sensor at each heel strike
 };
 
@@ -63,7 +61,9 @@ struct WalkTruth {
 WalkTruth simulateWalk(const WalkSpec& spec, double rateHz, double gravity);
 
 // The seed's table of ground walking (Sabatini, "Experimental results - 2"): stride length at a cadence
-// of 90, 100, 110, 120 strides/min; linear between.
+// of 90, 100, 110, 120; linear between. The table's own stride times (1.33 s at 90 ... 1.04 s at 120)
+// and speeds (3.17 km/h = 1.16 m / 1.33 s) show that its cadence counts steps per minute: the stride
+// time is 120 / cadence.
 double seedStrideLengthM(double cadenceStridesPerMin);
 
 }  // namespace passo

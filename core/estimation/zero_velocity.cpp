@@ -5,6 +5,32 @@
 
 namespace passo {
 
+namespace {
+
+// A short break between two stances in which the foot never turned like a swing is the foot settling
+// or rolling within its foot-flat, not a step: bridge it, so that it does not make a stride of zero
+// length.
+void bridgePauses(const Recording& si, const ZeroVelocitySettings& settings, std::vector<bool>& still) {
+  const std::size_t n = still.size();
+  std::size_t k = 0;
+  while (k < n && !still[k]) ++k;  // motion before the first stance is not a pause
+  while (k < n) {
+    if (still[k]) {
+      ++k;
+      continue;
+    }
+    std::size_t end = k;
+    double peak = 0;
+    while (end < n && !still[end]) peak = std::max(peak, si.gyr[end++].norm());
+    if (end < n && si.time_s[end] - si.time_s[k] <= settings.maxPauseS && peak < settings.swingRateRadps) {
+      std::fill(still.begin() + static_cast<std::ptrdiff_t>(k), still.begin() + static_cast<std::ptrdiff_t>(end), true);
+    }
+    k = end;
+  }
+}
+
+}  // namespace
+
 std::vector<bool> detectZeroVelocity(const Recording& si, const ZeroVelocitySettings& settings) {
   const std::size_t n = si.size();
   std::vector<bool> still(n, false);
@@ -42,8 +68,10 @@ std::vector<bool> detectZeroVelocity(const Recording& si, const ZeroVelocitySett
     }
     std::size_t end = k;
     while (end < n && still[end]) ++end;
-    const std::size_t first = k == 0 ? 0 : k + half;  // a recording's own ends are not edges
-    const std::size_t last = end == n ? n : (end > half ? end - half : 0);
+    const auto startMargin = static_cast<std::size_t>(std::round(settings.startMarginS * rate));
+    const auto endMargin = static_cast<std::size_t>(std::round(settings.endMarginS * rate));
+    const std::size_t first = k == 0 ? 0 : k + half + startMargin;  // a recording's own ends are not edges
+    const std::size_t last = end == n ? n : (end > half + endMargin ? end - half - endMargin : 0);
     const auto fillFalse = [&](std::size_t a, std::size_t b) {
       if (a < b)
         std::fill(still.begin() + static_cast<std::ptrdiff_t>(a), still.begin() + static_cast<std::ptrdiff_t>(b),
@@ -57,6 +85,7 @@ std::vector<bool> detectZeroVelocity(const Recording& si, const ZeroVelocitySett
     }
     k = end;
   }
+  bridgePauses(si, settings, still);
   return still;
 }
 

@@ -16,6 +16,10 @@ struct ZeroVelocitySettings {
   double windowS = 0.03;                  // W as a duration, s, so the detector behaves the same at any rate
   double threshold = 8.0;                 // gamma, dimensionless
   double minStanceS = 0.05;               // shorter still stretches are not a physical foot-flat
+  double startMarginS = 0.0;              // dropped from the start of each stance after a swing
+  double endMarginS = 0.0;                // dropped from the end of each stance before a swing
+  double maxPauseS = 0.4;                 // a break in a stance this short, with no swing in it, is bridged
+  double swingRateRadps = 1.5;            // a swing turns the foot faster; a foot settling within its foot-flat not
   double gravityMps2 = kStandardGravity;  // g used in the statistic
 };
 

@@ -3,10 +3,12 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(SQLite3 REQUIRED)
 
 add_library(passo_io STATIC
+  analysis_json.cpp
   calibration_json.cpp
   json_util.cpp
   recording_csv.cpp
   simulation_truth_json.cpp
+  stride_csv.cpp
   text_file.cpp
 )
 target_include_directories(passo_io SYSTEM PRIVATE "${PASSO_FAST_FLOAT_INCLUDE}")

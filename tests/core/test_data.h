@@ -1,7 +1,10 @@
 #pragma once
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -20,6 +23,25 @@ inline std::filesystem::path resources() {
 
 inline std::filesystem::path testData() {
   return PASSO_TEST_DATA_DIR;
+}
+
+// An x-io Gait-Tracking CSV ("Time (s), Gyroscope X/Y/Z (deg/s), Accelerometer X/Y/Z (g)") as the text of
+// a Passo recording, values untouched (what resources/demo/convert_xio.sh does).
+inline std::string xioAsPassoRecording(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);  // x-io's header
+  std::string out = "# passo-recording: 1\n# units: acc=g gyr=deg/s\ntime_s,acc_x,acc_y,acc_z,gyr_x,gyr_y,gyr_z\n";
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::vector<std::string> c;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) c.push_back(cell);
+    if (c.size() < 7) continue;
+    out += c[0] + ',' + c[4] + ',' + c[5] + ',' + c[6] + ',' + c[1] + ',' + c[2] + ',' + c[3] + '\n';
+  }
+  return out;
 }
 
 }  // namespace passo::test

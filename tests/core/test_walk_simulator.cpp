@@ -18,7 +18,7 @@ WalkSpec straightWalk(int strides, double cadence) {
   WalkSpec spec;
   for (int i = 0; i < strides; ++i) {
     StrideSpec s;
-    s.duration_s = 60.0 / cadence;
+    s.duration_s = 120.0 / cadence;  // the seed's cadence counts steps per minute
     s.length_m = seedStrideLengthM(cadence);
     spec.strides.push_back(s);
   }
@@ -95,7 +95,7 @@ TEST(WalkSimulator, StridesFollowTheSeedsTableAndStandStillAtFootFlat) {
   ASSERT_EQ(truth.strides.size(), 8u);
   for (std::size_t k = 1; k < truth.strides.size(); ++k) {
     EXPECT_NEAR(truth.strides[k].length_m, 1.16, 1e-9);
-    EXPECT_NEAR(truth.strides[k].duration_s, 60.0 / 90, 1e-9);
+    EXPECT_NEAR(truth.strides[k].duration_s, 120.0 / 90, 1e-9);  // the seed's table: 1.33 s
   }
   EXPECT_NEAR(truth.distance_m, 8 * 1.16, 1e-9);
   // Still between foot-flat and heel-off: zero rate, gravity only.

@@ -1,0 +1,92 @@
+#include "estimation/foot_analysis.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace passo {
+
+namespace {
+
+// Without a magnetometer heading is arbitrary: turn the solution about z so that the first stride goes
+// along +x (interfaces.md), and move the start to the origin.
+void alignToFirstStride(NavigationSolution& nav, const std::vector<Stance>& stances) {
+  const Eigen::Vector3d origin = nav.position_m.front();
+  for (Eigen::Vector3d& p : nav.position_m) p -= origin;
+  if (nav.headingFromMagnetometer) return;
+  for (std::size_t i = 1; i < stances.size(); ++i) {
+    const Eigen::Vector3d d = nav.position_m[stances[i].first] - nav.position_m[stances[i - 1].last];
+    if (d.head<2>().norm() < 0.2) continue;
+    const Eigen::Quaterniond turn(Eigen::AngleAxisd(-std::atan2(d.y(), d.x()), Eigen::Vector3d::UnitZ()));
+    for (std::size_t k = 0; k < nav.position_m.size(); ++k) {
+      nav.position_m[k] = turn * nav.position_m[k];
+      nav.velocity_mps[k] = turn * nav.velocity_mps[k];
+      nav.sensorToNav[k] = turn * nav.sensorToNav[k];
+    }
+    return;
+  }
+}
+
+}  // namespace
+
+Result<FootAnalysis> analyzeFoot(const Recording& si, const FootAnalysisSettings& settings) {
+  FootAnalysis out;
+  out.samples = si.size();
+  out.sampleRateHz = si.sampleRateHz();
+  out.duration_s = si.durationS();
+  out.timing = analyzeTiming(si.time_s);
+  if (out.duration_s < settings.minDurationS) {
+    std::ostringstream why;
+    why << "the recording is too short to analyse: " << out.duration_s << " s (at least " << settings.minDurationS
+        << " s)";
+    return fail(why.str());
+  }
+  out.stationary = detectZeroVelocity(si, settings.zeroVelocity);
+  const std::vector<Stance> stances = stancesOf(out.stationary);
+  if (stances.empty()) {
+    return fail("the foot never stands still: no zero-velocity period (is the sensor on a foot?)");
+  }
+  if (stances.size() < 2) return fail("no walking found: the foot never left the ground (only standing?)");
+
+  auto nav = navigate(si, out.stationary, settings.navigation);
+  if (!nav) return tl::unexpected(nav.error());
+  out.navigation = std::move(*nav);
+  alignToFirstStride(out.navigation, stances);
+
+  out.footFrame = estimateFootFrame(si, out.stationary, out.navigation);
+  out.pitchRate_radps = pitchRate(si, out.footFrame);
+  out.pitchAngle_rad = pitchAngle(out.navigation, out.footFrame);
+  out.events = detectGaitEvents(out.navigation.time_s, out.pitchRate_radps, stances);
+  out.strides = strideParameters(out.navigation, out.footFrame, out.pitchAngle_rad, out.events, clippedSamples(si),
+                                 settings.strides);
+  out.summary = summarize(out.strides);
+
+  const auto valid =
+      std::count_if(out.strides.begin(), out.strides.end(), [](const StrideResult& s) { return !s.flags.lowQuality; });
+  if (valid == 0) {
+    return fail("no valid stride found in " + std::to_string(out.strides.size()) +
+                " stance-to-stance movements: is the sensor on a foot, and did the patient walk?");
+  }
+  // A walking foot turns mostly about its lateral axis (x-io's foot: 84 % of the swing rotation); a
+  // sensor waved in the hand or lying loose does not.
+  if (out.footFrame.sagittalShare < 0.5) {
+    return fail("the movements between the still moments do not rotate about one axis as a foot's swings do (" +
+                std::to_string(static_cast<int>(100 * out.footFrame.sagittalShare)) +
+                " % about the main axis): is the sensor on a foot?");
+  }
+  if (out.footFrame.sagittalShare < 0.7) {
+    out.warnings.push_back("the swings do not rotate mostly about one axis: is the sensor firmly on the foot?");
+  }
+  if (!out.timing.gaps.empty()) {
+    out.warnings.push_back(std::to_string(out.timing.gaps.size()) + " gaps in the recording (samples lost)");
+  }
+  if (out.summary.strides == 0) {
+    out.warnings.push_back("no stride qualifies for the summary (all are partial, turns or low quality)");
+  }
+  if (si.hasMag() && out.navigation.magRejected > out.navigation.magUpdates) {
+    out.warnings.push_back("the magnetic field was disturbed at most stances: heading from the gyro only");
+  }
+  return out;
+}
+
+}  // namespace passo

@@ -1,0 +1,318 @@
+#include "estimation/navigation_filter.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <Eigen/Cholesky>
+
+namespace passo {
+
+namespace {
+
+using Matrix15 = Eigen::Matrix<double, 15, 15>;
+using Vector15 = Eigen::Matrix<double, 15, 1>;
+constexpr int kP = 0;  // error-state layout: position, velocity, attitude, acc bias, gyro bias
+constexpr int kV = 3;
+constexpr int kTheta = 6;
+constexpr int kBa = 9;
+constexpr int kBg = 12;
+
+const Eigen::Vector3d kUp = Eigen::Vector3d::UnitZ();
+
+struct State {
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  Eigen::Vector3d v = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d ba = Eigen::Vector3d::Zero();
+  Eigen::Vector3d bg = Eigen::Vector3d::Zero();
+};
+
+Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d m;
+  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return m;
+}
+
+Eigen::Quaterniond rotationVector(const Eigen::Vector3d& r) {
+  const double angle = r.norm();
+  if (angle < 1e-15) return Eigen::Quaterniond::Identity();
+  return Eigen::Quaterniond(Eigen::AngleAxisd(angle, r / angle));
+}
+
+// Applies an error-state correction to a nominal state (attitude error in the nav frame).
+void inject(State& s, const Vector15& dx) {
+  s.p += dx.segment<3>(kP);
+  s.v += dx.segment<3>(kV);
+  s.q = (rotationVector(dx.segment<3>(kTheta)) * s.q).normalized();
+  s.ba += dx.segment<3>(kBa);
+  s.bg += dx.segment<3>(kBg);
+}
+
+// A linear update z = H dx + noise on three states starting at `first`, with innovation y.
+Vector15 update3(Matrix15& P, int first, const Eigen::Vector3d& y, double sigma) {
+  const Eigen::Matrix<double, 15, 3> pht = P.middleCols<3>(first);
+  Eigen::Matrix3d s = P.block<3, 3>(first, first);
+  s.diagonal().array() += sigma * sigma;
+  const Eigen::Matrix<double, 15, 3> k = pht * s.inverse();
+  const Vector15 dx = k * y;
+  P -= k * pht.transpose();
+  P = 0.5 * (P + P.transpose()).eval();
+  return dx;
+}
+
+// A scalar update on one state.
+Vector15 update1(Matrix15& P, int index, double y, double sigma) {
+  const Vector15 pht = P.col(index);
+  const double s = P(index, index) + sigma * sigma;
+  const Vector15 k = pht / s;
+  P -= k * pht.transpose();
+  P = 0.5 * (P + P.transpose()).eval();
+  return k * y;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  return *mid;
+}
+
+// The site's field seen at stance: strength and dip (angle below the horizontal), the references of the
+// disturbance check. Dip needs only gravity, not heading, so it is known before navigation.
+struct FieldReference {
+  bool valid = false;
+  double strength = 0;
+  double dipRad = 0;
+};
+
+FieldReference fieldReference(const Recording& si, const std::vector<bool>& stationary) {
+  std::vector<double> strength;
+  std::vector<double> dip;
+  for (std::size_t k = 0; k < si.size(); ++k) {
+    if (!stationary[k]) continue;
+    const double m = si.mag[k].norm();
+    if (m <= 0) continue;
+    strength.push_back(m);
+    dip.push_back(std::asin(std::clamp(-si.mag[k].dot(si.acc[k].normalized()) / m, -1.0, 1.0)));
+  }
+  if (strength.size() < 10) return {};
+  return {true, median(strength), median(dip)};
+}
+
+bool fieldTrustworthy(const FieldReference& ref, const Eigen::Vector3d& m, const Eigen::Vector3d& f,
+                      const NavigationSettings& settings) {
+  const double strength = m.norm();
+  if (std::abs(strength - ref.strength) > settings.magStrengthTolerance * ref.strength) return false;
+  const double dip = std::asin(std::clamp(-m.dot(f.normalized()) / strength, -1.0, 1.0));
+  return std::abs(dip - ref.dipRad) * 180 / std::numbers::pi <= settings.magDipToleranceDeg;
+}
+
+// What the smoother needs of each swing step: the posterior at j, the transition j -> j+1, and the
+// prior at j+1.
+struct SmootherStep {
+  std::size_t index;
+  Matrix15 posterior;
+  Matrix15 transition;
+  Matrix15 prior;
+};
+
+}  // namespace
+
+Result<NavigationSolution> navigate(const Recording& si, const std::vector<bool>& stationary,
+                                    const NavigationSettings& settings) {
+  const std::size_t n = si.size();
+  if (n < 2 || stationary.size() != n) return fail("the recording is too short to analyse");
+  const auto firstStill = std::find(stationary.begin(), stationary.end(), true);
+  if (firstStill == stationary.end()) {
+    return fail("the foot never stands still: no zero-velocity period to align on (is the sensor on a foot?)");
+  }
+
+  // Initial alignment on the first still stretch: tilt from gravity, heading from the magnetometer when
+  // there is one, gyro bias from the rest.
+  const auto begin = static_cast<std::size_t>(firstStill - stationary.begin());
+  std::size_t end = begin;
+  Eigen::Vector3d meanF = Eigen::Vector3d::Zero();
+  Eigen::Vector3d meanW = Eigen::Vector3d::Zero();
+  Eigen::Vector3d meanM = Eigen::Vector3d::Zero();
+  while (end < n && stationary[end]) {
+    meanF += si.acc[end];
+    meanW += si.gyr[end];
+    if (si.hasMag()) meanM += si.mag[end];
+    ++end;
+  }
+  const double count = static_cast<double>(end - begin);
+  meanF /= count;
+  meanW /= count;
+  meanM /= count;
+
+  NavigationSolution out;
+  State s;
+  s.q = Eigen::Quaterniond::FromTwoVectors(meanF, kUp);
+  const FieldReference reference =
+      settings.useMagnetometer && si.hasMag() ? fieldReference(si, stationary) : FieldReference{};
+  if (reference.valid) {
+    const Eigen::Vector3d m = s.q * meanM;  // horizontal part points to magnetic north (+y in ENU)
+    s.q = (Eigen::Quaterniond(Eigen::AngleAxisd(std::numbers::pi / 2 - std::atan2(m.y(), m.x()), kUp)) * s.q)
+              .normalized();
+    out.headingFromMagnetometer = true;
+  }
+  if ((si.time_s[end - 1] - si.time_s[begin]) >= settings.zaruAfterS) s.bg = meanW;
+
+  Matrix15 P = Matrix15::Zero();
+  P.block<3, 3>(kP, kP).diagonal().setConstant(1e-8);
+  P.block<3, 3>(kV, kV).diagonal().setConstant(1e-4);
+  P.block<3, 3>(kTheta, kTheta).diagonal() << 1e-4, 1e-4, reference.valid ? 0.01 : 1e-8;
+  P.block<3, 3>(kBa, kBa).diagonal().setConstant(settings.initialAccBias * settings.initialAccBias);
+  P.block<3, 3>(kBg, kBg).diagonal().setConstant(settings.initialGyrBias * settings.initialGyrBias);
+
+  out.time_s.resize(n);
+  out.position_m.resize(n);
+  out.velocity_mps.resize(n);
+  out.sensorToNav.resize(n);
+  const double t0 = si.time_s.front();
+  out.time_s[0] = 0;
+  // Samples before the first stance are integrated from the aligned state as if the foot started still.
+  out.position_m[0] = s.p;
+  out.velocity_mps[0] = s.v;
+  out.sensorToNav[0] = s.q;
+
+  std::vector<SmootherStep> swing;
+  struct History {
+    bool valid = false;
+    double dt = 0;
+    Eigen::Vector3d acc = Eigen::Vector3d::Zero();  // nav acceleration one step before the previous
+    Eigen::Vector3d v = Eigen::Vector3d::Zero();    // velocity one step before the previous
+    Eigen::Vector3d w = Eigen::Vector3d::Zero();    // corrected rate of the sample before the last
+  } history;
+  Eigen::Vector3d previousAcc = s.q * (si.acc[0] - s.ba) - settings.gravityMps2 * kUp;
+  double stillSince = stationary[0] ? si.time_s[0] : -1;
+  double quietSince = si.time_s[0];
+  const double gyrVar = settings.gyrNoise * settings.gyrNoise;
+  const double accVar = settings.accNoise * settings.accNoise;
+  const double baVar = settings.accBiasWalk * settings.accBiasWalk;
+  const double bgVar = settings.gyrBiasWalk * settings.gyrBiasWalk;
+
+  for (std::size_t k = 1; k < n; ++k) {
+    out.time_s[k] = si.time_s[k] - t0;
+    const double dt = si.time_s[k] - si.time_s[k - 1];
+    const Matrix15 posterior = P;
+    Matrix15 F = Matrix15::Identity();
+    Matrix15 prior;
+    if (dt > settings.maxIntegrationGapS) {
+      // A gap: hold the state, never integrate across it; the foot may have moved meanwhile.
+      out.gapsBefore.push_back(k);
+      P.block<3, 3>(kP, kP).diagonal().array() += 1.0;
+      P.block<3, 3>(kV, kV).diagonal().array() += 1.0;
+      P.block<3, 3>(kTheta, kTheta).diagonal().array() += 0.01;
+      swing.clear();
+      history.valid = false;
+      previousAcc = s.q * (si.acc[k] - s.ba) - settings.gravityMps2 * kUp;
+    } else if (dt > 0) {
+      // Strapdown mechanisation, third order: the rotation vector of a linearly changing rate with its
+      // coning term, (w0 + w1) dt/2 + (w0 x w1) dt^2/12 (Savage 1998, "Strapdown inertial navigation
+      // integration algorithm design"); velocity and position by the three-point Adams-Moulton rule
+      // dt (5 x_k + 8 x_k-1 - x_k-2) / 12 over evenly spaced samples, trapezoidal otherwise. At 200 Hz a
+      // brisk swing loses millimetres per stride to a plain trapezoid.
+      const bool even = history.valid && std::abs(history.dt - dt) <= 0.05 * dt;
+      const Eigen::Vector3d w0 = si.gyr[k - 1] - s.bg;
+      const Eigen::Vector3d w1 = si.gyr[k] - s.bg;
+      const Eigen::Vector3d angle =
+          even ? Eigen::Vector3d(dt * (5 * w1 + 8 * w0 - history.w) / 12) : Eigen::Vector3d(0.5 * (w0 + w1) * dt);
+      s.q = (s.q * rotationVector(angle + w0.cross(w1) * (dt * dt / 12))).normalized();
+      const Eigen::Matrix3d r = s.q.toRotationMatrix();
+      const Eigen::Vector3d specificNav = r * (si.acc[k] - s.ba);
+      const Eigen::Vector3d acc = specificNav - settings.gravityMps2 * kUp;
+      const Eigen::Vector3d v = even ? Eigen::Vector3d(s.v + dt * (5 * acc + 8 * previousAcc - history.acc) / 12)
+                                     : Eigen::Vector3d(s.v + 0.5 * (previousAcc + acc) * dt);
+      s.p += even ? Eigen::Vector3d(dt * (5 * v + 8 * s.v - history.v) / 12) : Eigen::Vector3d(0.5 * (s.v + v) * dt);
+      history = {true, dt, previousAcc, s.v, w0};
+      s.v = v;
+      previousAcc = acc;
+
+      F.block<3, 3>(kP, kV) = Eigen::Matrix3d::Identity() * dt;
+      F.block<3, 3>(kV, kTheta) = -skew(specificNav) * dt;
+      F.block<3, 3>(kV, kBa) = -r * dt;
+      F.block<3, 3>(kTheta, kBg) = -r * dt;
+      P = (F * P * F.transpose()).eval();
+      P.block<3, 3>(kV, kV).diagonal().array() += accVar * dt;
+      P.block<3, 3>(kTheta, kTheta).diagonal().array() += gyrVar * dt;
+      P.block<3, 3>(kBa, kBa).diagonal().array() += baVar * dt;
+      P.block<3, 3>(kBg, kBg).diagonal().array() += bgVar * dt;
+      prior = P;
+    }
+
+    Vector15 correction = Vector15::Zero();
+    if (stationary[k]) {
+      const bool stanceStart = !stationary[k - 1];
+      if (stanceStart) {
+        out.zuptResidualMps.emplace_back(k, s.v.norm());
+        stillSince = si.time_s[k];
+      }
+      // Zero-velocity update (Foxlin 2005).
+      Vector15 dx = update3(P, kV, -s.v, settings.zuptSigmaMps);
+      inject(s, dx);
+      correction += dx;
+      // Zero angular rate once the foot has been quiet a while (a foot-flat still rolls a little, so the
+      // stance alone is not enough): observes the gyro bias, heading's too.
+      if ((si.gyr[k] - s.bg).norm() > settings.zaruQuietRadps) quietSince = si.time_s[k];
+      if (si.time_s[k] - quietSince >= settings.zaruAfterS) {
+        dx = update3(P, kBg, si.gyr[k] - s.bg, settings.zaruSigmaRadps);
+        inject(s, dx);
+        correction += dx;
+      }
+      // Heading from the magnetometer at the start of each stance (and every 0.1 s of a long one),
+      // when the field is the site's field.
+      const bool magTime = stanceStart || std::fmod(si.time_s[k] - stillSince, 0.1) < dt;
+      if (reference.valid && magTime) {
+        if (fieldTrustworthy(reference, si.mag[k], si.acc[k], settings)) {
+          const Eigen::Vector3d m = s.q * si.mag[k];
+          const double headingError = std::atan2(m.x(), m.y());  // east component: a yaw error
+          dx = update1(P, kTheta + 2, headingError, settings.magHeadingSigmaRad);
+          inject(s, dx);
+          correction += dx;
+          ++out.magUpdates;
+        } else {
+          ++out.magRejected;
+        }
+      }
+    }
+
+    if (settings.smooth && dt > 0 && dt <= settings.maxIntegrationGapS) {
+      swing.push_back(SmootherStep{k - 1, posterior, F, prior});
+    }
+    out.position_m[k] = s.p;
+    out.velocity_mps[k] = s.v;
+    out.sensorToNav[k] = s.q;
+
+    if (stationary[k] && settings.smooth) {
+      // Rauch-Tung-Striebel backwards over the swing that just ended: e_j = P_j F_j^T P_{j+1|j}^-1 (e_{j+1} +
+      // correction_{j+1}), the correction being the update injected at j+1 (nonzero only here at k).
+      const bool hadSwing = swing.size() > 1;
+      const double span = swing.empty() ? 0 : out.time_s[k] - out.time_s[swing.front().index];
+      if (hadSwing && span <= settings.maxSmoothedSwingS) {
+        Vector15 e = Vector15::Zero();
+        Vector15 injected = correction;
+        for (auto it = swing.rbegin(); it != swing.rend(); ++it) {
+          const Vector15 y = it->prior.llt().solve(e + injected);
+          e = it->posterior * (it->transition.transpose() * y);
+          injected.setZero();
+          const std::size_t j = it->index;
+          out.position_m[j] += e.segment<3>(kP);
+          out.velocity_mps[j] += e.segment<3>(kV);
+          out.sensorToNav[j] = (rotationVector(e.segment<3>(kTheta)) * out.sensorToNav[j]).normalized();
+        }
+      }
+      swing.clear();
+    }
+    if (!stationary[k]) {
+      stillSince = si.time_s[k];
+      quietSince = si.time_s[k];
+    }
+  }
+  out.accBias = s.ba;
+  out.gyrBias = s.bg;
+  return out;
+}
+
+}  // namespace passo

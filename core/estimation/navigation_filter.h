@@ -1,0 +1,67 @@
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "estimation/error.h"
+#include "estimation/recording.h"
+
+namespace passo {
+
+// Zero-velocity-aided inertial navigation for a foot-mounted IMU: an error-state Kalman filter over
+// position, velocity, attitude, accelerometer bias and gyro bias (15 states; Foxlin 2005, "Pedestrian
+// tracking with shoe-mounted inertial sensors"; Skog et al. 2010 / OpenShoe for the ZUPT model; Sola
+// 2017, "Quaternion kinematics for the error-state Kalman filter", for the error-state algebra), with
+//  - a zero-velocity update at every stance sample,
+//  - a zero-angular-rate update while the foot stands still for longer (gyro bias),
+//  - magnetometer heading updates at stance when the field's strength and dip match the site's
+//    (the seed's "quaternion-based EKF with in-line compensation of magnetic errors"),
+//  - for offline review, a Rauch-Tung-Striebel smoother over each swing (Colomar, Nilsson and Handel
+//    2012, "Smoothing for ZUPT-aided INSs"); without it the filter is forward-only, as for live use.
+// Attitude errors are small rotations in the navigation frame: R_true = (I + [dtheta]x) R_est.
+struct NavigationSettings {
+  double gravityMps2 = 9.81;
+  double accNoise = 0.1;  // accelerometer white noise, m/s^2 per sqrt(Hz) (incl. foot vibration)
+  double gyrNoise = 0.2 * 3.14159265358979 / 180;        // gyro white noise, rad/s per sqrt(Hz)
+  double accBiasWalk = 5e-4;                             // m/s^2 per sqrt(s)
+  double gyrBiasWalk = 2e-5;                             // rad/s per sqrt(s)
+  double zuptSigmaMps = 0.01;                            // the foot's residual speed at stance
+  double zaruSigmaRadps = 0.002;                         // angular rate when standing still
+  double zaruAfterS = 0.5;                               // quiet needed before the angular rate counts as zero
+  double zaruQuietRadps = 0.03;                          // "quiet": the bias-corrected rate stays below this
+  double initialAccBias = 0.1;                           // prior sigma, m/s^2
+  double initialGyrBias = 0.5 * 3.14159265358979 / 180;  // prior sigma, rad/s
+  bool useMagnetometer = true;
+  double magHeadingSigmaRad = 2.0 * 3.14159265358979 / 180;
+  double magStrengthTolerance = 0.04;  // relative to the site's field strength
+  double magDipToleranceDeg = 2.0;
+  bool smooth = true;
+  double maxIntegrationGapS = 0.1;  // longer intervals are gaps: never integrated across
+  double maxSmoothedSwingS = 20;    // longer motions without a stance are left forward-only
+};
+
+struct NavigationSolution {
+  std::vector<double> time_s;  // from the first sample
+  std::vector<Eigen::Vector3d> position_m;
+  std::vector<Eigen::Vector3d> velocity_mps;
+  std::vector<Eigen::Quaterniond> sensorToNav;
+  Eigen::Vector3d accBias = Eigen::Vector3d::Zero();  // final estimates, sensor frame
+  Eigen::Vector3d gyrBias = Eigen::Vector3d::Zero();
+  bool headingFromMagnetometer = false;  // then the nav frame is ENU (magnetic north)
+  std::size_t magUpdates = 0;
+  std::size_t magRejected = 0;          // stance samples whose field failed the strength or dip check
+  std::vector<std::size_t> gapsBefore;  // sample indices that follow a gap
+  // At each stance start (sample index, speed): the velocity the first zero-velocity update removed,
+  // i.e. how well the swing was tracked.
+  std::vector<std::pair<std::size_t, double>> zuptResidualMps;
+};
+
+// `stationary` flags the stance samples (zero-velocity detector). Expects SI units (mag in uT or au).
+// Fails when there is no still moment to align on.
+Result<NavigationSolution> navigate(const Recording& si, const std::vector<bool>& stationary,
+                                    const NavigationSettings& settings = {});
+
+}  // namespace passo

@@ -1,0 +1,34 @@
+#pragma once
+
+#include <vector>
+
+#include "estimation/foot_frame.h"
+#include "estimation/gait_events.h"
+#include "estimation/gait_result.h"
+#include "estimation/navigation_filter.h"
+
+namespace passo {
+
+struct StrideSettings {
+  double standingS = 1.5;    // a stance this long is standing: its neighbours are partial strides
+  double minLengthM = 0.05;  // shorter is a shuffle, not a stride
+  double maxLengthM = 2.8;
+  double maxStrideTimeS = 3.0;
+  double maxZuptResidualMps = 0.6;  // speed left at stance start: beyond it the swing was not tracked
+};
+
+// Per-stride parameters from the events and the navigation solution. `clipped` flags samples where a
+// sensor axis was at its limit; `zuptResidual` is the filter's speed at each stance start.
+std::vector<StrideResult> strideParameters(const NavigationSolution& nav, const FootFrame& frame,
+                                           const std::vector<double>& pitchAngleRad,
+                                           const std::vector<StanceEvents>& events, const std::vector<bool>& clipped,
+                                           const StrideSettings& settings = {});
+
+// Summary over the strides with no flag set.
+GaitSummary summarize(const std::vector<StrideResult>& strides);
+
+// Samples where any axis of acc or gyro sits at the recording's extreme value for 3 or more samples
+// in a row: the signature of a clipped (saturated) sensor.
+std::vector<bool> clippedSamples(const Recording& recording);
+
+}  // namespace passo

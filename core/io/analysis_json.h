@@ -1,0 +1,19 @@
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "estimation/foot_analysis.h"
+
+namespace passo {
+
+// The analysis JSON of interfaces.md (`analyze --json`), format "passo-analysis", version 1: input,
+// summary, strides, trajectory (at most 50 Hz), quality. Optional values that a stride lacks (a first
+// stride's duration) are null, never zero.
+nlohmann::ordered_json analysisJson(const FootAnalysis& analysis, const std::string& inputFile);
+
+// The flags of a stride as words: "partial", "turn", "saturated", "low_quality".
+std::vector<std::string> flagNames(const StrideFlags& flags);
+
+}  // namespace passo

@@ -1,0 +1,65 @@
+#include "io/stride_csv.h"
+
+#include <array>
+#include <charconv>
+
+#include "io/analysis_json.h"
+
+namespace passo {
+
+namespace {
+
+void number(std::string& out, double v) {
+  std::array<char, 32> buffer{};
+  const auto r = std::to_chars(buffer.data(), buffer.data() + buffer.size(), v);
+  out.append(buffer.data(), r.ptr);
+}
+
+void cell(std::string& out, double v) {
+  out += ',';
+  number(out, v);
+}
+
+void cell(std::string& out, const std::optional<double>& v) {
+  out += ',';
+  if (v) number(out, *v);
+}
+
+}  // namespace
+
+std::string formatStrideCsv(const FootAnalysis& a) {
+  std::string out =
+      "index,start_s,end_s,heel_strike_s,foot_flat_s,heel_off_s,toe_off_s,length_m,duration_s,speed_mps,stance_pct,"
+      "swing_pct,incline_pct,height_change_m,max_clearance_m,start_x_m,start_y_m,start_z_m,end_x_m,end_y_m,end_z_m,"
+      "foot_strike_angle_deg,toe_off_angle_deg,turn_deg,lateral_deviation_m,flags,used_in_summary\n";
+  for (const StrideResult& s : a.strides) {
+    out += std::to_string(s.index);
+    cell(out, s.start_s);
+    cell(out, s.end_s);
+    cell(out, s.heelStrike_s);
+    cell(out, s.footFlat_s);
+    cell(out, s.heelOff_s);
+    cell(out, s.toeOff_s);
+    cell(out, s.length_m);
+    cell(out, s.duration_s);
+    cell(out, s.speed_mps);
+    cell(out, s.stancePct);
+    cell(out, s.swingPct);
+    cell(out, s.inclinePct);
+    cell(out, s.heightChange_m);
+    cell(out, s.maxClearance_m);
+    for (int i = 0; i < 3; ++i) cell(out, s.startPosition_m[i]);
+    for (int i = 0; i < 3; ++i) cell(out, s.endPosition_m[i]);
+    cell(out, s.footStrikeAngleDeg);
+    cell(out, s.toeOffAngleDeg);
+    cell(out, s.turnDeg);
+    cell(out, s.lateralDeviation_m);
+    out += ',';
+    const auto flags = flagNames(s.flags);
+    for (std::size_t i = 0; i < flags.size(); ++i) out += (i ? ";" : "") + flags[i];
+    out += s.flags.any() ? ",0\n" : ",1\n";
+  }
+  return out;
+}
+
+}  // namespace passo
