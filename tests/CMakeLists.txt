@@ -47,7 +47,9 @@ passo_cli_test(bad_sensor 2 "passo-cli: .*sensor" calibrate compass s.csv -o c.j
 add_test(NAME cli.simulate_and_calibrate
          COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:passo-cli> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_calibration
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/cli_calibration.cmake)
-passo_cli_test(analyze_pending 2 "passo-cli: analyze: not implemented yet" analyze walk.csv)
+add_test(NAME cli.analyze
+         COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:passo-cli> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_analyze
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/cli_analyze.cmake)
 
 if(PASSO_BUILD_GUI)
   
