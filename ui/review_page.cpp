@@ -9,7 +9,7 @@
 
 #include <numbers>
 
-#include "estimation/foot_trajectory.h"
+#include "estimation/foot_analysis.h"
 #include "io/recording_csv.h"
 #include "path_view.h"
 #include "signal_chart.h"
@@ -70,39 +70,52 @@ bool ReviewPage::openRecording(const QString& path, QString* error) {
     *error = QFileInfo(path).fileName() + ": " + QString::fromStdString(si.error().describe());
     return false;
   }
-  auto path3d = trackFoot(*si);
-  if (!path3d) {
-    *error = QFileInfo(path).fileName() + ": " + QString::fromStdString(path3d.error().describe());
-    return false;
-  }
-
   // People read degrees (interfaces.md): the plot shows deg/s.
+  std::vector<double> time(si->size());
+  for (std::size_t i = 0; i < time.size(); ++i) time[i] = si->time_s[i] - si->time_s.front();
   std::vector<Eigen::Vector3d> gyrDeg(si->gyr.size());
   for (std::size_t i = 0; i < gyrDeg.size(); ++i) gyrDeg[i] = si->gyr[i] * (180.0 / std::numbers::pi);
-  m_gyroChart->setSignal(path3d->time_s, gyrDeg, tr("Angular rate"), tr("deg/s"));
-  m_accChart->setSignal(path3d->time_s, si->acc, tr("Specific force"), tr("m/s²"));
+  m_gyroChart->setSignal(time, gyrDeg, tr("Angular rate"), tr("deg/s"));
+  m_accChart->setSignal(time, si->acc, tr("Specific force"), tr("m/s²"));
 
-  std::vector<double> speed(path3d->velocity_mps.size());
-  for (std::size_t i = 0; i < speed.size(); ++i) speed[i] = path3d->velocity_mps[i].norm();
-  std::vector<Eigen::Vector3d> flats;
-  for (std::size_t k = 0; k < path3d->stationary.size(); ++k) {
-    if (path3d->stationary[k] && (k == 0 || !path3d->stationary[k - 1])) flats.push_back(path3d->position_m[k]);
-  }
-  m_pathView->setPath(path3d->position_m, speed, flats);
-
+  const QString name = QFileInfo(path).fileName();
   const TimingReport timing = analyzeTiming(si->time_s);
-  const Eigen::Vector3d end = path3d->position_m.back();
-  m_summary->setText(tr("<b>%1</b> — %2 samples at %3 Hz, %4 s; %5 foot-flat periods; path %6 m; "
-                        "end point %7 m from the start; %8 repeated timestamps, %9 gaps")
-                         .arg(QFileInfo(path).fileName())
-                         .arg(si->size())
-                         .arg(si->sampleRateHz(), 0, 'f', 1)
-                         .arg(si->durationS(), 0, 'f', 1)
-                         .arg(path3d->stanceCount())
-                         .arg(path3d->pathLengthM(), 0, 'f', 2)
-                         .arg(end.norm(), 0, 'f', 2)
-                         .arg(timing.repeatedTimestamps)
-                         .arg(timing.gaps.size()));
+  const QString signalText = tr("<b>%1</b> — %2 samples at %3 Hz, %4 s; %5 repeated timestamps, %6 gaps")
+                                 .arg(name)
+                                 .arg(si->size())
+                                 .arg(si->sampleRateHz(), 0, 'f', 1)
+                                 .arg(si->durationS(), 0, 'f', 1)
+                                 .arg(timing.repeatedTimestamps)
+                                 .arg(timing.gaps.size());
+  auto analysis = analyzeFoot(*si);
+  if (!analysis) {
+    // The signals are still worth seeing; the reason goes where the results would be.
+    m_pathView->clearPath();
+    m_summary->setText(signalText + "<br>" +
+                       tr("No gait analysis: %1").arg(QString::fromStdString(analysis.error().message)));
+    emit recordingOpened(path);
+    return true;
+  }
+  const NavigationSolution& nav = analysis->navigation;
+  std::vector<double> speed(nav.velocity_mps.size());
+  for (std::size_t i = 0; i < speed.size(); ++i) speed[i] = nav.velocity_mps[i].norm();
+  std::vector<Eigen::Vector3d> flats;
+  for (const StanceEvents& e : analysis->events) flats.push_back(nav.position_m[e.stance.first]);
+  m_pathView->setPath(nav.position_m, speed, flats);
+
+  const GaitSummary& g = analysis->summary;
+  m_summary->setText(signalText + "<br>" +
+                     tr("%1 strides (%2 in the summary), %3 m; stride length %4 ± %5 m, stride time %6 ± %7 s, "
+                        "speed %8 m/s; end point %9 m from the start")
+                         .arg(g.stridesFound)
+                         .arg(g.strides)
+                         .arg(g.distance_m, 0, 'f', 2)
+                         .arg(g.strideLength_m.mean, 0, 'f', 2)
+                         .arg(g.strideLength_m.sd, 0, 'f', 2)
+                         .arg(g.strideTime_s.mean, 0, 'f', 2)
+                         .arg(g.strideTime_s.sd, 0, 'f', 2)
+                         .arg(g.speed_mps.mean, 0, 'f', 2)
+                         .arg(nav.position_m.back().norm(), 0, 'f', 2));
   emit recordingOpened(path);
   return true;
 }
