@@ -15,6 +15,7 @@ add_library(passo_core STATIC
   mag_calibration.cpp
   motion_script.cpp
   navigation_filter.cpp
+  orientation_filter.cpp
   quintic.cpp
   recording.cpp
   sensor_model.cpp
