@@ -24,7 +24,7 @@ struct AnalyzeOptions {
 
 int analyze(const AnalyzeOptions& options);
 int calibrate(const std::string& sensor, const std::string& session, const std::string& output, double fieldUt);
-int simulate(const std::string& scenario, const std::string& prefix, std::uint64_t seed, double rateHz);
+int simulate(const std::string& scenario, const std::string& prefix, std::uint64_t seed, double rateHz, bool si);
 std::string scenarioHelp();
 
 }  // namespace passo::cli

@@ -73,6 +73,8 @@ int main(int argc, char** argv) {
   simulate->add_option("-o,--output", prefix, "Output prefix (PREFIX.csv, PREFIX.truth.json)")->required();
   simulate->add_option("--seed", seed, "Random seed (the sensor unit and the noise)");
   simulate->add_option("--rate", simRate, "Sample rate, Hz")->check(CLI::Range(10.0, 2000.0));
+  bool simSi = false;
+  simulate->add_flag("--si", simSi, "Write SI units (through the unit's true calibration) instead of raw counts");
   simulate->footer(scenarioHelp());
 
   CLI::App* batch = app.add_subcommand("batch", "Analyse every recording in a folder, in parallel");
@@ -95,7 +97,7 @@ int main(int argc, char** argv) {
     if (calibrate->parsed()) return passo::cli::calibrate(sensor, session, calibrationOut, fieldUt);
     if (analyze->parsed()) return passo::cli::analyze(analyzeOptions);
     if (record->parsed()) return notImplemented("record");
-    if (simulate->parsed()) return passo::cli::simulate(scenario, prefix, seed, simRate);
+    if (simulate->parsed()) return passo::cli::simulate(scenario, prefix, seed, simRate, simSi);
     if (batch->parsed()) return notImplemented("batch");
   } catch (const std::exception& e) {
     std::cerr << "passo-cli: internal error: " << e.what() << '\n';

@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "commands.h"
+#include "estimation/calibration.h"
 #include "estimation/simulation_scenarios.h"
 #include "io/recording_csv.h"
 #include "io/simulation_truth_json.h"
@@ -15,9 +16,21 @@ std::string scenarioHelp() {
   return text;
 }
 
-int simulate(const std::string& scenario, const std::string& prefix, std::uint64_t seed, double rateHz) {
+int simulate(const std::string& scenario, const std::string& prefix, std::uint64_t seed, double rateHz, bool si) {
   auto session = simulateScenario(scenario, seed, rateHz);
   if (!session) return badInput(session.error().describe());
+  if (si) {
+    // SI units: the raw counts through the unit's true calibration (its errors stay: noise, bias drift).
+    const ImuModel& m = session->model;
+    Calibration truth;
+    truth.accel = AccelCalibration{m.accel.bias, m.accel.gain, 0, "truth"};
+    truth.gyro = GyroCalibration{m.gyro.bias, m.gyro.gain, m.gyro.gSensitivity, "truth"};
+    truth.mag = MagCalibration{m.mag.hardIron, m.mag.softIron, session->site.fieldUt, 0, "truth"};
+    auto converted = applyCalibration(session->recording, truth);
+    if (!converted) return badInput(converted.error().describe());
+    converted->nominalGain = NominalGain{};
+    session->recording = std::move(*converted);
+  }
   if (auto ok = writeRecordingCsv(session->recording, prefix + ".csv"); !ok) return badInput(ok.error().describe());
   const std::string truth = simulationTruthJson(*session).dump(2) + "\n";
   if (auto ok = writeFileAtomically(prefix + ".truth.json", truth); !ok) return badInput(ok.error().describe());

@@ -253,6 +253,24 @@ Result<NavigationSolution> navigate(const Recording& si, const std::vector<bool>
       Vector15 dx = update3(P, kV, -s.v, settings.zuptSigmaMps);
       inject(s, dx);
       correction += dx;
+      // Gravity tilt re-alignment at rest: the accelerometer reads R^T g + b_a when the foot is still, so
+      // f - (R^T g + b_a) = R^T [g z]x dtheta + db_a (tilt and accelerometer bias; heading unobservable).
+      if (settings.gravityUpdate &&
+          std::abs(si.acc[k].norm() - settings.gravityMps2) < settings.gravityUpdateToleranceMps2) {
+        const Eigen::Matrix3d rt = s.q.toRotationMatrix().transpose();
+        Eigen::Matrix<double, 3, 15> H = Eigen::Matrix<double, 3, 15>::Zero();
+        H.block<3, 3>(0, kTheta) = rt * skew(settings.gravityMps2 * kUp);
+        H.block<3, 3>(0, kBa) = Eigen::Matrix3d::Identity();
+        const Eigen::Vector3d y = si.acc[k] - (rt * (settings.gravityMps2 * kUp) + s.ba);
+        Eigen::Matrix3d S = H * P * H.transpose();
+        S.diagonal().array() += settings.gravitySigmaMps2 * settings.gravitySigmaMps2;
+        const Eigen::Matrix<double, 15, 3> K = P * H.transpose() * S.inverse();
+        const Vector15 dg = K * y;
+        P = ((Matrix15::Identity() - K * H) * P).eval();
+        P = 0.5 * (P + P.transpose()).eval();
+        inject(s, dg);
+        correction += dg;
+      }
       // Zero angular rate once the foot has been quiet a while (a foot-flat still rolls a little, so the
       // stance alone is not enough): observes the gyro bias, heading's too.
       if ((si.gyr[k] - s.bg).norm() > settings.zaruQuietRadps) quietSince = si.time_s[k];

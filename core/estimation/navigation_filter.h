@@ -25,11 +25,15 @@ namespace passo {
 struct NavigationSettings {
   double gravityMps2 = 9.81;
   double accNoise = 0.1;  // accelerometer white noise, m/s^2 per sqrt(Hz) (incl. foot vibration)
-  double gyrNoise = 0.2 * 3.14159265358979 / 180;        // gyro white noise, rad/s per sqrt(Hz)
-  double accBiasWalk = 5e-4;                             // m/s^2 per sqrt(s)
-  double gyrBiasWalk = 2e-5;                             // rad/s per sqrt(s)
-  double zuptSigmaMps = 0.01;                            // the foot's residual speed at stance
-  double zaruSigmaRadps = 0.002;                         // angular rate when standing still
+  double gyrNoise = 0.2 * 3.14159265358979 / 180;  // gyro white noise, rad/s per sqrt(Hz)
+  double accBiasWalk = 5e-4;                       // m/s^2 per sqrt(s)
+  double gyrBiasWalk = 2e-5;                       // rad/s per sqrt(s)
+  double zuptSigmaMps = 0.01;                      // the foot's residual speed at stance
+  double zaruSigmaRadps = 0.002;                   // angular rate when standing still
+  bool gravityUpdate = false;      // explicit tilt re-alignment on the accelerometer at stance (measured: no gain over
+                                   // the ZUPT alone on the simulated and x-io walks, so off by default)
+  double gravitySigmaMps2 = 0.05;  // the accelerometer at rest (noise, foot vibration)
+  double gravityUpdateToleranceMps2 = 0.3;               // | |f| - g | above this: not at rest enough
   double zaruAfterS = 0.5;                               // quiet needed before the angular rate counts as zero
   double zaruQuietRadps = 0.03;                          // "quiet": the bias-corrected rate stays below this
   double initialAccBias = 0.1;                           // prior sigma, m/s^2

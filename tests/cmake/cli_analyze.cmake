@@ -46,6 +46,14 @@ if(NOT header MATCHES "^index,start_s,end_s,heel_strike_s,.*length_m,duration_s,
   message(FATAL_ERROR "strides.csv header: ${header}")
 endif()
 
+# SI output: analysable without a calibration file.
+run(0 "walk-90" simulate walk-90 -o walksi --seed 6 --si)
+file(STRINGS ${WORK}/walksi.csv units REGEX "^# units:")
+if(NOT units STREQUAL "# units: acc=m/s^2 gyr=rad/s mag=uT")
+  message(FATAL_ERROR "simulate --si wrote '${units}'")
+endif()
+run(0 "20 strides" analyze walksi.csv --json walksi.json)
+
 # Bad input: exit 2, one line, and no output file.
 run(0 "" simulate gyro-rest -o rest --seed 5)
 run(2 "passo-cli: rest.csv: no walking found" analyze rest.csv --json rest.json)
