@@ -5,10 +5,16 @@ find_package(SQLite3 REQUIRED)
 add_library(passo_io STATIC
   analysis_json.cpp
   calibration_json.cpp
+  imuline_decoder.cpp
   json_util.cpp
+  protocol_decoder.cpp
+  protocol_encoder.cpp
   recording_csv.cpp
   simulation_truth_json.cpp
   stride_csv.cpp
+  text_fields.cpp
+  xbus_decoder.cpp
+  ximu3_decoder.cpp
   text_file.cpp
 )
 target_include_directories(passo_io SYSTEM PRIVATE "${PASSO_FAST_FLOAT_INCLUDE}")

@@ -1,0 +1,28 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+
+#include <Eigen/Core>
+
+namespace passo {
+
+// One sample as a device sent it, converted to SI (interfaces.md, "Device protocols"): acc in m/s^2
+// (specific force), gyr in rad/s, mag in uT (or the device's normalised "au" for xbus).
+struct DeviceSample {
+  double deviceTime_s = 0;           // the device's own clock, unwrapped, from its first sample
+  std::optional<std::uint64_t> seq;  // the packet counter, unwrapped (none for ximu3)
+  Eigen::Vector3d acc = Eigen::Vector3d::Zero();
+  Eigen::Vector3d gyr = Eigen::Vector3d::Zero();
+  std::optional<Eigen::Vector3d> mag;
+};
+
+// What a decoder has seen of a stream so far.
+struct DecoderStats {
+  std::uint64_t frames = 0;        // intact frames decoded into samples
+  std::uint64_t corrupted = 0;     // frames dropped for a bad checksum or an unreadable body
+  std::uint64_t dropped = 0;       // frames the device sent that never arrived (packet-counter gaps)
+  std::uint64_t skippedBytes = 0;  // bytes between frames (garbage) skipped while resynchronising
+};
+
+}  // namespace passo

@@ -1,0 +1,39 @@
+#include "io/text_fields.h"
+
+#include <charconv>
+#include <cmath>
+
+#include <fast_float/fast_float.h>
+
+namespace passo {
+
+std::vector<std::string_view> splitFields(std::string_view text) {
+  std::vector<std::string_view> fields;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', start);
+    fields.push_back(text.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
+    if (comma == std::string_view::npos) break;
+    start = comma + 1;
+  }
+  return fields;
+}
+
+std::optional<double> fieldNumber(std::string_view field) {
+  const char* first = field.data();
+  const char* last = field.data() + field.size();
+  if (first != last && *first == '+') ++first;
+  double value = 0;
+  const auto r = fast_float::from_chars(first, last, value);
+  if (r.ec != std::errc() || r.ptr != last || !std::isfinite(value)) return std::nullopt;
+  return value;
+}
+
+std::optional<unsigned long long> fieldUnsigned(std::string_view field) {
+  unsigned long long value = 0;
+  const auto r = std::from_chars(field.data(), field.data() + field.size(), value);
+  if (r.ec != std::errc() || r.ptr != field.data() + field.size() || field.empty()) return std::nullopt;
+  return value;
+}
+
+}  // namespace passo
