@@ -28,11 +28,13 @@ target_link_libraries(core_tests PRIVATE passo_io passo_core GTest::gtest GTest:
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 passo_assert_no_qt(core_tests)
 
-# The layering rule, checked on the built binaries too: nothing Qt in the core's test program or the CLI.
+# The layering rule, checked on the built binaries too: nothing Qt in the core's test program; the CLI
+# may record through passo_device (QtCore, QtSerialPort) but never load Gui or Widgets.
 add_test(NAME layering.core_links_no_qt
          COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:core_tests> -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/expect_no_qt.cmake)
-add_test(NAME layering.cli_links_no_qt
-         COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:passo-cli> -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/expect_no_qt.cmake)
+add_test(NAME layering.cli_links_no_qt_gui
+         COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:passo-cli> "-DPATTERN=libQt6(Gui|Widgets|OpenGL)"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/expect_no_qt.cmake)
 
 # passo-cli's exit-code convention (interfaces.md): 0 ok, 2 usage or bad input.
 function(passo_cli_test name expected_exit expected_output)

@@ -23,6 +23,16 @@ struct AnalyzeOptions {
 };
 
 int analyze(const AnalyzeOptions& options);
+
+struct RecordOptions {
+  std::string port;
+  std::string protocol;
+  int baud = 115200;
+  double duration = 0;
+  std::string output;
+};
+
+int record(const RecordOptions& options);
 int calibrate(const std::string& sensor, const std::string& session, const std::string& output, double fieldUt);
 int simulate(const std::string& scenario, const std::string& prefix, std::uint64_t seed, double rateHz, bool si);
 std::string scenarioHelp();

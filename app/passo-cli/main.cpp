@@ -51,18 +51,14 @@ int main(int argc, char** argv) {
   analyze->add_option("--pdf", analyzeOptions.pdfOut, "Report (.pdf)");
 
   CLI::App* record = app.add_subcommand("record", "Record from a sensor on a serial port");
-  std::string port;
-  std::string protocol;
-  int baud = 115200;
-  double duration = 0;
-  std::string recordingOut;
-  record->add_option("--port", port, "Serial port, e.g. /dev/ttyUSB0")->required();
-  record->add_option("--protocol", protocol, "imuline, xbus or ximu3")
+  RecordOptions recordOptions;
+  record->add_option("--port", recordOptions.port, "Serial port, e.g. /dev/ttyUSB0")->required();
+  record->add_option("--protocol", recordOptions.protocol, "imuline, xbus or ximu3")
       ->required()
       ->check(CLI::IsMember({"imuline", "xbus", "ximu3"}));
-  record->add_option("--baud", baud, "Baud rate");
-  record->add_option("--duration", duration, "Seconds to record")->required()->check(CLI::PositiveNumber);
-  record->add_option("-o,--output", recordingOut, "Recording (.csv)")->required();
+  record->add_option("--baud", recordOptions.baud, "Baud rate");
+  record->add_option("--duration", recordOptions.duration, "Seconds to record")->required()->check(CLI::PositiveNumber);
+  record->add_option("-o,--output", recordOptions.output, "Recording (.csv)")->required();
 
   CLI::App* simulate = app.add_subcommand("simulate", "Synthetic sessions with ground truth");
   std::string scenario;
@@ -96,7 +92,13 @@ int main(int argc, char** argv) {
   try {
     if (calibrate->parsed()) return passo::cli::calibrate(sensor, session, calibrationOut, fieldUt);
     if (analyze->parsed()) return passo::cli::analyze(analyzeOptions);
-    if (record->parsed()) return notImplemented("record");
+    if (record->parsed()) {
+#ifdef PASSO_HAVE_DEVICE
+      return passo::cli::record(recordOptions);
+#else
+      return notImplemented("record (built without Qt SerialPort)");
+#endif
+    }
     if (simulate->parsed()) return passo::cli::simulate(scenario, prefix, seed, simRate, simSi);
     if (batch->parsed()) return notImplemented("batch");
   } catch (const std::exception& e) {

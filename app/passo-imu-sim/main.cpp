@@ -1,20 +1,86 @@
-// passo-imu-sim: a simulated IMU on a pseudo-terminal, speaking the protocols of interfaces.md.
+// passo-imu-sim: a simulated IMU on a pseudo-terminal (openpty), speaking the protocols of
+// interfaces.md at a chosen rate, from the simulator or from a recording, with the faults of a real
+// link injected on purpose. Prints the terminal's path on the first line of stdout.
 #include <CLI/CLI.hpp>
 
+#include <chrono>
 #include <iostream>
 #include <string>
+#include <thread>
 
+#include <fcntl.h>
+#include <pty.h>
+#include <termios.h>
+#include <unistd.h>
+
+#include "estimation/calibration.h"
+#include "estimation/simulation_scenarios.h"
 #include "estimation/version.h"
+#include "io/recording_csv.h"
+#include "io/simulated_device.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+passo::Result<std::vector<passo::DeviceSample>> samplesOf(const passo::Recording& si) {
+  std::vector<passo::DeviceSample> out(si.size());
+  for (std::size_t i = 0; i < si.size(); ++i) {
+    out[i].acc = si.acc[i];
+    out[i].gyr = si.gyr[i];
+    if (si.hasMag()) out[i].mag = si.mag[i];
+  }
+  if (out.empty()) return passo::fail("no samples to stream");
+  return out;
+}
+
+// The walking patient or calibration manoeuvre of the simulator, in SI (the unit's true calibration).
+passo::Result<std::vector<passo::DeviceSample>> scenarioSamples(const std::string& name, std::uint64_t seed,
+                                                                double rate) {
+  auto session = passo::simulateScenario(name, seed, rate);
+  if (!session) return tl::unexpected(session.error());
+  const passo::ImuModel& m = session->model;
+  passo::Calibration truth;
+  truth.accel = passo::AccelCalibration{m.accel.bias, m.accel.gain, 0, "truth"};
+  truth.gyro = passo::GyroCalibration{m.gyro.bias, m.gyro.gain, m.gyro.gSensitivity, "truth"};
+  truth.mag = passo::MagCalibration{m.mag.hardIron, m.mag.softIron, session->site.fieldUt, 0, "truth"};
+  auto si = passo::applyCalibration(session->recording, truth);
+  if (!si) return tl::unexpected(si.error());
+  return samplesOf(*si);
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"Passo's simulated IMU: streams a protocol on a pseudo-terminal", "passo-imu-sim"};
   app.set_version_flag("--version", std::string("passo-imu-sim ") + std::string(passo::programVersion()));
   std::string protocol = "imuline";
   double rate = 200;
+  std::string scenario = "walk-100";
   std::string replay;
+  std::uint64_t seed = 1;
+  double duration = 0;
+  double garbage = 0;
+  double corrupt = 0;
+  double drop = 0;
+  double stall = 0;
+  double stallAt = 5;
+  double disconnectAt = 0;
   app.add_option("--protocol", protocol, "imuline, xbus or ximu3")->check(CLI::IsMember({"imuline", "xbus", "ximu3"}));
-  app.add_option("--rate", rate, "Samples per second")->check(CLI::PositiveNumber);
+  app.add_option("--rate", rate, "Samples per second")->check(CLI::Range(1.0, 4000.0));
+  app.add_option("--scenario", scenario, "Simulator scenario (passo-cli simulate --help lists them)");
   app.add_option("--replay", replay, "Stream this recording (.csv) instead of the simulator");
+  app.add_option("--seed", seed, "Random seed (the sensor unit, the noise and the faults)");
+  app.add_option("--duration", duration, "Seconds to stream, then exit (0: until killed)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--garbage", garbage, "Probability of random bytes before a frame")->check(CLI::Range(0.0, 1.0));
+  app.add_option("--corrupt", corrupt, "Probability of a corrupted frame")->check(CLI::Range(0.0, 1.0));
+  app.add_option("--drop", drop, "Probability of a dropped frame")->check(CLI::Range(0.0, 1.0));
+  app.add_option("--stall", stall, "Stop sending for this many seconds once (at --stall-at)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--stall-at", stallAt, "When the stall starts, s")->check(CLI::NonNegativeNumber);
+  app.add_option("--disconnect-at", disconnectAt, "Close the terminal (unplug) after this many seconds")
+      ->check(CLI::NonNegativeNumber);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -22,6 +88,71 @@ int main(int argc, char** argv) {
     std::cerr << "passo-imu-sim: " << e.what() << '\n';
     return 2;
   }
-  std::cerr << "passo-imu-sim: streaming is not implemented yet\n";
-  return 2;
+
+  passo::Result<std::vector<passo::DeviceSample>> samples = tl::unexpected(passo::Error{});
+  if (!replay.empty()) {
+    auto rec = passo::readRecordingCsv(replay);
+    if (!rec) {
+      std::cerr << "passo-imu-sim: " << rec.error().describe() << '\n';
+      return 2;
+    }
+    auto si = passo::toSi(*rec);
+    samples = si ? samplesOf(*si) : tl::unexpected(si.error());
+  } else {
+    samples = scenarioSamples(scenario, seed, rate);
+  }
+  if (!samples) {
+    std::cerr << "passo-imu-sim: " << samples.error().describe() << '\n';
+    return 2;
+  }
+
+  int master = -1;
+  int slave = -1;
+  char name[256] = {};
+  if (::openpty(&master, &slave, name, nullptr, nullptr) != 0) {
+    std::perror("passo-imu-sim: openpty");
+    return 1;
+  }
+  termios raw{};
+  ::tcgetattr(slave, &raw);
+  ::cfmakeraw(&raw);
+  ::tcsetattr(slave, TCSANOW, &raw);
+  // Non-blocking: like a real device, the simulator never waits for a reader; bytes nobody reads are lost.
+  ::fcntl(master, F_SETFL, ::fcntl(master, F_GETFL) | O_NONBLOCK);
+  std::cout << name << std::endl;
+
+  passo::SimulatedDevice device(protocol, std::move(*samples), rate, passo::DeviceFaults{garbage, corrupt, drop, seed});
+  const auto start = Clock::now();
+  double stalled = 0;
+  std::vector<std::uint8_t> bytes;
+  std::vector<std::uint8_t> chunk;
+  while (true) {
+    const double now = std::chrono::duration<double>(Clock::now() - start).count();
+    if (duration > 0 && now >= duration) break;
+    if (disconnectAt > 0 && now >= disconnectAt) break;  // unplugged: the terminal goes away
+    if (stall > 0 && now >= stallAt && stalled == 0) {
+      std::this_thread::sleep_for(std::chrono::duration<double>(stall));
+      stalled = stall;
+    }
+    // Send every sample due by now (the device's clock runs through a stall: those samples are lost).
+    const auto due = static_cast<std::uint64_t>((now)*rate);
+    chunk.clear();
+    while (device.sent() < due) {
+      if (device.next(bytes)) chunk.insert(chunk.end(), bytes.begin(), bytes.end());
+      if (stalled > 0 && device.sent() < static_cast<std::uint64_t>((stallAt + stall) * rate) &&
+          device.sent() > static_cast<std::uint64_t>(stallAt * rate)) {
+        chunk.clear();  // samples of the stall never leave the device
+      }
+    }
+    std::size_t off = 0;
+    while (off < chunk.size()) {
+      const ssize_t n = ::write(master, chunk.data() + off, chunk.size() - off);
+      if (n <= 0) break;  // buffer full or nobody reading: the rest is lost
+      off += static_cast<std::size_t>(n);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  ::close(master);
+  ::close(slave);
+  return 0;
 }

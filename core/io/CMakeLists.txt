@@ -10,6 +10,8 @@ add_library(passo_io STATIC
   protocol_decoder.cpp
   protocol_encoder.cpp
   recording_csv.cpp
+  recording_writer.cpp
+  simulated_device.cpp
   simulation_truth_json.cpp
   stride_csv.cpp
   text_fields.cpp

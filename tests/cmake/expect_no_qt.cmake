@@ -1,9 +1,13 @@
-# Fails when BINARY loads any Qt library: the layering rule of style.md, checked on what was built.
+# Fails when BINARY loads a Qt library matching PATTERN (default: any Qt library): the layering rule of
+# style.md, checked on what was built.
+if(NOT PATTERN)
+  set(PATTERN "libQt[0-9]")
+endif()
 execute_process(COMMAND ldd ${BINARY} RESULT_VARIABLE code OUTPUT_VARIABLE libs ERROR_VARIABLE err)
 if(NOT code EQUAL 0)
   message(FATAL_ERROR "ldd ${BINARY} failed: ${err}")
 endif()
-if(libs MATCHES "libQt[0-9]")
+if(libs MATCHES "${PATTERN}")
   message(FATAL_ERROR "${BINARY} links Qt:\n${libs}")
 endif()
 if(NOT libs MATCHES "libc\\.so")

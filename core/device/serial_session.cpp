@@ -1,0 +1,108 @@
+#include "device/serial_session.h"
+
+#include <vector>
+
+namespace passo {
+
+SerialSession::SerialSession(Settings settings, QObject* parent) : QObject(parent), m_settings(std::move(settings)) {}
+
+SerialSession::~SerialSession() {
+  (void)m_writer.close();
+}
+
+bool SerialSession::openPort() {
+  m_port->setPortName(m_settings.port);
+  m_port->setBaudRate(m_settings.baud);
+  m_port->setDataBits(QSerialPort::Data8);
+  m_port->setParity(QSerialPort::NoParity);
+  m_port->setStopBits(QSerialPort::OneStop);
+  m_port->setFlowControl(QSerialPort::NoFlowControl);
+  m_stats.connected = m_port->open(QIODevice::ReadOnly);
+  return m_stats.connected;
+}
+
+void SerialSession::start() {
+  auto decoder = makeDecoder(m_settings.protocol.toStdString());
+  if (!decoder) {
+    emit failed(QString::fromStdString(decoder.error().describe()));
+    return;
+  }
+  m_decoder = std::move(*decoder);
+  m_port = new QSerialPort(this);
+  m_tick = new QTimer(this);
+  connect(m_port, &QSerialPort::readyRead, this, &SerialSession::onReadyRead);
+  connect(m_port, &QSerialPort::errorOccurred, this, &SerialSession::onError);
+  connect(m_tick, &QTimer::timeout, this, &SerialSession::onTick);
+  m_clock.start();
+  if (!openPort()) {
+    emit failed(m_settings.port + ": " + m_port->errorString());
+    return;
+  }
+  RecordingWriter::Header header;
+  header.device = m_settings.port.toStdString();
+  header.protocol = m_settings.protocol.toStdString();
+  header.placement = m_settings.placement.toStdString();
+  header.magUnit = m_decoder->magUnit();
+  if (auto ok = m_writer.open(m_settings.output.toStdString(), header); !ok) {
+    emit failed(QString::fromStdString(ok.error().describe()));
+    return;
+  }
+  m_tick->start(100);  // flush deadlines, statistics, reconnection attempts
+}
+
+void SerialSession::onReadyRead() {
+  const QByteArray bytes = m_port->readAll();
+  std::vector<DeviceSample> samples;
+  m_decoder->feed(std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(bytes.constData()),
+                                                static_cast<std::size_t>(bytes.size())),
+                  samples);
+  if (auto ok = m_writer.append(samples, now()); !ok) emit failed(QString::fromStdString(ok.error().describe()));
+  const DecoderStats& d = m_decoder->stats();
+  m_stats.samples = d.frames;
+  m_stats.corrupted = d.corrupted;
+  m_stats.dropped = d.dropped;
+  m_stats.skippedBytes = d.skippedBytes;
+}
+
+void SerialSession::onError(QSerialPort::SerialPortError error) {
+  if (error != QSerialPort::ResourceError || m_stopping) return;
+  // Unplugged: keep the session, mark the gap, try again on each tick.
+  m_port->close();
+  m_stats.connected = false;
+  (void)m_writer.note("link lost (device unplugged?)", now());
+}
+
+void SerialSession::onTick() {
+  const double t = now();
+  (void)m_writer.flushIfDue(t);
+  if (!m_stats.connected && !m_stopping && t - m_lastSecond >= 0.5) {
+    if (openPort()) {
+      ++m_stats.reconnections;
+      (void)m_writer.note("link back", t);
+    }
+  }
+  if (t - m_lastSecond >= 1.0) {
+    m_stats.rateHz = static_cast<double>(m_stats.samples - m_samplesAtLastSecond) / (t - m_lastSecond);
+    m_samplesAtLastSecond = m_stats.samples;
+    m_lastSecond = t;
+    emit statsChanged(m_stats);
+  }
+}
+
+void SerialSession::stop() {
+  m_stopping = true;
+  if (m_port && m_port->isOpen()) {
+    onReadyRead();
+    m_port->close();
+  }
+  if (m_tick) m_tick->stop();
+  if (m_decoder) {
+    std::vector<DeviceSample> rest;
+    m_decoder->finish(rest);
+    (void)m_writer.append(rest, now());
+  }
+  if (auto ok = m_writer.close(); !ok) emit failed(QString::fromStdString(ok.error().describe()));
+  emit finished();
+}
+
+}  // namespace passo

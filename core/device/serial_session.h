@@ -1,0 +1,76 @@
+#pragma once
+
+#include <QElapsedTimer>
+#include <QObject>
+#include <QSerialPort>
+#include <QString>
+#include <QTimer>
+
+#include <memory>
+
+#include "io/protocol_decoder.h"
+#include "io/recording_writer.h"
+
+namespace passo {
+
+// The link's health, as the recording screen and `passo-cli record` report it.
+struct LinkStats {
+  quint64 samples = 0;
+  double rateHz = 0;  // over the last second
+  quint64 corrupted = 0;
+  quint64 dropped = 0;
+  quint64 skippedBytes = 0;
+  int reconnections = 0;
+  bool connected = false;
+};
+
+// One device on one serial port, recorded to disk: QSerialPort (on whatever thread this object lives,
+// a worker thread in the GUI), the protocol decoder, and the crash-safe RecordingWriter (every sample on
+// disk within 0.5 s). An unplugged port (resource error) is reopened every half second; the session
+// goes on and the gap is marked in the file. Queued calls only (QGroundControl's SerialLink model).
+class SerialSession : public QObject {
+  Q_OBJECT
+
+ public:
+  struct Settings {
+    QString port;
+    qint32 baud = 115200;
+    QString protocol;
+    QString output;
+    QString placement;
+  };
+
+  explicit SerialSession(Settings settings, QObject* parent = nullptr);
+  ~SerialSession() override;
+
+  [[nodiscard]] LinkStats stats() const { return m_stats; }
+
+ public slots:
+  void start();
+  void stop();
+
+ signals:
+  void statsChanged(const passo::LinkStats& stats);
+  void failed(const QString& message);
+  void finished();
+
+ private:
+  void onReadyRead();
+  void onError(QSerialPort::SerialPortError error);
+  void onTick();
+  bool openPort();
+  [[nodiscard]] double now() const { return static_cast<double>(m_clock.nsecsElapsed()) * 1e-9; }
+
+  Settings m_settings;
+  QSerialPort* m_port = nullptr;
+  QTimer* m_tick = nullptr;
+  QElapsedTimer m_clock;
+  std::unique_ptr<ProtocolDecoder> m_decoder;
+  RecordingWriter m_writer;
+  LinkStats m_stats;
+  quint64 m_samplesAtLastSecond = 0;
+  double m_lastSecond = 0;
+  bool m_stopping = false;
+};
+
+}  // namespace passo
