@@ -56,7 +56,22 @@ add_test(NAME cli.analyze
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/cli_analyze.cmake)
 
 if(PASSO_BUILD_GUI)
-  
+  # Recording through real pseudo-terminals (passo-imu-sim opens them), one test per protocol.
+  add_executable(check_recording device/check_recording.cpp)
+  target_link_libraries(check_recording PRIVATE passo_io passo_options)
+  foreach(protocol imuline xbus ximu3)
+    add_test(NAME device.pty_recording_${protocol}
+             COMMAND ${CMAKE_COMMAND} -DSIM=$<TARGET_FILE:passo-imu-sim> -DCLI=$<TARGET_FILE:passo-cli>
+                     -DCHECK=$<TARGET_FILE:check_recording> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/pty_${protocol}
+                     -DPROTOCOL=${protocol} -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/pty_recording.cmake)
+    set_tests_properties(device.pty_recording_${protocol} PROPERTIES TIMEOUT 60 RUN_SERIAL TRUE)
+  endforeach()
+  add_test(NAME device.kill9_keeps_the_recording
+           COMMAND ${CMAKE_COMMAND} -DSIM=$<TARGET_FILE:passo-imu-sim> -DCLI=$<TARGET_FILE:passo-cli>
+                   -DCHECK=$<TARGET_FILE:check_recording> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/pty_kill9
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/pty_kill9.cmake)
+  set_tests_properties(device.kill9_keeps_the_recording PROPERTIES TIMEOUT 60 RUN_SERIAL TRUE)
+
   # Widget tests without a display.
   add_executable(ui_tests ui/test_main_window.cpp)
   set_target_properties(ui_tests PROPERTIES AUTOMOC ON)

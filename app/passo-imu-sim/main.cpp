@@ -66,6 +66,7 @@ int main(int argc, char** argv) {
   double stall = 0;
   double stallAt = 5;
   double disconnectAt = 0;
+  std::string dumpSource;
   app.add_option("--protocol", protocol, "imuline, xbus or ximu3")->check(CLI::IsMember({"imuline", "xbus", "ximu3"}));
   app.add_option("--rate", rate, "Samples per second")->check(CLI::Range(1.0, 4000.0));
   app.add_option("--scenario", scenario, "Simulator scenario (passo-cli simulate --help lists them)");
@@ -81,6 +82,8 @@ int main(int argc, char** argv) {
   app.add_option("--stall-at", stallAt, "When the stall starts, s")->check(CLI::NonNegativeNumber);
   app.add_option("--disconnect-at", disconnectAt, "Close the terminal (unplug) after this many seconds")
       ->check(CLI::NonNegativeNumber);
+  app.add_option("--dump-source", dumpSource,
+                 "Write the samples the device would stream (SI, one per seq) to this CSV and exit; for tests");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -104,6 +107,23 @@ int main(int argc, char** argv) {
   if (!samples) {
     std::cerr << "passo-imu-sim: " << samples.error().describe() << '\n';
     return 2;
+  }
+
+  if (!dumpSource.empty()) {
+    passo::Recording out;
+    out.headerSampleRateHz = rate;
+    bool mag = samples->front().mag.has_value();
+    for (std::size_t i = 0; i < samples->size(); ++i) {
+      out.time_s.push_back(static_cast<double>(i) / rate);
+      out.acc.push_back((*samples)[i].acc);
+      out.gyr.push_back((*samples)[i].gyr);
+      if (mag) out.mag.push_back((*samples)[i].mag.value_or(Eigen::Vector3d::Zero()));
+    }
+    if (auto ok = passo::writeRecordingCsv(out, dumpSource); !ok) {
+      std::cerr << "passo-imu-sim: " << ok.error().describe() << '\n';
+      return 1;
+    }
+    return 0;
   }
 
   int master = -1;

@@ -1,5 +1,6 @@
 #include "io/ximu3_decoder.h"
 
+#include <cmath>
 #include <numbers>
 
 #include "estimation/units.h"
@@ -62,6 +63,9 @@ void Ximu3Decoder::line(std::string_view text, std::vector<DeviceSample>& out) {
     ok = x.has_value();
     if (ok) v[i - 2] = *x;
   }
+  // Beyond the sensor's ranges (x-IMU3: 2000 deg/s, 16 g, 13 gauss), with margin: a corrupted digit.
+  const double limit[2] = {inertial ? 4000.0 : 30.0, inertial ? 32.0 : 30.0};
+  for (int i = 0; ok && i < (inertial ? 6 : 3); ++i) ok = std::abs(v[i]) <= limit[inertial && i >= 3 ? 1 : 0];
   if (!ok) {
     ++m_stats.corrupted;
     return;

@@ -9,7 +9,8 @@ namespace passo {
 
 // x-io x-IMU3 ASCII (interfaces.md): `I,<t_us>,<gx>,<gy>,<gz>,<ax>,<ay>,<az>` (deg/s, g) and
 // `M,<t_us>,<mx>,<my>,<mz>` (gauss), one message a line; a magnetometer value joins the inertial sample of
-// the same timestamp, whichever comes first. Other message types are ignored.
+// the same timestamp, whichever comes first. Other message types are ignored. The ASCII protocol has no
+// checksum: a line is refused only when it does not parse or a value is beyond any x-IMU3's range.
 class Ximu3Decoder : public ProtocolDecoder {
  public:
   void feed(std::span<const std::uint8_t> bytes, std::vector<DeviceSample>& out) override;

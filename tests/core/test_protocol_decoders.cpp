@@ -86,7 +86,9 @@ void expectSame(const std::vector<DeviceSample>& a, const std::vector<DeviceSamp
     EXPECT_NEAR((a[i].gyr - b[i].gyr).norm(), 0, tolerance) << i;
     EXPECT_NEAR(a[i].deviceTime_s, b[i].deviceTime_s, 1e-9) << i;
     EXPECT_EQ(a[i].mag.has_value(), b[i].mag.has_value()) << i;
-    if (a[i].mag && b[i].mag) EXPECT_NEAR((*a[i].mag - *b[i].mag).norm(), 0, tolerance) << i;
+    if (a[i].mag && b[i].mag) {
+      EXPECT_NEAR((*a[i].mag - *b[i].mag).norm(), 0, tolerance) << i;
+    }
     EXPECT_EQ(a[i].seq, b[i].seq) << i;
   }
 }
