@@ -38,7 +38,8 @@ void decode(benchmark::State& state, const std::string& protocol) {
     out.clear();
     // In 256-byte reads, as a serial port delivers them.
     for (std::size_t i = 0; i < bytes.size(); i += 256) {
-      (*decoder)->feed(std::span<const std::uint8_t>(bytes.data() + i, std::min<std::size_t>(256, bytes.size() - i)), out);
+      (*decoder)->feed(std::span<const std::uint8_t>(bytes.data() + i, std::min<std::size_t>(256, bytes.size() - i)),
+                       out);
     }
     benchmark::DoNotOptimize(out.data());
   }
@@ -46,9 +47,15 @@ void decode(benchmark::State& state, const std::string& protocol) {
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * 10000);
 }
 
-void BM_DecodeImuline(benchmark::State& state) { decode(state, "imuline"); }
-void BM_DecodeXbus(benchmark::State& state) { decode(state, "xbus"); }
-void BM_DecodeXimu3(benchmark::State& state) { decode(state, "ximu3"); }
+void BM_DecodeImuline(benchmark::State& state) {
+  decode(state, "imuline");
+}
+void BM_DecodeXbus(benchmark::State& state) {
+  decode(state, "xbus");
+}
+void BM_DecodeXimu3(benchmark::State& state) {
+  decode(state, "ximu3");
+}
 BENCHMARK(BM_DecodeImuline)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DecodeXbus)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DecodeXimu3)->Unit(benchmark::kMillisecond);

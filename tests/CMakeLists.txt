@@ -20,6 +20,7 @@ add_executable(core_tests
   core/test_recording_csv.cpp
   core/test_units.cpp
   core/test_walk_simulator.cpp
+  core/test_workspace.cpp
   core/test_data.h
 )
 target_include_directories(core_tests PRIVATE core)

@@ -12,10 +12,12 @@ add_library(passo_io STATIC
   recording_csv.cpp
   recording_writer.cpp
   simulated_device.cpp
+  sqlite_db.cpp
   simulation_truth_json.cpp
   stride_csv.cpp
   text_fields.cpp
   xbus_decoder.cpp
+  workspace.cpp
   ximu3_decoder.cpp
   text_file.cpp
 )

@@ -1,0 +1,428 @@
+#include "io/workspace.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
+
+#include <unistd.h>
+
+#include "io/calibration_json.h"
+
+namespace passo {
+
+namespace {
+
+// Migration steps: index i takes the schema from version i to i + 1. Never edit a released step; add one.
+const char* const kMigrations[] = {
+    R"sql(
+CREATE TABLE patient(
+  id INTEGER PRIMARY KEY, pseudonym TEXT UNIQUE NOT NULL, name TEXT NOT NULL DEFAULT '', birth_year INTEGER,
+  sex TEXT NOT NULL DEFAULT '', height_m REAL, leg_length_m REAL, foot_length_m REAL, notes TEXT NOT NULL DEFAULT '',
+  created TEXT NOT NULL);
+CREATE TABLE calibration(
+  id INTEGER PRIMARY KEY, device TEXT NOT NULL, created TEXT NOT NULL, calibration_json TEXT NOT NULL);
+CREATE TABLE session(
+  id INTEGER PRIMARY KEY, patient_id INTEGER NOT NULL REFERENCES patient(id), date TEXT NOT NULL,
+  protocol TEXT NOT NULL, placement TEXT NOT NULL DEFAULT '', device TEXT NOT NULL DEFAULT '',
+  calibration_id INTEGER REFERENCES calibration(id));
+CREATE TABLE recording(
+  id INTEGER PRIMARY KEY, session_id INTEGER NOT NULL REFERENCES session(id), placement TEXT NOT NULL DEFAULT '',
+  device TEXT NOT NULL DEFAULT '', started TEXT NOT NULL, finished TEXT, samples INTEGER NOT NULL DEFAULT 0,
+  recovered INTEGER NOT NULL DEFAULT 0);
+CREATE TABLE recording_chunk(
+  recording_id INTEGER NOT NULL REFERENCES recording(id), chunk INTEGER NOT NULL, samples INTEGER NOT NULL,
+  data BLOB NOT NULL, PRIMARY KEY(recording_id, chunk));
+CREATE TABLE analysis(
+  id INTEGER PRIMARY KEY, session_id INTEGER NOT NULL REFERENCES session(id), recording_id INTEGER REFERENCES recording(id),
+  algorithm_version TEXT NOT NULL, created TEXT NOT NULL, result_json TEXT NOT NULL);
+CREATE TABLE audit(id INTEGER PRIMARY KEY, at TEXT NOT NULL, user TEXT NOT NULL, action TEXT NOT NULL, details TEXT NOT NULL);
+CREATE TRIGGER audit_is_append_only_update BEFORE UPDATE ON audit BEGIN SELECT RAISE(ABORT, 'the audit log is append-only'); END;
+CREATE TRIGGER audit_is_append_only_delete BEFORE DELETE ON audit BEGIN SELECT RAISE(ABORT, 'the audit log is append-only'); END;
+)sql",
+};
+
+constexpr int kFields = 11;  // device time, acc xyz, gyr xyz, mag xyz (NaN: none), seq (-1: none)
+
+std::vector<std::uint8_t> pack(const std::vector<DeviceSample>& samples) {
+  std::vector<double> v;
+  v.reserve(samples.size() * kFields);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const DeviceSample& s : samples) {
+    v.push_back(s.deviceTime_s);
+    for (int i = 0; i < 3; ++i) v.push_back(s.acc[i]);
+    for (int i = 0; i < 3; ++i) v.push_back(s.gyr[i]);
+    for (int i = 0; i < 3; ++i) v.push_back(s.mag ? (*s.mag)[i] : nan);
+    v.push_back(s.seq ? static_cast<double>(*s.seq) : -1.0);
+  }
+  std::vector<std::uint8_t> bytes(v.size() * sizeof(double));
+  std::memcpy(bytes.data(), v.data(), bytes.size());
+  return bytes;
+}
+
+void unpack(const std::vector<std::uint8_t>& bytes, std::vector<DeviceSample>& out) {
+  std::vector<double> v(bytes.size() / sizeof(double));
+  std::memcpy(v.data(), bytes.data(), v.size() * sizeof(double));
+  for (std::size_t i = 0; i + kFields <= v.size(); i += kFields) {
+    DeviceSample s;
+    s.deviceTime_s = v[i];
+    s.acc = Eigen::Vector3d(v[i + 1], v[i + 2], v[i + 3]);
+    s.gyr = Eigen::Vector3d(v[i + 4], v[i + 5], v[i + 6]);
+    if (!std::isnan(v[i + 7])) s.mag = Eigen::Vector3d(v[i + 7], v[i + 8], v[i + 9]);
+    if (v[i + 10] >= 0) s.seq = static_cast<std::uint64_t>(v[i + 10]);
+    out.push_back(s);
+  }
+}
+
+std::string machineUser() {
+  if (const char* u = std::getenv("USER"); u && *u) return u;
+  if (const char* u = getlogin(); u && *u) return u;
+  return "uid " + std::to_string(getuid());
+}
+
+template <class T>
+Result<T> failure(const Error& e) {
+  return tl::unexpected(e);
+}
+
+}  // namespace
+
+Result<Workspace> Workspace::open(const std::string& path) {
+  auto db = SqliteDb::open(path);
+  if (!db) return failure<Workspace>(db.error());
+  Workspace ws(std::move(*db));
+  // WAL: readers never block the recorder's writes, and a crash never corrupts committed chunks.
+  if (auto ok = ws.m_db.exec("PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL; PRAGMA foreign_keys=ON;"); !ok) {
+    return failure<Workspace>(ok.error());
+  }
+  if (auto ok = ws.migrate(); !ok) return failure<Workspace>(ok.error());
+  return ws;
+}
+
+Result<void> Workspace::migrate() {
+  auto version = m_db.prepare("PRAGMA user_version");
+  if (!version) return tl::unexpected(version.error());
+  (void)version->step();
+  m_version = static_cast<int>(version->integer(0));
+  if (m_version > kSchemaVersion) {
+    return fail("the workspace was made by a newer Passo (schema " + std::to_string(m_version) + ", this reads " +
+                    std::to_string(kSchemaVersion) + ")",
+                m_db.file());
+  }
+  for (int v = m_version; v < kSchemaVersion; ++v) {
+    const std::string step =
+        std::string("BEGIN;") + kMigrations[v] + "PRAGMA user_version=" + std::to_string(v + 1) + ";COMMIT;";
+    if (auto ok = m_db.exec(step); !ok) {
+      (void)m_db.exec("ROLLBACK;");
+      return ok;
+    }
+    m_version = v + 1;
+  }
+  return {};
+}
+
+Result<void> Workspace::audit(const std::string& action, const std::string& details) {
+  auto st = m_db.prepare("INSERT INTO audit(at, user, action, details) VALUES(?, ?, ?, ?)");
+  if (!st) return tl::unexpected(st.error());
+  return st->bind(1, isoTimestampNow()).bind(2, machineUser()).bind(3, action).bind(4, details).run();
+}
+
+Result<std::vector<AuditEntry>> Workspace::auditLog() {
+  auto st = m_db.prepare("SELECT at, user, action, details FROM audit ORDER BY id");
+  if (!st) return failure<std::vector<AuditEntry>>(st.error());
+  std::vector<AuditEntry> out;
+  while (true) {
+    auto row = st->step();
+    if (!row) return failure<std::vector<AuditEntry>>(row.error());
+    if (!*row) break;
+    out.push_back({st->text(0), st->text(1), st->text(2), st->text(3)});
+  }
+  return out;
+}
+
+Result<std::int64_t> Workspace::addPatient(const Patient& p) {
+  if (p.pseudonym.empty()) return fail("a patient needs a pseudonymous id");
+  auto st = m_db.prepare(
+      "INSERT INTO patient(pseudonym, name, birth_year, sex, height_m, leg_length_m, foot_length_m, notes, created) "
+      "VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  if (!st) return failure<std::int64_t>(st.error());
+  st->bind(1, p.pseudonym).bind(2, p.name).bind(4, p.sex).bind(8, p.notes).bind(9, isoTimestampNow());
+  p.birthYear ? st->bind(3, static_cast<std::int64_t>(*p.birthYear)) : st->bindNull(3);
+  p.height_m ? st->bind(5, *p.height_m) : st->bindNull(5);
+  p.legLength_m ? st->bind(6, *p.legLength_m) : st->bindNull(6);
+  p.footLength_m ? st->bind(7, *p.footLength_m) : st->bindNull(7);
+  if (auto ok = st->run(); !ok) return failure<std::int64_t>(ok.error());
+  const std::int64_t id = m_db.lastInsertId();
+  if (auto ok = audit("patient added", p.pseudonym); !ok) return failure<std::int64_t>(ok.error());
+  return id;
+}
+
+Result<std::vector<Patient>> Workspace::findPatients(const std::string& text) {
+  auto st = m_db.prepare(
+      "SELECT id, pseudonym, name, birth_year, sex, height_m, leg_length_m, foot_length_m, notes FROM patient "
+      "WHERE pseudonym LIKE ?1 OR name LIKE ?1 ORDER BY pseudonym");
+  if (!st) return failure<std::vector<Patient>>(st.error());
+  st->bind(1, "%" + text + "%");
+  std::vector<Patient> out;
+  while (true) {
+    auto row = st->step();
+    if (!row) return failure<std::vector<Patient>>(row.error());
+    if (!*row) break;
+    Patient p;
+    p.id = st->integer(0);
+    p.pseudonym = st->text(1);
+    p.name = st->text(2);
+    if (!st->isNull(3)) p.birthYear = static_cast<int>(st->integer(3));
+    p.sex = st->text(4);
+    if (!st->isNull(5)) p.height_m = st->real(5);
+    if (!st->isNull(6)) p.legLength_m = st->real(6);
+    if (!st->isNull(7)) p.footLength_m = st->real(7);
+    p.notes = st->text(8);
+    out.push_back(p);
+  }
+  return out;
+}
+
+Result<std::int64_t> Workspace::addSession(const SessionRecord& s) {
+  auto st = m_db.prepare(
+      "INSERT INTO session(patient_id, date, protocol, placement, device, calibration_id) VALUES(?, ?, ?, ?, ?, ?)");
+  if (!st) return failure<std::int64_t>(st.error());
+  st->bind(1, s.patientId)
+      .bind(2, s.date.empty() ? isoTimestampNow() : s.date)
+      .bind(3, s.protocol)
+      .bind(4, s.placement);
+  st->bind(5, s.device);
+  s.calibrationId ? st->bind(6, *s.calibrationId) : st->bindNull(6);
+  if (auto ok = st->run(); !ok) return failure<std::int64_t>(ok.error());
+  const std::int64_t id = m_db.lastInsertId();
+  if (auto ok = audit("session added", "patient " + std::to_string(s.patientId) + ", " + s.protocol); !ok) {
+    return failure<std::int64_t>(ok.error());
+  }
+  return id;
+}
+
+Result<std::vector<SessionRecord>> Workspace::sessionsOf(std::int64_t patientId) {
+  auto st = m_db.prepare(
+      "SELECT id, patient_id, date, protocol, placement, device, calibration_id FROM session WHERE patient_id = ? "
+      "ORDER BY date");
+  if (!st) return failure<std::vector<SessionRecord>>(st.error());
+  st->bind(1, patientId);
+  std::vector<SessionRecord> out;
+  while (true) {
+    auto row = st->step();
+    if (!row) return failure<std::vector<SessionRecord>>(row.error());
+    if (!*row) break;
+    SessionRecord s{st->integer(0), st->integer(1), st->text(2), st->text(3), st->text(4), st->text(5), std::nullopt};
+    if (!st->isNull(6)) s.calibrationId = st->integer(6);
+    out.push_back(s);
+  }
+  return out;
+}
+
+Result<std::int64_t> Workspace::beginRecording(std::int64_t sessionId, const std::string& placement,
+                                               const std::string& device) {
+  auto st = m_db.prepare("INSERT INTO recording(session_id, placement, device, started) VALUES(?, ?, ?, ?)");
+  if (!st) return failure<std::int64_t>(st.error());
+  if (auto ok = st->bind(1, sessionId).bind(2, placement).bind(3, device).bind(4, isoTimestampNow()).run(); !ok) {
+    return failure<std::int64_t>(ok.error());
+  }
+  return m_db.lastInsertId();
+}
+
+Result<void> Workspace::appendSamples(std::int64_t recordingId, const std::vector<DeviceSample>& samples) {
+  if (samples.empty()) return {};
+  // One transaction per chunk: it is on disk (WAL) when this returns, or not at all.
+  if (auto ok = m_db.exec("BEGIN IMMEDIATE;"); !ok) return ok;
+  auto st = m_db.prepare(
+      "INSERT INTO recording_chunk(recording_id, chunk, samples, data) VALUES(?1, "
+      "(SELECT COALESCE(MAX(chunk), -1) + 1 FROM recording_chunk WHERE recording_id = ?1), ?2, ?3)");
+  auto count = m_db.prepare("UPDATE recording SET samples = samples + ? WHERE id = ?");
+  Result<void> ok =
+      st ? st->bind(1, recordingId).bind(2, static_cast<std::int64_t>(samples.size())).bind(3, pack(samples)).run()
+         : Result<void>(tl::unexpected(st.error()));
+  if (ok && count) ok = count->bind(1, static_cast<std::int64_t>(samples.size())).bind(2, recordingId).run();
+  if (!ok) {
+    (void)m_db.exec("ROLLBACK;");
+    return ok;
+  }
+  return m_db.exec("COMMIT;");
+}
+
+Result<void> Workspace::finishRecording(std::int64_t recordingId) {
+  auto st = m_db.prepare("UPDATE recording SET finished = ? WHERE id = ?");
+  if (!st) return tl::unexpected(st.error());
+  if (auto ok = st->bind(1, isoTimestampNow()).bind(2, recordingId).run(); !ok) return ok;
+  return audit("recording finished", std::to_string(recordingId));
+}
+
+Result<std::vector<std::int64_t>> Workspace::unfinishedRecordings() {
+  auto st = m_db.prepare("SELECT id FROM recording WHERE finished IS NULL ORDER BY id");
+  if (!st) return failure<std::vector<std::int64_t>>(st.error());
+  std::vector<std::int64_t> out;
+  while (true) {
+    auto row = st->step();
+    if (!row) return failure<std::vector<std::int64_t>>(row.error());
+    if (!*row) break;
+    out.push_back(st->integer(0));
+  }
+  return out;
+}
+
+Result<void> Workspace::recoverRecording(std::int64_t recordingId) {
+  auto st = m_db.prepare("UPDATE recording SET finished = ?, recovered = 1 WHERE id = ? AND finished IS NULL");
+  if (!st) return tl::unexpected(st.error());
+  if (auto ok = st->bind(1, isoTimestampNow()).bind(2, recordingId).run(); !ok) return ok;
+  return audit("recording recovered", std::to_string(recordingId) + " (unfinished at start-up)");
+}
+
+Result<std::vector<DeviceSample>> Workspace::recordingSamples(std::int64_t recordingId) {
+  auto st = m_db.prepare("SELECT data FROM recording_chunk WHERE recording_id = ? ORDER BY chunk");
+  if (!st) return failure<std::vector<DeviceSample>>(st.error());
+  st->bind(1, recordingId);
+  std::vector<DeviceSample> out;
+  while (true) {
+    auto row = st->step();
+    if (!row) return failure<std::vector<DeviceSample>>(row.error());
+    if (!*row) break;
+    unpack(st->blob(0), out);
+  }
+  return out;
+}
+
+Result<std::int64_t> Workspace::storeAnalysis(std::int64_t sessionId, std::optional<std::int64_t> recordingId,
+                                              const std::string& resultJson, const std::string& algorithmVersion) {
+  auto st = m_db.prepare(
+      "INSERT INTO analysis(session_id, recording_id, algorithm_version, created, result_json) VALUES(?, ?, ?, ?, ?)");
+  if (!st) return failure<std::int64_t>(st.error());
+  st->bind(1, sessionId).bind(3, algorithmVersion).bind(4, isoTimestampNow()).bind(5, resultJson);
+  recordingId ? st->bind(2, *recordingId) : st->bindNull(2);
+  if (auto ok = st->run(); !ok) return failure<std::int64_t>(ok.error());
+  const std::int64_t id = m_db.lastInsertId();
+  if (auto ok = audit("analysis stored", "session " + std::to_string(sessionId) + ", algorithm " + algorithmVersion);
+      !ok) {
+    return failure<std::int64_t>(ok.error());
+  }
+  return id;
+}
+
+Result<std::int64_t> Workspace::storeCalibration(const std::string& device, const std::string& calibrationJson) {
+  auto st = m_db.prepare("INSERT INTO calibration(device, created, calibration_json) VALUES(?, ?, ?)");
+  if (!st) return failure<std::int64_t>(st.error());
+  if (auto ok = st->bind(1, device).bind(2, isoTimestampNow()).bind(3, calibrationJson).run(); !ok) {
+    return failure<std::int64_t>(ok.error());
+  }
+  const std::int64_t id = m_db.lastInsertId();
+  if (auto ok = audit("calibration stored", device); !ok) return failure<std::int64_t>(ok.error());
+  return id;
+}
+
+Result<std::vector<std::string>> Workspace::calibrationsOf(const std::string& device) {
+  auto st = m_db.prepare("SELECT calibration_json FROM calibration WHERE device = ? ORDER BY id");
+  if (!st) return failure<std::vector<std::string>>(st.error());
+  st->bind(1, device);
+  std::vector<std::string> out;
+  while (true) {
+    auto row = st->step();
+    if (!row) return failure<std::vector<std::string>>(row.error());
+    if (!*row) break;
+    out.push_back(st->text(0));
+  }
+  return out;
+}
+
+Result<nlohmann::ordered_json> Workspace::exportPatient(std::int64_t patientId) {
+  auto patients = findPatients();
+  if (!patients) return failure<nlohmann::ordered_json>(patients.error());
+  const auto it = std::find_if(patients->begin(), patients->end(), [&](const Patient& p) { return p.id == patientId; });
+  if (it == patients->end()) return fail("no patient " + std::to_string(patientId), m_db.file());
+  const Patient& p = *it;
+  auto optional = [](const auto& v) { return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr); };
+  nlohmann::ordered_json out = {{"format", "passo-patient-export"},
+                                {"version", 1},
+                                {"patient",
+                                 {{"pseudonym", p.pseudonym},
+                                  {"name", p.name},
+                                  {"birth_year", optional(p.birthYear)},
+                                  {"sex", p.sex},
+                                  {"height_m", optional(p.height_m)},
+                                  {"leg_length_m", optional(p.legLength_m)},
+                                  {"foot_length_m", optional(p.footLength_m)},
+                                  {"notes", p.notes}}},
+                                {"sessions", nlohmann::ordered_json::array()}};
+  auto sessions = sessionsOf(patientId);
+  if (!sessions) return failure<nlohmann::ordered_json>(sessions.error());
+  for (const SessionRecord& s : *sessions) {
+    nlohmann::ordered_json recordings = nlohmann::ordered_json::array();
+    auto st = m_db.prepare("SELECT id, placement, device FROM recording WHERE session_id = ? ORDER BY id");
+    if (!st) return failure<nlohmann::ordered_json>(st.error());
+    st->bind(1, s.id);
+    while (true) {
+      auto row = st->step();
+      if (!row) return failure<nlohmann::ordered_json>(row.error());
+      if (!*row) break;
+      auto samples = recordingSamples(st->integer(0));
+      if (!samples) return failure<nlohmann::ordered_json>(samples.error());
+      nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+      for (const DeviceSample& d : *samples) {
+        const Eigen::Vector3d m = d.mag.value_or(Eigen::Vector3d::Constant(std::nan("")));
+        rows.push_back({d.deviceTime_s, d.acc.x(), d.acc.y(), d.acc.z(), d.gyr.x(), d.gyr.y(), d.gyr.z(),
+                        d.mag ? nlohmann::ordered_json({m.x(), m.y(), m.z()}) : nlohmann::ordered_json(nullptr),
+                        d.seq ? nlohmann::ordered_json(*d.seq) : nlohmann::ordered_json(nullptr)});
+      }
+      recordings.push_back({{"placement", st->text(1)}, {"device", st->text(2)}, {"samples", rows}});
+    }
+    out["sessions"].push_back({{"date", s.date},
+                               {"protocol", s.protocol},
+                               {"placement", s.placement},
+                               {"device", s.device},
+                               {"recordings", recordings}});
+  }
+  (void)audit("patient exported", p.pseudonym);
+  return out;
+}
+
+Result<std::int64_t> Workspace::importPatient(const nlohmann::ordered_json& in) {
+  if (!in.is_object() || in.value("format", "") != "passo-patient-export") return fail("not a Passo patient export");
+  try {
+    const auto& j = in.at("patient");
+    Patient p;
+    p.pseudonym = j.at("pseudonym").get<std::string>();
+    p.name = j.value("name", "");
+    if (!j["birth_year"].is_null()) p.birthYear = j["birth_year"].get<int>();
+    p.sex = j.value("sex", "");
+    if (!j["height_m"].is_null()) p.height_m = j["height_m"].get<double>();
+    if (!j["leg_length_m"].is_null()) p.legLength_m = j["leg_length_m"].get<double>();
+    if (!j["foot_length_m"].is_null()) p.footLength_m = j["foot_length_m"].get<double>();
+    p.notes = j.value("notes", "");
+    auto patientId = addPatient(p);
+    if (!patientId) return patientId;
+    for (const auto& s : in.at("sessions")) {
+      auto sessionId = addSession({0, *patientId, s.at("date").get<std::string>(), s.at("protocol").get<std::string>(),
+                                   s.value("placement", ""), s.value("device", ""), std::nullopt});
+      if (!sessionId) return sessionId;
+      for (const auto& r : s.at("recordings")) {
+        auto recordingId = beginRecording(*sessionId, r.value("placement", ""), r.value("device", ""));
+        if (!recordingId) return recordingId;
+        std::vector<DeviceSample> samples;
+        for (const auto& row : r.at("samples")) {
+          DeviceSample d;
+          d.deviceTime_s = row[0].get<double>();
+          d.acc = Eigen::Vector3d(row[1].get<double>(), row[2].get<double>(), row[3].get<double>());
+          d.gyr = Eigen::Vector3d(row[4].get<double>(), row[5].get<double>(), row[6].get<double>());
+          if (!row[7].is_null())
+            d.mag = Eigen::Vector3d(row[7][0].get<double>(), row[7][1].get<double>(), row[7][2].get<double>());
+          if (!row[8].is_null()) d.seq = row[8].get<std::uint64_t>();
+          samples.push_back(d);
+        }
+        if (auto ok = appendSamples(*recordingId, samples); !ok) return failure<std::int64_t>(ok.error());
+        if (auto ok = finishRecording(*recordingId); !ok) return failure<std::int64_t>(ok.error());
+      }
+    }
+    (void)audit("patient imported", p.pseudonym);
+    return patientId;
+  } catch (const nlohmann::json::exception& e) {
+    return fail(std::string("the patient export is malformed: ") + e.what());
+  }
+}
+
+}  // namespace passo

@@ -1,0 +1,89 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "estimation/error.h"
+#include "io/device_sample.h"
+#include "io/sqlite_db.h"
+
+namespace passo {
+
+struct Patient {
+  std::int64_t id = 0;
+  std::string pseudonym;  // the id the clinic uses; names are optional
+  std::string name;
+  std::optional<int> birthYear;
+  std::string sex;  // "female", "male", "other", "" (not recorded)
+  std::optional<double> height_m;
+  std::optional<double> legLength_m;
+  std::optional<double> footLength_m;
+  std::string notes;
+};
+
+struct SessionRecord {
+  std::int64_t id = 0;
+  std::int64_t patientId = 0;
+  std::string date;      // ISO-8601
+  std::string protocol;  // "10 m walk", "2-minute walk", "6-minute walk", "Timed Up and Go", "free walk", "treadmill"
+  std::string placement;
+  std::string device;
+  std::optional<std::int64_t> calibrationId;
+};
+
+struct AuditEntry {
+  std::string at;
+  std::string user;
+  std::string action;
+  std::string details;
+};
+
+// The clinic's workspace: a real SQLite database (WAL journal, `PRAGMA user_version` migrations) with
+// patients, sessions, recordings (raw samples in chunks, written as they arrive), analysis results tagged
+// with the algorithm version, calibrations per sensor unit and an append-only audit log. A recording not
+// finished (a crash) is found at the next start and recovered, never lost.
+class Workspace {
+ public:
+  static constexpr int kSchemaVersion = 1;
+
+  static Result<Workspace> open(const std::string& path);
+  [[nodiscard]] int schemaVersion() const { return m_version; }
+  [[nodiscard]] const std::string& path() const { return m_db.file(); }
+
+  Result<std::int64_t> addPatient(const Patient& patient);
+  Result<std::vector<Patient>> findPatients(const std::string& text = {});  // pseudonym or name contains text
+  Result<std::int64_t> addSession(const SessionRecord& session);
+  Result<std::vector<SessionRecord>> sessionsOf(std::int64_t patientId);
+
+  Result<std::int64_t> beginRecording(std::int64_t sessionId, const std::string& placement, const std::string& device);
+  Result<void> appendSamples(std::int64_t recordingId, const std::vector<DeviceSample>& samples);
+  Result<void> finishRecording(std::int64_t recordingId);
+  Result<std::vector<std::int64_t>> unfinishedRecordings();
+  Result<void> recoverRecording(std::int64_t recordingId);  // keeps every stored sample, marks it recovered
+  Result<std::vector<DeviceSample>> recordingSamples(std::int64_t recordingId);
+
+  Result<std::int64_t> storeAnalysis(std::int64_t sessionId, std::optional<std::int64_t> recordingId,
+                                     const std::string& resultJson, const std::string& algorithmVersion);
+  Result<std::int64_t> storeCalibration(const std::string& device, const std::string& calibrationJson);
+  Result<std::vector<std::string>> calibrationsOf(const std::string& device);  // oldest first
+
+  Result<void> audit(const std::string& action, const std::string& details);
+  Result<std::vector<AuditEntry>> auditLog();
+
+  // A patient with everything of theirs, as JSON, and back into another workspace (new ids).
+  Result<nlohmann::ordered_json> exportPatient(std::int64_t patientId);
+  Result<std::int64_t> importPatient(const nlohmann::ordered_json& exported);
+
+ private:
+  explicit Workspace(SqliteDb db) : m_db(std::move(db)) {}
+  Result<void> migrate();
+
+  SqliteDb m_db;
+  int m_version = 0;
+};
+
+}  // namespace passo

@@ -1,0 +1,166 @@
+// The workspace on a real SQLite file: schema and WAL, patients and sessions, recordings in chunks that
+// survive a crash, results, calibrations per unit, the append-only audit log, export and import.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "io/workspace.h"
+
+namespace passo {
+
+namespace {
+
+struct TempDir {
+  std::filesystem::path path;
+  TempDir()
+      : path(std::filesystem::temp_directory_path() /
+             ("passo_ws_" + std::to_string(::getpid()) + "_" + std::to_string(counter++))) {
+    std::filesystem::create_directories(path);
+  }
+  ~TempDir() { std::filesystem::remove_all(path); }
+  static inline int counter = 0;
+};
+
+std::vector<DeviceSample> samples(int n, int offset) {
+  std::vector<DeviceSample> out;
+  for (int i = 0; i < n; ++i) {
+    DeviceSample s;
+    s.deviceTime_s = (offset + i) * 0.005;
+    s.seq = static_cast<std::uint64_t>(offset + i);
+    s.acc = Eigen::Vector3d(0.1 * i, 0.2, 9.81);
+    s.gyr = Eigen::Vector3d(0.01, -0.02 * i, 0.03);
+    if (i % 2 == 0) s.mag = Eigen::Vector3d(20, -5, -40 + i);
+    out.push_back(s);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(Workspace, CreatesTheSchemaInWalMode) {
+  TempDir dir;
+  const std::string file = (dir.path / "workspace.sqlite").string();
+  auto ws = Workspace::open(file);
+  ASSERT_TRUE(ws) << ws.error().describe();
+  EXPECT_EQ(ws->schemaVersion(), Workspace::kSchemaVersion);
+  auto db = SqliteDb::open(file);
+  auto mode = db->prepare("PRAGMA journal_mode");
+  ASSERT_TRUE(mode);
+  ASSERT_TRUE(*mode->step());
+  EXPECT_EQ(mode->text(0), "wal");
+  // Opening again migrates nothing and keeps the version.
+  auto again = Workspace::open(file);
+  ASSERT_TRUE(again);
+  EXPECT_EQ(again->schemaVersion(), 1);
+}
+
+TEST(Workspace, RefusesANewerSchema) {
+  TempDir dir;
+  const std::string file = (dir.path / "w.sqlite").string();
+  {
+    auto db = SqliteDb::open(file);
+    ASSERT_TRUE(db->exec("PRAGMA user_version=99;"));
+  }
+  auto ws = Workspace::open(file);
+  ASSERT_FALSE(ws);
+  EXPECT_NE(ws.error().message.find("newer Passo"), std::string::npos);
+}
+
+TEST(Workspace, PatientsSessionsAndTheAuditLog) {
+  TempDir dir;
+  auto ws = Workspace::open((dir.path / "w.sqlite").string());
+  Patient p;
+  p.pseudonym = "PD-0042";
+  p.name = "Maria Rossi";
+  p.birthYear = 1951;
+  p.sex = "female";
+  p.height_m = 1.62;
+  p.legLength_m = 0.83;
+  auto id = ws->addPatient(p);
+  ASSERT_TRUE(id) << id.error().describe();
+  EXPECT_FALSE(ws->addPatient(p)) << "pseudonyms are unique";
+  auto found = ws->findPatients("Rossi");
+  ASSERT_TRUE(found);
+  ASSERT_EQ(found->size(), 1u);
+  EXPECT_EQ(found->front().birthYear, 1951);
+  EXPECT_EQ(found->front().legLength_m, 0.83);
+  EXPECT_FALSE(found->front().footLength_m.has_value());
+  auto session = ws->addSession({0, *id, "2026-12-13T10:00:00Z", "10 m walk", "foot_right", "imu-7", std::nullopt});
+  ASSERT_TRUE(session);
+  auto sessions = ws->sessionsOf(*id);
+  ASSERT_EQ(sessions->size(), 1u);
+  EXPECT_EQ(sessions->front().protocol, "10 m walk");
+
+  auto log = ws->auditLog();
+  ASSERT_TRUE(log);
+  ASSERT_GE(log->size(), 2u);
+  EXPECT_EQ(log->front().action, "patient added");
+  EXPECT_FALSE(log->front().user.empty());
+  // Append-only: the database itself refuses changes to history.
+  auto db = SqliteDb::open(ws->path());
+  auto changed = db->exec("UPDATE audit SET action = 'nothing happened'");
+  ASSERT_FALSE(changed);
+  EXPECT_NE(changed.error().message.find("append-only"), std::string::npos);
+  EXPECT_FALSE(db->exec("DELETE FROM audit"));
+}
+
+TEST(Workspace, AnUnfinishedRecordingIsRecoveredWhole) {
+  TempDir dir;
+  const std::string file = (dir.path / "w.sqlite").string();
+  std::int64_t recording = 0;
+  {
+    auto ws = Workspace::open(file);
+    auto patient = ws->addPatient(Patient{0, "X1", "", std::nullopt, "", std::nullopt, std::nullopt, std::nullopt, ""});
+    auto session = ws->addSession({0, *patient, "", "free walk", "foot_left", "sim", std::nullopt});
+    recording = *ws->beginRecording(*session, "foot_left", "sim");
+    ASSERT_TRUE(ws->appendSamples(recording, samples(100, 0)));
+    ASSERT_TRUE(ws->appendSamples(recording, samples(50, 100)));
+    // ... and the program dies here: no finishRecording.
+  }
+  auto ws = Workspace::open(file);
+  auto unfinished = ws->unfinishedRecordings();
+  ASSERT_TRUE(unfinished);
+  ASSERT_EQ(*unfinished, std::vector<std::int64_t>{recording});
+  ASSERT_TRUE(ws->recoverRecording(recording));
+  EXPECT_TRUE(ws->unfinishedRecordings()->empty());
+  auto back = ws->recordingSamples(recording);
+  ASSERT_TRUE(back);
+  ASSERT_EQ(back->size(), 150u);
+  EXPECT_EQ(*back->at(120).seq, 120u);
+  EXPECT_EQ(back->at(120).gyr, samples(50, 100)[20].gyr);
+  EXPECT_TRUE(back->at(0).mag.has_value());
+  EXPECT_FALSE(back->at(1).mag.has_value());
+  EXPECT_EQ(ws->auditLog()->back().action, "recording recovered");
+}
+
+TEST(Workspace, ResultsCalibrationsAndExportImport) {
+  TempDir dir;
+  auto a = Workspace::open((dir.path / "a.sqlite").string());
+  auto patient = a->addPatient(Patient{0, "P-7", "Anna", 1980, "female", 1.70, 0.9, 0.25, "knee surgery 2025"});
+  auto session =
+      a->addSession({0, *patient, "2026-12-01T09:00:00Z", "6-minute walk", "foot_right", "imu-3", std::nullopt});
+  auto recording = a->beginRecording(*session, "foot_right", "imu-3");
+  ASSERT_TRUE(a->appendSamples(*recording, samples(40, 0)));
+  ASSERT_TRUE(a->finishRecording(*recording));
+  ASSERT_TRUE(a->storeAnalysis(*session, *recording, "{\"format\": \"passo-analysis\"}", "0.1.0"));
+  ASSERT_TRUE(a->storeCalibration("imu-3", "{\"created\": \"first\"}"));
+  ASSERT_TRUE(a->storeCalibration("imu-3", "{\"created\": \"second\"}"));
+  auto cals = a->calibrationsOf("imu-3");
+  ASSERT_EQ(cals->size(), 2u);
+  EXPECT_EQ(cals->front(), "{\"created\": \"first\"}");  // oldest first, to compare with the latest
+
+  auto exported = a->exportPatient(*patient);
+  ASSERT_TRUE(exported) << exported.error().describe();
+  auto b = Workspace::open((dir.path / "b.sqlite").string());
+  auto imported = b->importPatient(*exported);
+  ASSERT_TRUE(imported) << imported.error().describe();
+  auto people = b->findPatients("P-7");
+  ASSERT_EQ(people->size(), 1u);
+  EXPECT_EQ(people->front().notes, "knee surgery 2025");
+  auto sessions = b->sessionsOf(*imported);
+  ASSERT_EQ(sessions->size(), 1u);
+  EXPECT_EQ(sessions->front().protocol, "6-minute walk");
+  EXPECT_FALSE(b->importPatient(nlohmann::ordered_json{{"format", "other"}}));
+}
+
+}  // namespace passo
