@@ -72,6 +72,11 @@ if(PASSO_BUILD_GUI)
                    -DCHECK=$<TARGET_FILE:check_recording> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/pty_kill9
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/pty_kill9.cmake)
   set_tests_properties(device.kill9_keeps_the_recording PROPERTIES TIMEOUT 60 RUN_SERIAL TRUE)
+  add_test(NAME device.unplug_and_plug_back
+           COMMAND ${CMAKE_COMMAND} -DSIM=$<TARGET_FILE:passo-imu-sim> -DCLI=$<TARGET_FILE:passo-cli>
+                   -DCHECK=$<TARGET_FILE:check_recording> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/pty_unplug
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/pty_unplug.cmake)
+  set_tests_properties(device.unplug_and_plug_back PROPERTIES TIMEOUT 60 RUN_SERIAL TRUE)
 
   # Widget tests without a display.
   add_executable(ui_tests ui/test_main_window.cpp)

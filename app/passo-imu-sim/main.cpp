@@ -67,6 +67,8 @@ int main(int argc, char** argv) {
   double stallAt = 5;
   double disconnectAt = 0;
   std::string dumpSource;
+  std::string link;
+  double reconnectAfter = 0;
   app.add_option("--protocol", protocol, "imuline, xbus or ximu3")->check(CLI::IsMember({"imuline", "xbus", "ximu3"}));
   app.add_option("--rate", rate, "Samples per second")->check(CLI::Range(1.0, 4000.0));
   app.add_option("--scenario", scenario, "Simulator scenario (passo-cli simulate --help lists them)");
@@ -81,6 +83,10 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.add_option("--stall-at", stallAt, "When the stall starts, s")->check(CLI::NonNegativeNumber);
   app.add_option("--disconnect-at", disconnectAt, "Close the terminal (unplug) after this many seconds")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--link", link, "Also reach the terminal through this symbolic link (a stable port name)");
+  app.add_option("--reconnect-after", reconnectAfter,
+                 "With --disconnect-at: plug back in after this many seconds (a new terminal behind --link)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--dump-source", dumpSource,
                  "Write the samples the device would stream (SI, one per seq) to this CSV and exit; for tests");
@@ -126,36 +132,58 @@ int main(int argc, char** argv) {
     return 0;
   }
 
+  // A terminal pair for the "device"; raw, so bytes pass untouched.
   int master = -1;
   int slave = -1;
-  char name[256] = {};
-  if (::openpty(&master, &slave, name, nullptr, nullptr) != 0) {
+  auto plugIn = [&]() -> bool {
+    char name[256] = {};
+    if (::openpty(&master, &slave, name, nullptr, nullptr) != 0) return false;
+    termios raw{};
+    ::tcgetattr(slave, &raw);
+    ::cfmakeraw(&raw);
+    ::tcsetattr(slave, TCSANOW, &raw);
+    // Non-blocking: like a real device, the simulator never waits for a reader; unread bytes are lost.
+    ::fcntl(master, F_SETFL, ::fcntl(master, F_GETFL) | O_NONBLOCK);
+    if (!link.empty()) {
+      const std::string temporary = link + ".new";
+      ::unlink(temporary.c_str());
+      if (::symlink(name, temporary.c_str()) != 0 || ::rename(temporary.c_str(), link.c_str()) != 0) return false;
+    }
+    std::cout << name << std::endl;
+    return true;
+  };
+  auto unplug = [&] {
+    ::close(master);
+    ::close(slave);
+    master = slave = -1;
+  };
+  if (!plugIn()) {
     std::perror("passo-imu-sim: openpty");
     return 1;
   }
-  termios raw{};
-  ::tcgetattr(slave, &raw);
-  ::cfmakeraw(&raw);
-  ::tcsetattr(slave, TCSANOW, &raw);
-  // Non-blocking: like a real device, the simulator never waits for a reader; bytes nobody reads are lost.
-  ::fcntl(master, F_SETFL, ::fcntl(master, F_GETFL) | O_NONBLOCK);
-  std::cout << name << std::endl;
-
   passo::SimulatedDevice device(protocol, std::move(*samples), rate, passo::DeviceFaults{garbage, corrupt, drop, seed});
   const auto start = Clock::now();
   double stalled = 0;
   std::vector<std::uint8_t> bytes;
   std::vector<std::uint8_t> chunk;
+  bool unplugged = false;
   while (true) {
     const double now = std::chrono::duration<double>(Clock::now() - start).count();
     if (duration > 0 && now >= duration) break;
-    if (disconnectAt > 0 && now >= disconnectAt) break;  // unplugged: the terminal goes away
+    if (disconnectAt > 0 && now >= disconnectAt && !unplugged) {
+      unplug();  // unplugged: the terminal goes away
+      unplugged = true;
+      if (reconnectAfter <= 0) break;
+      std::this_thread::sleep_for(std::chrono::duration<double>(reconnectAfter));
+      if (!plugIn()) break;
+    }
     if (stall > 0 && now >= stallAt && stalled == 0) {
       std::this_thread::sleep_for(std::chrono::duration<double>(stall));
       stalled = stall;
     }
-    // Send every sample due by now (the device's clock runs through a stall: those samples are lost).
-    const auto due = static_cast<std::uint64_t>((now)*rate);
+    // Send every sample due by now (the device's clock runs through a stall or an unplugging: those
+    // samples are lost).
+    const auto due = static_cast<std::uint64_t>(now * rate);
     chunk.clear();
     while (device.sent() < due) {
       if (device.next(bytes)) chunk.insert(chunk.end(), bytes.begin(), bytes.end());
@@ -165,14 +193,14 @@ int main(int argc, char** argv) {
       }
     }
     std::size_t off = 0;
-    while (off < chunk.size()) {
+    while (master >= 0 && off < chunk.size()) {
       const ssize_t n = ::write(master, chunk.data() + off, chunk.size() - off);
       if (n <= 0) break;  // buffer full or nobody reading: the rest is lost
       off += static_cast<std::size_t>(n);
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
-  ::close(master);
-  ::close(slave);
+  if (master >= 0) unplug();
+  if (!link.empty()) ::unlink(link.c_str());
   return 0;
 }

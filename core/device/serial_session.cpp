@@ -1,5 +1,7 @@
 #include "device/serial_session.h"
 
+#include <QFileInfo>
+
 #include <vector>
 
 namespace passo {
@@ -18,6 +20,10 @@ bool SerialSession::openPort() {
   m_port->setStopBits(QSerialPort::OneStop);
   m_port->setFlowControl(QSerialPort::NoFlowControl);
   m_stats.connected = m_port->open(QIODevice::ReadOnly);
+  if (m_stats.connected) {
+    m_deviceNode = QFileInfo(m_settings.port).canonicalFilePath();
+    m_lastData = now();
+  }
   return m_stats.connected;
 }
 
@@ -52,6 +58,7 @@ void SerialSession::start() {
 
 void SerialSession::onReadyRead() {
   const QByteArray bytes = m_port->readAll();
+  if (!bytes.isEmpty()) m_lastData = now();
   std::vector<DeviceSample> samples;
   m_decoder->feed(std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(bytes.constData()),
                                                 static_cast<std::size_t>(bytes.size())),
@@ -66,6 +73,10 @@ void SerialSession::onReadyRead() {
 
 void SerialSession::onError(QSerialPort::SerialPortError error) {
   if (error != QSerialPort::ResourceError || m_stopping) return;
+  linkLost();
+}
+
+void SerialSession::linkLost() {
   // Unplugged: keep the session, mark the gap, try again on each tick.
   m_port->close();
   m_stats.connected = false;
@@ -75,6 +86,12 @@ void SerialSession::onError(QSerialPort::SerialPortError error) {
 void SerialSession::onTick() {
   const double t = now();
   (void)m_writer.flushIfDue(t);
+  // Silence is not enough to call a device gone (it may be stalled); its port vanishing or now naming
+  // another device node (a USB re-enumeration, a new pseudo-terminal behind a link) is.
+  if (m_stats.connected && !m_stopping && t - m_lastData > 1.0 &&
+      QFileInfo(m_settings.port).canonicalFilePath() != m_deviceNode) {
+    linkLost();
+  }
   if (!m_stats.connected && !m_stopping && t - m_lastSecond >= 0.5) {
     if (openPort()) {
       ++m_stats.reconnections;

@@ -58,6 +58,7 @@ class SerialSession : public QObject {
   void onReadyRead();
   void onError(QSerialPort::SerialPortError error);
   void onTick();
+  void linkLost();
   bool openPort();
   [[nodiscard]] double now() const { return static_cast<double>(m_clock.nsecsElapsed()) * 1e-9; }
 
@@ -71,6 +72,8 @@ class SerialSession : public QObject {
   quint64 m_samplesAtLastSecond = 0;
   double m_lastSecond = 0;
   bool m_stopping = false;
+  double m_lastData = 0;
+  QString m_deviceNode;  // what the port name resolved to when opened
 };
 
 }  // namespace passo

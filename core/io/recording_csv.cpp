@@ -297,6 +297,17 @@ Result<Recording> parseRecordingCsv(std::string_view text, const std::string& fi
   const auto& r = map->required;
   while (lines.next(line)) {
     if (trim(line).empty()) continue;
+    if (line.front() == '#') {
+      // A note written during the recording (a lost and restored link): kept, in order, as metadata.
+      const std::string_view body = trim(line.substr(1));
+      const std::size_t colon = body.find(':');
+      const std::string_view key = colon == std::string_view::npos ? "note" : trim(body.substr(0, colon));
+      const std::string_view value = colon == std::string_view::npos ? body : trim(body.substr(colon + 1));
+      rec.metadata.emplace_back(
+          std::string(key),
+          std::string(value) + " (at " + std::to_string(rec.time_s.empty() ? 0.0 : rec.time_s.back()) + " s)");
+      continue;
+    }
     auto ok = parseRow(line, lines.number(), *map, fileName, cells);
     if (!ok) return tl::unexpected(ok.error());
     const double t = cells[r[0]];

@@ -89,6 +89,18 @@ TEST(RecordingCsv, MagnetometerIsOptionalAndExtraColumnsAreKept) {
   EXPECT_EQ(rec->accUnit, Unit::MetresPerSecond2);  // SI when the header says nothing
 }
 
+TEST(RecordingCsv, NotesBetweenSamplesAreKept) {
+  auto rec = parseRecordingCsv(
+      "time_s,acc_x,acc_y,acc_z,gyr_x,gyr_y,gyr_z\n0,0,0,9.8,0,0,0\n"
+      "# note: link lost (device unplugged?)\n2.5,0,0,9.8,0,0,0\n",
+      "walk.csv");
+  ASSERT_TRUE(rec) << rec.error().describe();
+  EXPECT_EQ(rec->size(), 2u);
+  ASSERT_EQ(rec->metadata.size(), 1u);
+  EXPECT_EQ(rec->metadata[0].first, "note");
+  EXPECT_EQ(rec->metadata[0].second, "link lost (device unplugged?) (at 0.000000 s)");
+}
+
 TEST(RecordingCsv, RepeatedTimestampsAreAcceptedBackwardsTimeIsNot) {
   const std::string head = "time_s,acc_x,acc_y,acc_z,gyr_x,gyr_y,gyr_z\n";
   EXPECT_EQ(errorOf(head + "0,0,0,9.8,0,0,0\n0,0,0,9.8,0,0,0\n"), "(accepted)");
