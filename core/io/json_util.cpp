@@ -73,6 +73,12 @@ Result<nlohmann::ordered_json> parseJson(const std::string& text, const std::str
     const std::size_t colon = message.rfind(": ");
     if (colon != std::string::npos) message = message.substr(colon + 2);
     return fail("invalid JSON: " + message, file, line, column);
+  } catch (const nlohmann::json::exception& e) {
+    // Not a syntax error but still bad input, e.g. a number beyond double (found by the fuzzer).
+    std::string message = e.what();
+    const std::size_t bracket = message.find("] ");
+    if (bracket != std::string::npos) message = message.substr(bracket + 2);
+    return fail("invalid JSON: " + message, file);
   }
 }
 

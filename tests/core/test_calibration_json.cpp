@@ -36,6 +36,8 @@ TEST(CalibrationJson, BadFilesNameThePlace) {
   expectError("{",
               "cal.json:1:2: invalid JSON: syntax error while parsing object key - unexpected end of input; "
               "expected string literal");
+  // Regression, found by fuzz_calibration_json: a number beyond double threw out of the parser.
+  expectError("{\"format\": 938.787940e72919}", "cal.json: invalid JSON: number overflow parsing '938.787940e72919'");
   expectError("{\"format\": \"other\"}",
               "cal.json: not a Passo calibration file (\"format\": \"passo-calibration\" missing)");
   expectError("{\"format\": \"passo-calibration\", \"version\": 2}",
