@@ -21,11 +21,7 @@ int simulate(const std::string& scenario, const std::string& prefix, std::uint64
   if (!session) return badInput(session.error().describe());
   if (si) {
     // SI units: the raw counts through the unit's true calibration (its errors stay: noise, bias drift).
-    const ImuModel& m = session->model;
-    Calibration truth;
-    truth.accel = AccelCalibration{m.accel.bias, m.accel.gain, 0, "truth"};
-    truth.gyro = GyroCalibration{m.gyro.bias, m.gyro.gain, m.gyro.gSensitivity, "truth"};
-    truth.mag = MagCalibration{m.mag.hardIron, m.mag.softIron, session->site.fieldUt, 0, "truth"};
+    const Calibration truth = truthCalibration(session->model, session->site.fieldUt);
     auto converted = applyCalibration(session->recording, truth);
     if (!converted) return badInput(converted.error().describe());
     converted->nominalGain = NominalGain{};

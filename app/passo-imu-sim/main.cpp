@@ -39,11 +39,7 @@ passo::Result<std::vector<passo::DeviceSample>> scenarioSamples(const std::strin
                                                                 double rate) {
   auto session = passo::simulateScenario(name, seed, rate);
   if (!session) return tl::unexpected(session.error());
-  const passo::ImuModel& m = session->model;
-  passo::Calibration truth;
-  truth.accel = passo::AccelCalibration{m.accel.bias, m.accel.gain, 0, "truth"};
-  truth.gyro = passo::GyroCalibration{m.gyro.bias, m.gyro.gain, m.gyro.gSensitivity, "truth"};
-  truth.mag = passo::MagCalibration{m.mag.hardIron, m.mag.softIron, session->site.fieldUt, 0, "truth"};
+  const passo::Calibration truth = passo::truthCalibration(session->model, session->site.fieldUt);
   auto si = passo::applyCalibration(session->recording, truth);
   if (!si) return tl::unexpected(si.error());
   return samplesOf(*si);

@@ -56,6 +56,14 @@ Eigen::Vector3d SiteField::magneticFieldAt(const Eigen::Vector3d& position_m) co
   return field;
 }
 
+Calibration truthCalibration(const ImuModel& m, double fieldUt) {
+  Calibration c;
+  c.accel = AccelCalibration{m.accel.bias, m.accel.gain, 0.0, "truth"};
+  c.gyro = GyroCalibration{m.gyro.bias, m.gyro.gain, m.gyro.gSensitivity, "truth"};
+  c.mag = MagCalibration{m.mag.hardIron, m.mag.softIron, fieldUt, 0.0, "truth"};
+  return c;
+}
+
 Eigen::Quaterniond randomOrientation(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const double u1 = u(rng);

@@ -4,6 +4,7 @@
 #include <random>
 #include <vector>
 
+#include "estimation/calibration.h"
 #include "estimation/motion_script.h"
 #include "estimation/recording.h"
 #include "estimation/sensor_model.h"
@@ -39,6 +40,10 @@ Recording simulateImu(const std::vector<MotionSample>& motion, const ImuModel& m
 // A plausible MEMS unit (datasheet-like counts per unit, a few percent of scale error, a degree of
 // misalignment, biases, noise), drawn at random: the "sensor unit" of a simulated session.
 ImuModel randomImuModel(std::uint64_t seed);
+
+// The calibration that undoes a unit's model exactly (what a perfect calibration would find): the
+// simulator's truth, and the way to turn a simulated unit's counts into SI.
+Calibration truthCalibration(const ImuModel& model, double fieldUt);
 
 // A uniformly random orientation (Shoemake 1992).
 Eigen::Quaterniond randomOrientation(std::mt19937_64& rng);

@@ -7,21 +7,16 @@
 #include <numbers>
 
 #include "estimation/units.h"
+#include "io/number_text.h"
 
 namespace passo {
 
 namespace {
 
-void number(std::string& out, double v) {
-  std::array<char, 32> buffer{};
-  const auto r = std::to_chars(buffer.data(), buffer.data() + buffer.size(), v);
-  out.append(buffer.data(), r.ptr);
-}
-
 void vector(std::string& out, const Eigen::Vector3d& v) {
   for (int i = 0; i < 3; ++i) {
     out += ',';
-    number(out, v[i]);
+    appendNumber(out, v[i]);
   }
 }
 
@@ -48,7 +43,7 @@ void item(std::vector<std::uint8_t>& out, std::uint16_t id, const Eigen::Vector3
 
 std::string imulineHeader(const std::string& deviceId, double rateHz) {
   std::string body = "IMUHDR,1," + deviceId + ",";
-  number(body, rateHz);
+  appendNumber(body, rateHz);
   body += ",acc=m/s^2,gyr=rad/s,mag=uT";
   return nmea(body);
 }

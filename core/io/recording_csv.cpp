@@ -8,6 +8,7 @@
 
 #include <fast_float/fast_float.h>
 
+#include "io/number_text.h"
 #include "io/text_file.h"
 
 namespace passo {
@@ -334,12 +335,6 @@ Result<Recording> readRecordingCsv(const std::string& path) {
 }
 
 namespace {
-
-void appendNumber(std::string& out, double value) {
-  std::array<char, 32> buffer{};
-  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-  out.append(buffer.data(), result.ptr);
-}
 
 void appendVector(std::string& out, const Eigen::Vector3d& v) {
   for (int i = 0; i < 3; ++i) {

@@ -7,17 +7,9 @@
 
 #include <unistd.h>
 
+#include "io/number_text.h"
+
 namespace passo {
-
-namespace {
-
-void number(std::string& out, double v) {
-  std::array<char, 32> buffer{};
-  const auto r = std::to_chars(buffer.data(), buffer.data() + buffer.size(), v);
-  out.append(buffer.data(), r.ptr);
-}
-
-}  // namespace
 
 RecordingWriter::~RecordingWriter() {
   (void)close();
@@ -32,7 +24,7 @@ Result<void> RecordingWriter::open(const std::string& path, const Header& header
   std::string text = "# passo-recording: 1\n";
   if (header.sampleRateHz > 0) {
     text += "# sample_rate_hz: ";
-    number(text, header.sampleRateHz);
+    appendNumber(text, header.sampleRateHz);
     text += '\n';
   }
   text += "# units: acc=m/s^2 gyr=rad/s";
@@ -50,26 +42,26 @@ Result<void> RecordingWriter::open(const std::string& path, const Header& header
 Result<void> RecordingWriter::append(const std::vector<DeviceSample>& samples, double now_s) {
   for (const DeviceSample& s : samples) {
     // time_s is the device's clock too, so dropped frames show as gaps, not jitter (interfaces.md).
-    number(m_pending, s.deviceTime_s);
+    appendNumber(m_pending, s.deviceTime_s);
     for (int i = 0; i < 3; ++i) {
       m_pending += ',';
-      number(m_pending, s.acc[i]);
+      appendNumber(m_pending, s.acc[i]);
     }
     for (int i = 0; i < 3; ++i) {
       m_pending += ',';
-      number(m_pending, s.gyr[i]);
+      appendNumber(m_pending, s.gyr[i]);
     }
     if (m_withMag) {
       const Eigen::Vector3d m = s.mag.value_or(Eigen::Vector3d::Zero());
       for (int i = 0; i < 3; ++i) {
         m_pending += ',';
-        number(m_pending, m[i]);
+        appendNumber(m_pending, m[i]);
       }
     }
     m_pending += ',';
     m_pending += std::to_string(s.seq.value_or(m_samples));
     m_pending += ',';
-    number(m_pending, s.deviceTime_s);
+    appendNumber(m_pending, s.deviceTime_s);
     m_pending += '\n';
     ++m_samples;
   }

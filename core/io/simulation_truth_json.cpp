@@ -9,13 +9,10 @@ namespace passo {
 
 nlohmann::ordered_json simulationTruthJson(const SimulatedSession& s) {
   const ImuModel& m = s.model;
-  // The ideal calibration: exactly the unit's model (the gyro bias as the rest level at zero g).
-  Calibration ideal;
+  // The ideal calibration: exactly the unit's model.
+  Calibration ideal = truthCalibration(m, s.site.fieldUt);
   ideal.device = "passo-sim-unit-" + std::to_string(s.seed);
   ideal.created = "simulated";
-  ideal.accel = AccelCalibration{m.accel.bias, m.accel.gain, 0.0, "truth"};
-  ideal.gyro = GyroCalibration{m.gyro.bias, m.gyro.gain, m.gyro.gSensitivity, "truth"};
-  ideal.mag = MagCalibration{m.mag.hardIron, m.mag.softIron, s.site.fieldUt, 0.0, "truth"};
 
   nlohmann::ordered_json orientation = nlohmann::ordered_json::array();
   const auto every = static_cast<std::size_t>(std::max(1.0, std::round(s.sampleRateHz / 10)));

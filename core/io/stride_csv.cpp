@@ -5,24 +5,20 @@
 
 #include "io/analysis_json.h"
 
+#include "io/number_text.h"
+
 namespace passo {
 
 namespace {
 
-void number(std::string& out, double v) {
-  std::array<char, 32> buffer{};
-  const auto r = std::to_chars(buffer.data(), buffer.data() + buffer.size(), v);
-  out.append(buffer.data(), r.ptr);
-}
-
 void cell(std::string& out, double v) {
   out += ',';
-  number(out, v);
+  appendNumber(out, v);
 }
 
 void cell(std::string& out, const std::optional<double>& v) {
   out += ',';
-  if (v) number(out, *v);
+  if (v) appendNumber(out, *v);
 }
 
 }  // namespace

@@ -3,15 +3,7 @@
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
 
-function(run expected_exit regex)
-  execute_process(COMMAND ${CLI} ${ARGN} WORKING_DIRECTORY ${WORK} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT code EQUAL expected_exit)
-    message(FATAL_ERROR "passo-cli ${ARGN}: exit ${code}, expected ${expected_exit}\n${out}${err}")
-  endif()
-  if(NOT "${out}${err}" MATCHES "${regex}")
-    message(FATAL_ERROR "passo-cli ${ARGN}: output does not match '${regex}'\n${out}${err}")
-  endif()
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/run_cli.cmake)
 
 run(0 "ferraris: 11601 samples" simulate ferraris -o ferraris --seed 3)
 run(0 "mag-rotation" simulate mag-rotation -o mag --seed 3)

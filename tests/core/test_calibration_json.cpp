@@ -59,11 +59,7 @@ TEST(CalibrationJson, BadFilesNameThePlace) {
 TEST(ApplyCalibration, TruthCalibrationRecoversTrueSignals) {
   auto session = simulateScenario("mag-rotation", 5);
   ASSERT_TRUE(session);
-  const ImuModel& m = session->model;
-  Calibration truth;
-  truth.accel = AccelCalibration{m.accel.bias, m.accel.gain, 0, "truth"};
-  truth.gyro = GyroCalibration{m.gyro.bias, m.gyro.gain, m.gyro.gSensitivity, "truth"};
-  truth.mag = MagCalibration{m.mag.hardIron, m.mag.softIron, session->site.fieldUt, 0, "truth"};
+  const Calibration truth = truthCalibration(session->model, session->site.fieldUt);
   auto si = applyCalibration(session->recording, truth);
   ASSERT_TRUE(si) << si.error().describe();
   EXPECT_EQ(si->accUnit, Unit::MetresPerSecond2);

@@ -19,10 +19,7 @@ constexpr double kDeg = 180 / std::numbers::pi;
 
 Recording calibrated(const std::vector<MotionSample>& motion, const SiteField& site, std::uint64_t seed) {
   const ImuModel model = randomImuModel(seed);
-  Calibration c;
-  c.accel = AccelCalibration{model.accel.bias, model.accel.gain, 0, "truth"};
-  c.gyro = GyroCalibration{model.gyro.bias, model.gyro.gain, model.gyro.gSensitivity, "truth"};
-  c.mag = MagCalibration{model.mag.hardIron, model.mag.softIron, site.fieldUt, 0, "truth"};
+  const Calibration c = truthCalibration(model, site.fieldUt);
   return *applyCalibration(simulateImu(motion, model, site, seed + 1), c);
 }
 
