@@ -30,6 +30,8 @@ struct RecordOptions {
   int baud = 115200;
   double duration = 0;
   std::string output;
+  std::string workspace;
+  std::string patient;
 };
 
 int record(const RecordOptions& options);

@@ -59,6 +59,9 @@ int main(int argc, char** argv) {
   record->add_option("--baud", recordOptions.baud, "Baud rate");
   record->add_option("--duration", recordOptions.duration, "Seconds to record")->required()->check(CLI::PositiveNumber);
   record->add_option("-o,--output", recordOptions.output, "Recording (.csv)")->required();
+  record->add_option("--workspace", recordOptions.workspace,
+                     "Also store the samples, as they arrive, in this workspace (SQLite)");
+  record->add_option("--patient", recordOptions.patient, "The patient's pseudonymous id in the workspace");
 
   CLI::App* simulate = app.add_subcommand("simulate", "Synthetic sessions with ground truth");
   std::string scenario;

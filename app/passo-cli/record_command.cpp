@@ -23,6 +23,8 @@ int record(const RecordOptions& o) {
   settings.baud = o.baud;
   settings.protocol = QString::fromStdString(o.protocol);
   settings.output = QString::fromStdString(o.output);
+  settings.workspace = QString::fromStdString(o.workspace);
+  settings.patient = QString::fromStdString(o.patient);
   auto* session = new SerialSession(settings);
   QThread worker;
   session->moveToThread(&worker);

@@ -27,6 +27,46 @@ bool SerialSession::openPort() {
   return m_stats.connected;
 }
 
+bool SerialSession::openWorkspace() {
+  auto ws = Workspace::open(m_settings.workspace.toStdString());
+  if (!ws) {
+    emit failed(QString::fromStdString(ws.error().describe()));
+    return false;
+  }
+  // A recording a crash left unfinished is recovered first, never lost.
+  if (auto unfinished = ws->unfinishedRecordings()) {
+    for (const std::int64_t id : *unfinished) (void)ws->recoverRecording(id);
+  }
+  const std::string pseudonym = m_settings.patient.isEmpty() ? "unnamed" : m_settings.patient.toStdString();
+  auto patients = ws->findPatients(pseudonym);
+  std::int64_t patientId = 0;
+  for (const Patient& p : patients ? *patients : std::vector<Patient>{}) {
+    if (p.pseudonym == pseudonym) patientId = p.id;
+  }
+  if (patientId == 0) {
+    Patient p;
+    p.pseudonym = pseudonym;
+    auto added = ws->addPatient(p);
+    if (!added) {
+      emit failed(QString::fromStdString(added.error().describe()));
+      return false;
+    }
+    patientId = *added;
+  }
+  auto session = ws->addSession({0, patientId, "", m_settings.protocolName.toStdString(),
+                                 m_settings.placement.toStdString(), m_settings.port.toStdString(), std::nullopt});
+  auto recording = session
+                       ? ws->beginRecording(*session, m_settings.placement.toStdString(), m_settings.port.toStdString())
+                       : Result<std::int64_t>(tl::unexpected(session.error()));
+  if (!recording) {
+    emit failed(QString::fromStdString(recording.error().describe()));
+    return false;
+  }
+  m_recordingId = *recording;
+  m_workspace.emplace(std::move(*ws));
+  return true;
+}
+
 void SerialSession::start() {
   auto decoder = makeDecoder(m_settings.protocol.toStdString());
   if (!decoder) {
@@ -53,6 +93,7 @@ void SerialSession::start() {
     emit failed(QString::fromStdString(ok.error().describe()));
     return;
   }
+  if (!m_settings.workspace.isEmpty() && !openWorkspace()) return;
   m_tick->start(100);  // flush deadlines, statistics, reconnection attempts
 }
 
@@ -64,6 +105,12 @@ void SerialSession::onReadyRead() {
                                                 static_cast<std::size_t>(bytes.size())),
                   samples);
   if (auto ok = m_writer.append(samples, now()); !ok) emit failed(QString::fromStdString(ok.error().describe()));
+  if (m_workspace && !samples.empty()) {
+    // One committed chunk per read: in the database as it arrives (WAL).
+    if (auto ok = m_workspace->appendSamples(m_recordingId, samples); !ok) {
+      emit failed(QString::fromStdString(ok.error().describe()));
+    }
+  }
   const DecoderStats& d = m_decoder->stats();
   m_stats.samples = d.frames;
   m_stats.corrupted = d.corrupted;
@@ -119,6 +166,7 @@ void SerialSession::stop() {
     (void)m_writer.append(rest, now());
   }
   if (auto ok = m_writer.close(); !ok) emit failed(QString::fromStdString(ok.error().describe()));
+  if (m_workspace) (void)m_workspace->finishRecording(m_recordingId);
   emit finished();
 }
 

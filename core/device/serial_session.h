@@ -10,6 +10,7 @@
 
 #include "io/protocol_decoder.h"
 #include "io/recording_writer.h"
+#include "io/workspace.h"
 
 namespace passo {
 
@@ -38,6 +39,9 @@ class SerialSession : public QObject {
     QString protocol;
     QString output;
     QString placement;
+    QString workspace;  // when set, samples also go to this workspace as they arrive
+    QString patient;    // the patient's pseudonym there (created when new)
+    QString protocolName = "free walk";
   };
 
   explicit SerialSession(Settings settings, QObject* parent = nullptr);
@@ -59,6 +63,7 @@ class SerialSession : public QObject {
   void onError(QSerialPort::SerialPortError error);
   void onTick();
   void linkLost();
+  bool openWorkspace();
   bool openPort();
   [[nodiscard]] double now() const { return static_cast<double>(m_clock.nsecsElapsed()) * 1e-9; }
 
@@ -68,6 +73,8 @@ class SerialSession : public QObject {
   QElapsedTimer m_clock;
   std::unique_ptr<ProtocolDecoder> m_decoder;
   RecordingWriter m_writer;
+  std::optional<Workspace> m_workspace;
+  std::int64_t m_recordingId = 0;
   LinkStats m_stats;
   quint64 m_samplesAtLastSecond = 0;
   double m_lastSecond = 0;
