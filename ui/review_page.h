@@ -10,7 +10,7 @@ namespace passo {
 class PathView;
 class SignalChart;
 
-// Review: the recording's signals and its 3D foot path. The computing is the core's (trackFoot);
+// Review: the recording's signals and its 3D foot path. The computing is the core's (analyzeFoot);
 // this page only shows the answer.
 class ReviewPage : public QWidget {
   Q_OBJECT

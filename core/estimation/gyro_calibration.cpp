@@ -19,7 +19,7 @@ Eigen::Vector3d mean(const std::vector<Eigen::Vector3d>& v) {
   return s / static_cast<double>(std::max<std::size_t>(1, v.size()));
 }
 
-// The seed's gain split: K = sqrt(diag(M M^T)), R = K^-1 M.
+// Ferraris eq. 15: the integrated rates of the turns, W = (K R) E, solved for K R (E: the known turns).
 Eigen::Matrix3d gainFromTurns(const Eigen::Matrix3d& integrated, const Eigen::Matrix3d& expected) {
   return integrated * expected.inverse();
 }

@@ -21,7 +21,8 @@ struct DeviceSample {
 struct DecoderStats {
   std::uint64_t frames = 0;        // intact frames decoded into samples
   std::uint64_t corrupted = 0;     // frames dropped for a bad checksum or an unreadable body
-  std::uint64_t dropped = 0;       // frames the device sent that never arrived (packet-counter gaps)
+  std::uint64_t dropped = 0;       // packet-counter gaps: frames lost on the link plus those
+                                   // rejected as corrupted (a corrupted frame leaves a gap too)
   std::uint64_t skippedBytes = 0;  // bytes between frames (garbage) skipped while resynchronising
 };
 
