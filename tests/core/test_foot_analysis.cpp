@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <numbers>
 
 #include "estimation/accel_calibration.h"
 #include "estimation/calibration_sessions.h"
@@ -241,6 +242,65 @@ TEST(FootAnalysis, CanBeCancelled) {
   EXPECT_EQ(cancelled.error().message, "cancelled");
   cancel = false;
   EXPECT_TRUE(analyzeFoot(*si, settings));
+}
+
+}  // namespace passo
+
+namespace passo {
+
+// The sensor may sit anywhere on the shoe at any orientation: on the instep, on the outer side, on the
+// heel counter, upside down, or skewed. The foot frame comes from gravity at stance and the swing's own
+// rotation axis, so strides, events and the sagittal angles must not depend on the mounting.
+TEST(FootAnalysis, AnyMountingGivesTheSameGait) {
+  using Eigen::AngleAxisd;
+  using Eigen::Vector3d;
+  const double deg = std::numbers::pi / 180;
+  struct Mounting {
+    const char* name;
+    Eigen::Quaterniond sensorToFoot;
+    Vector3d fromHeel_m;
+  };
+  const std::vector<Mounting> mountings{
+      {"instep",
+       Eigen::Quaterniond(AngleAxisd(90 * deg, Vector3d::UnitZ()) * AngleAxisd(-15 * deg, Vector3d::UnitY())),
+       {0.13, 0.0, 0.07}},
+      {"lateral", Eigen::Quaterniond(AngleAxisd(-90 * deg, Vector3d::UnitX())), {0.10, -0.045, 0.04}},
+      {"heel",
+       Eigen::Quaterniond(AngleAxisd(180 * deg, Vector3d::UnitZ()) * AngleAxisd(80 * deg, Vector3d::UnitY())),
+       {-0.01, 0.0, 0.06}},
+      {"upside down", Eigen::Quaterniond(AngleAxisd(180 * deg, Vector3d::UnitX())), {0.13, 0.0, 0.07}},
+      {"skewed", Eigen::Quaterniond(AngleAxisd(2.0, Vector3d(1, -2, 0.5).normalized())), {0.12, 0.02, 0.06}},
+  };
+  for (const Mounting& m : mountings) {
+    WalkSpec spec = straightWalkSpec(110, 12);
+    spec.sensorToFoot = m.sensorToFoot;
+    spec.sensorFromHeel_m = m.fromHeel_m;
+    auto session = simulateWalkSession("walk-110", spec, 33);
+    ASSERT_TRUE(session) << session.error().describe();
+    auto si = applyCalibration(session->recording, calibrateUnit(33));
+    ASSERT_TRUE(si);
+    auto a = analyzeFoot(*si);
+    ASSERT_TRUE(a) << m.name << ": " << a.error().describe();
+    ASSERT_EQ(a->strides.size(), session->strides.size()) << m.name;
+    const Scored s = score(*a, *session);
+    double strike = 0, toeOff = 0;
+    int n = 0;
+    for (const StrideResult& r : a->strides) {
+      if (!r.footStrikeAngleDeg || !r.toeOffAngleDeg || r.flags.partial) continue;
+      strike += *r.footStrikeAngleDeg;
+      toeOff += *r.toeOffAngleDeg;
+      ++n;
+    }
+    strike /= n;
+    toeOff /= n;
+    std::cout << "[ figures ] mounting " << m.name << ": stride length RMSE " << 100 * s.lengthRmseM
+              << " cm, heel strike MAE " << 1000 * s.heelStrikeMaeS << " ms, foot strike " << strike << " deg, toe-off "
+              << toeOff << " deg\n";
+    EXPECT_LE(s.lengthRmseM, 0.005) << m.name;
+    EXPECT_LE(s.heelStrikeMaeS, 0.015) << m.name;
+    EXPECT_NEAR(strike, spec.heelStrikePitchDeg, 1.0) << m.name;
+    EXPECT_NEAR(toeOff, spec.toeOffPitchDeg, 1.5) << m.name;
+  }
 }
 
 }  // namespace passo
