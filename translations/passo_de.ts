@@ -72,6 +72,7 @@
     </message>
     <message>
         <location filename="../ui/report/report_labels.cpp" line="23"/>
+        <location filename="../ui/report/report_labels.cpp" line="25"/>
         <source>Cadence</source>
         <translation>Kadenz</translation>
     </message>
@@ -81,325 +82,467 @@
         <translation>Gehstrecke</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="29"/>
+        <location filename="../ui/report/report_labels.cpp" line="26"/>
+        <source>Walking time</source>
+        <translation>Gehzeit</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="27"/>
+        <source>Side</source>
+        <translation>Seite</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="32"/>
         <source>strides/min</source>
         <translation>Doppelschritte/min</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="40"/>
+        <location filename="../ui/report/report_labels.cpp" line="33"/>
+        <source>steps/min</source>
+        <translation>Schritte/min</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="44"/>
         <source>partial</source>
         <translation>unvollständig</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="41"/>
+        <location filename="../ui/report/report_labels.cpp" line="45"/>
         <source>turn</source>
         <translation>Kurve</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="42"/>
+        <location filename="../ui/report/report_labels.cpp" line="46"/>
         <source>saturated</source>
         <translation>gesättigt</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="43"/>
+        <location filename="../ui/report/report_labels.cpp" line="47"/>
         <source>low quality</source>
         <translation>geringe Qualität</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="44"/>
+        <location filename="../ui/report/report_labels.cpp" line="48"/>
         <source>backward</source>
         <translation>rückwärts</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="45"/>
+        <location filename="../ui/report/report_labels.cpp" line="49"/>
         <source>excluded</source>
         <translation>ausgeschlossen</translation>
     </message>
 </context>
 <context>
-    <name>ReportWriter</name>
+    <name>ReportPainter</name>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="119"/>
-        <source>Passo %1, algorithm %2 — %3</source>
-        <translation>Passo %1, Algorithmus %2 — %3</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="122"/>
-        <source>no patient</source>
-        <translation>kein Patient</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="124"/>
-        <source>Page %1 of %2</source>
-        <translation>Seite %1 von %2</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="131"/>
-        <source>Gait assessment report</source>
-        <translation>Befund der Ganganalyse</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="132"/>
-        <source>Foot-mounted inertial sensor, zero-velocity-aided navigation</source>
-        <translation>Inertialsensor am Fuß, Navigation mit Nullgeschwindigkeits-Stützung</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="137"/>
-        <source>female</source>
-        <translation>weiblich</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="138"/>
-        <source>male</source>
-        <translation>männlich</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="139"/>
-        <source>%1 years</source>
-        <translation>%1 Jahre</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="139"/>
-        <location filename="../ui/report/report_pdf.cpp" line="141"/>
-        <source>not given</source>
-        <translation>nicht angegeben</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="141"/>
-        <source>Patient</source>
-        <translation>Patient</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="142"/>
-        <source>Age, sex</source>
-        <translation>Alter, Geschlecht</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="143"/>
-        <source>Session</source>
-        <translation>Sitzung</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="144"/>
-        <source>Test protocol</source>
-        <translation>Testprotokoll</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="144"/>
-        <source>free walk</source>
-        <translation>freies Gehen</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="145"/>
-        <source>Sensor placement</source>
-        <translation>Sensorposition</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="146"/>
-        <source>Recording</source>
-        <translation>Aufnahme</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="151"/>
-        <source>Calibration</source>
-        <translation>Kalibrierung</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="152"/>
-        <source>Clinician</source>
-        <translation>Untersucher</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="162"/>
-        <source>Summary</source>
-        <translation>Zusammenfassung</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="166"/>
-        <source>Strides, flags and warnings</source>
-        <translation>Doppelschritte, Markierungen und Warnungen</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="175"/>
-        <source>Clinical interpretation</source>
-        <translation>Klinische Beurteilung</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="178"/>
-        <source>Reviewed by: ____________________</source>
-        <translation>Geprüft von: ____________________</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="179"/>
-        <source>Date: ______________</source>
-        <translation>Datum: ______________</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="185"/>
+        <location filename="../ui/report/report_painter.cpp" line="53"/>
         <source>Parameter</source>
         <translation>Parameter</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="185"/>
+        <location filename="../ui/report/report_painter.cpp" line="53"/>
         <source>Mean</source>
         <translation>Mittelwert</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="185"/>
+        <location filename="../ui/report/report_painter.cpp" line="53"/>
         <source>SD</source>
         <translation>SA</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="185"/>
+        <location filename="../ui/report/report_painter.cpp" line="53"/>
         <source>CV %</source>
         <translation>VK %</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="185"/>
+        <location filename="../ui/report/report_painter.cpp" line="53"/>
         <source>Normal range ¹</source>
         <translation>Normbereich ¹</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="185"/>
+        <location filename="../ui/report/report_painter.cpp" line="53"/>
         <source>Strides</source>
         <translation>Doppelschritte</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="207"/>
+        <location filename="../ui/report/report_painter.cpp" line="75"/>
         <source>within</source>
         <translation>innerhalb</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="208"/>
+        <location filename="../ui/report/report_painter.cpp" line="76"/>
         <source>outside</source>
         <translation>außerhalb</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="217"/>
-        <source>Strides in the summary: those with no flag. Variability (CV) only from %1 strides. Cadence in strides (one foot) per minute.</source>
-        <translation>In der Zusammenfassung: Doppelschritte ohne Markierung. Variabilität (VK) erst ab %1 Doppelschritten. Kadenz in Doppelschritten (ein Fuß) pro Minute.</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="222"/>
+        <location filename="../ui/report/report_painter.cpp" line="87"/>
         <source>Normal range: mean ± 1 SD of healthy adults of this age decade and sex, comfortable speed (%1).</source>
         <translation>Normbereich: Mittelwert ± 1 SA gesunder Erwachsener dieses Altersjahrzehnts und Geschlechts, bequeme Geschwindigkeit (%1).</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="225"/>
+        <location filename="../ui/report/report_painter.cpp" line="90"/>
         <source>No normative band: age and sex not given.</source>
         <translation>Kein Normbereich: Alter und Geschlecht nicht angegeben.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="242"/>
+        <location filename="../ui/report/report_painter.cpp" line="105"/>
+        <source>Passo %1, algorithm %2 — %3</source>
+        <translation>Passo %1, Algorithmus %2 — %3</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="108"/>
+        <source>no patient</source>
+        <translation>kein Patient</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="110"/>
+        <source>Page %1 of %2</source>
+        <translation>Seite %1 von %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="116"/>
+        <source>Gait assessment report</source>
+        <translation>Befund der Ganganalyse</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="120"/>
+        <source>female</source>
+        <translation>weiblich</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="121"/>
+        <source>male</source>
+        <translation>männlich</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="122"/>
+        <source>%1 years</source>
+        <translation>%1 Jahre</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="122"/>
+        <location filename="../ui/report/report_painter.cpp" line="124"/>
+        <source>not given</source>
+        <translation>nicht angegeben</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="124"/>
+        <source>Patient</source>
+        <translation>Patient</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="125"/>
+        <source>Age, sex</source>
+        <translation>Alter, Geschlecht</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="126"/>
+        <source>Session</source>
+        <translation>Sitzung</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="127"/>
+        <source>Test protocol</source>
+        <translation>Testprotokoll</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="127"/>
+        <source>free walk</source>
+        <translation>freies Gehen</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="128"/>
+        <source>Sensor placement</source>
+        <translation>Sensorposition</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="129"/>
+        <source>Recording</source>
+        <translation>Aufnahme</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="130"/>
+        <source>Calibration</source>
+        <translation>Kalibrierung</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="131"/>
+        <source>Clinician</source>
+        <translation>Untersucher</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="145"/>
+        <source>Clinical interpretation</source>
+        <translation>Klinische Beurteilung</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="148"/>
+        <source>Reviewed by: ____________________</source>
+        <translation>Geprüft von: ____________________</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="149"/>
+        <source>Date: ______________</source>
+        <translation>Datum: ______________</translation>
+    </message>
+</context>
+<context>
+    <name>ReportWriter</name>
+    <message>
+        <location filename="../ui/report/report_pdf.cpp" line="79"/>
+        <source>Foot-mounted inertial sensor, zero-velocity-aided navigation</source>
+        <translation>Inertialsensor am Fuß, Navigation mit Nullgeschwindigkeits-Stützung</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_pdf.cpp" line="84"/>
+        <source>Summary</source>
+        <translation>Zusammenfassung</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_pdf.cpp" line="91"/>
+        <source>Strides, flags and warnings</source>
+        <translation>Doppelschritte, Markierungen und Warnungen</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_pdf.cpp" line="87"/>
+        <source>Strides in the summary: those with no flag. Variability (CV) only from %1 strides. Cadence in strides (one foot) per minute.</source>
+        <translation>In der Zusammenfassung: Doppelschritte ohne Markierung. Variabilität (VK) erst ab %1 Doppelschritten. Kadenz in Doppelschritten (ein Fuß) pro Minute.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_pdf.cpp" line="80"/>
+        <source>%1 samples at %2 Hz, %3 s</source>
+        <translation>%1 Abtastwerte bei %2 Hz, %3 s</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_pdf.cpp" line="109"/>
         <source>%1 strides found, %2 in the summary. Flagged: %3 partial (gait initiation or termination), %4 turns, %5 saturated, %6 low quality, %7 excluded by the clinician.</source>
         <translation>%1 Doppelschritte gefunden, %2 in der Zusammenfassung. Markiert: %3 unvollständig (Gangbeginn oder -ende), %4 Kurven, %5 gesättigt, %6 geringe Qualität, %7 vom Untersucher ausgeschlossen.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="251"/>
+        <location filename="../ui/report/report_pdf.cpp" line="118"/>
         <source>%1 steps back (walked backwards).</source>
         <translation>%1 Schritte zurück (rückwärts gegangen).</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="252"/>
+        <location filename="../ui/report/report_pdf.cpp" line="119"/>
         <source>No warnings.</source>
         <translation>Keine Warnungen.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="254"/>
+        <location filename="../ui/report/report_pdf.cpp" line="121"/>
         <source>Warning: %1</source>
         <translation>Warnung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="259"/>
+        <location filename="../ui/report/report_pdf.cpp" line="126"/>
         <source>%1 gaps in the recording (samples lost): no stride is measured across a gap.</source>
         <translation>%1 Lücken in der Aufnahme (Messwerte verloren): kein Doppelschritt wird über eine Lücke gemessen.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="267"/>
+        <location filename="../ui/report/report_pdf.cpp" line="134"/>
         <source>Gait phases: foot pitch rate, stance shaded</source>
         <translation>Gangphasen: Nickrate des Fußes, Standphase schattiert</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="268"/>
-        <location filename="../ui/report/report_pdf.cpp" line="319"/>
+        <location filename="../ui/report/report_pdf.cpp" line="135"/>
+        <location filename="../ui/report/report_pdf.cpp" line="186"/>
         <source>Time (s)</source>
         <translation>Zeit (s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="269"/>
-        <location filename="../ui/report/report_pdf.cpp" line="343"/>
+        <location filename="../ui/report/report_pdf.cpp" line="136"/>
+        <location filename="../ui/report/report_pdf.cpp" line="210"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="299"/>
+        <location filename="../ui/report/report_pdf.cpp" line="166"/>
         <source>%1, mean ± SD of %2 cycles</source>
         <translation>%1, Mittelwert ± SA von %2 Zyklen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="300"/>
+        <location filename="../ui/report/report_pdf.cpp" line="167"/>
         <source>Gait cycle (%), heel strike to heel strike</source>
         <translation>Gangzyklus (%), Fersenaufsatz bis Fersenaufsatz</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="312"/>
+        <location filename="../ui/report/report_pdf.cpp" line="179"/>
         <source>toe-off</source>
         <translation>Zehenablösung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="318"/>
+        <location filename="../ui/report/report_pdf.cpp" line="185"/>
         <source>Stride length and speed over the walk (strides in the summary)</source>
         <translation>Doppelschrittlänge und Geschwindigkeit im Verlauf (Doppelschritte der Zusammenfassung)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="320"/>
+        <location filename="../ui/report/report_pdf.cpp" line="187"/>
         <source>m, m/s</source>
         <translation>m, m/s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="336"/>
+        <location filename="../ui/report/report_pdf.cpp" line="203"/>
         <source>Gait phases and gait cycle</source>
         <translation>Gangphasen und Gangzyklus</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="341"/>
+        <location filename="../ui/report/report_pdf.cpp" line="208"/>
         <source>Foot pitch</source>
         <translation>Nickwinkel des Fußes</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="341"/>
+        <location filename="../ui/report/report_pdf.cpp" line="208"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="343"/>
+        <location filename="../ui/report/report_pdf.cpp" line="210"/>
         <source>Pitch rate</source>
         <translation>Nickrate</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="348"/>
+        <location filename="../ui/report/report_pdf.cpp" line="215"/>
         <source>HS heel strike, FF foot-flat, HO heel-off, TO toe-off (Sabatini et al. 2005). Pitch: toes up positive.</source>
         <translation>HS Fersenaufsatz, FF Fußsohlenkontakt, HO Fersenablösung, TO Zehenablösung (Sabatini et al. 2005). Nickwinkel: Zehen hoch positiv.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="387"/>
+        <location filename="../ui/report/report_pdf.cpp" line="254"/>
         <source>Top view; grid %1 m; colour: speed, blue slow to red fast; dots: foot-flat</source>
         <translation>Draufsicht; Raster %1 m; Farbe: Geschwindigkeit, blau langsam bis rot schnell; Punkte: Fußsohlenkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="401"/>
+        <location filename="../ui/report/report_pdf.cpp" line="268"/>
         <source>Flags</source>
         <translation>Markierungen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="422"/>
+        <location filename="../ui/report/report_pdf.cpp" line="289"/>
         <source>Foot path</source>
         <translation>Fußbahn</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="432"/>
+        <location filename="../ui/report/report_pdf.cpp" line="299"/>
         <source>Stride table</source>
         <translation>Doppelschritt-Tabelle</translation>
+    </message>
+</context>
+<context>
+    <name>SegmentReportWriter</name>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="60"/>
+        <source>Body-worn inertial sensor: gait events from the segment&apos;s signal, stride length from a model</source>
+        <translation>Am Körper getragener Inertialsensor: Gangereignisse aus dem Signal des Segments, Doppelschrittlänge aus einem Modell</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="62"/>
+        <source>%1 samples at %2 Hz, %3 s</source>
+        <translation>%1 Abtastwerte bei %2 Hz, %3 s</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="66"/>
+        <source>Summary</source>
+        <translation>Zusammenfassung</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="69"/>
+        <source>Strides in the summary: those with no flag. Variability (CV) only from %1 strides. Cadence in steps (both feet) per minute.</source>
+        <translation>Doppelschritte in der Zusammenfassung: die ohne Markierung. Variabilität (CV) erst ab %1 Doppelschritten. Kadenz in Schritten (beide Füße) pro Minute.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="73"/>
+        <source>Strides, method and warnings</source>
+        <translation>Doppelschritte, Methode und Warnungen</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="83"/>
+        <source>%1 strides found, %2 in the summary (%3 of low quality: an implausible time or length). %4 initial contacts in %5 walking bouts (at least 4 contacts, breaks under %6 s).</source>
+        <translation>%1 Doppelschritte gefunden, %2 in der Zusammenfassung (%3 von geringer Qualität: unplausible Dauer oder Länge). %4 Initialkontakte in %5 Gehabschnitten (mindestens 4 Kontakte, Pausen unter %6 s).</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="91"/>
+        <source>Gait events: %1.</source>
+        <translation>Gangereignisse: %1.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="94"/>
+        <source>Stride length: not estimated (the model needs the patient&apos;s leg length or height).</source>
+        <translation>Doppelschrittlänge: nicht geschätzt (das Modell braucht die Beinlänge oder Körpergröße des Patienten).</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="95"/>
+        <source>Stride length: %1.</source>
+        <translation>Doppelschrittlänge: %1.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="97"/>
+        <source>Warning: %1</source>
+        <translation>Warnung: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="100"/>
+        <source>No warnings.</source>
+        <translation>Keine Warnungen.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="106"/>
+        <source>Gait events: %1</source>
+        <translation>Gangereignisse: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="107"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="141"/>
+        <source>Time (s)</source>
+        <translation>Zeit (s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="139"/>
+        <source>Stride time and length over the walk (strides in the summary)</source>
+        <translation>Doppelschrittdauer und -länge über den Gang (Doppelschritte in der Zusammenfassung)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="140"/>
+        <source>Stride time over the walk (strides in the summary)</source>
+        <translation>Doppelschrittdauer über den Gang (Doppelschritte in der Zusammenfassung)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="142"/>
+        <source>s, m</source>
+        <translation>s, m</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="142"/>
+        <source>s</source>
+        <translation>s</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="170"/>
+        <source>Initial contact (s)</source>
+        <translation>Initialkontakt (s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="171"/>
+        <source>Final contact (s)</source>
+        <translation>Endkontakt (s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="178"/>
+        <source>Flags</source>
+        <translation>Markierungen</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="201"/>
+        <source>Gait events and strides</source>
+        <translation>Gangereignisse und Doppelschritte</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="207"/>
+        <source>Stride table</source>
+        <translation>Doppelschritt-Tabelle</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="224"/>
+        <source>No strides.</source>
+        <translation>Keine Doppelschritte.</translation>
     </message>
 </context>
 <context>
@@ -539,7 +682,7 @@
 <context>
     <name>passo::CalibrationWizard</name>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="429"/>
+        <location filename="../ui/calibration_wizard.cpp" line="428"/>
         <source>Calibration</source>
         <translation>Kalibrierung</translation>
     </message>
@@ -698,18 +841,6 @@
         <location filename="../ui/main_window.cpp" line="31"/>
         <source>Passo — gait assessment</source>
         <translation>Passo — Ganganalyse</translation>
-    </message>
-    <message>
-        <source>Choose or create the patient, then start a session: test protocol, sensor placement and device.</source>
-        <translation type="vanished">Wählen oder erstellen Sie den Patienten und beginnen Sie eine Sitzung: Testprotokoll, Sensorposition und Gerät.</translation>
-    </message>
-    <message>
-        <source>Calibrate the sensor in the room: six accelerometer flips, a gyroscope rest and a magnetometer rotation.</source>
-        <translation type="vanished">Kalibrieren Sie den Sensor im Raum: sechs Lagen des Beschleunigungssensors, eine Ruhephase des Gyroskops und eine Drehung des Magnetometers.</translation>
-    </message>
-    <message>
-        <source>Record the walk from the sensor on its serial port, with live signals and link statistics.</source>
-        <translation type="vanished">Zeichnen Sie den Gang über die serielle Schnittstelle des Sensors auf, mit Live-Signalen und Verbindungsstatistik.</translation>
     </message>
     <message>
         <location filename="../ui/main_window.cpp" line="65"/>
@@ -1062,10 +1193,6 @@
         <translation>Drehrate, letzte 10 s</translation>
     </message>
     <message>
-        <source>Device time (s)</source>
-        <translation type="vanished">Gerätezeit (s)</translation>
-    </message>
-    <message>
         <location filename="../ui/recording_page.cpp" line="104"/>
         <source>deg/s</source>
         <translation>°/s</translation>
@@ -1094,10 +1221,6 @@
         <location filename="../ui/recording_page.cpp" line="152"/>
         <source>Simulated device (a walking patient)</source>
         <translation>Simuliertes Gerät (ein gehender Patient)</translation>
-    </message>
-    <message>
-        <source>The simulated device could not start: %1</source>
-        <translation type="vanished">Das simulierte Gerät startet nicht: %1</translation>
     </message>
     <message>
         <location filename="../ui/recording_page.cpp" line="134"/>
@@ -1198,67 +1321,67 @@
         <translation>Im Arbeitsbereich speichern</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="341"/>
+        <location filename="../ui/calibration_wizard.cpp" line="338"/>
         <source>&lt;h3&gt;Accelerometer&lt;/h3&gt;&lt;p&gt;%1 poses; residual |f| − g: %2 m/s² RMS.&lt;br&gt;Scale factors %3 counts per m/s²; axes off their nominal directions %4°.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Beschleunigungssensor&lt;/h3&gt;&lt;p&gt;%1 Lagen; Rest |f| − g: %2 m/s² RMS.&lt;br&gt;Skalenfaktoren %3 Zähler pro m/s²; Achsen neben ihrer Sollrichtung %4°.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="348"/>
+        <location filename="../ui/calibration_wizard.cpp" line="345"/>
         <source>&lt;h3&gt;Accelerometer&lt;/h3&gt;&lt;p style=&apos;color:#a33a00&apos;&gt;%1&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Beschleunigungssensor&lt;/h3&gt;&lt;p style=&apos;color:#a33a00&apos;&gt;%1&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="356"/>
+        <location filename="../ui/calibration_wizard.cpp" line="353"/>
         <source>&lt;h3&gt;Gyroscope&lt;/h3&gt;&lt;p&gt;Bias %1 °/s from %2 s of rest.%3&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Gyroskop&lt;/h3&gt;&lt;p&gt;Nullpunkt %1 °/s aus %2 s Ruhe.%3&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="363"/>
+        <location filename="../ui/calibration_wizard.cpp" line="360"/>
         <source>&lt;h3&gt;Gyroscope&lt;/h3&gt;&lt;p style=&apos;color:#a33a00&apos;&gt;%1&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Gyroskop&lt;/h3&gt;&lt;p style=&apos;color:#a33a00&apos;&gt;%1&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="371"/>
+        <location filename="../ui/calibration_wizard.cpp" line="370"/>
         <source>&lt;h3&gt;Magnetometer&lt;/h3&gt;&lt;p&gt;Hard iron %1; %2 % of the sphere covered, %3 samples used, %4 rejected.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Magnetometer&lt;/h3&gt;&lt;p&gt;Hard Iron %1; %2 % der Kugel abgedeckt, %3 Messwerte verwendet, %4 verworfen.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="377"/>
+        <location filename="../ui/calibration_wizard.cpp" line="376"/>
         <source>&lt;h3&gt;Magnetometer&lt;/h3&gt;&lt;p style=&apos;color:#a33a00&apos;&gt;%1&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Magnetometer&lt;/h3&gt;&lt;p style=&apos;color:#a33a00&apos;&gt;%1&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="383"/>
+        <location filename="../ui/calibration_wizard.cpp" line="382"/>
         <source>&lt;p&gt;Every step was skipped: the device&apos;s own calibration is used.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Alle Schritte übersprungen: die Kalibrierung des Geräts wird verwendet.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="393"/>
+        <location filename="../ui/calibration_wizard.cpp" line="392"/>
         <source>&lt;p&gt;This is the first calibration of this sensor.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Dies ist die erste Kalibrierung dieses Sensors.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="396"/>
+        <location filename="../ui/calibration_wizard.cpp" line="395"/>
         <source>&lt;h3&gt;Against the previous calibration&lt;/h3&gt;</source>
         <translation>&lt;h3&gt;Gegenüber der vorigen Kalibrierung&lt;/h3&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="399"/>
+        <location filename="../ui/calibration_wizard.cpp" line="398"/>
         <source>&lt;p&gt;Accelerometer: scale changed %1 %, an axis turned up to %2°.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Beschleunigungssensor: Skala um %1 % geändert, eine Achse bis zu %2° gedreht.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="405"/>
+        <location filename="../ui/calibration_wizard.cpp" line="404"/>
         <source>&lt;p&gt;Gyroscope: bias changed %1 rad/s.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Gyroskop: Nullpunkt um %1 rad/s geändert.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="416"/>
+        <location filename="../ui/calibration_wizard.cpp" line="415"/>
         <source>Saved</source>
         <translation>Gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="416"/>
+        <location filename="../ui/calibration_wizard.cpp" line="415"/>
         <source>Not saved: %1</source>
         <translation>Nicht gespeichert: %1</translation>
     </message>
@@ -1266,188 +1389,188 @@
 <context>
     <name>passo::ReviewPage</name>
     <message>
-        <location filename="../ui/review_page.cpp" line="59"/>
+        <location filename="../ui/review_page.cpp" line="60"/>
         <source>No recording open. Use File &gt; Open recording, or start Passo with --demo.</source>
         <translation>Keine Aufnahme geöffnet. Verwenden Sie Datei &gt; Aufnahme öffnen oder starten Sie Passo mit --demo.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="174"/>
+        <location filename="../ui/review_page.cpp" line="175"/>
         <source>Top view</source>
         <translation>Draufsicht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="175"/>
+        <location filename="../ui/review_page.cpp" line="176"/>
         <source>Side view</source>
         <translation>Seitenansicht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="167"/>
+        <location filename="../ui/review_page.cpp" line="168"/>
         <source>3D path (colour: speed)</source>
         <translation>3D-Bahn (Farbe: Geschwindigkeit)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="79"/>
+        <location filename="../ui/review_page.cpp" line="80"/>
         <source>Gait phases and cycle</source>
         <translation>Gangphasen und Zyklus</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="80"/>
+        <location filename="../ui/review_page.cpp" line="81"/>
         <source>Over the walk</source>
         <translation>Im Verlauf</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="81"/>
+        <location filename="../ui/review_page.cpp" line="82"/>
         <source>Signals</source>
         <translation>Signale</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="83"/>
+        <location filename="../ui/review_page.cpp" line="84"/>
         <source>Visits</source>
         <translation>Besuche</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="97"/>
-        <location filename="../ui/review_page.cpp" line="464"/>
+        <location filename="../ui/review_page.cpp" line="98"/>
+        <location filename="../ui/review_page.cpp" line="466"/>
         <source>Correction refused: %1</source>
         <translation>Korrektur abgelehnt: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="131"/>
+        <location filename="../ui/review_page.cpp" line="132"/>
         <source>Undo</source>
         <translation>Rückgängig</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="131"/>
+        <location filename="../ui/review_page.cpp" line="132"/>
         <source>Undo the last correction</source>
         <translation>Letzte Korrektur rückgängig machen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="133"/>
+        <location filename="../ui/review_page.cpp" line="134"/>
         <source>Redo</source>
         <translation>Wiederholen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="133"/>
+        <location filename="../ui/review_page.cpp" line="134"/>
         <source>Redo the correction</source>
         <translation>Korrektur wiederholen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="140"/>
+        <location filename="../ui/review_page.cpp" line="141"/>
         <source>Exclude / include</source>
         <translation>Ausschließen / einschließen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="140"/>
+        <location filename="../ui/review_page.cpp" line="141"/>
         <source>Leave the selected stride out of the summary, or take it back</source>
         <translation>Den gewählten Doppelschritt aus der Zusammenfassung nehmen oder wieder aufnehmen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="143"/>
+        <location filename="../ui/review_page.cpp" line="144"/>
         <source>HS ◀</source>
         <translation>HS ◀</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="143"/>
+        <location filename="../ui/review_page.cpp" line="144"/>
         <source>Heel strike of the selected stride 10 ms earlier</source>
         <translation>Fersenaufsatz des gewählten Doppelschritts 10 ms früher</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="146"/>
+        <location filename="../ui/review_page.cpp" line="147"/>
         <source>HS ▶</source>
         <translation>HS ▶</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="146"/>
+        <location filename="../ui/review_page.cpp" line="147"/>
         <source>Heel strike of the selected stride 10 ms later</source>
         <translation>Fersenaufsatz des gewählten Doppelschritts 10 ms später</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="149"/>
+        <location filename="../ui/review_page.cpp" line="150"/>
         <source>TO ◀</source>
         <translation>TO ◀</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="149"/>
+        <location filename="../ui/review_page.cpp" line="150"/>
         <source>Toe-off of the selected stride 10 ms earlier</source>
         <translation>Zehenablösung des gewählten Doppelschritts 10 ms früher</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="152"/>
+        <location filename="../ui/review_page.cpp" line="153"/>
         <source>TO ▶</source>
         <translation>TO ▶</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="152"/>
+        <location filename="../ui/review_page.cpp" line="153"/>
         <source>Toe-off of the selected stride 10 ms later</source>
         <translation>Zehenablösung des gewählten Doppelschritts 10 ms später</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="156"/>
+        <location filename="../ui/review_page.cpp" line="157"/>
         <source>Report (PDF)…</source>
         <translation>Befund (PDF)…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="156"/>
+        <location filename="../ui/review_page.cpp" line="157"/>
         <source>Export the gait report as PDF</source>
         <translation>Den Gangbefund als PDF exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="158"/>
+        <location filename="../ui/review_page.cpp" line="159"/>
         <source>CSV…</source>
         <translation>CSV…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="158"/>
+        <location filename="../ui/review_page.cpp" line="159"/>
         <source>Export the stride table and the summary as CSV</source>
         <translation>Doppelschritt-Tabelle und Zusammenfassung als CSV exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="159"/>
+        <location filename="../ui/review_page.cpp" line="160"/>
         <source>BIDS…</source>
         <translation>BIDS…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="159"/>
+        <location filename="../ui/review_page.cpp" line="160"/>
         <source>Export the raw recording as a BIDS motion dataset</source>
         <translation>Die Rohaufzeichnung als BIDS-Motion-Datensatz exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="176"/>
+        <location filename="../ui/review_page.cpp" line="177"/>
         <source>Follow</source>
         <translation>Folgen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="177"/>
+        <location filename="../ui/review_page.cpp" line="178"/>
         <source>PNG…</source>
         <translation>PNG…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="178"/>
+        <location filename="../ui/review_page.cpp" line="179"/>
         <source>Save the 3D view as a PNG image</source>
         <translation>Die 3D-Ansicht als PNG-Bild speichern</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="180"/>
+        <location filename="../ui/review_page.cpp" line="181"/>
         <source>Save the 3D view</source>
         <translation>3D-Ansicht speichern</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="180"/>
+        <location filename="../ui/review_page.cpp" line="181"/>
         <source>PNG image (*.png)</source>
         <translation>PNG-Bild (*.png)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="181"/>
+        <location filename="../ui/review_page.cpp" line="182"/>
         <source>Could not save %1</source>
         <translation>%1 konnte nicht gespeichert werden</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="221"/>
+        <location filename="../ui/review_page.cpp" line="218"/>
         <source>the model&apos;s general constant</source>
         <translation>der allgemeinen Konstante des Modells</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="226"/>
+        <location filename="../ui/review_page.cpp" line="225"/>
         <source>the patient&apos;s constant K = %1 (fitted %2)</source>
         <translation>der Konstante des Patienten K = %1 (bestimmt am %2)</translation>
     </message>
@@ -1457,7 +1580,7 @@
         <translation>%1 &lt;b&gt;%2&lt;/b&gt; Schritte/min</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/review_page.cpp" line="254"/>
+        <location filename="../ui/review_page.cpp" line="257"/>
         <source>&lt;b&gt;%1&lt;/b&gt;: %2 strides (%3 in the summary) in %n walking bout(s)</source>
         <translation>
             <numerusform>&lt;b&gt;%1&lt;/b&gt;: %2 Doppelschritte (%3 in der Zusammenfassung) in %n Gehabschnitt</numerusform>
@@ -1465,200 +1588,200 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="261"/>
+        <location filename="../ui/review_page.cpp" line="263"/>
         <source>Stride length: %1, with %2.</source>
         <translation>Doppelschrittlänge: %1, mit %2.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="263"/>
+        <location filename="../ui/review_page.cpp" line="265"/>
         <source>Warning: %1</source>
         <translation>Warnung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="265"/>
-        <source>Events from %1. The stride table, gait-cycle plots and 3D path are for foot sensors; the raw signals are in the Signals tab.</source>
-        <translation>Ereignisse aus %1. Die Doppelschritttabelle, die Gangzyklus-Diagramme und der 3D-Pfad gelten für Fußsensoren; die Rohsignale stehen im Reiter Signale.</translation>
-    </message>
-    <message>
-        <location filename="../ui/review_page.cpp" line="292"/>
+        <location filename="../ui/review_page.cpp" line="294"/>
         <source>Analysing %1 min of walking…</source>
         <translation>Analyse von %1 min Gehen…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="292"/>
+        <location filename="../ui/review_page.cpp" line="294"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="321"/>
+        <location filename="../ui/review_page.cpp" line="323"/>
         <source>Angular rate</source>
         <translation>Drehrate</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="321"/>
-        <location filename="../ui/review_page.cpp" line="381"/>
+        <location filename="../ui/review_page.cpp" line="323"/>
+        <location filename="../ui/review_page.cpp" line="383"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="322"/>
+        <location filename="../ui/review_page.cpp" line="324"/>
         <source>Specific force</source>
         <translation>Spezifische Kraft</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="322"/>
+        <location filename="../ui/review_page.cpp" line="324"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="325"/>
+        <location filename="../ui/review_page.cpp" line="327"/>
         <source>&lt;b&gt;%1&lt;/b&gt; — %2 samples at %3 Hz, %4 s; %5 repeated timestamps, %6 gaps</source>
         <translation>&lt;b&gt;%1&lt;/b&gt; — %2 Messwerte mit %3 Hz, %4 s; %5 wiederholte Zeitstempel, %6 Lücken</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="334"/>
+        <location filename="../ui/review_page.cpp" line="336"/>
         <source>nominal gains of the recording</source>
         <translation>Nennverstärkungen der Aufnahme</translation>
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="233"/>
-        <location filename="../ui/review_page.cpp" line="352"/>
+        <location filename="../ui/review_page.cpp" line="354"/>
         <source>No gait analysis: %1</source>
         <translation>Keine Ganganalyse: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="380"/>
+        <location filename="../ui/review_page.cpp" line="267"/>
+        <source>Events from %1. The stride table, gait-cycle plots and 3D path are for foot sensors; the raw signals are in the Signals tab, the strides in the PDF report.</source>
+        <translation>Ereignisse aus %1. Die Doppelschritttabelle, die Gangzyklusdiagramme und der 3D-Pfad gelten für Fußsensoren; die Rohsignale stehen im Register Signale, die Doppelschritte im PDF-Bericht.</translation>
+    </message>
+    <message>
+        <location filename="../ui/review_page.cpp" line="382"/>
         <source>Foot pitch</source>
         <translation>Nickwinkel des Fußes</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="380"/>
+        <location filename="../ui/review_page.cpp" line="382"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="381"/>
+        <location filename="../ui/review_page.cpp" line="383"/>
         <source>Pitch rate</source>
         <translation>Nickrate</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="401"/>
+        <location filename="../ui/review_page.cpp" line="403"/>
         <source> (CV %1 %)</source>
         <translation> (VK %1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="411"/>
+        <location filename="../ui/review_page.cpp" line="413"/>
         <source>paced at &lt;b&gt;%1&lt;/b&gt; steps/min (%2 strides/min), walked at %3</source>
         <translation>Takt &lt;b&gt;%1&lt;/b&gt; Schritte/min (%2 Doppelschritte/min), gegangen mit %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="422"/>
+        <location filename="../ui/review_page.cpp" line="424"/>
         <source>; %1 events moved, %2 strides excluded by you</source>
         <translation>; %1 Ereignisse verschoben, %2 Doppelschritte von Ihnen ausgeschlossen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="426"/>
+        <location filename="../ui/review_page.cpp" line="428"/>
         <source>%1 strides (%2 in the summary)%3</source>
         <translation>%1 Doppelschritte (%2 in der Zusammenfassung)%3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="453"/>
+        <location filename="../ui/review_page.cpp" line="455"/>
         <source>select a stride first</source>
         <translation>zuerst einen Doppelschritt wählen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="459"/>
+        <location filename="../ui/review_page.cpp" line="461"/>
         <source>this stride has no such event</source>
         <translation>dieser Doppelschritt hat dieses Ereignis nicht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="478"/>
+        <location filename="../ui/review_page.cpp" line="490"/>
         <source>no analysis to report</source>
         <translation>keine Analyse für einen Befund</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="493"/>
+        <location filename="../ui/review_page.cpp" line="505"/>
         <source>no analysis to export</source>
         <translation>keine Analyse zum Exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="512"/>
+        <location filename="../ui/review_page.cpp" line="524"/>
         <source>no recording open</source>
         <translation>keine Aufnahme geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="527"/>
+        <location filename="../ui/review_page.cpp" line="539"/>
         <source>Export the report</source>
         <translation>Befund exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="527"/>
+        <location filename="../ui/review_page.cpp" line="539"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="531"/>
+        <location filename="../ui/review_page.cpp" line="543"/>
         <source>Report</source>
         <translation>Befund</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="531"/>
+        <location filename="../ui/review_page.cpp" line="543"/>
         <source>The report could not be written: %1</source>
         <translation>Der Befund konnte nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="533"/>
+        <location filename="../ui/review_page.cpp" line="545"/>
         <source>Report written to %1</source>
         <translation>Befund geschrieben nach %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="538"/>
+        <location filename="../ui/review_page.cpp" line="550"/>
         <source>Export the stride table</source>
         <translation>Doppelschritt-Tabelle exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="538"/>
+        <location filename="../ui/review_page.cpp" line="550"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="542"/>
+        <location filename="../ui/review_page.cpp" line="554"/>
         <source>CSV</source>
         <translation>CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="542"/>
+        <location filename="../ui/review_page.cpp" line="554"/>
         <source>The CSV files could not be written: %1</source>
         <translation>Die CSV-Dateien konnten nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="544"/>
+        <location filename="../ui/review_page.cpp" line="556"/>
         <source>Stride table and summary written beside %1</source>
         <translation>Doppelschritt-Tabelle und Zusammenfassung neben %1 geschrieben</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="549"/>
+        <location filename="../ui/review_page.cpp" line="561"/>
         <source>BIDS dataset folder</source>
         <translation>Ordner des BIDS-Datensatzes</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="552"/>
-        <location filename="../ui/review_page.cpp" line="557"/>
+        <location filename="../ui/review_page.cpp" line="564"/>
+        <location filename="../ui/review_page.cpp" line="569"/>
         <source>BIDS</source>
         <translation>BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="552"/>
+        <location filename="../ui/review_page.cpp" line="564"/>
         <source>Subject label (letters and digits):</source>
         <translation>Probandenkennung (Buchstaben und Ziffern):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="557"/>
+        <location filename="../ui/review_page.cpp" line="569"/>
         <source>The BIDS files could not be written: %1</source>
         <translation>Die BIDS-Dateien konnten nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="559"/>
+        <location filename="../ui/review_page.cpp" line="571"/>
         <source>BIDS motion files written to %1</source>
         <translation>BIDS-Motion-Dateien geschrieben nach %1</translation>
     </message>

@@ -72,6 +72,7 @@
     </message>
     <message>
         <location filename="../ui/report/report_labels.cpp" line="23"/>
+        <location filename="../ui/report/report_labels.cpp" line="25"/>
         <source>Cadence</source>
         <translation>Cadenza</translation>
     </message>
@@ -81,325 +82,467 @@
         <translation>Distanza percorsa</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="29"/>
+        <location filename="../ui/report/report_labels.cpp" line="26"/>
+        <source>Walking time</source>
+        <translation>Tempo di cammino</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="27"/>
+        <source>Side</source>
+        <translation>Lato</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="32"/>
         <source>strides/min</source>
         <translation>passi/min</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="40"/>
+        <location filename="../ui/report/report_labels.cpp" line="33"/>
+        <source>steps/min</source>
+        <translation>passi/min</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="44"/>
         <source>partial</source>
         <translation>parziale</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="41"/>
+        <location filename="../ui/report/report_labels.cpp" line="45"/>
         <source>turn</source>
         <translation>curva</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="42"/>
+        <location filename="../ui/report/report_labels.cpp" line="46"/>
         <source>saturated</source>
         <translation>saturato</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="43"/>
+        <location filename="../ui/report/report_labels.cpp" line="47"/>
         <source>low quality</source>
         <translation>bassa qualità</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="44"/>
+        <location filename="../ui/report/report_labels.cpp" line="48"/>
         <source>backward</source>
         <translation>all&apos;indietro</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="45"/>
+        <location filename="../ui/report/report_labels.cpp" line="49"/>
         <source>excluded</source>
         <translation>escluso</translation>
     </message>
 </context>
 <context>
-    <name>ReportWriter</name>
+    <name>ReportPainter</name>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="119"/>
-        <source>Passo %1, algorithm %2 — %3</source>
-        <translation>Passo %1, algoritmo %2 — %3</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="122"/>
-        <source>no patient</source>
-        <translation>nessun paziente</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="124"/>
-        <source>Page %1 of %2</source>
-        <translation>Pagina %1 di %2</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="131"/>
-        <source>Gait assessment report</source>
-        <translation>Referto di analisi del cammino</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="132"/>
-        <source>Foot-mounted inertial sensor, zero-velocity-aided navigation</source>
-        <translation>Sensore inerziale sul piede, navigazione con aggiornamenti a velocità nulla</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="137"/>
-        <source>female</source>
-        <translation>femmina</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="138"/>
-        <source>male</source>
-        <translation>maschio</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="139"/>
-        <source>%1 years</source>
-        <translation>%1 anni</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="139"/>
-        <location filename="../ui/report/report_pdf.cpp" line="141"/>
-        <source>not given</source>
-        <translation>non indicato</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="141"/>
-        <source>Patient</source>
-        <translation>Paziente</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="142"/>
-        <source>Age, sex</source>
-        <translation>Età, sesso</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="143"/>
-        <source>Session</source>
-        <translation>Sessione</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="144"/>
-        <source>Test protocol</source>
-        <translation>Protocollo del test</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="144"/>
-        <source>free walk</source>
-        <translation>cammino libero</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="145"/>
-        <source>Sensor placement</source>
-        <translation>Posizione del sensore</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="146"/>
-        <source>Recording</source>
-        <translation>Registrazione</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="151"/>
-        <source>Calibration</source>
-        <translation>Calibrazione</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="152"/>
-        <source>Clinician</source>
-        <translation>Clinico</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="162"/>
-        <source>Summary</source>
-        <translation>Riepilogo</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="166"/>
-        <source>Strides, flags and warnings</source>
-        <translation>Passi, segnalazioni e avvisi</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="175"/>
-        <source>Clinical interpretation</source>
-        <translation>Interpretazione clinica</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="178"/>
-        <source>Reviewed by: ____________________</source>
-        <translation>Revisionato da: ____________________</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="179"/>
-        <source>Date: ______________</source>
-        <translation>Data: ______________</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="185"/>
+        <location filename="../ui/report/report_painter.cpp" line="53"/>
         <source>Parameter</source>
         <translation>Parametro</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="185"/>
+        <location filename="../ui/report/report_painter.cpp" line="53"/>
         <source>Mean</source>
         <translation>Media</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="185"/>
+        <location filename="../ui/report/report_painter.cpp" line="53"/>
         <source>SD</source>
         <translation>DS</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="185"/>
+        <location filename="../ui/report/report_painter.cpp" line="53"/>
         <source>CV %</source>
         <translation>CV %</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="185"/>
+        <location filename="../ui/report/report_painter.cpp" line="53"/>
         <source>Normal range ¹</source>
         <translation>Intervallo normale ¹</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="185"/>
+        <location filename="../ui/report/report_painter.cpp" line="53"/>
         <source>Strides</source>
         <translation>Passi</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="207"/>
+        <location filename="../ui/report/report_painter.cpp" line="75"/>
         <source>within</source>
         <translation>entro</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="208"/>
+        <location filename="../ui/report/report_painter.cpp" line="76"/>
         <source>outside</source>
         <translation>fuori</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="217"/>
-        <source>Strides in the summary: those with no flag. Variability (CV) only from %1 strides. Cadence in strides (one foot) per minute.</source>
-        <translation>Passi nel riepilogo: quelli senza segnalazioni. Variabilità (CV) solo da %1 passi. Cadenza in passi (un piede) al minuto.</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_pdf.cpp" line="222"/>
+        <location filename="../ui/report/report_painter.cpp" line="87"/>
         <source>Normal range: mean ± 1 SD of healthy adults of this age decade and sex, comfortable speed (%1).</source>
         <translation>Intervallo normale: media ± 1 DS di adulti sani di questa decade di età e sesso, velocità confortevole (%1).</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="225"/>
+        <location filename="../ui/report/report_painter.cpp" line="90"/>
         <source>No normative band: age and sex not given.</source>
         <translation>Nessun intervallo normativo: età e sesso non indicati.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="242"/>
+        <location filename="../ui/report/report_painter.cpp" line="105"/>
+        <source>Passo %1, algorithm %2 — %3</source>
+        <translation>Passo %1, algoritmo %2 — %3</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="108"/>
+        <source>no patient</source>
+        <translation>nessun paziente</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="110"/>
+        <source>Page %1 of %2</source>
+        <translation>Pagina %1 di %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="116"/>
+        <source>Gait assessment report</source>
+        <translation>Referto di analisi del cammino</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="120"/>
+        <source>female</source>
+        <translation>femmina</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="121"/>
+        <source>male</source>
+        <translation>maschio</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="122"/>
+        <source>%1 years</source>
+        <translation>%1 anni</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="122"/>
+        <location filename="../ui/report/report_painter.cpp" line="124"/>
+        <source>not given</source>
+        <translation>non indicato</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="124"/>
+        <source>Patient</source>
+        <translation>Paziente</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="125"/>
+        <source>Age, sex</source>
+        <translation>Età, sesso</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="126"/>
+        <source>Session</source>
+        <translation>Sessione</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="127"/>
+        <source>Test protocol</source>
+        <translation>Protocollo del test</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="127"/>
+        <source>free walk</source>
+        <translation>cammino libero</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="128"/>
+        <source>Sensor placement</source>
+        <translation>Posizione del sensore</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="129"/>
+        <source>Recording</source>
+        <translation>Registrazione</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="130"/>
+        <source>Calibration</source>
+        <translation>Calibrazione</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="131"/>
+        <source>Clinician</source>
+        <translation>Clinico</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="145"/>
+        <source>Clinical interpretation</source>
+        <translation>Interpretazione clinica</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="148"/>
+        <source>Reviewed by: ____________________</source>
+        <translation>Revisionato da: ____________________</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="149"/>
+        <source>Date: ______________</source>
+        <translation>Data: ______________</translation>
+    </message>
+</context>
+<context>
+    <name>ReportWriter</name>
+    <message>
+        <location filename="../ui/report/report_pdf.cpp" line="79"/>
+        <source>Foot-mounted inertial sensor, zero-velocity-aided navigation</source>
+        <translation>Sensore inerziale sul piede, navigazione con aggiornamenti a velocità nulla</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_pdf.cpp" line="84"/>
+        <source>Summary</source>
+        <translation>Riepilogo</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_pdf.cpp" line="91"/>
+        <source>Strides, flags and warnings</source>
+        <translation>Passi, segnalazioni e avvisi</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_pdf.cpp" line="87"/>
+        <source>Strides in the summary: those with no flag. Variability (CV) only from %1 strides. Cadence in strides (one foot) per minute.</source>
+        <translation>Passi nel riepilogo: quelli senza segnalazioni. Variabilità (CV) solo da %1 passi. Cadenza in passi (un piede) al minuto.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_pdf.cpp" line="80"/>
+        <source>%1 samples at %2 Hz, %3 s</source>
+        <translation>%1 campioni a %2 Hz, %3 s</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_pdf.cpp" line="109"/>
         <source>%1 strides found, %2 in the summary. Flagged: %3 partial (gait initiation or termination), %4 turns, %5 saturated, %6 low quality, %7 excluded by the clinician.</source>
         <translation>%1 passi trovati, %2 nel riepilogo. Segnalati: %3 parziali (inizio o fine del cammino), %4 curve, %5 saturati, %6 di bassa qualità, %7 esclusi dal clinico.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="251"/>
+        <location filename="../ui/report/report_pdf.cpp" line="118"/>
         <source>%1 steps back (walked backwards).</source>
         <translation>%1 passi indietro (camminato all&apos;indietro).</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="252"/>
+        <location filename="../ui/report/report_pdf.cpp" line="119"/>
         <source>No warnings.</source>
         <translation>Nessun avviso.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="254"/>
+        <location filename="../ui/report/report_pdf.cpp" line="121"/>
         <source>Warning: %1</source>
         <translation>Avviso: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="259"/>
+        <location filename="../ui/report/report_pdf.cpp" line="126"/>
         <source>%1 gaps in the recording (samples lost): no stride is measured across a gap.</source>
         <translation>%1 interruzioni nella registrazione (campioni persi): nessun passo è misurato attraverso un&apos;interruzione.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="267"/>
+        <location filename="../ui/report/report_pdf.cpp" line="134"/>
         <source>Gait phases: foot pitch rate, stance shaded</source>
         <translation>Fasi del cammino: velocità di beccheggio del piede, appoggio ombreggiato</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="268"/>
-        <location filename="../ui/report/report_pdf.cpp" line="319"/>
+        <location filename="../ui/report/report_pdf.cpp" line="135"/>
+        <location filename="../ui/report/report_pdf.cpp" line="186"/>
         <source>Time (s)</source>
         <translation>Tempo (s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="269"/>
-        <location filename="../ui/report/report_pdf.cpp" line="343"/>
+        <location filename="../ui/report/report_pdf.cpp" line="136"/>
+        <location filename="../ui/report/report_pdf.cpp" line="210"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="299"/>
+        <location filename="../ui/report/report_pdf.cpp" line="166"/>
         <source>%1, mean ± SD of %2 cycles</source>
         <translation>%1, media ± DS di %2 cicli</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="300"/>
+        <location filename="../ui/report/report_pdf.cpp" line="167"/>
         <source>Gait cycle (%), heel strike to heel strike</source>
         <translation>Ciclo del passo (%), da contatto a contatto del tallone</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="312"/>
+        <location filename="../ui/report/report_pdf.cpp" line="179"/>
         <source>toe-off</source>
         <translation>distacco</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="318"/>
+        <location filename="../ui/report/report_pdf.cpp" line="185"/>
         <source>Stride length and speed over the walk (strides in the summary)</source>
         <translation>Lunghezza del passo e velocità lungo il cammino (passi nel riepilogo)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="320"/>
+        <location filename="../ui/report/report_pdf.cpp" line="187"/>
         <source>m, m/s</source>
         <translation>m, m/s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="336"/>
+        <location filename="../ui/report/report_pdf.cpp" line="203"/>
         <source>Gait phases and gait cycle</source>
         <translation>Fasi e ciclo del cammino</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="341"/>
+        <location filename="../ui/report/report_pdf.cpp" line="208"/>
         <source>Foot pitch</source>
         <translation>Beccheggio del piede</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="341"/>
+        <location filename="../ui/report/report_pdf.cpp" line="208"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="343"/>
+        <location filename="../ui/report/report_pdf.cpp" line="210"/>
         <source>Pitch rate</source>
         <translation>Velocità di beccheggio</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="348"/>
+        <location filename="../ui/report/report_pdf.cpp" line="215"/>
         <source>HS heel strike, FF foot-flat, HO heel-off, TO toe-off (Sabatini et al. 2005). Pitch: toes up positive.</source>
         <translation>HS contatto del tallone, FF piede piatto, HO sollevamento del tallone, TO distacco delle dita (Sabatini et al. 2005). Beccheggio: positivo con le punte in su.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="387"/>
+        <location filename="../ui/report/report_pdf.cpp" line="254"/>
         <source>Top view; grid %1 m; colour: speed, blue slow to red fast; dots: foot-flat</source>
         <translation>Vista dall&apos;alto; griglia %1 m; colore: velocità, blu lento, rosso veloce; punti: piede piatto</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="401"/>
+        <location filename="../ui/report/report_pdf.cpp" line="268"/>
         <source>Flags</source>
         <translation>Segnalazioni</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="422"/>
+        <location filename="../ui/report/report_pdf.cpp" line="289"/>
         <source>Foot path</source>
         <translation>Traiettoria del piede</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="432"/>
+        <location filename="../ui/report/report_pdf.cpp" line="299"/>
         <source>Stride table</source>
         <translation>Tabella dei passi</translation>
+    </message>
+</context>
+<context>
+    <name>SegmentReportWriter</name>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="60"/>
+        <source>Body-worn inertial sensor: gait events from the segment&apos;s signal, stride length from a model</source>
+        <translation>Sensore inerziale indossato: eventi del passo dal segnale del segmento, lunghezza del ciclo da un modello</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="62"/>
+        <source>%1 samples at %2 Hz, %3 s</source>
+        <translation>%1 campioni a %2 Hz, %3 s</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="66"/>
+        <source>Summary</source>
+        <translation>Riepilogo</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="69"/>
+        <source>Strides in the summary: those with no flag. Variability (CV) only from %1 strides. Cadence in steps (both feet) per minute.</source>
+        <translation>Cicli nel riepilogo: quelli senza segnalazioni. Variabilità (CV) solo da %1 cicli. Cadenza in passi (entrambi i piedi) al minuto.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="73"/>
+        <source>Strides, method and warnings</source>
+        <translation>Cicli, metodo e avvertenze</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="83"/>
+        <source>%1 strides found, %2 in the summary (%3 of low quality: an implausible time or length). %4 initial contacts in %5 walking bouts (at least 4 contacts, breaks under %6 s).</source>
+        <translation>%1 cicli trovati, %2 nel riepilogo (%3 di bassa qualità: durata o lunghezza non plausibile). %4 contatti iniziali in %5 tratti di cammino (almeno 4 contatti, pause sotto %6 s).</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="91"/>
+        <source>Gait events: %1.</source>
+        <translation>Eventi del passo: %1.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="94"/>
+        <source>Stride length: not estimated (the model needs the patient&apos;s leg length or height).</source>
+        <translation>Lunghezza del ciclo: non stimata (il modello richiede la lunghezza della gamba o l&apos;altezza del paziente).</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="95"/>
+        <source>Stride length: %1.</source>
+        <translation>Lunghezza del ciclo: %1.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="97"/>
+        <source>Warning: %1</source>
+        <translation>Avviso: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="100"/>
+        <source>No warnings.</source>
+        <translation>Nessun avviso.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="106"/>
+        <source>Gait events: %1</source>
+        <translation>Eventi del passo: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="107"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="141"/>
+        <source>Time (s)</source>
+        <translation>Tempo (s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="139"/>
+        <source>Stride time and length over the walk (strides in the summary)</source>
+        <translation>Durata e lunghezza dei cicli durante il cammino (cicli nel riepilogo)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="140"/>
+        <source>Stride time over the walk (strides in the summary)</source>
+        <translation>Durata dei cicli durante il cammino (cicli nel riepilogo)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="142"/>
+        <source>s, m</source>
+        <translation>s, m</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="142"/>
+        <source>s</source>
+        <translation>s</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="170"/>
+        <source>Initial contact (s)</source>
+        <translation>Contatto iniziale (s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="171"/>
+        <source>Final contact (s)</source>
+        <translation>Contatto finale (s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="178"/>
+        <source>Flags</source>
+        <translation>Segnalazioni</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="201"/>
+        <source>Gait events and strides</source>
+        <translation>Eventi del passo e cicli</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="207"/>
+        <source>Stride table</source>
+        <translation>Tabella dei passi</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="224"/>
+        <source>No strides.</source>
+        <translation>Nessun ciclo.</translation>
     </message>
 </context>
 <context>
@@ -539,7 +682,7 @@
 <context>
     <name>passo::CalibrationWizard</name>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="429"/>
+        <location filename="../ui/calibration_wizard.cpp" line="428"/>
         <source>Calibration</source>
         <translation>Calibrazione</translation>
     </message>
@@ -698,18 +841,6 @@
         <location filename="../ui/main_window.cpp" line="31"/>
         <source>Passo — gait assessment</source>
         <translation>Passo — analisi del cammino</translation>
-    </message>
-    <message>
-        <source>Choose or create the patient, then start a session: test protocol, sensor placement and device.</source>
-        <translation type="vanished">Scegliete o create il paziente, poi avviate una sessione: protocollo di prova, posizione del sensore e dispositivo.</translation>
-    </message>
-    <message>
-        <source>Calibrate the sensor in the room: six accelerometer flips, a gyroscope rest and a magnetometer rotation.</source>
-        <translation type="vanished">Calibrate il sensore nella stanza: sei ribaltamenti dell&apos;accelerometro, un riposo del giroscopio e una rotazione del magnetometro.</translation>
-    </message>
-    <message>
-        <source>Record the walk from the sensor on its serial port, with live signals and link statistics.</source>
-        <translation type="vanished">Registrate il cammino dal sensore sulla sua porta seriale, con segnali in tempo reale e statistiche del collegamento.</translation>
     </message>
     <message>
         <location filename="../ui/main_window.cpp" line="65"/>
@@ -1062,10 +1193,6 @@
         <translation>Velocità angolare, ultimi 10 s</translation>
     </message>
     <message>
-        <source>Device time (s)</source>
-        <translation type="vanished">Tempo del dispositivo (s)</translation>
-    </message>
-    <message>
         <location filename="../ui/recording_page.cpp" line="104"/>
         <source>deg/s</source>
         <translation>°/s</translation>
@@ -1094,10 +1221,6 @@
         <location filename="../ui/recording_page.cpp" line="152"/>
         <source>Simulated device (a walking patient)</source>
         <translation>Dispositivo simulato (un paziente che cammina)</translation>
-    </message>
-    <message>
-        <source>The simulated device could not start: %1</source>
-        <translation type="vanished">Il dispositivo simulato non si avvia: %1</translation>
     </message>
     <message>
         <location filename="../ui/recording_page.cpp" line="134"/>
@@ -1198,67 +1321,67 @@
         <translation>Salva nell&apos;archivio</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="341"/>
+        <location filename="../ui/calibration_wizard.cpp" line="338"/>
         <source>&lt;h3&gt;Accelerometer&lt;/h3&gt;&lt;p&gt;%1 poses; residual |f| − g: %2 m/s² RMS.&lt;br&gt;Scale factors %3 counts per m/s²; axes off their nominal directions %4°.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Accelerometro&lt;/h3&gt;&lt;p&gt;%1 pose; residuo |f| − g: %2 m/s² RMS.&lt;br&gt;Fattori di scala %3 conteggi per m/s²; assi fuori dalle direzioni nominali %4°.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="348"/>
+        <location filename="../ui/calibration_wizard.cpp" line="345"/>
         <source>&lt;h3&gt;Accelerometer&lt;/h3&gt;&lt;p style=&apos;color:#a33a00&apos;&gt;%1&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Accelerometro&lt;/h3&gt;&lt;p style=&apos;color:#a33a00&apos;&gt;%1&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="356"/>
+        <location filename="../ui/calibration_wizard.cpp" line="353"/>
         <source>&lt;h3&gt;Gyroscope&lt;/h3&gt;&lt;p&gt;Bias %1 °/s from %2 s of rest.%3&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Giroscopio&lt;/h3&gt;&lt;p&gt;Offset %1 °/s da %2 s di riposo.%3&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="363"/>
+        <location filename="../ui/calibration_wizard.cpp" line="360"/>
         <source>&lt;h3&gt;Gyroscope&lt;/h3&gt;&lt;p style=&apos;color:#a33a00&apos;&gt;%1&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Giroscopio&lt;/h3&gt;&lt;p style=&apos;color:#a33a00&apos;&gt;%1&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="371"/>
+        <location filename="../ui/calibration_wizard.cpp" line="370"/>
         <source>&lt;h3&gt;Magnetometer&lt;/h3&gt;&lt;p&gt;Hard iron %1; %2 % of the sphere covered, %3 samples used, %4 rejected.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Magnetometro&lt;/h3&gt;&lt;p&gt;Hard iron %1; %2 % della sfera coperta, %3 campioni usati, %4 scartati.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="377"/>
+        <location filename="../ui/calibration_wizard.cpp" line="376"/>
         <source>&lt;h3&gt;Magnetometer&lt;/h3&gt;&lt;p style=&apos;color:#a33a00&apos;&gt;%1&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Magnetometro&lt;/h3&gt;&lt;p style=&apos;color:#a33a00&apos;&gt;%1&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="383"/>
+        <location filename="../ui/calibration_wizard.cpp" line="382"/>
         <source>&lt;p&gt;Every step was skipped: the device&apos;s own calibration is used.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Ogni passaggio è stato saltato: si usa la calibrazione del dispositivo.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="393"/>
+        <location filename="../ui/calibration_wizard.cpp" line="392"/>
         <source>&lt;p&gt;This is the first calibration of this sensor.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Questa è la prima calibrazione di questo sensore.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="396"/>
+        <location filename="../ui/calibration_wizard.cpp" line="395"/>
         <source>&lt;h3&gt;Against the previous calibration&lt;/h3&gt;</source>
         <translation>&lt;h3&gt;Rispetto alla calibrazione precedente&lt;/h3&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="399"/>
+        <location filename="../ui/calibration_wizard.cpp" line="398"/>
         <source>&lt;p&gt;Accelerometer: scale changed %1 %, an axis turned up to %2°.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Accelerometro: scala cambiata del %1 %, un asse ruotato fino a %2°.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="405"/>
+        <location filename="../ui/calibration_wizard.cpp" line="404"/>
         <source>&lt;p&gt;Gyroscope: bias changed %1 rad/s.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Giroscopio: offset cambiato di %1 rad/s.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="416"/>
+        <location filename="../ui/calibration_wizard.cpp" line="415"/>
         <source>Saved</source>
         <translation>Salvato</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="416"/>
+        <location filename="../ui/calibration_wizard.cpp" line="415"/>
         <source>Not saved: %1</source>
         <translation>Non salvato: %1</translation>
     </message>
@@ -1266,188 +1389,188 @@
 <context>
     <name>passo::ReviewPage</name>
     <message>
-        <location filename="../ui/review_page.cpp" line="59"/>
+        <location filename="../ui/review_page.cpp" line="60"/>
         <source>No recording open. Use File &gt; Open recording, or start Passo with --demo.</source>
         <translation>Nessuna registrazione aperta. Usate File &gt; Apri registrazione, o avviate Passo con --demo.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="174"/>
+        <location filename="../ui/review_page.cpp" line="175"/>
         <source>Top view</source>
         <translation>Vista dall&apos;alto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="175"/>
+        <location filename="../ui/review_page.cpp" line="176"/>
         <source>Side view</source>
         <translation>Vista laterale</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="167"/>
+        <location filename="../ui/review_page.cpp" line="168"/>
         <source>3D path (colour: speed)</source>
         <translation>Traiettoria 3D (colore: velocità)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="79"/>
+        <location filename="../ui/review_page.cpp" line="80"/>
         <source>Gait phases and cycle</source>
         <translation>Fasi e ciclo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="80"/>
+        <location filename="../ui/review_page.cpp" line="81"/>
         <source>Over the walk</source>
         <translation>Lungo il cammino</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="81"/>
+        <location filename="../ui/review_page.cpp" line="82"/>
         <source>Signals</source>
         <translation>Segnali</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="83"/>
+        <location filename="../ui/review_page.cpp" line="84"/>
         <source>Visits</source>
         <translation>Visite</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="97"/>
-        <location filename="../ui/review_page.cpp" line="464"/>
+        <location filename="../ui/review_page.cpp" line="98"/>
+        <location filename="../ui/review_page.cpp" line="466"/>
         <source>Correction refused: %1</source>
         <translation>Correzione rifiutata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="131"/>
+        <location filename="../ui/review_page.cpp" line="132"/>
         <source>Undo</source>
         <translation>Annulla</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="131"/>
+        <location filename="../ui/review_page.cpp" line="132"/>
         <source>Undo the last correction</source>
         <translation>Annulla l&apos;ultima correzione</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="133"/>
+        <location filename="../ui/review_page.cpp" line="134"/>
         <source>Redo</source>
         <translation>Ripeti</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="133"/>
+        <location filename="../ui/review_page.cpp" line="134"/>
         <source>Redo the correction</source>
         <translation>Ripeti la correzione</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="140"/>
+        <location filename="../ui/review_page.cpp" line="141"/>
         <source>Exclude / include</source>
         <translation>Escludi / includi</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="140"/>
+        <location filename="../ui/review_page.cpp" line="141"/>
         <source>Leave the selected stride out of the summary, or take it back</source>
         <translation>Escludi il passo selezionato dal riepilogo, o reinseriscilo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="143"/>
+        <location filename="../ui/review_page.cpp" line="144"/>
         <source>HS ◀</source>
         <translation>HS ◀</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="143"/>
+        <location filename="../ui/review_page.cpp" line="144"/>
         <source>Heel strike of the selected stride 10 ms earlier</source>
         <translation>Contatto del tallone del passo selezionato 10 ms prima</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="146"/>
+        <location filename="../ui/review_page.cpp" line="147"/>
         <source>HS ▶</source>
         <translation>HS ▶</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="146"/>
+        <location filename="../ui/review_page.cpp" line="147"/>
         <source>Heel strike of the selected stride 10 ms later</source>
         <translation>Contatto del tallone del passo selezionato 10 ms dopo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="149"/>
+        <location filename="../ui/review_page.cpp" line="150"/>
         <source>TO ◀</source>
         <translation>TO ◀</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="149"/>
+        <location filename="../ui/review_page.cpp" line="150"/>
         <source>Toe-off of the selected stride 10 ms earlier</source>
         <translation>Distacco delle dita del passo selezionato 10 ms prima</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="152"/>
+        <location filename="../ui/review_page.cpp" line="153"/>
         <source>TO ▶</source>
         <translation>TO ▶</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="152"/>
+        <location filename="../ui/review_page.cpp" line="153"/>
         <source>Toe-off of the selected stride 10 ms later</source>
         <translation>Distacco delle dita del passo selezionato 10 ms dopo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="156"/>
+        <location filename="../ui/review_page.cpp" line="157"/>
         <source>Report (PDF)…</source>
         <translation>Referto (PDF)…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="156"/>
+        <location filename="../ui/review_page.cpp" line="157"/>
         <source>Export the gait report as PDF</source>
         <translation>Esporta il referto del cammino in PDF</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="158"/>
+        <location filename="../ui/review_page.cpp" line="159"/>
         <source>CSV…</source>
         <translation>CSV…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="158"/>
+        <location filename="../ui/review_page.cpp" line="159"/>
         <source>Export the stride table and the summary as CSV</source>
         <translation>Esporta la tabella dei passi e il riepilogo in CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="159"/>
+        <location filename="../ui/review_page.cpp" line="160"/>
         <source>BIDS…</source>
         <translation>BIDS…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="159"/>
+        <location filename="../ui/review_page.cpp" line="160"/>
         <source>Export the raw recording as a BIDS motion dataset</source>
         <translation>Esporta la registrazione grezza come dataset BIDS motion</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="176"/>
+        <location filename="../ui/review_page.cpp" line="177"/>
         <source>Follow</source>
         <translation>Segui</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="177"/>
+        <location filename="../ui/review_page.cpp" line="178"/>
         <source>PNG…</source>
         <translation>PNG…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="178"/>
+        <location filename="../ui/review_page.cpp" line="179"/>
         <source>Save the 3D view as a PNG image</source>
         <translation>Salva la vista 3D come immagine PNG</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="180"/>
+        <location filename="../ui/review_page.cpp" line="181"/>
         <source>Save the 3D view</source>
         <translation>Salva la vista 3D</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="180"/>
+        <location filename="../ui/review_page.cpp" line="181"/>
         <source>PNG image (*.png)</source>
         <translation>Immagine PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="181"/>
+        <location filename="../ui/review_page.cpp" line="182"/>
         <source>Could not save %1</source>
         <translation>Impossibile salvare %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="221"/>
+        <location filename="../ui/review_page.cpp" line="218"/>
         <source>the model&apos;s general constant</source>
         <translation>la costante generale del modello</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="226"/>
+        <location filename="../ui/review_page.cpp" line="225"/>
         <source>the patient&apos;s constant K = %1 (fitted %2)</source>
         <translation>la costante del paziente K = %1 (stimata il %2)</translation>
     </message>
@@ -1457,7 +1580,7 @@
         <translation>%1 &lt;b&gt;%2&lt;/b&gt; passi/min</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/review_page.cpp" line="254"/>
+        <location filename="../ui/review_page.cpp" line="257"/>
         <source>&lt;b&gt;%1&lt;/b&gt;: %2 strides (%3 in the summary) in %n walking bout(s)</source>
         <translation>
             <numerusform>&lt;b&gt;%1&lt;/b&gt;: %2 passi (%3 nel riepilogo) in %n tratto di cammino</numerusform>
@@ -1465,200 +1588,200 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="261"/>
+        <location filename="../ui/review_page.cpp" line="263"/>
         <source>Stride length: %1, with %2.</source>
         <translation>Lunghezza del passo: %1, con %2.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="263"/>
+        <location filename="../ui/review_page.cpp" line="265"/>
         <source>Warning: %1</source>
         <translation>Avviso: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="265"/>
-        <source>Events from %1. The stride table, gait-cycle plots and 3D path are for foot sensors; the raw signals are in the Signals tab.</source>
-        <translation>Eventi da %1. La tabella dei passi, i grafici del ciclo e il percorso 3D sono per i sensori sul piede; i segnali grezzi sono nella scheda Segnali.</translation>
-    </message>
-    <message>
-        <location filename="../ui/review_page.cpp" line="292"/>
+        <location filename="../ui/review_page.cpp" line="294"/>
         <source>Analysing %1 min of walking…</source>
         <translation>Analisi di %1 min di cammino…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="292"/>
+        <location filename="../ui/review_page.cpp" line="294"/>
         <source>Cancel</source>
         <translation>Annulla</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="321"/>
+        <location filename="../ui/review_page.cpp" line="323"/>
         <source>Angular rate</source>
         <translation>Velocità angolare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="321"/>
-        <location filename="../ui/review_page.cpp" line="381"/>
+        <location filename="../ui/review_page.cpp" line="323"/>
+        <location filename="../ui/review_page.cpp" line="383"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="322"/>
+        <location filename="../ui/review_page.cpp" line="324"/>
         <source>Specific force</source>
         <translation>Forza specifica</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="322"/>
+        <location filename="../ui/review_page.cpp" line="324"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="325"/>
+        <location filename="../ui/review_page.cpp" line="327"/>
         <source>&lt;b&gt;%1&lt;/b&gt; — %2 samples at %3 Hz, %4 s; %5 repeated timestamps, %6 gaps</source>
         <translation>&lt;b&gt;%1&lt;/b&gt; — %2 campioni a %3 Hz, %4 s; %5 tempi ripetuti, %6 interruzioni</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="334"/>
+        <location filename="../ui/review_page.cpp" line="336"/>
         <source>nominal gains of the recording</source>
         <translation>guadagni nominali della registrazione</translation>
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="233"/>
-        <location filename="../ui/review_page.cpp" line="352"/>
+        <location filename="../ui/review_page.cpp" line="354"/>
         <source>No gait analysis: %1</source>
         <translation>Nessuna analisi del cammino: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="380"/>
+        <location filename="../ui/review_page.cpp" line="267"/>
+        <source>Events from %1. The stride table, gait-cycle plots and 3D path are for foot sensors; the raw signals are in the Signals tab, the strides in the PDF report.</source>
+        <translation>Eventi da %1. La tabella dei cicli, i grafici del ciclo del passo e il percorso 3D sono per i sensori sul piede; i segnali grezzi sono nella scheda Segnali, i cicli nel rapporto PDF.</translation>
+    </message>
+    <message>
+        <location filename="../ui/review_page.cpp" line="382"/>
         <source>Foot pitch</source>
         <translation>Beccheggio del piede</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="380"/>
+        <location filename="../ui/review_page.cpp" line="382"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="381"/>
+        <location filename="../ui/review_page.cpp" line="383"/>
         <source>Pitch rate</source>
         <translation>Velocità di beccheggio</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="401"/>
+        <location filename="../ui/review_page.cpp" line="403"/>
         <source> (CV %1 %)</source>
         <translation> (CV %1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="411"/>
+        <location filename="../ui/review_page.cpp" line="413"/>
         <source>paced at &lt;b&gt;%1&lt;/b&gt; steps/min (%2 strides/min), walked at %3</source>
         <translation>ritmo imposto &lt;b&gt;%1&lt;/b&gt; passi/min (%2 cicli/min), camminato a %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="422"/>
+        <location filename="../ui/review_page.cpp" line="424"/>
         <source>; %1 events moved, %2 strides excluded by you</source>
         <translation>; %1 eventi spostati, %2 passi esclusi da te</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="426"/>
+        <location filename="../ui/review_page.cpp" line="428"/>
         <source>%1 strides (%2 in the summary)%3</source>
         <translation>%1 passi (%2 nel riepilogo)%3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="453"/>
+        <location filename="../ui/review_page.cpp" line="455"/>
         <source>select a stride first</source>
         <translation>seleziona prima un passo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="459"/>
+        <location filename="../ui/review_page.cpp" line="461"/>
         <source>this stride has no such event</source>
         <translation>questo passo non ha questo evento</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="478"/>
+        <location filename="../ui/review_page.cpp" line="490"/>
         <source>no analysis to report</source>
         <translation>nessuna analisi da refertare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="493"/>
+        <location filename="../ui/review_page.cpp" line="505"/>
         <source>no analysis to export</source>
         <translation>nessuna analisi da esportare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="512"/>
+        <location filename="../ui/review_page.cpp" line="524"/>
         <source>no recording open</source>
         <translation>nessuna registrazione aperta</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="527"/>
+        <location filename="../ui/review_page.cpp" line="539"/>
         <source>Export the report</source>
         <translation>Esporta il referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="527"/>
+        <location filename="../ui/review_page.cpp" line="539"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="531"/>
+        <location filename="../ui/review_page.cpp" line="543"/>
         <source>Report</source>
         <translation>Referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="531"/>
+        <location filename="../ui/review_page.cpp" line="543"/>
         <source>The report could not be written: %1</source>
         <translation>Impossibile scrivere il referto: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="533"/>
+        <location filename="../ui/review_page.cpp" line="545"/>
         <source>Report written to %1</source>
         <translation>Referto scritto in %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="538"/>
+        <location filename="../ui/review_page.cpp" line="550"/>
         <source>Export the stride table</source>
         <translation>Esporta la tabella dei passi</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="538"/>
+        <location filename="../ui/review_page.cpp" line="550"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="542"/>
+        <location filename="../ui/review_page.cpp" line="554"/>
         <source>CSV</source>
         <translation>CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="542"/>
+        <location filename="../ui/review_page.cpp" line="554"/>
         <source>The CSV files could not be written: %1</source>
         <translation>Impossibile scrivere i file CSV: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="544"/>
+        <location filename="../ui/review_page.cpp" line="556"/>
         <source>Stride table and summary written beside %1</source>
         <translation>Tabella dei passi e riepilogo scritti accanto a %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="549"/>
+        <location filename="../ui/review_page.cpp" line="561"/>
         <source>BIDS dataset folder</source>
         <translation>Cartella del dataset BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="552"/>
-        <location filename="../ui/review_page.cpp" line="557"/>
+        <location filename="../ui/review_page.cpp" line="564"/>
+        <location filename="../ui/review_page.cpp" line="569"/>
         <source>BIDS</source>
         <translation>BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="552"/>
+        <location filename="../ui/review_page.cpp" line="564"/>
         <source>Subject label (letters and digits):</source>
         <translation>Etichetta del soggetto (lettere e cifre):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="557"/>
+        <location filename="../ui/review_page.cpp" line="569"/>
         <source>The BIDS files could not be written: %1</source>
         <translation>Impossibile scrivere i file BIDS: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="559"/>
+        <location filename="../ui/review_page.cpp" line="571"/>
         <source>BIDS motion files written to %1</source>
         <translation>File BIDS motion scritti in %1</translation>
     </message>

@@ -265,7 +265,7 @@ void ReviewPage::showSegmentAnalysis(const Recording& si, const std::string& pla
   for (const std::string& w : a->warnings) text += "<br>" + tr("Warning: %1").arg(QString::fromStdString(w));
   text += "<br><i>" +
           tr("Events from %1. The stride table, gait-cycle plots and 3D path are for foot sensors; the raw "
-             "signals are in the Signals tab.")
+             "signals are in the Signals tab, the strides in the PDF report.")
               .arg(QString::fromStdString(a->eventMethod)) +
           "</i>";
   m_summary->setText(text);
@@ -476,6 +476,16 @@ void ReviewPage::toggleSelectedExcluded() {
 }
 
 bool ReviewPage::exportPdf(const QString& path, QString* error) {
+  if (!m_session->hasAnalysis() && m_segment) {
+    // A shank, thigh or lower-back sensor: its own report (no path, no foot phases).
+    ReportContext context = m_context;
+    context.placement = QString::fromStdString(m_segment->placement);
+    if (auto ok = writeSegmentReportPdf(path, *m_segment, context); !ok) {
+      *error = QString::fromStdString(ok.error().describe());
+      return false;
+    }
+    return true;
+  }
   if (!m_session->hasAnalysis()) {
     *error = tr("no analysis to report");
     return false;

@@ -11,6 +11,7 @@
 #include "estimation/recording.h"
 #include "estimation/segment_analysis.h"
 #include "report_pdf.h"
+#include "report_segment_pdf.h"
 
 class QLabel;
 class QSortFilterProxyModel;

@@ -34,9 +34,6 @@ int analyze(const AnalyzeOptions& o) {
   }
   auto run = analyzeRecording(*si, placement, model, o.walk);
   if (!run) return badInput(run.error().describe());
-  if (!o.pdfOut.empty() && !run->foot) {
-    return badInput("--pdf: the report covers foot placements so far (this is " + run->placement + ")");
-  }
   if (o.treadmill) {
     if (!run->foot) return badInput("--treadmill: belt speed and incline come from a foot sensor");
     run->treadmill = treadmillEstimate(*run->foot, o.from_s >= 0 ? std::optional(o.from_s) : std::nullopt,
@@ -55,7 +52,7 @@ int analyze(const AnalyzeOptions& o) {
   }
 #ifdef PASSO_HAVE_REPORT
   if (!o.pdfOut.empty()) {
-    if (auto ok = writeReport(o, *run->foot, run->placement, o.calibration); !ok) {
+    if (auto ok = writeReport(o, *run, o.calibration); !ok) {
       return badInput(ok.error().describe());
     }
   }

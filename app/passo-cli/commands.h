@@ -43,8 +43,7 @@ int analyze(const AnalyzeOptions& options);
 
 #ifdef PASSO_HAVE_REPORT
 // The PDF report of an analysis (report_command.cpp: QtGui, offscreen).
-Result<void> writeReport(const AnalyzeOptions& options, const FootAnalysis& analysis, const std::string& placement,
-                         const std::string& calibration);
+Result<void> writeReport(const AnalyzeOptions& options, const AnalysisRun& run, const std::string& calibration);
 #endif
 
 struct RecordOptions {

@@ -1,5 +1,5 @@
-// passo-cli analyze --pdf: the report the GUI prints, from the command line. QtGui needs an application
-// object for its fonts; the offscreen platform needs no display.
+// passo-cli analyze --pdf: the report the GUI prints (the foot's, or the other placements'), from the command line.
+// QtGui needs an application object for its fonts; the offscreen platform needs no display.
 #include <QDate>
 #include <QFileInfo>
 #include <QGuiApplication>
@@ -8,11 +8,11 @@
 
 #include "commands.h"
 #include "report_pdf.h"
+#include "report_segment_pdf.h"
 
 namespace passo::cli {
 
-Result<void> writeReport(const AnalyzeOptions& o, const FootAnalysis& analysis, const std::string& placement,
-                         const std::string& calibration) {
+Result<void> writeReport(const AnalyzeOptions& o, const AnalysisRun& run, const std::string& calibration) {
   if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
   // Only progress goes to stderr (interfaces.md): Qt's own notes (XDG_RUNTIME_DIR unset, ...) are not.
   qInstallMessageHandler([](QtMsgType type, const QMessageLogContext&, const QString& message) {
@@ -28,12 +28,13 @@ Result<void> writeReport(const AnalyzeOptions& o, const FootAnalysis& analysis, 
     context.demographics = Demographics{o.age, o.sex == "male" ? Sex::Male : Sex::Female};
   context.sessionDate = QFileInfo(QString::fromStdString(o.walk)).lastModified().date().toString(Qt::ISODate);
   context.protocol = QString::fromStdString(o.protocol);
-  context.placement = QString::fromStdString(placement);
+  context.placement = QString::fromStdString(run.placement);
   context.recordingFile = QString::fromStdString(o.walk);
   context.calibration = calibration.empty() ? QStringLiteral("nominal gains of the recording (no calibration file)")
                                             : QString::fromStdString(calibration);
   context.clinician = QString::fromStdString(o.clinician);
-  return writeReportPdf(QString::fromStdString(o.pdfOut), analysis, context);
+  if (run.segment) return writeSegmentReportPdf(QString::fromStdString(o.pdfOut), *run.segment, context);
+  return writeReportPdf(QString::fromStdString(o.pdfOut), *run.foot, context);
 }
 
 }  // namespace passo::cli

@@ -94,6 +94,7 @@ Result<SegmentAnalysis> analyzeLeg(const Recording& si, Side side, const LegSegm
   const double fs = a.sampleRateHz;
   const std::vector<double> rate = gaussianSmooth(sagittalRate(si), 0.01 * fs);
   a.signal = rate;
+  a.signalTime_s = si.time_s;
   const auto peaks = dominantPeaks(rate, static_cast<std::size_t>(s.minStrideS * fs / 2), s.minSwingPeakRadps);
   // Contacts around each swing; a swing whose contact lies beyond a gap is dropped.
   const auto window = static_cast<std::size_t>(0.5 * fs);

@@ -69,6 +69,56 @@ std::vector<SummaryItem> summaryItems(const GaitSummary& g, const std::optional<
   return items;
 }
 
+const std::vector<SegmentStrideColumn>& segmentStrideColumns() {
+  static const std::vector<SegmentStrideColumn> columns{
+      {"index", "", 0, [](const SegmentStride& s) { return std::optional<double>(static_cast<double>(s.index + 1)); }},
+      {"heel_strike_s", "s", 2, [](const SegmentStride& s) { return std::optional<double>(s.end_s); }},
+      {"toe_off_s", "s", 2, [](const SegmentStride& s) { return s.toeOff_s; }},
+      {"duration_s", "s", 2, [](const SegmentStride& s) { return std::optional<double>(s.duration_s); }},
+      {"length_m", "m", 2, [](const SegmentStride& s) { return s.length_m; }},
+      {"speed_mps", "m/s", 2, [](const SegmentStride& s) { return s.speed_mps; }},
+      {"stance_pct", "%", 1, [](const SegmentStride& s) { return s.stancePct; }},
+  };
+  return columns;
+}
+
+std::vector<SummaryItem> segmentSummaryItems(const SegmentSummary& g, const std::optional<Demographics>& who) {
+  auto single = [](const std::string& key, const std::string& unit, int decimals, std::optional<double> value,
+                   std::size_t n) {
+    SummaryItem item;
+    item.key = key;
+    item.unit = unit;
+    item.decimals = decimals;
+    item.value = value;
+    item.n = n;
+    return item;
+  };
+  auto statistic = [&](const std::string& key, const std::string& unit, int decimals, const Statistic& s) {
+    SummaryItem item = single(key, unit, decimals, std::nullopt, s.n);
+    if (s.n > 0) {
+      item.value = s.mean;
+      item.sd = s.sd;
+      if (s.n >= kMinStridesForVariability) item.cvPct = s.cvPct;
+    }
+    return item;
+  };
+  std::vector<SummaryItem> items;
+  if (g.speed_mps.n > 0) {
+    items.push_back(statistic("speed_mps", "m/s", 2, g.speed_mps));
+    if (who) items.back().band = normativeWalkingSpeed(*who);
+  }
+  items.push_back(single("cadence_steps_per_min", "steps/min", 1, g.cadenceStepsPerMin, g.strides));
+  if (g.strideLength_m.n > 0) items.push_back(statistic("stride_length_m", "m", 2, g.strideLength_m));
+  items.push_back(statistic("stride_time_s", "s", 2, g.strideTime_s));
+  if (g.stancePct.n > 0) {
+    items.push_back(statistic("stance_pct", "%", 1, g.stancePct));
+    items.push_back(statistic("swing_pct", "%", 1, g.swingPct));
+  }
+  items.push_back(single("walking_time_s", "s", 1, g.duration_s, g.stridesFound));
+  if (g.distance_m) items.push_back(single("distance_m", "m", 1, g.distance_m, g.stridesFound));
+  return items;
+}
+
 std::string formatValue(const std::optional<double>& value, int decimals) {
   if (!value || !std::isfinite(*value)) return {};
   // A value that rounds to zero is "0.0", never "-0.0".

@@ -7,6 +7,7 @@
 
 #include "estimation/foot_analysis.h"
 #include "estimation/normative_bands.h"
+#include "estimation/segment_analysis.h"
 
 namespace passo {
 
@@ -37,6 +38,20 @@ struct SummaryItem {
 inline constexpr std::size_t kMinStridesForVariability = 10;
 
 std::vector<SummaryItem> summaryItems(const GaitSummary& summary, const std::optional<Demographics>& who);
+
+// The same for the other placements (shank, thigh, lower back): their strides' columns, and their summary
+// (cadence in steps per minute, as clinics count it for these placements; walking time and bouts). A
+// placement's missing quantity (no length without a leg length, no stance from a thigh) has no value.
+struct SegmentStrideColumn {
+  std::string key;
+  std::string unit;
+  int decimals = 2;
+  std::optional<double> (*value)(const SegmentStride&) = nullptr;
+};
+
+const std::vector<SegmentStrideColumn>& segmentStrideColumns();
+
+std::vector<SummaryItem> segmentSummaryItems(const SegmentSummary& summary, const std::optional<Demographics>& who);
 
 // "1.27" with the column's decimals, "" for no value: the text of a table cell.
 std::string formatValue(const std::optional<double>& value, int decimals);

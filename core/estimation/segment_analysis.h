@@ -68,8 +68,9 @@ struct SegmentAnalysis {
   std::vector<WalkingBout> bouts;
   std::vector<SegmentStride> strides;
   SegmentSummary summary;
-  std::vector<double> signal;  // the signal the events were found in (for plots), one per sample
-  std::string signalName;      // e.g. "vertical acceleration (m/s^2)"
+  std::vector<double> signal;        // the signal the events were found in (for plots), one per sample
+  std::vector<double> signalTime_s;  // the samples' times, the contacts' time base
+  std::string signalName;            // e.g. "vertical acceleration (m/s^2)"
   std::vector<std::string> warnings;
 };
 

@@ -210,6 +210,7 @@ Result<Detection> detect(const Recording& si, const WaistSettings& s) {
     if (stride.duration_s > 2 * s.maxStepS) stride.flags.lowQuality = true;
   }
   a.signal = d.smoothAcc;
+  a.signalTime_s = si.time_s;
   for (const Gap& g : a.timing.gaps) {
     a.warnings.push_back("gap of " + std::to_string(g.duration_s) + " s at " + std::to_string(g.start_s) +
                          " s: walking bouts end there");

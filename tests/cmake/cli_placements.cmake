@@ -133,7 +133,19 @@ json_get(bareStrideLength "${bare}" strides 0 length_m)
 if(NOT bareLength STREQUAL "ABSENT" OR NOT bareStrideLength STREQUAL "ABSENT")
   message(FATAL_ERROR "lengths without a leg length: ${bareLength} ${bareStrideLength}")
 endif()
-run(2 "--pdf: (the report covers foot placements so far|this passo-cli was built without the report)" analyze waist.csv --pdf r.pdf)
+# The lower back's own report (cli_report.cmake checks its contents on a shank), or a clear refusal from a
+# build without the report.
+execute_process(COMMAND ${CLI} analyze waist.csv --pdf r.pdf WORKING_DIRECTORY ${WORK} RESULT_VARIABLE code
+                OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(code EQUAL 0)
+  file(READ ${WORK}/r.pdf head LIMIT 8)
+  file(SIZE ${WORK}/r.pdf bytes)
+  if(NOT head MATCHES "^%PDF" OR bytes LESS 10000)
+    message(FATAL_ERROR "the lower back's report: ${bytes} bytes starting '${head}'")
+  endif()
+elseif(NOT code EQUAL 2 OR NOT err MATCHES "this passo-cli was built without the report" OR EXISTS ${WORK}/r.pdf)
+  message(FATAL_ERROR "analyze --pdf on the lower back: exit ${code}\n${out}${err}")
+endif()
 run(2 "fit-model: a foot sensor" fit-model waist.csv --placement foot_left --distance 5 -o m.json)
 # A foot analysis of the same file (a wrong placement) refuses rather than making strides up.
 run(2 "" analyze waist.csv --placement foot_right)

@@ -217,6 +217,16 @@ class ReviewTest : public QObject {
     QVERIFY2(summary.contains(QStringLiteral("steps/min")) && summary.contains(QStringLiteral("K = 0.880")),
              qPrintable(summary));
     QCOMPARE(page.strideModel()->rowCount(), 0);
+    // Its report is the segment's: the placement, the model with the stored K, its strides.
+    const QString pdf = m_dir.filePath(QStringLiteral("shank.pdf"));
+    QVERIFY2(page.exportPdf(pdf, &error), qPrintable(error));
+    QProcess text;
+    text.start(QStringLiteral("pdftotext"), {QStringLiteral("-layout"), pdf, QStringLiteral("-")});
+    QVERIFY(text.waitForFinished(10000));
+    const QString report = QString::fromUtf8(text.readAllStandardOutput());
+    QVERIFY2(report.contains(QStringLiteral("shank_right")) && report.contains(QStringLiteral("K = 0.88")) &&
+                 report.contains(QStringLiteral("Final contact")) && report.contains(QStringLiteral("Page 2 of")),
+             qPrintable(report));
     page.resize(1400, 900);
     QDir().mkpath(QStringLiteral(PASSO_SCREENSHOT_DIR));
     QVERIFY(page.grab().save(QStringLiteral(PASSO_SCREENSHOT_DIR "/review_shank.png")));

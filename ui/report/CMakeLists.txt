@@ -3,6 +3,8 @@
 set(PASSO_REPORT_SOURCES
   report_labels.cpp report_labels.h
   report_pdf.cpp report_pdf.h
+  report_segment_pdf.cpp report_segment_pdf.h
+  report_painter.cpp report_painter.h
   report_plot.cpp report_plot.h
 )
 add_library(passo_report STATIC ${PASSO_REPORT_SOURCES})

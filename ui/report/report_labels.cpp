@@ -22,11 +22,15 @@ QString ReportLabels::parameter(const std::string& key) {
   if (key == "turn_deg") return tr("Turn");
   if (key == "cadence_strides_per_min") return tr("Cadence");
   if (key == "distance_m") return tr("Distance walked");
+  if (key == "cadence_steps_per_min") return tr("Cadence");
+  if (key == "walking_time_s") return tr("Walking time");
+  if (key == "side") return tr("Side");
   return QString::fromStdString(key);
 }
 
 QString ReportLabels::unit(const std::string& unit) {
   if (unit == "strides/min") return tr("strides/min");
+  if (unit == "steps/min") return tr("steps/min");
   if (unit == "deg") return QStringLiteral("°");
   return QString::fromStdString(unit);
 }

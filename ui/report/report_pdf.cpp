@@ -3,10 +3,8 @@
 #include <QCoreApplication>
 #include <QDateTime>
 #include <QFileInfo>
-#include <QPageSize>
 #include <QPainter>
 #include <QPdfWriter>
-#include <QSaveFile>
 
 #include <algorithm>
 #include <cmath>
@@ -14,18 +12,18 @@
 
 #include "estimation/gait_cycle.h"
 #include "estimation/report_values.h"
-#include "estimation/version.h"
 #include "report_labels.h"
+#include "report_painter.h"
 #include "report_plot.h"
 
 namespace passo {
 
 namespace {
 
-constexpr double kPageWidthMm = 210;
-constexpr double kPageHeightMm = 297;
-constexpr double kMarginMm = 16;
-constexpr double kRowMm = 5.2;
+constexpr double kPageWidthMm = ReportPainter::kPageWidthMm;
+constexpr double kPageHeightMm = ReportPainter::kPageHeightMm;
+constexpr double kMarginMm = ReportPainter::kMarginMm;
+constexpr double kRowMm = ReportPainter::kRowMm;
 constexpr double kTableHeaderMm = 3 * kRowMm * 0.8;
 constexpr double kFirstTableTopMm = kMarginMm + 8 + 114 + 8 + kTableHeaderMm;  // below the foot path
 constexpr double kTableTopMm = kMarginMm + kTableHeaderMm;
@@ -35,15 +33,13 @@ constexpr double kDeg = 180.0 / std::numbers::pi;
 const QColor kInk(0x20, 0x24, 0x2a);
 const QColor kAccent(0x1f, 0x5f, 0x99);
 const QColor kStance(0x1f, 0x77, 0xb4, 40);
-const QColor kRule(0xc8, 0xcd, 0xd3);
 
-// The pages of one report and the painter drawing them, in millimetres.
-class ReportWriter {
+// The pages of the foot's report.
+class ReportWriter : public ReportPainter {
   Q_DECLARE_TR_FUNCTIONS(ReportWriter)
 
  public:
-  ReportWriter(QPdfWriter& pdf, const FootAnalysis& a, const ReportContext& c)
-      : m_pdf(pdf), m_a(a), m_c(c), m_mm(pdf.resolution() / 25.4) {}
+  ReportWriter(QPdfWriter& pdf, const FootAnalysis& a, const ReportContext& c) : ReportPainter(pdf, c), m_a(a) {}
 
   void write() {
     m_rowsFirstTablePage = static_cast<int>((kTableBottomMm - kFirstTableTopMm) / kRowMm);
@@ -79,152 +75,23 @@ class ReportWriter {
   }
 
  private:
-  QFont font(double points, bool bold = false) const {
-    QFont f(QStringLiteral("DejaVu Sans"));
-    f.setPointSizeF(points);
-    f.setBold(bold);
-    return f;
-  }
-  [[nodiscard]] double mm(double v) const { return v * m_mm; }
-  QRectF box(double x, double y, double w, double h) const { return {mm(x), mm(y), mm(w), mm(h)}; }
-
-  void text(double x, double y, double w, const QString& s, double points = 9, bool bold = false,
-            Qt::Alignment align = Qt::AlignLeft, const QColor& colour = kInk) {
-    m_p.setFont(font(points, bold));
-    m_p.setPen(colour);
-    m_p.drawText(box(x, y, w, kRowMm), align | Qt::AlignVCenter, s);
-  }
-  // Text wrapped to the width; returns the height it took, in mm.
-  double paragraph(double x, double y, double w, const QString& s, double points = 8.5, const QColor& colour = kInk) {
-    m_p.setFont(font(points));
-    m_p.setPen(colour);
-    const QRectF bounds = m_p.boundingRect(box(x, y, w, 200), Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap, s);
-    m_p.drawText(box(x, y, w, 200), Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap, s);
-    return bounds.height() / m_mm + 1.2;
-  }
-  void rule(double y) {
-    m_p.setPen(QPen(kRule, mm(0.25)));
-    m_p.drawLine(QPointF(mm(kMarginMm), mm(y)), QPointF(mm(kPageWidthMm - kMarginMm), mm(y)));
-  }
-
-  void newPage() {
-    footer();
-    m_pdf.newPage();
-    ++m_page;
-  }
-  void footer() {
-    const double y = kPageHeightMm - kMarginMm + 4;
-    rule(y - 1);
-    text(kMarginMm, y, 120,
-         tr("Passo %1, algorithm %2 — %3")
-             .arg(QString::fromUtf8(programVersion().data(), static_cast<int>(programVersion().size())),
-                  QString::fromUtf8(algorithmVersion().data(), static_cast<int>(algorithmVersion().size())),
-                  m_c.patientId.isEmpty() ? tr("no patient") : m_c.patientId),
-         7.5, false, Qt::AlignLeft, Qt::darkGray);
-    text(kPageWidthMm - kMarginMm - 50, y, 50, tr("Page %1 of %2").arg(m_page).arg(m_pages), 7.5, false, Qt::AlignRight,
-         Qt::darkGray);
-  }
-  void heading(double y, const QString& s) { text(kMarginMm, y, 178, s, 11, true, Qt::AlignLeft, kAccent); }
-
   void summaryPage() {
-    m_p.fillRect(box(0, 0, kPageWidthMm, 26), kAccent);
-    text(kMarginMm, 7, 178, tr("Gait assessment report"), 17, true, Qt::AlignLeft, Qt::white);
-    text(kMarginMm, 15, 178, tr("Foot-mounted inertial sensor, zero-velocity-aided navigation"), 9, false,
-         Qt::AlignLeft, Qt::white);
-
-    double y = 32;
-    const QString sex = !m_c.demographics                      ? QString()
-                        : m_c.demographics->sex == Sex::Female ? tr("female")
-                                                               : tr("male");
-    const QString age = m_c.demographics ? tr("%1 years").arg(m_c.demographics->ageYears) : tr("not given");
-    const std::vector<std::pair<QString, QString>> header{
-        {tr("Patient"), m_c.patientId.isEmpty() ? tr("not given") : m_c.patientId},
-        {tr("Age, sex"), sex.isEmpty() ? age : age + QStringLiteral(", ") + sex},
-        {tr("Session"), m_c.sessionDate},
-        {tr("Test protocol"), m_c.protocol.isEmpty() ? tr("free walk") : m_c.protocol},
-        {tr("Sensor placement"), m_c.placement},
-        {tr("Recording"), QStringLiteral("%1 — %2 samples at %3 Hz, %4 s")
-                              .arg(QFileInfo(m_c.recordingFile).fileName())
-                              .arg(m_a.samples)
-                              .arg(m_a.sampleRateHz, 0, 'f', 1)
-                              .arg(m_a.duration_s, 0, 'f', 1)},
-        {tr("Calibration"), m_c.calibration},
-        {tr("Clinician"), m_c.clinician},
-    };
-    for (const auto& [key, value] : header) {
-      text(kMarginMm, y, 40, key, 9, true);
-      text(kMarginMm + 40, y, 138, value);
-      y += kRowMm;
-    }
-    y += 3;
-    rule(y);
-    y += 3;
+    double y = titleAndHeader(tr("Foot-mounted inertial sensor, zero-velocity-aided navigation"),
+                              tr("%1 samples at %2 Hz, %3 s")
+                                  .arg(m_a.samples)
+                                  .arg(m_a.sampleRateHz, 0, 'f', 1)
+                                  .arg(m_a.duration_s, 0, 'f', 1));
     heading(y, tr("Summary"));
     y += 8;
-    summaryTable(y);
+    summaryTable(y, summaryItems(m_a.summary, m_c.demographics),
+                 tr("Strides in the summary: those with no flag. Variability (CV) only from %1 strides. Cadence "
+                    "in strides (one foot) per minute.")
+                     .arg(kMinStridesForVariability));
     y += 4;
     heading(y, tr("Strides, flags and warnings"));
     y += 8;
     flagsAndWarnings(y);
     signature();
-  }
-
-  // The clinician's part: interpretation and signature, at the foot of the first page.
-  void signature() {
-    const double top = kPageHeightMm - kMarginMm - 62;
-    heading(top, tr("Clinical interpretation"));
-    m_p.setPen(QPen(kRule, mm(0.25)));
-    m_p.drawRect(box(kMarginMm, top + 8, kPageWidthMm - 2 * kMarginMm, 34));
-    text(kMarginMm, top + 48, 90, tr("Reviewed by: ____________________"), 9);
-    text(kMarginMm + 100, top + 48, 78, tr("Date: ______________"), 9);
-  }
-
-  void summaryTable(double& y) {
-    const std::vector<double> cols{kMarginMm,      kMarginMm + 52,  kMarginMm + 76,
-                                   kMarginMm + 94, kMarginMm + 110, kMarginMm + 164};
-    const QStringList titles{tr("Parameter"), tr("Mean"), tr("SD"), tr("CV %"), tr("Normal range ¹"), tr("Strides")};
-    for (int i = 0; i < titles.size(); ++i) text(cols[static_cast<std::size_t>(i)], y, 50, titles[i], 8.5, true);
-    y += kRowMm;
-    rule(y);
-    bool shade = false;
-    QString bandSource;
-    for (const SummaryItem& item : summaryItems(m_a.summary, m_c.demographics)) {
-      if (shade) m_p.fillRect(box(kMarginMm, y, kPageWidthMm - 2 * kMarginMm, kRowMm), QColor(0xf2, 0xf4, 0xf7));
-      shade = !shade;
-      text(cols[0], y, 52, ReportLabels::withUnit(item.key, item.unit));
-      text(cols[1], y, 22, QString::fromStdString(formatValue(item.value, item.decimals)), 9, true);
-      text(cols[2], y, 18, QString::fromStdString(formatValue(item.sd, item.decimals)));
-      text(cols[3], y, 16, QString::fromStdString(formatValue(item.cvPct, 1)));
-      QString band = QStringLiteral("—");
-      bool outside = false;
-      if (item.band) {
-        const bool inside = item.value && *item.value >= item.band->low() && *item.value <= item.band->high();
-        outside = item.value && !inside;
-        band = QStringLiteral("%1 – %2  %3 ¹")
-                   .arg(item.band->low(), 0, 'f', item.decimals)
-                   .arg(item.band->high(), 0, 'f', item.decimals)
-                   .arg(!item.value ? QString()
-                        : inside    ? tr("within")
-                                    : tr("outside"));
-        bandSource = QString::fromStdString(item.band->source);
-      }
-      text(cols[4], y, 54, band, 8.5, outside);
-      text(cols[5], y, 14, QString::number(item.n), 9, false, Qt::AlignRight);
-      y += kRowMm;
-    }
-    rule(y);
-    y += 1.5;
-    QString notes = tr("Strides in the summary: those with no flag. Variability (CV) only from %1 strides. Cadence "
-                       "in strides (one foot) per minute.")
-                        .arg(kMinStridesForVariability);
-    if (!bandSource.isEmpty()) {
-      notes += QStringLiteral("  ¹ ") +
-               tr("Normal range: mean ± 1 SD of healthy adults of this age decade and sex, comfortable speed (%1).")
-                   .arg(bandSource);
-    } else if (!m_c.demographics) {
-      notes += QStringLiteral("  ") + tr("No normative band: age and sex not given.");
-    }
-    y += paragraph(kMarginMm, y, kPageWidthMm - 2 * kMarginMm, notes, 7.5, Qt::darkGray);
   }
 
   void flagsAndWarnings(double& y) {
@@ -251,8 +118,7 @@ class ReportWriter {
     if (backward > 0) y += paragraph(kMarginMm, y, w, tr("%1 steps back (walked backwards).").arg(backward));
     if (m_a.warnings.empty()) y += paragraph(kMarginMm, y, w, tr("No warnings."));
     for (const std::string& warning : m_a.warnings) {
-      y += paragraph(kMarginMm, y, w, tr("Warning: %1").arg(QString::fromStdString(warning)), 8.5,
-                     QColor(0xa3, 0x3a, 0x00));
+      y += paragraph(kMarginMm, y, w, tr("Warning: %1").arg(QString::fromStdString(warning)), 8.5, warningColour());
     }
     if (!m_a.timing.gaps.empty()) {
       y += paragraph(kMarginMm, y, w,
@@ -403,10 +269,10 @@ class ReportWriter {
     rule(y);
   }
 
-  void strideRow(double y, const StrideResult& s, bool shade) {
+  void strideRow(double y, const StrideResult& s, bool shaded) {
     const auto& columns = strideColumns();
     const double w = (kPageWidthMm - 2 * kMarginMm - 26) / static_cast<double>(columns.size());
-    if (shade) m_p.fillRect(box(kMarginMm, y, kPageWidthMm - 2 * kMarginMm, kRowMm), QColor(0xf2, 0xf4, 0xf7));
+    if (shaded) shade(y);
     const QColor colour = s.flags.any() ? QColor(Qt::darkGray) : kInk;
     for (std::size_t c = 0; c < columns.size(); ++c) {
       const std::optional<double> v =
@@ -449,13 +315,7 @@ class ReportWriter {
     footer();
   }
 
-  QPdfWriter& m_pdf;
   const FootAnalysis& m_a;
-  const ReportContext& m_c;
-  QPainter m_p;
-  double m_mm;
-  int m_page = 1;
-  int m_pages = 0;
   int m_rowsFirstTablePage = 0;
   int m_rowsPerTablePage = 0;
 };
@@ -463,23 +323,11 @@ class ReportWriter {
 }  // namespace
 
 Result<void> writeReportPdf(const QString& path, const FootAnalysis& analysis, const ReportContext& context) {
-  QSaveFile file(path);
-  if (!file.open(QIODevice::WriteOnly)) {
-    return fail("cannot write: " + file.errorString().toStdString(), path.toStdString());
-  }
-  {
-    QPdfWriter pdf(&file);
-    pdf.setPageSize(QPageSize(QPageSize::A4));
-    pdf.setPageMargins(QMarginsF(0, 0, 0, 0));
-    pdf.setResolution(300);
-    pdf.setTitle(QStringLiteral("Passo gait report %1").arg(context.patientId));
-    pdf.setCreator(QStringLiteral("Passo"));
+  return writePdfAtomically(path, QStringLiteral("Passo gait report %1").arg(context.patientId), [&](QPdfWriter& pdf) {
     ReportWriter writer(pdf, analysis, context);
     writer.write();
-    if (!writer.ok()) return fail("cannot paint the report", path.toStdString());
-  }
-  if (!file.commit()) return fail("cannot write: " + file.errorString().toStdString(), path.toStdString());
-  return {};
+    return writer.ok();
+  });
 }
 
 }  // namespace passo

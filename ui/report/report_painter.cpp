@@ -1,0 +1,169 @@
+#include "report_painter.h"
+
+#include <QFileInfo>
+#include <QPageSize>
+#include <QSaveFile>
+
+#include "estimation/version.h"
+#include "report_labels.h"
+
+namespace passo {
+
+ReportPainter::ReportPainter(QPdfWriter& pdf, const ReportContext& context)
+    : m_pdf(pdf), m_c(context), m_mm(pdf.resolution() / 25.4) {}
+
+QFont ReportPainter::font(double points, bool bold) const {
+  QFont f(QStringLiteral("DejaVu Sans"));
+  f.setPointSizeF(points);
+  f.setBold(bold);
+  return f;
+}
+
+void ReportPainter::text(double x, double y, double w, const QString& s, double points, bool bold, Qt::Alignment align,
+                         const QColor& colour) {
+  m_p.setFont(font(points, bold));
+  m_p.setPen(colour);
+  m_p.drawText(box(x, y, w, kRowMm), align | Qt::AlignVCenter, s);
+}
+
+double ReportPainter::paragraph(double x, double y, double w, const QString& s, double points, const QColor& colour) {
+  m_p.setFont(font(points));
+  m_p.setPen(colour);
+  const QRectF bounds = m_p.boundingRect(box(x, y, w, 200), Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap, s);
+  m_p.drawText(box(x, y, w, 200), Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap, s);
+  return bounds.height() / m_mm + 1.2;
+}
+
+void ReportPainter::rule(double y) {
+  m_p.setPen(QPen(ruleColour(), mm(0.25)));
+  m_p.drawLine(QPointF(mm(kMarginMm), mm(y)), QPointF(mm(kPageWidthMm - kMarginMm), mm(y)));
+}
+
+void ReportPainter::heading(double y, const QString& s) {
+  text(kMarginMm, y, kTextWidthMm, s, 11, true, Qt::AlignLeft, accent());
+}
+
+void ReportPainter::shade(double y) {
+  m_p.fillRect(box(kMarginMm, y, kTextWidthMm, kRowMm), QColor(0xf2, 0xf4, 0xf7));
+}
+
+void ReportPainter::summaryTable(double& y, const std::vector<SummaryItem>& items, QString notes) {
+  const std::vector<double> cols{kMarginMm,      kMarginMm + 52,  kMarginMm + 76,
+                                 kMarginMm + 94, kMarginMm + 110, kMarginMm + 164};
+  const QStringList titles{tr("Parameter"), tr("Mean"), tr("SD"), tr("CV %"), tr("Normal range ¹"), tr("Strides")};
+  for (int i = 0; i < titles.size(); ++i) text(cols[static_cast<std::size_t>(i)], y, 50, titles[i], 8.5, true);
+  y += kRowMm;
+  rule(y);
+  bool shaded = false;
+  QString bandSource;
+  for (const SummaryItem& item : items) {
+    if (shaded) shade(y);
+    shaded = !shaded;
+    text(cols[0], y, 52, ReportLabels::withUnit(item.key, item.unit));
+    text(cols[1], y, 22, QString::fromStdString(formatValue(item.value, item.decimals)), 9, true);
+    text(cols[2], y, 18, QString::fromStdString(formatValue(item.sd, item.decimals)));
+    text(cols[3], y, 16, QString::fromStdString(formatValue(item.cvPct, 1)));
+    QString band = QStringLiteral("—");
+    bool outside = false;
+    if (item.band) {
+      const bool inside = item.value && *item.value >= item.band->low() && *item.value <= item.band->high();
+      outside = item.value && !inside;
+      band = QStringLiteral("%1 – %2  %3 ¹")
+                 .arg(item.band->low(), 0, 'f', item.decimals)
+                 .arg(item.band->high(), 0, 'f', item.decimals)
+                 .arg(!item.value ? QString()
+                      : inside    ? tr("within")
+                                  : tr("outside"));
+      bandSource = QString::fromStdString(item.band->source);
+    }
+    text(cols[4], y, 54, band, 8.5, outside);
+    text(cols[5], y, 14, QString::number(item.n), 9, false, Qt::AlignRight);
+    y += kRowMm;
+  }
+  rule(y);
+  y += 1.5;
+  if (!bandSource.isEmpty()) {
+    notes += QStringLiteral("  ¹ ") +
+             tr("Normal range: mean ± 1 SD of healthy adults of this age decade and sex, comfortable speed (%1).")
+                 .arg(bandSource);
+  } else if (!m_c.demographics) {
+    notes += QStringLiteral("  ") + tr("No normative band: age and sex not given.");
+  }
+  y += paragraph(kMarginMm, y, kTextWidthMm, notes, 7.5, Qt::darkGray);
+}
+
+void ReportPainter::newPage() {
+  footer();
+  m_pdf.newPage();
+  ++m_page;
+}
+
+void ReportPainter::footer() {
+  const double y = kPageHeightMm - kMarginMm + 4;
+  rule(y - 1);
+  text(kMarginMm, y, 120,
+       tr("Passo %1, algorithm %2 — %3")
+           .arg(QString::fromUtf8(programVersion().data(), static_cast<int>(programVersion().size())),
+                QString::fromUtf8(algorithmVersion().data(), static_cast<int>(algorithmVersion().size())),
+                m_c.patientId.isEmpty() ? tr("no patient") : m_c.patientId),
+       7.5, false, Qt::AlignLeft, Qt::darkGray);
+  text(kPageWidthMm - kMarginMm - 50, y, 50, tr("Page %1 of %2").arg(m_page).arg(m_pages), 7.5, false, Qt::AlignRight,
+       Qt::darkGray);
+}
+
+double ReportPainter::titleAndHeader(const QString& subtitle, const QString& recordingLine) {
+  m_p.fillRect(box(0, 0, kPageWidthMm, 26), accent());
+  text(kMarginMm, 7, kTextWidthMm, tr("Gait assessment report"), 17, true, Qt::AlignLeft, Qt::white);
+  text(kMarginMm, 15, kTextWidthMm, subtitle, 9, false, Qt::AlignLeft, Qt::white);
+  double y = 32;
+  const QString sex = !m_c.demographics ? QString() : m_c.demographics->sex == Sex::Female ? tr("female") : tr("male");
+  const QString age = m_c.demographics ? tr("%1 years").arg(m_c.demographics->ageYears) : tr("not given");
+  const std::vector<std::pair<QString, QString>> header{
+      {tr("Patient"), m_c.patientId.isEmpty() ? tr("not given") : m_c.patientId},
+      {tr("Age, sex"), sex.isEmpty() ? age : age + QStringLiteral(", ") + sex},
+      {tr("Session"), m_c.sessionDate},
+      {tr("Test protocol"), m_c.protocol.isEmpty() ? tr("free walk") : m_c.protocol},
+      {tr("Sensor placement"), m_c.placement},
+      {tr("Recording"), QStringLiteral("%1 — %2").arg(QFileInfo(m_c.recordingFile).fileName(), recordingLine)},
+      {tr("Calibration"), m_c.calibration},
+      {tr("Clinician"), m_c.clinician},
+  };
+  for (const auto& [key, value] : header) {
+    text(kMarginMm, y, 40, key, 9, true);
+    text(kMarginMm + 40, y, kTextWidthMm - 40, value);
+    y += kRowMm;
+  }
+  y += 3;
+  rule(y);
+  return y + 3;
+}
+
+void ReportPainter::signature() {
+  const double top = kPageHeightMm - kMarginMm - 62;
+  heading(top, tr("Clinical interpretation"));
+  m_p.setPen(QPen(ruleColour(), mm(0.25)));
+  m_p.drawRect(box(kMarginMm, top + 8, kTextWidthMm, 34));
+  text(kMarginMm, top + 48, 90, tr("Reviewed by: ____________________"), 9);
+  text(kMarginMm + 100, top + 48, 78, tr("Date: ______________"), 9);
+}
+
+Result<void> writePdfAtomically(const QString& path, const QString& title,
+                                const std::function<bool(QPdfWriter&)>& paint) {
+  QSaveFile file(path);
+  if (!file.open(QIODevice::WriteOnly)) {
+    return fail("cannot write: " + file.errorString().toStdString(), path.toStdString());
+  }
+  {
+    QPdfWriter pdf(&file);
+    pdf.setPageSize(QPageSize(QPageSize::A4));
+    pdf.setPageMargins(QMarginsF(0, 0, 0, 0));
+    pdf.setResolution(300);
+    pdf.setTitle(title);
+    pdf.setCreator(QStringLiteral("Passo"));
+    if (!paint(pdf)) return fail("cannot paint the report", path.toStdString());
+  }
+  if (!file.commit()) return fail("cannot write: " + file.errorString().toStdString(), path.toStdString());
+  return {};
+}
+
+}  // namespace passo

@@ -1,0 +1,74 @@
+#pragma once
+
+#include <QColor>
+#include <QCoreApplication>
+#include <QPainter>
+#include <QPdfWriter>
+#include <QString>
+
+#include <functional>
+#include <utility>
+#include <vector>
+
+#include "estimation/error.h"
+#include "estimation/report_values.h"
+#include "report_pdf.h"
+
+namespace passo {
+
+// The page machinery the reports share (the foot's and the other placements'): A4 in millimetres, the
+// header block, headings, wrapped text, rules, the footer with "Page i of N" and the signature box.
+class ReportPainter {
+  Q_DECLARE_TR_FUNCTIONS(ReportPainter)
+
+ public:
+  static constexpr double kPageWidthMm = 210;
+  static constexpr double kPageHeightMm = 297;
+  static constexpr double kMarginMm = 16;
+  static constexpr double kRowMm = 5.2;
+  static constexpr double kTextWidthMm = kPageWidthMm - 2 * kMarginMm;
+
+  ReportPainter(QPdfWriter& pdf, const ReportContext& context);
+  virtual ~ReportPainter() = default;
+
+ protected:
+  QFont font(double points, bool bold = false) const;
+  [[nodiscard]] double mm(double v) const { return v * m_mm; }
+  [[nodiscard]] QRectF box(double x, double y, double w, double h) const { return {mm(x), mm(y), mm(w), mm(h)}; }
+  void text(double x, double y, double w, const QString& s, double points = 9, bool bold = false,
+            Qt::Alignment align = Qt::AlignLeft, const QColor& colour = ink());
+  // Text wrapped to the width; returns the height it took, in mm.
+  double paragraph(double x, double y, double w, const QString& s, double points = 8.5, const QColor& colour = ink());
+  void rule(double y);
+  void heading(double y, const QString& s);
+  void newPage();
+  void footer();
+  // The coloured title band and the patient/session/recording lines; returns where the page goes on.
+  double titleAndHeader(const QString& subtitle, const QString& recordingLine);
+  // The clinician's part: interpretation and signature, at the foot of the first page.
+  void signature();
+  // A row's light background (tables shade every other row).
+  void shade(double y);
+  // The summary against the normal ranges: parameter, mean, SD, CV, band, strides; `notes` under it (the
+  // band's source is added).
+  void summaryTable(double& y, const std::vector<SummaryItem>& items, QString notes);
+
+  static QColor ink() { return {0x20, 0x24, 0x2a}; }
+  static QColor accent() { return {0x1f, 0x5f, 0x99}; }
+  static QColor ruleColour() { return {0xc8, 0xcd, 0xd3}; }
+  static QColor warningColour() { return {0xa3, 0x3a, 0x00}; }
+
+  QPdfWriter& m_pdf;
+  const ReportContext& m_c;
+  QPainter m_p;
+  double m_mm;
+  int m_page = 1;
+  int m_pages = 0;  // set before the first page is painted: the footers say "of N"
+};
+
+// Writes a PDF through a temporary file (complete or absent): A4, no printer margins, 300 dpi; `paint`
+// draws the pages and says whether it could.
+Result<void> writePdfAtomically(const QString& path, const QString& title,
+                                const std::function<bool(QPdfWriter&)>& paint);
+
+}  // namespace passo
