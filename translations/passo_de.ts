@@ -455,8 +455,8 @@
     </message>
     <message>
         <location filename="../ui/report/report_segment_pdf.cpp" line="83"/>
-        <source>%1 strides found, %2 in the summary (%3 of low quality: an implausible time or length). %4 initial contacts in %5 walking bouts (at least 4 contacts, breaks under %6 s).</source>
-        <translation>%1 Doppelschritte gefunden, %2 in der Zusammenfassung (%3 von geringer Qualität: unplausible Dauer oder Länge). %4 Initialkontakte in %5 Gehabschnitten (mindestens 4 Kontakte, Pausen unter %6 s).</translation>
+        <source>%1 strides found, %2 in the summary (%3 of low quality: an implausible time or length). %4 initial contacts in %5 walking bouts.</source>
+        <translation>%1 Doppelschritte gefunden, %2 in der Zusammenfassung (%3 von geringer Qualität: unplausible Dauer oder Länge). %4 Initialkontakte in %5 Gehabschnitten.</translation>
     </message>
     <message>
         <location filename="../ui/report/report_segment_pdf.cpp" line="91"/>

@@ -455,8 +455,8 @@
     </message>
     <message>
         <location filename="../ui/report/report_segment_pdf.cpp" line="83"/>
-        <source>%1 strides found, %2 in the summary (%3 of low quality: an implausible time or length). %4 initial contacts in %5 walking bouts (at least 4 contacts, breaks under %6 s).</source>
-        <translation>%1 cicli trovati, %2 nel riepilogo (%3 di bassa qualità: durata o lunghezza non plausibile). %4 contatti iniziali in %5 tratti di cammino (almeno 4 contatti, pause sotto %6 s).</translation>
+        <source>%1 strides found, %2 in the summary (%3 of low quality: an implausible time or length). %4 initial contacts in %5 walking bouts.</source>
+        <translation>%1 cicli trovati, %2 nel riepilogo (%3 di bassa qualità: durata o lunghezza non plausibile). %4 contatti iniziali in %5 tratti di cammino.</translation>
     </message>
     <message>
         <location filename="../ui/report/report_segment_pdf.cpp" line="91"/>

@@ -82,13 +82,12 @@ class SegmentReportWriter : public ReportPainter {
     for (const SegmentStride& s : m_a.strides) low += s.flags.lowQuality;
     y += paragraph(kMarginMm, y, kTextWidthMm,
                    tr("%1 strides found, %2 in the summary (%3 of low quality: an implausible time or length). "
-                      "%4 initial contacts in %5 walking bouts (at least 4 contacts, breaks under %6 s).")
+                      "%4 initial contacts in %5 walking bouts.")
                        .arg(m_a.summary.stridesFound)
                        .arg(m_a.summary.strides)
                        .arg(low)
                        .arg(m_a.initialContacts_s.size())
-                       .arg(m_a.bouts.size())
-                       .arg(m_a.placement == "waist" ? 1.6 : 2.5, 0, 'f', 1));
+                       .arg(m_a.bouts.size()));
     y += paragraph(kMarginMm, y, kTextWidthMm, tr("Gait events: %1.").arg(QString::fromStdString(m_a.eventMethod)));
     y += paragraph(kMarginMm, y, kTextWidthMm,
                    m_a.lengthModel.empty()
