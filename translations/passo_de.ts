@@ -205,83 +205,83 @@
         <translation>Befund der Ganganalyse</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="120"/>
+        <location filename="../ui/report/report_painter.cpp" line="119"/>
         <source>female</source>
         <translation>weiblich</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="121"/>
+        <location filename="../ui/report/report_painter.cpp" line="119"/>
         <source>male</source>
         <translation>männlich</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="122"/>
+        <location filename="../ui/report/report_painter.cpp" line="120"/>
         <source>%1 years</source>
         <translation>%1 Jahre</translation>
     </message>
     <message>
+        <location filename="../ui/report/report_painter.cpp" line="120"/>
         <location filename="../ui/report/report_painter.cpp" line="122"/>
-        <location filename="../ui/report/report_painter.cpp" line="124"/>
         <source>not given</source>
         <translation>nicht angegeben</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="124"/>
+        <location filename="../ui/report/report_painter.cpp" line="122"/>
         <source>Patient</source>
         <translation>Patient</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="125"/>
+        <location filename="../ui/report/report_painter.cpp" line="123"/>
         <source>Age, sex</source>
         <translation>Alter, Geschlecht</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="126"/>
+        <location filename="../ui/report/report_painter.cpp" line="124"/>
         <source>Session</source>
         <translation>Sitzung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="127"/>
+        <location filename="../ui/report/report_painter.cpp" line="125"/>
         <source>Test protocol</source>
         <translation>Testprotokoll</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="127"/>
+        <location filename="../ui/report/report_painter.cpp" line="125"/>
         <source>free walk</source>
         <translation>freies Gehen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="128"/>
+        <location filename="../ui/report/report_painter.cpp" line="126"/>
         <source>Sensor placement</source>
         <translation>Sensorposition</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="129"/>
+        <location filename="../ui/report/report_painter.cpp" line="127"/>
         <source>Recording</source>
         <translation>Aufnahme</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="130"/>
+        <location filename="../ui/report/report_painter.cpp" line="128"/>
         <source>Calibration</source>
         <translation>Kalibrierung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="131"/>
+        <location filename="../ui/report/report_painter.cpp" line="129"/>
         <source>Clinician</source>
         <translation>Untersucher</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="145"/>
+        <location filename="../ui/report/report_painter.cpp" line="143"/>
         <source>Clinical interpretation</source>
         <translation>Klinische Beurteilung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="148"/>
+        <location filename="../ui/report/report_painter.cpp" line="146"/>
         <source>Reviewed by: ____________________</source>
         <translation>Geprüft von: ____________________</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="149"/>
+        <location filename="../ui/report/report_painter.cpp" line="147"/>
         <source>Date: ______________</source>
         <translation>Datum: ______________</translation>
     </message>
@@ -334,94 +334,94 @@
         <translation>Warnung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="126"/>
+        <location filename="../ui/report/report_pdf.cpp" line="125"/>
         <source>%1 gaps in the recording (samples lost): no stride is measured across a gap.</source>
         <translation>%1 Lücken in der Aufnahme (Messwerte verloren): kein Doppelschritt wird über eine Lücke gemessen.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="134"/>
+        <location filename="../ui/report/report_pdf.cpp" line="133"/>
         <source>Gait phases: foot pitch rate, stance shaded</source>
         <translation>Gangphasen: Nickrate des Fußes, Standphase schattiert</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="135"/>
-        <location filename="../ui/report/report_pdf.cpp" line="186"/>
+        <location filename="../ui/report/report_pdf.cpp" line="134"/>
+        <location filename="../ui/report/report_pdf.cpp" line="185"/>
         <source>Time (s)</source>
         <translation>Zeit (s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="136"/>
-        <location filename="../ui/report/report_pdf.cpp" line="210"/>
+        <location filename="../ui/report/report_pdf.cpp" line="135"/>
+        <location filename="../ui/report/report_pdf.cpp" line="209"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="166"/>
+        <location filename="../ui/report/report_pdf.cpp" line="165"/>
         <source>%1, mean ± SD of %2 cycles</source>
         <translation>%1, Mittelwert ± SA von %2 Zyklen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="167"/>
+        <location filename="../ui/report/report_pdf.cpp" line="166"/>
         <source>Gait cycle (%), heel strike to heel strike</source>
         <translation>Gangzyklus (%), Fersenaufsatz bis Fersenaufsatz</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="179"/>
+        <location filename="../ui/report/report_pdf.cpp" line="178"/>
         <source>toe-off</source>
         <translation>Zehenablösung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="185"/>
+        <location filename="../ui/report/report_pdf.cpp" line="184"/>
         <source>Stride length and speed over the walk (strides in the summary)</source>
         <translation>Doppelschrittlänge und Geschwindigkeit im Verlauf (Doppelschritte der Zusammenfassung)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="187"/>
+        <location filename="../ui/report/report_pdf.cpp" line="186"/>
         <source>m, m/s</source>
         <translation>m, m/s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="203"/>
+        <location filename="../ui/report/report_pdf.cpp" line="202"/>
         <source>Gait phases and gait cycle</source>
         <translation>Gangphasen und Gangzyklus</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="208"/>
+        <location filename="../ui/report/report_pdf.cpp" line="207"/>
         <source>Foot pitch</source>
         <translation>Nickwinkel des Fußes</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="208"/>
+        <location filename="../ui/report/report_pdf.cpp" line="207"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="210"/>
+        <location filename="../ui/report/report_pdf.cpp" line="209"/>
         <source>Pitch rate</source>
         <translation>Nickrate</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="215"/>
+        <location filename="../ui/report/report_pdf.cpp" line="214"/>
         <source>HS heel strike, FF foot-flat, HO heel-off, TO toe-off (Sabatini et al. 2005). Pitch: toes up positive.</source>
         <translation>HS Fersenaufsatz, FF Fußsohlenkontakt, HO Fersenablösung, TO Zehenablösung (Sabatini et al. 2005). Nickwinkel: Zehen hoch positiv.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="254"/>
+        <location filename="../ui/report/report_pdf.cpp" line="253"/>
         <source>Top view; grid %1 m; colour: speed, blue slow to red fast; dots: foot-flat</source>
         <translation>Draufsicht; Raster %1 m; Farbe: Geschwindigkeit, blau langsam bis rot schnell; Punkte: Fußsohlenkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="268"/>
+        <location filename="../ui/report/report_pdf.cpp" line="267"/>
         <source>Flags</source>
         <translation>Markierungen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="289"/>
+        <location filename="../ui/report/report_pdf.cpp" line="288"/>
         <source>Foot path</source>
         <translation>Fußbahn</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="299"/>
+        <location filename="../ui/report/report_pdf.cpp" line="298"/>
         <source>Stride table</source>
         <translation>Doppelschritt-Tabelle</translation>
     </message>
@@ -459,37 +459,37 @@
         <translation>%1 Doppelschritte gefunden, %2 in der Zusammenfassung (%3 von geringer Qualität: unplausible Dauer oder Länge). %4 Initialkontakte in %5 Gehabschnitten.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="91"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="90"/>
         <source>Gait events: %1.</source>
         <translation>Gangereignisse: %1.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="94"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="93"/>
         <source>Stride length: not estimated (the model needs the patient&apos;s leg length or height).</source>
         <translation>Doppelschrittlänge: nicht geschätzt (das Modell braucht die Beinlänge oder Körpergröße des Patienten).</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="95"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="94"/>
         <source>Stride length: %1.</source>
         <translation>Doppelschrittlänge: %1.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="97"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="96"/>
         <source>Warning: %1</source>
         <translation>Warnung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="100"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="99"/>
         <source>No warnings.</source>
         <translation>Keine Warnungen.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="106"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="105"/>
         <source>Gait events: %1</source>
         <translation>Gangereignisse: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="107"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="106"/>
         <location filename="../ui/report/report_segment_pdf.cpp" line="141"/>
         <source>Time (s)</source>
         <translation>Zeit (s)</translation>
@@ -515,32 +515,32 @@
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="170"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="171"/>
         <source>Initial contact (s)</source>
         <translation>Initialkontakt (s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="171"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="172"/>
         <source>Final contact (s)</source>
         <translation>Endkontakt (s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="178"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="179"/>
         <source>Flags</source>
         <translation>Markierungen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="201"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="202"/>
         <source>Gait events and strides</source>
         <translation>Gangereignisse und Doppelschritte</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="207"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="208"/>
         <source>Stride table</source>
         <translation>Doppelschritt-Tabelle</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="224"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="225"/>
         <source>No strides.</source>
         <translation>Keine Doppelschritte.</translation>
     </message>

@@ -205,83 +205,83 @@
         <translation>Referto di analisi del cammino</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="120"/>
+        <location filename="../ui/report/report_painter.cpp" line="119"/>
         <source>female</source>
         <translation>femmina</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="121"/>
+        <location filename="../ui/report/report_painter.cpp" line="119"/>
         <source>male</source>
         <translation>maschio</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="122"/>
+        <location filename="../ui/report/report_painter.cpp" line="120"/>
         <source>%1 years</source>
         <translation>%1 anni</translation>
     </message>
     <message>
+        <location filename="../ui/report/report_painter.cpp" line="120"/>
         <location filename="../ui/report/report_painter.cpp" line="122"/>
-        <location filename="../ui/report/report_painter.cpp" line="124"/>
         <source>not given</source>
         <translation>non indicato</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="124"/>
+        <location filename="../ui/report/report_painter.cpp" line="122"/>
         <source>Patient</source>
         <translation>Paziente</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="125"/>
+        <location filename="../ui/report/report_painter.cpp" line="123"/>
         <source>Age, sex</source>
         <translation>Età, sesso</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="126"/>
+        <location filename="../ui/report/report_painter.cpp" line="124"/>
         <source>Session</source>
         <translation>Sessione</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="127"/>
+        <location filename="../ui/report/report_painter.cpp" line="125"/>
         <source>Test protocol</source>
         <translation>Protocollo del test</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="127"/>
+        <location filename="../ui/report/report_painter.cpp" line="125"/>
         <source>free walk</source>
         <translation>cammino libero</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="128"/>
+        <location filename="../ui/report/report_painter.cpp" line="126"/>
         <source>Sensor placement</source>
         <translation>Posizione del sensore</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="129"/>
+        <location filename="../ui/report/report_painter.cpp" line="127"/>
         <source>Recording</source>
         <translation>Registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="130"/>
+        <location filename="../ui/report/report_painter.cpp" line="128"/>
         <source>Calibration</source>
         <translation>Calibrazione</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="131"/>
+        <location filename="../ui/report/report_painter.cpp" line="129"/>
         <source>Clinician</source>
         <translation>Clinico</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="145"/>
+        <location filename="../ui/report/report_painter.cpp" line="143"/>
         <source>Clinical interpretation</source>
         <translation>Interpretazione clinica</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="148"/>
+        <location filename="../ui/report/report_painter.cpp" line="146"/>
         <source>Reviewed by: ____________________</source>
         <translation>Revisionato da: ____________________</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="149"/>
+        <location filename="../ui/report/report_painter.cpp" line="147"/>
         <source>Date: ______________</source>
         <translation>Data: ______________</translation>
     </message>
@@ -334,94 +334,94 @@
         <translation>Avviso: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="126"/>
+        <location filename="../ui/report/report_pdf.cpp" line="125"/>
         <source>%1 gaps in the recording (samples lost): no stride is measured across a gap.</source>
         <translation>%1 interruzioni nella registrazione (campioni persi): nessun passo è misurato attraverso un&apos;interruzione.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="134"/>
+        <location filename="../ui/report/report_pdf.cpp" line="133"/>
         <source>Gait phases: foot pitch rate, stance shaded</source>
         <translation>Fasi del cammino: velocità di beccheggio del piede, appoggio ombreggiato</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="135"/>
-        <location filename="../ui/report/report_pdf.cpp" line="186"/>
+        <location filename="../ui/report/report_pdf.cpp" line="134"/>
+        <location filename="../ui/report/report_pdf.cpp" line="185"/>
         <source>Time (s)</source>
         <translation>Tempo (s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="136"/>
-        <location filename="../ui/report/report_pdf.cpp" line="210"/>
+        <location filename="../ui/report/report_pdf.cpp" line="135"/>
+        <location filename="../ui/report/report_pdf.cpp" line="209"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="166"/>
+        <location filename="../ui/report/report_pdf.cpp" line="165"/>
         <source>%1, mean ± SD of %2 cycles</source>
         <translation>%1, media ± DS di %2 cicli</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="167"/>
+        <location filename="../ui/report/report_pdf.cpp" line="166"/>
         <source>Gait cycle (%), heel strike to heel strike</source>
         <translation>Ciclo del passo (%), da contatto a contatto del tallone</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="179"/>
+        <location filename="../ui/report/report_pdf.cpp" line="178"/>
         <source>toe-off</source>
         <translation>distacco</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="185"/>
+        <location filename="../ui/report/report_pdf.cpp" line="184"/>
         <source>Stride length and speed over the walk (strides in the summary)</source>
         <translation>Lunghezza del passo e velocità lungo il cammino (passi nel riepilogo)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="187"/>
+        <location filename="../ui/report/report_pdf.cpp" line="186"/>
         <source>m, m/s</source>
         <translation>m, m/s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="203"/>
+        <location filename="../ui/report/report_pdf.cpp" line="202"/>
         <source>Gait phases and gait cycle</source>
         <translation>Fasi e ciclo del cammino</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="208"/>
+        <location filename="../ui/report/report_pdf.cpp" line="207"/>
         <source>Foot pitch</source>
         <translation>Beccheggio del piede</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="208"/>
+        <location filename="../ui/report/report_pdf.cpp" line="207"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="210"/>
+        <location filename="../ui/report/report_pdf.cpp" line="209"/>
         <source>Pitch rate</source>
         <translation>Velocità di beccheggio</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="215"/>
+        <location filename="../ui/report/report_pdf.cpp" line="214"/>
         <source>HS heel strike, FF foot-flat, HO heel-off, TO toe-off (Sabatini et al. 2005). Pitch: toes up positive.</source>
         <translation>HS contatto del tallone, FF piede piatto, HO sollevamento del tallone, TO distacco delle dita (Sabatini et al. 2005). Beccheggio: positivo con le punte in su.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="254"/>
+        <location filename="../ui/report/report_pdf.cpp" line="253"/>
         <source>Top view; grid %1 m; colour: speed, blue slow to red fast; dots: foot-flat</source>
         <translation>Vista dall&apos;alto; griglia %1 m; colore: velocità, blu lento, rosso veloce; punti: piede piatto</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="268"/>
+        <location filename="../ui/report/report_pdf.cpp" line="267"/>
         <source>Flags</source>
         <translation>Segnalazioni</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="289"/>
+        <location filename="../ui/report/report_pdf.cpp" line="288"/>
         <source>Foot path</source>
         <translation>Traiettoria del piede</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="299"/>
+        <location filename="../ui/report/report_pdf.cpp" line="298"/>
         <source>Stride table</source>
         <translation>Tabella dei passi</translation>
     </message>
@@ -459,37 +459,37 @@
         <translation>%1 cicli trovati, %2 nel riepilogo (%3 di bassa qualità: durata o lunghezza non plausibile). %4 contatti iniziali in %5 tratti di cammino.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="91"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="90"/>
         <source>Gait events: %1.</source>
         <translation>Eventi del passo: %1.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="94"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="93"/>
         <source>Stride length: not estimated (the model needs the patient&apos;s leg length or height).</source>
         <translation>Lunghezza del ciclo: non stimata (il modello richiede la lunghezza della gamba o l&apos;altezza del paziente).</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="95"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="94"/>
         <source>Stride length: %1.</source>
         <translation>Lunghezza del ciclo: %1.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="97"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="96"/>
         <source>Warning: %1</source>
         <translation>Avviso: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="100"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="99"/>
         <source>No warnings.</source>
         <translation>Nessun avviso.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="106"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="105"/>
         <source>Gait events: %1</source>
         <translation>Eventi del passo: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="107"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="106"/>
         <location filename="../ui/report/report_segment_pdf.cpp" line="141"/>
         <source>Time (s)</source>
         <translation>Tempo (s)</translation>
@@ -515,32 +515,32 @@
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="170"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="171"/>
         <source>Initial contact (s)</source>
         <translation>Contatto iniziale (s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="171"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="172"/>
         <source>Final contact (s)</source>
         <translation>Contatto finale (s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="178"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="179"/>
         <source>Flags</source>
         <translation>Segnalazioni</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="201"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="202"/>
         <source>Gait events and strides</source>
         <translation>Eventi del passo e cicli</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="207"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="208"/>
         <source>Stride table</source>
         <translation>Tabella dei passi</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="224"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="225"/>
         <source>No strides.</source>
         <translation>Nessun ciclo.</translation>
     </message>

@@ -11,6 +11,31 @@ std::optional<double> some(double v) {
   return v;
 }
 
+// A single value over the walk (no spread): cadence, distance, walking time.
+SummaryItem singleItem(const std::string& key, const std::string& unit, int decimals, std::optional<double> value,
+                       std::size_t n) {
+  SummaryItem item;
+  item.key = key;
+  item.unit = unit;
+  item.decimals = decimals;
+  item.value = value;
+  item.n = n;
+  return item;
+}
+
+// The coefficient of variation means something for quantities on a ratio scale (lengths, times, speed),
+// not for one that is zero on level ground (incline).
+SummaryItem statisticItem(const std::string& key, const std::string& unit, int decimals, const Statistic& s,
+                          bool ratioScale = true) {
+  SummaryItem item = singleItem(key, unit, decimals, std::nullopt, s.n);
+  if (s.n > 0) {
+    item.value = s.mean;
+    item.sd = s.sd;
+    if (ratioScale && s.n >= kMinStridesForVariability) item.cvPct = s.cvPct;
+  }
+  return item;
+}
+
 }  // namespace
 
 const std::vector<StrideColumn>& strideColumns() {
@@ -33,39 +58,16 @@ const std::vector<StrideColumn>& strideColumns() {
 }
 
 std::vector<SummaryItem> summaryItems(const GaitSummary& g, const std::optional<Demographics>& who) {
-  // A single value over the walk (no spread): cadence, distance.
-  auto single = [](const std::string& key, const std::string& unit, int decimals, std::optional<double> value,
-                   std::size_t n) {
-    SummaryItem item;
-    item.key = key;
-    item.unit = unit;
-    item.decimals = decimals;
-    item.value = value;
-    item.n = n;
-    return item;
-  };
-  // The coefficient of variation means something for quantities on a ratio scale (lengths, times, speed),
-  // not for one that is zero on level ground (incline).
-  auto statistic = [&](const std::string& key, const std::string& unit, int decimals, const Statistic& s,
-                       bool ratioScale = true) {
-    SummaryItem item = single(key, unit, decimals, std::nullopt, s.n);
-    if (s.n > 0) {
-      item.value = s.mean;
-      item.sd = s.sd;
-      if (ratioScale && s.n >= kMinStridesForVariability) item.cvPct = s.cvPct;
-    }
-    return item;
-  };
   std::vector<SummaryItem> items;
-  items.push_back(statistic("speed_mps", "m/s", 2, g.speed_mps));
+  items.push_back(statisticItem("speed_mps", "m/s", 2, g.speed_mps));
   if (who) items.back().band = normativeWalkingSpeed(*who);
-  items.push_back(single("cadence_strides_per_min", "strides/min", 1, g.cadenceStridesPerMin, g.strides));
-  items.push_back(statistic("stride_length_m", "m", 2, g.strideLength_m));
-  items.push_back(statistic("stride_time_s", "s", 2, g.strideTime_s));
-  items.push_back(statistic("stance_pct", "%", 1, g.stancePct));
-  items.push_back(statistic("swing_pct", "%", 1, g.swingPct));
-  items.push_back(statistic("incline_pct", "%", 1, g.inclinePct, false));
-  items.push_back(single("distance_m", "m", 1, g.distance_m, g.stridesFound));
+  items.push_back(singleItem("cadence_strides_per_min", "strides/min", 1, g.cadenceStridesPerMin, g.strides));
+  items.push_back(statisticItem("stride_length_m", "m", 2, g.strideLength_m));
+  items.push_back(statisticItem("stride_time_s", "s", 2, g.strideTime_s));
+  items.push_back(statisticItem("stance_pct", "%", 1, g.stancePct));
+  items.push_back(statisticItem("swing_pct", "%", 1, g.swingPct));
+  items.push_back(statisticItem("incline_pct", "%", 1, g.inclinePct, false));
+  items.push_back(singleItem("distance_m", "m", 1, g.distance_m, g.stridesFound));
   return items;
 }
 
@@ -83,39 +85,20 @@ const std::vector<SegmentStrideColumn>& segmentStrideColumns() {
 }
 
 std::vector<SummaryItem> segmentSummaryItems(const SegmentSummary& g, const std::optional<Demographics>& who) {
-  auto single = [](const std::string& key, const std::string& unit, int decimals, std::optional<double> value,
-                   std::size_t n) {
-    SummaryItem item;
-    item.key = key;
-    item.unit = unit;
-    item.decimals = decimals;
-    item.value = value;
-    item.n = n;
-    return item;
-  };
-  auto statistic = [&](const std::string& key, const std::string& unit, int decimals, const Statistic& s) {
-    SummaryItem item = single(key, unit, decimals, std::nullopt, s.n);
-    if (s.n > 0) {
-      item.value = s.mean;
-      item.sd = s.sd;
-      if (s.n >= kMinStridesForVariability) item.cvPct = s.cvPct;
-    }
-    return item;
-  };
   std::vector<SummaryItem> items;
   if (g.speed_mps.n > 0) {
-    items.push_back(statistic("speed_mps", "m/s", 2, g.speed_mps));
+    items.push_back(statisticItem("speed_mps", "m/s", 2, g.speed_mps));
     if (who) items.back().band = normativeWalkingSpeed(*who);
   }
-  items.push_back(single("cadence_steps_per_min", "steps/min", 1, g.cadenceStepsPerMin, g.strides));
-  if (g.strideLength_m.n > 0) items.push_back(statistic("stride_length_m", "m", 2, g.strideLength_m));
-  items.push_back(statistic("stride_time_s", "s", 2, g.strideTime_s));
+  items.push_back(singleItem("cadence_steps_per_min", "steps/min", 1, g.cadenceStepsPerMin, g.strides));
+  if (g.strideLength_m.n > 0) items.push_back(statisticItem("stride_length_m", "m", 2, g.strideLength_m));
+  items.push_back(statisticItem("stride_time_s", "s", 2, g.strideTime_s));
   if (g.stancePct.n > 0) {
-    items.push_back(statistic("stance_pct", "%", 1, g.stancePct));
-    items.push_back(statistic("swing_pct", "%", 1, g.swingPct));
+    items.push_back(statisticItem("stance_pct", "%", 1, g.stancePct));
+    items.push_back(statisticItem("swing_pct", "%", 1, g.swingPct));
   }
-  items.push_back(single("walking_time_s", "s", 1, g.duration_s, g.stridesFound));
-  if (g.distance_m) items.push_back(single("distance_m", "m", 1, g.distance_m, g.stridesFound));
+  items.push_back(singleItem("walking_time_s", "s", 1, g.duration_s, g.stridesFound));
+  if (g.distance_m) items.push_back(singleItem("distance_m", "m", 1, g.distance_m, g.stridesFound));
   return items;
 }
 

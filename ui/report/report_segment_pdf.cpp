@@ -1,7 +1,6 @@
 #include "report_segment_pdf.h"
 
 #include <algorithm>
-#include <cmath>
 
 #include "estimation/report_values.h"
 #include "report_labels.h"
@@ -167,10 +166,11 @@ class SegmentReportWriter : public ReportPainter {
     m_p.setFont(font(6, true));
     m_p.setPen(ink());
     for (std::size_t c = 0; c < columns.size(); ++c) {
-      const std::string key = columns[c]->key == "heel_strike_s" ? "initial_contact_s" : columns[c]->key;
-      const QString label = key == "initial_contact_s" ? tr("Initial contact (s)")
-                            : key == "toe_off_s"       ? tr("Final contact (s)")
-                                                       : ReportLabels::withUnit(key, columns[c]->unit);
+      // The JSON's keys are the foot's (heel strike, toe-off); a segment's events are contacts.
+      const std::string& key = columns[c]->key;
+      const QString label = key == "heel_strike_s" ? tr("Initial contact (s)")
+                            : key == "toe_off_s"   ? tr("Final contact (s)")
+                                                   : ReportLabels::withUnit(key, columns[c]->unit);
       m_p.drawText(box(kMarginMm + static_cast<double>(c) * w, y, w - 0.8, kTableHeaderMm),
                    Qt::AlignRight | Qt::AlignVCenter | Qt::TextWordWrap, label);
     }
