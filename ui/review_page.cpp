@@ -1,10 +1,14 @@
 #include "review_page.h"
 
 #include <QCoreApplication>
+#include <QDialog>
+#include <QDialogButtonBox>
 #include <QDir>
+#include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QFormLayout>
 #include <QHBoxLayout>
 #include <QInputDialog>
 #include <QLabel>
@@ -23,6 +27,7 @@
 #include <cstdio>
 #include <future>
 #include <numbers>
+#include <numeric>
 
 #include "estimation/gait_cycle.h"
 #include "estimation/placement_analysis.h"
@@ -169,6 +174,12 @@ QWidget* ReviewPage::buildToolbar() {
                           "stride-length constant for this sensor and store it with the patient"),
                        [this] { chooseAndFitPersonalConstant(); });
   m_fitButton->setEnabled(false);
+  m_speedButton = button(tr("Speed calibration…"),
+                         tr("This recording and two or more of the same sensor at other paces, each a walk of known "
+                            "distance: fit the patient's stride length against walking speed (L = a V + b) and store "
+                            "it with the patient"),
+                         [this] { chooseAndFitSpeedRegression(); });
+  m_speedButton->setEnabled(false);
   m_thighButton = button(tr("Thigh sensor…"),
                          tr("Add the same leg's thigh recording (one time base): stride length from the thigh "
                             "and shank double-segment model (Aminian et al. 2002)"),
@@ -245,14 +256,15 @@ bool ReviewPage::showSegmentAnalysis(const Recording& si, const std::string& pla
   QString model = tr("the model's general constant");
   if (m_workspace && m_patientId > 0) {
     auto stored = m_workspace->latestGaitModel(m_patientId, placement);
-    // A constant belongs to its model: the shank's alone, or with its thigh (constantApplies).
-    if (stored && stored->has_value() && constantApplies(placement, inputs, (*stored)->lengthModel)) {
-      inputs.k = (*stored)->k;
-      if (placement == "waist") inputs.lengthModel = (*stored)->lengthModel;
-      m_segmentLengthModel = inputs.lengthModel;
-      model = tr("the patient's constant K = %1 (fitted %2)")
-                  .arg((*stored)->k, 0, 'f', 3)
-                  .arg(QString::fromStdString((*stored)->fitted.substr(0, 10)));
+    // A constant belongs to its model: the shank's alone, or with its thigh (applyPersonalModel).
+    if (stored && stored->has_value()) {
+      const GaitModel& m = **stored;
+      if (applyPersonalModel(placement, m.lengthModel, m.k, m.speedRegression, inputs)) {
+        m_segmentLengthModel = inputs.lengthModel;
+        const QString fitted = QString::fromStdString(m.fitted.substr(0, 10));
+        model = m.speedRegression ? tr("the patient's speed regression (fitted %1)").arg(fitted)
+                                  : tr("the patient's constant K = %1 (fitted %2)").arg(m.k, 0, 'f', 3).arg(fitted);
+      }
     }
   }
   auto a = analyzeSegmentPlacement(si, placement, inputs);
@@ -315,6 +327,7 @@ void ReviewPage::showViewsForFoot(bool foot) {
   m_cycles->setVisible(foot);
   for (QToolButton* b : m_correctionButtons) b->setEnabled(foot);
   m_fitButton->setEnabled(!foot && m_workspace && m_patientId > 0);
+  m_speedButton->setEnabled(!foot && m_workspace && m_patientId > 0);
   m_thighButton->setEnabled(!foot && m_context.placement.startsWith(QStringLiteral("shank_")));
 }
 
@@ -369,6 +382,121 @@ bool ReviewPage::fitPersonalConstant(double distance_m, QString* error) {
                    .arg(placement == "waist" ? tr("steps") : tr("strides"))
                    .arg(distance_m, 0, 'f', 1));
   return true;
+}
+
+// The seed's walking-speed calibration: this walk and the others of the same sensor at other paces, each
+// its distance between its first and last initial contact, give the person's line L = a V + b
+// (stride_models.h); stored with the patient, every later stride takes its length from its time through it.
+bool ReviewPage::fitSpeedRegression(const QStringList& otherWalks, const std::vector<double>& distances_m,
+                                    QString* error) {
+  if (!m_segment || !m_recording) {
+    *error = tr("open a shank, thigh or lower-back recording first (a foot sensor measures its strides)");
+    return false;
+  }
+  if (!m_workspace || m_patientId <= 0) {
+    *error = tr("choose the patient first: the regression is stored with them");
+    return false;
+  }
+  const std::string placement = m_context.placement.toStdString();
+  SegmentModelInputs inputs;
+  inputs.body = m_body;
+  inputs.thigh = m_thigh;
+  std::vector<Recording> walks{*m_recording};
+  std::string sources = m_context.recordingFile.toStdString();
+  for (const QString& path : otherWalks) {
+    auto raw = readRecordingCsv(path.toStdString());
+    auto si = raw ? toSi(*raw) : Result<Recording>(tl::unexpected(raw.error()));
+    if (!si) {
+      *error = QString::fromStdString(si.error().describe());
+      return false;
+    }
+    if (!si->placement.empty() && si->placement != placement) {
+      *error = tr("%1 is a %2 recording, this one %3")
+                   .arg(QFileInfo(path).fileName(), QString::fromStdString(si->placement), m_context.placement);
+      return false;
+    }
+    walks.push_back(std::move(*si));
+    sources += ", " + path.toStdString();
+  }
+  if (walks.size() < 3) {
+    *error = tr("three or more walks at different paces (this one and two others)");
+    return false;
+  }
+  if (distances_m.size() != walks.size()) {
+    *error = tr("a distance for each walk");
+    return false;
+  }
+  std::vector<double> speeds, lengths;
+  for (std::size_t i = 0; i < walks.size(); ++i) {
+    // The thigh was recorded with this walk only; the other walks are timed by their own sensor.
+    SegmentModelInputs walkInputs = inputs;
+    if (i > 0) walkInputs.thigh.reset();
+    auto point = calibrationWalkPoint(walks[i], placement, walkInputs, distances_m[i]);
+    if (!point) {
+      *error = (i == 0 ? tr("this recording") : QFileInfo(otherWalks[static_cast<int>(i) - 1]).fileName()) + ": " +
+               QString::fromStdString(point.error().message);
+      return false;
+    }
+    speeds.push_back(point->speed_mps);
+    lengths.push_back(point->strideLength_m);
+  }
+  auto line = passo::fitSpeedRegression(speeds, lengths);
+  if (!line) {
+    *error = QString::fromStdString(line.error().message);
+    return false;
+  }
+  GaitModel model;
+  model.patientId = m_patientId;
+  model.placement = placement;
+  model.lengthModel = "speed-regression";
+  model.speedRegression = *line;
+  model.distance_m = std::accumulate(distances_m.begin(), distances_m.end(), 0.0);
+  model.source = sources;
+  if (auto ok = m_workspace->storeGaitModel(model); !ok) {
+    *error = QString::fromStdString(ok.error().describe());
+    return false;
+  }
+  showSegmentAnalysis(*m_recording, placement);
+  emit message(tr("L = %1 V + %2 m (r² %3) from %4 walks, stored with the patient")
+                   .arg(line->slope, 0, 'f', 3)
+                   .arg(line->intercept, 0, 'f', 3)
+                   .arg(line->r2, 0, 'f', 3)
+                   .arg(walks.size()));
+  return true;
+}
+
+// The other walks by file, then each walk's distance (a 10 m walkway: the distance between the first and the
+// last initial contact the sensor finds, a little under the walkway's length).
+void ReviewPage::chooseAndFitSpeedRegression() {
+  const QStringList others = QFileDialog::getOpenFileNames(this, tr("The same sensor's walks at other paces"),
+                                                           QString(), tr("Recording (*.csv)"));
+  if (others.isEmpty()) return;
+  QDialog dialog(this);
+  dialog.setWindowTitle(tr("Speed calibration"));
+  auto* form = new QFormLayout(&dialog);
+  form->addRow(new QLabel(tr("Distance of each walk between its first and its last initial contact (m):")));
+  std::vector<QDoubleSpinBox*> boxes;
+  QStringList names{tr("This recording")};
+  for (const QString& path : others) names << QFileInfo(path).fileName();
+  for (const QString& name : names) {
+    auto* box = new QDoubleSpinBox;
+    box->setRange(1.0, 1000.0);
+    box->setDecimals(2);
+    box->setValue(10.0);
+    form->addRow(name, box);
+    boxes.push_back(box);
+  }
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
+  connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+  connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+  form->addRow(buttons);
+  if (dialog.exec() != QDialog::Accepted) return;
+  std::vector<double> distances;
+  for (const QDoubleSpinBox* box : boxes) distances.push_back(box->value());
+  QString error;
+  if (!fitSpeedRegression(others, distances, &error)) {
+    QMessageBox::warning(this, tr("Speed calibration"), tr("No regression was stored: %1").arg(error));
+  }
 }
 
 bool ReviewPage::addThighRecording(const QString& path, QString* error) {

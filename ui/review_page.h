@@ -66,6 +66,9 @@ class ReviewPage : public QWidget {
   // This segment recording is a walk of `distance_m` (a 10 m walk test): fit the patient's stride-length
   // constant, store it in the workspace and show the walk with it; false with `error` when it cannot.
   bool fitPersonalConstant(double distance_m, QString* error);
+  // This segment recording and `otherWalks` (the same sensor at other paces), walks of `distances_m` (this
+  // one's first): the patient's L = a V + b (the seed's walking-speed calibration), stored and applied at once.
+  bool fitSpeedRegression(const QStringList& otherWalks, const std::vector<double>& distances_m, QString* error);
   // The same leg's thigh recording beside the open shank recording (one time base): the strides' length
   // from the thigh and shank double-segment model (Aminian et al. 2002); false with `error` when refused.
   bool addThighRecording(const QString& path, QString* error);
@@ -102,6 +105,7 @@ class ReviewPage : public QWidget {
   void chooseAndExportCsv();
   void chooseAndExportBids();
   void chooseAndFitPersonalConstant();
+  void chooseAndFitSpeedRegression();
   void chooseAndAddThighRecording();
   void showViewsForFoot(bool foot);
   void showSegmentStride(std::size_t stride);
@@ -127,6 +131,7 @@ class ReviewPage : public QWidget {
   std::string m_segmentLengthModel;  // the lower back's model of the stored constant ("" the default)
   QToolButton* m_fitButton = nullptr;
   QToolButton* m_thighButton = nullptr;
+  QToolButton* m_speedButton = nullptr;
   std::optional<Recording> m_thigh;         // the shank's thigh, for the double-segment model
   QList<QToolButton*> m_correctionButtons;  // the foot's: exclude, move an event
   QWidget* m_pathPanel = nullptr;

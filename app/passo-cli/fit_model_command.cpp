@@ -70,9 +70,6 @@ int fitConstant(const FitModelOptions& o, const ModelOptions& measures) {
 // The seed's walking-speed calibration: each walk's mean speed and stride length over its known distance,
 // and the person's line L = a V + b through them.
 int fitRegression(const FitModelOptions& o, const ModelOptions& measures) {
-  if (!o.workspace.empty()) {
-    return badInput("--speed-regression is written to a model file (-o): the workspace keeps one constant a model");
-  }
   if (o.walks.size() < 3) return badInput("--speed-regression: three or more walks at different paces");
   std::vector<double> speeds, lengths;
   std::string placement;
@@ -106,7 +103,22 @@ int fitRegression(const FitModelOptions& o, const ModelOptions& measures) {
                               {"intercept_m", r->intercept},
                               {"r2", r->r2},
                               {"walks", walks}};
-  if (auto ok = writeFileAtomically(o.out, j.dump(2) + "\n"); !ok) return badInput(ok.error().describe());
+  if (!o.out.empty()) {
+    if (auto ok = writeFileAtomically(o.out, j.dump(2) + "\n"); !ok) return badInput(ok.error().describe());
+  }
+  if (!o.workspace.empty()) {
+    GaitModel stored;
+    stored.placement = placement;
+    stored.lengthModel = "speed-regression";
+    stored.speedRegression = *r;
+    std::string sources;
+    for (const auto& w : walks) {
+      stored.distance_m += w["distance_m"].get<double>();
+      sources += (sources.empty() ? "" : ", ") + w["source"].get<std::string>();
+    }
+    stored.source = sources;
+    if (auto ok = storePatientModel(o.workspace, o.patient, stored); !ok) return badInput(ok.error().describe());
+  }
   std::cerr << "passo-cli: L = " << r->slope << " V + " << r->intercept << " (r2 " << r->r2 << ") from "
             << o.walks.size() << " walks\n";
   return kExitOk;

@@ -118,7 +118,8 @@ int main(int argc, char** argv) {
   addModelOptions(*fit, fitOptions.model);
   fit->add_option("--thigh", fitOptions.thighFile, "Shank: the same leg's thigh recording (double-segment model)");
   fit->add_option("-o,--output", fitOptions.out, "Model file (.json)");
-  fit->add_option("--workspace", fitOptions.workspace, "Also store the constant with the patient (SQLite workspace)");
+  fit->add_option("--workspace", fitOptions.workspace,
+                  "Also store the constant or the regression with the patient (SQLite workspace)");
   fit->add_option("--patient", fitOptions.patient, "The patient's pseudonymous id in the workspace");
 
   CLI::App* record = app.add_subcommand("record", "Record from a sensor on a serial port");

@@ -29,19 +29,22 @@ Result<std::string> applyPatientModel(const std::string& workspace, const std::s
   // The command line's measures win over the record's.
   if (!model.body.height_m) model.body.height_m = patient.height_m;
   if (!model.body.legLength_m) model.body.legLength_m = patient.legLength_m;
-  if (model.k) return std::string("K from the command line");
+  if (model.k || model.speedRegression) return std::string("the model from the command line");
   auto stored = ws.latestGaitModel(patient.id, placement);
   if (!stored) return tl::unexpected(stored.error());
   if (!stored->has_value()) return std::string("no personal model for " + placement + ": the general constant");
+  const GaitModel& m = **stored;
   // A constant of one model means nothing in another (the shank alone, or with the thigh).
-  if (!constantApplies(placement, model, (*stored)->lengthModel)) {
-    return "the stored constant is for the " + (*stored)->lengthModel + " model, not " +
-           lengthModelName(placement, model) + ": the general constant";
+  if (!applyPersonalModel(placement, m.lengthModel, m.k, m.speedRegression, model)) {
+    return "the stored constant is for the " + m.lengthModel + " model, not " + lengthModelName(placement, model) +
+           ": the general constant";
   }
-  model.k = (*stored)->k;
-  if (model.lengthModel.empty() && placement == "waist") model.lengthModel = (*stored)->lengthModel;
-  return "K " + std::to_string((*stored)->k) + " fitted " + (*stored)->fitted + " on " +
-         std::to_string((*stored)->distance_m) + " m";
+  if (m.speedRegression) {
+    return "speed regression L = " + std::to_string(m.speedRegression->slope) + " V + " +
+           std::to_string(m.speedRegression->intercept) + " fitted " + m.fitted + " on " +
+           std::to_string(m.distance_m) + " m";
+  }
+  return "K " + std::to_string(m.k) + " fitted " + m.fitted + " on " + std::to_string(m.distance_m) + " m";
 }
 
 Result<void> storePatientModel(const std::string& workspace, const std::string& pseudonym, GaitModel model) {

@@ -64,6 +64,18 @@ bool constantApplies(const std::string& placement, const SegmentModelInputs& inp
   return placement == "waist" || model == lengthModelName(placement, inputs);
 }
 
+bool applyPersonalModel(const std::string& placement, const std::string& lengthModel, double k,
+                        const std::optional<SpeedRegression>& speedRegression, SegmentModelInputs& inputs) {
+  if (speedRegression) {
+    inputs.speedRegression = speedRegression;
+    return true;
+  }
+  if (!constantApplies(placement, inputs, lengthModel)) return false;
+  inputs.k = k;
+  if (placement == "waist") inputs.lengthModel = lengthModel;
+  return true;
+}
+
 Result<std::vector<double>> calibrationWalkLengths(const Recording& si, const std::string& placement,
                                                    const SegmentModelInputs& m) {
   if (placement == "waist") {

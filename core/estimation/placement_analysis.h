@@ -38,6 +38,12 @@ std::string lengthModelName(const std::string& placement, const SegmentModelInpu
 // its model from the constant; the legs' model is fixed by the sensors worn).
 bool constantApplies(const std::string& placement, const SegmentModelInputs& inputs, const std::string& model);
 
+// A person's stored model applied to an analysis's inputs: the speed regression applies to any analysis
+// of its placement; a constant only to the model it was fitted for (constantApplies; the lower back takes
+// that model). False, the inputs unchanged, for a constant of another model.
+bool applyPersonalModel(const std::string& placement, const std::string& lengthModel, double k,
+                        const std::optional<SpeedRegression>& speedRegression, SegmentModelInputs& inputs);
+
 // The lengths with K = 1 of a calibration walk, whose sum is the distance between its first and last
 // heel strike (the lower back's steps, one leg's strides): fitModelConstant(these, distance) is K.
 Result<std::vector<double>> calibrationWalkLengths(const Recording& si, const std::string& placement,

@@ -47,6 +47,13 @@ CREATE TABLE gait_model(
   length_model TEXT NOT NULL, k REAL NOT NULL, distance_m REAL NOT NULL, source TEXT NOT NULL DEFAULT '',
   fitted TEXT NOT NULL);
 )sql",
+    // 2 -> 3: the seed's walking-speed calibration, a person's line L = a V + b (fit-model --speed-regression),
+    // kept beside the constants (length_model 'speed-regression'; its k is unused).
+    R"sql(
+ALTER TABLE gait_model ADD COLUMN slope_m_per_mps REAL;
+ALTER TABLE gait_model ADD COLUMN intercept_m REAL;
+ALTER TABLE gait_model ADD COLUMN r2 REAL;
+)sql",
 };
 
 constexpr int kFields = 11;  // device time, acc xyz, gyr xyz, mag xyz (NaN: none), seq (-1: none)
@@ -369,14 +376,23 @@ Result<std::vector<std::string>> Workspace::calibrationsOf(const std::string& de
 
 Result<std::int64_t> Workspace::storeGaitModel(const GaitModel& m) {
   auto st = m_db.prepare(
-      "INSERT INTO gait_model(patient_id, placement, length_model, k, distance_m, source, fitted) "
-      "VALUES(?, ?, ?, ?, ?, ?, ?)");
+      "INSERT INTO gait_model(patient_id, placement, length_model, k, distance_m, source, fitted, slope_m_per_mps, "
+      "intercept_m, r2) VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   if (!st) return failure<std::int64_t>(st.error());
   st->bind(1, m.patientId).bind(2, m.placement).bind(3, m.lengthModel).bind(4, m.k).bind(5, m.distance_m);
-  if (auto ok = st->bind(6, m.source).bind(7, isoTimestampNow()).run(); !ok) return failure<std::int64_t>(ok.error());
+  st->bind(6, m.source).bind(7, m.fitted.empty() ? isoTimestampNow() : m.fitted);
+  if (m.speedRegression) {
+    st->bind(8, m.speedRegression->slope).bind(9, m.speedRegression->intercept).bind(10, m.speedRegression->r2);
+  } else {
+    st->bindNull(8).bindNull(9).bindNull(10);
+  }
+  if (auto ok = st->run(); !ok) return failure<std::int64_t>(ok.error());
   const std::int64_t id = m_db.lastInsertId();
-  if (auto ok = audit("gait model stored",
-                      "patient " + std::to_string(m.patientId) + ", " + m.placement + ", K " + std::to_string(m.k));
+  std::string what = "K " + std::to_string(m.k);
+  if (m.speedRegression) {
+    what = "L = " + std::to_string(m.speedRegression->slope) + " V + " + std::to_string(m.speedRegression->intercept);
+  }
+  if (auto ok = audit("gait model stored", "patient " + std::to_string(m.patientId) + ", " + m.placement + ", " + what);
       !ok) {
     return failure<std::int64_t>(ok.error());
   }
@@ -385,8 +401,8 @@ Result<std::int64_t> Workspace::storeGaitModel(const GaitModel& m) {
 
 Result<std::optional<GaitModel>> Workspace::latestGaitModel(std::int64_t patientId, const std::string& placement) {
   auto st = m_db.prepare(
-      "SELECT id, length_model, k, distance_m, source, fitted FROM gait_model WHERE patient_id = ? AND placement = ? "
-      "ORDER BY id DESC LIMIT 1");
+      "SELECT id, length_model, k, distance_m, source, fitted, slope_m_per_mps, intercept_m, r2 FROM gait_model "
+      "WHERE patient_id = ? AND placement = ? ORDER BY id DESC LIMIT 1");
   if (!st) return failure<std::optional<GaitModel>>(st.error());
   st->bind(1, patientId).bind(2, placement);
   auto row = st->step();
@@ -401,6 +417,9 @@ Result<std::optional<GaitModel>> Workspace::latestGaitModel(std::int64_t patient
   m.distance_m = st->real(3);
   m.source = st->text(4);
   m.fitted = st->text(5);
+  if (!st->isNull(6) && !st->isNull(7)) {
+    m.speedRegression = SpeedRegression{st->real(6), st->real(7), st->isNull(8) ? 0.0 : st->real(8)};
+  }
   return std::optional<GaitModel>(m);
 }
 
@@ -453,7 +472,8 @@ Result<nlohmann::ordered_json> Workspace::exportPatient(std::int64_t patientId) 
   }
   // The personal stride-length models, every one (oldest first: the latest stays the latest on import).
   auto models = m_db.prepare(
-      "SELECT placement, length_model, k, distance_m, source, fitted FROM gait_model WHERE patient_id = ? ORDER BY id");
+      "SELECT placement, length_model, k, distance_m, source, fitted, slope_m_per_mps, intercept_m, r2 FROM gait_model "
+      "WHERE patient_id = ? ORDER BY id");
   if (!models) return failure<nlohmann::ordered_json>(models.error());
   models->bind(1, patientId);
   out["gait_models"] = nlohmann::ordered_json::array();
@@ -461,12 +481,15 @@ Result<nlohmann::ordered_json> Workspace::exportPatient(std::int64_t patientId) 
     auto row = models->step();
     if (!row) return failure<nlohmann::ordered_json>(row.error());
     if (!*row) break;
-    out["gait_models"].push_back({{"placement", models->text(0)},
-                                  {"length_model", models->text(1)},
-                                  {"k", models->real(2)},
-                                  {"distance_m", models->real(3)},
-                                  {"source", models->text(4)},
-                                  {"fitted", models->text(5)}});
+    nlohmann::ordered_json model = {{"placement", models->text(0)}, {"length_model", models->text(1)},
+                                    {"k", models->real(2)},         {"distance_m", models->real(3)},
+                                    {"source", models->text(4)},    {"fitted", models->text(5)}};
+    if (!models->isNull(6) && !models->isNull(7)) {
+      model["slope_m_per_mps"] = models->real(6);
+      model["intercept_m"] = models->real(7);
+      model["r2"] = models->isNull(8) ? 0.0 : models->real(8);
+    }
+    out["gait_models"].push_back(model);
   }
   (void)audit("patient exported", p.pseudonym);
   return out;
@@ -517,6 +540,11 @@ Result<std::int64_t> Workspace::importPatient(const nlohmann::ordered_json& in) 
       model.k = m.at("k").get<double>();
       model.distance_m = m.value("distance_m", 0.0);
       model.source = m.value("source", "");
+      model.fitted = m.value("fitted", "");  // when it was fitted, not when it moved
+      if (m.contains("slope_m_per_mps")) {
+        model.speedRegression = SpeedRegression{m.at("slope_m_per_mps").get<double>(),
+                                                m.at("intercept_m").get<double>(), m.value("r2", 0.0)};
+      }
       if (auto ok = storeGaitModel(model); !ok) return ok;
     }
     (void)audit("patient imported", p.pseudonym);

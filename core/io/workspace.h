@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "estimation/error.h"
+#include "estimation/stride_models.h"
 #include "io/device_sample.h"
 #include "io/sqlite_db.h"
 
@@ -48,11 +49,12 @@ struct GaitModel {
   std::int64_t id = 0;
   std::int64_t patientId = 0;
   std::string placement;    // waist, shank_left, ...
-  std::string lengthModel;  // "pendulum", "peak-to-peak"
-  double k = 1;
-  double distance_m = 0;  // of the calibration walk
-  std::string source;     // the calibration walk's file or recording
-  std::string fitted;     // ISO-8601
+  std::string lengthModel;  // "pendulum", "peak-to-peak", "double-segment", "speed-regression"
+  double k = 1;             // the model's constant (unused by the speed regression)
+  double distance_m = 0;    // of the calibration walk (the walks' total for the speed regression)
+  std::string source;       // the calibration walk's file or recording (the walks', comma-separated)
+  std::string fitted;       // ISO-8601; empty when storing: now
+  std::optional<SpeedRegression> speedRegression;  // the person's L = a V + b (the seed's speed calibration)
 };
 
 struct AuditEntry {
@@ -68,7 +70,7 @@ struct AuditEntry {
 // finished (a crash) is found at the next start and recovered, never lost.
 class Workspace {
  public:
-  static constexpr int kSchemaVersion = 2;
+  static constexpr int kSchemaVersion = 3;
 
   static Result<Workspace> open(const std::string& path);
   [[nodiscard]] int schemaVersion() const { return m_version; }

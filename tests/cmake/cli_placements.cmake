@@ -80,6 +80,18 @@ run(0 "L = .* V \\+ .* from 3 walks" fit-model shank90.csv shank110.csv shank120
     --distance 22.04 --distance 25.27 --distance 26.22 -o regression.json)
 run(0 "" analyze shank.csv --model regression.json --json regression_applied.json)
 expect_length_and_model(regression_applied.json 1.21 1.31 "speed regression" "the speed regression applied (truth 1.27 m)")
+# Stored with the patient instead (schema 3) and applied by a later analyze of the same placement.
+run(2 "no patient 'S1'" fit-model shank90.csv --distance 22 --workspace reg.passo --patient S1)
+execute_process(COMMAND ${SQLITE3} ${WORK}/reg.passo
+                        "INSERT INTO patient(pseudonym, created) VALUES('S1', '2026-12-14')" RESULT_VARIABLE code)
+if(NOT code EQUAL 0)
+  message(FATAL_ERROR "sqlite3 could not add the patient")
+endif()
+run(0 "L = .* from 3 walks" fit-model shank90.csv shank110.csv shank120.csv --speed-regression
+    --distance 22.04 --distance 25.27 --distance 26.22 --workspace reg.passo --patient S1)
+run(0 "S1: speed regression L = 0\\.[0-9]+ V \\+ 0\\.[0-9]+ fitted .* on 73\\.53"
+    analyze shank.csv --workspace reg.passo --patient S1 --json regression_stored.json)
+expect_length_and_model(regression_stored.json 1.21 1.31 "speed regression" "the stored speed regression (truth 1.27 m)")
 run(2 "three or more walks" fit-model shank90.csv shank110.csv --speed-regression --distance 22 -o r2.json)
 run(2 "strides at different speeds" fit-model shank90.csv shank90.csv shank90.csv --speed-regression --distance 22
     -o r3.json)

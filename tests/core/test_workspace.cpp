@@ -51,7 +51,7 @@ TEST(Workspace, CreatesTheSchemaInWalMode) {
   // Opening again migrates nothing and keeps the version.
   auto again = Workspace::open(file);
   ASSERT_TRUE(again);
-  EXPECT_EQ(again->schemaVersion(), 2);
+  EXPECT_EQ(again->schemaVersion(), Workspace::kSchemaVersion);
 }
 
 // A version-1 workspace (before the gait models) gains the table and keeps its patients.
@@ -71,7 +71,7 @@ TEST(Workspace, MigratesVersionOneAndStoresGaitModels) {
   }
   auto ws = Workspace::open(file);
   ASSERT_TRUE(ws) << ws.error().describe();
-  EXPECT_EQ(ws->schemaVersion(), 2);
+  EXPECT_EQ(ws->schemaVersion(), 3);
   auto patients = ws->findPatients("P-7");
   ASSERT_TRUE(patients);
   ASSERT_EQ(patients->size(), 1u);
@@ -105,6 +105,67 @@ TEST(Workspace, MigratesVersionOneAndStoresGaitModels) {
   auto moved = target->latestGaitModel(*imported, "waist");
   ASSERT_TRUE(moved && moved->has_value());
   EXPECT_DOUBLE_EQ((*moved)->k, 0.97);
+}
+
+// A version-2 workspace (constants only) gains the speed regression's columns and keeps its constants;
+// the regression is stored, read back as the latest of its placement and travels with the export.
+TEST(Workspace, MigratesVersionTwoAndStoresASpeedRegression) {
+  TempDir dir;
+  const std::string file = (dir.path / "w.sqlite").string();
+  std::int64_t id = 0;
+  {
+    auto ws = Workspace::open(file);
+    ASSERT_TRUE(ws);
+    Patient p;
+    p.pseudonym = "P-8";
+    auto added = ws->addPatient(p);
+    ASSERT_TRUE(added);
+    id = *added;
+    GaitModel k;
+    k.patientId = id;
+    k.placement = "shank_right";
+    k.lengthModel = "pendulum";
+    k.k = 0.91;
+    k.distance_m = 10;
+    ASSERT_TRUE(ws->storeGaitModel(k));
+  }
+  {  // back to version 2, as a workspace of the previous release would be
+    auto db = SqliteDb::open(file);
+    ASSERT_TRUE(
+        db->exec("ALTER TABLE gait_model DROP COLUMN slope_m_per_mps; ALTER TABLE gait_model DROP COLUMN "
+                 "intercept_m; ALTER TABLE gait_model DROP COLUMN r2; PRAGMA user_version=2;"));
+  }
+  auto ws = Workspace::open(file);
+  ASSERT_TRUE(ws) << ws.error().describe();
+  EXPECT_EQ(ws->schemaVersion(), 3);
+  auto constant = ws->latestGaitModel(id, "shank_right");
+  ASSERT_TRUE(constant && constant->has_value());
+  EXPECT_DOUBLE_EQ((*constant)->k, 0.91);
+  EXPECT_FALSE((*constant)->speedRegression);
+  GaitModel r;
+  r.patientId = id;
+  r.placement = "shank_right";
+  r.lengthModel = "speed-regression";
+  r.distance_m = 30;
+  r.speedRegression = SpeedRegression{0.44, 0.78, 0.99};
+  ASSERT_TRUE(ws->storeGaitModel(r));
+  auto latest = ws->latestGaitModel(id, "shank_right");
+  ASSERT_TRUE(latest && latest->has_value());
+  ASSERT_TRUE((*latest)->speedRegression);
+  EXPECT_DOUBLE_EQ((*latest)->speedRegression->slope, 0.44);
+  EXPECT_DOUBLE_EQ((*latest)->speedRegression->intercept, 0.78);
+  EXPECT_DOUBLE_EQ((*latest)->speedRegression->r2, 0.99);
+  auto exported = ws->exportPatient(id);
+  ASSERT_TRUE(exported);
+  auto target = Workspace::open((dir.path / "other.sqlite").string());
+  ASSERT_TRUE(target);
+  auto imported = target->importPatient(*exported);
+  ASSERT_TRUE(imported) << imported.error().describe();
+  auto moved = target->latestGaitModel(*imported, "shank_right");
+  ASSERT_TRUE(moved && moved->has_value());
+  ASSERT_TRUE((*moved)->speedRegression);
+  EXPECT_DOUBLE_EQ((*moved)->speedRegression->intercept, 0.78);
+  EXPECT_EQ((*moved)->fitted, (*latest)->fitted);  // when it was fitted, not when it moved
 }
 
 TEST(Workspace, RefusesANewerSchema) {

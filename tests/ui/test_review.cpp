@@ -318,6 +318,64 @@ class ReviewTest : public QObject {
     QVERIFY2(error.contains(QStringLiteral("patient")), qPrintable(error));
   }
 
+  // The seed's walking-speed calibration in Review: this walk (cadence 100) and the same leg's walks at
+  // 90, 110 and 120, each with its distance between the first and last initial contact; the patient's line
+  // is stored and the walk's strides then take their length from their time alone (no leg length).
+  void aSpeedCalibrationIsStoredAndApplied() {
+    auto ws = Workspace::open(m_dir.filePath(QStringLiteral("speed.passo")).toStdString());
+    QVERIFY(ws);
+    Patient patient;
+    patient.pseudonym = "P-0300";
+    auto id = ws->addPatient(patient);
+    QVERIFY(id);
+    QStringList files;
+    std::vector<double> distances;
+    for (const char* scenario : {"shank-walk-100", "shank-walk-90", "shank-walk-110", "shank-walk-120"}) {
+      auto sim = simulateLegSession(scenario, 7);
+      QVERIFY(sim);
+      const QString file = m_dir.filePath(QString::fromLatin1(scenario) + QStringLiteral(".csv"));
+      QVERIFY(writeRecordingCsv(sim->recording, file.toStdString()));
+      files << file;
+      double d = 0;  // the truth's strides between the first and the last heel strike (not the first step)
+      for (const StrideTruth& stride : sim->strides) d += stride.duration_s > 0 ? stride.length_m : 0;
+      distances.push_back(d);
+    }
+    ReviewPage page;
+    page.setWorkspace(&*ws);
+    page.setPatient(*id, BodyMeasures{});
+    ReportContext context;
+    context.placement = QStringLiteral("shank_right");
+    page.setReportContext(context);
+    QString error;
+    QVERIFY2(page.openRecording(files[0], &error), qPrintable(error));
+    QVERIFY(page.segmentAnalysis() && page.segmentAnalysis()->summary.strideLength_m.n == 0);  // no leg length
+    const QStringList others = files.mid(1);
+    QVERIFY(!page.fitSpeedRegression(others.mid(0, 1), {distances[0], distances[1]}, &error));
+    QVERIFY2(error.contains(QStringLiteral("three or more")), qPrintable(error));
+    auto thigh = simulateLegSession("thigh-walk-100", 7);
+    QVERIFY(thigh);
+    const QString thighFile = m_dir.filePath(QStringLiteral("speed_thigh.csv"));
+    QVERIFY(writeRecordingCsv(thigh->recording, thighFile.toStdString()));
+    QVERIFY(!page.fitSpeedRegression({others[0], thighFile}, {distances[0], distances[1], distances[2]}, &error));
+    QVERIFY2(error.contains(QStringLiteral("thigh_right")), qPrintable(error));
+
+    QSignalSpy said(&page, &ReviewPage::message);
+    QVERIFY2(page.fitSpeedRegression(others, distances, &error), qPrintable(error));
+    auto stored = ws->latestGaitModel(*id, "shank_right");
+    QVERIFY(stored && stored->has_value() && (*stored)->speedRegression);
+    QCOMPARE(QString::fromStdString((*stored)->lengthModel), QStringLiteral("speed-regression"));
+    QVERIFY2((*stored)->speedRegression->r2 > 0.95,  // the seed's table is nearly a line: 0.977
+             qPrintable(QString::number((*stored)->speedRegression->r2)));
+    const SegmentAnalysis& a = *page.segmentAnalysis();
+    QVERIFY2(a.lengthModel.find("speed regression") != std::string::npos, a.lengthModel.c_str());
+    QVERIFY(a.summary.strideLength_m.n > 10);
+    QVERIFY2(std::abs(a.summary.strideLength_m.mean - 1.27) < 0.04,
+             qPrintable(QString::number(a.summary.strideLength_m.mean)));
+    QVERIFY2(page.summaryText().contains(QStringLiteral("speed regression (fitted")), qPrintable(page.summaryText()));
+    QCOMPARE(said.size(), 1);
+    QVERIFY2(said[0][0].toString().contains(QStringLiteral("from 4 walks")), qPrintable(said[0][0].toString()));
+  }
+
   void visitsShowTheTrend() {
     auto ws = Workspace::open(m_dir.filePath(QStringLiteral("visits.passo")).toStdString());
     QVERIFY(ws);
