@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 namespace passo {
@@ -93,6 +94,10 @@ Result<FootAnalysis> analyzeFoot(const Recording& si, const FootAnalysisSettings
     std::ostringstream why;
     why << gaps << " gap(s) over " << settings.navigation.maxIntegrationGapS
         << " s in the recording: no stride is measured across a gap";
+    if (out.summary.distanceAcrossGaps_m > 0) {
+      why << "; " << std::fixed << std::setprecision(1) << out.summary.distanceAcrossGaps_m
+          << " m of the distance walked is their time at the walk's mean speed";
+    }
     out.warnings.push_back(why.str());
   }
   if (out.timing.gaps.size() > gaps) {

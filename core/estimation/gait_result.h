@@ -45,6 +45,7 @@ struct StrideResult {
   std::optional<double> toeOffAngleDeg;      // foot pitch at toe-off
   double turnDeg = 0;                        // heading change of the foot (left positive)
   double lateralDeviation_m = 0;             // largest distance of the swing path from the straight line
+  bool acrossGap = false;  // a gap in the recording inside it (never integrated across): its length is unknown
   StrideFlags flags;
 };
 
@@ -57,10 +58,11 @@ struct Statistic {
 };
 
 struct GaitSummary {
-  std::size_t strides = 0;       // strides used (no flag set)
-  std::size_t stridesFound = 0;  // all strides
-  double distance_m = 0;         // along all strides
-  double duration_s = 0;         // first to last foot-flat
+  std::size_t strides = 0;          // strides used (no flag set)
+  std::size_t stridesFound = 0;     // all strides
+  double distance_m = 0;            // along all strides (those across a gap at the walk's mean speed)
+  double distanceAcrossGaps_m = 0;  // the part of distance_m walked across gaps: estimated, not measured
+  double duration_s = 0;            // first to last foot-flat
   std::optional<double> cadenceStridesPerMin;
   Statistic strideLength_m;
   Statistic strideTime_s;

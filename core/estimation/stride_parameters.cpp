@@ -106,6 +106,7 @@ std::vector<StrideResult> strideParameters(const NavigationSolution& nav, const 
     const auto residual = std::find_if(nav.zuptResidualMps.begin(), nav.zuptResidualMps.end(),
                                        [&](const auto& r) { return r.first == after.stance.first; });
     const bool untracked = residual != nav.zuptResidualMps.end() && residual->second > settings.maxZuptResidualMps;
+    s.acrossGap = gap;
     s.flags.lowQuality = gap || untracked || s.length_m < settings.minLengthM || s.length_m > settings.maxLengthM ||
                          (s.duration_s && (*s.duration_s <= 0 || *s.duration_s > settings.maxStrideTimeS)) ||
                          !s.heelStrike_s || !s.toeOff_s;
@@ -119,7 +120,7 @@ GaitSummary summarize(const std::vector<StrideResult>& strides) {
   g.stridesFound = strides.size();
   std::vector<double> length, time, speed, stance, swing, incline;
   for (const StrideResult& s : strides) {
-    g.distance_m += s.length_m;
+    if (!s.acrossGap) g.distance_m += s.length_m;
     g.altitudeChange_m += s.heightChange_m;
     if (s.flags.any()) continue;
     ++g.strides;
@@ -137,6 +138,15 @@ GaitSummary summarize(const std::vector<StrideResult>& strides) {
   g.stancePct = statistic(stance);
   g.swingPct = statistic(swing);
   g.inclinePct = statistic(incline);
+  // A stride across a gap has lost part of its swing: its length is unknown (measured, it is off by the
+  // swing's motion in the gap). For the distance walked (a 6-minute walk's result) its time counts at
+  // the walk's mean speed; without a measured stride, its length as measured.
+  for (const StrideResult& s : strides) {
+    if (!s.acrossGap) continue;
+    const double d = g.speed_mps.n > 0 ? g.speed_mps.mean * (s.end_s - s.start_s) : s.length_m;
+    g.distance_m += d;
+    g.distanceAcrossGaps_m += d;
+  }
   if (g.strideTime_s.n > 0 && g.strideTime_s.mean > 0) g.cadenceStridesPerMin = 60 / g.strideTime_s.mean;
   return g;
 }

@@ -380,9 +380,16 @@ TEST(FootAnalysis, AGapInASwingCostsOnlyThatStride) {
     EXPECT_EQ(a->strides[i].flags.lowQuality, acrossGap) << i;
     if (!acrossGap) worst = std::max(worst, std::abs(a->strides[i].length_m - session->strides[i].length_m));
   }
-  std::cout << "[ figures ] a 0.2 s gap in a swing: worst other stride " << 100 * worst << " cm\n";
+  std::cout << "[ figures ] a 0.2 s gap in a swing: worst other stride " << 100 * worst << " cm; distance "
+            << a->summary.distance_m << " m for " << session->distance_m << " m (" << a->summary.distanceAcrossGaps_m
+            << " m across the gap; measured, that stride was " << a->strides[8].length_m << " m)\n";
   EXPECT_LT(worst, 0.005);
   EXPECT_NEAR(a->summary.strideLength_m.mean, 1.27, 0.003);
+  // The distance walked counts the stride across the gap at the walk's mean speed, and says so.
+  EXPECT_NEAR(a->summary.distance_m, session->distance_m, 0.02);
+  EXPECT_NEAR(a->summary.distanceAcrossGaps_m, 1.27, 0.03);
+  EXPECT_TRUE(std::any_of(a->warnings.begin(), a->warnings.end(),
+                          [](const std::string& w) { return w.find("mean speed") != std::string::npos; }));
 }
 
 // Standing still in the middle of a walk: a walk, 6 s standing, the same walk again (the recording of
