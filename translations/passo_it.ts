@@ -1469,7 +1469,7 @@
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="113"/>
-        <location filename="../ui/review_page.cpp" line="740"/>
+        <location filename="../ui/review_page.cpp" line="757"/>
         <source>Correction refused: %1</source>
         <translation>Correzione rifiutata: %1</translation>
     </message>
@@ -1677,314 +1677,334 @@
         <translation>Eventi da %1. I grafici del ciclo del passo e il percorso 3D sono per i sensori sul piede; i segnali grezzi sono nella scheda Segnali.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="349"/>
-        <location filename="../ui/review_page.cpp" line="393"/>
+        <location filename="../ui/review_page.cpp" line="316"/>
+        <source>initial contact</source>
+        <translation>contatto iniziale</translation>
+    </message>
+    <message>
+        <location filename="../ui/review_page.cpp" line="316"/>
+        <source>final contact</source>
+        <translation>contatto finale</translation>
+    </message>
+    <message>
+        <location filename="../ui/review_page.cpp" line="360"/>
+        <location filename="../ui/review_page.cpp" line="404"/>
         <source>open a shank, thigh or lower-back recording first (a foot sensor measures its strides)</source>
         <translation>apri prima una registrazione di gamba, coscia o zona lombare (un sensore sul piede misura direttamente i suoi cicli)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="353"/>
+        <location filename="../ui/review_page.cpp" line="364"/>
         <source>choose the patient first: the constant is stored with them</source>
         <translation>scegli prima il paziente: la costante viene salvata con lui</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="379"/>
+        <location filename="../ui/review_page.cpp" line="390"/>
         <source>K = %1 from %2 %3 over %4 m, stored with the patient</source>
         <translation>K = %1 da %2 %3 su %4 m, salvata con il paziente</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="382"/>
+        <location filename="../ui/review_page.cpp" line="393"/>
         <source>steps</source>
         <translation>passi</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="382"/>
+        <location filename="../ui/review_page.cpp" line="393"/>
         <source>strides</source>
         <translation>cicli</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="397"/>
+        <location filename="../ui/review_page.cpp" line="408"/>
         <source>choose the patient first: the regression is stored with them</source>
         <translation>scegliere prima il paziente: la regressione viene salvata con lui</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="414"/>
+        <location filename="../ui/review_page.cpp" line="425"/>
         <source>%1 is a %2 recording, this one %3</source>
         <translation>%1 è una registrazione %2, questa %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="422"/>
+        <location filename="../ui/review_page.cpp" line="433"/>
         <source>three or more walks at different paces (this one and two others)</source>
         <translation>tre o più cammini a velocità diverse (questo e altri due)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="426"/>
+        <location filename="../ui/review_page.cpp" line="437"/>
         <source>a distance for each walk</source>
         <translation>una distanza per ogni cammino</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="436"/>
+        <location filename="../ui/review_page.cpp" line="447"/>
         <source>this recording</source>
         <translation>questa registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="460"/>
+        <location filename="../ui/review_page.cpp" line="471"/>
         <source>L = %1 V + %2 m (r² %3) from %4 walks, stored with the patient</source>
         <translation>L = %1 V + %2 m (r² %3) da %4 cammini, salvata con il paziente</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="471"/>
+        <location filename="../ui/review_page.cpp" line="482"/>
         <source>The same sensor&apos;s walks at other paces</source>
         <translation>I cammini dello stesso sensore ad altre velocità</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="475"/>
-        <location filename="../ui/review_page.cpp" line="498"/>
+        <location filename="../ui/review_page.cpp" line="486"/>
+        <location filename="../ui/review_page.cpp" line="509"/>
         <source>Speed calibration</source>
         <translation>Calibrazione della velocità</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="477"/>
+        <location filename="../ui/review_page.cpp" line="488"/>
         <source>Distance of each walk between its first and its last initial contact (m):</source>
         <translation>Distanza di ogni cammino tra il primo e l&apos;ultimo contatto iniziale (m):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="479"/>
+        <location filename="../ui/review_page.cpp" line="490"/>
         <source>This recording</source>
         <translation>Questa registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="498"/>
+        <location filename="../ui/review_page.cpp" line="509"/>
         <source>No regression was stored: %1</source>
         <translation>Nessuna regressione salvata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="504"/>
+        <location filename="../ui/review_page.cpp" line="515"/>
         <source>open the shank recording first: the thigh goes with the same leg&apos;s shank</source>
         <translation>apri prima la registrazione della gamba: la coscia va con la gamba dello stesso arto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="521"/>
+        <location filename="../ui/review_page.cpp" line="532"/>
         <source>Thigh recording %1 added: double-segment stride length</source>
         <translation>Registrazione della coscia %1 aggiunta: lunghezza del ciclo a due segmenti</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="527"/>
+        <location filename="../ui/review_page.cpp" line="538"/>
         <source>The same leg&apos;s thigh recording</source>
         <translation>La registrazione della coscia dello stesso arto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="472"/>
-        <location filename="../ui/review_page.cpp" line="527"/>
+        <location filename="../ui/review_page.cpp" line="483"/>
+        <location filename="../ui/review_page.cpp" line="538"/>
         <source>Recording (*.csv)</source>
         <translation>Registrazione (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="531"/>
+        <location filename="../ui/review_page.cpp" line="542"/>
         <source>Thigh sensor</source>
         <translation>Sensore sulla coscia</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="531"/>
+        <location filename="../ui/review_page.cpp" line="542"/>
         <source>The thigh recording was not used: %1</source>
         <translation>La registrazione della coscia non è stata usata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="538"/>
-        <location filename="../ui/review_page.cpp" line="543"/>
+        <location filename="../ui/review_page.cpp" line="549"/>
+        <location filename="../ui/review_page.cpp" line="554"/>
         <source>Personal K</source>
         <translation>K personale</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="538"/>
+        <location filename="../ui/review_page.cpp" line="549"/>
         <source>Distance walked between the first and the last heel strike of this recording (m):</source>
         <translation>Distanza percorsa tra il primo e l&apos;ultimo appoggio del tallone di questa registrazione (m):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="543"/>
+        <location filename="../ui/review_page.cpp" line="554"/>
         <source>No constant was stored: %1</source>
         <translation>Nessuna costante salvata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="565"/>
+        <location filename="../ui/review_page.cpp" line="576"/>
         <source>Analysing %1 min of walking…</source>
         <translation>Analisi di %1 min di cammino…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="565"/>
+        <location filename="../ui/review_page.cpp" line="576"/>
         <source>Cancel</source>
         <translation>Annulla</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="594"/>
+        <location filename="../ui/review_page.cpp" line="605"/>
         <source>Angular rate</source>
         <translation>Velocità angolare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="594"/>
-        <location filename="../ui/review_page.cpp" line="657"/>
+        <location filename="../ui/review_page.cpp" line="605"/>
+        <location filename="../ui/review_page.cpp" line="674"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="595"/>
+        <location filename="../ui/review_page.cpp" line="606"/>
         <source>Specific force</source>
         <translation>Forza specifica</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="595"/>
+        <location filename="../ui/review_page.cpp" line="606"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="598"/>
+        <location filename="../ui/review_page.cpp" line="609"/>
         <source>&lt;b&gt;%1&lt;/b&gt; — %2 samples at %3 Hz, %4 s; %5 repeated timestamps, %6 gaps</source>
         <translation>&lt;b&gt;%1&lt;/b&gt; — %2 campioni a %3 Hz, %4 s; %5 tempi ripetuti, %6 interruzioni</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="607"/>
+        <location filename="../ui/review_page.cpp" line="618"/>
         <source>nominal gains of the recording</source>
         <translation>guadagni nominali della registrazione</translation>
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="274"/>
-        <location filename="../ui/review_page.cpp" line="628"/>
+        <location filename="../ui/review_page.cpp" line="639"/>
         <source>No gait analysis: %1</source>
         <translation>Nessuna analisi del cammino: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="656"/>
+        <location filename="../ui/review_page.cpp" line="672"/>
+        <source>heel strike</source>
+        <translation>contatto del tallone</translation>
+    </message>
+    <message>
+        <location filename="../ui/review_page.cpp" line="672"/>
+        <source>toe-off</source>
+        <translation>distacco</translation>
+    </message>
+    <message>
+        <location filename="../ui/review_page.cpp" line="673"/>
         <source>Foot pitch</source>
         <translation>Beccheggio del piede</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="656"/>
+        <location filename="../ui/review_page.cpp" line="673"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="657"/>
+        <location filename="../ui/review_page.cpp" line="674"/>
         <source>Pitch rate</source>
         <translation>Velocità di beccheggio</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="677"/>
+        <location filename="../ui/review_page.cpp" line="694"/>
         <source> (CV %1 %)</source>
         <translation> (CV %1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="687"/>
+        <location filename="../ui/review_page.cpp" line="704"/>
         <source>paced at &lt;b&gt;%1&lt;/b&gt; steps/min (%2 strides/min), walked at %3</source>
         <translation>ritmo imposto &lt;b&gt;%1&lt;/b&gt; passi/min (%2 cicli/min), camminato a %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="698"/>
+        <location filename="../ui/review_page.cpp" line="715"/>
         <source>; %1 events moved, %2 strides excluded by you</source>
         <translation>; %1 eventi spostati, %2 passi esclusi da te</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="702"/>
+        <location filename="../ui/review_page.cpp" line="719"/>
         <source>%1 strides (%2 in the summary)%3</source>
         <translation>%1 passi (%2 nel riepilogo)%3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="729"/>
+        <location filename="../ui/review_page.cpp" line="746"/>
         <source>select a stride first</source>
         <translation>seleziona prima un passo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="735"/>
+        <location filename="../ui/review_page.cpp" line="752"/>
         <source>this stride has no such event</source>
         <translation>questo passo non ha questo evento</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="764"/>
+        <location filename="../ui/review_page.cpp" line="781"/>
         <source>no analysis to report</source>
         <translation>nessuna analisi da refertare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="780"/>
+        <location filename="../ui/review_page.cpp" line="797"/>
         <source>no analysis to export</source>
         <translation>nessuna analisi da esportare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="801"/>
+        <location filename="../ui/review_page.cpp" line="818"/>
         <source>no recording open</source>
         <translation>nessuna registrazione aperta</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="816"/>
+        <location filename="../ui/review_page.cpp" line="833"/>
         <source>Export the report</source>
         <translation>Esporta il referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="816"/>
+        <location filename="../ui/review_page.cpp" line="833"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="820"/>
+        <location filename="../ui/review_page.cpp" line="837"/>
         <source>Report</source>
         <translation>Referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="820"/>
+        <location filename="../ui/review_page.cpp" line="837"/>
         <source>The report could not be written: %1</source>
         <translation>Impossibile scrivere il referto: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="822"/>
+        <location filename="../ui/review_page.cpp" line="839"/>
         <source>Report written to %1</source>
         <translation>Referto scritto in %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="827"/>
+        <location filename="../ui/review_page.cpp" line="844"/>
         <source>Export the stride table</source>
         <translation>Esporta la tabella dei passi</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="827"/>
+        <location filename="../ui/review_page.cpp" line="844"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="831"/>
+        <location filename="../ui/review_page.cpp" line="848"/>
         <source>CSV</source>
         <translation>CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="831"/>
+        <location filename="../ui/review_page.cpp" line="848"/>
         <source>The CSV files could not be written: %1</source>
         <translation>Impossibile scrivere i file CSV: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="833"/>
+        <location filename="../ui/review_page.cpp" line="850"/>
         <source>Stride table and summary written beside %1</source>
         <translation>Tabella dei passi e riepilogo scritti accanto a %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="838"/>
+        <location filename="../ui/review_page.cpp" line="855"/>
         <source>BIDS dataset folder</source>
         <translation>Cartella del dataset BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="841"/>
-        <location filename="../ui/review_page.cpp" line="846"/>
+        <location filename="../ui/review_page.cpp" line="858"/>
+        <location filename="../ui/review_page.cpp" line="863"/>
         <source>BIDS</source>
         <translation>BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="841"/>
+        <location filename="../ui/review_page.cpp" line="858"/>
         <source>Subject label (letters and digits):</source>
         <translation>Etichetta del soggetto (lettere e cifre):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="846"/>
+        <location filename="../ui/review_page.cpp" line="863"/>
         <source>The BIDS files could not be written: %1</source>
         <translation>Impossibile scrivere i file BIDS: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="848"/>
+        <location filename="../ui/review_page.cpp" line="865"/>
         <source>BIDS motion files written to %1</source>
         <translation>File BIDS motion scritti in %1</translation>
     </message>
@@ -2023,7 +2043,7 @@
 <context>
     <name>passo::SignalChart</name>
     <message>
-        <location filename="../ui/signal_chart.cpp" line="52"/>
+        <location filename="../ui/signal_chart.cpp" line="54"/>
         <source>Time (s)</source>
         <translation>Tempo (s)</translation>
     </message>

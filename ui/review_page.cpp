@@ -313,6 +313,8 @@ bool ReviewPage::showSegmentAnalysis(const Recording& si, const std::string& pla
   m_segment = std::move(*a);
   m_segmentModel->setStrides(m_segment->strides);
   m_phase->setSegmentAnalysis(*m_segment);
+  markEventsInSignals(tr("initial contact"), m_segment->initialContacts_s, tr("final contact"),
+                      m_segment->finalContacts_s);
   m_trend->setSegmentAnalysis(*m_segment);
   showViewsForFoot(false);
   m_tabs->setCurrentIndex(kPhasesTab);
@@ -329,6 +331,15 @@ void ReviewPage::showViewsForFoot(bool foot) {
   m_fitButton->setEnabled(!foot && m_workspace && m_patientId > 0);
   m_speedButton->setEnabled(!foot && m_workspace && m_patientId > 0);
   m_thighButton->setEnabled(!foot && m_context.placement.startsWith(QStringLiteral("shank_")));
+}
+
+// The events on the raw signals too (a contact that looks wrong is checked against the signal it came from).
+void ReviewPage::markEventsInSignals(const QString& contactName, const std::vector<double>& contacts_s,
+                                     const QString& liftName, const std::vector<double>& lifts_s) {
+  const std::vector<SignalChart::EventMarks> marks{{contactName, QColor(0x20, 0x24, 0x2a), contacts_s},
+                                                   {liftName, QColor(0xd3, 0x54, 0x00), lifts_s}};
+  m_gyroChart->setEvents(marks);
+  m_accChart->setEvents(marks);
 }
 
 // A segment's stride in the signals it came from: the stride with half a second either side.
@@ -653,6 +664,12 @@ void ReviewPage::refresh() {
     m_pathView->setPath(nav.position_m, speed, flats);
   }
   m_phase->setAnalysis(a);
+  std::vector<double> heelStrikes, toeOffs;
+  for (const StanceEvents& e : a.events) {
+    if (e.heelStrike_s) heelStrikes.push_back(*e.heelStrike_s);
+    if (e.toeOff_s) toeOffs.push_back(*e.toeOff_s);
+  }
+  markEventsInSignals(tr("heel strike"), heelStrikes, tr("toe-off"), toeOffs);
   m_pitchCycle->setCurve(gaitCycle(a, a.pitchAngle_rad), tr("Foot pitch"), tr("deg"), kDeg);
   m_rateCycle->setCurve(gaitCycle(a, a.pitchRate_radps), tr("Pitch rate"), tr("deg/s"), kDeg);
   m_trend->setAnalysis(a);

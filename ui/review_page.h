@@ -106,6 +106,8 @@ class ReviewPage : public QWidget {
   void chooseAndExportBids();
   void chooseAndFitPersonalConstant();
   void chooseAndFitSpeedRegression();
+  void markEventsInSignals(const QString& contactName, const std::vector<double>& contacts_s, const QString& liftName,
+                           const std::vector<double>& lifts_s);
   void chooseAndAddThighRecording();
   void showViewsForFoot(bool foot);
   void showSegmentStride(std::size_t stride);

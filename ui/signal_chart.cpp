@@ -2,6 +2,7 @@
 
 #include <QChart>
 #include <QLineSeries>
+#include <QScatterSeries>
 #include <QValueAxis>
 
 #include <algorithm>
@@ -24,6 +25,7 @@ SignalChart::SignalChart(QWidget* parent) : QChartView(parent) {
 void SignalChart::clear() {
   chart()->removeAllSeries();
   m_series = {};
+  m_events.clear();
   m_time.clear();
   for (auto& c : m_channels) c.clear();
 }
@@ -50,7 +52,7 @@ void SignalChart::setSignal(const std::vector<double>& time_s, const std::vector
 
   m_timeAxis = new QValueAxis;
   m_timeAxis->setTitleText(tr("Time (s)"));
-  auto* valueAxis = new QValueAxis;
+  auto* valueAxis = m_valueAxis = new QValueAxis;
   valueAxis->setTitleText(unit);
   c->addAxis(m_timeAxis, Qt::AlignBottom);
   c->addAxis(valueAxis, Qt::AlignLeft);
@@ -86,6 +88,35 @@ void SignalChart::redraw(double from_s, double to_s) {
       points.append({m_time[i], channel[i]});
     m_series[axis]->replace(points);
   }
+}
+
+void SignalChart::setEvents(const std::vector<EventMarks>& kinds) {
+  for (QScatterSeries* old : m_events) {
+    chart()->removeSeries(old);
+    delete old;
+  }
+  m_events.clear();
+  if (!m_timeAxis || !m_valueAxis) return;
+  const double top = m_valueAxis->max();  // on the edge, where they never hide the signal's peaks
+  for (const EventMarks& kind : kinds) {
+    auto* series = new QScatterSeries;
+    series->setName(kind.name);
+    series->setMarkerShape(QScatterSeries::MarkerShapeTriangle);
+    series->setMarkerSize(9);
+    series->setColor(kind.colour);
+    series->setBorderColor(kind.colour);
+    for (double t : kind.times_s) series->append(t, top);
+    chart()->addSeries(series);
+    series->attachAxis(m_timeAxis);
+    series->attachAxis(m_valueAxis);
+    m_events.push_back(series);
+  }
+}
+
+int SignalChart::eventMarkerCount() const {
+  int count = 0;
+  for (const QScatterSeries* series : m_events) count += static_cast<int>(series->count());
+  return count;
 }
 
 std::pair<double, double> SignalChart::visibleRange_s() const {

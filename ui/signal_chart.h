@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QChartView>
+#include <QColor>
 #include <QString>
 
 #include <Eigen/Core>
@@ -9,6 +10,7 @@
 #include <vector>
 
 class QLineSeries;
+class QScatterSeries;
 class QValueAxis;
 
 namespace passo {
@@ -25,6 +27,15 @@ class SignalChart : public QChartView {
   void setSignal(const std::vector<double>& time_s, const std::vector<Eigen::Vector3d>& values, const QString& title,
                  const QString& unit);
   void clear();
+  // Gait events along the top edge of the plot (times from the first sample, as the signal's), one
+  // marker series a kind: initial contacts, final contacts. Replaces the events set before.
+  struct EventMarks {
+    QString name;
+    QColor colour;
+    std::vector<double> times_s;
+  };
+  void setEvents(const std::vector<EventMarks>& kinds);
+  [[nodiscard]] int eventMarkerCount() const;
   void zoomTo(double from_s, double to_s);
   [[nodiscard]] int seriesPointCount() const;
   [[nodiscard]] std::pair<double, double> visibleRange_s() const;  // the time axis's, {0, 0} when empty
@@ -35,7 +46,9 @@ class SignalChart : public QChartView {
   std::vector<double> m_time;
   std::array<std::vector<double>, 3> m_channels;
   std::array<QLineSeries*, 3> m_series{};
+  std::vector<QScatterSeries*> m_events;
   QValueAxis* m_timeAxis = nullptr;
+  QValueAxis* m_valueAxis = nullptr;
 };
 
 }  // namespace passo

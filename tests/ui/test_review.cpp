@@ -79,6 +79,11 @@ class ReviewTest : public QObject {
     // Zoomed to the stride, every sample of the pitch rate is drawn (200 Hz).
     QVERIFY(page.phaseChart()->ratePointCount() >= static_cast<int>(200 * (to - from)));
     QVERIFY(page.phaseChart()->eventMarkerCount() >= 4 * 19);
+    int strikesAndLifts = 0;  // the raw signals carry every heel strike and toe-off too
+    for (const StanceEvents& e : page.session()->analysis().events)
+      strikesAndLifts += e.heelStrike_s.has_value() + e.toeOff_s.has_value();
+    QVERIFY(strikesAndLifts >= 2 * 19);
+    QCOMPARE(page.gyroChart()->eventMarkerCount(), strikesAndLifts);
     // Copy: the header and the selected row, tab-separated.
     const QString copied = page.strideTable()->selectionAsText();
     QVERIFY(copied.startsWith(QStringLiteral("Stride\tHeel strike (s)")));
@@ -239,6 +244,8 @@ class ReviewTest : public QObject {
     QCOMPARE(page.phaseChart()->eventMarkerCount(),
              static_cast<int>(a.initialContacts_s.size() + a.finalContacts_s.size()));
     QVERIFY(!a.finalContacts_s.empty());
+    QCOMPARE(page.gyroChart()->eventMarkerCount(),  // and on the raw signals
+             static_cast<int>(a.initialContacts_s.size() + a.finalContacts_s.size()));
     // Choosing a stride shows it in the signals: from its first contact to its last, half a second around.
     page.strideTable()->selectRow(4);
     const auto [from, to] = page.gyroChart()->visibleRange_s();
@@ -270,6 +277,8 @@ class ReviewTest : public QObject {
     QVERIFY(tabs);
     tabs->setCurrentIndex(1);  // over the walk
     QVERIFY(page.grab().save(QStringLiteral(PASSO_SCREENSHOT_DIR "/review_shank_trend.png")));
+    tabs->setCurrentIndex(2);  // the raw signals, zoomed to stride 5, with the contacts along the top
+    QVERIFY(page.grab().save(QStringLiteral(PASSO_SCREENSHOT_DIR "/review_shank_signals.png")));
 
     // The walk was 19 strides of 1.27 m between its first and last heel strike: its personal K, stored
     // with the patient and applied at once.
