@@ -32,7 +32,7 @@ CalibrationPage::CalibrationPage(std::function<DeviceStream::Source()> source, Q
 void CalibrationPage::runWizard() {
   DeviceStream::Source source = m_source();
   source.speed = m_speed;
-  const QString device = source.port.isEmpty() ? QStringLiteral("passo-sim-unit-1") : source.port;
+  const QString device = source.port.isEmpty() ? QString::fromLatin1(DeviceStream::kSimulatedUnit) : source.port;
   auto* wizard = new CalibrationWizard(source, device, m_workspace, this);
   wizard->setAttribute(Qt::WA_DeleteOnClose);
   connect(wizard, &QWizard::finished, this, [this, wizard](int) {

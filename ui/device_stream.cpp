@@ -36,6 +36,7 @@ void DeviceStream::start(const Source& source, SerialSession::Settings recording
   if (running()) return;
   m_settings = std::move(recording);
   m_settings.protocol = source.protocol;
+  if (source.port.isEmpty() && m_settings.device.isEmpty()) m_settings.device = QString::fromLatin1(kSimulatedUnit);
   if (!source.port.isEmpty()) {
     open(source.port);
     return;

@@ -19,6 +19,9 @@ class DeviceStream : public QObject {
   Q_OBJECT
 
  public:
+  // The simulated device's unit name: its calibrations and recordings are stored under it.
+  static constexpr const char* kSimulatedUnit = "passo-sim-unit-1";
+
   struct Source {
     QString port;  // empty: the simulated device
     QString protocol = QStringLiteral("imuline");

@@ -29,6 +29,7 @@
 #include <numbers>
 #include <numeric>
 
+#include "estimation/calibration.h"
 #include "estimation/gait_cycle.h"
 #include "estimation/placement_analysis.h"
 #include "estimation/report_values.h"
@@ -37,6 +38,7 @@
 #include "gait_phase_chart.h"
 #include "io/analysis_json.h"
 #include "io/bids_motion.h"
+#include "io/calibration_json.h"
 #include "io/recording_csv.h"
 #include "io/segment_analysis_json.h"
 #include "io/stride_csv.h"
@@ -416,7 +418,7 @@ bool ReviewPage::fitSpeedRegression(const QStringList& otherWalks, const std::ve
   std::string sources = m_context.recordingFile.toStdString();
   for (const QString& path : otherWalks) {
     auto raw = readRecordingCsv(path.toStdString());
-    auto si = raw ? toSi(*raw) : Result<Recording>(tl::unexpected(raw.error()));
+    auto si = raw ? calibrated(*raw) : Result<Recording>(tl::unexpected(raw.error()));
     if (!si) {
       *error = QString::fromStdString(si.error().describe());
       return false;
@@ -516,7 +518,7 @@ bool ReviewPage::addThighRecording(const QString& path, QString* error) {
     return false;
   }
   auto raw = readRecordingCsv(path.toStdString());
-  auto si = raw ? toSi(*raw) : Result<Recording>(tl::unexpected(raw.error()));
+  auto si = raw ? calibrated(*raw) : Result<Recording>(tl::unexpected(raw.error()));
   if (!si) {
     *error = QString::fromStdString(si.error().describe());
     return false;
@@ -584,6 +586,31 @@ Result<FootAnalysis> ReviewPage::analyzeWithProgress(const Recording& si) {
   return future.get();
 }
 
+// The recording in SI units through the latest calibration the workspace holds for its sensor unit (the
+// recording's `# device:`, the name the calibration wizard stored it under): the in-room calibration of
+// the guided workflow applies to the walks recorded after it. The nominal gains without one.
+Result<Recording> ReviewPage::calibrated(const Recording& raw, QString* used) const {
+  std::string device;
+  for (const auto& [key, value] : raw.metadata) {
+    if (key == "device") device = value;
+  }
+  if (m_workspace && !device.empty()) {
+    auto stored = m_workspace->calibrationsOf(device);
+    if (!stored) return tl::unexpected(stored.error());
+    if (!stored->empty()) {
+      auto calibration = parseCalibrationJson(stored->back(), m_workspace->path() + " (" + device + ")");
+      if (!calibration) return tl::unexpected(calibration.error());
+      if (used) {
+        *used = tr("the workspace's calibration of %1 (%2)")
+                    .arg(QString::fromStdString(device), QString::fromStdString(calibration->created.substr(0, 10)));
+      }
+      return applyCalibration(raw, *calibration);
+    }
+  }
+  if (used) *used = tr("nominal gains of the recording");
+  return toSi(raw);
+}
+
 bool ReviewPage::openRecording(const QString& path, QString* error) {
   QElapsedTimer timer;
   timer.start();
@@ -592,7 +619,8 @@ bool ReviewPage::openRecording(const QString& path, QString* error) {
     *error = QString::fromStdString(raw.error().describe());
     return false;
   }
-  auto si = toSi(*raw);
+  QString calibration;
+  auto si = calibrated(*raw, &calibration);
   if (!si) {
     *error = QFileInfo(path).fileName() + ": " + QString::fromStdString(si.error().describe());
     return false;
@@ -615,7 +643,7 @@ bool ReviewPage::openRecording(const QString& path, QString* error) {
                      .arg(timing.gaps.size());
   m_context.recordingFile = path;
   if (m_context.placement.isEmpty()) m_context.placement = QString::fromStdString(si->placement);
-  if (m_context.calibration.isEmpty()) m_context.calibration = tr("nominal gains of the recording");
+  m_context.calibration = calibration;
   m_segment.reset();
   m_thigh.reset();
   m_segmentModel->clear();

@@ -47,6 +47,7 @@ class ReviewPage : public QWidget {
   // Reads, converts and analyses a recording; on failure returns false and sets `error` to one line.
   bool openRecording(const QString& path, QString* error);
   void setReportContext(const ReportContext& context) { m_context = context; }
+  [[nodiscard]] const ReportContext& reportContext() const { return m_context; }
   void setWorkspace(Workspace* workspace);
   // The patient whose recordings are reviewed: their measures and stored stride-length models feed the
   // shank, thigh and lower-back analyses (workspace id 0: none stored).
@@ -106,6 +107,7 @@ class ReviewPage : public QWidget {
   void chooseAndExportBids();
   void chooseAndFitPersonalConstant();
   void chooseAndFitSpeedRegression();
+  Result<Recording> calibrated(const Recording& raw, QString* used = nullptr) const;
   void markEventsInSignals(const QString& contactName, const std::vector<double>& contacts_s, const QString& liftName,
                            const std::vector<double>& lifts_s);
   void chooseAndAddThighRecording();

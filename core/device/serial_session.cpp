@@ -57,14 +57,12 @@ bool SerialSession::openWorkspace() {
     }
     patientId = *added;
   }
-  auto session =
-      m_settings.sessionId > 0
-          ? Result<std::int64_t>(m_settings.sessionId)
-          : ws->addSession({0, patientId, "", m_settings.protocolName.toStdString(), m_settings.placement.toStdString(),
-                            m_settings.port.toStdString(), std::nullopt});
-  auto recording = session
-                       ? ws->beginRecording(*session, m_settings.placement.toStdString(), m_settings.port.toStdString())
-                       : Result<std::int64_t>(tl::unexpected(session.error()));
+  auto session = m_settings.sessionId > 0
+                     ? Result<std::int64_t>(m_settings.sessionId)
+                     : ws->addSession({0, patientId, "", m_settings.protocolName.toStdString(),
+                                       m_settings.placement.toStdString(), unit().toStdString(), std::nullopt});
+  auto recording = session ? ws->beginRecording(*session, m_settings.placement.toStdString(), unit().toStdString())
+                           : Result<std::int64_t>(tl::unexpected(session.error()));
   if (!recording) {
     emit failed(QString::fromStdString(recording.error().describe()));
     return false;
@@ -92,7 +90,7 @@ void SerialSession::start() {
     return;
   }
   RecordingWriter::Header header;
-  header.device = m_settings.port.toStdString();
+  header.device = unit().toStdString();
   header.protocol = m_settings.protocol.toStdString();
   header.placement = m_settings.placement.toStdString();
   header.magUnit = m_decoder->magUnit();

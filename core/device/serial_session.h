@@ -36,6 +36,9 @@ class SerialSession : public QObject {
  public:
   struct Settings {
     QString port;
+    // The sensor unit, as its calibrations are stored in the workspace (calibrationsOf) and written in
+    // the recording's `# device:`; empty: the port names it.
+    QString device;
     qint32 baud = 115200;
     QString protocol;
     QString output;
@@ -66,6 +69,7 @@ class SerialSession : public QObject {
   void finished();
 
  private:
+  [[nodiscard]] QString unit() const { return m_settings.device.isEmpty() ? m_settings.port : m_settings.device; }
   void onReadyRead();
   void onError(QSerialPort::SerialPortError error);
   void onTick();

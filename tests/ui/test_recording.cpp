@@ -208,6 +208,9 @@ class RecordingTest : public QObject {
     shot("4_review");
     QVERIFY(window.reviewPage()->session()->hasAnalysis());
     QVERIFY(window.reviewPage()->session()->analysis().summary.stridesFound >= 8);
+    // The calibration made in the room is the one the walk is analysed with (and its report names).
+    QVERIFY2(window.reviewPage()->reportContext().calibration.contains(QStringLiteral("passo-sim-unit-1")),
+             qPrintable(window.reviewPage()->reportContext().calibration));
 
     auto ws = Workspace::open(workspacePath().toStdString());
     auto found = ws->findPatients("P-0100");

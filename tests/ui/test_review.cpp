@@ -14,11 +14,14 @@
 #include <QTest>
 #include <QUndoStack>
 
+#include <cmath>
+
 #include "estimation/calibration.h"
 #include "estimation/report_values.h"
 #include "estimation/simulation_scenarios.h"
 #include "gait_phase_chart.h"
 #include "io/analysis_json.h"
+#include "io/calibration_json.h"
 #include "io/recording_csv.h"
 #include "io/workspace.h"
 #include "path_view.h"
@@ -44,6 +47,52 @@ class ReviewTest : public QObject {
     QVERIFY(si);
     m_walk = m_dir.filePath(QStringLiteral("walk.csv"));
     QVERIFY(writeRecordingCsv(*si, m_walk.toStdString()));
+  }
+
+  // The guided workflow's in-room calibration applies to the walks recorded after it: Review reads the
+  // recording's sensor unit (`# device:`) and applies the latest calibration the workspace holds for it.
+  void theWorkspaceCalibrationOfTheUnitApplies() {
+    auto session = simulateScenario("walk-100", 9);
+    QVERIFY(session);
+    Recording raw = session->recording;  // counts, as the unit sends them
+    raw.metadata.emplace_back("device", "unit-9");
+    const QString file = m_dir.filePath(QStringLiteral("raw_walk.csv"));
+    QVERIFY(writeRecordingCsv(raw, file.toStdString()));
+    auto ws = Workspace::open(m_dir.filePath(QStringLiteral("calibrated.passo")).toStdString());
+    QVERIFY(ws);
+    Calibration truth = truthCalibration(session->model, session->site.fieldUt);
+    truth.device = "unit-9";
+    truth.created = "2026-12-14T09:00:00Z";
+    QVERIFY(ws->storeCalibration("unit-9", calibrationJson(truth).dump()));
+
+    ReviewPage nominal;  // no workspace: the recording's nominal gains
+    QString error;
+    QVERIFY2(nominal.openRecording(file, &error), qPrintable(error));
+    QCOMPARE(nominal.reportContext().calibration, QStringLiteral("nominal gains of the recording"));
+    ReviewPage page;
+    page.setWorkspace(&*ws);
+    QVERIFY2(page.openRecording(file, &error), qPrintable(error));
+    QVERIFY2(page.reportContext().calibration.contains(QStringLiteral("unit-9 (2026-12-14)")),
+             qPrintable(page.reportContext().calibration));
+    auto rmse = [&](const ReviewPage& p) {
+      double sum = 0;
+      const auto& strides = p.session()->analysis().strides;
+      for (std::size_t i = 0; i < strides.size(); ++i) {
+        sum += std::pow(strides[i].length_m - session->strides[i].length_m, 2);
+      }
+      return std::sqrt(sum / static_cast<double>(strides.size()));
+    };
+    QCOMPARE(page.session()->analysis().strides.size(), session->strides.size());
+    const double calibratedRmse = rmse(page), nominalRmse = rmse(nominal);
+    qInfo("[ figures ] stride length RMSE with the unit's calibration %.2f cm, with nominal gains %.2f cm",
+          100 * calibratedRmse, 100 * nominalRmse);
+    QVERIFY2(calibratedRmse < 0.005, qPrintable(QString::number(calibratedRmse)));
+    QVERIFY(calibratedRmse < 0.5 * nominalRmse);
+    // Another unit's recording keeps its nominal gains.
+    raw.metadata.back().second = "unit-10";
+    QVERIFY(writeRecordingCsv(raw, file.toStdString()));
+    QVERIFY(page.openRecording(file, &error));
+    QCOMPARE(page.reportContext().calibration, QStringLiteral("nominal gains of the recording"));
   }
 
   void strideTableModelIsAValidModel() {
