@@ -61,9 +61,10 @@ passo_cli_test(bad_sensor 2 "passo-cli: .*sensor" calibrate compass s.csv -o c.j
 add_test(NAME cli.simulate_and_calibrate
          COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:passo-cli> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_calibration
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/cli_calibration.cmake)
+find_program(PASSO_SQLITE3 sqlite3 REQUIRED)
 add_test(NAME cli.analyze
          COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:passo-cli> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_analyze
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/cli_analyze.cmake)
+                 -DSQLITE3=${PASSO_SQLITE3} -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/cli_analyze.cmake)
 add_test(NAME cli.batch
          COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:passo-cli> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_batch
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/cli_batch.cmake)
@@ -76,7 +77,6 @@ if(TARGET passo_report)
                    -DPDFTOPPM=${PASSO_PDFTOPPM} -DPDFTOTEXT=${PASSO_PDFTOTEXT} -DPDFFONTS=${PASSO_PDFFONTS}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/cli_report.cmake)
 endif()
-find_program(PASSO_SQLITE3 sqlite3 REQUIRED)
 add_test(NAME cli.placements
          COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:passo-cli> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_placements
                  -DSQLITE3=${PASSO_SQLITE3}

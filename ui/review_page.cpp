@@ -590,21 +590,16 @@ Result<FootAnalysis> ReviewPage::analyzeWithProgress(const Recording& si) {
 // recording's `# device:`, the name the calibration wizard stored it under): the in-room calibration of
 // the guided workflow applies to the walks recorded after it. The nominal gains without one.
 Result<Recording> ReviewPage::calibrated(const Recording& raw, QString* used) const {
-  std::string device;
-  for (const auto& [key, value] : raw.metadata) {
-    if (key == "device") device = value;
-  }
+  const std::string device = recordingDevice(raw);
   if (m_workspace && !device.empty()) {
-    auto stored = m_workspace->calibrationsOf(device);
-    if (!stored) return tl::unexpected(stored.error());
-    if (!stored->empty()) {
-      auto calibration = parseCalibrationJson(stored->back(), m_workspace->path() + " (" + device + ")");
-      if (!calibration) return tl::unexpected(calibration.error());
+    auto calibration = m_workspace->latestCalibration(device);
+    if (!calibration) return tl::unexpected(calibration.error());
+    if (calibration->has_value()) {
       if (used) {
         *used = tr("the workspace's calibration of %1 (%2)")
-                    .arg(QString::fromStdString(device), QString::fromStdString(calibration->created.substr(0, 10)));
+                    .arg(QString::fromStdString(device), QString::fromStdString((*calibration)->created.substr(0, 10)));
       }
-      return applyCalibration(raw, *calibration);
+      return applyCalibration(raw, **calibration);
     }
   }
   if (used) *used = tr("nominal gains of the recording");

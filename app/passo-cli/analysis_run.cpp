@@ -1,5 +1,6 @@
 #include "analysis_run.h"
 
+#include <iostream>
 #include <sstream>
 
 #include "estimation/calibration.h"
@@ -9,11 +10,13 @@
 #include "io/segment_analysis_json.h"
 #include "io/stride_csv.h"
 #include "io/text_file.h"
+#include "io/workspace.h"
 
 namespace passo::cli {
 
 Result<Recording> siRecordingFile(const std::string& walk, const std::string& calibration,
-                                  const std::string& placementOption, std::string& placement) {
+                                  const std::string& placementOption, std::string& placement,
+                                  const std::string& workspace) {
   if (!placementOption.empty() && !isKnownPlacement(placementOption)) {
     return fail("unknown placement '" + placementOption + "'");
   }
@@ -25,6 +28,13 @@ Result<Recording> siRecordingFile(const std::string& walk, const std::string& ca
     auto cal = readCalibrationJson(calibration);
     if (!cal) return tl::unexpected(cal.error());
     si = applyCalibration(*rec, *cal);
+  } else if (const std::string device = recordingDevice(*rec); !workspace.empty() && !device.empty()) {
+    auto ws = Workspace::open(workspace);
+    if (!ws) return tl::unexpected(ws.error());
+    auto cal = ws->latestCalibration(device);
+    if (!cal) return tl::unexpected(cal.error());
+    if (cal->has_value()) std::cerr << "passo-cli: " << device << "'s calibration of " << (*cal)->created << '\n';
+    si = cal->has_value() ? applyCalibration(*rec, **cal) : toSi(*rec);
   } else {
     si = toSi(*rec);
   }

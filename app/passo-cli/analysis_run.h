@@ -41,8 +41,10 @@ Result<AnalysisRun> analyzeRecording(const Recording& si, const std::string& pla
                                      const std::string& walk);
 
 // Reads and converts a recording to SI with its calibration (or the nominal gains); resolves the placement.
+// Without a calibration file, a `workspace` gives the latest calibration it holds for the recording's unit
+// (its `# device:`), the one the GUI's wizard stored.
 Result<Recording> siRecordingFile(const std::string& walk, const std::string& calibration, const std::string& placement,
-                                  std::string& resolvedPlacement);
+                                  std::string& resolvedPlacement, const std::string& workspace = {});
 
 // Writes the analysis JSON and the stride CSV (either may be empty: not written), each complete or absent.
 Result<void> writeAnalysisOutputs(const AnalysisRun& run, const std::string& walk, const std::string& jsonOut,

@@ -17,7 +17,7 @@ int analyze(const AnalyzeOptions& o) {
 #endif
   if (o.age > 0 && o.sex.empty()) return badInput("--age needs --sex: the normative bands are per age and sex");
   std::string placement;
-  auto si = siRecordingFile(o.walk, o.calibration, o.placement, placement);
+  auto si = siRecordingFile(o.walk, o.calibration, o.placement, placement, o.workspace);
   if (!si) return badInput(si.error().describe());
   ModelOptions model = o.model;
   if (!o.thighFile.empty()) {

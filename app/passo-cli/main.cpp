@@ -85,7 +85,8 @@ int main(int argc, char** argv) {
                       "Shank: the same leg's thigh recording, one time base (double-segment model)");
   analyze->add_option("--model", analyzeOptions.modelFile, "Personal stride-length model (.json from fit-model)");
   analyze->add_option("--workspace", analyzeOptions.workspace,
-                      "With --patient: the record's height and leg length, the patient's stored model");
+                      "The unit's latest calibration (without --calibration); with --patient: the record's height "
+                      "and leg length, the patient's stored model");
   analyze->add_flag("--treadmill", analyzeOptions.treadmill, "Foot on a treadmill: belt speed and incline");
   analyze->add_option("--from", analyzeOptions.from_s, "--treadmill: strides from this time on, s (steady state)");
   analyze->add_option("--to", analyzeOptions.to_s, "--treadmill: strides up to this time, s");

@@ -43,6 +43,13 @@ TimingReport analyzeTiming(const std::vector<double>& time_s) {
   return report;
 }
 
+std::string recordingDevice(const Recording& recording) {
+  for (const auto& [key, value] : recording.metadata) {
+    if (key == "device") return value;
+  }
+  return {};
+}
+
 bool isKnownPlacement(const std::string& placement) {
   static const std::array<std::string, 7> known{"foot_left",  "foot_right",  "shank_left", "shank_right",
                                                 "thigh_left", "thigh_right", "waist"};

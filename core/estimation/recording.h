@@ -74,6 +74,9 @@ inline constexpr double kGapFactor = 3.0;
 
 TimingReport analyzeTiming(const std::vector<double>& time_s);
 
+// The sensor unit that made the recording (its `# device:` header), empty when it does not say.
+std::string recordingDevice(const Recording& recording);
+
 // The placements interfaces.md names; placement is metadata, never guessed from a file name.
 bool isKnownPlacement(const std::string& placement);
 

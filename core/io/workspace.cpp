@@ -374,6 +374,15 @@ Result<std::vector<std::string>> Workspace::calibrationsOf(const std::string& de
   return out;
 }
 
+Result<std::optional<Calibration>> Workspace::latestCalibration(const std::string& device) {
+  auto stored = calibrationsOf(device);
+  if (!stored) return failure<std::optional<Calibration>>(stored.error());
+  if (stored->empty()) return std::optional<Calibration>{};
+  auto calibration = parseCalibrationJson(stored->back(), m_db.file() + " (calibration of " + device + ")");
+  if (!calibration) return failure<std::optional<Calibration>>(calibration.error());
+  return std::optional<Calibration>(std::move(*calibration));
+}
+
 Result<std::int64_t> Workspace::storeGaitModel(const GaitModel& m) {
   auto st = m_db.prepare(
       "INSERT INTO gait_model(patient_id, placement, length_model, k, distance_m, source, fitted, slope_m_per_mps, "

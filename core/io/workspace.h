@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "estimation/calibration.h"
 #include "estimation/error.h"
 #include "estimation/stride_models.h"
 #include "io/device_sample.h"
@@ -94,6 +95,8 @@ class Workspace {
   Result<std::vector<StoredAnalysis>> analysesOf(std::int64_t sessionId);  // oldest first
   Result<std::int64_t> storeCalibration(const std::string& device, const std::string& calibrationJson);
   Result<std::vector<std::string>> calibrationsOf(const std::string& device);  // oldest first
+  // The unit's latest calibration, parsed; none when the workspace holds none for it.
+  Result<std::optional<Calibration>> latestCalibration(const std::string& device);
 
   // The person's stride-length model constants, the latest per placement applied to later walks.
   Result<std::int64_t> storeGaitModel(const GaitModel& model);  // audited

@@ -38,6 +38,24 @@ if(NOT header MATCHES "^index,start_s,end_s,heel_strike_s,.*length_m,duration_s,
   message(FATAL_ERROR "strides.csv header: ${header}")
 endif()
 
+# The unit's calibration from a workspace (the one the GUI's wizard stored under the recording's
+# `# device:`), used when no --calibration is given: the same strides as with the file.
+file(READ ${WORK}/walk.csv walkText)
+string(REGEX REPLACE "^([^\n]*\n)" "\\1# device: unit-5\n" walkText "${walkText}")
+file(WRITE ${WORK}/walkdev.csv "${walkText}")
+run(0 "" analyze walkdev.csv --workspace ws.passo --json nominal.json)  # creates it; no calibration yet
+execute_process(COMMAND ${SQLITE3} ws.passo "INSERT INTO calibration(device, created, calibration_json) VALUES('unit-5', '2026-12-14T09:00:00Z', readfile('cal.json'))"
+                WORKING_DIRECTORY ${WORK} RESULT_VARIABLE code)
+if(NOT code EQUAL 0)
+  message(FATAL_ERROR "sqlite3 could not store the calibration")
+endif()
+run(0 "unit-5's calibration of 2026-12-14" analyze walkdev.csv --workspace ws.passo --json fromws.json)
+file(READ ${WORK}/fromws.json fromws)
+string(JSON wsLength GET "${fromws}" summary stride_length_m mean)
+if(NOT wsLength STREQUAL length)
+  message(FATAL_ERROR "with the workspace's calibration ${wsLength} m, with the file ${length} m")
+endif()
+
 # SI output: analysable without a calibration file.
 run(0 "walk-90" simulate walk-90 -o walksi --seed 6 --si)
 file(STRINGS ${WORK}/walksi.csv units REGEX "^# units:")

@@ -55,7 +55,10 @@ class ReviewTest : public QObject {
     auto session = simulateScenario("walk-100", 9);
     QVERIFY(session);
     Recording raw = session->recording;  // counts, as the unit sends them
-    raw.metadata.emplace_back("device", "unit-9");
+    auto device =
+        std::find_if(raw.metadata.begin(), raw.metadata.end(), [](const auto& m) { return m.first == "device"; });
+    QVERIFY(device != raw.metadata.end());  // the simulated unit says which it is, as a real one does
+    device->second = "unit-9";
     const QString file = m_dir.filePath(QStringLiteral("raw_walk.csv"));
     QVERIFY(writeRecordingCsv(raw, file.toStdString()));
     auto ws = Workspace::open(m_dir.filePath(QStringLiteral("calibrated.passo")).toStdString());
@@ -89,7 +92,7 @@ class ReviewTest : public QObject {
     QVERIFY2(calibratedRmse < 0.005, qPrintable(QString::number(calibratedRmse)));
     QVERIFY(calibratedRmse < 0.5 * nominalRmse);
     // Another unit's recording keeps its nominal gains.
-    raw.metadata.back().second = "unit-10";
+    device->second = "unit-10";
     QVERIFY(writeRecordingCsv(raw, file.toStdString()));
     QVERIFY(page.openRecording(file, &error));
     QCOMPARE(page.reportContext().calibration, QStringLiteral("nominal gains of the recording"));
