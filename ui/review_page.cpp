@@ -38,7 +38,6 @@
 #include "gait_phase_chart.h"
 #include "io/analysis_json.h"
 #include "io/bids_motion.h"
-#include "io/calibration_json.h"
 #include "io/recording_csv.h"
 #include "io/segment_analysis_json.h"
 #include "io/stride_csv.h"
@@ -587,12 +586,13 @@ Result<FootAnalysis> ReviewPage::analyzeWithProgress(const Recording& si) {
 }
 
 // The recording in SI units through the latest calibration the workspace holds for its sensor unit (the
-// recording's `# device:`, the name the calibration wizard stored it under): the in-room calibration of
-// the guided workflow applies to the walks recorded after it. The nominal gains without one.
+// recording's `# device:`, the name the calibration wizard stored it under) from before the recording
+// started: the in-room calibration of the guided workflow applies to the walks recorded after it, and a
+// later calibration does not change an earlier walk. The nominal gains without one.
 Result<Recording> ReviewPage::calibrated(const Recording& raw, QString* used) const {
   const std::string device = recordingDevice(raw);
   if (m_workspace && !device.empty()) {
-    auto calibration = m_workspace->latestCalibration(device);
+    auto calibration = m_workspace->latestCalibration(device, recordingStarted(raw));
     if (!calibration) return tl::unexpected(calibration.error());
     if (calibration->has_value()) {
       if (used) {

@@ -31,7 +31,7 @@ Result<Recording> siRecordingFile(const std::string& walk, const std::string& ca
   } else if (const std::string device = recordingDevice(*rec); !workspace.empty() && !device.empty()) {
     auto ws = Workspace::open(workspace);
     if (!ws) return tl::unexpected(ws.error());
-    auto cal = ws->latestCalibration(device);
+    auto cal = ws->latestCalibration(device, recordingStarted(*rec));
     if (!cal) return tl::unexpected(cal.error());
     if (cal->has_value()) std::cerr << "passo-cli: " << device << "'s calibration of " << (*cal)->created << '\n';
     si = cal->has_value() ? applyCalibration(*rec, **cal) : toSi(*rec);

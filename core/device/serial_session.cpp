@@ -6,6 +6,8 @@
 
 #include <vector>
 
+#include "io/calibration_json.h"
+
 namespace passo {
 
 SerialSession::SerialSession(Settings settings, QObject* parent) : QObject(parent), m_settings(std::move(settings)) {
@@ -93,6 +95,7 @@ void SerialSession::start() {
   header.device = unit().toStdString();
   header.protocol = m_settings.protocol.toStdString();
   header.placement = m_settings.placement.toStdString();
+  header.started = isoTimestampNow();
   header.magUnit = m_decoder->magUnit();
   header.withHostTime = true;
   if (auto ok = m_writer.open(m_settings.output.toStdString(), header); !ok) {

@@ -43,11 +43,21 @@ TimingReport analyzeTiming(const std::vector<double>& time_s) {
   return report;
 }
 
-std::string recordingDevice(const Recording& recording) {
-  for (const auto& [key, value] : recording.metadata) {
-    if (key == "device") return value;
+namespace {
+std::string metadataValue(const Recording& recording, const std::string& key) {
+  for (const auto& [k, value] : recording.metadata) {
+    if (k == key) return value;
   }
   return {};
+}
+}  // namespace
+
+std::string recordingDevice(const Recording& recording) {
+  return metadataValue(recording, "device");
+}
+
+std::string recordingStarted(const Recording& recording) {
+  return metadataValue(recording, "started");
 }
 
 bool isKnownPlacement(const std::string& placement) {

@@ -74,8 +74,10 @@ inline constexpr double kGapFactor = 3.0;
 
 TimingReport analyzeTiming(const std::vector<double>& time_s);
 
-// The sensor unit that made the recording (its `# device:` header), empty when it does not say.
+// The sensor unit that made the recording (its `# device:` header) and when it started (`# started:`,
+// ISO-8601 UTC, as Passo's recorder writes it); empty when the file does not say.
 std::string recordingDevice(const Recording& recording);
+std::string recordingStarted(const Recording& recording);
 
 // The placements interfaces.md names; placement is metadata, never guessed from a file name.
 bool isKnownPlacement(const std::string& placement);

@@ -38,6 +38,7 @@ Result<void> RecordingWriter::open(const std::string& path, const Header& header
   if (!header.placement.empty()) text += "# placement: " + header.placement + '\n';
   if (!header.device.empty()) text += "# device: " + header.device + '\n';
   if (!header.protocol.empty()) text += "# protocol: " + header.protocol + '\n';
+  if (!header.started.empty()) text += "# started: " + header.started + '\n';
   text += header.withMag ? "time_s,acc_x,acc_y,acc_z,gyr_x,gyr_y,gyr_z,mag_x,mag_y,mag_z,seq,device_time_s"
                          : "time_s,acc_x,acc_y,acc_z,gyr_x,gyr_y,gyr_z,seq,device_time_s";
   text += header.withHostTime ? ",host_time_s\n" : "\n";

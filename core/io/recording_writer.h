@@ -23,6 +23,7 @@ class RecordingWriter {
     std::string device;
     std::string protocol;
     std::string placement;
+    std::string started;  // ISO-8601 UTC, when the recording began (which calibration was the unit's then)
     std::string magUnit = "uT";
     bool withMag = true;
     bool withHostTime = false;  // a host_time_s column: the device clock on the host's (device_clock.h)

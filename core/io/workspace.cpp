@@ -374,11 +374,20 @@ Result<std::vector<std::string>> Workspace::calibrationsOf(const std::string& de
   return out;
 }
 
-Result<std::optional<Calibration>> Workspace::latestCalibration(const std::string& device) {
-  auto stored = calibrationsOf(device);
-  if (!stored) return failure<std::optional<Calibration>>(stored.error());
-  if (stored->empty()) return std::optional<Calibration>{};
-  auto calibration = parseCalibrationJson(stored->back(), m_db.file() + " (calibration of " + device + ")");
+Result<std::optional<Calibration>> Workspace::latestCalibration(const std::string& device,
+                                                                const std::string& notAfter) {
+  // ISO-8601 UTC timestamps of one format order as text.
+  auto st = m_db.prepare(notAfter.empty()
+                             ? "SELECT calibration_json FROM calibration WHERE device = ? ORDER BY id DESC LIMIT 1"
+                             : "SELECT calibration_json FROM calibration WHERE device = ? AND created <= ? "
+                               "ORDER BY id DESC LIMIT 1");
+  if (!st) return failure<std::optional<Calibration>>(st.error());
+  st->bind(1, device);
+  if (!notAfter.empty()) st->bind(2, notAfter);
+  auto row = st->step();
+  if (!row) return failure<std::optional<Calibration>>(row.error());
+  if (!*row) return std::optional<Calibration>{};
+  auto calibration = parseCalibrationJson(st->text(0), m_db.file() + " (calibration of " + device + ")");
   if (!calibration) return failure<std::optional<Calibration>>(calibration.error());
   return std::optional<Calibration>(std::move(*calibration));
 }

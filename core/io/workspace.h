@@ -95,8 +95,10 @@ class Workspace {
   Result<std::vector<StoredAnalysis>> analysesOf(std::int64_t sessionId);  // oldest first
   Result<std::int64_t> storeCalibration(const std::string& device, const std::string& calibrationJson);
   Result<std::vector<std::string>> calibrationsOf(const std::string& device);  // oldest first
-  // The unit's latest calibration, parsed; none when the workspace holds none for it.
-  Result<std::optional<Calibration>> latestCalibration(const std::string& device);
+  // The unit's latest calibration, parsed; with `notAfter` (ISO-8601 UTC, a recording's start) the latest
+  // stored by then, so a walk keeps the calibration of its day when the unit is calibrated again later.
+  // None when the workspace holds none (by then) for it.
+  Result<std::optional<Calibration>> latestCalibration(const std::string& device, const std::string& notAfter = {});
 
   // The person's stride-length model constants, the latest per placement applied to later walks.
   Result<std::int64_t> storeGaitModel(const GaitModel& model);  // audited

@@ -45,6 +45,12 @@ int main(int argc, char** argv) {
     std::cerr << (recorded ? source.error() : recorded.error()).describe() << '\n';
     return 1;
   }
+  // The recording names its unit and when it started (which of the unit's calibrations applies).
+  const std::string started = passo::recordingStarted(*recorded);
+  if (passo::recordingDevice(*recorded).empty() || started.size() != 20 || started[10] != 'T' || started[19] != 'Z') {
+    std::cerr << argv[1] << ": no '# device:' or no ISO-8601 '# started:' (" << started << ")\n";
+    return 1;
+  }
   const passo::ExtraColumn* seq = nullptr;
   for (const auto& c : recorded->extraColumns) {
     if (c.name == "seq") seq = &c;

@@ -23,6 +23,7 @@
 #include "io/analysis_json.h"
 #include "io/calibration_json.h"
 #include "io/recording_csv.h"
+#include "io/sqlite_db.h"
 #include "io/workspace.h"
 #include "path_view.h"
 #include "review_page.h"
@@ -50,23 +51,38 @@ class ReviewTest : public QObject {
   }
 
   // The guided workflow's in-room calibration applies to the walks recorded after it: Review reads the
-  // recording's sensor unit (`# device:`) and applies the latest calibration the workspace holds for it.
+  // recording's sensor unit (`# device:`) and applies the latest calibration the workspace holds for it
+  // from before the recording started (`# started:`); a later calibration does not change the walk.
   void theWorkspaceCalibrationOfTheUnitApplies() {
     auto session = simulateScenario("walk-100", 9);
     QVERIFY(session);
     Recording raw = session->recording;  // counts, as the unit sends them
-    auto device =
-        std::find_if(raw.metadata.begin(), raw.metadata.end(), [](const auto& m) { return m.first == "device"; });
-    QVERIFY(device != raw.metadata.end());  // the simulated unit says which it is, as a real one does
-    device->second = "unit-9";
+    const auto device = static_cast<std::size_t>(
+        std::find_if(raw.metadata.begin(), raw.metadata.end(), [](const auto& m) { return m.first == "device"; }) -
+        raw.metadata.begin());
+    QVERIFY(device < raw.metadata.size());  // the simulated unit says which it is, as a real one does
+    raw.metadata[device].second = "unit-9";
+    raw.metadata.emplace_back("started", "2026-12-14T08:00:00Z");
     const QString file = m_dir.filePath(QStringLiteral("raw_walk.csv"));
     QVERIFY(writeRecordingCsv(raw, file.toStdString()));
-    auto ws = Workspace::open(m_dir.filePath(QStringLiteral("calibrated.passo")).toStdString());
+    const std::string wsPath = m_dir.filePath(QStringLiteral("calibrated.passo")).toStdString();
+    auto ws = Workspace::open(wsPath);
     QVERIFY(ws);
     Calibration truth = truthCalibration(session->model, session->site.fieldUt);
     truth.device = "unit-9";
-    truth.created = "2026-12-14T09:00:00Z";
-    QVERIFY(ws->storeCalibration("unit-9", calibrationJson(truth).dump()));
+    truth.created = "2026-12-14T07:00:00Z";
+    Calibration later = truth;  // the unit calibrated again after the walk (here: 5 % off in gain)
+    later.accel->gain *= 1.05;
+    later.created = "2026-12-14T09:00:00Z";
+    {
+      auto db = SqliteDb::open(wsPath);
+      QVERIFY(db);
+      for (const Calibration* c : {&truth, &later}) {
+        auto st = db->prepare("INSERT INTO calibration(device, created, calibration_json) VALUES(?, ?, ?)");
+        QVERIFY(st);
+        QVERIFY(st->bind(1, c->device).bind(2, c->created).bind(3, calibrationJson(*c).dump()).run());
+      }
+    }
 
     ReviewPage nominal;  // no workspace: the recording's nominal gains
     QString error;
@@ -91,8 +107,14 @@ class ReviewTest : public QObject {
           100 * calibratedRmse, 100 * nominalRmse);
     QVERIFY2(calibratedRmse < 0.005, qPrintable(QString::number(calibratedRmse)));
     QVERIFY(calibratedRmse < 0.5 * nominalRmse);
+    // A recording that does not say when it started takes the unit's latest calibration.
+    raw.metadata.pop_back();
+    QVERIFY(writeRecordingCsv(raw, file.toStdString()));
+    QVERIFY(page.openRecording(file, &error));
+    const double latestRmse = rmse(page);
+    QVERIFY2(latestRmse > 0.02, qPrintable(QString::number(latestRmse)));  // the 5 % gain: about 6 cm
     // Another unit's recording keeps its nominal gains.
-    device->second = "unit-10";
+    raw.metadata[device].second = "unit-10";
     QVERIFY(writeRecordingCsv(raw, file.toStdString()));
     QVERIFY(page.openRecording(file, &error));
     QCOMPARE(page.reportContext().calibration, QStringLiteral("nominal gains of the recording"));
