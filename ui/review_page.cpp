@@ -635,7 +635,8 @@ bool ReviewPage::openRecording(const QString& path, QString* error) {
                      .arg(si->sampleRateHz(), 0, 'f', 1)
                      .arg(si->durationS(), 0, 'f', 1)
                      .arg(timing.repeatedTimestamps)
-                     .arg(timing.gaps.size());
+                     .arg(timing.gaps.size()) +
+                 "; " + tr("calibration: %1").arg(calibration);
   m_context.recordingFile = path;
   if (m_context.placement.isEmpty()) m_context.placement = QString::fromStdString(si->placement);
   m_context.calibration = calibration;

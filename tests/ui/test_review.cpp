@@ -93,6 +93,8 @@ class ReviewTest : public QObject {
     QVERIFY2(page.openRecording(file, &error), qPrintable(error));
     QVERIFY2(page.reportContext().calibration.contains(QStringLiteral("unit-9 (2026-12-14)")),
              qPrintable(page.reportContext().calibration));
+    QVERIFY2(page.summaryText().contains(QStringLiteral("calibration: the workspace's calibration of unit-9")),
+             qPrintable(page.summaryText()));  // said in Review too, not only in the report
     auto rmse = [&](const ReviewPage& p) {
       double sum = 0;
       const auto& strides = p.session()->analysis().strides;
