@@ -354,17 +354,30 @@ void ReviewPage::showSegmentStride(std::size_t stride) {
   m_trend->highlightStride(stride);
 }
 
-// A walk of known distance (a 10 m walk test, say): the patient's constant of this sensor's model, K =
-// distance / the lengths with K = 1 (stride_models.h), stored with the patient and applied at once.
-bool ReviewPage::fitPersonalConstant(double distance_m, QString* error) {
+// A personal model is fitted on an open shank, thigh or lower-back recording and kept with a patient.
+bool ReviewPage::personalModelCanBeStored(const QString& noPatient, QString* error) const {
   if (!m_segment || !m_recording) {
     *error = tr("open a shank, thigh or lower-back recording first (a foot sensor measures its strides)");
     return false;
   }
   if (!m_workspace || m_patientId <= 0) {
-    *error = tr("choose the patient first: the constant is stored with them");
+    *error = noPatient;
     return false;
   }
+  return true;
+}
+
+// Another recording of the session's kind (a thigh, a walk at another pace), read as the open one is.
+Result<Recording> ReviewPage::readCalibrated(const QString& path) const {
+  auto raw = readRecordingCsv(path.toStdString());
+  if (!raw) return tl::unexpected(raw.error());
+  return calibrated(*raw);
+}
+
+// A walk of known distance (a 10 m walk test, say): the patient's constant of this sensor's model, K =
+// distance / the lengths with K = 1 (stride_models.h), stored with the patient and applied at once.
+bool ReviewPage::fitPersonalConstant(double distance_m, QString* error) {
+  if (!personalModelCanBeStored(tr("choose the patient first: the constant is stored with them"), error)) return false;
   const std::string placement = m_context.placement.toStdString();
   SegmentModelInputs inputs;
   inputs.body = m_body;
@@ -401,23 +414,16 @@ bool ReviewPage::fitPersonalConstant(double distance_m, QString* error) {
 // (stride_models.h); stored with the patient, every later stride takes its length from its time through it.
 bool ReviewPage::fitSpeedRegression(const QStringList& otherWalks, const std::vector<double>& distances_m,
                                     QString* error) {
-  if (!m_segment || !m_recording) {
-    *error = tr("open a shank, thigh or lower-back recording first (a foot sensor measures its strides)");
-    return false;
-  }
-  if (!m_workspace || m_patientId <= 0) {
-    *error = tr("choose the patient first: the regression is stored with them");
+  if (!personalModelCanBeStored(tr("choose the patient first: the regression is stored with them"), error)) {
     return false;
   }
   const std::string placement = m_context.placement.toStdString();
   SegmentModelInputs inputs;
   inputs.body = m_body;
-  inputs.thigh = m_thigh;
   std::vector<Recording> walks{*m_recording};
   std::string sources = m_context.recordingFile.toStdString();
   for (const QString& path : otherWalks) {
-    auto raw = readRecordingCsv(path.toStdString());
-    auto si = raw ? calibrated(*raw) : Result<Recording>(tl::unexpected(raw.error()));
+    auto si = readCalibrated(path);
     if (!si) {
       *error = QString::fromStdString(si.error().describe());
       return false;
@@ -440,10 +446,7 @@ bool ReviewPage::fitSpeedRegression(const QStringList& otherWalks, const std::ve
   }
   std::vector<double> speeds, lengths;
   for (std::size_t i = 0; i < walks.size(); ++i) {
-    // The thigh was recorded with this walk only; the other walks are timed by their own sensor.
-    SegmentModelInputs walkInputs = inputs;
-    if (i > 0) walkInputs.thigh.reset();
-    auto point = calibrationWalkPoint(walks[i], placement, walkInputs, distances_m[i]);
+    auto point = calibrationWalkPoint(walks[i], placement, inputs, distances_m[i]);
     if (!point) {
       *error = (i == 0 ? tr("this recording") : QFileInfo(otherWalks[static_cast<int>(i) - 1]).fileName()) + ": " +
                QString::fromStdString(point.error().message);
@@ -516,8 +519,7 @@ bool ReviewPage::addThighRecording(const QString& path, QString* error) {
     *error = tr("open the shank recording first: the thigh goes with the same leg's shank");
     return false;
   }
-  auto raw = readRecordingCsv(path.toStdString());
-  auto si = raw ? calibrated(*raw) : Result<Recording>(tl::unexpected(raw.error()));
+  auto si = readCalibrated(path);
   if (!si) {
     *error = QString::fromStdString(si.error().describe());
     return false;

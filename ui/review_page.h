@@ -108,6 +108,8 @@ class ReviewPage : public QWidget {
   void chooseAndFitPersonalConstant();
   void chooseAndFitSpeedRegression();
   Result<Recording> calibrated(const Recording& raw, QString* used = nullptr) const;
+  Result<Recording> readCalibrated(const QString& path) const;
+  bool personalModelCanBeStored(const QString& noPatient, QString* error) const;
   void markEventsInSignals(const QString& contactName, const std::vector<double>& contacts_s, const QString& liftName,
                            const std::vector<double>& lifts_s);
   void chooseAndAddThighRecording();

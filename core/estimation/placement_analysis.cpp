@@ -124,8 +124,11 @@ Result<SegmentAnalysis> analyzeSegmentPlacement(const Recording& si, const std::
 Result<CalibrationWalkPoint> calibrationWalkPoint(const Recording& si, const std::string& placement,
                                                   const SegmentModelInputs& inputs, double distance_m) {
   if (!(distance_m > 0)) return fail("the calibration walk's distance must be positive");
+  // The walk is timed by its contacts alone: no length model, so no thigh (it was worn on one walk at most,
+  // and the shank's contacts are the same with it or without).
   SegmentModelInputs events = inputs;
   events.speedRegression.reset();
+  events.thigh.reset();
   auto a = analyzeSegmentPlacement(si, placement, events);
   if (!a) return tl::unexpected(a.error());
   if (a->bouts.size() != 1) {

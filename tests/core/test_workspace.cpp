@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <optional>
 
 #include "io/workspace.h"
 
@@ -20,6 +21,21 @@ struct TempDir {
   ~TempDir() { std::filesystem::remove_all(path); }
   static inline int counter = 0;
 };
+
+// The patient's latest gait model of a placement after an export into a new workspace and back in.
+std::optional<GaitModel> modelAfterExportImport(Workspace& ws, std::int64_t patientId, const std::string& placement,
+                                                const std::filesystem::path& otherFile) {
+  auto exported = ws.exportPatient(patientId);
+  EXPECT_TRUE(exported);
+  auto target = Workspace::open(otherFile.string());
+  EXPECT_TRUE(target);
+  if (!exported || !target) return std::nullopt;
+  auto imported = target->importPatient(*exported);
+  EXPECT_TRUE(imported) << imported.error().describe();
+  if (!imported) return std::nullopt;
+  auto moved = target->latestGaitModel(*imported, placement);
+  return moved ? *moved : std::nullopt;
+}
 
 std::vector<DeviceSample> samples(int n, int offset) {
   std::vector<DeviceSample> out;
@@ -96,15 +112,9 @@ TEST(Workspace, MigratesVersionOneAndStoresGaitModels) {
   ASSERT_TRUE(other);
   EXPECT_FALSE(other->has_value());
   // They travel with the patient's export.
-  auto exported = ws->exportPatient(id);
-  ASSERT_TRUE(exported);
-  auto target = Workspace::open((dir.path / "other.sqlite").string());
-  ASSERT_TRUE(target);
-  auto imported = target->importPatient(*exported);
-  ASSERT_TRUE(imported) << imported.error().describe();
-  auto moved = target->latestGaitModel(*imported, "waist");
-  ASSERT_TRUE(moved && moved->has_value());
-  EXPECT_DOUBLE_EQ((*moved)->k, 0.97);
+  auto moved = modelAfterExportImport(*ws, id, "waist", dir.path / "other.sqlite");
+  ASSERT_TRUE(moved);
+  EXPECT_DOUBLE_EQ(moved->k, 0.97);
 }
 
 // A version-2 workspace (constants only) gains the speed regression's columns and keeps its constants;
@@ -155,17 +165,11 @@ TEST(Workspace, MigratesVersionTwoAndStoresASpeedRegression) {
   EXPECT_DOUBLE_EQ((*latest)->speedRegression->slope, 0.44);
   EXPECT_DOUBLE_EQ((*latest)->speedRegression->intercept, 0.78);
   EXPECT_DOUBLE_EQ((*latest)->speedRegression->r2, 0.99);
-  auto exported = ws->exportPatient(id);
-  ASSERT_TRUE(exported);
-  auto target = Workspace::open((dir.path / "other.sqlite").string());
-  ASSERT_TRUE(target);
-  auto imported = target->importPatient(*exported);
-  ASSERT_TRUE(imported) << imported.error().describe();
-  auto moved = target->latestGaitModel(*imported, "shank_right");
-  ASSERT_TRUE(moved && moved->has_value());
-  ASSERT_TRUE((*moved)->speedRegression);
-  EXPECT_DOUBLE_EQ((*moved)->speedRegression->intercept, 0.78);
-  EXPECT_EQ((*moved)->fitted, (*latest)->fitted);  // when it was fitted, not when it moved
+  auto moved = modelAfterExportImport(*ws, id, "shank_right", dir.path / "other.sqlite");
+  ASSERT_TRUE(moved);
+  ASSERT_TRUE(moved->speedRegression);
+  EXPECT_DOUBLE_EQ(moved->speedRegression->intercept, 0.78);
+  EXPECT_EQ(moved->fitted, (*latest)->fitted);  // when it was fitted, not when it moved
 }
 
 TEST(Workspace, RefusesANewerSchema) {
