@@ -22,6 +22,7 @@
 #include <QUndoStack>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -33,6 +34,7 @@
 #include "estimation/gait_cycle.h"
 #include "estimation/placement_analysis.h"
 #include "estimation/report_values.h"
+#include "estimation/segment_analysis.h"
 #include "estimation/stride_models.h"
 #include "gait_cycle_chart.h"
 #include "gait_phase_chart.h"
@@ -630,14 +632,18 @@ bool ReviewPage::openRecording(const QString& path, QString* error) {
   m_gyroChart->setSignal(time, gyrDeg, tr("Angular rate"), tr("deg/s"));
   m_accChart->setSignal(time, si->acc, tr("Specific force"), tr("m/s²"));
 
+  // As the analyses see them: a hole of a few lost samples is integrated (bridged) across, a gap is not.
   const TimingReport timing = analyzeTiming(si->time_s);
-  m_signalText = tr("<b>%1</b> — %2 samples at %3 Hz, %4 s; %5 repeated timestamps, %6 gaps")
+  const auto gaps = std::count_if(timing.gaps.begin(), timing.gaps.end(),
+                                  [](const Gap& g) { return g.duration_s > kMaxBridgedGapS; });
+  m_signalText = tr("<b>%1</b> — %2 samples at %3 Hz, %4 s; %5 repeated timestamps, %6 gaps, %7 short holes")
                      .arg(QFileInfo(path).fileName())
                      .arg(si->size())
                      .arg(si->sampleRateHz(), 0, 'f', 1)
                      .arg(si->durationS(), 0, 'f', 1)
                      .arg(timing.repeatedTimestamps)
-                     .arg(timing.gaps.size()) +
+                     .arg(gaps)
+                     .arg(static_cast<qsizetype>(timing.gaps.size()) - gaps) +
                  "; " + tr("calibration: %1").arg(calibration);
   m_context.recordingFile = path;
   if (m_context.placement.isEmpty()) m_context.placement = QString::fromStdString(si->placement);

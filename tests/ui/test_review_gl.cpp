@@ -51,6 +51,9 @@ class ReviewGlTest : public QObject {
     QCOMPARE(review->pathView()->sourcePointCount(), std::size_t{16539});
     QVERIFY(review->pathView()->pathPointCount() > 2000);  // standing still merged into one point
     QVERIFY(review->summaryText().contains(QStringLiteral("xio_short_walk.csv")));
+    // Its 16 holes are a few lost samples each (integrated across), not gaps.
+    QVERIFY2(review->summaryText().contains(QStringLiteral("205 repeated timestamps, 0 gaps, 16 short holes")),
+             qPrintable(review->summaryText()));
     QTest::qWait(500);
 
     // The 3D view's own framebuffer: a real render has the path, grid and background in many shades.
