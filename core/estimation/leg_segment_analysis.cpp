@@ -23,13 +23,61 @@ std::string fixed3(double v) {
   return text;
 }
 
+// How the sensor turns over the whole recording: the gyro's principal axis and its share of the
+// rotation (the scatter of the angular rate), and the share about the mean gravity direction.
+struct RotationShape {
+  Eigen::Vector3d axis;
+  double principalShare = 0;
+  double verticalShare = 0;
+};
+
+RotationShape rotationShape(const Recording& si) {
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d meanAcc = Eigen::Vector3d::Zero();
+  for (std::size_t k = 0; k < si.size(); ++k) {
+    scatter += si.gyr[k] * si.gyr[k].transpose();
+    meanAcc += si.acc[k];
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(scatter);
+  RotationShape shape;
+  shape.axis = eig.eigenvectors().col(2);
+  const double total = scatter.trace();
+  if (total > 0) {
+    shape.principalShare = eig.eigenvalues()(2) / total;
+    const Eigen::Vector3d up = meanAcc.normalized();
+    shape.verticalShare = up.dot(scatter * up) / total;
+  }
+  return shape;
+}
+
+std::string percent(double share) {
+  return std::to_string(static_cast<int>(std::lround(100 * share))) + " %";
+}
+
+// A leg swings about one horizontal (medio-lateral) axis; a trunk turns about the vertical with every
+// step (the pelvis's rotation) and every turn, and about all three axes in between. Measured: a lower-back
+// sensor (mobgap's straight walks and daily activities) has 35-79 % of its rotation about the vertical or
+// under 70 % about its main axis; a foot in loops with turns 4-9 % and 84-91 % (x-io's walks, eGait's
+// shoes). The limits leave a leg's turning steps room.
+constexpr double kMaxLegVerticalShare = 0.3;
+constexpr double kMinLegPrincipalShare = 0.6;
+
+Result<void> checkTurnsLikeALeg(const RotationShape& shape, const char* segment) {
+  if (shape.verticalShare > kMaxLegVerticalShare) {
+    return fail(std::string("does not move like a ") + segment + ": " + percent(shape.verticalShare) +
+                " of its rotation is about the vertical, as a trunk turns (a leg swings about a horizontal "
+                "axis): is the sensor on the lower back?");
+  }
+  if (shape.principalShare < kMinLegPrincipalShare) {
+    return fail(std::string("does not move like a ") + segment + ": only " + percent(shape.principalShare) +
+                " of its rotation is about one axis (a leg's swing is): is the sensor on the leg?");
+  }
+  return {};
+}
+
 // The sagittal angular rate: the gyro's principal axis (the leg turns mostly about its medio-lateral
 // axis), signed so that the largest excursion, the swing, is positive.
-std::vector<double> sagittalRate(const Recording& si) {
-  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
-  for (const Eigen::Vector3d& w : si.gyr) scatter += w * w.transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(scatter);
-  const Eigen::Vector3d axis = eig.eigenvectors().col(2);
+std::vector<double> sagittalRate(const Recording& si, const Eigen::Vector3d& axis) {
   std::vector<double> rate(si.size());
   double hi = 0, lo = 0;
   for (std::size_t k = 0; k < si.size(); ++k) {
@@ -95,8 +143,12 @@ Result<SegmentAnalysis> analyzeLeg(const Recording& si, Side side, const LegSegm
   if (si.size() < 10 || a.duration_s < 3) {
     return fail("too short to analyse: " + std::to_string(a.duration_s) + " s (at least 3 s of walking)");
   }
+  const RotationShape shape = rotationShape(si);
+  if (auto ok = checkTurnsLikeALeg(shape, segment == Segment::Shank ? "shank" : "thigh"); !ok) {
+    return tl::unexpected(ok.error());
+  }
   const double fs = a.sampleRateHz;
-  const std::vector<double> rate = gaussianSmooth(sagittalRate(si), 0.01 * fs);
+  const std::vector<double> rate = gaussianSmooth(sagittalRate(si, shape.axis), 0.01 * fs);
   a.signal = rate;
   a.signalTime_s = si.time_s;
   const auto peaks = dominantPeaks(rate, static_cast<std::size_t>(s.minStrideS * fs / 2), s.minSwingPeakRadps);
@@ -208,7 +260,9 @@ Result<SegmentAnalysis> analyzeShankWithThigh(const Recording& shank, const Reco
   if (thigh.size() < 2) return fail("the thigh recording is empty");
   const double fsThigh = thigh.sampleRateHz();
   const std::vector<double> shankRate = a->signal;
-  const std::vector<double> thighRate = gaussianSmooth(sagittalRate(thigh), 0.01 * fsThigh);
+  const RotationShape thighShape = rotationShape(thigh);
+  if (auto ok = checkTurnsLikeALeg(thighShape, "thigh"); !ok) return fail("the thigh recording " + ok.error().message);
+  const std::vector<double> thighRate = gaussianSmooth(sagittalRate(thigh, thighShape.axis), 0.01 * fsThigh);
   // The thigh's sample at a time of the shank's (the two share a time base: one device's two sensors, or
   // two devices aligned on host time).
   auto thighIndex = [&](double t) {

@@ -184,9 +184,9 @@ Result<Detection> detect(const Recording& si, const WaistSettings& s) {
   std::nth_element(rates.begin(), rates.begin() + static_cast<std::ptrdiff_t>(rates.size() * 99 / 100), rates.end());
   const double p99 = rates[rates.size() * 99 / 100];
   if (p99 > s.maxTrunkRateRadps) {
-    return fail("does not move like a lower back: its angular rate reaches " +
-                std::to_string(p99 * 180 / std::numbers::pi) + " deg/s (99th percentile; a trunk turns below " +
-                std::to_string(s.maxTrunkRateRadps * 180 / std::numbers::pi) +
+    auto degrees = [](double radps) { return std::to_string(std::lround(radps * 180 / std::numbers::pi)); };
+    return fail("does not move like a lower back: its angular rate reaches " + degrees(p99) +
+                " deg/s (99th percentile; a trunk turns below " + degrees(s.maxTrunkRateRadps) +
                 " deg/s): is the sensor on a foot or a leg?");
   }
   auto vertical = verticalSignals(si, s.verticalWindowS);

@@ -44,6 +44,22 @@ inline std::string xioAsPassoRecording(const std::filesystem::path& path) {
   return out;
 }
 
+// A mobgap example CSV ("samples,acc_x..z (g),gyr_x..z (deg/s)" at 100 Hz, a lower-back sensor) as the
+// text of a Passo recording.
+inline std::string mobgapAsPassoRecording(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  std::string text =
+      "# passo-recording: 1\n# sample_rate_hz: 100\n# units: acc=g gyr=deg/s\n# placement: waist\n"
+      "time_s,acc_x,acc_y,acc_z,gyr_x,gyr_y,gyr_z\n";
+  while (std::getline(in, line)) {
+    const auto comma = line.find(',');
+    text += std::to_string(std::stod(line.substr(0, comma)) / 100.0) + line.substr(comma) + "\n";
+  }
+  return text;
+}
+
 }  // namespace passo::test
 
 // Skips the test when a shared recording is not on this machine.

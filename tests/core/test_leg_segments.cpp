@@ -13,6 +13,8 @@
 #include "estimation/simulation_scenarios.h"
 #include "estimation/stride_models.h"
 #include "estimation/units.h"
+#include "io/recording_csv.h"
+#include "test_data.h"
 
 namespace passo {
 namespace {
@@ -282,6 +284,38 @@ TEST(LegSegments, SpeedRegressionFromWalksAtThreePaces) {
   EXPECT_LT(e.lengthRms_m, 0.06);
   EXPECT_NE(a->lengthModel.find("speed regression"), std::string::npos);
   EXPECT_TRUE(a->warnings.empty() || a->warnings.front().find("no stride length") == std::string::npos);
+}
+
+// A lower-back sensor (mobgap's example data) chosen as a shank or a thigh by mistake: refused, never
+// strides made of its pelvis's turns. Its straight walk and its daily activities (turns) alike.
+TEST(LegSegments, RefusesATrunkSensor) {
+  const auto dir = test::sharedData() / "mobgap-lowerback" / "data_csv";
+  PASSO_REQUIRE_FILE(dir / "HA" / "002" / "TimeMeasure1_Test5_Trial1.csv");
+  LegSegmentSettings settings;
+  settings.legLength_m = 0.9;
+  settings.thighLength_m = 0.45;
+  settings.shankLength_m = 0.45;
+  const LegWalk walk = legWalk(100, 12);
+  for (const char* trial : {"HA/001/TimeMeasure1_Test5_Trial1.csv", "HA/002/TimeMeasure1_Test5_Trial1.csv",
+                            "HA/001/TimeMeasure1_Test11_Trial1.csv", "MS/001/TimeMeasure1_Test11_Trial1.csv"}) {
+    auto raw = parseRecordingCsv(test::mobgapAsPassoRecording(dir / trial), trial);
+    ASSERT_TRUE(raw) << raw.error().describe();
+    auto trunk = toSi(*raw);
+    ASSERT_TRUE(trunk);
+    for (auto analysis : {analyzeShank, analyzeThigh}) {
+      auto a = analysis(*trunk, Side::Left, settings);
+      ASSERT_FALSE(a) << trial << ": " << a->strides.size() << " strides";
+      EXPECT_NE(a.error().message.find("does not move like a"), std::string::npos) << a.error().message;
+      EXPECT_NE(a.error().message.find("is the sensor on the"), std::string::npos) << a.error().message;
+    }
+    auto paired = analyzeShankWithThigh(walk.shank, *trunk, Side::Left, settings);
+    ASSERT_FALSE(paired) << trial;
+    EXPECT_NE(paired.error().message.find("the thigh recording does not move like a thigh"), std::string::npos)
+        << paired.error().message;
+  }
+  // The simulated leg itself still passes (its rotation is about a horizontal axis).
+  EXPECT_TRUE(analyzeShank(walk.shank, Side::Left, settings));
+  EXPECT_TRUE(analyzeThigh(walk.thigh, Side::Left, settings));
 }
 
 TEST(LegSegments, RefusesAStillLeg) {

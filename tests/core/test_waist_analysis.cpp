@@ -26,22 +26,9 @@ fs::path mobgap() {
   return test::sharedData() / "mobgap-lowerback";
 }
 
-// A mobgap example CSV ("samples,acc_x..z (g),gyr_x..z (deg/s)" at 100 Hz) as a Passo recording.
+// A mobgap example trial as a Passo recording, in SI units.
 Result<Recording> readMobgapTrial(const fs::path& csv) {
-  std::ifstream in(csv);
-  std::string line;
-  std::getline(in, line);
-  std::string text =
-      "# passo-recording: 1\n# sample_rate_hz: 100\n# units: acc=g gyr=deg/s\n# placement: waist\n"
-      "time_s,acc_x,acc_y,acc_z,gyr_x,gyr_y,gyr_z\n";
-  while (std::getline(in, line)) {
-    const auto comma = line.find(',');
-    text += std::to_string(std::stod(line.substr(0, comma)) / 100.0) + line.substr(comma) + "\n";
-  }
-  const fs::path out = fs::temp_directory_path() / ("passo_mobgap_" + csv.stem().string() + ".csv");
-  std::ofstream(out) << text;
-  auto rec = readRecordingCsv(out.string());
-  fs::remove(out);
+  auto rec = parseRecordingCsv(test::mobgapAsPassoRecording(csv), csv.string());
   if (!rec) return rec;
   return toSi(*rec);
 }
