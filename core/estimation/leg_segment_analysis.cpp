@@ -56,9 +56,9 @@ std::string percent(double share) {
 
 // A leg swings about one horizontal (medio-lateral) axis; a trunk turns about the vertical with every
 // step (the pelvis's rotation) and every turn, and about all three axes in between. Measured: a lower-back
-// sensor (mobgap's straight walks and daily activities) has 35-79 % of its rotation about the vertical or
-// under 70 % about its main axis; a foot in loops with turns 4-9 % and 84-91 % (x-io's walks, eGait's
-// shoes). The limits leave a leg's turning steps room.
+// sensor (mobgap's straight walks and daily activities) has 35-79 % of its rotation about the vertical and
+// 41-79 % about its main axis; a foot in loops with turns 4-9 % and 84-91 % (x-io's walks, eGait's shoes).
+// The limits leave a leg's turning steps room.
 constexpr double kMaxLegVerticalShare = 0.3;
 constexpr double kMinLegPrincipalShare = 0.6;
 
