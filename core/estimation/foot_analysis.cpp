@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <optional>
 #include <sstream>
 
 namespace passo {
@@ -28,6 +29,46 @@ void alignToFirstStride(NavigationSolution& nav, const std::vector<Stance>& stan
   }
 }
 
+// The specific force while the gyroscope shows the sensor at rest (under 0.2 rad/s for 0.1 s or more):
+// the median |f| over those samples, or nothing when they add up to under 0.3 s. A sensor at rest reads
+// 1 g whatever its orientation, so another value is an accelerometer in the wrong units or badly
+// calibrated, not a foot that never stands still.
+std::optional<double> accelerationAtGyroRest(const Recording& si) {
+  constexpr double kQuietRadps = 0.2, kMinRunS = 0.1, kMinTotalS = 0.3;
+  std::vector<double> magnitudes;
+  double total = 0;
+  std::size_t begin = 0;
+  for (std::size_t k = 0; k <= si.size(); ++k) {
+    if (k < si.size() && si.gyr[k].norm() < kQuietRadps) continue;
+    if (k > begin + 1 && si.time_s[k - 1] - si.time_s[begin] >= kMinRunS) {
+      for (std::size_t i = begin; i < k; ++i) magnitudes.push_back(si.acc[i].norm());
+      total += si.time_s[k - 1] - si.time_s[begin];
+    }
+    begin = k + 1;
+  }
+  if (total < kMinTotalS) return std::nullopt;
+  auto middle = magnitudes.begin() + static_cast<std::ptrdiff_t>(magnitudes.size() / 2);
+  std::nth_element(magnitudes.begin(), middle, magnitudes.end());
+  return *middle;
+}
+
+// An accelerometer this far off 1 g at rest is worth a calibration: a gain error is a stride length error.
+constexpr double kRestReadingTolerance = 0.03;
+
+// Why no stance was found: the accelerometer's reading at rest when the gyroscope shows rest moments,
+// else the sensor's motion.
+Error noStanceError(const Recording& si, double gravityMps2) {
+  if (const auto rest = accelerationAtGyroRest(si); rest && std::abs(*rest / gravityMps2 - 1) > 0.1) {
+    std::ostringstream why;
+    why << std::fixed << std::setprecision(2) << "the accelerometer reads " << *rest / gravityMps2 << " g ("
+        << std::setprecision(1) << *rest
+        << " m/s^2) while the gyroscope shows the sensor at rest, where it must read 1 g: are the recording's units "
+           "or its calibration right?";
+    return Error{why.str()};
+  }
+  return Error{"the foot never stands still: no zero-velocity period (is the sensor on a foot?)"};
+}
+
 }  // namespace
 
 Result<FootAnalysis> analyzeFoot(const Recording& si, const FootAnalysisSettings& settings) {
@@ -45,7 +86,7 @@ Result<FootAnalysis> analyzeFoot(const Recording& si, const FootAnalysisSettings
   out.stationary = detectZeroVelocity(si, settings.zeroVelocity);
   const std::vector<Stance> stances = stancesOf(out.stationary);
   if (stances.empty()) {
-    return fail("the foot never stands still: no zero-velocity period (is the sensor on a foot?)");
+    return tl::unexpected(noStanceError(si, settings.zeroVelocity.gravityMps2));
   }
   if (stances.size() < 2) return fail("no walking found: the foot never left the ground (only standing?)");
 
@@ -104,6 +145,13 @@ Result<FootAnalysis> analyzeFoot(const Recording& si, const FootAnalysisSettings
     std::ostringstream why;
     why << out.timing.gaps.size() - gaps << " short hole(s) in the recording (under "
         << settings.navigation.maxIntegrationGapS << " s: lost samples) integrated across";
+    out.warnings.push_back(why.str());
+  }
+  if (const auto rest = accelerationAtGyroRest(si);
+      rest && std::abs(*rest / settings.zeroVelocity.gravityMps2 - 1) > kRestReadingTolerance) {
+    std::ostringstream why;
+    why << std::fixed << std::setprecision(3) << "the accelerometer reads " << *rest / settings.zeroVelocity.gravityMps2
+        << " g at rest, not 1 g: its calibration is off (stride lengths may be off by as much): calibrate the unit";
     out.warnings.push_back(why.str());
   }
   if (clippedStrides > 0) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "estimation/accel_calibration.h"
@@ -179,6 +180,41 @@ TEST(FootAnalysis, RefusesWhatIsNotWalking) {
   auto tooShort = analyzeFoot(shortOne);
   ASSERT_FALSE(tooShort);
   EXPECT_NE(tooShort.error().message.find("too short"), std::string::npos);
+}
+
+// An accelerometer in the wrong units or badly calibrated: the foot stands still at every stance (the
+// gyroscope says so) but the accelerometer does not read 1 g there. The error names the accelerometer,
+// not the foot.
+TEST(FootAnalysis, AnAccelerometerThatDoesNotReadOneGAtRestIsNamed) {
+  auto session = simulateScenario("walk-100", 21);
+  auto si = toSi(session->recording);
+  ASSERT_TRUE(si);
+  auto right = analyzeFoot(*si);
+  ASSERT_TRUE(right);
+  auto warned = [](const FootAnalysis& a) {
+    return std::any_of(a.warnings.begin(), a.warnings.end(),
+                       [](const std::string& w) { return w.find("calibrate the unit") != std::string::npos; });
+  };
+  EXPECT_FALSE(warned(*right));
+  // A few per cent off: analysed, with a warning (the simulated unit itself reads about 1.02 g).
+  for (const double gain : {1.04, 0.93}) {
+    Recording off = *si;
+    for (Eigen::Vector3d& f : off.acc) f *= gain;
+    auto a = analyzeFoot(off);
+    ASSERT_TRUE(a) << gain << ": " << a.error().describe();
+    EXPECT_TRUE(warned(*a)) << gain;
+  }
+  for (const double gain : {1.35, 0.7, kStandardGravity}) {  // kStandardGravity: m/s^2 declared as g
+    Recording wrong = *si;
+    for (Eigen::Vector3d& f : wrong.acc) f *= gain;
+    auto a = analyzeFoot(wrong);
+    ASSERT_FALSE(a) << gain;
+    // The simulated unit's own gains are off by a few per cent (read here with the nominal ones).
+    double reads = 0;
+    ASSERT_EQ(std::sscanf(a.error().message.c_str(), "the accelerometer reads %lf g", &reads), 1) << a.error().message;
+    EXPECT_NEAR(reads, gain, 0.04 * gain) << a.error().message;
+    EXPECT_NE(a.error().message.find("units or its calibration"), std::string::npos) << a.error().message;
+  }
 }
 
 TEST(FootAnalysis, SummaryLeavesOutFlaggedStrides) {
