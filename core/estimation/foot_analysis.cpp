@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <numbers>
 #include <optional>
 #include <sstream>
 
@@ -52,6 +53,28 @@ std::optional<double> accelerationAtGyroRest(const Recording& si) {
   return *middle;
 }
 
+// A foot's swing turns it at 200-1000 deg/s. When the accelerometer shows movement (|f| spread over more
+// than 1 m/s^2) but the gyroscope never exceeds 30 deg/s, its values are likely rad/s written as deg/s:
+// the clause that says so, after the reason an analysis found no stride. Empty otherwise.
+std::string slowGyroHint(const Recording& si) {
+  constexpr double kSlowRadps = 30 * std::numbers::pi / 180, kMovingSpreadMps2 = 1.0;
+  double fastest = 0, sum = 0, sumSq = 0;
+  for (std::size_t k = 0; k < si.size(); ++k) {
+    fastest = std::max(fastest, si.gyr[k].norm());
+    const double f = si.acc[k].norm();
+    sum += f;
+    sumSq += f * f;
+  }
+  const double n = static_cast<double>(si.size());
+  const double spread = n > 1 ? std::sqrt(std::max(0.0, sumSq / n - (sum / n) * (sum / n))) : 0.0;
+  if (fastest >= kSlowRadps || spread <= kMovingSpreadMps2) return {};
+  std::ostringstream hint;
+  hint << std::fixed << std::setprecision(1) << ", and the gyroscope never turns faster than "
+       << fastest * 180 / std::numbers::pi
+       << " deg/s while the accelerometer shows movement: are its units right (rad/s written as deg/s)?";
+  return hint.str();
+}
+
 // An accelerometer this far off 1 g at rest is worth a calibration: a gain error is a stride length error.
 constexpr double kRestReadingTolerance = 0.03;
 
@@ -83,12 +106,16 @@ Result<FootAnalysis> analyzeFoot(const Recording& si, const FootAnalysisSettings
         << " s)";
     return fail(why.str());
   }
+  if (auto ok = checkAngularRateRange(si); !ok) return tl::unexpected(ok.error());
   out.stationary = detectZeroVelocity(si, settings.zeroVelocity);
   const std::vector<Stance> stances = stancesOf(out.stationary);
   if (stances.empty()) {
     return tl::unexpected(noStanceError(si, settings.zeroVelocity.gravityMps2));
   }
-  if (stances.size() < 2) return fail("no walking found: the foot never left the ground (only standing?)");
+  if (stances.size() < 2) {
+    const std::string hint = slowGyroHint(si);
+    return fail("no walking found: the foot never left the ground" + (hint.empty() ? " (only standing?)" : hint));
+  }
 
   auto nav = navigate(si, out.stationary, settings.navigation);
   if (!nav) return tl::unexpected(nav.error());
@@ -115,8 +142,9 @@ Result<FootAnalysis> analyzeFoot(const Recording& si, const FootAnalysisSettings
                 " swings, so they cannot be tracked: this walk needs a sensor with a wider range");
   }
   if (valid == 0) {
-    return fail("no valid stride found in " + std::to_string(out.strides.size()) +
-                " stance-to-stance movements: is the sensor on a foot, and did the patient walk?");
+    const std::string hint = slowGyroHint(si);
+    return fail("no valid stride found in " + std::to_string(out.strides.size()) + " stance-to-stance movements" +
+                (hint.empty() ? ": is the sensor on a foot, and did the patient walk?" : hint));
   }
   // A walking foot turns mostly about its lateral axis (x-io's foot: 84 % of the swing rotation); a
   // sensor waved in the hand or lying loose does not.

@@ -143,6 +143,7 @@ Result<SegmentAnalysis> analyzeLeg(const Recording& si, Side side, const LegSegm
   if (si.size() < 10 || a.duration_s < 3) {
     return fail("too short to analyse: " + std::to_string(a.duration_s) + " s (at least 3 s of walking)");
   }
+  if (auto ok = checkAngularRateRange(si); !ok) return tl::unexpected(ok.error());
   const RotationShape shape = rotationShape(si);
   if (auto ok = checkTurnsLikeALeg(shape, segment == Segment::Shank ? "shank" : "thigh"); !ok) {
     return tl::unexpected(ok.error());

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <numbers>
 
 namespace passo {
 
@@ -64,6 +66,20 @@ bool isKnownPlacement(const std::string& placement) {
   static const std::array<std::string, 7> known{"foot_left",  "foot_right",  "shank_left", "shank_right",
                                                 "thigh_left", "thigh_right", "waist"};
   return std::find(known.begin(), known.end(), placement) != known.end();
+}
+
+Result<void> checkAngularRateRange(const Recording& si) {
+  constexpr double kMaxGyroRadps = 4000 * std::numbers::pi / 180;
+  if (si.gyr.empty()) return {};
+  std::vector<double> rates;
+  rates.reserve(si.gyr.size());
+  for (const Eigen::Vector3d& w : si.gyr) rates.push_back(w.norm());
+  const auto at = rates.begin() + static_cast<std::ptrdiff_t>(rates.size() * 999 / 1000);
+  std::nth_element(rates.begin(), at, rates.end());
+  if (*at <= kMaxGyroRadps) return {};
+  return fail("the gyroscope reads up to " + std::to_string(std::lround(*at * 180 / std::numbers::pi)) +
+              " deg/s, beyond what any gyroscope measures (4000 deg/s): are its units right (deg/s written as "
+              "rad/s)?");
 }
 
 namespace {

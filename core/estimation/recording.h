@@ -86,6 +86,12 @@ bool isKnownPlacement(const std::string& placement);
 // in a row: the signature of a clipped (saturated) sensor. Meaningful on the values as written.
 std::vector<bool> clippedSamples(const Recording& recording);
 
+// The fastest a body segment turns is about 2000 deg/s, and MEMS gyroscopes measure up to 4000 deg/s:
+// an angular rate beyond that (the 99.9th percentile, so that a corrupted sample does not count) is not
+// in the units the file declares (deg/s written as rad/s, counts as SI). Fails naming the reading.
+// Expects SI units.
+Result<void> checkAngularRateRange(const Recording& si);
+
 // Converts every channel to SI units (m/s^2, rad/s, uT). Raw channels use the nominal gain; a raw
 // channel without one is an error naming the channel. A magnetometer in `au` stays in `au`.
 Result<Recording> toSi(const Recording& recording);

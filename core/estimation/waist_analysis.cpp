@@ -177,6 +177,7 @@ Result<Detection> detect(const Recording& si, const WaistSettings& s) {
   if (si.size() < 10 || a.duration_s < 3) {
     return fail("too short to analyse: " + std::to_string(a.duration_s) + " s (at least 3 s of walking)");
   }
+  if (auto ok = checkAngularRateRange(si); !ok) return tl::unexpected(ok.error());
   // The trunk turns slowly: a sensor whose angular rate often exceeds what a pelvis does in walking is on
   // a foot or a shank, and its loading peaks would be swings.
   std::vector<double> rates;

@@ -13,6 +13,7 @@
 #include "estimation/foot_analysis.h"
 #include "estimation/gyro_calibration.h"
 #include "estimation/mag_calibration.h"
+#include "estimation/placement_analysis.h"
 #include "estimation/simulation_scenarios.h"
 #include "io/analysis_json.h"
 #include "io/recording_csv.h"
@@ -215,6 +216,36 @@ TEST(FootAnalysis, AnAccelerometerThatDoesNotReadOneGAtRestIsNamed) {
     EXPECT_NEAR(reads, gain, 0.04 * gain) << a.error().message;
     EXPECT_NE(a.error().message.find("units or its calibration"), std::string::npos) << a.error().message;
   }
+}
+
+// A gyroscope in the wrong units: deg/s written as rad/s reads beyond any gyroscope's range (refused
+// before anything is analysed, any placement), rad/s written as deg/s never turns like a foot.
+TEST(FootAnalysis, AGyroscopeInTheWrongUnitsIsNamed) {
+  auto session = simulateScenario("walk-100", 21);
+  auto si = toSi(session->recording);
+  ASSERT_TRUE(si);
+  const double degree = std::numbers::pi / 180;
+  Recording asRad = *si, asDeg = *si;
+  for (Eigen::Vector3d& w : asRad.gyr) w /= degree;
+  for (Eigen::Vector3d& w : asDeg.gyr) w *= degree;
+  auto tooFast = analyzeFoot(asRad);
+  ASSERT_FALSE(tooFast);
+  EXPECT_NE(tooFast.error().message.find("beyond what any gyroscope measures"), std::string::npos)
+      << tooFast.error().message;
+  EXPECT_NE(tooFast.error().message.find("deg/s written as rad/s"), std::string::npos);
+  for (const char* placement : {"shank_left", "thigh_right", "waist"}) {
+    auto segment = analyzeSegmentPlacement(asRad, placement);
+    ASSERT_FALSE(segment) << placement;
+    EXPECT_NE(segment.error().message.find("beyond what any gyroscope measures"), std::string::npos)
+        << placement << ": " << segment.error().message;
+  }
+  auto tooSlow = analyzeFoot(asDeg);
+  ASSERT_FALSE(tooSlow);
+  EXPECT_NE(tooSlow.error().message.find("rad/s written as deg/s"), std::string::npos) << tooSlow.error().message;
+  // A recording that only stands still is not told its gyroscope is too slow.
+  auto rest = analyzeFoot(*toSi(simulateScenario("gyro-rest", 2)->recording));
+  ASSERT_FALSE(rest);
+  EXPECT_EQ(rest.error().message.find("written as"), std::string::npos) << rest.error().message;
 }
 
 TEST(FootAnalysis, SummaryLeavesOutFlaggedStrides) {
