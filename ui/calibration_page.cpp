@@ -5,6 +5,7 @@
 #include <QVBoxLayout>
 
 #include "calibration_wizard.h"
+#include "device/serial_port_list.h"
 
 namespace passo {
 
@@ -32,7 +33,9 @@ CalibrationPage::CalibrationPage(std::function<DeviceStream::Source()> source, Q
 void CalibrationPage::runWizard() {
   DeviceStream::Source source = m_source();
   source.speed = m_speed;
-  const QString device = source.port.isEmpty() ? QString::fromLatin1(DeviceStream::kSimulatedUnit) : source.port;
+  // The name the recorder writes in the recording's `# device:` too (SerialSession), so Review finds it.
+  const QString device =
+      source.port.isEmpty() ? QString::fromLatin1(DeviceStream::kSimulatedUnit) : sensorUnitOnPort(source.port);
   auto* wizard = new CalibrationWizard(source, device, m_workspace, this);
   wizard->setAttribute(Qt::WA_DeleteOnClose);
   connect(wizard, &QWizard::finished, this, [this, wizard](int) {

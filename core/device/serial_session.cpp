@@ -6,6 +6,7 @@
 
 #include <vector>
 
+#include "device/serial_port_list.h"
 #include "io/calibration_json.h"
 
 namespace passo {
@@ -87,6 +88,7 @@ void SerialSession::start() {
   connect(m_port, &QSerialPort::errorOccurred, this, &SerialSession::onError);
   connect(m_tick, &QTimer::timeout, this, &SerialSession::onTick);
   m_clock.start();
+  m_unit = m_settings.device.isEmpty() ? sensorUnitOnPort(m_settings.port) : m_settings.device;
   if (!openPort()) {
     emit failed(m_settings.port + ": " + m_port->errorString());
     return;

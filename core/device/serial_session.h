@@ -37,7 +37,7 @@ class SerialSession : public QObject {
   struct Settings {
     QString port;
     // The sensor unit, as its calibrations are stored in the workspace (calibrationsOf) and written in
-    // the recording's `# device:`; empty: the port names it.
+    // the recording's `# device:`; empty: sensorUnitOnPort (a USB sensor's serial number, else the port).
     QString device;
     qint32 baud = 115200;
     QString protocol;
@@ -69,7 +69,8 @@ class SerialSession : public QObject {
   void finished();
 
  private:
-  [[nodiscard]] QString unit() const { return m_settings.device.isEmpty() ? m_settings.port : m_settings.device; }
+  // The sensor unit: the settings' device, else the unit on the port (sensorUnitOnPort), named at start.
+  [[nodiscard]] QString unit() const { return m_unit; }
   void onReadyRead();
   void onError(QSerialPort::SerialPortError error);
   void onTick();
@@ -93,6 +94,7 @@ class SerialSession : public QObject {
   bool m_stopping = false;
   double m_lastData = 0;
   QString m_deviceNode;  // what the port name resolved to when opened
+  QString m_unit;
 };
 
 }  // namespace passo

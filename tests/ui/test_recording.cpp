@@ -18,6 +18,7 @@
 
 #include "calibration_page.h"
 #include "calibration_wizard.h"
+#include "device/serial_port_list.h"
 #include "io/recording_csv.h"
 #include "io/workspace.h"
 #include "main_window.h"
@@ -37,6 +38,28 @@ class RecordingTest : public QObject {
     QStandardPaths::setTestModeEnabled(true);
     QVERIFY(m_dir.isValid());
     setWorkspaceOverride(m_dir.filePath(QStringLiteral("workspace.passo")));
+  }
+
+  // A USB sensor keeps its name (and so its calibration) in whichever socket it is plugged; a port
+  // without a serial number of its own (a pty, Bluetooth, a bridge's generic "0001") is named by its path.
+  void unitsAreNamedByTheirSerialNumber() {
+    const SerialPortEntry xsens{QStringLiteral("ttyUSB0"), QStringLiteral("/dev/ttyUSB0"),
+                                QStringLiteral("MTi-630 AHRS"), QStringLiteral("Xsens"), QStringLiteral("DB123456")};
+    QCOMPARE(sensorUnitName(xsens), QStringLiteral("MTi-630 AHRS DB123456"));
+    SerialPortEntry elsewhere = xsens;
+    elsewhere.portName = QStringLiteral("ttyUSB3");
+    elsewhere.systemPath = QStringLiteral("/dev/ttyUSB3");
+    QCOMPARE(sensorUnitName(elsewhere), sensorUnitName(xsens));
+    SerialPortEntry noDescription = xsens;
+    noDescription.description.clear();
+    QCOMPARE(sensorUnitName(noDescription), QStringLiteral("Xsens DB123456"));
+    SerialPortEntry generic = xsens;
+    generic.serialNumber = QStringLiteral("0001");
+    QCOMPARE(sensorUnitName(generic), QStringLiteral("/dev/ttyUSB0"));
+    SerialPortEntry bluetooth{QStringLiteral("rfcomm0"), QStringLiteral("/dev/rfcomm0"), {}, {}, {}};
+    QCOMPARE(sensorUnitName(bluetooth), QStringLiteral("/dev/rfcomm0"));
+    // A port that is not listed (a pseudo-terminal: the simulated device, the tests' socat) is its own name.
+    QCOMPARE(sensorUnitOnPort(QStringLiteral("/tmp/no-such-port")), QStringLiteral("/tmp/no-such-port"));
   }
 
   void recordsTheSimulatedDevice() {
