@@ -644,27 +644,27 @@
 <context>
     <name>passo::CalibrationPage</name>
     <message>
-        <location filename="../ui/calibration_page.cpp" line="14"/>
+        <location filename="../ui/calibration_page.cpp" line="15"/>
         <source>&lt;h2&gt;Calibration&lt;/h2&gt;&lt;p&gt;Calibrate the sensor in the room before the walk (Sabatini: body-fixed sensors need frequent calibration): six accelerometer flips on the table, a gyroscope rest, a magnetometer rotation away from metal. It takes about two minutes; the wizard guides each step.&lt;/p&gt;</source>
         <translation>&lt;h2&gt;Kalibrierung&lt;/h2&gt;&lt;p&gt;Kalibrieren Sie den Sensor im Raum vor dem Gehen (Sabatini: am Körper getragene Sensoren brauchen häufige Kalibrierung): sechs Lagen des Beschleunigungssensors auf dem Tisch, eine Ruhephase des Gyroskops, eine Drehung des Magnetometers fern von Metall. Das dauert etwa zwei Minuten; der Assistent führt durch jeden Schritt.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_page.cpp" line="18"/>
+        <location filename="../ui/calibration_page.cpp" line="19"/>
         <source>Start the calibration wizard</source>
         <translation>Kalibrierungsassistent starten</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_page.cpp" line="19"/>
+        <location filename="../ui/calibration_page.cpp" line="20"/>
         <source>Skip: the device is factory-calibrated</source>
         <translation>Überspringen: das Gerät ist werkskalibriert</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_page.cpp" line="39"/>
+        <location filename="../ui/calibration_page.cpp" line="42"/>
         <source>Calibration saved for %1.</source>
         <translation>Kalibrierung für %1 gespeichert.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_page.cpp" line="40"/>
+        <location filename="../ui/calibration_page.cpp" line="43"/>
         <source>No calibration saved.</source>
         <translation>Keine Kalibrierung gespeichert.</translation>
     </message>
@@ -1428,233 +1428,233 @@
 <context>
     <name>passo::ReviewPage</name>
     <message>
-        <location filename="../ui/review_page.cpp" line="71"/>
+        <location filename="../ui/review_page.cpp" line="72"/>
         <source>No recording open. Use File &gt; Open recording, or start Passo with --demo.</source>
         <translation>Keine Aufnahme geöffnet. Verwenden Sie Datei &gt; Aufnahme öffnen oder starten Sie Passo mit --demo.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="211"/>
+        <location filename="../ui/review_page.cpp" line="214"/>
         <source>Top view</source>
         <translation>Draufsicht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="212"/>
+        <location filename="../ui/review_page.cpp" line="215"/>
         <source>Side view</source>
         <translation>Seitenansicht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="204"/>
+        <location filename="../ui/review_page.cpp" line="207"/>
         <source>3D path (colour: speed)</source>
         <translation>3D-Bahn (Farbe: Geschwindigkeit)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="92"/>
+        <location filename="../ui/review_page.cpp" line="93"/>
         <source>Gait phases and cycle</source>
         <translation>Gangphasen und Zyklus</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="93"/>
+        <location filename="../ui/review_page.cpp" line="94"/>
         <source>Over the walk</source>
         <translation>Im Verlauf</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="94"/>
+        <location filename="../ui/review_page.cpp" line="95"/>
         <source>Signals</source>
         <translation>Signale</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="96"/>
+        <location filename="../ui/review_page.cpp" line="97"/>
         <source>Visits</source>
         <translation>Besuche</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="116"/>
-        <location filename="../ui/review_page.cpp" line="789"/>
+        <location filename="../ui/review_page.cpp" line="117"/>
+        <location filename="../ui/review_page.cpp" line="807"/>
         <source>Correction refused: %1</source>
         <translation>Korrektur abgelehnt: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="151"/>
+        <location filename="../ui/review_page.cpp" line="153"/>
         <source>Undo</source>
         <translation>Rückgängig</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="151"/>
+        <location filename="../ui/review_page.cpp" line="153"/>
         <source>Undo the last correction</source>
         <translation>Letzte Korrektur rückgängig machen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="153"/>
+        <location filename="../ui/review_page.cpp" line="155"/>
         <source>Redo</source>
         <translation>Wiederholen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="153"/>
+        <location filename="../ui/review_page.cpp" line="155"/>
         <source>Redo the correction</source>
         <translation>Korrektur wiederholen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="160"/>
+        <location filename="../ui/review_page.cpp" line="162"/>
         <source>Exclude / include</source>
         <translation>Ausschließen / einschließen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="160"/>
+        <location filename="../ui/review_page.cpp" line="162"/>
         <source>Leave the selected stride out of the summary, or take it back</source>
         <translation>Den gewählten Doppelschritt aus der Zusammenfassung nehmen oder wieder aufnehmen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="163"/>
+        <location filename="../ui/review_page.cpp" line="165"/>
         <source>HS ◀</source>
         <translation>HS ◀</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="163"/>
+        <location filename="../ui/review_page.cpp" line="165"/>
         <source>Heel strike of the selected stride 10 ms earlier</source>
         <translation>Fersenaufsatz des gewählten Doppelschritts 10 ms früher</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="166"/>
+        <location filename="../ui/review_page.cpp" line="168"/>
         <source>HS ▶</source>
         <translation>HS ▶</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="166"/>
+        <location filename="../ui/review_page.cpp" line="168"/>
         <source>Heel strike of the selected stride 10 ms later</source>
         <translation>Fersenaufsatz des gewählten Doppelschritts 10 ms später</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="169"/>
+        <location filename="../ui/review_page.cpp" line="171"/>
         <source>TO ◀</source>
         <translation>TO ◀</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="169"/>
+        <location filename="../ui/review_page.cpp" line="171"/>
         <source>Toe-off of the selected stride 10 ms earlier</source>
         <translation>Zehenablösung des gewählten Doppelschritts 10 ms früher</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="172"/>
+        <location filename="../ui/review_page.cpp" line="174"/>
         <source>TO ▶</source>
         <translation>TO ▶</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="172"/>
+        <location filename="../ui/review_page.cpp" line="174"/>
         <source>Toe-off of the selected stride 10 ms later</source>
         <translation>Zehenablösung des gewählten Doppelschritts 10 ms später</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="175"/>
+        <location filename="../ui/review_page.cpp" line="177"/>
         <source>Personal K…</source>
         <translation>Persönliches K…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="176"/>
+        <location filename="../ui/review_page.cpp" line="178"/>
         <source>This recording is a walk of known distance (a 10 m walk test): fit the patient&apos;s stride-length constant for this sensor and store it with the patient</source>
         <translation>Diese Aufnahme ist ein Gang bekannter Länge (ein 10-m-Gehtest): die Schrittlängenkonstante des Patienten für diesen Sensor anpassen und beim Patienten speichern</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="180"/>
+        <location filename="../ui/review_page.cpp" line="182"/>
         <source>Speed calibration…</source>
         <translation>Geschwindigkeitskalibrierung…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="181"/>
+        <location filename="../ui/review_page.cpp" line="183"/>
         <source>This recording and two or more of the same sensor at other paces, each a walk of known distance: fit the patient&apos;s stride length against walking speed (L = a V + b) and store it with the patient</source>
         <translation>Diese Aufzeichnung und zwei oder mehr desselben Sensors in anderen Tempi, jede eine Gehstrecke bekannter Länge: die Doppelschrittlänge des Patienten über der Gehgeschwindigkeit anpassen (L = a V + b) und beim Patienten speichern</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="186"/>
+        <location filename="../ui/review_page.cpp" line="188"/>
         <source>Thigh sensor…</source>
         <translation>Oberschenkelsensor…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="187"/>
+        <location filename="../ui/review_page.cpp" line="189"/>
         <source>Add the same leg&apos;s thigh recording (one time base): stride length from the thigh and shank double-segment model (Aminian et al. 2002)</source>
         <translation>Die Oberschenkelaufnahme desselben Beins hinzufügen (eine Zeitbasis): Doppelschrittlänge aus dem Zwei-Segment-Modell von Ober- und Unterschenkel (Aminian et al. 2002)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="193"/>
+        <location filename="../ui/review_page.cpp" line="195"/>
         <source>Report (PDF)…</source>
         <translation>Befund (PDF)…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="193"/>
+        <location filename="../ui/review_page.cpp" line="195"/>
         <source>Export the gait report as PDF</source>
         <translation>Den Gangbefund als PDF exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="195"/>
+        <location filename="../ui/review_page.cpp" line="198"/>
         <source>CSV…</source>
         <translation>CSV…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="195"/>
+        <location filename="../ui/review_page.cpp" line="198"/>
         <source>Export the stride table and the summary as CSV</source>
         <translation>Doppelschritt-Tabelle und Zusammenfassung als CSV exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="196"/>
+        <location filename="../ui/review_page.cpp" line="199"/>
         <source>BIDS…</source>
         <translation>BIDS…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="196"/>
+        <location filename="../ui/review_page.cpp" line="199"/>
         <source>Export the raw recording as a BIDS motion dataset</source>
         <translation>Die Rohaufzeichnung als BIDS-Motion-Datensatz exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="213"/>
+        <location filename="../ui/review_page.cpp" line="216"/>
         <source>Follow</source>
         <translation>Folgen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="214"/>
+        <location filename="../ui/review_page.cpp" line="217"/>
         <source>PNG…</source>
         <translation>PNG…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="215"/>
+        <location filename="../ui/review_page.cpp" line="218"/>
         <source>Save the 3D view as a PNG image</source>
         <translation>Die 3D-Ansicht als PNG-Bild speichern</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="217"/>
+        <location filename="../ui/review_page.cpp" line="220"/>
         <source>Save the 3D view</source>
         <translation>3D-Ansicht speichern</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="217"/>
+        <location filename="../ui/review_page.cpp" line="220"/>
         <source>PNG image (*.png)</source>
         <translation>PNG-Bild (*.png)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="218"/>
+        <location filename="../ui/review_page.cpp" line="221"/>
         <source>Could not save %1</source>
         <translation>%1 konnte nicht gespeichert werden</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="259"/>
+        <location filename="../ui/review_page.cpp" line="262"/>
         <source>the model&apos;s general constant</source>
         <translation>der allgemeinen Konstante des Modells</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="268"/>
+        <location filename="../ui/review_page.cpp" line="271"/>
         <source>the patient&apos;s speed regression (fitted %1)</source>
         <translation>der Geschwindigkeitsregression des Patienten (bestimmt am %1)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="269"/>
+        <location filename="../ui/review_page.cpp" line="272"/>
         <source>the patient&apos;s constant K = %1 (fitted %2)</source>
         <translation>der Konstante des Patienten K = %1 (bestimmt am %2)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="291"/>
+        <location filename="../ui/review_page.cpp" line="293"/>
         <source>%1 &lt;b&gt;%2&lt;/b&gt; steps/min</source>
         <translation>%1 &lt;b&gt;%2&lt;/b&gt; Schritte/min</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/review_page.cpp" line="301"/>
+        <location filename="../ui/review_page.cpp" line="303"/>
         <source>&lt;b&gt;%1&lt;/b&gt;: %2 strides (%3 in the summary) in %n walking bout(s)</source>
         <translation>
             <numerusform>&lt;b&gt;%1&lt;/b&gt;: %2 Doppelschritte (%3 in der Zusammenfassung) in %n Gehabschnitt</numerusform>
@@ -1662,358 +1662,357 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="307"/>
+        <location filename="../ui/review_page.cpp" line="309"/>
         <source>Stride length: %1, with %2.</source>
         <translation>Doppelschrittlänge: %1, mit %2.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="309"/>
+        <location filename="../ui/review_page.cpp" line="311"/>
         <source>Warning: %1</source>
         <translation>Warnung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="311"/>
+        <location filename="../ui/review_page.cpp" line="313"/>
         <source>Events from %1. The gait-cycle plots and 3D path are for foot sensors; the raw signals are in the Signals tab.</source>
         <translation>Ereignisse aus %1. Die Gangzyklusdiagramme und der 3D-Pfad gelten für Fußsensoren; die Rohsignale stehen im Register Signale.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="319"/>
+        <location filename="../ui/review_page.cpp" line="321"/>
         <source>initial contact</source>
         <translation>Initialkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="319"/>
+        <location filename="../ui/review_page.cpp" line="321"/>
         <source>final contact</source>
         <translation>Endkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="362"/>
+        <location filename="../ui/review_page.cpp" line="380"/>
         <source>open a shank, thigh or lower-back recording first (a foot sensor measures its strides)</source>
         <translation>zuerst eine Aufnahme von Unterschenkel, Oberschenkel oder unterem Rücken öffnen (ein Fußsensor misst seine Doppelschritte selbst)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="382"/>
+        <location filename="../ui/review_page.cpp" line="400"/>
         <source>choose the patient first: the constant is stored with them</source>
         <translation>zuerst den Patienten wählen: die Konstante wird bei ihm gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="406"/>
+        <location filename="../ui/review_page.cpp" line="424"/>
         <source>K = %1 from %2 %3 over %4 m, stored with the patient</source>
         <translation>K = %1 aus %2 %3 über %4 m, beim Patienten gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="409"/>
+        <location filename="../ui/review_page.cpp" line="427"/>
         <source>steps</source>
         <translation>Schritten</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="409"/>
+        <location filename="../ui/review_page.cpp" line="427"/>
         <source>strides</source>
         <translation>Doppelschritten</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="419"/>
+        <location filename="../ui/review_page.cpp" line="437"/>
         <source>choose the patient first: the regression is stored with them</source>
         <translation>zuerst den Patienten wählen: die Regression wird bei ihm gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="434"/>
+        <location filename="../ui/review_page.cpp" line="452"/>
         <source>%1 is a %2 recording, this one %3</source>
         <translation>%1 ist eine %2-Aufzeichnung, diese %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="442"/>
+        <location filename="../ui/review_page.cpp" line="460"/>
         <source>three or more walks at different paces (this one and two others)</source>
         <translation>drei oder mehr Gehstrecken in verschiedenen Tempi (diese und zwei weitere)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="446"/>
+        <location filename="../ui/review_page.cpp" line="464"/>
         <source>a distance for each walk</source>
         <translation>eine Strecke für jede Gehstrecke</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="453"/>
+        <location filename="../ui/review_page.cpp" line="471"/>
         <source>this recording</source>
         <translation>diese Aufzeichnung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="477"/>
+        <location filename="../ui/review_page.cpp" line="495"/>
         <source>L = %1 V + %2 m (r² %3) from %4 walks, stored with the patient</source>
         <translation>L = %1 V + %2 m (r² %3) aus %4 Gehstrecken, beim Patienten gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="488"/>
+        <location filename="../ui/review_page.cpp" line="506"/>
         <source>The same sensor&apos;s walks at other paces</source>
         <translation>Die Gehstrecken desselben Sensors in anderen Tempi</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="492"/>
-        <location filename="../ui/review_page.cpp" line="515"/>
+        <location filename="../ui/review_page.cpp" line="510"/>
+        <location filename="../ui/review_page.cpp" line="533"/>
         <source>Speed calibration</source>
         <translation>Geschwindigkeitskalibrierung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="494"/>
+        <location filename="../ui/review_page.cpp" line="512"/>
         <source>Distance of each walk between its first and its last initial contact (m):</source>
         <translation>Strecke jeder Gehstrecke zwischen ihrem ersten und letzten Initialkontakt (m):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="496"/>
+        <location filename="../ui/review_page.cpp" line="514"/>
         <source>This recording</source>
         <translation>Diese Aufzeichnung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="515"/>
+        <location filename="../ui/review_page.cpp" line="533"/>
         <source>No regression was stored: %1</source>
         <translation>Keine Regression gespeichert: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="521"/>
+        <location filename="../ui/review_page.cpp" line="539"/>
         <source>open the shank recording first: the thigh goes with the same leg&apos;s shank</source>
         <translation>zuerst die Unterschenkelaufnahme öffnen: der Oberschenkel gehört zum Unterschenkel desselben Beins</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="537"/>
+        <location filename="../ui/review_page.cpp" line="555"/>
         <source>Thigh recording %1 added: double-segment stride length</source>
         <translation>Oberschenkelaufnahme %1 hinzugefügt: Doppelschrittlänge aus zwei Segmenten</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="543"/>
+        <location filename="../ui/review_page.cpp" line="561"/>
         <source>The same leg&apos;s thigh recording</source>
         <translation>Die Oberschenkelaufnahme desselben Beins</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="489"/>
-        <location filename="../ui/review_page.cpp" line="543"/>
+        <location filename="../ui/review_page.cpp" line="507"/>
+        <location filename="../ui/review_page.cpp" line="561"/>
         <source>Recording (*.csv)</source>
         <translation>Aufnahme (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="547"/>
+        <location filename="../ui/review_page.cpp" line="565"/>
         <source>Thigh sensor</source>
         <translation>Oberschenkelsensor</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="547"/>
+        <location filename="../ui/review_page.cpp" line="565"/>
         <source>The thigh recording was not used: %1</source>
         <translation>Die Oberschenkelaufnahme wurde nicht verwendet: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="554"/>
-        <location filename="../ui/review_page.cpp" line="559"/>
+        <location filename="../ui/review_page.cpp" line="572"/>
+        <location filename="../ui/review_page.cpp" line="577"/>
         <source>Personal K</source>
         <translation>Persönliches K</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="554"/>
+        <location filename="../ui/review_page.cpp" line="572"/>
         <source>Distance walked between the first and the last heel strike of this recording (m):</source>
         <translation>Gehstrecke zwischen dem ersten und dem letzten Fersenauftritt dieser Aufnahme (m):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="559"/>
+        <location filename="../ui/review_page.cpp" line="577"/>
         <source>No constant was stored: %1</source>
         <translation>Keine Konstante gespeichert: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="581"/>
+        <location filename="../ui/review_page.cpp" line="599"/>
         <source>Analysing %1 min of walking…</source>
         <translation>Analyse von %1 min Gehen…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="581"/>
+        <location filename="../ui/review_page.cpp" line="599"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="632"/>
+        <location filename="../ui/review_page.cpp" line="650"/>
         <source>Angular rate</source>
         <translation>Drehrate</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="632"/>
-        <location filename="../ui/review_page.cpp" line="706"/>
+        <location filename="../ui/review_page.cpp" line="650"/>
+        <location filename="../ui/review_page.cpp" line="724"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="633"/>
+        <location filename="../ui/review_page.cpp" line="651"/>
         <source>Specific force</source>
         <translation>Spezifische Kraft</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="633"/>
+        <location filename="../ui/review_page.cpp" line="651"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="639"/>
+        <location filename="../ui/review_page.cpp" line="657"/>
         <source>&lt;b&gt;%1&lt;/b&gt; — %2 samples at %3 Hz, %4 s; %5 repeated timestamps, %6 gaps, %7 short holes</source>
         <translation>&lt;b&gt;%1&lt;/b&gt; — %2 Messwerte mit %3 Hz, %4 s; %5 wiederholte Zeitstempel, %6 Lücken, %7 kurze Aussetzer</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="609"/>
+        <location filename="../ui/review_page.cpp" line="627"/>
         <source>nominal gains of the recording</source>
         <translation>Nennverstärkungen der Aufnahme</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="277"/>
-        <location filename="../ui/review_page.cpp" line="671"/>
+        <location filename="../ui/review_page.cpp" line="346"/>
         <source>No gait analysis: %1</source>
         <translation>Keine Ganganalyse: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="603"/>
+        <location filename="../ui/review_page.cpp" line="621"/>
         <source>the workspace&apos;s calibration of %1 (%2)</source>
         <translation>die im Arbeitsbereich gespeicherte Kalibrierung von %1 (%2)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="647"/>
+        <location filename="../ui/review_page.cpp" line="665"/>
         <source>calibration: %1</source>
         <translation>Kalibrierung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="704"/>
+        <location filename="../ui/review_page.cpp" line="722"/>
         <source>heel strike</source>
         <translation>Fersenaufsatz</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="704"/>
+        <location filename="../ui/review_page.cpp" line="722"/>
         <source>toe-off</source>
         <translation>Zehenablösung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="705"/>
+        <location filename="../ui/review_page.cpp" line="723"/>
         <source>Foot pitch</source>
         <translation>Nickwinkel des Fußes</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="705"/>
+        <location filename="../ui/review_page.cpp" line="723"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="706"/>
+        <location filename="../ui/review_page.cpp" line="724"/>
         <source>Pitch rate</source>
         <translation>Nickrate</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="726"/>
+        <location filename="../ui/review_page.cpp" line="744"/>
         <source> (CV %1 %)</source>
         <translation> (VK %1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="736"/>
+        <location filename="../ui/review_page.cpp" line="754"/>
         <source>paced at &lt;b&gt;%1&lt;/b&gt; steps/min (%2 strides/min), walked at %3</source>
         <translation>Takt &lt;b&gt;%1&lt;/b&gt; Schritte/min (%2 Doppelschritte/min), gegangen mit %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="747"/>
+        <location filename="../ui/review_page.cpp" line="765"/>
         <source>; %1 events moved, %2 strides excluded by you</source>
         <translation>; %1 Ereignisse verschoben, %2 Doppelschritte von Ihnen ausgeschlossen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="751"/>
+        <location filename="../ui/review_page.cpp" line="769"/>
         <source>%1 strides (%2 in the summary)%3</source>
         <translation>%1 Doppelschritte (%2 in der Zusammenfassung)%3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="778"/>
+        <location filename="../ui/review_page.cpp" line="796"/>
         <source>select a stride first</source>
         <translation>zuerst einen Doppelschritt wählen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="784"/>
+        <location filename="../ui/review_page.cpp" line="802"/>
         <source>this stride has no such event</source>
         <translation>dieser Doppelschritt hat dieses Ereignis nicht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="813"/>
+        <location filename="../ui/review_page.cpp" line="831"/>
         <source>no analysis to report</source>
         <translation>keine Analyse für einen Befund</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="829"/>
+        <location filename="../ui/review_page.cpp" line="847"/>
         <source>no analysis to export</source>
         <translation>keine Analyse zum Exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="850"/>
+        <location filename="../ui/review_page.cpp" line="868"/>
         <source>no recording open</source>
         <translation>keine Aufnahme geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="865"/>
+        <location filename="../ui/review_page.cpp" line="883"/>
         <source>Export the report</source>
         <translation>Befund exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="865"/>
+        <location filename="../ui/review_page.cpp" line="883"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="869"/>
+        <location filename="../ui/review_page.cpp" line="887"/>
         <source>Report</source>
         <translation>Befund</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="869"/>
+        <location filename="../ui/review_page.cpp" line="887"/>
         <source>The report could not be written: %1</source>
         <translation>Der Befund konnte nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="871"/>
+        <location filename="../ui/review_page.cpp" line="889"/>
         <source>Report written to %1</source>
         <translation>Befund geschrieben nach %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="876"/>
+        <location filename="../ui/review_page.cpp" line="894"/>
         <source>Export the stride table</source>
         <translation>Doppelschritt-Tabelle exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="876"/>
+        <location filename="../ui/review_page.cpp" line="894"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="880"/>
+        <location filename="../ui/review_page.cpp" line="898"/>
         <source>CSV</source>
         <translation>CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="880"/>
+        <location filename="../ui/review_page.cpp" line="898"/>
         <source>The CSV files could not be written: %1</source>
         <translation>Die CSV-Dateien konnten nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="882"/>
+        <location filename="../ui/review_page.cpp" line="900"/>
         <source>Stride table and summary written beside %1</source>
         <translation>Doppelschritt-Tabelle und Zusammenfassung neben %1 geschrieben</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="887"/>
+        <location filename="../ui/review_page.cpp" line="905"/>
         <source>BIDS dataset folder</source>
         <translation>Ordner des BIDS-Datensatzes</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="890"/>
-        <location filename="../ui/review_page.cpp" line="895"/>
+        <location filename="../ui/review_page.cpp" line="908"/>
+        <location filename="../ui/review_page.cpp" line="913"/>
         <source>BIDS</source>
         <translation>BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="890"/>
+        <location filename="../ui/review_page.cpp" line="908"/>
         <source>Subject label (letters and digits):</source>
         <translation>Probandenkennung (Buchstaben und Ziffern):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="895"/>
+        <location filename="../ui/review_page.cpp" line="913"/>
         <source>The BIDS files could not be written: %1</source>
         <translation>Die BIDS-Dateien konnten nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="897"/>
+        <location filename="../ui/review_page.cpp" line="915"/>
         <source>BIDS motion files written to %1</source>
         <translation>BIDS-Motion-Dateien geschrieben nach %1</translation>
     </message>

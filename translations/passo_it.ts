@@ -644,27 +644,27 @@
 <context>
     <name>passo::CalibrationPage</name>
     <message>
-        <location filename="../ui/calibration_page.cpp" line="14"/>
+        <location filename="../ui/calibration_page.cpp" line="15"/>
         <source>&lt;h2&gt;Calibration&lt;/h2&gt;&lt;p&gt;Calibrate the sensor in the room before the walk (Sabatini: body-fixed sensors need frequent calibration): six accelerometer flips on the table, a gyroscope rest, a magnetometer rotation away from metal. It takes about two minutes; the wizard guides each step.&lt;/p&gt;</source>
         <translation>&lt;h2&gt;Calibrazione&lt;/h2&gt;&lt;p&gt;Calibrate il sensore nella stanza prima del cammino (Sabatini: i sensori fissati al corpo vanno calibrati spesso): sei ribaltamenti dell&apos;accelerometro sul tavolo, un riposo del giroscopio, una rotazione del magnetometro lontano dai metalli. Richiede circa due minuti; la procedura guida ogni passaggio.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_page.cpp" line="18"/>
+        <location filename="../ui/calibration_page.cpp" line="19"/>
         <source>Start the calibration wizard</source>
         <translation>Avvia la procedura di calibrazione</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_page.cpp" line="19"/>
+        <location filename="../ui/calibration_page.cpp" line="20"/>
         <source>Skip: the device is factory-calibrated</source>
         <translation>Salta: il dispositivo è calibrato in fabbrica</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_page.cpp" line="39"/>
+        <location filename="../ui/calibration_page.cpp" line="42"/>
         <source>Calibration saved for %1.</source>
         <translation>Calibrazione salvata per %1.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_page.cpp" line="40"/>
+        <location filename="../ui/calibration_page.cpp" line="43"/>
         <source>No calibration saved.</source>
         <translation>Nessuna calibrazione salvata.</translation>
     </message>
@@ -1428,233 +1428,233 @@
 <context>
     <name>passo::ReviewPage</name>
     <message>
-        <location filename="../ui/review_page.cpp" line="71"/>
+        <location filename="../ui/review_page.cpp" line="72"/>
         <source>No recording open. Use File &gt; Open recording, or start Passo with --demo.</source>
         <translation>Nessuna registrazione aperta. Usate File &gt; Apri registrazione, o avviate Passo con --demo.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="211"/>
+        <location filename="../ui/review_page.cpp" line="214"/>
         <source>Top view</source>
         <translation>Vista dall&apos;alto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="212"/>
+        <location filename="../ui/review_page.cpp" line="215"/>
         <source>Side view</source>
         <translation>Vista laterale</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="204"/>
+        <location filename="../ui/review_page.cpp" line="207"/>
         <source>3D path (colour: speed)</source>
         <translation>Traiettoria 3D (colore: velocità)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="92"/>
+        <location filename="../ui/review_page.cpp" line="93"/>
         <source>Gait phases and cycle</source>
         <translation>Fasi e ciclo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="93"/>
+        <location filename="../ui/review_page.cpp" line="94"/>
         <source>Over the walk</source>
         <translation>Lungo il cammino</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="94"/>
+        <location filename="../ui/review_page.cpp" line="95"/>
         <source>Signals</source>
         <translation>Segnali</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="96"/>
+        <location filename="../ui/review_page.cpp" line="97"/>
         <source>Visits</source>
         <translation>Visite</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="116"/>
-        <location filename="../ui/review_page.cpp" line="789"/>
+        <location filename="../ui/review_page.cpp" line="117"/>
+        <location filename="../ui/review_page.cpp" line="807"/>
         <source>Correction refused: %1</source>
         <translation>Correzione rifiutata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="151"/>
+        <location filename="../ui/review_page.cpp" line="153"/>
         <source>Undo</source>
         <translation>Annulla</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="151"/>
+        <location filename="../ui/review_page.cpp" line="153"/>
         <source>Undo the last correction</source>
         <translation>Annulla l&apos;ultima correzione</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="153"/>
+        <location filename="../ui/review_page.cpp" line="155"/>
         <source>Redo</source>
         <translation>Ripeti</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="153"/>
+        <location filename="../ui/review_page.cpp" line="155"/>
         <source>Redo the correction</source>
         <translation>Ripeti la correzione</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="160"/>
+        <location filename="../ui/review_page.cpp" line="162"/>
         <source>Exclude / include</source>
         <translation>Escludi / includi</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="160"/>
+        <location filename="../ui/review_page.cpp" line="162"/>
         <source>Leave the selected stride out of the summary, or take it back</source>
         <translation>Escludi il passo selezionato dal riepilogo, o reinseriscilo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="163"/>
+        <location filename="../ui/review_page.cpp" line="165"/>
         <source>HS ◀</source>
         <translation>HS ◀</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="163"/>
+        <location filename="../ui/review_page.cpp" line="165"/>
         <source>Heel strike of the selected stride 10 ms earlier</source>
         <translation>Contatto del tallone del passo selezionato 10 ms prima</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="166"/>
+        <location filename="../ui/review_page.cpp" line="168"/>
         <source>HS ▶</source>
         <translation>HS ▶</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="166"/>
+        <location filename="../ui/review_page.cpp" line="168"/>
         <source>Heel strike of the selected stride 10 ms later</source>
         <translation>Contatto del tallone del passo selezionato 10 ms dopo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="169"/>
+        <location filename="../ui/review_page.cpp" line="171"/>
         <source>TO ◀</source>
         <translation>TO ◀</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="169"/>
+        <location filename="../ui/review_page.cpp" line="171"/>
         <source>Toe-off of the selected stride 10 ms earlier</source>
         <translation>Distacco delle dita del passo selezionato 10 ms prima</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="172"/>
+        <location filename="../ui/review_page.cpp" line="174"/>
         <source>TO ▶</source>
         <translation>TO ▶</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="172"/>
+        <location filename="../ui/review_page.cpp" line="174"/>
         <source>Toe-off of the selected stride 10 ms later</source>
         <translation>Distacco delle dita del passo selezionato 10 ms dopo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="175"/>
+        <location filename="../ui/review_page.cpp" line="177"/>
         <source>Personal K…</source>
         <translation>K personale…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="176"/>
+        <location filename="../ui/review_page.cpp" line="178"/>
         <source>This recording is a walk of known distance (a 10 m walk test): fit the patient&apos;s stride-length constant for this sensor and store it with the patient</source>
         <translation>Questa registrazione è una camminata di distanza nota (un test dei 10 m): stima la costante della lunghezza del ciclo del paziente per questo sensore e salvala con il paziente</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="180"/>
+        <location filename="../ui/review_page.cpp" line="182"/>
         <source>Speed calibration…</source>
         <translation>Calibrazione della velocità…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="181"/>
+        <location filename="../ui/review_page.cpp" line="183"/>
         <source>This recording and two or more of the same sensor at other paces, each a walk of known distance: fit the patient&apos;s stride length against walking speed (L = a V + b) and store it with the patient</source>
         <translation>Questa registrazione e altre due o più dello stesso sensore a velocità diverse, ciascuna un cammino di distanza nota: stima la lunghezza del passo del paziente in funzione della velocità del cammino (L = a V + b) e la salva con il paziente</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="186"/>
+        <location filename="../ui/review_page.cpp" line="188"/>
         <source>Thigh sensor…</source>
         <translation>Sensore sulla coscia…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="187"/>
+        <location filename="../ui/review_page.cpp" line="189"/>
         <source>Add the same leg&apos;s thigh recording (one time base): stride length from the thigh and shank double-segment model (Aminian et al. 2002)</source>
         <translation>Aggiungi la registrazione della coscia dello stesso arto (stessa base dei tempi): lunghezza del ciclo dal modello a due segmenti coscia e gamba (Aminian et al. 2002)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="193"/>
+        <location filename="../ui/review_page.cpp" line="195"/>
         <source>Report (PDF)…</source>
         <translation>Referto (PDF)…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="193"/>
+        <location filename="../ui/review_page.cpp" line="195"/>
         <source>Export the gait report as PDF</source>
         <translation>Esporta il referto del cammino in PDF</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="195"/>
+        <location filename="../ui/review_page.cpp" line="198"/>
         <source>CSV…</source>
         <translation>CSV…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="195"/>
+        <location filename="../ui/review_page.cpp" line="198"/>
         <source>Export the stride table and the summary as CSV</source>
         <translation>Esporta la tabella dei passi e il riepilogo in CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="196"/>
+        <location filename="../ui/review_page.cpp" line="199"/>
         <source>BIDS…</source>
         <translation>BIDS…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="196"/>
+        <location filename="../ui/review_page.cpp" line="199"/>
         <source>Export the raw recording as a BIDS motion dataset</source>
         <translation>Esporta la registrazione grezza come dataset BIDS motion</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="213"/>
+        <location filename="../ui/review_page.cpp" line="216"/>
         <source>Follow</source>
         <translation>Segui</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="214"/>
+        <location filename="../ui/review_page.cpp" line="217"/>
         <source>PNG…</source>
         <translation>PNG…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="215"/>
+        <location filename="../ui/review_page.cpp" line="218"/>
         <source>Save the 3D view as a PNG image</source>
         <translation>Salva la vista 3D come immagine PNG</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="217"/>
+        <location filename="../ui/review_page.cpp" line="220"/>
         <source>Save the 3D view</source>
         <translation>Salva la vista 3D</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="217"/>
+        <location filename="../ui/review_page.cpp" line="220"/>
         <source>PNG image (*.png)</source>
         <translation>Immagine PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="218"/>
+        <location filename="../ui/review_page.cpp" line="221"/>
         <source>Could not save %1</source>
         <translation>Impossibile salvare %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="259"/>
+        <location filename="../ui/review_page.cpp" line="262"/>
         <source>the model&apos;s general constant</source>
         <translation>la costante generale del modello</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="268"/>
+        <location filename="../ui/review_page.cpp" line="271"/>
         <source>the patient&apos;s speed regression (fitted %1)</source>
         <translation>la regressione sulla velocità del paziente (stimata il %1)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="269"/>
+        <location filename="../ui/review_page.cpp" line="272"/>
         <source>the patient&apos;s constant K = %1 (fitted %2)</source>
         <translation>la costante del paziente K = %1 (stimata il %2)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="291"/>
+        <location filename="../ui/review_page.cpp" line="293"/>
         <source>%1 &lt;b&gt;%2&lt;/b&gt; steps/min</source>
         <translation>%1 &lt;b&gt;%2&lt;/b&gt; passi/min</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/review_page.cpp" line="301"/>
+        <location filename="../ui/review_page.cpp" line="303"/>
         <source>&lt;b&gt;%1&lt;/b&gt;: %2 strides (%3 in the summary) in %n walking bout(s)</source>
         <translation>
             <numerusform>&lt;b&gt;%1&lt;/b&gt;: %2 passi (%3 nel riepilogo) in %n tratto di cammino</numerusform>
@@ -1662,358 +1662,357 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="307"/>
+        <location filename="../ui/review_page.cpp" line="309"/>
         <source>Stride length: %1, with %2.</source>
         <translation>Lunghezza del passo: %1, con %2.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="309"/>
+        <location filename="../ui/review_page.cpp" line="311"/>
         <source>Warning: %1</source>
         <translation>Avviso: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="311"/>
+        <location filename="../ui/review_page.cpp" line="313"/>
         <source>Events from %1. The gait-cycle plots and 3D path are for foot sensors; the raw signals are in the Signals tab.</source>
         <translation>Eventi da %1. I grafici del ciclo del passo e il percorso 3D sono per i sensori sul piede; i segnali grezzi sono nella scheda Segnali.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="319"/>
+        <location filename="../ui/review_page.cpp" line="321"/>
         <source>initial contact</source>
         <translation>contatto iniziale</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="319"/>
+        <location filename="../ui/review_page.cpp" line="321"/>
         <source>final contact</source>
         <translation>contatto finale</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="362"/>
+        <location filename="../ui/review_page.cpp" line="380"/>
         <source>open a shank, thigh or lower-back recording first (a foot sensor measures its strides)</source>
         <translation>apri prima una registrazione di gamba, coscia o zona lombare (un sensore sul piede misura direttamente i suoi cicli)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="382"/>
+        <location filename="../ui/review_page.cpp" line="400"/>
         <source>choose the patient first: the constant is stored with them</source>
         <translation>scegli prima il paziente: la costante viene salvata con lui</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="406"/>
+        <location filename="../ui/review_page.cpp" line="424"/>
         <source>K = %1 from %2 %3 over %4 m, stored with the patient</source>
         <translation>K = %1 da %2 %3 su %4 m, salvata con il paziente</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="409"/>
+        <location filename="../ui/review_page.cpp" line="427"/>
         <source>steps</source>
         <translation>passi</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="409"/>
+        <location filename="../ui/review_page.cpp" line="427"/>
         <source>strides</source>
         <translation>cicli</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="419"/>
+        <location filename="../ui/review_page.cpp" line="437"/>
         <source>choose the patient first: the regression is stored with them</source>
         <translation>scegliere prima il paziente: la regressione viene salvata con lui</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="434"/>
+        <location filename="../ui/review_page.cpp" line="452"/>
         <source>%1 is a %2 recording, this one %3</source>
         <translation>%1 è una registrazione %2, questa %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="442"/>
+        <location filename="../ui/review_page.cpp" line="460"/>
         <source>three or more walks at different paces (this one and two others)</source>
         <translation>tre o più cammini a velocità diverse (questo e altri due)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="446"/>
+        <location filename="../ui/review_page.cpp" line="464"/>
         <source>a distance for each walk</source>
         <translation>una distanza per ogni cammino</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="453"/>
+        <location filename="../ui/review_page.cpp" line="471"/>
         <source>this recording</source>
         <translation>questa registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="477"/>
+        <location filename="../ui/review_page.cpp" line="495"/>
         <source>L = %1 V + %2 m (r² %3) from %4 walks, stored with the patient</source>
         <translation>L = %1 V + %2 m (r² %3) da %4 cammini, salvata con il paziente</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="488"/>
+        <location filename="../ui/review_page.cpp" line="506"/>
         <source>The same sensor&apos;s walks at other paces</source>
         <translation>I cammini dello stesso sensore ad altre velocità</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="492"/>
-        <location filename="../ui/review_page.cpp" line="515"/>
+        <location filename="../ui/review_page.cpp" line="510"/>
+        <location filename="../ui/review_page.cpp" line="533"/>
         <source>Speed calibration</source>
         <translation>Calibrazione della velocità</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="494"/>
+        <location filename="../ui/review_page.cpp" line="512"/>
         <source>Distance of each walk between its first and its last initial contact (m):</source>
         <translation>Distanza di ogni cammino tra il primo e l&apos;ultimo contatto iniziale (m):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="496"/>
+        <location filename="../ui/review_page.cpp" line="514"/>
         <source>This recording</source>
         <translation>Questa registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="515"/>
+        <location filename="../ui/review_page.cpp" line="533"/>
         <source>No regression was stored: %1</source>
         <translation>Nessuna regressione salvata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="521"/>
+        <location filename="../ui/review_page.cpp" line="539"/>
         <source>open the shank recording first: the thigh goes with the same leg&apos;s shank</source>
         <translation>apri prima la registrazione della gamba: la coscia va con la gamba dello stesso arto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="537"/>
+        <location filename="../ui/review_page.cpp" line="555"/>
         <source>Thigh recording %1 added: double-segment stride length</source>
         <translation>Registrazione della coscia %1 aggiunta: lunghezza del ciclo a due segmenti</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="543"/>
+        <location filename="../ui/review_page.cpp" line="561"/>
         <source>The same leg&apos;s thigh recording</source>
         <translation>La registrazione della coscia dello stesso arto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="489"/>
-        <location filename="../ui/review_page.cpp" line="543"/>
+        <location filename="../ui/review_page.cpp" line="507"/>
+        <location filename="../ui/review_page.cpp" line="561"/>
         <source>Recording (*.csv)</source>
         <translation>Registrazione (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="547"/>
+        <location filename="../ui/review_page.cpp" line="565"/>
         <source>Thigh sensor</source>
         <translation>Sensore sulla coscia</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="547"/>
+        <location filename="../ui/review_page.cpp" line="565"/>
         <source>The thigh recording was not used: %1</source>
         <translation>La registrazione della coscia non è stata usata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="554"/>
-        <location filename="../ui/review_page.cpp" line="559"/>
+        <location filename="../ui/review_page.cpp" line="572"/>
+        <location filename="../ui/review_page.cpp" line="577"/>
         <source>Personal K</source>
         <translation>K personale</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="554"/>
+        <location filename="../ui/review_page.cpp" line="572"/>
         <source>Distance walked between the first and the last heel strike of this recording (m):</source>
         <translation>Distanza percorsa tra il primo e l&apos;ultimo appoggio del tallone di questa registrazione (m):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="559"/>
+        <location filename="../ui/review_page.cpp" line="577"/>
         <source>No constant was stored: %1</source>
         <translation>Nessuna costante salvata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="581"/>
+        <location filename="../ui/review_page.cpp" line="599"/>
         <source>Analysing %1 min of walking…</source>
         <translation>Analisi di %1 min di cammino…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="581"/>
+        <location filename="../ui/review_page.cpp" line="599"/>
         <source>Cancel</source>
         <translation>Annulla</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="632"/>
+        <location filename="../ui/review_page.cpp" line="650"/>
         <source>Angular rate</source>
         <translation>Velocità angolare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="632"/>
-        <location filename="../ui/review_page.cpp" line="706"/>
+        <location filename="../ui/review_page.cpp" line="650"/>
+        <location filename="../ui/review_page.cpp" line="724"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="633"/>
+        <location filename="../ui/review_page.cpp" line="651"/>
         <source>Specific force</source>
         <translation>Forza specifica</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="633"/>
+        <location filename="../ui/review_page.cpp" line="651"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="639"/>
+        <location filename="../ui/review_page.cpp" line="657"/>
         <source>&lt;b&gt;%1&lt;/b&gt; — %2 samples at %3 Hz, %4 s; %5 repeated timestamps, %6 gaps, %7 short holes</source>
         <translation>&lt;b&gt;%1&lt;/b&gt; — %2 campioni a %3 Hz, %4 s; %5 tempi ripetuti, %6 interruzioni, %7 brevi perdite di campioni</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="609"/>
+        <location filename="../ui/review_page.cpp" line="627"/>
         <source>nominal gains of the recording</source>
         <translation>guadagni nominali della registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="277"/>
-        <location filename="../ui/review_page.cpp" line="671"/>
+        <location filename="../ui/review_page.cpp" line="346"/>
         <source>No gait analysis: %1</source>
         <translation>Nessuna analisi del cammino: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="603"/>
+        <location filename="../ui/review_page.cpp" line="621"/>
         <source>the workspace&apos;s calibration of %1 (%2)</source>
         <translation>la calibrazione di %1 salvata nell&apos;archivio (%2)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="647"/>
+        <location filename="../ui/review_page.cpp" line="665"/>
         <source>calibration: %1</source>
         <translation>calibrazione: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="704"/>
+        <location filename="../ui/review_page.cpp" line="722"/>
         <source>heel strike</source>
         <translation>contatto del tallone</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="704"/>
+        <location filename="../ui/review_page.cpp" line="722"/>
         <source>toe-off</source>
         <translation>distacco</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="705"/>
+        <location filename="../ui/review_page.cpp" line="723"/>
         <source>Foot pitch</source>
         <translation>Beccheggio del piede</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="705"/>
+        <location filename="../ui/review_page.cpp" line="723"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="706"/>
+        <location filename="../ui/review_page.cpp" line="724"/>
         <source>Pitch rate</source>
         <translation>Velocità di beccheggio</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="726"/>
+        <location filename="../ui/review_page.cpp" line="744"/>
         <source> (CV %1 %)</source>
         <translation> (CV %1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="736"/>
+        <location filename="../ui/review_page.cpp" line="754"/>
         <source>paced at &lt;b&gt;%1&lt;/b&gt; steps/min (%2 strides/min), walked at %3</source>
         <translation>ritmo imposto &lt;b&gt;%1&lt;/b&gt; passi/min (%2 cicli/min), camminato a %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="747"/>
+        <location filename="../ui/review_page.cpp" line="765"/>
         <source>; %1 events moved, %2 strides excluded by you</source>
         <translation>; %1 eventi spostati, %2 passi esclusi da te</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="751"/>
+        <location filename="../ui/review_page.cpp" line="769"/>
         <source>%1 strides (%2 in the summary)%3</source>
         <translation>%1 passi (%2 nel riepilogo)%3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="778"/>
+        <location filename="../ui/review_page.cpp" line="796"/>
         <source>select a stride first</source>
         <translation>seleziona prima un passo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="784"/>
+        <location filename="../ui/review_page.cpp" line="802"/>
         <source>this stride has no such event</source>
         <translation>questo passo non ha questo evento</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="813"/>
+        <location filename="../ui/review_page.cpp" line="831"/>
         <source>no analysis to report</source>
         <translation>nessuna analisi da refertare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="829"/>
+        <location filename="../ui/review_page.cpp" line="847"/>
         <source>no analysis to export</source>
         <translation>nessuna analisi da esportare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="850"/>
+        <location filename="../ui/review_page.cpp" line="868"/>
         <source>no recording open</source>
         <translation>nessuna registrazione aperta</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="865"/>
+        <location filename="../ui/review_page.cpp" line="883"/>
         <source>Export the report</source>
         <translation>Esporta il referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="865"/>
+        <location filename="../ui/review_page.cpp" line="883"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="869"/>
+        <location filename="../ui/review_page.cpp" line="887"/>
         <source>Report</source>
         <translation>Referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="869"/>
+        <location filename="../ui/review_page.cpp" line="887"/>
         <source>The report could not be written: %1</source>
         <translation>Impossibile scrivere il referto: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="871"/>
+        <location filename="../ui/review_page.cpp" line="889"/>
         <source>Report written to %1</source>
         <translation>Referto scritto in %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="876"/>
+        <location filename="../ui/review_page.cpp" line="894"/>
         <source>Export the stride table</source>
         <translation>Esporta la tabella dei passi</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="876"/>
+        <location filename="../ui/review_page.cpp" line="894"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="880"/>
+        <location filename="../ui/review_page.cpp" line="898"/>
         <source>CSV</source>
         <translation>CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="880"/>
+        <location filename="../ui/review_page.cpp" line="898"/>
         <source>The CSV files could not be written: %1</source>
         <translation>Impossibile scrivere i file CSV: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="882"/>
+        <location filename="../ui/review_page.cpp" line="900"/>
         <source>Stride table and summary written beside %1</source>
         <translation>Tabella dei passi e riepilogo scritti accanto a %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="887"/>
+        <location filename="../ui/review_page.cpp" line="905"/>
         <source>BIDS dataset folder</source>
         <translation>Cartella del dataset BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="890"/>
-        <location filename="../ui/review_page.cpp" line="895"/>
+        <location filename="../ui/review_page.cpp" line="908"/>
+        <location filename="../ui/review_page.cpp" line="913"/>
         <source>BIDS</source>
         <translation>BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="890"/>
+        <location filename="../ui/review_page.cpp" line="908"/>
         <source>Subject label (letters and digits):</source>
         <translation>Etichetta del soggetto (lettere e cifre):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="895"/>
+        <location filename="../ui/review_page.cpp" line="913"/>
         <source>The BIDS files could not be written: %1</source>
         <translation>Impossibile scrivere i file BIDS: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="897"/>
+        <location filename="../ui/review_page.cpp" line="915"/>
         <source>BIDS motion files written to %1</source>
         <translation>File BIDS motion scritti in %1</translation>
     </message>

@@ -64,6 +64,7 @@ constexpr double kDeg = 180.0 / std::numbers::pi;
 constexpr double kNudgeS = 0.01;         // one press moves an event by 10 ms
 constexpr double kProgressAfterS = 300;  // recordings longer than this show a progress dialog
 constexpr int kPhasesTab = 0;            // the tabs: phases, over the walk, signals, visits
+constexpr int kSignalsTab = 2;
 }  // namespace
 
 ReviewPage::ReviewPage(QWidget* parent) : QWidget(parent) {
@@ -120,6 +121,7 @@ ReviewPage::ReviewPage(QWidget* parent) : QWidget(parent) {
   right->addWidget(m_pathPanel);
   right->addWidget(m_table);
   right->setSizes({450, 350});
+  m_results = right;
   auto* split = new QSplitter(Qt::Horizontal);
   split->addWidget(m_tabs);
   split->addWidget(right);
@@ -189,10 +191,11 @@ QWidget* ReviewPage::buildToolbar() {
                          [this] { chooseAndAddThighRecording(); });
   m_thighButton->setEnabled(false);
   row->addStretch();
-  button(
+  m_reportButton = button(
       tr("Report (PDF)…"), tr("Export the gait report as PDF"), [this] { chooseAndExportPdf(); },
       QKeySequence(Qt::CTRL | Qt::Key_P));
-  button(tr("CSV…"), tr("Export the stride table and the summary as CSV"), [this] { chooseAndExportCsv(); });
+  m_csvButton =
+      button(tr("CSV…"), tr("Export the stride table and the summary as CSV"), [this] { chooseAndExportCsv(); });
   button(tr("BIDS…"), tr("Export the raw recording as a BIDS motion dataset"), [this] { chooseAndExportBids(); });
   return bar;
 }
@@ -273,8 +276,7 @@ bool ReviewPage::showSegmentAnalysis(const Recording& si, const std::string& pla
   auto a = analyzeSegmentPlacement(si, placement, inputs);
   if (!a) {
     if (error) *error = QString::fromStdString(a.error().message);
-    m_summary->setText(m_signalText + "<br>" +
-                       tr("No gait analysis: %1").arg(QString::fromStdString(a.error().message)));
+    showNoAnalysis(a.error().message);
     return false;
   }
   const SegmentSummary& s = a->summary;
@@ -321,6 +323,7 @@ bool ReviewPage::showSegmentAnalysis(const Recording& si, const std::string& pla
   m_trend->setSegmentAnalysis(*m_segment);
   showViewsForFoot(false);
   m_tabs->setCurrentIndex(kPhasesTab);
+  m_signalsForced = false;
   return true;
 }
 
@@ -328,12 +331,27 @@ bool ReviewPage::showSegmentAnalysis(const Recording& si, const std::string& pla
 // the personal constant).
 void ReviewPage::showViewsForFoot(bool foot) {
   m_proxy->setSourceModel(foot ? static_cast<QAbstractItemModel*>(m_model) : m_segmentModel);
+  m_results->setVisible(true);
   m_pathPanel->setVisible(foot);
   m_cycles->setVisible(foot);
   for (QToolButton* b : m_correctionButtons) b->setEnabled(foot);
   m_fitButton->setEnabled(!foot && m_workspace && m_patientId > 0);
   m_speedButton->setEnabled(!foot && m_workspace && m_patientId > 0);
   m_thighButton->setEnabled(!foot && m_context.placement.startsWith(QStringLiteral("shank_")));
+  m_reportButton->setEnabled(true);
+  m_csvButton->setEnabled(true);
+}
+
+void ReviewPage::showNoAnalysis(const std::string& reason) {
+  m_summary->setText(m_signalText + "<br>" + tr("No gait analysis: %1").arg(QString::fromStdString(reason)));
+  m_tabs->setCurrentIndex(kSignalsTab);  // what the recording holds, for the clinician to judge
+  m_signalsForced = true;
+  m_results->setVisible(false);  // the path and the stride table: nothing to show
+  m_cycles->setVisible(false);
+  for (QToolButton* b : m_correctionButtons) b->setEnabled(false);
+  for (QToolButton* b : {m_fitButton, m_speedButton, m_thighButton, m_reportButton, m_csvButton}) {
+    b->setEnabled(false);
+  }
 }
 
 // The events on the raw signals too (a contact that looks wrong is checked against the signal it came from).
@@ -665,15 +683,15 @@ bool ReviewPage::openRecording(const QString& path, QString* error) {
   m_recording = std::move(*si);
   m_selected.reset();
   if (!analysis) {
-    // The signals are still worth seeing; the reason goes where the results would be.
     m_session->clear();
-    m_summary->setText(m_signalText + "<br>" +
-                       tr("No gait analysis: %1").arg(QString::fromStdString(analysis.error().message)));
+    showNoAnalysis(analysis.error().message);
     m_lastOpenS = static_cast<double>(timer.nsecsElapsed()) * 1e-9;
     emit recordingOpened(path);
     return true;
   }
   m_session->setAnalysis(std::move(*analysis), path);
+  if (m_tabs->currentIndex() == kSignalsTab && m_signalsForced) m_tabs->setCurrentIndex(kPhasesTab);
+  m_signalsForced = false;
   m_lastOpenS = static_cast<double>(timer.nsecsElapsed()) * 1e-9;
   emit recordingOpened(path);
   return true;

@@ -88,6 +88,9 @@ class ReviewPage : public QWidget {
   [[nodiscard]] SignalChart* accChart() const { return m_accChart; }
   [[nodiscard]] PathView* pathView() const { return m_pathView; }
   [[nodiscard]] QString summaryText() const;
+  [[nodiscard]] QTabWidget* tabs() const { return m_tabs; }
+  [[nodiscard]] QToolButton* reportButton() const { return m_reportButton; }
+  [[nodiscard]] QToolButton* csvButton() const { return m_csvButton; }
   [[nodiscard]] double lastOpenSeconds() const { return m_lastOpenS; }
 
  signals:
@@ -114,6 +117,9 @@ class ReviewPage : public QWidget {
                            const std::vector<double>& lifts_s);
   void chooseAndAddThighRecording();
   void showViewsForFoot(bool foot);
+  // The analysis refused the recording: the reason where the results would be, the raw signals in view,
+  // and nothing offered that needs strides.
+  void showNoAnalysis(const std::string& reason);
   void showSegmentStride(std::size_t stride);
 
   ReviewSession* m_session = nullptr;
@@ -138,6 +144,10 @@ class ReviewPage : public QWidget {
   QToolButton* m_fitButton = nullptr;
   QToolButton* m_thighButton = nullptr;
   QToolButton* m_speedButton = nullptr;
+  QToolButton* m_reportButton = nullptr;
+  QToolButton* m_csvButton = nullptr;
+  QWidget* m_results = nullptr;             // the path above the stride table
+  bool m_signalsForced = false;             // the Signals tab was brought forward by a refused analysis
   std::optional<Recording> m_thigh;         // the shank's thigh, for the double-segment model
   QList<QToolButton*> m_correctionButtons;  // the foot's: exclude, move an event
   QWidget* m_pathPanel = nullptr;

@@ -12,6 +12,7 @@
 #include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QToolButton>
 #include <QUndoStack>
 
 #include <cmath>
@@ -120,6 +121,31 @@ class ReviewTest : public QObject {
     QVERIFY(writeRecordingCsv(raw, file.toStdString()));
     QVERIFY(page.openRecording(file, &error));
     QCOMPARE(page.reportContext().calibration, QStringLiteral("nominal gains of the recording"));
+  }
+
+  // A recording the analysis refuses (here: only standing) still opens: the reason on the first lines,
+  // the raw signals in view, and no report or stride export offered; the next walk brings them back.
+  void aRefusedRecordingShowsItsSignalsAndWhy() {
+    auto rest = simulateScenario("gyro-rest", 4);
+    QVERIFY(rest);
+    const QString file = m_dir.filePath(QStringLiteral("standing.csv"));
+    QVERIFY(writeRecordingCsv(rest->recording, file.toStdString()));
+    ReviewPage page;
+    page.tabs()->setCurrentIndex(1);
+    QString error;
+    QVERIFY2(page.openRecording(file, &error), qPrintable(error));
+    QVERIFY2(page.summaryText().contains(QStringLiteral("No gait analysis: no walking found")),
+             qPrintable(page.summaryText()));
+    QCOMPARE(page.tabs()->currentIndex(), 2);  // Signals
+    QVERIFY(page.gyroChart()->seriesPointCount() > 1000);
+    QVERIFY(!page.reportButton()->isEnabled());
+    QVERIFY(!page.csvButton()->isEnabled());
+    QVERIFY(!page.exportPdf(m_dir.filePath(QStringLiteral("standing.pdf")), &error));
+    QVERIFY(!QFileInfo::exists(m_dir.filePath(QStringLiteral("standing.pdf"))));
+    QVERIFY2(page.openRecording(m_walk, &error), qPrintable(error));
+    QVERIFY(page.reportButton()->isEnabled());
+    QVERIFY(page.csvButton()->isEnabled());
+    QCOMPARE(page.tabs()->currentIndex(), 0);  // the results again
   }
 
   void strideTableModelIsAValidModel() {
