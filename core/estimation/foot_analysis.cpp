@@ -75,13 +75,15 @@ std::string slowGyroHint(const Recording& si) {
   return hint.str();
 }
 
-// An accelerometer this far off 1 g at rest is worth a calibration: a gain error is a stride length error.
+// An accelerometer this far off 1 g at rest is worth a calibration (a gain error is a stride length
+// error); this far off, it is in the wrong units or not calibrated at all, and no stance can be found.
 constexpr double kRestReadingTolerance = 0.03;
+constexpr double kWrongReadingTolerance = 0.1;
 
 // Why no stance was found: the accelerometer's reading at rest when the gyroscope shows rest moments,
 // else the sensor's motion.
 Error noStanceError(const Recording& si, double gravityMps2) {
-  if (const auto rest = accelerationAtGyroRest(si); rest && std::abs(*rest / gravityMps2 - 1) > 0.1) {
+  if (const auto rest = accelerationAtGyroRest(si); rest && std::abs(*rest / gravityMps2 - 1) > kWrongReadingTolerance) {
     std::ostringstream why;
     why << std::fixed << std::setprecision(2) << "the accelerometer reads " << *rest / gravityMps2 << " g ("
         << std::setprecision(1) << *rest
