@@ -47,6 +47,34 @@ passo::Result<std::vector<passo::DeviceSample>> scenarioSamples(const std::strin
   return samplesOf(*si);
 }
 
+// Writes the frames of `chunk` (each ending at one of `frameEnds`) without ever waiting for a reader, as a
+// device's firmware sends whole packets: while the terminal is full (no reader yet, or one far behind) the
+// packets due are lost whole, and the reader sees a gap in the packet counter. A packet the terminal took
+// in part is finished first when it has room again (`pending`), before any later one: it is never cut in
+// two, which would read as a corrupted frame (the fault injection's to make).
+void sendWholeFrames(int fd, const std::vector<std::uint8_t>& chunk, const std::vector<std::size_t>& frameEnds,
+                     std::vector<std::uint8_t>& pending) {
+  auto send = [fd](const std::uint8_t* data, std::size_t size) -> std::size_t {
+    const ssize_t n = ::write(fd, data, size);
+    return n > 0 ? static_cast<std::size_t>(n) : 0;
+  };
+  if (fd < 0) return;
+  if (!pending.empty()) {
+    pending.erase(pending.begin(), pending.begin() + static_cast<std::ptrdiff_t>(send(pending.data(), pending.size())));
+    if (!pending.empty()) return;  // still full: this chunk's packets are lost
+  }
+  std::size_t off = 0;
+  for (const std::size_t end : frameEnds) {
+    const std::size_t sent = send(chunk.data() + off, end - off);
+    if (sent > 0 && off + sent < end) {
+      pending.assign(chunk.begin() + static_cast<std::ptrdiff_t>(off + sent),
+                     chunk.begin() + static_cast<std::ptrdiff_t>(end));
+      return;
+    }
+    off = end;  // sent, or lost whole
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -152,6 +180,7 @@ int main(int argc, char** argv) {
   // A terminal pair for the "device"; raw, so bytes pass untouched.
   int master = -1;
   int slave = -1;
+  std::vector<std::uint8_t> pending;  // the rest of a frame the terminal took in part
   auto plugIn = [&]() -> bool {
     char name[256] = {};
     if (::openpty(&master, &slave, name, nullptr, nullptr) != 0) return false;
@@ -170,6 +199,7 @@ int main(int argc, char** argv) {
     return true;
   };
   auto unplug = [&] {
+    pending.clear();  // the link is gone, and the frame with it
     ::close(master);
     ::close(slave);
     master = slave = -1;
@@ -186,6 +216,7 @@ int main(int argc, char** argv) {
   double stalled = 0;
   std::vector<std::uint8_t> bytes;
   std::vector<std::uint8_t> chunk;
+  std::vector<std::size_t> frameEnds;  // where each frame ends in `chunk`
   bool unplugged = false;
   while (true) {
     const double now = speed * std::chrono::duration<double>(Clock::now() - start).count();
@@ -205,19 +236,19 @@ int main(int argc, char** argv) {
     // samples are lost).
     const auto due = static_cast<std::uint64_t>(now * rate);
     chunk.clear();
+    frameEnds.clear();
     while (device.sent() < due) {
-      if (device.next(bytes)) chunk.insert(chunk.end(), bytes.begin(), bytes.end());
+      if (device.next(bytes)) {
+        chunk.insert(chunk.end(), bytes.begin(), bytes.end());
+        frameEnds.push_back(chunk.size());
+      }
       if (stalled > 0 && device.sent() < static_cast<std::uint64_t>((stallAt + stall) * rate) &&
           device.sent() > static_cast<std::uint64_t>(stallAt * rate)) {
         chunk.clear();  // samples of the stall never leave the device
+        frameEnds.clear();
       }
     }
-    std::size_t off = 0;
-    while (master >= 0 && off < chunk.size()) {
-      const ssize_t n = ::write(master, chunk.data() + off, chunk.size() - off);
-      if (n <= 0) break;  // buffer full or nobody reading: the rest is lost
-      off += static_cast<std::size_t>(n);
-    }
+    sendWholeFrames(master, chunk, frameEnds, pending);
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   if (master >= 0) unplug();

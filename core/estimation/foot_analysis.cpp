@@ -83,7 +83,8 @@ constexpr double kWrongReadingTolerance = 0.1;
 // Why no stance was found: the accelerometer's reading at rest when the gyroscope shows rest moments,
 // else the sensor's motion.
 Error noStanceError(const Recording& si, double gravityMps2) {
-  if (const auto rest = accelerationAtGyroRest(si); rest && std::abs(*rest / gravityMps2 - 1) > kWrongReadingTolerance) {
+  if (const auto rest = accelerationAtGyroRest(si);
+      rest && std::abs(*rest / gravityMps2 - 1) > kWrongReadingTolerance) {
     std::ostringstream why;
     why << std::fixed << std::setprecision(2) << "the accelerometer reads " << *rest / gravityMps2 << " g ("
         << std::setprecision(1) << *rest
