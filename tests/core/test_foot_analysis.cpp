@@ -188,7 +188,8 @@ TEST(FootAnalysis, RefusesWhatIsNotWalking) {
 // not the foot.
 TEST(FootAnalysis, AnAccelerometerThatDoesNotReadOneGAtRestIsNamed) {
   auto session = simulateScenario("walk-100", 21);
-  auto si = toSi(session->recording);
+  // Through the unit's true calibration: it reads 1 g at rest, and the factors below are the errors.
+  auto si = applyCalibration(session->recording, truthCalibration(session->model, session->site.fieldUt));
   ASSERT_TRUE(si);
   auto right = analyzeFoot(*si);
   ASSERT_TRUE(right);
@@ -197,7 +198,7 @@ TEST(FootAnalysis, AnAccelerometerThatDoesNotReadOneGAtRestIsNamed) {
                        [](const std::string& w) { return w.find("calibrate the unit") != std::string::npos; });
   };
   EXPECT_FALSE(warned(*right));
-  // A few per cent off: analysed, with a warning (the simulated unit itself reads about 1.02 g).
+  // A few per cent off: analysed, with a warning.
   for (const double gain : {1.04, 0.93}) {
     Recording off = *si;
     for (Eigen::Vector3d& f : off.acc) f *= gain;
@@ -210,10 +211,9 @@ TEST(FootAnalysis, AnAccelerometerThatDoesNotReadOneGAtRestIsNamed) {
     for (Eigen::Vector3d& f : wrong.acc) f *= gain;
     auto a = analyzeFoot(wrong);
     ASSERT_FALSE(a) << gain;
-    // The simulated unit's own gains are off by a few per cent (read here with the nominal ones).
     double reads = 0;
     ASSERT_EQ(std::sscanf(a.error().message.c_str(), "the accelerometer reads %lf g", &reads), 1) << a.error().message;
-    EXPECT_NEAR(reads, gain, 0.04 * gain) << a.error().message;
+    EXPECT_NEAR(reads, gain, 0.01 * gain) << a.error().message;
     EXPECT_NE(a.error().message.find("units or its calibration"), std::string::npos) << a.error().message;
   }
 }
