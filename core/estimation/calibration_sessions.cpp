@@ -20,7 +20,7 @@ Eigen::Quaterniond faceUp(int axis, bool positive, double yaw) {
 
 Eigen::Quaterniond smallTilt(std::mt19937_64& rng, double maxDeg) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  const Eigen::Vector3d v(u(rng), u(rng), u(rng));
+  const Eigen::Vector3d v = drawVector(u, rng);
   return Eigen::Quaterniond(Eigen::AngleAxisd(maxDeg * kRad * std::abs(u(rng)), v.normalized()));
 }
 
@@ -29,7 +29,12 @@ Eigen::Quaterniond smallTilt(std::mt19937_64& rng, double maxDeg) {
 MotionScript sixPositionScript(std::uint64_t seed, bool turns, double poseErrorDeg, double hold_s) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> yaw(-std::numbers::pi, std::numbers::pi);
-  MotionScript script(smallTilt(rng, poseErrorDeg) * faceUp(2, true, yaw(rng)));
+  // One draw order on every compiler (the operands of * are evaluated in an unspecified order): the yaw first.
+  auto pose = [&](int axis, bool positive) {
+    const double turn = yaw(rng);
+    return smallTilt(rng, poseErrorDeg) * faceUp(axis, positive, turn);
+  };
+  MotionScript script(pose(2, true));
   script.hold(hold_s);
   // +z, -z, +x, -x, +y, -y, as one flips a box on a table.
   const std::array<std::pair<int, bool>, 6> order{
@@ -37,7 +42,7 @@ MotionScript sixPositionScript(std::uint64_t seed, bool turns, double poseErrorD
   for (std::size_t k = 0; k < order.size(); ++k) {
     const auto [axis, positive] = order[k];
     if (k > 0) {
-      script.rotateTo(smallTilt(rng, poseErrorDeg) * faceUp(axis, positive, yaw(rng)), 2.0);
+      script.rotateTo(pose(axis, positive), 2.0);
       script.hold(hold_s);
     }
     if (turns && positive) {

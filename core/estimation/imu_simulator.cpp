@@ -9,9 +9,23 @@ namespace {
 
 constexpr double kRad = std::numbers::pi / 180;
 
+}  // namespace
+
+Eigen::Vector3d drawVector(std::uniform_real_distribution<double>& u, std::mt19937_64& rng) {
+  const double z = u(rng);
+  const double y = u(rng);
+  const double x = u(rng);
+  return {x, y, z};
+}
+
+namespace {
+
 Eigen::Vector3d gaussian(std::mt19937_64& rng, double sigma) {
   std::normal_distribution<double> n(0.0, 1.0);
-  return Eigen::Vector3d(n(rng), n(rng), n(rng)) * sigma;
+  const double z = n(rng);  // drawn z first: the order of drawVector
+  const double y = n(rng);
+  const double x = n(rng);
+  return Eigen::Vector3d(x, y, z) * sigma;
 }
 
 Eigen::Vector3d quantiseAndClip(const Eigen::Vector3d& counts, double lsb, double limit) {
@@ -80,12 +94,12 @@ ImuModel randomImuModel(std::uint64_t seed) {
   ImuModel m;
   // Accelerometer: 400 counts per m/s^2 (about 3920 per g), 3 % scale, 1 degree axes, 0.3 m/s^2 bias.
   m.accel.gain = randomGain(rng, 400, 0.03, 1.0 * kRad);
-  m.accel.bias = m.accel.gain * Eigen::Vector3d(u(rng), u(rng), u(rng)) * 0.3;
+  m.accel.bias = m.accel.gain * drawVector(u, rng) * 0.3;
   m.accel.noiseMps2 = 0.02;
   m.accel.lsbCounts = 1;
   // Gyro: 938.7 counts per rad/s (16.4 per deg/s), 3 % scale, 1 degree axes, 2 deg/s bias, instability.
   m.gyro.gain = randomGain(rng, 938.7, 0.03, 1.0 * kRad);
-  m.gyro.bias = m.gyro.gain * Eigen::Vector3d(u(rng), u(rng), u(rng)) * 2 * kRad;
+  m.gyro.bias = m.gyro.gain * drawVector(u, rng) * 2 * kRad;
   m.gyro.gSensitivity = Eigen::Matrix3d::Random() * (938.7 * 0.002 * kRad);
   m.gyro.biasInstability = GaussMarkov{0.02 * kRad, 100};
   m.gyro.noiseRadps = 0.07 * kRad;
@@ -97,7 +111,7 @@ ImuModel randomImuModel(std::uint64_t seed) {
     for (int j = i + 1; j < 3; ++j) soft(i, j) = soft(j, i) = 0.04 * u(rng);
   }
   m.mag.softIron = soft * 6.67;
-  m.mag.hardIron = Eigen::Vector3d(u(rng), u(rng), u(rng)) * 30 * 6.67;
+  m.mag.hardIron = drawVector(u, rng) * 30 * 6.67;
   m.mag.noiseUt = 0.3;
   m.mag.lsbCounts = 1;
   return m;

@@ -48,4 +48,9 @@ Calibration truthCalibration(const ImuModel& model, double fieldUt);
 // A uniformly random orientation (Shoemake 1992).
 Eigen::Quaterniond randomOrientation(std::mt19937_64& rng);
 
+// Three draws as a vector, z drawn first, then y, then x: one order on every compiler (the order in which
+// a constructor's arguments are evaluated is not specified, and a seed must give the same unit whatever
+// built the program; this is the order GCC used, so its seeds keep their units).
+Eigen::Vector3d drawVector(std::uniform_real_distribution<double>& u, std::mt19937_64& rng);
+
 }  // namespace passo
