@@ -79,6 +79,8 @@ GaitPhaseChart::GaitPhaseChart(QWidget* parent) : QChartView(parent) {
   for (QAbstractSeries* s : std::initializer_list<QAbstractSeries*>{m_stance, m_highlight, m_rate}) {
     for (QLegendMarker* m : c->legend()->markers(s)) m->setVisible(false);
   }
+  m_time->setLabelsVisible(false);  // until there is a signal (clear)
+  m_value->setLabelsVisible(false);
 }
 
 // The visible stretch of the pitch rate from the full signal: an hour zoomed to a stride shows every sample.
@@ -104,12 +106,17 @@ void GaitPhaseChart::clear() {
   m_highlight->lowerSeries()->clear();
   for (QScatterSeries* s : m_events) s->clear();
   m_strideSpans.clear();
+  // No signal, no scale: the axes' default 0..1 in whole numbers read "0 0 1 1 1".
+  m_time->setLabelsVisible(false);
+  m_value->setLabelsVisible(false);
 }
 
 // The plotted signal, and the value axis around it with 0 in view (the events sit on either side).
 void GaitPhaseChart::setSignal(std::vector<double> time_s, std::vector<double> values) {
   m_t = std::move(time_s);
   m_values = std::move(values);
+  m_time->setLabelsVisible(true);
+  m_value->setLabelsVisible(true);
   const auto [mn, mx] = std::minmax_element(m_values.begin(), m_values.end());
   m_lo = std::min(0.0, *mn);
   m_hi = std::max(0.0, *mx);
