@@ -100,7 +100,12 @@ ImuModel randomImuModel(std::uint64_t seed) {
   // Gyro: 938.7 counts per rad/s (16.4 per deg/s), 3 % scale, 1 degree axes, 2 deg/s bias, instability.
   m.gyro.gain = randomGain(rng, 938.7, 0.03, 1.0 * kRad);
   m.gyro.bias = m.gyro.gain * drawVector(u, rng) * 2 * kRad;
-  m.gyro.gSensitivity = Eigen::Matrix3d::Random() * (938.7 * 0.002 * kRad);
+  // From the seed too (Eigen's Random() is std::rand's: the same unit's g-sensitivity changed with what
+  // the process had simulated before), on a generator of its own so that the other draws keep their values.
+  {
+    std::mt19937_64 sensitivity(seed ^ 0x9e3779b97f4a7c15ULL);
+    for (int i = 0; i < 9; ++i) m.gyro.gSensitivity(i / 3, i % 3) = u(sensitivity) * (938.7 * 0.002 * kRad);
+  }
   m.gyro.biasInstability = GaussMarkov{0.02 * kRad, 100};
   m.gyro.noiseRadps = 0.07 * kRad;
   m.gyro.lsbCounts = 1;
