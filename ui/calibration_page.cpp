@@ -5,7 +5,6 @@
 #include <QVBoxLayout>
 
 #include "calibration_wizard.h"
-#include "device/serial_port_list.h"
 
 namespace passo {
 
@@ -33,10 +32,8 @@ CalibrationPage::CalibrationPage(std::function<DeviceStream::Source()> source, Q
 void CalibrationPage::runWizard() {
   DeviceStream::Source source = m_source();
   source.speed = m_speed;
-  // The name the recorder writes in the recording's `# device:` too (SerialSession), so Review finds it.
-  const QString device =
-      source.port.isEmpty() ? QString::fromLatin1(DeviceStream::kSimulatedUnit) : sensorUnitOnPort(source.port);
-  auto* wizard = new CalibrationWizard(source, device, m_workspace, this);
+  // The name the recorder writes in the recording's `# device:` too, so Review finds it.
+  auto* wizard = new CalibrationWizard(source, DeviceStream::unitOf(source), m_workspace, this);
   wizard->setAttribute(Qt::WA_DeleteOnClose);
   connect(wizard, &QWizard::finished, this, [this, wizard](int) {
     m_status->setText(wizard->saved ? tr("Calibration saved for %1.").arg(wizard->device())

@@ -5,6 +5,8 @@
 #include <QProcess>
 #include <QThread>
 
+#include "device/serial_port_list.h"
+
 namespace passo {
 
 DeviceStream::DeviceStream(QObject* parent) : QObject(parent) {}
@@ -32,11 +34,15 @@ QString DeviceStream::simulatorProgram() {
   return QStringLiteral("passo-imu-sim");  // on the PATH
 }
 
+QString DeviceStream::unitOf(const Source& source) {
+  return source.port.isEmpty() ? QString::fromLatin1(kSimulatedUnit) : sensorUnitOnPort(source.port);
+}
+
 void DeviceStream::start(const Source& source, SerialSession::Settings recording) {
   if (running()) return;
   m_settings = std::move(recording);
   m_settings.protocol = source.protocol;
-  if (source.port.isEmpty() && m_settings.device.isEmpty()) m_settings.device = QString::fromLatin1(kSimulatedUnit);
+  if (m_settings.device.isEmpty()) m_settings.device = unitOf(source);
   if (!source.port.isEmpty()) {
     open(source.port);
     return;

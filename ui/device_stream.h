@@ -42,6 +42,9 @@ class DeviceStream : public QObject {
   [[nodiscard]] bool recording() const { return m_session != nullptr; }
   [[nodiscard]] QString output() const { return m_settings.output; }
   [[nodiscard]] static QString simulatorProgram();
+  // The sensor unit a source's calibrations and recordings are stored under: the simulated device's name,
+  // or the unit on the port (sensorUnitOnPort: a USB sensor's serial number, else the port).
+  [[nodiscard]] static QString unitOf(const Source& source);
 
  signals:
   void opened();  // the port is open and recording

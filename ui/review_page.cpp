@@ -22,7 +22,6 @@
 #include <QUndoStack>
 #include <QVBoxLayout>
 
-#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -652,8 +651,7 @@ bool ReviewPage::openRecording(const QString& path, QString* error) {
 
   // As the analyses see them: a hole of a few lost samples is integrated (bridged) across, a gap is not.
   const TimingReport timing = analyzeTiming(si->time_s);
-  const auto gaps = std::count_if(timing.gaps.begin(), timing.gaps.end(),
-                                  [](const Gap& g) { return g.duration_s > kMaxBridgedGapS; });
+  const std::size_t gaps = gapsLongerThan(timing, kMaxBridgedGapS);
   m_signalText = tr("<b>%1</b> — %2 samples at %3 Hz, %4 s; %5 repeated timestamps, %6 gaps, %7 short holes")
                      .arg(QFileInfo(path).fileName())
                      .arg(si->size())
@@ -661,7 +659,7 @@ bool ReviewPage::openRecording(const QString& path, QString* error) {
                      .arg(si->durationS(), 0, 'f', 1)
                      .arg(timing.repeatedTimestamps)
                      .arg(gaps)
-                     .arg(static_cast<qsizetype>(timing.gaps.size()) - gaps) +
+                     .arg(timing.gaps.size() - gaps) +
                  "; " + tr("calibration: %1").arg(calibration);
   m_context.recordingFile = path;
   if (m_context.placement.isEmpty()) m_context.placement = QString::fromStdString(si->placement);

@@ -45,6 +45,11 @@ TimingReport analyzeTiming(const std::vector<double>& time_s) {
   return report;
 }
 
+std::size_t gapsLongerThan(const TimingReport& timing, double limit_s) {
+  return static_cast<std::size_t>(
+      std::count_if(timing.gaps.begin(), timing.gaps.end(), [&](const Gap& g) { return g.duration_s > limit_s; }));
+}
+
 namespace {
 std::string metadataValue(const Recording& recording, const std::string& key) {
   for (const auto& [k, value] : recording.metadata) {
@@ -68,16 +73,22 @@ bool isKnownPlacement(const std::string& placement) {
   return std::find(known.begin(), known.end(), placement) != known.end();
 }
 
-Result<void> checkAngularRateRange(const Recording& si) {
-  constexpr double kMaxGyroRadps = 4000 * std::numbers::pi / 180;
-  if (si.gyr.empty()) return {};
+double angularRatePercentile(const Recording& si, double fraction) {
+  if (si.gyr.empty()) return 0;
   std::vector<double> rates;
   rates.reserve(si.gyr.size());
   for (const Eigen::Vector3d& w : si.gyr) rates.push_back(w.norm());
-  const auto at = rates.begin() + static_cast<std::ptrdiff_t>(rates.size() * 999 / 1000);
+  const auto index = std::min(rates.size() - 1, static_cast<std::size_t>(static_cast<double>(rates.size()) * fraction));
+  const auto at = rates.begin() + static_cast<std::ptrdiff_t>(index);
   std::nth_element(rates.begin(), at, rates.end());
-  if (*at <= kMaxGyroRadps) return {};
-  return fail("the gyroscope reads up to " + std::to_string(std::lround(*at * 180 / std::numbers::pi)) +
+  return *at;
+}
+
+Result<void> checkAngularRateRange(const Recording& si) {
+  constexpr double kMaxGyroRadps = 4000 * std::numbers::pi / 180;
+  const double fastest = angularRatePercentile(si, 0.999);
+  if (fastest <= kMaxGyroRadps) return {};
+  return fail("the gyroscope reads up to " + std::to_string(std::lround(fastest * 180 / std::numbers::pi)) +
               " deg/s, beyond what any gyroscope measures (4000 deg/s): are its units right (deg/s written as "
               "rad/s)?");
 }

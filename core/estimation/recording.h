@@ -74,6 +74,10 @@ inline constexpr double kGapFactor = 3.0;
 
 TimingReport analyzeTiming(const std::vector<double>& time_s);
 
+// The gaps longer than `limit_s`; the others are short holes (a few lost samples) that the analyses
+// integrate or bridge across.
+std::size_t gapsLongerThan(const TimingReport& timing, double limit_s);
+
 // The sensor unit that made the recording (its `# device:` header) and when it started (`# started:`,
 // ISO-8601 UTC, as Passo's recorder writes it); empty when the file does not say.
 std::string recordingDevice(const Recording& recording);
@@ -85,6 +89,9 @@ bool isKnownPlacement(const std::string& placement);
 // Samples where any axis of acc or gyro sits at the recording's extreme value for 3 or more samples
 // in a row: the signature of a clipped (saturated) sensor. Meaningful on the values as written.
 std::vector<bool> clippedSamples(const Recording& recording);
+
+// The `fraction` quantile (0.99: the 99th percentile) of the angular rate's magnitude; 0 without samples.
+double angularRatePercentile(const Recording& si, double fraction);
 
 // The fastest a body segment turns is about 2000 deg/s, and MEMS gyroscopes measure up to 4000 deg/s:
 // an angular rate beyond that (the 99.9th percentile, so that a corrupted sample does not count) is not

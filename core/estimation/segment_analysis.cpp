@@ -32,12 +32,9 @@ void timesFromFirstSample(SegmentAnalysis& a, double t0) {
 }
 
 void addGapWarnings(SegmentAnalysis& a) {
-  std::size_t bridged = 0;
+  const std::size_t bridged = a.timing.gaps.size() - gapsLongerThan(a.timing, kMaxBridgedGapS);
   for (const Gap& g : a.timing.gaps) {
-    if (g.duration_s <= kMaxBridgedGapS) {
-      ++bridged;
-      continue;
-    }
+    if (g.duration_s <= kMaxBridgedGapS) continue;
     std::ostringstream why;
     why << "gap of " << g.duration_s << " s at " << g.start_s << " s: walking bouts end there";
     a.warnings.push_back(why.str());

@@ -180,10 +180,7 @@ Result<Detection> detect(const Recording& si, const WaistSettings& s) {
   if (auto ok = checkAngularRateRange(si); !ok) return tl::unexpected(ok.error());
   // The trunk turns slowly: a sensor whose angular rate often exceeds what a pelvis does in walking is on
   // a foot or a shank, and its loading peaks would be swings.
-  std::vector<double> rates;
-  for (const Eigen::Vector3d& w : si.gyr) rates.push_back(w.norm());
-  std::nth_element(rates.begin(), rates.begin() + static_cast<std::ptrdiff_t>(rates.size() * 99 / 100), rates.end());
-  const double p99 = rates[rates.size() * 99 / 100];
+  const double p99 = angularRatePercentile(si, 0.99);
   if (p99 > s.maxTrunkRateRadps) {
     auto degrees = [](double radps) { return std::to_string(std::lround(radps * 180 / std::numbers::pi)); };
     return fail("does not move like a lower back: its angular rate reaches " + degrees(p99) +
