@@ -33,7 +33,7 @@ struct StrideResult {
   std::optional<double> toeOff_s;
   double length_m = 0;               // horizontal, between the two foot-flat positions
   std::optional<double> duration_s;  // heel strike to heel strike; none for a first stride
-  double speed_mps = 0;
+  std::optional<double> speed_mps;   // length / duration; none without a duration
   std::optional<double> stancePct;
   std::optional<double> swingPct;
   double inclinePct = 0;

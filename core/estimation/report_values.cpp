@@ -46,7 +46,7 @@ const std::vector<StrideColumn>& strideColumns() {
       {"toe_off_s", "s", 2, [](const StrideResult& s) { return s.toeOff_s; }},
       {"length_m", "m", 2, [](const StrideResult& s) { return some(s.length_m); }},
       {"duration_s", "s", 2, [](const StrideResult& s) { return s.duration_s; }},
-      {"speed_mps", "m/s", 2, [](const StrideResult& s) { return some(s.speed_mps); }},
+      {"speed_mps", "m/s", 2, [](const StrideResult& s) { return s.speed_mps; }},
       {"stance_pct", "%", 1, [](const StrideResult& s) { return s.stancePct; }},
       {"swing_pct", "%", 1, [](const StrideResult& s) { return s.swingPct; }},
       {"max_clearance_m", "m", 3, [](const StrideResult& s) { return some(s.maxClearance_m); }},

@@ -76,7 +76,9 @@ std::vector<StrideResult> strideParameters(const NavigationSolution& nav, const 
     s.heightChange_m = d.z();
     s.inclinePct = s.length_m > 0 ? 100 * d.z() / s.length_m : 0;
     if (after.heelStrike_s && before.heelStrike_s) s.duration_s = *after.heelStrike_s - *before.heelStrike_s;
-    s.speed_mps = s.length_m / (s.duration_s ? *s.duration_s : s.end_s - s.start_s);
+    // A first stride has no stride time (no heel strike before it), so no speed: its time from the
+    // start of a standing still would make one up (0.07 m/s on x-io's short walk).
+    if (s.duration_s && *s.duration_s > 0) s.speed_mps = s.length_m / *s.duration_s;
     if (s.duration_s && s.toeOff_s && *s.duration_s > 0) {
       s.stancePct = 100 * (*s.toeOff_s - *before.heelStrike_s) / *s.duration_s;
       s.swingPct = 100 * (*s.heelStrike_s - *s.toeOff_s) / *s.duration_s;
@@ -126,7 +128,7 @@ GaitSummary summarize(const std::vector<StrideResult>& strides) {
     ++g.strides;
     length.push_back(s.length_m);
     if (s.duration_s) time.push_back(*s.duration_s);
-    speed.push_back(s.speed_mps);
+    if (s.speed_mps) speed.push_back(*s.speed_mps);
     if (s.stancePct) stance.push_back(*s.stancePct);
     if (s.swingPct) swing.push_back(*s.swingPct);
     incline.push_back(s.inclinePct);

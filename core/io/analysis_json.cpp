@@ -68,7 +68,7 @@ Json analysisJson(const FootAnalysis& a, const std::string& inputFile) {
                        {"toe_off_s", optional(r.toeOff_s)},
                        {"length_m", r.length_m},
                        {"duration_s", optional(r.duration_s)},
-                       {"speed_mps", r.speed_mps},
+                       {"speed_mps", optional(r.speed_mps)},
                        {"stance_pct", optional(r.stancePct)},
                        {"swing_pct", optional(r.swingPct)},
                        {"incline_pct", r.inclinePct},

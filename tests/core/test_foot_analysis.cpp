@@ -263,6 +263,16 @@ TEST(FootAnalysis, SummaryLeavesOutFlaggedStrides) {
   EXPECT_TRUE(a->strides.front().flags.partial);
   EXPECT_TRUE(a->strides.back().flags.partial);
   EXPECT_NEAR(a->summary.strideLength_m.mean, 1.25, 0.01);  // the loop's straight strides
+  // Speed is length over stride time: the first stride, with no heel strike before it, has neither
+  // (its time from the start of the standing would have read 0.1 m/s).
+  EXPECT_FALSE(a->strides.front().duration_s);
+  EXPECT_FALSE(a->strides.front().speed_mps);
+  for (const StrideResult& s : a->strides) {
+    ASSERT_EQ(s.speed_mps.has_value(), s.duration_s.has_value()) << "stride " << s.index;
+    if (s.speed_mps) {
+      EXPECT_DOUBLE_EQ(*s.speed_mps, s.length_m / *s.duration_s) << "stride " << s.index;
+    }
+  }
 }
 
 // Real closed loops (../shared/data/xio-gait-tracking, MIT): start = end. x-io's own script ends 82 mm

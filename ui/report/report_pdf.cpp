@@ -182,8 +182,10 @@ class ReportWriter : public ReportPainter {
       if (s.flags.any()) continue;
       length.x.push_back(s.end_s);
       length.y.push_back(s.length_m);
-      speed.x.push_back(s.end_s);
-      speed.y.push_back(s.speed_mps);
+      if (s.speed_mps) {
+        speed.x.push_back(s.end_s);
+        speed.y.push_back(*s.speed_mps);
+      }
     }
     plot.lines = {length, speed};
     return plot;
