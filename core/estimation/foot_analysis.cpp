@@ -90,9 +90,9 @@ Error noStanceError(const Recording& si, double gravityMps2) {
         << std::setprecision(1) << *rest
         << " m/s^2) while the gyroscope shows the sensor at rest, where it must read 1 g: are the recording's units "
            "or its calibration right?";
-    return Error{why.str()};
+    return Error{why.str(), {}, 0, 0};
   }
-  return Error{"the foot never stands still: no zero-velocity period (is the sensor on a foot?)"};
+  return Error{"the foot never stands still: no zero-velocity period (is the sensor on a foot?)", {}, 0, 0};
 }
 
 }  // namespace
