@@ -356,7 +356,7 @@
     </message>
     <message>
         <location filename="../ui/report/report_pdf.cpp" line="127"/>
-        <location filename="../ui/report/report_pdf.cpp" line="201"/>
+        <location filename="../ui/report/report_pdf.cpp" line="203"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
@@ -386,47 +386,47 @@
         <translation>m, m/s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="194"/>
+        <location filename="../ui/report/report_pdf.cpp" line="196"/>
         <source>Gait phases and gait cycle</source>
         <translation>Gangphasen und Gangzyklus</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="199"/>
+        <location filename="../ui/report/report_pdf.cpp" line="201"/>
         <source>Foot pitch</source>
         <translation>Nickwinkel des Fußes</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="199"/>
+        <location filename="../ui/report/report_pdf.cpp" line="201"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="201"/>
+        <location filename="../ui/report/report_pdf.cpp" line="203"/>
         <source>Pitch rate</source>
         <translation>Nickrate</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="206"/>
+        <location filename="../ui/report/report_pdf.cpp" line="208"/>
         <source>HS heel strike, FF foot-flat, HO heel-off, TO toe-off (Sabatini et al. 2005). Pitch: toes up positive.</source>
         <translation>HS Fersenaufsatz, FF Fußsohlenkontakt, HO Fersenablösung, TO Zehenablösung (Sabatini et al. 2005). Nickwinkel: Zehen hoch positiv.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="245"/>
+        <location filename="../ui/report/report_pdf.cpp" line="247"/>
         <source>Top view; grid %1 m; colour: speed, blue slow to red fast; dots: foot-flat</source>
         <translation>Draufsicht; Raster %1 m; Farbe: Geschwindigkeit, blau langsam bis rot schnell; Punkte: Fußsohlenkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="259"/>
+        <location filename="../ui/report/report_pdf.cpp" line="261"/>
         <source>Flags</source>
         <translation>Markierungen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="280"/>
+        <location filename="../ui/report/report_pdf.cpp" line="282"/>
         <source>Foot path</source>
         <translation>Fußbahn</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="290"/>
+        <location filename="../ui/report/report_pdf.cpp" line="292"/>
         <source>Stride table</source>
         <translation>Doppelschritt-Tabelle</translation>
     </message>
@@ -644,27 +644,27 @@
 <context>
     <name>passo::CalibrationPage</name>
     <message>
-        <location filename="../ui/calibration_page.cpp" line="15"/>
+        <location filename="../ui/calibration_page.cpp" line="14"/>
         <source>&lt;h2&gt;Calibration&lt;/h2&gt;&lt;p&gt;Calibrate the sensor in the room before the walk (Sabatini: body-fixed sensors need frequent calibration): six accelerometer flips on the table, a gyroscope rest, a magnetometer rotation away from metal. It takes about two minutes; the wizard guides each step.&lt;/p&gt;</source>
         <translation>&lt;h2&gt;Kalibrierung&lt;/h2&gt;&lt;p&gt;Kalibrieren Sie den Sensor im Raum vor dem Gehen (Sabatini: am Körper getragene Sensoren brauchen häufige Kalibrierung): sechs Lagen des Beschleunigungssensors auf dem Tisch, eine Ruhephase des Gyroskops, eine Drehung des Magnetometers fern von Metall. Das dauert etwa zwei Minuten; der Assistent führt durch jeden Schritt.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_page.cpp" line="19"/>
+        <location filename="../ui/calibration_page.cpp" line="18"/>
         <source>Start the calibration wizard</source>
         <translation>Kalibrierungsassistent starten</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_page.cpp" line="20"/>
+        <location filename="../ui/calibration_page.cpp" line="19"/>
         <source>Skip: the device is factory-calibrated</source>
         <translation>Überspringen: das Gerät ist werkskalibriert</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_page.cpp" line="42"/>
+        <location filename="../ui/calibration_page.cpp" line="39"/>
         <source>Calibration saved for %1.</source>
         <translation>Kalibrierung für %1 gespeichert.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_page.cpp" line="43"/>
+        <location filename="../ui/calibration_page.cpp" line="40"/>
         <source>No calibration saved.</source>
         <translation>Keine Kalibrierung gespeichert.</translation>
     </message>
@@ -680,12 +680,12 @@
 <context>
     <name>passo::DeviceStream</name>
     <message>
-        <location filename="../ui/device_stream.cpp" line="52"/>
+        <location filename="../ui/device_stream.cpp" line="58"/>
         <source>The simulated device could not start: %1</source>
         <translation>Das simulierte Gerät startet nicht: %1</translation>
     </message>
     <message>
-        <location filename="../ui/device_stream.cpp" line="56"/>
+        <location filename="../ui/device_stream.cpp" line="62"/>
         <source>The simulated device stopped: %1</source>
         <translation>Das simulierte Gerät hat angehalten: %1</translation>
     </message>
@@ -722,7 +722,7 @@
     <name>passo::GaitPhaseChart</name>
     <message>
         <location filename="../ui/gait_phase_chart.cpp" line="39"/>
-        <location filename="../ui/gait_phase_chart.cpp" line="162"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="169"/>
         <source>Gait phases: foot pitch rate, stance shaded</source>
         <translation>Gangphasen: Nickrate des Fußes, Standphase schattiert</translation>
     </message>
@@ -733,8 +733,8 @@
     </message>
     <message>
         <location filename="../ui/gait_phase_chart.cpp" line="47"/>
-        <location filename="../ui/gait_phase_chart.cpp" line="164"/>
-        <location filename="../ui/gait_phase_chart.cpp" line="211"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="171"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="218"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
@@ -750,72 +750,72 @@
     </message>
     <message>
         <location filename="../ui/gait_phase_chart.cpp" line="69"/>
-        <location filename="../ui/gait_phase_chart.cpp" line="163"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="170"/>
         <source>pitch rate</source>
         <translation>Nickrate</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="130"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="137"/>
         <source>heel strike</source>
         <translation>Fersenaufsatz</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="131"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="138"/>
         <source>foot-flat</source>
         <translation>Fußsohlenkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="132"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="139"/>
         <source>heel-off</source>
         <translation>Fersenablösung</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="133"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="140"/>
         <source>toe-off</source>
         <translation>Zehenablösung</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="135"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="142"/>
         <source>initial contact</source>
         <translation>Initialkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="135"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="142"/>
         <source>initial contact, left</source>
         <translation>Initialkontakt, links</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="136"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="143"/>
         <source>initial contact, right</source>
         <translation>Initialkontakt, rechts</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="137"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="144"/>
         <source>initial contact, side unknown</source>
         <translation>Initialkontakt, Seite unbekannt</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="138"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="145"/>
         <source>final contact</source>
         <translation>Endkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="208"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="215"/>
         <source>Gait events: vertical acceleration of the lower back</source>
         <translation>Gangereignisse: vertikale Beschleunigung des unteren Rückens</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="209"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="216"/>
         <source>Gait events: sagittal angular rate of the shank, stance shaded</source>
         <translation>Gangereignisse: sagittale Winkelgeschwindigkeit des Unterschenkels, Standphase schattiert</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="210"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="217"/>
         <source>Gait events: sagittal angular rate of the thigh</source>
         <translation>Gangereignisse: sagittale Winkelgeschwindigkeit des Oberschenkels</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="211"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="218"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
@@ -984,6 +984,14 @@
         <location filename="../ui/main_window.cpp" line="185"/>
         <source>&lt;h3&gt;Passo %1&lt;/h3&gt;&lt;p&gt;Clinical gait assessment with body-worn inertial sensors.&lt;/p&gt;&lt;p&gt;Algorithm version %2&lt;/p&gt;&lt;p&gt;Open source. The demo walk is x-io Technologies&apos; Gait-Tracking recording (MIT licence).&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Passo %1&lt;/h3&gt;&lt;p&gt;Klinische Ganganalyse mit am Körper getragenen Inertialsensoren.&lt;/p&gt;&lt;p&gt;Algorithmusversion %2&lt;/p&gt;&lt;p&gt;Open Source. Der Demo-Gang ist die Gait-Tracking-Aufnahme von x-io Technologies (MIT-Lizenz).&lt;/p&gt;</translation>
+    </message>
+</context>
+<context>
+    <name>passo::PathView</name>
+    <message>
+        <location filename="../ui/path_view.cpp" line="153"/>
+        <source>speed (m/s)</source>
+        <translation>Geschwindigkeit (m/s)</translation>
     </message>
 </context>
 <context>
@@ -1428,233 +1436,233 @@
 <context>
     <name>passo::ReviewPage</name>
     <message>
-        <location filename="../ui/review_page.cpp" line="72"/>
+        <location filename="../ui/review_page.cpp" line="71"/>
         <source>No recording open. Use File &gt; Open recording, or start Passo with --demo.</source>
         <translation>Keine Aufnahme geöffnet. Verwenden Sie Datei &gt; Aufnahme öffnen oder starten Sie Passo mit --demo.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="214"/>
+        <location filename="../ui/review_page.cpp" line="213"/>
         <source>Top view</source>
         <translation>Draufsicht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="215"/>
+        <location filename="../ui/review_page.cpp" line="214"/>
         <source>Side view</source>
         <translation>Seitenansicht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="207"/>
-        <source>3D path (colour: speed)</source>
-        <translation>3D-Bahn (Farbe: Geschwindigkeit)</translation>
-    </message>
-    <message>
-        <location filename="../ui/review_page.cpp" line="93"/>
+        <location filename="../ui/review_page.cpp" line="92"/>
         <source>Gait phases and cycle</source>
         <translation>Gangphasen und Zyklus</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="94"/>
+        <location filename="../ui/review_page.cpp" line="93"/>
         <source>Over the walk</source>
         <translation>Im Verlauf</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="95"/>
+        <location filename="../ui/review_page.cpp" line="94"/>
         <source>Signals</source>
         <translation>Signale</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="97"/>
+        <location filename="../ui/review_page.cpp" line="96"/>
         <source>Visits</source>
         <translation>Besuche</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="117"/>
-        <location filename="../ui/review_page.cpp" line="807"/>
+        <location filename="../ui/review_page.cpp" line="116"/>
+        <location filename="../ui/review_page.cpp" line="805"/>
         <source>Correction refused: %1</source>
         <translation>Korrektur abgelehnt: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="153"/>
+        <location filename="../ui/review_page.cpp" line="152"/>
         <source>Undo</source>
         <translation>Rückgängig</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="153"/>
+        <location filename="../ui/review_page.cpp" line="152"/>
         <source>Undo the last correction</source>
         <translation>Letzte Korrektur rückgängig machen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="155"/>
+        <location filename="../ui/review_page.cpp" line="154"/>
         <source>Redo</source>
         <translation>Wiederholen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="155"/>
+        <location filename="../ui/review_page.cpp" line="154"/>
         <source>Redo the correction</source>
         <translation>Korrektur wiederholen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="162"/>
+        <location filename="../ui/review_page.cpp" line="161"/>
         <source>Exclude / include</source>
         <translation>Ausschließen / einschließen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="162"/>
+        <location filename="../ui/review_page.cpp" line="161"/>
         <source>Leave the selected stride out of the summary, or take it back</source>
         <translation>Den gewählten Doppelschritt aus der Zusammenfassung nehmen oder wieder aufnehmen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="165"/>
+        <location filename="../ui/review_page.cpp" line="164"/>
         <source>HS ◀</source>
         <translation>HS ◀</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="165"/>
+        <location filename="../ui/review_page.cpp" line="164"/>
         <source>Heel strike of the selected stride 10 ms earlier</source>
         <translation>Fersenaufsatz des gewählten Doppelschritts 10 ms früher</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="168"/>
+        <location filename="../ui/review_page.cpp" line="167"/>
         <source>HS ▶</source>
         <translation>HS ▶</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="168"/>
+        <location filename="../ui/review_page.cpp" line="167"/>
         <source>Heel strike of the selected stride 10 ms later</source>
         <translation>Fersenaufsatz des gewählten Doppelschritts 10 ms später</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="171"/>
+        <location filename="../ui/review_page.cpp" line="170"/>
         <source>TO ◀</source>
         <translation>TO ◀</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="171"/>
+        <location filename="../ui/review_page.cpp" line="170"/>
         <source>Toe-off of the selected stride 10 ms earlier</source>
         <translation>Zehenablösung des gewählten Doppelschritts 10 ms früher</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="174"/>
+        <location filename="../ui/review_page.cpp" line="173"/>
         <source>TO ▶</source>
         <translation>TO ▶</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="174"/>
+        <location filename="../ui/review_page.cpp" line="173"/>
         <source>Toe-off of the selected stride 10 ms later</source>
         <translation>Zehenablösung des gewählten Doppelschritts 10 ms später</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="177"/>
+        <location filename="../ui/review_page.cpp" line="176"/>
         <source>Personal K…</source>
         <translation>Persönliches K…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="178"/>
+        <location filename="../ui/review_page.cpp" line="177"/>
         <source>This recording is a walk of known distance (a 10 m walk test): fit the patient&apos;s stride-length constant for this sensor and store it with the patient</source>
         <translation>Diese Aufnahme ist ein Gang bekannter Länge (ein 10-m-Gehtest): die Schrittlängenkonstante des Patienten für diesen Sensor anpassen und beim Patienten speichern</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="182"/>
+        <location filename="../ui/review_page.cpp" line="181"/>
         <source>Speed calibration…</source>
         <translation>Geschwindigkeitskalibrierung…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="183"/>
+        <location filename="../ui/review_page.cpp" line="182"/>
         <source>This recording and two or more of the same sensor at other paces, each a walk of known distance: fit the patient&apos;s stride length against walking speed (L = a V + b) and store it with the patient</source>
         <translation>Diese Aufzeichnung und zwei oder mehr desselben Sensors in anderen Tempi, jede eine Gehstrecke bekannter Länge: die Doppelschrittlänge des Patienten über der Gehgeschwindigkeit anpassen (L = a V + b) und beim Patienten speichern</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="188"/>
+        <location filename="../ui/review_page.cpp" line="187"/>
         <source>Thigh sensor…</source>
         <translation>Oberschenkelsensor…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="189"/>
+        <location filename="../ui/review_page.cpp" line="188"/>
         <source>Add the same leg&apos;s thigh recording (one time base): stride length from the thigh and shank double-segment model (Aminian et al. 2002)</source>
         <translation>Die Oberschenkelaufnahme desselben Beins hinzufügen (eine Zeitbasis): Doppelschrittlänge aus dem Zwei-Segment-Modell von Ober- und Unterschenkel (Aminian et al. 2002)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="195"/>
+        <location filename="../ui/review_page.cpp" line="194"/>
         <source>Report (PDF)…</source>
         <translation>Befund (PDF)…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="195"/>
+        <location filename="../ui/review_page.cpp" line="194"/>
         <source>Export the gait report as PDF</source>
         <translation>Den Gangbefund als PDF exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="198"/>
+        <location filename="../ui/review_page.cpp" line="197"/>
         <source>CSV…</source>
         <translation>CSV…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="198"/>
+        <location filename="../ui/review_page.cpp" line="197"/>
         <source>Export the stride table and the summary as CSV</source>
         <translation>Doppelschritt-Tabelle und Zusammenfassung als CSV exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="199"/>
+        <location filename="../ui/review_page.cpp" line="198"/>
         <source>BIDS…</source>
         <translation>BIDS…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="199"/>
+        <location filename="../ui/review_page.cpp" line="198"/>
         <source>Export the raw recording as a BIDS motion dataset</source>
         <translation>Die Rohaufzeichnung als BIDS-Motion-Datensatz exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="216"/>
+        <location filename="../ui/review_page.cpp" line="206"/>
+        <source>3D path (colour: speed; grid 1 m)</source>
+        <translation>3D-Bahn (Farbe: Geschwindigkeit; Raster 1 m)</translation>
+    </message>
+    <message>
+        <location filename="../ui/review_page.cpp" line="215"/>
         <source>Follow</source>
         <translation>Folgen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="217"/>
+        <location filename="../ui/review_page.cpp" line="216"/>
         <source>PNG…</source>
         <translation>PNG…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="218"/>
+        <location filename="../ui/review_page.cpp" line="217"/>
         <source>Save the 3D view as a PNG image</source>
         <translation>Die 3D-Ansicht als PNG-Bild speichern</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="220"/>
+        <location filename="../ui/review_page.cpp" line="219"/>
         <source>Save the 3D view</source>
         <translation>3D-Ansicht speichern</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="220"/>
+        <location filename="../ui/review_page.cpp" line="219"/>
         <source>PNG image (*.png)</source>
         <translation>PNG-Bild (*.png)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="221"/>
+        <location filename="../ui/review_page.cpp" line="220"/>
         <source>Could not save %1</source>
         <translation>%1 konnte nicht gespeichert werden</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="262"/>
+        <location filename="../ui/review_page.cpp" line="261"/>
         <source>the model&apos;s general constant</source>
         <translation>der allgemeinen Konstante des Modells</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="271"/>
+        <location filename="../ui/review_page.cpp" line="270"/>
         <source>the patient&apos;s speed regression (fitted %1)</source>
         <translation>der Geschwindigkeitsregression des Patienten (bestimmt am %1)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="272"/>
+        <location filename="../ui/review_page.cpp" line="271"/>
         <source>the patient&apos;s constant K = %1 (fitted %2)</source>
         <translation>der Konstante des Patienten K = %1 (bestimmt am %2)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="293"/>
+        <location filename="../ui/review_page.cpp" line="292"/>
         <source>%1 &lt;b&gt;%2&lt;/b&gt; steps/min</source>
         <translation>%1 &lt;b&gt;%2&lt;/b&gt; Schritte/min</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/review_page.cpp" line="303"/>
+        <location filename="../ui/review_page.cpp" line="302"/>
         <source>&lt;b&gt;%1&lt;/b&gt;: %2 strides (%3 in the summary) in %n walking bout(s)</source>
         <translation>
             <numerusform>&lt;b&gt;%1&lt;/b&gt;: %2 Doppelschritte (%3 in der Zusammenfassung) in %n Gehabschnitt</numerusform>
@@ -1662,357 +1670,357 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="309"/>
+        <location filename="../ui/review_page.cpp" line="308"/>
         <source>Stride length: %1, with %2.</source>
         <translation>Doppelschrittlänge: %1, mit %2.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="311"/>
+        <location filename="../ui/review_page.cpp" line="310"/>
         <source>Warning: %1</source>
         <translation>Warnung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="313"/>
+        <location filename="../ui/review_page.cpp" line="312"/>
         <source>Events from %1. The gait-cycle plots and 3D path are for foot sensors; the raw signals are in the Signals tab.</source>
         <translation>Ereignisse aus %1. Die Gangzyklusdiagramme und der 3D-Pfad gelten für Fußsensoren; die Rohsignale stehen im Register Signale.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="321"/>
+        <location filename="../ui/review_page.cpp" line="320"/>
         <source>initial contact</source>
         <translation>Initialkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="321"/>
+        <location filename="../ui/review_page.cpp" line="320"/>
         <source>final contact</source>
         <translation>Endkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="380"/>
+        <location filename="../ui/review_page.cpp" line="379"/>
         <source>open a shank, thigh or lower-back recording first (a foot sensor measures its strides)</source>
         <translation>zuerst eine Aufnahme von Unterschenkel, Oberschenkel oder unterem Rücken öffnen (ein Fußsensor misst seine Doppelschritte selbst)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="400"/>
+        <location filename="../ui/review_page.cpp" line="399"/>
         <source>choose the patient first: the constant is stored with them</source>
         <translation>zuerst den Patienten wählen: die Konstante wird bei ihm gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="424"/>
+        <location filename="../ui/review_page.cpp" line="423"/>
         <source>K = %1 from %2 %3 over %4 m, stored with the patient</source>
         <translation>K = %1 aus %2 %3 über %4 m, beim Patienten gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="427"/>
+        <location filename="../ui/review_page.cpp" line="426"/>
         <source>steps</source>
         <translation>Schritten</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="427"/>
+        <location filename="../ui/review_page.cpp" line="426"/>
         <source>strides</source>
         <translation>Doppelschritten</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="437"/>
+        <location filename="../ui/review_page.cpp" line="436"/>
         <source>choose the patient first: the regression is stored with them</source>
         <translation>zuerst den Patienten wählen: die Regression wird bei ihm gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="452"/>
+        <location filename="../ui/review_page.cpp" line="451"/>
         <source>%1 is a %2 recording, this one %3</source>
         <translation>%1 ist eine %2-Aufzeichnung, diese %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="460"/>
+        <location filename="../ui/review_page.cpp" line="459"/>
         <source>three or more walks at different paces (this one and two others)</source>
         <translation>drei oder mehr Gehstrecken in verschiedenen Tempi (diese und zwei weitere)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="464"/>
+        <location filename="../ui/review_page.cpp" line="463"/>
         <source>a distance for each walk</source>
         <translation>eine Strecke für jede Gehstrecke</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="471"/>
+        <location filename="../ui/review_page.cpp" line="470"/>
         <source>this recording</source>
         <translation>diese Aufzeichnung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="495"/>
+        <location filename="../ui/review_page.cpp" line="494"/>
         <source>L = %1 V + %2 m (r² %3) from %4 walks, stored with the patient</source>
         <translation>L = %1 V + %2 m (r² %3) aus %4 Gehstrecken, beim Patienten gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="506"/>
+        <location filename="../ui/review_page.cpp" line="505"/>
         <source>The same sensor&apos;s walks at other paces</source>
         <translation>Die Gehstrecken desselben Sensors in anderen Tempi</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="510"/>
-        <location filename="../ui/review_page.cpp" line="533"/>
+        <location filename="../ui/review_page.cpp" line="509"/>
+        <location filename="../ui/review_page.cpp" line="532"/>
         <source>Speed calibration</source>
         <translation>Geschwindigkeitskalibrierung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="512"/>
+        <location filename="../ui/review_page.cpp" line="511"/>
         <source>Distance of each walk between its first and its last initial contact (m):</source>
         <translation>Strecke jeder Gehstrecke zwischen ihrem ersten und letzten Initialkontakt (m):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="514"/>
+        <location filename="../ui/review_page.cpp" line="513"/>
         <source>This recording</source>
         <translation>Diese Aufzeichnung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="533"/>
+        <location filename="../ui/review_page.cpp" line="532"/>
         <source>No regression was stored: %1</source>
         <translation>Keine Regression gespeichert: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="539"/>
+        <location filename="../ui/review_page.cpp" line="538"/>
         <source>open the shank recording first: the thigh goes with the same leg&apos;s shank</source>
         <translation>zuerst die Unterschenkelaufnahme öffnen: der Oberschenkel gehört zum Unterschenkel desselben Beins</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="555"/>
+        <location filename="../ui/review_page.cpp" line="554"/>
         <source>Thigh recording %1 added: double-segment stride length</source>
         <translation>Oberschenkelaufnahme %1 hinzugefügt: Doppelschrittlänge aus zwei Segmenten</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="561"/>
+        <location filename="../ui/review_page.cpp" line="560"/>
         <source>The same leg&apos;s thigh recording</source>
         <translation>Die Oberschenkelaufnahme desselben Beins</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="507"/>
-        <location filename="../ui/review_page.cpp" line="561"/>
+        <location filename="../ui/review_page.cpp" line="506"/>
+        <location filename="../ui/review_page.cpp" line="560"/>
         <source>Recording (*.csv)</source>
         <translation>Aufnahme (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="565"/>
+        <location filename="../ui/review_page.cpp" line="564"/>
         <source>Thigh sensor</source>
         <translation>Oberschenkelsensor</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="565"/>
+        <location filename="../ui/review_page.cpp" line="564"/>
         <source>The thigh recording was not used: %1</source>
         <translation>Die Oberschenkelaufnahme wurde nicht verwendet: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="572"/>
-        <location filename="../ui/review_page.cpp" line="577"/>
+        <location filename="../ui/review_page.cpp" line="571"/>
+        <location filename="../ui/review_page.cpp" line="576"/>
         <source>Personal K</source>
         <translation>Persönliches K</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="572"/>
+        <location filename="../ui/review_page.cpp" line="571"/>
         <source>Distance walked between the first and the last heel strike of this recording (m):</source>
         <translation>Gehstrecke zwischen dem ersten und dem letzten Fersenauftritt dieser Aufnahme (m):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="577"/>
+        <location filename="../ui/review_page.cpp" line="576"/>
         <source>No constant was stored: %1</source>
         <translation>Keine Konstante gespeichert: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="599"/>
+        <location filename="../ui/review_page.cpp" line="598"/>
         <source>Analysing %1 min of walking…</source>
         <translation>Analyse von %1 min Gehen…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="599"/>
+        <location filename="../ui/review_page.cpp" line="598"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="650"/>
+        <location filename="../ui/review_page.cpp" line="649"/>
         <source>Angular rate</source>
         <translation>Drehrate</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="650"/>
-        <location filename="../ui/review_page.cpp" line="724"/>
+        <location filename="../ui/review_page.cpp" line="649"/>
+        <location filename="../ui/review_page.cpp" line="722"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="651"/>
+        <location filename="../ui/review_page.cpp" line="650"/>
         <source>Specific force</source>
         <translation>Spezifische Kraft</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="651"/>
+        <location filename="../ui/review_page.cpp" line="650"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="657"/>
+        <location filename="../ui/review_page.cpp" line="655"/>
         <source>&lt;b&gt;%1&lt;/b&gt; — %2 samples at %3 Hz, %4 s; %5 repeated timestamps, %6 gaps, %7 short holes</source>
         <translation>&lt;b&gt;%1&lt;/b&gt; — %2 Messwerte mit %3 Hz, %4 s; %5 wiederholte Zeitstempel, %6 Lücken, %7 kurze Aussetzer</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="627"/>
+        <location filename="../ui/review_page.cpp" line="626"/>
         <source>nominal gains of the recording</source>
         <translation>Nennverstärkungen der Aufnahme</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="346"/>
+        <location filename="../ui/review_page.cpp" line="345"/>
         <source>No gait analysis: %1</source>
         <translation>Keine Ganganalyse: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="621"/>
+        <location filename="../ui/review_page.cpp" line="620"/>
         <source>the workspace&apos;s calibration of %1 (%2)</source>
         <translation>die im Arbeitsbereich gespeicherte Kalibrierung von %1 (%2)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="665"/>
+        <location filename="../ui/review_page.cpp" line="663"/>
         <source>calibration: %1</source>
         <translation>Kalibrierung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="722"/>
+        <location filename="../ui/review_page.cpp" line="720"/>
         <source>heel strike</source>
         <translation>Fersenaufsatz</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="722"/>
+        <location filename="../ui/review_page.cpp" line="720"/>
         <source>toe-off</source>
         <translation>Zehenablösung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="723"/>
+        <location filename="../ui/review_page.cpp" line="721"/>
         <source>Foot pitch</source>
         <translation>Nickwinkel des Fußes</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="723"/>
+        <location filename="../ui/review_page.cpp" line="721"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="724"/>
+        <location filename="../ui/review_page.cpp" line="722"/>
         <source>Pitch rate</source>
         <translation>Nickrate</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="744"/>
+        <location filename="../ui/review_page.cpp" line="742"/>
         <source> (CV %1 %)</source>
         <translation> (VK %1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="754"/>
+        <location filename="../ui/review_page.cpp" line="752"/>
         <source>paced at &lt;b&gt;%1&lt;/b&gt; steps/min (%2 strides/min), walked at %3</source>
         <translation>Takt &lt;b&gt;%1&lt;/b&gt; Schritte/min (%2 Doppelschritte/min), gegangen mit %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="765"/>
+        <location filename="../ui/review_page.cpp" line="763"/>
         <source>; %1 events moved, %2 strides excluded by you</source>
         <translation>; %1 Ereignisse verschoben, %2 Doppelschritte von Ihnen ausgeschlossen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="769"/>
+        <location filename="../ui/review_page.cpp" line="767"/>
         <source>%1 strides (%2 in the summary)%3</source>
         <translation>%1 Doppelschritte (%2 in der Zusammenfassung)%3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="796"/>
+        <location filename="../ui/review_page.cpp" line="794"/>
         <source>select a stride first</source>
         <translation>zuerst einen Doppelschritt wählen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="802"/>
+        <location filename="../ui/review_page.cpp" line="800"/>
         <source>this stride has no such event</source>
         <translation>dieser Doppelschritt hat dieses Ereignis nicht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="831"/>
+        <location filename="../ui/review_page.cpp" line="829"/>
         <source>no analysis to report</source>
         <translation>keine Analyse für einen Befund</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="847"/>
+        <location filename="../ui/review_page.cpp" line="845"/>
         <source>no analysis to export</source>
         <translation>keine Analyse zum Exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="868"/>
+        <location filename="../ui/review_page.cpp" line="866"/>
         <source>no recording open</source>
         <translation>keine Aufnahme geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="883"/>
+        <location filename="../ui/review_page.cpp" line="881"/>
         <source>Export the report</source>
         <translation>Befund exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="883"/>
+        <location filename="../ui/review_page.cpp" line="881"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="887"/>
+        <location filename="../ui/review_page.cpp" line="885"/>
         <source>Report</source>
         <translation>Befund</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="887"/>
+        <location filename="../ui/review_page.cpp" line="885"/>
         <source>The report could not be written: %1</source>
         <translation>Der Befund konnte nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="889"/>
+        <location filename="../ui/review_page.cpp" line="887"/>
         <source>Report written to %1</source>
         <translation>Befund geschrieben nach %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="894"/>
+        <location filename="../ui/review_page.cpp" line="892"/>
         <source>Export the stride table</source>
         <translation>Doppelschritt-Tabelle exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="894"/>
+        <location filename="../ui/review_page.cpp" line="892"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="898"/>
+        <location filename="../ui/review_page.cpp" line="896"/>
         <source>CSV</source>
         <translation>CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="898"/>
+        <location filename="../ui/review_page.cpp" line="896"/>
         <source>The CSV files could not be written: %1</source>
         <translation>Die CSV-Dateien konnten nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="900"/>
+        <location filename="../ui/review_page.cpp" line="898"/>
         <source>Stride table and summary written beside %1</source>
         <translation>Doppelschritt-Tabelle und Zusammenfassung neben %1 geschrieben</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="905"/>
+        <location filename="../ui/review_page.cpp" line="903"/>
         <source>BIDS dataset folder</source>
         <translation>Ordner des BIDS-Datensatzes</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="908"/>
-        <location filename="../ui/review_page.cpp" line="913"/>
+        <location filename="../ui/review_page.cpp" line="906"/>
+        <location filename="../ui/review_page.cpp" line="911"/>
         <source>BIDS</source>
         <translation>BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="908"/>
+        <location filename="../ui/review_page.cpp" line="906"/>
         <source>Subject label (letters and digits):</source>
         <translation>Probandenkennung (Buchstaben und Ziffern):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="913"/>
+        <location filename="../ui/review_page.cpp" line="911"/>
         <source>The BIDS files could not be written: %1</source>
         <translation>Die BIDS-Dateien konnten nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="915"/>
+        <location filename="../ui/review_page.cpp" line="913"/>
         <source>BIDS motion files written to %1</source>
         <translation>BIDS-Motion-Dateien geschrieben nach %1</translation>
     </message>

@@ -356,7 +356,7 @@
     </message>
     <message>
         <location filename="../ui/report/report_pdf.cpp" line="127"/>
-        <location filename="../ui/report/report_pdf.cpp" line="201"/>
+        <location filename="../ui/report/report_pdf.cpp" line="203"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
@@ -386,47 +386,47 @@
         <translation>m, m/s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="194"/>
+        <location filename="../ui/report/report_pdf.cpp" line="196"/>
         <source>Gait phases and gait cycle</source>
         <translation>Fasi e ciclo del cammino</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="199"/>
+        <location filename="../ui/report/report_pdf.cpp" line="201"/>
         <source>Foot pitch</source>
         <translation>Beccheggio del piede</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="199"/>
+        <location filename="../ui/report/report_pdf.cpp" line="201"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="201"/>
+        <location filename="../ui/report/report_pdf.cpp" line="203"/>
         <source>Pitch rate</source>
         <translation>Velocità di beccheggio</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="206"/>
+        <location filename="../ui/report/report_pdf.cpp" line="208"/>
         <source>HS heel strike, FF foot-flat, HO heel-off, TO toe-off (Sabatini et al. 2005). Pitch: toes up positive.</source>
         <translation>HS contatto del tallone, FF piede piatto, HO sollevamento del tallone, TO distacco delle dita (Sabatini et al. 2005). Beccheggio: positivo con le punte in su.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="245"/>
+        <location filename="../ui/report/report_pdf.cpp" line="247"/>
         <source>Top view; grid %1 m; colour: speed, blue slow to red fast; dots: foot-flat</source>
         <translation>Vista dall&apos;alto; griglia %1 m; colore: velocità, blu lento, rosso veloce; punti: piede piatto</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="259"/>
+        <location filename="../ui/report/report_pdf.cpp" line="261"/>
         <source>Flags</source>
         <translation>Segnalazioni</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="280"/>
+        <location filename="../ui/report/report_pdf.cpp" line="282"/>
         <source>Foot path</source>
         <translation>Traiettoria del piede</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="290"/>
+        <location filename="../ui/report/report_pdf.cpp" line="292"/>
         <source>Stride table</source>
         <translation>Tabella dei passi</translation>
     </message>
@@ -644,27 +644,27 @@
 <context>
     <name>passo::CalibrationPage</name>
     <message>
-        <location filename="../ui/calibration_page.cpp" line="15"/>
+        <location filename="../ui/calibration_page.cpp" line="14"/>
         <source>&lt;h2&gt;Calibration&lt;/h2&gt;&lt;p&gt;Calibrate the sensor in the room before the walk (Sabatini: body-fixed sensors need frequent calibration): six accelerometer flips on the table, a gyroscope rest, a magnetometer rotation away from metal. It takes about two minutes; the wizard guides each step.&lt;/p&gt;</source>
         <translation>&lt;h2&gt;Calibrazione&lt;/h2&gt;&lt;p&gt;Calibrate il sensore nella stanza prima del cammino (Sabatini: i sensori fissati al corpo vanno calibrati spesso): sei ribaltamenti dell&apos;accelerometro sul tavolo, un riposo del giroscopio, una rotazione del magnetometro lontano dai metalli. Richiede circa due minuti; la procedura guida ogni passaggio.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_page.cpp" line="19"/>
+        <location filename="../ui/calibration_page.cpp" line="18"/>
         <source>Start the calibration wizard</source>
         <translation>Avvia la procedura di calibrazione</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_page.cpp" line="20"/>
+        <location filename="../ui/calibration_page.cpp" line="19"/>
         <source>Skip: the device is factory-calibrated</source>
         <translation>Salta: il dispositivo è calibrato in fabbrica</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_page.cpp" line="42"/>
+        <location filename="../ui/calibration_page.cpp" line="39"/>
         <source>Calibration saved for %1.</source>
         <translation>Calibrazione salvata per %1.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_page.cpp" line="43"/>
+        <location filename="../ui/calibration_page.cpp" line="40"/>
         <source>No calibration saved.</source>
         <translation>Nessuna calibrazione salvata.</translation>
     </message>
@@ -680,12 +680,12 @@
 <context>
     <name>passo::DeviceStream</name>
     <message>
-        <location filename="../ui/device_stream.cpp" line="52"/>
+        <location filename="../ui/device_stream.cpp" line="58"/>
         <source>The simulated device could not start: %1</source>
         <translation>Il dispositivo simulato non si avvia: %1</translation>
     </message>
     <message>
-        <location filename="../ui/device_stream.cpp" line="56"/>
+        <location filename="../ui/device_stream.cpp" line="62"/>
         <source>The simulated device stopped: %1</source>
         <translation>Il dispositivo simulato si è fermato: %1</translation>
     </message>
@@ -722,7 +722,7 @@
     <name>passo::GaitPhaseChart</name>
     <message>
         <location filename="../ui/gait_phase_chart.cpp" line="39"/>
-        <location filename="../ui/gait_phase_chart.cpp" line="162"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="169"/>
         <source>Gait phases: foot pitch rate, stance shaded</source>
         <translation>Fasi del cammino: velocità di beccheggio del piede, appoggio ombreggiato</translation>
     </message>
@@ -733,8 +733,8 @@
     </message>
     <message>
         <location filename="../ui/gait_phase_chart.cpp" line="47"/>
-        <location filename="../ui/gait_phase_chart.cpp" line="164"/>
-        <location filename="../ui/gait_phase_chart.cpp" line="211"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="171"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="218"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
@@ -750,72 +750,72 @@
     </message>
     <message>
         <location filename="../ui/gait_phase_chart.cpp" line="69"/>
-        <location filename="../ui/gait_phase_chart.cpp" line="163"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="170"/>
         <source>pitch rate</source>
         <translation>velocità di beccheggio</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="130"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="137"/>
         <source>heel strike</source>
         <translation>contatto del tallone</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="131"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="138"/>
         <source>foot-flat</source>
         <translation>piede piatto</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="132"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="139"/>
         <source>heel-off</source>
         <translation>sollevamento del tallone</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="133"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="140"/>
         <source>toe-off</source>
         <translation>distacco</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="135"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="142"/>
         <source>initial contact</source>
         <translation>contatto iniziale</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="135"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="142"/>
         <source>initial contact, left</source>
         <translation>contatto iniziale, sinistro</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="136"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="143"/>
         <source>initial contact, right</source>
         <translation>contatto iniziale, destro</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="137"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="144"/>
         <source>initial contact, side unknown</source>
         <translation>contatto iniziale, lato sconosciuto</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="138"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="145"/>
         <source>final contact</source>
         <translation>contatto finale</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="208"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="215"/>
         <source>Gait events: vertical acceleration of the lower back</source>
         <translation>Eventi del passo: accelerazione verticale della zona lombare</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="209"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="216"/>
         <source>Gait events: sagittal angular rate of the shank, stance shaded</source>
         <translation>Eventi del passo: velocità angolare sagittale della gamba, appoggio ombreggiato</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="210"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="217"/>
         <source>Gait events: sagittal angular rate of the thigh</source>
         <translation>Eventi del passo: velocità angolare sagittale della coscia</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="211"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="218"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
@@ -984,6 +984,14 @@
         <location filename="../ui/main_window.cpp" line="185"/>
         <source>&lt;h3&gt;Passo %1&lt;/h3&gt;&lt;p&gt;Clinical gait assessment with body-worn inertial sensors.&lt;/p&gt;&lt;p&gt;Algorithm version %2&lt;/p&gt;&lt;p&gt;Open source. The demo walk is x-io Technologies&apos; Gait-Tracking recording (MIT licence).&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Passo %1&lt;/h3&gt;&lt;p&gt;Analisi clinica del cammino con sensori inerziali indossabili.&lt;/p&gt;&lt;p&gt;Versione degli algoritmi %2&lt;/p&gt;&lt;p&gt;Open source. Il cammino dimostrativo è la registrazione Gait-Tracking di x-io Technologies (licenza MIT).&lt;/p&gt;</translation>
+    </message>
+</context>
+<context>
+    <name>passo::PathView</name>
+    <message>
+        <location filename="../ui/path_view.cpp" line="153"/>
+        <source>speed (m/s)</source>
+        <translation>velocità (m/s)</translation>
     </message>
 </context>
 <context>
@@ -1428,233 +1436,233 @@
 <context>
     <name>passo::ReviewPage</name>
     <message>
-        <location filename="../ui/review_page.cpp" line="72"/>
+        <location filename="../ui/review_page.cpp" line="71"/>
         <source>No recording open. Use File &gt; Open recording, or start Passo with --demo.</source>
         <translation>Nessuna registrazione aperta. Usate File &gt; Apri registrazione, o avviate Passo con --demo.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="214"/>
+        <location filename="../ui/review_page.cpp" line="213"/>
         <source>Top view</source>
         <translation>Vista dall&apos;alto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="215"/>
+        <location filename="../ui/review_page.cpp" line="214"/>
         <source>Side view</source>
         <translation>Vista laterale</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="207"/>
-        <source>3D path (colour: speed)</source>
-        <translation>Traiettoria 3D (colore: velocità)</translation>
-    </message>
-    <message>
-        <location filename="../ui/review_page.cpp" line="93"/>
+        <location filename="../ui/review_page.cpp" line="92"/>
         <source>Gait phases and cycle</source>
         <translation>Fasi e ciclo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="94"/>
+        <location filename="../ui/review_page.cpp" line="93"/>
         <source>Over the walk</source>
         <translation>Lungo il cammino</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="95"/>
+        <location filename="../ui/review_page.cpp" line="94"/>
         <source>Signals</source>
         <translation>Segnali</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="97"/>
+        <location filename="../ui/review_page.cpp" line="96"/>
         <source>Visits</source>
         <translation>Visite</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="117"/>
-        <location filename="../ui/review_page.cpp" line="807"/>
+        <location filename="../ui/review_page.cpp" line="116"/>
+        <location filename="../ui/review_page.cpp" line="805"/>
         <source>Correction refused: %1</source>
         <translation>Correzione rifiutata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="153"/>
+        <location filename="../ui/review_page.cpp" line="152"/>
         <source>Undo</source>
         <translation>Annulla</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="153"/>
+        <location filename="../ui/review_page.cpp" line="152"/>
         <source>Undo the last correction</source>
         <translation>Annulla l&apos;ultima correzione</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="155"/>
+        <location filename="../ui/review_page.cpp" line="154"/>
         <source>Redo</source>
         <translation>Ripeti</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="155"/>
+        <location filename="../ui/review_page.cpp" line="154"/>
         <source>Redo the correction</source>
         <translation>Ripeti la correzione</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="162"/>
+        <location filename="../ui/review_page.cpp" line="161"/>
         <source>Exclude / include</source>
         <translation>Escludi / includi</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="162"/>
+        <location filename="../ui/review_page.cpp" line="161"/>
         <source>Leave the selected stride out of the summary, or take it back</source>
         <translation>Escludi il passo selezionato dal riepilogo, o reinseriscilo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="165"/>
+        <location filename="../ui/review_page.cpp" line="164"/>
         <source>HS ◀</source>
         <translation>HS ◀</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="165"/>
+        <location filename="../ui/review_page.cpp" line="164"/>
         <source>Heel strike of the selected stride 10 ms earlier</source>
         <translation>Contatto del tallone del passo selezionato 10 ms prima</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="168"/>
+        <location filename="../ui/review_page.cpp" line="167"/>
         <source>HS ▶</source>
         <translation>HS ▶</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="168"/>
+        <location filename="../ui/review_page.cpp" line="167"/>
         <source>Heel strike of the selected stride 10 ms later</source>
         <translation>Contatto del tallone del passo selezionato 10 ms dopo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="171"/>
+        <location filename="../ui/review_page.cpp" line="170"/>
         <source>TO ◀</source>
         <translation>TO ◀</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="171"/>
+        <location filename="../ui/review_page.cpp" line="170"/>
         <source>Toe-off of the selected stride 10 ms earlier</source>
         <translation>Distacco delle dita del passo selezionato 10 ms prima</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="174"/>
+        <location filename="../ui/review_page.cpp" line="173"/>
         <source>TO ▶</source>
         <translation>TO ▶</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="174"/>
+        <location filename="../ui/review_page.cpp" line="173"/>
         <source>Toe-off of the selected stride 10 ms later</source>
         <translation>Distacco delle dita del passo selezionato 10 ms dopo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="177"/>
+        <location filename="../ui/review_page.cpp" line="176"/>
         <source>Personal K…</source>
         <translation>K personale…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="178"/>
+        <location filename="../ui/review_page.cpp" line="177"/>
         <source>This recording is a walk of known distance (a 10 m walk test): fit the patient&apos;s stride-length constant for this sensor and store it with the patient</source>
         <translation>Questa registrazione è una camminata di distanza nota (un test dei 10 m): stima la costante della lunghezza del ciclo del paziente per questo sensore e salvala con il paziente</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="182"/>
+        <location filename="../ui/review_page.cpp" line="181"/>
         <source>Speed calibration…</source>
         <translation>Calibrazione della velocità…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="183"/>
+        <location filename="../ui/review_page.cpp" line="182"/>
         <source>This recording and two or more of the same sensor at other paces, each a walk of known distance: fit the patient&apos;s stride length against walking speed (L = a V + b) and store it with the patient</source>
         <translation>Questa registrazione e altre due o più dello stesso sensore a velocità diverse, ciascuna un cammino di distanza nota: stima la lunghezza del passo del paziente in funzione della velocità del cammino (L = a V + b) e la salva con il paziente</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="188"/>
+        <location filename="../ui/review_page.cpp" line="187"/>
         <source>Thigh sensor…</source>
         <translation>Sensore sulla coscia…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="189"/>
+        <location filename="../ui/review_page.cpp" line="188"/>
         <source>Add the same leg&apos;s thigh recording (one time base): stride length from the thigh and shank double-segment model (Aminian et al. 2002)</source>
         <translation>Aggiungi la registrazione della coscia dello stesso arto (stessa base dei tempi): lunghezza del ciclo dal modello a due segmenti coscia e gamba (Aminian et al. 2002)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="195"/>
+        <location filename="../ui/review_page.cpp" line="194"/>
         <source>Report (PDF)…</source>
         <translation>Referto (PDF)…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="195"/>
+        <location filename="../ui/review_page.cpp" line="194"/>
         <source>Export the gait report as PDF</source>
         <translation>Esporta il referto del cammino in PDF</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="198"/>
+        <location filename="../ui/review_page.cpp" line="197"/>
         <source>CSV…</source>
         <translation>CSV…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="198"/>
+        <location filename="../ui/review_page.cpp" line="197"/>
         <source>Export the stride table and the summary as CSV</source>
         <translation>Esporta la tabella dei passi e il riepilogo in CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="199"/>
+        <location filename="../ui/review_page.cpp" line="198"/>
         <source>BIDS…</source>
         <translation>BIDS…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="199"/>
+        <location filename="../ui/review_page.cpp" line="198"/>
         <source>Export the raw recording as a BIDS motion dataset</source>
         <translation>Esporta la registrazione grezza come dataset BIDS motion</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="216"/>
+        <location filename="../ui/review_page.cpp" line="206"/>
+        <source>3D path (colour: speed; grid 1 m)</source>
+        <translation>Traiettoria 3D (colore: velocità; griglia 1 m)</translation>
+    </message>
+    <message>
+        <location filename="../ui/review_page.cpp" line="215"/>
         <source>Follow</source>
         <translation>Segui</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="217"/>
+        <location filename="../ui/review_page.cpp" line="216"/>
         <source>PNG…</source>
         <translation>PNG…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="218"/>
+        <location filename="../ui/review_page.cpp" line="217"/>
         <source>Save the 3D view as a PNG image</source>
         <translation>Salva la vista 3D come immagine PNG</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="220"/>
+        <location filename="../ui/review_page.cpp" line="219"/>
         <source>Save the 3D view</source>
         <translation>Salva la vista 3D</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="220"/>
+        <location filename="../ui/review_page.cpp" line="219"/>
         <source>PNG image (*.png)</source>
         <translation>Immagine PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="221"/>
+        <location filename="../ui/review_page.cpp" line="220"/>
         <source>Could not save %1</source>
         <translation>Impossibile salvare %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="262"/>
+        <location filename="../ui/review_page.cpp" line="261"/>
         <source>the model&apos;s general constant</source>
         <translation>la costante generale del modello</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="271"/>
+        <location filename="../ui/review_page.cpp" line="270"/>
         <source>the patient&apos;s speed regression (fitted %1)</source>
         <translation>la regressione sulla velocità del paziente (stimata il %1)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="272"/>
+        <location filename="../ui/review_page.cpp" line="271"/>
         <source>the patient&apos;s constant K = %1 (fitted %2)</source>
         <translation>la costante del paziente K = %1 (stimata il %2)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="293"/>
+        <location filename="../ui/review_page.cpp" line="292"/>
         <source>%1 &lt;b&gt;%2&lt;/b&gt; steps/min</source>
         <translation>%1 &lt;b&gt;%2&lt;/b&gt; passi/min</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/review_page.cpp" line="303"/>
+        <location filename="../ui/review_page.cpp" line="302"/>
         <source>&lt;b&gt;%1&lt;/b&gt;: %2 strides (%3 in the summary) in %n walking bout(s)</source>
         <translation>
             <numerusform>&lt;b&gt;%1&lt;/b&gt;: %2 passi (%3 nel riepilogo) in %n tratto di cammino</numerusform>
@@ -1662,357 +1670,357 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="309"/>
+        <location filename="../ui/review_page.cpp" line="308"/>
         <source>Stride length: %1, with %2.</source>
         <translation>Lunghezza del passo: %1, con %2.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="311"/>
+        <location filename="../ui/review_page.cpp" line="310"/>
         <source>Warning: %1</source>
         <translation>Avviso: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="313"/>
+        <location filename="../ui/review_page.cpp" line="312"/>
         <source>Events from %1. The gait-cycle plots and 3D path are for foot sensors; the raw signals are in the Signals tab.</source>
         <translation>Eventi da %1. I grafici del ciclo del passo e il percorso 3D sono per i sensori sul piede; i segnali grezzi sono nella scheda Segnali.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="321"/>
+        <location filename="../ui/review_page.cpp" line="320"/>
         <source>initial contact</source>
         <translation>contatto iniziale</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="321"/>
+        <location filename="../ui/review_page.cpp" line="320"/>
         <source>final contact</source>
         <translation>contatto finale</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="380"/>
+        <location filename="../ui/review_page.cpp" line="379"/>
         <source>open a shank, thigh or lower-back recording first (a foot sensor measures its strides)</source>
         <translation>apri prima una registrazione di gamba, coscia o zona lombare (un sensore sul piede misura direttamente i suoi cicli)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="400"/>
+        <location filename="../ui/review_page.cpp" line="399"/>
         <source>choose the patient first: the constant is stored with them</source>
         <translation>scegli prima il paziente: la costante viene salvata con lui</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="424"/>
+        <location filename="../ui/review_page.cpp" line="423"/>
         <source>K = %1 from %2 %3 over %4 m, stored with the patient</source>
         <translation>K = %1 da %2 %3 su %4 m, salvata con il paziente</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="427"/>
+        <location filename="../ui/review_page.cpp" line="426"/>
         <source>steps</source>
         <translation>passi</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="427"/>
+        <location filename="../ui/review_page.cpp" line="426"/>
         <source>strides</source>
         <translation>cicli</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="437"/>
+        <location filename="../ui/review_page.cpp" line="436"/>
         <source>choose the patient first: the regression is stored with them</source>
         <translation>scegliere prima il paziente: la regressione viene salvata con lui</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="452"/>
+        <location filename="../ui/review_page.cpp" line="451"/>
         <source>%1 is a %2 recording, this one %3</source>
         <translation>%1 è una registrazione %2, questa %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="460"/>
+        <location filename="../ui/review_page.cpp" line="459"/>
         <source>three or more walks at different paces (this one and two others)</source>
         <translation>tre o più cammini a velocità diverse (questo e altri due)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="464"/>
+        <location filename="../ui/review_page.cpp" line="463"/>
         <source>a distance for each walk</source>
         <translation>una distanza per ogni cammino</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="471"/>
+        <location filename="../ui/review_page.cpp" line="470"/>
         <source>this recording</source>
         <translation>questa registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="495"/>
+        <location filename="../ui/review_page.cpp" line="494"/>
         <source>L = %1 V + %2 m (r² %3) from %4 walks, stored with the patient</source>
         <translation>L = %1 V + %2 m (r² %3) da %4 cammini, salvata con il paziente</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="506"/>
+        <location filename="../ui/review_page.cpp" line="505"/>
         <source>The same sensor&apos;s walks at other paces</source>
         <translation>I cammini dello stesso sensore ad altre velocità</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="510"/>
-        <location filename="../ui/review_page.cpp" line="533"/>
+        <location filename="../ui/review_page.cpp" line="509"/>
+        <location filename="../ui/review_page.cpp" line="532"/>
         <source>Speed calibration</source>
         <translation>Calibrazione della velocità</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="512"/>
+        <location filename="../ui/review_page.cpp" line="511"/>
         <source>Distance of each walk between its first and its last initial contact (m):</source>
         <translation>Distanza di ogni cammino tra il primo e l&apos;ultimo contatto iniziale (m):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="514"/>
+        <location filename="../ui/review_page.cpp" line="513"/>
         <source>This recording</source>
         <translation>Questa registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="533"/>
+        <location filename="../ui/review_page.cpp" line="532"/>
         <source>No regression was stored: %1</source>
         <translation>Nessuna regressione salvata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="539"/>
+        <location filename="../ui/review_page.cpp" line="538"/>
         <source>open the shank recording first: the thigh goes with the same leg&apos;s shank</source>
         <translation>apri prima la registrazione della gamba: la coscia va con la gamba dello stesso arto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="555"/>
+        <location filename="../ui/review_page.cpp" line="554"/>
         <source>Thigh recording %1 added: double-segment stride length</source>
         <translation>Registrazione della coscia %1 aggiunta: lunghezza del ciclo a due segmenti</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="561"/>
+        <location filename="../ui/review_page.cpp" line="560"/>
         <source>The same leg&apos;s thigh recording</source>
         <translation>La registrazione della coscia dello stesso arto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="507"/>
-        <location filename="../ui/review_page.cpp" line="561"/>
+        <location filename="../ui/review_page.cpp" line="506"/>
+        <location filename="../ui/review_page.cpp" line="560"/>
         <source>Recording (*.csv)</source>
         <translation>Registrazione (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="565"/>
+        <location filename="../ui/review_page.cpp" line="564"/>
         <source>Thigh sensor</source>
         <translation>Sensore sulla coscia</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="565"/>
+        <location filename="../ui/review_page.cpp" line="564"/>
         <source>The thigh recording was not used: %1</source>
         <translation>La registrazione della coscia non è stata usata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="572"/>
-        <location filename="../ui/review_page.cpp" line="577"/>
+        <location filename="../ui/review_page.cpp" line="571"/>
+        <location filename="../ui/review_page.cpp" line="576"/>
         <source>Personal K</source>
         <translation>K personale</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="572"/>
+        <location filename="../ui/review_page.cpp" line="571"/>
         <source>Distance walked between the first and the last heel strike of this recording (m):</source>
         <translation>Distanza percorsa tra il primo e l&apos;ultimo appoggio del tallone di questa registrazione (m):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="577"/>
+        <location filename="../ui/review_page.cpp" line="576"/>
         <source>No constant was stored: %1</source>
         <translation>Nessuna costante salvata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="599"/>
+        <location filename="../ui/review_page.cpp" line="598"/>
         <source>Analysing %1 min of walking…</source>
         <translation>Analisi di %1 min di cammino…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="599"/>
+        <location filename="../ui/review_page.cpp" line="598"/>
         <source>Cancel</source>
         <translation>Annulla</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="650"/>
+        <location filename="../ui/review_page.cpp" line="649"/>
         <source>Angular rate</source>
         <translation>Velocità angolare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="650"/>
-        <location filename="../ui/review_page.cpp" line="724"/>
+        <location filename="../ui/review_page.cpp" line="649"/>
+        <location filename="../ui/review_page.cpp" line="722"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="651"/>
+        <location filename="../ui/review_page.cpp" line="650"/>
         <source>Specific force</source>
         <translation>Forza specifica</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="651"/>
+        <location filename="../ui/review_page.cpp" line="650"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="657"/>
+        <location filename="../ui/review_page.cpp" line="655"/>
         <source>&lt;b&gt;%1&lt;/b&gt; — %2 samples at %3 Hz, %4 s; %5 repeated timestamps, %6 gaps, %7 short holes</source>
         <translation>&lt;b&gt;%1&lt;/b&gt; — %2 campioni a %3 Hz, %4 s; %5 tempi ripetuti, %6 interruzioni, %7 brevi perdite di campioni</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="627"/>
+        <location filename="../ui/review_page.cpp" line="626"/>
         <source>nominal gains of the recording</source>
         <translation>guadagni nominali della registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="346"/>
+        <location filename="../ui/review_page.cpp" line="345"/>
         <source>No gait analysis: %1</source>
         <translation>Nessuna analisi del cammino: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="621"/>
+        <location filename="../ui/review_page.cpp" line="620"/>
         <source>the workspace&apos;s calibration of %1 (%2)</source>
         <translation>la calibrazione di %1 salvata nell&apos;archivio (%2)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="665"/>
+        <location filename="../ui/review_page.cpp" line="663"/>
         <source>calibration: %1</source>
         <translation>calibrazione: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="722"/>
+        <location filename="../ui/review_page.cpp" line="720"/>
         <source>heel strike</source>
         <translation>contatto del tallone</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="722"/>
+        <location filename="../ui/review_page.cpp" line="720"/>
         <source>toe-off</source>
         <translation>distacco</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="723"/>
+        <location filename="../ui/review_page.cpp" line="721"/>
         <source>Foot pitch</source>
         <translation>Beccheggio del piede</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="723"/>
+        <location filename="../ui/review_page.cpp" line="721"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="724"/>
+        <location filename="../ui/review_page.cpp" line="722"/>
         <source>Pitch rate</source>
         <translation>Velocità di beccheggio</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="744"/>
+        <location filename="../ui/review_page.cpp" line="742"/>
         <source> (CV %1 %)</source>
         <translation> (CV %1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="754"/>
+        <location filename="../ui/review_page.cpp" line="752"/>
         <source>paced at &lt;b&gt;%1&lt;/b&gt; steps/min (%2 strides/min), walked at %3</source>
         <translation>ritmo imposto &lt;b&gt;%1&lt;/b&gt; passi/min (%2 cicli/min), camminato a %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="765"/>
+        <location filename="../ui/review_page.cpp" line="763"/>
         <source>; %1 events moved, %2 strides excluded by you</source>
         <translation>; %1 eventi spostati, %2 passi esclusi da te</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="769"/>
+        <location filename="../ui/review_page.cpp" line="767"/>
         <source>%1 strides (%2 in the summary)%3</source>
         <translation>%1 passi (%2 nel riepilogo)%3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="796"/>
+        <location filename="../ui/review_page.cpp" line="794"/>
         <source>select a stride first</source>
         <translation>seleziona prima un passo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="802"/>
+        <location filename="../ui/review_page.cpp" line="800"/>
         <source>this stride has no such event</source>
         <translation>questo passo non ha questo evento</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="831"/>
+        <location filename="../ui/review_page.cpp" line="829"/>
         <source>no analysis to report</source>
         <translation>nessuna analisi da refertare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="847"/>
+        <location filename="../ui/review_page.cpp" line="845"/>
         <source>no analysis to export</source>
         <translation>nessuna analisi da esportare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="868"/>
+        <location filename="../ui/review_page.cpp" line="866"/>
         <source>no recording open</source>
         <translation>nessuna registrazione aperta</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="883"/>
+        <location filename="../ui/review_page.cpp" line="881"/>
         <source>Export the report</source>
         <translation>Esporta il referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="883"/>
+        <location filename="../ui/review_page.cpp" line="881"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="887"/>
+        <location filename="../ui/review_page.cpp" line="885"/>
         <source>Report</source>
         <translation>Referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="887"/>
+        <location filename="../ui/review_page.cpp" line="885"/>
         <source>The report could not be written: %1</source>
         <translation>Impossibile scrivere il referto: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="889"/>
+        <location filename="../ui/review_page.cpp" line="887"/>
         <source>Report written to %1</source>
         <translation>Referto scritto in %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="894"/>
+        <location filename="../ui/review_page.cpp" line="892"/>
         <source>Export the stride table</source>
         <translation>Esporta la tabella dei passi</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="894"/>
+        <location filename="../ui/review_page.cpp" line="892"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="898"/>
+        <location filename="../ui/review_page.cpp" line="896"/>
         <source>CSV</source>
         <translation>CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="898"/>
+        <location filename="../ui/review_page.cpp" line="896"/>
         <source>The CSV files could not be written: %1</source>
         <translation>Impossibile scrivere i file CSV: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="900"/>
+        <location filename="../ui/review_page.cpp" line="898"/>
         <source>Stride table and summary written beside %1</source>
         <translation>Tabella dei passi e riepilogo scritti accanto a %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="905"/>
+        <location filename="../ui/review_page.cpp" line="903"/>
         <source>BIDS dataset folder</source>
         <translation>Cartella del dataset BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="908"/>
-        <location filename="../ui/review_page.cpp" line="913"/>
+        <location filename="../ui/review_page.cpp" line="906"/>
+        <location filename="../ui/review_page.cpp" line="911"/>
         <source>BIDS</source>
         <translation>BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="908"/>
+        <location filename="../ui/review_page.cpp" line="906"/>
         <source>Subject label (letters and digits):</source>
         <translation>Etichetta del soggetto (lettere e cifre):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="913"/>
+        <location filename="../ui/review_page.cpp" line="911"/>
         <source>The BIDS files could not be written: %1</source>
         <translation>Impossibile scrivere i file BIDS: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="915"/>
+        <location filename="../ui/review_page.cpp" line="913"/>
         <source>BIDS motion files written to %1</source>
         <translation>File BIDS motion scritti in %1</translation>
     </message>

@@ -15,7 +15,9 @@
 #include <vtkPolyDataMapper.h>
 #include <vtkPolyLine.h>
 #include <vtkProperty.h>
+#include <vtkScalarBarActor.h>
 #include <vtkSphereSource.h>
+#include <vtkTextProperty.h>
 #include <vtkTubeFilter.h>
 
 namespace passo {
@@ -27,6 +29,7 @@ PathView::PathView(QWidget* parent) : VtkView(parent) {
   tube->SetRadius(0.035);
   tube->SetNumberOfSides(8);
   vtkNew<vtkLookupTable> speedColours;
+  m_speedColours = speedColours;
   speedColours->SetHueRange(0.66, 0.0);  // blue (slow) to red (fast)
   speedColours->Build();
   vtkNew<vtkPolyDataMapper> pathMapper;
@@ -38,6 +41,7 @@ PathView::PathView(QWidget* parent) : VtkView(parent) {
   pathActor->SetMapper(pathMapper);
   pathActor->GetProperty()->SetAmbient(0.35);  // seen from the top, tubes are lit side-on
   renderer()->AddActor(pathActor);
+  addSpeedScale();
 
   vtkNew<vtkTubeFilter> highlightTube;
   highlightTube->SetInputData(m_highlight);
@@ -114,15 +118,18 @@ void PathView::setPath(const std::vector<Eigen::Vector3d>& position_m, const std
   m_positions = position_m;
   highlight(std::nullopt);
   m_path->GetPointData()->SetScalars(speed);
-  // Colour over the speeds this walk reached (the 95th percentile, so one spike does not wash it out).
+  // Colour over the speeds this walk reached (the 95th percentile, so one spike does not wash it out),
+  // up to the next whole m/s so that the scale reads in whole numbers.
   std::vector<double> sorted(speed_mps);
   double top = 1.0;
   if (!sorted.empty()) {
     auto at = sorted.begin() + static_cast<std::ptrdiff_t>(0.95 * static_cast<double>(sorted.size() - 1));
     std::nth_element(sorted.begin(), at, sorted.end());
-    top = std::max(0.1, *at);
+    top = std::max(1.0, std::ceil(*at));
   }
   m_pathMapper->SetScalarRange(0.0, top);
+  m_speedColours->SetTableRange(0.0, top);
+  m_speedScale->SetNumberOfLabels(top <= 5 ? static_cast<int>(top) + 1 : 2);
   m_path->Modified();
 
   vtkNew<vtkPoints> flats;
@@ -136,6 +143,27 @@ void PathView::setPath(const std::vector<Eigen::Vector3d>& position_m, const std
   }
   rebuildGrid(lo, hi);
   viewFromTop();
+}
+
+// The colours' key in a corner: without it blue and red say slow and fast but not how slow or fast.
+void PathView::addSpeedScale() {
+  vtkNew<vtkScalarBarActor> scale;
+  m_speedScale = scale;
+  scale->SetLookupTable(m_speedColours);
+  scale->SetTitle(tr("speed (m/s)").toStdString().c_str());
+  scale->SetOrientationToHorizontal();
+  scale->SetLabelFormat("%.0f");
+  scale->SetPosition(0.02, 0.02);  // viewport fractions: bottom left
+  scale->SetWidth(0.32);
+  scale->SetHeight(0.13);
+  scale->SetBarRatio(0.25);
+  for (vtkTextProperty* text : {scale->GetTitleTextProperty(), scale->GetLabelTextProperty()}) {
+    text->SetColor(0.2, 0.2, 0.2);  // on the light background; VTK's default is white
+    text->ShadowOff();
+    text->ItalicOff();
+    text->BoldOff();
+  }
+  renderer()->AddActor2D(scale);
 }
 
 void PathView::clearPath() {

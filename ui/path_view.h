@@ -5,17 +5,20 @@
 #include <utility>
 #include <vector>
 
+#include <vtkLookupTable.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
+#include <vtkScalarBarActor.h>
 #include <vtkTubeFilter.h>
 
 #include "vtk_view.h"
 
 namespace passo {
 
-// The 3D foot path: a polyline coloured by speed (blue slow, red fast), foot-flat positions as small
-// spheres, and a 1 m floor grid under it. Coordinates are the navigation frame (x, y horizontal, z up).
+// The 3D foot path: a polyline coloured by speed (blue slow, red fast, with its scale in a corner),
+// foot-flat positions as small spheres, and a 1 m floor grid under it. Coordinates are the navigation
+// frame (x, y horizontal, z up).
 class PathView : public VtkView {
   Q_OBJECT
 
@@ -38,8 +41,11 @@ class PathView : public VtkView {
 
  private:
   void rebuildGrid(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
+  void addSpeedScale();
 
   vtkPolyDataMapper* m_pathMapper = nullptr;  // owned by the renderer's actor
+  vtkLookupTable* m_speedColours = nullptr;   // owned by the path's mapper
+  vtkScalarBarActor* m_speedScale = nullptr;  // owned by the renderer
   vtkTubeFilter* m_highlightTube = nullptr;   // owned by its mapper
   vtkNew<vtkPolyData> m_path;
   vtkNew<vtkPolyData> m_grid;

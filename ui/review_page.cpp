@@ -203,7 +203,7 @@ QWidget* ReviewPage::buildPathPanel() {
   m_pathView = new PathView;
   m_pathView->setMinimumSize(320, 240);
   auto* cameraBar = new QHBoxLayout;
-  cameraBar->addWidget(new QLabel(tr("3D path (colour: speed)")));
+  cameraBar->addWidget(new QLabel(tr("3D path (colour: speed; grid 1 m)")));
   cameraBar->addStretch();
   auto add = [&](const QString& text, auto slot) {
     auto* b = new QPushButton(text);

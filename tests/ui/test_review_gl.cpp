@@ -61,6 +61,16 @@ class ReviewGlTest : public QObject {
     QVERIFY(!frame.isNull());
     const int colours = distinctColours(frame);
     QVERIFY2(colours > 20, qPrintable(QStringLiteral("only %1 colours in the 3D view").arg(colours)));
+    // The speed scale in its corner: the slow end of the colours, pure blue, which the walk's path (slow
+    // only for a moment at each foot-flat) hardly shows (3 pixels without the scale).
+    int blue = 0;
+    for (int y = 0; y < frame.height(); ++y) {
+      for (int x = 0; x < frame.width(); ++x) {
+        const QColor c = frame.pixelColor(x, y);
+        blue += c.blue() > 180 && c.red() < 60 && c.green() < 60;
+      }
+    }
+    QVERIFY2(blue > 100, qPrintable(QStringLiteral("%1 blue pixels: no speed scale?").arg(blue)));
 
     QDir().mkpath(QStringLiteral(PASSO_SCREENSHOT_DIR));
     QVERIFY(window.grab().save(QStringLiteral(PASSO_SCREENSHOT_DIR "/review_demo.png")));
