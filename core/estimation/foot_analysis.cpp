@@ -80,6 +80,29 @@ std::string slowGyroHint(const Recording& si) {
 constexpr double kRestReadingTolerance = 0.03;
 constexpr double kWrongReadingTolerance = 0.1;
 
+// A foot stands still through its foot-flat: 20-27 % of every gait cycle in the simulated walks at 90-120
+// steps/min (50-1000 Hz), a median of 24-26 % in x-io's real walks. A thigh's or a shank's still moments are
+// the instants its swing reverses: 3-8 % of the cycle (the simulated thigh at 90 steps/min, 50-1000 Hz);
+// integrated between them, its "strides" are a few centimetres long.
+constexpr double kMinFootFlatShare = 0.12;
+
+// The median share of the gait cycle that the sensor stands still, from each stance to the next, over
+// the cycles of walking (at most 3 s: a standing still is not a foot-flat); none for fewer than five.
+std::optional<double> medianStillShare(const Recording& si, const std::vector<Stance>& stances) {
+  constexpr double kMaxCycleS = 3.0;
+  constexpr std::size_t kMinCycles = 5;
+  std::vector<double> shares;
+  for (std::size_t i = 1; i + 1 < stances.size(); ++i) {
+    const double still = si.time_s[stances[i].last] - si.time_s[stances[i].first];
+    const double cycle = si.time_s[stances[i + 1].first] - si.time_s[stances[i].first];
+    if (cycle > 0 && cycle <= kMaxCycleS) shares.push_back(still / cycle);
+  }
+  if (shares.size() < kMinCycles) return std::nullopt;
+  auto middle = shares.begin() + static_cast<std::ptrdiff_t>(shares.size() / 2);
+  std::nth_element(shares.begin(), middle, shares.end());
+  return *middle;
+}
+
 // Why no stance was found: the accelerometer's reading at rest when the gyroscope shows rest moments,
 // else the sensor's motion.
 Error noStanceError(const Recording& si, double gravityMps2) {
@@ -118,6 +141,13 @@ Result<FootAnalysis> analyzeFoot(const Recording& si, const FootAnalysisSettings
   if (stances.size() < 2) {
     const std::string hint = slowGyroHint(si);
     return fail("no walking found: the foot never left the ground" + (hint.empty() ? " (only standing?)" : hint));
+  }
+
+  if (const auto share = medianStillShare(si, stances); share && *share < kMinFootFlatShare) {
+    return fail("the sensor stands still for only " + std::to_string(std::lround(100 * *share)) +
+                " % of each gait cycle, where a foot stands still through its foot-flat (20-30 %): is the "
+                "sensor on the thigh or the shank (analyse it with that placement), or has this gait no foot-flat "
+                "to measure strides from?");
   }
 
   auto nav = navigate(si, out.stationary, settings.navigation);

@@ -183,6 +183,31 @@ TEST(FootAnalysis, RefusesWhatIsNotWalking) {
   EXPECT_NE(tooShort.error().message.find("too short"), std::string::npos);
 }
 
+// A leg sensor opened as a foot: the simulated thigh at 90 steps/min is still for an instant at each
+// reversal of its swing (3-8 % of the cycle), which had made 20 strides of 7 cm at a 47 % incline. The
+// shank never stands still. Neither gives strides; the thigh's refusal names the placement.
+TEST(FootAnalysis, RefusesALegSensor) {
+  for (const double rate : {50.0, 100.0, 200.0, 1000.0}) {
+    auto thigh = simulateScenario("thigh-walk-90", 3, rate);
+    ASSERT_TRUE(thigh);
+    auto a = analyzeFoot(*applyCalibration(thigh->recording, truthCalibration(thigh->model, thigh->site.fieldUt)));
+    ASSERT_FALSE(a) << rate << " Hz: " << a->strides.size() << " strides";
+    EXPECT_NE(a.error().message.find("on the thigh or the shank"), std::string::npos) << a.error().message;
+  }
+  for (const char* leg : {"thigh-walk-120", "shank-walk-90", "shank-walk-120"}) {
+    auto session = simulateScenario(leg, 3);
+    ASSERT_TRUE(session);
+    EXPECT_FALSE(analyzeFoot(*toSi(session->recording))) << leg;
+  }
+  // The foot at the same pace and rates keeps its strides (20-27 % of its cycle still).
+  for (const double rate : {50.0, 1000.0}) {
+    auto foot = simulateScenario("walk-90", 3, rate);
+    auto a = analyzeFoot(*applyCalibration(foot->recording, truthCalibration(foot->model, foot->site.fieldUt)));
+    ASSERT_TRUE(a) << rate << " Hz: " << a.error().describe();
+    EXPECT_EQ(a->strides.size(), 20u) << rate;
+  }
+}
+
 // An accelerometer in the wrong units or badly calibrated: the foot stands still at every stance (the
 // gyroscope says so) but the accelerometer does not read 1 g there. The error names the accelerometer,
 // not the foot.
