@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <iomanip>
 #include <numbers>
+#include <sstream>
 
 namespace passo {
 
@@ -91,6 +93,28 @@ Result<void> checkAngularRateRange(const Recording& si) {
   return fail("the gyroscope reads up to " + std::to_string(std::lround(fastest * 180 / std::numbers::pi)) +
               " deg/s, beyond what any gyroscope measures (4000 deg/s): are its units right (deg/s written as "
               "rad/s)?");
+}
+
+Result<void> checkSampleTiming(const Recording& recording) {
+  constexpr double kMinGaitRateHz = 10, kRateTolerance = 1.5;
+  const double median = analyzeTiming(recording.time_s).medianIntervalS;
+  if (median <= 0) return {};  // fewer than two distinct times: the analyses say it is too short
+  const double measured = 1.0 / median;
+  std::ostringstream why;
+  why << std::setprecision(6);
+  const bool tooSlow = measured < kMinGaitRateHz;
+  if (const auto declared = recording.headerSampleRateHz;
+      declared && *declared > 0 && (measured > kRateTolerance * *declared || *declared > kRateTolerance * measured)) {
+    why << "the header declares " << *declared << " Hz but the timestamps are " << median << " s apart (" << measured
+        << " Hz): " << (tooSlow ? "is time_s in milliseconds or microseconds?" : "is the header's sample rate right?");
+    return fail(why.str());
+  }
+  if (tooSlow) {
+    why << "the samples are " << median << " s apart (" << measured
+        << " Hz): gait analysis needs 10 Hz at least (is time_s in milliseconds or microseconds?)";
+    return fail(why.str());
+  }
+  return {};
 }
 
 namespace {

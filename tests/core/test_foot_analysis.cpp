@@ -273,6 +273,45 @@ TEST(FootAnalysis, AGyroscopeInTheWrongUnitsIsNamed) {
   EXPECT_EQ(rest.error().message.find("written as"), std::string::npos) << rest.error().message;
 }
 
+// Times in milliseconds or microseconds written as seconds: integrated, they made every swing a thousand
+// times too long ("no valid stride ... is the sensor on a foot?"). Every placement names the timestamps.
+TEST(FootAnalysis, TimesInTheWrongUnitsAreNamed) {
+  auto si = toSi(simulateScenario("walk-100", 21, 100)->recording);
+  ASSERT_TRUE(si);
+  ASSERT_TRUE(analyzeFoot(*si));
+  for (const double factor : {1e3, 1e6}) {
+    Recording scaled = *si;
+    for (double& t : scaled.time_s) t *= factor;
+    for (const bool declared : {true, false}) {
+      scaled.headerSampleRateHz = declared ? std::optional<double>(100) : std::nullopt;
+      const std::string expected = declared ? "the header declares 100 Hz" : "gait analysis needs 10 Hz at least";
+      auto foot = analyzeFoot(scaled);
+      ASSERT_FALSE(foot) << factor;
+      EXPECT_NE(foot.error().message.find(expected), std::string::npos) << foot.error().message;
+      EXPECT_NE(foot.error().message.find("milliseconds or microseconds"), std::string::npos) << foot.error().message;
+      for (const char* placement : {"shank_left", "thigh_right", "waist"}) {
+        auto segment = analyzeSegmentPlacement(scaled, placement);
+        ASSERT_FALSE(segment) << placement;
+        EXPECT_NE(segment.error().message.find(expected), std::string::npos)
+            << placement << ": " << segment.error().message;
+      }
+    }
+  }
+  // A declared rate the timestamps do not keep (half theirs): named, without the question of units.
+  Recording slow = *si;
+  slow.headerSampleRateHz = 50;
+  auto a = analyzeFoot(slow);
+  ASSERT_FALSE(a);
+  EXPECT_NE(
+      a.error().message.find(
+          "the header declares 50 Hz but the timestamps are 0.01 s apart (100 Hz): is the header's sample rate right?"),
+      std::string::npos)
+      << a.error().message;
+  EXPECT_EQ(a.error().message.find("milliseconds"), std::string::npos) << a.error().message;
+  slow.headerSampleRateHz = 80;  // within the tolerance: analysed
+  EXPECT_TRUE(analyzeFoot(slow));
+}
+
 TEST(FootAnalysis, SummaryLeavesOutFlaggedStrides) {
   auto session = simulateScenario("loop", 5);
   auto a = analyzeFoot(*applyCalibration(session->recording, calibrateUnit(5)));
