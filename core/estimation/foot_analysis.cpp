@@ -103,8 +103,14 @@ std::optional<double> medianStillShare(const Recording& si, const std::vector<St
   return *middle;
 }
 
-// Why no stance was found: the accelerometer's reading at rest when the gyroscope shows rest moments,
-// else the sensor's motion.
+// A gyroscope at rest reads about 0 (its bias: a fraction of a degree a second). One that never reads under
+// 30 deg/s, not even for the 1 % of the recording when it turns slowest, is not one on a walking foot, which
+// stands still at every stride: most likely the columns are swapped (the accelerometer's 9.8 m/s^2 read as
+// 560 deg/s) or its bias is far off.
+constexpr double kNeverStillRadps = 30 * std::numbers::pi / 180;
+
+// Why no stance was found: the accelerometer's reading at rest when the gyroscope shows rest moments, a
+// gyroscope that never rests, else the sensor's motion.
 Error noStanceError(const Recording& si, double gravityMps2) {
   if (const auto rest = accelerationAtGyroRest(si);
       rest && std::abs(*rest / gravityMps2 - 1) > kWrongReadingTolerance) {
@@ -114,6 +120,15 @@ Error noStanceError(const Recording& si, double gravityMps2) {
         << " m/s^2) while the gyroscope shows the sensor at rest, where it must read 1 g: are the recording's units "
            "or its calibration right?";
     return Error{why.str(), {}, 0, 0};
+  }
+  if (const double slowest = angularRatePercentile(si, 0.01); slowest > kNeverStillRadps) {
+    return Error{"the foot never stands still: the gyroscope never reads under " +
+                     std::to_string(std::lround(slowest * 180 / std::numbers::pi)) +
+                     " deg/s, where a sensor at rest reads about 0: are the columns right (the accelerometer's in "
+                     "the gyroscope's?), or its bias?",
+                 {},
+                 0,
+                 0};
   }
   return Error{"the foot never stands still: no zero-velocity period (is the sensor on a foot?)", {}, 0, 0};
 }

@@ -267,6 +267,13 @@ TEST(FootAnalysis, AGyroscopeInTheWrongUnitsIsNamed) {
   auto tooSlow = analyzeFoot(asDeg);
   ASSERT_FALSE(tooSlow);
   EXPECT_NE(tooSlow.error().message.find("rad/s written as deg/s"), std::string::npos) << tooSlow.error().message;
+  // The accelerometer's columns in the gyroscope's: a gyroscope that never rests is named.
+  Recording swapped = *si;
+  std::swap(swapped.acc, swapped.gyr);
+  auto neverStill = analyzeFoot(swapped);
+  ASSERT_FALSE(neverStill);
+  EXPECT_NE(neverStill.error().message.find("the gyroscope never reads under"), std::string::npos)
+      << neverStill.error().message;
   // A recording that only stands still is not told its gyroscope is too slow.
   auto rest = analyzeFoot(*toSi(simulateScenario("gyro-rest", 2)->recording));
   ASSERT_FALSE(rest);
