@@ -11,6 +11,7 @@ endfunction()
 
 passo_fuzzer(recording_csv fuzz_recording_csv.cpp)
 passo_fuzzer(calibration_json fuzz_calibration_json.cpp)
+passo_fuzzer(vendor_export fuzz_vendor_export.cpp)
 passo_fuzzer(imuline fuzz_decoder.cpp)
 passo_fuzzer(xbus fuzz_decoder.cpp)
 passo_fuzzer(ximu3 fuzz_decoder.cpp)

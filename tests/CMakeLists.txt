@@ -26,6 +26,7 @@ add_executable(core_tests
   core/test_stride_models.cpp
   core/test_treadmill.cpp
   core/test_units.cpp
+  core/test_vendor_export.cpp
   core/test_waist_analysis.cpp
   core/test_walk_simulator.cpp
   core/test_workspace.cpp
@@ -82,6 +83,9 @@ add_test(NAME cli.placements
                  -DSQLITE3=${PASSO_SQLITE3}
                  -DTRIAL=${PASSO_SHARED_DATA_DIR}/mobgap-lowerback/data_csv/HA/001/TimeMeasure1_Test5_Trial1.csv
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/cli_placements.cmake)
+add_test(NAME cli.import
+         COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:passo-cli> -DEXPORTS=${PASSO_SHARED_DATA_DIR}/vendor-exports
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_import -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/cli_import.cmake)
 add_test(NAME cli.bad_input_corpus
          COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:passo-cli> -DCORPUS=${CMAKE_CURRENT_SOURCE_DIR}/data/bad
                  -DWALK=${PROJECT_SOURCE_DIR}/resources/demo/xio_short_walk.csv

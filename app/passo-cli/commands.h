@@ -69,6 +69,16 @@ struct BidsOptions {
 
 int bids(const BidsOptions& options);
 
+struct ImportOptions {
+  std::string file;       // an APDM Mobility Lab CSV or Xsens MT Manager text export
+  std::string sensor;     // its label; may be empty when the export holds one sensor
+  double rateHz = 0;      // 0: from the export
+  std::string placement;  // empty: guessed from the sensor's label
+  std::string out;
+};
+
+int importExport(const ImportOptions& options);
+
 struct BatchOptions {
   std::string dir;
   std::string out;

@@ -170,6 +170,16 @@ int main(int argc, char** argv) {
   bids->add_option("--task", bidsOptions.task, "Task label (default: walk)");
   bids->add_option("--calibration", bidsOptions.calibration, "Calibration file (.json)");
 
+  CLI::App* import = app.add_subcommand("import", "One sensor of an APDM or Xsens export as a Passo recording");
+  ImportOptions importOptions;
+  import->add_option("export", importOptions.file, "APDM Mobility Lab CSV or Xsens MT Manager text export")->required();
+  import->add_option("--sensor", importOptions.sensor, "The sensor's label in the export (e.g. 'Left Foot')");
+  import->add_option("--rate", importOptions.rateHz, "Sample rate, Hz, for an export that does not say it")
+      ->check(CLI::Range(1.0, 10000.0));
+  import->add_option("--placement", importOptions.placement,
+                     "foot_left, shank_right, waist, ... (default: from the label)");
+  import->add_option("-o,--output", importOptions.out, "Passo recording (.csv)")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -192,6 +202,7 @@ int main(int argc, char** argv) {
     if (batch->parsed()) return passo::cli::batch(batchOptions);
     if (fit->parsed()) return passo::cli::fitModel(fitOptions);
     if (bids->parsed()) return passo::cli::bids(bidsOptions);
+    if (import->parsed()) return passo::cli::importExport(importOptions);
   } catch (const std::exception& e) {
     std::cerr << "passo-cli: internal error: " << e.what() << '\n';
     return kExitInternal;

@@ -24,6 +24,7 @@ add_library(passo_io STATIC
   workspace.cpp
   ximu3_decoder.cpp
   text_file.cpp
+  vendor_export.cpp
   visit_history.cpp
 )
 target_include_directories(passo_io SYSTEM PRIVATE "${PASSO_FAST_FLOAT_INCLUDE}")

@@ -7,11 +7,11 @@
 
 namespace passo {
 
-std::vector<std::string_view> splitFields(std::string_view text) {
+std::vector<std::string_view> splitFields(std::string_view text, char delimiter) {
   std::vector<std::string_view> fields;
   std::size_t start = 0;
   while (true) {
-    const std::size_t comma = text.find(',', start);
+    const std::size_t comma = text.find(delimiter, start);
     fields.push_back(text.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
     if (comma == std::string_view::npos) break;
     start = comma + 1;

@@ -1,0 +1,408 @@
+#include "io/vendor_export.h"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <ctime>
+
+#include "io/text_fields.h"
+#include "io/text_file.h"
+
+namespace passo {
+
+namespace {
+
+std::vector<std::string_view> splitLines(std::string_view text) {
+  std::vector<std::string_view> lines;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string_view::npos) end = text.size();
+    std::string_view line = text.substr(start, end - start);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    lines.push_back(line);
+    start = end + 1;
+  }
+  return lines;
+}
+
+std::string lowered(std::string_view text) {
+  std::string out(text);
+  std::transform(out.begin(), out.end(), out.begin(), [](unsigned char c) { return std::tolower(c); });
+  return out;
+}
+
+std::string_view trimmed(std::string_view text) {
+  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.front()))) text.remove_prefix(1);
+  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.remove_suffix(1);
+  return text;
+}
+
+// Seconds since 1970 as ISO-8601 UTC, the recorder's `# started:` (the workspace's calibration of the day).
+std::string isoUtc(double epoch_s) {
+  const auto seconds = static_cast<std::time_t>(std::floor(epoch_s));
+  std::tm utc{};
+  gmtime_r(&seconds, &utc);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return text;
+}
+
+// Where a sensor's channels are in a row: a column per axis, -1 where the export has none.
+struct Columns {
+  std::array<int, 3> acc{-1, -1, -1};
+  std::array<int, 3> gyr{-1, -1, -1};
+  std::array<int, 3> mag{-1, -1, -1};
+  [[nodiscard]] static bool complete(const std::array<int, 3>& c) {
+    return std::all_of(c.begin(), c.end(), [](int i) { return i >= 0; });
+  }
+};
+
+int axisIndex(std::string_view axis) {
+  if (axis == "X" || axis == "x") return 0;
+  if (axis == "Y" || axis == "y") return 1;
+  if (axis == "Z" || axis == "z") return 2;
+  return -1;
+}
+
+// A row's cell: a number, a lost value (empty or NaN: the vendors' way of saying a sample is missing), or
+// text that is neither (an error).
+enum class Cell { Number, Lost, Bad };
+
+Cell readCell(std::string_view field, double& value) {
+  field = trimmed(field);
+  if (field.empty() || lowered(field) == "nan") return Cell::Lost;
+  const auto number = fieldNumber(field);
+  if (!number) return Cell::Bad;
+  value = *number;
+  return Cell::Number;
+}
+
+// One vector of a row: read into `out`, lost (a cell empty or NaN), or bad (`badColumn` is not a number).
+enum class Row { Sample, Lost, Bad };
+
+Row readVector(const std::vector<std::string_view>& fields, const std::array<int, 3>& columns, Eigen::Vector3d& out,
+               int& badColumn) {
+  bool lost = false;
+  for (int axis = 0; axis < 3; ++axis) {
+    const auto c = static_cast<std::size_t>(columns[static_cast<std::size_t>(axis)]);
+    double value = 0;
+    const Cell cell = c < fields.size() ? readCell(fields[c], value) : Cell::Lost;
+    if (cell == Cell::Bad) {
+      badColumn = static_cast<int>(c);
+      return Row::Bad;
+    }
+    lost = lost || cell == Cell::Lost;
+    out[axis] = value;
+  }
+  return lost ? Row::Lost : Row::Sample;
+}
+
+// One sensor's samples being read: a row at a time, with its time in seconds.
+struct SensorReader {
+  ExportedSensor sensor;
+  Columns columns;
+  std::size_t lost = 0;
+
+  Result<void> add(const std::vector<std::string_view>& fields, double time_s, const std::string& file,
+                   std::size_t line) {
+    Eigen::Vector3d acc, gyr, mag = Eigen::Vector3d::Zero();
+    int bad = -1;
+    const bool withMag = Columns::complete(columns.mag);
+    const Row rows[3] = {readVector(fields, columns.acc, acc, bad), readVector(fields, columns.gyr, gyr, bad),
+                         withMag ? readVector(fields, columns.mag, mag, bad) : Row::Sample};
+    if (std::find(std::begin(rows), std::end(rows), Row::Bad) != std::end(rows)) {
+      return fail("not a number: '" + std::string(fields[static_cast<std::size_t>(bad)]) + "'", file, line,
+                  static_cast<std::size_t>(bad) + 1);
+    }
+    if (std::find(std::begin(rows), std::end(rows), Row::Lost) != std::end(rows)) {
+      ++lost;
+      return {};
+    }
+    Recording& r = sensor.recording;
+    if (!r.time_s.empty() && time_s < r.time_s.back()) {
+      return fail("time goes backwards", file, line, 1);
+    }
+    r.time_s.push_back(time_s);
+    r.acc.push_back(acc);
+    r.gyr.push_back(gyr);
+    if (withMag) r.mag.push_back(mag);
+    return {};
+  }
+
+  // The finished recording: time from its first sample, the lost samples said.
+  Result<ExportedSensor> finish(const std::string& file) {
+    Recording& r = sensor.recording;
+    if (r.time_s.size() < 2) {
+      return fail("sensor '" + sensor.label + "' has fewer than two complete samples", file);
+    }
+    const double t0 = r.time_s.front();
+    for (double& t : r.time_s) t -= t0;
+    if (lost > 0) {
+      r.warnings.push_back(std::to_string(lost) + " samples of '" + sensor.label +
+                           "' with empty or NaN cells left out (lost samples: holes in the timing)");
+    }
+    r.placement = placementOfLabel(sensor.label);
+    return std::move(sensor);
+  }
+};
+
+Result<void> requireChannels(const SensorReader& s, const std::string& file) {
+  if (!Columns::complete(s.columns.acc) || !Columns::complete(s.columns.gyr)) {
+    return fail("sensor '" + s.sensor.label +
+                    "' has no complete accelerometer and gyroscope columns (X, Y, Z): gait analysis needs both "
+                    "(export them)",
+                file);
+  }
+  return {};
+}
+
+void describe(Recording& r, const char* source, const std::string& device) {
+  r.metadata.emplace_back("source", source);
+  if (!device.empty()) r.metadata.emplace_back("device", device);
+}
+
+Result<std::vector<ExportedSensor>> finishAll(std::vector<SensorReader>& readers, const std::string& file) {
+  std::vector<ExportedSensor> out;
+  for (SensorReader& reader : readers) {
+    auto sensor = reader.finish(file);
+    if (!sensor) return tl::unexpected(sensor.error());
+    out.push_back(std::move(*sensor));
+  }
+  return out;
+}
+
+// APDM "Format=7": line 1 holds each sensor's id and label above its block, line 2 the quantities, line 3
+// the axes; then the rows, time in microseconds. Units: m/s^2, rad/s, uT (Mobility Lab's).
+Result<std::vector<ExportedSensor>> parseApdmFormat7(const std::vector<std::string_view>& lines,
+                                                     const std::string& file) {
+  if (lines.size() < 4) return fail("an APDM export needs three header lines and a sample", file, lines.size());
+  const auto ids = splitFields(lines[0]), quantities = splitFields(lines[1]), axes = splitFields(lines[2]);
+  std::vector<SensorReader> readers;
+  std::string quantity;
+  for (std::size_t c = 1; c < quantities.size(); ++c) {
+    if (!trimmed(quantities[c]).empty()) quantity = std::string(trimmed(quantities[c]));
+    if (quantity == "Accelerometer" && !trimmed(quantities[c]).empty()) {
+      readers.emplace_back();
+      describe(readers.back().sensor.recording, "APDM Mobility Lab export", "");
+    }
+    if (readers.empty()) continue;
+    SensorReader& s = readers.back();
+    if (c < ids.size() && !trimmed(ids[c]).empty()) {
+      const std::string_view cell = trimmed(ids[c]);
+      if (fieldNumber(cell)) {
+        s.sensor.recording.metadata.emplace_back("device", "APDM " + std::string(cell));
+      } else {
+        s.sensor.label = std::string(cell);
+      }
+    }
+    const int axis = c < axes.size() ? axisIndex(trimmed(axes[c])) : -1;
+    if (axis < 0) continue;
+    const auto a = static_cast<std::size_t>(axis);
+    if (quantity == "Accelerometer") s.columns.acc[a] = static_cast<int>(c);
+    if (quantity == "Gyroscope") s.columns.gyr[a] = static_cast<int>(c);
+    if (quantity == "Magnetometer") s.columns.mag[a] = static_cast<int>(c);
+  }
+  if (readers.empty()) return fail("an APDM export without an Accelerometer column", file, 2);
+  for (std::size_t i = 0; i < readers.size(); ++i) {
+    if (readers[i].sensor.label.empty()) readers[i].sensor.label = "sensor " + std::to_string(i + 1);
+    if (auto ok = requireChannels(readers[i], file); !ok) return tl::unexpected(ok.error());
+  }
+  std::optional<double> first_us;  // subtracted before scaling: epoch microseconds exceed a double's seconds
+  for (std::size_t l = 3; l < lines.size(); ++l) {
+    if (trimmed(lines[l]).empty()) continue;
+    const auto fields = splitFields(lines[l]);
+    double time_us = 0;
+    if (readCell(fields[0], time_us) != Cell::Number) return fail("not a time in microseconds", file, l + 1, 1);
+    if (!first_us) first_us = time_us;
+    for (SensorReader& s : readers) {
+      if (auto ok = s.add(fields, (time_us - *first_us) * 1e-6, file, l + 1); !ok) return tl::unexpected(ok.error());
+    }
+  }
+  if (first_us) {
+    for (SensorReader& s : readers) s.sensor.recording.metadata.emplace_back("started", isoUtc(*first_us * 1e-6));
+  }
+  return finishAll(readers, file);
+}
+
+// The older APDM layout: "Test Name:", "Sample Rate:,128,Hz", then "Label/Quantity/Axis" column names and
+// a row of units; time in seconds.
+Result<std::vector<ExportedSensor>> parseApdmLabelled(const std::vector<std::string_view>& lines,
+                                                      const std::string& file) {
+  std::size_t header = 0;
+  std::optional<double> rate;
+  for (; header < lines.size() && !lines[header].starts_with("Time,"); ++header) {
+    const auto fields = splitFields(lines[header]);
+    if (fields.size() > 1 && trimmed(fields[0]) == "Sample Rate:") rate = fieldNumber(trimmed(fields[1]));
+  }
+  if (header + 2 >= lines.size()) return fail("an APDM export without its 'Time,...' header and units", file);
+  const auto names = splitFields(lines[header]), units = splitFields(lines[header + 1]);
+  std::vector<SensorReader> readers;
+  for (std::size_t c = 1; c < names.size(); ++c) {
+    const auto parts = splitFields(names[c], '/');
+    if (parts.size() != 3) continue;
+    const std::string label(trimmed(parts[0]));
+    auto reader =
+        std::find_if(readers.begin(), readers.end(), [&](const SensorReader& s) { return s.sensor.label == label; });
+    if (reader == readers.end()) {
+      readers.emplace_back();
+      readers.back().sensor.label = label;
+      describe(readers.back().sensor.recording, "APDM Mobility Lab export", "");
+      reader = readers.end() - 1;
+    }
+    const int axis = axisIndex(trimmed(parts[2]));
+    if (axis < 0) continue;
+    const std::string_view quantity = trimmed(parts[1]);
+    const std::string_view unit = c < units.size() ? trimmed(units[c]) : std::string_view{};
+    Recording& r = reader->sensor.recording;
+    auto place = [&](std::array<int, 3>& columns, Quantity q, Unit& declared) -> Result<void> {
+      const auto parsed = parseUnit(q, unit);
+      if (!parsed) return fail("unknown unit '" + std::string(unit) + "'", file, header + 2, c + 1);
+      declared = *parsed;
+      columns[static_cast<std::size_t>(axis)] = static_cast<int>(c);
+      return {};
+    };
+    Result<void> ok;
+    if (quantity == "Acceleration") ok = place(reader->columns.acc, Quantity::Acceleration, r.accUnit);
+    if (quantity == "Angular Velocity") ok = place(reader->columns.gyr, Quantity::AngularRate, r.gyrUnit);
+    if (quantity == "Magnetic Field") ok = place(reader->columns.mag, Quantity::MagneticField, r.magUnit);
+    if (!ok) return tl::unexpected(ok.error());
+  }
+  if (readers.empty()) return fail("an APDM export without 'Label/Quantity/Axis' columns", file, header + 1);
+  for (SensorReader& s : readers) {
+    if (auto ok = requireChannels(s, file); !ok) return tl::unexpected(ok.error());
+    s.sensor.recording.headerSampleRateHz = rate;
+  }
+  for (std::size_t l = header + 2; l < lines.size(); ++l) {
+    if (trimmed(lines[l]).empty()) continue;
+    const auto fields = splitFields(lines[l]);
+    double time = 0;
+    if (readCell(fields[0], time) != Cell::Number) return fail("not a time in seconds", file, l + 1, 1);
+    for (SensorReader& s : readers) {
+      if (auto ok = s.add(fields, time, file, l + 1); !ok) return tl::unexpected(ok.error());
+    }
+  }
+  return finishAll(readers, file);
+}
+
+// Xsens MT Manager: "//" lines (DeviceId, Update Rate), the column names, the rows. Time from
+// SampleTimeFine (10 kHz ticks, wrapping at 2^32) where every row has it, else from PacketCounter (wrapping
+// at 2^16) at the Update Rate. Acc_* m/s^2, Gyr_* rad/s, Mag_* normalised (arbitrary units).
+Result<std::vector<ExportedSensor>> parseXsens(const std::vector<std::string_view>& lines, const std::string& file,
+                                               std::optional<double> rateHz) {
+  std::string device;
+  std::optional<double> updateRate;
+  std::size_t header = 0;
+  for (; header < lines.size() && lines[header].starts_with("//"); ++header) {
+    const std::string_view text = trimmed(lines[header].substr(2));
+    if (text.starts_with("DeviceId:")) device = "Xsens " + std::string(trimmed(text.substr(9)));
+    if (text.starts_with("Update Rate:")) {
+      std::string_view value = trimmed(text.substr(12));
+      if (value.ends_with("Hz")) value.remove_suffix(2);
+      updateRate = fieldNumber(trimmed(value));
+    }
+  }
+  if (header + 1 >= lines.size()) return fail("an Xsens export without column names and samples", file, header + 1);
+  const std::string_view names = lines[header];
+  const char delimiter = names.find('\t') != std::string_view::npos  ? '\t'
+                         : names.find(';') != std::string_view::npos ? ';'
+                                                                     : ',';
+  const auto columns = splitFields(names, delimiter);
+  SensorReader reader;
+  reader.sensor.label = device.empty() ? "Xsens" : device;
+  describe(reader.sensor.recording, "Xsens MT Manager export", device);
+  int counter = -1, fine = -1;
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    const std::string_view name = trimmed(columns[c]);
+    if (name == "PacketCounter") counter = static_cast<int>(c);
+    if (name == "SampleTimeFine") fine = static_cast<int>(c);
+    if (name.size() != 5 || name[3] != '_') continue;
+    const int axis = axisIndex(name.substr(4));
+    if (axis < 0) continue;
+    const auto a = static_cast<std::size_t>(axis);
+    if (name.starts_with("Acc")) reader.columns.acc[a] = static_cast<int>(c);
+    if (name.starts_with("Gyr")) reader.columns.gyr[a] = static_cast<int>(c);
+    if (name.starts_with("Mag")) reader.columns.mag[a] = static_cast<int>(c);
+  }
+  reader.sensor.recording.magUnit = Unit::ArbitraryMagnetic;
+  if (auto ok = requireChannels(reader, file); !ok) return tl::unexpected(ok.error());
+
+  std::vector<std::vector<std::string_view>> rows;
+  bool everyFine = fine >= 0;
+  for (std::size_t l = header + 1; l < lines.size(); ++l) {
+    rows.push_back(trimmed(lines[l]).empty() ? std::vector<std::string_view>{} : splitFields(lines[l], delimiter));
+    double v = 0;
+    if (!rows.back().empty() &&
+        (static_cast<std::size_t>(std::max(fine, 0)) >= rows.back().size() ||
+         readCell(rows.back()[static_cast<std::size_t>(std::max(fine, 0))], v) != Cell::Number)) {
+      everyFine = false;
+    }
+  }
+  const std::optional<double> rate = rateHz ? rateHz : updateRate;
+  if (!everyFine && (counter < 0 || !rate)) {
+    return fail("the samples' times are unknown: the export has no SampleTimeFine in every row, and " +
+                    std::string(counter < 0 ? "no PacketCounter" : "no Update Rate in its header") +
+                    " (export SampleTimeFine, or give the sample rate)",
+                file, header + 1);
+  }
+  reader.sensor.recording.headerSampleRateHz = rate;
+  const int timeColumn = everyFine ? fine : counter;
+  const double wrap = everyFine ? 4294967296.0 : 65536.0;
+  const double tick_s = everyFine ? 1e-4 : 1.0 / *rate;
+  double previous = -1, turns = 0, first = -1;  // first subtracted before scaling: exact tick counts
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (rows[i].empty()) continue;
+    const std::size_t line = header + 2 + i;
+    double ticks = 0;
+    const auto tc = static_cast<std::size_t>(timeColumn);
+    if (tc >= rows[i].size() || readCell(rows[i][tc], ticks) != Cell::Number) {
+      return fail(std::string(everyFine ? "SampleTimeFine" : "PacketCounter") + " is not a number", file, line, tc + 1);
+    }
+    if (previous >= 0 && ticks < previous) turns += wrap;  // the counter wrapped
+    previous = ticks;
+    if (first < 0) first = ticks;
+    if (auto ok = reader.add(rows[i], (ticks + turns - first) * tick_s, file, line); !ok) {
+      return tl::unexpected(ok.error());
+    }
+  }
+  std::vector<SensorReader> readers{std::move(reader)};
+  return finishAll(readers, file);
+}
+
+}  // namespace
+
+bool isVendorExport(std::string_view text) {
+  return text.starts_with("Format=7") || text.starts_with("Test Name:") || text.starts_with("// General information") ||
+         text.starts_with("// Start Time") || text.starts_with("// MT Manager");
+}
+
+std::string placementOfLabel(std::string_view label) {
+  const std::string l = lowered(label);
+  const bool left = l.find("left") != std::string::npos, right = l.find("right") != std::string::npos;
+  const std::string side = left != right ? (left ? "left" : "right") : "";
+  auto has = [&](const char* word) { return l.find(word) != std::string::npos; };
+  if (has("lumbar") || has("sacrum") || has("pelvis") || has("waist") || has("lower back")) return "waist";
+  if (side.empty()) return {};
+  if (has("foot")) return "foot_" + side;
+  if (has("ankle") || has("shank") || has("shin") || has("tibia")) return "shank_" + side;
+  if (has("thigh")) return "thigh_" + side;
+  return {};
+}
+
+Result<std::vector<ExportedSensor>> parseVendorExport(std::string_view text, const std::string& fileName,
+                                                      std::optional<double> rateHz) {
+  const std::vector<std::string_view> lines = splitLines(text);
+  if (text.starts_with("Format=7")) return parseApdmFormat7(lines, fileName);
+  if (text.starts_with("Test Name:")) return parseApdmLabelled(lines, fileName);
+  if (text.starts_with("//")) return parseXsens(lines, fileName, rateHz);
+  return fail("not an APDM Mobility Lab or Xsens MT Manager export (its first line is neither's)", fileName, 1, 1);
+}
+
+Result<std::vector<ExportedSensor>> readVendorExport(const std::string& path, std::optional<double> rateHz) {
+  auto text = readTextFile(path);
+  if (!text) return tl::unexpected(text.error());
+  return parseVendorExport(*text, path, rateHz);
+}
+
+}  // namespace passo

@@ -1,0 +1,27 @@
+# passo-cli import, end to end on real exports (../shared/data/vendor-exports): a sensor of an APDM
+# Mobility Lab export becomes a Passo recording that analyze reads (a pendulum lying still: refused as a
+# walk, with the reason); an export of several sensors asks which; an Xsens export that does not say its
+# rate asks for it. -DCLI=passo-cli -DEXPORTS=vendor-exports folder -DWORK=scratch folder
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+include(${CMAKE_CURRENT_LIST_DIR}/run_cli.cmake)
+
+run(2 "holds 4 sensors \\('Static', 'Upper', 'Middle', 'Lower'\\): choose one with --sensor"
+    import ${EXPORTS}/APDM/imuData01.csv -o static.csv)
+if(EXISTS ${WORK}/static.csv)
+  message(FATAL_ERROR "a refused import left a file")
+endif()
+run(0 "'Static': 1024 samples \\(no placement: give --placement\\) -> static.csv"
+    import ${EXPORTS}/APDM/imuData01.csv --sensor Static -o static.csv)
+file(STRINGS ${WORK}/static.csv header LIMIT_COUNT 4)
+if(NOT header MATCHES "sample_rate_hz: 128" OR NOT header MATCHES "source: APDM Mobility Lab export")
+  message(FATAL_ERROR "static.csv header: ${header}")
+endif()
+run(2 "no walking found" analyze static.csv --placement foot_left)
+run(0 "'Left Foot': 3 samples, foot_left -> foot.csv"
+    import ${EXPORTS}/APDM/apdm_format7.csv --sensor "Left Foot" -o foot.csv)
+run(2 "no sensor 'Left Hand'" import ${EXPORTS}/APDM/apdm_format7.csv --sensor "Left Hand" -o hand.csv)
+run(2 "MT2022_ACC_GYRO_ROT_MAT_COMMA_00B42D4B.txt:13: the samples' times are unknown"
+    import ${EXPORTS}/Xsens/MT2022_ACC_GYRO_ROT_MAT_COMMA_00B42D4B.txt -o xsens.csv)
+run(0 "5 samples" import ${EXPORTS}/Xsens/MT2022_ACC_GYRO_ROT_MAT_COMMA_00B42D4B.txt --rate 100
+    --placement waist -o xsens.csv)
