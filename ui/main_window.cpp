@@ -2,18 +2,22 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QDir>
 #include <QFileDialog>
 #include <QHBoxLayout>
 #include <QInputDialog>
 #include <QListWidget>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QRegularExpression>
 #include <QStackedWidget>
 #include <QStatusBar>
 
 #include <QDate>
 #include "app_settings.h"
 #include "estimation/version.h"
+#include "io/recording_csv.h"
+#include "io/vendor_export.h"
 #include "io/workspace.h"
 
 #include "calibration_page.h"
@@ -138,6 +142,7 @@ void MainWindow::buildMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   QAction* open = file->addAction(tr("&Open recording…"), this, &MainWindow::chooseRecording);
   open->setShortcut(QKeySequence::Open);
+  file->addAction(tr("&Import APDM or Xsens export…"), this, &MainWindow::chooseExport);
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), qApp, &QApplication::closeAllWindows);
   quit->setShortcut(QKeySequence::Quit);
@@ -166,6 +171,67 @@ void MainWindow::chooseRecording() {
   const QString path = QFileDialog::getOpenFileName(this, tr("Open recording"), AppSettings::lastRecordingPath(),
                                                     tr("Passo recordings (*.csv)"));
   if (!path.isEmpty()) openRecording(path);
+}
+
+bool MainWindow::importExport(const QString& path, const QString& sensor, double rateHz, QString* error) {
+  auto sensors = readVendorExport(path.toStdString(), rateHz > 0 ? std::optional<double>(rateHz) : std::nullopt);
+  if (!sensors) {
+    *error = QString::fromStdString(sensors.error().describe());
+    return false;
+  }
+  const ExportedSensor* chosen = nullptr;
+  for (const ExportedSensor& s : *sensors) {
+    if (sensor.isEmpty() ? sensors->size() == 1 : QString::fromStdString(s.label) == sensor) chosen = &s;
+  }
+  if (!chosen) {
+    *error = sensor.isEmpty() ? tr("The export holds %1 sensors: choose one.").arg(sensors->size())
+                              : tr("The export holds no sensor '%1'.").arg(sensor);
+    return false;
+  }
+  QString name = QFileInfo(path).completeBaseName() + QStringLiteral("-") + QString::fromStdString(chosen->label);
+  name.replace(QRegularExpression(QStringLiteral("[^A-Za-z0-9_.-]+")), QStringLiteral("_"));
+  QDir().mkpath(recordingsFolder());
+  const QString out = recordingsFolder() + QStringLiteral("/") + name + QStringLiteral(".csv");
+  if (auto ok = writeRecordingCsv(chosen->recording, out.toStdString()); !ok) {
+    *error = QString::fromStdString(ok.error().describe());
+    return false;
+  }
+  return openRecording(out);
+}
+
+void MainWindow::chooseExport() {
+  const QString path = QFileDialog::getOpenFileName(this, tr("Import an export"), AppSettings::lastRecordingPath(),
+                                                    tr("APDM or Xsens exports (*.csv *.txt)"));
+  if (path.isEmpty()) return;
+  double rate = 0;
+  auto sensors = readVendorExport(path.toStdString());
+  if (!sensors && sensors.error().message.find("sample rate") != std::string::npos) {
+    // An Xsens export that does not say its rate: the clinician knows it (MT Manager's setting).
+    bool ok = false;
+    rate = QInputDialog::getDouble(this, tr("Sample rate"),
+                                   tr("The export does not say its sample rate. Sample rate (Hz):"), 100, 1, 10000, 1,
+                                   &ok);
+    if (!ok) return;
+    sensors = readVendorExport(path.toStdString(), rate);
+  }
+  QString label;
+  if (sensors && sensors->size() > 1) {
+    QStringList labels;
+    for (const ExportedSensor& s : *sensors) labels << QString::fromStdString(s.label);
+    bool ok = false;
+    label = QInputDialog::getItem(this, tr("Sensor"), tr("The export holds several sensors. Sensor:"), labels, 0, false,
+                                  &ok);
+    if (!ok) return;
+  }
+  QString error;
+  if (!sensors) {
+    error = QString::fromStdString(sensors.error().describe());
+  } else if (importExport(path, label, rate, &error)) {
+    return;
+  }
+  if (error.isEmpty()) return;  // imported; Review already said why it could not open it
+  statusBar()->showMessage(tr("Could not import the export"));
+  QMessageBox::warning(this, tr("Could not import the export"), error);
 }
 
 void MainWindow::chooseLanguage() {

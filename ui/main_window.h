@@ -26,6 +26,10 @@ class MainWindow : public QMainWindow {
 
   // Opens a recording in Review and shows that step; errors go to a message box and the status bar.
   bool openRecording(const QString& path);
+  // One sensor of an APDM or Xsens export (its label; empty when it holds one) written as a Passo recording
+  // into the workspace's recordings folder and opened in Review. `rateHz` 0: the export's own. On failure
+  // `error` says why (no message box: chooseExport shows it).
+  bool importExport(const QString& path, const QString& sensor, double rateHz, QString* error);
   void showStep(int index);
 
   [[nodiscard]] QListWidget* workflowList() const { return m_steps; }
@@ -39,6 +43,7 @@ class MainWindow : public QMainWindow {
  private:
   void buildMenus();
   void chooseRecording();
+  void chooseExport();
   void chooseLanguage();
   void showAbout();
 

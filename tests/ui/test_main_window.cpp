@@ -1,5 +1,6 @@
 // Widget tests that need no display (QT_QPA_PLATFORM=offscreen).
 #include <QApplication>
+#include <QFileInfo>
 #include <QListWidget>
 #include <QSettings>
 #include <QStackedWidget>
@@ -14,6 +15,7 @@
 #include "signal_chart.h"
 #include "translations.h"
 #include "workflow.h"
+#include "workspace_location.h"
 
 using namespace passo;
 
@@ -73,6 +75,24 @@ class MainWindowTest : public QObject {
     file.close();
     QVERIFY(!window.reviewPage()->openRecording(path, &error));
     QCOMPARE(error, path + QStringLiteral(":2:4: not a number: 'x'"));
+  }
+
+  // File > Import: a sensor of a real APDM export becomes a recording in the workspace's folder, in Review.
+  void anExportIsImportedIntoTheWorkspaceAndReviewed() {
+    const QString apdm = QStringLiteral(PASSO_SHARED_DATA_DIR "/vendor-exports/APDM/imuData01.csv");
+    if (!QFileInfo::exists(apdm)) QSKIP("no ../shared/data/vendor-exports");
+    MainWindow window;
+    QString error;
+    QVERIFY(!window.importExport(apdm, QString(), 0, &error));
+    QCOMPARE(error, QStringLiteral("The export holds 4 sensors: choose one."));
+    QVERIFY(!window.importExport(apdm, QStringLiteral("Left Hand"), 0, &error));
+    QVERIFY2(window.importExport(apdm, QStringLiteral("Upper"), 0, &error), qPrintable(error));
+    QCOMPARE(window.currentStep(), static_cast<int>(WorkflowStep::Review));
+    const QString imported = recordingsFolder() + QStringLiteral("/imuData01-Upper.csv");
+    QVERIFY(QFileInfo::exists(imported));
+    QVERIFY2(window.reviewPage()->summaryText().contains(QStringLiteral("imuData01-Upper.csv")),
+             qPrintable(window.reviewPage()->summaryText()));
+    QVERIFY(window.reviewPage()->summaryText().contains(QStringLiteral("128")));  // its sample rate, Hz
   }
 
   void chartDecimatesLongSignals() {
