@@ -10,6 +10,7 @@
 
 #include "io/number_text.h"
 #include "io/text_file.h"
+#include "io/vendor_export.h"
 
 namespace passo {
 
@@ -287,6 +288,12 @@ Result<void> parseRow(std::string_view line, std::size_t lineNumber, const Colum
 Result<Recording> parseRecordingCsv(std::string_view text, const std::string& fileName) {
   if (text.starts_with(kUtf8Bom)) text.remove_prefix(kUtf8Bom.size());
   if (text.empty()) return fail("empty file", fileName);
+  if (isVendorExport(text)) {
+    return fail(
+        "an APDM Mobility Lab or Xsens MT Manager export, not a Passo recording: import it first "
+        "(passo-cli import, or File > Import in Passo)",
+        fileName, 1, 1);
+  }
   if (text.find('\0') != std::string_view::npos) {
     return fail("binary data: not a text CSV file", fileName,
                 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(text.find('\0')), '\n'));

@@ -339,7 +339,8 @@ Result<std::vector<ExportedSensor>> parseXsens(const std::vector<std::string_vie
       everyFine = false;
     }
   }
-  const std::optional<double> rate = rateHz ? rateHz : updateRate;
+  auto positive = [](std::optional<double> r) { return r && std::isfinite(*r) && *r > 0 ? r : std::nullopt; };
+  const std::optional<double> rate = positive(rateHz) ? positive(rateHz) : positive(updateRate);
   if (!everyFine && (counter < 0 || !rate)) {
     return fail("the samples' times are unknown: the export has no SampleTimeFine in every row, and " +
                     std::string(counter < 0 ? "no PacketCounter" : "no Update Rate in its header") +

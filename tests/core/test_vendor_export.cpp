@@ -126,6 +126,10 @@ TEST(VendorExport, WhatCannotBeAnalysedIsNamed) {
   EXPECT_EQ(bad.error().describe(), "bad.csv:6:4: not a number: 'x3'");
   EXPECT_FALSE(parseVendorExport("time_s,acc_x\n", "passo.csv"));
   EXPECT_FALSE(isVendorExport("# passo-recording: 1\n"));
+  // Opened as a Passo recording, an export says what it is and what to do.
+  auto asRecording = readRecordingCsv(exportFile("APDM/apdm_format7.csv"));
+  ASSERT_FALSE(asRecording);
+  EXPECT_NE(asRecording.error().message.find("import it first"), std::string::npos) << asRecording.error().describe();
   EXPECT_TRUE(isVendorExport("Format=7,5718,,,Lumbar\n"));
   // A Passo recording written from an export reads back the same samples.
   auto sensors = readVendorExport(exportFile("APDM/imuData01.csv"));
