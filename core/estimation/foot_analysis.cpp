@@ -141,7 +141,7 @@ Result<FootAnalysis> analyzeFoot(const Recording& si, const FootAnalysisSettings
   out.sampleRateHz = si.sampleRateHz();
   out.duration_s = si.durationS();
   out.timing = analyzeTiming(si.time_s);
-  if (auto ok = checkSampleTiming(si); !ok) return tl::unexpected(ok.error());
+  if (auto ok = checkSampleTiming(si, out.timing); !ok) return tl::unexpected(ok.error());
   if (out.duration_s < settings.minDurationS) {
     std::ostringstream why;
     why << "the recording is too short to analyse: " << out.duration_s << " s (at least " << settings.minDurationS

@@ -140,7 +140,7 @@ Result<SegmentAnalysis> analyzeLeg(const Recording& si, Side side, const LegSegm
       "sagittal angular rate: mid-swing peaks, contacts at the minima around them (Aminian et al. "
       "2002; Salarian et al. 2004)";
   a.signalName = "sagittal angular rate (rad/s)";
-  if (auto ok = checkSampleTiming(si); !ok) return tl::unexpected(ok.error());
+  if (auto ok = checkSampleTiming(si, a.timing); !ok) return tl::unexpected(ok.error());
   if (si.size() < 10 || a.duration_s < 3) {
     return fail("too short to analyse: " + std::to_string(a.duration_s) + " s (at least 3 s of walking)");
   }

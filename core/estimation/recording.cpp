@@ -95,9 +95,9 @@ Result<void> checkAngularRateRange(const Recording& si) {
               "rad/s)?");
 }
 
-Result<void> checkSampleTiming(const Recording& recording) {
+Result<void> checkSampleTiming(const Recording& recording, const TimingReport& timing) {
   constexpr double kMinGaitRateHz = 10, kRateTolerance = 1.5;
-  const double median = analyzeTiming(recording.time_s).medianIntervalS;
+  const double median = timing.medianIntervalS;
   if (median <= 0) return {};  // fewer than two distinct times: the analyses say it is too short
   const double measured = 1.0 / median;
   std::ostringstream why;

@@ -101,8 +101,9 @@ Result<void> checkAngularRateRange(const Recording& si);
 
 // Gait needs 10 samples a second at least (a step's events are a few hundredths of a second apart), and a
 // declared sample rate must be the timestamps' (within a factor 1.5: a clock's drift is far less). Times in
-// milliseconds or microseconds written as seconds fail one or the other, naming both rates.
-Result<void> checkSampleTiming(const Recording& recording);
+// milliseconds or microseconds written as seconds fail one or the other, naming both rates. `timing` is
+// analyzeTiming(recording.time_s).
+Result<void> checkSampleTiming(const Recording& recording, const TimingReport& timing);
 
 // Converts every channel to SI units (m/s^2, rad/s, uT). Raw channels use the nominal gain; a raw
 // channel without one is an error naming the channel. A magnetometer in `au` stays in `au`.

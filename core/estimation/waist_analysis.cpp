@@ -174,7 +174,7 @@ Result<Detection> detect(const Recording& si, const WaistSettings& s) {
   a.timing = analyzeTiming(si.time_s);
   a.eventMethod = "vertical acceleration loading peaks (Zijlstra and Hof 2003; McCamley et al. 2012)";
   a.signalName = "vertical acceleration (m/s^2)";
-  if (auto ok = checkSampleTiming(si); !ok) return tl::unexpected(ok.error());
+  if (auto ok = checkSampleTiming(si, a.timing); !ok) return tl::unexpected(ok.error());
   if (si.size() < 10 || a.duration_s < 3) {
     return fail("too short to analyse: " + std::to_string(a.duration_s) + " s (at least 3 s of walking)");
   }
