@@ -121,6 +121,7 @@ struct SensorReader {
       return {};
     }
     Recording& r = sensor.recording;
+    if (!std::isfinite(time_s)) return fail("time out of range", file, line, 1);
     if (!r.time_s.empty() && time_s < r.time_s.back()) {
       return fail("time goes backwards", file, line, 1);
     }
