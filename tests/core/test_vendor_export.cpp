@@ -124,6 +124,12 @@ TEST(VendorExport, WhatCannotBeAnalysedIsNamed) {
       "bad.csv");
   ASSERT_FALSE(bad);
   EXPECT_EQ(bad.error().describe(), "bad.csv:6:4: not a number: 'x3'");
+  // Epoch microseconds of opposite signs: their difference is beyond a double.
+  auto huge = parseVendorExport(
+      "Format=7,1,,,Left Foot\nTime,Accelerometer,,,Gyroscope,,\n,X,Y,Z,X,Y,Z\n-1e308,1,2,3,4,5,6\n1e308,1,2,3,4,5,6\n",
+      "huge.csv");
+  ASSERT_FALSE(huge);
+  EXPECT_EQ(huge.error().describe(), "huge.csv:5:1: time out of range");
   EXPECT_FALSE(parseVendorExport("time_s,acc_x\n", "passo.csv"));
   EXPECT_FALSE(isVendorExport("# passo-recording: 1\n"));
   // Opened as a Passo recording, an export says what it is and what to do.
