@@ -39,8 +39,10 @@ std::string_view trimmed(std::string_view text) {
   return text;
 }
 
-// Seconds since 1970 as ISO-8601 UTC, the recorder's `# started:` (the workspace's calibration of the day).
-std::string isoUtc(double epoch_s) {
+// Seconds since 1970 as ISO-8601 UTC, the recorder's `# started:` (the workspace's calibration of the day);
+// nothing for a time no recording can have started at (before 1970 or after the year 5000).
+std::optional<std::string> isoUtc(double epoch_s) {
+  if (!(epoch_s >= 0 && epoch_s < 1e11)) return std::nullopt;
   const auto seconds = static_cast<std::time_t>(std::floor(epoch_s));
   std::tm utc{};
   gmtime_r(&seconds, &utc);
@@ -221,8 +223,8 @@ Result<std::vector<ExportedSensor>> parseApdmFormat7(const std::vector<std::stri
       if (auto ok = s.add(fields, (time_us - *first_us) * 1e-6, file, l + 1); !ok) return tl::unexpected(ok.error());
     }
   }
-  if (first_us) {
-    for (SensorReader& s : readers) s.sensor.recording.metadata.emplace_back("started", isoUtc(*first_us * 1e-6));
+  if (const auto started = first_us ? isoUtc(*first_us * 1e-6) : std::nullopt) {
+    for (SensorReader& s : readers) s.sensor.recording.metadata.emplace_back("started", *started);
   }
   return finishAll(readers, file);
 }

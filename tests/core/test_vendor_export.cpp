@@ -130,6 +130,15 @@ TEST(VendorExport, WhatCannotBeAnalysedIsNamed) {
       "huge.csv");
   ASSERT_FALSE(huge);
   EXPECT_EQ(huge.error().describe(), "huge.csv:5:1: time out of range");
+  // fuzz_vendor_export's first crash (crash-e1f5d8e9...): a start 1.55e22 s after 1970 made the start time
+  // a time_t out of range. No recording started then: the samples are read, no start time is written.
+  auto farFuture = parseVendorExport(
+      "Format=7,1,,,Left "
+      "Foot\nTime,Accelerometer,,,Gyroscope,,\n,X,Y,Z,X,Y,Z\n1.55e28,1,2,3,4,5,6\n1.55e28,1,2,3,4,5,6\n",
+      "future.csv");
+  ASSERT_TRUE(farFuture) << farFuture.error().describe();
+  EXPECT_EQ(metadata(farFuture->front().recording, "started"), "");
+  EXPECT_EQ(farFuture->front().recording.size(), 2u);
   EXPECT_FALSE(parseVendorExport("time_s,acc_x\n", "passo.csv"));
   EXPECT_FALSE(isVendorExport("# passo-recording: 1\n"));
   // Opened as a Passo recording, an export says what it is and what to do.
