@@ -92,7 +92,7 @@ Row readVector(const std::vector<std::string_view>& fields, const std::array<int
     double value = 0;
     const Cell cell = c < fields.size() ? readCell(fields[c], value) : Cell::Lost;
     if (cell == Cell::Bad) {
-      badColumn = static_cast<int>(c);
+      if (badColumn < 0) badColumn = static_cast<int>(c);  // the row's first bad cell is the one named
       return Row::Bad;
     }
     lost = lost || cell == Cell::Lost;
