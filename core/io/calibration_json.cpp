@@ -105,10 +105,9 @@ nlohmann::ordered_json calibrationJson(const Calibration& c) {
   return j;
 }
 
-Result<Calibration> parseCalibrationJson(const std::string& text, const std::string& file) {
-  auto parsed = parseJson(text, file);
-  if (!parsed) return unexpectedOf<Calibration>(parsed.error());
-  const nlohmann::ordered_json& j = *parsed;
+namespace {
+
+Result<Calibration> calibrationFromJson(const nlohmann::ordered_json& j, const std::string& file) {
   if (!j.is_object() || j.value("format", "") != "passo-calibration") {
     return fail("not a Passo calibration file (\"format\": \"passo-calibration\" missing)", file);
   }
@@ -157,6 +156,22 @@ Result<Calibration> parseCalibrationJson(const std::string& text, const std::str
     c.mag = MagCalibration{*hard, *soft, *field, b.value("residual_uT", 0.0), textField(b)};
   }
   return c;
+}
+
+}  // namespace
+
+Result<Calibration> parseCalibrationJson(const std::string& text, const std::string& file) {
+  auto parsed = parseJson(text, file);
+  if (!parsed) return unexpectedOf<Calibration>(parsed.error());
+  try {
+    return calibrationFromJson(*parsed, file);
+  } catch (const nlohmann::json::exception& e) {
+    // A field of another type than its key's (found by the fuzzer: a number as the device's name).
+    std::string message = e.what();
+    const std::size_t bracket = message.find("] ");
+    if (bracket != std::string::npos) message = message.substr(bracket + 2);
+    return fail("not a valid calibration file: " + message, file);
+  }
 }
 
 Result<Calibration> readCalibrationJson(const std::string& path) {

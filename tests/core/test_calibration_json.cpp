@@ -38,6 +38,10 @@ TEST(CalibrationJson, BadFilesNameThePlace) {
               "expected string literal");
   // Regression, found by fuzz_calibration_json: a number beyond double threw out of the parser.
   expectError("{\"format\": 938.787940e72919}", "cal.json: invalid JSON: number overflow parsing '938.787940e72919'");
+  // Regression, found by fuzz_calibration_json (crash-97bf1f18...): a number as the device's name threw out of
+  // the reader.
+  expectError("{\"format\": \"passo-calibration\", \"version\": 1, \"device\": 77903587498}",
+              "cal.json: not a valid calibration file: type must be string, but is number");
   expectError("{\"format\": \"other\"}",
               "cal.json: not a Passo calibration file (\"format\": \"passo-calibration\" missing)");
   expectError("{\"format\": \"passo-calibration\", \"version\": 2}",
