@@ -7,6 +7,7 @@
 #include <Eigen/LU>
 
 #include "io/json_util.h"
+#include "io/text_fields.h"
 #include "io/text_file.h"
 
 namespace passo {
@@ -29,12 +30,7 @@ Result<T> unexpectedOf(const Error& e) {
 }  // namespace
 
 std::string isoTimestampNow() {
-  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-  std::tm utc{};
-  gmtime_r(&now, &utc);
-  char buffer[32];
-  std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", &utc);
-  return buffer;
+  return isoUtc(std::chrono::system_clock::to_time_t(std::chrono::system_clock::now()));
 }
 
 nlohmann::ordered_json accelBlockJson(const AccelCalibration& accel, const AccelCalibrationResult* report) {

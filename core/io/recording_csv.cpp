@@ -9,6 +9,7 @@
 #include <fast_float/fast_float.h>
 
 #include "io/number_text.h"
+#include "io/text_fields.h"
 #include "io/text_file.h"
 #include "io/vendor_export.h"
 
@@ -26,12 +27,6 @@ constexpr double kLargestPlausibleValue = 1e12;
 
 // A byte-order mark, as spreadsheet programs write at the start of a UTF-8 file.
 constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
-  return s;
-}
 
 // Splits text into lines on LF, CRLF or a lone CR (old Mac files), so every line ending is accepted.
 class LineReader {

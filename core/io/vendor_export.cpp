@@ -4,7 +4,6 @@
 #include <array>
 #include <cctype>
 #include <cmath>
-#include <ctime>
 
 #include "io/text_fields.h"
 #include "io/text_file.h"
@@ -33,22 +32,11 @@ std::string lowered(std::string_view text) {
   return out;
 }
 
-std::string_view trimmed(std::string_view text) {
-  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.front()))) text.remove_prefix(1);
-  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.remove_suffix(1);
-  return text;
-}
-
-// Seconds since 1970 as ISO-8601 UTC, the recorder's `# started:` (the workspace's calibration of the day);
-// nothing for a time no recording can have started at (before 1970 or after the year 5000).
-std::optional<std::string> isoUtc(double epoch_s) {
+// Seconds since 1970 as the recorder's `# started:` (the workspace's calibration of the day); nothing for a
+// time no recording can have started at (before 1970 or after the year 5000).
+std::optional<std::string> startedAt(double epoch_s) {
   if (!(epoch_s >= 0 && epoch_s < 1e11)) return std::nullopt;
-  const auto seconds = static_cast<std::time_t>(std::floor(epoch_s));
-  std::tm utc{};
-  gmtime_r(&seconds, &utc);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
-  return text;
+  return isoUtc(static_cast<std::time_t>(std::floor(epoch_s)));
 }
 
 // Where a sensor's channels are in a row: a column per axis, -1 where the export has none.
@@ -73,7 +61,7 @@ int axisIndex(std::string_view axis) {
 enum class Cell { Number, Lost, Bad };
 
 Cell readCell(std::string_view field, double& value) {
-  field = trimmed(field);
+  field = trim(field);
   if (field.empty() || lowered(field) == "nan") return Cell::Lost;
   const auto number = fieldNumber(field);
   if (!number) return Cell::Bad;
@@ -185,22 +173,22 @@ Result<std::vector<ExportedSensor>> parseApdmFormat7(const std::vector<std::stri
   std::vector<SensorReader> readers;
   std::string quantity;
   for (std::size_t c = 1; c < quantities.size(); ++c) {
-    if (!trimmed(quantities[c]).empty()) quantity = std::string(trimmed(quantities[c]));
-    if (quantity == "Accelerometer" && !trimmed(quantities[c]).empty()) {
+    if (!trim(quantities[c]).empty()) quantity = std::string(trim(quantities[c]));
+    if (quantity == "Accelerometer" && !trim(quantities[c]).empty()) {
       readers.emplace_back();
       describe(readers.back().sensor.recording, "APDM Mobility Lab export", "");
     }
     if (readers.empty()) continue;
     SensorReader& s = readers.back();
-    if (c < ids.size() && !trimmed(ids[c]).empty()) {
-      const std::string_view cell = trimmed(ids[c]);
+    if (c < ids.size() && !trim(ids[c]).empty()) {
+      const std::string_view cell = trim(ids[c]);
       if (fieldNumber(cell)) {
         s.sensor.recording.metadata.emplace_back("device", "APDM " + std::string(cell));
       } else {
         s.sensor.label = std::string(cell);
       }
     }
-    const int axis = c < axes.size() ? axisIndex(trimmed(axes[c])) : -1;
+    const int axis = c < axes.size() ? axisIndex(trim(axes[c])) : -1;
     if (axis < 0) continue;
     const auto a = static_cast<std::size_t>(axis);
     if (quantity == "Accelerometer") s.columns.acc[a] = static_cast<int>(c);
@@ -214,7 +202,7 @@ Result<std::vector<ExportedSensor>> parseApdmFormat7(const std::vector<std::stri
   }
   std::optional<double> first_us;  // subtracted before scaling: epoch microseconds exceed a double's seconds
   for (std::size_t l = 3; l < lines.size(); ++l) {
-    if (trimmed(lines[l]).empty()) continue;
+    if (trim(lines[l]).empty()) continue;
     const auto fields = splitFields(lines[l]);
     double time_us = 0;
     if (readCell(fields[0], time_us) != Cell::Number) return fail("not a time in microseconds", file, l + 1, 1);
@@ -223,7 +211,7 @@ Result<std::vector<ExportedSensor>> parseApdmFormat7(const std::vector<std::stri
       if (auto ok = s.add(fields, (time_us - *first_us) * 1e-6, file, l + 1); !ok) return tl::unexpected(ok.error());
     }
   }
-  if (const auto started = first_us ? isoUtc(*first_us * 1e-6) : std::nullopt) {
+  if (const auto started = first_us ? startedAt(*first_us * 1e-6) : std::nullopt) {
     for (SensorReader& s : readers) s.sensor.recording.metadata.emplace_back("started", *started);
   }
   return finishAll(readers, file);
@@ -237,7 +225,7 @@ Result<std::vector<ExportedSensor>> parseApdmLabelled(const std::vector<std::str
   std::optional<double> rate;
   for (; header < lines.size() && !lines[header].starts_with("Time,"); ++header) {
     const auto fields = splitFields(lines[header]);
-    if (fields.size() > 1 && trimmed(fields[0]) == "Sample Rate:") rate = fieldNumber(trimmed(fields[1]));
+    if (fields.size() > 1 && trim(fields[0]) == "Sample Rate:") rate = fieldNumber(trim(fields[1]));
   }
   if (header + 2 >= lines.size()) return fail("an APDM export without its 'Time,...' header and units", file);
   const auto names = splitFields(lines[header]), units = splitFields(lines[header + 1]);
@@ -245,7 +233,7 @@ Result<std::vector<ExportedSensor>> parseApdmLabelled(const std::vector<std::str
   for (std::size_t c = 1; c < names.size(); ++c) {
     const auto parts = splitFields(names[c], '/');
     if (parts.size() != 3) continue;
-    const std::string label(trimmed(parts[0]));
+    const std::string label(trim(parts[0]));
     auto reader =
         std::find_if(readers.begin(), readers.end(), [&](const SensorReader& s) { return s.sensor.label == label; });
     if (reader == readers.end()) {
@@ -254,10 +242,10 @@ Result<std::vector<ExportedSensor>> parseApdmLabelled(const std::vector<std::str
       describe(readers.back().sensor.recording, "APDM Mobility Lab export", "");
       reader = readers.end() - 1;
     }
-    const int axis = axisIndex(trimmed(parts[2]));
+    const int axis = axisIndex(trim(parts[2]));
     if (axis < 0) continue;
-    const std::string_view quantity = trimmed(parts[1]);
-    const std::string_view unit = c < units.size() ? trimmed(units[c]) : std::string_view{};
+    const std::string_view quantity = trim(parts[1]);
+    const std::string_view unit = c < units.size() ? trim(units[c]) : std::string_view{};
     Recording& r = reader->sensor.recording;
     auto place = [&](std::array<int, 3>& columns, Quantity q, Unit& declared) -> Result<void> {
       const auto parsed = parseUnit(q, unit);
@@ -278,7 +266,7 @@ Result<std::vector<ExportedSensor>> parseApdmLabelled(const std::vector<std::str
     s.sensor.recording.headerSampleRateHz = rate;
   }
   for (std::size_t l = header + 2; l < lines.size(); ++l) {
-    if (trimmed(lines[l]).empty()) continue;
+    if (trim(lines[l]).empty()) continue;
     const auto fields = splitFields(lines[l]);
     double time = 0;
     if (readCell(fields[0], time) != Cell::Number) return fail("not a time in seconds", file, l + 1, 1);
@@ -298,12 +286,12 @@ Result<std::vector<ExportedSensor>> parseXsens(const std::vector<std::string_vie
   std::optional<double> updateRate;
   std::size_t header = 0;
   for (; header < lines.size() && lines[header].starts_with("//"); ++header) {
-    const std::string_view text = trimmed(lines[header].substr(2));
-    if (text.starts_with("DeviceId:")) device = "Xsens " + std::string(trimmed(text.substr(9)));
+    const std::string_view text = trim(lines[header].substr(2));
+    if (text.starts_with("DeviceId:")) device = "Xsens " + std::string(trim(text.substr(9)));
     if (text.starts_with("Update Rate:")) {
-      std::string_view value = trimmed(text.substr(12));
+      std::string_view value = trim(text.substr(12));
       if (value.ends_with("Hz")) value.remove_suffix(2);
-      updateRate = fieldNumber(trimmed(value));
+      updateRate = fieldNumber(trim(value));
     }
   }
   if (header + 1 >= lines.size()) return fail("an Xsens export without column names and samples", file, header + 1);
@@ -317,7 +305,7 @@ Result<std::vector<ExportedSensor>> parseXsens(const std::vector<std::string_vie
   describe(reader.sensor.recording, "Xsens MT Manager export", device);
   int counter = -1, fine = -1;
   for (std::size_t c = 0; c < columns.size(); ++c) {
-    const std::string_view name = trimmed(columns[c]);
+    const std::string_view name = trim(columns[c]);
     if (name == "PacketCounter") counter = static_cast<int>(c);
     if (name == "SampleTimeFine") fine = static_cast<int>(c);
     if (name.size() != 5 || name[3] != '_') continue;
@@ -334,7 +322,7 @@ Result<std::vector<ExportedSensor>> parseXsens(const std::vector<std::string_vie
   std::vector<std::vector<std::string_view>> rows;
   bool everyFine = fine >= 0;
   for (std::size_t l = header + 1; l < lines.size(); ++l) {
-    rows.push_back(trimmed(lines[l]).empty() ? std::vector<std::string_view>{} : splitFields(lines[l], delimiter));
+    rows.push_back(trim(lines[l]).empty() ? std::vector<std::string_view>{} : splitFields(lines[l], delimiter));
     double v = 0;
     if (!rows.back().empty() &&
         (static_cast<std::size_t>(std::max(fine, 0)) >= rows.back().size() ||
