@@ -10,11 +10,21 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 }
 
+double LiveStrideCounter::stillRateRadps() const {
+  if (m_settings.adaptiveAboveRadps <= 0) return m_settings.stillRateRadps;
+  const double faster = std::clamp(m_swingPeakRadps / m_settings.adaptiveAboveRadps, 1.0, m_settings.maxStillFactor);
+  return m_settings.stillRateRadps * faster;
+}
+
 std::optional<double> LiveStrideCounter::add(double time_s, const Eigen::Vector3d& acc, const Eigen::Vector3d& gyr) {
   const double rate = gyr.norm();
+  if (rate > m_settings.swingRateRadps) {
+    if (!m_swingSeen) m_swingPeakRadps = 0;  // a new swing: the last one's peak no longer applies
+    m_swingSeen = true;
+    m_swingPeakRadps = std::max(m_swingPeakRadps, rate);
+  }
   const bool still =
-      rate < m_settings.stillRateRadps && std::abs(acc.norm() - m_settings.gravityMps2) < m_settings.stillForceMps2;
-  if (rate > m_settings.swingRateRadps) m_swingSeen = true;
+      rate < stillRateRadps() && std::abs(acc.norm() - m_settings.gravityMps2) < m_settings.stillForceMps2;
   if (!still) {
     m_stillSince.reset();
     m_inStance = false;

@@ -14,6 +14,12 @@ namespace passo {
 // for minStillS; a stride ends at the first still sample after a swing (a stretch where the foot turned
 // faster than swingRateRadps). The offline analysis (zero_velocity.h) decides what is reported; this
 // only tells the clinician, live, that strides are being seen.
+//
+// Adaptive to walking speed as the offline detector is (ZeroVelocitySettings::adaptiveAboveRadps): a
+// brisk walker's foot rolls on through its foot-flat, so after a swing that peaked faster than
+// adaptiveAboveRadps the still rate grows in proportion (the offline statistic grows with the square of
+// the rate, this limit with the rate itself), at most maxStillFactor times. Live, the swing before the
+// foot-flat is the one known; the offline detector also has the one after.
 class LiveStrideCounter {
  public:
   struct Settings {
@@ -22,6 +28,8 @@ class LiveStrideCounter {
     double minStillS = 0.06;
     double swingRateRadps = 1.5;
     double gravityMps2 = 9.81;
+    double adaptiveAboveRadps = 11.0;  // 0: a fixed still rate
+    double maxStillFactor = 3.16;      // sqrt of the offline detector's 10: a swing peaking at 35 rad/s
   };
 
   LiveStrideCounter() = default;
@@ -37,7 +45,10 @@ class LiveStrideCounter {
   std::size_t m_strides = 0;
   bool m_inStance = false;
   bool m_swingSeen = false;
+  double m_swingPeakRadps = 0;  // the swing under way, or the last one while no new swing has started
   std::optional<double> m_stillSince;
+
+  [[nodiscard]] double stillRateRadps() const;
 };
 
 // How long a sensor has been still, as samples arrive (the calibration wizard's meter): still while the

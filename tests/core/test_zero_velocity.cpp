@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "estimation/live_gait.h"
 #include "estimation/zero_velocity.h"
 
 namespace passo {
@@ -55,6 +56,29 @@ TEST(ZeroVelocity, TheThresholdAdaptsToWalkingSpeed) {
   // A quieter foot-flat (0.3 rad/s) is found at either speed, with either threshold.
   EXPECT_EQ(stancesFound(gaitCycles(0.8, 16, 0.3, cycles), fixed), cycles + 1u);
   EXPECT_EQ(stancesFound(gaitCycles(1.3, 8, 0.3, cycles), adaptive), cycles + 1u);
+}
+
+std::size_t stridesCountedLive(const Recording& r, const LiveStrideCounter::Settings& settings) {
+  LiveStrideCounter counter(settings);
+  for (std::size_t i = 0; i < r.size(); ++i) counter.add(r.time_s[i], r.acc[i], r.gyr[i]);
+  return counter.strides();
+}
+
+// The Recording screen's live count adapts the same way, from the swing before each foot-flat: the brisk
+// walk's foot rolling at 0.7 rad/s (over the fixed 0.6) is counted, the slow walk rolling as much is not.
+TEST(LiveStrideCounter, AdaptsToWalkingSpeedAsTheStanceDetectorDoes) {
+  const int cycles = 12;
+  LiveStrideCounter::Settings fixed;
+  fixed.adaptiveAboveRadps = 0;
+  const LiveStrideCounter::Settings adaptive;
+
+  const Recording brisk = gaitCycles(0.8, 16, 0.7, cycles);
+  EXPECT_EQ(stridesCountedLive(brisk, fixed), 1u);  // only the standing at the end closes a stride
+  EXPECT_EQ(stridesCountedLive(brisk, adaptive), static_cast<std::size_t>(cycles));
+  EXPECT_EQ(stridesCountedLive(gaitCycles(1.3, 8, 0.7, cycles), adaptive), 1u);
+
+  EXPECT_EQ(stridesCountedLive(gaitCycles(0.8, 16, 0.3, cycles), fixed), static_cast<std::size_t>(cycles));
+  EXPECT_EQ(stridesCountedLive(gaitCycles(1.3, 8, 0.3, cycles), adaptive), static_cast<std::size_t>(cycles));
 }
 
 }  // namespace
