@@ -81,7 +81,7 @@ if(TARGET passo_report)
 endif()
 add_test(NAME cli.placements
          COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:passo-cli> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_placements
-                 -DSQLITE3=${PASSO_SQLITE3}
+                 -DSQLITE3=${PASSO_SQLITE3} -DPDFTOTEXT=${PASSO_PDFTOTEXT}
                  -DTRIAL=${PASSO_SHARED_DATA_DIR}/mobgap-lowerback/data_csv/HA/001/TimeMeasure1_Test5_Trial1.csv
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/cli_placements.cmake)
 add_test(NAME cli.import

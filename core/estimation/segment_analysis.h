@@ -71,6 +71,9 @@ struct SegmentAnalysis {
   std::vector<double> signal;        // the signal the events were found in (for plots), one per sample
   std::vector<double> signalTime_s;  // the samples' times, the contacts' time base
   std::string signalName;            // e.g. "vertical acceleration (m/s^2)"
+  // Whether strides can be flagged as turns: the lower back knows its heading change (the yaw about the
+  // vertical from gravity); a shank or thigh swinging about one axis does not.
+  bool turnsFlagged = false;
   std::vector<std::string> warnings;
 };
 

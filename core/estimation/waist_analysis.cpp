@@ -230,6 +230,7 @@ Result<Detection> detect(const Recording& si, const WaistSettings& s) {
     if (stride.duration_s > 2 * s.maxStepS) stride.flags.lowQuality = true;
   }
   flagTurns(a.strides, si.time_s, d.vertical.yawRate);
+  a.turnsFlagged = true;
   a.signal = d.smoothAcc;
   a.signalTime_s = si.time_s;
   addGapWarnings(a);

@@ -34,7 +34,8 @@ Json segmentAnalysisJson(const SegmentAnalysis& a, const std::string& inputFile)
   putStatistic(summary, "speed_mps", s.speed_mps);
   putStatistic(summary, "stance_pct", s.stancePct);
   putStatistic(summary, "swing_pct", s.swingPct);
-  summary["summary_rule"] = "strides with no flag (partial, turn, low_quality)";
+  summary["summary_rule"] = a.turnsFlagged ? "strides with no flag (partial, turn, low_quality)"
+                                           : "strides with no flag (partial, low_quality)";
 
   Json strides = Json::array();
   for (const SegmentStride& r : a.strides) {

@@ -126,6 +126,9 @@ foreach(expected "shank_right" "Final contact" "Initial[ \n]+(contact|Final)" "G
     message(FATAL_ERROR "the shank report lacks '${expected}'")
   endif()
 endforeach()
+if(text MATCHES "turning")  # a shank swinging about one axis cannot tell a turn
+  message(FATAL_ERROR "the shank report counts turning strides")
+endif()
 run(0 "strides" analyze shank.csv --placement shank_right --pdf shank_nolength.pdf)
 execute_process(COMMAND ${PDFTOTEXT} -layout shank_nolength.pdf shank_nolength.txt WORKING_DIRECTORY ${WORK})
 file(READ ${WORK}/shank_nolength.txt text)

@@ -69,7 +69,7 @@ class SegmentReportWriter : public ReportPainter {
       turns += s.flags.turn;
     }
     QString leftOut = tr("%1 of low quality: an implausible time or length").arg(low);
-    if (m_a.placement == "waist") {  // only the lower back knows its heading (the vertical from gravity)
+    if (m_a.turnsFlagged) {
       leftOut = tr("%1 turning: the heading changed by more than %2 deg; ").arg(turns).arg(kTurnDeg) + leftOut;
     }
     y += paragraph(kMarginMm, y, kTextWidthMm,
