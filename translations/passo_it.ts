@@ -6,7 +6,7 @@
     <message>
         <location filename="../ui/report/report_labels.cpp" line="8"/>
         <source>Stride</source>
-        <translation>Passo</translation>
+        <translation>Ciclo</translation>
     </message>
     <message>
         <location filename="../ui/report/report_labels.cpp" line="9"/>
@@ -22,13 +22,13 @@
         <location filename="../ui/report/report_labels.cpp" line="11"/>
         <location filename="../ui/report/report_labels.cpp" line="12"/>
         <source>Stride length</source>
-        <translation>Lunghezza del passo</translation>
+        <translation>Lunghezza del ciclo</translation>
     </message>
     <message>
         <location filename="../ui/report/report_labels.cpp" line="13"/>
         <location filename="../ui/report/report_labels.cpp" line="14"/>
         <source>Stride time</source>
-        <translation>Durata del passo</translation>
+        <translation>Durata del ciclo</translation>
     </message>
     <message>
         <location filename="../ui/report/report_labels.cpp" line="15"/>
@@ -94,7 +94,7 @@
     <message>
         <location filename="../ui/report/report_labels.cpp" line="32"/>
         <source>strides/min</source>
-        <translation>passi/min</translation>
+        <translation>cicli/min</translation>
     </message>
     <message>
         <location filename="../ui/report/report_labels.cpp" line="33"/>
@@ -172,7 +172,7 @@
     <message>
         <location filename="../ui/report/report_painter.cpp" line="53"/>
         <source>Strides</source>
-        <translation>Passi</translation>
+        <translation>Cicli</translation>
     </message>
     <message>
         <location filename="../ui/report/report_painter.cpp" line="75"/>
@@ -316,17 +316,17 @@
     <message>
         <location filename="../ui/report/report_pdf.cpp" line="88"/>
         <source>Strides, flags and warnings</source>
-        <translation>Passi, segnalazioni e avvisi</translation>
+        <translation>Cicli, segnalazioni e avvisi</translation>
     </message>
     <message>
         <location filename="../ui/report/report_pdf.cpp" line="84"/>
         <source>Strides in the summary: those with no flag. Variability (CV) only from %1 strides. Cadence in strides (one foot) per minute.</source>
-        <translation>Passi nel riepilogo: quelli senza segnalazioni. Variabilità (CV) solo da %1 passi. Cadenza in passi (un piede) al minuto.</translation>
+        <translation>Cicli nel riepilogo: quelli senza segnalazioni. Variabilità (CV) solo da %1 cicli. Cadenza in cicli (un piede) al minuto.</translation>
     </message>
     <message>
         <location filename="../ui/report/report_pdf.cpp" line="106"/>
         <source>%1 strides found, %2 in the summary. Flagged: %3 partial (gait initiation or termination), %4 turns, %5 saturated, %6 low quality, %7 excluded by the clinician.</source>
-        <translation>%1 passi trovati, %2 nel riepilogo. Segnalati: %3 parziali (inizio o fine del cammino), %4 curve, %5 saturati, %6 di bassa qualità, %7 esclusi dal clinico.</translation>
+        <translation>%1 cicli trovati, %2 nel riepilogo. Segnalati: %3 parziali (inizio o fine del cammino), %4 in curva, %5 saturati, %6 di bassa qualità, %7 esclusi dal clinico.</translation>
     </message>
     <message>
         <location filename="../ui/report/report_pdf.cpp" line="115"/>
@@ -378,7 +378,7 @@
     <message>
         <location filename="../ui/report/report_pdf.cpp" line="176"/>
         <source>Stride length and speed over the walk (strides in the summary)</source>
-        <translation>Lunghezza del passo e velocità lungo il cammino (passi nel riepilogo)</translation>
+        <translation>Lunghezza del ciclo e velocità lungo il cammino (cicli nel riepilogo)</translation>
     </message>
     <message>
         <location filename="../ui/report/report_pdf.cpp" line="178"/>
@@ -428,7 +428,7 @@
     <message>
         <location filename="../ui/report/report_pdf.cpp" line="292"/>
         <source>Stride table</source>
-        <translation>Tabella dei passi</translation>
+        <translation>Tabella dei cicli</translation>
     </message>
 </context>
 <context>
@@ -537,7 +537,7 @@
     <message>
         <location filename="../ui/report/report_segment_pdf.cpp" line="197"/>
         <source>Stride table</source>
-        <translation>Tabella dei passi</translation>
+        <translation>Tabella dei cicli</translation>
     </message>
     <message>
         <location filename="../ui/report/report_segment_pdf.cpp" line="214"/>
@@ -756,7 +756,7 @@
     <message>
         <location filename="../ui/gait_phase_chart.cpp" line="64"/>
         <source>selected stride</source>
-        <translation>passo selezionato</translation>
+        <translation>ciclo selezionato</translation>
     </message>
     <message>
         <location filename="../ui/gait_phase_chart.cpp" line="69"/>
@@ -894,7 +894,7 @@
     <message>
         <location filename="../ui/main_window.cpp" line="69"/>
         <source>Print the gait report as PDF or export the strides as CSV.</source>
-        <translation>Stampate il referto del cammino in PDF o esportate i passi in CSV.</translation>
+        <translation>Stampate il referto del cammino in PDF o esportate i cicli in CSV.</translation>
     </message>
     <message>
         <location filename="../ui/main_window.cpp" line="82"/>
@@ -1343,7 +1343,7 @@
     <message>
         <location filename="../ui/recording_page.cpp" line="223"/>
         <source>Strides: %1</source>
-        <translation>Passi: %1</translation>
+        <translation>Cicli: %1</translation>
     </message>
     <message>
         <location filename="../ui/recording_page.cpp" line="224"/>
@@ -1398,7 +1398,7 @@
     <message>
         <location filename="../ui/recording_page.cpp" line="273"/>
         <source>Free walk: walk at the usual speed; stop when enough strides are recorded.</source>
-        <translation>Cammino libero: camminare alla velocità abituale; fermatevi quando sono registrati abbastanza passi.</translation>
+        <translation>Cammino libero: camminare alla velocità abituale; fermatevi quando sono registrati abbastanza cicli.</translation>
     </message>
     <message>
         <location filename="../ui/recording_page.cpp" line="275"/>
@@ -1565,7 +1565,7 @@
     <message>
         <location filename="../ui/review_page.cpp" line="161"/>
         <source>Leave the selected stride out of the summary, or take it back</source>
-        <translation>Escludi il passo selezionato dal riepilogo, o reinseriscilo</translation>
+        <translation>Escludi il ciclo selezionato dal riepilogo, o reinseriscilo</translation>
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="164"/>
@@ -1575,7 +1575,7 @@
     <message>
         <location filename="../ui/review_page.cpp" line="164"/>
         <source>Heel strike of the selected stride 10 ms earlier</source>
-        <translation>Contatto del tallone del passo selezionato 10 ms prima</translation>
+        <translation>Contatto del tallone del ciclo selezionato 10 ms prima</translation>
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="167"/>
@@ -1585,7 +1585,7 @@
     <message>
         <location filename="../ui/review_page.cpp" line="167"/>
         <source>Heel strike of the selected stride 10 ms later</source>
-        <translation>Contatto del tallone del passo selezionato 10 ms dopo</translation>
+        <translation>Contatto del tallone del ciclo selezionato 10 ms dopo</translation>
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="170"/>
@@ -1595,7 +1595,7 @@
     <message>
         <location filename="../ui/review_page.cpp" line="170"/>
         <source>Toe-off of the selected stride 10 ms earlier</source>
-        <translation>Distacco delle dita del passo selezionato 10 ms prima</translation>
+        <translation>Distacco delle dita del ciclo selezionato 10 ms prima</translation>
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="173"/>
@@ -1605,7 +1605,7 @@
     <message>
         <location filename="../ui/review_page.cpp" line="173"/>
         <source>Toe-off of the selected stride 10 ms later</source>
-        <translation>Distacco delle dita del passo selezionato 10 ms dopo</translation>
+        <translation>Distacco delle dita del ciclo selezionato 10 ms dopo</translation>
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="176"/>
@@ -1625,7 +1625,7 @@
     <message>
         <location filename="../ui/review_page.cpp" line="182"/>
         <source>This recording and two or more of the same sensor at other paces, each a walk of known distance: fit the patient&apos;s stride length against walking speed (L = a V + b) and store it with the patient</source>
-        <translation>Questa registrazione e altre due o più dello stesso sensore a velocità diverse, ciascuna un cammino di distanza nota: stima la lunghezza del passo del paziente in funzione della velocità del cammino (L = a V + b) e la salva con il paziente</translation>
+        <translation>Questa registrazione e altre due o più dello stesso sensore a velocità diverse, ciascuna un cammino di distanza nota: stima la lunghezza del ciclo del paziente in funzione della velocità del cammino (L = a V + b) e la salva con il paziente</translation>
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="187"/>
@@ -1655,7 +1655,7 @@
     <message>
         <location filename="../ui/review_page.cpp" line="197"/>
         <source>Export the stride table and the summary as CSV</source>
-        <translation>Esporta la tabella dei passi e il riepilogo in CSV</translation>
+        <translation>Esporta la tabella dei cicli e il riepilogo in CSV</translation>
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="198"/>
@@ -1726,14 +1726,14 @@
         <location filename="../ui/review_page.cpp" line="302"/>
         <source>&lt;b&gt;%1&lt;/b&gt;: %2 strides (%3 in the summary) in %n walking bout(s)</source>
         <translation>
-            <numerusform>&lt;b&gt;%1&lt;/b&gt;: %2 passi (%3 nel riepilogo) in %n tratto di cammino</numerusform>
-            <numerusform>&lt;b&gt;%1&lt;/b&gt;: %2 passi (%3 nel riepilogo) in %n tratti di cammino</numerusform>
+            <numerusform>&lt;b&gt;%1&lt;/b&gt;: %2 cicli (%3 nel riepilogo) in %n tratto di cammino</numerusform>
+            <numerusform>&lt;b&gt;%1&lt;/b&gt;: %2 cicli (%3 nel riepilogo) in %n tratti di cammino</numerusform>
         </translation>
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="308"/>
         <source>Stride length: %1, with %2.</source>
-        <translation>Lunghezza del passo: %1, con %2.</translation>
+        <translation>Lunghezza del ciclo: %1, con %2.</translation>
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="310"/>
@@ -1977,22 +1977,22 @@
     <message>
         <location filename="../ui/review_page.cpp" line="763"/>
         <source>; %1 events moved, %2 strides excluded by you</source>
-        <translation>; %1 eventi spostati, %2 passi esclusi da te</translation>
+        <translation>; %1 eventi spostati, %2 cicli esclusi da te</translation>
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="767"/>
         <source>%1 strides (%2 in the summary)%3</source>
-        <translation>%1 passi (%2 nel riepilogo)%3</translation>
+        <translation>%1 cicli (%2 nel riepilogo)%3</translation>
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="794"/>
         <source>select a stride first</source>
-        <translation>seleziona prima un passo</translation>
+        <translation>seleziona prima un ciclo</translation>
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="800"/>
         <source>this stride has no such event</source>
-        <translation>questo passo non ha questo evento</translation>
+        <translation>questo ciclo non ha questo evento</translation>
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="829"/>
@@ -2037,7 +2037,7 @@
     <message>
         <location filename="../ui/review_page.cpp" line="892"/>
         <source>Export the stride table</source>
-        <translation>Esporta la tabella dei passi</translation>
+        <translation>Esporta la tabella dei cicli</translation>
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="892"/>
@@ -2057,7 +2057,7 @@
     <message>
         <location filename="../ui/review_page.cpp" line="898"/>
         <source>Stride table and summary written beside %1</source>
-        <translation>Tabella dei passi e riepilogo scritti accanto a %1</translation>
+        <translation>Tabella dei cicli e riepilogo scritti accanto a %1</translation>
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="903"/>
@@ -2091,22 +2091,22 @@
     <message>
         <location filename="../ui/review_session.cpp" line="74"/>
         <source>move heel strike of stride %1 to %2 s</source>
-        <translation>sposta il contatto del tallone del passo %1 a %2 s</translation>
+        <translation>sposta il contatto del tallone del ciclo %1 a %2 s</translation>
     </message>
     <message>
         <location filename="../ui/review_session.cpp" line="75"/>
         <source>move toe-off of stride %1 to %2 s</source>
-        <translation>sposta il distacco delle dita del passo %1 a %2 s</translation>
+        <translation>sposta il distacco delle dita del ciclo %1 a %2 s</translation>
     </message>
     <message>
         <location filename="../ui/review_session.cpp" line="89"/>
         <source>exclude stride %1</source>
-        <translation>escludi il passo %1</translation>
+        <translation>escludi il ciclo %1</translation>
     </message>
     <message>
         <location filename="../ui/review_session.cpp" line="89"/>
         <source>include stride %1</source>
-        <translation>includi il passo %1</translation>
+        <translation>includi il ciclo %1</translation>
     </message>
 </context>
 <context>
@@ -2161,7 +2161,7 @@
     <message>
         <location filename="../ui/stride_trend_chart.cpp" line="18"/>
         <source>Stride parameters over the walk</source>
-        <translation>Parametri del passo lungo il cammino</translation>
+        <translation>Parametri del ciclo lungo il cammino</translation>
     </message>
     <message>
         <location filename="../ui/stride_trend_chart.cpp" line="41"/>
