@@ -18,6 +18,7 @@ DeviceStream::~DeviceStream() {
     m_worker->wait();
   }
   if (m_simulator) {
+    m_simulator->disconnect(this);  // killed by us: its "crash" is not a failure to report
     m_simulator->kill();
     m_simulator->waitForFinished(2000);
   }
@@ -92,6 +93,7 @@ void DeviceStream::stop() {
   if (m_session) {
     QMetaObject::invokeMethod(m_session, &SerialSession::stop, Qt::QueuedConnection);
   } else if (m_simulator) {
+    m_simulator->disconnect(this);  // its end is ours, not a failure to report
     m_simulator->kill();
     m_simulator->deleteLater();
     m_simulator = nullptr;
@@ -105,6 +107,7 @@ void DeviceStream::done() {
   m_worker = nullptr;
   m_session = nullptr;
   if (m_simulator) {
+    m_simulator->disconnect(this);  // killed by us: its "crash" is not a failure to report
     m_simulator->kill();
     m_simulator->waitForFinished(2000);
     m_simulator->deleteLater();

@@ -93,6 +93,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
             body.legLength_m = patient.legLength_m;
             m_review->setPatient(patient.id, body);
             m_recording->setSession(sessionId);
+            m_recording->setPlacement(placement);
             m_recording->setProtocol(protocol);
             ReportContext context;
             context.patientId = QString::fromStdString(patient.pseudonym);

@@ -26,6 +26,19 @@ namespace passo {
 namespace {
 constexpr int kRedrawMs = 40;  // 25 redraws a second at most
 const QString kSimulated = QStringLiteral("sim");
+
+// The simulated device's walk for a placement (simulation_scenarios.h): a foot, or the right leg's shank
+// or thigh (the simulator has one leg; a left placement plays it too). Empty: nothing to simulate there.
+QString simulatedScenario(const QString& placement) {
+  if (placement.startsWith(QStringLiteral("foot_"))) return QStringLiteral("walk-100");
+  if (placement.startsWith(QStringLiteral("shank_"))) return QStringLiteral("shank-walk-100");
+  if (placement.startsWith(QStringLiteral("thigh_"))) return QStringLiteral("thigh-walk-100");
+  return {};
+}
+
+bool isFoot(const QString& placement) {
+  return placement.startsWith(QStringLiteral("foot_"));
+}
 }  // namespace
 
 RecordingPage::RecordingPage(QWidget* parent) : QWidget(parent) {
@@ -43,6 +56,9 @@ RecordingPage::RecordingPage(QWidget* parent) : QWidget(parent) {
   deviceRow->addWidget(m_device, 1);
   deviceRow->addWidget(refresh);
   auto* form = new QFormLayout;
+  m_placementLabel = new QLabel(m_placement);
+  m_placementLabel->setToolTip(tr("Where the sensor is strapped: the session's placement (Patient and session)"));
+  form->addRow(tr("Sensor placement"), m_placementLabel);
   form->addRow(tr("Device"), deviceRow);
   form->addRow(tr("Protocol"), m_protocol);
   form->addRow(tr("Duration"), m_duration);
@@ -162,18 +178,31 @@ void RecordingPage::setDuration(int seconds) {
   m_duration->setValue(seconds);
 }
 
+void RecordingPage::setPlacement(const QString& placement) {
+  m_placement = placement.isEmpty() ? QStringLiteral("foot_right") : placement;
+  m_placementLabel->setText(QStringLiteral("<b>%1</b>").arg(m_placement));
+  // The live count is the foot's stance detector: a shank, thigh or lower back has no foot-flat to see.
+  m_strideLabel->setText(isFoot(m_placement) ? QString() : tr("Strides: counted after the recording"));
+}
+
 void RecordingPage::start() {
   if (m_stream->running()) return;
+  DeviceStream::Source source;
+  source.port = devicePort();  // empty: the simulated device, a walking patient
+  source.scenario = simulatedScenario(m_placement);
+  if (source.port.isEmpty() && source.scenario.isEmpty()) {
+    emit message(
+        tr("The simulated device walks a foot, a shank or a thigh, not a %1: choose a sensor").arg(m_placement));
+    return;
+  }
   m_start->setEnabled(false);
   m_stop->setEnabled(true);
   for (LiveChart* c : {m_gyroChart, m_accChart, m_magChart}) c->clear();
   m_counter = LiveStrideCounter();
   m_waypoints = 0;
-  DeviceStream::Source source;
-  source.port = devicePort();  // empty: the simulated device, a walking patient
   source.protocol = m_protocol->currentText();
-  source.scenario = QStringLiteral("walk-100");
   source.rateHz = m_simulatorRate;
+  source.speed = m_simulatorSpeed;
   QDir().mkpath(recordingsFolder());
   m_output = recordingsFolder() + QStringLiteral("/") +
              QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss")) + QStringLiteral(".csv");
@@ -182,7 +211,7 @@ void RecordingPage::start() {
   recording.workspace = workspacePath();
   recording.patient = m_patient;
   recording.sessionId = m_sessionId;
-  recording.placement = QStringLiteral("foot_right");
+  recording.placement = m_placement;
   m_stream->start(source, recording);
 }
 
@@ -220,7 +249,7 @@ void RecordingPage::redraw() {
   if (!drawn) return;
   ++m_redraws;
   const double end = m_gyroChart->lastTime();
-  m_strideLabel->setText(tr("Strides: %1").arg(m_counter.strides()));
+  if (isFoot(m_placement)) m_strideLabel->setText(tr("Strides: %1").arg(m_counter.strides()));
   m_elapsed->setText(m_duration->value() > 0 ? tr("%1 s of %2 s").arg(end, 0, 'f', 1).arg(m_duration->value())
                                              : tr("%1 s").arg(end, 0, 'f', 1));
 }

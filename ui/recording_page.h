@@ -35,6 +35,10 @@ class RecordingPage : public QWidget {
   void refreshDevices();
   void setPatient(const QString& pseudonym) { m_patient = pseudonym; }
   void setSession(qint64 sessionId) { m_sessionId = sessionId; }
+  // Where the sensor is (foot_right, shank_left, waist, ...): written in the recording and the workspace,
+  // and the simulated device walks that segment.
+  void setPlacement(const QString& placement);
+  [[nodiscard]] QString placement() const { return m_placement; }
   // The chosen device, for the calibration wizard.
   [[nodiscard]] QString devicePort() const;  // empty: the simulated device
   [[nodiscard]] QString protocol() const;
@@ -44,6 +48,7 @@ class RecordingPage : public QWidget {
   void selectSimulatedDevice();
   void setDuration(int seconds);
   void setSimulatorRate(int hz) { m_simulatorRate = hz; }
+  void setSimulatorSpeed(double timesRealTime) { m_simulatorSpeed = timesRealTime; }  // tests
   // The session's test protocol: its instructions on screen and its usual duration.
   void setProtocol(const QString& protocol);
   void markWaypoint();
@@ -79,12 +84,14 @@ class RecordingPage : public QWidget {
   QLabel* m_elapsed = nullptr;
   QLabel* m_instructions = nullptr;
   QLabel* m_strideLabel = nullptr;
+  QLabel* m_placementLabel = nullptr;
   QLabel* m_beat = nullptr;
   QSpinBox* m_cadence = nullptr;
   QTimer* m_metronome = nullptr;
   LiveStrideCounter m_counter;
   int m_waypoints = 0;
   int m_simulatorRate = 200;
+  double m_simulatorSpeed = 1;
   qint64 m_sessionId = 0;
   int m_beats = 0;
   LiveChart* m_gyroChart = nullptr;
@@ -96,6 +103,7 @@ class RecordingPage : public QWidget {
   DeviceStream* m_stream = nullptr;
   QString m_output;
   QString m_patient = QStringLiteral("unassigned");
+  QString m_placement = QStringLiteral("foot_right");
   LinkStats m_lastStats;
   int m_redraws = 0;
 };

@@ -6,6 +6,7 @@
 #include <QElapsedTimer>
 #include <QGuiApplication>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QTimer>
 
 #include <QDir>
@@ -122,6 +123,51 @@ class RecordingTest : public QObject {
     QVERIFY(unfinished && unfinished->empty());
     auto patients = ws->findPatients("P-0042");
     QVERIFY(patients && patients->size() == 1);
+  }
+
+  // The session's placement reaches the file and the workspace, and the simulated device walks that
+  // segment: a shank session records a shank, which Review analyses as one. A lower-back session cannot be
+  // simulated, and says so instead of recording a foot under the wrong name.
+  void aShankSessionRecordsTheShank() {
+    RecordingPage page;
+    page.setPatient(QStringLiteral("P-0043"));
+    page.setPlacement(QStringLiteral("shank_left"));
+    page.selectSimulatedDevice();
+    page.setDuration(5);
+    page.setSimulatorSpeed(4);  // 20 s of the simulated walk
+    QSignalSpy finished(&page, &RecordingPage::recordingFinished);
+    QSignalSpy messages(&page, &RecordingPage::message);
+    page.start();
+    QVERIFY(finished.wait(30000));
+    const QString path = finished.at(0).at(0).toString();
+    auto rec = readRecordingCsv(path.toStdString());
+    QVERIFY2(rec, rec ? "" : rec.error().describe().c_str());
+    QCOMPARE(QString::fromStdString(rec->placement), QStringLiteral("shank_left"));
+    QCOMPARE(page.liveStrides(), std::size_t{0});  // the foot's live count is not run on a shank
+    // Stopping the simulated device at the end is not a "recording problem".
+    QVERIFY2(messages.isEmpty(), qPrintable(messages.isEmpty() ? QString() : messages.at(0).at(0).toString()));
+    page.resize(1000, 700);
+    QVERIFY(page.grab().save(QStringLiteral(PASSO_SCREENSHOT_DIR "/recording_shank.png")));
+    ReviewPage review;
+    QString error;
+    QVERIFY2(review.openRecording(path, &error), qPrintable(error));
+    // 20 s of the simulated walk-100 on a shank: its strides, at its cadence, from the shank's own method.
+    const QString summary = review.summaryText();
+    const QRegularExpressionMatch strides =
+        QRegularExpression(QStringLiteral("<b>shank_left</b>: (\\d+) strides")).match(summary);
+    QVERIFY2(strides.hasMatch() && strides.captured(1).toInt() >= 8, qPrintable(summary));
+    QVERIFY2(summary.contains(QStringLiteral("Cadence <b>100.0</b> steps/min")), qPrintable(summary));
+    QVERIFY2(summary.contains(QStringLiteral("sagittal angular rate")), qPrintable(summary));
+
+    RecordingPage waist;
+    waist.setPlacement(QStringLiteral("waist"));
+    waist.selectSimulatedDevice();
+    QSignalSpy said(&waist, &RecordingPage::message);
+    waist.start();
+    QVERIFY(!waist.isRecording());
+    QCOMPARE(said.size(), 1);
+    QVERIFY2(said.at(0).at(0).toString().contains(QStringLiteral("not a waist")),
+             qPrintable(said.at(0).at(0).toString()));
   }
 
   void startUpRecoversAnUnfinishedRecording() {
