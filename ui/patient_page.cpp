@@ -15,6 +15,8 @@
 #include <QSpinBox>
 #include <QVBoxLayout>
 
+#include "estimation/recording.h"
+
 namespace passo {
 
 namespace {
@@ -93,8 +95,10 @@ PatientPage::PatientPage(QWidget* parent) : QWidget(parent) {
   for (const QString& p : protocols()) m_protocol->addItem(p, p);
   connect(m_protocol, &QComboBox::currentIndexChanged, this, &PatientPage::showInstructions);
   m_placement = new QComboBox;
-  for (const char* p : {"foot_right", "foot_left"})
-    m_placement->addItem(QString::fromLatin1(p), QString::fromLatin1(p));
+  m_placement->setObjectName(QStringLiteral("placement"));
+  for (const std::string& p : knownPlacements()) {
+    m_placement->addItem(QString::fromStdString(p), QString::fromStdString(p));
+  }
   m_instructions = new QLabel;
   m_instructions->setWordWrap(true);
   auto* start = new QPushButton(tr("Start the session"));

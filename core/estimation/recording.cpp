@@ -69,9 +69,14 @@ std::string recordingStarted(const Recording& recording) {
   return metadataValue(recording, "started");
 }
 
+const std::vector<std::string>& knownPlacements() {
+  static const std::vector<std::string> known{"foot_right",  "foot_left",  "shank_right", "shank_left",
+                                              "thigh_right", "thigh_left", "waist"};
+  return known;
+}
+
 bool isKnownPlacement(const std::string& placement) {
-  static const std::array<std::string, 7> known{"foot_left",  "foot_right",  "shank_left", "shank_right",
-                                                "thigh_left", "thigh_right", "waist"};
+  const auto& known = knownPlacements();
   return std::find(known.begin(), known.end(), placement) != known.end();
 }
 

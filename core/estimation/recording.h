@@ -85,6 +85,7 @@ std::string recordingStarted(const Recording& recording);
 
 // The placements interfaces.md names; placement is metadata, never guessed from a file name.
 bool isKnownPlacement(const std::string& placement);
+const std::vector<std::string>& knownPlacements();  // the foot first, as a session's choice offers them
 
 // Samples where any axis of acc or gyro sits at the recording's extreme value for 3 or more samples
 // in a row: the signature of a clipped (saturated) sensor. Meaningful on the values as written.

@@ -1,5 +1,6 @@
 // Widget tests that need no display (QT_QPA_PLATFORM=offscreen).
 #include <QApplication>
+#include <QComboBox>
 #include <QFileInfo>
 #include <QListWidget>
 #include <QSettings>
@@ -11,6 +12,8 @@
 
 #include "app_settings.h"
 #include "main_window.h"
+#include "patient_page.h"
+#include "recording_page.h"
 #include "review_page.h"
 #include "signal_chart.h"
 #include "translations.h"
@@ -41,6 +44,28 @@ class MainWindowTest : public QObject {
     QCOMPARE(steps->item(4)->text(), QStringLiteral("Report"));
     steps->setCurrentRow(3);
     QCOMPARE(window.findChild<QStackedWidget*>()->currentIndex(), 3);
+  }
+
+  // A session may put the sensor on any segment the analysis knows, and the recording is told which.
+  void aSessionsPlacementReachesTheRecording() {
+    QTemporaryDir dir;  // a workspace of its own: the patient is new in it on every run
+    setWorkspaceOverride(dir.filePath(QStringLiteral("workspace.passo")));
+    MainWindow window;
+    auto* placements = window.patientPage()->findChild<QComboBox*>(QStringLiteral("placement"));
+    QVERIFY(placements);
+    QStringList offered;
+    for (int i = 0; i < placements->count(); ++i) offered << placements->itemData(i).toString();
+    QCOMPARE(offered, (QStringList{"foot_right", "foot_left", "shank_right", "shank_left", "thigh_right", "thigh_left",
+                                   "waist"}));
+    Patient patient;
+    patient.pseudonym = "P-0200";
+    window.patientPage()->editNewPatient();
+    window.patientPage()->setForm(patient);
+    QString error;
+    QVERIFY2(window.patientPage()->startSession(QStringLiteral("free walk"), QStringLiteral("waist"), &error),
+             qPrintable(error));
+    QCOMPARE(window.recordingPage()->placement(), QStringLiteral("waist"));
+    setWorkspaceOverride(QString());
   }
 
   void settingsRoundTrip() {
