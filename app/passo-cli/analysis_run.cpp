@@ -6,6 +6,7 @@
 #include "estimation/calibration.h"
 #include "io/analysis_json.h"
 #include "io/calibration_json.h"
+#include "io/device_clock.h"
 #include "io/recording_csv.h"
 #include "io/segment_analysis_json.h"
 #include "io/stride_csv.h"
@@ -42,10 +43,11 @@ Result<Recording> siRecordingFile(const std::string& walk, const std::string& ca
   return si;
 }
 
-Result<void> addThighRecording(const std::string& file, ModelOptions& model) {
+Result<void> addThighRecording(const std::string& file, const Recording& shank, ModelOptions& model) {
   std::string placement;
   auto thigh = siRecordingFile(file, "", "", placement);
   if (!thigh) return tl::unexpected(thigh.error());
+  if (auto ok = putOnTimeBaseOf(*thigh, shank); !ok) return fail("--thigh: " + ok.error().message, file);
   model.thigh = std::move(*thigh);
   return {};
 }

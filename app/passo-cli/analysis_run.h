@@ -33,8 +33,9 @@ struct AnalysisRun {
 Result<AnalysisRun> analyzeRecordingFile(const std::string& walk, const std::string& calibration,
                                          const std::string& placement, const ModelOptions& model = {});
 
-// Reads the same leg's thigh recording (`--thigh`, nominal gains) into the model's inputs.
-Result<void> addThighRecording(const std::string& file, ModelOptions& model);
+// Reads the same leg's thigh recording (`--thigh`, nominal gains) into the model's inputs, on the shank's
+// time base (two devices recorded at once: each file's device clock, io/device_clock.h).
+Result<void> addThighRecording(const std::string& file, const Recording& shank, ModelOptions& model);
 
 // The analysis of a recording already in SI, for a resolved placement (`walk` names it in errors); a foot
 // with `foot`'s settings.

@@ -21,7 +21,7 @@ int analyze(const AnalyzeOptions& o) {
   if (!si) return badInput(si.error().describe());
   ModelOptions model = o.model;
   if (!o.thighFile.empty()) {
-    if (auto ok = addThighRecording(o.thighFile, model); !ok) return badInput(ok.error().describe());
+    if (auto ok = addThighRecording(o.thighFile, *si, model); !ok) return badInput(ok.error().describe());
   }
   if (!o.modelFile.empty()) {
     if (auto ok = applyModelFile(o.modelFile, placement, model); !ok) return badInput(ok.error().describe());

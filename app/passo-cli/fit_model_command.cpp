@@ -18,7 +18,11 @@ namespace {
 Result<ModelOptions> measuresFor(const FitModelOptions& o) {
   ModelOptions measures = o.model;
   if (!o.thighFile.empty()) {
-    if (auto ok = addThighRecording(o.thighFile, measures); !ok) return tl::unexpected(ok.error());
+    if (o.walks.size() != 1) return fail("fit-model: --thigh goes with one calibration walk, its shank's");
+    std::string placement;
+    auto shank = siRecordingFile(o.walks.front(), o.calibration, o.placement, placement);  // its time base
+    if (!shank) return tl::unexpected(shank.error());
+    if (auto ok = addThighRecording(o.thighFile, *shank, measures); !ok) return tl::unexpected(ok.error());
   }
   if (!o.workspace.empty()) {
     auto body = patientBody(o.workspace, o.patient);

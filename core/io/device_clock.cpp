@@ -88,4 +88,17 @@ std::optional<DeviceClockFit> deviceClockOf(const Recording& recording) {
   return fit;
 }
 
+Result<void> putOnTimeBaseOf(Recording& other, const Recording& reference) {
+  const auto from = deviceClockOf(other);
+  const auto to = deviceClockOf(reference);
+  if (!from && !to) return {};
+  if (!from || !to) {
+    return tl::unexpected(Error{std::string("only ") + (from ? "the second" : "the first") +
+                                " recording has its device clock (a 'device_clock' note): the two cannot be put on "
+                                "one time base"});
+  }
+  for (double& t : other.time_s) t = to->deviceTime(from->hostTime(t));
+  return {};
+}
+
 }  // namespace passo

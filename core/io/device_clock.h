@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "estimation/error.h"
 #include "estimation/recording.h"
 
 namespace passo {
@@ -54,7 +55,14 @@ struct DeviceClockFit {
   [[nodiscard]] double hostTime(double deviceTime_s) const {
     return deviceTime_s + offsetS + driftPpm * 1e-6 * deviceTime_s;
   }
+  [[nodiscard]] double deviceTime(double hostTime_s) const { return (hostTime_s - offsetS) / (1 + driftPpm * 1e-6); }
 };
 std::optional<DeviceClockFit> deviceClockOf(const Recording& recording);
+
+// Puts `other` (a second device recorded at the same time: the thigh of a shank, the other foot) on the
+// time base of `reference`: each sample's device time mapped to the host's and back to the reference
+// device's clock. Two recordings without a device clock are taken to share one already (one device's two
+// sensors, files made on one time base); one with and one without cannot be aligned: an error.
+Result<void> putOnTimeBaseOf(Recording& other, const Recording& reference);
 
 }  // namespace passo

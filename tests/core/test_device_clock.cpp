@@ -59,4 +59,28 @@ TEST(DeviceClock, AlignsTwoDevices) {
   EXPECT_TRUE(std::isnan(DeviceClock().hostTime(1.0)));
 }
 
+// A second device's recording put on the first's time base (Review's thigh for a shank, analyze --thigh):
+// a sample the second device stamped 12 s, sent at host time 1.7e9 + 111.3 s, is at the first device's
+// time for that host instant. Without either clock nothing moves; with only one, a clear refusal.
+TEST(DeviceClock, PutsASecondRecordingOnTheFirstsTimeBase) {
+  Recording first;
+  first.metadata.emplace_back("note", "device_clock: offset_s=1700000100 drift_ppm=20");
+  Recording second;
+  second.metadata.emplace_back("note", "device_clock: offset_s=1700000099.3 drift_ppm=-30");
+  second.time_s = {12.0, 13.0};
+  ASSERT_TRUE(putOnTimeBaseOf(second, first));
+  const double host = 1700000099.3 + 12.0 * (1 - 30e-6);
+  EXPECT_NEAR(second.time_s[0], (host - 1700000100) / (1 + 20e-6), 1e-6);  // 11.2998 s
+  EXPECT_NEAR(second.time_s[1] - second.time_s[0], (1 - 30e-6) / (1 + 20e-6), 1e-6);
+
+  Recording plain;
+  plain.time_s = {1.0, 2.0};
+  Recording alsoPlain = plain;
+  ASSERT_TRUE(putOnTimeBaseOf(alsoPlain, plain));
+  EXPECT_EQ(alsoPlain.time_s, plain.time_s);
+  const auto refused = putOnTimeBaseOf(alsoPlain, first);
+  ASSERT_FALSE(refused);
+  EXPECT_NE(refused.error().message.find("only the first recording has its device clock"), std::string::npos);
+}
+
 }  // namespace passo
