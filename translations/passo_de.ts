@@ -690,12 +690,12 @@
 <context>
     <name>passo::DeviceStream</name>
     <message>
-        <location filename="../ui/device_stream.cpp" line="59"/>
+        <location filename="../ui/device_stream.cpp" line="60"/>
         <source>The simulated device could not start: %1</source>
         <translation>Das simulierte Gerät startet nicht: %1</translation>
     </message>
     <message>
-        <location filename="../ui/device_stream.cpp" line="63"/>
+        <location filename="../ui/device_stream.cpp" line="64"/>
         <source>The simulated device stopped: %1</source>
         <translation>Das simulierte Gerät hat angehalten: %1</translation>
     </message>
@@ -887,32 +887,32 @@
 <context>
     <name>passo::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="35"/>
+        <location filename="../ui/main_window.cpp" line="36"/>
         <source>Passo — gait assessment</source>
         <translation>Passo — Ganganalyse</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="69"/>
+        <location filename="../ui/main_window.cpp" line="70"/>
         <source>Print the gait report as PDF or export the strides as CSV.</source>
         <translation>Drucken Sie den Gangbericht als PDF oder exportieren Sie die Doppelschritte als CSV.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="82"/>
+        <location filename="../ui/main_window.cpp" line="83"/>
         <source>Ready</source>
         <translation>Bereit</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="109"/>
+        <location filename="../ui/main_window.cpp" line="112"/>
         <source>Session started for %1: calibrate, then record</source>
         <translation>Sitzung für %1 begonnen: kalibrieren, dann aufnehmen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="120"/>
+        <location filename="../ui/main_window.cpp" line="123"/>
         <source>The workspace could not be opened: %1</source>
         <translation>Der Arbeitsbereich konnte nicht geöffnet werden: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="126"/>
+        <location filename="../ui/main_window.cpp" line="129"/>
         <source>%n unfinished recording(s) recovered in the workspace</source>
         <translation>
             <numerusform>%n unvollendete Aufnahme im Arbeitsbereich wiederhergestellt</numerusform>
@@ -920,129 +920,139 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="143"/>
+        <location filename="../ui/main_window.cpp" line="146"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="144"/>
+        <location filename="../ui/main_window.cpp" line="147"/>
         <source>&amp;Open recording…</source>
         <translation>Aufnahme ö&amp;ffnen…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="146"/>
+        <location filename="../ui/main_window.cpp" line="149"/>
         <source>&amp;Import APDM or Xsens export…</source>
         <translation>APDM- oder Xsens-Export &amp;importieren…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="148"/>
+        <location filename="../ui/main_window.cpp" line="151"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="151"/>
+        <location filename="../ui/main_window.cpp" line="154"/>
         <source>&amp;Settings</source>
         <translation>&amp;Einstellungen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="152"/>
+        <location filename="../ui/main_window.cpp" line="155"/>
         <source>&amp;Language…</source>
         <translation>&amp;Sprache…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="154"/>
+        <location filename="../ui/main_window.cpp" line="157"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="155"/>
+        <location filename="../ui/main_window.cpp" line="158"/>
         <source>&amp;About Passo</source>
         <translation>Ü&amp;ber Passo</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="161"/>
-        <location filename="../ui/main_window.cpp" line="162"/>
+        <location filename="../ui/main_window.cpp" line="164"/>
+        <location filename="../ui/main_window.cpp" line="165"/>
         <source>Could not open the recording</source>
         <translation>Die Aufnahme konnte nicht geöffnet werden</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="167"/>
+        <location filename="../ui/main_window.cpp" line="170"/>
         <source>Opened %1</source>
         <translation>%1 geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="172"/>
+        <location filename="../ui/main_window.cpp" line="184"/>
+        <source>The thigh recording was not added: %1</source>
+        <translation>Die Oberschenkelaufnahme wurde nicht hinzugefügt: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="186"/>
+        <source>Opened %1; the %2 sensor&apos;s recording is %3 (File &gt; Open recording)</source>
+        <translation>%1 geöffnet; die Aufnahme des Sensors %2 ist %3 (Datei &gt; Aufnahme öffnen)</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="192"/>
         <source>Open recording</source>
         <translation>Aufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="173"/>
+        <location filename="../ui/main_window.cpp" line="193"/>
         <source>Passo recordings (*.csv)</source>
         <translation>Passo-Aufnahmen (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="188"/>
+        <location filename="../ui/main_window.cpp" line="208"/>
         <source>The export holds %1 sensors: choose one.</source>
         <translation>Der Export enthält %1 Sensoren: einen wählen.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="189"/>
+        <location filename="../ui/main_window.cpp" line="209"/>
         <source>The export holds no sensor &apos;%1&apos;.</source>
         <translation>Der Export enthält keinen Sensor &apos;%1&apos;.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="204"/>
+        <location filename="../ui/main_window.cpp" line="224"/>
         <source>Import an export</source>
         <translation>Export importieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="205"/>
+        <location filename="../ui/main_window.cpp" line="225"/>
         <source>APDM or Xsens exports (*.csv *.txt)</source>
         <translation>APDM- oder Xsens-Exporte (*.csv *.txt)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="212"/>
+        <location filename="../ui/main_window.cpp" line="232"/>
         <source>Sample rate</source>
         <translation>Abtastrate</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="213"/>
+        <location filename="../ui/main_window.cpp" line="233"/>
         <source>The export does not say its sample rate. Sample rate (Hz):</source>
         <translation>Der Export nennt seine Abtastrate nicht. Abtastrate (Hz):</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="223"/>
+        <location filename="../ui/main_window.cpp" line="243"/>
         <source>Sensor</source>
         <translation>Sensor</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="223"/>
+        <location filename="../ui/main_window.cpp" line="243"/>
         <source>The export holds several sensors. Sensor:</source>
         <translation>Der Export enthält mehrere Sensoren. Sensor:</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="234"/>
-        <location filename="../ui/main_window.cpp" line="235"/>
+        <location filename="../ui/main_window.cpp" line="254"/>
+        <location filename="../ui/main_window.cpp" line="255"/>
         <source>Could not import the export</source>
         <translation>Der Export konnte nicht importiert werden</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="244"/>
+        <location filename="../ui/main_window.cpp" line="264"/>
         <source>Language</source>
         <translation>Sprache</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="244"/>
+        <location filename="../ui/main_window.cpp" line="264"/>
         <source>Language (applies at the next start):</source>
         <translation>Sprache (gilt ab dem nächsten Start):</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="251"/>
+        <location filename="../ui/main_window.cpp" line="271"/>
         <source>About Passo</source>
         <translation>Über Passo</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="252"/>
+        <location filename="../ui/main_window.cpp" line="272"/>
         <source>&lt;h3&gt;Passo %1&lt;/h3&gt;&lt;p&gt;Clinical gait assessment with body-worn inertial sensors.&lt;/p&gt;&lt;p&gt;Algorithm version %2&lt;/p&gt;&lt;p&gt;Open source. The demo walk is x-io Technologies&apos; Gait-Tracking recording (MIT licence).&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Passo %1&lt;/h3&gt;&lt;p&gt;Klinische Ganganalyse mit am Körper getragenen Inertialsensoren.&lt;/p&gt;&lt;p&gt;Algorithmusversion %2&lt;/p&gt;&lt;p&gt;Open Source. Der Demo-Gang ist die Gait-Tracking-Aufnahme von x-io Technologies (MIT-Lizenz).&lt;/p&gt;</translation>
     </message>
@@ -1058,375 +1068,416 @@
 <context>
     <name>passo::PatientPage</name>
     <message>
-        <location filename="../ui/patient_page.cpp" line="41"/>
+        <location filename="../ui/patient_page.cpp" line="43"/>
         <source>Search by id or name</source>
         <translation>Nach Kennung oder Name suchen</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="48"/>
+        <location filename="../ui/patient_page.cpp" line="50"/>
         <source>New patient</source>
         <translation>Neuer Patient</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="56"/>
+        <location filename="../ui/patient_page.cpp" line="58"/>
         <source>e.g. P-0042 (no names needed)</source>
         <translation>z. B. P-0042 (keine Namen nötig)</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="60"/>
+        <location filename="../ui/patient_page.cpp" line="62"/>
         <source>not given</source>
         <translation>nicht angegeben</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="64"/>
+        <location filename="../ui/patient_page.cpp" line="66"/>
         <source>not recorded</source>
         <translation>nicht erfasst</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="65"/>
+        <location filename="../ui/patient_page.cpp" line="67"/>
         <source>female</source>
         <translation>weiblich</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="66"/>
+        <location filename="../ui/patient_page.cpp" line="68"/>
         <source>male</source>
         <translation>männlich</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="67"/>
+        <location filename="../ui/patient_page.cpp" line="69"/>
         <source>other</source>
         <translation>divers</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="74"/>
+        <location filename="../ui/patient_page.cpp" line="76"/>
         <source>Patient id</source>
         <translation>Patientenkennung</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="75"/>
+        <location filename="../ui/patient_page.cpp" line="77"/>
         <source>Name (optional)</source>
         <translation>Name (optional)</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="76"/>
+        <location filename="../ui/patient_page.cpp" line="78"/>
         <source>Birth year</source>
         <translation>Geburtsjahr</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="77"/>
+        <location filename="../ui/patient_page.cpp" line="79"/>
         <source>Sex</source>
         <translation>Geschlecht</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="78"/>
+        <location filename="../ui/patient_page.cpp" line="80"/>
         <source>Height</source>
         <translation>Körpergröße</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="79"/>
+        <location filename="../ui/patient_page.cpp" line="81"/>
         <source>Leg length</source>
         <translation>Beinlänge</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="80"/>
+        <location filename="../ui/patient_page.cpp" line="82"/>
         <source>Foot length</source>
         <translation>Fußlänge</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="81"/>
+        <location filename="../ui/patient_page.cpp" line="83"/>
         <source>Notes</source>
         <translation>Notizen</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="82"/>
+        <location filename="../ui/patient_page.cpp" line="84"/>
         <source>Save patient</source>
         <translation>Patient speichern</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="85"/>
+        <location filename="../ui/patient_page.cpp" line="87"/>
         <source>Patient saved</source>
         <translation>Patient gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="87"/>
+        <location filename="../ui/patient_page.cpp" line="89"/>
         <source>Patient</source>
         <translation>Patient</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="100"/>
+        <location filename="../ui/patient_page.cpp" line="104"/>
+        <source>none</source>
+        <translation>keiner</translation>
+    </message>
+    <message>
+        <location filename="../ui/patient_page.cpp" line="108"/>
+        <source>A second sensor recorded at the same time: the other foot, or the thigh of the shank&apos;s leg (double-segment stride length)</source>
+        <translation>Ein zweiter, gleichzeitig aufgenommener Sensor: der andere Fuß oder der Oberschenkel des Beins mit dem Unterschenkelsensor (Doppelschrittlänge aus zwei Segmenten)</translation>
+    </message>
+    <message>
+        <location filename="../ui/patient_page.cpp" line="112"/>
         <source>Start the session</source>
         <translation>Sitzung beginnen</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="112"/>
+        <location filename="../ui/patient_page.cpp" line="125"/>
         <source>Test protocol</source>
         <translation>Testprotokoll</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="113"/>
+        <location filename="../ui/patient_page.cpp" line="126"/>
         <source>Sensor placement</source>
         <translation>Sensorposition</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="114"/>
+        <location filename="../ui/patient_page.cpp" line="127"/>
+        <source>Second sensor</source>
+        <translation>Zweiter Sensor</translation>
+    </message>
+    <message>
+        <location filename="../ui/patient_page.cpp" line="128"/>
         <source>New session</source>
         <translation>Neue Sitzung</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="134"/>
+        <location filename="../ui/patient_page.cpp" line="148"/>
         <source>Mark 14 m on the floor; the patient walks at their usual speed; the middle 10 m count.</source>
         <translation>Markieren Sie 14 m am Boden; der Patient geht in gewohntem Tempo; die mittleren 10 m zählen.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="136"/>
+        <location filename="../ui/patient_page.cpp" line="150"/>
         <source>Two minutes of walking as far as possible, turning at the cones.</source>
         <translation>Zwei Minuten so weit wie möglich gehen, an den Hütchen wenden.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="138"/>
+        <location filename="../ui/patient_page.cpp" line="152"/>
         <source>Six minutes back and forth along a 30 m corridor; rests are allowed, the clock runs on.</source>
         <translation>Sechs Minuten hin und her auf einem 30-m-Flur; Pausen sind erlaubt, die Zeit läuft weiter.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="140"/>
+        <location filename="../ui/patient_page.cpp" line="154"/>
         <source>From a chair: stand up, walk 3 m, turn, walk back, sit down.</source>
         <translation>Vom Stuhl: aufstehen, 3 m gehen, wenden, zurückgehen, hinsetzen.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="142"/>
+        <location filename="../ui/patient_page.cpp" line="156"/>
         <source>Set the belt speed and incline; record once the walking is steady.</source>
         <translation>Bandgeschwindigkeit und Steigung einstellen; aufnehmen, sobald das Gehen gleichmäßig ist.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="144"/>
+        <location filename="../ui/patient_page.cpp" line="158"/>
         <source>Walk at the usual speed along a straight path, with turns if needed.</source>
         <translation>In gewohntem Tempo geradeaus gehen, bei Bedarf mit Wendungen.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="147"/>
+        <location filename="../ui/patient_page.cpp" line="161"/>
         <source>Strap the sensor on the instep, x forward if the strap allows (any orientation works).</source>
         <translation>Den Sensor auf dem Fußrücken befestigen, x nach vorn, wenn der Gurt es erlaubt (jede Ausrichtung funktioniert).</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="212"/>
+        <location filename="../ui/patient_page.cpp" line="226"/>
         <source>No workspace is open.</source>
         <translation>Kein Arbeitsbereich geöffnet.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="217"/>
+        <location filename="../ui/patient_page.cpp" line="231"/>
         <source>Give the patient an id (a pseudonym such as P-0042).</source>
         <translation>Geben Sie dem Patienten eine Kennung (ein Pseudonym wie P-0042).</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="228"/>
+        <location filename="../ui/patient_page.cpp" line="242"/>
         <source>The patient could not be saved: %1</source>
         <translation>Der Patient konnte nicht gespeichert werden: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/patient_page.cpp" line="255"/>
+        <source>The second sensor is on %1 too: choose another segment for it</source>
+        <translation>Der zweite Sensor ist auch auf %1: wählen Sie für ihn ein anderes Segment</translation>
     </message>
 </context>
 <context>
     <name>passo::RecordingPage</name>
     <message>
-        <location filename="../ui/recording_page.cpp" line="51"/>
+        <location filename="../ui/recording_page.cpp" line="53"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="52"/>
+        <location filename="../ui/recording_page.cpp" line="54"/>
         <source>until stopped</source>
         <translation>bis zum Anhalten</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="53"/>
+        <location filename="../ui/recording_page.cpp" line="55"/>
         <source>Refresh</source>
         <translation>Aktualisieren</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="60"/>
+        <location filename="../ui/recording_page.cpp" line="63"/>
         <source>Where the sensor is strapped: the session&apos;s placement (Patient and session)</source>
         <translation>Wo der Sensor befestigt ist: die Sensorposition der Sitzung (Patient und Sitzung)</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="61"/>
+        <location filename="../ui/recording_page.cpp" line="64"/>
         <source>Sensor placement</source>
         <translation>Sensorposition</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="62"/>
+        <location filename="../ui/recording_page.cpp" line="65"/>
         <source>Device</source>
         <translation>Gerät</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="63"/>
+        <location filename="../ui/recording_page.cpp" line="66"/>
+        <source>Second sensor&apos;s device</source>
+        <translation>Gerät des zweiten Sensors</translation>
+    </message>
+    <message>
+        <location filename="../ui/recording_page.cpp" line="68"/>
         <source>Protocol</source>
         <translation>Protokoll</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="64"/>
+        <location filename="../ui/recording_page.cpp" line="69"/>
         <source>Duration</source>
         <translation>Dauer</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="67"/>
+        <location filename="../ui/recording_page.cpp" line="72"/>
         <source>Start recording</source>
         <translation>Aufnahme starten</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="68"/>
+        <location filename="../ui/recording_page.cpp" line="73"/>
         <source>Stop</source>
         <translation>Anhalten</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="78"/>
+        <location filename="../ui/recording_page.cpp" line="83"/>
         <source>Mark way-point</source>
         <translation>Wegpunkt markieren</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="79"/>
+        <location filename="../ui/recording_page.cpp" line="84"/>
         <source>Note this moment in the recording (a cone passed, a turn) (W)</source>
         <translation>Diesen Moment in der Aufnahme vermerken (Hütchen passiert, Wendung) (W)</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="90"/>
+        <location filename="../ui/recording_page.cpp" line="95"/>
         <source> steps/min</source>
         <translation> Schritte/min</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="91"/>
+        <location filename="../ui/recording_page.cpp" line="96"/>
         <source>off</source>
         <translation>aus</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="108"/>
+        <location filename="../ui/recording_page.cpp" line="113"/>
         <source>Metronome</source>
         <translation>Metronom</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="113"/>
+        <location filename="../ui/recording_page.cpp" line="118"/>
         <source>Not recording.</source>
         <translation>Keine Aufnahme.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="120"/>
+        <location filename="../ui/recording_page.cpp" line="125"/>
         <source>Angular rate, last 10 s</source>
         <translation>Drehrate, letzte 10 s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="120"/>
+        <location filename="../ui/recording_page.cpp" line="125"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="121"/>
+        <location filename="../ui/recording_page.cpp" line="126"/>
         <source>Specific force, last 10 s</source>
         <translation>Spezifische Kraft, letzte 10 s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="121"/>
+        <location filename="../ui/recording_page.cpp" line="126"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="122"/>
+        <location filename="../ui/recording_page.cpp" line="127"/>
         <source>Magnetic field, last 10 s</source>
         <translation>Magnetfeld, letzte 10 s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="122"/>
+        <location filename="../ui/recording_page.cpp" line="127"/>
         <source>field</source>
         <translation>Feld</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="168"/>
+        <location filename="../ui/recording_page.cpp" line="166"/>
+        <source>Recording problem (%1): %2</source>
+        <translation>Aufnahmeproblem (%1): %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/recording_page.cpp" line="183"/>
         <source>Simulated device (a walking patient)</source>
         <translation>Simuliertes Gerät (ein gehender Patient)</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="150"/>
+        <location filename="../ui/recording_page.cpp" line="155"/>
         <source>Recording problem: %1</source>
         <translation>Problem bei der Aufnahme: %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="185"/>
+        <location filename="../ui/recording_page.cpp" line="202"/>
         <source>Strides: counted after the recording</source>
         <translation>Doppelschritte: nach der Aufnahme gezählt</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="194"/>
+        <location filename="../ui/recording_page.cpp" line="209"/>
+        <source>&lt;b&gt;%1&lt;/b&gt; and &lt;b&gt;%2&lt;/b&gt;</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt; und &lt;b&gt;%2&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <location filename="../ui/recording_page.cpp" line="218"/>
+        <source>Both sensors are on %1: choose the second sensor&apos;s own device</source>
+        <translation>Beide Sensoren sind auf %1: wählen Sie das eigene Gerät des zweiten Sensors</translation>
+    </message>
+    <message>
+        <location filename="../ui/recording_page.cpp" line="224"/>
         <source>The simulated device walks a foot, a shank or a thigh, not a %1: choose a sensor</source>
         <translation>Das simulierte Gerät geht mit einem Fuß, Unterschenkel oder Oberschenkel, nicht mit %1: wählen Sie einen Sensor</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="223"/>
+        <location filename="../ui/recording_page.cpp" line="280"/>
         <source>Recording to %1</source>
         <translation>Aufnahme nach %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="252"/>
+        <location filename="../ui/recording_page.cpp" line="311"/>
         <source>Strides: %1</source>
         <translation>Doppelschritte: %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="253"/>
+        <location filename="../ui/recording_page.cpp" line="312"/>
         <source>%1 s of %2 s</source>
         <translation>%1 s von %2 s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="254"/>
+        <location filename="../ui/recording_page.cpp" line="313"/>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="260"/>
+        <location filename="../ui/recording_page.cpp" line="324"/>
         <source>%1 samples, %2 Hz; %3 lost, %4 corrupted</source>
         <translation>%1 Messwerte, %2 Hz; %3 verloren, %4 beschädigt</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="266"/>
+        <location filename="../ui/recording_page.cpp" line="330"/>
         <source>&lt;b&gt;The device is disconnected&lt;/b&gt;: reconnecting… </source>
         <translation>&lt;b&gt;Das Gerät ist getrennt&lt;/b&gt;: Verbindung wird wiederhergestellt… </translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="268"/>
+        <location filename="../ui/recording_page.cpp" line="332"/>
         <source>&lt;b style=&apos;color:#a33a00&apos;&gt;Data is being lost on the link&lt;/b&gt; (move closer, check the cable): </source>
         <translation>&lt;b style=&apos;color:#a33a00&apos;&gt;Auf der Verbindung gehen Daten verloren&lt;/b&gt; (näher herangehen, Kabel prüfen): </translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="278"/>
+        <location filename="../ui/recording_page.cpp" line="367"/>
+        <location filename="../ui/recording_page.cpp" line="369"/>
         <source>Recorded %1 samples to %2</source>
         <translation>%1 Messwerte aufgenommen nach %2</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="292"/>
+        <location filename="../ui/recording_page.cpp" line="385"/>
         <source>10 m walk: the patient walks 14 m at their usual speed; the middle 10 m are timed. Stop after the line.</source>
         <translation>10-m-Gehtest: der Patient geht 14 m in gewohntem Tempo; die mittleren 10 m werden gemessen. Nach der Linie anhalten.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="294"/>
+        <location filename="../ui/recording_page.cpp" line="387"/>
         <source>2-minute walk: walk as far as possible for two minutes, turning at the cones.</source>
         <translation>2-Minuten-Gehtest: zwei Minuten so weit wie möglich gehen, an den Hütchen wenden.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="296"/>
+        <location filename="../ui/recording_page.cpp" line="389"/>
         <source>6-minute walk: walk as far as possible for six minutes back and forth along the corridor; rests are allowed.</source>
         <translation>6-Minuten-Gehtest: sechs Minuten so weit wie möglich auf dem Flur hin und her gehen; Pausen sind erlaubt.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="299"/>
+        <location filename="../ui/recording_page.cpp" line="392"/>
         <source>Timed Up and Go: stand up from the chair, walk 3 m, turn, walk back and sit down. Mark a way-point at each phase.</source>
         <translation>Timed Up and Go: vom Stuhl aufstehen, 3 m gehen, wenden, zurückgehen und hinsetzen. Bei jeder Phase einen Wegpunkt markieren.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="302"/>
+        <location filename="../ui/recording_page.cpp" line="395"/>
         <source>Free walk: walk at the usual speed; stop when enough strides are recorded.</source>
         <translation>Freies Gehen: in gewohntem Tempo gehen; anhalten, wenn genug Doppelschritte aufgenommen sind.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="304"/>
+        <location filename="../ui/recording_page.cpp" line="397"/>
         <source>Treadmill: set the belt speed and incline, wait for steady walking, then record.</source>
         <translation>Laufband: Geschwindigkeit und Steigung einstellen, auf gleichmäßiges Gehen warten, dann aufnehmen.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="318"/>
+        <location filename="../ui/recording_page.cpp" line="411"/>
         <source>Way-point %1 marked</source>
         <translation>Wegpunkt %1 markiert</translation>
     </message>

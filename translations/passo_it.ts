@@ -690,12 +690,12 @@
 <context>
     <name>passo::DeviceStream</name>
     <message>
-        <location filename="../ui/device_stream.cpp" line="59"/>
+        <location filename="../ui/device_stream.cpp" line="60"/>
         <source>The simulated device could not start: %1</source>
         <translation>Il dispositivo simulato non si avvia: %1</translation>
     </message>
     <message>
-        <location filename="../ui/device_stream.cpp" line="63"/>
+        <location filename="../ui/device_stream.cpp" line="64"/>
         <source>The simulated device stopped: %1</source>
         <translation>Il dispositivo simulato si è fermato: %1</translation>
     </message>
@@ -887,32 +887,32 @@
 <context>
     <name>passo::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="35"/>
+        <location filename="../ui/main_window.cpp" line="36"/>
         <source>Passo — gait assessment</source>
         <translation>Passo — analisi del cammino</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="69"/>
+        <location filename="../ui/main_window.cpp" line="70"/>
         <source>Print the gait report as PDF or export the strides as CSV.</source>
         <translation>Stampate il referto del cammino in PDF o esportate i cicli in CSV.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="82"/>
+        <location filename="../ui/main_window.cpp" line="83"/>
         <source>Ready</source>
         <translation>Pronto</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="109"/>
+        <location filename="../ui/main_window.cpp" line="112"/>
         <source>Session started for %1: calibrate, then record</source>
         <translation>Sessione avviata per %1: calibrate, poi registrate</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="120"/>
+        <location filename="../ui/main_window.cpp" line="123"/>
         <source>The workspace could not be opened: %1</source>
         <translation>Impossibile aprire l&apos;archivio: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="126"/>
+        <location filename="../ui/main_window.cpp" line="129"/>
         <source>%n unfinished recording(s) recovered in the workspace</source>
         <translation>
             <numerusform>%n registrazione non terminata recuperata nell&apos;archivio</numerusform>
@@ -920,129 +920,139 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="143"/>
+        <location filename="../ui/main_window.cpp" line="146"/>
         <source>&amp;File</source>
         <translation>&amp;File</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="144"/>
+        <location filename="../ui/main_window.cpp" line="147"/>
         <source>&amp;Open recording…</source>
         <translation>&amp;Apri registrazione…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="146"/>
+        <location filename="../ui/main_window.cpp" line="149"/>
         <source>&amp;Import APDM or Xsens export…</source>
         <translation>&amp;Importa un export APDM o Xsens…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="148"/>
+        <location filename="../ui/main_window.cpp" line="151"/>
         <source>&amp;Quit</source>
         <translation>&amp;Esci</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="151"/>
+        <location filename="../ui/main_window.cpp" line="154"/>
         <source>&amp;Settings</source>
         <translation>&amp;Impostazioni</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="152"/>
+        <location filename="../ui/main_window.cpp" line="155"/>
         <source>&amp;Language…</source>
         <translation>&amp;Lingua…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="154"/>
+        <location filename="../ui/main_window.cpp" line="157"/>
         <source>&amp;Help</source>
         <translation>&amp;Aiuto</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="155"/>
+        <location filename="../ui/main_window.cpp" line="158"/>
         <source>&amp;About Passo</source>
         <translation>&amp;Informazioni su Passo</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="161"/>
-        <location filename="../ui/main_window.cpp" line="162"/>
+        <location filename="../ui/main_window.cpp" line="164"/>
+        <location filename="../ui/main_window.cpp" line="165"/>
         <source>Could not open the recording</source>
         <translation>Impossibile aprire la registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="167"/>
+        <location filename="../ui/main_window.cpp" line="170"/>
         <source>Opened %1</source>
         <translation>Aperto %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="172"/>
+        <location filename="../ui/main_window.cpp" line="184"/>
+        <source>The thigh recording was not added: %1</source>
+        <translation>La registrazione della coscia non è stata aggiunta: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="186"/>
+        <source>Opened %1; the %2 sensor&apos;s recording is %3 (File &gt; Open recording)</source>
+        <translation>Aperto %1; la registrazione del sensore %2 è %3 (File &gt; Apri registrazione)</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="192"/>
         <source>Open recording</source>
         <translation>Apri registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="173"/>
+        <location filename="../ui/main_window.cpp" line="193"/>
         <source>Passo recordings (*.csv)</source>
         <translation>Registrazioni Passo (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="188"/>
+        <location filename="../ui/main_window.cpp" line="208"/>
         <source>The export holds %1 sensors: choose one.</source>
         <translation>L&apos;export contiene %1 sensori: sceglierne uno.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="189"/>
+        <location filename="../ui/main_window.cpp" line="209"/>
         <source>The export holds no sensor &apos;%1&apos;.</source>
         <translation>L&apos;export non contiene il sensore &apos;%1&apos;.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="204"/>
+        <location filename="../ui/main_window.cpp" line="224"/>
         <source>Import an export</source>
         <translation>Importa un export</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="205"/>
+        <location filename="../ui/main_window.cpp" line="225"/>
         <source>APDM or Xsens exports (*.csv *.txt)</source>
         <translation>Export APDM o Xsens (*.csv *.txt)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="212"/>
+        <location filename="../ui/main_window.cpp" line="232"/>
         <source>Sample rate</source>
         <translation>Frequenza di campionamento</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="213"/>
+        <location filename="../ui/main_window.cpp" line="233"/>
         <source>The export does not say its sample rate. Sample rate (Hz):</source>
         <translation>L&apos;export non indica la frequenza di campionamento. Frequenza (Hz):</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="223"/>
+        <location filename="../ui/main_window.cpp" line="243"/>
         <source>Sensor</source>
         <translation>Sensore</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="223"/>
+        <location filename="../ui/main_window.cpp" line="243"/>
         <source>The export holds several sensors. Sensor:</source>
         <translation>L&apos;export contiene più sensori. Sensore:</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="234"/>
-        <location filename="../ui/main_window.cpp" line="235"/>
+        <location filename="../ui/main_window.cpp" line="254"/>
+        <location filename="../ui/main_window.cpp" line="255"/>
         <source>Could not import the export</source>
         <translation>Impossibile importare l&apos;export</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="244"/>
+        <location filename="../ui/main_window.cpp" line="264"/>
         <source>Language</source>
         <translation>Lingua</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="244"/>
+        <location filename="../ui/main_window.cpp" line="264"/>
         <source>Language (applies at the next start):</source>
         <translation>Lingua (attiva dal prossimo avvio):</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="251"/>
+        <location filename="../ui/main_window.cpp" line="271"/>
         <source>About Passo</source>
         <translation>Informazioni su Passo</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="252"/>
+        <location filename="../ui/main_window.cpp" line="272"/>
         <source>&lt;h3&gt;Passo %1&lt;/h3&gt;&lt;p&gt;Clinical gait assessment with body-worn inertial sensors.&lt;/p&gt;&lt;p&gt;Algorithm version %2&lt;/p&gt;&lt;p&gt;Open source. The demo walk is x-io Technologies&apos; Gait-Tracking recording (MIT licence).&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Passo %1&lt;/h3&gt;&lt;p&gt;Analisi clinica del cammino con sensori inerziali indossabili.&lt;/p&gt;&lt;p&gt;Versione degli algoritmi %2&lt;/p&gt;&lt;p&gt;Open source. Il cammino dimostrativo è la registrazione Gait-Tracking di x-io Technologies (licenza MIT).&lt;/p&gt;</translation>
     </message>
@@ -1058,375 +1068,416 @@
 <context>
     <name>passo::PatientPage</name>
     <message>
-        <location filename="../ui/patient_page.cpp" line="41"/>
+        <location filename="../ui/patient_page.cpp" line="43"/>
         <source>Search by id or name</source>
         <translation>Cerca per codice o nome</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="48"/>
+        <location filename="../ui/patient_page.cpp" line="50"/>
         <source>New patient</source>
         <translation>Nuovo paziente</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="56"/>
+        <location filename="../ui/patient_page.cpp" line="58"/>
         <source>e.g. P-0042 (no names needed)</source>
         <translation>es. P-0042 (non servono nomi)</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="60"/>
+        <location filename="../ui/patient_page.cpp" line="62"/>
         <source>not given</source>
         <translation>non indicato</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="64"/>
+        <location filename="../ui/patient_page.cpp" line="66"/>
         <source>not recorded</source>
         <translation>non registrato</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="65"/>
+        <location filename="../ui/patient_page.cpp" line="67"/>
         <source>female</source>
         <translation>femmina</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="66"/>
+        <location filename="../ui/patient_page.cpp" line="68"/>
         <source>male</source>
         <translation>maschio</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="67"/>
+        <location filename="../ui/patient_page.cpp" line="69"/>
         <source>other</source>
         <translation>altro</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="74"/>
+        <location filename="../ui/patient_page.cpp" line="76"/>
         <source>Patient id</source>
         <translation>Codice paziente</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="75"/>
+        <location filename="../ui/patient_page.cpp" line="77"/>
         <source>Name (optional)</source>
         <translation>Nome (facoltativo)</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="76"/>
+        <location filename="../ui/patient_page.cpp" line="78"/>
         <source>Birth year</source>
         <translation>Anno di nascita</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="77"/>
+        <location filename="../ui/patient_page.cpp" line="79"/>
         <source>Sex</source>
         <translation>Sesso</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="78"/>
+        <location filename="../ui/patient_page.cpp" line="80"/>
         <source>Height</source>
         <translation>Altezza</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="79"/>
+        <location filename="../ui/patient_page.cpp" line="81"/>
         <source>Leg length</source>
         <translation>Lunghezza della gamba</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="80"/>
+        <location filename="../ui/patient_page.cpp" line="82"/>
         <source>Foot length</source>
         <translation>Lunghezza del piede</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="81"/>
+        <location filename="../ui/patient_page.cpp" line="83"/>
         <source>Notes</source>
         <translation>Note</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="82"/>
+        <location filename="../ui/patient_page.cpp" line="84"/>
         <source>Save patient</source>
         <translation>Salva paziente</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="85"/>
+        <location filename="../ui/patient_page.cpp" line="87"/>
         <source>Patient saved</source>
         <translation>Paziente salvato</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="87"/>
+        <location filename="../ui/patient_page.cpp" line="89"/>
         <source>Patient</source>
         <translation>Paziente</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="100"/>
+        <location filename="../ui/patient_page.cpp" line="104"/>
+        <source>none</source>
+        <translation>nessuno</translation>
+    </message>
+    <message>
+        <location filename="../ui/patient_page.cpp" line="108"/>
+        <source>A second sensor recorded at the same time: the other foot, or the thigh of the shank&apos;s leg (double-segment stride length)</source>
+        <translation>Un secondo sensore registrato contemporaneamente: l&apos;altro piede, o la coscia dello stesso arto della gamba (lunghezza del ciclo a due segmenti)</translation>
+    </message>
+    <message>
+        <location filename="../ui/patient_page.cpp" line="112"/>
         <source>Start the session</source>
         <translation>Avvia la sessione</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="112"/>
+        <location filename="../ui/patient_page.cpp" line="125"/>
         <source>Test protocol</source>
         <translation>Protocollo del test</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="113"/>
+        <location filename="../ui/patient_page.cpp" line="126"/>
         <source>Sensor placement</source>
         <translation>Posizione del sensore</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="114"/>
+        <location filename="../ui/patient_page.cpp" line="127"/>
+        <source>Second sensor</source>
+        <translation>Secondo sensore</translation>
+    </message>
+    <message>
+        <location filename="../ui/patient_page.cpp" line="128"/>
         <source>New session</source>
         <translation>Nuova sessione</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="134"/>
+        <location filename="../ui/patient_page.cpp" line="148"/>
         <source>Mark 14 m on the floor; the patient walks at their usual speed; the middle 10 m count.</source>
         <translation>Segnate 14 m sul pavimento; il paziente cammina alla sua velocità abituale; contano i 10 m centrali.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="136"/>
+        <location filename="../ui/patient_page.cpp" line="150"/>
         <source>Two minutes of walking as far as possible, turning at the cones.</source>
         <translation>Due minuti di cammino percorrendo la massima distanza, girando ai coni.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="138"/>
+        <location filename="../ui/patient_page.cpp" line="152"/>
         <source>Six minutes back and forth along a 30 m corridor; rests are allowed, the clock runs on.</source>
         <translation>Sei minuti avanti e indietro in un corridoio di 30 m; le pause sono ammesse, il tempo continua.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="140"/>
+        <location filename="../ui/patient_page.cpp" line="154"/>
         <source>From a chair: stand up, walk 3 m, turn, walk back, sit down.</source>
         <translation>Da una sedia: alzarsi, camminare 3 m, girarsi, tornare, sedersi.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="142"/>
+        <location filename="../ui/patient_page.cpp" line="156"/>
         <source>Set the belt speed and incline; record once the walking is steady.</source>
         <translation>Impostate velocità e pendenza del nastro; registrate quando il cammino è stabile.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="144"/>
+        <location filename="../ui/patient_page.cpp" line="158"/>
         <source>Walk at the usual speed along a straight path, with turns if needed.</source>
         <translation>Camminare alla velocità abituale su un percorso rettilineo, con curve se necessario.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="147"/>
+        <location filename="../ui/patient_page.cpp" line="161"/>
         <source>Strap the sensor on the instep, x forward if the strap allows (any orientation works).</source>
         <translation>Fissate il sensore sul collo del piede, x in avanti se la fascia lo consente (va bene qualsiasi orientamento).</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="212"/>
+        <location filename="../ui/patient_page.cpp" line="226"/>
         <source>No workspace is open.</source>
         <translation>Nessun archivio aperto.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="217"/>
+        <location filename="../ui/patient_page.cpp" line="231"/>
         <source>Give the patient an id (a pseudonym such as P-0042).</source>
         <translation>Date al paziente un codice (uno pseudonimo come P-0042).</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="228"/>
+        <location filename="../ui/patient_page.cpp" line="242"/>
         <source>The patient could not be saved: %1</source>
         <translation>Impossibile salvare il paziente: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/patient_page.cpp" line="255"/>
+        <source>The second sensor is on %1 too: choose another segment for it</source>
+        <translation>Anche il secondo sensore è su %1: sceglietegli un altro segmento</translation>
     </message>
 </context>
 <context>
     <name>passo::RecordingPage</name>
     <message>
-        <location filename="../ui/recording_page.cpp" line="51"/>
+        <location filename="../ui/recording_page.cpp" line="53"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="52"/>
+        <location filename="../ui/recording_page.cpp" line="54"/>
         <source>until stopped</source>
         <translation>fino all&apos;arresto</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="53"/>
+        <location filename="../ui/recording_page.cpp" line="55"/>
         <source>Refresh</source>
         <translation>Aggiorna</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="60"/>
+        <location filename="../ui/recording_page.cpp" line="63"/>
         <source>Where the sensor is strapped: the session&apos;s placement (Patient and session)</source>
         <translation>Dove è fissato il sensore: la posizione della sessione (Paziente e sessione)</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="61"/>
+        <location filename="../ui/recording_page.cpp" line="64"/>
         <source>Sensor placement</source>
         <translation>Posizione del sensore</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="62"/>
+        <location filename="../ui/recording_page.cpp" line="65"/>
         <source>Device</source>
         <translation>Dispositivo</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="63"/>
+        <location filename="../ui/recording_page.cpp" line="66"/>
+        <source>Second sensor&apos;s device</source>
+        <translation>Dispositivo del secondo sensore</translation>
+    </message>
+    <message>
+        <location filename="../ui/recording_page.cpp" line="68"/>
         <source>Protocol</source>
         <translation>Protocollo</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="64"/>
+        <location filename="../ui/recording_page.cpp" line="69"/>
         <source>Duration</source>
         <translation>Durata</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="67"/>
+        <location filename="../ui/recording_page.cpp" line="72"/>
         <source>Start recording</source>
         <translation>Avvia la registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="68"/>
+        <location filename="../ui/recording_page.cpp" line="73"/>
         <source>Stop</source>
         <translation>Ferma</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="78"/>
+        <location filename="../ui/recording_page.cpp" line="83"/>
         <source>Mark way-point</source>
         <translation>Segna punto di passaggio</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="79"/>
+        <location filename="../ui/recording_page.cpp" line="84"/>
         <source>Note this moment in the recording (a cone passed, a turn) (W)</source>
         <translation>Annota questo momento nella registrazione (un cono superato, una curva) (W)</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="90"/>
+        <location filename="../ui/recording_page.cpp" line="95"/>
         <source> steps/min</source>
         <translation> passi/min</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="91"/>
+        <location filename="../ui/recording_page.cpp" line="96"/>
         <source>off</source>
         <translation>spento</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="108"/>
+        <location filename="../ui/recording_page.cpp" line="113"/>
         <source>Metronome</source>
         <translation>Metronomo</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="113"/>
+        <location filename="../ui/recording_page.cpp" line="118"/>
         <source>Not recording.</source>
         <translation>Registrazione non in corso.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="120"/>
+        <location filename="../ui/recording_page.cpp" line="125"/>
         <source>Angular rate, last 10 s</source>
         <translation>Velocità angolare, ultimi 10 s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="120"/>
+        <location filename="../ui/recording_page.cpp" line="125"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="121"/>
+        <location filename="../ui/recording_page.cpp" line="126"/>
         <source>Specific force, last 10 s</source>
         <translation>Forza specifica, ultimi 10 s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="121"/>
+        <location filename="../ui/recording_page.cpp" line="126"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="122"/>
+        <location filename="../ui/recording_page.cpp" line="127"/>
         <source>Magnetic field, last 10 s</source>
         <translation>Campo magnetico, ultimi 10 s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="122"/>
+        <location filename="../ui/recording_page.cpp" line="127"/>
         <source>field</source>
         <translation>campo</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="168"/>
+        <location filename="../ui/recording_page.cpp" line="166"/>
+        <source>Recording problem (%1): %2</source>
+        <translation>Problema di registrazione (%1): %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/recording_page.cpp" line="183"/>
         <source>Simulated device (a walking patient)</source>
         <translation>Dispositivo simulato (un paziente che cammina)</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="150"/>
+        <location filename="../ui/recording_page.cpp" line="155"/>
         <source>Recording problem: %1</source>
         <translation>Problema di registrazione: %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="185"/>
+        <location filename="../ui/recording_page.cpp" line="202"/>
         <source>Strides: counted after the recording</source>
         <translation>Cicli: contati dopo la registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="194"/>
+        <location filename="../ui/recording_page.cpp" line="209"/>
+        <source>&lt;b&gt;%1&lt;/b&gt; and &lt;b&gt;%2&lt;/b&gt;</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt; e &lt;b&gt;%2&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <location filename="../ui/recording_page.cpp" line="218"/>
+        <source>Both sensors are on %1: choose the second sensor&apos;s own device</source>
+        <translation>Entrambi i sensori sono su %1: scegliete il dispositivo del secondo sensore</translation>
+    </message>
+    <message>
+        <location filename="../ui/recording_page.cpp" line="224"/>
         <source>The simulated device walks a foot, a shank or a thigh, not a %1: choose a sensor</source>
         <translation>Il dispositivo simulato cammina con un piede, una gamba o una coscia, non con %1: scegliete un sensore</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="223"/>
+        <location filename="../ui/recording_page.cpp" line="280"/>
         <source>Recording to %1</source>
         <translation>Registrazione in %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="252"/>
+        <location filename="../ui/recording_page.cpp" line="311"/>
         <source>Strides: %1</source>
         <translation>Cicli: %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="253"/>
+        <location filename="../ui/recording_page.cpp" line="312"/>
         <source>%1 s of %2 s</source>
         <translation>%1 s di %2 s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="254"/>
+        <location filename="../ui/recording_page.cpp" line="313"/>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="260"/>
+        <location filename="../ui/recording_page.cpp" line="324"/>
         <source>%1 samples, %2 Hz; %3 lost, %4 corrupted</source>
         <translation>%1 campioni, %2 Hz; %3 persi, %4 corrotti</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="266"/>
+        <location filename="../ui/recording_page.cpp" line="330"/>
         <source>&lt;b&gt;The device is disconnected&lt;/b&gt;: reconnecting… </source>
         <translation>&lt;b&gt;Il dispositivo è scollegato&lt;/b&gt;: riconnessione… </translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="268"/>
+        <location filename="../ui/recording_page.cpp" line="332"/>
         <source>&lt;b style=&apos;color:#a33a00&apos;&gt;Data is being lost on the link&lt;/b&gt; (move closer, check the cable): </source>
         <translation>&lt;b style=&apos;color:#a33a00&apos;&gt;Si stanno perdendo dati sul collegamento&lt;/b&gt; (avvicinatevi, controllate il cavo): </translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="278"/>
+        <location filename="../ui/recording_page.cpp" line="367"/>
+        <location filename="../ui/recording_page.cpp" line="369"/>
         <source>Recorded %1 samples to %2</source>
         <translation>Registrati %1 campioni in %2</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="292"/>
+        <location filename="../ui/recording_page.cpp" line="385"/>
         <source>10 m walk: the patient walks 14 m at their usual speed; the middle 10 m are timed. Stop after the line.</source>
         <translation>Cammino di 10 m: il paziente percorre 14 m alla velocità abituale; si cronometrano i 10 m centrali. Fermatevi dopo la linea.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="294"/>
+        <location filename="../ui/recording_page.cpp" line="387"/>
         <source>2-minute walk: walk as far as possible for two minutes, turning at the cones.</source>
         <translation>Cammino di 2 minuti: percorrere la massima distanza in due minuti, girando ai coni.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="296"/>
+        <location filename="../ui/recording_page.cpp" line="389"/>
         <source>6-minute walk: walk as far as possible for six minutes back and forth along the corridor; rests are allowed.</source>
         <translation>Cammino di 6 minuti: percorrere la massima distanza in sei minuti avanti e indietro nel corridoio; le pause sono ammesse.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="299"/>
+        <location filename="../ui/recording_page.cpp" line="392"/>
         <source>Timed Up and Go: stand up from the chair, walk 3 m, turn, walk back and sit down. Mark a way-point at each phase.</source>
         <translation>Timed Up and Go: alzarsi dalla sedia, camminare 3 m, girarsi, tornare e sedersi. Segnate un punto di passaggio a ogni fase.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="302"/>
+        <location filename="../ui/recording_page.cpp" line="395"/>
         <source>Free walk: walk at the usual speed; stop when enough strides are recorded.</source>
         <translation>Cammino libero: camminare alla velocità abituale; fermatevi quando sono registrati abbastanza cicli.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="304"/>
+        <location filename="../ui/recording_page.cpp" line="397"/>
         <source>Treadmill: set the belt speed and incline, wait for steady walking, then record.</source>
         <translation>Tapis roulant: impostate velocità e pendenza, attendete un cammino stabile, poi registrate.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="318"/>
+        <location filename="../ui/recording_page.cpp" line="411"/>
         <source>Way-point %1 marked</source>
         <translation>Punto di passaggio %1 segnato</translation>
     </message>

@@ -36,7 +36,8 @@ QString DeviceStream::simulatorProgram() {
 }
 
 QString DeviceStream::unitOf(const Source& source) {
-  return source.port.isEmpty() ? QString::fromLatin1(kSimulatedUnit) : sensorUnitOnPort(source.port);
+  if (!source.port.isEmpty()) return sensorUnitOnPort(source.port);
+  return QStringLiteral("passo-sim-unit-%1").arg(source.seed);  // seed 1: kSimulatedUnit
 }
 
 void DeviceStream::start(const Source& source, SerialSession::Settings recording) {
@@ -63,9 +64,13 @@ void DeviceStream::start(const Source& source, SerialSession::Settings recording
     emit failed(tr("The simulated device stopped: %1")
                     .arg(QString::fromLocal8Bit(m_simulator->readAllStandardError()).trimmed()));
   });
-  m_simulator->start(simulatorProgram(), {QStringLiteral("--protocol"), protocol, QStringLiteral("--rate"),
-                                          QString::number(source.rateHz), QStringLiteral("--scenario"), source.scenario,
-                                          QStringLiteral("--speed"), QString::number(source.speed)});
+  QStringList arguments{QStringLiteral("--protocol"), protocol,
+                        QStringLiteral("--rate"),     QString::number(source.rateHz),
+                        QStringLiteral("--scenario"), source.scenario,
+                        QStringLiteral("--speed"),    QString::number(source.speed),
+                        QStringLiteral("--seed"),     QString::number(source.seed)};
+  if (source.startEpoch > 0) arguments << QStringLiteral("--start-epoch") << QString::number(source.startEpoch, 'f', 6);
+  m_simulator->start(simulatorProgram(), arguments);
 }
 
 void DeviceStream::open(const QString& port) {

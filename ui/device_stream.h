@@ -19,7 +19,7 @@ class DeviceStream : public QObject {
   Q_OBJECT
 
  public:
-  // The simulated device's unit name: its calibrations and recordings are stored under it.
+  // The simulated device's unit name (seed 1): its calibrations and recordings are stored under it.
   static constexpr const char* kSimulatedUnit = "passo-sim-unit-1";
 
   struct Source {
@@ -27,7 +27,9 @@ class DeviceStream : public QObject {
     QString protocol = QStringLiteral("imuline");
     QString scenario;  // the simulated device's scenario
     int rateHz = 200;
-    double speed = 1;  // the simulated device faster than real time (tests)
+    double speed = 1;       // the simulated device faster than real time (tests)
+    int seed = 1;           // the simulated device's unit (passo-sim-unit-<seed>): a second device is another unit
+    double startEpoch = 0;  // the simulated walk starts at this wall-clock time (two devices, one walk); 0: now
   };
 
   explicit DeviceStream(QObject* parent = nullptr);

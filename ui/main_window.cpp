@@ -4,6 +4,7 @@
 #include <QApplication>
 #include <QDir>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QHBoxLayout>
 #include <QInputDialog>
 #include <QListWidget>
@@ -82,11 +83,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   statusBar()->showMessage(tr("Ready"));
   connect(m_recording, &RecordingPage::message, this, [this](const QString& text) { statusBar()->showMessage(text); });
   connect(m_review, &ReviewPage::message, this, [this](const QString& text) { statusBar()->showMessage(text); });
-  connect(m_recording, &RecordingPage::recordingFinished, this, [this](const QString& path) { openRecording(path); });
+  connect(m_recording, &RecordingPage::recordingFinished, this, &MainWindow::openRecordedWalk);
   connect(m_patients, &PatientPage::message, this, [this](const QString& text) { statusBar()->showMessage(text); });
   // The guided path: a session started -> calibration -> recording -> review.
   connect(m_patients, &PatientPage::sessionStarted, this,
-          [this](const Patient& patient, qint64 sessionId, const QString& protocol, const QString& placement) {
+          [this](const Patient& patient, qint64 sessionId, const QString& protocol, const QString& placement,
+                 const QString& secondPlacement) {
             m_recording->setPatient(QString::fromStdString(patient.pseudonym));
             BodyMeasures body;
             body.height_m = patient.height_m;
@@ -94,6 +96,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
             m_review->setPatient(patient.id, body);
             m_recording->setSession(sessionId);
             m_recording->setPlacement(placement);
+            m_recording->setSecondPlacement(secondPlacement);
             m_recording->setProtocol(protocol);
             ReportContext context;
             context.patientId = QString::fromStdString(patient.pseudonym);
@@ -166,6 +169,23 @@ bool MainWindow::openRecording(const QString& path) {
   showStep(static_cast<int>(WorkflowStep::Review));
   statusBar()->showMessage(tr("Opened %1").arg(path));
   return true;
+}
+
+void MainWindow::openRecordedWalk(const QString& path) {
+  if (!openRecording(path)) return;
+  const QString second = m_recording->secondOutputPath();
+  if (second.isEmpty() || second == path) return;
+  const QString first = m_recording->placement();
+  const QString other = m_recording->secondPlacement();
+  const bool thighOfTheShank =
+      first.startsWith(QStringLiteral("shank_")) && other == QStringLiteral("thigh_") + first.mid(6);
+  QString error;
+  if (thighOfTheShank && !m_review->addThighRecording(second, &error)) {
+    statusBar()->showMessage(tr("The thigh recording was not added: %1").arg(error));
+  } else if (!thighOfTheShank) {
+    statusBar()->showMessage(tr("Opened %1; the %2 sensor's recording is %3 (File > Open recording)")
+                                 .arg(QFileInfo(path).fileName(), other, QFileInfo(second).fileName()));
+  }
 }
 
 void MainWindow::chooseRecording() {

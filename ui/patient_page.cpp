@@ -99,6 +99,15 @@ PatientPage::PatientPage(QWidget* parent) : QWidget(parent) {
   for (const std::string& p : knownPlacements()) {
     m_placement->addItem(QString::fromStdString(p), QString::fromStdString(p));
   }
+  m_secondPlacement = new QComboBox;
+  m_secondPlacement->setObjectName(QStringLiteral("secondPlacement"));
+  m_secondPlacement->addItem(tr("none"), QString());
+  for (const std::string& p : knownPlacements()) {
+    m_secondPlacement->addItem(QString::fromStdString(p), QString::fromStdString(p));
+  }
+  m_secondPlacement->setToolTip(
+      tr("A second sensor recorded at the same time: the other foot, or the thigh of the "
+         "shank's leg (double-segment stride length)"));
   m_instructions = new QLabel;
   m_instructions->setWordWrap(true);
   auto* start = new QPushButton(tr("Start the session"));
@@ -108,13 +117,15 @@ PatientPage::PatientPage(QWidget* parent) : QWidget(parent) {
   start->setMinimumHeight(44);
   connect(start, &QPushButton::clicked, this, [this] {
     QString error;
-    if (!startSession(m_protocol->currentData().toString(), m_placement->currentData().toString(), &error)) {
+    if (!startSession(m_protocol->currentData().toString(), m_placement->currentData().toString(), &error,
+                      m_secondPlacement->currentData().toString())) {
       emit message(error);
     }
   });
   auto* sessionForm = new QFormLayout;
   sessionForm->addRow(tr("Test protocol"), m_protocol);
   sessionForm->addRow(tr("Sensor placement"), m_placement);
+  sessionForm->addRow(tr("Second sensor"), m_secondPlacement);
   auto* sessionBox = new QGroupBox(tr("New session"));
   auto* sessionLayout = new QVBoxLayout(sessionBox);
   sessionLayout->addLayout(sessionForm);
@@ -239,7 +250,12 @@ bool PatientPage::save(QString* error) {
   return true;
 }
 
-bool PatientPage::startSession(const QString& protocol, const QString& placement, QString* error) {
+bool PatientPage::startSession(const QString& protocol, const QString& placement, QString* error,
+                               const QString& secondPlacement) {
+  if (!secondPlacement.isEmpty() && secondPlacement == placement) {
+    *error = tr("The second sensor is on %1 too: choose another segment for it").arg(placement);
+    return false;
+  }
   if (!m_current && !save(error)) return false;
   if (m_current && formPatient().pseudonym != m_current->pseudonym && !save(error)) return false;
   SessionRecord s;
@@ -252,7 +268,7 @@ bool PatientPage::startSession(const QString& protocol, const QString& placement
     *error = QString::fromStdString(id.error().describe());
     return false;
   }
-  emit sessionStarted(*m_current, *id, protocol, placement);
+  emit sessionStarted(*m_current, *id, protocol, placement, secondPlacement);
   return true;
 }
 

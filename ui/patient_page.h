@@ -32,7 +32,9 @@ class PatientPage : public QWidget {
   void editNewPatient();
   void setForm(const Patient& patient);
   bool save(QString* error);
-  bool startSession(const QString& protocol, const QString& placement, QString* error);
+  // `secondPlacement`: a second sensor recorded at once (the other foot, the same leg's thigh); empty: none.
+  bool startSession(const QString& protocol, const QString& placement, QString* error,
+                    const QString& secondPlacement = {});
 
   [[nodiscard]] int listedPatients() const;
   [[nodiscard]] std::optional<Patient> currentPatient() const { return m_current; }
@@ -40,7 +42,7 @@ class PatientPage : public QWidget {
 
  signals:
   void sessionStarted(const passo::Patient& patient, qint64 sessionId, const QString& protocol,
-                      const QString& placement);
+                      const QString& placement, const QString& secondPlacement);
   void message(const QString& text);
 
  private:
@@ -62,6 +64,7 @@ class PatientPage : public QWidget {
   QPlainTextEdit* m_notes = nullptr;
   QComboBox* m_protocol = nullptr;
   QComboBox* m_placement = nullptr;
+  QComboBox* m_secondPlacement = nullptr;
   QLabel* m_instructions = nullptr;
 };
 

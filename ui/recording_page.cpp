@@ -43,6 +43,8 @@ bool isFoot(const QString& placement) {
 
 RecordingPage::RecordingPage(QWidget* parent) : QWidget(parent) {
   m_device = new QComboBox;
+  m_secondDevice = new QComboBox;
+  m_secondDevice->setObjectName(QStringLiteral("secondDevice"));
   m_protocol = new QComboBox;
   m_protocol->addItems({QStringLiteral("imuline"), QStringLiteral("xbus"), QStringLiteral("ximu3")});
   m_duration = new QSpinBox;
@@ -55,11 +57,14 @@ RecordingPage::RecordingPage(QWidget* parent) : QWidget(parent) {
   auto* deviceRow = new QHBoxLayout;
   deviceRow->addWidget(m_device, 1);
   deviceRow->addWidget(refresh);
-  auto* form = new QFormLayout;
+  m_form = new QFormLayout;
+  QFormLayout* form = m_form;
   m_placementLabel = new QLabel(m_placement);
   m_placementLabel->setToolTip(tr("Where the sensor is strapped: the session's placement (Patient and session)"));
   form->addRow(tr("Sensor placement"), m_placementLabel);
   form->addRow(tr("Device"), deviceRow);
+  form->addRow(tr("Second sensor's device"), m_secondDevice);
+  form->setRowVisible(m_secondDevice, false);
   form->addRow(tr("Protocol"), m_protocol);
   form->addRow(tr("Duration"), m_duration);
 
@@ -145,13 +150,21 @@ RecordingPage::RecordingPage(QWidget* parent) : QWidget(parent) {
   connect(m_stream, &DeviceStream::opened, this, &RecordingPage::onOpened);
   connect(m_stream, &DeviceStream::samples, this, &RecordingPage::onSamples);
   connect(m_stream, &DeviceStream::statsChanged, this, &RecordingPage::onStats);
-  connect(m_stream, &DeviceStream::finished, this, &RecordingPage::onFinished);
+  connect(m_stream, &DeviceStream::finished, this, [this] { streamEnded(true, true); });
   connect(m_stream, &DeviceStream::failed, this, [this](const QString& why) {
     emit message(tr("Recording problem: %1").arg(why));
-    if (!m_stream->recording()) {  // the device never opened
-      m_start->setEnabled(true);
-      m_stop->setEnabled(false);
-    }
+    if (!m_stream->recording()) streamEnded(true, false);  // the device never opened
+  });
+  // The second sensor: its file and link statistics; the live plots are the first sensor's.
+  m_secondStream = new DeviceStream(this);
+  connect(m_secondStream, &DeviceStream::statsChanged, this, [this](const LinkStats& stats) {
+    m_secondStats = stats;
+    showStats();
+  });
+  connect(m_secondStream, &DeviceStream::finished, this, [this] { streamEnded(false, true); });
+  connect(m_secondStream, &DeviceStream::failed, this, [this](const QString& why) {
+    emit message(tr("Recording problem (%1): %2").arg(m_secondPlacement, why));
+    if (!m_secondStream->recording()) streamEnded(false, false);
   });
   refreshDevices();
 }
@@ -159,19 +172,23 @@ RecordingPage::RecordingPage(QWidget* parent) : QWidget(parent) {
 RecordingPage::~RecordingPage() = default;  // the stream stops its device and simulator
 
 void RecordingPage::refreshDevices() {
-  const QVariant current = m_device->currentData();
-  m_device->clear();
-  for (const SerialPortEntry& p : availableSerialPorts()) {
-    m_device->addItem(p.description.isEmpty() ? p.systemPath : p.systemPath + QStringLiteral(" — ") + p.description,
-                      p.systemPath);
+  const auto ports = availableSerialPorts();
+  for (QComboBox* box : {m_device, m_secondDevice}) {
+    const QVariant current = box->currentData();
+    box->clear();
+    for (const SerialPortEntry& p : ports) {
+      box->addItem(p.description.isEmpty() ? p.systemPath : p.systemPath + QStringLiteral(" — ") + p.description,
+                   p.systemPath);
+    }
+    box->addItem(tr("Simulated device (a walking patient)"), kSimulated);
+    const int index = box->findData(current);
+    box->setCurrentIndex(index >= 0 ? index : 0);
   }
-  m_device->addItem(tr("Simulated device (a walking patient)"), kSimulated);
-  const int index = m_device->findData(current);
-  m_device->setCurrentIndex(index >= 0 ? index : 0);
 }
 
 void RecordingPage::selectSimulatedDevice() {
   m_device->setCurrentIndex(m_device->findData(kSimulated));
+  m_secondDevice->setCurrentIndex(m_secondDevice->findData(kSimulated));
 }
 
 void RecordingPage::setDuration(int seconds) {
@@ -180,32 +197,67 @@ void RecordingPage::setDuration(int seconds) {
 
 void RecordingPage::setPlacement(const QString& placement) {
   m_placement = placement.isEmpty() ? QStringLiteral("foot_right") : placement;
-  m_placementLabel->setText(QStringLiteral("<b>%1</b>").arg(m_placement));
+  setSecondPlacement(m_secondPlacement);  // the label names both
   // The live count is the foot's stance detector: a shank, thigh or lower back has no foot-flat to see.
   m_strideLabel->setText(isFoot(m_placement) ? QString() : tr("Strides: counted after the recording"));
 }
 
+void RecordingPage::setSecondPlacement(const QString& placement) {
+  m_secondPlacement = placement;
+  m_form->setRowVisible(m_secondDevice, !placement.isEmpty());
+  m_placementLabel->setText(placement.isEmpty() ? QStringLiteral("<b>%1</b>").arg(m_placement)
+                                                : tr("<b>%1</b> and <b>%2</b>").arg(m_placement, placement));
+}
+
+// Why the chosen devices cannot record these placements; empty when they can.
+QString RecordingPage::sourcesRefused(const DeviceStream::Source& first, const DeviceStream::Source& second) const {
+  const bool two = !m_secondPlacement.isEmpty();
+  if (first.port.isEmpty() && first.scenario.isEmpty()) return simulatedRefusal(m_placement);
+  if (two && second.port.isEmpty() && second.scenario.isEmpty()) return simulatedRefusal(m_secondPlacement);
+  if (two && !first.port.isEmpty() && first.port == second.port) {
+    return tr("Both sensors are on %1: choose the second sensor's own device").arg(first.port);
+  }
+  return {};
+}
+
+QString RecordingPage::simulatedRefusal(const QString& placement) {
+  return tr("The simulated device walks a foot, a shank or a thigh, not a %1: choose a sensor").arg(placement);
+}
+
 void RecordingPage::start() {
-  if (m_stream->running()) return;
+  if (m_stream->running() || m_secondStream->running()) return;
+  const bool two = !m_secondPlacement.isEmpty();
   DeviceStream::Source source;
   source.port = devicePort();  // empty: the simulated device, a walking patient
   source.scenario = simulatedScenario(m_placement);
-  if (source.port.isEmpty() && source.scenario.isEmpty()) {
-    emit message(
-        tr("The simulated device walks a foot, a shank or a thigh, not a %1: choose a sensor").arg(m_placement));
+  source.protocol = m_protocol->currentText();
+  source.rateHz = m_simulatorRate;
+  source.speed = m_simulatorSpeed;
+  DeviceStream::Source second = source;
+  second.port = secondDevicePort();
+  second.scenario = simulatedScenario(m_secondPlacement);
+  second.seed = 2;  // another unit, with its own calibration
+  if (const QString why = sourcesRefused(source, second); !why.isEmpty()) {
+    emit message(why);
     return;
+  }
+  if (two && source.port.isEmpty() && second.port.isEmpty()) {
+    // Two simulated devices walk one walk: both start on the same wall-clock instant, after their start-up.
+    source.startEpoch = second.startEpoch = static_cast<double>(QDateTime::currentMSecsSinceEpoch()) / 1000.0 + 1.5;
   }
   m_start->setEnabled(false);
   m_stop->setEnabled(true);
   for (LiveChart* c : {m_gyroChart, m_accChart, m_magChart}) c->clear();
   m_counter = LiveStrideCounter();
   m_waypoints = 0;
-  source.protocol = m_protocol->currentText();
-  source.rateHz = m_simulatorRate;
-  source.speed = m_simulatorSpeed;
+  m_secondStats = LinkStats();
   QDir().mkpath(recordingsFolder());
-  m_output = recordingsFolder() + QStringLiteral("/") +
-             QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss")) + QStringLiteral(".csv");
+  const QString stem = recordingsFolder() + QStringLiteral("/") +
+                       QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss"));
+  m_output = two ? stem + QStringLiteral("-") + m_placement + QStringLiteral(".csv") : stem + QStringLiteral(".csv");
+  m_secondOutput = two ? stem + QStringLiteral("-") + m_secondPlacement + QStringLiteral(".csv") : QString();
+  m_firstRunning = true;
+  m_secondRunning = two;
   SerialSession::Settings recording;
   recording.output = m_output;
   recording.workspace = workspacePath();
@@ -213,6 +265,11 @@ void RecordingPage::start() {
   recording.sessionId = m_sessionId;
   recording.placement = m_placement;
   m_stream->start(source, recording);
+  if (two) {
+    recording.output = m_secondOutput;
+    recording.placement = m_secondPlacement;
+    m_secondStream->start(second, recording);
+  }
 }
 
 // The port is open: the clock of the recording starts.
@@ -225,9 +282,11 @@ void RecordingPage::onOpened() {
 
 void RecordingPage::stop() {
   m_stopTimer->stop();
-  const bool recording = m_stream->recording();
+  const bool recording = m_stream->recording() || m_secondStream->recording();
   m_stream->stop();
+  m_secondStream->stop();
   if (!recording) {  // the simulated device was still starting: nothing was recorded
+    m_firstRunning = m_secondRunning = false;
     m_start->setEnabled(true);
     m_stop->setEnabled(false);
   }
@@ -255,8 +314,13 @@ void RecordingPage::redraw() {
 }
 
 void RecordingPage::onStats(const LinkStats& s) {
-  const quint64 lostBefore = m_lastStats.dropped + m_lastStats.corrupted;
   m_lastStats = s;
+  showStats();
+}
+
+// One device's link: its samples and losses, and what to do when it is losing data (more lost than
+// `lostBefore`, the count last shown).
+QString RecordingPage::linkText(const LinkStats& s, quint64 lostBefore) {
   QString text = tr("%1 samples, %2 Hz; %3 lost, %4 corrupted")
                      .arg(s.samples)
                      .arg(s.rateHz, 0, 'f', 0)
@@ -267,16 +331,45 @@ void RecordingPage::onStats(const LinkStats& s) {
   } else if (s.dropped + s.corrupted > lostBefore) {
     text = tr("<b style='color:#a33a00'>Data is being lost on the link</b> (move closer, check the cable): ") + text;
   }
+  return text;
+}
+
+void RecordingPage::showStats() {
+  QString text = linkText(m_lastStats, m_lostShown);
+  if (!m_secondPlacement.isEmpty()) {
+    text = QStringLiteral("<b>%1</b>: %2<br><b>%3</b>: %4")
+               .arg(m_placement, text, m_secondPlacement, linkText(m_secondStats, m_secondLostShown));
+  }
+  m_lostShown = m_lastStats.dropped + m_lastStats.corrupted;
+  m_secondLostShown = m_secondStats.dropped + m_secondStats.corrupted;
   m_statsLabel->setText(text);
 }
 
-void RecordingPage::onFinished() {
+// A device's file is complete (`opened`), or its device never opened. A pair records together: when one
+// of the two cannot open, the other stops too (what it recorded is kept).
+void RecordingPage::streamEnded(bool first, bool opened) {
+  bool& running = first ? m_firstRunning : m_secondRunning;
+  if (!running) return;  // a failure can be reported twice (the simulator's error and its exit)
+  running = false;
+  if (!opened) {
+    (first ? m_output : m_secondOutput).clear();
+    (first ? m_stream : m_secondStream)->stop();
+    (first ? m_secondStream : m_stream)->stop();
+  }
+  if (m_firstRunning || m_secondRunning) return;  // the other sensor's file is not complete yet
   m_redrawTimer->stop();
+  m_stopTimer->stop();
   redraw();
   m_start->setEnabled(true);
   m_stop->setEnabled(false);
-  m_statsLabel->setText(tr("Recorded %1 samples to %2").arg(m_lastStats.samples).arg(m_output));
-  emit recordingFinished(m_output);
+  if (m_output.isEmpty() && m_secondOutput.isEmpty()) return;  // nothing was recorded
+  QStringList done;
+  if (!m_output.isEmpty()) done << tr("Recorded %1 samples to %2").arg(m_lastStats.samples).arg(m_output);
+  if (!m_secondOutput.isEmpty()) {
+    done << tr("Recorded %1 samples to %2").arg(m_secondStats.samples).arg(m_secondOutput);
+  }
+  m_statsLabel->setText(done.join(QStringLiteral("<br>")));
+  emit recordingFinished(m_output.isEmpty() ? m_secondOutput : m_output);
 }
 
 void RecordingPage::setProtocol(const QString& protocol) {
@@ -329,6 +422,11 @@ void RecordingPage::setMetronome(int stepsPerMinute) {
 
 QString RecordingPage::devicePort() const {
   const QString port = m_device->currentData().toString();
+  return port == kSimulated ? QString() : port;
+}
+
+QString RecordingPage::secondDevicePort() const {
+  const QString port = m_secondDevice->currentData().toString();
   return port == kSimulated ? QString() : port;
 }
 

@@ -12,6 +12,7 @@
 #include "estimation/live_gait.h"
 
 class QComboBox;
+class QFormLayout;
 class QLabel;
 class QPushButton;
 class QSpinBox;
@@ -39,6 +40,10 @@ class RecordingPage : public QWidget {
   // and the simulated device walks that segment.
   void setPlacement(const QString& placement);
   [[nodiscard]] QString placement() const { return m_placement; }
+  // A second sensor recorded at once (the other foot, the thigh of the shank's leg), on its own device, one
+  // file each on one time base (each file's device clock); empty: one sensor.
+  void setSecondPlacement(const QString& placement);
+  [[nodiscard]] QString secondPlacement() const { return m_secondPlacement; }
   // The chosen device, for the calibration wizard.
   [[nodiscard]] QString devicePort() const;  // empty: the simulated device
   [[nodiscard]] QString protocol() const;
@@ -58,9 +63,10 @@ class RecordingPage : public QWidget {
   [[nodiscard]] int waypoints() const { return m_waypoints; }
   [[nodiscard]] int metronomeBeats() const { return m_beats; }
 
-  [[nodiscard]] bool isRecording() const { return m_stream->recording(); }
+  [[nodiscard]] bool isRecording() const { return m_stream->recording() || m_secondStream->recording(); }
   [[nodiscard]] LinkStats stats() const { return m_lastStats; }
   [[nodiscard]] QString outputPath() const { return m_output; }
+  [[nodiscard]] QString secondOutputPath() const { return m_secondOutput; }  // empty: one sensor
   [[nodiscard]] int livePointCount() const;
   [[nodiscard]] int redraws() const { return m_redraws; }
 
@@ -72,10 +78,17 @@ class RecordingPage : public QWidget {
   void onOpened();
   void onSamples(const std::vector<passo::DeviceSample>& samples);
   void onStats(const passo::LinkStats& stats);
-  void onFinished();
+  void showStats();
+  [[nodiscard]] static QString linkText(const passo::LinkStats& stats, quint64 lostBefore);
+  [[nodiscard]] QString sourcesRefused(const DeviceStream::Source& first, const DeviceStream::Source& second) const;
+  [[nodiscard]] static QString simulatedRefusal(const QString& placement);
+  void streamEnded(bool first, bool opened);
+  [[nodiscard]] QString secondDevicePort() const;
   void redraw();
 
   QComboBox* m_device = nullptr;
+  QComboBox* m_secondDevice = nullptr;
+  QFormLayout* m_form = nullptr;
   QComboBox* m_protocol = nullptr;
   QSpinBox* m_duration = nullptr;
   QPushButton* m_start = nullptr;
@@ -101,7 +114,15 @@ class RecordingPage : public QWidget {
   QTimer* m_stopTimer = nullptr;
 
   DeviceStream* m_stream = nullptr;
+  DeviceStream* m_secondStream = nullptr;
+  bool m_firstRunning = false;
+  bool m_secondRunning = false;
   QString m_output;
+  QString m_secondOutput;
+  QString m_secondPlacement;
+  LinkStats m_secondStats;
+  quint64 m_lostShown = 0;  // each link's losses when its statistics were last shown
+  quint64 m_secondLostShown = 0;
   QString m_patient = QStringLiteral("unassigned");
   QString m_placement = QStringLiteral("foot_right");
   LinkStats m_lastStats;

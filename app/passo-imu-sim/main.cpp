@@ -117,6 +117,11 @@ int main(int argc, char** argv) {
   app.add_option("--reconnect-after", reconnectAfter,
                  "With --disconnect-at: plug back in after this many seconds (a new terminal behind --link)")
       ->check(CLI::NonNegativeNumber);
+  double startEpoch = 0;
+  app.add_option("--start-epoch", startEpoch,
+                 "Send sample 0 at this wall-clock time (s since the epoch): two devices walking one walk "
+                 "(a thigh and a shank, two feet) start together")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--dump-source", dumpSource,
                  "Write the samples the device would stream (SI, one per seq) to this CSV and exit; for tests");
   try {
@@ -209,6 +214,11 @@ int main(int argc, char** argv) {
     return 1;
   }
   passo::SimulatedDevice device(protocol, std::move(*samples), rate, passo::DeviceFaults{garbage, corrupt, drop, seed});
+  if (startEpoch > 0) {  // the terminal is open (its path printed) while the walk waits to start
+    const auto at = std::chrono::system_clock::time_point(
+        std::chrono::duration_cast<std::chrono::system_clock::duration>(std::chrono::duration<double>(startEpoch)));
+    std::this_thread::sleep_until(at);
+  }
   const auto start = Clock::now();
   // When sample 0 left, on the wall clock: sample k leaves k / rate later (tests of clock alignment).
   std::cout << "start_epoch_s " << std::fixed << std::setprecision(6)

@@ -20,6 +20,7 @@
 #include "calibration_page.h"
 #include "calibration_wizard.h"
 #include "device/serial_port_list.h"
+#include "io/device_clock.h"
 #include "io/recording_csv.h"
 #include "io/workspace.h"
 #include "main_window.h"
@@ -168,6 +169,61 @@ class RecordingTest : public QObject {
     QCOMPARE(said.size(), 1);
     QVERIFY2(said.at(0).at(0).toString().contains(QStringLiteral("not a waist")),
              qPrintable(said.at(0).at(0).toString()));
+  }
+
+  // Two sensors at once, the thigh and the shank of one leg on two simulated devices walking one walk:
+  // two files, two units, each with its device clock; Review pairs them for the double-segment model.
+  void twoSensorsAtOnce() {
+    MainWindow window;
+    Patient patient;
+    patient.pseudonym = "P-0300";
+    patient.height_m = 1.80;
+    window.patientPage()->editNewPatient();
+    window.patientPage()->setForm(patient);
+    QString error;
+    QVERIFY(!window.patientPage()->startSession(QStringLiteral("free walk"), QStringLiteral("shank_right"), &error,
+                                                QStringLiteral("shank_right")));
+    QVERIFY2(error.contains(QStringLiteral("on shank_right too")), qPrintable(error));
+    QVERIFY2(window.patientPage()->startSession(QStringLiteral("free walk"), QStringLiteral("shank_right"), &error,
+                                                QStringLiteral("thigh_right")),
+             qPrintable(error));
+    RecordingPage* recording = window.recordingPage();
+    recording->selectSimulatedDevice();
+    recording->setDuration(6);
+    recording->setSimulatorSpeed(4);
+    QSignalSpy finished(recording, &RecordingPage::recordingFinished);
+    recording->start();
+    QVERIFY(finished.wait(40000));
+    recording->resize(1000, 700);
+    QVERIFY(recording->grab().save(QStringLiteral(PASSO_SCREENSHOT_DIR "/recording_two_sensors.png")));
+    window.patientPage()->resize(1200, 700);
+    QVERIFY(window.patientPage()->grab().save(QStringLiteral(PASSO_SCREENSHOT_DIR "/patient_two_sensors.png")));
+    const QString shankPath = recording->outputPath();
+    const QString thighPath = recording->secondOutputPath();
+    QVERIFY2(shankPath.endsWith(QStringLiteral("-shank_right.csv")) &&
+                 thighPath.endsWith(QStringLiteral("-thigh_right.csv")),
+             qPrintable(shankPath + QStringLiteral(" ") + thighPath));
+    auto shank = readRecordingCsv(shankPath.toStdString());
+    auto thigh = readRecordingCsv(thighPath.toStdString());
+    QVERIFY(shank && thigh);
+    QCOMPARE(QString::fromStdString(shank->placement), QStringLiteral("shank_right"));
+    QCOMPARE(QString::fromStdString(thigh->placement), QStringLiteral("thigh_right"));
+    QCOMPARE(QString::fromStdString(recordingDevice(*shank)), QStringLiteral("passo-sim-unit-1"));
+    QCOMPARE(QString::fromStdString(recordingDevice(*thigh)), QStringLiteral("passo-sim-unit-2"));
+    // Both walks started at one wall-clock instant: their device times 0 map to one host time.
+    const auto shankClock = deviceClockOf(*shank);
+    const auto thighClock = deviceClockOf(*thigh);
+    QVERIFY(shankClock && thighClock);
+    const double apart = thighClock->hostTime(0) - shankClock->hostTime(0);
+    std::printf("[ figures ] two simulated devices: walks start %.2f ms apart on the host\n", 1000 * apart);
+    QVERIFY2(std::abs(apart) < 0.01, qPrintable(QString::number(apart)));
+    // Review opened the shank with its thigh: the double-segment model's stride length (walk-100: 1.27 m;
+    // the segment lengths come from the body height, so not exactly the simulated leg's).
+    const QString summary = window.reviewPage()->summaryText();
+    QVERIFY2(summary.contains(QStringLiteral("thigh and shank double segment")), qPrintable(summary));
+    const QRegularExpressionMatch length =
+        QRegularExpression(QStringLiteral("Stride length <b>([0-9.]+)</b>")).match(summary);
+    QVERIFY2(length.hasMatch() && std::abs(length.captured(1).toDouble() - 1.27) < 0.15, qPrintable(summary));
   }
 
   void startUpRecoversAnUnfinishedRecording() {
