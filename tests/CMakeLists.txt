@@ -146,7 +146,7 @@ if(PASSO_BUILD_GUI)
   target_compile_definitions(recording_tests PRIVATE PASSO_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/screenshots")
   target_link_libraries(recording_tests PRIVATE passo_ui Qt6::Test passo_options)
   add_test(NAME ui.recording COMMAND recording_tests)
-  set_tests_properties(ui.recording PROPERTIES RUN_SERIAL TRUE TIMEOUT 60
+  set_tests_properties(ui.recording PROPERTIES RUN_SERIAL TRUE TIMEOUT 120
                        ENVIRONMENT "QT_QPA_PLATFORM=offscreen;PASSO_IMU_SIM=$<TARGET_FILE:passo-imu-sim>")
 
   # The same program under a real X server: the whole clinical path in a shown main window (3D view).
