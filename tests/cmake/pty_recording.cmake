@@ -33,9 +33,11 @@ endif()
 message(STATUS "${PROTOCOL}: ${report}")
 message(STATUS "${err}")
 # 7 s at 200 Hz minus the 1.5 s stall and about 1.5 % of frames lost or corrupted: about 1080 samples.
+# The simulator streams from its start: what it sent before passo-cli opened the terminal waits there and
+# is recorded too, up to a second more on a loaded machine (CI once recorded 1204).
 string(REGEX MATCH "samples ([0-9]+)" _ "${report}")
 set(samples ${CMAKE_MATCH_1})
-if(samples LESS 950 OR samples GREATER 1200)
+if(samples LESS 950 OR samples GREATER 1300)
   message(FATAL_ERROR "${samples} samples recorded, expected about 1080")
 endif()
 if(NOT err MATCHES "corrupted")
