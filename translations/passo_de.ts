@@ -141,6 +141,21 @@
         <source>Final contact (s)</source>
         <translation>Endkontakt (s)</translation>
     </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="65"/>
+        <source>not measured: %1</source>
+        <translation>nicht gemessen: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="69"/>
+        <source>%1 m/s, speed over the middle 10 m (10 m in %2 s; %3 m walked)</source>
+        <translation>%1 m/s, Geschwindigkeit auf den mittleren 10 m (10 m in %2 s; %3 m gegangen)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="74"/>
+        <source>%1 m, distance in %2 minutes (from the recording&apos;s start; %3 m/s on average)</source>
+        <translation>%1 m, Strecke in %2 Minuten (ab Beginn der Aufnahme; im Mittel %3 m/s)</translation>
+    </message>
 </context>
 <context>
     <name>ReportPainter</name>
@@ -267,36 +282,46 @@
     </message>
     <message>
         <location filename="../ui/report/report_painter.cpp" line="128"/>
+        <source>Test result</source>
+        <translation>Testergebnis</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="128"/>
+        <source>none for this protocol</source>
+        <translation>keines für dieses Protokoll</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="129"/>
         <source>Sensor placement</source>
         <translation>Sensorposition</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="129"/>
+        <location filename="../ui/report/report_painter.cpp" line="130"/>
         <source>Recording</source>
         <translation>Aufnahme</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="130"/>
+        <location filename="../ui/report/report_painter.cpp" line="131"/>
         <source>Calibration</source>
         <translation>Kalibrierung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="131"/>
+        <location filename="../ui/report/report_painter.cpp" line="132"/>
         <source>Clinician</source>
         <translation>Untersucher</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="145"/>
+        <location filename="../ui/report/report_painter.cpp" line="146"/>
         <source>Clinical interpretation</source>
         <translation>Klinische Beurteilung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="148"/>
+        <location filename="../ui/report/report_painter.cpp" line="149"/>
         <source>Reviewed by: ____________________</source>
         <translation>Geprüft von: ____________________</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="149"/>
+        <location filename="../ui/report/report_painter.cpp" line="150"/>
         <source>Date: ______________</source>
         <translation>Datum: ______________</translation>
     </message>
@@ -1168,87 +1193,87 @@
         <translation>keiner</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="108"/>
+        <location filename="../ui/patient_page.cpp" line="109"/>
         <source>A second sensor recorded at the same time: the other foot, or the thigh of the shank&apos;s leg (double-segment stride length)</source>
         <translation>Ein zweiter, gleichzeitig aufgenommener Sensor: der andere Fuß oder der Oberschenkel des Beins mit dem Unterschenkelsensor (Doppelschrittlänge aus zwei Segmenten)</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="112"/>
+        <location filename="../ui/patient_page.cpp" line="113"/>
         <source>Start the session</source>
         <translation>Sitzung beginnen</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="125"/>
+        <location filename="../ui/patient_page.cpp" line="126"/>
         <source>Test protocol</source>
         <translation>Testprotokoll</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="126"/>
+        <location filename="../ui/patient_page.cpp" line="127"/>
         <source>Sensor placement</source>
         <translation>Sensorposition</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="127"/>
+        <location filename="../ui/patient_page.cpp" line="128"/>
         <source>Second sensor</source>
         <translation>Zweiter Sensor</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="128"/>
+        <location filename="../ui/patient_page.cpp" line="129"/>
         <source>New session</source>
         <translation>Neue Sitzung</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="148"/>
+        <location filename="../ui/patient_page.cpp" line="149"/>
         <source>Mark 14 m on the floor; the patient walks at their usual speed; the middle 10 m count.</source>
         <translation>Markieren Sie 14 m am Boden; der Patient geht in gewohntem Tempo; die mittleren 10 m zählen.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="150"/>
+        <location filename="../ui/patient_page.cpp" line="151"/>
         <source>Two minutes of walking as far as possible, turning at the cones.</source>
         <translation>Zwei Minuten so weit wie möglich gehen, an den Hütchen wenden.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="152"/>
+        <location filename="../ui/patient_page.cpp" line="153"/>
         <source>Six minutes back and forth along a 30 m corridor; rests are allowed, the clock runs on.</source>
         <translation>Sechs Minuten hin und her auf einem 30-m-Flur; Pausen sind erlaubt, die Zeit läuft weiter.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="154"/>
+        <location filename="../ui/patient_page.cpp" line="155"/>
         <source>From a chair: stand up, walk 3 m, turn, walk back, sit down.</source>
         <translation>Vom Stuhl: aufstehen, 3 m gehen, wenden, zurückgehen, hinsetzen.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="156"/>
+        <location filename="../ui/patient_page.cpp" line="157"/>
         <source>Set the belt speed and incline; record once the walking is steady.</source>
         <translation>Bandgeschwindigkeit und Steigung einstellen; aufnehmen, sobald das Gehen gleichmäßig ist.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="158"/>
+        <location filename="../ui/patient_page.cpp" line="159"/>
         <source>Walk at the usual speed along a straight path, with turns if needed.</source>
         <translation>In gewohntem Tempo geradeaus gehen, bei Bedarf mit Wendungen.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="161"/>
+        <location filename="../ui/patient_page.cpp" line="162"/>
         <source>Strap the sensor on the instep, x forward if the strap allows (any orientation works).</source>
         <translation>Den Sensor auf dem Fußrücken befestigen, x nach vorn, wenn der Gurt es erlaubt (jede Ausrichtung funktioniert).</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="226"/>
+        <location filename="../ui/patient_page.cpp" line="227"/>
         <source>No workspace is open.</source>
         <translation>Kein Arbeitsbereich geöffnet.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="231"/>
+        <location filename="../ui/patient_page.cpp" line="232"/>
         <source>Give the patient an id (a pseudonym such as P-0042).</source>
         <translation>Geben Sie dem Patienten eine Kennung (ein Pseudonym wie P-0042).</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="242"/>
+        <location filename="../ui/patient_page.cpp" line="243"/>
         <source>The patient could not be saved: %1</source>
         <translation>Der Patient konnte nicht gespeichert werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="255"/>
+        <location filename="../ui/patient_page.cpp" line="256"/>
         <source>The second sensor is on %1 too: choose another segment for it</source>
         <translation>Der zweite Sensor ist auch auf %1: wählen Sie für ihn ein anderes Segment</translation>
     </message>
@@ -1406,78 +1431,78 @@
         <translation>Das simulierte Gerät geht mit einem Fuß, Unterschenkel oder Oberschenkel, nicht mit %1: wählen Sie einen Sensor</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="280"/>
+        <location filename="../ui/recording_page.cpp" line="281"/>
         <source>Recording to %1</source>
         <translation>Aufnahme nach %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="311"/>
+        <location filename="../ui/recording_page.cpp" line="312"/>
         <source>Strides: %1</source>
         <translation>Doppelschritte: %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="312"/>
+        <location filename="../ui/recording_page.cpp" line="313"/>
         <source>%1 s of %2 s</source>
         <translation>%1 s von %2 s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="313"/>
+        <location filename="../ui/recording_page.cpp" line="314"/>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="324"/>
+        <location filename="../ui/recording_page.cpp" line="325"/>
         <source>%1 samples, %2 Hz; %3 lost, %4 corrupted</source>
         <translation>%1 Messwerte, %2 Hz; %3 verloren, %4 beschädigt</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="330"/>
+        <location filename="../ui/recording_page.cpp" line="331"/>
         <source>&lt;b&gt;The device is disconnected&lt;/b&gt;: reconnecting… </source>
         <translation>&lt;b&gt;Das Gerät ist getrennt&lt;/b&gt;: Verbindung wird wiederhergestellt… </translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="332"/>
+        <location filename="../ui/recording_page.cpp" line="333"/>
         <source>&lt;b style=&apos;color:#a33a00&apos;&gt;Data is being lost on the link&lt;/b&gt; (move closer, check the cable): </source>
         <translation>&lt;b style=&apos;color:#a33a00&apos;&gt;Auf der Verbindung gehen Daten verloren&lt;/b&gt; (näher herangehen, Kabel prüfen): </translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="367"/>
-        <location filename="../ui/recording_page.cpp" line="369"/>
+        <location filename="../ui/recording_page.cpp" line="368"/>
+        <location filename="../ui/recording_page.cpp" line="370"/>
         <source>Recorded %1 samples to %2</source>
         <translation>%1 Messwerte aufgenommen nach %2</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="385"/>
+        <location filename="../ui/recording_page.cpp" line="386"/>
         <source>10 m walk: the patient walks 14 m at their usual speed; the middle 10 m are timed. Stop after the line.</source>
         <translation>10-m-Gehtest: der Patient geht 14 m in gewohntem Tempo; die mittleren 10 m werden gemessen. Nach der Linie anhalten.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="387"/>
+        <location filename="../ui/recording_page.cpp" line="388"/>
         <source>2-minute walk: walk as far as possible for two minutes, turning at the cones.</source>
         <translation>2-Minuten-Gehtest: zwei Minuten so weit wie möglich gehen, an den Hütchen wenden.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="389"/>
+        <location filename="../ui/recording_page.cpp" line="390"/>
         <source>6-minute walk: walk as far as possible for six minutes back and forth along the corridor; rests are allowed.</source>
         <translation>6-Minuten-Gehtest: sechs Minuten so weit wie möglich auf dem Flur hin und her gehen; Pausen sind erlaubt.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="392"/>
+        <location filename="../ui/recording_page.cpp" line="393"/>
         <source>Timed Up and Go: stand up from the chair, walk 3 m, turn, walk back and sit down. Mark a way-point at each phase.</source>
         <translation>Timed Up and Go: vom Stuhl aufstehen, 3 m gehen, wenden, zurückgehen und hinsetzen. Bei jeder Phase einen Wegpunkt markieren.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="395"/>
+        <location filename="../ui/recording_page.cpp" line="396"/>
         <source>Free walk: walk at the usual speed; stop when enough strides are recorded.</source>
         <translation>Freies Gehen: in gewohntem Tempo gehen; anhalten, wenn genug Doppelschritte aufgenommen sind.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="397"/>
+        <location filename="../ui/recording_page.cpp" line="398"/>
         <source>Treadmill: set the belt speed and incline, wait for steady walking, then record.</source>
         <translation>Laufband: Geschwindigkeit und Steigung einstellen, auf gleichmäßiges Gehen warten, dann aufnehmen.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="411"/>
+        <location filename="../ui/recording_page.cpp" line="412"/>
         <source>Way-point %1 marked</source>
         <translation>Wegpunkt %1 markiert</translation>
     </message>
@@ -1604,7 +1629,7 @@
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="118"/>
-        <location filename="../ui/review_page.cpp" line="823"/>
+        <location filename="../ui/review_page.cpp" line="832"/>
         <source>Correction refused: %1</source>
         <translation>Korrektur abgelehnt: %1</translation>
     </message>
@@ -1807,352 +1832,352 @@
         <translation>Doppelschrittlänge: %1, mit %2.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="312"/>
+        <location filename="../ui/review_page.cpp" line="313"/>
         <source>Warning: %1</source>
         <translation>Warnung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="314"/>
+        <location filename="../ui/review_page.cpp" line="315"/>
         <source>Events from %1. The gait-cycle plots and 3D path are for foot sensors; the raw signals are in the Signals tab.</source>
         <translation>Ereignisse aus %1. Die Gangzyklusdiagramme und der 3D-Pfad gelten für Fußsensoren; die Rohsignale stehen im Register Signale.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="322"/>
+        <location filename="../ui/review_page.cpp" line="323"/>
         <source>initial contact</source>
         <translation>Initialkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="322"/>
+        <location filename="../ui/review_page.cpp" line="323"/>
         <source>final contact</source>
         <translation>Endkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="397"/>
+        <location filename="../ui/review_page.cpp" line="398"/>
         <source>open a shank, thigh or lower-back recording first (a foot sensor measures its strides)</source>
         <translation>zuerst eine Aufnahme von Unterschenkel, Oberschenkel oder unterem Rücken öffnen (ein Fußsensor misst seine Doppelschritte selbst)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="417"/>
+        <location filename="../ui/review_page.cpp" line="418"/>
         <source>choose the patient first: the constant is stored with them</source>
         <translation>zuerst den Patienten wählen: die Konstante wird bei ihm gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="441"/>
+        <location filename="../ui/review_page.cpp" line="442"/>
         <source>K = %1 from %2 %3 over %4 m, stored with the patient</source>
         <translation>K = %1 aus %2 %3 über %4 m, beim Patienten gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="444"/>
+        <location filename="../ui/review_page.cpp" line="445"/>
         <source>steps</source>
         <translation>Schritten</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="444"/>
+        <location filename="../ui/review_page.cpp" line="445"/>
         <source>strides</source>
         <translation>Doppelschritten</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="454"/>
+        <location filename="../ui/review_page.cpp" line="455"/>
         <source>choose the patient first: the regression is stored with them</source>
         <translation>zuerst den Patienten wählen: die Regression wird bei ihm gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="469"/>
+        <location filename="../ui/review_page.cpp" line="470"/>
         <source>%1 is a %2 recording, this one %3</source>
         <translation>%1 ist eine %2-Aufzeichnung, diese %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="477"/>
+        <location filename="../ui/review_page.cpp" line="478"/>
         <source>three or more walks at different paces (this one and two others)</source>
         <translation>drei oder mehr Gehstrecken in verschiedenen Tempi (diese und zwei weitere)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="481"/>
+        <location filename="../ui/review_page.cpp" line="482"/>
         <source>a distance for each walk</source>
         <translation>eine Strecke für jede Gehstrecke</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="488"/>
+        <location filename="../ui/review_page.cpp" line="489"/>
         <source>this recording</source>
         <translation>diese Aufzeichnung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="512"/>
+        <location filename="../ui/review_page.cpp" line="513"/>
         <source>L = %1 V + %2 m (r² %3) from %4 walks, stored with the patient</source>
         <translation>L = %1 V + %2 m (r² %3) aus %4 Gehstrecken, beim Patienten gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="523"/>
+        <location filename="../ui/review_page.cpp" line="524"/>
         <source>The same sensor&apos;s walks at other paces</source>
         <translation>Die Gehstrecken desselben Sensors in anderen Tempi</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="527"/>
-        <location filename="../ui/review_page.cpp" line="550"/>
+        <location filename="../ui/review_page.cpp" line="528"/>
+        <location filename="../ui/review_page.cpp" line="551"/>
         <source>Speed calibration</source>
         <translation>Geschwindigkeitskalibrierung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="529"/>
+        <location filename="../ui/review_page.cpp" line="530"/>
         <source>Distance of each walk between its first and its last initial contact (m):</source>
         <translation>Strecke jeder Gehstrecke zwischen ihrem ersten und letzten Initialkontakt (m):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="531"/>
+        <location filename="../ui/review_page.cpp" line="532"/>
         <source>This recording</source>
         <translation>Diese Aufzeichnung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="550"/>
+        <location filename="../ui/review_page.cpp" line="551"/>
         <source>No regression was stored: %1</source>
         <translation>Keine Regression gespeichert: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="556"/>
+        <location filename="../ui/review_page.cpp" line="557"/>
         <source>open the shank recording first: the thigh goes with the same leg&apos;s shank</source>
         <translation>zuerst die Unterschenkelaufnahme öffnen: der Oberschenkel gehört zum Unterschenkel desselben Beins</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="572"/>
+        <location filename="../ui/review_page.cpp" line="573"/>
         <source>Thigh recording %1 added: double-segment stride length</source>
         <translation>Oberschenkelaufnahme %1 hinzugefügt: Doppelschrittlänge aus zwei Segmenten</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="578"/>
+        <location filename="../ui/review_page.cpp" line="579"/>
         <source>The same leg&apos;s thigh recording</source>
         <translation>Die Oberschenkelaufnahme desselben Beins</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="524"/>
-        <location filename="../ui/review_page.cpp" line="578"/>
+        <location filename="../ui/review_page.cpp" line="525"/>
+        <location filename="../ui/review_page.cpp" line="579"/>
         <source>Recording (*.csv)</source>
         <translation>Aufnahme (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="582"/>
+        <location filename="../ui/review_page.cpp" line="583"/>
         <source>Thigh sensor</source>
         <translation>Oberschenkelsensor</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="582"/>
+        <location filename="../ui/review_page.cpp" line="583"/>
         <source>The thigh recording was not used: %1</source>
         <translation>Die Oberschenkelaufnahme wurde nicht verwendet: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="589"/>
-        <location filename="../ui/review_page.cpp" line="594"/>
+        <location filename="../ui/review_page.cpp" line="590"/>
+        <location filename="../ui/review_page.cpp" line="595"/>
         <source>Personal K</source>
         <translation>Persönliches K</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="589"/>
+        <location filename="../ui/review_page.cpp" line="590"/>
         <source>Distance walked between the first and the last heel strike of this recording (m):</source>
         <translation>Gehstrecke zwischen dem ersten und dem letzten Fersenauftritt dieser Aufnahme (m):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="594"/>
+        <location filename="../ui/review_page.cpp" line="595"/>
         <source>No constant was stored: %1</source>
         <translation>Keine Konstante gespeichert: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="616"/>
+        <location filename="../ui/review_page.cpp" line="617"/>
         <source>Analysing %1 min of walking…</source>
         <translation>Analyse von %1 min Gehen…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="616"/>
+        <location filename="../ui/review_page.cpp" line="617"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="667"/>
+        <location filename="../ui/review_page.cpp" line="668"/>
         <source>Angular rate</source>
         <translation>Drehrate</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="667"/>
-        <location filename="../ui/review_page.cpp" line="740"/>
+        <location filename="../ui/review_page.cpp" line="668"/>
+        <location filename="../ui/review_page.cpp" line="741"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="668"/>
+        <location filename="../ui/review_page.cpp" line="669"/>
         <source>Specific force</source>
         <translation>Spezifische Kraft</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="668"/>
+        <location filename="../ui/review_page.cpp" line="669"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="673"/>
+        <location filename="../ui/review_page.cpp" line="674"/>
         <source>&lt;b&gt;%1&lt;/b&gt; — %2 samples at %3 Hz, %4 s; %5 repeated timestamps, %6 gaps, %7 short holes</source>
         <translation>&lt;b&gt;%1&lt;/b&gt; — %2 Messwerte mit %3 Hz, %4 s; %5 wiederholte Zeitstempel, %6 Lücken, %7 kurze Aussetzer</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="644"/>
+        <location filename="../ui/review_page.cpp" line="645"/>
         <source>nominal gains of the recording</source>
         <translation>Nennverstärkungen der Aufnahme</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="363"/>
+        <location filename="../ui/review_page.cpp" line="364"/>
         <source>No gait analysis: %1</source>
         <translation>Keine Ganganalyse: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="638"/>
+        <location filename="../ui/review_page.cpp" line="639"/>
         <source>the workspace&apos;s calibration of %1 (%2)</source>
         <translation>die im Arbeitsbereich gespeicherte Kalibrierung von %1 (%2)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="681"/>
+        <location filename="../ui/review_page.cpp" line="682"/>
         <source>calibration: %1</source>
         <translation>Kalibrierung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="738"/>
+        <location filename="../ui/review_page.cpp" line="739"/>
         <source>heel strike</source>
         <translation>Fersenaufsatz</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="738"/>
+        <location filename="../ui/review_page.cpp" line="739"/>
         <source>toe-off</source>
         <translation>Zehenablösung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="739"/>
+        <location filename="../ui/review_page.cpp" line="740"/>
         <source>Foot pitch</source>
         <translation>Nickwinkel des Fußes</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="739"/>
+        <location filename="../ui/review_page.cpp" line="740"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="740"/>
+        <location filename="../ui/review_page.cpp" line="741"/>
         <source>Pitch rate</source>
         <translation>Nickrate</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="760"/>
+        <location filename="../ui/review_page.cpp" line="761"/>
         <source> (CV %1 %)</source>
         <translation> (VK %1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="770"/>
+        <location filename="../ui/review_page.cpp" line="771"/>
         <source>paced at &lt;b&gt;%1&lt;/b&gt; steps/min (%2 strides/min), walked at %3</source>
         <translation>Takt &lt;b&gt;%1&lt;/b&gt; Schritte/min (%2 Doppelschritte/min), gegangen mit %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="781"/>
+        <location filename="../ui/review_page.cpp" line="782"/>
         <source>; %1 events moved, %2 strides excluded by you</source>
         <translation>; %1 Ereignisse verschoben, %2 Doppelschritte von Ihnen ausgeschlossen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="785"/>
+        <location filename="../ui/review_page.cpp" line="786"/>
         <source>%1 strides (%2 in the summary)%3</source>
         <translation>%1 Doppelschritte (%2 in der Zusammenfassung)%3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="812"/>
+        <location filename="../ui/review_page.cpp" line="821"/>
         <source>select a stride first</source>
         <translation>zuerst einen Doppelschritt wählen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="818"/>
+        <location filename="../ui/review_page.cpp" line="827"/>
         <source>this stride has no such event</source>
         <translation>dieser Doppelschritt hat dieses Ereignis nicht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="847"/>
+        <location filename="../ui/review_page.cpp" line="856"/>
         <source>no analysis to report</source>
         <translation>keine Analyse für einen Befund</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="863"/>
+        <location filename="../ui/review_page.cpp" line="872"/>
         <source>no analysis to export</source>
         <translation>keine Analyse zum Exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="884"/>
+        <location filename="../ui/review_page.cpp" line="893"/>
         <source>no recording open</source>
         <translation>keine Aufnahme geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="899"/>
+        <location filename="../ui/review_page.cpp" line="908"/>
         <source>Export the report</source>
         <translation>Befund exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="899"/>
+        <location filename="../ui/review_page.cpp" line="908"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="903"/>
+        <location filename="../ui/review_page.cpp" line="912"/>
         <source>Report</source>
         <translation>Befund</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="903"/>
+        <location filename="../ui/review_page.cpp" line="912"/>
         <source>The report could not be written: %1</source>
         <translation>Der Befund konnte nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="905"/>
+        <location filename="../ui/review_page.cpp" line="914"/>
         <source>Report written to %1</source>
         <translation>Befund geschrieben nach %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="910"/>
+        <location filename="../ui/review_page.cpp" line="919"/>
         <source>Export the stride table</source>
         <translation>Doppelschritt-Tabelle exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="910"/>
+        <location filename="../ui/review_page.cpp" line="919"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="914"/>
+        <location filename="../ui/review_page.cpp" line="923"/>
         <source>CSV</source>
         <translation>CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="914"/>
+        <location filename="../ui/review_page.cpp" line="923"/>
         <source>The CSV files could not be written: %1</source>
         <translation>Die CSV-Dateien konnten nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="916"/>
+        <location filename="../ui/review_page.cpp" line="925"/>
         <source>Stride table and summary written beside %1</source>
         <translation>Doppelschritt-Tabelle und Zusammenfassung neben %1 geschrieben</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="921"/>
+        <location filename="../ui/review_page.cpp" line="930"/>
         <source>BIDS dataset folder</source>
         <translation>Ordner des BIDS-Datensatzes</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="924"/>
-        <location filename="../ui/review_page.cpp" line="929"/>
+        <location filename="../ui/review_page.cpp" line="933"/>
+        <location filename="../ui/review_page.cpp" line="938"/>
         <source>BIDS</source>
         <translation>BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="924"/>
+        <location filename="../ui/review_page.cpp" line="933"/>
         <source>Subject label (letters and digits):</source>
         <translation>Probandenkennung (Buchstaben und Ziffern):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="929"/>
+        <location filename="../ui/review_page.cpp" line="938"/>
         <source>The BIDS files could not be written: %1</source>
         <translation>Die BIDS-Dateien konnten nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="931"/>
+        <location filename="../ui/review_page.cpp" line="940"/>
         <source>BIDS motion files written to %1</source>
         <translation>BIDS-Motion-Dateien geschrieben nach %1</translation>
     </message>

@@ -141,6 +141,21 @@
         <source>Final contact (s)</source>
         <translation>Contatto finale (s)</translation>
     </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="65"/>
+        <source>not measured: %1</source>
+        <translation>non misurato: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="69"/>
+        <source>%1 m/s, speed over the middle 10 m (10 m in %2 s; %3 m walked)</source>
+        <translation>%1 m/s, velocità sui 10 m centrali (10 m in %2 s; %3 m percorsi)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="74"/>
+        <source>%1 m, distance in %2 minutes (from the recording&apos;s start; %3 m/s on average)</source>
+        <translation>%1 m, distanza in %2 minuti (dall&apos;inizio della registrazione; %3 m/s in media)</translation>
+    </message>
 </context>
 <context>
     <name>ReportPainter</name>
@@ -267,36 +282,46 @@
     </message>
     <message>
         <location filename="../ui/report/report_painter.cpp" line="128"/>
+        <source>Test result</source>
+        <translation>Risultato del test</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="128"/>
+        <source>none for this protocol</source>
+        <translation>nessuno per questo protocollo</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="129"/>
         <source>Sensor placement</source>
         <translation>Posizione del sensore</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="129"/>
+        <location filename="../ui/report/report_painter.cpp" line="130"/>
         <source>Recording</source>
         <translation>Registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="130"/>
+        <location filename="../ui/report/report_painter.cpp" line="131"/>
         <source>Calibration</source>
         <translation>Calibrazione</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="131"/>
+        <location filename="../ui/report/report_painter.cpp" line="132"/>
         <source>Clinician</source>
         <translation>Clinico</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="145"/>
+        <location filename="../ui/report/report_painter.cpp" line="146"/>
         <source>Clinical interpretation</source>
         <translation>Interpretazione clinica</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="148"/>
+        <location filename="../ui/report/report_painter.cpp" line="149"/>
         <source>Reviewed by: ____________________</source>
         <translation>Revisionato da: ____________________</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="149"/>
+        <location filename="../ui/report/report_painter.cpp" line="150"/>
         <source>Date: ______________</source>
         <translation>Data: ______________</translation>
     </message>
@@ -1168,87 +1193,87 @@
         <translation>nessuno</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="108"/>
+        <location filename="../ui/patient_page.cpp" line="109"/>
         <source>A second sensor recorded at the same time: the other foot, or the thigh of the shank&apos;s leg (double-segment stride length)</source>
         <translation>Un secondo sensore registrato contemporaneamente: l&apos;altro piede, o la coscia dello stesso arto della gamba (lunghezza del ciclo a due segmenti)</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="112"/>
+        <location filename="../ui/patient_page.cpp" line="113"/>
         <source>Start the session</source>
         <translation>Avvia la sessione</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="125"/>
+        <location filename="../ui/patient_page.cpp" line="126"/>
         <source>Test protocol</source>
         <translation>Protocollo del test</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="126"/>
+        <location filename="../ui/patient_page.cpp" line="127"/>
         <source>Sensor placement</source>
         <translation>Posizione del sensore</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="127"/>
+        <location filename="../ui/patient_page.cpp" line="128"/>
         <source>Second sensor</source>
         <translation>Secondo sensore</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="128"/>
+        <location filename="../ui/patient_page.cpp" line="129"/>
         <source>New session</source>
         <translation>Nuova sessione</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="148"/>
+        <location filename="../ui/patient_page.cpp" line="149"/>
         <source>Mark 14 m on the floor; the patient walks at their usual speed; the middle 10 m count.</source>
         <translation>Segnate 14 m sul pavimento; il paziente cammina alla sua velocità abituale; contano i 10 m centrali.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="150"/>
+        <location filename="../ui/patient_page.cpp" line="151"/>
         <source>Two minutes of walking as far as possible, turning at the cones.</source>
         <translation>Due minuti di cammino percorrendo la massima distanza, girando ai coni.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="152"/>
+        <location filename="../ui/patient_page.cpp" line="153"/>
         <source>Six minutes back and forth along a 30 m corridor; rests are allowed, the clock runs on.</source>
         <translation>Sei minuti avanti e indietro in un corridoio di 30 m; le pause sono ammesse, il tempo continua.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="154"/>
+        <location filename="../ui/patient_page.cpp" line="155"/>
         <source>From a chair: stand up, walk 3 m, turn, walk back, sit down.</source>
         <translation>Da una sedia: alzarsi, camminare 3 m, girarsi, tornare, sedersi.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="156"/>
+        <location filename="../ui/patient_page.cpp" line="157"/>
         <source>Set the belt speed and incline; record once the walking is steady.</source>
         <translation>Impostate velocità e pendenza del nastro; registrate quando il cammino è stabile.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="158"/>
+        <location filename="../ui/patient_page.cpp" line="159"/>
         <source>Walk at the usual speed along a straight path, with turns if needed.</source>
         <translation>Camminare alla velocità abituale su un percorso rettilineo, con curve se necessario.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="161"/>
+        <location filename="../ui/patient_page.cpp" line="162"/>
         <source>Strap the sensor on the instep, x forward if the strap allows (any orientation works).</source>
         <translation>Fissate il sensore sul collo del piede, x in avanti se la fascia lo consente (va bene qualsiasi orientamento).</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="226"/>
+        <location filename="../ui/patient_page.cpp" line="227"/>
         <source>No workspace is open.</source>
         <translation>Nessun archivio aperto.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="231"/>
+        <location filename="../ui/patient_page.cpp" line="232"/>
         <source>Give the patient an id (a pseudonym such as P-0042).</source>
         <translation>Date al paziente un codice (uno pseudonimo come P-0042).</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="242"/>
+        <location filename="../ui/patient_page.cpp" line="243"/>
         <source>The patient could not be saved: %1</source>
         <translation>Impossibile salvare il paziente: %1</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="255"/>
+        <location filename="../ui/patient_page.cpp" line="256"/>
         <source>The second sensor is on %1 too: choose another segment for it</source>
         <translation>Anche il secondo sensore è su %1: sceglietegli un altro segmento</translation>
     </message>
@@ -1406,78 +1431,78 @@
         <translation>Il dispositivo simulato cammina con un piede, una gamba o una coscia, non con %1: scegliete un sensore</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="280"/>
+        <location filename="../ui/recording_page.cpp" line="281"/>
         <source>Recording to %1</source>
         <translation>Registrazione in %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="311"/>
+        <location filename="../ui/recording_page.cpp" line="312"/>
         <source>Strides: %1</source>
         <translation>Cicli: %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="312"/>
+        <location filename="../ui/recording_page.cpp" line="313"/>
         <source>%1 s of %2 s</source>
         <translation>%1 s di %2 s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="313"/>
+        <location filename="../ui/recording_page.cpp" line="314"/>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="324"/>
+        <location filename="../ui/recording_page.cpp" line="325"/>
         <source>%1 samples, %2 Hz; %3 lost, %4 corrupted</source>
         <translation>%1 campioni, %2 Hz; %3 persi, %4 corrotti</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="330"/>
+        <location filename="../ui/recording_page.cpp" line="331"/>
         <source>&lt;b&gt;The device is disconnected&lt;/b&gt;: reconnecting… </source>
         <translation>&lt;b&gt;Il dispositivo è scollegato&lt;/b&gt;: riconnessione… </translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="332"/>
+        <location filename="../ui/recording_page.cpp" line="333"/>
         <source>&lt;b style=&apos;color:#a33a00&apos;&gt;Data is being lost on the link&lt;/b&gt; (move closer, check the cable): </source>
         <translation>&lt;b style=&apos;color:#a33a00&apos;&gt;Si stanno perdendo dati sul collegamento&lt;/b&gt; (avvicinatevi, controllate il cavo): </translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="367"/>
-        <location filename="../ui/recording_page.cpp" line="369"/>
+        <location filename="../ui/recording_page.cpp" line="368"/>
+        <location filename="../ui/recording_page.cpp" line="370"/>
         <source>Recorded %1 samples to %2</source>
         <translation>Registrati %1 campioni in %2</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="385"/>
+        <location filename="../ui/recording_page.cpp" line="386"/>
         <source>10 m walk: the patient walks 14 m at their usual speed; the middle 10 m are timed. Stop after the line.</source>
         <translation>Cammino di 10 m: il paziente percorre 14 m alla velocità abituale; si cronometrano i 10 m centrali. Fermatevi dopo la linea.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="387"/>
+        <location filename="../ui/recording_page.cpp" line="388"/>
         <source>2-minute walk: walk as far as possible for two minutes, turning at the cones.</source>
         <translation>Cammino di 2 minuti: percorrere la massima distanza in due minuti, girando ai coni.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="389"/>
+        <location filename="../ui/recording_page.cpp" line="390"/>
         <source>6-minute walk: walk as far as possible for six minutes back and forth along the corridor; rests are allowed.</source>
         <translation>Cammino di 6 minuti: percorrere la massima distanza in sei minuti avanti e indietro nel corridoio; le pause sono ammesse.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="392"/>
+        <location filename="../ui/recording_page.cpp" line="393"/>
         <source>Timed Up and Go: stand up from the chair, walk 3 m, turn, walk back and sit down. Mark a way-point at each phase.</source>
         <translation>Timed Up and Go: alzarsi dalla sedia, camminare 3 m, girarsi, tornare e sedersi. Segnate un punto di passaggio a ogni fase.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="395"/>
+        <location filename="../ui/recording_page.cpp" line="396"/>
         <source>Free walk: walk at the usual speed; stop when enough strides are recorded.</source>
         <translation>Cammino libero: camminare alla velocità abituale; fermatevi quando sono registrati abbastanza cicli.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="397"/>
+        <location filename="../ui/recording_page.cpp" line="398"/>
         <source>Treadmill: set the belt speed and incline, wait for steady walking, then record.</source>
         <translation>Tapis roulant: impostate velocità e pendenza, attendete un cammino stabile, poi registrate.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="411"/>
+        <location filename="../ui/recording_page.cpp" line="412"/>
         <source>Way-point %1 marked</source>
         <translation>Punto di passaggio %1 segnato</translation>
     </message>
@@ -1604,7 +1629,7 @@
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="118"/>
-        <location filename="../ui/review_page.cpp" line="823"/>
+        <location filename="../ui/review_page.cpp" line="832"/>
         <source>Correction refused: %1</source>
         <translation>Correzione rifiutata: %1</translation>
     </message>
@@ -1807,352 +1832,352 @@
         <translation>Lunghezza del ciclo: %1, con %2.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="312"/>
+        <location filename="../ui/review_page.cpp" line="313"/>
         <source>Warning: %1</source>
         <translation>Avviso: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="314"/>
+        <location filename="../ui/review_page.cpp" line="315"/>
         <source>Events from %1. The gait-cycle plots and 3D path are for foot sensors; the raw signals are in the Signals tab.</source>
         <translation>Eventi da %1. I grafici del ciclo del passo e il percorso 3D sono per i sensori sul piede; i segnali grezzi sono nella scheda Segnali.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="322"/>
+        <location filename="../ui/review_page.cpp" line="323"/>
         <source>initial contact</source>
         <translation>contatto iniziale</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="322"/>
+        <location filename="../ui/review_page.cpp" line="323"/>
         <source>final contact</source>
         <translation>contatto finale</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="397"/>
+        <location filename="../ui/review_page.cpp" line="398"/>
         <source>open a shank, thigh or lower-back recording first (a foot sensor measures its strides)</source>
         <translation>apri prima una registrazione di gamba, coscia o zona lombare (un sensore sul piede misura direttamente i suoi cicli)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="417"/>
+        <location filename="../ui/review_page.cpp" line="418"/>
         <source>choose the patient first: the constant is stored with them</source>
         <translation>scegli prima il paziente: la costante viene salvata con lui</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="441"/>
+        <location filename="../ui/review_page.cpp" line="442"/>
         <source>K = %1 from %2 %3 over %4 m, stored with the patient</source>
         <translation>K = %1 da %2 %3 su %4 m, salvata con il paziente</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="444"/>
+        <location filename="../ui/review_page.cpp" line="445"/>
         <source>steps</source>
         <translation>passi</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="444"/>
+        <location filename="../ui/review_page.cpp" line="445"/>
         <source>strides</source>
         <translation>cicli</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="454"/>
+        <location filename="../ui/review_page.cpp" line="455"/>
         <source>choose the patient first: the regression is stored with them</source>
         <translation>scegliere prima il paziente: la regressione viene salvata con lui</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="469"/>
+        <location filename="../ui/review_page.cpp" line="470"/>
         <source>%1 is a %2 recording, this one %3</source>
         <translation>%1 è una registrazione %2, questa %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="477"/>
+        <location filename="../ui/review_page.cpp" line="478"/>
         <source>three or more walks at different paces (this one and two others)</source>
         <translation>tre o più cammini a velocità diverse (questo e altri due)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="481"/>
+        <location filename="../ui/review_page.cpp" line="482"/>
         <source>a distance for each walk</source>
         <translation>una distanza per ogni cammino</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="488"/>
+        <location filename="../ui/review_page.cpp" line="489"/>
         <source>this recording</source>
         <translation>questa registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="512"/>
+        <location filename="../ui/review_page.cpp" line="513"/>
         <source>L = %1 V + %2 m (r² %3) from %4 walks, stored with the patient</source>
         <translation>L = %1 V + %2 m (r² %3) da %4 cammini, salvata con il paziente</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="523"/>
+        <location filename="../ui/review_page.cpp" line="524"/>
         <source>The same sensor&apos;s walks at other paces</source>
         <translation>I cammini dello stesso sensore ad altre velocità</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="527"/>
-        <location filename="../ui/review_page.cpp" line="550"/>
+        <location filename="../ui/review_page.cpp" line="528"/>
+        <location filename="../ui/review_page.cpp" line="551"/>
         <source>Speed calibration</source>
         <translation>Calibrazione della velocità</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="529"/>
+        <location filename="../ui/review_page.cpp" line="530"/>
         <source>Distance of each walk between its first and its last initial contact (m):</source>
         <translation>Distanza di ogni cammino tra il primo e l&apos;ultimo contatto iniziale (m):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="531"/>
+        <location filename="../ui/review_page.cpp" line="532"/>
         <source>This recording</source>
         <translation>Questa registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="550"/>
+        <location filename="../ui/review_page.cpp" line="551"/>
         <source>No regression was stored: %1</source>
         <translation>Nessuna regressione salvata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="556"/>
+        <location filename="../ui/review_page.cpp" line="557"/>
         <source>open the shank recording first: the thigh goes with the same leg&apos;s shank</source>
         <translation>apri prima la registrazione della gamba: la coscia va con la gamba dello stesso arto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="572"/>
+        <location filename="../ui/review_page.cpp" line="573"/>
         <source>Thigh recording %1 added: double-segment stride length</source>
         <translation>Registrazione della coscia %1 aggiunta: lunghezza del ciclo a due segmenti</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="578"/>
+        <location filename="../ui/review_page.cpp" line="579"/>
         <source>The same leg&apos;s thigh recording</source>
         <translation>La registrazione della coscia dello stesso arto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="524"/>
-        <location filename="../ui/review_page.cpp" line="578"/>
+        <location filename="../ui/review_page.cpp" line="525"/>
+        <location filename="../ui/review_page.cpp" line="579"/>
         <source>Recording (*.csv)</source>
         <translation>Registrazione (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="582"/>
+        <location filename="../ui/review_page.cpp" line="583"/>
         <source>Thigh sensor</source>
         <translation>Sensore sulla coscia</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="582"/>
+        <location filename="../ui/review_page.cpp" line="583"/>
         <source>The thigh recording was not used: %1</source>
         <translation>La registrazione della coscia non è stata usata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="589"/>
-        <location filename="../ui/review_page.cpp" line="594"/>
+        <location filename="../ui/review_page.cpp" line="590"/>
+        <location filename="../ui/review_page.cpp" line="595"/>
         <source>Personal K</source>
         <translation>K personale</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="589"/>
+        <location filename="../ui/review_page.cpp" line="590"/>
         <source>Distance walked between the first and the last heel strike of this recording (m):</source>
         <translation>Distanza percorsa tra il primo e l&apos;ultimo appoggio del tallone di questa registrazione (m):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="594"/>
+        <location filename="../ui/review_page.cpp" line="595"/>
         <source>No constant was stored: %1</source>
         <translation>Nessuna costante salvata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="616"/>
+        <location filename="../ui/review_page.cpp" line="617"/>
         <source>Analysing %1 min of walking…</source>
         <translation>Analisi di %1 min di cammino…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="616"/>
+        <location filename="../ui/review_page.cpp" line="617"/>
         <source>Cancel</source>
         <translation>Annulla</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="667"/>
+        <location filename="../ui/review_page.cpp" line="668"/>
         <source>Angular rate</source>
         <translation>Velocità angolare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="667"/>
-        <location filename="../ui/review_page.cpp" line="740"/>
+        <location filename="../ui/review_page.cpp" line="668"/>
+        <location filename="../ui/review_page.cpp" line="741"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="668"/>
+        <location filename="../ui/review_page.cpp" line="669"/>
         <source>Specific force</source>
         <translation>Forza specifica</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="668"/>
+        <location filename="../ui/review_page.cpp" line="669"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="673"/>
+        <location filename="../ui/review_page.cpp" line="674"/>
         <source>&lt;b&gt;%1&lt;/b&gt; — %2 samples at %3 Hz, %4 s; %5 repeated timestamps, %6 gaps, %7 short holes</source>
         <translation>&lt;b&gt;%1&lt;/b&gt; — %2 campioni a %3 Hz, %4 s; %5 tempi ripetuti, %6 interruzioni, %7 brevi perdite di campioni</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="644"/>
+        <location filename="../ui/review_page.cpp" line="645"/>
         <source>nominal gains of the recording</source>
         <translation>guadagni nominali della registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="363"/>
+        <location filename="../ui/review_page.cpp" line="364"/>
         <source>No gait analysis: %1</source>
         <translation>Nessuna analisi del cammino: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="638"/>
+        <location filename="../ui/review_page.cpp" line="639"/>
         <source>the workspace&apos;s calibration of %1 (%2)</source>
         <translation>la calibrazione di %1 salvata nell&apos;archivio (%2)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="681"/>
+        <location filename="../ui/review_page.cpp" line="682"/>
         <source>calibration: %1</source>
         <translation>calibrazione: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="738"/>
+        <location filename="../ui/review_page.cpp" line="739"/>
         <source>heel strike</source>
         <translation>contatto del tallone</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="738"/>
+        <location filename="../ui/review_page.cpp" line="739"/>
         <source>toe-off</source>
         <translation>distacco</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="739"/>
+        <location filename="../ui/review_page.cpp" line="740"/>
         <source>Foot pitch</source>
         <translation>Beccheggio del piede</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="739"/>
+        <location filename="../ui/review_page.cpp" line="740"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="740"/>
+        <location filename="../ui/review_page.cpp" line="741"/>
         <source>Pitch rate</source>
         <translation>Velocità di beccheggio</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="760"/>
+        <location filename="../ui/review_page.cpp" line="761"/>
         <source> (CV %1 %)</source>
         <translation> (CV %1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="770"/>
+        <location filename="../ui/review_page.cpp" line="771"/>
         <source>paced at &lt;b&gt;%1&lt;/b&gt; steps/min (%2 strides/min), walked at %3</source>
         <translation>ritmo imposto &lt;b&gt;%1&lt;/b&gt; passi/min (%2 cicli/min), camminato a %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="781"/>
+        <location filename="../ui/review_page.cpp" line="782"/>
         <source>; %1 events moved, %2 strides excluded by you</source>
         <translation>; %1 eventi spostati, %2 cicli esclusi da te</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="785"/>
+        <location filename="../ui/review_page.cpp" line="786"/>
         <source>%1 strides (%2 in the summary)%3</source>
         <translation>%1 cicli (%2 nel riepilogo)%3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="812"/>
+        <location filename="../ui/review_page.cpp" line="821"/>
         <source>select a stride first</source>
         <translation>seleziona prima un ciclo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="818"/>
+        <location filename="../ui/review_page.cpp" line="827"/>
         <source>this stride has no such event</source>
         <translation>questo ciclo non ha questo evento</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="847"/>
+        <location filename="../ui/review_page.cpp" line="856"/>
         <source>no analysis to report</source>
         <translation>nessuna analisi da refertare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="863"/>
+        <location filename="../ui/review_page.cpp" line="872"/>
         <source>no analysis to export</source>
         <translation>nessuna analisi da esportare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="884"/>
+        <location filename="../ui/review_page.cpp" line="893"/>
         <source>no recording open</source>
         <translation>nessuna registrazione aperta</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="899"/>
+        <location filename="../ui/review_page.cpp" line="908"/>
         <source>Export the report</source>
         <translation>Esporta il referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="899"/>
+        <location filename="../ui/review_page.cpp" line="908"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="903"/>
+        <location filename="../ui/review_page.cpp" line="912"/>
         <source>Report</source>
         <translation>Referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="903"/>
+        <location filename="../ui/review_page.cpp" line="912"/>
         <source>The report could not be written: %1</source>
         <translation>Impossibile scrivere il referto: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="905"/>
+        <location filename="../ui/review_page.cpp" line="914"/>
         <source>Report written to %1</source>
         <translation>Referto scritto in %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="910"/>
+        <location filename="../ui/review_page.cpp" line="919"/>
         <source>Export the stride table</source>
         <translation>Esporta la tabella dei cicli</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="910"/>
+        <location filename="../ui/review_page.cpp" line="919"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="914"/>
+        <location filename="../ui/review_page.cpp" line="923"/>
         <source>CSV</source>
         <translation>CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="914"/>
+        <location filename="../ui/review_page.cpp" line="923"/>
         <source>The CSV files could not be written: %1</source>
         <translation>Impossibile scrivere i file CSV: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="916"/>
+        <location filename="../ui/review_page.cpp" line="925"/>
         <source>Stride table and summary written beside %1</source>
         <translation>Tabella dei cicli e riepilogo scritti accanto a %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="921"/>
+        <location filename="../ui/review_page.cpp" line="930"/>
         <source>BIDS dataset folder</source>
         <translation>Cartella del dataset BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="924"/>
-        <location filename="../ui/review_page.cpp" line="929"/>
+        <location filename="../ui/review_page.cpp" line="933"/>
+        <location filename="../ui/review_page.cpp" line="938"/>
         <source>BIDS</source>
         <translation>BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="924"/>
+        <location filename="../ui/review_page.cpp" line="933"/>
         <source>Subject label (letters and digits):</source>
         <translation>Etichetta del soggetto (lettere e cifre):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="929"/>
+        <location filename="../ui/review_page.cpp" line="938"/>
         <source>The BIDS files could not be written: %1</source>
         <translation>Impossibile scrivere i file BIDS: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="931"/>
+        <location filename="../ui/review_page.cpp" line="940"/>
         <source>BIDS motion files written to %1</source>
         <translation>File BIDS motion scritti in %1</translation>
     </message>

@@ -250,7 +250,8 @@ void RecordingPage::start() {
   for (LiveChart* c : {m_gyroChart, m_accChart, m_magChart}) c->clear();
   m_counter = LiveStrideCounter();
   m_waypoints = 0;
-  m_secondStats = LinkStats();
+  m_lastStats = m_secondStats = LinkStats();  // this recording's, not the last one's
+  m_lostShown = m_secondLostShown = 0;
   QDir().mkpath(recordingsFolder());
   const QString stem = recordingsFolder() + QStringLiteral("/") +
                        QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss"));

@@ -309,6 +309,7 @@ bool ReviewPage::showSegmentAnalysis(const Recording& si, const std::string& pla
   if (!a->lengthModel.empty()) {
     text += "<br>" + tr("Stride length: %1, with %2.").arg(QString::fromStdString(a->lengthModel), model);
   }
+  text += protocolResultLine(progressOf(*a));
   for (const std::string& w : a->warnings) text += "<br>" + tr("Warning: %1").arg(QString::fromStdString(w));
   text += "<br><i>" +
           tr("Events from %1. The gait-cycle plots and 3D path are for foot sensors; the raw signals are in "
@@ -783,7 +784,15 @@ void ReviewPage::updateSummary() {
   m_summary->setText(
       m_signalText + "<br>" +
       tr("%1 strides (%2 in the summary)%3").arg(a.summary.stridesFound).arg(a.summary.strides).arg(corrections) +
-      "<br>" + parts.join(QStringLiteral(" · ")));
+      "<br>" + parts.join(QStringLiteral(" · ")) + protocolResultLine(progressOf(a)));
+}
+
+// The session's test protocol and its own result (the 10 m walk's speed, the timed walks' distance), as a
+// line of the summary; nothing for a protocol without one.
+QString ReviewPage::protocolResultLine(const WalkProgress& walk) const {
+  const QString result = ReportLabels::protocolResult(m_context.protocol.toStdString(), walk);
+  if (result.isEmpty()) return {};
+  return QStringLiteral("<br><b>%1</b>: %2").arg(m_context.protocol.toHtmlEscaped(), result.toHtmlEscaped());
 }
 
 void ReviewPage::selectStride(std::optional<std::size_t> stride) {

@@ -9,6 +9,7 @@
 #include "estimation/analysis_corrections.h"
 #include "estimation/body_measures.h"
 #include "estimation/foot_analysis.h"
+#include "estimation/protocol_outcome.h"
 #include "estimation/recording.h"
 #include "estimation/segment_analysis.h"
 #include "report_pdf.h"
@@ -105,6 +106,7 @@ class ReviewPage : public QWidget {
   // False (with the reason in `error` and the summary) when the placement's analysis refuses the recording.
   bool showSegmentAnalysis(const Recording& si, const std::string& placement, QString* error = nullptr);
   void updateSummary();
+  [[nodiscard]] QString protocolResultLine(const WalkProgress& walk) const;
   void chooseAndExportPdf();
   void chooseAndExportCsv();
   void chooseAndExportBids();

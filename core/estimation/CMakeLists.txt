@@ -24,6 +24,7 @@ add_library(passo_core STATIC
   normative_bands.cpp
   orientation_filter.cpp
   placement_analysis.cpp
+  protocol_outcome.cpp
   quintic.cpp
   recording.cpp
   report_values.cpp

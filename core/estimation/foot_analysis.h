@@ -26,6 +26,7 @@ struct FootAnalysisSettings {
 struct FootAnalysis {
   std::size_t samples = 0;
   double sampleRateHz = 0;
+  double start_s = 0;  // the recording's first sample: the strides' times are on its clock
   double duration_s = 0;
   TimingReport timing;
   std::vector<bool> stationary;

@@ -54,6 +54,10 @@ endfunction()
 execute_process(COMMAND ${PDFTOTEXT} -layout report.pdf report.txt WORKING_DIRECTORY ${WORK})
 file(READ ${WORK}/report.txt text)
 file(READ ${WORK}/walk.json json)
+# The 10 m walk's own result: walk-110's 1.33 m strides in 1.09 s are 1.22 m/s.
+if(NOT text MATCHES "Test result +1\\.2[12] m/s, speed over the middle 10 m \\(10 m in 8\\.[0-9]+ s; 26\\.[0-9] m walked\\)")
+  message(FATAL_ERROR "the report lacks the 10 m walk's speed (1.22 m/s):\n${text}")
+endif()
 # The report shows each summary mean of the JSON, rounded as displayed, after its label.
 function(expect_means text json report)
   foreach(check ${ARGN})

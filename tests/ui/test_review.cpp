@@ -7,6 +7,7 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTabWidget>
@@ -325,10 +326,18 @@ class ReviewTest : public QObject {
     page.setPatient(*id, body);
     ReportContext context;
     context.placement = QStringLiteral("shank_right");
+    context.protocol = QStringLiteral("10 m walk");
     page.setReportContext(context);
     QString error;
     QVERIFY2(page.openRecording(file, &error), qPrintable(error));
     QVERIFY(page.segmentAnalysis().has_value());
+    // The 10 m walk's own result from the shank's strides, on its clock (from 100 s): walk-100's truth is
+    // 1.27 m strides in 1.2 s, 1.06 m/s.
+    const QRegularExpressionMatch speed =
+        QRegularExpression(QStringLiteral("<b>10 m walk</b>: ([0-9.]+) m/s, speed over the middle 10 m"))
+            .match(page.summaryText());
+    QVERIFY2(speed.hasMatch() && std::abs(speed.captured(1).toDouble() - 1.058) < 0.053,
+             qPrintable(page.summaryText()));
     const SegmentAnalysis& a = *page.segmentAnalysis();
     QCOMPARE(a.strides.size(), std::size_t{19});
     QVERIFY(a.summary.strideLength_m.n > 10);

@@ -60,4 +60,21 @@ QString ReportLabels::sideLetter(Side side) {
   return side == Side::Left ? QStringLiteral("L") : side == Side::Right ? QStringLiteral("R") : QString();
 }
 
+QString ReportLabels::protocolResult(const std::string& protocol, const WalkProgress& walk) {
+  const auto outcome = protocolOutcome(protocol, walk);
+  if (!outcome) return tr("not measured: %1").arg(QString::fromStdString(outcome.error().message));
+  if (!outcome->has_value()) return {};
+  const ProtocolOutcome& o = **outcome;
+  if (o.unit == "m/s") {
+    return tr("%1 m/s, speed over the middle 10 m (10 m in %2 s; %3 m walked)")
+        .arg(o.value, 0, 'f', 2)
+        .arg(o.seconds, 0, 'f', 2)
+        .arg(o.walked_m, 0, 'f', 1);
+  }
+  return tr("%1 m, distance in %2 minutes (from the recording's start; %3 m/s on average)")
+      .arg(o.value, 0, 'f', 1)
+      .arg(o.seconds / 60, 0, 'f', 0)
+      .arg(o.value / o.seconds, 0, 'f', 2);
+}
+
 }  // namespace passo

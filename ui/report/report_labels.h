@@ -6,6 +6,7 @@
 #include <string>
 
 #include "estimation/gait_result.h"
+#include "estimation/protocol_outcome.h"
 #include "estimation/segment_analysis.h"
 
 namespace passo {
@@ -24,6 +25,9 @@ class ReportLabels {
   // a segment's events are contacts ("Initial contact (s)").
   static QString segmentColumn(const std::string& key, const std::string& unit);
   static QString sideLetter(Side side);  // "L", "R", "" when unknown
+  // The test protocol's own result (protocol_outcome.h), "1.06 m/s, speed over the middle 10 m (...)";
+  // why it was not measured; empty for a protocol without one.
+  static QString protocolResult(const std::string& protocol, const WalkProgress& walk);
 };
 
 }  // namespace passo

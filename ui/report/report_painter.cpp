@@ -125,6 +125,7 @@ double ReportPainter::titleAndHeader(const QString& subtitle, std::size_t sample
       {tr("Age, sex"), sex.isEmpty() ? age : age + QStringLiteral(", ") + sex},
       {tr("Session"), m_c.sessionDate},
       {tr("Test protocol"), m_c.protocol.isEmpty() ? tr("free walk") : m_c.protocol},
+      {tr("Test result"), m_c.protocolResult.isEmpty() ? tr("none for this protocol") : m_c.protocolResult},
       {tr("Sensor placement"), m_c.placement},
       {tr("Recording"), QStringLiteral("%1 — %2").arg(QFileInfo(m_c.recordingFile).fileName(), recordingLine)},
       {tr("Calibration"), m_c.calibration},

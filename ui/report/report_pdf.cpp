@@ -317,8 +317,10 @@ class ReportWriter : public ReportPainter {
 }  // namespace
 
 Result<void> writeReportPdf(const QString& path, const FootAnalysis& analysis, const ReportContext& context) {
+  ReportContext withResult = context;
+  withResult.protocolResult = ReportLabels::protocolResult(context.protocol.toStdString(), progressOf(analysis));
   return writePdfAtomically(path, QStringLiteral("Passo gait report %1").arg(context.patientId), [&](QPdfWriter& pdf) {
-    ReportWriter writer(pdf, analysis, context);
+    ReportWriter writer(pdf, analysis, withResult);
     writer.write();
     return writer.ok();
   });

@@ -20,7 +20,8 @@ struct ReportContext {
   QString recordingFile;
   QString calibration;  // what was applied: a file and unit, or "nominal gains"
   QString clinician;
-  QImage path3d;  // the Review's 3D view; empty: a top view is drawn instead
+  QString protocolResult;  // the protocol's own result (ReportLabels::protocolResult); the writers fill it
+  QImage path3d;           // the Review's 3D view; empty: a top view is drawn instead
 };
 
 // The gait report as a PDF (A4, fonts embedded): header, summary against normative bands with the

@@ -224,8 +224,10 @@ class SegmentReportWriter : public ReportPainter {
 }  // namespace
 
 Result<void> writeSegmentReportPdf(const QString& path, const SegmentAnalysis& analysis, const ReportContext& context) {
+  ReportContext withResult = context;
+  withResult.protocolResult = ReportLabels::protocolResult(context.protocol.toStdString(), progressOf(analysis));
   return writePdfAtomically(path, QStringLiteral("Passo gait report %1").arg(context.patientId), [&](QPdfWriter& pdf) {
-    SegmentReportWriter writer(pdf, analysis, context);
+    SegmentReportWriter writer(pdf, analysis, withResult);
     return writer.write();
   });
 }

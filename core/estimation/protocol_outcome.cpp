@@ -1,0 +1,141 @@
+#include "estimation/protocol_outcome.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+
+namespace passo {
+
+namespace {
+
+constexpr double kTenMetreLeadIn_m = 2;  // speeding up, left out; as much again to slow down
+constexpr double kTenMetreTimed_m = 10;
+
+std::string format(const char* pattern, double a, double b = 0, double c = 0) {
+  char text[256];
+  std::snprintf(text, sizeof text, pattern, a, b, c);
+  return text;
+}
+
+// Progression from strides as (start, end, length), in time order.
+struct Leg {
+  double start_s;
+  double end_s;
+  double length_m;
+};
+
+WalkProgress progressOfLegs(std::vector<Leg> legs, double start_s, double end_s) {
+  WalkProgress p;
+  p.start_s = start_s;
+  p.end_s = end_s;
+  if (legs.empty()) return p;
+  std::sort(legs.begin(), legs.end(), [](const Leg& a, const Leg& b) { return a.end_s < b.end_s; });
+  p.time_s.push_back(legs.front().start_s);
+  p.distance_m.push_back(0);
+  for (const Leg& leg : legs) {
+    if (leg.end_s <= p.time_s.back()) continue;  // overlapping or out of order: not a step forward in time
+    p.time_s.push_back(leg.end_s);
+    p.distance_m.push_back(p.distance_m.back() + leg.length_m);
+  }
+  return p;
+}
+
+Result<ProtocolOutcome> tenMetreWalk(const WalkProgress& walk) {
+  const double needed = kTenMetreTimed_m + 2 * kTenMetreLeadIn_m;
+  if (walk.total_m() < kTenMetreTimed_m + kTenMetreLeadIn_m) {
+    return fail(format("the walk covered %.1f m: the 10 m walk is timed over the middle 10 m of %.0f m", walk.total_m(),
+                       needed));
+  }
+  const double from = *walk.timeAt(kTenMetreLeadIn_m);
+  const double to = *walk.timeAt(kTenMetreLeadIn_m + kTenMetreTimed_m);
+  const double speed = kTenMetreTimed_m / (to - from);
+  return ProtocolOutcome{"10 m walk",
+                         "speed over the middle 10 m",
+                         speed,
+                         std::string("m/s"),
+                         to - from,
+                         walk.total_m(),
+                         format("10 m in %.2f s; %.1f m walked", to - from, walk.total_m())};
+}
+
+Result<ProtocolOutcome> timedWalk(const WalkProgress& walk, int minutes) {
+  const double testS = 60.0 * minutes;
+  const double recordedS = walk.end_s - walk.start_s;
+  if (recordedS < testS - 1) {
+    return fail(format("the recording lasted %.0f s: the %.0f-minute walk is %.0f s, so its distance would be short",
+                       recordedS, minutes, testS));
+  }
+  const double distance = walk.distanceAt(walk.start_s + testS);
+  const std::string name = std::to_string(minutes) + "-minute walk";
+  return ProtocolOutcome{name,
+                         "distance in " + std::to_string(minutes) + " minutes",
+                         distance,
+                         std::string("m"),
+                         testS,
+                         walk.total_m(),
+                         format("from the recording's start; %.2f m/s on average", distance / testS)};
+}
+
+}  // namespace
+
+double WalkProgress::distanceAt(double t) const {
+  if (time_s.empty() || t <= time_s.front()) return 0;
+  if (t >= time_s.back()) return distance_m.back();
+  const auto k = static_cast<std::size_t>(std::upper_bound(time_s.begin(), time_s.end(), t) - time_s.begin());
+  const double share = (t - time_s[k - 1]) / (time_s[k] - time_s[k - 1]);
+  return distance_m[k - 1] + share * (distance_m[k] - distance_m[k - 1]);
+}
+
+std::optional<double> WalkProgress::timeAt(double d) const {
+  if (distance_m.empty() || d > distance_m.back()) return std::nullopt;
+  if (d <= 0) return time_s.front();
+  const auto k =
+      static_cast<std::size_t>(std::lower_bound(distance_m.begin(), distance_m.end(), d) - distance_m.begin());
+  const double share = (d - distance_m[k - 1]) / (distance_m[k] - distance_m[k - 1]);
+  return time_s[k - 1] + share * (time_s[k] - time_s[k - 1]);
+}
+
+WalkProgress progressOf(const std::vector<StrideResult>& strides, double start_s, double end_s) {
+  std::vector<Leg> legs;
+  for (const StrideResult& s : strides) legs.push_back({s.start_s, s.end_s, s.length_m});
+  return progressOfLegs(std::move(legs), start_s, end_s);
+}
+
+WalkProgress progressOf(const std::vector<SegmentStride>& strides, double start_s, double end_s) {
+  std::map<Side, int> perSide;
+  for (const SegmentStride& s : strides) perSide[s.side] += s.length_m.has_value();
+  if (perSide.empty()) return progressOfLegs({}, start_s, end_s);
+  const Side side = std::max_element(perSide.begin(), perSide.end(), [](const auto& a, const auto& b) {
+                      return a.second < b.second;
+                    })->first;
+  std::vector<Leg> legs;
+  for (const SegmentStride& s : strides) {
+    if (s.side == side && s.length_m) legs.push_back({s.start_s, s.end_s, *s.length_m});
+  }
+  return progressOfLegs(std::move(legs), start_s, end_s);
+}
+
+WalkProgress progressOf(const FootAnalysis& a) {
+  return progressOf(a.strides, a.start_s, a.start_s + a.duration_s);
+}
+
+WalkProgress progressOf(const SegmentAnalysis& a) {
+  const double start = a.signalTime_s.empty() ? 0 : a.signalTime_s.front();
+  return progressOf(a.strides, start, a.signalTime_s.empty() ? a.duration_s : a.signalTime_s.back());
+}
+
+Result<std::optional<ProtocolOutcome>> protocolOutcome(const std::string& protocol, const WalkProgress& walk) {
+  int minutes = 0;
+  if (protocol == "2-minute walk") minutes = 2;
+  if (protocol == "6-minute walk") minutes = 6;
+  if (protocol != "10 m walk" && minutes == 0) return std::optional<ProtocolOutcome>();
+  if (walk.time_s.size() < 2) {
+    return fail("the " + protocol +
+                "'s result needs stride lengths (a shank, thigh or lower back: the patient's leg length or height)");
+  }
+  auto outcome = minutes > 0 ? timedWalk(walk, minutes) : tenMetreWalk(walk);
+  if (!outcome) return tl::unexpected(outcome.error());
+  return std::optional<ProtocolOutcome>(std::move(*outcome));
+}
+
+}  // namespace passo

@@ -1,0 +1,56 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "estimation/error.h"
+#include "estimation/foot_analysis.h"
+#include "estimation/gait_result.h"
+#include "estimation/segment_analysis.h"
+
+namespace passo {
+
+// How far the walker had come, and when: the strides' lengths added up at each stride's end, from the
+// first stride's start; linear within a stride (the body moves on steadily while the foot swings and
+// stands). `start_s` and `end_s` are the recording's: a timed test runs from the recording's start.
+struct WalkProgress {
+  double start_s = 0;
+  double end_s = 0;
+  std::vector<double> time_s;      // increasing
+  std::vector<double> distance_m;  // from 0, one per time
+
+  [[nodiscard]] double distanceAt(double time_s) const;
+  // When the walker reached `distance_m`; none when the walk is shorter.
+  [[nodiscard]] std::optional<double> timeAt(double distance_m) const;
+  [[nodiscard]] double total_m() const { return distance_m.empty() ? 0 : distance_m.back(); }
+};
+
+// A foot's strides (every stride, flagged or not: each moved the walker on).
+WalkProgress progressOf(const std::vector<StrideResult>& strides, double start_s, double end_s);
+// A shank's, thigh's or lower back's strides with a length; the lower back's two legs overlap, so one
+// leg's (the one with more strides) are counted. Empty without lengths (no leg length).
+WalkProgress progressOf(const std::vector<SegmentStride>& strides, double start_s, double end_s);
+// An analysis's strides over its recording's time.
+WalkProgress progressOf(const FootAnalysis& analysis);
+WalkProgress progressOf(const SegmentAnalysis& analysis);
+
+// The test protocol's own result, as a clinic reports it:
+// - "10 m walk": speed over the middle 10 m of a 14 m walk, 2 m left out at each end to speed up and
+//   slow down (Bohannon 1997; the walkway the Recording page's instructions set out);
+// - "2-minute walk", "6-minute walk": the distance walked in the test's time from the recording's start
+//   (ATS 2002; the Recording page sets the recording's duration to the test's).
+// Other protocols have no outcome of their own (nullopt). A walk that cannot give it (shorter than
+// 12 m, a recording shorter than the test, no stride lengths) is an error saying why.
+struct ProtocolOutcome {
+  std::string protocol;
+  std::string quantity;  // "speed over the middle 10 m", "distance in 6 minutes"
+  double value = 0;
+  std::string unit;     // "m/s", "m"
+  double seconds = 0;   // the time it was measured over: the middle 10 m's, the test's
+  double walked_m = 0;  // the whole walk
+  std::string detail;   // the figures behind it, short: "10 m in 8.20 s; 26.6 m walked"
+};
+Result<std::optional<ProtocolOutcome>> protocolOutcome(const std::string& protocol, const WalkProgress& walk);
+
+}  // namespace passo

@@ -1,0 +1,87 @@
+// The test protocols' own results (the 10 m walk's speed, the 2- and 6-minute walks' distance), on a
+// walk of known progression and on the simulator's walks against their truth.
+#include <gtest/gtest.h>
+
+#include "estimation/calibration.h"
+#include "estimation/foot_analysis.h"
+#include "estimation/imu_simulator.h"
+#include "estimation/protocol_outcome.h"
+#include "estimation/simulation_scenarios.h"
+
+namespace passo {
+namespace {
+
+// Strides of `length_m` every `stride_s`, the first starting at `first_s`.
+std::vector<StrideResult> steadyStrides(int count, double length_m, double stride_s, double first_s) {
+  std::vector<StrideResult> strides(static_cast<std::size_t>(count));
+  for (int k = 0; k < count; ++k) {
+    strides[static_cast<std::size_t>(k)].start_s = first_s + k * stride_s;
+    strides[static_cast<std::size_t>(k)].end_s = first_s + (k + 1) * stride_s;
+    strides[static_cast<std::size_t>(k)].length_m = length_m;
+  }
+  return strides;
+}
+
+double outcomeOf(const std::string& protocol, const WalkProgress& walk) {
+  auto o = protocolOutcome(protocol, walk);
+  EXPECT_TRUE(o && o->has_value()) << (o ? "no outcome" : o.error().message);
+  return o && o->has_value() ? (*o)->value : -1;
+}
+
+TEST(ProtocolOutcome, TenMetresAndTimedWalksOfAKnownProgression) {
+  // 12 strides of 1.25 m at one a second from 2 s: 15 m; 2 m reached at 3.6 s, 12 m at 11.6 s.
+  const WalkProgress walk = progressOf(steadyStrides(12, 1.25, 1.0, 2.0), 0, 16);
+  EXPECT_NEAR(*walk.timeAt(2), 3.6, 1e-12);
+  EXPECT_NEAR(walk.distanceAt(11.6), 12, 1e-12);
+  EXPECT_NEAR(outcomeOf("10 m walk", walk), 1.25, 1e-12);
+  auto outcome = protocolOutcome("10 m walk", walk);
+  EXPECT_EQ((*outcome)->detail, "10 m in 8.00 s; 15.0 m walked");
+
+  // Too short for the middle 10 m: said, with what was walked.
+  auto shortWalk = protocolOutcome("10 m walk", progressOf(steadyStrides(8, 1.25, 1.0, 2.0), 0, 12));
+  ASSERT_FALSE(shortWalk);
+  EXPECT_NE(shortWalk.error().message.find("covered 10.0 m"), std::string::npos) << shortWalk.error().message;
+
+  // Two minutes of 1.25 m a second from 2 s: 118 s of walking.
+  EXPECT_NEAR(outcomeOf("2-minute walk", progressOf(steadyStrides(130, 1.25, 1.0, 2.0), 0, 125)), 147.5, 1e-9);
+  auto cutShort = protocolOutcome("6-minute walk", progressOf(steadyStrides(130, 1.25, 1.0, 2.0), 0, 125));
+  ASSERT_FALSE(cutShort);
+  EXPECT_NE(cutShort.error().message.find("lasted 125 s"), std::string::npos) << cutShort.error().message;
+
+  auto freeWalk = protocolOutcome("free walk", walk);
+  ASSERT_TRUE(freeWalk);
+  EXPECT_FALSE(freeWalk->has_value());
+  EXPECT_FALSE(protocolOutcome("10 m walk", WalkProgress{}));  // no strides with a length
+}
+
+// The simulator's walks through the whole foot analysis: the 10 m walk's speed on walk-100 (its truth:
+// 1.27 m strides in 1.2 s) and the 2-minute distance on the outdoor route, against the truth's own
+// progression.
+TEST(ProtocolOutcome, SimulatedWalksAgainstTheirTruth) {
+  for (const char* name : {"walk-100", "outdoor"}) {
+    auto session = simulateScenario(name, 3);
+    ASSERT_TRUE(session);
+    auto si = applyCalibration(session->recording, truthCalibration(session->model, session->site.fieldUt));
+    ASSERT_TRUE(si);
+    auto a = analyzeFoot(*si);
+    ASSERT_TRUE(a) << a.error().message;
+    std::vector<StrideResult> truth(session->strides.size());
+    for (std::size_t k = 0; k < truth.size(); ++k) {
+      truth[k].start_s = k == 0 ? session->strides[k].previousToeOff_s : session->strides[k - 1].footFlat_s;
+      truth[k].end_s = session->strides[k].footFlat_s;
+      truth[k].length_m = session->strides[k].length_m;
+    }
+    const double start = si->time_s.front(), end = si->time_s.back();
+    const WalkProgress measured = progressOf(*a);
+    const WalkProgress expected = progressOf(truth, start, end);
+    const std::string protocol = std::string(name) == "outdoor" ? "2-minute walk" : "10 m walk";
+    const double got = outcomeOf(protocol, measured);
+    const double want = outcomeOf(protocol, expected);
+    std::printf("[ figures ] %s on %s: %.4f, truth %.4f (%+.2f %%)\n", protocol.c_str(), name, got, want,
+                100 * (got / want - 1));
+    EXPECT_NEAR(got / want, 1, 0.005) << name;
+  }
+}
+
+}  // namespace
+}  // namespace passo
