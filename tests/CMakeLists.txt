@@ -16,6 +16,7 @@ add_executable(core_tests
   core/test_device_clock.cpp
   core/test_error.cpp
   core/test_foot_analysis.cpp
+  core/test_gait_symmetry.cpp
   core/test_foot_trajectory.cpp
   core/test_imucal_reference.cpp
   core/test_leg_segments.cpp

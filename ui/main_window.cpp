@@ -179,10 +179,13 @@ void MainWindow::openRecordedWalk(const QString& path) {
   const QString other = m_recording->secondPlacement();
   const bool thighOfTheShank =
       first.startsWith(QStringLiteral("shank_")) && other == QStringLiteral("thigh_") + first.mid(6);
+  const bool bothFeet = first.startsWith(QStringLiteral("foot_")) && other.startsWith(QStringLiteral("foot_"));
   QString error;
   if (thighOfTheShank && !m_review->addThighRecording(second, &error)) {
     statusBar()->showMessage(tr("The thigh recording was not added: %1").arg(error));
-  } else if (!thighOfTheShank) {
+  } else if (bothFeet && !m_review->addOtherFoot(second, &error)) {
+    statusBar()->showMessage(tr("The other foot's recording was not compared: %1").arg(error));
+  } else if (!thighOfTheShank && !bothFeet) {
     statusBar()->showMessage(tr("Opened %1; the %2 sensor's recording is %3 (File > Open recording)")
                                  .arg(QFileInfo(path).fileName(), other, QFileInfo(second).fileName()));
   }

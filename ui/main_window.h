@@ -27,7 +27,8 @@ class MainWindow : public QMainWindow {
   // Opens a recording in Review and shows that step; errors go to a message box and the status bar.
   bool openRecording(const QString& path);
   // A walk just recorded: the first sensor's file in Review; a second sensor's thigh joins its shank (the
-  // double-segment model), another second sensor is named for opening next.
+  // double-segment model), the other foot is compared with the first (left-right symmetry), another
+  // second sensor is named for opening next.
   void openRecordedWalk(const QString& path);
   // One sensor of an APDM or Xsens export (its label; empty when it holds one) written as a Passo recording
   // into the workspace's recordings folder and opened in Review. `rateHz` 0: the export's own. On failure

@@ -685,6 +685,7 @@ bool ReviewPage::openRecording(const QString& path, QString* error) {
   m_context.calibration = calibration;
   m_segment.reset();
   m_thigh.reset();
+  m_symmetry.clear();
   m_segmentModel->clear();
   showViewsForFoot(true);
   const std::string placement = m_context.placement.toStdString();
@@ -784,7 +785,47 @@ void ReviewPage::updateSummary() {
   m_summary->setText(
       m_signalText + "<br>" +
       tr("%1 strides (%2 in the summary)%3").arg(a.summary.stridesFound).arg(a.summary.strides).arg(corrections) +
-      "<br>" + parts.join(QStringLiteral(" · ")) + protocolResultLine(progressOf(a)));
+      "<br>" + parts.join(QStringLiteral(" · ")) + protocolResultLine(progressOf(a)) + symmetryLine());
+}
+
+bool ReviewPage::addOtherFoot(const QString& path, QString* error) {
+  const QString open = m_context.placement;
+  if (!m_session->hasAnalysis() || !open.startsWith(QStringLiteral("foot_"))) {
+    *error = tr("open one foot's recording first: the other foot's is compared with it");
+    return false;
+  }
+  auto si = readCalibrated(path);
+  if (!si) {
+    *error = QString::fromStdString(si.error().describe());
+    return false;
+  }
+  auto other = analyzeFoot(*si);
+  if (!other) {
+    *error = QFileInfo(path).fileName() + ": " + QString::fromStdString(other.error().message);
+    return false;
+  }
+  const bool openIsLeft = open == QStringLiteral("foot_left");
+  const GaitSummary& mine = m_session->analysis().summary;
+  m_symmetry = openIsLeft ? gaitSymmetry(mine, other->summary) : gaitSymmetry(other->summary, mine);
+  updateSummary();
+  emit message(tr("The other foot's recording %1 added: left-right symmetry").arg(QFileInfo(path).fileName()));
+  return true;
+}
+
+// Left / right means and their symmetry index (Robinson et al. 1987), as a line of the summary.
+QString ReviewPage::symmetryLine() const {
+  if (m_symmetry.empty()) return {};
+  QStringList parts;
+  for (const SymmetryItem& s : m_symmetry) {
+    const int decimals = s.unit == "%" ? 1 : 2;
+    parts << tr("%1 %2 / %3 %4 (SI %5 %)")
+                 .arg(ReportLabels::parameter(s.key))
+                 .arg(s.left, 0, 'f', decimals)
+                 .arg(s.right, 0, 'f', decimals)
+                 .arg(ReportLabels::unit(s.unit))
+                 .arg(std::abs(s.indexPct) < 0.05 ? 0.0 : s.indexPct, 0, 'f', 1);  // no "-0.0"
+  }
+  return "<br>" + tr("<b>Left / right</b>: %1").arg(parts.join(QStringLiteral(" · ")));
 }
 
 // The session's test protocol and its own result (the 10 m walk's speed, the timed walks' distance), as a

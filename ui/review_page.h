@@ -9,6 +9,7 @@
 #include "estimation/analysis_corrections.h"
 #include "estimation/body_measures.h"
 #include "estimation/foot_analysis.h"
+#include "estimation/gait_symmetry.h"
 #include "estimation/protocol_outcome.h"
 #include "estimation/recording.h"
 #include "estimation/segment_analysis.h"
@@ -74,6 +75,10 @@ class ReviewPage : public QWidget {
   // The same leg's thigh recording beside the open shank recording (one time base): the strides' length
   // from the thigh and shank double-segment model (Aminian et al. 2002); false with `error` when refused.
   bool addThighRecording(const QString& path, QString* error);
+  // The other foot's recording of the same walk (a second sensor): analysed as the open one is, its
+  // left-right symmetry shown in the summary (gait_symmetry.h).
+  bool addOtherFoot(const QString& path, QString* error);
+  [[nodiscard]] const std::vector<SymmetryItem>& symmetry() const { return m_symmetry; }
 
   bool exportPdf(const QString& path, QString* error);
   bool exportCsv(const QString& stridesPath, QString* error);  // and the summary beside it (_summary.csv)
@@ -107,6 +112,7 @@ class ReviewPage : public QWidget {
   bool showSegmentAnalysis(const Recording& si, const std::string& placement, QString* error = nullptr);
   void updateSummary();
   [[nodiscard]] QString protocolResultLine(const WalkProgress& walk) const;
+  [[nodiscard]] QString symmetryLine() const;
   void chooseAndExportPdf();
   void chooseAndExportCsv();
   void chooseAndExportBids();
@@ -159,6 +165,7 @@ class ReviewPage : public QWidget {
   Workspace* m_workspace = nullptr;
   BodyMeasures m_body;
   std::optional<Recording> m_recording;  // SI units, for the BIDS export
+  std::vector<SymmetryItem> m_symmetry;  // with the other foot's recording; empty without one
   ReportContext m_context;
   double m_lastOpenS = 0;
 };

@@ -13,6 +13,7 @@ add_library(passo_core STATIC
   foot_trajectory.cpp
   gait_cycle.cpp
   gait_events.cpp
+  gait_symmetry.cpp
   gyro_calibration.cpp
   leg_segment_analysis.cpp
   leg_simulator.cpp

@@ -210,13 +210,14 @@ class RecordingTest : public QObject {
     QCOMPARE(QString::fromStdString(thigh->placement), QStringLiteral("thigh_right"));
     QCOMPARE(QString::fromStdString(recordingDevice(*shank)), QStringLiteral("passo-sim-unit-1"));
     QCOMPARE(QString::fromStdString(recordingDevice(*thigh)), QStringLiteral("passo-sim-unit-2"));
-    // Both walks started at one wall-clock instant: their device times 0 map to one host time.
+    // Both walks started at one wall-clock instant: their device times 0 map to one host time (0.5-4 ms
+    // here; a loaded machine may wake a simulator late).
     const auto shankClock = deviceClockOf(*shank);
     const auto thighClock = deviceClockOf(*thigh);
     QVERIFY(shankClock && thighClock);
     const double apart = thighClock->hostTime(0) - shankClock->hostTime(0);
     std::printf("[ figures ] two simulated devices: walks start %.2f ms apart on the host\n", 1000 * apart);
-    QVERIFY2(std::abs(apart) < 0.01, qPrintable(QString::number(apart)));
+    QVERIFY2(std::abs(apart) < 0.025, qPrintable(QString::number(apart)));  // 5 samples; unaligned: 1.5 s
     // Review opened the shank with its thigh: the double-segment model's stride length (walk-100: 1.27 m;
     // the segment lengths come from the body height, so not exactly the simulated leg's).
     const QString summary = window.reviewPage()->summaryText();
@@ -224,6 +225,22 @@ class RecordingTest : public QObject {
     const QRegularExpressionMatch length =
         QRegularExpression(QStringLiteral("Stride length <b>([0-9.]+)</b>")).match(summary);
     QVERIFY2(length.hasMatch() && std::abs(length.captured(1).toDouble() - 1.27) < 0.15, qPrintable(summary));
+
+    // Both feet: the left foot's recording is compared with the right's. The two simulated devices walk
+    // the same walk (one foot's, twice), so the walk is symmetric but for each unit's own errors.
+    QVERIFY2(window.patientPage()->startSession(QStringLiteral("free walk"), QStringLiteral("foot_right"), &error,
+                                                QStringLiteral("foot_left")),
+             qPrintable(error));
+    recording->setDuration(6);  // the session's protocol set the free walk's: until stopped
+    QSignalSpy feet(recording, &RecordingPage::recordingFinished);
+    recording->start();
+    QVERIFY(feet.wait(40000));
+    const auto& symmetry = window.reviewPage()->symmetry();
+    QVERIFY2(!symmetry.empty(), qPrintable(window.reviewPage()->summaryText()));
+    for (const SymmetryItem& item : symmetry) {
+      QVERIFY2(std::abs(item.indexPct) < 3,
+               qPrintable(QString::fromStdString(item.key) + QStringLiteral(" SI ") + QString::number(item.indexPct)));
+    }
   }
 
   void startUpRecoversAnUnfinishedRecording() {

@@ -298,6 +298,39 @@ class ReviewTest : public QObject {
   // A patient's visits from a real workspace: three analysed sessions and one not analysed.
   // A shank recording in Review: its own analysis with the patient's measures and stored constant (from
   // the workspace), shown as the summary; the foot's views stay empty.
+  // Two feet: the right foot's walk open, the left foot's added. The simulator walks one foot, so the
+  // "left" is walk-90 (1.16 m strides, 1.33 s) beside walk-100 (1.27 m, 1.2 s): known asymmetry.
+  void theOtherFootGivesTheSymmetry() {
+    auto slower = simulateScenario("walk-90", 9);
+    QVERIFY(slower);
+    auto si = applyCalibration(slower->recording, truthCalibration(slower->model, slower->site.fieldUt));
+    QVERIFY(si);
+    si->placement = "foot_left";
+    const QString left = m_dir.filePath(QStringLiteral("left.csv"));
+    QVERIFY(writeRecordingCsv(*si, left.toStdString()));
+    ReviewPage page;
+    ReportContext context;
+    context.placement = QStringLiteral("foot_right");
+    page.setReportContext(context);
+    QString error;
+    QVERIFY(page.openRecording(m_walk, &error));
+    QVERIFY2(page.addOtherFoot(left, &error), qPrintable(error));
+    QVERIFY(!page.symmetry().empty());
+    const SymmetryItem& length = page.symmetry().front();
+    QCOMPARE(QString::fromStdString(length.key), QStringLiteral("stride_length_m"));
+    QVERIFY2(std::abs(length.left - 1.16) < 0.01 && std::abs(length.right - 1.27) < 0.01,
+             qPrintable(QStringLiteral("%1 / %2").arg(length.left).arg(length.right)));
+    QVERIFY2(std::abs(length.indexPct - 100 * (1.16 - 1.27) / 1.215) < 1, qPrintable(QString::number(length.indexPct)));
+    QVERIFY2(page.summaryText().contains(QStringLiteral("<b>Left / right</b>: Stride length 1.16 / 1.27 m (SI -9.")),
+             qPrintable(page.summaryText()));
+    page.resize(1400, 900);
+    QDir().mkpath(QStringLiteral(PASSO_SCREENSHOT_DIR));
+    QVERIFY(page.grab().save(QStringLiteral(PASSO_SCREENSHOT_DIR "/review_two_feet.png")));
+    // A new recording is compared with nothing until its other foot is added.
+    QVERIFY(page.openRecording(m_walk, &error));
+    QVERIFY(page.symmetry().empty());
+  }
+
   void aShankRecordingIsAnalysedForItsPlacement() {
     auto sim = simulateLegSession("shank-walk-100", 31);
     QVERIFY(sim);

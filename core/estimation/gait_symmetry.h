@@ -1,0 +1,22 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "estimation/gait_result.h"
+
+namespace passo {
+
+// Left-right symmetry of a walk recorded with a sensor on each foot: the symmetry index of Robinson et al.
+// (1987), SI = (X_left - X_right) / ((X_left + X_right) / 2) * 100 %, of each summary mean both feet have
+// (stride length and time, speed, stance). 0 is symmetric; the sign says which side is the larger.
+struct SymmetryItem {
+  std::string key;  // the summary's key (report_values.h): "stride_length_m", ...
+  std::string unit;
+  double left = 0;
+  double right = 0;
+  double indexPct = 0;
+};
+std::vector<SymmetryItem> gaitSymmetry(const GaitSummary& left, const GaitSummary& right);
+
+}  // namespace passo
