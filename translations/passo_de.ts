@@ -4,157 +4,162 @@
 <context>
     <name>ReportLabels</name>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="8"/>
+        <location filename="../ui/report/report_labels.cpp" line="10"/>
         <source>Stride</source>
         <translation>Doppelschritt</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="9"/>
+        <location filename="../ui/report/report_labels.cpp" line="11"/>
         <source>Heel strike</source>
         <translation>Fersenaufsatz</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="10"/>
+        <location filename="../ui/report/report_labels.cpp" line="12"/>
         <source>Toe-off</source>
         <translation>Zehenablösung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="11"/>
-        <location filename="../ui/report/report_labels.cpp" line="12"/>
+        <location filename="../ui/report/report_labels.cpp" line="13"/>
+        <location filename="../ui/report/report_labels.cpp" line="14"/>
         <source>Stride length</source>
         <translation>Doppelschrittlänge</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="13"/>
-        <location filename="../ui/report/report_labels.cpp" line="14"/>
+        <location filename="../ui/report/report_labels.cpp" line="15"/>
+        <location filename="../ui/report/report_labels.cpp" line="16"/>
         <source>Stride time</source>
         <translation>Doppelschrittzeit</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="15"/>
+        <location filename="../ui/report/report_labels.cpp" line="17"/>
         <source>Speed</source>
         <translation>Geschwindigkeit</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="16"/>
+        <location filename="../ui/report/report_labels.cpp" line="18"/>
         <source>Stance</source>
         <translation>Standphase</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="17"/>
+        <location filename="../ui/report/report_labels.cpp" line="19"/>
         <source>Swing</source>
         <translation>Schwungphase</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="18"/>
+        <location filename="../ui/report/report_labels.cpp" line="20"/>
         <source>Clearance</source>
         <translation>Bodenfreiheit</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="19"/>
+        <location filename="../ui/report/report_labels.cpp" line="21"/>
         <source>Strike angle</source>
         <translation>Aufsatzwinkel</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="20"/>
+        <location filename="../ui/report/report_labels.cpp" line="22"/>
         <source>Toe-off angle</source>
         <translation>Abstoßwinkel</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="21"/>
+        <location filename="../ui/report/report_labels.cpp" line="23"/>
         <source>Incline</source>
         <translation>Steigung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="22"/>
+        <location filename="../ui/report/report_labels.cpp" line="24"/>
         <source>Turn</source>
         <translation>Drehung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="23"/>
         <location filename="../ui/report/report_labels.cpp" line="25"/>
+        <location filename="../ui/report/report_labels.cpp" line="27"/>
         <source>Cadence</source>
         <translation>Kadenz</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="24"/>
+        <location filename="../ui/report/report_labels.cpp" line="26"/>
         <source>Distance walked</source>
         <translation>Gehstrecke</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="26"/>
+        <location filename="../ui/report/report_labels.cpp" line="28"/>
         <source>Walking time</source>
         <translation>Gehzeit</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="27"/>
+        <location filename="../ui/report/report_labels.cpp" line="29"/>
         <source>Side</source>
         <translation>Seite</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="32"/>
+        <location filename="../ui/report/report_labels.cpp" line="34"/>
         <source>strides/min</source>
         <translation>Doppelschritte/min</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="33"/>
+        <location filename="../ui/report/report_labels.cpp" line="35"/>
         <source>steps/min</source>
         <translation>Schritte/min</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="44"/>
+        <location filename="../ui/report/report_labels.cpp" line="46"/>
         <source>partial</source>
         <translation>unvollständig</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="45"/>
+        <location filename="../ui/report/report_labels.cpp" line="47"/>
         <source>turn</source>
         <translation>Kurve</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="46"/>
+        <location filename="../ui/report/report_labels.cpp" line="48"/>
         <source>saturated</source>
         <translation>gesättigt</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="47"/>
+        <location filename="../ui/report/report_labels.cpp" line="49"/>
         <source>low quality</source>
         <translation>geringe Qualität</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="48"/>
+        <location filename="../ui/report/report_labels.cpp" line="50"/>
         <source>backward</source>
         <translation>rückwärts</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="49"/>
+        <location filename="../ui/report/report_labels.cpp" line="51"/>
         <source>excluded</source>
         <translation>ausgeschlossen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="54"/>
+        <location filename="../ui/report/report_labels.cpp" line="56"/>
         <source>Initial contact (s)</source>
         <translation>Initialkontakt (s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="55"/>
+        <location filename="../ui/report/report_labels.cpp" line="57"/>
         <source>Final contact (s)</source>
         <translation>Endkontakt (s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="65"/>
+        <location filename="../ui/report/report_labels.cpp" line="67"/>
         <source>not measured: %1</source>
         <translation>nicht gemessen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="69"/>
+        <location filename="../ui/report/report_labels.cpp" line="71"/>
         <source>%1 m/s, speed over the middle 10 m (10 m in %2 s; %3 m walked)</source>
         <translation>%1 m/s, Geschwindigkeit auf den mittleren 10 m (10 m in %2 s; %3 m gegangen)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="74"/>
+        <location filename="../ui/report/report_labels.cpp" line="76"/>
         <source>%1 m, distance in %2 minutes (from the recording&apos;s start; %3 m/s on average)</source>
         <translation>%1 m, Strecke in %2 Minuten (ab Beginn der Aufnahme; im Mittel %3 m/s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="86"/>
+        <source>%1 %2 / %3 %4 (SI %5 %)</source>
+        <translation>%1 %2 / %3 %4 (SI %5 %)</translation>
     </message>
 </context>
 <context>
@@ -339,7 +344,7 @@
         <translation>Zusammenfassung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="88"/>
+        <location filename="../ui/report/report_pdf.cpp" line="92"/>
         <source>Strides, flags and warnings</source>
         <translation>Doppelschritte, Markierungen und Warnungen</translation>
     </message>
@@ -349,109 +354,114 @@
         <translation>In der Zusammenfassung: Doppelschritte ohne Markierung. Variabilität (VK) erst ab %1 Doppelschritten. Kadenz in Doppelschritten (ein Fuß) pro Minute.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="106"/>
+        <location filename="../ui/report/report_pdf.cpp" line="89"/>
+        <source>Left / right (symmetry index, Robinson et al. 1987): %1</source>
+        <translation>Links / rechts (Symmetrieindex, Robinson et al. 1987): %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_pdf.cpp" line="110"/>
         <source>%1 strides found, %2 in the summary. Flagged: %3 partial (gait initiation or termination), %4 turns, %5 saturated, %6 low quality, %7 excluded by the clinician.</source>
         <translation>%1 Doppelschritte gefunden, %2 in der Zusammenfassung. Markiert: %3 unvollständig (Gangbeginn oder -ende), %4 Kurven, %5 gesättigt, %6 geringe Qualität, %7 vom Untersucher ausgeschlossen.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="115"/>
+        <location filename="../ui/report/report_pdf.cpp" line="119"/>
         <source>%1 steps back (walked backwards).</source>
         <translation>%1 Schritte zurück (rückwärts gegangen).</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="116"/>
+        <location filename="../ui/report/report_pdf.cpp" line="120"/>
         <source>No warnings.</source>
         <translation>Keine Warnungen.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="118"/>
+        <location filename="../ui/report/report_pdf.cpp" line="122"/>
         <source>Warning: %1</source>
         <translation>Warnung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="125"/>
+        <location filename="../ui/report/report_pdf.cpp" line="129"/>
         <source>Gait phases: foot pitch rate, stance shaded</source>
         <translation>Gangphasen: Nickrate des Fußes, Standphase schattiert</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="126"/>
-        <location filename="../ui/report/report_pdf.cpp" line="177"/>
+        <location filename="../ui/report/report_pdf.cpp" line="130"/>
+        <location filename="../ui/report/report_pdf.cpp" line="181"/>
         <source>Time (s)</source>
         <translation>Zeit (s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="127"/>
-        <location filename="../ui/report/report_pdf.cpp" line="203"/>
+        <location filename="../ui/report/report_pdf.cpp" line="131"/>
+        <location filename="../ui/report/report_pdf.cpp" line="207"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="157"/>
+        <location filename="../ui/report/report_pdf.cpp" line="161"/>
         <source>%1, mean ± SD of %2 cycles</source>
         <translation>%1, Mittelwert ± SA von %2 Zyklen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="158"/>
+        <location filename="../ui/report/report_pdf.cpp" line="162"/>
         <source>Gait cycle (%), heel strike to heel strike</source>
         <translation>Gangzyklus (%), Fersenaufsatz bis Fersenaufsatz</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="170"/>
+        <location filename="../ui/report/report_pdf.cpp" line="174"/>
         <source>toe-off</source>
         <translation>Zehenablösung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="176"/>
+        <location filename="../ui/report/report_pdf.cpp" line="180"/>
         <source>Stride length and speed over the walk (strides in the summary)</source>
         <translation>Doppelschrittlänge und Geschwindigkeit im Verlauf (Doppelschritte der Zusammenfassung)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="178"/>
+        <location filename="../ui/report/report_pdf.cpp" line="182"/>
         <source>m, m/s</source>
         <translation>m, m/s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="196"/>
+        <location filename="../ui/report/report_pdf.cpp" line="200"/>
         <source>Gait phases and gait cycle</source>
         <translation>Gangphasen und Gangzyklus</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="201"/>
+        <location filename="../ui/report/report_pdf.cpp" line="205"/>
         <source>Foot pitch</source>
         <translation>Nickwinkel des Fußes</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="201"/>
+        <location filename="../ui/report/report_pdf.cpp" line="205"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="203"/>
+        <location filename="../ui/report/report_pdf.cpp" line="207"/>
         <source>Pitch rate</source>
         <translation>Nickrate</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="208"/>
+        <location filename="../ui/report/report_pdf.cpp" line="212"/>
         <source>HS heel strike, FF foot-flat, HO heel-off, TO toe-off (Sabatini et al. 2005). Pitch: toes up positive.</source>
         <translation>HS Fersenaufsatz, FF Fußsohlenkontakt, HO Fersenablösung, TO Zehenablösung (Sabatini et al. 2005). Nickwinkel: Zehen hoch positiv.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="247"/>
+        <location filename="../ui/report/report_pdf.cpp" line="251"/>
         <source>Top view; grid %1 m; colour: speed, blue slow to red fast; dots: foot-flat</source>
         <translation>Draufsicht; Raster %1 m; Farbe: Geschwindigkeit, blau langsam bis rot schnell; Punkte: Fußsohlenkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="261"/>
+        <location filename="../ui/report/report_pdf.cpp" line="265"/>
         <source>Flags</source>
         <translation>Markierungen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="282"/>
+        <location filename="../ui/report/report_pdf.cpp" line="286"/>
         <source>Foot path</source>
         <translation>Fußbahn</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="292"/>
+        <location filename="../ui/report/report_pdf.cpp" line="296"/>
         <source>Stride table</source>
         <translation>Doppelschritt-Tabelle</translation>
     </message>
@@ -1634,7 +1644,7 @@
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="118"/>
-        <location filename="../ui/review_page.cpp" line="873"/>
+        <location filename="../ui/review_page.cpp" line="863"/>
         <source>Correction refused: %1</source>
         <translation>Korrektur abgelehnt: %1</translation>
     </message>
@@ -2096,113 +2106,108 @@
         <translation>Aufnahme des anderen Fußes %1 hinzugefügt: Links-rechts-Symmetrie</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="821"/>
-        <source>%1 %2 / %3 %4 (SI %5 %)</source>
-        <translation>%1 %2 / %3 %4 (SI %5 %)</translation>
-    </message>
-    <message>
-        <location filename="../ui/review_page.cpp" line="828"/>
+        <location filename="../ui/review_page.cpp" line="818"/>
         <source>&lt;b&gt;Left / right&lt;/b&gt;: %1</source>
         <translation>&lt;b&gt;Links / rechts&lt;/b&gt;: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="862"/>
+        <location filename="../ui/review_page.cpp" line="852"/>
         <source>select a stride first</source>
         <translation>zuerst einen Doppelschritt wählen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="868"/>
+        <location filename="../ui/review_page.cpp" line="858"/>
         <source>this stride has no such event</source>
         <translation>dieser Doppelschritt hat dieses Ereignis nicht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="897"/>
+        <location filename="../ui/review_page.cpp" line="887"/>
         <source>no analysis to report</source>
         <translation>keine Analyse für einen Befund</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="913"/>
+        <location filename="../ui/review_page.cpp" line="904"/>
         <source>no analysis to export</source>
         <translation>keine Analyse zum Exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="934"/>
+        <location filename="../ui/review_page.cpp" line="925"/>
         <source>no recording open</source>
         <translation>keine Aufnahme geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="949"/>
+        <location filename="../ui/review_page.cpp" line="940"/>
         <source>Export the report</source>
         <translation>Befund exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="949"/>
+        <location filename="../ui/review_page.cpp" line="940"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="953"/>
+        <location filename="../ui/review_page.cpp" line="944"/>
         <source>Report</source>
         <translation>Befund</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="953"/>
+        <location filename="../ui/review_page.cpp" line="944"/>
         <source>The report could not be written: %1</source>
         <translation>Der Befund konnte nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="955"/>
+        <location filename="../ui/review_page.cpp" line="946"/>
         <source>Report written to %1</source>
         <translation>Befund geschrieben nach %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="960"/>
+        <location filename="../ui/review_page.cpp" line="951"/>
         <source>Export the stride table</source>
         <translation>Doppelschritt-Tabelle exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="960"/>
+        <location filename="../ui/review_page.cpp" line="951"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="964"/>
+        <location filename="../ui/review_page.cpp" line="955"/>
         <source>CSV</source>
         <translation>CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="964"/>
+        <location filename="../ui/review_page.cpp" line="955"/>
         <source>The CSV files could not be written: %1</source>
         <translation>Die CSV-Dateien konnten nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="966"/>
+        <location filename="../ui/review_page.cpp" line="957"/>
         <source>Stride table and summary written beside %1</source>
         <translation>Doppelschritt-Tabelle und Zusammenfassung neben %1 geschrieben</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="971"/>
+        <location filename="../ui/review_page.cpp" line="962"/>
         <source>BIDS dataset folder</source>
         <translation>Ordner des BIDS-Datensatzes</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="974"/>
-        <location filename="../ui/review_page.cpp" line="979"/>
+        <location filename="../ui/review_page.cpp" line="965"/>
+        <location filename="../ui/review_page.cpp" line="970"/>
         <source>BIDS</source>
         <translation>BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="974"/>
+        <location filename="../ui/review_page.cpp" line="965"/>
         <source>Subject label (letters and digits):</source>
         <translation>Probandenkennung (Buchstaben und Ziffern):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="979"/>
+        <location filename="../ui/review_page.cpp" line="970"/>
         <source>The BIDS files could not be written: %1</source>
         <translation>Die BIDS-Dateien konnten nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="981"/>
+        <location filename="../ui/review_page.cpp" line="972"/>
         <source>BIDS motion files written to %1</source>
         <translation>BIDS-Motion-Dateien geschrieben nach %1</translation>
     </message>

@@ -4,157 +4,162 @@
 <context>
     <name>ReportLabels</name>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="8"/>
+        <location filename="../ui/report/report_labels.cpp" line="10"/>
         <source>Stride</source>
         <translation>Ciclo</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="9"/>
+        <location filename="../ui/report/report_labels.cpp" line="11"/>
         <source>Heel strike</source>
         <translation>Contatto del tallone</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="10"/>
+        <location filename="../ui/report/report_labels.cpp" line="12"/>
         <source>Toe-off</source>
         <translation>Distacco delle dita</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="11"/>
-        <location filename="../ui/report/report_labels.cpp" line="12"/>
+        <location filename="../ui/report/report_labels.cpp" line="13"/>
+        <location filename="../ui/report/report_labels.cpp" line="14"/>
         <source>Stride length</source>
         <translation>Lunghezza del ciclo</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="13"/>
-        <location filename="../ui/report/report_labels.cpp" line="14"/>
+        <location filename="../ui/report/report_labels.cpp" line="15"/>
+        <location filename="../ui/report/report_labels.cpp" line="16"/>
         <source>Stride time</source>
         <translation>Durata del ciclo</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="15"/>
+        <location filename="../ui/report/report_labels.cpp" line="17"/>
         <source>Speed</source>
         <translation>Velocità</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="16"/>
+        <location filename="../ui/report/report_labels.cpp" line="18"/>
         <source>Stance</source>
         <translation>Appoggio</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="17"/>
+        <location filename="../ui/report/report_labels.cpp" line="19"/>
         <source>Swing</source>
         <translation>Oscillazione</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="18"/>
+        <location filename="../ui/report/report_labels.cpp" line="20"/>
         <source>Clearance</source>
         <translation>Altezza del piede</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="19"/>
+        <location filename="../ui/report/report_labels.cpp" line="21"/>
         <source>Strike angle</source>
         <translation>Angolo al contatto</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="20"/>
+        <location filename="../ui/report/report_labels.cpp" line="22"/>
         <source>Toe-off angle</source>
         <translation>Angolo al distacco</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="21"/>
+        <location filename="../ui/report/report_labels.cpp" line="23"/>
         <source>Incline</source>
         <translation>Pendenza</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="22"/>
+        <location filename="../ui/report/report_labels.cpp" line="24"/>
         <source>Turn</source>
         <translation>Rotazione</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="23"/>
         <location filename="../ui/report/report_labels.cpp" line="25"/>
+        <location filename="../ui/report/report_labels.cpp" line="27"/>
         <source>Cadence</source>
         <translation>Cadenza</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="24"/>
+        <location filename="../ui/report/report_labels.cpp" line="26"/>
         <source>Distance walked</source>
         <translation>Distanza percorsa</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="26"/>
+        <location filename="../ui/report/report_labels.cpp" line="28"/>
         <source>Walking time</source>
         <translation>Tempo di cammino</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="27"/>
+        <location filename="../ui/report/report_labels.cpp" line="29"/>
         <source>Side</source>
         <translation>Lato</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="32"/>
+        <location filename="../ui/report/report_labels.cpp" line="34"/>
         <source>strides/min</source>
         <translation>cicli/min</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="33"/>
+        <location filename="../ui/report/report_labels.cpp" line="35"/>
         <source>steps/min</source>
         <translation>passi/min</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="44"/>
+        <location filename="../ui/report/report_labels.cpp" line="46"/>
         <source>partial</source>
         <translation>parziale</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="45"/>
+        <location filename="../ui/report/report_labels.cpp" line="47"/>
         <source>turn</source>
         <translation>curva</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="46"/>
+        <location filename="../ui/report/report_labels.cpp" line="48"/>
         <source>saturated</source>
         <translation>saturato</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="47"/>
+        <location filename="../ui/report/report_labels.cpp" line="49"/>
         <source>low quality</source>
         <translation>bassa qualità</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="48"/>
+        <location filename="../ui/report/report_labels.cpp" line="50"/>
         <source>backward</source>
         <translation>all&apos;indietro</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="49"/>
+        <location filename="../ui/report/report_labels.cpp" line="51"/>
         <source>excluded</source>
         <translation>escluso</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="54"/>
+        <location filename="../ui/report/report_labels.cpp" line="56"/>
         <source>Initial contact (s)</source>
         <translation>Contatto iniziale (s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="55"/>
+        <location filename="../ui/report/report_labels.cpp" line="57"/>
         <source>Final contact (s)</source>
         <translation>Contatto finale (s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="65"/>
+        <location filename="../ui/report/report_labels.cpp" line="67"/>
         <source>not measured: %1</source>
         <translation>non misurato: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="69"/>
+        <location filename="../ui/report/report_labels.cpp" line="71"/>
         <source>%1 m/s, speed over the middle 10 m (10 m in %2 s; %3 m walked)</source>
         <translation>%1 m/s, velocità sui 10 m centrali (10 m in %2 s; %3 m percorsi)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="74"/>
+        <location filename="../ui/report/report_labels.cpp" line="76"/>
         <source>%1 m, distance in %2 minutes (from the recording&apos;s start; %3 m/s on average)</source>
         <translation>%1 m, distanza in %2 minuti (dall&apos;inizio della registrazione; %3 m/s in media)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="86"/>
+        <source>%1 %2 / %3 %4 (SI %5 %)</source>
+        <translation>%1 %2 / %3 %4 (SI %5 %)</translation>
     </message>
 </context>
 <context>
@@ -339,7 +344,7 @@
         <translation>Riepilogo</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="88"/>
+        <location filename="../ui/report/report_pdf.cpp" line="92"/>
         <source>Strides, flags and warnings</source>
         <translation>Cicli, segnalazioni e avvisi</translation>
     </message>
@@ -349,109 +354,114 @@
         <translation>Cicli nel riepilogo: quelli senza segnalazioni. Variabilità (CV) solo da %1 cicli. Cadenza in cicli (un piede) al minuto.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="106"/>
+        <location filename="../ui/report/report_pdf.cpp" line="89"/>
+        <source>Left / right (symmetry index, Robinson et al. 1987): %1</source>
+        <translation>Sinistra / destra (indice di simmetria, Robinson et al. 1987): %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_pdf.cpp" line="110"/>
         <source>%1 strides found, %2 in the summary. Flagged: %3 partial (gait initiation or termination), %4 turns, %5 saturated, %6 low quality, %7 excluded by the clinician.</source>
         <translation>%1 cicli trovati, %2 nel riepilogo. Segnalati: %3 parziali (inizio o fine del cammino), %4 in curva, %5 saturati, %6 di bassa qualità, %7 esclusi dal clinico.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="115"/>
+        <location filename="../ui/report/report_pdf.cpp" line="119"/>
         <source>%1 steps back (walked backwards).</source>
         <translation>%1 passi indietro (camminato all&apos;indietro).</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="116"/>
+        <location filename="../ui/report/report_pdf.cpp" line="120"/>
         <source>No warnings.</source>
         <translation>Nessun avviso.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="118"/>
+        <location filename="../ui/report/report_pdf.cpp" line="122"/>
         <source>Warning: %1</source>
         <translation>Avviso: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="125"/>
+        <location filename="../ui/report/report_pdf.cpp" line="129"/>
         <source>Gait phases: foot pitch rate, stance shaded</source>
         <translation>Fasi del cammino: velocità di beccheggio del piede, appoggio ombreggiato</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="126"/>
-        <location filename="../ui/report/report_pdf.cpp" line="177"/>
+        <location filename="../ui/report/report_pdf.cpp" line="130"/>
+        <location filename="../ui/report/report_pdf.cpp" line="181"/>
         <source>Time (s)</source>
         <translation>Tempo (s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="127"/>
-        <location filename="../ui/report/report_pdf.cpp" line="203"/>
+        <location filename="../ui/report/report_pdf.cpp" line="131"/>
+        <location filename="../ui/report/report_pdf.cpp" line="207"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="157"/>
+        <location filename="../ui/report/report_pdf.cpp" line="161"/>
         <source>%1, mean ± SD of %2 cycles</source>
         <translation>%1, media ± DS di %2 cicli</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="158"/>
+        <location filename="../ui/report/report_pdf.cpp" line="162"/>
         <source>Gait cycle (%), heel strike to heel strike</source>
         <translation>Ciclo del passo (%), da contatto a contatto del tallone</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="170"/>
+        <location filename="../ui/report/report_pdf.cpp" line="174"/>
         <source>toe-off</source>
         <translation>distacco</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="176"/>
+        <location filename="../ui/report/report_pdf.cpp" line="180"/>
         <source>Stride length and speed over the walk (strides in the summary)</source>
         <translation>Lunghezza del ciclo e velocità lungo il cammino (cicli nel riepilogo)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="178"/>
+        <location filename="../ui/report/report_pdf.cpp" line="182"/>
         <source>m, m/s</source>
         <translation>m, m/s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="196"/>
+        <location filename="../ui/report/report_pdf.cpp" line="200"/>
         <source>Gait phases and gait cycle</source>
         <translation>Fasi e ciclo del cammino</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="201"/>
+        <location filename="../ui/report/report_pdf.cpp" line="205"/>
         <source>Foot pitch</source>
         <translation>Beccheggio del piede</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="201"/>
+        <location filename="../ui/report/report_pdf.cpp" line="205"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="203"/>
+        <location filename="../ui/report/report_pdf.cpp" line="207"/>
         <source>Pitch rate</source>
         <translation>Velocità di beccheggio</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="208"/>
+        <location filename="../ui/report/report_pdf.cpp" line="212"/>
         <source>HS heel strike, FF foot-flat, HO heel-off, TO toe-off (Sabatini et al. 2005). Pitch: toes up positive.</source>
         <translation>HS contatto del tallone, FF piede piatto, HO sollevamento del tallone, TO distacco delle dita (Sabatini et al. 2005). Beccheggio: positivo con le punte in su.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="247"/>
+        <location filename="../ui/report/report_pdf.cpp" line="251"/>
         <source>Top view; grid %1 m; colour: speed, blue slow to red fast; dots: foot-flat</source>
         <translation>Vista dall&apos;alto; griglia %1 m; colore: velocità, blu lento, rosso veloce; punti: piede piatto</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="261"/>
+        <location filename="../ui/report/report_pdf.cpp" line="265"/>
         <source>Flags</source>
         <translation>Segnalazioni</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="282"/>
+        <location filename="../ui/report/report_pdf.cpp" line="286"/>
         <source>Foot path</source>
         <translation>Traiettoria del piede</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="292"/>
+        <location filename="../ui/report/report_pdf.cpp" line="296"/>
         <source>Stride table</source>
         <translation>Tabella dei cicli</translation>
     </message>
@@ -1634,7 +1644,7 @@
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="118"/>
-        <location filename="../ui/review_page.cpp" line="873"/>
+        <location filename="../ui/review_page.cpp" line="863"/>
         <source>Correction refused: %1</source>
         <translation>Correzione rifiutata: %1</translation>
     </message>
@@ -2096,113 +2106,108 @@
         <translation>Registrazione dell&apos;altro piede %1 aggiunta: simmetria sinistra-destra</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="821"/>
-        <source>%1 %2 / %3 %4 (SI %5 %)</source>
-        <translation>%1 %2 / %3 %4 (SI %5 %)</translation>
-    </message>
-    <message>
-        <location filename="../ui/review_page.cpp" line="828"/>
+        <location filename="../ui/review_page.cpp" line="818"/>
         <source>&lt;b&gt;Left / right&lt;/b&gt;: %1</source>
         <translation>&lt;b&gt;Sinistra / destra&lt;/b&gt;: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="862"/>
+        <location filename="../ui/review_page.cpp" line="852"/>
         <source>select a stride first</source>
         <translation>seleziona prima un ciclo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="868"/>
+        <location filename="../ui/review_page.cpp" line="858"/>
         <source>this stride has no such event</source>
         <translation>questo ciclo non ha questo evento</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="897"/>
+        <location filename="../ui/review_page.cpp" line="887"/>
         <source>no analysis to report</source>
         <translation>nessuna analisi da refertare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="913"/>
+        <location filename="../ui/review_page.cpp" line="904"/>
         <source>no analysis to export</source>
         <translation>nessuna analisi da esportare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="934"/>
+        <location filename="../ui/review_page.cpp" line="925"/>
         <source>no recording open</source>
         <translation>nessuna registrazione aperta</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="949"/>
+        <location filename="../ui/review_page.cpp" line="940"/>
         <source>Export the report</source>
         <translation>Esporta il referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="949"/>
+        <location filename="../ui/review_page.cpp" line="940"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="953"/>
+        <location filename="../ui/review_page.cpp" line="944"/>
         <source>Report</source>
         <translation>Referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="953"/>
+        <location filename="../ui/review_page.cpp" line="944"/>
         <source>The report could not be written: %1</source>
         <translation>Impossibile scrivere il referto: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="955"/>
+        <location filename="../ui/review_page.cpp" line="946"/>
         <source>Report written to %1</source>
         <translation>Referto scritto in %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="960"/>
+        <location filename="../ui/review_page.cpp" line="951"/>
         <source>Export the stride table</source>
         <translation>Esporta la tabella dei cicli</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="960"/>
+        <location filename="../ui/review_page.cpp" line="951"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="964"/>
+        <location filename="../ui/review_page.cpp" line="955"/>
         <source>CSV</source>
         <translation>CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="964"/>
+        <location filename="../ui/review_page.cpp" line="955"/>
         <source>The CSV files could not be written: %1</source>
         <translation>Impossibile scrivere i file CSV: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="966"/>
+        <location filename="../ui/review_page.cpp" line="957"/>
         <source>Stride table and summary written beside %1</source>
         <translation>Tabella dei cicli e riepilogo scritti accanto a %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="971"/>
+        <location filename="../ui/review_page.cpp" line="962"/>
         <source>BIDS dataset folder</source>
         <translation>Cartella del dataset BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="974"/>
-        <location filename="../ui/review_page.cpp" line="979"/>
+        <location filename="../ui/review_page.cpp" line="965"/>
+        <location filename="../ui/review_page.cpp" line="970"/>
         <source>BIDS</source>
         <translation>BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="974"/>
+        <location filename="../ui/review_page.cpp" line="965"/>
         <source>Subject label (letters and digits):</source>
         <translation>Etichetta del soggetto (lettere e cifre):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="979"/>
+        <location filename="../ui/review_page.cpp" line="970"/>
         <source>The BIDS files could not be written: %1</source>
         <translation>Impossibile scrivere i file BIDS: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="981"/>
+        <location filename="../ui/review_page.cpp" line="972"/>
         <source>BIDS motion files written to %1</source>
         <translation>File BIDS motion scritti in %1</translation>
     </message>

@@ -815,17 +815,7 @@ bool ReviewPage::addOtherFoot(const QString& path, QString* error) {
 // Left / right means and their symmetry index (Robinson et al. 1987), as a line of the summary.
 QString ReviewPage::symmetryLine() const {
   if (m_symmetry.empty()) return {};
-  QStringList parts;
-  for (const SymmetryItem& s : m_symmetry) {
-    const int decimals = s.unit == "%" ? 1 : 2;
-    parts << tr("%1 %2 / %3 %4 (SI %5 %)")
-                 .arg(ReportLabels::parameter(s.key))
-                 .arg(s.left, 0, 'f', decimals)
-                 .arg(s.right, 0, 'f', decimals)
-                 .arg(ReportLabels::unit(s.unit))
-                 .arg(std::abs(s.indexPct) < 0.05 ? 0.0 : s.indexPct, 0, 'f', 1);  // no "-0.0"
-  }
-  return "<br>" + tr("<b>Left / right</b>: %1").arg(parts.join(QStringLiteral(" · ")));
+  return "<br>" + tr("<b>Left / right</b>: %1").arg(ReportLabels::symmetry(m_symmetry).toHtmlEscaped());
 }
 
 // The session's test protocol and its own result (the 10 m walk's speed, the timed walks' distance), as a
@@ -898,6 +888,7 @@ bool ReviewPage::exportPdf(const QString& path, QString* error) {
     return false;
   }
   ReportContext context = m_context;
+  context.symmetry = m_symmetry;
   // The 3D view as the clinician left it; without an OpenGL context the report draws a top view.
   if (m_pathView->isValid() && m_pathView->isVisible()) context.path3d = m_pathView->grabFramebuffer();
   if (auto ok = writeReportPdf(path, m_session->analysis(), context); !ok) {

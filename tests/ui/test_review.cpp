@@ -326,6 +326,18 @@ class ReviewTest : public QObject {
     page.resize(1400, 900);
     QDir().mkpath(QStringLiteral(PASSO_SCREENSHOT_DIR));
     QVERIFY(page.grab().save(QStringLiteral(PASSO_SCREENSHOT_DIR "/review_two_feet.png")));
+    // The report prints the comparison under its summary.
+    const QString pdf = m_dir.filePath(QStringLiteral("two_feet.pdf"));
+    QVERIFY2(page.exportPdf(pdf, &error), qPrintable(error));
+    const QString pdftotext = QStandardPaths::findExecutable(QStringLiteral("pdftotext"));
+    QVERIFY(!pdftotext.isEmpty());
+    QProcess text;
+    text.start(pdftotext, {QStringLiteral("-layout"), pdf, QStringLiteral("-")});
+    QVERIFY(text.waitForFinished(20000));
+    const QString report = QString::fromUtf8(text.readAllStandardOutput()).simplified();
+    QVERIFY2(report.contains(QStringLiteral("Left / right (symmetry index, Robinson et al. 1987): Stride length 1.16 / "
+                                            "1.27 m (SI -9.")),
+             qPrintable(report.left(3000)));
     // A new recording is compared with nothing until its other foot is added.
     QVERIFY(page.openRecording(m_walk, &error));
     QVERIFY(page.symmetry().empty());

@@ -2,6 +2,8 @@
 
 #include <QStringList>
 
+#include <cmath>
+
 namespace passo {
 
 QString ReportLabels::parameter(const std::string& key) {
@@ -75,6 +77,20 @@ QString ReportLabels::protocolResult(const std::string& protocol, const WalkProg
       .arg(o.value, 0, 'f', 1)
       .arg(o.seconds / 60, 0, 'f', 0)
       .arg(o.value / o.seconds, 0, 'f', 2);
+}
+
+QString ReportLabels::symmetry(const std::vector<SymmetryItem>& items) {
+  QStringList parts;
+  for (const SymmetryItem& s : items) {
+    const int decimals = s.unit == "%" ? 1 : 2;
+    parts << tr("%1 %2 / %3 %4 (SI %5 %)")
+                 .arg(parameter(s.key))
+                 .arg(s.left, 0, 'f', decimals)
+                 .arg(s.right, 0, 'f', decimals)
+                 .arg(unit(s.unit))
+                 .arg(std::abs(s.indexPct) < 0.05 ? 0.0 : s.indexPct, 0, 'f', 1);  // no "-0.0"
+  }
+  return parts.join(QStringLiteral(" · "));
 }
 
 }  // namespace passo

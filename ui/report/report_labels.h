@@ -6,6 +6,7 @@
 #include <string>
 
 #include "estimation/gait_result.h"
+#include "estimation/gait_symmetry.h"
 #include "estimation/protocol_outcome.h"
 #include "estimation/segment_analysis.h"
 
@@ -28,6 +29,8 @@ class ReportLabels {
   // The test protocol's own result (protocol_outcome.h), "1.06 m/s, speed over the middle 10 m (...)";
   // why it was not measured; empty for a protocol without one.
   static QString protocolResult(const std::string& protocol, const WalkProgress& walk);
+  // "Stride length 1.16 / 1.27 m (SI -9.1 %) · ...": left / right means and their symmetry index.
+  static QString symmetry(const std::vector<SymmetryItem>& items);
 };
 
 }  // namespace passo

@@ -84,6 +84,11 @@ class ReportWriter : public ReportPainter {
                  tr("Strides in the summary: those with no flag. Variability (CV) only from %1 strides. Cadence "
                     "in strides (one foot) per minute.")
                      .arg(kMinStridesForVariability));
+    if (!m_c.symmetry.empty()) {
+      y += paragraph(
+          kMarginMm, y, kTextWidthMm,
+          tr("Left / right (symmetry index, Robinson et al. 1987): %1").arg(ReportLabels::symmetry(m_c.symmetry)));
+    }
     y += 4;
     heading(y, tr("Strides, flags and warnings"));
     y += 8;

@@ -4,8 +4,10 @@
 #include <QString>
 
 #include <optional>
+#include <vector>
 
 #include "estimation/foot_analysis.h"
+#include "estimation/gait_symmetry.h"
 #include "estimation/normative_bands.h"
 
 namespace passo {
@@ -20,8 +22,9 @@ struct ReportContext {
   QString recordingFile;
   QString calibration;  // what was applied: a file and unit, or "nominal gains"
   QString clinician;
-  QString protocolResult;  // the protocol's own result (ReportLabels::protocolResult); the writers fill it
-  QImage path3d;           // the Review's 3D view; empty: a top view is drawn instead
+  QString protocolResult;              // the protocol's own result (ReportLabels::protocolResult); the writers fill it
+  std::vector<SymmetryItem> symmetry;  // both feet recorded: left / right (gait_symmetry.h); empty: one
+  QImage path3d;                       // the Review's 3D view; empty: a top view is drawn instead
 };
 
 // The gait report as a PDF (A4, fonts embedded): header, summary against normative bands with the
