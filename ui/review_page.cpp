@@ -685,6 +685,7 @@ bool ReviewPage::openRecording(const QString& path, QString* error) {
   m_context.calibration = calibration;
   m_segment.reset();
   m_thigh.reset();
+  m_otherFoot.reset();
   m_symmetry.clear();
   m_segmentModel->clear();
   showViewsForFoot(true);
@@ -751,6 +752,10 @@ void ReviewPage::refresh() {
 
 void ReviewPage::updateSummary() {
   const FootAnalysis& a = m_session->analysis();
+  if (m_otherFoot) {  // this foot's summary follows the clinician's corrections: so does the comparison
+    const bool thisIsLeft = m_context.placement == QStringLiteral("foot_left");
+    m_symmetry = thisIsLeft ? gaitSymmetry(a.summary, *m_otherFoot) : gaitSymmetry(*m_otherFoot, a.summary);
+  }
   QStringList parts;
   for (const SummaryItem& item : summaryItems(a.summary, m_context.demographics)) {
     if (!item.value) continue;
@@ -804,9 +809,7 @@ bool ReviewPage::addOtherFoot(const QString& path, QString* error) {
     *error = QFileInfo(path).fileName() + ": " + QString::fromStdString(other.error().message);
     return false;
   }
-  const bool openIsLeft = open == QStringLiteral("foot_left");
-  const GaitSummary& mine = m_session->analysis().summary;
-  m_symmetry = openIsLeft ? gaitSymmetry(mine, other->summary) : gaitSymmetry(other->summary, mine);
+  m_otherFoot = other->summary;
   updateSummary();
   emit message(tr("The other foot's recording %1 added: left-right symmetry").arg(QFileInfo(path).fileName()));
   return true;

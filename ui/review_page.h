@@ -164,8 +164,9 @@ class ReviewPage : public QWidget {
   std::int64_t m_patientId = 0;
   Workspace* m_workspace = nullptr;
   BodyMeasures m_body;
-  std::optional<Recording> m_recording;  // SI units, for the BIDS export
-  std::vector<SymmetryItem> m_symmetry;  // with the other foot's recording; empty without one
+  std::optional<Recording> m_recording;    // SI units, for the BIDS export
+  std::optional<GaitSummary> m_otherFoot;  // the other foot's recording of the walk, when added
+  std::vector<SymmetryItem> m_symmetry;    // left / right, kept up to date with this foot's corrections
   ReportContext m_context;
   double m_lastOpenS = 0;
 };
