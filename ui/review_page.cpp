@@ -40,6 +40,7 @@
 #include "gait_phase_chart.h"
 #include "io/analysis_json.h"
 #include "io/bids_motion.h"
+#include "io/device_clock.h"
 #include "io/recording_csv.h"
 #include "io/segment_analysis_json.h"
 #include "io/stride_csv.h"
@@ -560,6 +561,11 @@ bool ReviewPage::addThighRecording(const QString& path, QString* error) {
   auto si = readCalibrated(path);
   if (!si) {
     *error = QString::fromStdString(si.error().describe());
+    return false;
+  }
+  // A second device's thigh: its samples on the shank's clock (each file's device_clock note).
+  if (auto aligned = putOnTimeBaseOf(*si, *m_recording); !aligned) {
+    *error = QFileInfo(path).fileName() + ": " + QString::fromStdString(aligned.error().message);
     return false;
   }
   std::optional<Recording> before = std::move(m_thigh);

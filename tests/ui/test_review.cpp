@@ -492,6 +492,50 @@ class ReviewTest : public QObject {
     QVERIFY2(error.contains(QStringLiteral("patient")), qPrintable(error));
   }
 
+  // A thigh recorded by a second device, its clock 100 s behind the shank's: each file's device_clock note
+  // puts it on the shank's time base, and the pair measures what the pair on one clock measures. With
+  // the note on one file only, the two cannot be aligned: refused, saying so.
+  void aSecondDevicesThighIsPutOnTheShanksClock() {
+    auto shank = simulateLegSession("shank-walk-100", 31);
+    auto thigh = simulateLegSession("thigh-walk-100", 31);
+    QVERIFY(shank && thigh);
+    for (double& t : shank->recording.time_s) t += 100;
+    auto write = [&](Recording r, const char* name, const char* clock) {
+      if (clock) r.metadata.emplace_back("note", clock);
+      const QString path = m_dir.filePath(QString::fromLatin1(name));
+      return writeRecordingCsv(r, path.toStdString()) ? path : QString();
+    };
+    const QString shankFile =
+        write(shank->recording, "clock_shank.csv", "device_clock: offset_s=1700000000 drift_ppm=0");
+    const QString ownClock =
+        write(thigh->recording, "clock_thigh.csv", "device_clock: offset_s=1700000100 drift_ppm=0");
+    const QString noClock = write(thigh->recording, "clock_thigh_none.csv", nullptr);
+    for (double& t : thigh->recording.time_s) t += 100;
+    const QString sameClock = write(thigh->recording, "same_clock_thigh.csv", nullptr);
+    QVERIFY(!shankFile.isEmpty() && !ownClock.isEmpty() && !noClock.isEmpty() && !sameClock.isEmpty());
+    auto pairLength = [&](const QString& shankPath, const QString& thighPath, QString* error) {
+      ReviewPage page;
+      BodyMeasures body;
+      body.legLength_m = 0.79;
+      page.setPatient(0, body);
+      ReportContext context;
+      context.placement = QStringLiteral("shank_right");
+      page.setReportContext(context);
+      if (!page.openRecording(shankPath, error) || !page.addThighRecording(thighPath, error)) return -1.0;
+      return page.segmentAnalysis()->summary.strideLength_m.mean;
+    };
+    QString error;
+    const QString plainShank = m_dir.filePath(QStringLiteral("clock_shank_plain.csv"));
+    QVERIFY(writeRecordingCsv(shank->recording, plainShank.toStdString()));
+    const double oneClock = pairLength(plainShank, sameClock, &error);
+    QVERIFY2(oneClock > 1, qPrintable(error));
+    const double aligned = pairLength(shankFile, ownClock, &error);
+    QVERIFY2(std::abs(aligned - oneClock) < 1e-9,
+             qPrintable(QStringLiteral("%1 vs %2: %3").arg(aligned).arg(oneClock).arg(error)));
+    QCOMPARE(pairLength(shankFile, noClock, &error), -1.0);
+    QVERIFY2(error.contains(QStringLiteral("only the first recording has its device clock")), qPrintable(error));
+  }
+
   // The seed's walking-speed calibration in Review: this walk (cadence 100) and the same leg's walks at
   // 90, 110 and 120, each with its distance between the first and last initial contact; the patient's line
   // is stored and the walk's strides then take their length from their time alone (no leg length).
