@@ -93,12 +93,11 @@ Result<void> putOnTimeBaseOf(Recording& other, const Recording& reference) {
   const auto to = deviceClockOf(reference);
   if (!from && !to) return {};
   if (!from || !to) {
-    return tl::unexpected(Error{std::string("only ") + (from ? "the second" : "the first") +
-                                " recording has its device clock (a 'device_clock' note): the two cannot be put on "
-                                "one time base"});
+    return fail(std::string("only ") + (from ? "the second" : "the first") +
+                " recording has its device clock (a 'device_clock' note): the two cannot be put on one time base");
   }
-  // to->deviceTime(from->hostTime(t)), with the two offsets (seconds since the epoch, ~1.7e9) subtracted
-  // first: through the host's seconds a double keeps only a few tenths of a microsecond.
+  // The reference's device time of the host time of t, with the two offsets (seconds since the epoch,
+  // ~1.7e9) subtracted first: through the host's seconds a double keeps only tenths of a microsecond.
   const double apart_s = from->offsetS - to->offsetS;
   for (double& t : other.time_s) t = (t * (1 + from->driftPpm * 1e-6) + apart_s) / (1 + to->driftPpm * 1e-6);
   return {};

@@ -55,7 +55,6 @@ struct DeviceClockFit {
   [[nodiscard]] double hostTime(double deviceTime_s) const {
     return deviceTime_s + offsetS + driftPpm * 1e-6 * deviceTime_s;
   }
-  [[nodiscard]] double deviceTime(double hostTime_s) const { return (hostTime_s - offsetS) / (1 + driftPpm * 1e-6); }
 };
 std::optional<DeviceClockFit> deviceClockOf(const Recording& recording);
 
