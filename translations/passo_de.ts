@@ -157,7 +157,7 @@
         <translation>%1 m, Strecke in %2 Minuten (ab Beginn der Aufnahme; im Mittel %3 m/s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="86"/>
+        <location filename="../ui/report/report_labels.cpp" line="87"/>
         <source>%1 %2 / %3 %4 (SI %5 %)</source>
         <translation>%1 %2 / %3 %4 (SI %5 %)</translation>
     </message>
@@ -1203,92 +1203,92 @@
         <translation>Patient</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="104"/>
+        <location filename="../ui/patient_page.cpp" line="101"/>
         <source>none</source>
         <translation>keiner</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="109"/>
+        <location filename="../ui/patient_page.cpp" line="106"/>
         <source>A second sensor recorded at the same time: the other foot, or the thigh of the shank&apos;s leg (double-segment stride length)</source>
         <translation>Ein zweiter, gleichzeitig aufgenommener Sensor: der andere Fuß oder der Oberschenkel des Beins mit dem Unterschenkelsensor (Doppelschrittlänge aus zwei Segmenten)</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="113"/>
+        <location filename="../ui/patient_page.cpp" line="110"/>
         <source>Start the session</source>
         <translation>Sitzung beginnen</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="126"/>
+        <location filename="../ui/patient_page.cpp" line="123"/>
         <source>Test protocol</source>
         <translation>Testprotokoll</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="127"/>
+        <location filename="../ui/patient_page.cpp" line="124"/>
         <source>Sensor placement</source>
         <translation>Sensorposition</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="128"/>
+        <location filename="../ui/patient_page.cpp" line="125"/>
         <source>Second sensor</source>
         <translation>Zweiter Sensor</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="129"/>
+        <location filename="../ui/patient_page.cpp" line="126"/>
         <source>New session</source>
         <translation>Neue Sitzung</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="149"/>
+        <location filename="../ui/patient_page.cpp" line="146"/>
         <source>Mark 14 m on the floor; the patient walks at their usual speed; the middle 10 m count.</source>
         <translation>Markieren Sie 14 m am Boden; der Patient geht in gewohntem Tempo; die mittleren 10 m zählen.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="151"/>
+        <location filename="../ui/patient_page.cpp" line="148"/>
         <source>Two minutes of walking as far as possible, turning at the cones.</source>
         <translation>Zwei Minuten so weit wie möglich gehen, an den Hütchen wenden.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="153"/>
+        <location filename="../ui/patient_page.cpp" line="150"/>
         <source>Six minutes back and forth along a 30 m corridor; rests are allowed, the clock runs on.</source>
         <translation>Sechs Minuten hin und her auf einem 30-m-Flur; Pausen sind erlaubt, die Zeit läuft weiter.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="155"/>
+        <location filename="../ui/patient_page.cpp" line="152"/>
         <source>From a chair: stand up, walk 3 m, turn, walk back, sit down.</source>
         <translation>Vom Stuhl: aufstehen, 3 m gehen, wenden, zurückgehen, hinsetzen.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="157"/>
+        <location filename="../ui/patient_page.cpp" line="154"/>
         <source>Set the belt speed and incline; record once the walking is steady.</source>
         <translation>Bandgeschwindigkeit und Steigung einstellen; aufnehmen, sobald das Gehen gleichmäßig ist.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="159"/>
+        <location filename="../ui/patient_page.cpp" line="156"/>
         <source>Walk at the usual speed along a straight path, with turns if needed.</source>
         <translation>In gewohntem Tempo geradeaus gehen, bei Bedarf mit Wendungen.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="162"/>
+        <location filename="../ui/patient_page.cpp" line="159"/>
         <source>Strap the sensor on the instep, x forward if the strap allows (any orientation works).</source>
         <translation>Den Sensor auf dem Fußrücken befestigen, x nach vorn, wenn der Gurt es erlaubt (jede Ausrichtung funktioniert).</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="227"/>
+        <location filename="../ui/patient_page.cpp" line="224"/>
         <source>No workspace is open.</source>
         <translation>Kein Arbeitsbereich geöffnet.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="232"/>
+        <location filename="../ui/patient_page.cpp" line="229"/>
         <source>Give the patient an id (a pseudonym such as P-0042).</source>
         <translation>Geben Sie dem Patienten eine Kennung (ein Pseudonym wie P-0042).</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="243"/>
+        <location filename="../ui/patient_page.cpp" line="240"/>
         <source>The patient could not be saved: %1</source>
         <translation>Der Patient konnte nicht gespeichert werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="256"/>
+        <location filename="../ui/patient_page.cpp" line="253"/>
         <source>The second sensor is on %1 too: choose another segment for it</source>
         <translation>Der zweite Sensor ist auch auf %1: wählen Sie für ihn ein anderes Segment</translation>
     </message>
@@ -1296,228 +1296,228 @@
 <context>
     <name>passo::RecordingPage</name>
     <message>
-        <location filename="../ui/recording_page.cpp" line="53"/>
+        <location filename="../ui/recording_page.cpp" line="59"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="54"/>
+        <location filename="../ui/recording_page.cpp" line="60"/>
         <source>until stopped</source>
         <translation>bis zum Anhalten</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="55"/>
+        <location filename="../ui/recording_page.cpp" line="61"/>
         <source>Refresh</source>
         <translation>Aktualisieren</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="63"/>
+        <location filename="../ui/recording_page.cpp" line="69"/>
         <source>Where the sensor is strapped: the session&apos;s placement (Patient and session)</source>
         <translation>Wo der Sensor befestigt ist: die Sensorposition der Sitzung (Patient und Sitzung)</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="64"/>
+        <location filename="../ui/recording_page.cpp" line="70"/>
         <source>Sensor placement</source>
         <translation>Sensorposition</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="65"/>
+        <location filename="../ui/recording_page.cpp" line="71"/>
         <source>Device</source>
         <translation>Gerät</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="66"/>
+        <location filename="../ui/recording_page.cpp" line="72"/>
         <source>Second sensor&apos;s device</source>
         <translation>Gerät des zweiten Sensors</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="68"/>
+        <location filename="../ui/recording_page.cpp" line="74"/>
         <source>Protocol</source>
         <translation>Protokoll</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="69"/>
+        <location filename="../ui/recording_page.cpp" line="75"/>
         <source>Duration</source>
         <translation>Dauer</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="72"/>
+        <location filename="../ui/recording_page.cpp" line="78"/>
         <source>Start recording</source>
         <translation>Aufnahme starten</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="73"/>
+        <location filename="../ui/recording_page.cpp" line="79"/>
         <source>Stop</source>
         <translation>Anhalten</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="83"/>
+        <location filename="../ui/recording_page.cpp" line="89"/>
         <source>Mark way-point</source>
         <translation>Wegpunkt markieren</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="84"/>
+        <location filename="../ui/recording_page.cpp" line="90"/>
         <source>Note this moment in the recording (a cone passed, a turn) (W)</source>
         <translation>Diesen Moment in der Aufnahme vermerken (Hütchen passiert, Wendung) (W)</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="95"/>
+        <location filename="../ui/recording_page.cpp" line="101"/>
         <source> steps/min</source>
         <translation> Schritte/min</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="96"/>
+        <location filename="../ui/recording_page.cpp" line="102"/>
         <source>off</source>
         <translation>aus</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="113"/>
+        <location filename="../ui/recording_page.cpp" line="119"/>
         <source>Metronome</source>
         <translation>Metronom</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="118"/>
+        <location filename="../ui/recording_page.cpp" line="124"/>
         <source>Not recording.</source>
         <translation>Keine Aufnahme.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="125"/>
+        <location filename="../ui/recording_page.cpp" line="131"/>
         <source>Angular rate, last 10 s</source>
         <translation>Drehrate, letzte 10 s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="125"/>
+        <location filename="../ui/recording_page.cpp" line="131"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="126"/>
+        <location filename="../ui/recording_page.cpp" line="132"/>
         <source>Specific force, last 10 s</source>
         <translation>Spezifische Kraft, letzte 10 s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="126"/>
+        <location filename="../ui/recording_page.cpp" line="132"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="127"/>
+        <location filename="../ui/recording_page.cpp" line="133"/>
         <source>Magnetic field, last 10 s</source>
         <translation>Magnetfeld, letzte 10 s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="127"/>
+        <location filename="../ui/recording_page.cpp" line="133"/>
         <source>field</source>
         <translation>Feld</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="166"/>
+        <location filename="../ui/recording_page.cpp" line="172"/>
         <source>Recording problem (%1): %2</source>
         <translation>Aufnahmeproblem (%1): %2</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="183"/>
+        <location filename="../ui/recording_page.cpp" line="189"/>
         <source>Simulated device (a walking patient)</source>
         <translation>Simuliertes Gerät (ein gehender Patient)</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="155"/>
+        <location filename="../ui/recording_page.cpp" line="161"/>
         <source>Recording problem: %1</source>
         <translation>Problem bei der Aufnahme: %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="202"/>
+        <location filename="../ui/recording_page.cpp" line="208"/>
         <source>Strides: counted after the recording</source>
         <translation>Doppelschritte: nach der Aufnahme gezählt</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="209"/>
+        <location filename="../ui/recording_page.cpp" line="215"/>
         <source>&lt;b&gt;%1&lt;/b&gt; and &lt;b&gt;%2&lt;/b&gt;</source>
         <translation>&lt;b&gt;%1&lt;/b&gt; und &lt;b&gt;%2&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="218"/>
+        <location filename="../ui/recording_page.cpp" line="224"/>
         <source>Both sensors are on %1: choose the second sensor&apos;s own device</source>
         <translation>Beide Sensoren sind auf %1: wählen Sie das eigene Gerät des zweiten Sensors</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="224"/>
+        <location filename="../ui/recording_page.cpp" line="230"/>
         <source>The simulated device walks a foot, a shank or a thigh, not a %1: choose a sensor</source>
         <translation>Das simulierte Gerät geht mit einem Fuß, Unterschenkel oder Oberschenkel, nicht mit %1: wählen Sie einen Sensor</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="281"/>
+        <location filename="../ui/recording_page.cpp" line="287"/>
         <source>Recording to %1</source>
         <translation>Aufnahme nach %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="312"/>
+        <location filename="../ui/recording_page.cpp" line="318"/>
         <source>Strides: %1</source>
         <translation>Doppelschritte: %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="313"/>
+        <location filename="../ui/recording_page.cpp" line="319"/>
         <source>%1 s of %2 s</source>
         <translation>%1 s von %2 s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="314"/>
+        <location filename="../ui/recording_page.cpp" line="320"/>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="325"/>
+        <location filename="../ui/recording_page.cpp" line="331"/>
         <source>%1 samples, %2 Hz; %3 lost, %4 corrupted</source>
         <translation>%1 Messwerte, %2 Hz; %3 verloren, %4 beschädigt</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="331"/>
+        <location filename="../ui/recording_page.cpp" line="337"/>
         <source>&lt;b&gt;The device is disconnected&lt;/b&gt;: reconnecting… </source>
         <translation>&lt;b&gt;Das Gerät ist getrennt&lt;/b&gt;: Verbindung wird wiederhergestellt… </translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="333"/>
+        <location filename="../ui/recording_page.cpp" line="339"/>
         <source>&lt;b style=&apos;color:#a33a00&apos;&gt;Data is being lost on the link&lt;/b&gt; (move closer, check the cable): </source>
         <translation>&lt;b style=&apos;color:#a33a00&apos;&gt;Auf der Verbindung gehen Daten verloren&lt;/b&gt; (näher herangehen, Kabel prüfen): </translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="368"/>
-        <location filename="../ui/recording_page.cpp" line="370"/>
+        <location filename="../ui/recording_page.cpp" line="374"/>
+        <location filename="../ui/recording_page.cpp" line="376"/>
         <source>Recorded %1 samples to %2</source>
         <translation>%1 Messwerte aufgenommen nach %2</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="386"/>
+        <location filename="../ui/recording_page.cpp" line="392"/>
         <source>10 m walk: the patient walks 14 m at their usual speed; the middle 10 m are timed. Stop after the line.</source>
         <translation>10-m-Gehtest: der Patient geht 14 m in gewohntem Tempo; die mittleren 10 m werden gemessen. Nach der Linie anhalten.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="388"/>
+        <location filename="../ui/recording_page.cpp" line="394"/>
         <source>2-minute walk: walk as far as possible for two minutes, turning at the cones.</source>
         <translation>2-Minuten-Gehtest: zwei Minuten so weit wie möglich gehen, an den Hütchen wenden.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="390"/>
+        <location filename="../ui/recording_page.cpp" line="396"/>
         <source>6-minute walk: walk as far as possible for six minutes back and forth along the corridor; rests are allowed.</source>
         <translation>6-Minuten-Gehtest: sechs Minuten so weit wie möglich auf dem Flur hin und her gehen; Pausen sind erlaubt.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="393"/>
+        <location filename="../ui/recording_page.cpp" line="399"/>
         <source>Timed Up and Go: stand up from the chair, walk 3 m, turn, walk back and sit down. Mark a way-point at each phase.</source>
         <translation>Timed Up and Go: vom Stuhl aufstehen, 3 m gehen, wenden, zurückgehen und hinsetzen. Bei jeder Phase einen Wegpunkt markieren.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="396"/>
+        <location filename="../ui/recording_page.cpp" line="402"/>
         <source>Free walk: walk at the usual speed; stop when enough strides are recorded.</source>
         <translation>Freies Gehen: in gewohntem Tempo gehen; anhalten, wenn genug Doppelschritte aufgenommen sind.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="398"/>
+        <location filename="../ui/recording_page.cpp" line="404"/>
         <source>Treadmill: set the belt speed and incline, wait for steady walking, then record.</source>
         <translation>Laufband: Geschwindigkeit und Steigung einstellen, auf gleichmäßiges Gehen warten, dann aufnehmen.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="412"/>
+        <location filename="../ui/recording_page.cpp" line="418"/>
         <source>Way-point %1 marked</source>
         <translation>Wegpunkt %1 markiert</translation>
     </message>

@@ -157,7 +157,7 @@
         <translation>%1 m, distanza in %2 minuti (dall&apos;inizio della registrazione; %3 m/s in media)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="86"/>
+        <location filename="../ui/report/report_labels.cpp" line="87"/>
         <source>%1 %2 / %3 %4 (SI %5 %)</source>
         <translation>%1 %2 / %3 %4 (SI %5 %)</translation>
     </message>
@@ -1203,92 +1203,92 @@
         <translation>Paziente</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="104"/>
+        <location filename="../ui/patient_page.cpp" line="101"/>
         <source>none</source>
         <translation>nessuno</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="109"/>
+        <location filename="../ui/patient_page.cpp" line="106"/>
         <source>A second sensor recorded at the same time: the other foot, or the thigh of the shank&apos;s leg (double-segment stride length)</source>
         <translation>Un secondo sensore registrato contemporaneamente: l&apos;altro piede, o la coscia dello stesso arto della gamba (lunghezza del ciclo a due segmenti)</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="113"/>
+        <location filename="../ui/patient_page.cpp" line="110"/>
         <source>Start the session</source>
         <translation>Avvia la sessione</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="126"/>
+        <location filename="../ui/patient_page.cpp" line="123"/>
         <source>Test protocol</source>
         <translation>Protocollo del test</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="127"/>
+        <location filename="../ui/patient_page.cpp" line="124"/>
         <source>Sensor placement</source>
         <translation>Posizione del sensore</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="128"/>
+        <location filename="../ui/patient_page.cpp" line="125"/>
         <source>Second sensor</source>
         <translation>Secondo sensore</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="129"/>
+        <location filename="../ui/patient_page.cpp" line="126"/>
         <source>New session</source>
         <translation>Nuova sessione</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="149"/>
+        <location filename="../ui/patient_page.cpp" line="146"/>
         <source>Mark 14 m on the floor; the patient walks at their usual speed; the middle 10 m count.</source>
         <translation>Segnate 14 m sul pavimento; il paziente cammina alla sua velocità abituale; contano i 10 m centrali.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="151"/>
+        <location filename="../ui/patient_page.cpp" line="148"/>
         <source>Two minutes of walking as far as possible, turning at the cones.</source>
         <translation>Due minuti di cammino percorrendo la massima distanza, girando ai coni.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="153"/>
+        <location filename="../ui/patient_page.cpp" line="150"/>
         <source>Six minutes back and forth along a 30 m corridor; rests are allowed, the clock runs on.</source>
         <translation>Sei minuti avanti e indietro in un corridoio di 30 m; le pause sono ammesse, il tempo continua.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="155"/>
+        <location filename="../ui/patient_page.cpp" line="152"/>
         <source>From a chair: stand up, walk 3 m, turn, walk back, sit down.</source>
         <translation>Da una sedia: alzarsi, camminare 3 m, girarsi, tornare, sedersi.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="157"/>
+        <location filename="../ui/patient_page.cpp" line="154"/>
         <source>Set the belt speed and incline; record once the walking is steady.</source>
         <translation>Impostate velocità e pendenza del nastro; registrate quando il cammino è stabile.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="159"/>
+        <location filename="../ui/patient_page.cpp" line="156"/>
         <source>Walk at the usual speed along a straight path, with turns if needed.</source>
         <translation>Camminare alla velocità abituale su un percorso rettilineo, con curve se necessario.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="162"/>
+        <location filename="../ui/patient_page.cpp" line="159"/>
         <source>Strap the sensor on the instep, x forward if the strap allows (any orientation works).</source>
         <translation>Fissate il sensore sul collo del piede, x in avanti se la fascia lo consente (va bene qualsiasi orientamento).</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="227"/>
+        <location filename="../ui/patient_page.cpp" line="224"/>
         <source>No workspace is open.</source>
         <translation>Nessun archivio aperto.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="232"/>
+        <location filename="../ui/patient_page.cpp" line="229"/>
         <source>Give the patient an id (a pseudonym such as P-0042).</source>
         <translation>Date al paziente un codice (uno pseudonimo come P-0042).</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="243"/>
+        <location filename="../ui/patient_page.cpp" line="240"/>
         <source>The patient could not be saved: %1</source>
         <translation>Impossibile salvare il paziente: %1</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="256"/>
+        <location filename="../ui/patient_page.cpp" line="253"/>
         <source>The second sensor is on %1 too: choose another segment for it</source>
         <translation>Anche il secondo sensore è su %1: sceglietegli un altro segmento</translation>
     </message>
@@ -1296,228 +1296,228 @@
 <context>
     <name>passo::RecordingPage</name>
     <message>
-        <location filename="../ui/recording_page.cpp" line="53"/>
+        <location filename="../ui/recording_page.cpp" line="59"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="54"/>
+        <location filename="../ui/recording_page.cpp" line="60"/>
         <source>until stopped</source>
         <translation>fino all&apos;arresto</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="55"/>
+        <location filename="../ui/recording_page.cpp" line="61"/>
         <source>Refresh</source>
         <translation>Aggiorna</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="63"/>
+        <location filename="../ui/recording_page.cpp" line="69"/>
         <source>Where the sensor is strapped: the session&apos;s placement (Patient and session)</source>
         <translation>Dove è fissato il sensore: la posizione della sessione (Paziente e sessione)</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="64"/>
+        <location filename="../ui/recording_page.cpp" line="70"/>
         <source>Sensor placement</source>
         <translation>Posizione del sensore</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="65"/>
+        <location filename="../ui/recording_page.cpp" line="71"/>
         <source>Device</source>
         <translation>Dispositivo</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="66"/>
+        <location filename="../ui/recording_page.cpp" line="72"/>
         <source>Second sensor&apos;s device</source>
         <translation>Dispositivo del secondo sensore</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="68"/>
+        <location filename="../ui/recording_page.cpp" line="74"/>
         <source>Protocol</source>
         <translation>Protocollo</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="69"/>
+        <location filename="../ui/recording_page.cpp" line="75"/>
         <source>Duration</source>
         <translation>Durata</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="72"/>
+        <location filename="../ui/recording_page.cpp" line="78"/>
         <source>Start recording</source>
         <translation>Avvia la registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="73"/>
+        <location filename="../ui/recording_page.cpp" line="79"/>
         <source>Stop</source>
         <translation>Ferma</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="83"/>
+        <location filename="../ui/recording_page.cpp" line="89"/>
         <source>Mark way-point</source>
         <translation>Segna punto di passaggio</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="84"/>
+        <location filename="../ui/recording_page.cpp" line="90"/>
         <source>Note this moment in the recording (a cone passed, a turn) (W)</source>
         <translation>Annota questo momento nella registrazione (un cono superato, una curva) (W)</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="95"/>
+        <location filename="../ui/recording_page.cpp" line="101"/>
         <source> steps/min</source>
         <translation> passi/min</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="96"/>
+        <location filename="../ui/recording_page.cpp" line="102"/>
         <source>off</source>
         <translation>spento</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="113"/>
+        <location filename="../ui/recording_page.cpp" line="119"/>
         <source>Metronome</source>
         <translation>Metronomo</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="118"/>
+        <location filename="../ui/recording_page.cpp" line="124"/>
         <source>Not recording.</source>
         <translation>Registrazione non in corso.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="125"/>
+        <location filename="../ui/recording_page.cpp" line="131"/>
         <source>Angular rate, last 10 s</source>
         <translation>Velocità angolare, ultimi 10 s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="125"/>
+        <location filename="../ui/recording_page.cpp" line="131"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="126"/>
+        <location filename="../ui/recording_page.cpp" line="132"/>
         <source>Specific force, last 10 s</source>
         <translation>Forza specifica, ultimi 10 s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="126"/>
+        <location filename="../ui/recording_page.cpp" line="132"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="127"/>
+        <location filename="../ui/recording_page.cpp" line="133"/>
         <source>Magnetic field, last 10 s</source>
         <translation>Campo magnetico, ultimi 10 s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="127"/>
+        <location filename="../ui/recording_page.cpp" line="133"/>
         <source>field</source>
         <translation>campo</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="166"/>
+        <location filename="../ui/recording_page.cpp" line="172"/>
         <source>Recording problem (%1): %2</source>
         <translation>Problema di registrazione (%1): %2</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="183"/>
+        <location filename="../ui/recording_page.cpp" line="189"/>
         <source>Simulated device (a walking patient)</source>
         <translation>Dispositivo simulato (un paziente che cammina)</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="155"/>
+        <location filename="../ui/recording_page.cpp" line="161"/>
         <source>Recording problem: %1</source>
         <translation>Problema di registrazione: %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="202"/>
+        <location filename="../ui/recording_page.cpp" line="208"/>
         <source>Strides: counted after the recording</source>
         <translation>Cicli: contati dopo la registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="209"/>
+        <location filename="../ui/recording_page.cpp" line="215"/>
         <source>&lt;b&gt;%1&lt;/b&gt; and &lt;b&gt;%2&lt;/b&gt;</source>
         <translation>&lt;b&gt;%1&lt;/b&gt; e &lt;b&gt;%2&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="218"/>
+        <location filename="../ui/recording_page.cpp" line="224"/>
         <source>Both sensors are on %1: choose the second sensor&apos;s own device</source>
         <translation>Entrambi i sensori sono su %1: scegliete il dispositivo del secondo sensore</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="224"/>
+        <location filename="../ui/recording_page.cpp" line="230"/>
         <source>The simulated device walks a foot, a shank or a thigh, not a %1: choose a sensor</source>
         <translation>Il dispositivo simulato cammina con un piede, una gamba o una coscia, non con %1: scegliete un sensore</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="281"/>
+        <location filename="../ui/recording_page.cpp" line="287"/>
         <source>Recording to %1</source>
         <translation>Registrazione in %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="312"/>
+        <location filename="../ui/recording_page.cpp" line="318"/>
         <source>Strides: %1</source>
         <translation>Cicli: %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="313"/>
+        <location filename="../ui/recording_page.cpp" line="319"/>
         <source>%1 s of %2 s</source>
         <translation>%1 s di %2 s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="314"/>
+        <location filename="../ui/recording_page.cpp" line="320"/>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="325"/>
+        <location filename="../ui/recording_page.cpp" line="331"/>
         <source>%1 samples, %2 Hz; %3 lost, %4 corrupted</source>
         <translation>%1 campioni, %2 Hz; %3 persi, %4 corrotti</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="331"/>
+        <location filename="../ui/recording_page.cpp" line="337"/>
         <source>&lt;b&gt;The device is disconnected&lt;/b&gt;: reconnecting… </source>
         <translation>&lt;b&gt;Il dispositivo è scollegato&lt;/b&gt;: riconnessione… </translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="333"/>
+        <location filename="../ui/recording_page.cpp" line="339"/>
         <source>&lt;b style=&apos;color:#a33a00&apos;&gt;Data is being lost on the link&lt;/b&gt; (move closer, check the cable): </source>
         <translation>&lt;b style=&apos;color:#a33a00&apos;&gt;Si stanno perdendo dati sul collegamento&lt;/b&gt; (avvicinatevi, controllate il cavo): </translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="368"/>
-        <location filename="../ui/recording_page.cpp" line="370"/>
+        <location filename="../ui/recording_page.cpp" line="374"/>
+        <location filename="../ui/recording_page.cpp" line="376"/>
         <source>Recorded %1 samples to %2</source>
         <translation>Registrati %1 campioni in %2</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="386"/>
+        <location filename="../ui/recording_page.cpp" line="392"/>
         <source>10 m walk: the patient walks 14 m at their usual speed; the middle 10 m are timed. Stop after the line.</source>
         <translation>Cammino di 10 m: il paziente percorre 14 m alla velocità abituale; si cronometrano i 10 m centrali. Fermatevi dopo la linea.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="388"/>
+        <location filename="../ui/recording_page.cpp" line="394"/>
         <source>2-minute walk: walk as far as possible for two minutes, turning at the cones.</source>
         <translation>Cammino di 2 minuti: percorrere la massima distanza in due minuti, girando ai coni.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="390"/>
+        <location filename="../ui/recording_page.cpp" line="396"/>
         <source>6-minute walk: walk as far as possible for six minutes back and forth along the corridor; rests are allowed.</source>
         <translation>Cammino di 6 minuti: percorrere la massima distanza in sei minuti avanti e indietro nel corridoio; le pause sono ammesse.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="393"/>
+        <location filename="../ui/recording_page.cpp" line="399"/>
         <source>Timed Up and Go: stand up from the chair, walk 3 m, turn, walk back and sit down. Mark a way-point at each phase.</source>
         <translation>Timed Up and Go: alzarsi dalla sedia, camminare 3 m, girarsi, tornare e sedersi. Segnate un punto di passaggio a ogni fase.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="396"/>
+        <location filename="../ui/recording_page.cpp" line="402"/>
         <source>Free walk: walk at the usual speed; stop when enough strides are recorded.</source>
         <translation>Cammino libero: camminare alla velocità abituale; fermatevi quando sono registrati abbastanza cicli.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="398"/>
+        <location filename="../ui/recording_page.cpp" line="404"/>
         <source>Treadmill: set the belt speed and incline, wait for steady walking, then record.</source>
         <translation>Tapis roulant: impostate velocità e pendenza, attendete un cammino stabile, poi registrate.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="412"/>
+        <location filename="../ui/recording_page.cpp" line="418"/>
         <source>Way-point %1 marked</source>
         <translation>Punto di passaggio %1 segnato</translation>
     </message>

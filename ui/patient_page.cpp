@@ -96,14 +96,11 @@ PatientPage::PatientPage(QWidget* parent) : QWidget(parent) {
   connect(m_protocol, &QComboBox::currentIndexChanged, this, &PatientPage::showInstructions);
   m_placement = new QComboBox;
   m_placement->setObjectName(QStringLiteral("placement"));
-  for (const std::string& p : knownPlacements()) {
-    m_placement->addItem(QString::fromStdString(p), QString::fromStdString(p));
-  }
   m_secondPlacement = new QComboBox;
   m_secondPlacement->setObjectName(QStringLiteral("secondPlacement"));
   m_secondPlacement->addItem(tr("none"), QString());
-  for (const std::string& p : knownPlacements()) {
-    m_secondPlacement->addItem(QString::fromStdString(p), QString::fromStdString(p));
+  for (QComboBox* box : {m_placement, m_secondPlacement}) {
+    for (const std::string& p : knownPlacements()) box->addItem(QString::fromStdString(p), QString::fromStdString(p));
   }
   m_secondPlacement->setToolTip(
       tr("A second sensor recorded at the same time: the other foot, or the thigh of the "

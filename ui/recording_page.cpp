@@ -39,6 +39,12 @@ QString simulatedScenario(const QString& placement) {
 bool isFoot(const QString& placement) {
   return placement.startsWith(QStringLiteral("foot_"));
 }
+
+// A device list's choice: its port, empty for the simulated device.
+QString portOf(const QComboBox& devices) {
+  const QString port = devices.currentData().toString();
+  return port == kSimulated ? QString() : port;
+}
 }  // namespace
 
 RecordingPage::RecordingPage(QWidget* parent) : QWidget(parent) {
@@ -234,7 +240,7 @@ void RecordingPage::start() {
   source.rateHz = m_simulatorRate;
   source.speed = m_simulatorSpeed;
   DeviceStream::Source second = source;
-  second.port = secondDevicePort();
+  second.port = portOf(*m_secondDevice);
   second.scenario = simulatedScenario(m_secondPlacement);
   second.seed = 2;  // another unit, with its own calibration
   if (const QString why = sourcesRefused(source, second); !why.isEmpty()) {
@@ -422,13 +428,7 @@ void RecordingPage::setMetronome(int stepsPerMinute) {
 }
 
 QString RecordingPage::devicePort() const {
-  const QString port = m_device->currentData().toString();
-  return port == kSimulated ? QString() : port;
-}
-
-QString RecordingPage::secondDevicePort() const {
-  const QString port = m_secondDevice->currentData().toString();
-  return port == kSimulated ? QString() : port;
+  return portOf(*m_device);
 }
 
 QString RecordingPage::protocol() const {

@@ -83,7 +83,6 @@ class RecordingPage : public QWidget {
   [[nodiscard]] QString sourcesRefused(const DeviceStream::Source& first, const DeviceStream::Source& second) const;
   [[nodiscard]] static QString simulatedRefusal(const QString& placement);
   void streamEnded(bool first, bool opened);
-  [[nodiscard]] QString secondDevicePort() const;
   void redraw();
 
   QComboBox* m_device = nullptr;

@@ -1,8 +1,9 @@
 #include "estimation/protocol_outcome.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <map>
+
+#include "estimation/report_values.h"
 
 namespace passo {
 
@@ -10,12 +11,6 @@ namespace {
 
 constexpr double kTenMetreLeadIn_m = 2;  // speeding up, left out; as much again to slow down
 constexpr double kTenMetreTimed_m = 10;
-
-std::string format(const char* pattern, double a, double b = 0, double c = 0) {
-  char text[256];
-  std::snprintf(text, sizeof text, pattern, a, b, c);
-  return text;
-}
 
 // Progression from strides as (start, end, length), in time order.
 struct Leg {
@@ -43,27 +38,28 @@ WalkProgress progressOfLegs(std::vector<Leg> legs, double start_s, double end_s)
 Result<ProtocolOutcome> tenMetreWalk(const WalkProgress& walk) {
   const double needed = kTenMetreTimed_m + 2 * kTenMetreLeadIn_m;
   if (walk.total_m() < kTenMetreTimed_m + kTenMetreLeadIn_m) {
-    return fail(format("the walk covered %.1f m: the 10 m walk is timed over the middle 10 m of %.0f m", walk.total_m(),
-                       needed));
+    return fail("the walk covered " + formatValue(walk.total_m(), 1) +
+                " m: the 10 m walk is timed over the middle 10 m of " + formatValue(needed, 0) + " m");
   }
   const double from = *walk.timeAt(kTenMetreLeadIn_m);
   const double to = *walk.timeAt(kTenMetreLeadIn_m + kTenMetreTimed_m);
   const double speed = kTenMetreTimed_m / (to - from);
-  return ProtocolOutcome{"10 m walk",
-                         "speed over the middle 10 m",
-                         speed,
-                         std::string("m/s"),
-                         to - from,
-                         walk.total_m(),
-                         format("10 m in %.2f s; %.1f m walked", to - from, walk.total_m())};
+  return ProtocolOutcome{
+      "10 m walk",
+      "speed over the middle 10 m",
+      speed,
+      std::string("m/s"),
+      to - from,
+      walk.total_m(),
+      "10 m in " + formatValue(to - from, 2) + " s; " + formatValue(walk.total_m(), 1) + " m walked"};
 }
 
 Result<ProtocolOutcome> timedWalk(const WalkProgress& walk, int minutes) {
   const double testS = 60.0 * minutes;
   const double recordedS = walk.end_s - walk.start_s;
   if (recordedS < testS - 1) {
-    return fail(format("the recording lasted %.0f s: the %.0f-minute walk is %.0f s, so its distance would be short",
-                       recordedS, minutes, testS));
+    return fail("the recording lasted " + formatValue(recordedS, 0) + " s: the " + std::to_string(minutes) +
+                "-minute walk is " + formatValue(testS, 0) + " s, so its distance would be short");
   }
   const double distance = walk.distanceAt(walk.start_s + testS);
   const std::string name = std::to_string(minutes) + "-minute walk";
@@ -73,7 +69,7 @@ Result<ProtocolOutcome> timedWalk(const WalkProgress& walk, int minutes) {
                          std::string("m"),
                          testS,
                          walk.total_m(),
-                         format("from the recording's start; %.2f m/s on average", distance / testS)};
+                         "from the recording's start; " + formatValue(distance / testS, 2) + " m/s on average"};
 }
 
 }  // namespace

@@ -2,7 +2,7 @@
 
 #include <QStringList>
 
-#include <cmath>
+#include "estimation/report_values.h"
 
 namespace passo {
 
@@ -83,12 +83,10 @@ QString ReportLabels::symmetry(const std::vector<SymmetryItem>& items) {
   QStringList parts;
   for (const SymmetryItem& s : items) {
     const int decimals = s.unit == "%" ? 1 : 2;
+    auto shown = [](double v, int d) { return QString::fromStdString(formatValue(v, d)); };  // never "-0.0"
     parts << tr("%1 %2 / %3 %4 (SI %5 %)")
-                 .arg(parameter(s.key))
-                 .arg(s.left, 0, 'f', decimals)
-                 .arg(s.right, 0, 'f', decimals)
-                 .arg(unit(s.unit))
-                 .arg(std::abs(s.indexPct) < 0.05 ? 0.0 : s.indexPct, 0, 'f', 1);  // no "-0.0"
+                 .arg(parameter(s.key), shown(s.left, decimals), shown(s.right, decimals), unit(s.unit),
+                      shown(s.indexPct, 1));
   }
   return parts.join(QStringLiteral(" · "));
 }
