@@ -124,7 +124,10 @@ SegmentSummary summarizeSegment(const std::vector<SegmentStride>& strides, const
   summary.stancePct = statistic(stance);
   summary.swingPct = statistic(swing);
 
-  // Cadence from every contact interval of every bout: steps over the time they took.
+  // Cadence as the foot's (stride_parameters.cpp): from the summary's strides, each two steps, so that it
+  // agrees with the stride time beside it. A bout's first and last contacts are its least sure (a
+  // recording started or stopped mid-walk cuts their swing: 100.6 steps/min for a 1.20 s stride time);
+  // only without a stride in the summary, every contact interval of every bout: steps over their time.
   double walking = 0;
   std::size_t intervals = 0;
   for (const WalkingBout& b : bouts) {
@@ -132,10 +135,12 @@ SegmentSummary summarizeSegment(const std::vector<SegmentStride>& strides, const
     intervals += b.steps - 1;
   }
   summary.duration_s = walking;
-  if (walking > 0 && intervals > 0) {
+  if (summary.strideTime_s.n > 0 && summary.strideTime_s.mean > 0) {
+    summary.cadenceStepsPerMin = 120 / summary.strideTime_s.mean;
+  } else if (walking > 0 && intervals > 0) {
     summary.cadenceStepsPerMin = 60.0 * stepsPerInterval * static_cast<double>(intervals) / walking;
-    summary.cadenceStridesPerMin = *summary.cadenceStepsPerMin / 2;
   }
+  if (summary.cadenceStepsPerMin) summary.cadenceStridesPerMin = *summary.cadenceStepsPerMin / 2;
   return summary;
 }
 

@@ -77,9 +77,9 @@ struct SegmentAnalysis {
   std::vector<std::string> warnings;
 };
 
-// The summary over the strides with no flag, the bouts' walking time and the cadence from every contact
-// interval: `stepsPerInterval` is 1 when the contacts are both feet's (lower back), 2 when they are one
-// leg's (shank, thigh: an interval is a stride).
+// The summary over the strides with no flag, the bouts' walking time and the cadence (two steps a summary
+// stride; without one, from every contact interval: `stepsPerInterval` is 1 when the contacts are both
+// feet's (lower back), 2 when they are one leg's (shank, thigh: an interval is a stride)).
 SegmentSummary summarizeSegment(const std::vector<SegmentStride>& strides, const std::vector<WalkingBout>& bouts,
                                 double stepsPerInterval);
 

@@ -102,6 +102,31 @@ TEST(LegSegments, ShankFindsEveryStrideAndItsEvents) {
   EXPECT_EQ(a->placement, "shank_right");
 }
 
+// A recording started and stopped mid-walk (a clinician pressing Start and Stop while the patient walks):
+// the cut swings at either end must not move the cadence, which agrees with the stride time beside it.
+TEST(LegSegments, CadenceOfAWalkCutMidStride) {
+  const LegWalk w = legWalk(100, 20);
+  double worst = 0;
+  for (double cut_s : {0.0, 0.2, 0.4, 0.6, 0.8, 1.0}) {
+    Recording part;
+    for (std::size_t k = 0; k < w.shank.size(); ++k) {
+      const double t = w.shank.time_s[k];
+      if (t < 3 + cut_s || t > 20 + 0.7 * cut_s) continue;
+      part.time_s.push_back(t);
+      part.acc.push_back(w.shank.acc[k]);
+      part.gyr.push_back(w.shank.gyr[k]);
+    }
+    auto a = analyzeShank(part, Side::Right, {});
+    ASSERT_TRUE(a) << a.error().describe();
+    ASSERT_TRUE(a->summary.cadenceStepsPerMin && a->summary.strideTime_s.n > 0);
+    const double cadence = *a->summary.cadenceStepsPerMin;
+    EXPECT_NEAR(cadence, 120 / a->summary.strideTime_s.mean, 1e-9) << "cut " << cut_s << " s";
+    worst = std::max(worst, std::abs(cadence - 100));
+  }
+  std::printf("[ figures ] shank cadence of walks cut mid-stride: worst %.2f steps/min from 100\n", worst);
+  EXPECT_LT(worst, 0.2);
+}
+
 TEST(LegSegments, ThighFindsEveryStride) {
   const LegWalk w = legWalk(110, 20);
   LegSegmentSettings settings;

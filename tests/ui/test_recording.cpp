@@ -157,7 +157,10 @@ class RecordingTest : public QObject {
     const QRegularExpressionMatch strides =
         QRegularExpression(QStringLiteral("<b>shank_left</b>: (\\d+) strides")).match(summary);
     QVERIFY2(strides.hasMatch() && strides.captured(1).toInt() >= 8, qPrintable(summary));
-    QVERIFY2(summary.contains(QStringLiteral("Cadence <b>100.0</b> steps/min")), qPrintable(summary));
+    // Which 20 s of the walk were recorded moves the contacts by a sample or two: 100 +- 0.5 steps/min.
+    const QRegularExpressionMatch cadence =
+        QRegularExpression(QStringLiteral("Cadence <b>([0-9.]+)</b> steps/min")).match(summary);
+    QVERIFY2(cadence.hasMatch() && std::abs(cadence.captured(1).toDouble() - 100) <= 0.5, qPrintable(summary));
     QVERIFY2(summary.contains(QStringLiteral("sagittal angular rate")), qPrintable(summary));
 
     RecordingPage waist;
