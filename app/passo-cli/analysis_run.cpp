@@ -11,6 +11,7 @@
 #include "io/segment_analysis_json.h"
 #include "io/stride_csv.h"
 #include "io/text_file.h"
+#include "io/walk_outcome_json.h"
 #include "io/workspace.h"
 
 namespace passo::cli {
@@ -52,6 +53,25 @@ Result<void> addThighRecording(const std::string& file, const Recording& shank, 
   return {};
 }
 
+Result<OtherFoot> analyzeOtherFoot(const std::string& file, const std::string& firstPlacement,
+                                   const std::string& workspace, const FootAnalysisSettings& foot) {
+  if (!firstPlacement.starts_with("foot_")) {
+    return fail("--other-foot: the recording is of the " + firstPlacement + ": the other foot is compared with a foot");
+  }
+  const std::string opposite = firstPlacement == "foot_left" ? "foot_right" : "foot_left";
+  std::string placement;
+  auto si = siRecordingFile(file, "", opposite, placement, workspace);
+  if (!si) return tl::unexpected(si.error());
+  if (!si->placement.empty() && si->placement != opposite) {
+    return fail(
+        "--other-foot: the file is a " + si->placement + " recording; the other foot's (" + opposite + ") is needed",
+        file);
+  }
+  auto analysis = analyzeFoot(*si, foot);
+  if (!analysis) return fail(analysis.error().message, file);
+  return OtherFoot{file, opposite, std::move(*analysis)};
+}
+
 Result<AnalysisRun> analyzeRecordingFile(const std::string& walk, const std::string& calibration,
                                          const std::string& placementOption, const ModelOptions& model) {
   std::string placement;
@@ -87,9 +107,25 @@ nlohmann::ordered_json AnalysisRun::json(const std::string& walk) const {
                         {"strides", treadmill->strides},
                         {"frame", "the belt's: positions and distance are relative to the moving belt"}};
     }
+    if (otherFoot) {
+      j["other_foot"] = {{"file", otherFoot->file},
+                         {"placement", otherFoot->placement},
+                         {"summary", summaryJson(otherFoot->analysis.summary)}};
+      j["symmetry"] = symmetryJson(symmetry());
+    }
+    if (!protocol.empty()) j["protocol_result"] = protocolResultJson(protocol, progressOf(*foot));
     return j;
   }
-  return segmentAnalysisJson(*segment, walk);
+  auto j = segmentAnalysisJson(*segment, walk);
+  if (!protocol.empty()) j["protocol_result"] = protocolResultJson(protocol, progressOf(*segment));
+  return j;
+}
+
+std::vector<SymmetryItem> AnalysisRun::symmetry() const {
+  if (!foot || !otherFoot) return {};
+  const bool firstIsLeft = placement == "foot_left";
+  const GaitSummary& other = otherFoot->analysis.summary;
+  return firstIsLeft ? gaitSymmetry(foot->summary, other) : gaitSymmetry(other, foot->summary);
 }
 
 std::string AnalysisRun::strideCsv() const {

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "estimation/foot_analysis.h"
+#include "estimation/gait_symmetry.h"
 #include "estimation/placement_analysis.h"
 #include "estimation/recording.h"
 #include "estimation/segment_analysis.h"
@@ -16,6 +17,13 @@ namespace passo::cli {
 // The stride-length models' inputs (placement_analysis.h): body measures, personal constant, thigh.
 using ModelOptions = SegmentModelInputs;
 
+// The other foot's recording of the same walk (`analyze --other-foot`), analysed as the first foot is.
+struct OtherFoot {
+  std::string file;
+  std::string placement;  // the side the first recording is not
+  FootAnalysis analysis;
+};
+
 // Reads a recording, applies its calibration (or the nominal gains) and analyses it for its placement:
 // the one path from a file to an analysis that `analyze`, `batch` and `fit-model` share. Placement: the
 // argument, else the recording's header, else a foot (interfaces.md: never guessed from the file name).
@@ -24,6 +32,11 @@ struct AnalysisRun {
   std::optional<FootAnalysis> foot;            // foot_left, foot_right
   std::optional<SegmentAnalysis> segment;      // shank_*, thigh_*, waist
   std::optional<TreadmillEstimate> treadmill;  // analyze --treadmill (a foot on a treadmill)
+  std::optional<OtherFoot> otherFoot;          // analyze --other-foot: both feet recorded
+  std::string protocol;                        // the test protocol (--protocol): its result goes into the JSON
+
+  // Left / right of a foot and its other foot; empty with one foot.
+  [[nodiscard]] std::vector<SymmetryItem> symmetry() const;
 
   [[nodiscard]] nlohmann::ordered_json json(const std::string& walk) const;
   [[nodiscard]] std::string strideCsv() const;
@@ -36,6 +49,12 @@ Result<AnalysisRun> analyzeRecordingFile(const std::string& walk, const std::str
 // Reads the same leg's thigh recording (`--thigh`, nominal gains) into the model's inputs, on the shank's
 // time base (two devices recorded at once: each file's device clock, io/device_clock.h).
 Result<void> addThighRecording(const std::string& file, const Recording& shank, ModelOptions& model);
+
+// The other foot of a foot recording analysed with `foot`'s settings: `file` through the workspace's
+// calibration of its unit (or the nominal gains). Refused when the first is not a foot, or when `file`'s
+// header names a placement other than the opposite foot.
+Result<OtherFoot> analyzeOtherFoot(const std::string& file, const std::string& firstPlacement,
+                                   const std::string& workspace, const FootAnalysisSettings& foot = {});
 
 // The analysis of a recording already in SI, for a resolved placement (`walk` names it in errors); a foot
 // with `foot`'s settings.

@@ -1,6 +1,7 @@
 // passo-cli analyze WALK.csv [--calibration cal.json] [--placement foot_right|shank_*|thigh_*|waist]
 //                   [--leg-length --height --sensor-height --model-k --length-model] [--json] [--csv]
 //                   [--summary-csv] [--pdf report.pdf --patient --age --sex --protocol --clinician]
+//                   [--other-foot OTHER.csv]
 #include <iostream>
 
 #include "analysis_run.h"
@@ -36,6 +37,12 @@ int analyze(const AnalyzeOptions& o) {
   if (o.stanceDetector == "gyro") foot.zeroVelocity.detector = StanceDetector::GyroThreshold;
   auto run = analyzeRecording(*si, placement, model, o.walk, foot);
   if (!run) return badInput(run.error().describe());
+  run->protocol = o.protocol;
+  if (!o.otherFootFile.empty()) {
+    auto other = analyzeOtherFoot(o.otherFootFile, placement, o.workspace, foot);
+    if (!other) return badInput(other.error().describe());
+    run->otherFoot = std::move(*other);
+  }
   if (o.treadmill) {
     if (!run->foot) return badInput("--treadmill: belt speed and incline come from a foot sensor");
     run->treadmill = treadmillEstimate(*run->foot, o.from_s >= 0 ? std::optional(o.from_s) : std::nullopt,

@@ -83,6 +83,10 @@ int main(int argc, char** argv) {
   addModelOptions(*analyze, analyzeOptions.model);
   analyze->add_option("--thigh", analyzeOptions.thighFile,
                       "Shank: the same leg's thigh recording, one time base (double-segment model)");
+  analyze->add_option(
+      "--other-foot", analyzeOptions.otherFootFile,
+      "Foot: the other foot's recording of the same walk (the workspace's calibration of its unit, else "
+      "its nominal gains): its summary and the left-right symmetry in the JSON and the report");
   analyze->add_option("--model", analyzeOptions.modelFile, "Personal stride-length model (.json from fit-model)");
   analyze->add_option("--workspace", analyzeOptions.workspace,
                       "The unit's latest calibration (without --calibration); with --patient: the record's height "
@@ -103,7 +107,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 120));
   analyze->add_option("--sex", analyzeOptions.sex, "Report: female or male (for the normative bands)")
       ->check(CLI::IsMember({"female", "male"}));
-  analyze->add_option("--protocol", analyzeOptions.protocol, "Report: the test protocol, e.g. '10 m walk'");
+  analyze->add_option("--protocol", analyzeOptions.protocol,
+                      "The test protocol, e.g. '10 m walk': its own result in the JSON and the report");
   analyze->add_option("--clinician", analyzeOptions.clinician, "Report: who ran the test");
 
   CLI::App* fit = app.add_subcommand("fit-model", "A person's stride-length constant from a walk of known distance");

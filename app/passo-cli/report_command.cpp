@@ -33,6 +33,8 @@ Result<void> writeReport(const AnalyzeOptions& o, const AnalysisRun& run, const 
   context.calibration = calibration.empty() ? QStringLiteral("nominal gains of the recording (no calibration file)")
                                             : QString::fromStdString(calibration);
   context.clinician = QString::fromStdString(o.clinician);
+  context.symmetry = run.symmetry();
+  if (run.otherFoot) context.otherFootRecording = QString::fromStdString(run.otherFoot->file);
   if (run.segment) return writeSegmentReportPdf(QString::fromStdString(o.pdfOut), *run.segment, context);
   return writeReportPdf(QString::fromStdString(o.pdfOut), *run.foot, context);
 }

@@ -26,6 +26,7 @@ add_library(passo_io STATIC
   text_file.cpp
   vendor_export.cpp
   visit_history.cpp
+  walk_outcome_json.cpp
 )
 target_include_directories(passo_io SYSTEM PRIVATE "${PASSO_FAST_FLOAT_INCLUDE}")
 target_link_libraries(passo_io PUBLIC passo_core nlohmann_json::nlohmann_json SQLite::SQLite3 passo_options)

@@ -41,21 +41,24 @@ Json inputJson(const std::string& inputFile, std::size_t samples, double sampleR
           {"duration_s", duration_s}, {"gaps", gaps},       {"repeated_timestamps", timing.repeatedTimestamps}};
 }
 
+Json summaryJson(const GaitSummary& s) {
+  return {{"strides", s.strides},
+          {"strides_found", s.stridesFound},
+          {"distance_m", s.distance_m},
+          {"duration_s", s.duration_s},
+          {"cadence_strides_per_min", optional(s.cadenceStridesPerMin)},
+          {"stride_length_m", statisticJson(s.strideLength_m)},
+          {"stride_time_s", statisticJson(s.strideTime_s)},
+          {"speed_mps", statisticJson(s.speed_mps)},
+          {"stance_pct", statisticJson(s.stancePct)},
+          {"swing_pct", statisticJson(s.swingPct)},
+          {"incline_pct", statisticJson(s.inclinePct)},
+          {"altitude_change_m", s.altitudeChange_m},
+          {"summary_rule", "strides with no flag (partial, turn, saturated, low_quality, backward, excluded)"}};
+}
+
 Json analysisJson(const FootAnalysis& a, const std::string& inputFile) {
-  const GaitSummary& s = a.summary;
-  Json summary = {{"strides", s.strides},
-                  {"strides_found", s.stridesFound},
-                  {"distance_m", s.distance_m},
-                  {"duration_s", s.duration_s},
-                  {"cadence_strides_per_min", optional(s.cadenceStridesPerMin)},
-                  {"stride_length_m", statisticJson(s.strideLength_m)},
-                  {"stride_time_s", statisticJson(s.strideTime_s)},
-                  {"speed_mps", statisticJson(s.speed_mps)},
-                  {"stance_pct", statisticJson(s.stancePct)},
-                  {"swing_pct", statisticJson(s.swingPct)},
-                  {"incline_pct", statisticJson(s.inclinePct)},
-                  {"altitude_change_m", s.altitudeChange_m},
-                  {"summary_rule", "strides with no flag (partial, turn, saturated, low_quality, backward, excluded)"}};
+  const Json summary = summaryJson(a.summary);
 
   Json strides = Json::array();
   for (const StrideResult& r : a.strides) {

@@ -13,6 +13,9 @@ namespace passo {
 // stride's duration) are null, never zero.
 nlohmann::ordered_json analysisJson(const FootAnalysis& analysis, const std::string& inputFile);
 
+// The "summary" block of a foot's analysis (also the other foot's, analyze --other-foot).
+nlohmann::ordered_json summaryJson(const GaitSummary& summary);
+
 // The "input" block both analyses share: the file, its samples, rate, duration, gaps and repeated
 // timestamps.
 nlohmann::ordered_json inputJson(const std::string& inputFile, std::size_t samples, double sampleRateHz,

@@ -101,6 +101,49 @@ if(NOT count EQUAL 2 OR NOT header MATCHES "^strides,strides_found,distance_m")
   message(FATAL_ERROR "summary.csv: ${summary}")
 endif()
 
+# The JSON has the protocol's own result, the one the report prints.
+string(JSON unit GET "${json}" protocol_result unit)
+string(JSON speed GET "${json}" protocol_result value)
+rounded(${speed} 2 shown)
+if(NOT unit STREQUAL "m/s" OR NOT text MATCHES "Test result +${shown} m/s")
+  message(FATAL_ERROR "the JSON's 10 m walk result (${speed} ${unit}) is not the report's")
+endif()
+
+# Both feet (--other-foot): the slower walk-90 (1.16 m strides) as the left foot beside walk-110's right
+# (1.33 m): the other foot's summary and the symmetry index, SI = (L - R) / ((L + R) / 2) = -13.7 %, in the
+# JSON and under the report's summary. A file of the same foot is refused.
+run(0 "" simulate walk-90 -o left --seed 9 --si)
+file(READ ${WORK}/left.csv recording)
+string(REPLACE "# placement: foot_right" "# placement: foot_left" recording "${recording}")
+file(WRITE ${WORK}/left.csv "${recording}")
+run(0 "20 strides" analyze walk.csv --other-foot left.csv --json both.json --pdf both.pdf)
+file(READ ${WORK}/both.json both)
+string(JSON placement GET "${both}" other_foot placement)
+string(JSON otherLength GET "${both}" other_foot summary stride_length_m mean)
+string(JSON key GET "${both}" symmetry 0 parameter)
+string(JSON left GET "${both}" symmetry 0 left)
+string(JSON right GET "${both}" symmetry 0 right)
+string(JSON index GET "${both}" symmetry 0 index_pct)
+if(NOT placement STREQUAL "foot_left" OR NOT key STREQUAL "stride_length_m" OR NOT left EQUAL otherLength
+   OR left LESS 1.15 OR left GREATER 1.17 OR right LESS 1.32 OR right GREATER 1.34 OR index LESS -14.5
+   OR index GREATER -13.0)
+  message(FATAL_ERROR "both feet: ${placement}, ${key} ${left} / ${right}, SI ${index} (expected foot_left, "
+                      "1.16 / 1.33 m, SI -13.7 %)")
+endif()
+execute_process(COMMAND ${PDFTOTEXT} -layout both.pdf both.txt WORKING_DIRECTORY ${WORK})
+file(READ ${WORK}/both.txt text)
+if(NOT text MATCHES "Left / right \\(symmetry index, Robinson et al. 1987\\): Stride length 1\\.16 / 1\\.33 m \\(SI -1[34]\\.")
+  message(FATAL_ERROR "the report lacks the left-right comparison:\n${text}")
+endif()
+if(NOT text MATCHES "Other foot +left\\.csv [^\n]+ in the left / right comparison")
+  message(FATAL_ERROR "the report's header does not name the other foot's recording:\n${text}")
+endif()
+run(2 "the file is a foot_right recording; the other foot's \\(foot_left\\) is needed" analyze walk.csv
+    --other-foot walk.csv --json same.json)
+if(EXISTS ${WORK}/same.json)
+  message(FATAL_ERROR "a refused comparison wrote same.json")
+endif()
+
 # A report needs both age and sex for its bands; refused output leaves no file.
 run(2 "--age needs --sex" analyze walk.csv --pdf refused.pdf --age 45)
 if(EXISTS ${WORK}/refused.pdf)

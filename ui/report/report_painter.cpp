@@ -120,7 +120,7 @@ double ReportPainter::titleAndHeader(const QString& subtitle, std::size_t sample
   double y = 32;
   const QString sex = !m_c.demographics ? QString() : m_c.demographics->sex == Sex::Female ? tr("female") : tr("male");
   const QString age = m_c.demographics ? tr("%1 years").arg(m_c.demographics->ageYears) : tr("not given");
-  const std::vector<std::pair<QString, QString>> header{
+  std::vector<std::pair<QString, QString>> header{
       {tr("Patient"), m_c.patientId.isEmpty() ? tr("not given") : m_c.patientId},
       {tr("Age, sex"), sex.isEmpty() ? age : age + QStringLiteral(", ") + sex},
       {tr("Session"), m_c.sessionDate},
@@ -131,6 +131,10 @@ double ReportPainter::titleAndHeader(const QString& subtitle, std::size_t sample
       {tr("Calibration"), m_c.calibration},
       {tr("Clinician"), m_c.clinician},
   };
+  if (!m_c.otherFootRecording.isEmpty()) {  // after the recording: the strides below are the first foot's
+    header.insert(header.begin() + 7, {tr("Other foot"), tr("%1 — in the left / right comparison under the summary")
+                                                             .arg(QFileInfo(m_c.otherFootRecording).fileName())});
+  }
   for (const auto& [key, value] : header) {
     text(kMarginMm, y, 40, key, 9, true);
     text(kMarginMm + 40, y, kTextWidthMm - 40, value);

@@ -24,6 +24,7 @@ struct ReportContext {
   QString clinician;
   QString protocolResult;              // the protocol's own result (ReportLabels::protocolResult); the writers fill it
   std::vector<SymmetryItem> symmetry;  // both feet recorded: left / right (gait_symmetry.h); empty: one
+  QString otherFootRecording;          // both feet recorded: the other foot's file (compared, not tabled)
   QImage path3d;                       // the Review's 3D view; empty: a top view is drawn instead
 };
 
