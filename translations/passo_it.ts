@@ -316,17 +316,27 @@
         <translation>Clinico</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="146"/>
+        <location filename="../ui/report/report_painter.cpp" line="135"/>
+        <source>Other foot</source>
+        <translation>Altro piede</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="135"/>
+        <source>%1 — in the left / right comparison under the summary</source>
+        <translation>%1 — nel confronto sinistro / destro sotto il riepilogo</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="150"/>
         <source>Clinical interpretation</source>
         <translation>Interpretazione clinica</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="149"/>
+        <location filename="../ui/report/report_painter.cpp" line="153"/>
         <source>Reviewed by: ____________________</source>
         <translation>Revisionato da: ____________________</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="150"/>
+        <location filename="../ui/report/report_painter.cpp" line="154"/>
         <source>Date: ______________</source>
         <translation>Data: ______________</translation>
     </message>
@@ -1613,12 +1623,12 @@
         <translation>Nessuna registrazione aperta. Usate File &gt; Apri registrazione, o avviate Passo con --demo.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="216"/>
+        <location filename="../ui/review_page.cpp" line="227"/>
         <source>Top view</source>
         <translation>Vista dall&apos;alto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="217"/>
+        <location filename="../ui/review_page.cpp" line="228"/>
         <source>Side view</source>
         <translation>Vista laterale</translation>
     </message>
@@ -1644,7 +1654,7 @@
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="119"/>
-        <location filename="../ui/review_page.cpp" line="872"/>
+        <location filename="../ui/review_page.cpp" line="966"/>
         <source>Correction refused: %1</source>
         <translation>Correzione rifiutata: %1</translation>
     </message>
@@ -1749,92 +1759,112 @@
         <translation>Aggiungi la registrazione della coscia dello stesso arto (stessa base dei tempi): lunghezza del ciclo dal modello a due segmenti coscia e gamba (Aminian et al. 2002)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="197"/>
+        <location filename="../ui/review_page.cpp" line="195"/>
+        <source>Other foot…</source>
+        <translation>Altro piede…</translation>
+    </message>
+    <message>
+        <location filename="../ui/review_page.cpp" line="196"/>
+        <source>Add the other foot&apos;s recording of the same walk: left-right symmetry in the summary and the report</source>
+        <translation>Aggiungi la registrazione dell&apos;altro piede dello stesso cammino: simmetria sinistra-destra nel riepilogo e nel referto</translation>
+    </message>
+    <message>
+        <location filename="../ui/review_page.cpp" line="199"/>
+        <source>Show the other foot</source>
+        <translation>Mostra l&apos;altro piede</translation>
+    </message>
+    <message>
+        <location filename="../ui/review_page.cpp" line="200"/>
+        <source>Show the other foot&apos;s strides, plots and path; this foot&apos;s stay compared</source>
+        <translation>Mostra i cicli, i grafici e il percorso dell&apos;altro piede; quelli di questo piede restano nel confronto</translation>
+    </message>
+    <message>
+        <location filename="../ui/review_page.cpp" line="208"/>
         <source>Report (PDF)…</source>
         <translation>Referto (PDF)…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="197"/>
+        <location filename="../ui/review_page.cpp" line="208"/>
         <source>Export the gait report as PDF</source>
         <translation>Esporta il referto del cammino in PDF</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="200"/>
+        <location filename="../ui/review_page.cpp" line="211"/>
         <source>CSV…</source>
         <translation>CSV…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="200"/>
+        <location filename="../ui/review_page.cpp" line="211"/>
         <source>Export the stride table and the summary as CSV</source>
         <translation>Esporta la tabella dei cicli e il riepilogo in CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="201"/>
+        <location filename="../ui/review_page.cpp" line="212"/>
         <source>BIDS…</source>
         <translation>BIDS…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="201"/>
+        <location filename="../ui/review_page.cpp" line="212"/>
         <source>Export the raw recording as a BIDS motion dataset</source>
         <translation>Esporta la registrazione grezza come dataset BIDS motion</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="209"/>
+        <location filename="../ui/review_page.cpp" line="220"/>
         <source>3D path (colour: speed; grid 1 m)</source>
         <translation>Traiettoria 3D (colore: velocità; griglia 1 m)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="218"/>
+        <location filename="../ui/review_page.cpp" line="229"/>
         <source>Follow</source>
         <translation>Segui</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="219"/>
+        <location filename="../ui/review_page.cpp" line="230"/>
         <source>PNG…</source>
         <translation>PNG…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="220"/>
+        <location filename="../ui/review_page.cpp" line="231"/>
         <source>Save the 3D view as a PNG image</source>
         <translation>Salva la vista 3D come immagine PNG</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="222"/>
+        <location filename="../ui/review_page.cpp" line="233"/>
         <source>Save the 3D view</source>
         <translation>Salva la vista 3D</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="222"/>
+        <location filename="../ui/review_page.cpp" line="233"/>
         <source>PNG image (*.png)</source>
         <translation>Immagine PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="223"/>
+        <location filename="../ui/review_page.cpp" line="234"/>
         <source>Could not save %1</source>
         <translation>Impossibile salvare %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="264"/>
+        <location filename="../ui/review_page.cpp" line="275"/>
         <source>the model&apos;s general constant</source>
         <translation>la costante generale del modello</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="273"/>
+        <location filename="../ui/review_page.cpp" line="284"/>
         <source>the patient&apos;s speed regression (fitted %1)</source>
         <translation>la regressione sulla velocità del paziente (stimata il %1)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="274"/>
+        <location filename="../ui/review_page.cpp" line="285"/>
         <source>the patient&apos;s constant K = %1 (fitted %2)</source>
         <translation>la costante del paziente K = %1 (stimata il %2)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="295"/>
+        <location filename="../ui/review_page.cpp" line="306"/>
         <source>%1 &lt;b&gt;%2&lt;/b&gt; steps/min</source>
         <translation>%1 &lt;b&gt;%2&lt;/b&gt; passi/min</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/review_page.cpp" line="305"/>
+        <location filename="../ui/review_page.cpp" line="316"/>
         <source>&lt;b&gt;%1&lt;/b&gt;: %2 strides (%3 in the summary) in %n walking bout(s)</source>
         <translation>
             <numerusform>&lt;b&gt;%1&lt;/b&gt;: %2 cicli (%3 nel riepilogo) in %n tratto di cammino</numerusform>
@@ -1842,372 +1872,423 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="311"/>
+        <location filename="../ui/review_page.cpp" line="322"/>
         <source>Stride length: %1, with %2.</source>
         <translation>Lunghezza del ciclo: %1, con %2.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="314"/>
+        <location filename="../ui/review_page.cpp" line="325"/>
         <source>Warning: %1</source>
         <translation>Avviso: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="316"/>
+        <location filename="../ui/review_page.cpp" line="327"/>
         <source>Events from %1. The gait-cycle plots and 3D path are for foot sensors; the raw signals are in the Signals tab.</source>
         <translation>Eventi da %1. I grafici del ciclo del passo e il percorso 3D sono per i sensori sul piede; i segnali grezzi sono nella scheda Segnali.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="324"/>
+        <location filename="../ui/review_page.cpp" line="335"/>
         <source>initial contact</source>
         <translation>contatto iniziale</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="324"/>
+        <location filename="../ui/review_page.cpp" line="335"/>
         <source>final contact</source>
         <translation>contatto finale</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="399"/>
+        <location filename="../ui/review_page.cpp" line="373"/>
+        <source>Show the left foot</source>
+        <translation>Mostra il piede sinistro</translation>
+    </message>
+    <message>
+        <location filename="../ui/review_page.cpp" line="374"/>
+        <source>Show the right foot</source>
+        <translation>Mostra il piede destro</translation>
+    </message>
+    <message>
+        <location filename="../ui/review_page.cpp" line="427"/>
         <source>open a shank, thigh or lower-back recording first (a foot sensor measures its strides)</source>
         <translation>apri prima una registrazione di gamba, coscia o zona lombare (un sensore sul piede misura direttamente i suoi cicli)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="419"/>
+        <location filename="../ui/review_page.cpp" line="447"/>
         <source>choose the patient first: the constant is stored with them</source>
         <translation>scegli prima il paziente: la costante viene salvata con lui</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="443"/>
+        <location filename="../ui/review_page.cpp" line="471"/>
         <source>K = %1 from %2 %3 over %4 m, stored with the patient</source>
         <translation>K = %1 da %2 %3 su %4 m, salvata con il paziente</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="446"/>
+        <location filename="../ui/review_page.cpp" line="474"/>
         <source>steps</source>
         <translation>passi</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="446"/>
+        <location filename="../ui/review_page.cpp" line="474"/>
         <source>strides</source>
         <translation>cicli</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="456"/>
+        <location filename="../ui/review_page.cpp" line="484"/>
         <source>choose the patient first: the regression is stored with them</source>
         <translation>scegliere prima il paziente: la regressione viene salvata con lui</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="471"/>
+        <location filename="../ui/review_page.cpp" line="499"/>
         <source>%1 is a %2 recording, this one %3</source>
         <translation>%1 è una registrazione %2, questa %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="479"/>
+        <location filename="../ui/review_page.cpp" line="507"/>
         <source>three or more walks at different paces (this one and two others)</source>
         <translation>tre o più cammini a velocità diverse (questo e altri due)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="483"/>
+        <location filename="../ui/review_page.cpp" line="511"/>
         <source>a distance for each walk</source>
         <translation>una distanza per ogni cammino</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="490"/>
+        <location filename="../ui/review_page.cpp" line="518"/>
         <source>this recording</source>
         <translation>questa registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="514"/>
+        <location filename="../ui/review_page.cpp" line="542"/>
         <source>L = %1 V + %2 m (r² %3) from %4 walks, stored with the patient</source>
         <translation>L = %1 V + %2 m (r² %3) da %4 cammini, salvata con il paziente</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="525"/>
+        <location filename="../ui/review_page.cpp" line="553"/>
         <source>The same sensor&apos;s walks at other paces</source>
         <translation>I cammini dello stesso sensore ad altre velocità</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="529"/>
-        <location filename="../ui/review_page.cpp" line="552"/>
+        <location filename="../ui/review_page.cpp" line="557"/>
+        <location filename="../ui/review_page.cpp" line="580"/>
         <source>Speed calibration</source>
         <translation>Calibrazione della velocità</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="531"/>
+        <location filename="../ui/review_page.cpp" line="559"/>
         <source>Distance of each walk between its first and its last initial contact (m):</source>
         <translation>Distanza di ogni cammino tra il primo e l&apos;ultimo contatto iniziale (m):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="533"/>
+        <location filename="../ui/review_page.cpp" line="561"/>
         <source>This recording</source>
         <translation>Questa registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="552"/>
+        <location filename="../ui/review_page.cpp" line="580"/>
         <source>No regression was stored: %1</source>
         <translation>Nessuna regressione salvata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="558"/>
+        <location filename="../ui/review_page.cpp" line="586"/>
         <source>open the shank recording first: the thigh goes with the same leg&apos;s shank</source>
         <translation>apri prima la registrazione della gamba: la coscia va con la gamba dello stesso arto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="579"/>
+        <location filename="../ui/review_page.cpp" line="607"/>
         <source>Thigh recording %1 added: double-segment stride length</source>
         <translation>Registrazione della coscia %1 aggiunta: lunghezza del ciclo a due segmenti</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="585"/>
+        <location filename="../ui/review_page.cpp" line="613"/>
         <source>The same leg&apos;s thigh recording</source>
         <translation>La registrazione della coscia dello stesso arto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="526"/>
-        <location filename="../ui/review_page.cpp" line="585"/>
+        <location filename="../ui/review_page.cpp" line="554"/>
+        <location filename="../ui/review_page.cpp" line="613"/>
+        <location filename="../ui/review_page.cpp" line="910"/>
         <source>Recording (*.csv)</source>
         <translation>Registrazione (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="589"/>
+        <location filename="../ui/review_page.cpp" line="617"/>
         <source>Thigh sensor</source>
         <translation>Sensore sulla coscia</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="589"/>
+        <location filename="../ui/review_page.cpp" line="617"/>
         <source>The thigh recording was not used: %1</source>
         <translation>La registrazione della coscia non è stata usata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="596"/>
-        <location filename="../ui/review_page.cpp" line="601"/>
+        <location filename="../ui/review_page.cpp" line="624"/>
+        <location filename="../ui/review_page.cpp" line="629"/>
         <source>Personal K</source>
         <translation>K personale</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="596"/>
+        <location filename="../ui/review_page.cpp" line="624"/>
         <source>Distance walked between the first and the last heel strike of this recording (m):</source>
         <translation>Distanza percorsa tra il primo e l&apos;ultimo appoggio del tallone di questa registrazione (m):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="601"/>
+        <location filename="../ui/review_page.cpp" line="629"/>
         <source>No constant was stored: %1</source>
         <translation>Nessuna costante salvata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="623"/>
+        <location filename="../ui/review_page.cpp" line="651"/>
         <source>Analysing %1 min of walking…</source>
         <translation>Analisi di %1 min di cammino…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="623"/>
+        <location filename="../ui/review_page.cpp" line="651"/>
         <source>Cancel</source>
         <translation>Annulla</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="674"/>
+        <location filename="../ui/review_page.cpp" line="702"/>
         <source>Angular rate</source>
         <translation>Velocità angolare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="674"/>
-        <location filename="../ui/review_page.cpp" line="749"/>
+        <location filename="../ui/review_page.cpp" line="702"/>
+        <location filename="../ui/review_page.cpp" line="783"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="675"/>
+        <location filename="../ui/review_page.cpp" line="703"/>
         <source>Specific force</source>
         <translation>Forza specifica</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="675"/>
+        <location filename="../ui/review_page.cpp" line="703"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="680"/>
+        <location filename="../ui/review_page.cpp" line="708"/>
         <source>&lt;b&gt;%1&lt;/b&gt; — %2 samples at %3 Hz, %4 s; %5 repeated timestamps, %6 gaps, %7 short holes</source>
         <translation>&lt;b&gt;%1&lt;/b&gt; — %2 campioni a %3 Hz, %4 s; %5 tempi ripetuti, %6 interruzioni, %7 brevi perdite di campioni</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="651"/>
+        <location filename="../ui/review_page.cpp" line="679"/>
         <source>nominal gains of the recording</source>
         <translation>guadagni nominali della registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="365"/>
+        <location filename="../ui/review_page.cpp" line="393"/>
         <source>No gait analysis: %1</source>
         <translation>Nessuna analisi del cammino: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="645"/>
+        <location filename="../ui/review_page.cpp" line="673"/>
         <source>the workspace&apos;s calibration of %1 (%2)</source>
         <translation>la calibrazione di %1 salvata nell&apos;archivio (%2)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="688"/>
+        <location filename="../ui/review_page.cpp" line="716"/>
         <source>calibration: %1</source>
         <translation>calibrazione: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="747"/>
+        <location filename="../ui/review_page.cpp" line="781"/>
         <source>heel strike</source>
         <translation>contatto del tallone</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="747"/>
+        <location filename="../ui/review_page.cpp" line="781"/>
         <source>toe-off</source>
         <translation>distacco</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="748"/>
+        <location filename="../ui/review_page.cpp" line="782"/>
         <source>Foot pitch</source>
         <translation>Beccheggio del piede</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="748"/>
+        <location filename="../ui/review_page.cpp" line="782"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="749"/>
+        <location filename="../ui/review_page.cpp" line="783"/>
         <source>Pitch rate</source>
         <translation>Velocità di beccheggio</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="773"/>
+        <location filename="../ui/review_page.cpp" line="807"/>
         <source> (CV %1 %)</source>
         <translation> (CV %1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="783"/>
+        <location filename="../ui/review_page.cpp" line="817"/>
         <source>paced at &lt;b&gt;%1&lt;/b&gt; steps/min (%2 strides/min), walked at %3</source>
         <translation>ritmo imposto &lt;b&gt;%1&lt;/b&gt; passi/min (%2 cicli/min), camminato a %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="794"/>
+        <location filename="../ui/review_page.cpp" line="828"/>
         <source>; %1 events moved, %2 strides excluded by you</source>
         <translation>; %1 eventi spostati, %2 cicli esclusi da te</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="798"/>
+        <location filename="../ui/review_page.cpp" line="838"/>
         <source>%1 strides (%2 in the summary)%3</source>
         <translation>%1 cicli (%2 nel riepilogo)%3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="805"/>
+        <location filename="../ui/review_page.cpp" line="851"/>
         <source>open one foot&apos;s recording first: the other foot&apos;s is compared with it</source>
         <translation>aprite prima la registrazione di un piede: quella dell&apos;altro piede è confrontata con essa</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="820"/>
+        <location filename="../ui/review_page.cpp" line="844"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry</source>
         <translation>Registrazione dell&apos;altro piede %1 aggiunta: simmetria sinistra-destra</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="827"/>
+        <location filename="../ui/review_page.cpp" line="833"/>
+        <source>&lt;b&gt;Left foot&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Piede sinistro&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <location filename="../ui/review_page.cpp" line="833"/>
+        <source>&lt;b&gt;Right foot&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Piede destro&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <location filename="../ui/review_page.cpp" line="861"/>
+        <source>%1 is a %2 recording; the other foot&apos;s (%3) is needed</source>
+        <translation>%1 è una registrazione %2; serve quella dell&apos;altro piede (%3)</translation>
+    </message>
+    <message>
+        <location filename="../ui/review_page.cpp" line="884"/>
+        <source>add the other foot&apos;s recording first</source>
+        <translation>aggiungi prima la registrazione dell&apos;altro piede</translation>
+    </message>
+    <message>
+        <location filename="../ui/review_page.cpp" line="904"/>
+        <source>Showing %1; %2 is compared with it</source>
+        <translation>Mostrato %1; %2 è confrontato con esso</translation>
+    </message>
+    <message>
+        <location filename="../ui/review_page.cpp" line="909"/>
+        <source>The other foot&apos;s recording of this walk</source>
+        <translation>La registrazione dell&apos;altro piede di questo cammino</translation>
+    </message>
+    <message>
+        <location filename="../ui/review_page.cpp" line="914"/>
+        <source>Other foot</source>
+        <translation>Altro piede</translation>
+    </message>
+    <message>
+        <location filename="../ui/review_page.cpp" line="914"/>
+        <source>The other foot&apos;s recording was not used: %1</source>
+        <translation>La registrazione dell&apos;altro piede non è stata usata: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/review_page.cpp" line="921"/>
         <source>&lt;b&gt;Left / right&lt;/b&gt;: %1</source>
         <translation>&lt;b&gt;Sinistra / destra&lt;/b&gt;: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="861"/>
+        <location filename="../ui/review_page.cpp" line="955"/>
         <source>select a stride first</source>
         <translation>seleziona prima un ciclo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="867"/>
+        <location filename="../ui/review_page.cpp" line="961"/>
         <source>this stride has no such event</source>
         <translation>questo ciclo non ha questo evento</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="896"/>
+        <location filename="../ui/review_page.cpp" line="990"/>
         <source>no analysis to report</source>
         <translation>nessuna analisi da refertare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="913"/>
+        <location filename="../ui/review_page.cpp" line="1007"/>
         <source>no analysis to export</source>
         <translation>nessuna analisi da esportare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="934"/>
+        <location filename="../ui/review_page.cpp" line="1028"/>
         <source>no recording open</source>
         <translation>nessuna registrazione aperta</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="949"/>
+        <location filename="../ui/review_page.cpp" line="1043"/>
         <source>Export the report</source>
         <translation>Esporta il referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="949"/>
+        <location filename="../ui/review_page.cpp" line="1043"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="953"/>
+        <location filename="../ui/review_page.cpp" line="1047"/>
         <source>Report</source>
         <translation>Referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="953"/>
+        <location filename="../ui/review_page.cpp" line="1047"/>
         <source>The report could not be written: %1</source>
         <translation>Impossibile scrivere il referto: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="955"/>
+        <location filename="../ui/review_page.cpp" line="1049"/>
         <source>Report written to %1</source>
         <translation>Referto scritto in %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="960"/>
+        <location filename="../ui/review_page.cpp" line="1054"/>
         <source>Export the stride table</source>
         <translation>Esporta la tabella dei cicli</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="960"/>
+        <location filename="../ui/review_page.cpp" line="1054"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="964"/>
+        <location filename="../ui/review_page.cpp" line="1058"/>
         <source>CSV</source>
         <translation>CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="964"/>
+        <location filename="../ui/review_page.cpp" line="1058"/>
         <source>The CSV files could not be written: %1</source>
         <translation>Impossibile scrivere i file CSV: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="966"/>
+        <location filename="../ui/review_page.cpp" line="1060"/>
         <source>Stride table and summary written beside %1</source>
         <translation>Tabella dei cicli e riepilogo scritti accanto a %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="971"/>
+        <location filename="../ui/review_page.cpp" line="1065"/>
         <source>BIDS dataset folder</source>
         <translation>Cartella del dataset BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="974"/>
-        <location filename="../ui/review_page.cpp" line="979"/>
+        <location filename="../ui/review_page.cpp" line="1068"/>
+        <location filename="../ui/review_page.cpp" line="1073"/>
         <source>BIDS</source>
         <translation>BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="974"/>
+        <location filename="../ui/review_page.cpp" line="1068"/>
         <source>Subject label (letters and digits):</source>
         <translation>Etichetta del soggetto (lettere e cifre):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="979"/>
+        <location filename="../ui/review_page.cpp" line="1073"/>
         <source>The BIDS files could not be written: %1</source>
         <translation>Impossibile scrivere i file BIDS: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="981"/>
+        <location filename="../ui/review_page.cpp" line="1075"/>
         <source>BIDS motion files written to %1</source>
         <translation>File BIDS motion scritti in %1</translation>
     </message>
@@ -2215,22 +2296,22 @@
 <context>
     <name>passo::ReviewSession</name>
     <message>
-        <location filename="../ui/review_session.cpp" line="74"/>
+        <location filename="../ui/review_session.cpp" line="85"/>
         <source>move heel strike of stride %1 to %2 s</source>
         <translation>sposta il contatto del tallone del ciclo %1 a %2 s</translation>
     </message>
     <message>
-        <location filename="../ui/review_session.cpp" line="75"/>
+        <location filename="../ui/review_session.cpp" line="86"/>
         <source>move toe-off of stride %1 to %2 s</source>
         <translation>sposta il distacco delle dita del ciclo %1 a %2 s</translation>
     </message>
     <message>
-        <location filename="../ui/review_session.cpp" line="89"/>
+        <location filename="../ui/review_session.cpp" line="100"/>
         <source>exclude stride %1</source>
         <translation>escludi il ciclo %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_session.cpp" line="89"/>
+        <location filename="../ui/review_session.cpp" line="100"/>
         <source>include stride %1</source>
         <translation>includi il ciclo %1</translation>
     </message>

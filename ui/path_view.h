@@ -37,6 +37,7 @@ class PathView : public VtkView {
   void highlight(std::optional<std::pair<std::size_t, std::size_t>> samples);
   [[nodiscard]] int pathPointCount() const;            // drawn (points closer than 5 mm merged)
   [[nodiscard]] std::size_t sourcePointCount() const;  // given to setPath
+  [[nodiscard]] const std::vector<Eigen::Vector3d>& sourcePositions() const { return m_positions; }
   [[nodiscard]] int highlightPointCount() const;
 
  private:

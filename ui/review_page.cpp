@@ -192,6 +192,17 @@ QWidget* ReviewPage::buildToolbar() {
                             "and shank double-segment model (Aminian et al. 2002)"),
                          [this] { chooseAndAddThighRecording(); });
   m_thighButton->setEnabled(false);
+  m_otherFootButton = button(tr("Other foot…"),
+                             tr("Add the other foot's recording of the same walk: left-right symmetry in the summary "
+                                "and the report"),
+                             [this] { chooseAndAddOtherFoot(); });
+  m_switchFootButton = button(tr("Show the other foot"),
+                              tr("Show the other foot's strides, plots and path; this foot's stay compared"), [this] {
+                                QString error;
+                                if (!showOtherFoot(&error)) emit message(error);
+                              });
+  m_otherFootButton->setEnabled(false);
+  m_switchFootButton->setEnabled(false);
   row->addStretch();
   m_reportButton = button(
       tr("Report (PDF)…"), tr("Export the gait report as PDF"), [this] { chooseAndExportPdf(); },
@@ -344,6 +355,23 @@ void ReviewPage::showViewsForFoot(bool foot) {
   m_thighButton->setEnabled(!foot && m_context.placement.startsWith(QStringLiteral("shank_")));
   m_reportButton->setEnabled(true);
   m_csvButton->setEnabled(true);
+  updateFootButtons();
+}
+
+namespace {
+// The other side of a foot placement; an unnamed foot is the right one (the CLI's default).
+QString oppositeFoot(const QString& placement) {
+  return placement == QStringLiteral("foot_left") ? QStringLiteral("foot_right") : QStringLiteral("foot_left");
+}
+}  // namespace
+
+void ReviewPage::updateFootButtons() {
+  const QString placement = m_context.placement;
+  const bool foot = !m_segment && (placement.isEmpty() || placement.startsWith(QStringLiteral("foot_")));
+  m_otherFootButton->setEnabled(foot && m_session->hasAnalysis());
+  m_switchFootButton->setEnabled(foot && m_otherFoot.has_value());
+  m_switchFootButton->setText(oppositeFoot(placement) == QStringLiteral("foot_left") ? tr("Show the left foot")
+                                                                                     : tr("Show the right foot"));
 }
 
 // Why a row is grey is seen without scrolling: the flags (and the foot's "in summary" box) come right
@@ -692,6 +720,8 @@ bool ReviewPage::openRecording(const QString& path, QString* error) {
   m_segment.reset();
   m_thigh.reset();
   m_otherFoot.reset();
+  m_otherFootCorrections = {};
+  m_context.otherFootRecording.clear();
   m_symmetry.clear();
   m_segmentModel->clear();
   showViewsForFoot(true);
@@ -714,6 +744,9 @@ bool ReviewPage::openRecording(const QString& path, QString* error) {
     emit recordingOpened(path);
     return true;
   }
+  // A new path, even of as many samples as the one shown (the other foot's, recorded at once): refresh()
+  // redraws the path only when its length changes, as corrections never change the path.
+  m_pathView->clearPath();
   m_session->setAnalysis(std::move(*analysis), path);
   if (m_tabs->currentIndex() == kSignalsTab && m_signalsForced) m_tabs->setCurrentIndex(kPhasesTab);
   m_signalsForced = false;
@@ -724,6 +757,7 @@ bool ReviewPage::openRecording(const QString& path, QString* error) {
 
 // Every view from the session's (corrected) analysis.
 void ReviewPage::refresh() {
+  updateFootButtons();
   if (!m_session->hasAnalysis()) {
     m_pathView->clearPath();
     m_phase->clear();
@@ -793,15 +827,27 @@ void ReviewPage::updateSummary() {
   if (!c.empty()) {
     corrections = tr("; %1 events moved, %2 strides excluded by you").arg(c.moves.size()).arg(c.excludedStrides.size());
   }
+  // With both feet, which one the strides, plots and path below are.
+  QString foot;
+  if (m_otherFoot) {
+    foot = (m_context.placement == QStringLiteral("foot_left") ? tr("<b>Left foot</b>") : tr("<b>Right foot</b>")) +
+           QStringLiteral(": ");
+  }
   m_summary->setText(
-      m_signalText + "<br>" +
+      m_signalText + "<br>" + foot +
       tr("%1 strides (%2 in the summary)%3").arg(a.summary.stridesFound).arg(a.summary.strides).arg(corrections) +
       "<br>" + parts.join(QStringLiteral(" · ")) + protocolResultLine(progressOf(a)) + symmetryLine());
 }
 
 bool ReviewPage::addOtherFoot(const QString& path, QString* error) {
+  if (!compareWithOtherFoot(path, {}, error)) return false;
+  emit message(tr("The other foot's recording %1 added: left-right symmetry").arg(QFileInfo(path).fileName()));
+  return true;
+}
+
+bool ReviewPage::compareWithOtherFoot(const QString& path, const AnalysisCorrections& corrections, QString* error) {
   const QString open = m_context.placement;
-  if (!m_session->hasAnalysis() || !open.startsWith(QStringLiteral("foot_"))) {
+  if (!m_session->hasAnalysis() || m_segment || !(open.isEmpty() || open.startsWith(QStringLiteral("foot_")))) {
     *error = tr("open one foot's recording first: the other foot's is compared with it");
     return false;
   }
@@ -810,15 +856,63 @@ bool ReviewPage::addOtherFoot(const QString& path, QString* error) {
     *error = QString::fromStdString(si.error().describe());
     return false;
   }
+  const QString placement = QString::fromStdString(si->placement);
+  if (!placement.isEmpty() && placement != oppositeFoot(open)) {
+    *error = tr("%1 is a %2 recording; the other foot's (%3) is needed")
+                 .arg(QFileInfo(path).fileName(), placement, oppositeFoot(open));
+    return false;
+  }
   auto other = analyzeFoot(*si);
+  if (other && !corrections.empty()) other = applyCorrections(*other, corrections);
   if (!other) {
     *error = QFileInfo(path).fileName() + ": " + QString::fromStdString(other.error().message);
     return false;
   }
   m_otherFoot = other->summary;
+  m_otherFootCorrections = corrections;
+  m_context.otherFootRecording = path;
   updateSummary();
-  emit message(tr("The other foot's recording %1 added: left-right symmetry").arg(QFileInfo(path).fileName()));
+  updateFootButtons();
   return true;
+}
+
+// The two feet change places: the other foot's recording opens (with the corrections made to it before)
+// and this one, as corrected now, is compared with it. This foot's summary is taken as it is: only the
+// newly shown foot is analysed again.
+bool ReviewPage::showOtherFoot(QString* error) {
+  if (!m_otherFoot || !m_session->hasAnalysis()) {
+    *error = tr("add the other foot's recording first");
+    return false;
+  }
+  const QString from = m_session->recording();
+  const QString fromPlacement = m_context.placement;
+  const AnalysisCorrections fromCorrections = m_session->corrections();
+  const GaitSummary fromSummary = m_session->analysis().summary;
+  const QString to = m_context.otherFootRecording;
+  const AnalysisCorrections toCorrections = m_otherFootCorrections;
+  m_context.placement = oppositeFoot(fromPlacement);
+  if (!openRecording(to, error)) {
+    m_context.placement = fromPlacement;
+    return false;
+  }
+  if (!toCorrections.empty()) m_session->restoreCorrections(toCorrections, error);
+  m_otherFoot = fromSummary;
+  m_otherFootCorrections = fromCorrections;
+  m_context.otherFootRecording = from;
+  updateSummary();
+  updateFootButtons();
+  emit message(tr("Showing %1; %2 is compared with it").arg(QFileInfo(to).fileName(), QFileInfo(from).fileName()));
+  return true;
+}
+
+void ReviewPage::chooseAndAddOtherFoot() {
+  const QString path = QFileDialog::getOpenFileName(this, tr("The other foot's recording of this walk"), QString(),
+                                                    tr("Recording (*.csv)"));
+  if (path.isEmpty()) return;
+  QString error;
+  if (!addOtherFoot(path, &error)) {
+    QMessageBox::warning(this, tr("Other foot"), tr("The other foot's recording was not used: %1").arg(error));
+  }
 }
 
 // Left / right means and their symmetry index (Robinson et al. 1987), as a line of the summary.

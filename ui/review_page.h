@@ -79,6 +79,9 @@ class ReviewPage : public QWidget {
   // left-right symmetry shown in the summary (gait_symmetry.h).
   bool addOtherFoot(const QString& path, QString* error);
   [[nodiscard]] const std::vector<SymmetryItem>& symmetry() const { return m_symmetry; }
+  // Both feet added: every view shows the other foot's recording instead, this one becomes the compared
+  // foot; each keeps the clinician's corrections. False with `error` when there is no other foot.
+  bool showOtherFoot(QString* error);
 
   bool exportPdf(const QString& path, QString* error);
   bool exportCsv(const QString& stridesPath, QString* error);  // and the summary beside it (_summary.csv)
@@ -97,6 +100,8 @@ class ReviewPage : public QWidget {
   [[nodiscard]] QTabWidget* tabs() const { return m_tabs; }
   [[nodiscard]] QToolButton* reportButton() const { return m_reportButton; }
   [[nodiscard]] QToolButton* csvButton() const { return m_csvButton; }
+  [[nodiscard]] QToolButton* otherFootButton() const { return m_otherFootButton; }
+  [[nodiscard]] QToolButton* switchFootButton() const { return m_switchFootButton; }
   [[nodiscard]] double lastOpenSeconds() const { return m_lastOpenS; }
 
  signals:
@@ -124,6 +129,11 @@ class ReviewPage : public QWidget {
   void markEventsInSignals(const QString& contactName, const std::vector<double>& contacts_s, const QString& liftName,
                            const std::vector<double>& lifts_s);
   void chooseAndAddThighRecording();
+  void chooseAndAddOtherFoot();
+  // The other foot's buttons: adding one to a foot, showing it once added.
+  void updateFootButtons();
+  // The other foot's recording `path` beside the open foot, with the clinician's `corrections` to it.
+  bool compareWithOtherFoot(const QString& path, const AnalysisCorrections& corrections, QString* error);
   void showViewsForFoot(bool foot);
   void placeFlagsAfterStrideNumber();
   // The analysis refused the recording: the reason where the results would be, the raw signals in view,
@@ -152,6 +162,8 @@ class ReviewPage : public QWidget {
   std::string m_segmentLengthModel;  // the lower back's model of the stored constant ("" the default)
   QToolButton* m_fitButton = nullptr;
   QToolButton* m_thighButton = nullptr;
+  QToolButton* m_otherFootButton = nullptr;   // add the other foot's recording
+  QToolButton* m_switchFootButton = nullptr;  // show the other foot's strides
   QToolButton* m_speedButton = nullptr;
   QToolButton* m_reportButton = nullptr;
   QToolButton* m_csvButton = nullptr;
@@ -164,9 +176,10 @@ class ReviewPage : public QWidget {
   std::int64_t m_patientId = 0;
   Workspace* m_workspace = nullptr;
   BodyMeasures m_body;
-  std::optional<Recording> m_recording;    // SI units, for the BIDS export
-  std::optional<GaitSummary> m_otherFoot;  // the other foot's recording of the walk, when added
-  std::vector<SymmetryItem> m_symmetry;    // left / right, kept up to date with this foot's corrections
+  std::optional<Recording> m_recording;        // SI units, for the BIDS export
+  std::optional<GaitSummary> m_otherFoot;      // the other foot's recording of the walk, when added
+  AnalysisCorrections m_otherFootCorrections;  // the clinician's, made while the other foot was shown
+  std::vector<SymmetryItem> m_symmetry;        // left / right, kept up to date with this foot's corrections
   ReportContext m_context;
   double m_lastOpenS = 0;
 };

@@ -47,6 +47,21 @@ void ReviewSession::clear() {
 
 bool ReviewSession::applyCorrections(const AnalysisCorrections& corrections, const QString& auditAction,
                                      QString* error) {
+  if (!replaceCorrections(corrections, error)) return false;
+  if (m_workspace) {
+    (void)m_workspace->audit(auditAction.toStdString(), m_recording.toStdString());
+  }
+  emit analysisChanged();
+  return true;
+}
+
+bool ReviewSession::restoreCorrections(const AnalysisCorrections& corrections, QString* error) {
+  if (!replaceCorrections(corrections, error)) return false;
+  emit analysisChanged();
+  return true;
+}
+
+bool ReviewSession::replaceCorrections(const AnalysisCorrections& corrections, QString* error) {
   if (!m_automatic) return false;
   auto corrected = passo::applyCorrections(*m_automatic, corrections);
   if (!corrected) {
@@ -55,10 +70,6 @@ bool ReviewSession::applyCorrections(const AnalysisCorrections& corrections, con
   }
   m_corrections = corrections;
   m_current = corrections.empty() ? m_automatic : std::make_shared<const FootAnalysis>(std::move(*corrected));
-  if (m_workspace) {
-    (void)m_workspace->audit(auditAction.toStdString(), m_recording.toStdString());
-  }
-  emit analysisChanged();
   return true;
 }
 

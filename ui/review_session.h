@@ -40,11 +40,16 @@ class ReviewSession : public QObject {
 
   // Used by the undo commands: replaces the corrections and recomputes.
   bool applyCorrections(const AnalysisCorrections& corrections, const QString& auditAction, QString* error);
+  // The corrections made to this recording before another was shown (the other foot's): applied again,
+  // neither audited again nor undoable.
+  bool restoreCorrections(const AnalysisCorrections& corrections, QString* error = nullptr);
 
  signals:
   void analysisChanged();
 
  private:
+  bool replaceCorrections(const AnalysisCorrections& corrections, QString* error);
+
   // Shared, not copied: without corrections the current analysis is the automatic one (an hour's
   // analysis is a hundred megabytes).
   std::shared_ptr<const FootAnalysis> m_automatic;

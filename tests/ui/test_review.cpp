@@ -343,6 +343,89 @@ class ReviewTest : public QObject {
     QVERIFY(page.symmetry().empty());
   }
 
+  // With both feet added, the other foot's strides, plots and path can be shown in place of the first's:
+  // the feet change places in the comparison, and each keeps the corrections the clinician made to it.
+  void theOtherFootCanBeShown() {
+    auto slower = simulateScenario("walk-90", 9);
+    QVERIFY(slower);
+    auto si = applyCalibration(slower->recording, truthCalibration(slower->model, slower->site.fieldUt));
+    QVERIFY(si);
+    si->placement = "foot_left";
+    const QString left = m_dir.filePath(QStringLiteral("left_shown.csv"));
+    QVERIFY(writeRecordingCsv(*si, left.toStdString()));
+    ReviewPage page;
+    ReportContext context;
+    context.placement = QStringLiteral("foot_right");
+    page.setReportContext(context);
+    QString error;
+    QVERIFY(page.openRecording(m_walk, &error));
+    QVERIFY(page.otherFootButton()->isEnabled());
+    QVERIFY(!page.switchFootButton()->isEnabled());
+    QVERIFY(!page.showOtherFoot(&error));
+    // The same foot twice is no comparison.
+    QVERIFY(!page.addOtherFoot(m_walk, &error));
+    QVERIFY2(error.contains(QStringLiteral("is a foot_right recording; the other foot's (foot_left) is needed")),
+             qPrintable(error));
+    QVERIFY2(page.addOtherFoot(left, &error), qPrintable(error));
+    QVERIFY(page.switchFootButton()->isEnabled());
+    QCOMPARE(page.switchFootButton()->text(), QStringLiteral("Show the left foot"));
+    const std::size_t rightStrides = page.session()->analysis().strides.size();
+    page.session()->setExcluded(3, true);
+    const std::size_t rightInSummary = page.session()->analysis().summary.strides;
+
+    QVERIFY2(page.showOtherFoot(&error), qPrintable(error));
+    QCOMPARE(page.session()->recording(), left);
+    QCOMPARE(page.reportContext().placement, QStringLiteral("foot_left"));
+    QCOMPARE(page.reportContext().otherFootRecording, m_walk);
+    QCOMPARE(page.switchFootButton()->text(), QStringLiteral("Show the right foot"));
+    QCOMPARE(page.strideModel()->rowCount(), static_cast<int>(slower->strides.size()));
+    QVERIFY(page.session()->corrections().empty());
+    QVERIFY(!page.undoStack()->canUndo());  // the right foot's exclusion is not undone from the left's view
+    // The comparison is the same walk's, sides kept: left 1.16 m against right 1.27 m.
+    QVERIFY(!page.symmetry().empty());
+    const SymmetryItem length = page.symmetry().front();
+    QVERIFY2(std::abs(length.left - 1.16) < 0.01 && std::abs(length.right - 1.27) < 0.01,
+             qPrintable(QStringLiteral("%1 / %2").arg(length.left).arg(length.right)));
+    QVERIFY2(page.summaryText().contains(QStringLiteral("left_shown.csv")) &&
+                 page.summaryText().contains(QStringLiteral("<b>Left foot</b>: 20 strides")),
+             qPrintable(page.summaryText()));
+    page.resize(1400, 900);
+    QDir().mkpath(QStringLiteral(PASSO_SCREENSHOT_DIR));
+    QVERIFY(page.grab().save(QStringLiteral(PASSO_SCREENSHOT_DIR "/review_other_foot.png")));
+    page.session()->setExcluded(5, true);
+    const std::size_t leftInSummary = page.session()->analysis().summary.strides;
+
+    // Back to the right foot: its exclusion is there again, and the left's counts in the comparison.
+    QVERIFY2(page.showOtherFoot(&error), qPrintable(error));
+    QCOMPARE(page.session()->recording(), m_walk);
+    QCOMPARE(page.session()->analysis().strides.size(), rightStrides);
+    QVERIFY(page.session()->corrections().excludedStrides.contains(3));
+    QCOMPARE(page.session()->analysis().summary.strides, rightInSummary);
+    QVERIFY2(page.summaryText().contains(QStringLiteral("excluded by you")), qPrintable(page.summaryText()));
+    QVERIFY2(page.showOtherFoot(&error), qPrintable(error));
+    QVERIFY(page.session()->corrections().excludedStrides.contains(5));
+    QCOMPARE(page.session()->analysis().summary.strides, leftInSummary);
+  }
+
+  // Two devices recording at once give files of as many samples: the path shown is the open one's.
+  void aRecordingOfAsManySamplesRedrawsThePath() {
+    auto session = simulateScenario("walk-100", 10);
+    QVERIFY(session);
+    auto si = applyCalibration(session->recording, truthCalibration(session->model, session->site.fieldUt));
+    QVERIFY(si);
+    const QString second = m_dir.filePath(QStringLiteral("same_length.csv"));
+    QVERIFY(writeRecordingCsv(*si, second.toStdString()));
+    ReviewPage page;
+    QString error;
+    QVERIFY(page.openRecording(m_walk, &error));
+    const Eigen::Vector3d firstEnd = page.session()->analysis().navigation.position_m.back();
+    QVERIFY(page.openRecording(second, &error));
+    const auto& nav = page.session()->analysis().navigation;
+    QCOMPARE(page.pathView()->sourcePointCount(), nav.position_m.size());
+    QVERIFY((firstEnd - nav.position_m.back()).norm() > 1e-6);  // else the check below could not fail
+    QVERIFY(page.pathView()->sourcePositions().back() == nav.position_m.back());
+  }
+
   void aShankRecordingIsAnalysedForItsPlacement() {
     auto sim = simulateLegSession("shank-walk-100", 31);
     QVERIFY(sim);
