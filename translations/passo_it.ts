@@ -1436,98 +1436,94 @@
         <translation>Problema di registrazione: %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="208"/>
-        <source>Strides: counted after the recording</source>
-        <translation>Cicli: contati dopo la registrazione</translation>
-    </message>
-    <message>
-        <location filename="../ui/recording_page.cpp" line="215"/>
+        <location filename="../ui/recording_page.cpp" line="214"/>
         <source>&lt;b&gt;%1&lt;/b&gt; and &lt;b&gt;%2&lt;/b&gt;</source>
         <translation>&lt;b&gt;%1&lt;/b&gt; e &lt;b&gt;%2&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="224"/>
+        <location filename="../ui/recording_page.cpp" line="223"/>
         <source>Both sensors are on %1: choose the second sensor&apos;s own device</source>
         <translation>Entrambi i sensori sono su %1: scegliete il dispositivo del secondo sensore</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="230"/>
+        <location filename="../ui/recording_page.cpp" line="229"/>
         <source>The simulated device walks a foot, a shank or a thigh, not a %1: choose a sensor</source>
         <translation>Il dispositivo simulato cammina con un piede, una gamba o una coscia, non con %1: scegliete un sensore</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="287"/>
+        <location filename="../ui/recording_page.cpp" line="290"/>
         <source>Recording to %1</source>
         <translation>Registrazione in %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="318"/>
+        <location filename="../ui/recording_page.cpp" line="325"/>
+        <location filename="../ui/recording_page.cpp" line="379"/>
         <source>Strides: %1</source>
         <translation>Cicli: %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="319"/>
+        <location filename="../ui/recording_page.cpp" line="326"/>
         <source>%1 s of %2 s</source>
         <translation>%1 s di %2 s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="320"/>
+        <location filename="../ui/recording_page.cpp" line="327"/>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="331"/>
+        <location filename="../ui/recording_page.cpp" line="338"/>
         <source>%1 samples, %2 Hz; %3 lost, %4 corrupted</source>
         <translation>%1 campioni, %2 Hz; %3 persi, %4 corrotti</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="337"/>
+        <location filename="../ui/recording_page.cpp" line="344"/>
         <source>&lt;b&gt;The device is disconnected&lt;/b&gt;: reconnecting… </source>
         <translation>&lt;b&gt;Il dispositivo è scollegato&lt;/b&gt;: riconnessione… </translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="339"/>
+        <location filename="../ui/recording_page.cpp" line="346"/>
         <source>&lt;b style=&apos;color:#a33a00&apos;&gt;Data is being lost on the link&lt;/b&gt; (move closer, check the cable): </source>
         <translation>&lt;b style=&apos;color:#a33a00&apos;&gt;Si stanno perdendo dati sul collegamento&lt;/b&gt; (avvicinatevi, controllate il cavo): </translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="374"/>
-        <location filename="../ui/recording_page.cpp" line="376"/>
+        <location filename="../ui/recording_page.cpp" line="385"/>
+        <location filename="../ui/recording_page.cpp" line="387"/>
         <source>Recorded %1 samples to %2</source>
         <translation>Registrati %1 campioni in %2</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="392"/>
+        <location filename="../ui/recording_page.cpp" line="403"/>
         <source>10 m walk: the patient walks 14 m at their usual speed; the middle 10 m are timed. Stop after the line.</source>
         <translation>Cammino di 10 m: il paziente percorre 14 m alla velocità abituale; si cronometrano i 10 m centrali. Fermatevi dopo la linea.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="394"/>
+        <location filename="../ui/recording_page.cpp" line="405"/>
         <source>2-minute walk: walk as far as possible for two minutes, turning at the cones.</source>
         <translation>Cammino di 2 minuti: percorrere la massima distanza in due minuti, girando ai coni.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="396"/>
+        <location filename="../ui/recording_page.cpp" line="407"/>
         <source>6-minute walk: walk as far as possible for six minutes back and forth along the corridor; rests are allowed.</source>
         <translation>Cammino di 6 minuti: percorrere la massima distanza in sei minuti avanti e indietro nel corridoio; le pause sono ammesse.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="399"/>
+        <location filename="../ui/recording_page.cpp" line="410"/>
         <source>Timed Up and Go: stand up from the chair, walk 3 m, turn, walk back and sit down. Mark a way-point at each phase.</source>
         <translation>Timed Up and Go: alzarsi dalla sedia, camminare 3 m, girarsi, tornare e sedersi. Segnate un punto di passaggio a ogni fase.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="402"/>
+        <location filename="../ui/recording_page.cpp" line="413"/>
         <source>Free walk: walk at the usual speed; stop when enough strides are recorded.</source>
         <translation>Cammino libero: camminare alla velocità abituale; fermatevi quando sono registrati abbastanza cicli.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="404"/>
+        <location filename="../ui/recording_page.cpp" line="415"/>
         <source>Treadmill: set the belt speed and incline, wait for steady walking, then record.</source>
         <translation>Tapis roulant: impostate velocità e pendenza, attendete un cammino stabile, poi registrate.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="418"/>
+        <location filename="../ui/recording_page.cpp" line="429"/>
         <source>Way-point %1 marked</source>
         <translation>Punto di passaggio %1 segnato</translation>
     </message>

@@ -204,8 +204,7 @@ void RecordingPage::setDuration(int seconds) {
 void RecordingPage::setPlacement(const QString& placement) {
   m_placement = placement.isEmpty() ? QStringLiteral("foot_right") : placement;
   setSecondPlacement(m_secondPlacement);  // the label names both
-  // The live count is the foot's stance detector: a shank, thigh or lower back has no foot-flat to see.
-  m_strideLabel->setText(isFoot(m_placement) ? QString() : tr("Strides: counted after the recording"));
+  m_strideLabel->clear();
 }
 
 void RecordingPage::setSecondPlacement(const QString& placement) {
@@ -254,7 +253,11 @@ void RecordingPage::start() {
   m_start->setEnabled(false);
   m_stop->setEnabled(true);
   for (LiveChart* c : {m_gyroChart, m_accChart, m_magChart}) c->clear();
+  // A foot's live count is a causal stance detector; a shank, thigh or lower back has no foot-flat to wait
+  // for, and is counted by its own analysis over the last seconds (live_segment_strides.h).
   m_counter = LiveStrideCounter();
+  m_segmentCounter.reset();
+  if (!isFoot(m_placement)) m_segmentCounter.emplace(m_placement.toStdString());
   m_waypoints = 0;
   m_lastStats = m_secondStats = LinkStats();  // this recording's, not the last one's
   m_lostShown = m_secondLostShown = 0;
@@ -305,7 +308,11 @@ void RecordingPage::onSamples(const std::vector<DeviceSample>& samples) {
     m_gyroChart->append(s.deviceTime_s, s.gyr * (180.0 / std::numbers::pi));
     m_accChart->append(s.deviceTime_s, s.acc);
     if (s.mag) m_magChart->append(s.deviceTime_s, *s.mag);
-    m_counter.add(s.deviceTime_s, s.acc, s.gyr);
+    if (m_segmentCounter) {
+      m_segmentCounter->add(s.deviceTime_s, s.acc, s.gyr);
+    } else {
+      m_counter.add(s.deviceTime_s, s.acc, s.gyr);
+    }
   }
 }
 
@@ -315,7 +322,7 @@ void RecordingPage::redraw() {
   if (!drawn) return;
   ++m_redraws;
   const double end = m_gyroChart->lastTime();
-  if (isFoot(m_placement)) m_strideLabel->setText(tr("Strides: %1").arg(m_counter.strides()));
+  m_strideLabel->setText(tr("Strides: %1").arg(liveStrides()));
   m_elapsed->setText(m_duration->value() > 0 ? tr("%1 s of %2 s").arg(end, 0, 'f', 1).arg(m_duration->value())
                                              : tr("%1 s").arg(end, 0, 'f', 1));
 }
@@ -367,6 +374,10 @@ void RecordingPage::streamEnded(bool first, bool opened) {
   m_redrawTimer->stop();
   m_stopTimer->stop();
   redraw();
+  if (m_segmentCounter) {  // the last strides, which waited for a next swing
+    m_segmentCounter->finish();
+    m_strideLabel->setText(tr("Strides: %1").arg(liveStrides()));
+  }
   m_start->setEnabled(true);
   m_stop->setEnabled(false);
   if (m_output.isEmpty() && m_secondOutput.isEmpty()) return;  // nothing was recorded

@@ -5,11 +5,13 @@
 
 #include <deque>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "device/serial_session.h"
 #include "device_stream.h"
 #include "estimation/live_gait.h"
+#include "estimation/live_segment_strides.h"
 
 class QComboBox;
 class QFormLayout;
@@ -59,7 +61,9 @@ class RecordingPage : public QWidget {
   void markWaypoint();
   // Paced walking: a beat at this cadence (steps/min; 0: off), recorded in the file.
   void setMetronome(int stepsPerMinute);
-  [[nodiscard]] std::size_t liveStrides() const { return m_counter.strides(); }
+  [[nodiscard]] std::size_t liveStrides() const {
+    return m_segmentCounter ? m_segmentCounter->strides() : m_counter.strides();
+  }
   [[nodiscard]] int waypoints() const { return m_waypoints; }
   [[nodiscard]] int metronomeBeats() const { return m_beats; }
 
@@ -100,7 +104,8 @@ class RecordingPage : public QWidget {
   QLabel* m_beat = nullptr;
   QSpinBox* m_cadence = nullptr;
   QTimer* m_metronome = nullptr;
-  LiveStrideCounter m_counter;
+  LiveStrideCounter m_counter;                               // a foot's
+  std::optional<LiveSegmentStrideCounter> m_segmentCounter;  // a shank's, thigh's or lower back's
   int m_waypoints = 0;
   int m_simulatorRate = 200;
   double m_simulatorSpeed = 1;

@@ -18,6 +18,7 @@ add_library(passo_core STATIC
   leg_segment_analysis.cpp
   leg_simulator.cpp
   live_gait.cpp
+  live_segment_strides.cpp
   imu_simulator.cpp
   mag_calibration.cpp
   motion_script.cpp

@@ -144,7 +144,6 @@ class RecordingTest : public QObject {
     auto rec = readRecordingCsv(path.toStdString());
     QVERIFY2(rec, rec ? "" : rec.error().describe().c_str());
     QCOMPARE(QString::fromStdString(rec->placement), QStringLiteral("shank_left"));
-    QCOMPARE(page.liveStrides(), std::size_t{0});  // the foot's live count is not run on a shank
     // Stopping the simulated device at the end is not a "recording problem".
     QVERIFY2(messages.isEmpty(), qPrintable(messages.isEmpty() ? QString() : messages.at(0).at(0).toString()));
     page.resize(1000, 700);
@@ -157,6 +156,8 @@ class RecordingTest : public QObject {
     const QRegularExpressionMatch strides =
         QRegularExpression(QStringLiteral("<b>shank_left</b>: (\\d+) strides")).match(summary);
     QVERIFY2(strides.hasMatch() && strides.captured(1).toInt() >= 8, qPrintable(summary));
+    // The live count, by the shank's own method over the last seconds, is the one Review shows.
+    QCOMPARE(page.liveStrides(), static_cast<std::size_t>(strides.captured(1).toInt()));
     // Which 20 s of the walk were recorded moves the contacts by a sample or two: 100 +- 0.5 steps/min.
     const QRegularExpressionMatch cadence =
         QRegularExpression(QStringLiteral("Cadence <b>([0-9.]+)</b> steps/min")).match(summary);
