@@ -350,9 +350,15 @@ void ReviewPage::showViewsForFoot(bool foot) {
   m_pathPanel->setVisible(foot);
   m_cycles->setVisible(foot);
   for (QToolButton* b : m_correctionButtons) b->setEnabled(foot);
+  // The personal models are a shank's, thigh's or lower back's, the thigh sensor a shank's: shown only where
+  // they apply (as the other foot's buttons, updateFootButtons), so that the bar fits a narrow window.
+  m_fitButton->setVisible(!foot);
+  m_speedButton->setVisible(!foot);
   m_fitButton->setEnabled(!foot && m_workspace && m_patientId > 0);
   m_speedButton->setEnabled(!foot && m_workspace && m_patientId > 0);
-  m_thighButton->setEnabled(!foot && m_context.placement.startsWith(QStringLiteral("shank_")));
+  const bool shank = !foot && m_context.placement.startsWith(QStringLiteral("shank_"));
+  m_thighButton->setVisible(shank);
+  m_thighButton->setEnabled(shank);
   m_reportButton->setEnabled(true);
   m_csvButton->setEnabled(true);
   updateFootButtons();
@@ -368,6 +374,8 @@ QString oppositeFoot(const QString& placement) {
 void ReviewPage::updateFootButtons() {
   const QString placement = m_context.placement;
   const bool foot = !m_segment && (placement.isEmpty() || placement.startsWith(QStringLiteral("foot_")));
+  m_otherFootButton->setVisible(foot);
+  m_switchFootButton->setVisible(foot);
   m_otherFootButton->setEnabled(foot && m_session->hasAnalysis());
   m_switchFootButton->setEnabled(foot && m_otherFoot.has_value());
   m_switchFootButton->setText(oppositeFoot(placement) == QStringLiteral("foot_left") ? tr("Show the left foot")

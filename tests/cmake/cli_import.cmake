@@ -5,6 +5,10 @@
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
 include(${CMAKE_CURRENT_LIST_DIR}/run_cli.cmake)
+if(NOT EXISTS ${EXPORTS}/APDM/imuData01.csv)  # as the other tests on ../shared/data: skipped without it
+  message(STATUS "skipped: ${EXPORTS} not found")
+  return()
+endif()
 
 run(2 "holds 4 sensors \\('Static', 'Upper', 'Middle', 'Lower'\\): choose one with --sensor"
     import ${EXPORTS}/APDM/imuData01.csv -o static.csv)

@@ -426,6 +426,7 @@ TEST(WaistAnalysis, MobgapTurnsAreWhereTheWalksTurn) {
 // Lost samples (a dropped radio packet): a hole under 0.1 s keeps the walking bout, its strides and
 // lengths; a longer gap ends the bout there, with a warning.
 TEST(WaistAnalysis, AShortHoleIsBridgedAGapEndsTheBout) {
+  PASSO_REQUIRE_FILE(trialCsv("HA/001/TimeMeasure1/Test5/Trial1"));
   auto rec = readMobgapTrial(trialCsv("HA/001/TimeMeasure1/Test5/Trial1"));
   ASSERT_TRUE(rec);
   WaistSettings settings;

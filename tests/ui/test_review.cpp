@@ -301,13 +301,8 @@ class ReviewTest : public QObject {
   // Two feet: the right foot's walk open, the left foot's added. The simulator walks one foot, so the
   // "left" is walk-90 (1.16 m strides, 1.33 s) beside walk-100 (1.27 m, 1.2 s): known asymmetry.
   void theOtherFootGivesTheSymmetry() {
-    auto slower = simulateScenario("walk-90", 9);
-    QVERIFY(slower);
-    auto si = applyCalibration(slower->recording, truthCalibration(slower->model, slower->site.fieldUt));
-    QVERIFY(si);
-    si->placement = "foot_left";
-    const QString left = m_dir.filePath(QStringLiteral("left.csv"));
-    QVERIFY(writeRecordingCsv(*si, left.toStdString()));
+    const QString left = writeSlowerLeftFoot(QStringLiteral("left.csv"));
+    QVERIFY(!left.isEmpty());
     ReviewPage page;
     ReportContext context;
     context.placement = QStringLiteral("foot_right");
@@ -346,13 +341,8 @@ class ReviewTest : public QObject {
   // With both feet added, the other foot's strides, plots and path can be shown in place of the first's:
   // the feet change places in the comparison, and each keeps the corrections the clinician made to it.
   void theOtherFootCanBeShown() {
-    auto slower = simulateScenario("walk-90", 9);
-    QVERIFY(slower);
-    auto si = applyCalibration(slower->recording, truthCalibration(slower->model, slower->site.fieldUt));
-    QVERIFY(si);
-    si->placement = "foot_left";
-    const QString left = m_dir.filePath(QStringLiteral("left_shown.csv"));
-    QVERIFY(writeRecordingCsv(*si, left.toStdString()));
+    const QString left = writeSlowerLeftFoot(QStringLiteral("left_shown.csv"));
+    QVERIFY(!left.isEmpty());
     ReviewPage page;
     ReportContext context;
     context.placement = QStringLiteral("foot_right");
@@ -378,7 +368,7 @@ class ReviewTest : public QObject {
     QCOMPARE(page.reportContext().placement, QStringLiteral("foot_left"));
     QCOMPARE(page.reportContext().otherFootRecording, m_walk);
     QCOMPARE(page.switchFootButton()->text(), QStringLiteral("Show the right foot"));
-    QCOMPARE(page.strideModel()->rowCount(), static_cast<int>(slower->strides.size()));
+    QCOMPARE(page.strideModel()->rowCount(), 20);  // walk-90's strides
     QVERIFY(page.session()->corrections().empty());
     QVERIFY(!page.undoStack()->canUndo());  // the right foot's exclusion is not undone from the left's view
     // The comparison is the same walk's, sides kept: left 1.16 m against right 1.27 m.
@@ -713,6 +703,18 @@ class ReviewTest : public QObject {
   }
 
  private:
+  // The simulator walks one foot: a "left" foot is walk-90 (1.16 m strides in 1.33 s) to stand beside the
+  // right foot's walk-100 (1.27 m, 1.2 s), a known asymmetry. Its path in m_dir; empty when not written.
+  QString writeSlowerLeftFoot(const QString& name) {
+    auto slower = simulateScenario("walk-90", 9);
+    if (!slower) return {};
+    auto si = applyCalibration(slower->recording, truthCalibration(slower->model, slower->site.fieldUt));
+    if (!si) return {};
+    si->placement = "foot_left";
+    const QString path = m_dir.filePath(name);
+    return writeRecordingCsv(*si, path.toStdString()) ? path : QString();
+  }
+
   QTemporaryDir m_dir;
   QString m_walk;
 };
