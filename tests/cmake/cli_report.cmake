@@ -132,8 +132,10 @@ if(NOT placement STREQUAL "foot_left" OR NOT key STREQUAL "stride_length_m" OR N
 endif()
 execute_process(COMMAND ${PDFTOTEXT} -layout both.pdf both.txt WORKING_DIRECTORY ${WORK})
 file(READ ${WORK}/both.txt text)
-if(NOT text MATCHES "Left / right \\(symmetry index, Robinson et al. 1987\\): Stride length 1\\.16 / 1\\.33 m \\(SI -1[34]\\.")
-  message(FATAL_ERROR "the report lacks the left-right comparison:\n${text}")
+if(NOT text MATCHES "Left / right +Left +Right +Symmetry index \\(%\\)" OR
+   NOT text MATCHES "Stride length \\(m\\) +1\\.16 +1\\.33 +-1[34]\\.[0-9]" OR
+   NOT text MATCHES "Symmetry index \\(Robinson et al. 1987\\)")
+  message(FATAL_ERROR "the report lacks the left-right table:\n${text}")
 endif()
 if(NOT text MATCHES "Other foot +left\\.csv [^\n]+ in the left / right comparison")
   message(FATAL_ERROR "the report's header does not name the other foot's recording:\n${text}")

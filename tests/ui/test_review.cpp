@@ -330,8 +330,8 @@ class ReviewTest : public QObject {
     text.start(pdftotext, {QStringLiteral("-layout"), pdf, QStringLiteral("-")});
     QVERIFY(text.waitForFinished(20000));
     const QString report = QString::fromUtf8(text.readAllStandardOutput()).simplified();
-    QVERIFY2(report.contains(QStringLiteral("Left / right (symmetry index, Robinson et al. 1987): Stride length 1.16 / "
-                                            "1.27 m (SI -9.")),
+    QVERIFY2(report.contains(QStringLiteral("Stride length (m) 1.16 1.27 -9.")) &&
+                 report.contains(QStringLiteral("Symmetry index (Robinson et al. 1987)")),
              qPrintable(report.left(3000)));
     // A new recording is compared with nothing until its other foot is added.
     QVERIFY(page.openRecording(m_walk, &error));
@@ -414,6 +414,71 @@ class ReviewTest : public QObject {
     QCOMPARE(page.pathView()->sourcePointCount(), nav.position_m.size());
     QVERIFY((firstEnd - nav.position_m.back()).norm() > 1e-6);  // else the check below could not fail
     QVERIFY(page.pathView()->sourcePositions().back() == nav.position_m.back());
+  }
+
+  // A shank recording over a link that dropped out twenty times: one warning per gap. The report lists
+  // what fits above the signature block and counts the rest, and nothing is drawn over the block.
+  void manyWarningsStayAboveTheSignature() {
+    auto sim = simulateLegSession("shank-walk-100", 32);
+    QVERIFY(sim);
+    Recording cut = sim->recording;
+    cut.time_s.clear();
+    cut.acc.clear();
+    cut.gyr.clear();
+    cut.mag.clear();
+    // Three times the walk, one after the other, with a 0.15 s gap every 4 s: about 20 gaps.
+    const double length_s = sim->recording.time_s.back() + 0.5;
+    for (int copy = 0; copy < 3; ++copy) {
+      for (std::size_t k = 0; k < sim->recording.size(); ++k) {
+        const double t = sim->recording.time_s[k] + copy * length_s;
+        if (t > 2 && std::fmod(t, 4.0) < 0.15) continue;
+        cut.time_s.push_back(t);
+        cut.acc.push_back(sim->recording.acc[k]);
+        cut.gyr.push_back(sim->recording.gyr[k]);
+        if (sim->recording.hasMag()) cut.mag.push_back(sim->recording.mag[k]);
+      }
+    }
+    const QString file = m_dir.filePath(QStringLiteral("shank_gaps.csv"));
+    QVERIFY(writeRecordingCsv(cut, file.toStdString()));
+    ReviewPage page;
+    ReportContext context;
+    context.placement = QStringLiteral("shank_right");
+    page.setReportContext(context);
+    QString error;
+    QVERIFY2(page.openRecording(file, &error), qPrintable(error));
+    QVERIFY2(page.segmentAnalysis().has_value(), qPrintable(page.summaryText()));
+    const std::size_t warnings = page.segmentAnalysis()->warnings.size();
+    QVERIFY2(warnings >= 12, qPrintable(QString::number(warnings)));
+    const QString pdf = m_dir.filePath(QStringLiteral("gaps.pdf"));
+    QVERIFY2(page.exportPdf(pdf, &error), qPrintable(error));
+    // Where each line is on page 1 (pdftotext -bbox: one word a line, with its box in points).
+    QProcess boxes;
+    boxes.start(QStandardPaths::findExecutable(QStringLiteral("pdftotext")),
+                {QStringLiteral("-bbox"), QStringLiteral("-f"), QStringLiteral("1"), QStringLiteral("-l"),
+                 QStringLiteral("1"), pdf, QStringLiteral("-")});
+    QVERIFY(boxes.waitForFinished(20000));
+    const QString html = QString::fromUtf8(boxes.readAllStandardOutput());
+    double lowestWarning = 0, signatureTop = 1e9;
+    QString previous;
+    const QRegularExpression word(
+        QStringLiteral("<word xMin=\"[0-9.]+\" yMin=\"([0-9.]+)\" xMax=\"[0-9.]+\" "
+                       "yMax=\"([0-9.]+)\">([^<]*)</word>"));
+    for (auto it = word.globalMatch(html); it.hasNext();) {
+      const QRegularExpressionMatch m = it.next();
+      const QString text = m.captured(3);
+      if ((text == QStringLiteral("Warning:") || text == QStringLiteral("more")) &&
+          m.captured(2).toDouble() > lowestWarning)
+        lowestWarning = m.captured(2).toDouble();
+      if (previous == QStringLiteral("Clinical") && text == QStringLiteral("interpretation"))
+        signatureTop = std::min(signatureTop, m.captured(1).toDouble());
+      previous = text;
+    }
+    QVERIFY2(html.contains(QStringLiteral("more")) && html.contains(QStringLiteral("warning(s):")),
+             "the warnings that do not fit are not counted");
+    QVERIFY2(
+        lowestWarning > 0 && lowestWarning < signatureTop,
+        qPrintable(
+            QStringLiteral("warnings down to %1 pt, signature block from %2 pt").arg(lowestWarning).arg(signatureTop)));
   }
 
   void aShankRecordingIsAnalysedForItsPlacement() {

@@ -92,6 +92,33 @@ void ReportPainter::summaryTable(double& y, const std::vector<SummaryItem>& item
   y += paragraph(kMarginMm, y, kTextWidthMm, notes, 7.5, Qt::darkGray);
 }
 
+void ReportPainter::symmetryTable(double& y, const std::vector<SymmetryItem>& items) {
+  const std::vector<double> cols{kMarginMm, kMarginMm + 52, kMarginMm + 76, kMarginMm + 100};
+  const QStringList titles{tr("Left / right"), tr("Left"), tr("Right"), tr("Symmetry index (%)")};
+  for (int i = 0; i < titles.size(); ++i) text(cols[static_cast<std::size_t>(i)], y, 50, titles[i], 8.5, true);
+  y += kRowMm;
+  rule(y);
+  bool shaded = false;
+  for (const SymmetryItem& item : items) {
+    if (shaded) shade(y);
+    shaded = !shaded;
+    const int decimals = item.unit == "%" ? 1 : 2;
+    text(cols[0], y, 52, ReportLabels::withUnit(item.key, item.unit));
+    text(cols[1], y, 22, QString::fromStdString(formatValue(item.left, decimals)), 9, true);
+    text(cols[2], y, 22, QString::fromStdString(formatValue(item.right, decimals)), 9, true);
+    text(cols[3], y, 30, QString::fromStdString(formatValue(item.indexPct, 1)));
+    y += kRowMm;
+  }
+  rule(y);
+  y += 1.5;
+  y += paragraph(kMarginMm, y, kTextWidthMm,
+                 tr("Symmetry index (Robinson et al. 1987): (left - right) / mean of the two x 100 %; 0 is "
+                    "symmetric, positive where the left is the larger. The strides, plots and path of this report "
+                    "are the %1's.")
+                     .arg(m_c.placement == QStringLiteral("foot_left") ? tr("left foot") : tr("right foot")),
+                 7.5, Qt::darkGray);
+}
+
 void ReportPainter::newPage() {
   footer();
   m_pdf.newPage();
@@ -145,8 +172,25 @@ double ReportPainter::titleAndHeader(const QString& subtitle, std::size_t sample
   return y + 3;
 }
 
+void ReportPainter::warnings(double& y, const std::vector<std::string>& list) {
+  if (list.empty()) y += paragraph(kMarginMm, y, kTextWidthMm, tr("No warnings."));
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    // Room for this warning and the count line after it, above the signature block's heading.
+    if (i + 1 < list.size() && y + 3 * kRowMm > kSignatureTopMm - 2) {
+      y += paragraph(
+          kMarginMm, y, kTextWidthMm,
+          tr("… and %n more warning(s): Review and the analysis JSON (passo-cli analyze --json) list them all.",
+             nullptr, static_cast<int>(list.size() - i)),
+          8.5, warningColour());
+      return;
+    }
+    y += paragraph(kMarginMm, y, kTextWidthMm, tr("Warning: %1").arg(QString::fromStdString(list[i])), 8.5,
+                   warningColour());
+  }
+}
+
 void ReportPainter::signature() {
-  const double top = kPageHeightMm - kMarginMm - 62;
+  const double top = kSignatureTopMm;
   heading(top, tr("Clinical interpretation"));
   m_p.setPen(QPen(ruleColour(), mm(0.25)));
   m_p.drawRect(box(kMarginMm, top + 8, kTextWidthMm, 34));

@@ -7,6 +7,7 @@
 #include <QString>
 
 #include <functional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -46,13 +47,19 @@ class ReportPainter {
   // The coloured title band and the patient/session/recording lines (the recording's samples, rate and
   // duration); returns where the page goes on.
   double titleAndHeader(const QString& subtitle, std::size_t samples, double rateHz, double duration_s);
-  // The clinician's part: interpretation and signature, at the foot of the first page.
+  // The clinician's part: interpretation and signature, at the foot of the first page, from here down.
+  static constexpr double kSignatureTopMm = kPageHeightMm - kMarginMm - 62;
   void signature();
+  // The analysis's warnings, one paragraph each, or "No warnings."; those that would run into the
+  // signature block are counted in one line instead (the analysis JSON has every one).
+  void warnings(double& y, const std::vector<std::string>& warnings);
   // A row's light background (tables shade every other row).
   void shade(double y);
   // The summary against the normal ranges: parameter, mean, SD, CV, band, strides; `notes` under it (the
   // band's source is added).
   void summaryTable(double& y, const std::vector<SummaryItem>& items, QString notes);
+  // Both feet: each mean, left and right, and their symmetry index (gait_symmetry.h), with how to read it.
+  void symmetryTable(double& y, const std::vector<SymmetryItem>& items);
 
   static QColor ink() { return {0x20, 0x24, 0x2a}; }
   static QColor accent() { return {0x1f, 0x5f, 0x99}; }

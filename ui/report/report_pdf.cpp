@@ -85,9 +85,8 @@ class ReportWriter : public ReportPainter {
                     "in strides (one foot) per minute.")
                      .arg(kMinStridesForVariability));
     if (!m_c.symmetry.empty()) {
-      y += paragraph(
-          kMarginMm, y, kTextWidthMm,
-          tr("Left / right (symmetry index, Robinson et al. 1987): %1").arg(ReportLabels::symmetry(m_c.symmetry)));
+      y += 2;
+      symmetryTable(y, m_c.symmetry);
     }
     y += 4;
     heading(y, tr("Strides, flags and warnings"));
@@ -118,10 +117,7 @@ class ReportWriter : public ReportPainter {
                        .arg(low)
                        .arg(excluded));
     if (backward > 0) y += paragraph(kMarginMm, y, w, tr("%1 steps back (walked backwards).").arg(backward));
-    if (m_a.warnings.empty()) y += paragraph(kMarginMm, y, w, tr("No warnings."));
-    for (const std::string& warning : m_a.warnings) {
-      y += paragraph(kMarginMm, y, w, tr("Warning: %1").arg(QString::fromStdString(warning)), 8.5, warningColour());
-    }
+    warnings(y, m_a.warnings);
   }
 
   // A few strides from the middle of the walk: pitch rate with the events, stance shaded.

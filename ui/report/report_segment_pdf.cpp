@@ -84,11 +84,7 @@ class SegmentReportWriter : public ReportPainter {
                    m_a.lengthModel.empty()
                        ? tr("Stride length: not estimated (the model needs the patient's leg length or height).")
                        : tr("Stride length: %1.").arg(QString::fromStdString(m_a.lengthModel)));
-    for (const std::string& warning : m_a.warnings) {
-      y += paragraph(kMarginMm, y, kTextWidthMm, tr("Warning: %1").arg(QString::fromStdString(warning)), 8.5,
-                     warningColour());
-    }
-    if (m_a.warnings.empty()) y += paragraph(kMarginMm, y, kTextWidthMm, tr("No warnings."));
+    warnings(y, m_a.warnings);
   }
 
   // The longest bout's middle stretch: the signal the events came from, with each contact marked.
