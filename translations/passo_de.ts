@@ -366,7 +366,7 @@
         <translation>Keine Warnungen.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/report_painter.cpp" line="181"/>
+        <location filename="../ui/report/report_painter.cpp" line="182"/>
         <source>… and %n more warning(s): Review and the analysis JSON (passo-cli analyze --json) list them all.</source>
         <translation>
             <numerusform>… und %n weitere Warnung: die Auswertung und das Analyse-JSON (passo-cli analyze --json) führen alle auf.</numerusform>
@@ -374,22 +374,22 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="186"/>
+        <location filename="../ui/report/report_painter.cpp" line="187"/>
         <source>Warning: %1</source>
         <translation>Warnung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="193"/>
+        <location filename="../ui/report/report_painter.cpp" line="194"/>
         <source>Clinical interpretation</source>
         <translation>Klinische Beurteilung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="196"/>
+        <location filename="../ui/report/report_painter.cpp" line="197"/>
         <source>Reviewed by: ____________________</source>
         <translation>Geprüft von: ____________________</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="197"/>
+        <location filename="../ui/report/report_painter.cpp" line="198"/>
         <source>Date: ______________</source>
         <translation>Datum: ______________</translation>
     </message>
@@ -960,32 +960,32 @@
 <context>
     <name>passo::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="36"/>
+        <location filename="../ui/main_window.cpp" line="37"/>
         <source>Passo — gait assessment</source>
         <translation>Passo — Ganganalyse</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="70"/>
+        <location filename="../ui/main_window.cpp" line="71"/>
         <source>Print the gait report as PDF or export the strides as CSV.</source>
         <translation>Drucken Sie den Gangbericht als PDF oder exportieren Sie die Doppelschritte als CSV.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="83"/>
+        <location filename="../ui/main_window.cpp" line="84"/>
         <source>Ready</source>
         <translation>Bereit</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="112"/>
+        <location filename="../ui/main_window.cpp" line="113"/>
         <source>Session started for %1: calibrate, then record</source>
         <translation>Sitzung für %1 begonnen: kalibrieren, dann aufnehmen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="123"/>
+        <location filename="../ui/main_window.cpp" line="124"/>
         <source>The workspace could not be opened: %1</source>
         <translation>Der Arbeitsbereich konnte nicht geöffnet werden: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="129"/>
+        <location filename="../ui/main_window.cpp" line="130"/>
         <source>%n unfinished recording(s) recovered in the workspace</source>
         <translation>
             <numerusform>%n unvollendete Aufnahme im Arbeitsbereich wiederhergestellt</numerusform>
@@ -993,144 +993,149 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="146"/>
+        <location filename="../ui/main_window.cpp" line="147"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="147"/>
+        <location filename="../ui/main_window.cpp" line="148"/>
         <source>&amp;Open recording…</source>
         <translation>Aufnahme ö&amp;ffnen…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="149"/>
+        <location filename="../ui/main_window.cpp" line="150"/>
         <source>&amp;Import APDM or Xsens export…</source>
         <translation>APDM- oder Xsens-Export &amp;importieren…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="151"/>
+        <location filename="../ui/main_window.cpp" line="152"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="154"/>
+        <location filename="../ui/main_window.cpp" line="155"/>
         <source>&amp;Settings</source>
         <translation>&amp;Einstellungen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="155"/>
+        <location filename="../ui/main_window.cpp" line="156"/>
         <source>&amp;Language…</source>
         <translation>&amp;Sprache…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="157"/>
+        <location filename="../ui/main_window.cpp" line="158"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="158"/>
+        <location filename="../ui/main_window.cpp" line="159"/>
         <source>&amp;About Passo</source>
         <translation>Ü&amp;ber Passo</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="164"/>
         <location filename="../ui/main_window.cpp" line="165"/>
+        <location filename="../ui/main_window.cpp" line="166"/>
         <source>Could not open the recording</source>
         <translation>Die Aufnahme konnte nicht geöffnet werden</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="170"/>
+        <location filename="../ui/main_window.cpp" line="171"/>
         <source>Opened %1</source>
         <translation>%1 geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="185"/>
+        <location filename="../ui/main_window.cpp" line="181"/>
+        <source>Opened %1 with the %2 sensor&apos;s %3</source>
+        <translation>%1 geöffnet, mit %3 des Sensors %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="183"/>
         <source>The thigh recording was not added: %1</source>
         <translation>Die Oberschenkelaufnahme wurde nicht hinzugefügt: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="187"/>
+        <location filename="../ui/main_window.cpp" line="185"/>
         <source>The other foot&apos;s recording was not compared: %1</source>
         <translation>Die Aufnahme des anderen Fußes wurde nicht verglichen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="189"/>
+        <location filename="../ui/main_window.cpp" line="195"/>
         <source>Opened %1; the %2 sensor&apos;s recording is %3 (File &gt; Open recording)</source>
         <translation>%1 geöffnet; die Aufnahme des Sensors %2 ist %3 (Datei &gt; Aufnahme öffnen)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="195"/>
+        <location filename="../ui/main_window.cpp" line="200"/>
         <source>Open recording</source>
         <translation>Aufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="196"/>
+        <location filename="../ui/main_window.cpp" line="201"/>
         <source>Passo recordings (*.csv)</source>
         <translation>Passo-Aufnahmen (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="211"/>
+        <location filename="../ui/main_window.cpp" line="216"/>
         <source>The export holds %1 sensors: choose one.</source>
         <translation>Der Export enthält %1 Sensoren: einen wählen.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="212"/>
+        <location filename="../ui/main_window.cpp" line="217"/>
         <source>The export holds no sensor &apos;%1&apos;.</source>
         <translation>Der Export enthält keinen Sensor &apos;%1&apos;.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="227"/>
+        <location filename="../ui/main_window.cpp" line="232"/>
         <source>Import an export</source>
         <translation>Export importieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="228"/>
+        <location filename="../ui/main_window.cpp" line="233"/>
         <source>APDM or Xsens exports (*.csv *.txt)</source>
         <translation>APDM- oder Xsens-Exporte (*.csv *.txt)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="235"/>
+        <location filename="../ui/main_window.cpp" line="240"/>
         <source>Sample rate</source>
         <translation>Abtastrate</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="236"/>
+        <location filename="../ui/main_window.cpp" line="241"/>
         <source>The export does not say its sample rate. Sample rate (Hz):</source>
         <translation>Der Export nennt seine Abtastrate nicht. Abtastrate (Hz):</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="246"/>
+        <location filename="../ui/main_window.cpp" line="251"/>
         <source>Sensor</source>
         <translation>Sensor</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="246"/>
+        <location filename="../ui/main_window.cpp" line="251"/>
         <source>The export holds several sensors. Sensor:</source>
         <translation>Der Export enthält mehrere Sensoren. Sensor:</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="257"/>
-        <location filename="../ui/main_window.cpp" line="258"/>
+        <location filename="../ui/main_window.cpp" line="262"/>
+        <location filename="../ui/main_window.cpp" line="263"/>
         <source>Could not import the export</source>
         <translation>Der Export konnte nicht importiert werden</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="267"/>
+        <location filename="../ui/main_window.cpp" line="272"/>
         <source>Language</source>
         <translation>Sprache</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="267"/>
+        <location filename="../ui/main_window.cpp" line="272"/>
         <source>Language (applies at the next start):</source>
         <translation>Sprache (gilt ab dem nächsten Start):</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="274"/>
+        <location filename="../ui/main_window.cpp" line="279"/>
         <source>About Passo</source>
         <translation>Über Passo</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="275"/>
+        <location filename="../ui/main_window.cpp" line="280"/>
         <source>&lt;h3&gt;Passo %1&lt;/h3&gt;&lt;p&gt;Clinical gait assessment with body-worn inertial sensors.&lt;/p&gt;&lt;p&gt;Algorithm version %2&lt;/p&gt;&lt;p&gt;Open source. The demo walk is x-io Technologies&apos; Gait-Tracking recording (MIT licence).&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Passo %1&lt;/h3&gt;&lt;p&gt;Klinische Ganganalyse mit am Körper getragenen Inertialsensoren.&lt;/p&gt;&lt;p&gt;Algorithmusversion %2&lt;/p&gt;&lt;p&gt;Open Source. Der Demo-Gang ist die Gait-Tracking-Aufnahme von x-io Technologies (MIT-Lizenz).&lt;/p&gt;</translation>
     </message>
@@ -1678,7 +1683,7 @@
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="119"/>
-        <location filename="../ui/review_page.cpp" line="974"/>
+        <location filename="../ui/review_page.cpp" line="976"/>
         <source>Correction refused: %1</source>
         <translation>Korrektur abgelehnt: %1</translation>
     </message>
@@ -2029,7 +2034,7 @@
     <message>
         <location filename="../ui/review_page.cpp" line="562"/>
         <location filename="../ui/review_page.cpp" line="621"/>
-        <location filename="../ui/review_page.cpp" line="918"/>
+        <location filename="../ui/review_page.cpp" line="920"/>
         <source>Recording (*.csv)</source>
         <translation>Aufnahme (*.csv)</translation>
     </message>
@@ -2070,28 +2075,28 @@
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="710"/>
+        <location filename="../ui/review_page.cpp" line="714"/>
         <source>Angular rate</source>
         <translation>Drehrate</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="710"/>
-        <location filename="../ui/review_page.cpp" line="791"/>
+        <location filename="../ui/review_page.cpp" line="714"/>
+        <location filename="../ui/review_page.cpp" line="797"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="711"/>
+        <location filename="../ui/review_page.cpp" line="715"/>
         <source>Specific force</source>
         <translation>Spezifische Kraft</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="711"/>
+        <location filename="../ui/review_page.cpp" line="715"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="716"/>
+        <location filename="../ui/review_page.cpp" line="720"/>
         <source>&lt;b&gt;%1&lt;/b&gt; — %2 samples at %3 Hz, %4 s; %5 repeated timestamps, %6 gaps, %7 short holes</source>
         <translation>&lt;b&gt;%1&lt;/b&gt; — %2 Messwerte mit %3 Hz, %4 s; %5 wiederholte Zeitstempel, %6 Lücken, %7 kurze Aussetzer</translation>
     </message>
@@ -2111,208 +2116,208 @@
         <translation>die im Arbeitsbereich gespeicherte Kalibrierung von %1 (%2)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="724"/>
+        <location filename="../ui/review_page.cpp" line="728"/>
         <source>calibration: %1</source>
         <translation>Kalibrierung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="789"/>
+        <location filename="../ui/review_page.cpp" line="795"/>
         <source>heel strike</source>
         <translation>Fersenaufsatz</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="789"/>
+        <location filename="../ui/review_page.cpp" line="795"/>
         <source>toe-off</source>
         <translation>Zehenablösung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="790"/>
+        <location filename="../ui/review_page.cpp" line="796"/>
         <source>Foot pitch</source>
         <translation>Nickwinkel des Fußes</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="790"/>
+        <location filename="../ui/review_page.cpp" line="796"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="791"/>
+        <location filename="../ui/review_page.cpp" line="797"/>
         <source>Pitch rate</source>
         <translation>Nickrate</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="815"/>
+        <location filename="../ui/review_page.cpp" line="821"/>
         <source> (CV %1 %)</source>
         <translation> (VK %1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="825"/>
+        <location filename="../ui/review_page.cpp" line="831"/>
         <source>paced at &lt;b&gt;%1&lt;/b&gt; steps/min (%2 strides/min), walked at %3</source>
         <translation>Takt &lt;b&gt;%1&lt;/b&gt; Schritte/min (%2 Doppelschritte/min), gegangen mit %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="836"/>
+        <location filename="../ui/review_page.cpp" line="842"/>
         <source>; %1 events moved, %2 strides excluded by you</source>
         <translation>; %1 Ereignisse verschoben, %2 Doppelschritte von Ihnen ausgeschlossen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="846"/>
+        <location filename="../ui/review_page.cpp" line="852"/>
         <source>%1 strides (%2 in the summary)%3</source>
         <translation>%1 Doppelschritte (%2 in der Zusammenfassung)%3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="859"/>
+        <location filename="../ui/review_page.cpp" line="865"/>
         <source>open one foot&apos;s recording first: the other foot&apos;s is compared with it</source>
         <translation>zuerst die Aufnahme eines Fußes öffnen: die des anderen Fußes wird mit ihr verglichen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="852"/>
+        <location filename="../ui/review_page.cpp" line="858"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry</source>
         <translation>Aufnahme des anderen Fußes %1 hinzugefügt: Links-rechts-Symmetrie</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="841"/>
+        <location filename="../ui/review_page.cpp" line="847"/>
         <source>&lt;b&gt;Left foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Linker Fuß&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="841"/>
+        <location filename="../ui/review_page.cpp" line="847"/>
         <source>&lt;b&gt;Right foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Rechter Fuß&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="869"/>
+        <location filename="../ui/review_page.cpp" line="875"/>
         <source>%1 is a %2 recording; the other foot&apos;s (%3) is needed</source>
         <translation>%1 ist eine %2-Aufnahme; die des anderen Fußes (%3) wird gebraucht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="892"/>
+        <location filename="../ui/review_page.cpp" line="898"/>
         <source>add the other foot&apos;s recording first</source>
         <translation>zuerst die Aufnahme des anderen Fußes hinzufügen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="912"/>
+        <location filename="../ui/review_page.cpp" line="914"/>
         <source>Showing %1; %2 is compared with it</source>
         <translation>%1 wird gezeigt; %2 wird damit verglichen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="917"/>
+        <location filename="../ui/review_page.cpp" line="919"/>
         <source>The other foot&apos;s recording of this walk</source>
         <translation>Die Aufnahme des anderen Fußes dieses Gangs</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="922"/>
+        <location filename="../ui/review_page.cpp" line="924"/>
         <source>Other foot</source>
         <translation>Anderer Fuß</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="922"/>
+        <location filename="../ui/review_page.cpp" line="924"/>
         <source>The other foot&apos;s recording was not used: %1</source>
         <translation>Die Aufnahme des anderen Fußes wurde nicht verwendet: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="929"/>
+        <location filename="../ui/review_page.cpp" line="931"/>
         <source>&lt;b&gt;Left / right&lt;/b&gt;: %1</source>
         <translation>&lt;b&gt;Links / rechts&lt;/b&gt;: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="963"/>
+        <location filename="../ui/review_page.cpp" line="965"/>
         <source>select a stride first</source>
         <translation>zuerst einen Doppelschritt wählen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="969"/>
+        <location filename="../ui/review_page.cpp" line="971"/>
         <source>this stride has no such event</source>
         <translation>dieser Doppelschritt hat dieses Ereignis nicht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="998"/>
+        <location filename="../ui/review_page.cpp" line="1000"/>
         <source>no analysis to report</source>
         <translation>keine Analyse für einen Befund</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1015"/>
+        <location filename="../ui/review_page.cpp" line="1017"/>
         <source>no analysis to export</source>
         <translation>keine Analyse zum Exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1036"/>
+        <location filename="../ui/review_page.cpp" line="1038"/>
         <source>no recording open</source>
         <translation>keine Aufnahme geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1051"/>
+        <location filename="../ui/review_page.cpp" line="1053"/>
         <source>Export the report</source>
         <translation>Befund exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1051"/>
+        <location filename="../ui/review_page.cpp" line="1053"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1055"/>
+        <location filename="../ui/review_page.cpp" line="1057"/>
         <source>Report</source>
         <translation>Befund</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1055"/>
+        <location filename="../ui/review_page.cpp" line="1057"/>
         <source>The report could not be written: %1</source>
         <translation>Der Befund konnte nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1057"/>
+        <location filename="../ui/review_page.cpp" line="1059"/>
         <source>Report written to %1</source>
         <translation>Befund geschrieben nach %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1062"/>
+        <location filename="../ui/review_page.cpp" line="1064"/>
         <source>Export the stride table</source>
         <translation>Doppelschritt-Tabelle exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1062"/>
+        <location filename="../ui/review_page.cpp" line="1064"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1066"/>
+        <location filename="../ui/review_page.cpp" line="1068"/>
         <source>CSV</source>
         <translation>CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1066"/>
+        <location filename="../ui/review_page.cpp" line="1068"/>
         <source>The CSV files could not be written: %1</source>
         <translation>Die CSV-Dateien konnten nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1068"/>
+        <location filename="../ui/review_page.cpp" line="1070"/>
         <source>Stride table and summary written beside %1</source>
         <translation>Doppelschritt-Tabelle und Zusammenfassung neben %1 geschrieben</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1073"/>
+        <location filename="../ui/review_page.cpp" line="1075"/>
         <source>BIDS dataset folder</source>
         <translation>Ordner des BIDS-Datensatzes</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1076"/>
-        <location filename="../ui/review_page.cpp" line="1081"/>
+        <location filename="../ui/review_page.cpp" line="1078"/>
+        <location filename="../ui/review_page.cpp" line="1083"/>
         <source>BIDS</source>
         <translation>BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1076"/>
+        <location filename="../ui/review_page.cpp" line="1078"/>
         <source>Subject label (letters and digits):</source>
         <translation>Probandenkennung (Buchstaben und Ziffern):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1081"/>
+        <location filename="../ui/review_page.cpp" line="1083"/>
         <source>The BIDS files could not be written: %1</source>
         <translation>Die BIDS-Dateien konnten nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1083"/>
+        <location filename="../ui/review_page.cpp" line="1085"/>
         <source>BIDS motion files written to %1</source>
         <translation>BIDS-Motion-Dateien geschrieben nach %1</translation>
     </message>

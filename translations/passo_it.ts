@@ -366,7 +366,7 @@
         <translation>Nessun avviso.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/report_painter.cpp" line="181"/>
+        <location filename="../ui/report/report_painter.cpp" line="182"/>
         <source>… and %n more warning(s): Review and the analysis JSON (passo-cli analyze --json) list them all.</source>
         <translation>
             <numerusform>… e %n altro avviso: la Revisione e il JSON dell&apos;analisi (passo-cli analyze --json) li elencano tutti.</numerusform>
@@ -374,22 +374,22 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="186"/>
+        <location filename="../ui/report/report_painter.cpp" line="187"/>
         <source>Warning: %1</source>
         <translation>Avviso: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="193"/>
+        <location filename="../ui/report/report_painter.cpp" line="194"/>
         <source>Clinical interpretation</source>
         <translation>Interpretazione clinica</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="196"/>
+        <location filename="../ui/report/report_painter.cpp" line="197"/>
         <source>Reviewed by: ____________________</source>
         <translation>Revisionato da: ____________________</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="197"/>
+        <location filename="../ui/report/report_painter.cpp" line="198"/>
         <source>Date: ______________</source>
         <translation>Data: ______________</translation>
     </message>
@@ -960,32 +960,32 @@
 <context>
     <name>passo::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="36"/>
+        <location filename="../ui/main_window.cpp" line="37"/>
         <source>Passo — gait assessment</source>
         <translation>Passo — analisi del cammino</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="70"/>
+        <location filename="../ui/main_window.cpp" line="71"/>
         <source>Print the gait report as PDF or export the strides as CSV.</source>
         <translation>Stampate il referto del cammino in PDF o esportate i cicli in CSV.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="83"/>
+        <location filename="../ui/main_window.cpp" line="84"/>
         <source>Ready</source>
         <translation>Pronto</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="112"/>
+        <location filename="../ui/main_window.cpp" line="113"/>
         <source>Session started for %1: calibrate, then record</source>
         <translation>Sessione avviata per %1: calibrate, poi registrate</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="123"/>
+        <location filename="../ui/main_window.cpp" line="124"/>
         <source>The workspace could not be opened: %1</source>
         <translation>Impossibile aprire l&apos;archivio: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="129"/>
+        <location filename="../ui/main_window.cpp" line="130"/>
         <source>%n unfinished recording(s) recovered in the workspace</source>
         <translation>
             <numerusform>%n registrazione non terminata recuperata nell&apos;archivio</numerusform>
@@ -993,144 +993,149 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="146"/>
+        <location filename="../ui/main_window.cpp" line="147"/>
         <source>&amp;File</source>
         <translation>&amp;File</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="147"/>
+        <location filename="../ui/main_window.cpp" line="148"/>
         <source>&amp;Open recording…</source>
         <translation>&amp;Apri registrazione…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="149"/>
+        <location filename="../ui/main_window.cpp" line="150"/>
         <source>&amp;Import APDM or Xsens export…</source>
         <translation>&amp;Importa un export APDM o Xsens…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="151"/>
+        <location filename="../ui/main_window.cpp" line="152"/>
         <source>&amp;Quit</source>
         <translation>&amp;Esci</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="154"/>
+        <location filename="../ui/main_window.cpp" line="155"/>
         <source>&amp;Settings</source>
         <translation>&amp;Impostazioni</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="155"/>
+        <location filename="../ui/main_window.cpp" line="156"/>
         <source>&amp;Language…</source>
         <translation>&amp;Lingua…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="157"/>
+        <location filename="../ui/main_window.cpp" line="158"/>
         <source>&amp;Help</source>
         <translation>&amp;Aiuto</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="158"/>
+        <location filename="../ui/main_window.cpp" line="159"/>
         <source>&amp;About Passo</source>
         <translation>&amp;Informazioni su Passo</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="164"/>
         <location filename="../ui/main_window.cpp" line="165"/>
+        <location filename="../ui/main_window.cpp" line="166"/>
         <source>Could not open the recording</source>
         <translation>Impossibile aprire la registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="170"/>
+        <location filename="../ui/main_window.cpp" line="171"/>
         <source>Opened %1</source>
         <translation>Aperto %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="185"/>
+        <location filename="../ui/main_window.cpp" line="181"/>
+        <source>Opened %1 with the %2 sensor&apos;s %3</source>
+        <translation>Aperto %1 con %3 del sensore %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="183"/>
         <source>The thigh recording was not added: %1</source>
         <translation>La registrazione della coscia non è stata aggiunta: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="187"/>
+        <location filename="../ui/main_window.cpp" line="185"/>
         <source>The other foot&apos;s recording was not compared: %1</source>
         <translation>La registrazione dell&apos;altro piede non è stata confrontata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="189"/>
+        <location filename="../ui/main_window.cpp" line="195"/>
         <source>Opened %1; the %2 sensor&apos;s recording is %3 (File &gt; Open recording)</source>
         <translation>Aperto %1; la registrazione del sensore %2 è %3 (File &gt; Apri registrazione)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="195"/>
+        <location filename="../ui/main_window.cpp" line="200"/>
         <source>Open recording</source>
         <translation>Apri registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="196"/>
+        <location filename="../ui/main_window.cpp" line="201"/>
         <source>Passo recordings (*.csv)</source>
         <translation>Registrazioni Passo (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="211"/>
+        <location filename="../ui/main_window.cpp" line="216"/>
         <source>The export holds %1 sensors: choose one.</source>
         <translation>L&apos;export contiene %1 sensori: sceglierne uno.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="212"/>
+        <location filename="../ui/main_window.cpp" line="217"/>
         <source>The export holds no sensor &apos;%1&apos;.</source>
         <translation>L&apos;export non contiene il sensore &apos;%1&apos;.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="227"/>
+        <location filename="../ui/main_window.cpp" line="232"/>
         <source>Import an export</source>
         <translation>Importa un export</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="228"/>
+        <location filename="../ui/main_window.cpp" line="233"/>
         <source>APDM or Xsens exports (*.csv *.txt)</source>
         <translation>Export APDM o Xsens (*.csv *.txt)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="235"/>
+        <location filename="../ui/main_window.cpp" line="240"/>
         <source>Sample rate</source>
         <translation>Frequenza di campionamento</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="236"/>
+        <location filename="../ui/main_window.cpp" line="241"/>
         <source>The export does not say its sample rate. Sample rate (Hz):</source>
         <translation>L&apos;export non indica la frequenza di campionamento. Frequenza (Hz):</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="246"/>
+        <location filename="../ui/main_window.cpp" line="251"/>
         <source>Sensor</source>
         <translation>Sensore</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="246"/>
+        <location filename="../ui/main_window.cpp" line="251"/>
         <source>The export holds several sensors. Sensor:</source>
         <translation>L&apos;export contiene più sensori. Sensore:</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="257"/>
-        <location filename="../ui/main_window.cpp" line="258"/>
+        <location filename="../ui/main_window.cpp" line="262"/>
+        <location filename="../ui/main_window.cpp" line="263"/>
         <source>Could not import the export</source>
         <translation>Impossibile importare l&apos;export</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="267"/>
+        <location filename="../ui/main_window.cpp" line="272"/>
         <source>Language</source>
         <translation>Lingua</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="267"/>
+        <location filename="../ui/main_window.cpp" line="272"/>
         <source>Language (applies at the next start):</source>
         <translation>Lingua (attiva dal prossimo avvio):</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="274"/>
+        <location filename="../ui/main_window.cpp" line="279"/>
         <source>About Passo</source>
         <translation>Informazioni su Passo</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="275"/>
+        <location filename="../ui/main_window.cpp" line="280"/>
         <source>&lt;h3&gt;Passo %1&lt;/h3&gt;&lt;p&gt;Clinical gait assessment with body-worn inertial sensors.&lt;/p&gt;&lt;p&gt;Algorithm version %2&lt;/p&gt;&lt;p&gt;Open source. The demo walk is x-io Technologies&apos; Gait-Tracking recording (MIT licence).&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Passo %1&lt;/h3&gt;&lt;p&gt;Analisi clinica del cammino con sensori inerziali indossabili.&lt;/p&gt;&lt;p&gt;Versione degli algoritmi %2&lt;/p&gt;&lt;p&gt;Open source. Il cammino dimostrativo è la registrazione Gait-Tracking di x-io Technologies (licenza MIT).&lt;/p&gt;</translation>
     </message>
@@ -1678,7 +1683,7 @@
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="119"/>
-        <location filename="../ui/review_page.cpp" line="974"/>
+        <location filename="../ui/review_page.cpp" line="976"/>
         <source>Correction refused: %1</source>
         <translation>Correzione rifiutata: %1</translation>
     </message>
@@ -2029,7 +2034,7 @@
     <message>
         <location filename="../ui/review_page.cpp" line="562"/>
         <location filename="../ui/review_page.cpp" line="621"/>
-        <location filename="../ui/review_page.cpp" line="918"/>
+        <location filename="../ui/review_page.cpp" line="920"/>
         <source>Recording (*.csv)</source>
         <translation>Registrazione (*.csv)</translation>
     </message>
@@ -2070,28 +2075,28 @@
         <translation>Annulla</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="710"/>
+        <location filename="../ui/review_page.cpp" line="714"/>
         <source>Angular rate</source>
         <translation>Velocità angolare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="710"/>
-        <location filename="../ui/review_page.cpp" line="791"/>
+        <location filename="../ui/review_page.cpp" line="714"/>
+        <location filename="../ui/review_page.cpp" line="797"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="711"/>
+        <location filename="../ui/review_page.cpp" line="715"/>
         <source>Specific force</source>
         <translation>Forza specifica</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="711"/>
+        <location filename="../ui/review_page.cpp" line="715"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="716"/>
+        <location filename="../ui/review_page.cpp" line="720"/>
         <source>&lt;b&gt;%1&lt;/b&gt; — %2 samples at %3 Hz, %4 s; %5 repeated timestamps, %6 gaps, %7 short holes</source>
         <translation>&lt;b&gt;%1&lt;/b&gt; — %2 campioni a %3 Hz, %4 s; %5 tempi ripetuti, %6 interruzioni, %7 brevi perdite di campioni</translation>
     </message>
@@ -2111,208 +2116,208 @@
         <translation>la calibrazione di %1 salvata nell&apos;archivio (%2)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="724"/>
+        <location filename="../ui/review_page.cpp" line="728"/>
         <source>calibration: %1</source>
         <translation>calibrazione: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="789"/>
+        <location filename="../ui/review_page.cpp" line="795"/>
         <source>heel strike</source>
         <translation>contatto del tallone</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="789"/>
+        <location filename="../ui/review_page.cpp" line="795"/>
         <source>toe-off</source>
         <translation>distacco</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="790"/>
+        <location filename="../ui/review_page.cpp" line="796"/>
         <source>Foot pitch</source>
         <translation>Beccheggio del piede</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="790"/>
+        <location filename="../ui/review_page.cpp" line="796"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="791"/>
+        <location filename="../ui/review_page.cpp" line="797"/>
         <source>Pitch rate</source>
         <translation>Velocità di beccheggio</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="815"/>
+        <location filename="../ui/review_page.cpp" line="821"/>
         <source> (CV %1 %)</source>
         <translation> (CV %1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="825"/>
+        <location filename="../ui/review_page.cpp" line="831"/>
         <source>paced at &lt;b&gt;%1&lt;/b&gt; steps/min (%2 strides/min), walked at %3</source>
         <translation>ritmo imposto &lt;b&gt;%1&lt;/b&gt; passi/min (%2 cicli/min), camminato a %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="836"/>
+        <location filename="../ui/review_page.cpp" line="842"/>
         <source>; %1 events moved, %2 strides excluded by you</source>
         <translation>; %1 eventi spostati, %2 cicli esclusi da te</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="846"/>
+        <location filename="../ui/review_page.cpp" line="852"/>
         <source>%1 strides (%2 in the summary)%3</source>
         <translation>%1 cicli (%2 nel riepilogo)%3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="859"/>
+        <location filename="../ui/review_page.cpp" line="865"/>
         <source>open one foot&apos;s recording first: the other foot&apos;s is compared with it</source>
         <translation>aprite prima la registrazione di un piede: quella dell&apos;altro piede è confrontata con essa</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="852"/>
+        <location filename="../ui/review_page.cpp" line="858"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry</source>
         <translation>Registrazione dell&apos;altro piede %1 aggiunta: simmetria sinistra-destra</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="841"/>
+        <location filename="../ui/review_page.cpp" line="847"/>
         <source>&lt;b&gt;Left foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Piede sinistro&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="841"/>
+        <location filename="../ui/review_page.cpp" line="847"/>
         <source>&lt;b&gt;Right foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Piede destro&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="869"/>
+        <location filename="../ui/review_page.cpp" line="875"/>
         <source>%1 is a %2 recording; the other foot&apos;s (%3) is needed</source>
         <translation>%1 è una registrazione %2; serve quella dell&apos;altro piede (%3)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="892"/>
+        <location filename="../ui/review_page.cpp" line="898"/>
         <source>add the other foot&apos;s recording first</source>
         <translation>aggiungi prima la registrazione dell&apos;altro piede</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="912"/>
+        <location filename="../ui/review_page.cpp" line="914"/>
         <source>Showing %1; %2 is compared with it</source>
         <translation>Mostrato %1; %2 è confrontato con esso</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="917"/>
+        <location filename="../ui/review_page.cpp" line="919"/>
         <source>The other foot&apos;s recording of this walk</source>
         <translation>La registrazione dell&apos;altro piede di questo cammino</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="922"/>
+        <location filename="../ui/review_page.cpp" line="924"/>
         <source>Other foot</source>
         <translation>Altro piede</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="922"/>
+        <location filename="../ui/review_page.cpp" line="924"/>
         <source>The other foot&apos;s recording was not used: %1</source>
         <translation>La registrazione dell&apos;altro piede non è stata usata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="929"/>
+        <location filename="../ui/review_page.cpp" line="931"/>
         <source>&lt;b&gt;Left / right&lt;/b&gt;: %1</source>
         <translation>&lt;b&gt;Sinistra / destra&lt;/b&gt;: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="963"/>
+        <location filename="../ui/review_page.cpp" line="965"/>
         <source>select a stride first</source>
         <translation>seleziona prima un ciclo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="969"/>
+        <location filename="../ui/review_page.cpp" line="971"/>
         <source>this stride has no such event</source>
         <translation>questo ciclo non ha questo evento</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="998"/>
+        <location filename="../ui/review_page.cpp" line="1000"/>
         <source>no analysis to report</source>
         <translation>nessuna analisi da refertare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1015"/>
+        <location filename="../ui/review_page.cpp" line="1017"/>
         <source>no analysis to export</source>
         <translation>nessuna analisi da esportare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1036"/>
+        <location filename="../ui/review_page.cpp" line="1038"/>
         <source>no recording open</source>
         <translation>nessuna registrazione aperta</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1051"/>
+        <location filename="../ui/review_page.cpp" line="1053"/>
         <source>Export the report</source>
         <translation>Esporta il referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1051"/>
+        <location filename="../ui/review_page.cpp" line="1053"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1055"/>
+        <location filename="../ui/review_page.cpp" line="1057"/>
         <source>Report</source>
         <translation>Referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1055"/>
+        <location filename="../ui/review_page.cpp" line="1057"/>
         <source>The report could not be written: %1</source>
         <translation>Impossibile scrivere il referto: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1057"/>
+        <location filename="../ui/review_page.cpp" line="1059"/>
         <source>Report written to %1</source>
         <translation>Referto scritto in %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1062"/>
+        <location filename="../ui/review_page.cpp" line="1064"/>
         <source>Export the stride table</source>
         <translation>Esporta la tabella dei cicli</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1062"/>
+        <location filename="../ui/review_page.cpp" line="1064"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1066"/>
+        <location filename="../ui/review_page.cpp" line="1068"/>
         <source>CSV</source>
         <translation>CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1066"/>
+        <location filename="../ui/review_page.cpp" line="1068"/>
         <source>The CSV files could not be written: %1</source>
         <translation>Impossibile scrivere i file CSV: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1068"/>
+        <location filename="../ui/review_page.cpp" line="1070"/>
         <source>Stride table and summary written beside %1</source>
         <translation>Tabella dei cicli e riepilogo scritti accanto a %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1073"/>
+        <location filename="../ui/review_page.cpp" line="1075"/>
         <source>BIDS dataset folder</source>
         <translation>Cartella del dataset BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1076"/>
-        <location filename="../ui/review_page.cpp" line="1081"/>
+        <location filename="../ui/review_page.cpp" line="1078"/>
+        <location filename="../ui/review_page.cpp" line="1083"/>
         <source>BIDS</source>
         <translation>BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1076"/>
+        <location filename="../ui/review_page.cpp" line="1078"/>
         <source>Subject label (letters and digits):</source>
         <translation>Etichetta del soggetto (lettere e cifre):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1081"/>
+        <location filename="../ui/review_page.cpp" line="1083"/>
         <source>The BIDS files could not be written: %1</source>
         <translation>Impossibile scrivere i file BIDS: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1083"/>
+        <location filename="../ui/review_page.cpp" line="1085"/>
         <source>BIDS motion files written to %1</source>
         <translation>File BIDS motion scritti in %1</translation>
     </message>

@@ -18,6 +18,7 @@ set(PASSO_UI_SOURCES
   patient_page.cpp patient_page.h
   live_chart.cpp live_chart.h
   recording_page.cpp recording_page.h
+  recording_pair.cpp recording_pair.h
   review_page.cpp review_page.h
   review_session.cpp review_session.h
   signal_chart.cpp signal_chart.h

@@ -24,6 +24,7 @@
 #include "calibration_page.h"
 #include "patient_page.h"
 #include "recording_page.h"
+#include "recording_pair.h"
 #include "review_page.h"
 #include "step_intro_page.h"
 #include "translations.h"
@@ -168,27 +169,32 @@ bool MainWindow::openRecording(const QString& path) {
   AppSettings::setLastRecordingPath(path);
   showStep(static_cast<int>(WorkflowStep::Review));
   statusBar()->showMessage(tr("Opened %1").arg(path));
+  if (const auto pair = pairedRecording(path)) joinSecondSensor(path, *pair);
   return true;
 }
 
+void MainWindow::joinSecondSensor(const QString& path, const PairedRecording& pair) {
+  const bool thigh = pair.placement.startsWith(QStringLiteral("thigh_"));
+  QString error;
+  if (thigh ? m_review->addThighRecording(pair.path, &error) : m_review->addOtherFoot(pair.path, &error)) {
+    statusBar()->showMessage(tr("Opened %1 with the %2 sensor's %3")
+                                 .arg(QFileInfo(path).fileName(), pair.placement, QFileInfo(pair.path).fileName()));
+  } else if (thigh) {
+    statusBar()->showMessage(tr("The thigh recording was not added: %1").arg(error));
+  } else {
+    statusBar()->showMessage(tr("The other foot's recording was not compared: %1").arg(error));
+  }
+}
+
 void MainWindow::openRecordedWalk(const QString& path) {
-  if (!openRecording(path)) return;
+  if (!openRecording(path)) return;  // the second sensor's file joins it there when Review pairs the two
   const QString second = m_recording->secondOutputPath();
   if (second.isEmpty() || second == path) return;
-  const QString first = m_recording->placement();
-  const QString other = m_recording->secondPlacement();
-  const bool thighOfTheShank =
-      first.startsWith(QStringLiteral("shank_")) && other == QStringLiteral("thigh_") + first.mid(6);
-  const bool bothFeet = first.startsWith(QStringLiteral("foot_")) && other.startsWith(QStringLiteral("foot_"));
-  QString error;
-  if (thighOfTheShank && !m_review->addThighRecording(second, &error)) {
-    statusBar()->showMessage(tr("The thigh recording was not added: %1").arg(error));
-  } else if (bothFeet && !m_review->addOtherFoot(second, &error)) {
-    statusBar()->showMessage(tr("The other foot's recording was not compared: %1").arg(error));
-  } else if (!thighOfTheShank && !bothFeet) {
-    statusBar()->showMessage(tr("Opened %1; the %2 sensor's recording is %3 (File > Open recording)")
-                                 .arg(QFileInfo(path).fileName(), other, QFileInfo(second).fileName()));
-  }
+  const auto pair = pairedRecording(path);
+  if (pair && QFileInfo(pair->path) == QFileInfo(second)) return;
+  statusBar()->showMessage(
+      tr("Opened %1; the %2 sensor's recording is %3 (File > Open recording)")
+          .arg(QFileInfo(path).fileName(), m_recording->secondPlacement(), QFileInfo(second).fileName()));
 }
 
 void MainWindow::chooseRecording() {

@@ -4,6 +4,8 @@
 
 #include <memory>
 
+#include "recording_pair.h"
+
 class QListWidget;
 class QStackedWidget;
 
@@ -24,11 +26,12 @@ class MainWindow : public QMainWindow {
   explicit MainWindow(QWidget* parent = nullptr);
   ~MainWindow() override;
 
-  // Opens a recording in Review and shows that step; errors go to a message box and the status bar.
+  // Opens a recording in Review and shows that step; errors go to a message box and the status bar. The
+  // file of a walk recorded with two sensors brings the other's (recording_pair.h): a shank's thigh joins
+  // it (the double-segment model), the other foot is compared with the first (left-right symmetry).
   bool openRecording(const QString& path);
-  // A walk just recorded: the first sensor's file in Review; a second sensor's thigh joins its shank (the
-  // double-segment model), the other foot is compared with the first (left-right symmetry), another
-  // second sensor is named for opening next.
+  // A walk just recorded: the first sensor's file in Review with its pair; a second sensor Review does not
+  // pair is named for opening next.
   void openRecordedWalk(const QString& path);
   // One sensor of an APDM or Xsens export (its label; empty when it holds one) written as a Passo recording
   // into the workspace's recordings folder and opened in Review. `rateHz` 0: the export's own. On failure
@@ -46,6 +49,8 @@ class MainWindow : public QMainWindow {
 
  private:
   void buildMenus();
+  // The second sensor's file `pair` of the walk `path` joins it in Review; the status bar says how it went.
+  void joinSecondSensor(const QString& path, const PairedRecording& pair);
   void chooseRecording();
   void chooseExport();
   void chooseLanguage();

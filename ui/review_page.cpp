@@ -689,6 +689,10 @@ Result<Recording> ReviewPage::calibrated(const Recording& raw, QString* used) co
 }
 
 bool ReviewPage::openRecording(const QString& path, QString* error) {
+  return openRecordingAs(path, m_sessionPlacement, error);
+}
+
+bool ReviewPage::openRecordingAs(const QString& path, const QString& placementWithoutHeader, QString* error) {
   QElapsedTimer timer;
   timer.start();
   auto raw = readRecordingCsv(path.toStdString());
@@ -723,7 +727,9 @@ bool ReviewPage::openRecording(const QString& path, QString* error) {
                      .arg(timing.gaps.size() - gaps) +
                  "; " + tr("calibration: %1").arg(calibration);
   m_context.recordingFile = path;
-  if (m_context.placement.isEmpty()) m_context.placement = QString::fromStdString(si->placement);
+  // The file says where its sensor was (the recorder writes it); another session's placement must not
+  // make a shank a foot.
+  m_context.placement = si->placement.empty() ? placementWithoutHeader : QString::fromStdString(si->placement);
   m_context.calibration = calibration;
   m_segment.reset();
   m_thigh.reset();
@@ -898,11 +904,7 @@ bool ReviewPage::showOtherFoot(QString* error) {
   const GaitSummary fromSummary = m_session->analysis().summary;
   const QString to = m_context.otherFootRecording;
   const AnalysisCorrections toCorrections = m_otherFootCorrections;
-  m_context.placement = oppositeFoot(fromPlacement);
-  if (!openRecording(to, error)) {
-    m_context.placement = fromPlacement;
-    return false;
-  }
+  if (!openRecordingAs(to, oppositeFoot(fromPlacement), error)) return false;
   if (!toCorrections.empty()) m_session->restoreCorrections(toCorrections, error);
   m_otherFoot = fromSummary;
   m_otherFootCorrections = fromCorrections;

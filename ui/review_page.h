@@ -46,9 +46,14 @@ class ReviewPage : public QWidget {
  public:
   explicit ReviewPage(QWidget* parent = nullptr);
 
-  // Reads, converts and analyses a recording; on failure returns false and sets `error` to one line.
+  // Reads, converts and analyses a recording; on failure returns false and sets `error` to one line. The
+  // recording's own placement (its `# placement:`) decides its analysis; the session's, for a file without.
   bool openRecording(const QString& path, QString* error);
-  void setReportContext(const ReportContext& context) { m_context = context; }
+  // The session's patient, protocol and placement, for the report and for recordings without a placement.
+  void setReportContext(const ReportContext& context) {
+    m_context = context;
+    m_sessionPlacement = context.placement;
+  }
   [[nodiscard]] const ReportContext& reportContext() const { return m_context; }
   void setWorkspace(Workspace* workspace);
   // The patient whose recordings are reviewed: their measures and stored stride-length models feed the
@@ -113,6 +118,8 @@ class ReviewPage : public QWidget {
   QWidget* buildPathPanel();
   void refresh();
   Result<FootAnalysis> analyzeWithProgress(const Recording& si);
+  // openRecording, with `placement` for a file that does not name its own.
+  bool openRecordingAs(const QString& path, const QString& placement, QString* error);
   // False (with the reason in `error` and the summary) when the placement's analysis refuses the recording.
   bool showSegmentAnalysis(const Recording& si, const std::string& placement, QString* error = nullptr);
   void updateSummary();
@@ -181,6 +188,7 @@ class ReviewPage : public QWidget {
   AnalysisCorrections m_otherFootCorrections;  // the clinician's, made while the other foot was shown
   std::vector<SymmetryItem> m_symmetry;        // left / right, kept up to date with this foot's corrections
   ReportContext m_context;
+  QString m_sessionPlacement;  // setReportContext's: a recording without a placement of its own has this one
   double m_lastOpenS = 0;
 };
 

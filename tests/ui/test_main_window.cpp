@@ -6,11 +6,16 @@
 #include <QSettings>
 #include <QStackedWidget>
 #include <QStandardPaths>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QToolButton>
 #include <QTranslator>
 
 #include "app_settings.h"
+#include "estimation/calibration.h"
+#include "estimation/simulation_scenarios.h"
+#include "io/recording_csv.h"
 #include "main_window.h"
 #include "patient_page.h"
 #include "recording_page.h"
@@ -100,6 +105,36 @@ class MainWindowTest : public QObject {
     file.close();
     QVERIFY(!window.reviewPage()->openRecording(path, &error));
     QCOMPARE(error, path + QStringLiteral(":2:4: not a number: 'x'"));
+  }
+
+  // A walk recorded with both feet is two files side by side (<time>-foot_right.csv, <time>-foot_left.csv):
+  // opening either brings the other into Review, compared; a file without its pair opens alone.
+  void bothFeetOfARecordingOpenTogether() {
+    QTemporaryDir dir;
+    auto write = [&](const char* scenario, const char* placement, const QString& name) {
+      auto session = simulateScenario(scenario, 4);
+      if (!session) return false;
+      auto si = applyCalibration(session->recording, truthCalibration(session->model, session->site.fieldUt));
+      if (!si) return false;
+      si->placement = placement;
+      return static_cast<bool>(writeRecordingCsv(*si, dir.filePath(name).toStdString()));
+    };
+    QVERIFY(write("walk-100", "foot_right", QStringLiteral("20261214-101500-foot_right.csv")));
+    QVERIFY(write("walk-90", "foot_left", QStringLiteral("20261214-101500-foot_left.csv")));
+    QVERIFY(write("walk-100", "foot_right", QStringLiteral("20261214-111500-foot_right.csv")));
+    MainWindow window;
+    QVERIFY(window.openRecording(dir.filePath(QStringLiteral("20261214-101500-foot_left.csv"))));
+    const std::vector<SymmetryItem>& symmetry = window.reviewPage()->symmetry();
+    QVERIFY(!symmetry.empty());
+    QVERIFY2(symmetry.front().left < symmetry.front().right,  // walk-90's 1.16 m on the left, 1.27 m right
+             qPrintable(QStringLiteral("%1 / %2").arg(symmetry.front().left).arg(symmetry.front().right)));
+    QVERIFY(window.reviewPage()->switchFootButton()->isEnabled());
+    QVERIFY2(window.statusBar()->currentMessage().contains(
+                 QStringLiteral("with the foot_right sensor's 20261214-101500-foot_right.csv")),
+             qPrintable(window.statusBar()->currentMessage()));
+    QVERIFY(window.openRecording(dir.filePath(QStringLiteral("20261214-111500-foot_right.csv"))));
+    QVERIFY(window.reviewPage()->symmetry().empty());
+    QVERIFY(!window.reviewPage()->switchFootButton()->isEnabled());
   }
 
   // File > Import: a sensor of a real APDM export becomes a recording in the workspace's folder, in Review.

@@ -397,6 +397,33 @@ class ReviewTest : public QObject {
     QCOMPARE(page.session()->analysis().summary.strides, leftInSummary);
   }
 
+  // The session's placement (set when it starts) does not override a file's own: a shank recording opened
+  // during a foot session is analysed as a shank; a file that names no placement takes the session's.
+  void aRecordingsOwnPlacementDecides() {
+    auto shank = simulateLegSession("shank-walk-100", 33);
+    QVERIFY(shank);
+    shank->recording.placement = "shank_left";
+    const QString shankFile = m_dir.filePath(QStringLiteral("own_placement_shank.csv"));
+    QVERIFY(writeRecordingCsv(shank->recording, shankFile.toStdString()));
+    auto foot = simulateScenario("walk-100", 33);
+    QVERIFY(foot);
+    foot->recording.placement.clear();
+    const QString footFile = m_dir.filePath(QStringLiteral("no_placement.csv"));
+    QVERIFY(writeRecordingCsv(foot->recording, footFile.toStdString()));
+    ReviewPage page;
+    ReportContext context;
+    context.placement = QStringLiteral("foot_right");
+    page.setReportContext(context);
+    QString error;
+    QVERIFY2(page.openRecording(shankFile, &error), qPrintable(error));
+    QCOMPARE(page.reportContext().placement, QStringLiteral("shank_left"));
+    QVERIFY(page.segmentAnalysis().has_value());
+    QVERIFY2(page.openRecording(footFile, &error), qPrintable(error));
+    QCOMPARE(page.reportContext().placement, QStringLiteral("foot_right"));
+    QVERIFY(!page.segmentAnalysis().has_value());
+    QVERIFY(page.session()->hasAnalysis());
+  }
+
   // Two devices recording at once give files of as many samples: the path shown is the open one's.
   void aRecordingOfAsManySamplesRedrawsThePath() {
     auto session = simulateScenario("walk-100", 10);
