@@ -178,9 +178,16 @@ endforeach()
 if(text MATCHES "turning")  # a shank swinging about one axis cannot tell a turn
   message(FATAL_ERROR "the shank report counts turning strides")
 endif()
-run(0 "strides" analyze shank.csv --placement shank_right --pdf shank_nolength.pdf)
+run(0 "strides" analyze shank.csv --placement shank_right --pdf shank_nolength.pdf --json shank_nolength.json
+    --protocol "10 m walk")
 execute_process(COMMAND ${PDFTOTEXT} -layout shank_nolength.pdf shank_nolength.txt WORKING_DIRECTORY ${WORK})
 file(READ ${WORK}/shank_nolength.txt text)
 if(text MATCHES "Stride length \\(m\\)" OR NOT text MATCHES "Stride length: not estimated")
   message(FATAL_ERROR "without a leg length the shank report must show no length, and say why:\n${text}")
+endif()
+# Nor a 10 m walk speed: the JSON says why it was not measured, as the report's header does.
+file(READ ${WORK}/shank_nolength.json json)
+string(JSON why GET "${json}" protocol_result not_measured)
+if(NOT why MATCHES "needs stride lengths" OR NOT text MATCHES "Test result +not measured: the 10 m walk's result needs")
+  message(FATAL_ERROR "a 10 m walk without stride lengths: JSON '${why}'\n${text}")
 endif()
