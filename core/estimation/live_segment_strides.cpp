@@ -9,7 +9,9 @@
 namespace passo {
 
 LiveSegmentStrideCounter::LiveSegmentStrideCounter(std::string placement, Settings settings)
-    : m_placement(std::move(placement)), m_settings(settings) {}
+    : m_placement(std::move(placement)), m_settings(settings) {
+  if (m_settings.settleS <= 0) m_settings.settleS = m_placement == "waist" ? 5.5 : 2.5;
+}
 
 void LiveSegmentStrideCounter::add(double time_s, const Eigen::Vector3d& acc, const Eigen::Vector3d& gyr) {
   if (m_window.time_s.empty()) m_lastRun_s = time_s;

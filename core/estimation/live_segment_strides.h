@@ -18,14 +18,16 @@ namespace passo {
 // contacts; finish() counts the last strides when the recording stops. Constant cost per run, whatever
 // the recording's length: an hour is not analysed again every second (0.2-0.4 ms of work per second
 // recorded). The legs' and a straight walk's count is Review's; in daily activities the lower back's may
-// be a few per cent off (mobgap's Test11: 97 against 91), as a window cuts walking bouts and their
-// steps' sides are then assigned anew.
+// be a few per cent off (mobgap's Test11: 94 against 91): weak loading peaks near a window's edges come
+// and go.
 class LiveSegmentStrideCounter {
  public:
   struct Settings {
     double windowS = 20;  // several strides of the slowest walk, for the swing axis and the bouts
     double everyS = 1;
-    double settleS = 2.5;  // more than the slowest stride the analyses accept (2.2 s)
+    // 0: the placement's. A leg's stride is final after the slowest stride the analyses accept (2.2 s): 2.5 s.
+    // The lower back's vertical acceleration is taken from gravity's magnitude averaged over +-5 s: 5.5 s.
+    double settleS = 0;
   };
 
   explicit LiveSegmentStrideCounter(std::string placement) : LiveSegmentStrideCounter(std::move(placement), {}) {}

@@ -53,15 +53,15 @@ TEST(LiveSegmentStrides, CountTheSimulatedShankAndThighAsReviewDoes) {
       EXPECT_GE(c.offline, sim->strides.size() - 2) << name;
       EXPECT_EQ(c.finished, c.offline) << name;
       EXPECT_LE(c.live, c.finished) << name;
-      EXPECT_GE(c.live + 2, c.finished) << name;  // the last ~2.5 s wait for the next swing
+      EXPECT_GE(c.live + 2, c.finished) << name;  // the last 2.5 s wait for the next swing
     }
   }
 }
 
 // Real lower-back walks, a straight walk and daily activities with turns and shuffles (mobgap, McRoberts
-// at 100 Hz). The straight walk's live count is the whole analysis's. In daily activities a window cuts
-// walking bouts, whose steps are then given their sides anew, and a stride needs two contacts of one
-// side: measured 97 live against 91, all but two extra strides at the start and in turns.
+// at 100 Hz). The straight walk's live count is the whole analysis's. In daily activities weak loading
+// peaks near a window's edges come and go: measured 94 live against 91 (97 when a stride was counted 2.5 s
+// after its end, before the +-5 s gravity average over it was complete).
 TEST(LiveSegmentStrides, CountTheRealLowerBackWalks) {
   const auto csv = test::sharedData() / "mobgap-lowerback" / "data_csv" / "HA" / "001";
   PASSO_REQUIRE_FILE(csv / "TimeMeasure1_Test5_Trial1.csv");
@@ -75,7 +75,7 @@ TEST(LiveSegmentStrides, CountTheRealLowerBackWalks) {
                 c.finished, c.offline, c.msPerSecond);
     ASSERT_GE(c.offline, 8u) << trial;
     const double tolerance =
-        std::string(trial).find("Test5") != std::string::npos ? 0 : 0.08 * static_cast<double>(c.offline);
+        std::string(trial).find("Test5") != std::string::npos ? 0 : 0.05 * static_cast<double>(c.offline);
     EXPECT_LE(std::abs(static_cast<double>(c.finished) - static_cast<double>(c.offline)), tolerance) << trial;
   }
 }
