@@ -91,6 +91,10 @@ std::vector<SegmentStride> stridesFromContacts(const std::vector<double>& contac
       s.start_s = contacts[k - 2];
       s.end_s = contacts[k];
       s.duration_s = s.end_s - s.start_s;
+      // Gait initiation and termination, as the foot's first and last strides: the bout's first stride
+      // starts from standing (its first step is often a hesitation), its last ends in a stop.
+      const bool last = k + 1 >= contacts.size() || contacts[k + 1] > bout.end_s;
+      s.flags.partial = k == first + 2 || last;
       strides.push_back(s);
     }
   }

@@ -390,8 +390,17 @@ TEST(WaistAnalysis, TurningStridesAreFlagged) {
   }
   EXPECT_GE(turns, 3u);
   EXPECT_LE(turns, 5u);
-  EXPECT_EQ(a->summary.strides, a->strides.size() - turns);
-  EXPECT_EQ(a->summary.strideLength_m.n, a->strides.size() - turns);
+  // Gait initiation and termination too: the bout's first and last strides are partial, and only they.
+  ASSERT_EQ(a->bouts.size(), 1u);
+  EXPECT_TRUE(a->strides.front().flags.partial && a->strides.back().flags.partial);
+  const auto partial =
+      std::count_if(a->strides.begin(), a->strides.end(), [](const SegmentStride& s) { return s.flags.partial; });
+  EXPECT_EQ(partial, 2);
+  const auto unflagged = static_cast<std::size_t>(
+      std::count_if(a->strides.begin(), a->strides.end(), [](const SegmentStride& s) { return !s.flags.any(); }));
+  EXPECT_EQ(unflagged, a->strides.size() - turns - 2);
+  EXPECT_EQ(a->summary.strides, unflagged);
+  EXPECT_EQ(a->summary.strideLength_m.n, unflagged);
   auto straight = analyzeWaist(pendulumWalk(), settings);
   ASSERT_TRUE(straight);
   EXPECT_TRUE(std::none_of(straight->strides.begin(), straight->strides.end(),
