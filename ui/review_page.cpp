@@ -905,6 +905,7 @@ bool ReviewPage::showOtherFoot(QString* error) {
   const QString to = m_context.otherFootRecording;
   const AnalysisCorrections toCorrections = m_otherFootCorrections;
   if (!openRecordingAs(to, oppositeFoot(fromPlacement), error)) return false;
+  if (!m_session->hasAnalysis()) return true;  // refused now (its calibration changed): the reason is shown
   if (!toCorrections.empty()) m_session->restoreCorrections(toCorrections, error);
   m_otherFoot = fromSummary;
   m_otherFootCorrections = fromCorrections;

@@ -155,13 +155,14 @@ double ReportPainter::titleAndHeader(const QString& subtitle, std::size_t sample
       {tr("Test result"), m_c.protocolResult.isEmpty() ? tr("none for this protocol") : m_c.protocolResult},
       {tr("Sensor placement"), m_c.placement},
       {tr("Recording"), QStringLiteral("%1 — %2").arg(QFileInfo(m_c.recordingFile).fileName(), recordingLine)},
-      {tr("Calibration"), m_c.calibration},
-      {tr("Clinician"), m_c.clinician},
   };
-  if (!m_c.otherFootRecording.isEmpty()) {  // after the recording: the strides below are the first foot's
-    header.insert(header.begin() + 7, {tr("Other foot"), tr("%1 — in the left / right comparison under the summary")
-                                                             .arg(QFileInfo(m_c.otherFootRecording).fileName())});
+  if (!m_c.otherFootRecording.isEmpty()) {  // the strides below are the first foot's; this one is compared
+    header.emplace_back(
+        tr("Other foot"),
+        tr("%1 — in the left / right comparison under the summary").arg(QFileInfo(m_c.otherFootRecording).fileName()));
   }
+  header.emplace_back(tr("Calibration"), m_c.calibration);
+  header.emplace_back(tr("Clinician"), m_c.clinician);
   for (const auto& [key, value] : header) {
     text(kMarginMm, y, 40, key, 9, true);
     text(kMarginMm + 40, y, kTextWidthMm - 40, value);
