@@ -8,6 +8,7 @@
 
 #include "estimation/leg_segment_analysis.h"
 #include "estimation/leg_simulator.h"
+#include "estimation/live_segment_strides.h"
 #include "estimation/simulation_scenarios.h"
 #include "estimation/units.h"
 #include "estimation/waist_analysis.h"
@@ -86,5 +87,31 @@ void BM_LowerBackAnalysisOneHour100Hz(benchmark::State& state) {
   perSample(state, rec.size());
 }
 BENCHMARK(BM_LowerBackAnalysisOneHour100Hz)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// The Recording screen's live count fed an hour sample by sample (its analysis of the last 20 s each
+// second): its cost per sample is what the GUI thread spends per sample received.
+void BM_LiveShankStridesOneHour200Hz(benchmark::State& state) {
+  const passo::Recording rec = recordingOf(hourOfLeg().shank);
+  for (auto _ : state) {
+    passo::LiveSegmentStrideCounter counter("shank_right");
+    for (std::size_t k = 0; k < rec.size(); ++k) counter.add(rec.time_s[k], rec.acc[k], rec.gyr[k]);
+    counter.finish();
+    benchmark::DoNotOptimize(counter.strides());
+  }
+  perSample(state, rec.size());
+}
+BENCHMARK(BM_LiveShankStridesOneHour200Hz)->Unit(benchmark::kMillisecond)->Iterations(2);
+
+void BM_LiveLowerBackStridesOneHour100Hz(benchmark::State& state) {
+  const passo::Recording& rec = hourOfLowerBack();
+  for (auto _ : state) {
+    passo::LiveSegmentStrideCounter counter("waist");
+    for (std::size_t k = 0; k < rec.size(); ++k) counter.add(rec.time_s[k], rec.acc[k], rec.gyr[k]);
+    counter.finish();
+    benchmark::DoNotOptimize(counter.strides());
+  }
+  perSample(state, rec.size());
+}
+BENCHMARK(BM_LiveLowerBackStridesOneHour100Hz)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 }  // namespace

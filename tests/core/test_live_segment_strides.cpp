@@ -3,7 +3,6 @@
 // cadences and on the real lower-back walks of mobgap.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 
@@ -21,16 +20,12 @@ struct Counted {
   std::size_t live = 0;      // before finish(): what the screen shows while the patient walks on
   std::size_t finished = 0;  // after it: the recording stopped
   std::size_t offline = 0;   // the analysis of the whole recording
-  double msPerSecond = 0;    // the counter's cost per second of recording
 };
 
 Counted countLive(const Recording& si, const std::string& placement) {
   Counted c;
   LiveSegmentStrideCounter counter(placement);
-  const auto start = std::chrono::steady_clock::now();
   for (std::size_t k = 0; k < si.size(); ++k) counter.add(si.time_s[k], si.acc[k], si.gyr[k]);
-  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  c.msPerSecond = 1000 * elapsed / si.durationS();
   c.live = counter.strides();
   counter.finish();
   c.finished = counter.strides();
@@ -48,8 +43,8 @@ TEST(LiveSegmentStrides, CountTheSimulatedShankAndThighAsReviewDoes) {
       auto si = applyCalibration(sim->recording, truthCalibration(sim->model, sim->site.fieldUt));
       ASSERT_TRUE(si);
       const Counted c = countLive(*si, std::string(segment) + "_right");
-      std::printf("[ figures ] live %s: %zu while walking, %zu at the stop, offline %zu (%.2f ms per s recorded)\n",
-                  name.c_str(), c.live, c.finished, c.offline, c.msPerSecond);
+      std::printf("[ figures ] live %s: %zu while walking, %zu at the stop, offline %zu\n", name.c_str(), c.live,
+                  c.finished, c.offline);
       EXPECT_GE(c.offline, sim->strides.size() - 2) << name;
       EXPECT_EQ(c.finished, c.offline) << name;
       EXPECT_LE(c.live, c.finished) << name;
@@ -71,8 +66,7 @@ TEST(LiveSegmentStrides, CountTheRealLowerBackWalks) {
     auto si = toSi(*rec);
     ASSERT_TRUE(si);
     const Counted c = countLive(*si, "waist");
-    std::printf("[ figures ] live lower back %s: %zu at the stop, offline %zu (%.2f ms per s recorded)\n", trial,
-                c.finished, c.offline, c.msPerSecond);
+    std::printf("[ figures ] live lower back %s: %zu at the stop, offline %zu\n", trial, c.finished, c.offline);
     ASSERT_GE(c.offline, 8u) << trial;
     const double tolerance =
         std::string(trial).find("Test5") != std::string::npos ? 0 : 0.05 * static_cast<double>(c.offline);
