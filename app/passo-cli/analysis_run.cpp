@@ -53,14 +53,15 @@ Result<void> addThighRecording(const std::string& file, const Recording& shank, 
   return {};
 }
 
-Result<OtherFoot> analyzeOtherFoot(const std::string& file, const std::string& firstPlacement,
-                                   const std::string& workspace, const FootAnalysisSettings& foot) {
+Result<OtherFoot> analyzeOtherFoot(const std::string& file, const std::string& calibration,
+                                   const std::string& firstPlacement, const std::string& workspace,
+                                   const FootAnalysisSettings& foot) {
   if (!firstPlacement.starts_with("foot_")) {
     return fail("--other-foot: the recording is of the " + firstPlacement + ": the other foot is compared with a foot");
   }
   const std::string opposite = firstPlacement == "foot_left" ? "foot_right" : "foot_left";
   std::string placement;
-  auto si = siRecordingFile(file, "", opposite, placement, workspace);
+  auto si = siRecordingFile(file, calibration, opposite, placement, workspace);
   if (!si) return tl::unexpected(si.error());
   if (!si->placement.empty() && si->placement != opposite) {
     return fail(

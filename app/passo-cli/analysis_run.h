@@ -50,11 +50,13 @@ Result<AnalysisRun> analyzeRecordingFile(const std::string& walk, const std::str
 // time base (two devices recorded at once: each file's device clock, io/device_clock.h).
 Result<void> addThighRecording(const std::string& file, const Recording& shank, ModelOptions& model);
 
-// The other foot of a foot recording analysed with `foot`'s settings: `file` through the workspace's
-// calibration of its unit (or the nominal gains). Refused when the first is not a foot, or when `file`'s
-// header names a placement other than the opposite foot.
-Result<OtherFoot> analyzeOtherFoot(const std::string& file, const std::string& firstPlacement,
-                                   const std::string& workspace, const FootAnalysisSettings& foot = {});
+// The other foot of a foot recording analysed with `foot`'s settings: `file` through its own unit's
+// `calibration` file, else the workspace's calibration of that unit, else the nominal gains (one sensor's
+// calibration is not the other's). Refused when the first is not a foot, or when `file`'s header names a
+// placement other than the opposite foot.
+Result<OtherFoot> analyzeOtherFoot(const std::string& file, const std::string& calibration,
+                                   const std::string& firstPlacement, const std::string& workspace,
+                                   const FootAnalysisSettings& foot = {});
 
 // The analysis of a recording already in SI, for a resolved placement (`walk` names it in errors); a foot
 // with `foot`'s settings.

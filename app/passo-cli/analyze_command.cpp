@@ -1,7 +1,7 @@
 // passo-cli analyze WALK.csv [--calibration cal.json] [--placement foot_right|shank_*|thigh_*|waist]
 //                   [--leg-length --height --sensor-height --model-k --length-model] [--json] [--csv]
 //                   [--summary-csv] [--pdf report.pdf --patient --age --sex --protocol --clinician]
-//                   [--other-foot OTHER.csv]
+//                   [--other-foot OTHER.csv [--other-calibration cal.json]]
 #include <iostream>
 
 #include "analysis_run.h"
@@ -17,6 +17,9 @@ int analyze(const AnalyzeOptions& o) {
   if (!o.pdfOut.empty()) return badInput("--pdf: this passo-cli was built without the report (Qt 6 Gui)");
 #endif
   if (o.age > 0 && o.sex.empty()) return badInput("--age needs --sex: the normative bands are per age and sex");
+  if (!o.otherFootCalibration.empty() && o.otherFootFile.empty()) {
+    return badInput("--other-calibration needs --other-foot: it is the other foot's sensor's calibration");
+  }
   std::string placement;
   auto si = siRecordingFile(o.walk, o.calibration, o.placement, placement, o.workspace);
   if (!si) return badInput(si.error().describe());
@@ -39,7 +42,7 @@ int analyze(const AnalyzeOptions& o) {
   if (!run) return badInput(run.error().describe());
   run->protocol = o.protocol;
   if (!o.otherFootFile.empty()) {
-    auto other = analyzeOtherFoot(o.otherFootFile, placement, o.workspace, foot);
+    auto other = analyzeOtherFoot(o.otherFootFile, o.otherFootCalibration, placement, o.workspace, foot);
     if (!other) return badInput(other.error().describe());
     run->otherFoot = std::move(*other);
   }

@@ -25,6 +25,7 @@ struct AnalyzeOptions {
   std::string modelFile;                // a passo-gait-model file from fit-model
   std::string thighFile;                // shank: the thigh sensor of the same leg (double-segment model)
   std::string otherFootFile;            // foot: the other foot's recording of the walk (left-right symmetry)
+  std::string otherFootCalibration;     // the other foot's sensor's calibration file
   std::string workspace;                // with --patient: the record's measures and the stored personal model
   bool treadmill = false;               // foot: belt speed and incline over the steady strides (--from/--to)
   std::string stanceDetector = "shoe";  // foot: shoe (Skog 2010) or gyro (the seed's TH_FS / TH_HO)

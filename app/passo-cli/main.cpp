@@ -85,8 +85,11 @@ int main(int argc, char** argv) {
                       "Shank: the same leg's thigh recording, one time base (double-segment model)");
   analyze->add_option(
       "--other-foot", analyzeOptions.otherFootFile,
-      "Foot: the other foot's recording of the same walk (the workspace's calibration of its unit, else "
-      "its nominal gains): its summary and the left-right symmetry in the JSON and the report");
+      "Foot: the other foot's recording of the same walk (through --other-calibration, else the workspace's "
+      "calibration of its unit, else its nominal gains): its summary and the left-right symmetry in the JSON "
+      "and the report");
+  analyze->add_option("--other-calibration", analyzeOptions.otherFootCalibration,
+                      "The other foot's sensor's calibration file (.json)");
   analyze->add_option("--model", analyzeOptions.modelFile, "Personal stride-length model (.json from fit-model)");
   analyze->add_option("--workspace", analyzeOptions.workspace,
                       "The unit's latest calibration (without --calibration); with --patient: the record's height "

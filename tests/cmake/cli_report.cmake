@@ -140,6 +140,27 @@ endif()
 if(NOT text MATCHES "Other foot +left\\.csv [^\n]+ in the left / right comparison")
   message(FATAL_ERROR "the report's header does not name the other foot's recording:\n${text}")
 endif()
+# The other foot's own sensor and calibration: walk-90 in raw counts from unit 9, calibrated by its own
+# simulated session. Through it the left strides are walk-90's 1.16 m; through the nominal gains they are
+# 1.8 % short.
+run(0 "" simulate ferraris -o unit9 --seed 9)
+run(0 "six-position" calibrate accel unit9.csv -o unit9.json)
+run(0 "rotations" calibrate gyro unit9.csv -o unit9.json)
+run(0 "" simulate walk-90 -o left9 --seed 9)
+file(READ ${WORK}/left9.csv recording)
+string(REPLACE "# placement: foot_right" "# placement: foot_left" recording "${recording}")
+file(WRITE ${WORK}/left9.csv "${recording}")
+run(0 "20 strides" analyze walk.csv --other-foot left9.csv --other-calibration unit9.json --json calibrated.json)
+run(0 "20 strides" analyze walk.csv --other-foot left9.csv --json nominal.json)
+file(READ ${WORK}/calibrated.json calibrated)
+file(READ ${WORK}/nominal.json nominal)
+string(JSON withCalibration GET "${calibrated}" other_foot summary stride_length_m mean)
+string(JSON withNominal GET "${nominal}" other_foot summary stride_length_m mean)
+if(withCalibration LESS 1.154 OR withCalibration GREATER 1.166 OR NOT withNominal LESS 1.15)
+  message(FATAL_ERROR "the other foot's calibration: ${withCalibration} m with it, ${withNominal} m without "
+                      "(walk-90: 1.16 m)")
+endif()
+run(2 "--other-calibration needs --other-foot" analyze walk.csv --other-calibration unit9.json)
 run(2 "the file is a foot_right recording; the other foot's \\(foot_left\\) is needed" analyze walk.csv
     --other-foot walk.csv --json same.json)
 if(EXISTS ${WORK}/same.json)
