@@ -407,8 +407,8 @@ void RecordingPage::setProtocol(const QString& protocol) {
        tr("6-minute walk: walk as far as possible for six minutes back and forth along the corridor; rests are "
           "allowed.")},
       {QStringLiteral("Timed Up and Go"), 0,
-       tr("Timed Up and Go: stand up from the chair, walk 3 m, turn, walk back and sit down. Mark a way-point at each "
-          "phase.")},
+       tr("Timed Up and Go: stand up from the chair, walk 3 m, turn, walk back and sit down. Mark a way-point (W) at "
+          "\"go\", at each phase and when seated again: the test is timed from the first to the last.")},
       {QStringLiteral("free walk"), 0,
        tr("Free walk: walk at the usual speed; stop when enough strides are recorded.")},
       {QStringLiteral("treadmill"), 0,

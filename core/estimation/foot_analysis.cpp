@@ -121,6 +121,7 @@ Result<FootAnalysis> analyzeFoot(const Recording& si, const FootAnalysisSettings
   out.samples = si.size();
   out.sampleRateHz = si.sampleRateHz();
   out.start_s = si.time_s.empty() ? 0 : si.time_s.front();
+  out.waypoints_s = waypointTimes(si);
   out.duration_s = si.durationS();
   out.timing = analyzeTiming(si.time_s);
   if (auto ok = checkSampleTiming(si, out.timing); !ok) return tl::unexpected(ok.error());

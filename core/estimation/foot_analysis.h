@@ -41,6 +41,7 @@ struct FootAnalysis {
   std::vector<bool> clipped;      // samples where a sensor axis was at its limit
   StrideSettings strideSettings;  // as used, so that corrections recompute the strides the same way
   std::vector<std::string> warnings;
+  std::vector<double> waypoints_s;  // the clinician's way-points (Recording page, W), on the strides' clock
 };
 
 // The foot pipeline: zero-velocity detection, error-state navigation and smoothing, the foot frame,

@@ -254,7 +254,10 @@ Result<SegmentAnalysis> analyzeLeg(const Recording& si, Side side, const LegSegm
 
 // The analyses work in the recording's times; what they return counts from its first sample.
 Result<SegmentAnalysis> fromFirstSample(Result<SegmentAnalysis> a, const Recording& si) {
-  if (a) timesFromFirstSample(*a, si.time_s.front());
+  if (a) {
+    a->waypoints_s = waypointTimes(si);
+    timesFromFirstSample(*a, si.time_s.front());
+  }
   return a;
 }
 

@@ -54,6 +54,29 @@ Result<ProtocolOutcome> tenMetreWalk(const WalkProgress& walk) {
       "10 m in " + formatValue(to - from, 2) + " s; " + formatValue(walk.total_m(), 1) + " m walked"};
 }
 
+// Timed Up and Go (Podsiadlo and Richardson 1991): from "go" to seated again. A foot or leg sensor sees the
+// walk, not the rise and the sit, so the test is timed between the clinician's way-points (the Recording
+// page asks for one at each phase): the first and the last.
+Result<ProtocolOutcome> timedUpAndGo(const WalkProgress& walk) {
+  const std::size_t marked = walk.waypoints_s.size();
+  if (marked < 2) {
+    return fail(
+        "Timed Up and Go is timed from the first way-point to the last (W when the patient starts to rise, "
+        "W when seated again); " +
+        std::to_string(marked) + " marked");
+  }
+  const double seconds = walk.waypoints_s.back() - walk.waypoints_s.front();
+  std::string detail = std::to_string(marked) + " way-points";
+  if (walk.total_m() > 0) detail += "; " + formatValue(walk.total_m(), 1) + " m walked";
+  return ProtocolOutcome{"Timed Up and Go",
+                         "time from the first way-point to the last",
+                         seconds,
+                         std::string("s"),
+                         seconds,
+                         walk.total_m(),
+                         detail};
+}
+
 Result<ProtocolOutcome> timedWalk(const WalkProgress& walk, int minutes) {
   const double testS = 60.0 * minutes;
   const double recordedS = walk.end_s - walk.start_s;
@@ -112,18 +135,27 @@ WalkProgress progressOf(const std::vector<SegmentStride>& strides, double start_
 }
 
 WalkProgress progressOf(const FootAnalysis& a) {
-  return progressOf(a.strides, a.start_s, a.start_s + a.duration_s);
+  WalkProgress p = progressOf(a.strides, a.start_s, a.start_s + a.duration_s);
+  p.waypoints_s = a.waypoints_s;
+  return p;
 }
 
 WalkProgress progressOf(const SegmentAnalysis& a) {
   const double start = a.signalTime_s.empty() ? 0 : a.signalTime_s.front();
-  return progressOf(a.strides, start, a.signalTime_s.empty() ? a.duration_s : a.signalTime_s.back());
+  WalkProgress p = progressOf(a.strides, start, a.signalTime_s.empty() ? a.duration_s : a.signalTime_s.back());
+  p.waypoints_s = a.waypoints_s;
+  return p;
 }
 
 Result<std::optional<ProtocolOutcome>> protocolOutcome(const std::string& protocol, const WalkProgress& walk) {
   int minutes = 0;
   if (protocol == "2-minute walk") minutes = 2;
   if (protocol == "6-minute walk") minutes = 6;
+  if (protocol == "Timed Up and Go") {
+    auto outcome = timedUpAndGo(walk);
+    if (!outcome) return tl::unexpected(outcome.error());
+    return std::optional<ProtocolOutcome>(std::move(*outcome));
+  }
   if (protocol != "10 m walk" && minutes == 0) return std::optional<ProtocolOutcome>();
   if (walk.time_s.size() < 2) {
     return fail("the " + protocol +

@@ -17,8 +17,9 @@ namespace passo {
 struct WalkProgress {
   double start_s = 0;
   double end_s = 0;
-  std::vector<double> time_s;      // increasing
-  std::vector<double> distance_m;  // from 0, one per time
+  std::vector<double> time_s;       // increasing
+  std::vector<double> distance_m;   // from 0, one per time
+  std::vector<double> waypoints_s;  // the clinician's way-points on the same clock, in order
 
   [[nodiscard]] double distanceAt(double time_s) const;
   // When the walker reached `distance_m`; none when the walk is shorter.
@@ -39,14 +40,17 @@ WalkProgress progressOf(const SegmentAnalysis& analysis);
 // - "10 m walk": speed over the middle 10 m of a 14 m walk, 2 m left out at each end to speed up and
 //   slow down (Bohannon 1997; the walkway the Recording page's instructions set out);
 // - "2-minute walk", "6-minute walk": the distance walked in the test's time from the recording's start
-//   (ATS 2002; the Recording page sets the recording's duration to the test's).
+//   (ATS 2002; the Recording page sets the recording's duration to the test's);
+// - "Timed Up and Go": the time from the first way-point to the last (Podsiadlo and Richardson 1991): the
+//   sensors see the walk but not the rise and the sit, the clinician marks them.
 // Other protocols have no outcome of their own (nullopt). A walk that cannot give it (shorter than
-// 12 m, a recording shorter than the test, no stride lengths) is an error saying why.
+// 12 m, a recording shorter than the test, no stride lengths, fewer than two way-points) is an error
+// saying why.
 struct ProtocolOutcome {
   std::string protocol;
   std::string quantity;  // "speed over the middle 10 m", "distance in 6 minutes"
   double value = 0;
-  std::string unit;     // "m/s", "m"
+  std::string unit;     // "m/s", "m", "s"
   double seconds = 0;   // the time it was measured over: the middle 10 m's, the test's
   double walked_m = 0;  // the whole walk
   std::string detail;   // the figures behind it, short: "10 m in 8.20 s; 26.6 m walked"

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <iomanip>
 #include <numbers>
 #include <sstream>
@@ -67,6 +68,17 @@ std::string recordingDevice(const Recording& recording) {
 
 std::string recordingStarted(const Recording& recording) {
   return metadataValue(recording, "started");
+}
+
+std::vector<double> waypointTimes(const Recording& recording) {
+  std::vector<double> times;
+  for (const auto& [key, value] : recording.metadata) {
+    int number = 0;
+    double t = 0;
+    if (std::sscanf(value.c_str(), "waypoint %d at device time %lf s", &number, &t) == 2) times.push_back(t);
+  }
+  std::sort(times.begin(), times.end());
+  return times;
 }
 
 const std::vector<std::string>& knownPlacements() {

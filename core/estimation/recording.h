@@ -82,6 +82,9 @@ std::size_t gapsLongerThan(const TimingReport& timing, double limit_s);
 // ISO-8601 UTC, as Passo's recorder writes it); empty when the file does not say.
 std::string recordingDevice(const Recording& recording);
 std::string recordingStarted(const Recording& recording);
+// The clinician's way-points, in order: the Recording page writes "waypoint N at device time T s" as a
+// note when W is pressed. Times on the recording's clock (its time_s).
+std::vector<double> waypointTimes(const Recording& recording);
 
 // The placements interfaces.md names; placement is metadata, never guessed from a file name.
 bool isKnownPlacement(const std::string& placement);

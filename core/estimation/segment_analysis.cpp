@@ -20,6 +20,7 @@ void timesFromFirstSample(SegmentAnalysis& a, double t0) {
   for (double& t : a.initialContacts_s) t -= t0;
   for (double& t : a.finalContacts_s) t -= t0;
   for (double& t : a.signalTime_s) t -= t0;
+  for (double& t : a.waypoints_s) t -= t0;
   for (WalkingBout& b : a.bouts) {
     b.start_s -= t0;
     b.end_s -= t0;

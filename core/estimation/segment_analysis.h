@@ -75,6 +75,7 @@ struct SegmentAnalysis {
   // vertical from gravity); a shank or thigh swinging about one axis does not.
   bool turnsFlagged = false;
   std::vector<std::string> warnings;
+  std::vector<double> waypoints_s;  // the clinician's way-points (Recording page, W), from the first sample
 };
 
 // The summary over the strides with no flag, the bouts' walking time and the cadence (two steps a summary

@@ -254,6 +254,7 @@ Result<SegmentAnalysis> analyzeWaist(const Recording& si, const WaistSettings& s
                                      : "no stride length: the peak-to-peak model needs the person's constant K");
   }
   a.summary = summarizeSegment(a.strides, a.bouts, 1.0);
+  a.waypoints_s = waypointTimes(si);
   timesFromFirstSample(a, si.time_s.front());  // interfaces.md: seconds from the first sample
   return std::move(d->analysis);
 }

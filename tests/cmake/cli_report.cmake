@@ -109,6 +109,23 @@ if(NOT unit STREQUAL "m/s" OR NOT text MATCHES "Test result +${shown} m/s")
   message(FATAL_ERROR "the JSON's 10 m walk result (${speed} ${unit}) is not the report's")
 endif()
 
+# Timed Up and Go: timed between the clinician's way-points, the Recording page's notes in the file.
+file(READ ${WORK}/walk.csv recording)
+file(WRITE ${WORK}/tug.csv "${recording}# note: waypoint 1 at device time 1.500 s\n# note: waypoint 2 at device time 14.800 s\n")
+run(0 "20 strides" analyze tug.csv --protocol "Timed Up and Go" --json tug.json)
+file(READ ${WORK}/tug.json tug)
+string(JSON tugSeconds GET "${tug}" protocol_result value)
+string(JSON tugUnit GET "${tug}" protocol_result unit)
+if(NOT tugUnit STREQUAL "s" OR tugSeconds LESS 13.299 OR tugSeconds GREATER 13.301)
+  message(FATAL_ERROR "Timed Up and Go: ${tugSeconds} ${tugUnit}, expected 13.3 s between the way-points")
+endif()
+run(0 "20 strides" analyze walk.csv --protocol "Timed Up and Go" --json untimed.json)
+file(READ ${WORK}/untimed.json untimed)
+string(JSON why GET "${untimed}" protocol_result not_measured)
+if(NOT why MATCHES "0 marked")
+  message(FATAL_ERROR "Timed Up and Go without way-points: '${why}'")
+endif()
+
 # Both feet (--other-foot): the slower walk-90 (1.16 m strides) as the left foot beside walk-110's right
 # (1.33 m): the other foot's summary and the symmetry index, SI = (L - R) / ((L + R) / 2) = -13.7 %, in the
 # JSON and under the report's summary. A file of the same foot is refused.

@@ -1,10 +1,11 @@
-// The test protocols' own results (the 10 m walk's speed, the 2- and 6-minute walks' distance), on a
-// walk of known progression and on the simulator's walks against their truth.
+// The test protocols' own results (the 10 m walk's speed, the 2- and 6-minute walks' distance, Timed Up
+// and Go's time), on a walk of known progression and on the simulator's walks against their truth.
 #include <gtest/gtest.h>
 
 #include "estimation/calibration.h"
 #include "estimation/foot_analysis.h"
 #include "estimation/imu_simulator.h"
+#include "estimation/placement_analysis.h"
 #include "estimation/protocol_outcome.h"
 #include "estimation/simulation_scenarios.h"
 
@@ -81,6 +82,51 @@ TEST(ProtocolOutcome, SimulatedWalksAgainstTheirTruth) {
                 100 * (got / want - 1));
     EXPECT_NEAR(got / want, 1, 0.005) << name;
   }
+}
+
+// Timed Up and Go is timed between the clinician's way-points (the Recording page's W notes): the first
+// and the last, on the analysis's own clock whichever the placement (a foot's strides are on the
+// recording's clock, a shank's count from its first sample).
+TEST(ProtocolOutcome, TimedUpAndGoBetweenTheWayPoints) {
+  auto session = simulateScenario("walk-100", 3);
+  ASSERT_TRUE(session);
+  auto si = applyCalibration(session->recording, truthCalibration(session->model, session->site.fieldUt));
+  ASSERT_TRUE(si);
+  const double t0 = si->time_s.front();
+  si->metadata.emplace_back("note", "waypoint 1 at device time " + std::to_string(t0 + 1.5) + " s");
+  si->metadata.emplace_back("note", "reconnected");  // other notes are not way-points
+  si->metadata.emplace_back("note", "waypoint 2 at device time " + std::to_string(t0 + 9.25) + " s");
+  si->metadata.emplace_back("note", "waypoint 3 at device time " + std::to_string(t0 + 14.75) + " s");
+  EXPECT_EQ(waypointTimes(*si).size(), 3u);
+  auto a = analyzeFoot(*si);
+  ASSERT_TRUE(a) << a.error().message;
+  auto outcome = protocolOutcome("Timed Up and Go", progressOf(*a));
+  ASSERT_TRUE(outcome && outcome->has_value()) << (outcome ? "none" : outcome.error().message);
+  EXPECT_NEAR((*outcome)->value, 13.25, 1e-6);
+  EXPECT_EQ((*outcome)->unit, "s");
+  EXPECT_NE((*outcome)->detail.find("3 way-points"), std::string::npos) << (*outcome)->detail;
+
+  // A shank: no stride length without a leg length, and the test is still timed.
+  auto shank = simulateLegSession("shank-walk-100", 3);
+  ASSERT_TRUE(shank);
+  auto leg = applyCalibration(shank->recording, truthCalibration(shank->model, shank->site.fieldUt));
+  ASSERT_TRUE(leg);
+  for (double& t : leg->time_s) t += 100;  // a device clock that does not start at 0
+  leg->metadata.emplace_back("note", "waypoint 1 at device time 102.000 s");
+  leg->metadata.emplace_back("note", "waypoint 2 at device time 111.500 s");
+  auto segment = analyzeSegmentPlacement(*leg, "shank_right");
+  ASSERT_TRUE(segment) << segment.error().message;
+  ASSERT_EQ(segment->waypoints_s.size(), 2u);
+  EXPECT_NEAR(segment->waypoints_s.front(), 2.0 - (leg->time_s.front() - 100), 1e-9);
+  auto timed = protocolOutcome("Timed Up and Go", progressOf(*segment));
+  ASSERT_TRUE(timed && timed->has_value()) << (timed ? "none" : timed.error().message);
+  EXPECT_NEAR((*timed)->value, 9.5, 1e-9);
+
+  // One way-point is not a time: said, with how many were marked.
+  a->waypoints_s.resize(1);
+  auto one = protocolOutcome("Timed Up and Go", progressOf(*a));
+  ASSERT_FALSE(one);
+  EXPECT_NE(one.error().message.find("1 marked"), std::string::npos) << one.error().message;
 }
 
 }  // namespace

@@ -424,6 +424,50 @@ class ReviewTest : public QObject {
     QVERIFY(page.session()->hasAnalysis());
   }
 
+  // A Timed Up and Go session: timed between the way-points the clinician marked (W), in Review's summary
+  // and the report's header; without two way-points it says what is missing.
+  void timedUpAndGoIsTimedBetweenTheWayPoints() {
+    auto session = simulateScenario("walk-100", 12);
+    QVERIFY(session);
+    auto si = applyCalibration(session->recording, truthCalibration(session->model, session->site.fieldUt));
+    QVERIFY(si);
+    const double t0 = si->time_s.front();
+    si->metadata.emplace_back("note", "waypoint 1 at device time " + std::to_string(t0 + 2.0) + " s");
+    si->metadata.emplace_back("note", "waypoint 2 at device time " + std::to_string(t0 + 15.3) + " s");
+    const QString file = m_dir.filePath(QStringLiteral("tug.csv"));
+    QVERIFY(writeRecordingCsv(*si, file.toStdString()));
+    ReviewPage page;
+    ReportContext context;
+    context.placement = QStringLiteral("foot_right");
+    context.protocol = QStringLiteral("Timed Up and Go");
+    page.setReportContext(context);
+    QString error;
+    QVERIFY2(page.openRecording(file, &error), qPrintable(error));
+    QVERIFY2(page.summaryText().contains(QStringLiteral(
+                 "<b>Timed Up and Go</b>: 13.3 s, from the first way-point to the last (2 way-points; ")),
+             qPrintable(page.summaryText()));
+    const QString pdf = m_dir.filePath(QStringLiteral("tug.pdf"));
+    QVERIFY2(page.exportPdf(pdf, &error), qPrintable(error));
+    QProcess text;
+    text.start(QStandardPaths::findExecutable(QStringLiteral("pdftotext")),
+               {QStringLiteral("-layout"), pdf, QStringLiteral("-")});
+    QVERIFY(text.waitForFinished(20000));
+    const QString report = QString::fromUtf8(text.readAllStandardOutput()).simplified();
+    // (The PDF's text has the "fi" ligature: matched around it.)
+    QVERIFY2(report.contains(QStringLiteral("Test result 13.3 s, from the ")) &&
+                 report.contains(QStringLiteral("way-point to the last (2 way-points; ")),
+             qPrintable(report.left(1500)));
+    // The same walk without its way-points.
+    si->metadata.clear();
+    const QString bare = m_dir.filePath(QStringLiteral("tug_bare.csv"));
+    QVERIFY(writeRecordingCsv(*si, bare.toStdString()));
+    QVERIFY2(page.openRecording(bare, &error), qPrintable(error));
+    QVERIFY2(page.summaryText().contains(
+                 QStringLiteral("not measured: Timed Up and Go is timed from the first way-point")) &&
+                 page.summaryText().contains(QStringLiteral("0 marked")),
+             qPrintable(page.summaryText()));
+  }
+
   // Two devices recording at once give files of as many samples: the path shown is the open one's.
   void aRecordingOfAsManySamplesRedrawsThePath() {
     auto session = simulateScenario("walk-100", 10);

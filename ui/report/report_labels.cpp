@@ -67,6 +67,15 @@ QString ReportLabels::protocolResult(const std::string& protocol, const WalkProg
   if (!outcome) return tr("not measured: %1").arg(QString::fromStdString(outcome.error().message));
   if (!outcome->has_value()) return {};
   const ProtocolOutcome& o = **outcome;
+  if (o.unit == "s") {
+    return o.walked_m > 0 ? tr("%1 s, from the first way-point to the last (%2 way-points; %3 m walked)")
+                                .arg(o.seconds, 0, 'f', 1)
+                                .arg(walk.waypoints_s.size())
+                                .arg(o.walked_m, 0, 'f', 1)
+                          : tr("%1 s, from the first way-point to the last (%2 way-points)")
+                                .arg(o.seconds, 0, 'f', 1)
+                                .arg(walk.waypoints_s.size());
+  }
   if (o.unit == "m/s") {
     return tr("%1 m/s, speed over the middle 10 m (10 m in %2 s; %3 m walked)")
         .arg(o.value, 0, 'f', 2)
