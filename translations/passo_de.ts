@@ -157,17 +157,22 @@
         <translation>%1 s, vom ersten bis zum letzten Wegpunkt (%2 Wegpunkte)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="80"/>
+        <location filename="../ui/report/report_labels.cpp" line="79"/>
+        <source>; phases %1 s</source>
+        <translation>; Phasen %1 s</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="84"/>
         <source>%1 m/s, speed over the middle 10 m (10 m in %2 s; %3 m walked)</source>
         <translation>%1 m/s, Geschwindigkeit auf den mittleren 10 m (10 m in %2 s; %3 m gegangen)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="85"/>
+        <location filename="../ui/report/report_labels.cpp" line="89"/>
         <source>%1 m, distance in %2 minutes (from the recording&apos;s start; %3 m/s on average)</source>
         <translation>%1 m, Strecke in %2 Minuten (ab Beginn der Aufnahme; im Mittel %3 m/s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="96"/>
+        <location filename="../ui/report/report_labels.cpp" line="100"/>
         <source>%1 %2 / %3 %4 (SI %5 %)</source>
         <translation>%1 %2 / %3 %4 (SI %5 %)</translation>
     </message>

@@ -157,17 +157,22 @@
         <translation>%1 s, dal primo all&apos;ultimo punto di passaggio (%2 punti di passaggio)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="80"/>
+        <location filename="../ui/report/report_labels.cpp" line="79"/>
+        <source>; phases %1 s</source>
+        <translation>; fasi %1 s</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="84"/>
         <source>%1 m/s, speed over the middle 10 m (10 m in %2 s; %3 m walked)</source>
         <translation>%1 m/s, velocità sui 10 m centrali (10 m in %2 s; %3 m percorsi)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="85"/>
+        <location filename="../ui/report/report_labels.cpp" line="89"/>
         <source>%1 m, distance in %2 minutes (from the recording&apos;s start; %3 m/s on average)</source>
         <translation>%1 m, distanza in %2 minuti (dall&apos;inizio della registrazione; %3 m/s in media)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="96"/>
+        <location filename="../ui/report/report_labels.cpp" line="100"/>
         <source>%1 %2 / %3 %4 (SI %5 %)</source>
         <translation>%1 %2 / %3 %4 (SI %5 %)</translation>
     </message>
@@ -1476,7 +1481,7 @@
     <message>
         <location filename="../ui/recording_page.cpp" line="410"/>
         <source>Timed Up and Go: stand up from the chair, walk 3 m, turn, walk back and sit down. Mark a way-point (W) at &quot;go&quot;, at each phase and when seated again: the test is timed from the first to the last.</source>
-        <translation>Timed Up and Go: alzarsi dalla sedia, camminare 3 m, girarsi, tornare e sedersi. Segnate un punto di passaggio (W) al "via", a ogni fase e quando è di nuovo seduto: il test è cronometrato dal primo all&apos;ultimo.</translation>
+        <translation>Timed Up and Go: alzarsi dalla sedia, camminare 3 m, girarsi, tornare e sedersi. Segnate un punto di passaggio (W) al &quot;via&quot;, a ogni fase e quando è di nuovo seduto: il test è cronometrato dal primo all&apos;ultimo.</translation>
     </message>
     <message>
         <location filename="../ui/recording_page.cpp" line="161"/>

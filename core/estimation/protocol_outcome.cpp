@@ -67,6 +67,7 @@ Result<ProtocolOutcome> timedUpAndGo(const WalkProgress& walk) {
   }
   const double seconds = walk.waypoints_s.back() - walk.waypoints_s.front();
   std::string detail = std::to_string(marked) + " way-points";
+  if (marked > 2) detail += " (phases " + timedUpAndGoPhases(walk) + " s)";
   if (walk.total_m() > 0) detail += "; " + formatValue(walk.total_m(), 1) + " m walked";
   return ProtocolOutcome{"Timed Up and Go",
                          "time from the first way-point to the last",
@@ -112,6 +113,15 @@ std::optional<double> WalkProgress::timeAt(double d) const {
       static_cast<std::size_t>(std::lower_bound(distance_m.begin(), distance_m.end(), d) - distance_m.begin());
   const double share = (d - distance_m[k - 1]) / (distance_m[k] - distance_m[k - 1]);
   return time_s[k - 1] + share * (time_s[k] - time_s[k - 1]);
+}
+
+std::string timedUpAndGoPhases(const WalkProgress& walk) {
+  std::string phases;
+  for (std::size_t k = 1; k < walk.waypoints_s.size(); ++k) {
+    if (k > 1) phases += " / ";
+    phases += formatValue(walk.waypoints_s[k] - walk.waypoints_s[k - 1], 1);
+  }
+  return phases;
 }
 
 WalkProgress progressOf(const std::vector<StrideResult>& strides, double start_s, double end_s) {

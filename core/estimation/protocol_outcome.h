@@ -57,4 +57,7 @@ struct ProtocolOutcome {
 };
 Result<std::optional<ProtocolOutcome>> protocolOutcome(const std::string& protocol, const WalkProgress& walk);
 
+// Timed Up and Go's phases, the times between consecutive way-points: "1.2 / 3.1 / 1.5 / 3.0 / 2.0".
+std::string timedUpAndGoPhases(const WalkProgress& walk);
+
 }  // namespace passo

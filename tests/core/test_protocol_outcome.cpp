@@ -95,16 +95,17 @@ TEST(ProtocolOutcome, TimedUpAndGoBetweenTheWayPoints) {
   const double t0 = si->time_s.front();
   si->metadata.emplace_back("note", "waypoint 1 at device time " + std::to_string(t0 + 1.5) + " s");
   si->metadata.emplace_back("note", "reconnected");  // other notes are not way-points
-  si->metadata.emplace_back("note", "waypoint 2 at device time " + std::to_string(t0 + 9.25) + " s");
-  si->metadata.emplace_back("note", "waypoint 3 at device time " + std::to_string(t0 + 14.75) + " s");
+  si->metadata.emplace_back("note", "waypoint 2 at device time " + std::to_string(t0 + 9.3) + " s");
+  si->metadata.emplace_back("note", "waypoint 3 at device time " + std::to_string(t0 + 14.8) + " s");
   EXPECT_EQ(waypointTimes(*si).size(), 3u);
   auto a = analyzeFoot(*si);
   ASSERT_TRUE(a) << a.error().message;
   auto outcome = protocolOutcome("Timed Up and Go", progressOf(*a));
   ASSERT_TRUE(outcome && outcome->has_value()) << (outcome ? "none" : outcome.error().message);
-  EXPECT_NEAR((*outcome)->value, 13.25, 1e-6);
+  EXPECT_NEAR((*outcome)->value, 13.3, 1e-6);
   EXPECT_EQ((*outcome)->unit, "s");
-  EXPECT_NE((*outcome)->detail.find("3 way-points"), std::string::npos) << (*outcome)->detail;
+  // Between consecutive way-points, the phases (rise and walk out, turn and walk back, ...).
+  EXPECT_NE((*outcome)->detail.find("3 way-points (phases 7.8 / 5.5 s)"), std::string::npos) << (*outcome)->detail;
 
   // A shank: no stride length without a leg length, and the test is still timed.
   auto shank = simulateLegSession("shank-walk-100", 3);

@@ -433,7 +433,8 @@ class ReviewTest : public QObject {
     QVERIFY(si);
     const double t0 = si->time_s.front();
     si->metadata.emplace_back("note", "waypoint 1 at device time " + std::to_string(t0 + 2.0) + " s");
-    si->metadata.emplace_back("note", "waypoint 2 at device time " + std::to_string(t0 + 15.3) + " s");
+    si->metadata.emplace_back("note", "waypoint 2 at device time " + std::to_string(t0 + 9.0) + " s");
+    si->metadata.emplace_back("note", "waypoint 3 at device time " + std::to_string(t0 + 15.3) + " s");
     const QString file = m_dir.filePath(QStringLiteral("tug.csv"));
     QVERIFY(writeRecordingCsv(*si, file.toStdString()));
     ReviewPage page;
@@ -444,7 +445,8 @@ class ReviewTest : public QObject {
     QString error;
     QVERIFY2(page.openRecording(file, &error), qPrintable(error));
     QVERIFY2(page.summaryText().contains(QStringLiteral(
-                 "<b>Timed Up and Go</b>: 13.3 s, from the first way-point to the last (2 way-points; ")),
+                 "<b>Timed Up and Go</b>: 13.3 s, from the first way-point to the last (3 way-points; ")) &&
+                 page.summaryText().contains(QStringLiteral("m walked); phases 7.0 / 6.3 s")),
              qPrintable(page.summaryText()));
     const QString pdf = m_dir.filePath(QStringLiteral("tug.pdf"));
     QVERIFY2(page.exportPdf(pdf, &error), qPrintable(error));
@@ -455,7 +457,7 @@ class ReviewTest : public QObject {
     const QString report = QString::fromUtf8(text.readAllStandardOutput()).simplified();
     // (The PDF's text has the "fi" ligature: matched around it.)
     QVERIFY2(report.contains(QStringLiteral("Test result 13.3 s, from the ")) &&
-                 report.contains(QStringLiteral("way-point to the last (2 way-points; ")),
+                 report.contains(QStringLiteral("way-point to the last (3 way-points; ")),
              qPrintable(report.left(1500)));
     // The same walk without its way-points.
     si->metadata.clear();

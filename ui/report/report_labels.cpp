@@ -68,13 +68,17 @@ QString ReportLabels::protocolResult(const std::string& protocol, const WalkProg
   if (!outcome->has_value()) return {};
   const ProtocolOutcome& o = **outcome;
   if (o.unit == "s") {
-    return o.walked_m > 0 ? tr("%1 s, from the first way-point to the last (%2 way-points; %3 m walked)")
-                                .arg(o.seconds, 0, 'f', 1)
-                                .arg(walk.waypoints_s.size())
-                                .arg(o.walked_m, 0, 'f', 1)
-                          : tr("%1 s, from the first way-point to the last (%2 way-points)")
-                                .arg(o.seconds, 0, 'f', 1)
-                                .arg(walk.waypoints_s.size());
+    QString text = o.walked_m > 0 ? tr("%1 s, from the first way-point to the last (%2 way-points; %3 m walked)")
+                                        .arg(o.seconds, 0, 'f', 1)
+                                        .arg(walk.waypoints_s.size())
+                                        .arg(o.walked_m, 0, 'f', 1)
+                                  : tr("%1 s, from the first way-point to the last (%2 way-points)")
+                                        .arg(o.seconds, 0, 'f', 1)
+                                        .arg(walk.waypoints_s.size());
+    if (walk.waypoints_s.size() > 2) {
+      text += tr("; phases %1 s").arg(QString::fromStdString(timedUpAndGoPhases(walk)));
+    }
+    return text;
   }
   if (o.unit == "m/s") {
     return tr("%1 m/s, speed over the middle 10 m (10 m in %2 s; %3 m walked)")
