@@ -134,6 +134,11 @@ std::vector<double> strideAngle(const std::vector<double>& rate, const std::vect
 // shank may rest as long, and no real shank or thigh recording was at hand to set a refusal on.
 constexpr double kFootLikeStillShare = 0.15;
 
+// The shank alone with the model's general constant: on the simulated leg its strides are 13 % long
+// (LegSegments.ShankFindsEveryStrideAndItsEvents), and no real walk here validates it.
+constexpr const char* kGeneralShankKWarning =
+    "stride length from the general constant K = 1, not validated for a shank alone (13 % long on the simulated "
+    "leg): fit the patient's K on a walk of known distance, or add the thigh sensor";
 constexpr const char* kNoLegLengthWarning =
     "no stride length: the pendulum model needs the leg length (or the body height)";
 
@@ -236,6 +241,7 @@ Result<SegmentAnalysis> analyzeLeg(const Recording& si, Side side, const LegSegm
       a.strides.push_back(stride);
     }
   }
+  if (s.legLength_m && segment == Segment::Shank && !unitK && !s.k) a.warnings.emplace_back(kGeneralShankKWarning);
   if (s.legLength_m) {
     a.lengthModel = segment == Segment::Thigh
                         ? "thigh pendulum (Miyazaki 1997), L = " + fixed3(*s.legLength_m) + " m, K = " + fixed3(k)

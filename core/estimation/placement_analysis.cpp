@@ -44,7 +44,10 @@ void applySpeedRegression(SegmentAnalysis& a, const SpeedRegression& r) {
     s.speed_mps = s.length_m ? std::optional<double>(*s.length_m / s.duration_s) : std::nullopt;
     if (!s.length_m || *s.length_m < 0.1 || *s.length_m > 2.8) s.flags.lowQuality = true;
   }
-  std::erase_if(a.warnings, [](const std::string& w) { return w.starts_with("no stride length"); });
+  // The lengths are the regression's now: what was said of the model's lengths no longer holds.
+  std::erase_if(a.warnings, [](const std::string& w) {
+    return w.starts_with("no stride length") || w.starts_with("stride length from the general constant");
+  });
   std::ostringstream model;
   model << "personal speed regression L = " << r.slope << " V + " << r.intercept
         << " m (the seed's walking-speed calibration), from each stride's time";

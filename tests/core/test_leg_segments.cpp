@@ -1,6 +1,7 @@
 // Shank and thigh placements on the simulated leg of the simulated foot's walk: the events against the
 // foot's true heel strikes and toe-offs, the stride times exactly, and the pendulum models' lengths
 // against the true strides, with the general constant and with a personal one from another walk.
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <tuple>
@@ -100,6 +101,10 @@ TEST(LegSegments, ShankFindsEveryStrideAndItsEvents) {
   EXPECT_LT(e.lengthRms_m, 0.2);  // the general K = 1 overestimates this leg's strides by 13 %
   EXPECT_NEAR(*a->summary.cadenceStepsPerMin, 100, 1.5);
   EXPECT_EQ(a->placement, "shank_right");
+  // The general constant's lengths are said to be unvalidated: the clinician is told to fit a personal K.
+  EXPECT_TRUE(std::any_of(a->warnings.begin(), a->warnings.end(), [](const std::string& warning) {
+    return warning.starts_with("stride length from the general constant");
+  }));
 }
 
 // A recording started and stopped mid-walk (a clinician pressing Start and Stop while the patient walks):
@@ -174,6 +179,9 @@ TEST(LegSegments, PersonalConstantFromAKnownDistance) {
     std::printf("%s: K = %.3f; at cadence %.0f: length RMS %.3f m, bias %+.3f m\n", placement, *k, cadence,
                 e.lengthRms_m, e.lengthBias_m);
     EXPECT_LT(e.lengthRms_m, bound) << placement;
+    EXPECT_TRUE(std::none_of(b->warnings.begin(), b->warnings.end(), [](const std::string& w) {
+      return w.starts_with("stride length from the general constant");
+    })) << placement;  // a personal K: nothing to warn of
   }
 }
 
@@ -308,7 +316,9 @@ TEST(LegSegments, SpeedRegressionFromWalksAtThreePaces) {
   EXPECT_GE(e.matched, 18u);
   EXPECT_LT(e.lengthRms_m, 0.06);
   EXPECT_NE(a->lengthModel.find("speed regression"), std::string::npos);
-  EXPECT_TRUE(a->warnings.empty() || a->warnings.front().find("no stride length") == std::string::npos);
+  EXPECT_TRUE(std::none_of(a->warnings.begin(), a->warnings.end(), [](const std::string& w) {
+    return w.starts_with("no stride length") || w.starts_with("stride length from the general constant");
+  }));
 }
 
 // A lower-back sensor (mobgap's example data) chosen as a shank or a thigh by mistake: refused, never
