@@ -3,13 +3,15 @@
 #include <QDir>
 #include <QFileInfo>
 
+#include "estimation/recording.h"
+
 namespace passo {
 
 namespace {
 // The sensor that goes with `placement` in Review: the other foot, or a shank's thigh.
 QString partnerOf(const QString& placement) {
-  if (placement == QStringLiteral("foot_left")) return QStringLiteral("foot_right");
-  if (placement == QStringLiteral("foot_right")) return QStringLiteral("foot_left");
+  if (placement.startsWith(QStringLiteral("foot_")))
+    return QString::fromStdString(oppositeFoot(placement.toStdString()));
   if (placement.startsWith(QStringLiteral("shank_"))) return QStringLiteral("thigh_") + placement.mid(6);
   return {};
 }

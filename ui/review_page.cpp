@@ -365,9 +365,8 @@ void ReviewPage::showViewsForFoot(bool foot) {
 }
 
 namespace {
-// The other side of a foot placement; an unnamed foot is the right one (the CLI's default).
 QString oppositeFoot(const QString& placement) {
-  return placement == QStringLiteral("foot_left") ? QStringLiteral("foot_right") : QStringLiteral("foot_left");
+  return QString::fromStdString(passo::oppositeFoot(placement.toStdString()));
 }
 }  // namespace
 
@@ -807,8 +806,7 @@ void ReviewPage::refresh() {
 void ReviewPage::updateSummary() {
   const FootAnalysis& a = m_session->analysis();
   if (m_otherFoot) {  // this foot's summary follows the clinician's corrections: so does the comparison
-    const bool thisIsLeft = m_context.placement == QStringLiteral("foot_left");
-    m_symmetry = thisIsLeft ? gaitSymmetry(a.summary, *m_otherFoot) : gaitSymmetry(*m_otherFoot, a.summary);
+    m_symmetry = leftRightSymmetry(m_context.placement.toStdString(), a.summary, *m_otherFoot);
   }
   QStringList parts;
   for (const SummaryItem& item : summaryItems(a.summary, m_context.demographics)) {
@@ -876,7 +874,7 @@ bool ReviewPage::compareWithOtherFoot(const QString& path, const AnalysisCorrect
                  .arg(QFileInfo(path).fileName(), placement, oppositeFoot(open));
     return false;
   }
-  auto other = analyzeFoot(*si);
+  auto other = analyzeWithProgress(*si);  // as the open foot's: an hour's analysis shows its progress
   if (other && !corrections.empty()) other = applyCorrections(*other, corrections);
   if (!other) {
     *error = QFileInfo(path).fileName() + ": " + QString::fromStdString(other.error().message);

@@ -59,7 +59,7 @@ Result<OtherFoot> analyzeOtherFoot(const std::string& file, const std::string& c
   if (!firstPlacement.starts_with("foot_")) {
     return fail("--other-foot: the recording is of the " + firstPlacement + ": the other foot is compared with a foot");
   }
-  const std::string opposite = firstPlacement == "foot_left" ? "foot_right" : "foot_left";
+  const std::string opposite = oppositeFoot(firstPlacement);
   std::string placement;
   auto si = siRecordingFile(file, calibration, opposite, placement, workspace);
   if (!si) return tl::unexpected(si.error());
@@ -124,9 +124,7 @@ nlohmann::ordered_json AnalysisRun::json(const std::string& walk) const {
 
 std::vector<SymmetryItem> AnalysisRun::symmetry() const {
   if (!foot || !otherFoot) return {};
-  const bool firstIsLeft = placement == "foot_left";
-  const GaitSummary& other = otherFoot->analysis.summary;
-  return firstIsLeft ? gaitSymmetry(foot->summary, other) : gaitSymmetry(other, foot->summary);
+  return leftRightSymmetry(placement, foot->summary, otherFoot->analysis.summary);
 }
 
 std::string AnalysisRun::strideCsv() const {

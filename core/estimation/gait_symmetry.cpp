@@ -8,22 +8,28 @@ std::vector<SymmetryItem> gaitSymmetry(const GaitSummary& left, const GaitSummar
   struct Quantity {
     const char* key;
     const char* unit;
+    int decimals;  // the summary's (report_values.cpp)
     Statistic GaitSummary::*field;
   };
   // Stance and swing are one figure's two sides (they add up to 100 %): stance alone.
-  static constexpr Quantity kQuantities[] = {{"stride_length_m", "m", &GaitSummary::strideLength_m},
-                                             {"stride_time_s", "s", &GaitSummary::strideTime_s},
-                                             {"speed_mps", "m/s", &GaitSummary::speed_mps},
-                                             {"stance_pct", "%", &GaitSummary::stancePct}};
+  static constexpr Quantity kQuantities[] = {{"stride_length_m", "m", 2, &GaitSummary::strideLength_m},
+                                             {"stride_time_s", "s", 2, &GaitSummary::strideTime_s},
+                                             {"speed_mps", "m/s", 2, &GaitSummary::speed_mps},
+                                             {"stance_pct", "%", 1, &GaitSummary::stancePct}};
   std::vector<SymmetryItem> items;
   for (const Quantity& q : kQuantities) {
     const Statistic& l = left.*q.field;
     const Statistic& r = right.*q.field;
     const double mean = (l.mean + r.mean) / 2;
     if (l.n == 0 || r.n == 0 || std::abs(mean) < 1e-12) continue;
-    items.push_back({q.key, q.unit, l.mean, r.mean, 100 * (l.mean - r.mean) / mean});
+    items.push_back({q.key, q.unit, l.mean, r.mean, 100 * (l.mean - r.mean) / mean, q.decimals});
   }
   return items;
+}
+
+std::vector<SymmetryItem> leftRightSymmetry(const std::string& placement, const GaitSummary& thisFoot,
+                                            const GaitSummary& otherFoot) {
+  return placement == "foot_left" ? gaitSymmetry(thisFoot, otherFoot) : gaitSymmetry(otherFoot, thisFoot);
 }
 
 }  // namespace passo

@@ -16,7 +16,11 @@ struct SymmetryItem {
   double left = 0;
   double right = 0;
   double indexPct = 0;
+  int decimals = 2;  // of the means, as displayed (the index has one)
 };
 std::vector<SymmetryItem> gaitSymmetry(const GaitSummary& left, const GaitSummary& right);
+// The same, from the foot at `placement` (foot_left; anything else is the right foot) and the other one.
+std::vector<SymmetryItem> leftRightSymmetry(const std::string& placement, const GaitSummary& thisFoot,
+                                            const GaitSummary& otherFoot);
 
 }  // namespace passo

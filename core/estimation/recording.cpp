@@ -81,6 +81,10 @@ std::vector<double> waypointTimes(const Recording& recording) {
   return times;
 }
 
+std::string oppositeFoot(const std::string& footPlacement) {
+  return footPlacement == "foot_left" ? "foot_right" : "foot_left";
+}
+
 const std::vector<std::string>& knownPlacements() {
   static const std::vector<std::string> known{"foot_right",  "foot_left",  "shank_right", "shank_left",
                                               "thigh_right", "thigh_left", "waist"};

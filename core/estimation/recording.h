@@ -86,6 +86,10 @@ std::string recordingStarted(const Recording& recording);
 // note when W is pressed. Times on the recording's clock (its time_s).
 std::vector<double> waypointTimes(const Recording& recording);
 
+// The other foot of a foot placement: foot_right for foot_left, foot_left otherwise (an unnamed foot is the
+// right one, the command line's default).
+std::string oppositeFoot(const std::string& footPlacement);
+
 // The placements interfaces.md names; placement is metadata, never guessed from a file name.
 bool isKnownPlacement(const std::string& placement);
 const std::vector<std::string>& knownPlacements();  // the foot first, as a session's choice offers them

@@ -95,10 +95,9 @@ QString ReportLabels::protocolResult(const std::string& protocol, const WalkProg
 QString ReportLabels::symmetry(const std::vector<SymmetryItem>& items) {
   QStringList parts;
   for (const SymmetryItem& s : items) {
-    const int decimals = s.unit == "%" ? 1 : 2;
     auto shown = [](double v, int d) { return QString::fromStdString(formatValue(v, d)); };  // never "-0.0"
     parts << tr("%1 %2 / %3 %4 (SI %5 %)")
-                 .arg(parameter(s.key), shown(s.left, decimals), shown(s.right, decimals), unit(s.unit),
+                 .arg(parameter(s.key), shown(s.left, s.decimals), shown(s.right, s.decimals), unit(s.unit),
                       shown(s.indexPct, 1));
   }
   return parts.join(QStringLiteral(" · "));

@@ -102,10 +102,9 @@ void ReportPainter::symmetryTable(double& y, const std::vector<SymmetryItem>& it
   for (const SymmetryItem& item : items) {
     if (shaded) shade(y);
     shaded = !shaded;
-    const int decimals = item.unit == "%" ? 1 : 2;
     text(cols[0], y, 52, ReportLabels::withUnit(item.key, item.unit));
-    text(cols[1], y, 22, QString::fromStdString(formatValue(item.left, decimals)), 9, true);
-    text(cols[2], y, 22, QString::fromStdString(formatValue(item.right, decimals)), 9, true);
+    text(cols[1], y, 22, QString::fromStdString(formatValue(item.left, item.decimals)), 9, true);
+    text(cols[2], y, 22, QString::fromStdString(formatValue(item.right, item.decimals)), 9, true);
     text(cols[3], y, 30, QString::fromStdString(formatValue(item.indexPct, 1)));
     y += kRowMm;
   }
