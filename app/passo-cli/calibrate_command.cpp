@@ -50,7 +50,9 @@ int calibrate(const std::string& sensor, const std::string& session, const std::
     printWarnings(result->warnings);
     block = gyroBlockJson(result->calibration, &*result);
     std::cerr << "passo-cli: gyro: " << result->calibration.method << " from " << result->restS << " s of rest and "
-              << result->turns.size() << " turns\n";
+              << result->turns.size() << " turns";
+    if (result->alignmentDeg) std::cerr << ", turned " << *result->alignmentDeg << " deg onto the accelerometer's axes";
+    std::cerr << "\n";
   } else {
     MagCalibrationSettings settings;
     settings.fieldUt = fieldUt;

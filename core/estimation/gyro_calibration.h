@@ -47,8 +47,9 @@ struct GyroCalibrationResult {
   GyroCalibration calibration;
   ScaleAndMisalignment split;
   std::vector<TurnReport> turns;
-  double restS = 0;           // still time the bias came from
-  double biasDriftRadps = 0;  // bias change from the first to the last static pose
+  double restS = 0;                    // still time the bias came from
+  double biasDriftRadps = 0;           // bias change from the first to the last static pose
+  std::optional<double> alignmentDeg;  // the rotation found between gyro and accelerometer axes
   std::vector<std::string> warnings;
 };
 
@@ -56,12 +57,21 @@ struct GyroCalibrationSettings {
   double turnDeg = 360;  // the known angle of a controlled turn (its sign comes from the data)
   double warmupWarningRadps = 0.2 * 3.14159265358979 / 180;  // bias drift that suggests warm-up
   double minRestS = 2;
+  // With `accel` and flips between the still poses about two axes or more: turn the gyro's axes onto the
+  // accelerometer's (see calibrateGyroscope).
+  bool alignToAccelerometer = true;
   StaticSegmentSettings segments;
 };
 
 // From a rest session: the bias (and its drift across the rest). From a session with a full turn about
 // each axis between still poses: the gain and misalignment too; with the six faces also g-sensitivity.
-// `accel` (when known) removes g-sensitivity with calibrated specific force.
+// `accel` (when known) removes g-sensitivity with calibrated specific force, and aligns the gyro with the
+// accelerometer: the navigation needs the two in one frame, and each calibration alone fixes its own (the
+// accelerometer's by the upper-triangular convention, the turns' by the axes they are made about), a
+// degree or so apart in a real unit. Between two still poses the gyro's integrated rotation must carry
+// the first pose's gravity onto the second's (Tedaldi et al. 2014, "A robust and easy to implement method
+// for IMU calibration without external equipments", ICRA): the rotation of the gyro's axes that best does
+// so over every flip is applied to its gain, when the two then agree within 0.15 degrees on every flip.
 Result<GyroCalibrationResult> calibrateGyroscope(const Recording& session,
                                                  const std::optional<AccelCalibration>& accel = std::nullopt,
                                                  const GyroCalibrationSettings& settings = {});

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 
+#include <Eigen/SVD>
+
 #include "estimation/accel_calibration.h"
 #include "estimation/calibration_comparison.h"
 #include "estimation/calibration_sessions.h"
@@ -39,6 +41,36 @@ double checkNormErrorRms(const AccelCalibration& cal, const Session& check) {
   for (const Segment& p : poses)
     sum += std::pow(applyAccel(cal, segmentMean(check.raw.acc, p)).norm() - kSite.gravityMps2, 2);
   return std::sqrt(sum / static_cast<double>(poses.size()));
+}
+
+// The rotation from the body frame to a calibrated accelerometer's frame (Wahba's problem, SVD): the frame
+// its upper-triangular convention fixes, found from check poses' calibrated and true specific forces.
+Eigen::Matrix3d accelerometerFrame(const AccelCalibration& cal, const Session& check) {
+  Eigen::Matrix3d b = Eigen::Matrix3d::Zero();
+  for (const Segment& p : findStaticSegments(check.raw)) {
+    b += applyAccel(cal, segmentMean(check.raw.acc, p)) *
+         check.truth[(p.begin + p.end) / 2].specificForce_mps2.transpose();
+  }
+  Eigen::JacobiSVD<Eigen::Matrix3d> svd(b, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
+  d(2, 2) = (svd.matrixU() * svd.matrixV().transpose()).determinant();
+  return svd.matrixU() * d * svd.matrixV().transpose();
+}
+
+// RMS error of a calibrated gyro's rates, relative to the rates, over a free rotation: against the true
+// rates in the accelerometer's frame, the frame the navigation integrates both in.
+double gyroRateError(const AccelCalibration& accel, const GyroCalibration& gyro, const ImuModel& model,
+                     std::uint64_t seed) {
+  const Eigen::Matrix3d frame = accelerometerFrame(accel, simulate(checkPosesScript(seed), model, 500 + seed));
+  const Session check = simulate(magRotationScript(seed + 50, 20), model, 400 + seed);
+  double errSq = 0;
+  double rateSq = 0;
+  for (std::size_t i = 0; i < check.raw.size(); ++i) {
+    const Eigen::Vector3d w = applyGyro(gyro, check.raw.gyr[i], applyAccel(accel, check.raw.acc[i]));
+    errSq += (w - frame * check.truth[i].angularRate_radps).squaredNorm();
+    rateSq += check.truth[i].angularRate_radps.squaredNorm();
+  }
+  return std::sqrt(errSq / rateSq);
 }
 
 }  // namespace
@@ -141,20 +173,47 @@ TEST(GyroCalibrationSim, TurnsGiveRatesWithinOnePercent) {
     ASSERT_TRUE(gyro) << gyro.error().describe();
     EXPECT_EQ(gyro->calibration.method, "rotations");
     ASSERT_EQ(gyro->turns.size(), 3u);
-    // Check on motion the calibration never saw: a free rotation.
-    const Session check = simulate(magRotationScript(unit + 50, 20), model, 400 + unit);
-    double errSq = 0;
-    double rateSq = 0;
-    for (std::size_t i = 0; i < check.raw.size(); ++i) {
-      const Eigen::Vector3d acc = applyAccel(accel->calibration, check.raw.acc[i]);
-      const Eigen::Vector3d w = applyGyro(gyro->calibration, check.raw.gyr[i], acc);
-      errSq += (w - check.truth[i].angularRate_radps).squaredNorm();
-      rateSq += check.truth[i].angularRate_radps.squaredNorm();
-    }
-    const double relative = std::sqrt(errSq / rateSq);
+    // Six faces fix the accelerometer's directions less well than free-hand poses: the flips disagree with
+    // the gyro by more than kFlipAgreementDeg after any rotation, so it is not applied.
+    EXPECT_FALSE(gyro->alignmentDeg);
+    // Checked on motion the calibration never saw: a free rotation.
+    const double relative = gyroRateError(accel->calibration, gyro->calibration, model, unit);
     std::cout << "[ figures ] gyro unit " << unit << ": rate error " << 100 * relative << " % RMS\n";
     EXPECT_LT(relative, 0.01);
   }
+}
+
+// The gyro turned onto the accelerometer's axes by the flips between still poses. The accelerometer from a
+// free-hand session (its own frame by convention), the gyro from the flips and turns: unaligned, the two
+// frames are about a degree apart in a random unit, and a foot that turns during a swing takes that for
+// motion (1-3 % on the simulated Timed Up and Go's turning strides).
+TEST(GyroCalibrationSim, AlignedWithTheAccelerometerByTheFlips) {
+  for (std::uint64_t unit : {1u, 2u, 3u}) {
+    const ImuModel model = randomImuModel(unit);
+    auto accel = calibrateAccelerometer(simulate(freeHandScript(unit + 300), model, 300 + unit).raw);
+    ASSERT_TRUE(accel);
+    const Session flips = simulate(sixPositionScript(unit + 100, true), model, 100 + unit);
+    auto aligned = calibrateGyroscope(flips.raw, accel->calibration);
+    ASSERT_TRUE(aligned && aligned->alignmentDeg);
+    GyroCalibrationSettings settings;
+    settings.alignToAccelerometer = false;
+    auto unaligned = calibrateGyroscope(flips.raw, accel->calibration, settings);
+    ASSERT_TRUE(unaligned && !unaligned->alignmentDeg);
+    const double withAlignment = gyroRateError(accel->calibration, aligned->calibration, model, unit);
+    const double without = gyroRateError(accel->calibration, unaligned->calibration, model, unit);
+    std::cout << "[ figures ] gyro unit " << unit << ": alignment " << *aligned->alignmentDeg
+              << " deg; rate error in the accelerometer's frame " << 100 * withAlignment << " % aligned, "
+              << 100 * without << " % not\n";
+    EXPECT_LT(withAlignment, 0.003);
+    EXPECT_LT(withAlignment, 0.5 * without);
+  }
+  // A rest session has no flips: the gain stays, nothing is aligned.
+  const ImuModel model = randomImuModel(4);
+  auto accel = calibrateAccelerometer(simulate(freeHandScript(304), model, 304).raw);
+  ASSERT_TRUE(accel);
+  auto rest = calibrateGyroscope(simulate(restScript(30), model, 4).raw, accel->calibration);
+  ASSERT_TRUE(rest);
+  EXPECT_FALSE(rest->alignmentDeg);
 }
 
 TEST(GyroCalibrationSim, RestGivesBiasAndWarnsOnWarmUp) {
