@@ -1,6 +1,9 @@
 #include "estimation/protocol_outcome.h"
 
 #include <algorithm>
+#include <cmath>
+#include <functional>
+#include <iterator>
 #include <map>
 
 #include "estimation/report_values.h"
@@ -44,14 +47,14 @@ Result<ProtocolOutcome> tenMetreWalk(const WalkProgress& walk) {
   const double from = *walk.timeAt(kTenMetreLeadIn_m);
   const double to = *walk.timeAt(kTenMetreLeadIn_m + kTenMetreTimed_m);
   const double speed = kTenMetreTimed_m / (to - from);
-  return ProtocolOutcome{
-      "10 m walk",
-      "speed over the middle 10 m",
-      speed,
-      std::string("m/s"),
-      to - from,
-      walk.total_m(),
-      "10 m in " + formatValue(to - from, 2) + " s; " + formatValue(walk.total_m(), 1) + " m walked"};
+  return ProtocolOutcome{"10 m walk",
+                         "speed over the middle 10 m",
+                         speed,
+                         std::string("m/s"),
+                         to - from,
+                         walk.total_m(),
+                         "10 m in " + formatValue(to - from, 2) + " s; " + formatValue(walk.total_m(), 1) + " m walked",
+                         std::nullopt};
 }
 
 // Timed Up and Go (Podsiadlo and Richardson 1991): from "go" to seated again. A foot or leg sensor sees the
@@ -69,13 +72,19 @@ Result<ProtocolOutcome> timedUpAndGo(const WalkProgress& walk) {
   std::string detail = std::to_string(marked) + " way-points";
   if (marked > 2) detail += " (phases " + timedUpAndGoPhases(walk) + " s)";
   if (walk.total_m() > 0) detail += "; " + formatValue(walk.total_m(), 1) + " m walked";
+  std::optional<TugBreakdown> breakdown = tugPhases(walk);
+  if (breakdown) {
+    for (const TimedPhase& p : breakdown->phases) detail += "; " + p.name + " " + formatValue(p.seconds, 1) + " s";
+    detail += " (" + formatValue(std::abs(breakdown->turnDeg), 0) + " deg)";
+  }
   return ProtocolOutcome{"Timed Up and Go",
                          "time from the first way-point to the last",
                          seconds,
                          std::string("s"),
                          seconds,
                          walk.total_m(),
-                         detail};
+                         detail,
+                         std::move(breakdown)};
 }
 
 Result<ProtocolOutcome> timedWalk(const WalkProgress& walk, int minutes) {
@@ -93,7 +102,8 @@ Result<ProtocolOutcome> timedWalk(const WalkProgress& walk, int minutes) {
                          std::string("m"),
                          testS,
                          walk.total_m(),
-                         "from the recording's start; " + formatValue(distance / testS, 2) + " m/s on average"};
+                         "from the recording's start; " + formatValue(distance / testS, 2) + " m/s on average",
+                         std::nullopt};
 }
 
 }  // namespace
@@ -124,6 +134,47 @@ std::string timedUpAndGoPhases(const WalkProgress& walk) {
   return phases;
 }
 
+std::optional<TugBreakdown> tugPhases(const WalkProgress& walk) {
+  if (walk.waypoints_s.size() < 2 || !walk.firstToeOff_s || walk.time_s.empty()) return std::nullopt;
+  const double go = walk.waypoints_s.front();
+  const double seated = walk.waypoints_s.back();
+  std::vector<WalkTurn> turns;
+  for (const WalkTurn& t : walk.turns) {
+    if (t.start_s > go && t.end_s < seated) turns.push_back(t);
+  }
+  if (turns.empty()) return std::nullopt;
+  // The last foot-flat before the patient was seated: where a walk back without a turn of its own ends.
+  const auto last = std::upper_bound(walk.time_s.begin(), walk.time_s.end(), seated);
+  if (last == walk.time_s.begin()) return std::nullopt;
+  const double sitFrom = turns.size() > 1 ? turns[1].start_s : *std::prev(last);
+  const std::vector<double> marks{go, *walk.firstToeOff_s, turns[0].start_s, turns[0].end_s, sitFrom, seated};
+  if (std::adjacent_find(marks.begin(), marks.end(), std::greater_equal<>()) != marks.end()) return std::nullopt;
+  const char* names[] = {"rise", "walk_out", "turn", "walk_back", "turn_and_sit"};
+  TugBreakdown b;
+  for (std::size_t k = 0; k + 1 < marks.size(); ++k) b.phases.push_back({names[k], marks[k + 1] - marks[k]});
+  b.turnDeg = turns[0].deg;
+  return b;
+}
+
+std::vector<WalkTurn> walkTurns(const std::vector<StrideResult>& strides) {
+  std::vector<WalkTurn> turns;
+  std::optional<WalkTurn> current;
+  auto close = [&] {
+    if (current && std::abs(current->deg) >= kTugTurnDeg) turns.push_back(*current);
+    current.reset();
+  };
+  for (const StrideResult& s : strides) {
+    const bool turning = std::abs(s.turnDeg) >= kTurnDeg;
+    if (!turning || (current && (current->deg > 0) != (s.turnDeg > 0))) close();
+    if (!turning) continue;
+    if (!current) current = WalkTurn{s.toeOff_s.value_or(s.start_s), s.end_s, 0};
+    current->end_s = s.end_s;
+    current->deg += s.turnDeg;
+  }
+  close();
+  return turns;
+}
+
 WalkProgress progressOf(const std::vector<StrideResult>& strides, double start_s, double end_s) {
   std::vector<Leg> legs;
   for (const StrideResult& s : strides) legs.push_back({s.start_s, s.end_s, s.length_m});
@@ -147,6 +198,8 @@ WalkProgress progressOf(const std::vector<SegmentStride>& strides, double start_
 WalkProgress progressOf(const FootAnalysis& a) {
   WalkProgress p = progressOf(a.strides, a.start_s, a.start_s + a.duration_s);
   p.waypoints_s = a.waypoints_s;
+  if (!a.strides.empty()) p.firstToeOff_s = a.strides.front().toeOff_s;
+  p.turns = walkTurns(a.strides);
   return p;
 }
 

@@ -11,6 +11,14 @@
 
 namespace passo {
 
+// A turn of the walker: consecutive strides turning the same way by kTurnDeg or more, from the first one's
+// toe-off to the last one's foot-flat; `deg` is the heading change (left positive).
+struct WalkTurn {
+  double start_s = 0;
+  double end_s = 0;
+  double deg = 0;
+};
+
 // How far the walker had come, and when: the strides' lengths added up at each stride's end, from the
 // first stride's start; linear within a stride (the body moves on steadily while the foot swings and
 // stands). `start_s` and `end_s` are the recording's: a timed test runs from the recording's start.
@@ -20,6 +28,10 @@ struct WalkProgress {
   std::vector<double> time_s;       // increasing
   std::vector<double> distance_m;   // from 0, one per time
   std::vector<double> waypoints_s;  // the clinician's way-points on the same clock, in order
+  // A foot's: when its first swing started (toe-off) and its turns of kTugTurnDeg or more. A shank, thigh
+  // or lower back has no heading per stride, so neither.
+  std::optional<double> firstToeOff_s;
+  std::vector<WalkTurn> turns;
 
   [[nodiscard]] double distanceAt(double time_s) const;
   // When the walker reached `distance_m`; none when the walk is shorter.
@@ -36,6 +48,21 @@ WalkProgress progressOf(const std::vector<SegmentStride>& strides, double start_
 WalkProgress progressOf(const FootAnalysis& analysis);
 WalkProgress progressOf(const SegmentAnalysis& analysis);
 
+// A turn this large is a turn of the walk (Timed Up and Go's 180 degrees), not a bend in the path.
+inline constexpr double kTugTurnDeg = 90;
+
+// One named phase of a timed test: "rise", "walk_out", "turn", "walk_back", "turn_and_sit".
+struct TimedPhase {
+  std::string name;
+  double seconds = 0;
+};
+
+// Timed Up and Go's named phases, and the size of its turn (left positive).
+struct TugBreakdown {
+  std::vector<TimedPhase> phases;
+  double turnDeg = 0;
+};
+
 // The test protocol's own result, as a clinic reports it:
 // - "10 m walk": speed over the middle 10 m of a 14 m walk, 2 m left out at each end to speed up and
 //   slow down (Bohannon 1997; the walkway the Recording page's instructions set out);
@@ -50,14 +77,26 @@ struct ProtocolOutcome {
   std::string protocol;
   std::string quantity;  // "speed over the middle 10 m", "distance in 6 minutes"
   double value = 0;
-  std::string unit;     // "m/s", "m", "s"
-  double seconds = 0;   // the time it was measured over: the middle 10 m's, the test's
-  double walked_m = 0;  // the whole walk
-  std::string detail;   // the figures behind it, short: "10 m in 8.20 s; 26.6 m walked"
+  std::string unit;                       // "m/s", "m", "s"
+  double seconds = 0;                     // the time it was measured over: the middle 10 m's, the test's
+  double walked_m = 0;                    // the whole walk
+  std::string detail;                     // the figures behind it, short: "10 m in 8.20 s; 26.6 m walked"
+  std::optional<TugBreakdown> breakdown;  // Timed Up and Go from a foot: see tugPhases
 };
 Result<std::optional<ProtocolOutcome>> protocolOutcome(const std::string& protocol, const WalkProgress& walk);
 
 // Timed Up and Go's phases, the times between consecutive way-points: "1.2 / 3.1 / 1.5 / 3.0 / 2.0".
 std::string timedUpAndGoPhases(const WalkProgress& walk);
+
+// Timed Up and Go's phases as an instrumented TUG names them (Salarian et al. 2010, "iTUG, a sensitive and
+// reliable measure of mobility", IEEE TNSRE 18(3)), from a foot's strides between the first and last
+// way-points: rise (to the foot's first toe-off), walk out (to the first turn), turn, walk back (to the
+// next turn, or the last foot-flat), turn and sit (to the last way-point). One foot sees its own first
+// step: when the other foot steps first, that step is in the rise. Empty when the walk does not show them
+// (no turn of kTugTurnDeg, or the events out of order).
+std::optional<TugBreakdown> tugPhases(const WalkProgress& walk);
+
+// A foot's turns of kTugTurnDeg or more.
+std::vector<WalkTurn> walkTurns(const std::vector<StrideResult>& strides);
 
 }  // namespace passo

@@ -80,6 +80,27 @@ WalkSpec loopWalkSpec(int laps) {
   return spec;
 }
 
+WalkSpec timedUpAndGoSpec() {
+  WalkSpec spec;
+  spec.sensorToFoot = instepMounting();
+  spec.standStill_s = 4;  // seated before "go" and after sitting down again
+  auto straight = [&](std::initializer_list<double> lengths) {
+    for (double length : lengths) spec.strides.push_back(stride(length, 1.15));
+  };
+  auto turn = [&](int strides, double totalDeg) {
+    for (int i = 0; i < strides; ++i) {
+      StrideSpec s = stride(0.45, 1.3);  // short, slow strides through a turn on the spot
+      s.turnDeg = totalDeg / strides;
+      spec.strides.push_back(s);
+    }
+  };
+  straight({0.8, 1.1, 1.1});  // gait initiation, then 3 m out to the line
+  turn(3, 180);
+  straight({1.1, 1.1, 0.8});  // back to the chair
+  turn(2, 180);               // turning to sit down
+  return spec;
+}
+
 WalkSpec stairsWalkSpec(int steps) {
   WalkSpec spec;
   spec.sensorToFoot = instepMounting();
@@ -126,6 +147,7 @@ std::vector<std::pair<std::string, std::string>> simulationScenarios() {
       {"treadmill", "40 strides on a belt at 4 km/h up a 5 % grade (the belt's frame)"},
       {"loop", "a 10 m x 4 m rectangle walked twice, with turns"},
       {"stairs", "up 16 steps of 17 cm"},
+      {"tug", "a Timed Up and Go: 3 m out, a 180 degree turn, back, and a turn to sit (one foot's strides)"},
       {"outdoor", "the seed's outdoor trial: 680 m, 40 m up and down, magnetic disturbances"},
       {"shank-walk-100", "walk-100 seen by a sensor on the right shank (thigh and shank 0.45 m); also 90, 110, 120"},
       {"thigh-walk-100", "walk-100 seen by a sensor on the right thigh; also 90, 110, 120"},
@@ -193,6 +215,8 @@ Result<SimulatedSession> simulateScenario(const std::string& name, std::uint64_t
     walk = loopWalkSpec(2);
   } else if (name == "stairs") {
     walk = stairsWalkSpec(16);
+  } else if (name == "tug") {
+    walk = timedUpAndGoSpec();
   } else if (name == "outdoor") {
     walk = outdoorWalkSpec();
   }

@@ -40,6 +40,9 @@ WalkSpec treadmillWalkSpec(double beltKmh, double inclinePct, int strides);
 WalkSpec loopWalkSpec(int laps);
 // Up a staircase: `steps` steps of 0.17 m rise and 0.28 m going, two steps a stride.
 WalkSpec stairsWalkSpec(int steps);
+// A Timed Up and Go (Podsiadlo and Richardson 1991): seated, 3 m out, a 180 degree turn, 3 m back, a turn
+// to sit down, seated.
+WalkSpec timedUpAndGoSpec();
 // The seed's outdoor trial: about 680 m with 40 m of climb and descent and gentle turns.
 WalkSpec outdoorWalkSpec();
 

@@ -97,7 +97,7 @@ TEST_P(SimulatedWalk, EveryStrideFoundWithCentimetreLengths) {
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, SimulatedWalk,
                          ::testing::Values("walk-90", "walk-100", "walk-110", "walk-120", "treadmill", "loop", "stairs",
-                                           "outdoor"));
+                                           "tug", "outdoor"));
 
 TEST(FootAnalysis, StairsAndInclinesClimbTheirHeight) {
   for (const char* name : {"stairs", "treadmill"}) {

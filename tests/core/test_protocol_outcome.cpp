@@ -130,5 +130,61 @@ TEST(ProtocolOutcome, TimedUpAndGoBetweenTheWayPoints) {
   EXPECT_NE(one.error().message.find("1 marked"), std::string::npos) << one.error().message;
 }
 
+// A simulated Timed Up and Go (3 m out, 180 degrees, back, a turn to sit): the instrumented test's named
+// phases from the foot's strides, against the simulator's true events.
+TEST(ProtocolOutcome, TimedUpAndGoPhasesFromTheFoot) {
+  auto session = simulateScenario("tug", 7);
+  ASSERT_TRUE(session);
+  auto si = applyCalibration(session->recording, truthCalibration(session->model, session->site.fieldUt));
+  ASSERT_TRUE(si);
+  const std::vector<StrideTruth>& truth = session->strides;
+  ASSERT_EQ(truth.size(), 11u);
+  const double go = truth.front().previousToeOff_s - 1.5;  // the patient rises for 1.5 s
+  const double seated = truth.back().footFlat_s + 2.0;     // and sits down in 2 s
+  si->metadata.emplace_back("note", "waypoint 1 at device time " + std::to_string(go) + " s");
+  si->metadata.emplace_back("note", "waypoint 2 at device time " + std::to_string(seated) + " s");
+  auto a = analyzeFoot(*si);
+  ASSERT_TRUE(a) << a.error().message;
+  ASSERT_EQ(a->strides.size(), truth.size());
+  auto outcome = protocolOutcome("Timed Up and Go", progressOf(*a));
+  ASSERT_TRUE(outcome && outcome->has_value()) << (outcome ? "none" : outcome.error().message);
+  const ProtocolOutcome& o = **outcome;
+  ASSERT_TRUE(o.breakdown) << o.detail;
+  // Strides 3-5 turn at the line, 9-10 to sit down.
+  const double want[] = {truth[0].previousToeOff_s - go, truth[3].previousToeOff_s - truth[0].previousToeOff_s,
+                         truth[5].footFlat_s - truth[3].previousToeOff_s,
+                         truth[9].previousToeOff_s - truth[5].footFlat_s, seated - truth[9].previousToeOff_s};
+  const char* names[] = {"rise", "walk_out", "turn", "walk_back", "turn_and_sit"};
+  ASSERT_EQ(o.breakdown->phases.size(), 5u);
+  double sum = 0;
+  for (std::size_t k = 0; k < 5; ++k) {
+    const TimedPhase& p = o.breakdown->phases[k];
+    std::printf("[ figures ] TUG %s %.3f s, truth %.3f s\n", p.name.c_str(), p.seconds, want[k]);
+    EXPECT_EQ(p.name, names[k]);
+    EXPECT_NEAR(p.seconds, want[k], 0.05) << p.name;
+    sum += p.seconds;
+  }
+  EXPECT_NEAR(sum, o.value, 1e-9);  // the phases make up the test's time
+  EXPECT_NEAR(o.breakdown->turnDeg, 180, 5);
+  EXPECT_NE(o.detail.find("; turn "), std::string::npos) << o.detail;
+
+  // Way-points marked after the first step: no phases, the time still stands.
+  a->waypoints_s.front() = truth[1].previousToeOff_s;
+  auto late = protocolOutcome("Timed Up and Go", progressOf(*a));
+  ASSERT_TRUE(late && late->has_value());
+  EXPECT_FALSE((*late)->breakdown);
+  // A straight walk has no turn to name.
+  auto straight = simulateScenario("walk-100", 7);
+  ASSERT_TRUE(straight);
+  auto walk = applyCalibration(straight->recording, truthCalibration(straight->model, straight->site.fieldUt));
+  ASSERT_TRUE(walk);
+  auto b = analyzeFoot(*walk);
+  ASSERT_TRUE(b);
+  b->waypoints_s = {1.0, b->strides.back().end_s + 1};
+  auto noTurn = protocolOutcome("Timed Up and Go", progressOf(*b));
+  ASSERT_TRUE(noTurn && noTurn->has_value());
+  EXPECT_FALSE((*noTurn)->breakdown);
+}
+
 }  // namespace
 }  // namespace passo
