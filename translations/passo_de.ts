@@ -4,175 +4,200 @@
 <context>
     <name>ReportLabels</name>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="10"/>
+        <location filename="../ui/report/report_labels.cpp" line="11"/>
         <source>Stride</source>
         <translation>Doppelschritt</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="11"/>
+        <location filename="../ui/report/report_labels.cpp" line="12"/>
         <source>Heel strike</source>
         <translation>Fersenaufsatz</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="12"/>
+        <location filename="../ui/report/report_labels.cpp" line="13"/>
         <source>Toe-off</source>
         <translation>Zehenablösung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="13"/>
         <location filename="../ui/report/report_labels.cpp" line="14"/>
+        <location filename="../ui/report/report_labels.cpp" line="15"/>
         <source>Stride length</source>
         <translation>Doppelschrittlänge</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="15"/>
         <location filename="../ui/report/report_labels.cpp" line="16"/>
+        <location filename="../ui/report/report_labels.cpp" line="17"/>
         <source>Stride time</source>
         <translation>Doppelschrittzeit</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="17"/>
+        <location filename="../ui/report/report_labels.cpp" line="18"/>
         <source>Speed</source>
         <translation>Geschwindigkeit</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="18"/>
+        <location filename="../ui/report/report_labels.cpp" line="19"/>
         <source>Stance</source>
         <translation>Standphase</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="19"/>
+        <location filename="../ui/report/report_labels.cpp" line="20"/>
         <source>Swing</source>
         <translation>Schwungphase</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="20"/>
+        <location filename="../ui/report/report_labels.cpp" line="21"/>
         <source>Clearance</source>
         <translation>Bodenfreiheit</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="21"/>
+        <location filename="../ui/report/report_labels.cpp" line="22"/>
         <source>Strike angle</source>
         <translation>Aufsatzwinkel</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="22"/>
+        <location filename="../ui/report/report_labels.cpp" line="23"/>
         <source>Toe-off angle</source>
         <translation>Abstoßwinkel</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="23"/>
+        <location filename="../ui/report/report_labels.cpp" line="24"/>
         <source>Incline</source>
         <translation>Steigung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="24"/>
+        <location filename="../ui/report/report_labels.cpp" line="25"/>
         <source>Turn</source>
         <translation>Drehung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="25"/>
-        <location filename="../ui/report/report_labels.cpp" line="27"/>
+        <location filename="../ui/report/report_labels.cpp" line="26"/>
+        <location filename="../ui/report/report_labels.cpp" line="28"/>
         <source>Cadence</source>
         <translation>Kadenz</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="26"/>
+        <location filename="../ui/report/report_labels.cpp" line="27"/>
         <source>Distance walked</source>
         <translation>Gehstrecke</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="28"/>
+        <location filename="../ui/report/report_labels.cpp" line="29"/>
         <source>Walking time</source>
         <translation>Gehzeit</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="29"/>
+        <location filename="../ui/report/report_labels.cpp" line="30"/>
         <source>Side</source>
         <translation>Seite</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="34"/>
+        <location filename="../ui/report/report_labels.cpp" line="35"/>
         <source>strides/min</source>
         <translation>Doppelschritte/min</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="35"/>
+        <location filename="../ui/report/report_labels.cpp" line="36"/>
         <source>steps/min</source>
         <translation>Schritte/min</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="46"/>
+        <location filename="../ui/report/report_labels.cpp" line="47"/>
         <source>partial</source>
         <translation>unvollständig</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="47"/>
+        <location filename="../ui/report/report_labels.cpp" line="48"/>
         <source>turn</source>
         <translation>Kurve</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="48"/>
+        <location filename="../ui/report/report_labels.cpp" line="49"/>
         <source>saturated</source>
         <translation>gesättigt</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="49"/>
+        <location filename="../ui/report/report_labels.cpp" line="50"/>
         <source>low quality</source>
         <translation>geringe Qualität</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="50"/>
+        <location filename="../ui/report/report_labels.cpp" line="51"/>
         <source>backward</source>
         <translation>rückwärts</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="51"/>
+        <location filename="../ui/report/report_labels.cpp" line="52"/>
         <source>excluded</source>
         <translation>ausgeschlossen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="56"/>
+        <location filename="../ui/report/report_labels.cpp" line="57"/>
         <source>Initial contact (s)</source>
         <translation>Initialkontakt (s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="57"/>
+        <location filename="../ui/report/report_labels.cpp" line="58"/>
         <source>Final contact (s)</source>
         <translation>Endkontakt (s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="67"/>
+        <location filename="../ui/report/report_labels.cpp" line="68"/>
         <source>not measured: %1</source>
         <translation>nicht gemessen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="71"/>
+        <location filename="../ui/report/report_labels.cpp" line="72"/>
         <source>%1 s, from the first way-point to the last (%2 way-points; %3 m walked)</source>
         <translation>%1 s, vom ersten bis zum letzten Wegpunkt (%2 Wegpunkte; %3 m gegangen)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="75"/>
+        <location filename="../ui/report/report_labels.cpp" line="76"/>
         <source>%1 s, from the first way-point to the last (%2 way-points)</source>
         <translation>%1 s, vom ersten bis zum letzten Wegpunkt (%2 Wegpunkte)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="79"/>
+        <location filename="../ui/report/report_labels.cpp" line="80"/>
         <source>; phases %1 s</source>
         <translation>; Phasen %1 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="84"/>
+        <location filename="../ui/report/report_labels.cpp" line="86"/>
         <source>%1 m/s, speed over the middle 10 m (10 m in %2 s; %3 m walked)</source>
         <translation>%1 m/s, Geschwindigkeit auf den mittleren 10 m (10 m in %2 s; %3 m gegangen)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="89"/>
+        <location filename="../ui/report/report_labels.cpp" line="91"/>
         <source>%1 m, distance in %2 minutes (from the recording&apos;s start; %3 m/s on average)</source>
         <translation>%1 m, Strecke in %2 Minuten (ab Beginn der Aufnahme; im Mittel %3 m/s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="100"/>
+        <location filename="../ui/report/report_labels.cpp" line="101"/>
+        <source>rise %1 s</source>
+        <translation>Aufstehen %1 s</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="102"/>
+        <source>walk out %1 s</source>
+        <translation>Hinweg %1 s</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="103"/>
+        <source>turn %1 s (%2°)</source>
+        <translation>Wende %1 s (%2°)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="104"/>
+        <source>walk back %1 s</source>
+        <translation>Rückweg %1 s</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="105"/>
+        <source>turn and sit %1 s</source>
+        <translation>Drehen und Hinsetzen %1 s</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="114"/>
         <source>%1 %2 / %3 %4 (SI %5 %)</source>
         <translation>%1 %2 / %3 %4 (SI %5 %)</translation>
     </message>
@@ -180,208 +205,208 @@
 <context>
     <name>ReportPainter</name>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="53"/>
+        <location filename="../ui/report/report_painter.cpp" line="65"/>
         <source>Parameter</source>
         <translation>Parameter</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="53"/>
+        <location filename="../ui/report/report_painter.cpp" line="65"/>
         <source>Mean</source>
         <translation>Mittelwert</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="53"/>
+        <location filename="../ui/report/report_painter.cpp" line="65"/>
         <source>SD</source>
         <translation>SA</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="53"/>
+        <location filename="../ui/report/report_painter.cpp" line="65"/>
         <source>CV %</source>
         <translation>VK %</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="53"/>
+        <location filename="../ui/report/report_painter.cpp" line="65"/>
         <source>Normal range ¹</source>
         <translation>Normbereich ¹</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="53"/>
+        <location filename="../ui/report/report_painter.cpp" line="65"/>
         <source>Strides</source>
         <translation>Doppelschritte</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="75"/>
+        <location filename="../ui/report/report_painter.cpp" line="87"/>
         <source>within</source>
         <translation>innerhalb</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="76"/>
+        <location filename="../ui/report/report_painter.cpp" line="88"/>
         <source>outside</source>
         <translation>außerhalb</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="87"/>
+        <location filename="../ui/report/report_painter.cpp" line="99"/>
         <source>Normal range: mean ± 1 SD of healthy adults of this age decade and sex, comfortable speed (%1).</source>
         <translation>Normbereich: Mittelwert ± 1 SA gesunder Erwachsener dieses Altersjahrzehnts und Geschlechts, bequeme Geschwindigkeit (%1).</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="90"/>
+        <location filename="../ui/report/report_painter.cpp" line="102"/>
         <source>No normative band: age and sex not given.</source>
         <translation>Kein Normbereich: Alter und Geschlecht nicht angegeben.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="97"/>
+        <location filename="../ui/report/report_painter.cpp" line="109"/>
         <source>Left / right</source>
         <translation>Links / rechts</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="97"/>
+        <location filename="../ui/report/report_painter.cpp" line="109"/>
         <source>Left</source>
         <translation>Links</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="97"/>
+        <location filename="../ui/report/report_painter.cpp" line="109"/>
         <source>Right</source>
         <translation>Rechts</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="97"/>
+        <location filename="../ui/report/report_painter.cpp" line="109"/>
         <source>Symmetry index (%)</source>
         <translation>Symmetrieindex (%)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="115"/>
+        <location filename="../ui/report/report_painter.cpp" line="126"/>
         <source>Symmetry index (Robinson et al. 1987): (left - right) / mean of the two x 100 %; 0 is symmetric, positive where the left is the larger. The strides, plots and path of this report are the %1&apos;s.</source>
         <translation>Symmetrieindex (Robinson et al. 1987): (links - rechts) / Mittel der beiden x 100 %; 0 ist symmetrisch, positiv, wo links größer ist. Die Doppelschritte, Diagramme und der Pfad dieses Berichts sind die des %1.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="118"/>
+        <location filename="../ui/report/report_painter.cpp" line="129"/>
         <source>left foot</source>
         <translation>linken Fußes</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="118"/>
+        <location filename="../ui/report/report_painter.cpp" line="129"/>
         <source>right foot</source>
         <translation>rechten Fußes</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="132"/>
+        <location filename="../ui/report/report_painter.cpp" line="143"/>
         <source>Passo %1, algorithm %2 — %3</source>
         <translation>Passo %1, Algorithmus %2 — %3</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="135"/>
+        <location filename="../ui/report/report_painter.cpp" line="146"/>
         <source>no patient</source>
         <translation>kein Patient</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="137"/>
+        <location filename="../ui/report/report_painter.cpp" line="148"/>
         <source>Page %1 of %2</source>
         <translation>Seite %1 von %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="143"/>
+        <location filename="../ui/report/report_painter.cpp" line="154"/>
         <source>%1 samples at %2 Hz, %3 s</source>
         <translation>%1 Abtastwerte bei %2 Hz, %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="145"/>
+        <location filename="../ui/report/report_painter.cpp" line="156"/>
         <source>Gait assessment report</source>
         <translation>Befund der Ganganalyse</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="148"/>
+        <location filename="../ui/report/report_painter.cpp" line="159"/>
         <source>female</source>
         <translation>weiblich</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="148"/>
+        <location filename="../ui/report/report_painter.cpp" line="159"/>
         <source>male</source>
         <translation>männlich</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="149"/>
+        <location filename="../ui/report/report_painter.cpp" line="160"/>
         <source>%1 years</source>
         <translation>%1 Jahre</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="149"/>
-        <location filename="../ui/report/report_painter.cpp" line="151"/>
+        <location filename="../ui/report/report_painter.cpp" line="160"/>
+        <location filename="../ui/report/report_painter.cpp" line="162"/>
         <source>not given</source>
         <translation>nicht angegeben</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="151"/>
+        <location filename="../ui/report/report_painter.cpp" line="162"/>
         <source>Patient</source>
         <translation>Patient</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="152"/>
+        <location filename="../ui/report/report_painter.cpp" line="163"/>
         <source>Age, sex</source>
         <translation>Alter, Geschlecht</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="153"/>
+        <location filename="../ui/report/report_painter.cpp" line="164"/>
         <source>Session</source>
         <translation>Sitzung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="154"/>
+        <location filename="../ui/report/report_painter.cpp" line="165"/>
         <source>Test protocol</source>
         <translation>Testprotokoll</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="154"/>
+        <location filename="../ui/report/report_painter.cpp" line="165"/>
         <source>free walk</source>
         <translation>freies Gehen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="155"/>
+        <location filename="../ui/report/report_painter.cpp" line="166"/>
         <source>Test result</source>
         <translation>Testergebnis</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="155"/>
+        <location filename="../ui/report/report_painter.cpp" line="166"/>
         <source>none for this protocol</source>
         <translation>keines für dieses Protokoll</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="156"/>
+        <location filename="../ui/report/report_painter.cpp" line="167"/>
         <source>Sensor placement</source>
         <translation>Sensorposition</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="157"/>
+        <location filename="../ui/report/report_painter.cpp" line="168"/>
         <source>Recording</source>
         <translation>Aufnahme</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="164"/>
+        <location filename="../ui/report/report_painter.cpp" line="175"/>
         <source>Calibration</source>
         <translation>Kalibrierung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="165"/>
+        <location filename="../ui/report/report_painter.cpp" line="176"/>
         <source>Clinician</source>
         <translation>Untersucher</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="161"/>
+        <location filename="../ui/report/report_painter.cpp" line="172"/>
         <source>Other foot</source>
         <translation>Anderer Fuß</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="162"/>
+        <location filename="../ui/report/report_painter.cpp" line="173"/>
         <source>%1 — in the left / right comparison under the summary</source>
         <translation>%1 — im Links-rechts-Vergleich unter der Zusammenfassung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="177"/>
+        <location filename="../ui/report/report_painter.cpp" line="187"/>
         <source>No warnings.</source>
         <translation>Keine Warnungen.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/report_painter.cpp" line="183"/>
+        <location filename="../ui/report/report_painter.cpp" line="193"/>
         <source>… and %n more warning(s): Review and the analysis JSON (passo-cli analyze --json) list them all.</source>
         <translation>
             <numerusform>… und %n weitere Warnung: die Auswertung und das Analyse-JSON (passo-cli analyze --json) führen alle auf.</numerusform>
@@ -389,22 +414,22 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="188"/>
+        <location filename="../ui/report/report_painter.cpp" line="198"/>
         <source>Warning: %1</source>
         <translation>Warnung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="195"/>
+        <location filename="../ui/report/report_painter.cpp" line="205"/>
         <source>Clinical interpretation</source>
         <translation>Klinische Beurteilung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="198"/>
+        <location filename="../ui/report/report_painter.cpp" line="208"/>
         <source>Reviewed by: ____________________</source>
         <translation>Geprüft von: ____________________</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="199"/>
+        <location filename="../ui/report/report_painter.cpp" line="209"/>
         <source>Date: ______________</source>
         <translation>Datum: ______________</translation>
     </message>
@@ -1698,7 +1723,7 @@
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="119"/>
-        <location filename="../ui/review_page.cpp" line="977"/>
+        <location filename="../ui/review_page.cpp" line="975"/>
         <source>Correction refused: %1</source>
         <translation>Korrektur abgelehnt: %1</translation>
     </message>
@@ -1941,398 +1966,398 @@
         <translation>Endkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="381"/>
+        <location filename="../ui/review_page.cpp" line="380"/>
         <source>Show the left foot</source>
         <translation>Linken Fuß zeigen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="382"/>
+        <location filename="../ui/review_page.cpp" line="381"/>
         <source>Show the right foot</source>
         <translation>Rechten Fuß zeigen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="435"/>
+        <location filename="../ui/review_page.cpp" line="434"/>
         <source>open a shank, thigh or lower-back recording first (a foot sensor measures its strides)</source>
         <translation>zuerst eine Aufnahme von Unterschenkel, Oberschenkel oder unterem Rücken öffnen (ein Fußsensor misst seine Doppelschritte selbst)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="455"/>
+        <location filename="../ui/review_page.cpp" line="454"/>
         <source>choose the patient first: the constant is stored with them</source>
         <translation>zuerst den Patienten wählen: die Konstante wird bei ihm gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="479"/>
+        <location filename="../ui/review_page.cpp" line="478"/>
         <source>K = %1 from %2 %3 over %4 m, stored with the patient</source>
         <translation>K = %1 aus %2 %3 über %4 m, beim Patienten gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="482"/>
+        <location filename="../ui/review_page.cpp" line="481"/>
         <source>steps</source>
         <translation>Schritten</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="482"/>
+        <location filename="../ui/review_page.cpp" line="481"/>
         <source>strides</source>
         <translation>Doppelschritten</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="492"/>
+        <location filename="../ui/review_page.cpp" line="491"/>
         <source>choose the patient first: the regression is stored with them</source>
         <translation>zuerst den Patienten wählen: die Regression wird bei ihm gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="507"/>
+        <location filename="../ui/review_page.cpp" line="506"/>
         <source>%1 is a %2 recording, this one %3</source>
         <translation>%1 ist eine %2-Aufzeichnung, diese %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="515"/>
+        <location filename="../ui/review_page.cpp" line="514"/>
         <source>three or more walks at different paces (this one and two others)</source>
         <translation>drei oder mehr Gehstrecken in verschiedenen Tempi (diese und zwei weitere)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="519"/>
+        <location filename="../ui/review_page.cpp" line="518"/>
         <source>a distance for each walk</source>
         <translation>eine Strecke für jede Gehstrecke</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="526"/>
+        <location filename="../ui/review_page.cpp" line="525"/>
         <source>this recording</source>
         <translation>diese Aufzeichnung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="550"/>
+        <location filename="../ui/review_page.cpp" line="549"/>
         <source>L = %1 V + %2 m (r² %3) from %4 walks, stored with the patient</source>
         <translation>L = %1 V + %2 m (r² %3) aus %4 Gehstrecken, beim Patienten gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="561"/>
+        <location filename="../ui/review_page.cpp" line="560"/>
         <source>The same sensor&apos;s walks at other paces</source>
         <translation>Die Gehstrecken desselben Sensors in anderen Tempi</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="565"/>
-        <location filename="../ui/review_page.cpp" line="588"/>
+        <location filename="../ui/review_page.cpp" line="564"/>
+        <location filename="../ui/review_page.cpp" line="587"/>
         <source>Speed calibration</source>
         <translation>Geschwindigkeitskalibrierung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="567"/>
+        <location filename="../ui/review_page.cpp" line="566"/>
         <source>Distance of each walk between its first and its last initial contact (m):</source>
         <translation>Strecke jeder Gehstrecke zwischen ihrem ersten und letzten Initialkontakt (m):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="569"/>
+        <location filename="../ui/review_page.cpp" line="568"/>
         <source>This recording</source>
         <translation>Diese Aufzeichnung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="588"/>
+        <location filename="../ui/review_page.cpp" line="587"/>
         <source>No regression was stored: %1</source>
         <translation>Keine Regression gespeichert: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="594"/>
+        <location filename="../ui/review_page.cpp" line="593"/>
         <source>open the shank recording first: the thigh goes with the same leg&apos;s shank</source>
         <translation>zuerst die Unterschenkelaufnahme öffnen: der Oberschenkel gehört zum Unterschenkel desselben Beins</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="615"/>
+        <location filename="../ui/review_page.cpp" line="614"/>
         <source>Thigh recording %1 added: double-segment stride length</source>
         <translation>Oberschenkelaufnahme %1 hinzugefügt: Doppelschrittlänge aus zwei Segmenten</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="621"/>
+        <location filename="../ui/review_page.cpp" line="620"/>
         <source>The same leg&apos;s thigh recording</source>
         <translation>Die Oberschenkelaufnahme desselben Beins</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="562"/>
-        <location filename="../ui/review_page.cpp" line="621"/>
-        <location filename="../ui/review_page.cpp" line="921"/>
+        <location filename="../ui/review_page.cpp" line="561"/>
+        <location filename="../ui/review_page.cpp" line="620"/>
+        <location filename="../ui/review_page.cpp" line="919"/>
         <source>Recording (*.csv)</source>
         <translation>Aufnahme (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="625"/>
+        <location filename="../ui/review_page.cpp" line="624"/>
         <source>Thigh sensor</source>
         <translation>Oberschenkelsensor</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="625"/>
+        <location filename="../ui/review_page.cpp" line="624"/>
         <source>The thigh recording was not used: %1</source>
         <translation>Die Oberschenkelaufnahme wurde nicht verwendet: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="632"/>
-        <location filename="../ui/review_page.cpp" line="637"/>
+        <location filename="../ui/review_page.cpp" line="631"/>
+        <location filename="../ui/review_page.cpp" line="636"/>
         <source>Personal K</source>
         <translation>Persönliches K</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="632"/>
+        <location filename="../ui/review_page.cpp" line="631"/>
         <source>Distance walked between the first and the last heel strike of this recording (m):</source>
         <translation>Gehstrecke zwischen dem ersten und dem letzten Fersenauftritt dieser Aufnahme (m):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="637"/>
+        <location filename="../ui/review_page.cpp" line="636"/>
         <source>No constant was stored: %1</source>
         <translation>Keine Konstante gespeichert: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="659"/>
+        <location filename="../ui/review_page.cpp" line="658"/>
         <source>Analysing %1 min of walking…</source>
         <translation>Analyse von %1 min Gehen…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="659"/>
+        <location filename="../ui/review_page.cpp" line="658"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="714"/>
+        <location filename="../ui/review_page.cpp" line="713"/>
         <source>Angular rate</source>
         <translation>Drehrate</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="714"/>
-        <location filename="../ui/review_page.cpp" line="797"/>
+        <location filename="../ui/review_page.cpp" line="713"/>
+        <location filename="../ui/review_page.cpp" line="796"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="715"/>
+        <location filename="../ui/review_page.cpp" line="714"/>
         <source>Specific force</source>
         <translation>Spezifische Kraft</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="715"/>
+        <location filename="../ui/review_page.cpp" line="714"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="720"/>
+        <location filename="../ui/review_page.cpp" line="719"/>
         <source>&lt;b&gt;%1&lt;/b&gt; — %2 samples at %3 Hz, %4 s; %5 repeated timestamps, %6 gaps, %7 short holes</source>
         <translation>&lt;b&gt;%1&lt;/b&gt; — %2 Messwerte mit %3 Hz, %4 s; %5 wiederholte Zeitstempel, %6 Lücken, %7 kurze Aussetzer</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="687"/>
+        <location filename="../ui/review_page.cpp" line="686"/>
         <source>nominal gains of the recording</source>
         <translation>Nennverstärkungen der Aufnahme</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="401"/>
+        <location filename="../ui/review_page.cpp" line="400"/>
         <source>No gait analysis: %1</source>
         <translation>Keine Ganganalyse: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="681"/>
+        <location filename="../ui/review_page.cpp" line="680"/>
         <source>the workspace&apos;s calibration of %1 (%2)</source>
         <translation>die im Arbeitsbereich gespeicherte Kalibrierung von %1 (%2)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="728"/>
+        <location filename="../ui/review_page.cpp" line="727"/>
         <source>calibration: %1</source>
         <translation>Kalibrierung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="795"/>
+        <location filename="../ui/review_page.cpp" line="794"/>
         <source>heel strike</source>
         <translation>Fersenaufsatz</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="795"/>
+        <location filename="../ui/review_page.cpp" line="794"/>
         <source>toe-off</source>
         <translation>Zehenablösung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="796"/>
+        <location filename="../ui/review_page.cpp" line="795"/>
         <source>Foot pitch</source>
         <translation>Nickwinkel des Fußes</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="796"/>
+        <location filename="../ui/review_page.cpp" line="795"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="797"/>
+        <location filename="../ui/review_page.cpp" line="796"/>
         <source>Pitch rate</source>
         <translation>Nickrate</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="821"/>
+        <location filename="../ui/review_page.cpp" line="819"/>
         <source> (CV %1 %)</source>
         <translation> (VK %1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="831"/>
+        <location filename="../ui/review_page.cpp" line="829"/>
         <source>paced at &lt;b&gt;%1&lt;/b&gt; steps/min (%2 strides/min), walked at %3</source>
         <translation>Takt &lt;b&gt;%1&lt;/b&gt; Schritte/min (%2 Doppelschritte/min), gegangen mit %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="842"/>
+        <location filename="../ui/review_page.cpp" line="840"/>
         <source>; %1 events moved, %2 strides excluded by you</source>
         <translation>; %1 Ereignisse verschoben, %2 Doppelschritte von Ihnen ausgeschlossen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="852"/>
+        <location filename="../ui/review_page.cpp" line="850"/>
         <source>%1 strides (%2 in the summary)%3</source>
         <translation>%1 Doppelschritte (%2 in der Zusammenfassung)%3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="865"/>
+        <location filename="../ui/review_page.cpp" line="863"/>
         <source>open one foot&apos;s recording first: the other foot&apos;s is compared with it</source>
         <translation>zuerst die Aufnahme eines Fußes öffnen: die des anderen Fußes wird mit ihr verglichen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="858"/>
+        <location filename="../ui/review_page.cpp" line="856"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry</source>
         <translation>Aufnahme des anderen Fußes %1 hinzugefügt: Links-rechts-Symmetrie</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="847"/>
+        <location filename="../ui/review_page.cpp" line="845"/>
         <source>&lt;b&gt;Left foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Linker Fuß&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="847"/>
+        <location filename="../ui/review_page.cpp" line="845"/>
         <source>&lt;b&gt;Right foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Rechter Fuß&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="875"/>
+        <location filename="../ui/review_page.cpp" line="873"/>
         <source>%1 is a %2 recording; the other foot&apos;s (%3) is needed</source>
         <translation>%1 ist eine %2-Aufnahme; die des anderen Fußes (%3) wird gebraucht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="898"/>
+        <location filename="../ui/review_page.cpp" line="896"/>
         <source>add the other foot&apos;s recording first</source>
         <translation>zuerst die Aufnahme des anderen Fußes hinzufügen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="915"/>
+        <location filename="../ui/review_page.cpp" line="913"/>
         <source>Showing %1; %2 is compared with it</source>
         <translation>%1 wird gezeigt; %2 wird damit verglichen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="920"/>
+        <location filename="../ui/review_page.cpp" line="918"/>
         <source>The other foot&apos;s recording of this walk</source>
         <translation>Die Aufnahme des anderen Fußes dieses Gangs</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="925"/>
+        <location filename="../ui/review_page.cpp" line="923"/>
         <source>Other foot</source>
         <translation>Anderer Fuß</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="925"/>
+        <location filename="../ui/review_page.cpp" line="923"/>
         <source>The other foot&apos;s recording was not used: %1</source>
         <translation>Die Aufnahme des anderen Fußes wurde nicht verwendet: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="932"/>
+        <location filename="../ui/review_page.cpp" line="930"/>
         <source>&lt;b&gt;Left / right&lt;/b&gt;: %1</source>
         <translation>&lt;b&gt;Links / rechts&lt;/b&gt;: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="966"/>
+        <location filename="../ui/review_page.cpp" line="964"/>
         <source>select a stride first</source>
         <translation>zuerst einen Doppelschritt wählen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="972"/>
+        <location filename="../ui/review_page.cpp" line="970"/>
         <source>this stride has no such event</source>
         <translation>dieser Doppelschritt hat dieses Ereignis nicht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1001"/>
+        <location filename="../ui/review_page.cpp" line="999"/>
         <source>no analysis to report</source>
         <translation>keine Analyse für einen Befund</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1018"/>
+        <location filename="../ui/review_page.cpp" line="1016"/>
         <source>no analysis to export</source>
         <translation>keine Analyse zum Exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1039"/>
+        <location filename="../ui/review_page.cpp" line="1037"/>
         <source>no recording open</source>
         <translation>keine Aufnahme geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1054"/>
+        <location filename="../ui/review_page.cpp" line="1052"/>
         <source>Export the report</source>
         <translation>Befund exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1054"/>
+        <location filename="../ui/review_page.cpp" line="1052"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1058"/>
+        <location filename="../ui/review_page.cpp" line="1056"/>
         <source>Report</source>
         <translation>Befund</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1058"/>
+        <location filename="../ui/review_page.cpp" line="1056"/>
         <source>The report could not be written: %1</source>
         <translation>Der Befund konnte nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1060"/>
+        <location filename="../ui/review_page.cpp" line="1058"/>
         <source>Report written to %1</source>
         <translation>Befund geschrieben nach %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1065"/>
+        <location filename="../ui/review_page.cpp" line="1063"/>
         <source>Export the stride table</source>
         <translation>Doppelschritt-Tabelle exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1065"/>
+        <location filename="../ui/review_page.cpp" line="1063"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1069"/>
+        <location filename="../ui/review_page.cpp" line="1067"/>
         <source>CSV</source>
         <translation>CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1069"/>
+        <location filename="../ui/review_page.cpp" line="1067"/>
         <source>The CSV files could not be written: %1</source>
         <translation>Die CSV-Dateien konnten nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1071"/>
+        <location filename="../ui/review_page.cpp" line="1069"/>
         <source>Stride table and summary written beside %1</source>
         <translation>Doppelschritt-Tabelle und Zusammenfassung neben %1 geschrieben</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1076"/>
+        <location filename="../ui/review_page.cpp" line="1074"/>
         <source>BIDS dataset folder</source>
         <translation>Ordner des BIDS-Datensatzes</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1079"/>
-        <location filename="../ui/review_page.cpp" line="1084"/>
+        <location filename="../ui/review_page.cpp" line="1077"/>
+        <location filename="../ui/review_page.cpp" line="1082"/>
         <source>BIDS</source>
         <translation>BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1079"/>
+        <location filename="../ui/review_page.cpp" line="1077"/>
         <source>Subject label (letters and digits):</source>
         <translation>Probandenkennung (Buchstaben und Ziffern):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1084"/>
+        <location filename="../ui/review_page.cpp" line="1082"/>
         <source>The BIDS files could not be written: %1</source>
         <translation>Die BIDS-Dateien konnten nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1086"/>
+        <location filename="../ui/review_page.cpp" line="1084"/>
         <source>BIDS motion files written to %1</source>
         <translation>BIDS-Motion-Dateien geschrieben nach %1</translation>
     </message>

@@ -4,175 +4,200 @@
 <context>
     <name>ReportLabels</name>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="10"/>
+        <location filename="../ui/report/report_labels.cpp" line="11"/>
         <source>Stride</source>
         <translation>Ciclo</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="11"/>
+        <location filename="../ui/report/report_labels.cpp" line="12"/>
         <source>Heel strike</source>
         <translation>Contatto del tallone</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="12"/>
+        <location filename="../ui/report/report_labels.cpp" line="13"/>
         <source>Toe-off</source>
         <translation>Distacco delle dita</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="13"/>
         <location filename="../ui/report/report_labels.cpp" line="14"/>
+        <location filename="../ui/report/report_labels.cpp" line="15"/>
         <source>Stride length</source>
         <translation>Lunghezza del ciclo</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="15"/>
         <location filename="../ui/report/report_labels.cpp" line="16"/>
+        <location filename="../ui/report/report_labels.cpp" line="17"/>
         <source>Stride time</source>
         <translation>Durata del ciclo</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="17"/>
+        <location filename="../ui/report/report_labels.cpp" line="18"/>
         <source>Speed</source>
         <translation>Velocità</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="18"/>
+        <location filename="../ui/report/report_labels.cpp" line="19"/>
         <source>Stance</source>
         <translation>Appoggio</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="19"/>
+        <location filename="../ui/report/report_labels.cpp" line="20"/>
         <source>Swing</source>
         <translation>Oscillazione</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="20"/>
+        <location filename="../ui/report/report_labels.cpp" line="21"/>
         <source>Clearance</source>
         <translation>Altezza del piede</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="21"/>
+        <location filename="../ui/report/report_labels.cpp" line="22"/>
         <source>Strike angle</source>
         <translation>Angolo al contatto</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="22"/>
+        <location filename="../ui/report/report_labels.cpp" line="23"/>
         <source>Toe-off angle</source>
         <translation>Angolo al distacco</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="23"/>
+        <location filename="../ui/report/report_labels.cpp" line="24"/>
         <source>Incline</source>
         <translation>Pendenza</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="24"/>
+        <location filename="../ui/report/report_labels.cpp" line="25"/>
         <source>Turn</source>
         <translation>Rotazione</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="25"/>
-        <location filename="../ui/report/report_labels.cpp" line="27"/>
+        <location filename="../ui/report/report_labels.cpp" line="26"/>
+        <location filename="../ui/report/report_labels.cpp" line="28"/>
         <source>Cadence</source>
         <translation>Cadenza</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="26"/>
+        <location filename="../ui/report/report_labels.cpp" line="27"/>
         <source>Distance walked</source>
         <translation>Distanza percorsa</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="28"/>
+        <location filename="../ui/report/report_labels.cpp" line="29"/>
         <source>Walking time</source>
         <translation>Tempo di cammino</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="29"/>
+        <location filename="../ui/report/report_labels.cpp" line="30"/>
         <source>Side</source>
         <translation>Lato</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="34"/>
+        <location filename="../ui/report/report_labels.cpp" line="35"/>
         <source>strides/min</source>
         <translation>cicli/min</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="35"/>
+        <location filename="../ui/report/report_labels.cpp" line="36"/>
         <source>steps/min</source>
         <translation>passi/min</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="46"/>
+        <location filename="../ui/report/report_labels.cpp" line="47"/>
         <source>partial</source>
         <translation>parziale</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="47"/>
+        <location filename="../ui/report/report_labels.cpp" line="48"/>
         <source>turn</source>
         <translation>curva</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="48"/>
+        <location filename="../ui/report/report_labels.cpp" line="49"/>
         <source>saturated</source>
         <translation>saturato</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="49"/>
+        <location filename="../ui/report/report_labels.cpp" line="50"/>
         <source>low quality</source>
         <translation>bassa qualità</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="50"/>
+        <location filename="../ui/report/report_labels.cpp" line="51"/>
         <source>backward</source>
         <translation>all&apos;indietro</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="51"/>
+        <location filename="../ui/report/report_labels.cpp" line="52"/>
         <source>excluded</source>
         <translation>escluso</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="56"/>
+        <location filename="../ui/report/report_labels.cpp" line="57"/>
         <source>Initial contact (s)</source>
         <translation>Contatto iniziale (s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="57"/>
+        <location filename="../ui/report/report_labels.cpp" line="58"/>
         <source>Final contact (s)</source>
         <translation>Contatto finale (s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="67"/>
+        <location filename="../ui/report/report_labels.cpp" line="68"/>
         <source>not measured: %1</source>
         <translation>non misurato: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="71"/>
+        <location filename="../ui/report/report_labels.cpp" line="72"/>
         <source>%1 s, from the first way-point to the last (%2 way-points; %3 m walked)</source>
         <translation>%1 s, dal primo all&apos;ultimo punto di passaggio (%2 punti di passaggio; %3 m percorsi)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="75"/>
+        <location filename="../ui/report/report_labels.cpp" line="76"/>
         <source>%1 s, from the first way-point to the last (%2 way-points)</source>
         <translation>%1 s, dal primo all&apos;ultimo punto di passaggio (%2 punti di passaggio)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="79"/>
+        <location filename="../ui/report/report_labels.cpp" line="80"/>
         <source>; phases %1 s</source>
         <translation>; fasi %1 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="84"/>
+        <location filename="../ui/report/report_labels.cpp" line="86"/>
         <source>%1 m/s, speed over the middle 10 m (10 m in %2 s; %3 m walked)</source>
         <translation>%1 m/s, velocità sui 10 m centrali (10 m in %2 s; %3 m percorsi)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="89"/>
+        <location filename="../ui/report/report_labels.cpp" line="91"/>
         <source>%1 m, distance in %2 minutes (from the recording&apos;s start; %3 m/s on average)</source>
         <translation>%1 m, distanza in %2 minuti (dall&apos;inizio della registrazione; %3 m/s in media)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="100"/>
+        <location filename="../ui/report/report_labels.cpp" line="101"/>
+        <source>rise %1 s</source>
+        <translation>alzata %1 s</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="102"/>
+        <source>walk out %1 s</source>
+        <translation>andata %1 s</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="103"/>
+        <source>turn %1 s (%2°)</source>
+        <translation>giro %1 s (%2°)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="104"/>
+        <source>walk back %1 s</source>
+        <translation>ritorno %1 s</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="105"/>
+        <source>turn and sit %1 s</source>
+        <translation>giro e seduta %1 s</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="114"/>
         <source>%1 %2 / %3 %4 (SI %5 %)</source>
         <translation>%1 %2 / %3 %4 (SI %5 %)</translation>
     </message>
@@ -180,208 +205,208 @@
 <context>
     <name>ReportPainter</name>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="53"/>
+        <location filename="../ui/report/report_painter.cpp" line="65"/>
         <source>Parameter</source>
         <translation>Parametro</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="53"/>
+        <location filename="../ui/report/report_painter.cpp" line="65"/>
         <source>Mean</source>
         <translation>Media</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="53"/>
+        <location filename="../ui/report/report_painter.cpp" line="65"/>
         <source>SD</source>
         <translation>DS</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="53"/>
+        <location filename="../ui/report/report_painter.cpp" line="65"/>
         <source>CV %</source>
         <translation>CV %</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="53"/>
+        <location filename="../ui/report/report_painter.cpp" line="65"/>
         <source>Normal range ¹</source>
         <translation>Intervallo normale ¹</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="53"/>
+        <location filename="../ui/report/report_painter.cpp" line="65"/>
         <source>Strides</source>
         <translation>Cicli</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="75"/>
+        <location filename="../ui/report/report_painter.cpp" line="87"/>
         <source>within</source>
         <translation>entro</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="76"/>
+        <location filename="../ui/report/report_painter.cpp" line="88"/>
         <source>outside</source>
         <translation>fuori</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="87"/>
+        <location filename="../ui/report/report_painter.cpp" line="99"/>
         <source>Normal range: mean ± 1 SD of healthy adults of this age decade and sex, comfortable speed (%1).</source>
         <translation>Intervallo normale: media ± 1 DS di adulti sani di questa decade di età e sesso, velocità confortevole (%1).</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="90"/>
+        <location filename="../ui/report/report_painter.cpp" line="102"/>
         <source>No normative band: age and sex not given.</source>
         <translation>Nessun intervallo normativo: età e sesso non indicati.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="97"/>
+        <location filename="../ui/report/report_painter.cpp" line="109"/>
         <source>Left / right</source>
         <translation>Sinistra / destra</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="97"/>
+        <location filename="../ui/report/report_painter.cpp" line="109"/>
         <source>Left</source>
         <translation>Sinistra</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="97"/>
+        <location filename="../ui/report/report_painter.cpp" line="109"/>
         <source>Right</source>
         <translation>Destra</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="97"/>
+        <location filename="../ui/report/report_painter.cpp" line="109"/>
         <source>Symmetry index (%)</source>
         <translation>Indice di simmetria (%)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="115"/>
+        <location filename="../ui/report/report_painter.cpp" line="126"/>
         <source>Symmetry index (Robinson et al. 1987): (left - right) / mean of the two x 100 %; 0 is symmetric, positive where the left is the larger. The strides, plots and path of this report are the %1&apos;s.</source>
         <translation>Indice di simmetria (Robinson et al. 1987): (sinistra - destra) / media dei due x 100 %; 0 è simmetrico, positivo dove il sinistro è maggiore. I cicli, i grafici e il percorso di questo referto sono del %1.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="118"/>
+        <location filename="../ui/report/report_painter.cpp" line="129"/>
         <source>left foot</source>
         <translation>piede sinistro</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="118"/>
+        <location filename="../ui/report/report_painter.cpp" line="129"/>
         <source>right foot</source>
         <translation>piede destro</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="132"/>
+        <location filename="../ui/report/report_painter.cpp" line="143"/>
         <source>Passo %1, algorithm %2 — %3</source>
         <translation>Passo %1, algoritmo %2 — %3</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="135"/>
+        <location filename="../ui/report/report_painter.cpp" line="146"/>
         <source>no patient</source>
         <translation>nessun paziente</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="137"/>
+        <location filename="../ui/report/report_painter.cpp" line="148"/>
         <source>Page %1 of %2</source>
         <translation>Pagina %1 di %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="143"/>
+        <location filename="../ui/report/report_painter.cpp" line="154"/>
         <source>%1 samples at %2 Hz, %3 s</source>
         <translation>%1 campioni a %2 Hz, %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="145"/>
+        <location filename="../ui/report/report_painter.cpp" line="156"/>
         <source>Gait assessment report</source>
         <translation>Referto di analisi del cammino</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="148"/>
+        <location filename="../ui/report/report_painter.cpp" line="159"/>
         <source>female</source>
         <translation>femmina</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="148"/>
+        <location filename="../ui/report/report_painter.cpp" line="159"/>
         <source>male</source>
         <translation>maschio</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="149"/>
+        <location filename="../ui/report/report_painter.cpp" line="160"/>
         <source>%1 years</source>
         <translation>%1 anni</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="149"/>
-        <location filename="../ui/report/report_painter.cpp" line="151"/>
+        <location filename="../ui/report/report_painter.cpp" line="160"/>
+        <location filename="../ui/report/report_painter.cpp" line="162"/>
         <source>not given</source>
         <translation>non indicato</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="151"/>
+        <location filename="../ui/report/report_painter.cpp" line="162"/>
         <source>Patient</source>
         <translation>Paziente</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="152"/>
+        <location filename="../ui/report/report_painter.cpp" line="163"/>
         <source>Age, sex</source>
         <translation>Età, sesso</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="153"/>
+        <location filename="../ui/report/report_painter.cpp" line="164"/>
         <source>Session</source>
         <translation>Sessione</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="154"/>
+        <location filename="../ui/report/report_painter.cpp" line="165"/>
         <source>Test protocol</source>
         <translation>Protocollo del test</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="154"/>
+        <location filename="../ui/report/report_painter.cpp" line="165"/>
         <source>free walk</source>
         <translation>cammino libero</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="155"/>
+        <location filename="../ui/report/report_painter.cpp" line="166"/>
         <source>Test result</source>
         <translation>Risultato del test</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="155"/>
+        <location filename="../ui/report/report_painter.cpp" line="166"/>
         <source>none for this protocol</source>
         <translation>nessuno per questo protocollo</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="156"/>
+        <location filename="../ui/report/report_painter.cpp" line="167"/>
         <source>Sensor placement</source>
         <translation>Posizione del sensore</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="157"/>
+        <location filename="../ui/report/report_painter.cpp" line="168"/>
         <source>Recording</source>
         <translation>Registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="164"/>
+        <location filename="../ui/report/report_painter.cpp" line="175"/>
         <source>Calibration</source>
         <translation>Calibrazione</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="165"/>
+        <location filename="../ui/report/report_painter.cpp" line="176"/>
         <source>Clinician</source>
         <translation>Clinico</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="161"/>
+        <location filename="../ui/report/report_painter.cpp" line="172"/>
         <source>Other foot</source>
         <translation>Altro piede</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="162"/>
+        <location filename="../ui/report/report_painter.cpp" line="173"/>
         <source>%1 — in the left / right comparison under the summary</source>
         <translation>%1 — nel confronto sinistro / destro sotto il riepilogo</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="177"/>
+        <location filename="../ui/report/report_painter.cpp" line="187"/>
         <source>No warnings.</source>
         <translation>Nessun avviso.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/report_painter.cpp" line="183"/>
+        <location filename="../ui/report/report_painter.cpp" line="193"/>
         <source>… and %n more warning(s): Review and the analysis JSON (passo-cli analyze --json) list them all.</source>
         <translation>
             <numerusform>… e %n altro avviso: la Revisione e il JSON dell&apos;analisi (passo-cli analyze --json) li elencano tutti.</numerusform>
@@ -389,22 +414,22 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="188"/>
+        <location filename="../ui/report/report_painter.cpp" line="198"/>
         <source>Warning: %1</source>
         <translation>Avviso: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="195"/>
+        <location filename="../ui/report/report_painter.cpp" line="205"/>
         <source>Clinical interpretation</source>
         <translation>Interpretazione clinica</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="198"/>
+        <location filename="../ui/report/report_painter.cpp" line="208"/>
         <source>Reviewed by: ____________________</source>
         <translation>Revisionato da: ____________________</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="199"/>
+        <location filename="../ui/report/report_painter.cpp" line="209"/>
         <source>Date: ______________</source>
         <translation>Data: ______________</translation>
     </message>
@@ -1698,7 +1723,7 @@
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="119"/>
-        <location filename="../ui/review_page.cpp" line="977"/>
+        <location filename="../ui/review_page.cpp" line="975"/>
         <source>Correction refused: %1</source>
         <translation>Correzione rifiutata: %1</translation>
     </message>
@@ -1941,398 +1966,398 @@
         <translation>contatto finale</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="381"/>
+        <location filename="../ui/review_page.cpp" line="380"/>
         <source>Show the left foot</source>
         <translation>Mostra il piede sinistro</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="382"/>
+        <location filename="../ui/review_page.cpp" line="381"/>
         <source>Show the right foot</source>
         <translation>Mostra il piede destro</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="435"/>
+        <location filename="../ui/review_page.cpp" line="434"/>
         <source>open a shank, thigh or lower-back recording first (a foot sensor measures its strides)</source>
         <translation>apri prima una registrazione di gamba, coscia o zona lombare (un sensore sul piede misura direttamente i suoi cicli)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="455"/>
+        <location filename="../ui/review_page.cpp" line="454"/>
         <source>choose the patient first: the constant is stored with them</source>
         <translation>scegli prima il paziente: la costante viene salvata con lui</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="479"/>
+        <location filename="../ui/review_page.cpp" line="478"/>
         <source>K = %1 from %2 %3 over %4 m, stored with the patient</source>
         <translation>K = %1 da %2 %3 su %4 m, salvata con il paziente</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="482"/>
+        <location filename="../ui/review_page.cpp" line="481"/>
         <source>steps</source>
         <translation>passi</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="482"/>
+        <location filename="../ui/review_page.cpp" line="481"/>
         <source>strides</source>
         <translation>cicli</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="492"/>
+        <location filename="../ui/review_page.cpp" line="491"/>
         <source>choose the patient first: the regression is stored with them</source>
         <translation>scegliere prima il paziente: la regressione viene salvata con lui</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="507"/>
+        <location filename="../ui/review_page.cpp" line="506"/>
         <source>%1 is a %2 recording, this one %3</source>
         <translation>%1 è una registrazione %2, questa %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="515"/>
+        <location filename="../ui/review_page.cpp" line="514"/>
         <source>three or more walks at different paces (this one and two others)</source>
         <translation>tre o più cammini a velocità diverse (questo e altri due)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="519"/>
+        <location filename="../ui/review_page.cpp" line="518"/>
         <source>a distance for each walk</source>
         <translation>una distanza per ogni cammino</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="526"/>
+        <location filename="../ui/review_page.cpp" line="525"/>
         <source>this recording</source>
         <translation>questa registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="550"/>
+        <location filename="../ui/review_page.cpp" line="549"/>
         <source>L = %1 V + %2 m (r² %3) from %4 walks, stored with the patient</source>
         <translation>L = %1 V + %2 m (r² %3) da %4 cammini, salvata con il paziente</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="561"/>
+        <location filename="../ui/review_page.cpp" line="560"/>
         <source>The same sensor&apos;s walks at other paces</source>
         <translation>I cammini dello stesso sensore ad altre velocità</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="565"/>
-        <location filename="../ui/review_page.cpp" line="588"/>
+        <location filename="../ui/review_page.cpp" line="564"/>
+        <location filename="../ui/review_page.cpp" line="587"/>
         <source>Speed calibration</source>
         <translation>Calibrazione della velocità</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="567"/>
+        <location filename="../ui/review_page.cpp" line="566"/>
         <source>Distance of each walk between its first and its last initial contact (m):</source>
         <translation>Distanza di ogni cammino tra il primo e l&apos;ultimo contatto iniziale (m):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="569"/>
+        <location filename="../ui/review_page.cpp" line="568"/>
         <source>This recording</source>
         <translation>Questa registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="588"/>
+        <location filename="../ui/review_page.cpp" line="587"/>
         <source>No regression was stored: %1</source>
         <translation>Nessuna regressione salvata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="594"/>
+        <location filename="../ui/review_page.cpp" line="593"/>
         <source>open the shank recording first: the thigh goes with the same leg&apos;s shank</source>
         <translation>apri prima la registrazione della gamba: la coscia va con la gamba dello stesso arto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="615"/>
+        <location filename="../ui/review_page.cpp" line="614"/>
         <source>Thigh recording %1 added: double-segment stride length</source>
         <translation>Registrazione della coscia %1 aggiunta: lunghezza del ciclo a due segmenti</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="621"/>
+        <location filename="../ui/review_page.cpp" line="620"/>
         <source>The same leg&apos;s thigh recording</source>
         <translation>La registrazione della coscia dello stesso arto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="562"/>
-        <location filename="../ui/review_page.cpp" line="621"/>
-        <location filename="../ui/review_page.cpp" line="921"/>
+        <location filename="../ui/review_page.cpp" line="561"/>
+        <location filename="../ui/review_page.cpp" line="620"/>
+        <location filename="../ui/review_page.cpp" line="919"/>
         <source>Recording (*.csv)</source>
         <translation>Registrazione (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="625"/>
+        <location filename="../ui/review_page.cpp" line="624"/>
         <source>Thigh sensor</source>
         <translation>Sensore sulla coscia</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="625"/>
+        <location filename="../ui/review_page.cpp" line="624"/>
         <source>The thigh recording was not used: %1</source>
         <translation>La registrazione della coscia non è stata usata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="632"/>
-        <location filename="../ui/review_page.cpp" line="637"/>
+        <location filename="../ui/review_page.cpp" line="631"/>
+        <location filename="../ui/review_page.cpp" line="636"/>
         <source>Personal K</source>
         <translation>K personale</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="632"/>
+        <location filename="../ui/review_page.cpp" line="631"/>
         <source>Distance walked between the first and the last heel strike of this recording (m):</source>
         <translation>Distanza percorsa tra il primo e l&apos;ultimo appoggio del tallone di questa registrazione (m):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="637"/>
+        <location filename="../ui/review_page.cpp" line="636"/>
         <source>No constant was stored: %1</source>
         <translation>Nessuna costante salvata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="659"/>
+        <location filename="../ui/review_page.cpp" line="658"/>
         <source>Analysing %1 min of walking…</source>
         <translation>Analisi di %1 min di cammino…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="659"/>
+        <location filename="../ui/review_page.cpp" line="658"/>
         <source>Cancel</source>
         <translation>Annulla</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="714"/>
+        <location filename="../ui/review_page.cpp" line="713"/>
         <source>Angular rate</source>
         <translation>Velocità angolare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="714"/>
-        <location filename="../ui/review_page.cpp" line="797"/>
+        <location filename="../ui/review_page.cpp" line="713"/>
+        <location filename="../ui/review_page.cpp" line="796"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="715"/>
+        <location filename="../ui/review_page.cpp" line="714"/>
         <source>Specific force</source>
         <translation>Forza specifica</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="715"/>
+        <location filename="../ui/review_page.cpp" line="714"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="720"/>
+        <location filename="../ui/review_page.cpp" line="719"/>
         <source>&lt;b&gt;%1&lt;/b&gt; — %2 samples at %3 Hz, %4 s; %5 repeated timestamps, %6 gaps, %7 short holes</source>
         <translation>&lt;b&gt;%1&lt;/b&gt; — %2 campioni a %3 Hz, %4 s; %5 tempi ripetuti, %6 interruzioni, %7 brevi perdite di campioni</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="687"/>
+        <location filename="../ui/review_page.cpp" line="686"/>
         <source>nominal gains of the recording</source>
         <translation>guadagni nominali della registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="401"/>
+        <location filename="../ui/review_page.cpp" line="400"/>
         <source>No gait analysis: %1</source>
         <translation>Nessuna analisi del cammino: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="681"/>
+        <location filename="../ui/review_page.cpp" line="680"/>
         <source>the workspace&apos;s calibration of %1 (%2)</source>
         <translation>la calibrazione di %1 salvata nell&apos;archivio (%2)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="728"/>
+        <location filename="../ui/review_page.cpp" line="727"/>
         <source>calibration: %1</source>
         <translation>calibrazione: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="795"/>
+        <location filename="../ui/review_page.cpp" line="794"/>
         <source>heel strike</source>
         <translation>contatto del tallone</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="795"/>
+        <location filename="../ui/review_page.cpp" line="794"/>
         <source>toe-off</source>
         <translation>distacco</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="796"/>
+        <location filename="../ui/review_page.cpp" line="795"/>
         <source>Foot pitch</source>
         <translation>Beccheggio del piede</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="796"/>
+        <location filename="../ui/review_page.cpp" line="795"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="797"/>
+        <location filename="../ui/review_page.cpp" line="796"/>
         <source>Pitch rate</source>
         <translation>Velocità di beccheggio</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="821"/>
+        <location filename="../ui/review_page.cpp" line="819"/>
         <source> (CV %1 %)</source>
         <translation> (CV %1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="831"/>
+        <location filename="../ui/review_page.cpp" line="829"/>
         <source>paced at &lt;b&gt;%1&lt;/b&gt; steps/min (%2 strides/min), walked at %3</source>
         <translation>ritmo imposto &lt;b&gt;%1&lt;/b&gt; passi/min (%2 cicli/min), camminato a %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="842"/>
+        <location filename="../ui/review_page.cpp" line="840"/>
         <source>; %1 events moved, %2 strides excluded by you</source>
         <translation>; %1 eventi spostati, %2 cicli esclusi da te</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="852"/>
+        <location filename="../ui/review_page.cpp" line="850"/>
         <source>%1 strides (%2 in the summary)%3</source>
         <translation>%1 cicli (%2 nel riepilogo)%3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="865"/>
+        <location filename="../ui/review_page.cpp" line="863"/>
         <source>open one foot&apos;s recording first: the other foot&apos;s is compared with it</source>
         <translation>aprite prima la registrazione di un piede: quella dell&apos;altro piede è confrontata con essa</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="858"/>
+        <location filename="../ui/review_page.cpp" line="856"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry</source>
         <translation>Registrazione dell&apos;altro piede %1 aggiunta: simmetria sinistra-destra</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="847"/>
+        <location filename="../ui/review_page.cpp" line="845"/>
         <source>&lt;b&gt;Left foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Piede sinistro&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="847"/>
+        <location filename="../ui/review_page.cpp" line="845"/>
         <source>&lt;b&gt;Right foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Piede destro&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="875"/>
+        <location filename="../ui/review_page.cpp" line="873"/>
         <source>%1 is a %2 recording; the other foot&apos;s (%3) is needed</source>
         <translation>%1 è una registrazione %2; serve quella dell&apos;altro piede (%3)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="898"/>
+        <location filename="../ui/review_page.cpp" line="896"/>
         <source>add the other foot&apos;s recording first</source>
         <translation>aggiungi prima la registrazione dell&apos;altro piede</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="915"/>
+        <location filename="../ui/review_page.cpp" line="913"/>
         <source>Showing %1; %2 is compared with it</source>
         <translation>Mostrato %1; %2 è confrontato con esso</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="920"/>
+        <location filename="../ui/review_page.cpp" line="918"/>
         <source>The other foot&apos;s recording of this walk</source>
         <translation>La registrazione dell&apos;altro piede di questo cammino</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="925"/>
+        <location filename="../ui/review_page.cpp" line="923"/>
         <source>Other foot</source>
         <translation>Altro piede</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="925"/>
+        <location filename="../ui/review_page.cpp" line="923"/>
         <source>The other foot&apos;s recording was not used: %1</source>
         <translation>La registrazione dell&apos;altro piede non è stata usata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="932"/>
+        <location filename="../ui/review_page.cpp" line="930"/>
         <source>&lt;b&gt;Left / right&lt;/b&gt;: %1</source>
         <translation>&lt;b&gt;Sinistra / destra&lt;/b&gt;: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="966"/>
+        <location filename="../ui/review_page.cpp" line="964"/>
         <source>select a stride first</source>
         <translation>seleziona prima un ciclo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="972"/>
+        <location filename="../ui/review_page.cpp" line="970"/>
         <source>this stride has no such event</source>
         <translation>questo ciclo non ha questo evento</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1001"/>
+        <location filename="../ui/review_page.cpp" line="999"/>
         <source>no analysis to report</source>
         <translation>nessuna analisi da refertare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1018"/>
+        <location filename="../ui/review_page.cpp" line="1016"/>
         <source>no analysis to export</source>
         <translation>nessuna analisi da esportare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1039"/>
+        <location filename="../ui/review_page.cpp" line="1037"/>
         <source>no recording open</source>
         <translation>nessuna registrazione aperta</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1054"/>
+        <location filename="../ui/review_page.cpp" line="1052"/>
         <source>Export the report</source>
         <translation>Esporta il referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1054"/>
+        <location filename="../ui/review_page.cpp" line="1052"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1058"/>
+        <location filename="../ui/review_page.cpp" line="1056"/>
         <source>Report</source>
         <translation>Referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1058"/>
+        <location filename="../ui/review_page.cpp" line="1056"/>
         <source>The report could not be written: %1</source>
         <translation>Impossibile scrivere il referto: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1060"/>
+        <location filename="../ui/review_page.cpp" line="1058"/>
         <source>Report written to %1</source>
         <translation>Referto scritto in %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1065"/>
+        <location filename="../ui/review_page.cpp" line="1063"/>
         <source>Export the stride table</source>
         <translation>Esporta la tabella dei cicli</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1065"/>
+        <location filename="../ui/review_page.cpp" line="1063"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1069"/>
+        <location filename="../ui/review_page.cpp" line="1067"/>
         <source>CSV</source>
         <translation>CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1069"/>
+        <location filename="../ui/review_page.cpp" line="1067"/>
         <source>The CSV files could not be written: %1</source>
         <translation>Impossibile scrivere i file CSV: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1071"/>
+        <location filename="../ui/review_page.cpp" line="1069"/>
         <source>Stride table and summary written beside %1</source>
         <translation>Tabella dei cicli e riepilogo scritti accanto a %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1076"/>
+        <location filename="../ui/review_page.cpp" line="1074"/>
         <source>BIDS dataset folder</source>
         <translation>Cartella del dataset BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1079"/>
-        <location filename="../ui/review_page.cpp" line="1084"/>
+        <location filename="../ui/review_page.cpp" line="1077"/>
+        <location filename="../ui/review_page.cpp" line="1082"/>
         <source>BIDS</source>
         <translation>BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1079"/>
+        <location filename="../ui/review_page.cpp" line="1077"/>
         <source>Subject label (letters and digits):</source>
         <translation>Etichetta del soggetto (lettere e cifre):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1084"/>
+        <location filename="../ui/review_page.cpp" line="1082"/>
         <source>The BIDS files could not be written: %1</source>
         <translation>Impossibile scrivere i file BIDS: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1086"/>
+        <location filename="../ui/review_page.cpp" line="1084"/>
         <source>BIDS motion files written to %1</source>
         <translation>File BIDS motion scritti in %1</translation>
     </message>

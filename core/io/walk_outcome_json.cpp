@@ -9,8 +9,15 @@ Json protocolResultJson(const std::string& protocol, const WalkProgress& walk) {
   if (!outcome) return {{"protocol", protocol}, {"not_measured", outcome.error().message}};
   if (!outcome->has_value()) return nullptr;
   const ProtocolOutcome& o = **outcome;
-  return {{"protocol", o.protocol}, {"quantity", o.quantity}, {"value", o.value},  {"unit", o.unit},
-          {"seconds", o.seconds},   {"walked_m", o.walked_m}, {"detail", o.detail}};
+  Json out = {{"protocol", o.protocol}, {"quantity", o.quantity}, {"value", o.value},  {"unit", o.unit},
+              {"seconds", o.seconds},   {"walked_m", o.walked_m}, {"detail", o.detail}};
+  if (o.breakdown) {
+    Json phases = Json::array();
+    for (const TimedPhase& p : o.breakdown->phases) phases.push_back({{"phase", p.name}, {"seconds", p.seconds}});
+    out["phases"] = std::move(phases);
+    out["turn_deg"] = o.breakdown->turnDeg;
+  }
+  return out;
 }
 
 Json symmetryJson(const std::vector<SymmetryItem>& items) {

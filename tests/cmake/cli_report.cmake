@@ -126,6 +126,31 @@ if(NOT why MATCHES "0 marked")
   message(FATAL_ERROR "Timed Up and Go without way-points: '${why}'")
 endif()
 
+# A simulated Timed Up and Go (3 m out, 180 degrees, back, a turn to sit), the way-points 1.5 s before the
+# first stride and 2 s after the last: the instrumented test's named phases in the JSON, adding up to the
+# test's time (ProtocolOutcome.TimedUpAndGoPhasesFromTheFoot checks the sum), and in the report.
+run(0 "" simulate tug -o tugwalk --seed 8 --si)
+file(READ ${WORK}/tugwalk.csv recording)
+file(WRITE ${WORK}/tug-phases.csv "${recording}# note: waypoint 1 at device time 2.500 s\n# note: waypoint 2 at device time 20.500 s\n")
+run(0 "11 strides" analyze tug-phases.csv --protocol "Timed Up and Go" --json tug-phases.json --pdf tug-phases.pdf)
+file(READ ${WORK}/tug-phases.json tug)
+string(JSON phaseCount LENGTH "${tug}" protocol_result phases)
+string(JSON turnDeg GET "${tug}" protocol_result turn_deg)
+set(names "")
+math(EXPR last "${phaseCount} - 1")
+foreach(k RANGE ${last})
+  string(JSON name GET "${tug}" protocol_result phases ${k} phase)
+  list(APPEND names ${name})
+endforeach()
+if(NOT names STREQUAL "rise;walk_out;turn;walk_back;turn_and_sit" OR turnDeg LESS 170 OR turnDeg GREATER 190)
+  message(FATAL_ERROR "Timed Up and Go phases: '${names}', turn ${turnDeg} deg")
+endif()
+execute_process(COMMAND ${PDFTOTEXT} -layout tug-phases.pdf - WORKING_DIRECTORY ${WORK} OUTPUT_VARIABLE tugText)
+string(REGEX REPLACE "[ \n]+" " " tugText "${tugText}")
+if(NOT tugText MATCHES "rise [0-9.]+ s · walk out [0-9.]+ s · turn [0-9.]+ s \\(18[0-9]°\\)")
+  message(FATAL_ERROR "the report's Timed Up and Go result has no named phases:\n${tugText}")
+endif()
+
 # Both feet (--other-foot): the slower walk-90 (1.16 m strides) as the left foot beside walk-110's right
 # (1.33 m): the other foot's summary and the symmetry index, SI = (L - R) / ((L + R) / 2) = -13.7 %, in the
 # JSON and under the report's summary. A file of the same foot is refused.

@@ -1,6 +1,7 @@
 #include "report_labels.h"
 
 #include <QStringList>
+#include <cmath>
 
 #include "estimation/report_values.h"
 
@@ -78,6 +79,7 @@ QString ReportLabels::protocolResult(const std::string& protocol, const WalkProg
     if (walk.waypoints_s.size() > 2) {
       text += tr("; phases %1 s").arg(QString::fromStdString(timedUpAndGoPhases(walk)));
     }
+    if (o.breakdown) text += QStringLiteral("; ") + tugPhases(*o.breakdown);
     return text;
   }
   if (o.unit == "m/s") {
@@ -90,6 +92,19 @@ QString ReportLabels::protocolResult(const std::string& protocol, const WalkProg
       .arg(o.value, 0, 'f', 1)
       .arg(o.seconds / 60, 0, 'f', 0)
       .arg(o.value / o.seconds, 0, 'f', 2);
+}
+
+QString ReportLabels::tugPhases(const TugBreakdown& b) {
+  QStringList parts;
+  for (const TimedPhase& p : b.phases) {
+    const QString seconds = QString::number(p.seconds, 'f', 1);
+    if (p.name == "rise") parts << tr("rise %1 s").arg(seconds);
+    if (p.name == "walk_out") parts << tr("walk out %1 s").arg(seconds);
+    if (p.name == "turn") parts << tr("turn %1 s (%2°)").arg(seconds).arg(std::abs(b.turnDeg), 0, 'f', 0);
+    if (p.name == "walk_back") parts << tr("walk back %1 s").arg(seconds);
+    if (p.name == "turn_and_sit") parts << tr("turn and sit %1 s").arg(seconds);
+  }
+  return parts.join(QStringLiteral(" · "));
 }
 
 QString ReportLabels::symmetry(const std::vector<SymmetryItem>& items) {

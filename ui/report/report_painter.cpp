@@ -1,5 +1,7 @@
 #include "report_painter.h"
 
+#include <algorithm>
+
 #include <QFileInfo>
 #include <QPageSize>
 #include <QSaveFile>
@@ -32,6 +34,16 @@ double ReportPainter::paragraph(double x, double y, double w, const QString& s, 
   const QRectF bounds = m_p.boundingRect(box(x, y, w, 200), Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap, s);
   m_p.drawText(box(x, y, w, 200), Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap, s);
   return bounds.height() / m_mm + 1.2;
+}
+
+double ReportPainter::rowText(double x, double y, double w, const QString& s) {
+  m_p.setFont(font(9));
+  m_p.setPen(ink());
+  constexpr auto flags = Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap;
+  const double h = m_p.boundingRect(box(x, y, w, 200), flags, s).height() / m_mm;
+  const double top = std::max(0.0, (kRowMm - h) / 2);  // one line: centred in its row, as text() draws it
+  m_p.drawText(box(x, y + top, w, 200), flags, s);
+  return std::max(kRowMm, h + 1.2);
 }
 
 void ReportPainter::rule(double y) {
@@ -164,8 +176,7 @@ double ReportPainter::titleAndHeader(const QString& subtitle, std::size_t sample
   header.emplace_back(tr("Clinician"), m_c.clinician);
   for (const auto& [key, value] : header) {
     text(kMarginMm, y, 40, key, 9, true);
-    text(kMarginMm + 40, y, kTextWidthMm - 40, value);
-    y += kRowMm;
+    y += rowText(kMarginMm + 40, y, kTextWidthMm - 40, value);  // a Timed Up and Go's phases wrap
   }
   y += 3;
   rule(y);

@@ -40,6 +40,8 @@ class ReportPainter {
             Qt::Alignment align = Qt::AlignLeft, const QColor& colour = ink());
   // Text wrapped to the width; returns the height it took, in mm.
   double paragraph(double x, double y, double w, const QString& s, double points = 8.5, const QColor& colour = ink());
+  // A header row's value: one line as text() draws it, wrapped under itself when longer; the row's height.
+  double rowText(double x, double y, double w, const QString& s);
   void rule(double y);
   void heading(double y, const QString& s);
   void newPage();
