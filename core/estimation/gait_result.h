@@ -24,6 +24,13 @@ struct StrideFlags {
 
 inline constexpr double kTurnDeg = 20;
 
+// A turn of the walker: from its start to its end, `deg` the heading change (left positive).
+struct WalkTurn {
+  double start_s = 0;
+  double end_s = 0;
+  double deg = 0;
+};
+
 // One stride: from one foot-flat (zero-velocity) period to the next (interfaces.md).
 struct StrideResult {
   std::size_t index = 0;

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
-#include <iterator>
 #include <map>
 
 #include "estimation/report_values.h"
@@ -135,7 +134,7 @@ std::string timedUpAndGoPhases(const WalkProgress& walk) {
 }
 
 std::optional<TugBreakdown> tugPhases(const WalkProgress& walk) {
-  if (walk.waypoints_s.size() < 2 || !walk.firstToeOff_s || walk.time_s.empty()) return std::nullopt;
+  if (walk.waypoints_s.size() < 2 || !walk.walkStart_s || !walk.walkEnd_s) return std::nullopt;
   const double go = walk.waypoints_s.front();
   const double seated = walk.waypoints_s.back();
   std::vector<WalkTurn> turns;
@@ -143,11 +142,9 @@ std::optional<TugBreakdown> tugPhases(const WalkProgress& walk) {
     if (t.start_s > go && t.end_s < seated) turns.push_back(t);
   }
   if (turns.empty()) return std::nullopt;
-  // The last foot-flat before the patient was seated: where a walk back without a turn of its own ends.
-  const auto last = std::upper_bound(walk.time_s.begin(), walk.time_s.end(), seated);
-  if (last == walk.time_s.begin()) return std::nullopt;
-  const double sitFrom = turns.size() > 1 ? turns[1].start_s : *std::prev(last);
-  const std::vector<double> marks{go, *walk.firstToeOff_s, turns[0].start_s, turns[0].end_s, sitFrom, seated};
+  // A walk back without a turn of its own ends at the walk's end.
+  const double sitFrom = turns.size() > 1 ? turns[1].start_s : *walk.walkEnd_s;
+  const std::vector<double> marks{go, *walk.walkStart_s, turns[0].start_s, turns[0].end_s, sitFrom, seated};
   if (std::adjacent_find(marks.begin(), marks.end(), std::greater_equal<>()) != marks.end()) return std::nullopt;
   const char* names[] = {"rise", "walk_out", "turn", "walk_back", "turn_and_sit"};
   TugBreakdown b;
@@ -198,7 +195,10 @@ WalkProgress progressOf(const std::vector<SegmentStride>& strides, double start_
 WalkProgress progressOf(const FootAnalysis& a) {
   WalkProgress p = progressOf(a.strides, a.start_s, a.start_s + a.duration_s);
   p.waypoints_s = a.waypoints_s;
-  if (!a.strides.empty()) p.firstToeOff_s = a.strides.front().toeOff_s;
+  if (!a.strides.empty()) {
+    p.walkStart_s = a.strides.front().toeOff_s;
+    p.walkEnd_s = a.strides.back().end_s;
+  }
   p.turns = walkTurns(a.strides);
   return p;
 }
@@ -207,6 +207,15 @@ WalkProgress progressOf(const SegmentAnalysis& a) {
   const double start = a.signalTime_s.empty() ? 0 : a.signalTime_s.front();
   WalkProgress p = progressOf(a.strides, start, a.signalTime_s.empty() ? a.duration_s : a.signalTime_s.back());
   p.waypoints_s = a.waypoints_s;
+  if (a.turnsFlagged) {  // the lower back: its turns, and its contacts for the walk's start and end
+    for (const WalkTurn& t : a.turns) {
+      if (std::abs(t.deg) >= kTugTurnDeg) p.turns.push_back(t);
+    }
+    if (!a.initialContacts_s.empty()) {
+      p.walkStart_s = a.initialContacts_s.front();
+      p.walkEnd_s = a.initialContacts_s.back();
+    }
+  }
   return p;
 }
 

@@ -11,14 +11,6 @@
 
 namespace passo {
 
-// A turn of the walker: consecutive strides turning the same way by kTurnDeg or more, from the first one's
-// toe-off to the last one's foot-flat; `deg` is the heading change (left positive).
-struct WalkTurn {
-  double start_s = 0;
-  double end_s = 0;
-  double deg = 0;
-};
-
 // How far the walker had come, and when: the strides' lengths added up at each stride's end, from the
 // first stride's start; linear within a stride (the body moves on steadily while the foot swings and
 // stands). `start_s` and `end_s` are the recording's: a timed test runs from the recording's start.
@@ -28,9 +20,11 @@ struct WalkProgress {
   std::vector<double> time_s;       // increasing
   std::vector<double> distance_m;   // from 0, one per time
   std::vector<double> waypoints_s;  // the clinician's way-points on the same clock, in order
-  // A foot's: when its first swing started (toe-off) and its turns of kTugTurnDeg or more. A shank, thigh
-  // or lower back has no heading per stride, so neither.
-  std::optional<double> firstToeOff_s;
+  // When walking started (a foot's first toe-off, a lower back's first initial contact) and the walker's
+  // turns of kTugTurnDeg or more (a foot's from its strides, a lower back's from the trunk's yaw). A shank
+  // or thigh swinging about one axis knows neither.
+  std::optional<double> walkStart_s;
+  std::optional<double> walkEnd_s;  // a foot's last foot-flat, a lower back's last initial contact
   std::vector<WalkTurn> turns;
 
   [[nodiscard]] double distanceAt(double time_s) const;
@@ -89,11 +83,11 @@ Result<std::optional<ProtocolOutcome>> protocolOutcome(const std::string& protoc
 std::string timedUpAndGoPhases(const WalkProgress& walk);
 
 // Timed Up and Go's phases as an instrumented TUG names them (Salarian et al. 2010, "iTUG, a sensitive and
-// reliable measure of mobility", IEEE TNSRE 18(3)), from a foot's strides between the first and last
-// way-points: rise (to the foot's first toe-off), walk out (to the first turn), turn, walk back (to the
-// next turn, or the last foot-flat), turn and sit (to the last way-point). One foot sees its own first
-// step: when the other foot steps first, that step is in the rise. Empty when the walk does not show them
-// (no turn of kTugTurnDeg, or the events out of order).
+// reliable measure of mobility", IEEE TNSRE 18(3)), between the first and last way-points: rise (to the
+// walk's start), walk out (to the first turn), turn, walk back (to the next turn, or the walk's last
+// foot-flat or contact), turn and sit (to the last way-point). A foot sees its own first step: when the
+// other foot steps first, that step is in the rise; a lower back's rise ends at the first heel strike.
+// None when the walk does not show them (no turn of kTugTurnDeg, or the events out of order).
 std::optional<TugBreakdown> tugPhases(const WalkProgress& walk);
 
 // A foot's turns of kTugTurnDeg or more.

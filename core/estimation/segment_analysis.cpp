@@ -21,6 +21,10 @@ void timesFromFirstSample(SegmentAnalysis& a, double t0) {
   for (double& t : a.finalContacts_s) t -= t0;
   for (double& t : a.signalTime_s) t -= t0;
   for (double& t : a.waypoints_s) t -= t0;
+  for (WalkTurn& turn : a.turns) {
+    turn.start_s -= t0;
+    turn.end_s -= t0;
+  }
   for (WalkingBout& b : a.bouts) {
     b.start_s -= t0;
     b.end_s -= t0;

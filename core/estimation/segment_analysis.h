@@ -74,6 +74,7 @@ struct SegmentAnalysis {
   // Whether strides can be flagged as turns: the lower back knows its heading change (the yaw about the
   // vertical from gravity); a shank or thigh swinging about one axis does not.
   bool turnsFlagged = false;
+  std::vector<WalkTurn> turns;  // the lower back's turns of kTrunkTurnDeg or more (waist_analysis.h)
   std::vector<std::string> warnings;
   std::vector<double> waypoints_s;  // the clinician's way-points (Recording page, W), from the first sample
 };

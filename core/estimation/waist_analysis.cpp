@@ -159,6 +159,32 @@ void flagTurns(std::vector<SegmentStride>& strides, const std::vector<double>& t
   }
 }
 
+// The trunk's turns: runs of the smoothed yaw rate above the edge threshold that peak above the peak
+// threshold, one direction each, kept when they turn kTrunkTurnDeg or more.
+std::vector<WalkTurn> trunkTurns(const std::vector<double>& yawRate, const std::vector<double>& time_s, double fs) {
+  constexpr double deg = 180 / std::numbers::pi;
+  const std::vector<double> rate = gaussianSmooth(yawRate, kTrunkTurnSmoothingS * fs);
+  std::vector<WalkTurn> turns;
+  std::size_t k = 0;
+  while (k < rate.size()) {
+    if (std::abs(rate[k]) * deg <= kTrunkTurnEdgeDegps) {
+      ++k;
+      continue;
+    }
+    const bool left = rate[k] > 0;
+    const std::size_t from = k;
+    double peak = 0, angle = 0;
+    for (; k < rate.size() && (rate[k] > 0) == left && std::abs(rate[k]) * deg > kTrunkTurnEdgeDegps; ++k) {
+      peak = std::max(peak, std::abs(rate[k]) * deg);
+      if (k + 1 < rate.size()) angle += rate[k] * (time_s[k + 1] - time_s[k]) * deg;
+    }
+    if (peak > kTrunkTurnPeakDegps && std::abs(angle) >= kTrunkTurnDeg) {
+      turns.push_back({time_s[from], time_s[k - 1], angle});
+    }
+  }
+  return turns;
+}
+
 // The heel strike precedes the loading peak: it is where the acceleration rises fastest on the way up to
 // it (the impact), searched over the `windowS` before the peak.
 std::size_t steepestRise(const std::vector<double>& x, std::size_t peak, std::size_t window) {
@@ -231,6 +257,7 @@ Result<Detection> detect(const Recording& si, const WaistSettings& s) {
   }
   flagTurns(a.strides, si.time_s, d.vertical.yawRate);
   a.turnsFlagged = true;
+  a.turns = trunkTurns(d.vertical.yawRate, si.time_s, fs);
   a.signal = d.smoothAcc;
   a.signalTime_s = si.time_s;
   addGapWarnings(a);

@@ -22,6 +22,15 @@ enum class WaistLengthModel {
 // participant of its multiple-sclerosis project: 4.739 / 4 = 1.185 (mobgap's SlZijlstra, "ms_all").
 inline constexpr double kGeneralPendulumK = 4.739 / 4;
 
+// Turns of the trunk (El-Gohary et al. 2014, "Continuous monitoring of turning in patients with movement
+// disability", Sensors 14(1)): the yaw rate about the vertical, smoothed over kTrunkTurnSmoothingS to take
+// out the pelvis's rotation with each step; a turn peaks above kTrunkTurnPeakDegps, runs while the rate
+// stays above kTrunkTurnEdgeDegps, and turns the trunk by kTrunkTurnDeg or more.
+inline constexpr double kTrunkTurnSmoothingS = 0.3;  // sigma: the step-by-step rotation at 0.9 Hz drops to a quarter
+inline constexpr double kTrunkTurnPeakDegps = 15;
+inline constexpr double kTrunkTurnEdgeDegps = 5;
+inline constexpr double kTrunkTurnDeg = 45;
+
 struct WaistSettings {
   // l of the inverted pendulum: the sensor's height above the floor when standing (leg length will do).
   // Without it no length is estimated (the strides keep their times; a warning says why).
@@ -48,6 +57,7 @@ struct WaistSettings {
 // - Left/right: the pelvis turns about the vertical with each step; after a right heel strike it turns
 //   clockwise seen from above (the left hip comes forward), after a left one anticlockwise (McCamley et
 //   al. 2012 use the sign of the vertical-axis angular rate the same way).
+// - Turns: from the trunk's yaw rate (El-Gohary et al. 2014, above), in SegmentAnalysis::turns.
 // - Step length: the inverted pendulum (Zijlstra and Hof 2003), h from the vertical acceleration
 //   integrated twice over each step with the step's periodicity removing the drift; or the seed's
 //   peak-to-peak model.

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "estimation/protocol_outcome.h"
 #include "estimation/signal_filters.h"
 #include "estimation/stride_models.h"
 #include "estimation/units.h"
@@ -407,8 +408,77 @@ TEST(WaistAnalysis, TurningStridesAreFlagged) {
                            [](const SegmentStride& s) { return s.flags.turn; }));
 }
 
+// The trunk's turns (El-Gohary et al. 2014): a walk turning 180 deg left and then 90 deg right, each with
+// a smooth (raised-cosine) yaw rate over its duration, on top of the pelvis's rotation with each step.
+struct TrunkTurn {
+  double from_s, duration_s, deg;
+};
+
+// pendulumWalk's trunk turning by `t.deg` (left positive) over its duration, the rate a raised cosine.
+void addTurn(Recording& rec, const TrunkTurn& t) {
+  for (std::size_t k = 0; k < rec.size(); ++k) {
+    const double u = (rec.time_s[k] - t.from_s) / t.duration_s;
+    if (u < 0 || u > 1) continue;
+    const double rate = t.deg * std::numbers::pi / 180 / t.duration_s * (1 - std::cos(2 * std::numbers::pi * u));
+    rec.gyr[k].z() -= rate;  // mounted upside down: up is -z
+  }
+}
+
+TEST(WaistAnalysis, TrunkTurnsAreFoundWithTheirAngleAndTime) {
+  Recording rec = pendulumWalk();
+  const TrunkTurn truth[] = {{6.0, 2.5, 180}, {12.0, 1.5, -90}};
+  for (const TrunkTurn& t : truth) addTurn(rec, t);
+  auto a = analyzeWaist(rec);
+  ASSERT_TRUE(a) << a.error().describe();
+  ASSERT_EQ(a->turns.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const WalkTurn& found = a->turns[i];
+    std::printf("[ figures ] trunk turn %zu: %.1f deg (truth %.0f), %.2f-%.2f s (truth %.2f-%.2f s)\n", i, found.deg,
+                truth[i].deg, found.start_s, found.end_s, truth[i].from_s, truth[i].from_s + truth[i].duration_s);
+    EXPECT_NEAR(found.deg, truth[i].deg, 0.03 * std::abs(truth[i].deg));
+    EXPECT_NEAR(found.start_s, truth[i].from_s, 0.3);
+    EXPECT_NEAR(found.end_s, truth[i].from_s + truth[i].duration_s, 0.3);
+  }
+  // Walking straight, the pelvis's rotation with each step is no turn.
+  auto straight = analyzeWaist(pendulumWalk());
+  ASSERT_TRUE(straight);
+  EXPECT_TRUE(straight->turns.empty());
+}
+
+// Timed Up and Go from the lower back alone (as BTS G-Walk times it): the named phases from the trunk's
+// turns and the first and last initial contacts, between the clinician's way-points.
+TEST(WaistAnalysis, TimedUpAndGoPhasesFromTheTrunk) {
+  Recording rec = pendulumWalk();
+  addTurn(rec, {7.0, 2.5, 180});   // at the line
+  addTurn(rec, {15.0, 2.5, 180});  // turning to sit down
+  rec.metadata.emplace_back("note", "waypoint 1 at device time 1.000 s");
+  rec.metadata.emplace_back("note", "waypoint 2 at device time 19.500 s");
+  auto a = analyzeWaist(rec);
+  ASSERT_TRUE(a) << a.error().describe();
+  auto outcome = protocolOutcome("Timed Up and Go", progressOf(*a));
+  ASSERT_TRUE(outcome && outcome->has_value()) << (outcome ? "none" : outcome.error().message);
+  ASSERT_TRUE((*outcome)->breakdown) << (*outcome)->detail;
+  const auto& phases = (*outcome)->breakdown->phases;
+  ASSERT_EQ(phases.size(), 5u);
+  const double firstContact = a->initialContacts_s.front();
+  const double want[] = {firstContact - 1.0, 7.0 - firstContact, 2.5, 15.0 - 9.5, 19.5 - 15.0};
+  for (std::size_t k = 0; k < 5; ++k) {
+    std::printf("[ figures ] trunk TUG %s %.2f s, truth %.2f s\n", phases[k].name.c_str(), phases[k].seconds, want[k]);
+    // The turn's edges are where the smoothed rate falls under 5 deg/s: 0.05-0.26 s out, with the
+    // pelvis's rotation at each step on top (TrunkTurnsAreFoundWithTheirAngleAndTime).
+    EXPECT_NEAR(phases[k].seconds, want[k], 0.4) << phases[k].name;
+  }
+  EXPECT_NEAR((*outcome)->breakdown->turnDeg, 180, 5);
+  // A shank swings about one axis and knows no turn: the time stands, without phases.
+  SegmentAnalysis shank = *a;
+  shank.turnsFlagged = false;
+  auto untimed = protocolOutcome("Timed Up and Go", progressOf(shank));
+  ASSERT_TRUE(untimed && untimed->has_value());
+  EXPECT_FALSE((*untimed)->breakdown);
+}
+
 // On real walks: the straight walks (Test5) turn only where a walk ends in a turn, the daily activities
-// (Test11: turns, shuffles, stops) turn in about half their strides.
+// (Test11: turns, shuffles, stops) turn in about half their strides, and the trunk turns many times.
 TEST(WaistAnalysis, MobgapTurnsAreWhereTheWalksTurn) {
   PASSO_REQUIRE_FILE(mobgap() / "reference_parameters.json");
   std::size_t straight = 0, straightTurns = 0, daily = 0, dailyTurns = 0;
@@ -421,6 +491,13 @@ TEST(WaistAnalysis, MobgapTurnsAreWhereTheWalksTurn) {
     const auto turns = static_cast<std::size_t>(
         std::count_if(a->strides.begin(), a->strides.end(), [](const SegmentStride& s) { return s.flags.turn; }));
     const bool isStraight = trial.find("Test5") != std::string::npos;
+    // The trunk's turns of 45 deg or more: none in a straight walk; the daily activities turn 12-21 times
+    // (HA001, HA002, MS001), from 48 to 353 deg. No reference marks the turns.
+    if (isStraight) {
+      EXPECT_TRUE(a->turns.empty()) << trial;
+    } else {
+      EXPECT_GE(a->turns.size(), 8u) << trial;
+    }
     (isStraight ? straight : daily) += a->strides.size();
     (isStraight ? straightTurns : dailyTurns) += turns;
   }
