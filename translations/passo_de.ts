@@ -4,200 +4,208 @@
 <context>
     <name>ReportLabels</name>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="11"/>
+        <location filename="../ui/report/report_labels.cpp" line="12"/>
         <source>Stride</source>
         <translation>Doppelschritt</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="12"/>
+        <location filename="../ui/report/report_labels.cpp" line="13"/>
         <source>Heel strike</source>
         <translation>Fersenaufsatz</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="13"/>
+        <location filename="../ui/report/report_labels.cpp" line="14"/>
         <source>Toe-off</source>
         <translation>Zehenablösung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="14"/>
         <location filename="../ui/report/report_labels.cpp" line="15"/>
+        <location filename="../ui/report/report_labels.cpp" line="16"/>
         <source>Stride length</source>
         <translation>Doppelschrittlänge</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="16"/>
         <location filename="../ui/report/report_labels.cpp" line="17"/>
+        <location filename="../ui/report/report_labels.cpp" line="18"/>
         <source>Stride time</source>
         <translation>Doppelschrittzeit</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="18"/>
+        <location filename="../ui/report/report_labels.cpp" line="19"/>
         <source>Speed</source>
         <translation>Geschwindigkeit</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="19"/>
+        <location filename="../ui/report/report_labels.cpp" line="20"/>
         <source>Stance</source>
         <translation>Standphase</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="20"/>
+        <location filename="../ui/report/report_labels.cpp" line="21"/>
         <source>Swing</source>
         <translation>Schwungphase</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="21"/>
+        <location filename="../ui/report/report_labels.cpp" line="22"/>
         <source>Clearance</source>
         <translation>Bodenfreiheit</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="22"/>
+        <location filename="../ui/report/report_labels.cpp" line="23"/>
         <source>Strike angle</source>
         <translation>Aufsatzwinkel</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="23"/>
+        <location filename="../ui/report/report_labels.cpp" line="24"/>
         <source>Toe-off angle</source>
         <translation>Abstoßwinkel</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="24"/>
+        <location filename="../ui/report/report_labels.cpp" line="25"/>
         <source>Incline</source>
         <translation>Steigung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="25"/>
+        <location filename="../ui/report/report_labels.cpp" line="26"/>
         <source>Turn</source>
         <translation>Drehung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="26"/>
-        <location filename="../ui/report/report_labels.cpp" line="28"/>
+        <location filename="../ui/report/report_labels.cpp" line="27"/>
+        <location filename="../ui/report/report_labels.cpp" line="29"/>
         <source>Cadence</source>
         <translation>Kadenz</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="27"/>
+        <location filename="../ui/report/report_labels.cpp" line="28"/>
         <source>Distance walked</source>
         <translation>Gehstrecke</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="29"/>
+        <location filename="../ui/report/report_labels.cpp" line="30"/>
         <source>Walking time</source>
         <translation>Gehzeit</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="30"/>
+        <location filename="../ui/report/report_labels.cpp" line="31"/>
         <source>Side</source>
         <translation>Seite</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="35"/>
+        <location filename="../ui/report/report_labels.cpp" line="36"/>
         <source>strides/min</source>
         <translation>Doppelschritte/min</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="36"/>
+        <location filename="../ui/report/report_labels.cpp" line="37"/>
         <source>steps/min</source>
         <translation>Schritte/min</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="47"/>
+        <location filename="../ui/report/report_labels.cpp" line="48"/>
         <source>partial</source>
         <translation>unvollständig</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="48"/>
+        <location filename="../ui/report/report_labels.cpp" line="49"/>
         <source>turn</source>
         <translation>Kurve</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="49"/>
+        <location filename="../ui/report/report_labels.cpp" line="50"/>
         <source>saturated</source>
         <translation>gesättigt</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="50"/>
+        <location filename="../ui/report/report_labels.cpp" line="51"/>
         <source>low quality</source>
         <translation>geringe Qualität</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="51"/>
+        <location filename="../ui/report/report_labels.cpp" line="52"/>
         <source>backward</source>
         <translation>rückwärts</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="52"/>
+        <location filename="../ui/report/report_labels.cpp" line="53"/>
         <source>excluded</source>
         <translation>ausgeschlossen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="57"/>
+        <location filename="../ui/report/report_labels.cpp" line="58"/>
         <source>Initial contact (s)</source>
         <translation>Initialkontakt (s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="58"/>
+        <location filename="../ui/report/report_labels.cpp" line="59"/>
         <source>Final contact (s)</source>
         <translation>Endkontakt (s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="68"/>
+        <location filename="../ui/report/report_labels.cpp" line="69"/>
         <source>not measured: %1</source>
         <translation>nicht gemessen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="72"/>
+        <location filename="../ui/report/report_labels.cpp" line="73"/>
         <source>%1 s, from the first way-point to the last (%2 way-points; %3 m walked)</source>
         <translation>%1 s, vom ersten bis zum letzten Wegpunkt (%2 Wegpunkte; %3 m gegangen)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="76"/>
+        <location filename="../ui/report/report_labels.cpp" line="77"/>
         <source>%1 s, from the first way-point to the last (%2 way-points)</source>
         <translation>%1 s, vom ersten bis zum letzten Wegpunkt (%2 Wegpunkte)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="80"/>
+        <location filename="../ui/report/report_labels.cpp" line="81"/>
         <source>; phases %1 s</source>
         <translation>; Phasen %1 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="86"/>
+        <location filename="../ui/report/report_labels.cpp" line="87"/>
         <source>%1 m/s, speed over the middle 10 m (10 m in %2 s; %3 m walked)</source>
         <translation>%1 m/s, Geschwindigkeit auf den mittleren 10 m (10 m in %2 s; %3 m gegangen)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="91"/>
+        <location filename="../ui/report/report_labels.cpp" line="92"/>
         <source>%1 m, distance in %2 minutes (from the recording&apos;s start; %3 m/s on average)</source>
         <translation>%1 m, Strecke in %2 Minuten (ab Beginn der Aufnahme; im Mittel %3 m/s)</translation>
     </message>
+    <message numerus="yes">
+        <location filename="../ui/report/report_labels.cpp" line="106"/>
+        <source>%n turn(s) of %1° or more, %2° in %3 s on average</source>
+        <translation>
+            <numerusform>%n Drehung von %1° oder mehr, im Mittel %2° in %3 s</numerusform>
+            <numerusform>%n Drehungen von %1° oder mehr, im Mittel %2° in %3 s</numerusform>
+        </translation>
+    </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="101"/>
+        <location filename="../ui/report/report_labels.cpp" line="116"/>
         <source>rise %1 s</source>
         <translation>Aufstehen %1 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="102"/>
+        <location filename="../ui/report/report_labels.cpp" line="117"/>
         <source>walk out %1 s</source>
         <translation>Hinweg %1 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="103"/>
+        <location filename="../ui/report/report_labels.cpp" line="118"/>
         <source>turn %1 s (%2°)</source>
         <translation>Wende %1 s (%2°)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="104"/>
+        <location filename="../ui/report/report_labels.cpp" line="119"/>
         <source>walk back %1 s</source>
         <translation>Rückweg %1 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="105"/>
+        <location filename="../ui/report/report_labels.cpp" line="120"/>
         <source>turn and sit %1 s</source>
         <translation>Drehen und Hinsetzen %1 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="114"/>
+        <location filename="../ui/report/report_labels.cpp" line="129"/>
         <source>%1 %2 / %3 %4 (SI %5 %)</source>
         <translation>%1 %2 / %3 %4 (SI %5 %)</translation>
     </message>
@@ -598,62 +606,67 @@
     </message>
     <message>
         <location filename="../ui/report/report_segment_pdf.cpp" line="85"/>
+        <source>Turns of the trunk (yaw rate; El-Gohary et al. 2014): %1.</source>
+        <translation>Drehungen des Rumpfes (Gierrate; El-Gohary et al. 2014): %1.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="89"/>
         <source>Stride length: not estimated (the model needs the patient&apos;s leg length or height).</source>
         <translation>Doppelschrittlänge: nicht geschätzt (das Modell braucht die Beinlänge oder Körpergröße des Patienten).</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="86"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="90"/>
         <source>Stride length: %1.</source>
         <translation>Doppelschrittlänge: %1.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="93"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="97"/>
         <source>Gait events: %1</source>
         <translation>Gangereignisse: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="94"/>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="129"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="98"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="133"/>
         <source>Time (s)</source>
         <translation>Zeit (s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="127"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="131"/>
         <source>Stride time and length over the walk (strides in the summary)</source>
         <translation>Doppelschrittdauer und -länge über den Gang (Doppelschritte in der Zusammenfassung)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="128"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="132"/>
         <source>Stride time over the walk (strides in the summary)</source>
         <translation>Doppelschrittdauer über den Gang (Doppelschritte in der Zusammenfassung)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="130"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="134"/>
         <source>s, m</source>
         <translation>s, m</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="130"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="134"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="164"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="168"/>
         <source>Flags</source>
         <translation>Markierungen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="187"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="191"/>
         <source>Gait events and strides</source>
         <translation>Gangereignisse und Doppelschritte</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="193"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="197"/>
         <source>Stride table</source>
         <translation>Doppelschritt-Tabelle</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="210"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="214"/>
         <source>No strides.</source>
         <translation>Keine Doppelschritte.</translation>
     </message>
@@ -1723,7 +1736,7 @@
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="119"/>
-        <location filename="../ui/review_page.cpp" line="975"/>
+        <location filename="../ui/review_page.cpp" line="978"/>
         <source>Correction refused: %1</source>
         <translation>Korrektur abgelehnt: %1</translation>
     </message>
@@ -1947,417 +1960,422 @@
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="325"/>
+        <source>Turns (El-Gohary et al. 2014): %1.</source>
+        <translation>Drehungen (El-Gohary et al. 2014): %1.</translation>
+    </message>
+    <message>
+        <location filename="../ui/review_page.cpp" line="328"/>
         <source>Warning: %1</source>
         <translation>Warnung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="327"/>
+        <location filename="../ui/review_page.cpp" line="330"/>
         <source>Events from %1. The gait-cycle plots and 3D path are for foot sensors; the raw signals are in the Signals tab.</source>
         <translation>Ereignisse aus %1. Die Gangzyklusdiagramme und der 3D-Pfad gelten für Fußsensoren; die Rohsignale stehen im Register Signale.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="335"/>
+        <location filename="../ui/review_page.cpp" line="338"/>
         <source>initial contact</source>
         <translation>Initialkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="335"/>
+        <location filename="../ui/review_page.cpp" line="338"/>
         <source>final contact</source>
         <translation>Endkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="380"/>
+        <location filename="../ui/review_page.cpp" line="383"/>
         <source>Show the left foot</source>
         <translation>Linken Fuß zeigen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="381"/>
+        <location filename="../ui/review_page.cpp" line="384"/>
         <source>Show the right foot</source>
         <translation>Rechten Fuß zeigen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="434"/>
+        <location filename="../ui/review_page.cpp" line="437"/>
         <source>open a shank, thigh or lower-back recording first (a foot sensor measures its strides)</source>
         <translation>zuerst eine Aufnahme von Unterschenkel, Oberschenkel oder unterem Rücken öffnen (ein Fußsensor misst seine Doppelschritte selbst)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="454"/>
+        <location filename="../ui/review_page.cpp" line="457"/>
         <source>choose the patient first: the constant is stored with them</source>
         <translation>zuerst den Patienten wählen: die Konstante wird bei ihm gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="478"/>
+        <location filename="../ui/review_page.cpp" line="481"/>
         <source>K = %1 from %2 %3 over %4 m, stored with the patient</source>
         <translation>K = %1 aus %2 %3 über %4 m, beim Patienten gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="481"/>
+        <location filename="../ui/review_page.cpp" line="484"/>
         <source>steps</source>
         <translation>Schritten</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="481"/>
+        <location filename="../ui/review_page.cpp" line="484"/>
         <source>strides</source>
         <translation>Doppelschritten</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="491"/>
+        <location filename="../ui/review_page.cpp" line="494"/>
         <source>choose the patient first: the regression is stored with them</source>
         <translation>zuerst den Patienten wählen: die Regression wird bei ihm gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="506"/>
+        <location filename="../ui/review_page.cpp" line="509"/>
         <source>%1 is a %2 recording, this one %3</source>
         <translation>%1 ist eine %2-Aufzeichnung, diese %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="514"/>
+        <location filename="../ui/review_page.cpp" line="517"/>
         <source>three or more walks at different paces (this one and two others)</source>
         <translation>drei oder mehr Gehstrecken in verschiedenen Tempi (diese und zwei weitere)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="518"/>
+        <location filename="../ui/review_page.cpp" line="521"/>
         <source>a distance for each walk</source>
         <translation>eine Strecke für jede Gehstrecke</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="525"/>
+        <location filename="../ui/review_page.cpp" line="528"/>
         <source>this recording</source>
         <translation>diese Aufzeichnung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="549"/>
+        <location filename="../ui/review_page.cpp" line="552"/>
         <source>L = %1 V + %2 m (r² %3) from %4 walks, stored with the patient</source>
         <translation>L = %1 V + %2 m (r² %3) aus %4 Gehstrecken, beim Patienten gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="560"/>
+        <location filename="../ui/review_page.cpp" line="563"/>
         <source>The same sensor&apos;s walks at other paces</source>
         <translation>Die Gehstrecken desselben Sensors in anderen Tempi</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="564"/>
-        <location filename="../ui/review_page.cpp" line="587"/>
+        <location filename="../ui/review_page.cpp" line="567"/>
+        <location filename="../ui/review_page.cpp" line="590"/>
         <source>Speed calibration</source>
         <translation>Geschwindigkeitskalibrierung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="566"/>
+        <location filename="../ui/review_page.cpp" line="569"/>
         <source>Distance of each walk between its first and its last initial contact (m):</source>
         <translation>Strecke jeder Gehstrecke zwischen ihrem ersten und letzten Initialkontakt (m):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="568"/>
+        <location filename="../ui/review_page.cpp" line="571"/>
         <source>This recording</source>
         <translation>Diese Aufzeichnung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="587"/>
+        <location filename="../ui/review_page.cpp" line="590"/>
         <source>No regression was stored: %1</source>
         <translation>Keine Regression gespeichert: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="593"/>
+        <location filename="../ui/review_page.cpp" line="596"/>
         <source>open the shank recording first: the thigh goes with the same leg&apos;s shank</source>
         <translation>zuerst die Unterschenkelaufnahme öffnen: der Oberschenkel gehört zum Unterschenkel desselben Beins</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="614"/>
+        <location filename="../ui/review_page.cpp" line="617"/>
         <source>Thigh recording %1 added: double-segment stride length</source>
         <translation>Oberschenkelaufnahme %1 hinzugefügt: Doppelschrittlänge aus zwei Segmenten</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="620"/>
+        <location filename="../ui/review_page.cpp" line="623"/>
         <source>The same leg&apos;s thigh recording</source>
         <translation>Die Oberschenkelaufnahme desselben Beins</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="561"/>
-        <location filename="../ui/review_page.cpp" line="620"/>
-        <location filename="../ui/review_page.cpp" line="919"/>
+        <location filename="../ui/review_page.cpp" line="564"/>
+        <location filename="../ui/review_page.cpp" line="623"/>
+        <location filename="../ui/review_page.cpp" line="922"/>
         <source>Recording (*.csv)</source>
         <translation>Aufnahme (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="624"/>
+        <location filename="../ui/review_page.cpp" line="627"/>
         <source>Thigh sensor</source>
         <translation>Oberschenkelsensor</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="624"/>
+        <location filename="../ui/review_page.cpp" line="627"/>
         <source>The thigh recording was not used: %1</source>
         <translation>Die Oberschenkelaufnahme wurde nicht verwendet: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="631"/>
-        <location filename="../ui/review_page.cpp" line="636"/>
+        <location filename="../ui/review_page.cpp" line="634"/>
+        <location filename="../ui/review_page.cpp" line="639"/>
         <source>Personal K</source>
         <translation>Persönliches K</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="631"/>
+        <location filename="../ui/review_page.cpp" line="634"/>
         <source>Distance walked between the first and the last heel strike of this recording (m):</source>
         <translation>Gehstrecke zwischen dem ersten und dem letzten Fersenauftritt dieser Aufnahme (m):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="636"/>
+        <location filename="../ui/review_page.cpp" line="639"/>
         <source>No constant was stored: %1</source>
         <translation>Keine Konstante gespeichert: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="658"/>
+        <location filename="../ui/review_page.cpp" line="661"/>
         <source>Analysing %1 min of walking…</source>
         <translation>Analyse von %1 min Gehen…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="658"/>
+        <location filename="../ui/review_page.cpp" line="661"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="713"/>
+        <location filename="../ui/review_page.cpp" line="716"/>
         <source>Angular rate</source>
         <translation>Drehrate</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="713"/>
-        <location filename="../ui/review_page.cpp" line="796"/>
+        <location filename="../ui/review_page.cpp" line="716"/>
+        <location filename="../ui/review_page.cpp" line="799"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="714"/>
+        <location filename="../ui/review_page.cpp" line="717"/>
         <source>Specific force</source>
         <translation>Spezifische Kraft</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="714"/>
+        <location filename="../ui/review_page.cpp" line="717"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="719"/>
+        <location filename="../ui/review_page.cpp" line="722"/>
         <source>&lt;b&gt;%1&lt;/b&gt; — %2 samples at %3 Hz, %4 s; %5 repeated timestamps, %6 gaps, %7 short holes</source>
         <translation>&lt;b&gt;%1&lt;/b&gt; — %2 Messwerte mit %3 Hz, %4 s; %5 wiederholte Zeitstempel, %6 Lücken, %7 kurze Aussetzer</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="686"/>
+        <location filename="../ui/review_page.cpp" line="689"/>
         <source>nominal gains of the recording</source>
         <translation>Nennverstärkungen der Aufnahme</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="400"/>
+        <location filename="../ui/review_page.cpp" line="403"/>
         <source>No gait analysis: %1</source>
         <translation>Keine Ganganalyse: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="680"/>
+        <location filename="../ui/review_page.cpp" line="683"/>
         <source>the workspace&apos;s calibration of %1 (%2)</source>
         <translation>die im Arbeitsbereich gespeicherte Kalibrierung von %1 (%2)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="727"/>
+        <location filename="../ui/review_page.cpp" line="730"/>
         <source>calibration: %1</source>
         <translation>Kalibrierung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="794"/>
+        <location filename="../ui/review_page.cpp" line="797"/>
         <source>heel strike</source>
         <translation>Fersenaufsatz</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="794"/>
+        <location filename="../ui/review_page.cpp" line="797"/>
         <source>toe-off</source>
         <translation>Zehenablösung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="795"/>
+        <location filename="../ui/review_page.cpp" line="798"/>
         <source>Foot pitch</source>
         <translation>Nickwinkel des Fußes</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="795"/>
+        <location filename="../ui/review_page.cpp" line="798"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="796"/>
+        <location filename="../ui/review_page.cpp" line="799"/>
         <source>Pitch rate</source>
         <translation>Nickrate</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="819"/>
+        <location filename="../ui/review_page.cpp" line="822"/>
         <source> (CV %1 %)</source>
         <translation> (VK %1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="829"/>
+        <location filename="../ui/review_page.cpp" line="832"/>
         <source>paced at &lt;b&gt;%1&lt;/b&gt; steps/min (%2 strides/min), walked at %3</source>
         <translation>Takt &lt;b&gt;%1&lt;/b&gt; Schritte/min (%2 Doppelschritte/min), gegangen mit %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="840"/>
+        <location filename="../ui/review_page.cpp" line="843"/>
         <source>; %1 events moved, %2 strides excluded by you</source>
         <translation>; %1 Ereignisse verschoben, %2 Doppelschritte von Ihnen ausgeschlossen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="850"/>
+        <location filename="../ui/review_page.cpp" line="853"/>
         <source>%1 strides (%2 in the summary)%3</source>
         <translation>%1 Doppelschritte (%2 in der Zusammenfassung)%3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="863"/>
+        <location filename="../ui/review_page.cpp" line="866"/>
         <source>open one foot&apos;s recording first: the other foot&apos;s is compared with it</source>
         <translation>zuerst die Aufnahme eines Fußes öffnen: die des anderen Fußes wird mit ihr verglichen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="856"/>
+        <location filename="../ui/review_page.cpp" line="859"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry</source>
         <translation>Aufnahme des anderen Fußes %1 hinzugefügt: Links-rechts-Symmetrie</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="845"/>
+        <location filename="../ui/review_page.cpp" line="848"/>
         <source>&lt;b&gt;Left foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Linker Fuß&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="845"/>
+        <location filename="../ui/review_page.cpp" line="848"/>
         <source>&lt;b&gt;Right foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Rechter Fuß&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="873"/>
+        <location filename="../ui/review_page.cpp" line="876"/>
         <source>%1 is a %2 recording; the other foot&apos;s (%3) is needed</source>
         <translation>%1 ist eine %2-Aufnahme; die des anderen Fußes (%3) wird gebraucht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="896"/>
+        <location filename="../ui/review_page.cpp" line="899"/>
         <source>add the other foot&apos;s recording first</source>
         <translation>zuerst die Aufnahme des anderen Fußes hinzufügen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="913"/>
+        <location filename="../ui/review_page.cpp" line="916"/>
         <source>Showing %1; %2 is compared with it</source>
         <translation>%1 wird gezeigt; %2 wird damit verglichen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="918"/>
+        <location filename="../ui/review_page.cpp" line="921"/>
         <source>The other foot&apos;s recording of this walk</source>
         <translation>Die Aufnahme des anderen Fußes dieses Gangs</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="923"/>
+        <location filename="../ui/review_page.cpp" line="926"/>
         <source>Other foot</source>
         <translation>Anderer Fuß</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="923"/>
+        <location filename="../ui/review_page.cpp" line="926"/>
         <source>The other foot&apos;s recording was not used: %1</source>
         <translation>Die Aufnahme des anderen Fußes wurde nicht verwendet: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="930"/>
+        <location filename="../ui/review_page.cpp" line="933"/>
         <source>&lt;b&gt;Left / right&lt;/b&gt;: %1</source>
         <translation>&lt;b&gt;Links / rechts&lt;/b&gt;: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="964"/>
+        <location filename="../ui/review_page.cpp" line="967"/>
         <source>select a stride first</source>
         <translation>zuerst einen Doppelschritt wählen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="970"/>
+        <location filename="../ui/review_page.cpp" line="973"/>
         <source>this stride has no such event</source>
         <translation>dieser Doppelschritt hat dieses Ereignis nicht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="999"/>
+        <location filename="../ui/review_page.cpp" line="1002"/>
         <source>no analysis to report</source>
         <translation>keine Analyse für einen Befund</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1016"/>
+        <location filename="../ui/review_page.cpp" line="1019"/>
         <source>no analysis to export</source>
         <translation>keine Analyse zum Exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1037"/>
+        <location filename="../ui/review_page.cpp" line="1040"/>
         <source>no recording open</source>
         <translation>keine Aufnahme geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1052"/>
+        <location filename="../ui/review_page.cpp" line="1055"/>
         <source>Export the report</source>
         <translation>Befund exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1052"/>
+        <location filename="../ui/review_page.cpp" line="1055"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1056"/>
+        <location filename="../ui/review_page.cpp" line="1059"/>
         <source>Report</source>
         <translation>Befund</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1056"/>
+        <location filename="../ui/review_page.cpp" line="1059"/>
         <source>The report could not be written: %1</source>
         <translation>Der Befund konnte nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1058"/>
+        <location filename="../ui/review_page.cpp" line="1061"/>
         <source>Report written to %1</source>
         <translation>Befund geschrieben nach %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1063"/>
+        <location filename="../ui/review_page.cpp" line="1066"/>
         <source>Export the stride table</source>
         <translation>Doppelschritt-Tabelle exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1063"/>
+        <location filename="../ui/review_page.cpp" line="1066"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1067"/>
+        <location filename="../ui/review_page.cpp" line="1070"/>
         <source>CSV</source>
         <translation>CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1067"/>
+        <location filename="../ui/review_page.cpp" line="1070"/>
         <source>The CSV files could not be written: %1</source>
         <translation>Die CSV-Dateien konnten nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1069"/>
+        <location filename="../ui/review_page.cpp" line="1072"/>
         <source>Stride table and summary written beside %1</source>
         <translation>Doppelschritt-Tabelle und Zusammenfassung neben %1 geschrieben</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1074"/>
+        <location filename="../ui/review_page.cpp" line="1077"/>
         <source>BIDS dataset folder</source>
         <translation>Ordner des BIDS-Datensatzes</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1077"/>
-        <location filename="../ui/review_page.cpp" line="1082"/>
+        <location filename="../ui/review_page.cpp" line="1080"/>
+        <location filename="../ui/review_page.cpp" line="1085"/>
         <source>BIDS</source>
         <translation>BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1077"/>
+        <location filename="../ui/review_page.cpp" line="1080"/>
         <source>Subject label (letters and digits):</source>
         <translation>Probandenkennung (Buchstaben und Ziffern):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1082"/>
+        <location filename="../ui/review_page.cpp" line="1085"/>
         <source>The BIDS files could not be written: %1</source>
         <translation>Die BIDS-Dateien konnten nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1084"/>
+        <location filename="../ui/review_page.cpp" line="1087"/>
         <source>BIDS motion files written to %1</source>
         <translation>BIDS-Motion-Dateien geschrieben nach %1</translation>
     </message>

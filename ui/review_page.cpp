@@ -321,6 +321,9 @@ bool ReviewPage::showSegmentAnalysis(const Recording& si, const std::string& pla
   if (!a->lengthModel.empty()) {
     text += "<br>" + tr("Stride length: %1, with %2.").arg(QString::fromStdString(a->lengthModel), model);
   }
+  if (const QString turns = ReportLabels::trunkTurns(a->turns); !turns.isEmpty()) {
+    text += "<br>" + tr("Turns (El-Gohary et al. 2014): %1.").arg(turns);
+  }
   text += protocolResultLine(progressOf(*a));
   for (const std::string& w : a->warnings) text += "<br>" + tr("Warning: %1").arg(QString::fromStdString(w));
   text += "<br><i>" +

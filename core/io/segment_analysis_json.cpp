@@ -63,6 +63,12 @@ Json segmentAnalysisJson(const SegmentAnalysis& a, const std::string& inputFile)
   Json events = {{"initial_contacts_s", a.initialContacts_s}, {"initial_contact_sides", sides}};
   if (!a.finalContacts_s.empty()) events["final_contacts_s"] = a.finalContacts_s;
   events["walking_bouts"] = bouts;
+  if (a.turnsFlagged) {  // the lower back's turns
+    Json turns = Json::array();
+    for (const WalkTurn& t : a.turns)
+      turns.push_back({{"start_s", t.start_s}, {"end_s", t.end_s}, {"angle_deg", t.deg}});
+    events["turns"] = std::move(turns);
+  }
 
   Json quality = {{"warnings", a.warnings}, {"event_method", a.eventMethod}};
   if (!a.lengthModel.empty()) quality["length_model"] = a.lengthModel;

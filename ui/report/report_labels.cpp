@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "estimation/report_values.h"
+#include "estimation/waist_analysis.h"
 
 namespace passo {
 
@@ -92,6 +93,20 @@ QString ReportLabels::protocolResult(const std::string& protocol, const WalkProg
       .arg(o.value, 0, 'f', 1)
       .arg(o.seconds / 60, 0, 'f', 0)
       .arg(o.value / o.seconds, 0, 'f', 2);
+}
+
+QString ReportLabels::trunkTurns(const std::vector<WalkTurn>& turns) {
+  if (turns.empty()) return {};
+  double angle = 0, duration = 0;
+  for (const WalkTurn& t : turns) {
+    angle += std::abs(t.deg);
+    duration += t.end_s - t.start_s;
+  }
+  const auto n = static_cast<double>(turns.size());
+  return tr("%n turn(s) of %1° or more, %2° in %3 s on average", nullptr, static_cast<int>(turns.size()))
+      .arg(kTrunkTurnDeg, 0, 'f', 0)
+      .arg(angle / n, 0, 'f', 0)
+      .arg(duration / n, 0, 'f', 1);
 }
 
 QString ReportLabels::tugPhases(const TugBreakdown& b) {

@@ -29,6 +29,8 @@ class ReportLabels {
   // The test protocol's own result (protocol_outcome.h), "1.06 m/s, speed over the middle 10 m (...)";
   // why it was not measured; empty for a protocol without one.
   static QString protocolResult(const std::string& protocol, const WalkProgress& walk);
+  // The trunk's turns: "12 turns of 45° or more, 118° in 2.9 s on average"; empty without any.
+  static QString trunkTurns(const std::vector<WalkTurn>& turns);
   // Timed Up and Go's named phases: "rise 1.5 s · walk out 3.5 s · turn 3.3 s (180°) · ...".
   static QString tugPhases(const TugBreakdown& breakdown);
   // "Stride length 1.16 / 1.27 m (SI -9.1 %) · ...": left / right means and their symmetry index.

@@ -80,6 +80,10 @@ class SegmentReportWriter : public ReportPainter {
                        .arg(m_a.initialContacts_s.size())
                        .arg(m_a.bouts.size()));
     y += paragraph(kMarginMm, y, kTextWidthMm, tr("Gait events: %1.").arg(QString::fromStdString(m_a.eventMethod)));
+    if (const QString trunk = ReportLabels::trunkTurns(m_a.turns); !trunk.isEmpty()) {
+      y += paragraph(kMarginMm, y, kTextWidthMm,
+                     tr("Turns of the trunk (yaw rate; El-Gohary et al. 2014): %1.").arg(trunk));
+    }
     y += paragraph(kMarginMm, y, kTextWidthMm,
                    m_a.lengthModel.empty()
                        ? tr("Stride length: not estimated (the model needs the patient's leg length or height).")
