@@ -1517,11 +1517,6 @@
         <translation>Simuliertes Gerät (ein gehender Patient)</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="410"/>
-        <source>Timed Up and Go: stand up from the chair, walk 3 m, turn, walk back and sit down. Mark a way-point (W) at &quot;go&quot;, at each phase and when seated again: the test is timed from the first to the last.</source>
-        <translation>Timed Up and Go: vom Stuhl aufstehen, 3 m gehen, umdrehen, zurückgehen und hinsetzen. Einen Wegpunkt (W) beim „Los“, bei jeder Phase und beim Wiederhinsetzen markieren: der Test wird vom ersten bis zum letzten gemessen.</translation>
-    </message>
-    <message>
         <location filename="../ui/recording_page.cpp" line="161"/>
         <source>Recording problem: %1</source>
         <translation>Problem bei der Aufnahme: %1</translation>
@@ -1599,17 +1594,22 @@
         <translation>6-Minuten-Gehtest: sechs Minuten so weit wie möglich auf dem Flur hin und her gehen; Pausen sind erlaubt.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="413"/>
+        <location filename="../ui/recording_page.cpp" line="410"/>
+        <source>Timed Up and Go: stand up from the chair, walk 3 m, turn, walk back and sit down. Mark a way-point (W) at &quot;go&quot; and when seated again: the test is timed between them, and a foot or lower-back sensor splits it into rise, walk out, turn, walk back, turn and sit.</source>
+        <translation>Timed Up and Go: vom Stuhl aufstehen, 3 m gehen, umdrehen, zurückgehen und hinsetzen. Einen Wegpunkt (W) beim „Los“ und beim Wiederhinsetzen markieren: der Test wird dazwischen gemessen, und ein Sensor am Fuß oder am unteren Rücken teilt ihn in Aufstehen, Hinweg, Wende, Rückweg, Drehen und Hinsetzen.</translation>
+    </message>
+    <message>
+        <location filename="../ui/recording_page.cpp" line="414"/>
         <source>Free walk: walk at the usual speed; stop when enough strides are recorded.</source>
         <translation>Freies Gehen: in gewohntem Tempo gehen; anhalten, wenn genug Doppelschritte aufgenommen sind.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="415"/>
+        <location filename="../ui/recording_page.cpp" line="416"/>
         <source>Treadmill: set the belt speed and incline, wait for steady walking, then record.</source>
         <translation>Laufband: Geschwindigkeit und Steigung einstellen, auf gleichmäßiges Gehen warten, dann aufnehmen.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="429"/>
+        <location filename="../ui/recording_page.cpp" line="430"/>
         <source>Way-point %1 marked</source>
         <translation>Wegpunkt %1 markiert</translation>
     </message>

@@ -1517,11 +1517,6 @@
         <translation>Dispositivo simulato (un paziente che cammina)</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="410"/>
-        <source>Timed Up and Go: stand up from the chair, walk 3 m, turn, walk back and sit down. Mark a way-point (W) at &quot;go&quot;, at each phase and when seated again: the test is timed from the first to the last.</source>
-        <translation>Timed Up and Go: alzarsi dalla sedia, camminare 3 m, girarsi, tornare e sedersi. Segnate un punto di passaggio (W) al &quot;via&quot;, a ogni fase e quando è di nuovo seduto: il test è cronometrato dal primo all&apos;ultimo.</translation>
-    </message>
-    <message>
         <location filename="../ui/recording_page.cpp" line="161"/>
         <source>Recording problem: %1</source>
         <translation>Problema di registrazione: %1</translation>
@@ -1599,17 +1594,22 @@
         <translation>Cammino di 6 minuti: percorrere la massima distanza in sei minuti avanti e indietro nel corridoio; le pause sono ammesse.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="413"/>
+        <location filename="../ui/recording_page.cpp" line="410"/>
+        <source>Timed Up and Go: stand up from the chair, walk 3 m, turn, walk back and sit down. Mark a way-point (W) at &quot;go&quot; and when seated again: the test is timed between them, and a foot or lower-back sensor splits it into rise, walk out, turn, walk back, turn and sit.</source>
+        <translation>Timed Up and Go: alzarsi dalla sedia, camminare 3 m, girarsi, tornare e sedersi. Segnate un punto di passaggio (W) al &quot;via&quot; e quando è di nuovo seduto: il test è cronometrato tra i due, e un sensore al piede o nella zona lombare lo divide in alzata, andata, giro, ritorno, giro e seduta.</translation>
+    </message>
+    <message>
+        <location filename="../ui/recording_page.cpp" line="414"/>
         <source>Free walk: walk at the usual speed; stop when enough strides are recorded.</source>
         <translation>Cammino libero: camminare alla velocità abituale; fermatevi quando sono registrati abbastanza cicli.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="415"/>
+        <location filename="../ui/recording_page.cpp" line="416"/>
         <source>Treadmill: set the belt speed and incline, wait for steady walking, then record.</source>
         <translation>Tapis roulant: impostate velocità e pendenza, attendete un cammino stabile, poi registrate.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="429"/>
+        <location filename="../ui/recording_page.cpp" line="430"/>
         <source>Way-point %1 marked</source>
         <translation>Punto di passaggio %1 segnato</translation>
     </message>

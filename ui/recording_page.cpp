@@ -408,7 +408,8 @@ void RecordingPage::setProtocol(const QString& protocol) {
           "allowed.")},
       {QStringLiteral("Timed Up and Go"), 0,
        tr("Timed Up and Go: stand up from the chair, walk 3 m, turn, walk back and sit down. Mark a way-point (W) at "
-          "\"go\", at each phase and when seated again: the test is timed from the first to the last.")},
+          "\"go\" and when seated again: the test is timed between them, and a foot or lower-back sensor splits "
+          "it into rise, walk out, turn, walk back, turn and sit.")},
       {QStringLiteral("free walk"), 0,
        tr("Free walk: walk at the usual speed; stop when enough strides are recorded.")},
       {QStringLiteral("treadmill"), 0,
