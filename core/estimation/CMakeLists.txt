@@ -15,6 +15,7 @@ add_library(passo_core STATIC
   gait_events.cpp
   gait_symmetry.cpp
   gyro_calibration.cpp
+  gyro_flips.cpp
   leg_segment_analysis.cpp
   leg_simulator.cpp
   live_gait.cpp

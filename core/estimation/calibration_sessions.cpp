@@ -1,5 +1,6 @@
 #include "estimation/calibration_sessions.h"
 
+#include <array>
 #include <numbers>
 #include <random>
 
@@ -50,6 +51,21 @@ MotionScript sixPositionScript(std::uint64_t seed, bool turns, double poseErrorD
       script.rotate(Eigen::Vector3d::Unit(axis), 2 * std::numbers::pi, 4.0);
       script.hold(hold_s);
     }
+  }
+  return script;
+}
+
+MotionScript facesAndEdgesScript(std::uint64_t seed, double poseErrorDeg, double hold_s) {
+  MotionScript script = sixPositionScript(seed, false, poseErrorDeg, hold_s);
+  std::mt19937_64 rng(seed + 1);
+  std::uniform_real_distribution<double> yaw(-std::numbers::pi, std::numbers::pi);
+  // Resting on an edge: the two faces' normals either side of it 45 degrees from up.
+  const std::array<Eigen::Vector3d, 6> edges{{{1, 1, 0}, {-1, 0, 1}, {0, -1, -1}, {1, 0, -1}, {-1, 1, 0}, {0, 1, 1}}};
+  for (const Eigen::Vector3d& edge : edges) {
+    const Eigen::Quaterniond pose = Eigen::Quaterniond(Eigen::AngleAxisd(yaw(rng), Eigen::Vector3d::UnitZ())) *
+                                    Eigen::Quaterniond::FromTwoVectors(edge.normalized(), Eigen::Vector3d::UnitZ());
+    script.rotateTo(smallTilt(rng, poseErrorDeg) * pose, 2.0);
+    script.hold(hold_s);
   }
   return script;
 }

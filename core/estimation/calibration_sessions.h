@@ -15,6 +15,11 @@ namespace passo {
 // (Ferraris: +x, +y, +z up in turn) as the method of controlled rotations.
 MotionScript sixPositionScript(std::uint64_t seed, bool turns = true, double poseErrorDeg = 3, double hold_s = 4);
 
+// The six faces (no turns), then the sensor resting on six of its edges, each `hold_s`: the Calibration
+// page's accelerometer step. The flips between faces and edges turn it about every axis, which is what the
+// gyro's gain from the flips needs (gyro_flips.h); six faces alone turn it too little.
+MotionScript facesAndEdgesScript(std::uint64_t seed, double poseErrorDeg = 3, double hold_s = 4);
+
 // `poses` static poses in random orientations (free-hand, no jig).
 MotionScript freeHandScript(std::uint64_t seed, int poses = 18, double hold_s = 3);
 

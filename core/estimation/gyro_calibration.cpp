@@ -7,7 +7,8 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
-#include <Eigen/SVD>
+
+#include "estimation/gyro_flips.h"
 
 namespace passo {
 
@@ -24,79 +25,6 @@ Eigen::Vector3d mean(const std::vector<Eigen::Vector3d>& v) {
 // Ferraris eq. 15: the integrated rates of the turns, W = (K R) E, solved for K R (E: the known turns).
 Eigen::Matrix3d gainFromTurns(const Eigen::Matrix3d& integrated, const Eigen::Matrix3d& expected) {
   return integrated * expected.inverse();
-}
-
-// After the alignment, gravity carried by the gyro over a flip lands within this of gravity measured.
-constexpr double kFlipAgreementDeg = 0.15;
-
-// One motion between still poses: gravity's direction before and after in the accelerometer's frame, and
-// the gyro's rotation over it (end pose to start pose, in the gyro's frame).
-struct Flip {
-  Eigen::Vector3d before;
-  Eigen::Vector3d after;
-  Eigen::Matrix3d rotation;
-};
-
-Eigen::Matrix3d smallRotation(const Eigen::Vector3d& angle) {
-  const double n = angle.norm();
-  return n < 1e-15 ? Eigen::Matrix3d::Identity() : Eigen::AngleAxisd(n, angle / n).toRotationMatrix();
-}
-
-// Gravity after each flip as the gyro carries it, with the gyro's axes turned by `q` onto the
-// accelerometer's, against gravity measured there: r = after - q C^T q^T before.
-Eigen::VectorXd flipResiduals(const std::vector<Flip>& flips, const Eigen::Matrix3d& q) {
-  Eigen::VectorXd r(3 * static_cast<Eigen::Index>(flips.size()));
-  for (std::size_t k = 0; k < flips.size(); ++k) {
-    const Flip& f = flips[k];
-    r.segment<3>(3 * static_cast<Eigen::Index>(k)) = f.after - q * f.rotation.transpose() * q.transpose() * f.before;
-  }
-  return r;
-}
-
-// The rotation q (gyro axes to accelerometer axes) by Gauss-Newton on the flips' residuals; none when the
-// flips do not fix it (fewer than two rotation axes: a flip's own axis leaves gravity where it is) or
-// still disagree with it.
-std::optional<Eigen::Matrix3d> gyroToAccelerometer(const std::vector<Flip>& flips) {
-  if (flips.size() < 2) return std::nullopt;
-  Eigen::Matrix3d q = Eigen::Matrix3d::Identity();
-  for (int iteration = 0; iteration < 10; ++iteration) {
-    const Eigen::VectorXd r = flipResiduals(flips, q);
-    Eigen::MatrixXd jacobian(r.size(), 3);
-    constexpr double h = 1e-7;
-    for (int j = 0; j < 3; ++j) {
-      jacobian.col(j) = (flipResiduals(flips, smallRotation(h * Eigen::Vector3d::Unit(j)) * q) - r) / h;
-    }
-    Eigen::JacobiSVD<Eigen::MatrixXd> svd(jacobian, Eigen::ComputeThinU | Eigen::ComputeThinV);
-    if (svd.singularValues()(2) < 0.3) return std::nullopt;  // a direction the flips do not see
-    const Eigen::Vector3d step = -svd.solve(r);
-    q = smallRotation(step) * q;
-    if (step.norm() < 1e-10) break;
-  }
-  // The two must then agree on every flip. When they do not, something else is off (an accelerometer
-  // calibrated from too few poses, a gyro gain from no turns) and a rotation would only spread it.
-  const double rmsRad = flipResiduals(flips, q).norm() / std::sqrt(static_cast<double>(flips.size()));
-  if (rmsRad > kFlipAgreementDeg / kDeg) return std::nullopt;
-  return q;
-}
-
-// The flips of a session: motions between still poses whose gravity directions differ by more than 20
-// degrees, integrated with the calibration so far (bias, g-sensitivity and gain).
-std::vector<Flip> flipsOf(const Recording& session, const std::vector<Segment>& poses, const AccelCalibration& accel,
-                          const GyroCalibration& gyro) {
-  std::vector<Flip> flips;
-  for (std::size_t k = 0; k + 1 < poses.size(); ++k) {
-    Flip f;
-    f.before = applyAccel(accel, segmentMean(session.acc, poses[k])).normalized();
-    f.after = applyAccel(accel, segmentMean(session.acc, poses[k + 1])).normalized();
-    if (f.before.dot(f.after) > std::cos(20.0 / kDeg)) continue;
-    f.rotation = Eigen::Matrix3d::Identity();
-    for (std::size_t i = poses[k].end; i < poses[k + 1].begin && i + 1 < session.size(); ++i) {
-      const Eigen::Vector3d w = applyGyro(gyro, session.gyr[i], applyAccel(accel, session.acc[i]));
-      f.rotation = f.rotation * smallRotation(w * (session.time_s[i + 1] - session.time_s[i]));
-    }
-    flips.push_back(f);
-  }
-  return flips;
 }
 
 }  // namespace
@@ -250,24 +178,40 @@ Result<GyroCalibrationResult> calibrateGyroscope(const Recording& session, const
     }
   } else {
     cal.gain = Eigen::Matrix3d::Identity() * nominal;
-    if (!result.turns.empty()) {
-      result.warnings.push_back("turns were found about some axes only: gain left at the nominal value");
-    }
   }
   if (accel && settings.alignToAccelerometer) {
-    if (auto q = gyroToAccelerometer(flipsOf(session, poses, *accel, cal))) {
-      // w_acc = q G^-1 u = (G q^T)^-1 u
-      cal.gain = cal.gain * q->transpose();
-      result.alignmentDeg = Eigen::AngleAxisd(*q).angle() * kDeg;
-      if (cal.method == "rotations") {
+    const std::vector<GyroFlip> flips = gyroFlips(session, poses, *accel, cal);
+    result.flips = flips.size();
+    if (cal.method == "rotations") {
+      if (auto q = gyroAlignmentByFlips(flips, cal.gain)) {
+        cal.gain = cal.gain * q->transpose();  // rates q G^-1 c = (G q^T)^-1 c
+        result.alignmentDeg = Eigen::AngleAxisd(*q).angle() * kDeg;
         for (std::size_t i = 0; i < result.turns.size(); ++i) {
           result.turns[i].measuredDeg = (cal.gain.lu().solve(integrated[i]))[result.turns[i].axis] * kDeg;
         }
       }
+    } else if (auto gain = gyroGainByFlips(flips, cal.gain)) {
+      cal.gain = *gain;
+      cal.method = "flips";
     }
+  }
+  if (cal.method == "rest" && !result.turns.empty()) {
+    result.warnings.push_back("turns were found about some axes only: gain left at the nominal value");
   }
   result.split = splitGain(cal.gain);
   return result;
+}
+
+std::optional<GyroCalibration> gyroGainFromFlipSession(const Recording& flipSession, const AccelCalibration& accel,
+                                                       const GyroCalibration& rest,
+                                                       const GyroCalibrationSettings& settings) {
+  const std::vector<Segment> poses = findStaticSegments(flipSession, settings.segments);
+  auto gain = gyroGainByFlips(gyroFlips(flipSession, poses, accel, rest), rest.gain);
+  if (!gain) return std::nullopt;
+  GyroCalibration cal = rest;
+  cal.gain = *gain;
+  cal.method = "flips";
+  return cal;
 }
 
 }  // namespace passo

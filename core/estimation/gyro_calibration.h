@@ -50,6 +50,7 @@ struct GyroCalibrationResult {
   double restS = 0;                    // still time the bias came from
   double biasDriftRadps = 0;           // bias change from the first to the last static pose
   std::optional<double> alignmentDeg;  // the rotation found between gyro and accelerometer axes
+  std::size_t flips = 0;               // motions between still poses that turned gravity (gyro_flips.h)
   std::vector<std::string> warnings;
 };
 
@@ -57,23 +58,31 @@ struct GyroCalibrationSettings {
   double turnDeg = 360;  // the known angle of a controlled turn (its sign comes from the data)
   double warmupWarningRadps = 0.2 * 3.14159265358979 / 180;  // bias drift that suggests warm-up
   double minRestS = 2;
-  // With `accel` and flips between the still poses about two axes or more: turn the gyro's axes onto the
-  // accelerometer's (see calibrateGyroscope).
+  // With `accel`, use the flips between the still poses: after turns, to turn the gyro's axes onto the
+  // accelerometer's; without, for the whole gain (see calibrateGyroscope).
   bool alignToAccelerometer = true;
   StaticSegmentSettings segments;
 };
 
 // From a rest session: the bias (and its drift across the rest). From a session with a full turn about
-// each axis between still poses: the gain and misalignment too; with the six faces also g-sensitivity.
-// `accel` (when known) removes g-sensitivity with calibrated specific force, and aligns the gyro with the
-// accelerometer: the navigation needs the two in one frame, and each calibration alone fixes its own (the
-// accelerometer's by the upper-triangular convention, the turns' by the axes they are made about), a
-// degree or so apart in a real unit. Between two still poses the gyro's integrated rotation must carry
-// the first pose's gravity onto the second's (Tedaldi et al. 2014, "A robust and easy to implement method
-// for IMU calibration without external equipments", ICRA): the rotation of the gyro's axes that best does
-// so over every flip is applied to its gain, when the two then agree within 0.15 degrees on every flip.
+// each axis between still poses: the gain and misalignment too ("rotations"); with the six faces also
+// g-sensitivity. `accel` (when known) removes g-sensitivity with calibrated specific force, and:
+// - after turns, aligns the gyro with the accelerometer by the flips between the poses (gyro_flips.h): the
+//   navigation needs the two in one frame, and each calibration alone fixes its own (the accelerometer's
+//   by the upper-triangular convention, the turns' by the axes they are made about), a degree or so apart
+//   in a real unit;
+// - without turns, takes the whole gain from six flips or more ("flips": a free-hand or six-position
+//   session of the accelerometer, Tedaldi et al. 2014), which interfaces.md asks of a flip session.
+// Either only when every flip then agrees within kFlipAgreementDeg.
 Result<GyroCalibrationResult> calibrateGyroscope(const Recording& session,
                                                  const std::optional<AccelCalibration>& accel = std::nullopt,
                                                  const GyroCalibrationSettings& settings = {});
+
+// A rest calibration's gain from another session's flips (the accelerometer's free-hand or six-position
+// session, as the in-field calibration records it), its bias kept: "flips". None when that session's flips
+// do not fix the gain (see gyroGainByFlips).
+std::optional<GyroCalibration> gyroGainFromFlipSession(const Recording& flipSession, const AccelCalibration& accel,
+                                                       const GyroCalibration& rest,
+                                                       const GyroCalibrationSettings& settings = {});
 
 }  // namespace passo

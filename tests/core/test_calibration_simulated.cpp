@@ -216,6 +216,71 @@ TEST(GyroCalibrationSim, AlignedWithTheAccelerometerByTheFlips) {
   EXPECT_FALSE(rest->alignmentDeg);
 }
 
+// The in-field calibration has no turntable: the gyro's gain from the accelerometer's free-hand poses
+// (Tedaldi et al. 2014), in that session itself or with the bias of a rest session; and from the
+// Calibration page's six faces and six edges. The nominal gain is a
+// random unit's scale and axis errors (rates 1.9-2.9 % off); from the flips 0.10-0.11 %.
+TEST(GyroCalibrationSim, GainFromTheAccelerometersFreeHandFlips) {
+  for (std::uint64_t unit : {1u, 2u, 3u}) {
+    const ImuModel model = randomImuModel(unit);
+    const Session poses = simulate(freeHandScript(unit + 300), model, 300 + unit);
+    auto accel = calibrateAccelerometer(poses.raw);
+    ASSERT_TRUE(accel);
+    auto own = calibrateGyroscope(poses.raw, accel->calibration);
+    ASSERT_TRUE(own);
+    EXPECT_EQ(own->calibration.method, "flips");
+    EXPECT_GE(own->flips, 12u);  // of 17 moves between the 18 poses; a move of under 20 deg is no flip
+    auto rest = calibrateGyroscope(simulate(restScript(30), model, 600 + unit).raw, accel->calibration);
+    ASSERT_TRUE(rest);
+    EXPECT_EQ(rest->calibration.method, "rest");
+    auto combined = gyroGainFromFlipSession(poses.raw, accel->calibration, rest->calibration);
+    ASSERT_TRUE(combined);
+    EXPECT_EQ(combined->bias, rest->calibration.bias);  // the rest's bias is kept
+    const double nominal = gyroRateError(accel->calibration, rest->calibration, model, unit);
+    const double flips = gyroRateError(accel->calibration, own->calibration, model, unit);
+    const double restAndFlips = gyroRateError(accel->calibration, *combined, model, unit);
+    std::cout << "[ figures ] gyro unit " << unit << ": rate error in the accelerometer's frame " << 100 * nominal
+              << " % nominal gain, " << 100 * flips << " % from the free-hand flips, " << 100 * restAndFlips
+              << " % with the rest's bias\n";
+    EXPECT_GT(nominal, 0.01);
+    EXPECT_LT(flips, 0.002);
+    EXPECT_LT(restAndFlips, 0.002);
+
+    const Session edges = simulate(facesAndEdgesScript(unit + 100), model, 700 + unit);
+    auto edgesAccel = calibrateAccelerometer(edges.raw);
+    ASSERT_TRUE(edgesAccel);
+    auto edgesRest = calibrateGyroscope(simulate(restScript(30), model, 800 + unit).raw, edgesAccel->calibration);
+    ASSERT_TRUE(edgesRest);
+    auto fromEdges = gyroGainFromFlipSession(edges.raw, edgesAccel->calibration, edgesRest->calibration);
+    ASSERT_TRUE(fromEdges);
+    const double edgeError = gyroRateError(edgesAccel->calibration, *fromEdges, model, unit);
+    std::cout << "[ figures ] gyro unit " << unit << ": from six faces and six edges " << 100 * edgeError << " %\n";
+    EXPECT_LT(edgeError, 0.002);
+  }
+  // Six faces alone turn the sensor too little about some axes (five flips): no gain.
+  {
+    const ImuModel model = randomImuModel(1);
+    const Session faces = simulate(sixPositionScript(101, false), model, 701);
+    auto accel = calibrateAccelerometer(faces.raw);
+    ASSERT_TRUE(accel);
+    auto rest = calibrateGyroscope(simulate(restScript(30), model, 801).raw, accel->calibration);
+    ASSERT_TRUE(rest);
+    EXPECT_FALSE(gyroGainFromFlipSession(faces.raw, accel->calibration, rest->calibration));
+  }
+  // Flips about one axis only leave the others' gain unknown: none.
+  const ImuModel model = randomImuModel(5);
+  MotionScript rocking(Eigen::Quaterniond::Identity());
+  rocking.hold(2);
+  for (int k = 0; k < 8; ++k)
+    rocking.rotate(Eigen::Vector3d::UnitX(), (k % 2 ? -1 : 1) * std::numbers::pi / 2, 1.5).hold(2);
+  const Session oneAxis = simulate(rocking, model, 5);
+  auto accel = calibrateAccelerometer(simulate(freeHandScript(305), model, 305).raw);
+  ASSERT_TRUE(accel);
+  auto rocked = calibrateGyroscope(oneAxis.raw, accel->calibration);
+  ASSERT_TRUE(rocked);
+  EXPECT_EQ(rocked->calibration.method, "rest");
+}
+
 TEST(GyroCalibrationSim, RestGivesBiasAndWarnsOnWarmUp) {
   ImuModel model = randomImuModel(9);
   auto rest = calibrateGyroscope(simulate(restScript(30), model, 1).raw);
