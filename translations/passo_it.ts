@@ -703,13 +703,13 @@
     <name>passo::AccelFlipsPage</name>
     <message>
         <location filename="../ui/calibration_wizard.cpp" line="101"/>
-        <source>Accelerometer: six faces</source>
-        <translation>Accelerometro: sei facce</translation>
+        <source>Accelerometer: six faces and six edges</source>
+        <translation>Accelerometro: sei facce e sei spigoli</translation>
     </message>
     <message>
         <location filename="../ui/calibration_wizard.cpp" line="102"/>
-        <source>Lay the sensor flat on the table on each of its six faces in turn and keep it still. Each face is taken after %1 s without moving.</source>
-        <translation>Appoggiate il sensore sul tavolo su ciascuna delle sue sei facce, una alla volta, e tenetelo fermo. Ogni faccia viene acquisita dopo %1 s senza movimento.</translation>
+        <source>Lay the sensor on each of its six faces, then on six of its edges, %1 s still each: the poses calibrate the accelerometer, the turns between them the gyroscope&apos;s gain.</source>
+        <translation>Appoggiate il sensore su ciascuna delle sue sei facce, poi su sei dei suoi spigoli, fermo %1 s ogni volta: le pose calibrano l&apos;accelerometro, le rotazioni tra una posa e l&apos;altra il guadagno del giroscopio.</translation>
     </message>
     <message>
         <location filename="../ui/calibration_wizard.cpp" line="106"/>
@@ -747,34 +747,60 @@
         <translation>fermo %p %</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="124"/>
+        <location filename="../ui/calibration_wizard.cpp" line="126"/>
         <source>Stillness</source>
         <translation>Immobilità</translation>
     </message>
     <message>
+        <location filename="../ui/calibration_wizard.cpp" line="142"/>
+        <source>Edges: %1 of %2</source>
+        <translation>Spigoli: %1 di %2</translation>
+    </message>
+    <message>
         <location filename="../ui/calibration_wizard.cpp" line="147"/>
+        <source>Moving: rest the sensor on an edge and let go.</source>
+        <translation>In movimento: appoggiate il sensore su uno spigolo e lasciatelo.</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration_wizard.cpp" line="151"/>
+        <source>Flat on a face: tilt it onto an edge, between two faces.</source>
+        <translation>Piatto su una faccia: inclinatelo su uno spigolo, tra due facce.</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration_wizard.cpp" line="157"/>
+        <source>This edge is done: rest it on another one.</source>
+        <translation>Questo spigolo è fatto: appoggiatelo su un altro.</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration_wizard.cpp" line="167"/>
+        <source>All six faces and six edges taken.</source>
+        <translation>Tutte e sei le facce e sei spigoli acquisiti.</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration_wizard.cpp" line="186"/>
         <source>Moving: put the sensor down on a face and let go.</source>
         <translation>In movimento: appoggiate il sensore su una faccia e lasciatelo.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="151"/>
+        <location filename="../ui/calibration_wizard.cpp" line="190"/>
         <source>Not flat (%1° off a face): lay it flat on the table.</source>
         <translation>Non in piano (%1° da una faccia): appoggiatelo in piano sul tavolo.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="155"/>
+        <location filename="../ui/calibration_wizard.cpp" line="194"/>
         <source>This face is done: turn the sensor to a face not yet ticked.</source>
         <translation>Questa faccia è fatta: girate il sensore su una faccia non ancora spuntata.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="158"/>
-        <source>Hold still…</source>
-        <translation>Tenete fermo…</translation>
+        <location filename="../ui/calibration_wizard.cpp" line="203"/>
+        <source>All six faces taken: now six edges.</source>
+        <translation>Tutte e sei le facce acquisite: ora sei spigoli.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="165"/>
-        <source>All six faces taken.</source>
-        <translation>Tutte e sei le facce acquisite.</translation>
+        <location filename="../ui/calibration_wizard.cpp" line="161"/>
+        <location filename="../ui/calibration_wizard.cpp" line="197"/>
+        <source>Hold still…</source>
+        <translation>Tenete fermo…</translation>
     </message>
 </context>
 <context>
@@ -808,7 +834,7 @@
 <context>
     <name>passo::CalibrationWizard</name>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="428"/>
+        <location filename="../ui/calibration_wizard.cpp" line="481"/>
         <source>Calibration</source>
         <translation>Calibrazione</translation>
     </message>
@@ -959,12 +985,12 @@
 <context>
     <name>passo::GyroRestPage</name>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="185"/>
+        <location filename="../ui/calibration_wizard.cpp" line="223"/>
         <source>Gyroscope: rest</source>
         <translation>Giroscopio: riposo</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="187"/>
+        <location filename="../ui/calibration_wizard.cpp" line="225"/>
         <source>Leave the sensor still on the table for %1 s. The countdown starts again if it moves.</source>
         <translation>Lasciate il sensore fermo sul tavolo per %1 s. Il conto alla rovescia riparte se si muove.</translation>
     </message>
@@ -980,32 +1006,32 @@
 <context>
     <name>passo::MagRotationPage</name>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="226"/>
+        <location filename="../ui/calibration_wizard.cpp" line="264"/>
         <source>Magnetometer: rotation</source>
         <translation>Magnetometro: rotazione</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="227"/>
+        <location filename="../ui/calibration_wizard.cpp" line="265"/>
         <source>Away from metal, turn the sensor slowly in every direction, like painting the inside of a ball, until the coverage reaches %1 %.</source>
         <translation>Lontano dai metalli, ruotate lentamente il sensore in ogni direzione, come per dipingere l&apos;interno di una palla, finché la copertura raggiunge il %1 %.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="232"/>
+        <location filename="../ui/calibration_wizard.cpp" line="270"/>
         <source>sphere covered: %p %</source>
         <translation>sfera coperta: %p %</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="238"/>
+        <location filename="../ui/calibration_wizard.cpp" line="276"/>
         <source>Field directions seen (the whole map is the whole sphere)</source>
         <translation>Direzioni del campo viste (la mappa intera è la sfera intera)</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="246"/>
+        <location filename="../ui/calibration_wizard.cpp" line="284"/>
         <source>around (°)</source>
         <translation>intorno (°)</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="249"/>
+        <location filename="../ui/calibration_wizard.cpp" line="287"/>
         <source>up / down</source>
         <translation>su / giù</translation>
     </message>
@@ -1617,82 +1643,92 @@
 <context>
     <name>passo::ResultPage</name>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="310"/>
+        <location filename="../ui/calibration_wizard.cpp" line="348"/>
         <source>Result</source>
         <translation>Risultato</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="311"/>
+        <location filename="../ui/calibration_wizard.cpp" line="349"/>
         <source>The calibration from the recorded steps. Save it to use it for this sensor&apos;s recordings.</source>
         <translation>La calibrazione dai passaggi registrati. Salvatela per usarla con le registrazioni di questo sensore.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="313"/>
+        <location filename="../ui/calibration_wizard.cpp" line="351"/>
         <source>Save to the workspace</source>
         <translation>Salva nell&apos;archivio</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="338"/>
+        <location filename="../ui/calibration_wizard.cpp" line="377"/>
         <source>&lt;h3&gt;Accelerometer&lt;/h3&gt;&lt;p&gt;%1 poses; residual |f| − g: %2 m/s² RMS.&lt;br&gt;Scale factors %3 counts per m/s²; axes off their nominal directions %4°.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Accelerometro&lt;/h3&gt;&lt;p&gt;%1 pose; residuo |f| − g: %2 m/s² RMS.&lt;br&gt;Fattori di scala %3 conteggi per m/s²; assi fuori dalle direzioni nominali %4°.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="345"/>
+        <location filename="../ui/calibration_wizard.cpp" line="384"/>
         <source>&lt;h3&gt;Accelerometer&lt;/h3&gt;&lt;p style=&apos;color:#a33a00&apos;&gt;%1&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Accelerometro&lt;/h3&gt;&lt;p style=&apos;color:#a33a00&apos;&gt;%1&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="353"/>
+        <location filename="../ui/calibration_wizard.cpp" line="392"/>
         <source>&lt;h3&gt;Gyroscope&lt;/h3&gt;&lt;p&gt;Bias %1 °/s from %2 s of rest.%3&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Giroscopio&lt;/h3&gt;&lt;p&gt;Offset %1 °/s da %2 s di riposo.%3&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="360"/>
+        <location filename="../ui/calibration_wizard.cpp" line="403"/>
+        <source>&lt;p&gt;Gain and axes from the turns between the accelerometer&apos;s poses (Tedaldi et al. 2014): scale factors %1 counts per rad/s; axes off their nominal directions %2°.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Guadagno e assi dalle rotazioni tra le pose dell&apos;accelerometro (Tedaldi et al. 2014): fattori di scala %1 conteggi per rad/s; assi fuori dalla direzione nominale di %2°.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration_wizard.cpp" line="408"/>
+        <source>&lt;p&gt;Gain: nominal. The accelerometer&apos;s poses did not turn the sensor about every axis enough to fit it (move between poses by turning the sensor, not sliding it).&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Guadagno: nominale. Le pose dell&apos;accelerometro non hanno ruotato il sensore abbastanza attorno a ogni asse per stimarlo (tra una posa e l&apos;altra ruotate il sensore, non fatelo scivolare).&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location filename="../ui/calibration_wizard.cpp" line="413"/>
         <source>&lt;h3&gt;Gyroscope&lt;/h3&gt;&lt;p style=&apos;color:#a33a00&apos;&gt;%1&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Giroscopio&lt;/h3&gt;&lt;p style=&apos;color:#a33a00&apos;&gt;%1&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="370"/>
+        <location filename="../ui/calibration_wizard.cpp" line="423"/>
         <source>&lt;h3&gt;Magnetometer&lt;/h3&gt;&lt;p&gt;Hard iron %1; %2 % of the sphere covered, %3 samples used, %4 rejected.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Magnetometro&lt;/h3&gt;&lt;p&gt;Hard iron %1; %2 % della sfera coperta, %3 campioni usati, %4 scartati.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="376"/>
+        <location filename="../ui/calibration_wizard.cpp" line="429"/>
         <source>&lt;h3&gt;Magnetometer&lt;/h3&gt;&lt;p style=&apos;color:#a33a00&apos;&gt;%1&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Magnetometro&lt;/h3&gt;&lt;p style=&apos;color:#a33a00&apos;&gt;%1&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="382"/>
+        <location filename="../ui/calibration_wizard.cpp" line="435"/>
         <source>&lt;p&gt;Every step was skipped: the device&apos;s own calibration is used.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Ogni passaggio è stato saltato: si usa la calibrazione del dispositivo.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="392"/>
+        <location filename="../ui/calibration_wizard.cpp" line="445"/>
         <source>&lt;p&gt;This is the first calibration of this sensor.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Questa è la prima calibrazione di questo sensore.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="395"/>
+        <location filename="../ui/calibration_wizard.cpp" line="448"/>
         <source>&lt;h3&gt;Against the previous calibration&lt;/h3&gt;</source>
         <translation>&lt;h3&gt;Rispetto alla calibrazione precedente&lt;/h3&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="398"/>
+        <location filename="../ui/calibration_wizard.cpp" line="451"/>
         <source>&lt;p&gt;Accelerometer: scale changed %1 %, an axis turned up to %2°.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Accelerometro: scala cambiata del %1 %, un asse ruotato fino a %2°.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="404"/>
+        <location filename="../ui/calibration_wizard.cpp" line="457"/>
         <source>&lt;p&gt;Gyroscope: bias changed %1 rad/s.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Giroscopio: offset cambiato di %1 rad/s.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="415"/>
+        <location filename="../ui/calibration_wizard.cpp" line="468"/>
         <source>Saved</source>
         <translation>Salvato</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="415"/>
+        <location filename="../ui/calibration_wizard.cpp" line="468"/>
         <source>Not saved: %1</source>
         <translation>Non salvato: %1</translation>
     </message>

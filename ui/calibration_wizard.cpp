@@ -97,10 +97,10 @@ class StreamPage : public QWizardPage {
 class AccelFlipsPage : public StreamPage {
  public:
   explicit AccelFlipsPage(CalibrationWizard* w)
-      : StreamPage(w, QStringLiteral("accel"), QStringLiteral("six-position"), &w->accelFile) {
-    setTitle(tr("Accelerometer: six faces"));
-    setSubTitle(tr("Lay the sensor flat on the table on each of its six faces in turn and keep it still. Each face is "
-                   "taken after %1 s without moving.")
+      : StreamPage(w, QStringLiteral("accel"), QStringLiteral("faces-and-edges"), &w->accelFile) {
+    setTitle(tr("Accelerometer: six faces and six edges"));
+    setSubTitle(tr("Lay the sensor on each of its six faces, then on six of its edges, %1 s still each: the poses "
+                   "calibrate the accelerometer, the turns between them the gyroscope's gain.")
                     .arg(kCaptureStillS));
     auto* grid = new QGridLayout;
     const std::array<QString, 6> names{tr("+X up"), tr("−X up"), tr("+Y up"), tr("−Y up"), tr("+Z up"), tr("−Z up")};
@@ -119,8 +119,10 @@ class AccelFlipsPage : public StreamPage {
     m_meter->setRange(0, 100);
     m_meter->setFormat(tr("still %p %"));
     m_hint = new QLabel;
+    m_edgeCount = new QLabel;
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(grid);
+    layout->addWidget(m_edgeCount);
     layout->addWidget(new QLabel(tr("Stillness")));
     layout->addWidget(m_meter);
     layout->addWidget(m_hint);
@@ -133,16 +135,53 @@ class AccelFlipsPage : public StreamPage {
  protected:
   void restart() override {
     m_captured.fill(false);
+    m_edges.clear();
+    showEdgeCount();
     for (QLabel* t : m_tiles) t->setStyleSheet(QStringLiteral("border:2px solid #c8cdd3; border-radius:8px"));
   }
+  void showEdgeCount() { m_edgeCount->setText(tr("Edges: %1 of %2").arg(m_edges.size()).arg(kEdges)); }
+
+  // After the faces, the edges: still, well off every face, and apart from the edges taken.
+  void onEdgeSample(double still, const Eigen::Vector3d& force, double offAxisDeg) {
+    if (still <= 0) {
+      m_hint->setText(tr("Moving: rest the sensor on an edge and let go."));
+      return;
+    }
+    if (offAxisDeg < 25) {
+      m_hint->setText(tr("Flat on a face: tilt it onto an edge, between two faces."));
+      return;
+    }
+    const Eigen::Vector3d up = force.normalized();
+    for (const Eigen::Vector3d& e : m_edges) {
+      if (up.dot(e) > std::cos(30 * std::numbers::pi / 180)) {
+        m_hint->setText(tr("This edge is done: rest it on another one."));
+        return;
+      }
+    }
+    m_hint->setText(tr("Hold still…"));
+    if (still < kCaptureStillS) return;
+    m_edges.push_back(up);
+    m_still.reset();
+    showEdgeCount();
+    if (m_edges.size() == kEdges) {
+      m_hint->setText(tr("All six faces and six edges taken."));
+      finishStep();
+    }
+  }
+
   void onSamples(const std::vector<DeviceSample>& samples) override {
-    if (captured() == 6) return;
+    if (m_edges.size() == kEdges) return;
     for (const DeviceSample& s : samples) {
       const double still = m_still.add(s.deviceTime_s, s.acc, s.gyr);
       const FaceUp up = faceUp(m_still.meanForce());
       const int face = up.face;
       const double offAxisDeg = up.offAxisDeg;
       m_meter->setValue(static_cast<int>(std::min(100.0, 100 * still / kCaptureStillS)));
+      if (captured() == 6) {
+        onEdgeSample(still, m_still.meanForce(), offAxisDeg);
+        if (m_edges.size() == kEdges) return;
+        continue;
+      }
       if (still <= 0) {
         m_hint->setText(tr("Moving: put the sensor down on a face and let go."));
         continue;
@@ -161,11 +200,7 @@ class AccelFlipsPage : public StreamPage {
         m_tiles[static_cast<std::size_t>(face)]->setStyleSheet(
             QStringLiteral("border:2px solid #277d3e; border-radius:8px; background:#e3f4e8"));
         m_still.reset();
-        if (captured() == 6) {
-          m_hint->setText(tr("All six faces taken."));
-          finishStep();
-          return;
-        }
+        if (captured() == 6) m_hint->setText(tr("All six faces taken: now six edges."));
       }
     }
   }
@@ -173,8 +208,11 @@ class AccelFlipsPage : public StreamPage {
  private:
   std::array<QLabel*, 6> m_tiles{};
   std::array<bool, 6> m_captured{};
+  static constexpr std::size_t kEdges = 6;
+  std::vector<Eigen::Vector3d> m_edges;  // the edges taken: up in the sensor frame
   QProgressBar* m_meter = nullptr;
   QLabel* m_hint = nullptr;
+  QLabel* m_edgeCount = nullptr;
   LiveStillness m_still;
 };
 
@@ -331,7 +369,8 @@ class ResultPage : public QWizardPage {
       }
       return *rec;
     };
-    if (auto rec = load(m_wizard->accelFile)) {
+    const std::optional<Recording> accelSession = load(m_wizard->accelFile);
+    if (const auto& rec = accelSession) {
       auto a = calibrateAccelerometer(*rec);
       if (a) {
         cal.accel = a->calibration;
@@ -356,6 +395,21 @@ class ResultPage : public QWizardPage {
                     .arg(g->warnings.empty()
                              ? QString()
                              : QStringLiteral("<br><b>%1</b>").arg(QString::fromStdString(g->warnings.front())));
+        // No turntable here: the gain and axes from the flips between the accelerometer's poses.
+        if (g->calibration.method == "rest" && accelSession && cal.accel) {
+          if (auto flips = gyroGainFromFlipSession(*accelSession, *cal.accel, g->calibration)) {
+            cal.gyro = *flips;
+            const ScaleAndMisalignment split = splitGain(flips->gain);
+            html << tr("<p>Gain and axes from the turns between the accelerometer's poses (Tedaldi et al. 2014): "
+                       "scale factors %1 counts per rad/s; axes off their nominal directions %2°.</p>")
+                        .arg(vectorText(split.scale, 4))
+                        .arg(vectorText(split.axisAngleDeg, 2));
+          } else {
+            html << tr(
+                "<p>Gain: nominal. The accelerometer's poses did not turn the sensor about every axis "
+                "enough to fit it (move between poses by turning the sensor, not sliding it).</p>");
+          }
+        }
       } else {
         html << tr("<h3>Gyroscope</h3><p style='color:#a33a00'>%1</p>").arg(QString::fromStdString(g.error().message));
       }

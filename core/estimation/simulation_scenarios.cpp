@@ -135,6 +135,7 @@ WalkSpec outdoorWalkSpec() {
 std::vector<std::pair<std::string, std::string>> simulationScenarios() {
   return {
       {"six-position", "the six accelerometer flips, placed by hand (3 degrees off each face)"},
+      {"faces-and-edges", "the six faces, then six edges (the Calibration page: accelerometer and gyro gain)"},
       {"ferraris", "the six flips plus a full turn about each axis (accelerometer and gyro)"},
       {"free-hand", "18 static poses in random orientations (accelerometer, no jig)"},
       {"gyro-rest", "30 s lying still (gyro bias)"},
@@ -226,6 +227,8 @@ Result<SimulatedSession> simulateScenario(const std::string& name, std::uint64_t
   MotionScript script;
   if (name == "six-position") {
     script = sixPositionScript(seed, false);
+  } else if (name == "faces-and-edges") {
+    script = facesAndEdgesScript(seed);
   } else if (name == "ferraris") {
     script = sixPositionScript(seed, true);
   } else if (name == "free-hand") {

@@ -32,4 +32,26 @@ inline Calibration calibrateUnit(std::uint64_t seed) {
   return cal;
 }
 
+// The Calibration page's own sessions, no turntable: six faces and six edges (accelerometer, and the gyro's
+// gain from the turns between them), 30 s at rest (gyro bias) and a free rotation (magnetometer).
+// `gyroGainFromFlips` false leaves the gyro at its nominal gain.
+inline Calibration calibrateUnitInField(std::uint64_t seed, bool gyroGainFromFlips = true) {
+  const ImuModel model = randomImuModel(seed);
+  const SiteField site;
+  const Recording poses =
+      simulateImu(facesAndEdgesScript(seed + 300).sample(200, site.gravityMps2), model, site, seed + 9);
+  const Recording rest = simulateImu(restScript(30).sample(200, site.gravityMps2), model, site, seed + 10);
+  const Recording rotation =
+      simulateImu(magRotationScript(seed + 200).sample(200, site.gravityMps2), model, site, seed + 8);
+  Calibration cal;
+  cal.accel = calibrateAccelerometer(poses)->calibration;
+  cal.gyro = calibrateGyroscope(rest, cal.accel)->calibration;
+  if (gyroGainFromFlips) cal.gyro = gyroGainFromFlipSession(poses, *cal.accel, *cal.gyro).value();
+  MagCalibrationSettings magSettings;
+  magSettings.fieldUt = site.fieldUt;
+  magSettings.accel = cal.accel;
+  cal.mag = calibrateMagnetometer(rotation, magSettings)->calibration;
+  return cal;
+}
+
 }  // namespace passo::test

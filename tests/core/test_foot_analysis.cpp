@@ -25,6 +25,7 @@ namespace passo {
 namespace {
 
 using test::calibrateUnit;
+using test::calibrateUnitInField;
 
 struct Scored {
   double lengthRmseM = 0;
@@ -98,6 +99,34 @@ TEST_P(SimulatedWalk, EveryStrideFoundWithCentimetreLengths) {
 INSTANTIATE_TEST_SUITE_P(Scenarios, SimulatedWalk,
                          ::testing::Values("walk-90", "walk-100", "walk-110", "walk-120", "treadmill", "loop", "stairs",
                                            "tug", "outdoor"));
+
+// The Calibration page's flow (faces and edges, rest, free rotation; no turntable) is as good as a
+// Ferraris session once the gyro's gain comes from the flips between the poses. At its nominal gain the
+// gyro's scale and axis errors (rates 2-3 % off) make the walks 0.5-2 % short or long.
+TEST(FootAnalysis, TheInFieldCalibrationGivesCentimetreStrides) {
+  for (std::uint64_t seed : {3u, 4u}) {
+    for (const char* name : {"walk-100", "loop", "tug"}) {
+      auto session = simulateScenario(name, seed);
+      ASSERT_TRUE(session);
+      auto scored = [&](const Calibration& cal) {
+        auto si = applyCalibration(session->recording, cal);
+        auto a = analyzeFoot(*si);
+        EXPECT_TRUE(a && a->strides.size() == session->strides.size()) << name;
+        return score(*a, *session);
+      };
+      const Scored inField = scored(calibrateUnitInField(seed));
+      const Scored nominalGyro = scored(calibrateUnitInField(seed, false));
+      std::printf(
+          "[ figures ] %s, unit %llu, in-field calibration: RMSE %.2f cm, distance %+.3f %% (nominal gyro "
+          "gain: %.2f cm, %+.3f %%)\n",
+          name, static_cast<unsigned long long>(seed), 100 * inField.lengthRmseM, inField.distanceErrorPct,
+          100 * nominalGyro.lengthRmseM, nominalGyro.distanceErrorPct);
+      EXPECT_LE(inField.lengthRmseM, 0.01);
+      EXPECT_LE(std::abs(inField.distanceErrorPct), 0.3);
+      EXPECT_GT(std::abs(nominalGyro.distanceErrorPct), 0.5);
+    }
+  }
+}
 
 TEST(FootAnalysis, StairsAndInclinesClimbTheirHeight) {
   for (const char* name : {"stairs", "treadmill"}) {

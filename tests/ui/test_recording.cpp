@@ -272,7 +272,8 @@ class RecordingTest : public QObject {
   }
 
   // The calibration wizard to the end on the simulated device (ten times faster than real time): the six
-  // faces captured, the rest counted down, the sphere covered, the result computed and saved.
+  // faces and six edges captured, the rest counted down, the sphere covered, the result computed and
+  // saved; the gyro's gain from the turns between the faces and edges, its bias from the rest.
   void calibrationWizardToTheEnd() {
     auto ws = Workspace::open(workspacePath().toStdString());
     QVERIFY(ws);
@@ -291,6 +292,7 @@ class RecordingTest : public QObject {
     QCOMPARE(wizard.currentId(), int(CalibrationWizard::ResultPage));
     QVERIFY(!wizard.accelFile.isEmpty() && !wizard.gyroFile.isEmpty() && !wizard.magFile.isEmpty());
     QVERIFY(wizard.calibration && wizard.calibration->accel && wizard.calibration->gyro && wizard.calibration->mag);
+    QCOMPARE(QString::fromStdString(wizard.calibration->gyro->method), QStringLiteral("flips"));
     auto* save = wizard.currentPage()->findChild<QPushButton*>();
     QVERIFY(save && save->isEnabled());
     save->click();
