@@ -30,7 +30,8 @@ int badInput(const std::string& message) {
   return kExitBadInput;
 }
 
-int calibrate(const std::string& sensor, const std::string& session, const std::string& output, double fieldUt) {
+int calibrate(const std::string& sensor, const std::string& session, const std::string& output, double fieldUt,
+              const std::string& flipSession) {
   auto rec = readRecordingCsv(session);
   if (!rec) return badInput(rec.error().describe());
   nlohmann::ordered_json block;
@@ -47,6 +48,18 @@ int calibrate(const std::string& sensor, const std::string& session, const std::
     if (auto existing = readCalibrationJson(output); existing && existing->accel) accel = existing->accel;
     auto result = calibrateGyroscope(*rec, accel);
     if (!result) return badInput(session + ": " + result.error().describe());
+    if (!flipSession.empty()) {
+      if (!accel) return badInput("--flips needs the accelerometer's block in " + output + " (calibrate accel first)");
+      auto flips = readRecordingCsv(flipSession);
+      if (!flips) return badInput(flips.error().describe());
+      auto withGain = gyroGainFromFlipSession(*flips, *accel, result->calibration);
+      if (!withGain) {
+        return badInput(flipSession +
+                        ": its poses do not fix the gyro's gain (six flips or more about every axis, "
+                        "each agreeing with the accelerometer within 0.15 deg, are needed)");
+      }
+      result->calibration = *withGain;
+    }
     printWarnings(result->warnings);
     block = gyroBlockJson(result->calibration, &*result);
     std::cerr << "passo-cli: gyro: " << result->calibration.method << " from " << result->restS << " s of rest and "

@@ -112,7 +112,9 @@ struct FitModelOptions {
 int fitModel(const FitModelOptions& options);
 // Sets the personal constant (and model) of a fit-model file; refuses a file for another placement.
 Result<void> applyModelFile(const std::string& file, const std::string& placement, ModelOptions& model);
-int calibrate(const std::string& sensor, const std::string& session, const std::string& output, double fieldUt);
+// `flipSession` (gyro): the gain from the turns between that session's poses, the bias from `session`.
+int calibrate(const std::string& sensor, const std::string& session, const std::string& output, double fieldUt,
+              const std::string& flipSession = {});
 int simulate(const std::string& scenario, const std::string& prefix, std::uint64_t seed, double rateHz, bool si);
 std::string scenarioHelp();
 

@@ -73,6 +73,10 @@ int main(int argc, char** argv) {
   double fieldUt = 50;
   calibrate->add_option("--field-ut", fieldUt, "Local geomagnetic field strength, uT (mag; 50 when unknown)")
       ->check(CLI::PositiveNumber);
+  std::string flipSession;
+  calibrate->add_option("--flips", flipSession,
+                        "Gyro from a rest session: the gain from the turns between the poses of this session (the "
+                        "accelerometer's faces and edges, or free-hand poses; Tedaldi et al. 2014)");
 
   CLI::App* analyze = app.add_subcommand("analyze", "Gait phases, strides and the 3D path of a walk");
   AnalyzeOptions analyzeOptions;
@@ -201,7 +205,7 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (calibrate->parsed()) return passo::cli::calibrate(sensor, session, calibrationOut, fieldUt);
+    if (calibrate->parsed()) return passo::cli::calibrate(sensor, session, calibrationOut, fieldUt, flipSession);
     if (analyze->parsed()) return passo::cli::analyze(analyzeOptions);
     if (record->parsed()) {
 #ifdef PASSO_HAVE_DEVICE

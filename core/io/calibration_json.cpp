@@ -71,7 +71,9 @@ nlohmann::ordered_json gyroBlockJson(const GyroCalibration& gyro, const GyroCali
     j["report"] = {{"rest_s", report->restS},
                    {"bias_drift_radps", report->biasDriftRadps},
                    {"turns", turns},
+                   {"flips", report->flips},
                    {"warnings", report->warnings}};
+    if (report->alignmentDeg) j["report"]["alignment_deg"] = *report->alignmentDeg;
   }
   return j;
 }

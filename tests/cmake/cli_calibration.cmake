@@ -24,6 +24,24 @@ if(NOT cal MATCHES "\"accel\"" OR NOT cal MATCHES "\"mag\"" OR NOT cal MATCHES "
   message(FATAL_ERROR "updating the gyro block lost the others:\n${cal}")
 endif()
 
+# The Calibration page's sessions without a turntable: the accelerometer from the faces and edges, the
+# gyro's bias from the rest and its gain from the turns between those poses (Tedaldi et al. 2014).
+run(0 "faces-and-edges" simulate faces-and-edges -o edges --seed 3)
+run(0 "free-hand from 12 poses" calibrate accel edges.csv -o field.json)
+run(0 "flips from" calibrate gyro rest.csv --flips edges.csv -o field.json)
+file(READ ${WORK}/field.json field)
+string(JSON gyroMethod GET "${field}" gyro method)
+if(NOT gyroMethod STREQUAL "flips")
+  message(FATAL_ERROR "the gyro's gain from the flips: method ${gyroMethod}")
+endif()
+# Flips that cannot fix the gain (a rest session's none) are refused, and the file keeps its gyro block.
+run(2 "passo-cli: rest.csv: its poses do not fix the gyro's gain" calibrate gyro rest.csv --flips rest.csv -o field.json)
+file(READ ${WORK}/field.json after)
+string(JSON gyroMethod GET "${after}" gyro method)
+if(NOT gyroMethod STREQUAL "flips")
+  message(FATAL_ERROR "a refused gyro calibration changed field.json: method ${gyroMethod}")
+endif()
+
 # Bad input: exit 2, one line naming the file and what is missing; no file written.
 run(2 "passo-cli: rest.csv: not enough static poses: no pose with the .* axis along gravity" calibrate accel rest.csv -o new.json)
 if(EXISTS ${WORK}/new.json)
