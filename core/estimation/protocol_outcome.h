@@ -75,7 +75,7 @@ struct ProtocolOutcome {
   double seconds = 0;                     // the time it was measured over: the middle 10 m's, the test's
   double walked_m = 0;                    // the whole walk
   std::string detail;                     // the figures behind it, short: "10 m in 8.20 s; 26.6 m walked"
-  std::optional<TugBreakdown> breakdown;  // Timed Up and Go from a foot: see tugPhases
+  std::optional<TugBreakdown> breakdown;  // Timed Up and Go from a foot or the lower back: see tugPhases
 };
 Result<std::optional<ProtocolOutcome>> protocolOutcome(const std::string& protocol, const WalkProgress& walk);
 

@@ -218,8 +218,8 @@ TEST(GyroCalibrationSim, AlignedWithTheAccelerometerByTheFlips) {
 
 // The in-field calibration has no turntable: the gyro's gain from the accelerometer's free-hand poses
 // (Tedaldi et al. 2014), in that session itself or with the bias of a rest session; and from the
-// Calibration page's six faces and six edges. The nominal gain is a
-// random unit's scale and axis errors (rates 1.9-2.9 % off); from the flips 0.10-0.11 %.
+// Calibration page's six faces and six edges. The nominal gain is a random unit's scale and axis errors
+// (rates 1.9-2.9 % off); from the flips 0.10-0.11 %.
 TEST(GyroCalibrationSim, GainFromTheAccelerometersFreeHandFlips) {
   for (std::uint64_t unit : {1u, 2u, 3u}) {
     const ImuModel model = randomImuModel(unit);
