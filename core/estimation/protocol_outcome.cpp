@@ -161,8 +161,11 @@ std::vector<WalkTurn> walkTurns(const std::vector<StrideResult>& strides) {
     current.reset();
   };
   for (const StrideResult& s : strides) {
-    const bool turning = std::abs(s.turnDeg) >= kTurnDeg;
-    if (!turning || (current && (current->deg > 0) != (s.turnDeg > 0))) close();
+    // A turn starts with a stride turning kTurnDeg or more; a stride turning half that the same way keeps
+    // it going (on the spot, the other foot may take most of one step's turn).
+    const bool sameWay = current && (current->deg > 0) == (s.turnDeg > 0);
+    const bool turning = std::abs(s.turnDeg) >= (sameWay ? kTurnDeg / 2 : kTurnDeg);
+    if (!turning || (current && !sameWay)) close();
     if (!turning) continue;
     if (!current) current = WalkTurn{s.toeOff_s.value_or(s.start_s), s.end_s, 0};
     current->end_s = s.end_s;

@@ -130,6 +130,27 @@ TEST(ProtocolOutcome, TimedUpAndGoBetweenTheWayPoints) {
   EXPECT_NE(one.error().message.find("1 marked"), std::string::npos) << one.error().message;
 }
 
+// A foot's turns: strides turning the same way by kTurnDeg or more in a row, a stride of half that keeping a
+// turn going; a turn the other way, or a straight stride, ends it; under kTugTurnDeg is a bend, no turn.
+TEST(ProtocolOutcome, AFootsTurnsFromItsStrides) {
+  auto stridesTurning = [](std::vector<double> degrees) {
+    std::vector<StrideResult> strides = steadyStrides(static_cast<int>(degrees.size()), 1.0, 1.0, 0.0);
+    for (std::size_t k = 0; k < degrees.size(); ++k) strides[k].turnDeg = degrees[k];
+    return strides;
+  };
+  const auto turns = walkTurns(stridesTurning({0, 70, 15, 70, 40, 0, 0, -60, -60, -25, 5, 30, 30, 0}));
+  ASSERT_EQ(turns.size(), 2u);
+  EXPECT_NEAR(turns[0].deg, 195, 1e-9);
+  EXPECT_NEAR(turns[0].start_s, 1.0, 1e-9);  // the first turning stride's start (no toe-off here)
+  EXPECT_NEAR(turns[0].end_s, 5.0, 1e-9);    // the last one's foot-flat
+  EXPECT_NEAR(turns[1].deg, -145, 1e-9);
+  // 15 deg cannot start a turn, and 60 deg of turning is a bend.
+  EXPECT_TRUE(walkTurns(stridesTurning({15, 15, 15, 15, 15, 15, 15})).empty());
+  EXPECT_TRUE(walkTurns(stridesTurning({0, 30, 30, 0})).empty());
+  // Left then right at once: two turns, not one of 10 deg.
+  EXPECT_EQ(walkTurns(stridesTurning({50, 50, -50, -50})).size(), 2u);
+}
+
 // A simulated Timed Up and Go (3 m out, 180 degrees, back, a turn to sit): the instrumented test's named
 // phases from the foot's strides, against the simulator's true events.
 TEST(ProtocolOutcome, TimedUpAndGoPhasesFromTheFoot) {
