@@ -65,34 +65,27 @@ void assignSides(const std::vector<std::size_t>& contacts, std::size_t from, std
   }
 }
 
-// The vertical excursion of the trunk over one step: the vertical acceleration integrated twice, with
-// the mean removed before each integration (a step of steady walking starts and ends at the same
-// vertical speed and height: this is what keeps the double integration from drifting). Each sample
-// counts for its own interval, so a few samples lost inside the step keep the step's duration.
+// The vertical excursion of the trunk over one step, peak to peak: the step's fundamental, one period of
+// the vertical acceleration per step, integrated twice (a sinusoid's displacement is its acceleration over
+// w^2). The centre of mass rises and falls close to a sinusoid at the step frequency (Gard, Miff and Kuo
+// 2004, Hum Mov Sci 22(6)), and the inverted pendulum is that motion; what a daily activity adds at other
+// frequencies (reaching, bending, shuffling) is left out. The double integration of the whole signal
+// took those in: slow shuffling steps of 0.2 m came out with 4 cm of excursion, and mobgap's daily
+// activities' stride lengths 41 % long (35 % now; the straight walks 4.6 -> 3.8 %). Each sample counts for
+// its own interval, so a few samples lost inside the step keep the step's duration.
 double verticalExcursion(const std::vector<double>& acc, const std::vector<double>& time_s, std::size_t from,
                          std::size_t to) {
-  const std::size_t n = to - from;  // one step: the next contact starts the next step
-  std::vector<double> dt(n);
-  for (std::size_t i = 0; i < n; ++i) dt[i] = time_s[from + i + 1] - time_s[from + i];
-  const double duration = time_s[to] - time_s[from];
-  double mean = 0;
-  for (std::size_t i = 0; i < n; ++i) mean += acc[from + i] * dt[i];
-  mean /= duration;
-  std::vector<double> velocity(n);
-  double v = 0, vMean = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    v += (acc[from + i] - mean) * dt[i];
-    velocity[i] = v;
-    vMean += v * dt[i];
+  const double period = time_s[to] - time_s[from];  // one step: the next contact starts the next step
+  const double w = 2 * std::numbers::pi / period;
+  double inPhase = 0, quadrature = 0;
+  for (std::size_t i = from; i < to; ++i) {
+    const double t = time_s[i] - time_s[from];
+    const double dt = time_s[i + 1] - time_s[i];
+    inPhase += acc[i] * std::cos(w * t) * dt;
+    quadrature += acc[i] * std::sin(w * t) * dt;
   }
-  vMean /= duration;
-  double z = 0, lo = 0, hi = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    z += (velocity[i] - vMean) * dt[i];
-    lo = std::min(lo, z);
-    hi = std::max(hi, z);
-  }
-  return hi - lo;
+  const double amplitude = 2 / period * std::hypot(inPhase, quadrature);  // of the acceleration, m/s^2
+  return 2 * amplitude / (w * w);
 }
 
 std::string modelDescription(const WaistSettings& s, double k) {

@@ -18,8 +18,9 @@ enum class WaistLengthModel {
 // Zijlstra and Hof 2003 proposed 1.25, from young adults with the sensor near L3. The vertical excursion
 // measured at L5 is larger than the centre of mass's (most likely the pelvis turning under the sensor): on
 // mobgap's straight walks it is 1.2-1.35 times the excursion the references' strides imply, and K = 1.25
-// makes the strides 8-11 % long. Mobilise-D (Soltani et al. 2021) fitted the constant for an L5 sensor over every
-// participant of its multiple-sclerosis project: 4.739 / 4 = 1.185 (mobgap's SlZijlstra, "ms_all").
+// makes the strides 7-9 % long (8-11 % with the whole double-integrated excursion). Mobilise-D (Soltani et al. 2021)
+// fitted the constant for an L5 sensor over every participant of its multiple-sclerosis project: 4.739 / 4 = 1.185
+// (mobgap's SlZijlstra, "ms_all").
 inline constexpr double kGeneralPendulumK = 4.739 / 4;
 
 // Turns of the trunk (El-Gohary et al. 2014, "Continuous monitoring of turning in patients with movement
@@ -59,7 +60,7 @@ struct WaistSettings {
 //   al. 2012 use the sign of the vertical-axis angular rate the same way).
 // - Turns: from the trunk's yaw rate (El-Gohary et al. 2014, above), in SegmentAnalysis::turns.
 // - Step length: the inverted pendulum (Zijlstra and Hof 2003), h from the vertical acceleration
-//   integrated twice over each step with the step's periodicity removing the drift; or the seed's
+//   integrated twice: its fundamental over each step, one period per step (waist_analysis.cpp); or the seed's
 //   peak-to-peak model.
 Result<SegmentAnalysis> analyzeWaist(const Recording& si, const WaistSettings& settings = {});
 

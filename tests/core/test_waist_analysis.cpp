@@ -238,10 +238,13 @@ TEST(WaistAnalysis, MobgapInitialContactsAndBoutParameters) {
   EXPECT_LE(medianAbs(s.indip5.timingErrors_s), 0.04);
   EXPECT_LE(mean(s.indip5.cadenceErrorPct), 3.0);
   EXPECT_LE(mean(s.stereo5.cadenceErrorPct), 3.0);
-  // Stride length per straight bout with the general constant (4.6 % and 5.1 %; 8.5 % and 10.6 % with
-  // Zijlstra and Hof's 1.25).
-  EXPECT_LE(mean(s.indip5.lengthErrorPct), 7.0);
-  EXPECT_LE(mean(s.stereo5.lengthErrorPct), 7.0);
+  // Stride length per straight bout with the general constant (3.8 % and 3.7 %; 4.6 % and 5.1 % from the
+  // whole double-integrated excursion; 8.5 % and 10.6 % with Zijlstra and Hof's 1.25), and per daily
+  // activity's bout (35.3 % and 22.6 %; 41.3 % and 28.0 % from the whole excursion).
+  EXPECT_LE(mean(s.indip5.lengthErrorPct), 5.0);
+  EXPECT_LE(mean(s.stereo5.lengthErrorPct), 5.0);
+  EXPECT_LE(mean(s.indip11.lengthErrorPct), 38.0);
+  EXPECT_LE(mean(s.stereo11.lengthErrorPct), 25.0);
   EXPECT_EQ(s.indip5.sidesRight, s.indip5.sidesCompared);
   EXPECT_GE(s.indip5.sidesCompared, 25u);
   const Scores daily = [&] {
@@ -298,15 +301,15 @@ TEST(WaistAnalysis, MobgapPersonalCalibration) {
   print("Test5 Stereophoto, personal K", personal.stereo5);
   print("Test11 INDIP, personal K", personal.indip11);
   print("Test11 Stereophoto, personal K", personal.stereo11);
-  // On the other straight walk the general constant is already within 5-6 %, and a constant fitted on one
-  // 4-5 m walk (its distance itself derived from the reference's speed) does not beat it (9-10 %); on the
-  // slow, turning daily activities, where the general constant over-estimates, the person's own halves the
-  // error.
+  // On the other straight walk the general constant is already within 3-5 %, and a constant fitted on one
+  // 4-5 m walk (its distance itself derived from the reference's speed) does not beat it (8-9 %); on the
+  // slow, turning daily activities, where the general constant over-estimates, the person's own lowers the
+  // error by a quarter to a third (35.3 -> 23.2 %, 22.6 -> 16.5 %).
   EXPECT_LT(mean(general.indip5.lengthErrorPct), 7.0);
   EXPECT_LT(mean(personal.indip5.lengthErrorPct), 12.0);
   EXPECT_LT(mean(personal.stereo5.lengthErrorPct), 10.0);
-  EXPECT_LT(mean(personal.indip11.lengthErrorPct), 0.7 * mean(general.indip11.lengthErrorPct));
-  EXPECT_LT(mean(personal.stereo11.lengthErrorPct), 0.7 * mean(general.stereo11.lengthErrorPct));
+  EXPECT_LT(mean(personal.indip11.lengthErrorPct), 0.8 * mean(general.indip11.lengthErrorPct));
+  EXPECT_LT(mean(personal.stereo11.lengthErrorPct), 0.8 * mean(general.stereo11.lengthErrorPct));
 }
 
 // A trunk that rises and falls by h each step (lowest, and decelerating hardest, at each heel strike) and
