@@ -27,17 +27,36 @@ std::vector<double> gaussianSmooth(const std::vector<double>& x, double sigmaSam
   return y;
 }
 
-std::vector<Eigen::Vector3d> movingAverage(const std::vector<Eigen::Vector3d>& x, std::size_t halfWidth) {
-  // Running sums: O(n) whatever the width.
-  std::vector<Eigen::Vector3d> prefix(x.size() + 1, Eigen::Vector3d::Zero());
+namespace {
+
+// Running sums: O(n) whatever the width.
+template <typename T>
+std::vector<T> centredMean(const std::vector<T>& x, std::size_t halfWidth, const T& zero) {
+  std::vector<T> prefix(x.size() + 1, zero);
   for (std::size_t k = 0; k < x.size(); ++k) prefix[k + 1] = prefix[k] + x[k];
-  std::vector<Eigen::Vector3d> y(x.size());
+  std::vector<T> y(x.size());
   for (std::size_t k = 0; k < x.size(); ++k) {
     const std::size_t from = k > halfWidth ? k - halfWidth : 0;
     const std::size_t to = std::min(x.size() - 1, k + halfWidth);
     y[k] = (prefix[to + 1] - prefix[from]) / static_cast<double>(to - from + 1);
   }
   return y;
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector3d> movingAverage(const std::vector<Eigen::Vector3d>& x, std::size_t halfWidth) {
+  return centredMean(x, halfWidth, Eigen::Vector3d::Zero().eval());
+}
+
+std::vector<double> movingAverage(const std::vector<double>& x, std::size_t halfWidth) {
+  return centredMean(x, halfWidth, 0.0);
+}
+
+std::vector<double> boxGaussianSmooth(const std::vector<double>& x, double sigmaSamples) {
+  // Three passes of a box of width w have the variance 3 (w^2 - 1) / 12 = sigma^2.
+  const auto half = static_cast<std::size_t>(std::lround((std::sqrt(4 * sigmaSamples * sigmaSamples + 1) - 1) / 2));
+  return movingAverage(movingAverage(movingAverage(x, half), half), half);
 }
 
 std::vector<std::size_t> dominantPeaks(const std::vector<double>& x, std::size_t minDistance, double minValue) {

@@ -14,8 +14,14 @@ namespace passo {
 // a low-pass with no phase shift and no ringing, so event times are not moved.
 std::vector<double> gaussianSmooth(const std::vector<double>& x, double sigmaSamples);
 
-// The centred moving average of a vector signal over `halfWidth` samples either side (shorter at the ends).
+// The centred moving average of a signal over `halfWidth` samples either side (shorter at the ends).
 std::vector<Eigen::Vector3d> movingAverage(const std::vector<Eigen::Vector3d>& x, std::size_t halfWidth);
+std::vector<double> movingAverage(const std::vector<double>& x, std::size_t halfWidth);
+
+// Nearly gaussianSmooth in O(n) whatever sigma: three passes of a moving average (Wells 1986, "Efficient
+// synthesis of Gaussian filters by cascaded uniform filters", IEEE PAMI 8(2)). For wide kernels, where
+// the exact Gaussian's cost grows with sigma.
+std::vector<double> boxGaussianSmooth(const std::vector<double>& x, double sigmaSamples);
 
 // Indices of local maxima at least `minValue` high that are the largest value within `minDistance`
 // samples either side (the highest of peaks closer than that wins).

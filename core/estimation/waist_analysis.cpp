@@ -156,7 +156,7 @@ void flagTurns(std::vector<SegmentStride>& strides, const std::vector<double>& t
 // threshold, one direction each, kept when they turn kTrunkTurnDeg or more.
 std::vector<WalkTurn> trunkTurns(const std::vector<double>& yawRate, const std::vector<double>& time_s, double fs) {
   constexpr double deg = 180 / std::numbers::pi;
-  const std::vector<double> rate = gaussianSmooth(yawRate, kTrunkTurnSmoothingS * fs);
+  const std::vector<double> rate = boxGaussianSmooth(yawRate, kTrunkTurnSmoothingS * fs);
   std::vector<WalkTurn> turns;
   std::size_t k = 0;
   while (k < rate.size()) {
