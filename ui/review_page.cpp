@@ -36,6 +36,7 @@
 #include "estimation/report_values.h"
 #include "estimation/segment_analysis.h"
 #include "estimation/stride_models.h"
+#include "estimation/version.h"
 #include "gait_cycle_chart.h"
 #include "gait_phase_chart.h"
 #include "io/analysis_json.h"
@@ -283,6 +284,14 @@ bool ReviewPage::showSegmentAnalysis(const Recording& si, const std::string& pla
         const QString fitted = QString::fromStdString(m.fitted.substr(0, 10));
         model = m.speedRegression ? tr("the patient's speed regression (fitted %1)").arg(fitted)
                                   : tr("the patient's constant K = %1 (fitted %2)").arg(m.k, 0, 'f', 3).arg(fitted);
+        if (!fittedByThisAlgorithm(m)) {
+          const QString now =
+              QString::fromUtf8(algorithmVersion().data(), static_cast<qsizetype>(algorithmVersion().size()));
+          const bool recorded = !m.algorithmVersion.empty() && m.algorithmVersion != kAlgorithmNotRecorded;
+          model += recorded ? tr(" — fitted by algorithm %1, this is %2: fit it again")
+                                  .arg(QString::fromStdString(m.algorithmVersion), now)
+                            : tr(" — fitted by an earlier algorithm (not recorded), this is %1: fit it again").arg(now);
+        }
       }
     }
   }

@@ -2,6 +2,7 @@
 // in the workspace by fit-model, applied by analyze (the same patient, the same placement).
 #include "patient_models.h"
 
+#include "estimation/version.h"
 #include "io/workspace.h"
 
 namespace passo::cli {
@@ -39,12 +40,17 @@ Result<std::string> applyPatientModel(const std::string& workspace, const std::s
     return "the stored constant is for the " + m.lengthModel + " model, not " + lengthModelName(placement, model) +
            ": the general constant";
   }
+  // A model another algorithm fitted is still applied (the clinician chose it), and said so.
+  const bool recorded = !m.algorithmVersion.empty() && m.algorithmVersion != kAlgorithmNotRecorded;
+  const std::string by = recorded ? "algorithm " + m.algorithmVersion : "an earlier algorithm (not recorded)";
+  const std::string older =
+      fittedByThisAlgorithm(m) ? "" : " by " + by + ", this is " + std::string(algorithmVersion()) + ": fit it again";
   if (m.speedRegression) {
     return "speed regression L = " + std::to_string(m.speedRegression->slope) + " V + " +
            std::to_string(m.speedRegression->intercept) + " fitted " + m.fitted + " on " +
-           std::to_string(m.distance_m) + " m";
+           std::to_string(m.distance_m) + " m" + older;
   }
-  return "K " + std::to_string(m.k) + " fitted " + m.fitted + " on " + std::to_string(m.distance_m) + " m";
+  return "K " + std::to_string(m.k) + " fitted " + m.fitted + " on " + std::to_string(m.distance_m) + " m" + older;
 }
 
 Result<void> storePatientModel(const std::string& workspace, const std::string& pseudonym, GaitModel model) {

@@ -7,6 +7,7 @@
 
 #include <unistd.h>
 
+#include "estimation/version.h"
 #include "io/calibration_json.h"
 
 namespace passo {
@@ -53,6 +54,10 @@ CREATE TABLE gait_model(
 ALTER TABLE gait_model ADD COLUMN slope_m_per_mps REAL;
 ALTER TABLE gait_model ADD COLUMN intercept_m REAL;
 ALTER TABLE gait_model ADD COLUMN r2 REAL;
+)sql",
+    // 3 -> 4: which analysis fitted a model ('' for those stored before: algorithm 0.3.0 or older).
+    R"sql(
+ALTER TABLE gait_model ADD COLUMN algorithm_version TEXT NOT NULL DEFAULT '';
 )sql",
 };
 
@@ -392,10 +397,14 @@ Result<std::optional<Calibration>> Workspace::latestCalibration(const std::strin
   return std::optional<Calibration>(std::move(*calibration));
 }
 
+bool fittedByThisAlgorithm(const GaitModel& model) {
+  return model.algorithmVersion == algorithmVersion();
+}
+
 Result<std::int64_t> Workspace::storeGaitModel(const GaitModel& m) {
   auto st = m_db.prepare(
       "INSERT INTO gait_model(patient_id, placement, length_model, k, distance_m, source, fitted, slope_m_per_mps, "
-      "intercept_m, r2) VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+      "intercept_m, r2, algorithm_version) VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   if (!st) return failure<std::int64_t>(st.error());
   st->bind(1, m.patientId).bind(2, m.placement).bind(3, m.lengthModel).bind(4, m.k).bind(5, m.distance_m);
   st->bind(6, m.source).bind(7, m.fitted.empty() ? isoTimestampNow() : m.fitted);
@@ -404,6 +413,7 @@ Result<std::int64_t> Workspace::storeGaitModel(const GaitModel& m) {
   } else {
     st->bindNull(8).bindNull(9).bindNull(10);
   }
+  st->bind(11, m.algorithmVersion.empty() ? std::string(algorithmVersion()) : m.algorithmVersion);
   if (auto ok = st->run(); !ok) return failure<std::int64_t>(ok.error());
   const std::int64_t id = m_db.lastInsertId();
   std::string what = "K " + std::to_string(m.k);
@@ -419,8 +429,8 @@ Result<std::int64_t> Workspace::storeGaitModel(const GaitModel& m) {
 
 Result<std::optional<GaitModel>> Workspace::latestGaitModel(std::int64_t patientId, const std::string& placement) {
   auto st = m_db.prepare(
-      "SELECT id, length_model, k, distance_m, source, fitted, slope_m_per_mps, intercept_m, r2 FROM gait_model "
-      "WHERE patient_id = ? AND placement = ? ORDER BY id DESC LIMIT 1");
+      "SELECT id, length_model, k, distance_m, source, fitted, slope_m_per_mps, intercept_m, r2, algorithm_version "
+      "FROM gait_model WHERE patient_id = ? AND placement = ? ORDER BY id DESC LIMIT 1");
   if (!st) return failure<std::optional<GaitModel>>(st.error());
   st->bind(1, patientId).bind(2, placement);
   auto row = st->step();
@@ -438,6 +448,7 @@ Result<std::optional<GaitModel>> Workspace::latestGaitModel(std::int64_t patient
   if (!st->isNull(6) && !st->isNull(7)) {
     m.speedRegression = SpeedRegression{st->real(6), st->real(7), st->isNull(8) ? 0.0 : st->real(8)};
   }
+  m.algorithmVersion = st->text(9);
   return std::optional<GaitModel>(m);
 }
 
@@ -490,7 +501,8 @@ Result<nlohmann::ordered_json> Workspace::exportPatient(std::int64_t patientId) 
   }
   // The personal stride-length models, every one (oldest first: the latest stays the latest on import).
   auto models = m_db.prepare(
-      "SELECT placement, length_model, k, distance_m, source, fitted, slope_m_per_mps, intercept_m, r2 FROM gait_model "
+      "SELECT placement, length_model, k, distance_m, source, fitted, slope_m_per_mps, intercept_m, r2, "
+      "algorithm_version FROM gait_model "
       "WHERE patient_id = ? ORDER BY id");
   if (!models) return failure<nlohmann::ordered_json>(models.error());
   models->bind(1, patientId);
@@ -507,6 +519,7 @@ Result<nlohmann::ordered_json> Workspace::exportPatient(std::int64_t patientId) 
       model["intercept_m"] = models->real(7);
       model["r2"] = models->isNull(8) ? 0.0 : models->real(8);
     }
+    model["algorithm_version"] = models->text(9);
     out["gait_models"].push_back(model);
   }
   (void)audit("patient exported", p.pseudonym);
@@ -559,6 +572,10 @@ Result<std::int64_t> Workspace::importPatient(const nlohmann::ordered_json& in) 
       model.distance_m = m.value("distance_m", 0.0);
       model.source = m.value("source", "");
       model.fitted = m.value("fitted", "");  // when it was fitted, not when it moved
+      // By which analysis; not recorded (an export from before it was kept, or of a model stored before)
+      // must not become this one's.
+      const std::string by = m.value("algorithm_version", std::string());
+      model.algorithmVersion = by.empty() ? std::string(kAlgorithmNotRecorded) : by;
       if (m.contains("slope_m_per_mps")) {
         model.speedRegression = SpeedRegression{m.at("slope_m_per_mps").get<double>(),
                                                 m.at("intercept_m").get<double>(), m.value("r2", 0.0)};

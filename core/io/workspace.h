@@ -56,7 +56,16 @@ struct GaitModel {
   std::string source;       // the calibration walk's file or recording (the walks', comma-separated)
   std::string fitted;       // ISO-8601; empty when storing: now
   std::optional<SpeedRegression> speedRegression;  // the person's L = a V + b (the seed's speed calibration)
+  // The analysis that fitted it (version.h): empty when storing means this one. Read back empty, or
+  // kAlgorithmNotRecorded from an export without it: stored before the workspace kept it (0.3.0 or older).
+  std::string algorithmVersion;
 };
+
+inline constexpr const char* kAlgorithmNotRecorded = "not recorded";
+
+// Whether the analysis running now fitted `model`: a constant fitted on another algorithm's excursions or
+// angles may no longer be the person's (0.4.0 changed the lower back's step excursion).
+bool fittedByThisAlgorithm(const GaitModel& model);
 
 struct AuditEntry {
   std::string at;
@@ -71,7 +80,7 @@ struct AuditEntry {
 // finished (a crash) is found at the next start and recovered, never lost.
 class Workspace {
  public:
-  static constexpr int kSchemaVersion = 3;
+  static constexpr int kSchemaVersion = 4;
 
   static Result<Workspace> open(const std::string& path);
   [[nodiscard]] int schemaVersion() const { return m_version; }

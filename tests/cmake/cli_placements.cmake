@@ -84,7 +84,7 @@ run(0 "L = .* V \\+ .* from 3 walks" fit-model shank90.csv shank110.csv shank120
     --distance 22.04 --distance 25.27 --distance 26.22 -o regression.json)
 run(0 "" analyze shank.csv --model regression.json --json regression_applied.json)
 expect_length_and_model(regression_applied.json 1.21 1.31 "speed regression" "the speed regression applied (truth 1.27 m)")
-# Stored with the patient instead (schema 3) and applied by a later analyze of the same placement.
+# Stored with the patient instead (schema 4) and applied by a later analyze of the same placement.
 run(2 "no patient 'S1'" fit-model shank90.csv --distance 22 --workspace reg.passo --patient S1)
 execute_process(COMMAND ${SQLITE3} ${WORK}/reg.passo
                         "INSERT INTO patient(pseudonym, created) VALUES('S1', '2026-12-14')" RESULT_VARIABLE code)

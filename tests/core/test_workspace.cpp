@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <optional>
 
+#include "estimation/version.h"
 #include "io/workspace.h"
 
 namespace passo {
@@ -87,7 +88,7 @@ TEST(Workspace, MigratesVersionOneAndStoresGaitModels) {
   }
   auto ws = Workspace::open(file);
   ASSERT_TRUE(ws) << ws.error().describe();
-  EXPECT_EQ(ws->schemaVersion(), 3);
+  EXPECT_EQ(ws->schemaVersion(), 4);
   auto patients = ws->findPatients("P-7");
   ASSERT_TRUE(patients);
   ASSERT_EQ(patients->size(), 1u);
@@ -143,11 +144,12 @@ TEST(Workspace, MigratesVersionTwoAndStoresASpeedRegression) {
     auto db = SqliteDb::open(file);
     ASSERT_TRUE(
         db->exec("ALTER TABLE gait_model DROP COLUMN slope_m_per_mps; ALTER TABLE gait_model DROP COLUMN "
-                 "intercept_m; ALTER TABLE gait_model DROP COLUMN r2; PRAGMA user_version=2;"));
+                 "intercept_m; ALTER TABLE gait_model DROP COLUMN r2; ALTER TABLE gait_model DROP COLUMN "
+                 "algorithm_version; PRAGMA user_version=2;"));
   }
   auto ws = Workspace::open(file);
   ASSERT_TRUE(ws) << ws.error().describe();
-  EXPECT_EQ(ws->schemaVersion(), 3);
+  EXPECT_EQ(ws->schemaVersion(), 4);
   auto constant = ws->latestGaitModel(id, "shank_right");
   ASSERT_TRUE(constant && constant->has_value());
   EXPECT_DOUBLE_EQ((*constant)->k, 0.91);
@@ -170,6 +172,56 @@ TEST(Workspace, MigratesVersionTwoAndStoresASpeedRegression) {
   ASSERT_TRUE(moved->speedRegression);
   EXPECT_DOUBLE_EQ(moved->speedRegression->intercept, 0.78);
   EXPECT_EQ(moved->fitted, (*latest)->fitted);  // when it was fitted, not when it moved
+}
+
+// A version-3 workspace gains the algorithm that fitted each model: those stored before read back as not
+// recorded, and are not this algorithm's; a model stored now is; both travel with the export.
+TEST(Workspace, ModelsKeepTheAlgorithmThatFittedThem) {
+  TempDir dir;
+  const std::string file = (dir.path / "w.sqlite").string();
+  std::int64_t id = 0;
+  {
+    auto ws = Workspace::open(file);
+    ASSERT_TRUE(ws);
+    Patient p;
+    p.pseudonym = "P-9";
+    auto added = ws->addPatient(p);
+    ASSERT_TRUE(added);
+    id = *added;
+    GaitModel k;
+    k.patientId = id;
+    k.placement = "waist";
+    k.lengthModel = "pendulum";
+    k.k = 1.04;
+    k.distance_m = 10;
+    ASSERT_TRUE(ws->storeGaitModel(k));
+  }
+  {  // back to version 3, as a workspace of the previous release would be
+    auto db = SqliteDb::open(file);
+    ASSERT_TRUE(db->exec("ALTER TABLE gait_model DROP COLUMN algorithm_version; PRAGMA user_version=3;"));
+  }
+  auto ws = Workspace::open(file);
+  ASSERT_TRUE(ws) << ws.error().describe();
+  EXPECT_EQ(ws->schemaVersion(), 4);
+  auto old = ws->latestGaitModel(id, "waist");
+  ASSERT_TRUE(old && old->has_value());
+  EXPECT_EQ((*old)->algorithmVersion, "");
+  EXPECT_FALSE(fittedByThisAlgorithm(**old));
+  auto movedOld = modelAfterExportImport(*ws, id, "waist", dir.path / "old.sqlite");
+  ASSERT_TRUE(movedOld);
+  EXPECT_FALSE(fittedByThisAlgorithm(*movedOld));  // an export does not make it this algorithm's
+  GaitModel now = **old;
+  now.algorithmVersion.clear();
+  now.fitted.clear();
+  now.k = 1.06;
+  ASSERT_TRUE(ws->storeGaitModel(now));
+  auto latest = ws->latestGaitModel(id, "waist");
+  ASSERT_TRUE(latest && latest->has_value());
+  EXPECT_EQ((*latest)->algorithmVersion, std::string(algorithmVersion()));
+  EXPECT_TRUE(fittedByThisAlgorithm(**latest));
+  auto moved = modelAfterExportImport(*ws, id, "waist", dir.path / "new.sqlite");
+  ASSERT_TRUE(moved);
+  EXPECT_TRUE(fittedByThisAlgorithm(*moved));
 }
 
 TEST(Workspace, RefusesANewerSchema) {

@@ -603,6 +603,7 @@ class ReviewTest : public QObject {
     const QString summary = page.summaryText();
     QVERIFY2(summary.contains(QStringLiteral("steps/min")) && summary.contains(QStringLiteral("K = 0.880")),
              qPrintable(summary));
+    QVERIFY2(!summary.contains(QStringLiteral("fit it again")), qPrintable(summary));  // this algorithm's
     QCOMPARE(page.strideModel()->rowCount(), 0);
     // The stride table shows the segment's strides: the columns a shank fills, contacts by their name.
     const QAbstractItemModel* table = page.strideTable()->model();
@@ -695,6 +696,13 @@ class ReviewTest : public QObject {
     QCOMPARE(QString::fromStdString((*pairModel)->lengthModel), QStringLiteral("double-segment"));
     QVERIFY2(std::abs(page.segmentAnalysis()->summary.strideLength_m.mean - 1.27) < 0.02,
              qPrintable(QString::number(page.segmentAnalysis()->summary.strideLength_m.mean)));
+    // A model another algorithm fitted still applies (the shank alone again), and the summary says to fit it
+    // again.
+    model.algorithmVersion = "0.3.0";
+    QVERIFY(ws->storeGaitModel(model));
+    QVERIFY2(page.openRecording(file, &error), qPrintable(error));
+    QVERIFY2(page.summaryText().contains(QStringLiteral("fitted by algorithm 0.3.0, this is ")),
+             qPrintable(page.summaryText()));
     // Without a patient there is nowhere to keep it: refused, with the reason.
     ReviewPage anonymous;
     anonymous.setReportContext(context);
