@@ -405,9 +405,8 @@ class ResultPage : public QWizardPage {
                         .arg(vectorText(split.scale, 4))
                         .arg(vectorText(split.axisAngleDeg, 2));
           } else {
-            html << tr(
-                "<p>Gain: nominal. The accelerometer's poses did not turn the sensor about every axis "
-                "enough to fit it (move between poses by turning the sensor, not sliding it).</p>");
+            html << tr("<p>Gain: nominal, not fitted from the accelerometer's poses: %1.</p>")
+                        .arg(QString::fromStdString(flips.error().message));
           }
         }
       } else {

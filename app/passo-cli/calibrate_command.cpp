@@ -53,11 +53,7 @@ int calibrate(const std::string& sensor, const std::string& session, const std::
       auto flips = readRecordingCsv(flipSession);
       if (!flips) return badInput(flips.error().describe());
       auto withGain = gyroGainFromFlipSession(*flips, *accel, result->calibration);
-      if (!withGain) {
-        return badInput(flipSession +
-                        ": its poses do not fix the gyro's gain (six flips or more about every axis, "
-                        "each agreeing with the accelerometer within 0.15 deg, are needed)");
-      }
+      if (!withGain) return badInput(flipSession + ": no gyro gain from its poses: " + withGain.error().message);
       result->calibration = *withGain;
     }
     printWarnings(result->warnings);

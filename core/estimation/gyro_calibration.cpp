@@ -202,12 +202,11 @@ Result<GyroCalibrationResult> calibrateGyroscope(const Recording& session, const
   return result;
 }
 
-std::optional<GyroCalibration> gyroGainFromFlipSession(const Recording& flipSession, const AccelCalibration& accel,
-                                                       const GyroCalibration& rest,
-                                                       const GyroCalibrationSettings& settings) {
+Result<GyroCalibration> gyroGainFromFlipSession(const Recording& flipSession, const AccelCalibration& accel,
+                                                const GyroCalibration& rest, const GyroCalibrationSettings& settings) {
   const std::vector<Segment> poses = findStaticSegments(flipSession, settings.segments);
   auto gain = gyroGainByFlips(gyroFlips(flipSession, poses, accel, rest), rest.gain);
-  if (!gain) return std::nullopt;
+  if (!gain) return tl::unexpected(gain.error());
   GyroCalibration cal = rest;
   cal.gain = *gain;
   cal.method = "flips";

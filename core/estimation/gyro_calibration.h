@@ -78,11 +78,11 @@ Result<GyroCalibrationResult> calibrateGyroscope(const Recording& session,
                                                  const std::optional<AccelCalibration>& accel = std::nullopt,
                                                  const GyroCalibrationSettings& settings = {});
 
-// A rest calibration's gain from another session's flips (the accelerometer's free-hand or six-position
-// session, as the in-field calibration records it), its bias kept: "flips". None when that session's flips
-// do not fix the gain (see gyroGainByFlips).
-std::optional<GyroCalibration> gyroGainFromFlipSession(const Recording& flipSession, const AccelCalibration& accel,
-                                                       const GyroCalibration& rest,
-                                                       const GyroCalibrationSettings& settings = {});
+// A rest calibration's gain from another session's flips (the accelerometer's free-hand or faces-and-edges
+// session, as the in-field calibration records it), its bias kept: "flips". An error saying why when that
+// session's flips do not fix the gain (gyroGainByFlips).
+Result<GyroCalibration> gyroGainFromFlipSession(const Recording& flipSession, const AccelCalibration& accel,
+                                                const GyroCalibration& rest,
+                                                const GyroCalibrationSettings& settings = {});
 
 }  // namespace passo

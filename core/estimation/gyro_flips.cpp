@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <sstream>
+#include <string>
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
@@ -39,12 +41,12 @@ double rmsDeg(const Eigen::VectorXd& r) {
   return r.norm() / std::sqrt(static_cast<double>(r.size()) / 3) * kDeg;
 }
 
-// Gauss-Newton on `params` (numeric Jacobian): `rotationsOf(params)` gives every flip's rotation. None
-// when a direction of the parameters is not seen by the flips (the Jacobian's smallest singular value
-// below `minSingular`).
+// Gauss-Newton on `params` (numeric Jacobian): `rotationsOf(params)` gives every flip's rotation. An
+// error when a direction of the parameters is not seen by the flips (the Jacobian's smallest singular
+// value below `minSingular`), or when they disagree after the fit.
 template <int N, typename RotationsOf>
-std::optional<Eigen::Matrix<double, N, 1>> fit(const std::vector<GyroFlip>& flips, RotationsOf rotationsOf,
-                                               double minSingular) {
+Result<Eigen::Matrix<double, N, 1>> fit(const std::vector<GyroFlip>& flips, RotationsOf rotationsOf,
+                                        double minSingular) {
   Eigen::Matrix<double, N, 1> p = Eigen::Matrix<double, N, 1>::Zero();
   for (int iteration = 0; iteration < 15; ++iteration) {
     const Eigen::VectorXd r = residuals(flips, rotationsOf(p));
@@ -56,12 +58,23 @@ std::optional<Eigen::Matrix<double, N, 1>> fit(const std::vector<GyroFlip>& flip
       jacobian.col(j) = (residuals(flips, rotationsOf(q)) - r) / h;
     }
     Eigen::JacobiSVD<Eigen::MatrixXd> svd(jacobian, Eigen::ComputeThinU | Eigen::ComputeThinV);
-    if (svd.singularValues()(N - 1) < minSingular) return std::nullopt;
+    if (svd.singularValues()(N - 1) < minSingular) {
+      return fail(
+          "the moves between the poses do not turn the sensor about every axis (turn it over different "
+          "edges between the poses)");
+    }
     const Eigen::Matrix<double, N, 1> step = -svd.solve(r);
     p += step;
     if (step.norm() < 1e-10) break;
   }
-  if (rmsDeg(residuals(flips, rotationsOf(p))) > kFlipAgreementDeg) return std::nullopt;
+  if (const double rms = rmsDeg(residuals(flips, rotationsOf(p))); rms > kFlipAgreementDeg) {
+    std::ostringstream why;
+    why.precision(2);
+    why << std::fixed << "the gyro's turns and the accelerometer's gravity disagree by " << rms << " deg RMS over the "
+        << flips.size() << " moves between the poses (at most " << kFlipAgreementDeg
+        << "): a pose not still, or an accelerometer calibrated from too few poses";
+    return fail(why.str());
+  }
   return p;
 }
 
@@ -99,12 +112,15 @@ std::optional<Eigen::Matrix3d> gyroAlignmentByFlips(const std::vector<GyroFlip>&
     return out;
   };
   auto angle = fit<3>(flips, rotationsOf, 0.3);
-  if (!angle) return std::nullopt;
+  if (!angle) return std::nullopt;  // the turns' own gain is kept, whatever the reason
   return smallRotation(*angle);
 }
 
-std::optional<Eigen::Matrix3d> gyroGainByFlips(const std::vector<GyroFlip>& flips, const Eigen::Matrix3d& gain) {
-  if (flips.size() < kMinFlipsForGain) return std::nullopt;
+Result<Eigen::Matrix3d> gyroGainByFlips(const std::vector<GyroFlip>& flips, const Eigen::Matrix3d& gain) {
+  if (flips.size() < kMinFlipsForGain) {
+    return fail(std::to_string(flips.size()) + " moves between still poses turned the sensor by 20 deg or more; " +
+                std::to_string(kMinFlipsForGain) + " are needed (six faces alone give five: add the edges)");
+  }
   // Rates (I + P) G^-1 c, P's nine entries the parameters: relative changes of scale, axes and rotation.
   const Eigen::Matrix3d toRate = gain.inverse();
   auto rotationsOf = [&](const Eigen::Matrix<double, 9, 1>& p) {
@@ -114,8 +130,9 @@ std::optional<Eigen::Matrix3d> gyroGainByFlips(const std::vector<GyroFlip>& flip
     return out;
   };
   auto p = fit<9>(flips, rotationsOf, 0.1);
-  if (!p) return std::nullopt;
-  return ((Eigen::Matrix3d::Identity() + Eigen::Map<const Eigen::Matrix3d>(p->data())) * toRate).inverse();
+  if (!p) return tl::unexpected(p.error());
+  return Eigen::Matrix3d(
+      ((Eigen::Matrix3d::Identity() + Eigen::Map<const Eigen::Matrix3d>(p->data())) * toRate).inverse());
 }
 
 }  // namespace passo

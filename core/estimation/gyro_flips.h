@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include "estimation/calibration.h"
+#include "estimation/error.h"
 #include "estimation/recording.h"
 #include "estimation/static_segments.h"
 
@@ -36,8 +37,8 @@ std::vector<GyroFlip> gyroFlips(const Recording& session, const std::vector<Segm
 // the flips do not fix it (fewer than two rotation axes) or still disagree with it.
 std::optional<Eigen::Matrix3d> gyroAlignmentByFlips(const std::vector<GyroFlip>& flips, const Eigen::Matrix3d& gain);
 
-// The whole gain (scale factors and axes, counts per rad/s), from `gain` as the start; none with fewer
-// than six flips, flips that do not fix it, or flips that still disagree with it.
-std::optional<Eigen::Matrix3d> gyroGainByFlips(const std::vector<GyroFlip>& flips, const Eigen::Matrix3d& gain);
+// The whole gain (scale factors and axes, counts per rad/s), from `gain` as the start. An error saying
+// why with fewer than six flips, flips that do not fix it, or flips that still disagree with it.
+Result<Eigen::Matrix3d> gyroGainByFlips(const std::vector<GyroFlip>& flips, const Eigen::Matrix3d& gain);
 
 }  // namespace passo

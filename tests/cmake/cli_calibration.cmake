@@ -35,7 +35,7 @@ if(NOT gyroMethod STREQUAL "flips")
   message(FATAL_ERROR "the gyro's gain from the flips: method ${gyroMethod}")
 endif()
 # Flips that cannot fix the gain (a rest session's none) are refused, and the file keeps its gyro block.
-run(2 "passo-cli: rest.csv: its poses do not fix the gyro's gain" calibrate gyro rest.csv --flips rest.csv -o field.json)
+run(2 "passo-cli: rest.csv: no gyro gain from its poses: 0 moves between still poses" calibrate gyro rest.csv --flips rest.csv -o field.json)
 file(READ ${WORK}/field.json after)
 string(JSON gyroMethod GET "${after}" gyro method)
 if(NOT gyroMethod STREQUAL "flips")

@@ -9,8 +9,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "estimation/accel_calibration.h"
 #include "estimation/calibration.h"
 #include "estimation/gyro_calibration.h"
+#include "estimation/gyro_flips.h"
+#include "estimation/static_segments.h"
 #include "test_data.h"
 
 namespace passo {
@@ -166,6 +169,36 @@ TEST(ImucalReference, CalibratedFerrarisSessionMatchesImucalsFirstRows) {
   // Values are around 9.8 m/s^2 and 0.05 deg/s: 1e-9 absolute is far below what any formula change moves.
   EXPECT_LT(worstAcc, 1e-9);
   EXPECT_LT(worstGyr, 1e-9);
+}
+
+// The flips on a real unit (imucal's hand-placed Ferraris session, 102.4 Hz): found without its annotation
+// (8 moves between still poses, the 3 turns), and the gyro's turns and the accelerometer's gravity
+// disagree by 0.6-0.9 deg over them however the gyro is turned or scaled: hand-placed faces, a six-face
+// accelerometer. The turns' gain is kept, unaligned, and the flips' fit is refused with the figure.
+TEST(ImucalReference, TheRealSessionsFlipsAreCheckedAgainstGravity) {
+  const auto dir = test::sharedData() / "imucal";
+  PASSO_REQUIRE_FILE(dir / "example_ferraris_session.csv");
+  Recording session;
+  for (const Row& r : readRows(dir / "example_ferraris_session.csv", Layout::GyroFirst)) {
+    session.time_s.push_back(static_cast<double>(session.time_s.size()) / 102.4);
+    session.acc.push_back(r.acc);               // m/s^2
+    session.gyr.push_back(r.gyr * kRadPerDeg);  // deg/s
+  }
+  auto accel = calibrateAccelerometer(session);
+  ASSERT_TRUE(accel) << accel.error().describe();
+  auto gyro = calibrateGyroscope(session, accel->calibration);
+  ASSERT_TRUE(gyro) << gyro.error().describe();
+  EXPECT_EQ(gyro->calibration.method, "rotations");
+  EXPECT_EQ(gyro->turns.size(), 3u);
+  EXPECT_EQ(gyro->flips, 8u);
+  EXPECT_FALSE(gyro->alignmentDeg);
+  GyroCalibration rest = gyro->calibration;
+  rest.gain = Eigen::Matrix3d::Identity();
+  auto fromFlips =
+      gyroGainByFlips(gyroFlips(session, findStaticSegments(session), accel->calibration, rest), rest.gain);
+  ASSERT_FALSE(fromFlips);
+  std::printf("[ figures ] imucal's real session: %s\n", fromFlips.error().message.c_str());
+  EXPECT_NE(fromFlips.error().message.find("disagree by 0."), std::string::npos) << fromFlips.error().message;
 }
 
 // eGait's compact calibration (../shared/data/egait-calibration, MIT, gaitmap-datasets at 61cc27a):
