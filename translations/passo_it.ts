@@ -172,7 +172,7 @@
         <translation>%1 m, distanza in %2 minuti (dall&apos;inizio della registrazione; %3 m/s in media)</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/report_labels.cpp" line="106"/>
+        <location filename="../ui/report/report_labels.cpp" line="101"/>
         <source>%n turn(s) of %1° or more, %2° in %3 s on average</source>
         <translation>
             <numerusform>%n rotazione di %1° o più, in media %2° in %3 s</numerusform>
@@ -180,32 +180,32 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="116"/>
+        <location filename="../ui/report/report_labels.cpp" line="111"/>
         <source>rise %1 s</source>
         <translation>alzata %1 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="117"/>
+        <location filename="../ui/report/report_labels.cpp" line="112"/>
         <source>walk out %1 s</source>
         <translation>andata %1 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="118"/>
+        <location filename="../ui/report/report_labels.cpp" line="113"/>
         <source>turn %1 s (%2°)</source>
         <translation>giro %1 s (%2°)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="119"/>
+        <location filename="../ui/report/report_labels.cpp" line="114"/>
         <source>walk back %1 s</source>
         <translation>ritorno %1 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="120"/>
+        <location filename="../ui/report/report_labels.cpp" line="115"/>
         <source>turn and sit %1 s</source>
         <translation>giro e seduta %1 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="129"/>
+        <location filename="../ui/report/report_labels.cpp" line="124"/>
         <source>%1 %2 / %3 %4 (SI %5 %)</source>
         <translation>%1 %2 / %3 %4 (SI %5 %)</translation>
     </message>

@@ -287,9 +287,9 @@ bool ReviewPage::showSegmentAnalysis(const Recording& si, const std::string& pla
         if (!fittedByThisAlgorithm(m)) {
           const QString now =
               QString::fromUtf8(algorithmVersion().data(), static_cast<qsizetype>(algorithmVersion().size()));
-          const bool recorded = !m.algorithmVersion.empty() && m.algorithmVersion != kAlgorithmNotRecorded;
-          model += recorded ? tr(" — fitted by algorithm %1, this is %2: fit it again")
-                                  .arg(QString::fromStdString(m.algorithmVersion), now)
+          const auto fittedBy = fittingAlgorithm(m);
+          model += fittedBy ? tr(" — fitted by algorithm %1, this is %2: fit it again")
+                                  .arg(QString::fromStdString(*fittedBy), now)
                             : tr(" — fitted by an earlier algorithm (not recorded), this is %1: fit it again").arg(now);
         }
       }

@@ -41,8 +41,8 @@ Result<std::string> applyPatientModel(const std::string& workspace, const std::s
            ": the general constant";
   }
   // A model another algorithm fitted is still applied (the clinician chose it), and said so.
-  const bool recorded = !m.algorithmVersion.empty() && m.algorithmVersion != kAlgorithmNotRecorded;
-  const std::string by = recorded ? "algorithm " + m.algorithmVersion : "an earlier algorithm (not recorded)";
+  const auto fittedBy = fittingAlgorithm(m);
+  const std::string by = fittedBy ? "algorithm " + *fittedBy : "an earlier algorithm (not recorded)";
   const std::string older =
       fittedByThisAlgorithm(m) ? "" : " by " + by + ", this is " + std::string(algorithmVersion()) + ": fit it again";
   if (m.speedRegression) {

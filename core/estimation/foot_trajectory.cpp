@@ -2,19 +2,13 @@
 
 #include <cmath>
 
+#include "estimation/rotations.h"
+
 namespace passo {
 
 namespace {
 
 const Eigen::Vector3d kUp = Eigen::Vector3d::UnitZ();
-
-// Exact rotation for a constant rate over dt: the rotation vector w*dt as a quaternion.
-Eigen::Quaterniond rotationIncrement(const Eigen::Vector3d& rate, double dt) {
-  const Eigen::Vector3d rotation = rate * dt;
-  const double angle = rotation.norm();
-  if (angle < 1e-12) return Eigen::Quaterniond::Identity();
-  return Eigen::Quaterniond(Eigen::AngleAxisd(angle, rotation / angle));
-}
 
 // Initial tilt from the mean specific force over the first still stretch (heading is arbitrary: the
 // nav frame's x is fixed later by the first stride). Returns the measured gravity magnitude too.
@@ -101,7 +95,7 @@ Result<FootTrajectory> trackFoot(const Recording& si, const FootTrajectorySettin
       const Eigen::Vector3d predictedUp = q.conjugate() * kUp;
       rate += settings.tiltGainPerS * measuredUp.cross(predictedUp);
     }
-    q = (q * rotationIncrement(rate, dt)).normalized();
+    q = (q * rotationVector(rate * dt)).normalized();
     out.sensorToNav[k] = q;
 
     const Eigen::Vector3d acc = q * si.acc[k] - gravity * kUp;

@@ -9,6 +9,8 @@
 #include <Eigen/LU>
 #include <Eigen/SVD>
 
+#include "estimation/rotations.h"
+
 namespace passo {
 
 namespace {
@@ -16,15 +18,14 @@ namespace {
 constexpr double kDeg = 180.0 / std::numbers::pi;
 constexpr std::size_t kMinFlipsForGain = 6;  // two constraints each, for nine unknowns with margin
 
-Eigen::Matrix3d smallRotation(const Eigen::Vector3d& angle) {
-  const double n = angle.norm();
-  return n < 1e-15 ? Eigen::Matrix3d::Identity() : Eigen::AngleAxisd(n, angle / n).toRotationMatrix();
+Eigen::Matrix3d rotationMatrix(const Eigen::Vector3d& r) {
+  return rotationVector(r).toRotationMatrix();
 }
 
 // The flip's rotation (end pose to start pose) with rates = toRate c.
 Eigen::Matrix3d flipRotation(const GyroFlip& f, const Eigen::Matrix3d& toRate) {
   Eigen::Matrix3d c = Eigen::Matrix3d::Identity();
-  for (std::size_t i = 0; i < f.counts.size(); ++i) c = c * smallRotation(toRate * f.counts[i] * f.dt_s[i]);
+  for (std::size_t i = 0; i < f.counts.size(); ++i) c = c * rotationMatrix(toRate * f.counts[i] * f.dt_s[i]);
   return c;
 }
 
@@ -106,14 +107,14 @@ std::optional<Eigen::Matrix3d> gyroAlignmentByFlips(const std::vector<GyroFlip>&
   std::vector<Eigen::Matrix3d> own;
   for (const GyroFlip& f : flips) own.push_back(flipRotation(f, toRate));
   auto rotationsOf = [&](const Eigen::Vector3d& angle) {
-    const Eigen::Matrix3d q = smallRotation(angle);
+    const Eigen::Matrix3d q = rotationMatrix(angle);
     std::vector<Eigen::Matrix3d> out;
     for (const Eigen::Matrix3d& c : own) out.push_back(q * c * q.transpose());
     return out;
   };
   auto angle = fit<3>(flips, rotationsOf, 0.3);
   if (!angle) return std::nullopt;  // the turns' own gain is kept, whatever the reason
-  return smallRotation(*angle);
+  return rotationMatrix(*angle);
 }
 
 Result<Eigen::Matrix3d> gyroGainByFlips(const std::vector<GyroFlip>& flips, const Eigen::Matrix3d& gain) {

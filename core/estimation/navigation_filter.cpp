@@ -12,6 +12,8 @@
 
 #include <Eigen/Cholesky>
 
+#include "estimation/rotations.h"
+
 namespace passo {
 
 namespace {
@@ -33,18 +35,6 @@ struct State {
   Eigen::Vector3d ba = Eigen::Vector3d::Zero();
   Eigen::Vector3d bg = Eigen::Vector3d::Zero();
 };
-
-Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d m;
-  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return m;
-}
-
-Eigen::Quaterniond rotationVector(const Eigen::Vector3d& r) {
-  const double angle = r.norm();
-  if (angle < 1e-15) return Eigen::Quaterniond::Identity();
-  return Eigen::Quaterniond(Eigen::AngleAxisd(angle, r / angle));
-}
 
 // Applies an error-state correction to a nominal state (attitude error in the nav frame).
 void inject(State& s, const Vector15& dx) {

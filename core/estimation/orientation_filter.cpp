@@ -6,23 +6,13 @@
 
 #include <Eigen/LU>
 
+#include "estimation/rotations.h"
+
 namespace passo {
 
 namespace {
 
 const Eigen::Vector3d kUp = Eigen::Vector3d::UnitZ();
-
-Eigen::Quaterniond rotationVector(const Eigen::Vector3d& r) {
-  const double angle = r.norm();
-  if (angle < 1e-15) return Eigen::Quaterniond::Identity();
-  return Eigen::Quaterniond(Eigen::AngleAxisd(angle, r / angle));
-}
-
-Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d m;
-  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return m;
-}
 
 // The field's strength and dip (angle below the horizontal) seen with a given "up" in the sensor frame.
 struct FieldShape {

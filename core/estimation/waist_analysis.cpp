@@ -259,6 +259,19 @@ Result<Detection> detect(const Recording& si, const WaistSettings& s) {
 
 }  // namespace
 
+TurnStatistics turnStatistics(const std::vector<WalkTurn>& turns) {
+  TurnStatistics out;
+  out.count = turns.size();
+  if (turns.empty()) return out;
+  for (const WalkTurn& t : turns) {
+    out.meanDeg += std::abs(t.deg);
+    out.meanDuration_s += t.end_s - t.start_s;
+  }
+  out.meanDeg /= static_cast<double>(turns.size());
+  out.meanDuration_s /= static_cast<double>(turns.size());
+  return out;
+}
+
 Result<SegmentAnalysis> analyzeWaist(const Recording& si, const WaistSettings& s) {
   auto d = detect(si, s);
   if (!d) return tl::unexpected(d.error());

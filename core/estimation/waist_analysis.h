@@ -32,6 +32,14 @@ inline constexpr double kTrunkTurnPeakDegps = 15;
 inline constexpr double kTrunkTurnEdgeDegps = 5;
 inline constexpr double kTrunkTurnDeg = 45;
 
+// The turns' count, mean angle (either way) and mean duration: what Review and the report say of them.
+struct TurnStatistics {
+  std::size_t count = 0;
+  double meanDeg = 0;
+  double meanDuration_s = 0;
+};
+TurnStatistics turnStatistics(const std::vector<WalkTurn>& turns);
+
 struct WaistSettings {
   // l of the inverted pendulum: the sensor's height above the floor when standing (leg length will do).
   // Without it no length is estimated (the strides keep their times; a warning says why).

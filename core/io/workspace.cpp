@@ -401,6 +401,11 @@ bool fittedByThisAlgorithm(const GaitModel& model) {
   return model.algorithmVersion == algorithmVersion();
 }
 
+std::optional<std::string> fittingAlgorithm(const GaitModel& model) {
+  if (model.algorithmVersion.empty() || model.algorithmVersion == kAlgorithmNotRecorded) return std::nullopt;
+  return model.algorithmVersion;
+}
+
 Result<std::int64_t> Workspace::storeGaitModel(const GaitModel& m) {
   auto st = m_db.prepare(
       "INSERT INTO gait_model(patient_id, placement, length_model, k, distance_m, source, fitted, slope_m_per_mps, "

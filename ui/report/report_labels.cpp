@@ -97,16 +97,11 @@ QString ReportLabels::protocolResult(const std::string& protocol, const WalkProg
 
 QString ReportLabels::trunkTurns(const std::vector<WalkTurn>& turns) {
   if (turns.empty()) return {};
-  double angle = 0, duration = 0;
-  for (const WalkTurn& t : turns) {
-    angle += std::abs(t.deg);
-    duration += t.end_s - t.start_s;
-  }
-  const auto n = static_cast<double>(turns.size());
-  return tr("%n turn(s) of %1° or more, %2° in %3 s on average", nullptr, static_cast<int>(turns.size()))
+  const TurnStatistics t = turnStatistics(turns);
+  return tr("%n turn(s) of %1° or more, %2° in %3 s on average", nullptr, static_cast<int>(t.count))
       .arg(kTrunkTurnDeg, 0, 'f', 0)
-      .arg(angle / n, 0, 'f', 0)
-      .arg(duration / n, 0, 'f', 1);
+      .arg(t.meanDeg, 0, 'f', 0)
+      .arg(t.meanDuration_s, 0, 'f', 1);
 }
 
 QString ReportLabels::tugPhases(const TugBreakdown& b) {
