@@ -7,6 +7,8 @@
 
 #include <algorithm>
 
+#include "event_colours.h"
+
 namespace passo {
 
 GaitCycleChart::GaitCycleChart(QWidget* parent) : QChartView(parent) {
@@ -54,7 +56,7 @@ void GaitCycleChart::setCurve(const GaitCycleCurve& curve, const QString& title,
   mean->setPen(QPen(QColor(0x1f, 0x5f, 0x99), 2));
   auto* toeOff = new QLineSeries;
   toeOff->setName(tr("toe-off"));
-  toeOff->setPen(QPen(QColor(0xd3, 0x54, 0x00), 1.5, Qt::DashLine));
+  toeOff->setPen(QPen(event_colours::kToeOff, 1.5, Qt::DashLine));
   const double margin = 0.08 * std::max(1e-9, hi - lo);
   toeOff->append(curve.toeOffPct, lo - margin);
   toeOff->append(curve.toeOffPct, hi + margin);

@@ -2,6 +2,7 @@
 
 #include <QAreaSeries>
 #include <QChart>
+#include <QLegend>
 #include <QLegendMarker>
 #include <QLineSeries>
 #include <QScatterSeries>
@@ -11,19 +12,23 @@
 #include <numbers>
 
 #include "estimation/decimation.h"
+#include "event_colours.h"
 
 namespace passo {
 
 namespace {
 constexpr std::size_t kBuckets = 2000;
 constexpr double kDeg = 180.0 / std::numbers::pi;
-// The foot's events: heel strike, foot-flat, heel-off, toe-off.
-const std::array<QColor, 4> kEventColours{QColor(0xc0, 0x39, 0x2b), QColor(0x27, 0x7d, 0x3e), QColor(0x8e, 0x44, 0xad),
-                                          QColor(0xd3, 0x54, 0x00)};
-// A segment's initial contacts by side (as in its PDF report); final contacts keep the toe-off colour.
-const QColor kLeftContact(0xc0, 0x39, 0x2b);
-const QColor kRightContact(0x1f, 0x77, 0xb4);
-const QColor kUnknownSideContact(0x7f, 0x8c, 0x8d);
+// The foot's events: heel strike, foot-flat, heel-off, toe-off; a shape each as well as a colour, so that
+// they are told apart without colour too.
+const std::array<QColor, 4> kEventColours{event_colours::kHeelStrike, event_colours::kFootFlat, event_colours::kHeelOff,
+                                          event_colours::kToeOff};
+const std::array<QScatterSeries::MarkerShape, 4> kEventShapes{
+    QScatterSeries::MarkerShapeCircle, QScatterSeries::MarkerShapeRectangle,
+    QScatterSeries::MarkerShapeRotatedRectangle, QScatterSeries::MarkerShapeTriangle};
+using event_colours::kLeftContact;
+using event_colours::kRightContact;
+using event_colours::kUnknownSideContact;
 
 void colour(QScatterSeries* s, const QColor& c) {
   s->setColor(c);
@@ -38,6 +43,7 @@ GaitPhaseChart::GaitPhaseChart(QWidget* parent) : QChartView(parent) {
   QChart* c = chart();
   c->setTitle(tr("Gait phases: foot pitch rate, stance shaded"));
   c->legend()->setAlignment(Qt::AlignTop);
+  c->legend()->setMarkerShape(QLegend::MarkerShapeFromSeries);  // the events' shapes, not squares
   c->setMargins(QMargins(4, 4, 4, 4));
 
   m_time = new QValueAxis;
@@ -71,7 +77,8 @@ GaitPhaseChart::GaitPhaseChart(QWidget* parent) : QChartView(parent) {
   attach(m_rate);
   for (std::size_t i = 0; i < 4; ++i) {
     m_events[i] = new QScatterSeries;
-    m_events[i]->setMarkerSize(7);
+    m_events[i]->setMarkerSize(8);
+    m_events[i]->setMarkerShape(kEventShapes[i]);
     attach(m_events[i]);
   }
   nameSeries(true, false);

@@ -37,6 +37,7 @@
 #include "estimation/segment_analysis.h"
 #include "estimation/stride_models.h"
 #include "estimation/version.h"
+#include "event_colours.h"
 #include "gait_cycle_chart.h"
 #include "gait_phase_chart.h"
 #include "io/analysis_json.h"
@@ -424,7 +425,7 @@ void ReviewPage::showNoAnalysis(const std::string& reason) {
 void ReviewPage::markEventsInSignals(const QString& contactName, const std::vector<double>& contacts_s,
                                      const QString& liftName, const std::vector<double>& lifts_s) {
   const std::vector<SignalChart::EventMarks> marks{{contactName, QColor(0x20, 0x24, 0x2a), contacts_s},
-                                                   {liftName, QColor(0xd3, 0x54, 0x00), lifts_s}};
+                                                   {liftName, event_colours::kToeOff, lifts_s}};
   m_gyroChart->setEvents(marks);
   m_accChart->setEvents(marks);
 }

@@ -1,6 +1,7 @@
 # passo_report: the PDF report, painted with QtGui only (no Widgets), so that `passo-cli analyze --pdf`
 # prints the same report as the GUI from the command line.
 set(PASSO_REPORT_SOURCES
+  event_colours.h
   report_labels.cpp report_labels.h
   report_pdf.cpp report_pdf.h
   report_segment_pdf.cpp report_segment_pdf.h

@@ -12,6 +12,7 @@
 
 #include "estimation/gait_cycle.h"
 #include "estimation/report_values.h"
+#include "event_colours.h"
 #include "report_labels.h"
 #include "report_painter.h"
 #include "report_plot.h"
@@ -144,10 +145,10 @@ class ReportWriter : public ReportPainter {
       const double from = e.heelStrike_s.value_or(t[e.stance.first]);
       const double to = e.toeOff_s.value_or(t[e.stance.last]);
       plot.spans.push_back({std::max(from, t[i0]), std::min(to, t[i1]), kStance});
-      if (e.heelStrike_s) plot.markers.push_back({*e.heelStrike_s, QStringLiteral("HS"), QColor(0xc0, 0x39, 0x2b)});
-      plot.markers.push_back({e.footFlat_s, QStringLiteral("FF"), QColor(0x27, 0x7d, 0x3e)});
-      plot.markers.push_back({e.heelOff_s, QStringLiteral("HO"), QColor(0x8e, 0x44, 0xad)});
-      if (e.toeOff_s) plot.markers.push_back({*e.toeOff_s, QStringLiteral("TO"), QColor(0xd3, 0x54, 0x00)});
+      if (e.heelStrike_s) plot.markers.push_back({*e.heelStrike_s, QStringLiteral("HS"), event_colours::kHeelStrike});
+      plot.markers.push_back({e.footFlat_s, QStringLiteral("FF"), event_colours::kFootFlat});
+      plot.markers.push_back({e.heelOff_s, QStringLiteral("HO"), event_colours::kHeelOff});
+      if (e.toeOff_s) plot.markers.push_back({*e.toeOff_s, QStringLiteral("TO"), event_colours::kToeOff});
     }
     return plot;
   }
@@ -168,7 +169,7 @@ class ReportWriter : public ReportPainter {
     }
     plot.bands.push_back(band);
     plot.lines.push_back(mean);
-    plot.markers.push_back({c.toeOffPct, tr("toe-off"), QColor(0xd3, 0x54, 0x00)});
+    plot.markers.push_back({c.toeOffPct, tr("toe-off"), event_colours::kToeOff});
     return plot;
   }
 

@@ -156,7 +156,7 @@ void paintPlot(QPainter& p, const QRectF& area, const Plot& plot, double mm) {
   for (const PlotMarker& m : plot.markers) {
     p.setPen(QPen(m.colour, 0.2 * mm, Qt::DashLine));
     p.drawLine(QPointF(X(m.x), frame.top()), QPointF(X(m.x), frame.bottom()));
-    p.setPen(m.colour);
+    p.setPen(m.colour.darker(135));  // the label is read as text: darker than its line, for contrast on paper
     p.drawText(QRectF(X(m.x) - 5 * mm, frame.top() + 0.3 * mm, 10 * mm, fm.height()), Qt::AlignHCenter, m.label);
   }
   p.setClipping(false);

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "estimation/report_values.h"
+#include "event_colours.h"
 #include "report_labels.h"
 #include "report_painter.h"
 #include "report_plot.h"
@@ -20,9 +21,9 @@ constexpr double kSignalWindowS = 8;  // a few strides: contacts stay readable
 constexpr double kFlagsMm = 24;
 constexpr double kSideMm = 12;
 
-const QColor kLeft(0xc0, 0x39, 0x2b);
-const QColor kRight(0x1f, 0x77, 0xb4);
-const QColor kFinal(0xd3, 0x54, 0x00);
+const QColor& kLeft = event_colours::kLeftContact;
+const QColor& kRight = event_colours::kRightContact;
+const QColor& kFinal = event_colours::kToeOff;
 
 class SegmentReportWriter : public ReportPainter {
   Q_DECLARE_TR_FUNCTIONS(SegmentReportWriter)
