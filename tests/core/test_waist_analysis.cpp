@@ -39,12 +39,24 @@ struct Scores {
   // Unmatched detections where the reference itself has a hole (no contact for over 1.6 of its median step
   // times: out of the cameras' volume, a turn the insoles missed): counted in falsePositives, and here.
   std::size_t inReferenceHoles = 0;
+  // The reference's own gaps in what it knows: a contact it marks without a time (NaN: the insoles saw a
+  // step and could not time it), taken by one of our detections between that contact's timed neighbours
+  // (counted in falsePositives, and here); and a contact it lists twice, under 0.1 s apart (one step:
+  // two contacts cannot be that close), which one detection cannot match twice (in falseNegatives, and here).
+  std::size_t untimedReferenceContacts = 0, repeatedReferenceContacts = 0;
+  std::size_t untimedInReference = 0;  // the reference's untimed contacts, taken by a detection or not
   std::vector<double> timingErrors_s;
   std::vector<double> cadenceErrorPct, lengthErrorPct, speedErrorPct, strideTimeErrorPct;
   std::size_t sidesRight = 0, sidesCompared = 0;
   [[nodiscard]] double f1() const {
     return 2.0 * static_cast<double>(truePositives) /
            static_cast<double>(2 * truePositives + falsePositives + falseNegatives);
+  }
+  // F1 against the contacts the reference gives: its untimed ones matched, its repeated ones once.
+  [[nodiscard]] double f1AsTheReferenceKnowsThem() const {
+    return 2.0 * static_cast<double>(truePositives) /
+           static_cast<double>(2 * truePositives + falsePositives - untimedReferenceContacts + falseNegatives -
+                               repeatedReferenceContacts);
   }
   [[nodiscard]] double f1CoveredByReference() const {
     return 2.0 * static_cast<double>(truePositives) /
@@ -81,6 +93,9 @@ void scoreBout(const SegmentAnalysis& a, const nlohmann::json& wb, Scores& s, do
   }
   std::vector<bool> used(ours.size(), false);
   std::size_t matched = 0;
+  for (std::size_t r = 1; r < ref.size(); ++r) {
+    if (ref[r] - ref[r - 1] < 0.1) ++s.repeatedReferenceContacts;
+  }
   for (std::size_t r = 0; r < ref.size(); ++r) {
     std::size_t best = ours.size();
     for (std::size_t o = 0; o < ours.size(); ++o) {
@@ -98,6 +113,34 @@ void scoreBout(const SegmentAnalysis& a, const nlohmann::json& wb, Scores& s, do
     if (side != Side::Unknown) {
       ++s.sidesCompared;
       if ((side == Side::Left) == (refSides[r] == "Left")) ++s.sidesRight;
+    }
+  }
+  // Each untimed reference contact takes one of our unmatched detections between its timed neighbours.
+  const auto& events = wb["InitialContact_Event"];
+  std::vector<bool> untimed(ours.size(), false);
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    if (events[i].is_number()) continue;
+    ++s.untimedInReference;
+    double before = from, after = to;
+    for (std::size_t j = i; j-- > 0;) {
+      if (events[j].is_number()) {
+        before = events[j].get<double>();
+        break;
+      }
+    }
+    for (std::size_t j = i + 1; j < events.size(); ++j) {
+      if (events[j].is_number()) {
+        after = events[j].get<double>();
+        break;
+      }
+    }
+    for (std::size_t o = 0; o < ours.size(); ++o) {
+      const double t = a.initialContacts_s[ours[o]];
+      if (!used[o] && !untimed[o] && t > before && t < after) {
+        untimed[o] = true;
+        ++s.untimedReferenceContacts;
+        break;
+      }
     }
   }
   s.truePositives += matched;
@@ -195,10 +238,12 @@ MobgapScores scoreMobgap(const WaistSettings& base, const std::map<std::string, 
 
 void print(const char* name, const Scores& s) {
   std::printf(
-      "%s: F1 %.3f (TP %zu FP %zu FN %zu; %.3f without the %zu FP in reference holes), IC timing median %+.3f s, "
+      "%s: F1 %.3f (TP %zu FP %zu FN %zu; %.3f with the reference's %zu untimed contacts matched and %zu repeated "
+      "ones once; %.3f without the %zu FP in reference holes), IC timing median %+.3f s, "
       "median |e| %.3f s; sides %zu/%zu; "
       "per bout |rel. error| mean: cadence %.1f %%, stride length %.1f %%, speed %.1f %% (%zu bouts)\n",
-      name, s.f1(), s.truePositives, s.falsePositives, s.falseNegatives, s.f1CoveredByReference(), s.inReferenceHoles,
+      name, s.f1(), s.truePositives, s.falsePositives, s.falseNegatives, s.f1AsTheReferenceKnowsThem(),
+      s.untimedReferenceContacts, s.repeatedReferenceContacts, s.f1CoveredByReference(), s.inReferenceHoles,
       median(s.timingErrors_s),
       [&] {
         std::vector<double> m;
@@ -215,6 +260,9 @@ Scores combined(const Scores& a, const Scores& b) {
   s.falsePositives += b.falsePositives;
   s.falseNegatives += b.falseNegatives;
   s.inReferenceHoles += b.inReferenceHoles;
+  s.untimedReferenceContacts += b.untimedReferenceContacts;
+  s.repeatedReferenceContacts += b.repeatedReferenceContacts;
+  s.untimedInReference += b.untimedInReference;
   s.timingErrors_s.insert(s.timingErrors_s.end(), b.timingErrors_s.begin(), b.timingErrors_s.end());
   return s;
 }
@@ -259,6 +307,12 @@ TEST(WaistAnalysis, MobgapInitialContactsAndBoutParameters) {
   // and shuffling steps inside the reference bouts show no loading peak).
   EXPECT_GE(combined(s.indip11, s.stereo11).f1(), 0.80);
   EXPECT_GE(combined(s.indip11, s.stereo11).f1CoveredByReference(), 0.88);
+  // Where the insoles saw a step they could not time, a contact is found between its neighbours (13 of 13
+  // and 8 of 8); against the contacts the reference gives, F1 is 0.864 and 0.870.
+  const Scores daily11 = combined(s.indip11, s.stereo11);
+  EXPECT_EQ(daily11.untimedReferenceContacts, daily11.untimedInReference);
+  EXPECT_GE(daily11.untimedInReference, 10u);
+  EXPECT_GE(daily11.f1AsTheReferenceKnowsThem(), 0.85);
   EXPECT_LE(medianAbs(combined(s.indip11, s.stereo11).timingErrors_s), 0.05);
 }
 
