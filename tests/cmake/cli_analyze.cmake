@@ -49,7 +49,8 @@ execute_process(COMMAND ${SQLITE3} ws.passo "INSERT INTO calibration(device, cre
 if(NOT code EQUAL 0)
   message(FATAL_ERROR "sqlite3 could not store the calibration")
 endif()
-run(0 "unit-5's calibration of 2026-12-14" analyze walkdev.csv --workspace ws.passo --json fromws.json)
+# The message dates the calibration by its file's own `created` (the day `calibrate` ran: any day).
+run(0 "unit-5's calibration of 20[0-9][0-9]-[01][0-9]-[0-3][0-9]T" analyze walkdev.csv --workspace ws.passo --json fromws.json)
 file(READ ${WORK}/fromws.json fromws)
 string(JSON wsLength GET "${fromws}" summary stride_length_m mean)
 if(NOT wsLength STREQUAL length)
