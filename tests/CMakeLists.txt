@@ -11,6 +11,7 @@ set(PASSO_TEST_DEFINITIONS
 # Core and io tests: GoogleTest, no Qt anywhere in the binary.
 add_executable(core_tests
   core/test_calibration_json.cpp
+  core/test_bilateral_timing.cpp
   core/test_calibration_simulated.cpp
   core/test_decimation.cpp
   core/test_device_clock.cpp

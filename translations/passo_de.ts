@@ -47,132 +47,142 @@
     </message>
     <message>
         <location filename="../ui/report/report_labels.cpp" line="22"/>
+        <source>Step time</source>
+        <translation>Schrittzeit</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="23"/>
+        <source>Double support</source>
+        <translation>Doppelstandphase</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="24"/>
         <source>Clearance</source>
         <translation>Bodenfreiheit</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="23"/>
+        <location filename="../ui/report/report_labels.cpp" line="25"/>
         <source>Strike angle</source>
         <translation>Aufsatzwinkel</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="24"/>
+        <location filename="../ui/report/report_labels.cpp" line="26"/>
         <source>Toe-off angle</source>
         <translation>Abstoßwinkel</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="25"/>
+        <location filename="../ui/report/report_labels.cpp" line="27"/>
         <source>Incline</source>
         <translation>Steigung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="26"/>
+        <location filename="../ui/report/report_labels.cpp" line="28"/>
         <source>Turn</source>
         <translation>Drehung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="27"/>
         <location filename="../ui/report/report_labels.cpp" line="29"/>
+        <location filename="../ui/report/report_labels.cpp" line="31"/>
         <source>Cadence</source>
         <translation>Kadenz</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="28"/>
+        <location filename="../ui/report/report_labels.cpp" line="30"/>
         <source>Distance walked</source>
         <translation>Gehstrecke</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="30"/>
+        <location filename="../ui/report/report_labels.cpp" line="32"/>
         <source>Walking time</source>
         <translation>Gehzeit</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="31"/>
+        <location filename="../ui/report/report_labels.cpp" line="33"/>
         <source>Side</source>
         <translation>Seite</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="36"/>
+        <location filename="../ui/report/report_labels.cpp" line="38"/>
         <source>strides/min</source>
         <translation>Doppelschritte/min</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="37"/>
+        <location filename="../ui/report/report_labels.cpp" line="39"/>
         <source>steps/min</source>
         <translation>Schritte/min</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="48"/>
+        <location filename="../ui/report/report_labels.cpp" line="50"/>
         <source>partial</source>
         <translation>unvollständig</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="49"/>
+        <location filename="../ui/report/report_labels.cpp" line="51"/>
         <source>turn</source>
         <translation>Kurve</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="50"/>
+        <location filename="../ui/report/report_labels.cpp" line="52"/>
         <source>saturated</source>
         <translation>gesättigt</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="51"/>
+        <location filename="../ui/report/report_labels.cpp" line="53"/>
         <source>low quality</source>
         <translation>geringe Qualität</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="52"/>
+        <location filename="../ui/report/report_labels.cpp" line="54"/>
         <source>backward</source>
         <translation>rückwärts</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="53"/>
+        <location filename="../ui/report/report_labels.cpp" line="55"/>
         <source>excluded</source>
         <translation>ausgeschlossen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="58"/>
+        <location filename="../ui/report/report_labels.cpp" line="60"/>
         <source>Initial contact (s)</source>
         <translation>Initialkontakt (s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="59"/>
+        <location filename="../ui/report/report_labels.cpp" line="61"/>
         <source>Final contact (s)</source>
         <translation>Endkontakt (s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="69"/>
+        <location filename="../ui/report/report_labels.cpp" line="71"/>
         <source>not measured: %1</source>
         <translation>nicht gemessen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="73"/>
+        <location filename="../ui/report/report_labels.cpp" line="75"/>
         <source>%1 s, from the first way-point to the last (%2 way-points; %3 m walked)</source>
         <translation>%1 s, vom ersten bis zum letzten Wegpunkt (%2 Wegpunkte; %3 m gegangen)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="77"/>
+        <location filename="../ui/report/report_labels.cpp" line="79"/>
         <source>%1 s, from the first way-point to the last (%2 way-points)</source>
         <translation>%1 s, vom ersten bis zum letzten Wegpunkt (%2 Wegpunkte)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="81"/>
+        <location filename="../ui/report/report_labels.cpp" line="83"/>
         <source>; phases %1 s</source>
         <translation>; Phasen %1 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="87"/>
+        <location filename="../ui/report/report_labels.cpp" line="89"/>
         <source>%1 m/s, speed over the middle 10 m (10 m in %2 s; %3 m walked)</source>
         <translation>%1 m/s, Geschwindigkeit auf den mittleren 10 m (10 m in %2 s; %3 m gegangen)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="92"/>
+        <location filename="../ui/report/report_labels.cpp" line="94"/>
         <source>%1 m, distance in %2 minutes (from the recording&apos;s start; %3 m/s on average)</source>
         <translation>%1 m, Strecke in %2 Minuten (ab Beginn der Aufnahme; im Mittel %3 m/s)</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/report_labels.cpp" line="101"/>
+        <location filename="../ui/report/report_labels.cpp" line="103"/>
         <source>%n turn(s) of %1° or more, %2° in %3 s on average</source>
         <translation>
             <numerusform>%n Drehung von %1° oder mehr, im Mittel %2° in %3 s</numerusform>
@@ -180,32 +190,32 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="111"/>
+        <location filename="../ui/report/report_labels.cpp" line="113"/>
         <source>rise %1 s</source>
         <translation>Aufstehen %1 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="112"/>
+        <location filename="../ui/report/report_labels.cpp" line="114"/>
         <source>walk out %1 s</source>
         <translation>Hinweg %1 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="113"/>
+        <location filename="../ui/report/report_labels.cpp" line="115"/>
         <source>turn %1 s (%2°)</source>
         <translation>Wende %1 s (%2°)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="114"/>
+        <location filename="../ui/report/report_labels.cpp" line="116"/>
         <source>walk back %1 s</source>
         <translation>Rückweg %1 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="115"/>
+        <location filename="../ui/report/report_labels.cpp" line="117"/>
         <source>turn and sit %1 s</source>
         <translation>Drehen und Hinsetzen %1 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="124"/>
+        <location filename="../ui/report/report_labels.cpp" line="126"/>
         <source>%1 %2 / %3 %4 (SI %5 %)</source>
         <translation>%1 %2 / %3 %4 (SI %5 %)</translation>
     </message>
@@ -283,138 +293,143 @@
         <translation>Symmetrieindex (%)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="126"/>
+        <location filename="../ui/report/report_painter.cpp" line="125"/>
         <source>Symmetry index (Robinson et al. 1987): (left - right) / mean of the two x 100 %; 0 is symmetric, positive where the left is the larger. The strides, plots and path of this report are the %1&apos;s.</source>
         <translation>Symmetrieindex (Robinson et al. 1987): (links - rechts) / Mittel der beiden x 100 %; 0 ist symmetrisch, positiv, wo links größer ist. Die Doppelschritte, Diagramme und der Pfad dieses Berichts sind die des %1.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="129"/>
+        <location filename="../ui/report/report_painter.cpp" line="128"/>
         <source>left foot</source>
         <translation>linken Fußes</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="129"/>
+        <location filename="../ui/report/report_painter.cpp" line="128"/>
         <source>right foot</source>
         <translation>rechten Fußes</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="143"/>
+        <location filename="../ui/report/report_painter.cpp" line="132"/>
+        <source>Step time: from the other foot&apos;s heel strike to this foot&apos;s. Double support: both feet on the ground, from this foot&apos;s heel strike to the other&apos;s toe-off and from the other&apos;s heel strike to this foot&apos;s toe-off, in % of this foot&apos;s gait cycle (Perry 1992); from both recordings on one clock.</source>
+        <translation>Schrittzeit: vom Fersenaufsatz des anderen Fußes bis zu dem dieses Fußes. Doppelstandphase: beide Füße am Boden, vom Fersenaufsatz dieses Fußes bis zur Zehenablösung des anderen und vom Fersenaufsatz des anderen bis zur Zehenablösung dieses Fußes, in % seines Gangzyklus (Perry 1992); aus beiden Aufzeichnungen auf einer Uhr.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="150"/>
         <source>Passo %1, algorithm %2 — %3</source>
         <translation>Passo %1, Algorithmus %2 — %3</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="146"/>
+        <location filename="../ui/report/report_painter.cpp" line="153"/>
         <source>no patient</source>
         <translation>kein Patient</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="148"/>
+        <location filename="../ui/report/report_painter.cpp" line="155"/>
         <source>Page %1 of %2</source>
         <translation>Seite %1 von %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="154"/>
+        <location filename="../ui/report/report_painter.cpp" line="161"/>
         <source>%1 samples at %2 Hz, %3 s</source>
         <translation>%1 Abtastwerte bei %2 Hz, %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="156"/>
+        <location filename="../ui/report/report_painter.cpp" line="163"/>
         <source>Gait assessment report</source>
         <translation>Befund der Ganganalyse</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="159"/>
+        <location filename="../ui/report/report_painter.cpp" line="166"/>
         <source>female</source>
         <translation>weiblich</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="159"/>
+        <location filename="../ui/report/report_painter.cpp" line="166"/>
         <source>male</source>
         <translation>männlich</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="160"/>
+        <location filename="../ui/report/report_painter.cpp" line="167"/>
         <source>%1 years</source>
         <translation>%1 Jahre</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="160"/>
-        <location filename="../ui/report/report_painter.cpp" line="162"/>
+        <location filename="../ui/report/report_painter.cpp" line="167"/>
+        <location filename="../ui/report/report_painter.cpp" line="169"/>
         <source>not given</source>
         <translation>nicht angegeben</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="162"/>
+        <location filename="../ui/report/report_painter.cpp" line="169"/>
         <source>Patient</source>
         <translation>Patient</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="163"/>
+        <location filename="../ui/report/report_painter.cpp" line="170"/>
         <source>Age, sex</source>
         <translation>Alter, Geschlecht</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="164"/>
+        <location filename="../ui/report/report_painter.cpp" line="171"/>
         <source>Session</source>
         <translation>Sitzung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="165"/>
+        <location filename="../ui/report/report_painter.cpp" line="172"/>
         <source>Test protocol</source>
         <translation>Testprotokoll</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="165"/>
+        <location filename="../ui/report/report_painter.cpp" line="172"/>
         <source>free walk</source>
         <translation>freies Gehen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="166"/>
+        <location filename="../ui/report/report_painter.cpp" line="173"/>
         <source>Test result</source>
         <translation>Testergebnis</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="166"/>
+        <location filename="../ui/report/report_painter.cpp" line="173"/>
         <source>none for this protocol</source>
         <translation>keines für dieses Protokoll</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="167"/>
+        <location filename="../ui/report/report_painter.cpp" line="174"/>
         <source>Sensor placement</source>
         <translation>Sensorposition</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="168"/>
+        <location filename="../ui/report/report_painter.cpp" line="175"/>
         <source>Recording</source>
         <translation>Aufnahme</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="175"/>
+        <location filename="../ui/report/report_painter.cpp" line="182"/>
         <source>Calibration</source>
         <translation>Kalibrierung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="176"/>
+        <location filename="../ui/report/report_painter.cpp" line="183"/>
         <source>Clinician</source>
         <translation>Untersucher</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="172"/>
+        <location filename="../ui/report/report_painter.cpp" line="179"/>
         <source>Other foot</source>
         <translation>Anderer Fuß</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="173"/>
+        <location filename="../ui/report/report_painter.cpp" line="180"/>
         <source>%1 — in the left / right comparison under the summary</source>
         <translation>%1 — im Links-rechts-Vergleich unter der Zusammenfassung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="187"/>
+        <location filename="../ui/report/report_painter.cpp" line="194"/>
         <source>No warnings.</source>
         <translation>Keine Warnungen.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/report_painter.cpp" line="193"/>
+        <location filename="../ui/report/report_painter.cpp" line="200"/>
         <source>… and %n more warning(s): Review and the analysis JSON (passo-cli analyze --json) list them all.</source>
         <translation>
             <numerusform>… und %n weitere Warnung: die Auswertung und das Analyse-JSON (passo-cli analyze --json) führen alle auf.</numerusform>
@@ -422,22 +437,22 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="198"/>
+        <location filename="../ui/report/report_painter.cpp" line="205"/>
         <source>Warning: %1</source>
         <translation>Warnung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="205"/>
+        <location filename="../ui/report/report_painter.cpp" line="212"/>
         <source>Clinical interpretation</source>
         <translation>Klinische Beurteilung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="208"/>
+        <location filename="../ui/report/report_painter.cpp" line="215"/>
         <source>Reviewed by: ____________________</source>
         <translation>Geprüft von: ____________________</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="209"/>
+        <location filename="../ui/report/report_painter.cpp" line="216"/>
         <source>Date: ______________</source>
         <translation>Datum: ______________</translation>
     </message>
@@ -445,119 +460,119 @@
 <context>
     <name>ReportWriter</name>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="79"/>
+        <location filename="../ui/report/report_pdf.cpp" line="80"/>
         <source>Foot-mounted inertial sensor, zero-velocity-aided navigation</source>
         <translation>Inertialsensor am Fuß, Navigation mit Nullgeschwindigkeits-Stützung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="81"/>
+        <location filename="../ui/report/report_pdf.cpp" line="82"/>
         <source>Summary</source>
         <translation>Zusammenfassung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="92"/>
+        <location filename="../ui/report/report_pdf.cpp" line="93"/>
         <source>Strides, flags and warnings</source>
         <translation>Doppelschritte, Markierungen und Warnungen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="84"/>
+        <location filename="../ui/report/report_pdf.cpp" line="85"/>
         <source>Strides in the summary: those with no flag. Variability (CV) only from %1 strides. Cadence in strides (one foot) per minute.</source>
         <translation>In der Zusammenfassung: Doppelschritte ohne Markierung. Variabilität (VK) erst ab %1 Doppelschritten. Kadenz in Doppelschritten (ein Fuß) pro Minute.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="110"/>
+        <location filename="../ui/report/report_pdf.cpp" line="111"/>
         <source>%1 strides found, %2 in the summary. Flagged: %3 partial (gait initiation or termination), %4 turns, %5 saturated, %6 low quality, %7 excluded by the clinician.</source>
         <translation>%1 Doppelschritte gefunden, %2 in der Zusammenfassung. Markiert: %3 unvollständig (Gangbeginn oder -ende), %4 Kurven, %5 gesättigt, %6 geringe Qualität, %7 vom Untersucher ausgeschlossen.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="119"/>
+        <location filename="../ui/report/report_pdf.cpp" line="120"/>
         <source>%1 steps back (walked backwards).</source>
         <translation>%1 Schritte zurück (rückwärts gegangen).</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="126"/>
+        <location filename="../ui/report/report_pdf.cpp" line="127"/>
         <source>Gait phases: foot pitch rate, stance shaded</source>
         <translation>Gangphasen: Nickrate des Fußes, Standphase schattiert</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="127"/>
-        <location filename="../ui/report/report_pdf.cpp" line="178"/>
+        <location filename="../ui/report/report_pdf.cpp" line="128"/>
+        <location filename="../ui/report/report_pdf.cpp" line="179"/>
         <source>Time (s)</source>
         <translation>Zeit (s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="128"/>
-        <location filename="../ui/report/report_pdf.cpp" line="204"/>
+        <location filename="../ui/report/report_pdf.cpp" line="129"/>
+        <location filename="../ui/report/report_pdf.cpp" line="205"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="158"/>
+        <location filename="../ui/report/report_pdf.cpp" line="159"/>
         <source>%1, mean ± SD of %2 cycles</source>
         <translation>%1, Mittelwert ± SA von %2 Zyklen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="159"/>
+        <location filename="../ui/report/report_pdf.cpp" line="160"/>
         <source>Gait cycle (%), heel strike to heel strike</source>
         <translation>Gangzyklus (%), Fersenaufsatz bis Fersenaufsatz</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="171"/>
+        <location filename="../ui/report/report_pdf.cpp" line="172"/>
         <source>toe-off</source>
         <translation>Zehenablösung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="177"/>
+        <location filename="../ui/report/report_pdf.cpp" line="178"/>
         <source>Stride length and speed over the walk (strides in the summary)</source>
         <translation>Doppelschrittlänge und Geschwindigkeit im Verlauf (Doppelschritte der Zusammenfassung)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="179"/>
+        <location filename="../ui/report/report_pdf.cpp" line="180"/>
         <source>m, m/s</source>
         <translation>m, m/s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="197"/>
+        <location filename="../ui/report/report_pdf.cpp" line="198"/>
         <source>Gait phases and gait cycle</source>
         <translation>Gangphasen und Gangzyklus</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="202"/>
+        <location filename="../ui/report/report_pdf.cpp" line="203"/>
         <source>Foot pitch</source>
         <translation>Nickwinkel des Fußes</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="202"/>
+        <location filename="../ui/report/report_pdf.cpp" line="203"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="204"/>
+        <location filename="../ui/report/report_pdf.cpp" line="205"/>
         <source>Pitch rate</source>
         <translation>Nickrate</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="209"/>
+        <location filename="../ui/report/report_pdf.cpp" line="210"/>
         <source>HS heel strike, FF foot-flat, HO heel-off, TO toe-off (Sabatini et al. 2005). Pitch: toes up positive.</source>
         <translation>HS Fersenaufsatz, FF Fußsohlenkontakt, HO Fersenablösung, TO Zehenablösung (Sabatini et al. 2005). Nickwinkel: Zehen hoch positiv.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="248"/>
+        <location filename="../ui/report/report_pdf.cpp" line="249"/>
         <source>Top view; grid %1 m; colour: speed, blue slow to red fast; dots: foot-flat</source>
         <translation>Draufsicht; Raster %1 m; Farbe: Geschwindigkeit, blau langsam bis rot schnell; Punkte: Fußsohlenkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="262"/>
+        <location filename="../ui/report/report_pdf.cpp" line="263"/>
         <source>Flags</source>
         <translation>Markierungen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="283"/>
+        <location filename="../ui/report/report_pdf.cpp" line="284"/>
         <source>Foot path</source>
         <translation>Fußbahn</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="293"/>
+        <location filename="../ui/report/report_pdf.cpp" line="294"/>
         <source>Stride table</source>
         <translation>Doppelschritt-Tabelle</translation>
     </message>
@@ -565,108 +580,108 @@
 <context>
     <name>SegmentReportWriter</name>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="49"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="50"/>
         <source>Body-worn inertial sensor: gait events from the segment&apos;s signal, stride length from a model</source>
         <translation>Am Körper getragener Inertialsensor: Gangereignisse aus dem Signal des Segments, Doppelschrittlänge aus einem Modell</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="52"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="53"/>
         <source>Summary</source>
         <translation>Zusammenfassung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="55"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="56"/>
         <source>Strides in the summary: those with no flag. Variability (CV) only from %1 strides. Cadence in steps (both feet) per minute.</source>
         <translation>Doppelschritte in der Zusammenfassung: die ohne Markierung. Variabilität (CV) erst ab %1 Doppelschritten. Kadenz in Schritten (beide Füße) pro Minute.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="59"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="60"/>
         <source>Strides, method and warnings</source>
         <translation>Doppelschritte, Methode und Warnungen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="71"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="72"/>
         <source>%1 of low quality: an implausible time or length</source>
         <translation>%1 von geringer Qualität: unplausible Dauer oder Länge</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="73"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="74"/>
         <source>%1 turning: the heading changed by more than %2 deg; </source>
         <translation>%1 in einer Kurve: die Gehrichtung änderte sich um mehr als %2°; </translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="76"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="77"/>
         <source>%1 strides found, %2 in the summary (%3). %4 initial contacts in %5 walking bouts.</source>
         <translation>%1 Doppelschritte gefunden, %2 in der Zusammenfassung (%3). %4 Initialkontakte in %5 Gehabschnitten.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="82"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="83"/>
         <source>Gait events: %1.</source>
         <translation>Gangereignisse: %1.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="85"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="86"/>
         <source>Turns of the trunk (yaw rate; El-Gohary et al. 2014): %1.</source>
         <translation>Drehungen des Rumpfes (Gierrate; El-Gohary et al. 2014): %1.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="89"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="90"/>
         <source>Stride length: not estimated (the model needs the patient&apos;s leg length or height).</source>
         <translation>Doppelschrittlänge: nicht geschätzt (das Modell braucht die Beinlänge oder Körpergröße des Patienten).</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="90"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="91"/>
         <source>Stride length: %1.</source>
         <translation>Doppelschrittlänge: %1.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="97"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="98"/>
         <source>Gait events: %1</source>
         <translation>Gangereignisse: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="98"/>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="133"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="99"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="134"/>
         <source>Time (s)</source>
         <translation>Zeit (s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="131"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="132"/>
         <source>Stride time and length over the walk (strides in the summary)</source>
         <translation>Doppelschrittdauer und -länge über den Gang (Doppelschritte in der Zusammenfassung)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="132"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="133"/>
         <source>Stride time over the walk (strides in the summary)</source>
         <translation>Doppelschrittdauer über den Gang (Doppelschritte in der Zusammenfassung)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="134"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="135"/>
         <source>s, m</source>
         <translation>s, m</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="134"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="135"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="168"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="169"/>
         <source>Flags</source>
         <translation>Markierungen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="191"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="192"/>
         <source>Gait events and strides</source>
         <translation>Gangereignisse und Doppelschritte</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="197"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="198"/>
         <source>Stride table</source>
         <translation>Doppelschritt-Tabelle</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="214"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="215"/>
         <source>No strides.</source>
         <translation>Keine Doppelschritte.</translation>
     </message>
@@ -855,27 +870,27 @@
 <context>
     <name>passo::GaitCycleChart</name>
     <message>
-        <location filename="../ui/gait_cycle_chart.cpp" line="24"/>
+        <location filename="../ui/gait_cycle_chart.cpp" line="26"/>
         <source>%1: mean ± SD of %2 cycles</source>
         <translation>%1: Mittelwert ± SA von %2 Zyklen</translation>
     </message>
     <message>
-        <location filename="../ui/gait_cycle_chart.cpp" line="26"/>
+        <location filename="../ui/gait_cycle_chart.cpp" line="28"/>
         <source>Gait cycle (%)</source>
         <translation>Gangzyklus (%)</translation>
     </message>
     <message>
-        <location filename="../ui/gait_cycle_chart.cpp" line="50"/>
+        <location filename="../ui/gait_cycle_chart.cpp" line="52"/>
         <source>± SD</source>
         <translation>± SA</translation>
     </message>
     <message>
-        <location filename="../ui/gait_cycle_chart.cpp" line="53"/>
+        <location filename="../ui/gait_cycle_chart.cpp" line="55"/>
         <source>mean</source>
         <translation>Mittelwert</translation>
     </message>
     <message>
-        <location filename="../ui/gait_cycle_chart.cpp" line="56"/>
+        <location filename="../ui/gait_cycle_chart.cpp" line="58"/>
         <source>toe-off</source>
         <translation>Zehenablösung</translation>
     </message>
@@ -883,101 +898,101 @@
 <context>
     <name>passo::GaitPhaseChart</name>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="39"/>
-        <location filename="../ui/gait_phase_chart.cpp" line="169"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="44"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="176"/>
         <source>Gait phases: foot pitch rate, stance shaded</source>
         <translation>Gangphasen: Nickrate des Fußes, Standphase schattiert</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="44"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="50"/>
         <source>Time (s)</source>
         <translation>Zeit (s)</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="47"/>
-        <location filename="../ui/gait_phase_chart.cpp" line="171"/>
-        <location filename="../ui/gait_phase_chart.cpp" line="218"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="53"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="178"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="225"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="59"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="65"/>
         <source>stance</source>
         <translation>Standphase</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="64"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="70"/>
         <source>selected stride</source>
         <translation>gewählter Doppelschritt</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="69"/>
-        <location filename="../ui/gait_phase_chart.cpp" line="170"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="75"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="177"/>
         <source>pitch rate</source>
         <translation>Nickrate</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="137"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="144"/>
         <source>heel strike</source>
         <translation>Fersenaufsatz</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="138"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="145"/>
         <source>foot-flat</source>
         <translation>Fußsohlenkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="139"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="146"/>
         <source>heel-off</source>
         <translation>Fersenablösung</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="140"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="147"/>
         <source>toe-off</source>
         <translation>Zehenablösung</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="142"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="149"/>
         <source>initial contact</source>
         <translation>Initialkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="142"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="149"/>
         <source>initial contact, left</source>
         <translation>Initialkontakt, links</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="143"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="150"/>
         <source>initial contact, right</source>
         <translation>Initialkontakt, rechts</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="144"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="151"/>
         <source>initial contact, side unknown</source>
         <translation>Initialkontakt, Seite unbekannt</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="145"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="152"/>
         <source>final contact</source>
         <translation>Endkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="215"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="222"/>
         <source>Gait events: vertical acceleration of the lower back</source>
         <translation>Gangereignisse: vertikale Beschleunigung des unteren Rückens</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="216"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="223"/>
         <source>Gait events: sagittal angular rate of the shank, stance shaded</source>
         <translation>Gangereignisse: sagittale Winkelgeschwindigkeit des Unterschenkels, Standphase schattiert</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="217"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="224"/>
         <source>Gait events: sagittal angular rate of the thigh</source>
         <translation>Gangereignisse: sagittale Winkelgeschwindigkeit des Oberschenkels</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="218"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="225"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
@@ -1418,224 +1433,224 @@
 <context>
     <name>passo::RecordingPage</name>
     <message>
-        <location filename="../ui/recording_page.cpp" line="59"/>
+        <location filename="../ui/recording_page.cpp" line="61"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="60"/>
+        <location filename="../ui/recording_page.cpp" line="62"/>
         <source>until stopped</source>
         <translation>bis zum Anhalten</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="61"/>
+        <location filename="../ui/recording_page.cpp" line="63"/>
         <source>Refresh</source>
         <translation>Aktualisieren</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="69"/>
+        <location filename="../ui/recording_page.cpp" line="71"/>
         <source>Where the sensor is strapped: the session&apos;s placement (Patient and session)</source>
         <translation>Wo der Sensor befestigt ist: die Sensorposition der Sitzung (Patient und Sitzung)</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="70"/>
+        <location filename="../ui/recording_page.cpp" line="72"/>
         <source>Sensor placement</source>
         <translation>Sensorposition</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="71"/>
+        <location filename="../ui/recording_page.cpp" line="73"/>
         <source>Device</source>
         <translation>Gerät</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="72"/>
+        <location filename="../ui/recording_page.cpp" line="74"/>
         <source>Second sensor&apos;s device</source>
         <translation>Gerät des zweiten Sensors</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="74"/>
+        <location filename="../ui/recording_page.cpp" line="76"/>
         <source>Protocol</source>
         <translation>Protokoll</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="75"/>
+        <location filename="../ui/recording_page.cpp" line="77"/>
         <source>Duration</source>
         <translation>Dauer</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="78"/>
+        <location filename="../ui/recording_page.cpp" line="80"/>
         <source>Start recording</source>
         <translation>Aufnahme starten</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="79"/>
+        <location filename="../ui/recording_page.cpp" line="81"/>
         <source>Stop</source>
         <translation>Anhalten</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="89"/>
+        <location filename="../ui/recording_page.cpp" line="91"/>
         <source>Mark way-point</source>
         <translation>Wegpunkt markieren</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="90"/>
+        <location filename="../ui/recording_page.cpp" line="92"/>
         <source>Note this moment in the recording (a cone passed, a turn) (W)</source>
         <translation>Diesen Moment in der Aufnahme vermerken (Hütchen passiert, Wendung) (W)</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="101"/>
+        <location filename="../ui/recording_page.cpp" line="103"/>
         <source> steps/min</source>
         <translation> Schritte/min</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="102"/>
+        <location filename="../ui/recording_page.cpp" line="104"/>
         <source>off</source>
         <translation>aus</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="119"/>
+        <location filename="../ui/recording_page.cpp" line="121"/>
         <source>Metronome</source>
         <translation>Metronom</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="124"/>
+        <location filename="../ui/recording_page.cpp" line="126"/>
         <source>Not recording.</source>
         <translation>Keine Aufnahme.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="131"/>
+        <location filename="../ui/recording_page.cpp" line="133"/>
         <source>Angular rate, last 10 s</source>
         <translation>Drehrate, letzte 10 s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="131"/>
+        <location filename="../ui/recording_page.cpp" line="133"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="132"/>
+        <location filename="../ui/recording_page.cpp" line="134"/>
         <source>Specific force, last 10 s</source>
         <translation>Spezifische Kraft, letzte 10 s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="132"/>
+        <location filename="../ui/recording_page.cpp" line="134"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="133"/>
+        <location filename="../ui/recording_page.cpp" line="135"/>
         <source>Magnetic field, last 10 s</source>
         <translation>Magnetfeld, letzte 10 s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="133"/>
+        <location filename="../ui/recording_page.cpp" line="135"/>
         <source>field</source>
         <translation>Feld</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="172"/>
+        <location filename="../ui/recording_page.cpp" line="174"/>
         <source>Recording problem (%1): %2</source>
         <translation>Aufnahmeproblem (%1): %2</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="189"/>
+        <location filename="../ui/recording_page.cpp" line="191"/>
         <source>Simulated device (a walking patient)</source>
         <translation>Simuliertes Gerät (ein gehender Patient)</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="161"/>
+        <location filename="../ui/recording_page.cpp" line="163"/>
         <source>Recording problem: %1</source>
         <translation>Problem bei der Aufnahme: %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="214"/>
+        <location filename="../ui/recording_page.cpp" line="216"/>
         <source>&lt;b&gt;%1&lt;/b&gt; and &lt;b&gt;%2&lt;/b&gt;</source>
         <translation>&lt;b&gt;%1&lt;/b&gt; und &lt;b&gt;%2&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="223"/>
+        <location filename="../ui/recording_page.cpp" line="225"/>
         <source>Both sensors are on %1: choose the second sensor&apos;s own device</source>
         <translation>Beide Sensoren sind auf %1: wählen Sie das eigene Gerät des zweiten Sensors</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="229"/>
+        <location filename="../ui/recording_page.cpp" line="231"/>
         <source>The simulated device walks a foot, a shank or a thigh, not a %1: choose a sensor</source>
         <translation>Das simulierte Gerät geht mit einem Fuß, Unterschenkel oder Oberschenkel, nicht mit %1: wählen Sie einen Sensor</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="290"/>
+        <location filename="../ui/recording_page.cpp" line="292"/>
         <source>Recording to %1</source>
         <translation>Aufnahme nach %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="325"/>
-        <location filename="../ui/recording_page.cpp" line="379"/>
+        <location filename="../ui/recording_page.cpp" line="327"/>
+        <location filename="../ui/recording_page.cpp" line="381"/>
         <source>Strides: %1</source>
         <translation>Doppelschritte: %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="326"/>
+        <location filename="../ui/recording_page.cpp" line="328"/>
         <source>%1 s of %2 s</source>
         <translation>%1 s von %2 s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="327"/>
+        <location filename="../ui/recording_page.cpp" line="329"/>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="338"/>
+        <location filename="../ui/recording_page.cpp" line="340"/>
         <source>%1 samples, %2 Hz; %3 lost, %4 corrupted</source>
         <translation>%1 Messwerte, %2 Hz; %3 verloren, %4 beschädigt</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="344"/>
+        <location filename="../ui/recording_page.cpp" line="346"/>
         <source>&lt;b&gt;The device is disconnected&lt;/b&gt;: reconnecting… </source>
         <translation>&lt;b&gt;Das Gerät ist getrennt&lt;/b&gt;: Verbindung wird wiederhergestellt… </translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="346"/>
+        <location filename="../ui/recording_page.cpp" line="348"/>
         <source>&lt;b style=&apos;color:#a33a00&apos;&gt;Data is being lost on the link&lt;/b&gt; (move closer, check the cable): </source>
         <translation>&lt;b style=&apos;color:#a33a00&apos;&gt;Auf der Verbindung gehen Daten verloren&lt;/b&gt; (näher herangehen, Kabel prüfen): </translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="385"/>
         <location filename="../ui/recording_page.cpp" line="387"/>
+        <location filename="../ui/recording_page.cpp" line="389"/>
         <source>Recorded %1 samples to %2</source>
         <translation>%1 Messwerte aufgenommen nach %2</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="403"/>
+        <location filename="../ui/recording_page.cpp" line="405"/>
         <source>10 m walk: the patient walks 14 m at their usual speed; the middle 10 m are timed. Stop after the line.</source>
         <translation>10-m-Gehtest: der Patient geht 14 m in gewohntem Tempo; die mittleren 10 m werden gemessen. Nach der Linie anhalten.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="405"/>
+        <location filename="../ui/recording_page.cpp" line="407"/>
         <source>2-minute walk: walk as far as possible for two minutes, turning at the cones.</source>
         <translation>2-Minuten-Gehtest: zwei Minuten so weit wie möglich gehen, an den Hütchen wenden.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="407"/>
+        <location filename="../ui/recording_page.cpp" line="409"/>
         <source>6-minute walk: walk as far as possible for six minutes back and forth along the corridor; rests are allowed.</source>
         <translation>6-Minuten-Gehtest: sechs Minuten so weit wie möglich auf dem Flur hin und her gehen; Pausen sind erlaubt.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="410"/>
+        <location filename="../ui/recording_page.cpp" line="412"/>
         <source>Timed Up and Go: stand up from the chair, walk 3 m, turn, walk back and sit down. Mark a way-point (W) at &quot;go&quot; and when seated again: the test is timed between them, and a foot or lower-back sensor splits it into rise, walk out, turn, walk back, turn and sit.</source>
         <translation>Timed Up and Go: vom Stuhl aufstehen, 3 m gehen, umdrehen, zurückgehen und hinsetzen. Einen Wegpunkt (W) beim „Los“ und beim Wiederhinsetzen markieren: der Test wird dazwischen gemessen, und ein Sensor am Fuß oder am unteren Rücken teilt ihn in Aufstehen, Hinweg, Wende, Rückweg, Drehen und Hinsetzen.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="414"/>
+        <location filename="../ui/recording_page.cpp" line="416"/>
         <source>Free walk: walk at the usual speed; stop when enough strides are recorded.</source>
         <translation>Freies Gehen: in gewohntem Tempo gehen; anhalten, wenn genug Doppelschritte aufgenommen sind.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="416"/>
+        <location filename="../ui/recording_page.cpp" line="418"/>
         <source>Treadmill: set the belt speed and incline, wait for steady walking, then record.</source>
         <translation>Laufband: Geschwindigkeit und Steigung einstellen, auf gleichmäßiges Gehen warten, dann aufnehmen.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="430"/>
+        <location filename="../ui/recording_page.cpp" line="432"/>
         <source>Way-point %1 marked</source>
         <translation>Wegpunkt %1 markiert</translation>
     </message>
@@ -1736,263 +1751,263 @@
 <context>
     <name>passo::ReviewPage</name>
     <message>
-        <location filename="../ui/review_page.cpp" line="74"/>
+        <location filename="../ui/review_page.cpp" line="75"/>
         <source>No recording open. Use File &gt; Open recording, or start Passo with --demo.</source>
         <translation>Keine Aufnahme geöffnet. Verwenden Sie Datei &gt; Aufnahme öffnen oder starten Sie Passo mit --demo.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="228"/>
+        <location filename="../ui/review_page.cpp" line="229"/>
         <source>Top view</source>
         <translation>Draufsicht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="229"/>
+        <location filename="../ui/review_page.cpp" line="230"/>
         <source>Side view</source>
         <translation>Seitenansicht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="95"/>
+        <location filename="../ui/review_page.cpp" line="96"/>
         <source>Gait phases and cycle</source>
         <translation>Gangphasen und Zyklus</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="96"/>
+        <location filename="../ui/review_page.cpp" line="97"/>
         <source>Over the walk</source>
         <translation>Im Verlauf</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="97"/>
+        <location filename="../ui/review_page.cpp" line="98"/>
         <source>Signals</source>
         <translation>Signale</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="99"/>
+        <location filename="../ui/review_page.cpp" line="100"/>
         <source>Visits</source>
         <translation>Besuche</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="120"/>
-        <location filename="../ui/review_page.cpp" line="987"/>
+        <location filename="../ui/review_page.cpp" line="121"/>
+        <location filename="../ui/review_page.cpp" line="1002"/>
         <source>Correction refused: %1</source>
         <translation>Korrektur abgelehnt: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="156"/>
+        <location filename="../ui/review_page.cpp" line="157"/>
         <source>Undo</source>
         <translation>Rückgängig</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="156"/>
+        <location filename="../ui/review_page.cpp" line="157"/>
         <source>Undo the last correction</source>
         <translation>Letzte Korrektur rückgängig machen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="158"/>
+        <location filename="../ui/review_page.cpp" line="159"/>
         <source>Redo</source>
         <translation>Wiederholen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="158"/>
+        <location filename="../ui/review_page.cpp" line="159"/>
         <source>Redo the correction</source>
         <translation>Korrektur wiederholen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="165"/>
+        <location filename="../ui/review_page.cpp" line="166"/>
         <source>Exclude / include</source>
         <translation>Ausschließen / einschließen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="165"/>
+        <location filename="../ui/review_page.cpp" line="166"/>
         <source>Leave the selected stride out of the summary, or take it back</source>
         <translation>Den gewählten Doppelschritt aus der Zusammenfassung nehmen oder wieder aufnehmen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="168"/>
+        <location filename="../ui/review_page.cpp" line="169"/>
         <source>HS ◀</source>
         <translation>HS ◀</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="168"/>
+        <location filename="../ui/review_page.cpp" line="169"/>
         <source>Heel strike of the selected stride 10 ms earlier</source>
         <translation>Fersenaufsatz des gewählten Doppelschritts 10 ms früher</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="171"/>
+        <location filename="../ui/review_page.cpp" line="172"/>
         <source>HS ▶</source>
         <translation>HS ▶</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="171"/>
+        <location filename="../ui/review_page.cpp" line="172"/>
         <source>Heel strike of the selected stride 10 ms later</source>
         <translation>Fersenaufsatz des gewählten Doppelschritts 10 ms später</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="174"/>
+        <location filename="../ui/review_page.cpp" line="175"/>
         <source>TO ◀</source>
         <translation>TO ◀</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="174"/>
+        <location filename="../ui/review_page.cpp" line="175"/>
         <source>Toe-off of the selected stride 10 ms earlier</source>
         <translation>Zehenablösung des gewählten Doppelschritts 10 ms früher</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="177"/>
+        <location filename="../ui/review_page.cpp" line="178"/>
         <source>TO ▶</source>
         <translation>TO ▶</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="177"/>
+        <location filename="../ui/review_page.cpp" line="178"/>
         <source>Toe-off of the selected stride 10 ms later</source>
         <translation>Zehenablösung des gewählten Doppelschritts 10 ms später</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="180"/>
+        <location filename="../ui/review_page.cpp" line="181"/>
         <source>Personal K…</source>
         <translation>Persönliches K…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="181"/>
+        <location filename="../ui/review_page.cpp" line="182"/>
         <source>This recording is a walk of known distance (a 10 m walk test): fit the patient&apos;s stride-length constant for this sensor and store it with the patient</source>
         <translation>Diese Aufnahme ist ein Gang bekannter Länge (ein 10-m-Gehtest): die Schrittlängenkonstante des Patienten für diesen Sensor anpassen und beim Patienten speichern</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="185"/>
+        <location filename="../ui/review_page.cpp" line="186"/>
         <source>Speed calibration…</source>
         <translation>Geschwindigkeitskalibrierung…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="186"/>
+        <location filename="../ui/review_page.cpp" line="187"/>
         <source>This recording and two or more of the same sensor at other paces, each a walk of known distance: fit the patient&apos;s stride length against walking speed (L = a V + b) and store it with the patient</source>
         <translation>Diese Aufzeichnung und zwei oder mehr desselben Sensors in anderen Tempi, jede eine Gehstrecke bekannter Länge: die Doppelschrittlänge des Patienten über der Gehgeschwindigkeit anpassen (L = a V + b) und beim Patienten speichern</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="191"/>
+        <location filename="../ui/review_page.cpp" line="192"/>
         <source>Thigh sensor…</source>
         <translation>Oberschenkelsensor…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="192"/>
+        <location filename="../ui/review_page.cpp" line="193"/>
         <source>Add the same leg&apos;s thigh recording (one time base): stride length from the thigh and shank double-segment model (Aminian et al. 2002)</source>
         <translation>Die Oberschenkelaufnahme desselben Beins hinzufügen (eine Zeitbasis): Doppelschrittlänge aus dem Zwei-Segment-Modell von Ober- und Unterschenkel (Aminian et al. 2002)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="196"/>
+        <location filename="../ui/review_page.cpp" line="197"/>
         <source>Other foot…</source>
         <translation>Anderer Fuß…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="197"/>
+        <location filename="../ui/review_page.cpp" line="198"/>
         <source>Add the other foot&apos;s recording of the same walk: left-right symmetry in the summary and the report</source>
         <translation>Die Aufnahme des anderen Fußes desselben Gangs hinzufügen: Links-rechts-Symmetrie in Zusammenfassung und Bericht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="200"/>
+        <location filename="../ui/review_page.cpp" line="201"/>
         <source>Show the other foot</source>
         <translation>Anderen Fuß zeigen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="201"/>
+        <location filename="../ui/review_page.cpp" line="202"/>
         <source>Show the other foot&apos;s strides, plots and path; this foot&apos;s stay compared</source>
         <translation>Doppelschritte, Diagramme und Pfad des anderen Fußes zeigen; die dieses Fußes bleiben im Vergleich</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="209"/>
+        <location filename="../ui/review_page.cpp" line="210"/>
         <source>Report (PDF)…</source>
         <translation>Befund (PDF)…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="209"/>
+        <location filename="../ui/review_page.cpp" line="210"/>
         <source>Export the gait report as PDF</source>
         <translation>Den Gangbefund als PDF exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="212"/>
+        <location filename="../ui/review_page.cpp" line="213"/>
         <source>CSV…</source>
         <translation>CSV…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="212"/>
+        <location filename="../ui/review_page.cpp" line="213"/>
         <source>Export the stride table and the summary as CSV</source>
         <translation>Doppelschritt-Tabelle und Zusammenfassung als CSV exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="213"/>
+        <location filename="../ui/review_page.cpp" line="214"/>
         <source>BIDS…</source>
         <translation>BIDS…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="213"/>
+        <location filename="../ui/review_page.cpp" line="214"/>
         <source>Export the raw recording as a BIDS motion dataset</source>
         <translation>Die Rohaufzeichnung als BIDS-Motion-Datensatz exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="221"/>
+        <location filename="../ui/review_page.cpp" line="222"/>
         <source>3D path (colour: speed; grid 1 m)</source>
         <translation>3D-Bahn (Farbe: Geschwindigkeit; Raster 1 m)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="230"/>
+        <location filename="../ui/review_page.cpp" line="231"/>
         <source>Follow</source>
         <translation>Folgen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="231"/>
+        <location filename="../ui/review_page.cpp" line="232"/>
         <source>PNG…</source>
         <translation>PNG…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="232"/>
+        <location filename="../ui/review_page.cpp" line="233"/>
         <source>Save the 3D view as a PNG image</source>
         <translation>Die 3D-Ansicht als PNG-Bild speichern</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="234"/>
+        <location filename="../ui/review_page.cpp" line="235"/>
         <source>Save the 3D view</source>
         <translation>3D-Ansicht speichern</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="234"/>
+        <location filename="../ui/review_page.cpp" line="235"/>
         <source>PNG image (*.png)</source>
         <translation>PNG-Bild (*.png)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="235"/>
+        <location filename="../ui/review_page.cpp" line="236"/>
         <source>Could not save %1</source>
         <translation>%1 konnte nicht gespeichert werden</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="276"/>
+        <location filename="../ui/review_page.cpp" line="277"/>
         <source>the model&apos;s general constant</source>
         <translation>der allgemeinen Konstante des Modells</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="285"/>
+        <location filename="../ui/review_page.cpp" line="286"/>
         <source>the patient&apos;s speed regression (fitted %1)</source>
         <translation>der Geschwindigkeitsregression des Patienten (bestimmt am %1)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="286"/>
+        <location filename="../ui/review_page.cpp" line="287"/>
         <source>the patient&apos;s constant K = %1 (fitted %2)</source>
         <translation>der Konstante des Patienten K = %1 (bestimmt am %2)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="291"/>
+        <location filename="../ui/review_page.cpp" line="292"/>
         <source> — fitted by algorithm %1, this is %2: fit it again</source>
         <translation> — angepasst mit Algorithmus %1, dies ist %2: bitte neu anpassen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="293"/>
+        <location filename="../ui/review_page.cpp" line="294"/>
         <source> — fitted by an earlier algorithm (not recorded), this is %1: fit it again</source>
         <translation> — angepasst mit einem früheren Algorithmus (nicht erfasst), dies ist %1: bitte neu anpassen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="315"/>
+        <location filename="../ui/review_page.cpp" line="316"/>
         <source>%1 &lt;b&gt;%2&lt;/b&gt; steps/min</source>
         <translation>%1 &lt;b&gt;%2&lt;/b&gt; Schritte/min</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/review_page.cpp" line="325"/>
+        <location filename="../ui/review_page.cpp" line="326"/>
         <source>&lt;b&gt;%1&lt;/b&gt;: %2 strides (%3 in the summary) in %n walking bout(s)</source>
         <translation>
             <numerusform>&lt;b&gt;%1&lt;/b&gt;: %2 Doppelschritte (%3 in der Zusammenfassung) in %n Gehabschnitt</numerusform>
@@ -2000,428 +2015,428 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="331"/>
+        <location filename="../ui/review_page.cpp" line="332"/>
         <source>Stride length: %1, with %2.</source>
         <translation>Doppelschrittlänge: %1, mit %2.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="334"/>
+        <location filename="../ui/review_page.cpp" line="335"/>
         <source>Turns (El-Gohary et al. 2014): %1.</source>
         <translation>Drehungen (El-Gohary et al. 2014): %1.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="337"/>
+        <location filename="../ui/review_page.cpp" line="338"/>
         <source>Warning: %1</source>
         <translation>Warnung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="339"/>
+        <location filename="../ui/review_page.cpp" line="340"/>
         <source>Events from %1. The gait-cycle plots and 3D path are for foot sensors; the raw signals are in the Signals tab.</source>
         <translation>Ereignisse aus %1. Die Gangzyklusdiagramme und der 3D-Pfad gelten für Fußsensoren; die Rohsignale stehen im Register Signale.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="347"/>
+        <location filename="../ui/review_page.cpp" line="348"/>
         <source>initial contact</source>
         <translation>Initialkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="347"/>
+        <location filename="../ui/review_page.cpp" line="348"/>
         <source>final contact</source>
         <translation>Endkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="392"/>
+        <location filename="../ui/review_page.cpp" line="393"/>
         <source>Show the left foot</source>
         <translation>Linken Fuß zeigen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="393"/>
+        <location filename="../ui/review_page.cpp" line="394"/>
         <source>Show the right foot</source>
         <translation>Rechten Fuß zeigen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="446"/>
+        <location filename="../ui/review_page.cpp" line="447"/>
         <source>open a shank, thigh or lower-back recording first (a foot sensor measures its strides)</source>
         <translation>zuerst eine Aufnahme von Unterschenkel, Oberschenkel oder unterem Rücken öffnen (ein Fußsensor misst seine Doppelschritte selbst)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="466"/>
+        <location filename="../ui/review_page.cpp" line="467"/>
         <source>choose the patient first: the constant is stored with them</source>
         <translation>zuerst den Patienten wählen: die Konstante wird bei ihm gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="490"/>
+        <location filename="../ui/review_page.cpp" line="491"/>
         <source>K = %1 from %2 %3 over %4 m, stored with the patient</source>
         <translation>K = %1 aus %2 %3 über %4 m, beim Patienten gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="493"/>
+        <location filename="../ui/review_page.cpp" line="494"/>
         <source>steps</source>
         <translation>Schritten</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="493"/>
+        <location filename="../ui/review_page.cpp" line="494"/>
         <source>strides</source>
         <translation>Doppelschritten</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="503"/>
+        <location filename="../ui/review_page.cpp" line="504"/>
         <source>choose the patient first: the regression is stored with them</source>
         <translation>zuerst den Patienten wählen: die Regression wird bei ihm gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="518"/>
+        <location filename="../ui/review_page.cpp" line="519"/>
         <source>%1 is a %2 recording, this one %3</source>
         <translation>%1 ist eine %2-Aufzeichnung, diese %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="526"/>
+        <location filename="../ui/review_page.cpp" line="527"/>
         <source>three or more walks at different paces (this one and two others)</source>
         <translation>drei oder mehr Gehstrecken in verschiedenen Tempi (diese und zwei weitere)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="530"/>
+        <location filename="../ui/review_page.cpp" line="531"/>
         <source>a distance for each walk</source>
         <translation>eine Strecke für jede Gehstrecke</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="537"/>
+        <location filename="../ui/review_page.cpp" line="538"/>
         <source>this recording</source>
         <translation>diese Aufzeichnung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="561"/>
+        <location filename="../ui/review_page.cpp" line="562"/>
         <source>L = %1 V + %2 m (r² %3) from %4 walks, stored with the patient</source>
         <translation>L = %1 V + %2 m (r² %3) aus %4 Gehstrecken, beim Patienten gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="572"/>
+        <location filename="../ui/review_page.cpp" line="573"/>
         <source>The same sensor&apos;s walks at other paces</source>
         <translation>Die Gehstrecken desselben Sensors in anderen Tempi</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="576"/>
-        <location filename="../ui/review_page.cpp" line="599"/>
+        <location filename="../ui/review_page.cpp" line="577"/>
+        <location filename="../ui/review_page.cpp" line="600"/>
         <source>Speed calibration</source>
         <translation>Geschwindigkeitskalibrierung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="578"/>
+        <location filename="../ui/review_page.cpp" line="579"/>
         <source>Distance of each walk between its first and its last initial contact (m):</source>
         <translation>Strecke jeder Gehstrecke zwischen ihrem ersten und letzten Initialkontakt (m):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="580"/>
+        <location filename="../ui/review_page.cpp" line="581"/>
         <source>This recording</source>
         <translation>Diese Aufzeichnung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="599"/>
+        <location filename="../ui/review_page.cpp" line="600"/>
         <source>No regression was stored: %1</source>
         <translation>Keine Regression gespeichert: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="605"/>
+        <location filename="../ui/review_page.cpp" line="606"/>
         <source>open the shank recording first: the thigh goes with the same leg&apos;s shank</source>
         <translation>zuerst die Unterschenkelaufnahme öffnen: der Oberschenkel gehört zum Unterschenkel desselben Beins</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="626"/>
+        <location filename="../ui/review_page.cpp" line="627"/>
         <source>Thigh recording %1 added: double-segment stride length</source>
         <translation>Oberschenkelaufnahme %1 hinzugefügt: Doppelschrittlänge aus zwei Segmenten</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="632"/>
+        <location filename="../ui/review_page.cpp" line="633"/>
         <source>The same leg&apos;s thigh recording</source>
         <translation>Die Oberschenkelaufnahme desselben Beins</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="573"/>
-        <location filename="../ui/review_page.cpp" line="632"/>
-        <location filename="../ui/review_page.cpp" line="931"/>
+        <location filename="../ui/review_page.cpp" line="574"/>
+        <location filename="../ui/review_page.cpp" line="633"/>
+        <location filename="../ui/review_page.cpp" line="946"/>
         <source>Recording (*.csv)</source>
         <translation>Aufnahme (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="636"/>
+        <location filename="../ui/review_page.cpp" line="637"/>
         <source>Thigh sensor</source>
         <translation>Oberschenkelsensor</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="636"/>
+        <location filename="../ui/review_page.cpp" line="637"/>
         <source>The thigh recording was not used: %1</source>
         <translation>Die Oberschenkelaufnahme wurde nicht verwendet: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="643"/>
-        <location filename="../ui/review_page.cpp" line="648"/>
+        <location filename="../ui/review_page.cpp" line="644"/>
+        <location filename="../ui/review_page.cpp" line="649"/>
         <source>Personal K</source>
         <translation>Persönliches K</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="643"/>
+        <location filename="../ui/review_page.cpp" line="644"/>
         <source>Distance walked between the first and the last heel strike of this recording (m):</source>
         <translation>Gehstrecke zwischen dem ersten und dem letzten Fersenauftritt dieser Aufnahme (m):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="648"/>
+        <location filename="../ui/review_page.cpp" line="649"/>
         <source>No constant was stored: %1</source>
         <translation>Keine Konstante gespeichert: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="670"/>
+        <location filename="../ui/review_page.cpp" line="671"/>
         <source>Analysing %1 min of walking…</source>
         <translation>Analyse von %1 min Gehen…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="670"/>
+        <location filename="../ui/review_page.cpp" line="671"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="725"/>
+        <location filename="../ui/review_page.cpp" line="726"/>
         <source>Angular rate</source>
         <translation>Drehrate</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="725"/>
-        <location filename="../ui/review_page.cpp" line="808"/>
+        <location filename="../ui/review_page.cpp" line="726"/>
+        <location filename="../ui/review_page.cpp" line="809"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="726"/>
+        <location filename="../ui/review_page.cpp" line="727"/>
         <source>Specific force</source>
         <translation>Spezifische Kraft</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="726"/>
+        <location filename="../ui/review_page.cpp" line="727"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="731"/>
+        <location filename="../ui/review_page.cpp" line="732"/>
         <source>&lt;b&gt;%1&lt;/b&gt; — %2 samples at %3 Hz, %4 s; %5 repeated timestamps, %6 gaps, %7 short holes</source>
         <translation>&lt;b&gt;%1&lt;/b&gt; — %2 Messwerte mit %3 Hz, %4 s; %5 wiederholte Zeitstempel, %6 Lücken, %7 kurze Aussetzer</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="698"/>
+        <location filename="../ui/review_page.cpp" line="699"/>
         <source>nominal gains of the recording</source>
         <translation>Nennverstärkungen der Aufnahme</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="412"/>
+        <location filename="../ui/review_page.cpp" line="413"/>
         <source>No gait analysis: %1</source>
         <translation>Keine Ganganalyse: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="692"/>
+        <location filename="../ui/review_page.cpp" line="693"/>
         <source>the workspace&apos;s calibration of %1 (%2)</source>
         <translation>die im Arbeitsbereich gespeicherte Kalibrierung von %1 (%2)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="739"/>
+        <location filename="../ui/review_page.cpp" line="740"/>
         <source>calibration: %1</source>
         <translation>Kalibrierung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="806"/>
+        <location filename="../ui/review_page.cpp" line="807"/>
         <source>heel strike</source>
         <translation>Fersenaufsatz</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="806"/>
+        <location filename="../ui/review_page.cpp" line="807"/>
         <source>toe-off</source>
         <translation>Zehenablösung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="807"/>
+        <location filename="../ui/review_page.cpp" line="808"/>
         <source>Foot pitch</source>
         <translation>Nickwinkel des Fußes</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="807"/>
+        <location filename="../ui/review_page.cpp" line="808"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="808"/>
+        <location filename="../ui/review_page.cpp" line="809"/>
         <source>Pitch rate</source>
         <translation>Nickrate</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="831"/>
+        <location filename="../ui/review_page.cpp" line="839"/>
         <source> (CV %1 %)</source>
         <translation> (VK %1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="841"/>
+        <location filename="../ui/review_page.cpp" line="849"/>
         <source>paced at &lt;b&gt;%1&lt;/b&gt; steps/min (%2 strides/min), walked at %3</source>
         <translation>Takt &lt;b&gt;%1&lt;/b&gt; Schritte/min (%2 Doppelschritte/min), gegangen mit %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="852"/>
+        <location filename="../ui/review_page.cpp" line="860"/>
         <source>; %1 events moved, %2 strides excluded by you</source>
         <translation>; %1 Ereignisse verschoben, %2 Doppelschritte von Ihnen ausgeschlossen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="862"/>
+        <location filename="../ui/review_page.cpp" line="870"/>
         <source>%1 strides (%2 in the summary)%3</source>
         <translation>%1 Doppelschritte (%2 in der Zusammenfassung)%3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="875"/>
+        <location filename="../ui/review_page.cpp" line="883"/>
         <source>open one foot&apos;s recording first: the other foot&apos;s is compared with it</source>
         <translation>zuerst die Aufnahme eines Fußes öffnen: die des anderen Fußes wird mit ihr verglichen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="868"/>
+        <location filename="../ui/review_page.cpp" line="876"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry</source>
         <translation>Aufnahme des anderen Fußes %1 hinzugefügt: Links-rechts-Symmetrie</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="857"/>
+        <location filename="../ui/review_page.cpp" line="865"/>
         <source>&lt;b&gt;Left foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Linker Fuß&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="857"/>
+        <location filename="../ui/review_page.cpp" line="865"/>
         <source>&lt;b&gt;Right foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Rechter Fuß&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="885"/>
+        <location filename="../ui/review_page.cpp" line="893"/>
         <source>%1 is a %2 recording; the other foot&apos;s (%3) is needed</source>
         <translation>%1 ist eine %2-Aufnahme; die des anderen Fußes (%3) wird gebraucht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="908"/>
+        <location filename="../ui/review_page.cpp" line="922"/>
         <source>add the other foot&apos;s recording first</source>
         <translation>zuerst die Aufnahme des anderen Fußes hinzufügen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="925"/>
+        <location filename="../ui/review_page.cpp" line="940"/>
         <source>Showing %1; %2 is compared with it</source>
         <translation>%1 wird gezeigt; %2 wird damit verglichen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="930"/>
+        <location filename="../ui/review_page.cpp" line="945"/>
         <source>The other foot&apos;s recording of this walk</source>
         <translation>Die Aufnahme des anderen Fußes dieses Gangs</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="935"/>
+        <location filename="../ui/review_page.cpp" line="950"/>
         <source>Other foot</source>
         <translation>Anderer Fuß</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="935"/>
+        <location filename="../ui/review_page.cpp" line="950"/>
         <source>The other foot&apos;s recording was not used: %1</source>
         <translation>Die Aufnahme des anderen Fußes wurde nicht verwendet: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="942"/>
+        <location filename="../ui/review_page.cpp" line="957"/>
         <source>&lt;b&gt;Left / right&lt;/b&gt;: %1</source>
         <translation>&lt;b&gt;Links / rechts&lt;/b&gt;: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="976"/>
+        <location filename="../ui/review_page.cpp" line="991"/>
         <source>select a stride first</source>
         <translation>zuerst einen Doppelschritt wählen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="982"/>
+        <location filename="../ui/review_page.cpp" line="997"/>
         <source>this stride has no such event</source>
         <translation>dieser Doppelschritt hat dieses Ereignis nicht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1011"/>
+        <location filename="../ui/review_page.cpp" line="1026"/>
         <source>no analysis to report</source>
         <translation>keine Analyse für einen Befund</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1028"/>
+        <location filename="../ui/review_page.cpp" line="1043"/>
         <source>no analysis to export</source>
         <translation>keine Analyse zum Exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1049"/>
+        <location filename="../ui/review_page.cpp" line="1064"/>
         <source>no recording open</source>
         <translation>keine Aufnahme geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1064"/>
+        <location filename="../ui/review_page.cpp" line="1079"/>
         <source>Export the report</source>
         <translation>Befund exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1064"/>
+        <location filename="../ui/review_page.cpp" line="1079"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1068"/>
+        <location filename="../ui/review_page.cpp" line="1083"/>
         <source>Report</source>
         <translation>Befund</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1068"/>
+        <location filename="../ui/review_page.cpp" line="1083"/>
         <source>The report could not be written: %1</source>
         <translation>Der Befund konnte nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1070"/>
+        <location filename="../ui/review_page.cpp" line="1085"/>
         <source>Report written to %1</source>
         <translation>Befund geschrieben nach %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1075"/>
+        <location filename="../ui/review_page.cpp" line="1090"/>
         <source>Export the stride table</source>
         <translation>Doppelschritt-Tabelle exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1075"/>
+        <location filename="../ui/review_page.cpp" line="1090"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1079"/>
+        <location filename="../ui/review_page.cpp" line="1094"/>
         <source>CSV</source>
         <translation>CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1079"/>
+        <location filename="../ui/review_page.cpp" line="1094"/>
         <source>The CSV files could not be written: %1</source>
         <translation>Die CSV-Dateien konnten nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1081"/>
+        <location filename="../ui/review_page.cpp" line="1096"/>
         <source>Stride table and summary written beside %1</source>
         <translation>Doppelschritt-Tabelle und Zusammenfassung neben %1 geschrieben</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1086"/>
+        <location filename="../ui/review_page.cpp" line="1101"/>
         <source>BIDS dataset folder</source>
         <translation>Ordner des BIDS-Datensatzes</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1089"/>
-        <location filename="../ui/review_page.cpp" line="1094"/>
+        <location filename="../ui/review_page.cpp" line="1104"/>
+        <location filename="../ui/review_page.cpp" line="1109"/>
         <source>BIDS</source>
         <translation>BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1089"/>
+        <location filename="../ui/review_page.cpp" line="1104"/>
         <source>Subject label (letters and digits):</source>
         <translation>Probandenkennung (Buchstaben und Ziffern):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1094"/>
+        <location filename="../ui/review_page.cpp" line="1109"/>
         <source>The BIDS files could not be written: %1</source>
         <translation>Die BIDS-Dateien konnten nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1096"/>
+        <location filename="../ui/review_page.cpp" line="1111"/>
         <source>BIDS motion files written to %1</source>
         <translation>BIDS-Motion-Dateien geschrieben nach %1</translation>
     </message>

@@ -47,132 +47,142 @@
     </message>
     <message>
         <location filename="../ui/report/report_labels.cpp" line="22"/>
+        <source>Step time</source>
+        <translation>Durata del passo</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="23"/>
+        <source>Double support</source>
+        <translation>Doppio appoggio</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="24"/>
         <source>Clearance</source>
         <translation>Altezza del piede</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="23"/>
+        <location filename="../ui/report/report_labels.cpp" line="25"/>
         <source>Strike angle</source>
         <translation>Angolo al contatto</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="24"/>
+        <location filename="../ui/report/report_labels.cpp" line="26"/>
         <source>Toe-off angle</source>
         <translation>Angolo al distacco</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="25"/>
+        <location filename="../ui/report/report_labels.cpp" line="27"/>
         <source>Incline</source>
         <translation>Pendenza</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="26"/>
+        <location filename="../ui/report/report_labels.cpp" line="28"/>
         <source>Turn</source>
         <translation>Rotazione</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="27"/>
         <location filename="../ui/report/report_labels.cpp" line="29"/>
+        <location filename="../ui/report/report_labels.cpp" line="31"/>
         <source>Cadence</source>
         <translation>Cadenza</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="28"/>
+        <location filename="../ui/report/report_labels.cpp" line="30"/>
         <source>Distance walked</source>
         <translation>Distanza percorsa</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="30"/>
+        <location filename="../ui/report/report_labels.cpp" line="32"/>
         <source>Walking time</source>
         <translation>Tempo di cammino</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="31"/>
+        <location filename="../ui/report/report_labels.cpp" line="33"/>
         <source>Side</source>
         <translation>Lato</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="36"/>
+        <location filename="../ui/report/report_labels.cpp" line="38"/>
         <source>strides/min</source>
         <translation>cicli/min</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="37"/>
+        <location filename="../ui/report/report_labels.cpp" line="39"/>
         <source>steps/min</source>
         <translation>passi/min</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="48"/>
+        <location filename="../ui/report/report_labels.cpp" line="50"/>
         <source>partial</source>
         <translation>parziale</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="49"/>
+        <location filename="../ui/report/report_labels.cpp" line="51"/>
         <source>turn</source>
         <translation>curva</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="50"/>
+        <location filename="../ui/report/report_labels.cpp" line="52"/>
         <source>saturated</source>
         <translation>saturato</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="51"/>
+        <location filename="../ui/report/report_labels.cpp" line="53"/>
         <source>low quality</source>
         <translation>bassa qualità</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="52"/>
+        <location filename="../ui/report/report_labels.cpp" line="54"/>
         <source>backward</source>
         <translation>all&apos;indietro</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="53"/>
+        <location filename="../ui/report/report_labels.cpp" line="55"/>
         <source>excluded</source>
         <translation>escluso</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="58"/>
+        <location filename="../ui/report/report_labels.cpp" line="60"/>
         <source>Initial contact (s)</source>
         <translation>Contatto iniziale (s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="59"/>
+        <location filename="../ui/report/report_labels.cpp" line="61"/>
         <source>Final contact (s)</source>
         <translation>Contatto finale (s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="69"/>
+        <location filename="../ui/report/report_labels.cpp" line="71"/>
         <source>not measured: %1</source>
         <translation>non misurato: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="73"/>
+        <location filename="../ui/report/report_labels.cpp" line="75"/>
         <source>%1 s, from the first way-point to the last (%2 way-points; %3 m walked)</source>
         <translation>%1 s, dal primo all&apos;ultimo punto di passaggio (%2 punti di passaggio; %3 m percorsi)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="77"/>
+        <location filename="../ui/report/report_labels.cpp" line="79"/>
         <source>%1 s, from the first way-point to the last (%2 way-points)</source>
         <translation>%1 s, dal primo all&apos;ultimo punto di passaggio (%2 punti di passaggio)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="81"/>
+        <location filename="../ui/report/report_labels.cpp" line="83"/>
         <source>; phases %1 s</source>
         <translation>; fasi %1 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="87"/>
+        <location filename="../ui/report/report_labels.cpp" line="89"/>
         <source>%1 m/s, speed over the middle 10 m (10 m in %2 s; %3 m walked)</source>
         <translation>%1 m/s, velocità sui 10 m centrali (10 m in %2 s; %3 m percorsi)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="92"/>
+        <location filename="../ui/report/report_labels.cpp" line="94"/>
         <source>%1 m, distance in %2 minutes (from the recording&apos;s start; %3 m/s on average)</source>
         <translation>%1 m, distanza in %2 minuti (dall&apos;inizio della registrazione; %3 m/s in media)</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/report_labels.cpp" line="101"/>
+        <location filename="../ui/report/report_labels.cpp" line="103"/>
         <source>%n turn(s) of %1° or more, %2° in %3 s on average</source>
         <translation>
             <numerusform>%n rotazione di %1° o più, in media %2° in %3 s</numerusform>
@@ -180,32 +190,32 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="111"/>
+        <location filename="../ui/report/report_labels.cpp" line="113"/>
         <source>rise %1 s</source>
         <translation>alzata %1 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="112"/>
+        <location filename="../ui/report/report_labels.cpp" line="114"/>
         <source>walk out %1 s</source>
         <translation>andata %1 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="113"/>
+        <location filename="../ui/report/report_labels.cpp" line="115"/>
         <source>turn %1 s (%2°)</source>
         <translation>giro %1 s (%2°)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="114"/>
+        <location filename="../ui/report/report_labels.cpp" line="116"/>
         <source>walk back %1 s</source>
         <translation>ritorno %1 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="115"/>
+        <location filename="../ui/report/report_labels.cpp" line="117"/>
         <source>turn and sit %1 s</source>
         <translation>giro e seduta %1 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="124"/>
+        <location filename="../ui/report/report_labels.cpp" line="126"/>
         <source>%1 %2 / %3 %4 (SI %5 %)</source>
         <translation>%1 %2 / %3 %4 (SI %5 %)</translation>
     </message>
@@ -283,138 +293,143 @@
         <translation>Indice di simmetria (%)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="126"/>
+        <location filename="../ui/report/report_painter.cpp" line="125"/>
         <source>Symmetry index (Robinson et al. 1987): (left - right) / mean of the two x 100 %; 0 is symmetric, positive where the left is the larger. The strides, plots and path of this report are the %1&apos;s.</source>
         <translation>Indice di simmetria (Robinson et al. 1987): (sinistra - destra) / media dei due x 100 %; 0 è simmetrico, positivo dove il sinistro è maggiore. I cicli, i grafici e il percorso di questo referto sono del %1.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="129"/>
+        <location filename="../ui/report/report_painter.cpp" line="128"/>
         <source>left foot</source>
         <translation>piede sinistro</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="129"/>
+        <location filename="../ui/report/report_painter.cpp" line="128"/>
         <source>right foot</source>
         <translation>piede destro</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="143"/>
+        <location filename="../ui/report/report_painter.cpp" line="132"/>
+        <source>Step time: from the other foot&apos;s heel strike to this foot&apos;s. Double support: both feet on the ground, from this foot&apos;s heel strike to the other&apos;s toe-off and from the other&apos;s heel strike to this foot&apos;s toe-off, in % of this foot&apos;s gait cycle (Perry 1992); from both recordings on one clock.</source>
+        <translation>Durata del passo: dal contatto del tallone dell&apos;altro piede a quello di questo piede. Doppio appoggio: entrambi i piedi a terra, dal contatto del tallone di questo piede al distacco dell&apos;altro e dal contatto del tallone dell&apos;altro al distacco di questo piede, in % del suo ciclo (Perry 1992); dalle due registrazioni su un unico orologio.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="150"/>
         <source>Passo %1, algorithm %2 — %3</source>
         <translation>Passo %1, algoritmo %2 — %3</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="146"/>
+        <location filename="../ui/report/report_painter.cpp" line="153"/>
         <source>no patient</source>
         <translation>nessun paziente</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="148"/>
+        <location filename="../ui/report/report_painter.cpp" line="155"/>
         <source>Page %1 of %2</source>
         <translation>Pagina %1 di %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="154"/>
+        <location filename="../ui/report/report_painter.cpp" line="161"/>
         <source>%1 samples at %2 Hz, %3 s</source>
         <translation>%1 campioni a %2 Hz, %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="156"/>
+        <location filename="../ui/report/report_painter.cpp" line="163"/>
         <source>Gait assessment report</source>
         <translation>Referto di analisi del cammino</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="159"/>
+        <location filename="../ui/report/report_painter.cpp" line="166"/>
         <source>female</source>
         <translation>femmina</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="159"/>
+        <location filename="../ui/report/report_painter.cpp" line="166"/>
         <source>male</source>
         <translation>maschio</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="160"/>
+        <location filename="../ui/report/report_painter.cpp" line="167"/>
         <source>%1 years</source>
         <translation>%1 anni</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="160"/>
-        <location filename="../ui/report/report_painter.cpp" line="162"/>
+        <location filename="../ui/report/report_painter.cpp" line="167"/>
+        <location filename="../ui/report/report_painter.cpp" line="169"/>
         <source>not given</source>
         <translation>non indicato</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="162"/>
+        <location filename="../ui/report/report_painter.cpp" line="169"/>
         <source>Patient</source>
         <translation>Paziente</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="163"/>
+        <location filename="../ui/report/report_painter.cpp" line="170"/>
         <source>Age, sex</source>
         <translation>Età, sesso</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="164"/>
+        <location filename="../ui/report/report_painter.cpp" line="171"/>
         <source>Session</source>
         <translation>Sessione</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="165"/>
+        <location filename="../ui/report/report_painter.cpp" line="172"/>
         <source>Test protocol</source>
         <translation>Protocollo del test</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="165"/>
+        <location filename="../ui/report/report_painter.cpp" line="172"/>
         <source>free walk</source>
         <translation>cammino libero</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="166"/>
+        <location filename="../ui/report/report_painter.cpp" line="173"/>
         <source>Test result</source>
         <translation>Risultato del test</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="166"/>
+        <location filename="../ui/report/report_painter.cpp" line="173"/>
         <source>none for this protocol</source>
         <translation>nessuno per questo protocollo</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="167"/>
+        <location filename="../ui/report/report_painter.cpp" line="174"/>
         <source>Sensor placement</source>
         <translation>Posizione del sensore</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="168"/>
+        <location filename="../ui/report/report_painter.cpp" line="175"/>
         <source>Recording</source>
         <translation>Registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="175"/>
+        <location filename="../ui/report/report_painter.cpp" line="182"/>
         <source>Calibration</source>
         <translation>Calibrazione</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="176"/>
+        <location filename="../ui/report/report_painter.cpp" line="183"/>
         <source>Clinician</source>
         <translation>Clinico</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="172"/>
+        <location filename="../ui/report/report_painter.cpp" line="179"/>
         <source>Other foot</source>
         <translation>Altro piede</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="173"/>
+        <location filename="../ui/report/report_painter.cpp" line="180"/>
         <source>%1 — in the left / right comparison under the summary</source>
         <translation>%1 — nel confronto sinistro / destro sotto il riepilogo</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="187"/>
+        <location filename="../ui/report/report_painter.cpp" line="194"/>
         <source>No warnings.</source>
         <translation>Nessun avviso.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/report_painter.cpp" line="193"/>
+        <location filename="../ui/report/report_painter.cpp" line="200"/>
         <source>… and %n more warning(s): Review and the analysis JSON (passo-cli analyze --json) list them all.</source>
         <translation>
             <numerusform>… e %n altro avviso: la Revisione e il JSON dell&apos;analisi (passo-cli analyze --json) li elencano tutti.</numerusform>
@@ -422,22 +437,22 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="198"/>
+        <location filename="../ui/report/report_painter.cpp" line="205"/>
         <source>Warning: %1</source>
         <translation>Avviso: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="205"/>
+        <location filename="../ui/report/report_painter.cpp" line="212"/>
         <source>Clinical interpretation</source>
         <translation>Interpretazione clinica</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="208"/>
+        <location filename="../ui/report/report_painter.cpp" line="215"/>
         <source>Reviewed by: ____________________</source>
         <translation>Revisionato da: ____________________</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="209"/>
+        <location filename="../ui/report/report_painter.cpp" line="216"/>
         <source>Date: ______________</source>
         <translation>Data: ______________</translation>
     </message>
@@ -445,119 +460,119 @@
 <context>
     <name>ReportWriter</name>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="79"/>
+        <location filename="../ui/report/report_pdf.cpp" line="80"/>
         <source>Foot-mounted inertial sensor, zero-velocity-aided navigation</source>
         <translation>Sensore inerziale sul piede, navigazione con aggiornamenti a velocità nulla</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="81"/>
+        <location filename="../ui/report/report_pdf.cpp" line="82"/>
         <source>Summary</source>
         <translation>Riepilogo</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="92"/>
+        <location filename="../ui/report/report_pdf.cpp" line="93"/>
         <source>Strides, flags and warnings</source>
         <translation>Cicli, segnalazioni e avvisi</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="84"/>
+        <location filename="../ui/report/report_pdf.cpp" line="85"/>
         <source>Strides in the summary: those with no flag. Variability (CV) only from %1 strides. Cadence in strides (one foot) per minute.</source>
         <translation>Cicli nel riepilogo: quelli senza segnalazioni. Variabilità (CV) solo da %1 cicli. Cadenza in cicli (un piede) al minuto.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="110"/>
+        <location filename="../ui/report/report_pdf.cpp" line="111"/>
         <source>%1 strides found, %2 in the summary. Flagged: %3 partial (gait initiation or termination), %4 turns, %5 saturated, %6 low quality, %7 excluded by the clinician.</source>
         <translation>%1 cicli trovati, %2 nel riepilogo. Segnalati: %3 parziali (inizio o fine del cammino), %4 in curva, %5 saturati, %6 di bassa qualità, %7 esclusi dal clinico.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="119"/>
+        <location filename="../ui/report/report_pdf.cpp" line="120"/>
         <source>%1 steps back (walked backwards).</source>
         <translation>%1 passi indietro (camminato all&apos;indietro).</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="126"/>
+        <location filename="../ui/report/report_pdf.cpp" line="127"/>
         <source>Gait phases: foot pitch rate, stance shaded</source>
         <translation>Fasi del cammino: velocità di beccheggio del piede, appoggio ombreggiato</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="127"/>
-        <location filename="../ui/report/report_pdf.cpp" line="178"/>
+        <location filename="../ui/report/report_pdf.cpp" line="128"/>
+        <location filename="../ui/report/report_pdf.cpp" line="179"/>
         <source>Time (s)</source>
         <translation>Tempo (s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="128"/>
-        <location filename="../ui/report/report_pdf.cpp" line="204"/>
+        <location filename="../ui/report/report_pdf.cpp" line="129"/>
+        <location filename="../ui/report/report_pdf.cpp" line="205"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="158"/>
+        <location filename="../ui/report/report_pdf.cpp" line="159"/>
         <source>%1, mean ± SD of %2 cycles</source>
         <translation>%1, media ± DS di %2 cicli</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="159"/>
+        <location filename="../ui/report/report_pdf.cpp" line="160"/>
         <source>Gait cycle (%), heel strike to heel strike</source>
         <translation>Ciclo del passo (%), da contatto a contatto del tallone</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="171"/>
+        <location filename="../ui/report/report_pdf.cpp" line="172"/>
         <source>toe-off</source>
         <translation>distacco</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="177"/>
+        <location filename="../ui/report/report_pdf.cpp" line="178"/>
         <source>Stride length and speed over the walk (strides in the summary)</source>
         <translation>Lunghezza del ciclo e velocità lungo il cammino (cicli nel riepilogo)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="179"/>
+        <location filename="../ui/report/report_pdf.cpp" line="180"/>
         <source>m, m/s</source>
         <translation>m, m/s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="197"/>
+        <location filename="../ui/report/report_pdf.cpp" line="198"/>
         <source>Gait phases and gait cycle</source>
         <translation>Fasi e ciclo del cammino</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="202"/>
+        <location filename="../ui/report/report_pdf.cpp" line="203"/>
         <source>Foot pitch</source>
         <translation>Beccheggio del piede</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="202"/>
+        <location filename="../ui/report/report_pdf.cpp" line="203"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="204"/>
+        <location filename="../ui/report/report_pdf.cpp" line="205"/>
         <source>Pitch rate</source>
         <translation>Velocità di beccheggio</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="209"/>
+        <location filename="../ui/report/report_pdf.cpp" line="210"/>
         <source>HS heel strike, FF foot-flat, HO heel-off, TO toe-off (Sabatini et al. 2005). Pitch: toes up positive.</source>
         <translation>HS contatto del tallone, FF piede piatto, HO sollevamento del tallone, TO distacco delle dita (Sabatini et al. 2005). Beccheggio: positivo con le punte in su.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="248"/>
+        <location filename="../ui/report/report_pdf.cpp" line="249"/>
         <source>Top view; grid %1 m; colour: speed, blue slow to red fast; dots: foot-flat</source>
         <translation>Vista dall&apos;alto; griglia %1 m; colore: velocità, blu lento, rosso veloce; punti: piede piatto</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="262"/>
+        <location filename="../ui/report/report_pdf.cpp" line="263"/>
         <source>Flags</source>
         <translation>Segnalazioni</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="283"/>
+        <location filename="../ui/report/report_pdf.cpp" line="284"/>
         <source>Foot path</source>
         <translation>Traiettoria del piede</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="293"/>
+        <location filename="../ui/report/report_pdf.cpp" line="294"/>
         <source>Stride table</source>
         <translation>Tabella dei cicli</translation>
     </message>
@@ -565,108 +580,108 @@
 <context>
     <name>SegmentReportWriter</name>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="49"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="50"/>
         <source>Body-worn inertial sensor: gait events from the segment&apos;s signal, stride length from a model</source>
         <translation>Sensore inerziale indossato: eventi del passo dal segnale del segmento, lunghezza del ciclo da un modello</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="52"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="53"/>
         <source>Summary</source>
         <translation>Riepilogo</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="55"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="56"/>
         <source>Strides in the summary: those with no flag. Variability (CV) only from %1 strides. Cadence in steps (both feet) per minute.</source>
         <translation>Cicli nel riepilogo: quelli senza segnalazioni. Variabilità (CV) solo da %1 cicli. Cadenza in passi (entrambi i piedi) al minuto.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="59"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="60"/>
         <source>Strides, method and warnings</source>
         <translation>Cicli, metodo e avvertenze</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="71"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="72"/>
         <source>%1 of low quality: an implausible time or length</source>
         <translation>%1 di bassa qualità: durata o lunghezza non plausibile</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="73"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="74"/>
         <source>%1 turning: the heading changed by more than %2 deg; </source>
         <translation>%1 in curva: la direzione è cambiata di più di %2°; </translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="76"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="77"/>
         <source>%1 strides found, %2 in the summary (%3). %4 initial contacts in %5 walking bouts.</source>
         <translation>%1 cicli trovati, %2 nel riepilogo (%3). %4 contatti iniziali in %5 tratti di cammino.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="82"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="83"/>
         <source>Gait events: %1.</source>
         <translation>Eventi del passo: %1.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="85"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="86"/>
         <source>Turns of the trunk (yaw rate; El-Gohary et al. 2014): %1.</source>
         <translation>Rotazioni del tronco (velocità di imbardata; El-Gohary et al. 2014): %1.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="89"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="90"/>
         <source>Stride length: not estimated (the model needs the patient&apos;s leg length or height).</source>
         <translation>Lunghezza del ciclo: non stimata (il modello richiede la lunghezza della gamba o l&apos;altezza del paziente).</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="90"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="91"/>
         <source>Stride length: %1.</source>
         <translation>Lunghezza del ciclo: %1.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="97"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="98"/>
         <source>Gait events: %1</source>
         <translation>Eventi del passo: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="98"/>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="133"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="99"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="134"/>
         <source>Time (s)</source>
         <translation>Tempo (s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="131"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="132"/>
         <source>Stride time and length over the walk (strides in the summary)</source>
         <translation>Durata e lunghezza dei cicli durante il cammino (cicli nel riepilogo)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="132"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="133"/>
         <source>Stride time over the walk (strides in the summary)</source>
         <translation>Durata dei cicli durante il cammino (cicli nel riepilogo)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="134"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="135"/>
         <source>s, m</source>
         <translation>s, m</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="134"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="135"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="168"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="169"/>
         <source>Flags</source>
         <translation>Segnalazioni</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="191"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="192"/>
         <source>Gait events and strides</source>
         <translation>Eventi del passo e cicli</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="197"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="198"/>
         <source>Stride table</source>
         <translation>Tabella dei cicli</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="214"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="215"/>
         <source>No strides.</source>
         <translation>Nessun ciclo.</translation>
     </message>
@@ -855,27 +870,27 @@
 <context>
     <name>passo::GaitCycleChart</name>
     <message>
-        <location filename="../ui/gait_cycle_chart.cpp" line="24"/>
+        <location filename="../ui/gait_cycle_chart.cpp" line="26"/>
         <source>%1: mean ± SD of %2 cycles</source>
         <translation>%1: media ± DS di %2 cicli</translation>
     </message>
     <message>
-        <location filename="../ui/gait_cycle_chart.cpp" line="26"/>
+        <location filename="../ui/gait_cycle_chart.cpp" line="28"/>
         <source>Gait cycle (%)</source>
         <translation>Ciclo del passo (%)</translation>
     </message>
     <message>
-        <location filename="../ui/gait_cycle_chart.cpp" line="50"/>
+        <location filename="../ui/gait_cycle_chart.cpp" line="52"/>
         <source>± SD</source>
         <translation>± DS</translation>
     </message>
     <message>
-        <location filename="../ui/gait_cycle_chart.cpp" line="53"/>
+        <location filename="../ui/gait_cycle_chart.cpp" line="55"/>
         <source>mean</source>
         <translation>media</translation>
     </message>
     <message>
-        <location filename="../ui/gait_cycle_chart.cpp" line="56"/>
+        <location filename="../ui/gait_cycle_chart.cpp" line="58"/>
         <source>toe-off</source>
         <translation>distacco</translation>
     </message>
@@ -883,101 +898,101 @@
 <context>
     <name>passo::GaitPhaseChart</name>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="39"/>
-        <location filename="../ui/gait_phase_chart.cpp" line="169"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="44"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="176"/>
         <source>Gait phases: foot pitch rate, stance shaded</source>
         <translation>Fasi del cammino: velocità di beccheggio del piede, appoggio ombreggiato</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="44"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="50"/>
         <source>Time (s)</source>
         <translation>Tempo (s)</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="47"/>
-        <location filename="../ui/gait_phase_chart.cpp" line="171"/>
-        <location filename="../ui/gait_phase_chart.cpp" line="218"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="53"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="178"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="225"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="59"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="65"/>
         <source>stance</source>
         <translation>appoggio</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="64"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="70"/>
         <source>selected stride</source>
         <translation>ciclo selezionato</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="69"/>
-        <location filename="../ui/gait_phase_chart.cpp" line="170"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="75"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="177"/>
         <source>pitch rate</source>
         <translation>velocità di beccheggio</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="137"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="144"/>
         <source>heel strike</source>
         <translation>contatto del tallone</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="138"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="145"/>
         <source>foot-flat</source>
         <translation>piede piatto</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="139"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="146"/>
         <source>heel-off</source>
         <translation>sollevamento del tallone</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="140"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="147"/>
         <source>toe-off</source>
         <translation>distacco</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="142"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="149"/>
         <source>initial contact</source>
         <translation>contatto iniziale</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="142"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="149"/>
         <source>initial contact, left</source>
         <translation>contatto iniziale, sinistro</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="143"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="150"/>
         <source>initial contact, right</source>
         <translation>contatto iniziale, destro</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="144"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="151"/>
         <source>initial contact, side unknown</source>
         <translation>contatto iniziale, lato sconosciuto</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="145"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="152"/>
         <source>final contact</source>
         <translation>contatto finale</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="215"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="222"/>
         <source>Gait events: vertical acceleration of the lower back</source>
         <translation>Eventi del passo: accelerazione verticale della zona lombare</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="216"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="223"/>
         <source>Gait events: sagittal angular rate of the shank, stance shaded</source>
         <translation>Eventi del passo: velocità angolare sagittale della gamba, appoggio ombreggiato</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="217"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="224"/>
         <source>Gait events: sagittal angular rate of the thigh</source>
         <translation>Eventi del passo: velocità angolare sagittale della coscia</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="218"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="225"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
@@ -1418,224 +1433,224 @@
 <context>
     <name>passo::RecordingPage</name>
     <message>
-        <location filename="../ui/recording_page.cpp" line="59"/>
+        <location filename="../ui/recording_page.cpp" line="61"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="60"/>
+        <location filename="../ui/recording_page.cpp" line="62"/>
         <source>until stopped</source>
         <translation>fino all&apos;arresto</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="61"/>
+        <location filename="../ui/recording_page.cpp" line="63"/>
         <source>Refresh</source>
         <translation>Aggiorna</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="69"/>
+        <location filename="../ui/recording_page.cpp" line="71"/>
         <source>Where the sensor is strapped: the session&apos;s placement (Patient and session)</source>
         <translation>Dove è fissato il sensore: la posizione della sessione (Paziente e sessione)</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="70"/>
+        <location filename="../ui/recording_page.cpp" line="72"/>
         <source>Sensor placement</source>
         <translation>Posizione del sensore</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="71"/>
+        <location filename="../ui/recording_page.cpp" line="73"/>
         <source>Device</source>
         <translation>Dispositivo</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="72"/>
+        <location filename="../ui/recording_page.cpp" line="74"/>
         <source>Second sensor&apos;s device</source>
         <translation>Dispositivo del secondo sensore</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="74"/>
+        <location filename="../ui/recording_page.cpp" line="76"/>
         <source>Protocol</source>
         <translation>Protocollo</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="75"/>
+        <location filename="../ui/recording_page.cpp" line="77"/>
         <source>Duration</source>
         <translation>Durata</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="78"/>
+        <location filename="../ui/recording_page.cpp" line="80"/>
         <source>Start recording</source>
         <translation>Avvia la registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="79"/>
+        <location filename="../ui/recording_page.cpp" line="81"/>
         <source>Stop</source>
         <translation>Ferma</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="89"/>
+        <location filename="../ui/recording_page.cpp" line="91"/>
         <source>Mark way-point</source>
         <translation>Segna punto di passaggio</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="90"/>
+        <location filename="../ui/recording_page.cpp" line="92"/>
         <source>Note this moment in the recording (a cone passed, a turn) (W)</source>
         <translation>Annota questo momento nella registrazione (un cono superato, una curva) (W)</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="101"/>
+        <location filename="../ui/recording_page.cpp" line="103"/>
         <source> steps/min</source>
         <translation> passi/min</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="102"/>
+        <location filename="../ui/recording_page.cpp" line="104"/>
         <source>off</source>
         <translation>spento</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="119"/>
+        <location filename="../ui/recording_page.cpp" line="121"/>
         <source>Metronome</source>
         <translation>Metronomo</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="124"/>
+        <location filename="../ui/recording_page.cpp" line="126"/>
         <source>Not recording.</source>
         <translation>Registrazione non in corso.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="131"/>
+        <location filename="../ui/recording_page.cpp" line="133"/>
         <source>Angular rate, last 10 s</source>
         <translation>Velocità angolare, ultimi 10 s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="131"/>
+        <location filename="../ui/recording_page.cpp" line="133"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="132"/>
+        <location filename="../ui/recording_page.cpp" line="134"/>
         <source>Specific force, last 10 s</source>
         <translation>Forza specifica, ultimi 10 s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="132"/>
+        <location filename="../ui/recording_page.cpp" line="134"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="133"/>
+        <location filename="../ui/recording_page.cpp" line="135"/>
         <source>Magnetic field, last 10 s</source>
         <translation>Campo magnetico, ultimi 10 s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="133"/>
+        <location filename="../ui/recording_page.cpp" line="135"/>
         <source>field</source>
         <translation>campo</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="172"/>
+        <location filename="../ui/recording_page.cpp" line="174"/>
         <source>Recording problem (%1): %2</source>
         <translation>Problema di registrazione (%1): %2</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="189"/>
+        <location filename="../ui/recording_page.cpp" line="191"/>
         <source>Simulated device (a walking patient)</source>
         <translation>Dispositivo simulato (un paziente che cammina)</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="161"/>
+        <location filename="../ui/recording_page.cpp" line="163"/>
         <source>Recording problem: %1</source>
         <translation>Problema di registrazione: %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="214"/>
+        <location filename="../ui/recording_page.cpp" line="216"/>
         <source>&lt;b&gt;%1&lt;/b&gt; and &lt;b&gt;%2&lt;/b&gt;</source>
         <translation>&lt;b&gt;%1&lt;/b&gt; e &lt;b&gt;%2&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="223"/>
+        <location filename="../ui/recording_page.cpp" line="225"/>
         <source>Both sensors are on %1: choose the second sensor&apos;s own device</source>
         <translation>Entrambi i sensori sono su %1: scegliete il dispositivo del secondo sensore</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="229"/>
+        <location filename="../ui/recording_page.cpp" line="231"/>
         <source>The simulated device walks a foot, a shank or a thigh, not a %1: choose a sensor</source>
         <translation>Il dispositivo simulato cammina con un piede, una gamba o una coscia, non con %1: scegliete un sensore</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="290"/>
+        <location filename="../ui/recording_page.cpp" line="292"/>
         <source>Recording to %1</source>
         <translation>Registrazione in %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="325"/>
-        <location filename="../ui/recording_page.cpp" line="379"/>
+        <location filename="../ui/recording_page.cpp" line="327"/>
+        <location filename="../ui/recording_page.cpp" line="381"/>
         <source>Strides: %1</source>
         <translation>Cicli: %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="326"/>
+        <location filename="../ui/recording_page.cpp" line="328"/>
         <source>%1 s of %2 s</source>
         <translation>%1 s di %2 s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="327"/>
+        <location filename="../ui/recording_page.cpp" line="329"/>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="338"/>
+        <location filename="../ui/recording_page.cpp" line="340"/>
         <source>%1 samples, %2 Hz; %3 lost, %4 corrupted</source>
         <translation>%1 campioni, %2 Hz; %3 persi, %4 corrotti</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="344"/>
+        <location filename="../ui/recording_page.cpp" line="346"/>
         <source>&lt;b&gt;The device is disconnected&lt;/b&gt;: reconnecting… </source>
         <translation>&lt;b&gt;Il dispositivo è scollegato&lt;/b&gt;: riconnessione… </translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="346"/>
+        <location filename="../ui/recording_page.cpp" line="348"/>
         <source>&lt;b style=&apos;color:#a33a00&apos;&gt;Data is being lost on the link&lt;/b&gt; (move closer, check the cable): </source>
         <translation>&lt;b style=&apos;color:#a33a00&apos;&gt;Si stanno perdendo dati sul collegamento&lt;/b&gt; (avvicinatevi, controllate il cavo): </translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="385"/>
         <location filename="../ui/recording_page.cpp" line="387"/>
+        <location filename="../ui/recording_page.cpp" line="389"/>
         <source>Recorded %1 samples to %2</source>
         <translation>Registrati %1 campioni in %2</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="403"/>
+        <location filename="../ui/recording_page.cpp" line="405"/>
         <source>10 m walk: the patient walks 14 m at their usual speed; the middle 10 m are timed. Stop after the line.</source>
         <translation>Cammino di 10 m: il paziente percorre 14 m alla velocità abituale; si cronometrano i 10 m centrali. Fermatevi dopo la linea.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="405"/>
+        <location filename="../ui/recording_page.cpp" line="407"/>
         <source>2-minute walk: walk as far as possible for two minutes, turning at the cones.</source>
         <translation>Cammino di 2 minuti: percorrere la massima distanza in due minuti, girando ai coni.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="407"/>
+        <location filename="../ui/recording_page.cpp" line="409"/>
         <source>6-minute walk: walk as far as possible for six minutes back and forth along the corridor; rests are allowed.</source>
         <translation>Cammino di 6 minuti: percorrere la massima distanza in sei minuti avanti e indietro nel corridoio; le pause sono ammesse.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="410"/>
+        <location filename="../ui/recording_page.cpp" line="412"/>
         <source>Timed Up and Go: stand up from the chair, walk 3 m, turn, walk back and sit down. Mark a way-point (W) at &quot;go&quot; and when seated again: the test is timed between them, and a foot or lower-back sensor splits it into rise, walk out, turn, walk back, turn and sit.</source>
         <translation>Timed Up and Go: alzarsi dalla sedia, camminare 3 m, girarsi, tornare e sedersi. Segnate un punto di passaggio (W) al &quot;via&quot; e quando è di nuovo seduto: il test è cronometrato tra i due, e un sensore al piede o nella zona lombare lo divide in alzata, andata, giro, ritorno, giro e seduta.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="414"/>
+        <location filename="../ui/recording_page.cpp" line="416"/>
         <source>Free walk: walk at the usual speed; stop when enough strides are recorded.</source>
         <translation>Cammino libero: camminare alla velocità abituale; fermatevi quando sono registrati abbastanza cicli.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="416"/>
+        <location filename="../ui/recording_page.cpp" line="418"/>
         <source>Treadmill: set the belt speed and incline, wait for steady walking, then record.</source>
         <translation>Tapis roulant: impostate velocità e pendenza, attendete un cammino stabile, poi registrate.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="430"/>
+        <location filename="../ui/recording_page.cpp" line="432"/>
         <source>Way-point %1 marked</source>
         <translation>Punto di passaggio %1 segnato</translation>
     </message>
@@ -1736,263 +1751,263 @@
 <context>
     <name>passo::ReviewPage</name>
     <message>
-        <location filename="../ui/review_page.cpp" line="74"/>
+        <location filename="../ui/review_page.cpp" line="75"/>
         <source>No recording open. Use File &gt; Open recording, or start Passo with --demo.</source>
         <translation>Nessuna registrazione aperta. Usate File &gt; Apri registrazione, o avviate Passo con --demo.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="228"/>
+        <location filename="../ui/review_page.cpp" line="229"/>
         <source>Top view</source>
         <translation>Vista dall&apos;alto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="229"/>
+        <location filename="../ui/review_page.cpp" line="230"/>
         <source>Side view</source>
         <translation>Vista laterale</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="95"/>
+        <location filename="../ui/review_page.cpp" line="96"/>
         <source>Gait phases and cycle</source>
         <translation>Fasi e ciclo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="96"/>
+        <location filename="../ui/review_page.cpp" line="97"/>
         <source>Over the walk</source>
         <translation>Lungo il cammino</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="97"/>
+        <location filename="../ui/review_page.cpp" line="98"/>
         <source>Signals</source>
         <translation>Segnali</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="99"/>
+        <location filename="../ui/review_page.cpp" line="100"/>
         <source>Visits</source>
         <translation>Visite</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="120"/>
-        <location filename="../ui/review_page.cpp" line="987"/>
+        <location filename="../ui/review_page.cpp" line="121"/>
+        <location filename="../ui/review_page.cpp" line="1002"/>
         <source>Correction refused: %1</source>
         <translation>Correzione rifiutata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="156"/>
+        <location filename="../ui/review_page.cpp" line="157"/>
         <source>Undo</source>
         <translation>Annulla</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="156"/>
+        <location filename="../ui/review_page.cpp" line="157"/>
         <source>Undo the last correction</source>
         <translation>Annulla l&apos;ultima correzione</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="158"/>
+        <location filename="../ui/review_page.cpp" line="159"/>
         <source>Redo</source>
         <translation>Ripeti</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="158"/>
+        <location filename="../ui/review_page.cpp" line="159"/>
         <source>Redo the correction</source>
         <translation>Ripeti la correzione</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="165"/>
+        <location filename="../ui/review_page.cpp" line="166"/>
         <source>Exclude / include</source>
         <translation>Escludi / includi</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="165"/>
+        <location filename="../ui/review_page.cpp" line="166"/>
         <source>Leave the selected stride out of the summary, or take it back</source>
         <translation>Escludi il ciclo selezionato dal riepilogo, o reinseriscilo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="168"/>
+        <location filename="../ui/review_page.cpp" line="169"/>
         <source>HS ◀</source>
         <translation>HS ◀</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="168"/>
+        <location filename="../ui/review_page.cpp" line="169"/>
         <source>Heel strike of the selected stride 10 ms earlier</source>
         <translation>Contatto del tallone del ciclo selezionato 10 ms prima</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="171"/>
+        <location filename="../ui/review_page.cpp" line="172"/>
         <source>HS ▶</source>
         <translation>HS ▶</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="171"/>
+        <location filename="../ui/review_page.cpp" line="172"/>
         <source>Heel strike of the selected stride 10 ms later</source>
         <translation>Contatto del tallone del ciclo selezionato 10 ms dopo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="174"/>
+        <location filename="../ui/review_page.cpp" line="175"/>
         <source>TO ◀</source>
         <translation>TO ◀</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="174"/>
+        <location filename="../ui/review_page.cpp" line="175"/>
         <source>Toe-off of the selected stride 10 ms earlier</source>
         <translation>Distacco delle dita del ciclo selezionato 10 ms prima</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="177"/>
+        <location filename="../ui/review_page.cpp" line="178"/>
         <source>TO ▶</source>
         <translation>TO ▶</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="177"/>
+        <location filename="../ui/review_page.cpp" line="178"/>
         <source>Toe-off of the selected stride 10 ms later</source>
         <translation>Distacco delle dita del ciclo selezionato 10 ms dopo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="180"/>
+        <location filename="../ui/review_page.cpp" line="181"/>
         <source>Personal K…</source>
         <translation>K personale…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="181"/>
+        <location filename="../ui/review_page.cpp" line="182"/>
         <source>This recording is a walk of known distance (a 10 m walk test): fit the patient&apos;s stride-length constant for this sensor and store it with the patient</source>
         <translation>Questa registrazione è una camminata di distanza nota (un test dei 10 m): stima la costante della lunghezza del ciclo del paziente per questo sensore e salvala con il paziente</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="185"/>
+        <location filename="../ui/review_page.cpp" line="186"/>
         <source>Speed calibration…</source>
         <translation>Calibrazione della velocità…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="186"/>
+        <location filename="../ui/review_page.cpp" line="187"/>
         <source>This recording and two or more of the same sensor at other paces, each a walk of known distance: fit the patient&apos;s stride length against walking speed (L = a V + b) and store it with the patient</source>
         <translation>Questa registrazione e altre due o più dello stesso sensore a velocità diverse, ciascuna un cammino di distanza nota: stima la lunghezza del ciclo del paziente in funzione della velocità del cammino (L = a V + b) e la salva con il paziente</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="191"/>
+        <location filename="../ui/review_page.cpp" line="192"/>
         <source>Thigh sensor…</source>
         <translation>Sensore sulla coscia…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="192"/>
+        <location filename="../ui/review_page.cpp" line="193"/>
         <source>Add the same leg&apos;s thigh recording (one time base): stride length from the thigh and shank double-segment model (Aminian et al. 2002)</source>
         <translation>Aggiungi la registrazione della coscia dello stesso arto (stessa base dei tempi): lunghezza del ciclo dal modello a due segmenti coscia e gamba (Aminian et al. 2002)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="196"/>
+        <location filename="../ui/review_page.cpp" line="197"/>
         <source>Other foot…</source>
         <translation>Altro piede…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="197"/>
+        <location filename="../ui/review_page.cpp" line="198"/>
         <source>Add the other foot&apos;s recording of the same walk: left-right symmetry in the summary and the report</source>
         <translation>Aggiungi la registrazione dell&apos;altro piede dello stesso cammino: simmetria sinistra-destra nel riepilogo e nel referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="200"/>
+        <location filename="../ui/review_page.cpp" line="201"/>
         <source>Show the other foot</source>
         <translation>Mostra l&apos;altro piede</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="201"/>
+        <location filename="../ui/review_page.cpp" line="202"/>
         <source>Show the other foot&apos;s strides, plots and path; this foot&apos;s stay compared</source>
         <translation>Mostra i cicli, i grafici e il percorso dell&apos;altro piede; quelli di questo piede restano nel confronto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="209"/>
+        <location filename="../ui/review_page.cpp" line="210"/>
         <source>Report (PDF)…</source>
         <translation>Referto (PDF)…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="209"/>
+        <location filename="../ui/review_page.cpp" line="210"/>
         <source>Export the gait report as PDF</source>
         <translation>Esporta il referto del cammino in PDF</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="212"/>
+        <location filename="../ui/review_page.cpp" line="213"/>
         <source>CSV…</source>
         <translation>CSV…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="212"/>
+        <location filename="../ui/review_page.cpp" line="213"/>
         <source>Export the stride table and the summary as CSV</source>
         <translation>Esporta la tabella dei cicli e il riepilogo in CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="213"/>
+        <location filename="../ui/review_page.cpp" line="214"/>
         <source>BIDS…</source>
         <translation>BIDS…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="213"/>
+        <location filename="../ui/review_page.cpp" line="214"/>
         <source>Export the raw recording as a BIDS motion dataset</source>
         <translation>Esporta la registrazione grezza come dataset BIDS motion</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="221"/>
+        <location filename="../ui/review_page.cpp" line="222"/>
         <source>3D path (colour: speed; grid 1 m)</source>
         <translation>Traiettoria 3D (colore: velocità; griglia 1 m)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="230"/>
+        <location filename="../ui/review_page.cpp" line="231"/>
         <source>Follow</source>
         <translation>Segui</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="231"/>
+        <location filename="../ui/review_page.cpp" line="232"/>
         <source>PNG…</source>
         <translation>PNG…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="232"/>
+        <location filename="../ui/review_page.cpp" line="233"/>
         <source>Save the 3D view as a PNG image</source>
         <translation>Salva la vista 3D come immagine PNG</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="234"/>
+        <location filename="../ui/review_page.cpp" line="235"/>
         <source>Save the 3D view</source>
         <translation>Salva la vista 3D</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="234"/>
+        <location filename="../ui/review_page.cpp" line="235"/>
         <source>PNG image (*.png)</source>
         <translation>Immagine PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="235"/>
+        <location filename="../ui/review_page.cpp" line="236"/>
         <source>Could not save %1</source>
         <translation>Impossibile salvare %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="276"/>
+        <location filename="../ui/review_page.cpp" line="277"/>
         <source>the model&apos;s general constant</source>
         <translation>la costante generale del modello</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="285"/>
+        <location filename="../ui/review_page.cpp" line="286"/>
         <source>the patient&apos;s speed regression (fitted %1)</source>
         <translation>la regressione sulla velocità del paziente (stimata il %1)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="286"/>
+        <location filename="../ui/review_page.cpp" line="287"/>
         <source>the patient&apos;s constant K = %1 (fitted %2)</source>
         <translation>la costante del paziente K = %1 (stimata il %2)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="291"/>
+        <location filename="../ui/review_page.cpp" line="292"/>
         <source> — fitted by algorithm %1, this is %2: fit it again</source>
         <translation> — stimata con l&apos;algoritmo %1, questo è il %2: stimatela di nuovo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="293"/>
+        <location filename="../ui/review_page.cpp" line="294"/>
         <source> — fitted by an earlier algorithm (not recorded), this is %1: fit it again</source>
         <translation> — stimata con un algoritmo precedente (non registrato), questo è il %1: stimatela di nuovo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="315"/>
+        <location filename="../ui/review_page.cpp" line="316"/>
         <source>%1 &lt;b&gt;%2&lt;/b&gt; steps/min</source>
         <translation>%1 &lt;b&gt;%2&lt;/b&gt; passi/min</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/review_page.cpp" line="325"/>
+        <location filename="../ui/review_page.cpp" line="326"/>
         <source>&lt;b&gt;%1&lt;/b&gt;: %2 strides (%3 in the summary) in %n walking bout(s)</source>
         <translation>
             <numerusform>&lt;b&gt;%1&lt;/b&gt;: %2 cicli (%3 nel riepilogo) in %n tratto di cammino</numerusform>
@@ -2000,428 +2015,428 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="331"/>
+        <location filename="../ui/review_page.cpp" line="332"/>
         <source>Stride length: %1, with %2.</source>
         <translation>Lunghezza del ciclo: %1, con %2.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="334"/>
+        <location filename="../ui/review_page.cpp" line="335"/>
         <source>Turns (El-Gohary et al. 2014): %1.</source>
         <translation>Rotazioni (El-Gohary et al. 2014): %1.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="337"/>
+        <location filename="../ui/review_page.cpp" line="338"/>
         <source>Warning: %1</source>
         <translation>Avviso: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="339"/>
+        <location filename="../ui/review_page.cpp" line="340"/>
         <source>Events from %1. The gait-cycle plots and 3D path are for foot sensors; the raw signals are in the Signals tab.</source>
         <translation>Eventi da %1. I grafici del ciclo del passo e il percorso 3D sono per i sensori sul piede; i segnali grezzi sono nella scheda Segnali.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="347"/>
+        <location filename="../ui/review_page.cpp" line="348"/>
         <source>initial contact</source>
         <translation>contatto iniziale</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="347"/>
+        <location filename="../ui/review_page.cpp" line="348"/>
         <source>final contact</source>
         <translation>contatto finale</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="392"/>
+        <location filename="../ui/review_page.cpp" line="393"/>
         <source>Show the left foot</source>
         <translation>Mostra il piede sinistro</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="393"/>
+        <location filename="../ui/review_page.cpp" line="394"/>
         <source>Show the right foot</source>
         <translation>Mostra il piede destro</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="446"/>
+        <location filename="../ui/review_page.cpp" line="447"/>
         <source>open a shank, thigh or lower-back recording first (a foot sensor measures its strides)</source>
         <translation>apri prima una registrazione di gamba, coscia o zona lombare (un sensore sul piede misura direttamente i suoi cicli)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="466"/>
+        <location filename="../ui/review_page.cpp" line="467"/>
         <source>choose the patient first: the constant is stored with them</source>
         <translation>scegli prima il paziente: la costante viene salvata con lui</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="490"/>
+        <location filename="../ui/review_page.cpp" line="491"/>
         <source>K = %1 from %2 %3 over %4 m, stored with the patient</source>
         <translation>K = %1 da %2 %3 su %4 m, salvata con il paziente</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="493"/>
+        <location filename="../ui/review_page.cpp" line="494"/>
         <source>steps</source>
         <translation>passi</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="493"/>
+        <location filename="../ui/review_page.cpp" line="494"/>
         <source>strides</source>
         <translation>cicli</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="503"/>
+        <location filename="../ui/review_page.cpp" line="504"/>
         <source>choose the patient first: the regression is stored with them</source>
         <translation>scegliere prima il paziente: la regressione viene salvata con lui</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="518"/>
+        <location filename="../ui/review_page.cpp" line="519"/>
         <source>%1 is a %2 recording, this one %3</source>
         <translation>%1 è una registrazione %2, questa %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="526"/>
+        <location filename="../ui/review_page.cpp" line="527"/>
         <source>three or more walks at different paces (this one and two others)</source>
         <translation>tre o più cammini a velocità diverse (questo e altri due)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="530"/>
+        <location filename="../ui/review_page.cpp" line="531"/>
         <source>a distance for each walk</source>
         <translation>una distanza per ogni cammino</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="537"/>
+        <location filename="../ui/review_page.cpp" line="538"/>
         <source>this recording</source>
         <translation>questa registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="561"/>
+        <location filename="../ui/review_page.cpp" line="562"/>
         <source>L = %1 V + %2 m (r² %3) from %4 walks, stored with the patient</source>
         <translation>L = %1 V + %2 m (r² %3) da %4 cammini, salvata con il paziente</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="572"/>
+        <location filename="../ui/review_page.cpp" line="573"/>
         <source>The same sensor&apos;s walks at other paces</source>
         <translation>I cammini dello stesso sensore ad altre velocità</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="576"/>
-        <location filename="../ui/review_page.cpp" line="599"/>
+        <location filename="../ui/review_page.cpp" line="577"/>
+        <location filename="../ui/review_page.cpp" line="600"/>
         <source>Speed calibration</source>
         <translation>Calibrazione della velocità</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="578"/>
+        <location filename="../ui/review_page.cpp" line="579"/>
         <source>Distance of each walk between its first and its last initial contact (m):</source>
         <translation>Distanza di ogni cammino tra il primo e l&apos;ultimo contatto iniziale (m):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="580"/>
+        <location filename="../ui/review_page.cpp" line="581"/>
         <source>This recording</source>
         <translation>Questa registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="599"/>
+        <location filename="../ui/review_page.cpp" line="600"/>
         <source>No regression was stored: %1</source>
         <translation>Nessuna regressione salvata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="605"/>
+        <location filename="../ui/review_page.cpp" line="606"/>
         <source>open the shank recording first: the thigh goes with the same leg&apos;s shank</source>
         <translation>apri prima la registrazione della gamba: la coscia va con la gamba dello stesso arto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="626"/>
+        <location filename="../ui/review_page.cpp" line="627"/>
         <source>Thigh recording %1 added: double-segment stride length</source>
         <translation>Registrazione della coscia %1 aggiunta: lunghezza del ciclo a due segmenti</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="632"/>
+        <location filename="../ui/review_page.cpp" line="633"/>
         <source>The same leg&apos;s thigh recording</source>
         <translation>La registrazione della coscia dello stesso arto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="573"/>
-        <location filename="../ui/review_page.cpp" line="632"/>
-        <location filename="../ui/review_page.cpp" line="931"/>
+        <location filename="../ui/review_page.cpp" line="574"/>
+        <location filename="../ui/review_page.cpp" line="633"/>
+        <location filename="../ui/review_page.cpp" line="946"/>
         <source>Recording (*.csv)</source>
         <translation>Registrazione (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="636"/>
+        <location filename="../ui/review_page.cpp" line="637"/>
         <source>Thigh sensor</source>
         <translation>Sensore sulla coscia</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="636"/>
+        <location filename="../ui/review_page.cpp" line="637"/>
         <source>The thigh recording was not used: %1</source>
         <translation>La registrazione della coscia non è stata usata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="643"/>
-        <location filename="../ui/review_page.cpp" line="648"/>
+        <location filename="../ui/review_page.cpp" line="644"/>
+        <location filename="../ui/review_page.cpp" line="649"/>
         <source>Personal K</source>
         <translation>K personale</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="643"/>
+        <location filename="../ui/review_page.cpp" line="644"/>
         <source>Distance walked between the first and the last heel strike of this recording (m):</source>
         <translation>Distanza percorsa tra il primo e l&apos;ultimo appoggio del tallone di questa registrazione (m):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="648"/>
+        <location filename="../ui/review_page.cpp" line="649"/>
         <source>No constant was stored: %1</source>
         <translation>Nessuna costante salvata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="670"/>
+        <location filename="../ui/review_page.cpp" line="671"/>
         <source>Analysing %1 min of walking…</source>
         <translation>Analisi di %1 min di cammino…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="670"/>
+        <location filename="../ui/review_page.cpp" line="671"/>
         <source>Cancel</source>
         <translation>Annulla</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="725"/>
+        <location filename="../ui/review_page.cpp" line="726"/>
         <source>Angular rate</source>
         <translation>Velocità angolare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="725"/>
-        <location filename="../ui/review_page.cpp" line="808"/>
+        <location filename="../ui/review_page.cpp" line="726"/>
+        <location filename="../ui/review_page.cpp" line="809"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="726"/>
+        <location filename="../ui/review_page.cpp" line="727"/>
         <source>Specific force</source>
         <translation>Forza specifica</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="726"/>
+        <location filename="../ui/review_page.cpp" line="727"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="731"/>
+        <location filename="../ui/review_page.cpp" line="732"/>
         <source>&lt;b&gt;%1&lt;/b&gt; — %2 samples at %3 Hz, %4 s; %5 repeated timestamps, %6 gaps, %7 short holes</source>
         <translation>&lt;b&gt;%1&lt;/b&gt; — %2 campioni a %3 Hz, %4 s; %5 tempi ripetuti, %6 interruzioni, %7 brevi perdite di campioni</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="698"/>
+        <location filename="../ui/review_page.cpp" line="699"/>
         <source>nominal gains of the recording</source>
         <translation>guadagni nominali della registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="412"/>
+        <location filename="../ui/review_page.cpp" line="413"/>
         <source>No gait analysis: %1</source>
         <translation>Nessuna analisi del cammino: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="692"/>
+        <location filename="../ui/review_page.cpp" line="693"/>
         <source>the workspace&apos;s calibration of %1 (%2)</source>
         <translation>la calibrazione di %1 salvata nell&apos;archivio (%2)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="739"/>
+        <location filename="../ui/review_page.cpp" line="740"/>
         <source>calibration: %1</source>
         <translation>calibrazione: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="806"/>
+        <location filename="../ui/review_page.cpp" line="807"/>
         <source>heel strike</source>
         <translation>contatto del tallone</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="806"/>
+        <location filename="../ui/review_page.cpp" line="807"/>
         <source>toe-off</source>
         <translation>distacco</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="807"/>
+        <location filename="../ui/review_page.cpp" line="808"/>
         <source>Foot pitch</source>
         <translation>Beccheggio del piede</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="807"/>
+        <location filename="../ui/review_page.cpp" line="808"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="808"/>
+        <location filename="../ui/review_page.cpp" line="809"/>
         <source>Pitch rate</source>
         <translation>Velocità di beccheggio</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="831"/>
+        <location filename="../ui/review_page.cpp" line="839"/>
         <source> (CV %1 %)</source>
         <translation> (CV %1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="841"/>
+        <location filename="../ui/review_page.cpp" line="849"/>
         <source>paced at &lt;b&gt;%1&lt;/b&gt; steps/min (%2 strides/min), walked at %3</source>
         <translation>ritmo imposto &lt;b&gt;%1&lt;/b&gt; passi/min (%2 cicli/min), camminato a %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="852"/>
+        <location filename="../ui/review_page.cpp" line="860"/>
         <source>; %1 events moved, %2 strides excluded by you</source>
         <translation>; %1 eventi spostati, %2 cicli esclusi da te</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="862"/>
+        <location filename="../ui/review_page.cpp" line="870"/>
         <source>%1 strides (%2 in the summary)%3</source>
         <translation>%1 cicli (%2 nel riepilogo)%3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="875"/>
+        <location filename="../ui/review_page.cpp" line="883"/>
         <source>open one foot&apos;s recording first: the other foot&apos;s is compared with it</source>
         <translation>aprite prima la registrazione di un piede: quella dell&apos;altro piede è confrontata con essa</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="868"/>
+        <location filename="../ui/review_page.cpp" line="876"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry</source>
         <translation>Registrazione dell&apos;altro piede %1 aggiunta: simmetria sinistra-destra</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="857"/>
+        <location filename="../ui/review_page.cpp" line="865"/>
         <source>&lt;b&gt;Left foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Piede sinistro&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="857"/>
+        <location filename="../ui/review_page.cpp" line="865"/>
         <source>&lt;b&gt;Right foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Piede destro&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="885"/>
+        <location filename="../ui/review_page.cpp" line="893"/>
         <source>%1 is a %2 recording; the other foot&apos;s (%3) is needed</source>
         <translation>%1 è una registrazione %2; serve quella dell&apos;altro piede (%3)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="908"/>
+        <location filename="../ui/review_page.cpp" line="922"/>
         <source>add the other foot&apos;s recording first</source>
         <translation>aggiungi prima la registrazione dell&apos;altro piede</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="925"/>
+        <location filename="../ui/review_page.cpp" line="940"/>
         <source>Showing %1; %2 is compared with it</source>
         <translation>Mostrato %1; %2 è confrontato con esso</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="930"/>
+        <location filename="../ui/review_page.cpp" line="945"/>
         <source>The other foot&apos;s recording of this walk</source>
         <translation>La registrazione dell&apos;altro piede di questo cammino</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="935"/>
+        <location filename="../ui/review_page.cpp" line="950"/>
         <source>Other foot</source>
         <translation>Altro piede</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="935"/>
+        <location filename="../ui/review_page.cpp" line="950"/>
         <source>The other foot&apos;s recording was not used: %1</source>
         <translation>La registrazione dell&apos;altro piede non è stata usata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="942"/>
+        <location filename="../ui/review_page.cpp" line="957"/>
         <source>&lt;b&gt;Left / right&lt;/b&gt;: %1</source>
         <translation>&lt;b&gt;Sinistra / destra&lt;/b&gt;: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="976"/>
+        <location filename="../ui/review_page.cpp" line="991"/>
         <source>select a stride first</source>
         <translation>seleziona prima un ciclo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="982"/>
+        <location filename="../ui/review_page.cpp" line="997"/>
         <source>this stride has no such event</source>
         <translation>questo ciclo non ha questo evento</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1011"/>
+        <location filename="../ui/review_page.cpp" line="1026"/>
         <source>no analysis to report</source>
         <translation>nessuna analisi da refertare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1028"/>
+        <location filename="../ui/review_page.cpp" line="1043"/>
         <source>no analysis to export</source>
         <translation>nessuna analisi da esportare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1049"/>
+        <location filename="../ui/review_page.cpp" line="1064"/>
         <source>no recording open</source>
         <translation>nessuna registrazione aperta</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1064"/>
+        <location filename="../ui/review_page.cpp" line="1079"/>
         <source>Export the report</source>
         <translation>Esporta il referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1064"/>
+        <location filename="../ui/review_page.cpp" line="1079"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1068"/>
+        <location filename="../ui/review_page.cpp" line="1083"/>
         <source>Report</source>
         <translation>Referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1068"/>
+        <location filename="../ui/review_page.cpp" line="1083"/>
         <source>The report could not be written: %1</source>
         <translation>Impossibile scrivere il referto: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1070"/>
+        <location filename="../ui/review_page.cpp" line="1085"/>
         <source>Report written to %1</source>
         <translation>Referto scritto in %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1075"/>
+        <location filename="../ui/review_page.cpp" line="1090"/>
         <source>Export the stride table</source>
         <translation>Esporta la tabella dei cicli</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1075"/>
+        <location filename="../ui/review_page.cpp" line="1090"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1079"/>
+        <location filename="../ui/review_page.cpp" line="1094"/>
         <source>CSV</source>
         <translation>CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1079"/>
+        <location filename="../ui/review_page.cpp" line="1094"/>
         <source>The CSV files could not be written: %1</source>
         <translation>Impossibile scrivere i file CSV: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1081"/>
+        <location filename="../ui/review_page.cpp" line="1096"/>
         <source>Stride table and summary written beside %1</source>
         <translation>Tabella dei cicli e riepilogo scritti accanto a %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1086"/>
+        <location filename="../ui/review_page.cpp" line="1101"/>
         <source>BIDS dataset folder</source>
         <translation>Cartella del dataset BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1089"/>
-        <location filename="../ui/review_page.cpp" line="1094"/>
+        <location filename="../ui/review_page.cpp" line="1104"/>
+        <location filename="../ui/review_page.cpp" line="1109"/>
         <source>BIDS</source>
         <translation>BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1089"/>
+        <location filename="../ui/review_page.cpp" line="1104"/>
         <source>Subject label (letters and digits):</source>
         <translation>Etichetta del soggetto (lettere e cifre):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1094"/>
+        <location filename="../ui/review_page.cpp" line="1109"/>
         <source>The BIDS files could not be written: %1</source>
         <translation>Impossibile scrivere i file BIDS: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1096"/>
+        <location filename="../ui/review_page.cpp" line="1111"/>
         <source>BIDS motion files written to %1</source>
         <translation>File BIDS motion scritti in %1</translation>
     </message>

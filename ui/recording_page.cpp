@@ -27,9 +27,11 @@ namespace {
 constexpr int kRedrawMs = 40;  // 25 redraws a second at most
 const QString kSimulated = QStringLiteral("sim");
 
-// The simulated device's walk for a placement (simulation_scenarios.h): a foot, or the right leg's shank
-// or thigh (the simulator has one leg; a left placement plays it too). Empty: nothing to simulate there.
+// The simulated device's walk for a placement (simulation_scenarios.h): a foot (the left landing half a
+// stride after the right, so that two feet walk one walk), or the right leg's shank or thigh (the
+// simulator has one leg; a left placement plays it too). Empty: nothing to simulate there.
 QString simulatedScenario(const QString& placement) {
+  if (placement == QStringLiteral("foot_left")) return QStringLiteral("left-walk-100");
   if (placement.startsWith(QStringLiteral("foot_"))) return QStringLiteral("walk-100");
   if (placement.startsWith(QStringLiteral("shank_"))) return QStringLiteral("shank-walk-100");
   if (placement.startsWith(QStringLiteral("thigh_"))) return QStringLiteral("thigh-walk-100");

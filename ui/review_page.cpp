@@ -819,7 +819,14 @@ void ReviewPage::refresh() {
 void ReviewPage::updateSummary() {
   const FootAnalysis& a = m_session->analysis();
   if (m_otherFoot) {  // this foot's summary follows the clinician's corrections: so does the comparison
-    m_symmetry = leftRightSymmetry(m_context.placement.toStdString(), a.summary, *m_otherFoot);
+    const std::string placement = m_context.placement.toStdString();
+    if (const auto offset = m_otherFoot->offset_s) {
+      m_symmetry = leftRightSymmetry(placement, a.summary, m_otherFoot->summary,
+                                     bilateralTiming(a.strides, m_otherFoot->strides, *offset),
+                                     bilateralTiming(m_otherFoot->strides, a.strides, -*offset));
+    } else {
+      m_symmetry = leftRightSymmetry(placement, a.summary, m_otherFoot->summary);
+    }
   }
   QStringList parts;
   for (const SummaryItem& item : summaryItems(a.summary, m_context.demographics)) {
@@ -887,13 +894,19 @@ bool ReviewPage::compareWithOtherFoot(const QString& path, const AnalysisCorrect
                  .arg(QFileInfo(path).fileName(), placement, oppositeFoot(open));
     return false;
   }
+  // A second device's foot: its samples on this foot's clock (each file's device_clock note), so that the
+  // two feet's events can be compared; without a common clock only the summaries are.
+  std::optional<double> offset;
+  if (m_recording && !si->time_s.empty() && !m_recording->time_s.empty() && putOnTimeBaseOf(*si, *m_recording)) {
+    offset = si->time_s.front() - m_recording->time_s.front();
+  }
   auto other = analyzeWithProgress(*si);  // as the open foot's: an hour's analysis shows its progress
   if (other && !corrections.empty()) other = applyCorrections(*other, corrections);
   if (!other) {
     *error = QFileInfo(path).fileName() + ": " + QString::fromStdString(other.error().message);
     return false;
   }
-  m_otherFoot = other->summary;
+  m_otherFoot = OtherFoot{other->summary, other->strides, offset};
   m_otherFootCorrections = corrections;
   m_context.otherFootRecording = path;
   updateSummary();
@@ -912,13 +925,14 @@ bool ReviewPage::showOtherFoot(QString* error) {
   const QString from = m_session->recording();
   const QString fromPlacement = m_context.placement;
   const AnalysisCorrections fromCorrections = m_session->corrections();
-  const GaitSummary fromSummary = m_session->analysis().summary;
+  const OtherFoot shownBefore{m_session->analysis().summary, m_session->analysis().strides,
+                              m_otherFoot->offset_s ? std::optional(-*m_otherFoot->offset_s) : std::nullopt};
   const QString to = m_context.otherFootRecording;
   const AnalysisCorrections toCorrections = m_otherFootCorrections;
   if (!openRecordingAs(to, oppositeFoot(fromPlacement), error)) return false;
   if (!m_session->hasAnalysis()) return true;  // refused now (its calibration changed): the reason is shown
   if (!toCorrections.empty()) m_session->restoreCorrections(toCorrections, error);
-  m_otherFoot = fromSummary;
+  m_otherFoot = shownBefore;
   m_otherFootCorrections = fromCorrections;
   m_context.otherFootRecording = from;
   updateSummary();

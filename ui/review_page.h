@@ -183,8 +183,16 @@ class ReviewPage : public QWidget {
   std::int64_t m_patientId = 0;
   Workspace* m_workspace = nullptr;
   BodyMeasures m_body;
-  std::optional<Recording> m_recording;        // SI units, for the BIDS export
-  std::optional<GaitSummary> m_otherFoot;      // the other foot's recording of the walk, when added
+  std::optional<Recording> m_recording;  // SI units, for the BIDS export
+  // The other foot's recording of the walk, when added: its summary, and its strides with its first
+  // sample on this recording's clock (from this one's first sample) when the two are on one time base, for
+  // step time and double support.
+  struct OtherFoot {
+    GaitSummary summary;
+    std::vector<StrideResult> strides;
+    std::optional<double> offset_s;
+  };
+  std::optional<OtherFoot> m_otherFoot;
   AnalysisCorrections m_otherFootCorrections;  // the clinician's, made while the other foot was shown
   std::vector<SymmetryItem> m_symmetry;        // left / right, kept up to date with this foot's corrections
   ReportContext m_context;

@@ -53,7 +53,7 @@ Result<void> addThighRecording(const std::string& file, const Recording& shank, 
   return {};
 }
 
-Result<OtherFoot> analyzeOtherFoot(const std::string& file, const std::string& calibration,
+Result<OtherFoot> analyzeOtherFoot(const std::string& file, const std::string& calibration, const Recording& first,
                                    const std::string& firstPlacement, const std::string& workspace,
                                    const FootAnalysisSettings& foot) {
   if (!firstPlacement.starts_with("foot_")) {
@@ -68,9 +68,14 @@ Result<OtherFoot> analyzeOtherFoot(const std::string& file, const std::string& c
         "--other-foot: the file is a " + si->placement + " recording; the other foot's (" + opposite + ") is needed",
         file);
   }
+  const auto aligned = putOnTimeBaseOf(*si, first);
   auto analysis = analyzeFoot(*si, foot);
   if (!analysis) return fail(analysis.error().message, file);
-  return OtherFoot{file, opposite, std::move(*analysis)};
+  OtherFoot other{file, opposite, std::move(*analysis), aligned.has_value()};
+  if (!aligned) {
+    other.analysis.warnings.push_back("no step time or double support: " + aligned.error().message);
+  }
+  return other;
 }
 
 Result<AnalysisRun> analyzeRecordingFile(const std::string& walk, const std::string& calibration,
@@ -124,7 +129,11 @@ nlohmann::ordered_json AnalysisRun::json(const std::string& walk) const {
 
 std::vector<SymmetryItem> AnalysisRun::symmetry() const {
   if (!foot || !otherFoot) return {};
-  return leftRightSymmetry(placement, foot->summary, otherFoot->analysis.summary);
+  if (!otherFoot->onOneTimeBase) return leftRightSymmetry(placement, foot->summary, otherFoot->analysis.summary);
+  const double offset = otherFoot->analysis.start_s - foot->start_s;
+  return leftRightSymmetry(placement, foot->summary, otherFoot->analysis.summary,
+                           bilateralTiming(foot->strides, otherFoot->analysis.strides, offset),
+                           bilateralTiming(otherFoot->analysis.strides, foot->strides, -offset));
 }
 
 std::string AnalysisRun::strideCsv() const {

@@ -22,6 +22,10 @@ struct OtherFoot {
   std::string file;
   std::string placement;  // the side the first recording is not
   FootAnalysis analysis;
+  // Put on the first recording's time base (io/device_clock.h), so that step time and double support
+  // compare the two feet's events; false when the two clocks cannot be aligned (one file has a device
+  // clock, the other none): then only the summaries are compared.
+  bool onOneTimeBase = false;
 };
 
 // Reads a recording, applies its calibration (or the nominal gains) and analyses it for its placement:
@@ -53,8 +57,9 @@ Result<void> addThighRecording(const std::string& file, const Recording& shank, 
 // The other foot of a foot recording analysed with `foot`'s settings: `file` through its own unit's
 // `calibration` file, else the workspace's calibration of that unit, else the nominal gains (one sensor's
 // calibration is not the other's). Refused when the first is not a foot, or when `file`'s header names a
-// placement other than the opposite foot.
-Result<OtherFoot> analyzeOtherFoot(const std::string& file, const std::string& calibration,
+// placement other than the opposite foot. `first` is the first foot's recording, whose clock the other's is
+// put on.
+Result<OtherFoot> analyzeOtherFoot(const std::string& file, const std::string& calibration, const Recording& first,
                                    const std::string& firstPlacement, const std::string& workspace,
                                    const FootAnalysisSettings& foot = {});
 

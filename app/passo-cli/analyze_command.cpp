@@ -42,7 +42,7 @@ int analyze(const AnalyzeOptions& o) {
   if (!run) return badInput(run.error().describe());
   run->protocol = o.protocol;
   if (!o.otherFootFile.empty()) {
-    auto other = analyzeOtherFoot(o.otherFootFile, o.otherFootCalibration, placement, o.workspace, foot);
+    auto other = analyzeOtherFoot(o.otherFootFile, o.otherFootCalibration, *si, placement, o.workspace, foot);
     if (!other) return badInput(other.error().describe());
     run->otherFoot = std::move(*other);
   }
@@ -55,6 +55,11 @@ int analyze(const AnalyzeOptions& o) {
               << run->treadmill->inclinePct << " % over " << run->treadmill->strides << " strides\n";
   }
   for (const std::string& w : run->warnings()) std::cerr << "passo-cli: warning: " << w << '\n';
+  if (run->otherFoot) {
+    for (const std::string& w : run->otherFoot->analysis.warnings) {
+      std::cerr << "passo-cli: warning: --other-foot: " << w << '\n';
+    }
+  }
   if (auto ok = writeAnalysisOutputs(*run, o.walk, o.jsonOut, o.csvOut); !ok) {
     return badInput(ok.error().describe());
   }

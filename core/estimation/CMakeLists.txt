@@ -2,6 +2,7 @@
 add_library(passo_core STATIC
   accel_calibration.cpp
   analysis_corrections.cpp
+  bilateral_timing.cpp
   body_measures.cpp
   calibration.cpp
   calibration_comparison.cpp

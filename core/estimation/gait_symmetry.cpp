@@ -32,4 +32,20 @@ std::vector<SymmetryItem> leftRightSymmetry(const std::string& placement, const 
   return placement == "foot_left" ? gaitSymmetry(thisFoot, otherFoot) : gaitSymmetry(otherFoot, thisFoot);
 }
 
+std::vector<SymmetryItem> leftRightSymmetry(const std::string& placement, const GaitSummary& thisFoot,
+                                            const GaitSummary& otherFoot, const BilateralTiming& thisTiming,
+                                            const BilateralTiming& otherTiming) {
+  std::vector<SymmetryItem> items = leftRightSymmetry(placement, thisFoot, otherFoot);
+  const bool left = placement == "foot_left";
+  const BilateralTiming& l = left ? thisTiming : otherTiming;
+  const BilateralTiming& r = left ? otherTiming : thisTiming;
+  if (l.cycles == 0 || r.cycles == 0) return items;
+  auto add = [&](const char* key, const char* unit, double lv, double rv, int decimals) {
+    items.push_back({key, unit, lv, rv, 100 * (lv - rv) / ((lv + rv) / 2), decimals});
+  };
+  add("step_time_s", "s", l.stepTime_s.mean, r.stepTime_s.mean, 2);
+  add("double_support_pct", "%", l.doubleSupportPct.mean, r.doubleSupportPct.mean, 1);
+  return items;
+}
+
 }  // namespace passo

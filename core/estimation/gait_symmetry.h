@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "estimation/bilateral_timing.h"
 #include "estimation/gait_result.h"
 
 namespace passo {
@@ -22,5 +23,10 @@ std::vector<SymmetryItem> gaitSymmetry(const GaitSummary& left, const GaitSummar
 // The same, from the foot at `placement` (foot_left; anything else is the right foot) and the other one.
 std::vector<SymmetryItem> leftRightSymmetry(const std::string& placement, const GaitSummary& thisFoot,
                                             const GaitSummary& otherFoot);
+// With both feet on one time base: step time and double support too (bilateral_timing.h), each foot's from
+// its own cycles, when both feet have timed cycles.
+std::vector<SymmetryItem> leftRightSymmetry(const std::string& placement, const GaitSummary& thisFoot,
+                                            const GaitSummary& otherFoot, const BilateralTiming& thisTiming,
+                                            const BilateralTiming& otherTiming);
 
 }  // namespace passo

@@ -150,6 +150,9 @@ std::vector<std::pair<std::string, std::string>> simulationScenarios() {
       {"stairs", "up 16 steps of 17 cm"},
       {"tug", "a Timed Up and Go: 3 m out, a 180 degree turn, back, and a turn to sit (one foot's strides)"},
       {"outdoor", "the seed's outdoor trial: 680 m, 40 m up and down, magnetic disturbances"},
+      {"left-walk-100",
+       "walk-100 on the left foot, landing half a stride after walk-100's right foot (both feet "
+       "of one walk: double support, step time); also 90, 110, 120"},
       {"shank-walk-100", "walk-100 seen by a sensor on the right shank (thigh and shank 0.45 m); also 90, 110, 120"},
       {"thigh-walk-100", "walk-100 seen by a sensor on the right thigh; also 90, 110, 120"},
   };
@@ -181,6 +184,21 @@ Result<SimulatedSession> simulateWalkSession(const std::string& name, const Walk
   s.recording.placement = "foot_right";
   s.recording.metadata.emplace_back("device", "passo-sim-unit-" + std::to_string(seed));
   s.recording.metadata.emplace_back("scenario", name);
+  return s;
+}
+
+Result<SimulatedSession> simulateLeftFootSession(const std::string& name, std::uint64_t seed, double rateHz) {
+  const std::string cadence = name.substr(name.rfind('-') + 1);
+  if (cadence != "90" && cadence != "100" && cadence != "110" && cadence != "120") {
+    return fail("unknown scenario '" + name + "' (left-walk-90/100/110/120)");
+  }
+  // The feet alternate: the left lands half a stride after the right, on the same clock. The simulated
+  // walk is straight and level, so the left foot's motion is the right's, later (the stance still at the
+  // end is as much longer).
+  WalkSpec spec = straightWalkSpec(std::stod(cadence), 20);
+  spec.standStill_s += spec.strides.front().duration_s / 2;
+  auto s = simulateWalkSession(name, spec, seed, rateHz);
+  if (s) s->recording.placement = "foot_left";
   return s;
 }
 
@@ -222,6 +240,7 @@ Result<SimulatedSession> simulateScenario(const std::string& name, std::uint64_t
     walk = outdoorWalkSpec();
   }
   if (walk) return simulateWalkSession(name, *walk, seed, rateHz, name == "outdoor");
+  if (name.starts_with("left-walk-")) return simulateLeftFootSession(name, seed, rateHz);
   if (name.starts_with("shank-walk-") || name.starts_with("thigh-walk-")) return simulateLegSession(name, seed, rateHz);
 
   MotionScript script;

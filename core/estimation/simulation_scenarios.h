@@ -54,6 +54,10 @@ std::vector<std::pair<std::string, std::string>> simulationScenarios();
 Result<SimulatedSession> simulateWalkSession(const std::string& name, const WalkSpec& spec, std::uint64_t seed,
                                              double rateHz = 200, bool disturbances = false);
 
+// walk-100 (or 90, 110, 120: "left-walk-110") on the left foot, landing half a stride after the right
+// foot's walk of the same cadence: the two feet of one walk when both start together.
+Result<SimulatedSession> simulateLeftFootSession(const std::string& name, std::uint64_t seed, double rateHz = 200);
+
 // walk-100 seen by a sensor on the right shank or thigh of the simulated leg (leg_simulator.h); the truth
 // is the foot's strides, the motion the segment's; `leg_length_m` in the metadata is the hip's height.
 Result<SimulatedSession> simulateLegSession(const std::string& name, std::uint64_t seed, double rateHz = 200);

@@ -182,6 +182,35 @@ endif()
 if(NOT text MATCHES "Other foot +left\\.csv [^\n]+ in the left / right comparison")
   message(FATAL_ERROR "the report's header does not name the other foot's recording:\n${text}")
 endif()
+# Both feet of one walk: walk-110's right foot and left-walk-110's left foot, landing half a stride later on
+# the same clock. Step time (a stride of 1.09 s: 0.545 s a step) and double support (toe-off at 60 % of
+# the stride: 20 %), left and right, in the JSON's symmetry and the report's table.
+run(0 "" simulate left-walk-110 -o leftwalk --seed 10 --si)
+run(0 "20 strides" analyze walk.csv --other-foot leftwalk.csv --json walked.json --pdf walked.pdf)
+file(READ ${WORK}/walked.json walked)
+string(JSON items LENGTH "${walked}" symmetry)
+set(found "")
+math(EXPR last "${items} - 1")
+foreach(i RANGE ${last})
+  string(JSON key GET "${walked}" symmetry ${i} parameter)
+  string(JSON left GET "${walked}" symmetry ${i} left)
+  string(JSON right GET "${walked}" symmetry ${i} right)
+  if(key STREQUAL "step_time_s" AND left GREATER 0.54 AND left LESS 0.55 AND right GREATER 0.54 AND right LESS 0.55)
+    list(APPEND found ${key})
+  elseif(key STREQUAL "double_support_pct" AND left GREATER 19 AND left LESS 21 AND right GREATER 19 AND right LESS 21)
+    list(APPEND found ${key})
+  endif()
+endforeach()
+if(NOT found STREQUAL "step_time_s;double_support_pct")
+  message(FATAL_ERROR "both feet of one walk: step time and double support not found as expected (${found}):\n"
+                      "${walked}")
+endif()
+execute_process(COMMAND ${PDFTOTEXT} -layout walked.pdf walked.txt WORKING_DIRECTORY ${WORK})
+file(READ ${WORK}/walked.txt text)
+if(NOT text MATCHES "Step time \\(s\\) +0\\.5[45] +0\\.5[45]" OR NOT text MATCHES "Double support \\(%\\) +(19|20)\\.[0-9]")
+  message(FATAL_ERROR "the report lacks step time and double support:\n${text}")
+endif()
+
 # The other foot's own sensor and calibration: walk-90 in raw counts from unit 9, calibrated by its own
 # simulated session. Through it the left strides are walk-90's 1.16 m; through the nominal gains they are
 # 1.8 % short.

@@ -338,6 +338,32 @@ class ReviewTest : public QObject {
     QVERIFY(page.symmetry().empty());
   }
 
+  // Both feet of one walk (the simulated left foot lands half a stride after the right, on the same clock):
+  // step time and double support join the comparison, and stay when the other foot is shown.
+  void bothFeetOfOneWalkGiveStepTimeAndDoubleSupport() {
+    auto session = simulateScenario("left-walk-100", 10);
+    QVERIFY(session);
+    auto si = applyCalibration(session->recording, truthCalibration(session->model, session->site.fieldUt));
+    QVERIFY(si);
+    QCOMPARE(QString::fromStdString(si->placement), QStringLiteral("foot_left"));
+    const QString left = m_dir.filePath(QStringLiteral("left_of_the_walk.csv"));
+    QVERIFY(writeRecordingCsv(*si, left.toStdString()));
+    ReviewPage page;
+    ReportContext context;
+    context.placement = QStringLiteral("foot_right");
+    page.setReportContext(context);
+    QString error;
+    QVERIFY(page.openRecording(m_walk, &error));
+    QVERIFY2(page.addOtherFoot(left, &error), qPrintable(error));
+    for (int shown = 0; shown < 2; ++shown) {
+      QVERIFY2(page.summaryText().contains(QStringLiteral("Step time 0.60 / 0.60 s (SI ")) &&
+                   page.summaryText().contains(QStringLiteral("Double support 19.")),
+               qPrintable(page.summaryText()));
+      if (shown == 0) QVERIFY2(page.showOtherFoot(&error), qPrintable(error));
+    }
+    QCOMPARE(page.reportContext().placement, QStringLiteral("foot_left"));
+  }
+
   // With both feet added, the other foot's strides, plots and path can be shown in place of the first's:
   // the feet change places in the comparison, and each keeps the corrections the clinician made to it.
   void theOtherFootCanBeShown() {

@@ -19,6 +19,8 @@ QString ReportLabels::parameter(const std::string& key) {
   if (key == "speed_mps") return tr("Speed");
   if (key == "stance_pct") return tr("Stance");
   if (key == "swing_pct") return tr("Swing");
+  if (key == "step_time_s") return tr("Step time");
+  if (key == "double_support_pct") return tr("Double support");
   if (key == "max_clearance_m") return tr("Clearance");
   if (key == "foot_strike_angle_deg") return tr("Strike angle");
   if (key == "toe_off_angle_deg") return tr("Toe-off angle");
