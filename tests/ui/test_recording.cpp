@@ -16,6 +16,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <cstdio>
+#include <optional>
 
 #include "calibration_page.h"
 #include "calibration_wizard.h"
@@ -231,7 +232,8 @@ class RecordingTest : public QObject {
     QVERIFY2(length.hasMatch() && std::abs(length.captured(1).toDouble() - 1.27) < 0.15, qPrintable(summary));
 
     // Both feet: the left foot's recording is compared with the right's. The two simulated devices walk
-    // the same walk (one foot's, twice), so the walk is symmetric but for each unit's own errors.
+    // one walk (the left foot landing half a stride after the right), symmetric but for each unit's own
+    // errors; their clocks are put on one time base, so step time and double support are compared too.
     QVERIFY2(window.patientPage()->startSession(QStringLiteral("free walk"), QStringLiteral("foot_right"), &error,
                                                 QStringLiteral("foot_left")),
              qPrintable(error));
@@ -241,10 +243,25 @@ class RecordingTest : public QObject {
     QVERIFY(feet.wait(40000));
     const auto& symmetry = window.reviewPage()->symmetry();
     QVERIFY2(!symmetry.empty(), qPrintable(window.reviewPage()->summaryText()));
+    std::optional<SymmetryItem> step, doubleSupport;
     for (const SymmetryItem& item : symmetry) {
+      if (item.key == "step_time_s") step = item;
+      if (item.key == "double_support_pct") doubleSupport = item;
+      if (step && item.key == step->key) continue;
+      if (doubleSupport && item.key == doubleSupport->key) continue;
       QVERIFY2(std::abs(item.indexPct) < 3,
                qPrintable(QString::fromStdString(item.key) + QStringLiteral(" SI ") + QString::number(item.indexPct)));
     }
+    QVERIFY2(step && doubleSupport, qPrintable(window.reviewPage()->summaryText()));
+    // The devices' start, milliseconds apart on the host, is 4 times as far apart in the walk (the simulator
+    // runs 4 times as fast) and moves time from one foot's step to the other's: their sum is the stride
+    // (walk-100: 1.2 s), and the double support's two parts add up to 20 % whatever the offset.
+    std::printf("[ figures ] two simulated feet: step time %.3f / %.3f s, double support %.2f / %.2f %%\n", step->left,
+                step->right, doubleSupport->left, doubleSupport->right);
+    QVERIFY2(std::abs(step->left + step->right - 1.2) < 0.01 && std::abs(step->left - 0.6) < 0.06,
+             qPrintable(QStringLiteral("%1 / %2 s").arg(step->left).arg(step->right)));
+    QVERIFY2(std::abs(doubleSupport->left - 20) < 1.5 && std::abs(doubleSupport->right - 20) < 1.5,
+             qPrintable(QStringLiteral("%1 / %2 %").arg(doubleSupport->left).arg(doubleSupport->right)));
   }
 
   void startUpRecoversAnUnfinishedRecording() {
