@@ -308,128 +308,128 @@
         <translation>rechten Fußes</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="132"/>
+        <location filename="../ui/report/report_painter.cpp" line="133"/>
         <source>Step time: from the other foot&apos;s heel strike to this foot&apos;s. Double support: both feet on the ground, from this foot&apos;s heel strike to the other&apos;s toe-off and from the other&apos;s heel strike to this foot&apos;s toe-off, in % of this foot&apos;s gait cycle (Perry 1992); from both recordings on one clock.</source>
         <translation>Schrittzeit: vom Fersenaufsatz des anderen Fußes bis zu dem dieses Fußes. Doppelstandphase: beide Füße am Boden, vom Fersenaufsatz dieses Fußes bis zur Zehenablösung des anderen und vom Fersenaufsatz des anderen bis zur Zehenablösung dieses Fußes, in % seines Gangzyklus (Perry 1992); aus beiden Aufzeichnungen auf einer Uhr.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="150"/>
+        <location filename="../ui/report/report_painter.cpp" line="151"/>
         <source>Passo %1, algorithm %2 — %3</source>
         <translation>Passo %1, Algorithmus %2 — %3</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="153"/>
+        <location filename="../ui/report/report_painter.cpp" line="154"/>
         <source>no patient</source>
         <translation>kein Patient</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="155"/>
+        <location filename="../ui/report/report_painter.cpp" line="156"/>
         <source>Page %1 of %2</source>
         <translation>Seite %1 von %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="161"/>
+        <location filename="../ui/report/report_painter.cpp" line="162"/>
         <source>%1 samples at %2 Hz, %3 s</source>
         <translation>%1 Abtastwerte bei %2 Hz, %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="163"/>
+        <location filename="../ui/report/report_painter.cpp" line="164"/>
         <source>Gait assessment report</source>
         <translation>Befund der Ganganalyse</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="166"/>
+        <location filename="../ui/report/report_painter.cpp" line="167"/>
         <source>female</source>
         <translation>weiblich</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="166"/>
+        <location filename="../ui/report/report_painter.cpp" line="167"/>
         <source>male</source>
         <translation>männlich</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="167"/>
+        <location filename="../ui/report/report_painter.cpp" line="168"/>
         <source>%1 years</source>
         <translation>%1 Jahre</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="167"/>
-        <location filename="../ui/report/report_painter.cpp" line="169"/>
+        <location filename="../ui/report/report_painter.cpp" line="168"/>
+        <location filename="../ui/report/report_painter.cpp" line="170"/>
         <source>not given</source>
         <translation>nicht angegeben</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="169"/>
+        <location filename="../ui/report/report_painter.cpp" line="170"/>
         <source>Patient</source>
         <translation>Patient</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="170"/>
+        <location filename="../ui/report/report_painter.cpp" line="171"/>
         <source>Age, sex</source>
         <translation>Alter, Geschlecht</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="171"/>
+        <location filename="../ui/report/report_painter.cpp" line="172"/>
         <source>Session</source>
         <translation>Sitzung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="172"/>
+        <location filename="../ui/report/report_painter.cpp" line="173"/>
         <source>Test protocol</source>
         <translation>Testprotokoll</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="172"/>
+        <location filename="../ui/report/report_painter.cpp" line="173"/>
         <source>free walk</source>
         <translation>freies Gehen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="173"/>
+        <location filename="../ui/report/report_painter.cpp" line="174"/>
         <source>Test result</source>
         <translation>Testergebnis</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="173"/>
+        <location filename="../ui/report/report_painter.cpp" line="174"/>
         <source>none for this protocol</source>
         <translation>keines für dieses Protokoll</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="174"/>
+        <location filename="../ui/report/report_painter.cpp" line="175"/>
         <source>Sensor placement</source>
         <translation>Sensorposition</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="175"/>
+        <location filename="../ui/report/report_painter.cpp" line="176"/>
         <source>Recording</source>
         <translation>Aufnahme</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="182"/>
+        <location filename="../ui/report/report_painter.cpp" line="183"/>
         <source>Calibration</source>
         <translation>Kalibrierung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="183"/>
+        <location filename="../ui/report/report_painter.cpp" line="184"/>
         <source>Clinician</source>
         <translation>Untersucher</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="179"/>
+        <location filename="../ui/report/report_painter.cpp" line="180"/>
         <source>Other foot</source>
         <translation>Anderer Fuß</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="180"/>
+        <location filename="../ui/report/report_painter.cpp" line="181"/>
         <source>%1 — in the left / right comparison under the summary</source>
         <translation>%1 — im Links-rechts-Vergleich unter der Zusammenfassung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="194"/>
+        <location filename="../ui/report/report_painter.cpp" line="195"/>
         <source>No warnings.</source>
         <translation>Keine Warnungen.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/report_painter.cpp" line="200"/>
+        <location filename="../ui/report/report_painter.cpp" line="201"/>
         <source>… and %n more warning(s): Review and the analysis JSON (passo-cli analyze --json) list them all.</source>
         <translation>
             <numerusform>… und %n weitere Warnung: die Auswertung und das Analyse-JSON (passo-cli analyze --json) führen alle auf.</numerusform>
@@ -437,22 +437,22 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="205"/>
+        <location filename="../ui/report/report_painter.cpp" line="206"/>
         <source>Warning: %1</source>
         <translation>Warnung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="212"/>
+        <location filename="../ui/report/report_painter.cpp" line="213"/>
         <source>Clinical interpretation</source>
         <translation>Klinische Beurteilung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="215"/>
+        <location filename="../ui/report/report_painter.cpp" line="216"/>
         <source>Reviewed by: ____________________</source>
         <translation>Geprüft von: ____________________</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="216"/>
+        <location filename="../ui/report/report_painter.cpp" line="217"/>
         <source>Date: ______________</source>
         <translation>Datum: ______________</translation>
     </message>
@@ -1787,7 +1787,7 @@
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="121"/>
-        <location filename="../ui/review_page.cpp" line="1002"/>
+        <location filename="../ui/review_page.cpp" line="1010"/>
         <source>Correction refused: %1</source>
         <translation>Korrektur abgelehnt: %1</translation>
     </message>
@@ -2153,7 +2153,7 @@
     <message>
         <location filename="../ui/review_page.cpp" line="574"/>
         <location filename="../ui/review_page.cpp" line="633"/>
-        <location filename="../ui/review_page.cpp" line="946"/>
+        <location filename="../ui/review_page.cpp" line="954"/>
         <source>Recording (*.csv)</source>
         <translation>Aufnahme (*.csv)</translation>
     </message>
@@ -2265,178 +2265,188 @@
         <translation>Nickrate</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="839"/>
+        <location filename="../ui/review_page.cpp" line="847"/>
         <source> (CV %1 %)</source>
         <translation> (VK %1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="849"/>
+        <location filename="../ui/review_page.cpp" line="857"/>
         <source>paced at &lt;b&gt;%1&lt;/b&gt; steps/min (%2 strides/min), walked at %3</source>
         <translation>Takt &lt;b&gt;%1&lt;/b&gt; Schritte/min (%2 Doppelschritte/min), gegangen mit %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="860"/>
+        <location filename="../ui/review_page.cpp" line="868"/>
         <source>; %1 events moved, %2 strides excluded by you</source>
         <translation>; %1 Ereignisse verschoben, %2 Doppelschritte von Ihnen ausgeschlossen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="870"/>
+        <location filename="../ui/review_page.cpp" line="878"/>
         <source>%1 strides (%2 in the summary)%3</source>
         <translation>%1 Doppelschritte (%2 in der Zusammenfassung)%3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="883"/>
+        <location filename="../ui/review_page.cpp" line="891"/>
         <source>open one foot&apos;s recording first: the other foot&apos;s is compared with it</source>
         <translation>zuerst die Aufnahme eines Fußes öffnen: die des anderen Fußes wird mit ihr verglichen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="876"/>
+        <location filename="../ui/review_page.cpp" line="884"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry</source>
         <translation>Aufnahme des anderen Fußes %1 hinzugefügt: Links-rechts-Symmetrie</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="865"/>
+        <location filename="../ui/review_page.cpp" line="835"/>
+        <source>right foot (triangles)</source>
+        <translation>rechter Fuß (Dreiecke)</translation>
+    </message>
+    <message>
+        <location filename="../ui/review_page.cpp" line="835"/>
+        <source>left foot (triangles)</source>
+        <translation>linker Fuß (Dreiecke)</translation>
+    </message>
+    <message>
+        <location filename="../ui/review_page.cpp" line="873"/>
         <source>&lt;b&gt;Left foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Linker Fuß&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="865"/>
+        <location filename="../ui/review_page.cpp" line="873"/>
         <source>&lt;b&gt;Right foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Rechter Fuß&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="893"/>
+        <location filename="../ui/review_page.cpp" line="901"/>
         <source>%1 is a %2 recording; the other foot&apos;s (%3) is needed</source>
         <translation>%1 ist eine %2-Aufnahme; die des anderen Fußes (%3) wird gebraucht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="922"/>
+        <location filename="../ui/review_page.cpp" line="930"/>
         <source>add the other foot&apos;s recording first</source>
         <translation>zuerst die Aufnahme des anderen Fußes hinzufügen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="940"/>
+        <location filename="../ui/review_page.cpp" line="948"/>
         <source>Showing %1; %2 is compared with it</source>
         <translation>%1 wird gezeigt; %2 wird damit verglichen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="945"/>
+        <location filename="../ui/review_page.cpp" line="953"/>
         <source>The other foot&apos;s recording of this walk</source>
         <translation>Die Aufnahme des anderen Fußes dieses Gangs</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="950"/>
+        <location filename="../ui/review_page.cpp" line="958"/>
         <source>Other foot</source>
         <translation>Anderer Fuß</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="950"/>
+        <location filename="../ui/review_page.cpp" line="958"/>
         <source>The other foot&apos;s recording was not used: %1</source>
         <translation>Die Aufnahme des anderen Fußes wurde nicht verwendet: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="957"/>
+        <location filename="../ui/review_page.cpp" line="965"/>
         <source>&lt;b&gt;Left / right&lt;/b&gt;: %1</source>
         <translation>&lt;b&gt;Links / rechts&lt;/b&gt;: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="991"/>
+        <location filename="../ui/review_page.cpp" line="999"/>
         <source>select a stride first</source>
         <translation>zuerst einen Doppelschritt wählen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="997"/>
+        <location filename="../ui/review_page.cpp" line="1005"/>
         <source>this stride has no such event</source>
         <translation>dieser Doppelschritt hat dieses Ereignis nicht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1026"/>
+        <location filename="../ui/review_page.cpp" line="1034"/>
         <source>no analysis to report</source>
         <translation>keine Analyse für einen Befund</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1043"/>
+        <location filename="../ui/review_page.cpp" line="1051"/>
         <source>no analysis to export</source>
         <translation>keine Analyse zum Exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1064"/>
+        <location filename="../ui/review_page.cpp" line="1072"/>
         <source>no recording open</source>
         <translation>keine Aufnahme geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1079"/>
+        <location filename="../ui/review_page.cpp" line="1087"/>
         <source>Export the report</source>
         <translation>Befund exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1079"/>
+        <location filename="../ui/review_page.cpp" line="1087"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1083"/>
+        <location filename="../ui/review_page.cpp" line="1091"/>
         <source>Report</source>
         <translation>Befund</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1083"/>
+        <location filename="../ui/review_page.cpp" line="1091"/>
         <source>The report could not be written: %1</source>
         <translation>Der Befund konnte nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1085"/>
+        <location filename="../ui/review_page.cpp" line="1093"/>
         <source>Report written to %1</source>
         <translation>Befund geschrieben nach %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1090"/>
+        <location filename="../ui/review_page.cpp" line="1098"/>
         <source>Export the stride table</source>
         <translation>Doppelschritt-Tabelle exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1090"/>
+        <location filename="../ui/review_page.cpp" line="1098"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1094"/>
+        <location filename="../ui/review_page.cpp" line="1102"/>
         <source>CSV</source>
         <translation>CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1094"/>
+        <location filename="../ui/review_page.cpp" line="1102"/>
         <source>The CSV files could not be written: %1</source>
         <translation>Die CSV-Dateien konnten nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1096"/>
+        <location filename="../ui/review_page.cpp" line="1104"/>
         <source>Stride table and summary written beside %1</source>
         <translation>Doppelschritt-Tabelle und Zusammenfassung neben %1 geschrieben</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1101"/>
+        <location filename="../ui/review_page.cpp" line="1109"/>
         <source>BIDS dataset folder</source>
         <translation>Ordner des BIDS-Datensatzes</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1104"/>
-        <location filename="../ui/review_page.cpp" line="1109"/>
+        <location filename="../ui/review_page.cpp" line="1112"/>
+        <location filename="../ui/review_page.cpp" line="1117"/>
         <source>BIDS</source>
         <translation>BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1104"/>
+        <location filename="../ui/review_page.cpp" line="1112"/>
         <source>Subject label (letters and digits):</source>
         <translation>Probandenkennung (Buchstaben und Ziffern):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1109"/>
+        <location filename="../ui/review_page.cpp" line="1117"/>
         <source>The BIDS files could not be written: %1</source>
         <translation>Die BIDS-Dateien konnten nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1111"/>
+        <location filename="../ui/review_page.cpp" line="1119"/>
         <source>BIDS motion files written to %1</source>
         <translation>BIDS-Motion-Dateien geschrieben nach %1</translation>
     </message>
@@ -2514,17 +2524,17 @@
 <context>
     <name>passo::StrideTrendChart</name>
     <message>
-        <location filename="../ui/stride_trend_chart.cpp" line="18"/>
+        <location filename="../ui/stride_trend_chart.cpp" line="19"/>
         <source>Stride parameters over the walk</source>
         <translation>Doppelschrittparameter im Verlauf</translation>
     </message>
     <message>
-        <location filename="../ui/stride_trend_chart.cpp" line="41"/>
+        <location filename="../ui/stride_trend_chart.cpp" line="63"/>
         <source>Time (s)</source>
         <translation>Zeit (s)</translation>
     </message>
     <message>
-        <location filename="../ui/stride_trend_chart.cpp" line="43"/>
+        <location filename="../ui/stride_trend_chart.cpp" line="65"/>
         <source>m, m/s, s</source>
         <translation>m, m/s, s</translation>
     </message>

@@ -308,128 +308,128 @@
         <translation>piede destro</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="132"/>
+        <location filename="../ui/report/report_painter.cpp" line="133"/>
         <source>Step time: from the other foot&apos;s heel strike to this foot&apos;s. Double support: both feet on the ground, from this foot&apos;s heel strike to the other&apos;s toe-off and from the other&apos;s heel strike to this foot&apos;s toe-off, in % of this foot&apos;s gait cycle (Perry 1992); from both recordings on one clock.</source>
         <translation>Durata del passo: dal contatto del tallone dell&apos;altro piede a quello di questo piede. Doppio appoggio: entrambi i piedi a terra, dal contatto del tallone di questo piede al distacco dell&apos;altro e dal contatto del tallone dell&apos;altro al distacco di questo piede, in % del suo ciclo (Perry 1992); dalle due registrazioni su un unico orologio.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="150"/>
+        <location filename="../ui/report/report_painter.cpp" line="151"/>
         <source>Passo %1, algorithm %2 — %3</source>
         <translation>Passo %1, algoritmo %2 — %3</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="153"/>
+        <location filename="../ui/report/report_painter.cpp" line="154"/>
         <source>no patient</source>
         <translation>nessun paziente</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="155"/>
+        <location filename="../ui/report/report_painter.cpp" line="156"/>
         <source>Page %1 of %2</source>
         <translation>Pagina %1 di %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="161"/>
+        <location filename="../ui/report/report_painter.cpp" line="162"/>
         <source>%1 samples at %2 Hz, %3 s</source>
         <translation>%1 campioni a %2 Hz, %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="163"/>
+        <location filename="../ui/report/report_painter.cpp" line="164"/>
         <source>Gait assessment report</source>
         <translation>Referto di analisi del cammino</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="166"/>
+        <location filename="../ui/report/report_painter.cpp" line="167"/>
         <source>female</source>
         <translation>femmina</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="166"/>
+        <location filename="../ui/report/report_painter.cpp" line="167"/>
         <source>male</source>
         <translation>maschio</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="167"/>
+        <location filename="../ui/report/report_painter.cpp" line="168"/>
         <source>%1 years</source>
         <translation>%1 anni</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="167"/>
-        <location filename="../ui/report/report_painter.cpp" line="169"/>
+        <location filename="../ui/report/report_painter.cpp" line="168"/>
+        <location filename="../ui/report/report_painter.cpp" line="170"/>
         <source>not given</source>
         <translation>non indicato</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="169"/>
+        <location filename="../ui/report/report_painter.cpp" line="170"/>
         <source>Patient</source>
         <translation>Paziente</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="170"/>
+        <location filename="../ui/report/report_painter.cpp" line="171"/>
         <source>Age, sex</source>
         <translation>Età, sesso</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="171"/>
+        <location filename="../ui/report/report_painter.cpp" line="172"/>
         <source>Session</source>
         <translation>Sessione</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="172"/>
+        <location filename="../ui/report/report_painter.cpp" line="173"/>
         <source>Test protocol</source>
         <translation>Protocollo del test</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="172"/>
+        <location filename="../ui/report/report_painter.cpp" line="173"/>
         <source>free walk</source>
         <translation>cammino libero</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="173"/>
+        <location filename="../ui/report/report_painter.cpp" line="174"/>
         <source>Test result</source>
         <translation>Risultato del test</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="173"/>
+        <location filename="../ui/report/report_painter.cpp" line="174"/>
         <source>none for this protocol</source>
         <translation>nessuno per questo protocollo</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="174"/>
+        <location filename="../ui/report/report_painter.cpp" line="175"/>
         <source>Sensor placement</source>
         <translation>Posizione del sensore</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="175"/>
+        <location filename="../ui/report/report_painter.cpp" line="176"/>
         <source>Recording</source>
         <translation>Registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="182"/>
+        <location filename="../ui/report/report_painter.cpp" line="183"/>
         <source>Calibration</source>
         <translation>Calibrazione</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="183"/>
+        <location filename="../ui/report/report_painter.cpp" line="184"/>
         <source>Clinician</source>
         <translation>Clinico</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="179"/>
+        <location filename="../ui/report/report_painter.cpp" line="180"/>
         <source>Other foot</source>
         <translation>Altro piede</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="180"/>
+        <location filename="../ui/report/report_painter.cpp" line="181"/>
         <source>%1 — in the left / right comparison under the summary</source>
         <translation>%1 — nel confronto sinistro / destro sotto il riepilogo</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="194"/>
+        <location filename="../ui/report/report_painter.cpp" line="195"/>
         <source>No warnings.</source>
         <translation>Nessun avviso.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/report_painter.cpp" line="200"/>
+        <location filename="../ui/report/report_painter.cpp" line="201"/>
         <source>… and %n more warning(s): Review and the analysis JSON (passo-cli analyze --json) list them all.</source>
         <translation>
             <numerusform>… e %n altro avviso: la Revisione e il JSON dell&apos;analisi (passo-cli analyze --json) li elencano tutti.</numerusform>
@@ -437,22 +437,22 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="205"/>
+        <location filename="../ui/report/report_painter.cpp" line="206"/>
         <source>Warning: %1</source>
         <translation>Avviso: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="212"/>
+        <location filename="../ui/report/report_painter.cpp" line="213"/>
         <source>Clinical interpretation</source>
         <translation>Interpretazione clinica</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="215"/>
+        <location filename="../ui/report/report_painter.cpp" line="216"/>
         <source>Reviewed by: ____________________</source>
         <translation>Revisionato da: ____________________</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="216"/>
+        <location filename="../ui/report/report_painter.cpp" line="217"/>
         <source>Date: ______________</source>
         <translation>Data: ______________</translation>
     </message>
@@ -1787,7 +1787,7 @@
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="121"/>
-        <location filename="../ui/review_page.cpp" line="1002"/>
+        <location filename="../ui/review_page.cpp" line="1010"/>
         <source>Correction refused: %1</source>
         <translation>Correzione rifiutata: %1</translation>
     </message>
@@ -2153,7 +2153,7 @@
     <message>
         <location filename="../ui/review_page.cpp" line="574"/>
         <location filename="../ui/review_page.cpp" line="633"/>
-        <location filename="../ui/review_page.cpp" line="946"/>
+        <location filename="../ui/review_page.cpp" line="954"/>
         <source>Recording (*.csv)</source>
         <translation>Registrazione (*.csv)</translation>
     </message>
@@ -2265,178 +2265,188 @@
         <translation>Velocità di beccheggio</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="839"/>
+        <location filename="../ui/review_page.cpp" line="847"/>
         <source> (CV %1 %)</source>
         <translation> (CV %1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="849"/>
+        <location filename="../ui/review_page.cpp" line="857"/>
         <source>paced at &lt;b&gt;%1&lt;/b&gt; steps/min (%2 strides/min), walked at %3</source>
         <translation>ritmo imposto &lt;b&gt;%1&lt;/b&gt; passi/min (%2 cicli/min), camminato a %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="860"/>
+        <location filename="../ui/review_page.cpp" line="868"/>
         <source>; %1 events moved, %2 strides excluded by you</source>
         <translation>; %1 eventi spostati, %2 cicli esclusi da te</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="870"/>
+        <location filename="../ui/review_page.cpp" line="878"/>
         <source>%1 strides (%2 in the summary)%3</source>
         <translation>%1 cicli (%2 nel riepilogo)%3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="883"/>
+        <location filename="../ui/review_page.cpp" line="891"/>
         <source>open one foot&apos;s recording first: the other foot&apos;s is compared with it</source>
         <translation>aprite prima la registrazione di un piede: quella dell&apos;altro piede è confrontata con essa</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="876"/>
+        <location filename="../ui/review_page.cpp" line="884"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry</source>
         <translation>Registrazione dell&apos;altro piede %1 aggiunta: simmetria sinistra-destra</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="865"/>
+        <location filename="../ui/review_page.cpp" line="835"/>
+        <source>right foot (triangles)</source>
+        <translation>piede destro (triangoli)</translation>
+    </message>
+    <message>
+        <location filename="../ui/review_page.cpp" line="835"/>
+        <source>left foot (triangles)</source>
+        <translation>piede sinistro (triangoli)</translation>
+    </message>
+    <message>
+        <location filename="../ui/review_page.cpp" line="873"/>
         <source>&lt;b&gt;Left foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Piede sinistro&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="865"/>
+        <location filename="../ui/review_page.cpp" line="873"/>
         <source>&lt;b&gt;Right foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Piede destro&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="893"/>
+        <location filename="../ui/review_page.cpp" line="901"/>
         <source>%1 is a %2 recording; the other foot&apos;s (%3) is needed</source>
         <translation>%1 è una registrazione %2; serve quella dell&apos;altro piede (%3)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="922"/>
+        <location filename="../ui/review_page.cpp" line="930"/>
         <source>add the other foot&apos;s recording first</source>
         <translation>aggiungi prima la registrazione dell&apos;altro piede</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="940"/>
+        <location filename="../ui/review_page.cpp" line="948"/>
         <source>Showing %1; %2 is compared with it</source>
         <translation>Mostrato %1; %2 è confrontato con esso</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="945"/>
+        <location filename="../ui/review_page.cpp" line="953"/>
         <source>The other foot&apos;s recording of this walk</source>
         <translation>La registrazione dell&apos;altro piede di questo cammino</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="950"/>
+        <location filename="../ui/review_page.cpp" line="958"/>
         <source>Other foot</source>
         <translation>Altro piede</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="950"/>
+        <location filename="../ui/review_page.cpp" line="958"/>
         <source>The other foot&apos;s recording was not used: %1</source>
         <translation>La registrazione dell&apos;altro piede non è stata usata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="957"/>
+        <location filename="../ui/review_page.cpp" line="965"/>
         <source>&lt;b&gt;Left / right&lt;/b&gt;: %1</source>
         <translation>&lt;b&gt;Sinistra / destra&lt;/b&gt;: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="991"/>
+        <location filename="../ui/review_page.cpp" line="999"/>
         <source>select a stride first</source>
         <translation>seleziona prima un ciclo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="997"/>
+        <location filename="../ui/review_page.cpp" line="1005"/>
         <source>this stride has no such event</source>
         <translation>questo ciclo non ha questo evento</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1026"/>
+        <location filename="../ui/review_page.cpp" line="1034"/>
         <source>no analysis to report</source>
         <translation>nessuna analisi da refertare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1043"/>
+        <location filename="../ui/review_page.cpp" line="1051"/>
         <source>no analysis to export</source>
         <translation>nessuna analisi da esportare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1064"/>
+        <location filename="../ui/review_page.cpp" line="1072"/>
         <source>no recording open</source>
         <translation>nessuna registrazione aperta</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1079"/>
+        <location filename="../ui/review_page.cpp" line="1087"/>
         <source>Export the report</source>
         <translation>Esporta il referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1079"/>
+        <location filename="../ui/review_page.cpp" line="1087"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1083"/>
+        <location filename="../ui/review_page.cpp" line="1091"/>
         <source>Report</source>
         <translation>Referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1083"/>
+        <location filename="../ui/review_page.cpp" line="1091"/>
         <source>The report could not be written: %1</source>
         <translation>Impossibile scrivere il referto: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1085"/>
+        <location filename="../ui/review_page.cpp" line="1093"/>
         <source>Report written to %1</source>
         <translation>Referto scritto in %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1090"/>
+        <location filename="../ui/review_page.cpp" line="1098"/>
         <source>Export the stride table</source>
         <translation>Esporta la tabella dei cicli</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1090"/>
+        <location filename="../ui/review_page.cpp" line="1098"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1094"/>
+        <location filename="../ui/review_page.cpp" line="1102"/>
         <source>CSV</source>
         <translation>CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1094"/>
+        <location filename="../ui/review_page.cpp" line="1102"/>
         <source>The CSV files could not be written: %1</source>
         <translation>Impossibile scrivere i file CSV: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1096"/>
+        <location filename="../ui/review_page.cpp" line="1104"/>
         <source>Stride table and summary written beside %1</source>
         <translation>Tabella dei cicli e riepilogo scritti accanto a %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1101"/>
+        <location filename="../ui/review_page.cpp" line="1109"/>
         <source>BIDS dataset folder</source>
         <translation>Cartella del dataset BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1104"/>
-        <location filename="../ui/review_page.cpp" line="1109"/>
+        <location filename="../ui/review_page.cpp" line="1112"/>
+        <location filename="../ui/review_page.cpp" line="1117"/>
         <source>BIDS</source>
         <translation>BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1104"/>
+        <location filename="../ui/review_page.cpp" line="1112"/>
         <source>Subject label (letters and digits):</source>
         <translation>Etichetta del soggetto (lettere e cifre):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1109"/>
+        <location filename="../ui/review_page.cpp" line="1117"/>
         <source>The BIDS files could not be written: %1</source>
         <translation>Impossibile scrivere i file BIDS: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1111"/>
+        <location filename="../ui/review_page.cpp" line="1119"/>
         <source>BIDS motion files written to %1</source>
         <translation>File BIDS motion scritti in %1</translation>
     </message>
@@ -2514,17 +2524,17 @@
 <context>
     <name>passo::StrideTrendChart</name>
     <message>
-        <location filename="../ui/stride_trend_chart.cpp" line="18"/>
+        <location filename="../ui/stride_trend_chart.cpp" line="19"/>
         <source>Stride parameters over the walk</source>
         <translation>Parametri del ciclo lungo il cammino</translation>
     </message>
     <message>
-        <location filename="../ui/stride_trend_chart.cpp" line="41"/>
+        <location filename="../ui/stride_trend_chart.cpp" line="63"/>
         <source>Time (s)</source>
         <translation>Tempo (s)</translation>
     </message>
     <message>
-        <location filename="../ui/stride_trend_chart.cpp" line="43"/>
+        <location filename="../ui/stride_trend_chart.cpp" line="65"/>
         <source>m, m/s, s</source>
         <translation>m, m/s, s</translation>
     </message>

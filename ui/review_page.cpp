@@ -828,6 +828,14 @@ void ReviewPage::updateSummary() {
       m_symmetry = leftRightSymmetry(placement, a.summary, m_otherFoot->summary);
     }
   }
+  // Both feet over the walk when their clocks agree; a walk's feet on two clocks would mislead side by side.
+  if (m_otherFoot && m_otherFoot->offset_s) {
+    const bool left = m_context.placement == QStringLiteral("foot_left");
+    m_trend->setOtherFoot(m_otherFoot->strides, *m_otherFoot->offset_s,
+                          left ? tr("right foot (triangles)") : tr("left foot (triangles)"));
+  } else {
+    m_trend->clearOtherFoot();
+  }
   QStringList parts;
   for (const SummaryItem& item : summaryItems(a.summary, m_context.demographics)) {
     if (!item.value) continue;

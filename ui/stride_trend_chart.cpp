@@ -1,6 +1,7 @@
 #include "stride_trend_chart.h"
 
 #include <QChart>
+#include <QLegend>
 #include <QLegendMarker>
 #include <QScatterSeries>
 #include <QValueAxis>
@@ -17,23 +18,44 @@ StrideTrendChart::StrideTrendChart(QWidget* parent) : QChartView(parent) {
   setMinimumHeight(200);
   chart()->setTitle(tr("Stride parameters over the walk"));
   chart()->legend()->setAlignment(Qt::AlignTop);
+  chart()->legend()->setMarkerShape(QLegend::MarkerShapeFromSeries);  // this foot's circles, the other's triangles
+}
+
+std::vector<StrideTrendChart::TrendPoint> StrideTrendChart::footPoints(const std::vector<StrideResult>& strides,
+                                                                       double offset_s) {
+  std::vector<TrendPoint> points;
+  for (const StrideResult& s : strides)
+    points.push_back({s.end_s + offset_s, s.length_m, s.speed_mps, s.duration_s, s.flags.any()});
+  return points;
 }
 
 void StrideTrendChart::setAnalysis(const FootAnalysis& a) {
-  std::vector<TrendPoint> points;
-  for (const StrideResult& s : a.strides)
-    points.push_back({s.end_s, s.length_m, s.speed_mps, s.duration_s, s.flags.any()});
-  plot(points);
+  m_points = footPoints(a.strides, 0);
+  plot();
 }
 
 void StrideTrendChart::setSegmentAnalysis(const SegmentAnalysis& a) {
-  std::vector<TrendPoint> points;
+  m_points.clear();
   for (const SegmentStride& s : a.strides)
-    points.push_back({s.end_s, s.length_m, s.speed_mps, s.duration_s, s.flags.any()});
-  plot(points);
+    m_points.push_back({s.end_s, s.length_m, s.speed_mps, s.duration_s, s.flags.any()});
+  m_otherPoints.clear();
+  plot();
 }
 
-void StrideTrendChart::plot(const std::vector<TrendPoint>& points) {
+void StrideTrendChart::setOtherFoot(const std::vector<StrideResult>& strides, double offset_s, const QString& name) {
+  m_otherPoints = footPoints(strides, offset_s);
+  m_otherName = name;
+  plot();
+}
+
+void StrideTrendChart::clearOtherFoot() {
+  if (m_otherPoints.empty()) return;
+  m_otherPoints.clear();
+  plot();
+}
+
+void StrideTrendChart::plot() {
+  const std::vector<TrendPoint>& points = m_points;
   QChart* c = chart();
   c->removeAllSeries();
   for (QAbstractAxis* axis : c->axes()) c->removeAxis(axis);
@@ -79,6 +101,39 @@ void StrideTrendChart::plot(const std::vector<TrendPoint>& points) {
       s->attachAxis(x);
       s->attachAxis(y);
     }
+    // The other foot: the same colours, triangles; its strides in its own summary filled.
+    if (m_otherPoints.empty()) continue;
+    auto* other = new QScatterSeries;
+    auto* otherFlagged = new QScatterSeries;
+    for (QScatterSeries* s : {other, otherFlagged}) {
+      s->setMarkerShape(QScatterSeries::MarkerShapeTriangle);
+      s->setMarkerSize(8);
+      s->setBorderColor(ch.colour);
+    }
+    other->setColor(ch.colour);
+    otherFlagged->setColor(Qt::white);
+    for (const TrendPoint& p : m_otherPoints) {
+      if (const std::optional<double>& v = p.*ch.value) {
+        (p.flagged ? otherFlagged : other)->append(p.time_s, *v);
+        hi = std::max(hi, *v);
+      }
+    }
+    for (QScatterSeries* s : {other, otherFlagged}) {
+      c->addSeries(s);
+      s->attachAxis(x);
+      s->attachAxis(y);
+    }
+  }
+  if (!m_otherPoints.empty()) {  // one legend entry says what the triangles are
+    auto* key = new QScatterSeries;
+    key->setName(m_otherName);
+    key->setMarkerShape(QScatterSeries::MarkerShapeTriangle);
+    key->setMarkerSize(8);
+    key->setColor(Qt::gray);
+    key->setBorderColor(Qt::gray);
+    c->addSeries(key);
+    key->attachAxis(x);
+    key->attachAxis(y);
   }
   for (QLegendMarker* m : c->legend()->markers()) {
     if (m->label().isEmpty()) m->setVisible(false);
@@ -95,7 +150,14 @@ void StrideTrendChart::plot(const std::vector<TrendPoint>& points) {
   c->addSeries(m_selected);
   m_selected->attachAxis(x);
   m_selected->attachAxis(y);
-  if (!points.empty()) x->setRange(points.front().time_s - 1, points.back().time_s + 1);
+  if (!points.empty()) {
+    double first = points.front().time_s, last = points.back().time_s;
+    if (!m_otherPoints.empty()) {
+      first = std::min(first, m_otherPoints.front().time_s);
+      last = std::max(last, m_otherPoints.back().time_s);
+    }
+    x->setRange(first - 1, last + 1);
+  }
   y->setRange(lo, hi * 1.1);
   for (QLegendMarker* m : c->legend()->markers(m_selected)) m->setVisible(false);
 }

@@ -12,7 +12,8 @@ class QScatterSeries;
 namespace passo {
 
 // Stride length, speed and stride time, one point per stride over the walk (strides in the summary
-// filled, the others hollow); the selected stride is ringed.
+// filled, the others hollow); the selected stride is ringed. With the other foot of the walk on the same
+// clock, its strides too, as triangles.
 class StrideTrendChart : public QChartView {
   Q_OBJECT
 
@@ -21,6 +22,10 @@ class StrideTrendChart : public QChartView {
 
   void setAnalysis(const FootAnalysis& analysis);
   void setSegmentAnalysis(const SegmentAnalysis& analysis);  // shank, thigh, lower back
+  // The other foot's strides beside this foot's (setAnalysis), `offset_s` its first sample on this
+  // recording's clock; `name` says which foot it is. Cleared by clearOtherFoot() and setSegmentAnalysis().
+  void setOtherFoot(const std::vector<StrideResult>& strides, double offset_s, const QString& name);
+  void clearOtherFoot();
   void highlightStride(std::optional<std::size_t> stride);
 
  private:
@@ -29,8 +34,12 @@ class StrideTrendChart : public QChartView {
     std::optional<double> length_m, speed_mps, duration_s;
     bool flagged = false;
   };
-  void plot(const std::vector<TrendPoint>& points);
+  static std::vector<TrendPoint> footPoints(const std::vector<StrideResult>& strides, double offset_s);
+  void plot();
 
+  std::vector<TrendPoint> m_points;
+  std::vector<TrendPoint> m_otherPoints;
+  QString m_otherName;
   std::vector<QPointF> m_marks;  // where the selection ring goes, per stride
   QScatterSeries* m_selected = nullptr;
 };

@@ -3,6 +3,8 @@
 // excluding a stride, the audit log in a real workspace, and the exports (PDF, CSV, BIDS).
 #include <QAbstractItemModelTester>
 #include <QApplication>
+#include <QChart>
+#include <QChartView>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -362,6 +364,18 @@ class ReviewTest : public QObject {
       if (shown == 0) QVERIFY2(page.showOtherFoot(&error), qPrintable(error));
     }
     QCOMPARE(page.reportContext().placement, QStringLiteral("foot_left"));
+    // Over the walk: both feet's strides on the one clock, the right foot's as triangles.
+    page.tabs()->setCurrentIndex(1);
+    page.resize(1400, 900);
+    QVERIFY(page.grab().save(QStringLiteral(PASSO_SCREENSHOT_DIR "/review_two_feet_trend.png")));
+    auto* trend = qobject_cast<QChartView*>(page.tabs()->currentWidget());
+    QVERIFY(trend);
+    const QStringList names = [&] {
+      QStringList n;
+      for (QAbstractSeries* series : trend->chart()->series()) n << series->name();
+      return n;
+    }();
+    QVERIFY2(names.contains(QStringLiteral("right foot (triangles)")), qPrintable(names.join(QStringLiteral(", "))));
   }
 
   // With both feet added, the other foot's strides, plots and path can be shown in place of the first's:
