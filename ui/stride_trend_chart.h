@@ -1,13 +1,12 @@
 #pragma once
 
 #include <QChartView>
+#include <QScatterSeries>
 
 #include <optional>
 
 #include "estimation/foot_analysis.h"
 #include "estimation/segment_analysis.h"
-
-class QScatterSeries;
 
 namespace passo {
 
@@ -34,7 +33,11 @@ class StrideTrendChart : public QChartView {
     std::optional<double> length_m, speed_mps, duration_s;
     bool flagged = false;
   };
+  struct Channel;  // a quantity over the walk (the .cpp)
   static std::vector<TrendPoint> footPoints(const std::vector<StrideResult>& strides, double offset_s);
+  double addFoot(const std::vector<TrendPoint>& points, const Channel& ch, QScatterSeries::MarkerShape shape,
+                 const QString& name);
+  void attach(QAbstractSeries* series);
   void plot();
 
   std::vector<TrendPoint> m_points;
