@@ -140,7 +140,9 @@ if(PASSO_BUILD_GUI)
 
   add_executable(review_tests ui/test_review.cpp)
   set_target_properties(review_tests PROPERTIES AUTOMOC ON)
-  target_compile_definitions(review_tests PRIVATE PASSO_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/screenshots")
+  target_compile_definitions(review_tests PRIVATE ${PASSO_TEST_DEFINITIONS}
+                             PASSO_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/screenshots")
+  target_include_directories(review_tests PRIVATE core)  # test_data.h: the shared recordings
   target_link_libraries(review_tests PRIVATE passo_ui Qt6::Test passo_options)
   add_test(NAME ui.review COMMAND review_tests)
   set_tests_properties(ui.review PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")

@@ -293,143 +293,128 @@
         <translation>Symmetrieindex (%)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="125"/>
-        <source>Symmetry index (Robinson et al. 1987): (left - right) / mean of the two x 100 %; 0 is symmetric, positive where the left is the larger. The strides, plots and path of this report are the %1&apos;s.</source>
-        <translation>Symmetrieindex (Robinson et al. 1987): (links - rechts) / Mittel der beiden x 100 %; 0 ist symmetrisch, positiv, wo links größer ist. Die Doppelschritte, Diagramme und der Pfad dieses Berichts sind die des %1.</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_painter.cpp" line="128"/>
-        <source>left foot</source>
-        <translation>linken Fußes</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_painter.cpp" line="128"/>
-        <source>right foot</source>
-        <translation>rechten Fußes</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_painter.cpp" line="133"/>
-        <source>Step time: from the other foot&apos;s heel strike to this foot&apos;s. Double support: both feet on the ground, from this foot&apos;s heel strike to the other&apos;s toe-off and from the other&apos;s heel strike to this foot&apos;s toe-off, in % of this foot&apos;s gait cycle (Perry 1992); from both recordings on one clock.</source>
-        <translation>Schrittzeit: vom Fersenaufsatz des anderen Fußes bis zu dem dieses Fußes. Doppelstandphase: beide Füße am Boden, vom Fersenaufsatz dieses Fußes bis zur Zehenablösung des anderen und vom Fersenaufsatz des anderen bis zur Zehenablösung dieses Fußes, in % seines Gangzyklus (Perry 1992); aus beiden Aufzeichnungen auf einer Uhr.</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/report_painter.cpp" line="151"/>
+        <location filename="../ui/report/report_painter.cpp" line="142"/>
         <source>Passo %1, algorithm %2 — %3</source>
         <translation>Passo %1, Algorithmus %2 — %3</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="154"/>
+        <location filename="../ui/report/report_painter.cpp" line="145"/>
         <source>no patient</source>
         <translation>kein Patient</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="156"/>
+        <location filename="../ui/report/report_painter.cpp" line="147"/>
         <source>Page %1 of %2</source>
         <translation>Seite %1 von %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="162"/>
+        <location filename="../ui/report/report_painter.cpp" line="153"/>
         <source>%1 samples at %2 Hz, %3 s</source>
         <translation>%1 Abtastwerte bei %2 Hz, %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="164"/>
+        <location filename="../ui/report/report_painter.cpp" line="155"/>
         <source>Gait assessment report</source>
         <translation>Befund der Ganganalyse</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="167"/>
+        <location filename="../ui/report/report_painter.cpp" line="158"/>
         <source>female</source>
         <translation>weiblich</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="167"/>
+        <location filename="../ui/report/report_painter.cpp" line="158"/>
         <source>male</source>
         <translation>männlich</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="168"/>
+        <location filename="../ui/report/report_painter.cpp" line="159"/>
         <source>%1 years</source>
         <translation>%1 Jahre</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="168"/>
-        <location filename="../ui/report/report_painter.cpp" line="170"/>
+        <location filename="../ui/report/report_painter.cpp" line="159"/>
+        <location filename="../ui/report/report_painter.cpp" line="161"/>
         <source>not given</source>
         <translation>nicht angegeben</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="170"/>
+        <location filename="../ui/report/report_painter.cpp" line="161"/>
         <source>Patient</source>
         <translation>Patient</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="171"/>
+        <location filename="../ui/report/report_painter.cpp" line="162"/>
         <source>Age, sex</source>
         <translation>Alter, Geschlecht</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="172"/>
+        <location filename="../ui/report/report_painter.cpp" line="163"/>
         <source>Session</source>
         <translation>Sitzung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="173"/>
+        <location filename="../ui/report/report_painter.cpp" line="164"/>
         <source>Test protocol</source>
         <translation>Testprotokoll</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="173"/>
+        <location filename="../ui/report/report_painter.cpp" line="164"/>
         <source>free walk</source>
         <translation>freies Gehen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="174"/>
+        <location filename="../ui/report/report_painter.cpp" line="165"/>
         <source>Test result</source>
         <translation>Testergebnis</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="174"/>
+        <location filename="../ui/report/report_painter.cpp" line="165"/>
         <source>none for this protocol</source>
         <translation>keines für dieses Protokoll</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="175"/>
+        <location filename="../ui/report/report_painter.cpp" line="166"/>
         <source>Sensor placement</source>
         <translation>Sensorposition</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="176"/>
+        <location filename="../ui/report/report_painter.cpp" line="167"/>
         <source>Recording</source>
         <translation>Aufnahme</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="183"/>
+        <location filename="../ui/report/report_painter.cpp" line="174"/>
         <source>Calibration</source>
         <translation>Kalibrierung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="184"/>
+        <location filename="../ui/report/report_painter.cpp" line="175"/>
         <source>Clinician</source>
         <translation>Untersucher</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="180"/>
+        <location filename="../ui/report/report_painter.cpp" line="171"/>
         <source>Other foot</source>
         <translation>Anderer Fuß</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="181"/>
+        <location filename="../ui/report/report_painter.cpp" line="126"/>
+        <source>Symmetry index (Robinson et al. 1987): (left - right) / mean of the two x 100 %; 0 is symmetric, positive where the left is the larger.</source>
+        <translation>Symmetrieindex (Robinson et al. 1987): (links - rechts) / Mittel der beiden x 100 %; 0 ist symmetrisch, positiv, wo links größer ist.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="172"/>
         <source>%1 — in the left / right comparison under the summary</source>
         <translation>%1 — im Links-rechts-Vergleich unter der Zusammenfassung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="195"/>
+        <location filename="../ui/report/report_painter.cpp" line="186"/>
         <source>No warnings.</source>
         <translation>Keine Warnungen.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/report_painter.cpp" line="201"/>
+        <location filename="../ui/report/report_painter.cpp" line="192"/>
         <source>… and %n more warning(s): Review and the analysis JSON (passo-cli analyze --json) list them all.</source>
         <translation>
             <numerusform>… und %n weitere Warnung: die Auswertung und das Analyse-JSON (passo-cli analyze --json) führen alle auf.</numerusform>
@@ -437,22 +422,22 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="206"/>
+        <location filename="../ui/report/report_painter.cpp" line="197"/>
         <source>Warning: %1</source>
         <translation>Warnung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="213"/>
+        <location filename="../ui/report/report_painter.cpp" line="204"/>
         <source>Clinical interpretation</source>
         <translation>Klinische Beurteilung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="216"/>
+        <location filename="../ui/report/report_painter.cpp" line="207"/>
         <source>Reviewed by: ____________________</source>
         <translation>Geprüft von: ____________________</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="217"/>
+        <location filename="../ui/report/report_painter.cpp" line="208"/>
         <source>Date: ______________</source>
         <translation>Datum: ______________</translation>
     </message>
@@ -470,7 +455,7 @@
         <translation>Zusammenfassung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="93"/>
+        <location filename="../ui/report/report_pdf.cpp" line="104"/>
         <source>Strides, flags and warnings</source>
         <translation>Doppelschritte, Markierungen und Warnungen</translation>
     </message>
@@ -480,99 +465,119 @@
         <translation>In der Zusammenfassung: Doppelschritte ohne Markierung. Variabilität (VK) erst ab %1 Doppelschritten. Kadenz in Doppelschritten (ein Fuß) pro Minute.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="111"/>
+        <location filename="../ui/report/report_pdf.cpp" line="90"/>
+        <source>The strides, plots and path of this report are the %1&apos;s.</source>
+        <translation>Die Doppelschritte, Diagramme und der Pfad dieses Berichts sind die des %1.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_pdf.cpp" line="91"/>
+        <source>left foot</source>
+        <translation>linken Fußes</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_pdf.cpp" line="91"/>
+        <source>right foot</source>
+        <translation>rechten Fußes</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_pdf.cpp" line="96"/>
+        <source>Step time: from the other foot&apos;s heel strike to this foot&apos;s. Double support: both feet on the ground, from this foot&apos;s heel strike to the other&apos;s toe-off and from the other&apos;s heel strike to this foot&apos;s toe-off, in % of this foot&apos;s gait cycle (Perry 1992); from both recordings on one clock.</source>
+        <translation>Schrittzeit: vom Fersenaufsatz des anderen Fußes bis zu dem dieses Fußes. Doppelstandphase: beide Füße am Boden, vom Fersenaufsatz dieses Fußes bis zur Zehenablösung des anderen und vom Fersenaufsatz des anderen bis zur Zehenablösung dieses Fußes, in % seines Gangzyklus (Perry 1992); aus beiden Aufzeichnungen auf einer Uhr.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_pdf.cpp" line="122"/>
         <source>%1 strides found, %2 in the summary. Flagged: %3 partial (gait initiation or termination), %4 turns, %5 saturated, %6 low quality, %7 excluded by the clinician.</source>
         <translation>%1 Doppelschritte gefunden, %2 in der Zusammenfassung. Markiert: %3 unvollständig (Gangbeginn oder -ende), %4 Kurven, %5 gesättigt, %6 geringe Qualität, %7 vom Untersucher ausgeschlossen.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="120"/>
+        <location filename="../ui/report/report_pdf.cpp" line="131"/>
         <source>%1 steps back (walked backwards).</source>
         <translation>%1 Schritte zurück (rückwärts gegangen).</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="127"/>
+        <location filename="../ui/report/report_pdf.cpp" line="138"/>
         <source>Gait phases: foot pitch rate, stance shaded</source>
         <translation>Gangphasen: Nickrate des Fußes, Standphase schattiert</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="128"/>
-        <location filename="../ui/report/report_pdf.cpp" line="179"/>
+        <location filename="../ui/report/report_pdf.cpp" line="139"/>
+        <location filename="../ui/report/report_pdf.cpp" line="190"/>
         <source>Time (s)</source>
         <translation>Zeit (s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="129"/>
-        <location filename="../ui/report/report_pdf.cpp" line="205"/>
+        <location filename="../ui/report/report_pdf.cpp" line="140"/>
+        <location filename="../ui/report/report_pdf.cpp" line="216"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="159"/>
+        <location filename="../ui/report/report_pdf.cpp" line="170"/>
         <source>%1, mean ± SD of %2 cycles</source>
         <translation>%1, Mittelwert ± SA von %2 Zyklen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="160"/>
+        <location filename="../ui/report/report_pdf.cpp" line="171"/>
         <source>Gait cycle (%), heel strike to heel strike</source>
         <translation>Gangzyklus (%), Fersenaufsatz bis Fersenaufsatz</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="172"/>
+        <location filename="../ui/report/report_pdf.cpp" line="183"/>
         <source>toe-off</source>
         <translation>Zehenablösung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="178"/>
+        <location filename="../ui/report/report_pdf.cpp" line="189"/>
         <source>Stride length and speed over the walk (strides in the summary)</source>
         <translation>Doppelschrittlänge und Geschwindigkeit im Verlauf (Doppelschritte der Zusammenfassung)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="180"/>
+        <location filename="../ui/report/report_pdf.cpp" line="191"/>
         <source>m, m/s</source>
         <translation>m, m/s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="198"/>
+        <location filename="../ui/report/report_pdf.cpp" line="209"/>
         <source>Gait phases and gait cycle</source>
         <translation>Gangphasen und Gangzyklus</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="203"/>
+        <location filename="../ui/report/report_pdf.cpp" line="214"/>
         <source>Foot pitch</source>
         <translation>Nickwinkel des Fußes</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="203"/>
+        <location filename="../ui/report/report_pdf.cpp" line="214"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="205"/>
+        <location filename="../ui/report/report_pdf.cpp" line="216"/>
         <source>Pitch rate</source>
         <translation>Nickrate</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="210"/>
+        <location filename="../ui/report/report_pdf.cpp" line="221"/>
         <source>HS heel strike, FF foot-flat, HO heel-off, TO toe-off (Sabatini et al. 2005). Pitch: toes up positive.</source>
         <translation>HS Fersenaufsatz, FF Fußsohlenkontakt, HO Fersenablösung, TO Zehenablösung (Sabatini et al. 2005). Nickwinkel: Zehen hoch positiv.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="249"/>
+        <location filename="../ui/report/report_pdf.cpp" line="260"/>
         <source>Top view; grid %1 m; colour: speed, blue slow to red fast; dots: foot-flat</source>
         <translation>Draufsicht; Raster %1 m; Farbe: Geschwindigkeit, blau langsam bis rot schnell; Punkte: Fußsohlenkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="263"/>
+        <location filename="../ui/report/report_pdf.cpp" line="274"/>
         <source>Flags</source>
         <translation>Markierungen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="284"/>
+        <location filename="../ui/report/report_pdf.cpp" line="295"/>
         <source>Foot path</source>
         <translation>Fußbahn</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="294"/>
+        <location filename="../ui/report/report_pdf.cpp" line="305"/>
         <source>Stride table</source>
         <translation>Doppelschritt-Tabelle</translation>
     </message>
@@ -595,93 +600,98 @@
         <translation>Doppelschritte in der Zusammenfassung: die ohne Markierung. Variabilität (CV) erst ab %1 Doppelschritten. Kadenz in Schritten (beide Füße) pro Minute.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="60"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="62"/>
+        <source>Each step from one initial contact to the next, the side of the foot that lands (from the pelvis&apos;s turning); the steps of the strides in the summary.</source>
+        <translation>Jeder Schritt von einem Erstkontakt zum nächsten, die Seite des aufsetzenden Fußes (aus der Drehung des Beckens); die Schritte der Doppelschritte in der Zusammenfassung.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="66"/>
         <source>Strides, method and warnings</source>
         <translation>Doppelschritte, Methode und Warnungen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="72"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="78"/>
         <source>%1 of low quality: an implausible time or length</source>
         <translation>%1 von geringer Qualität: unplausible Dauer oder Länge</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="74"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="80"/>
         <source>%1 turning: the heading changed by more than %2 deg; </source>
         <translation>%1 in einer Kurve: die Gehrichtung änderte sich um mehr als %2°; </translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="77"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="83"/>
         <source>%1 strides found, %2 in the summary (%3). %4 initial contacts in %5 walking bouts.</source>
         <translation>%1 Doppelschritte gefunden, %2 in der Zusammenfassung (%3). %4 Initialkontakte in %5 Gehabschnitten.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="83"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="89"/>
         <source>Gait events: %1.</source>
         <translation>Gangereignisse: %1.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="86"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="92"/>
         <source>Turns of the trunk (yaw rate; El-Gohary et al. 2014): %1.</source>
         <translation>Drehungen des Rumpfes (Gierrate; El-Gohary et al. 2014): %1.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="90"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="96"/>
         <source>Stride length: not estimated (the model needs the patient&apos;s leg length or height).</source>
         <translation>Doppelschrittlänge: nicht geschätzt (das Modell braucht die Beinlänge oder Körpergröße des Patienten).</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="91"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="97"/>
         <source>Stride length: %1.</source>
         <translation>Doppelschrittlänge: %1.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="98"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="104"/>
         <source>Gait events: %1</source>
         <translation>Gangereignisse: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="99"/>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="134"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="105"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="140"/>
         <source>Time (s)</source>
         <translation>Zeit (s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="132"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="138"/>
         <source>Stride time and length over the walk (strides in the summary)</source>
         <translation>Doppelschrittdauer und -länge über den Gang (Doppelschritte in der Zusammenfassung)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="133"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="139"/>
         <source>Stride time over the walk (strides in the summary)</source>
         <translation>Doppelschrittdauer über den Gang (Doppelschritte in der Zusammenfassung)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="135"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="141"/>
         <source>s, m</source>
         <translation>s, m</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="135"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="141"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="169"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="175"/>
         <source>Flags</source>
         <translation>Markierungen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="192"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="198"/>
         <source>Gait events and strides</source>
         <translation>Gangereignisse und Doppelschritte</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="198"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="204"/>
         <source>Stride table</source>
         <translation>Doppelschritt-Tabelle</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="215"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="221"/>
         <source>No strides.</source>
         <translation>Keine Doppelschritte.</translation>
     </message>
@@ -1787,7 +1797,7 @@
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="121"/>
-        <location filename="../ui/review_page.cpp" line="1010"/>
+        <location filename="../ui/review_page.cpp" line="1011"/>
         <source>Correction refused: %1</source>
         <translation>Korrektur abgelehnt: %1</translation>
     </message>
@@ -2025,428 +2035,428 @@
         <translation>Drehungen (El-Gohary et al. 2014): %1.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="338"/>
+        <location filename="../ui/review_page.cpp" line="339"/>
         <source>Warning: %1</source>
         <translation>Warnung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="340"/>
+        <location filename="../ui/review_page.cpp" line="341"/>
         <source>Events from %1. The gait-cycle plots and 3D path are for foot sensors; the raw signals are in the Signals tab.</source>
         <translation>Ereignisse aus %1. Die Gangzyklusdiagramme und der 3D-Pfad gelten für Fußsensoren; die Rohsignale stehen im Register Signale.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="348"/>
+        <location filename="../ui/review_page.cpp" line="349"/>
         <source>initial contact</source>
         <translation>Initialkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="348"/>
+        <location filename="../ui/review_page.cpp" line="349"/>
         <source>final contact</source>
         <translation>Endkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="393"/>
+        <location filename="../ui/review_page.cpp" line="394"/>
         <source>Show the left foot</source>
         <translation>Linken Fuß zeigen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="394"/>
+        <location filename="../ui/review_page.cpp" line="395"/>
         <source>Show the right foot</source>
         <translation>Rechten Fuß zeigen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="447"/>
+        <location filename="../ui/review_page.cpp" line="448"/>
         <source>open a shank, thigh or lower-back recording first (a foot sensor measures its strides)</source>
         <translation>zuerst eine Aufnahme von Unterschenkel, Oberschenkel oder unterem Rücken öffnen (ein Fußsensor misst seine Doppelschritte selbst)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="467"/>
+        <location filename="../ui/review_page.cpp" line="468"/>
         <source>choose the patient first: the constant is stored with them</source>
         <translation>zuerst den Patienten wählen: die Konstante wird bei ihm gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="491"/>
+        <location filename="../ui/review_page.cpp" line="492"/>
         <source>K = %1 from %2 %3 over %4 m, stored with the patient</source>
         <translation>K = %1 aus %2 %3 über %4 m, beim Patienten gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="494"/>
+        <location filename="../ui/review_page.cpp" line="495"/>
         <source>steps</source>
         <translation>Schritten</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="494"/>
+        <location filename="../ui/review_page.cpp" line="495"/>
         <source>strides</source>
         <translation>Doppelschritten</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="504"/>
+        <location filename="../ui/review_page.cpp" line="505"/>
         <source>choose the patient first: the regression is stored with them</source>
         <translation>zuerst den Patienten wählen: die Regression wird bei ihm gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="519"/>
+        <location filename="../ui/review_page.cpp" line="520"/>
         <source>%1 is a %2 recording, this one %3</source>
         <translation>%1 ist eine %2-Aufzeichnung, diese %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="527"/>
+        <location filename="../ui/review_page.cpp" line="528"/>
         <source>three or more walks at different paces (this one and two others)</source>
         <translation>drei oder mehr Gehstrecken in verschiedenen Tempi (diese und zwei weitere)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="531"/>
+        <location filename="../ui/review_page.cpp" line="532"/>
         <source>a distance for each walk</source>
         <translation>eine Strecke für jede Gehstrecke</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="538"/>
+        <location filename="../ui/review_page.cpp" line="539"/>
         <source>this recording</source>
         <translation>diese Aufzeichnung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="562"/>
+        <location filename="../ui/review_page.cpp" line="563"/>
         <source>L = %1 V + %2 m (r² %3) from %4 walks, stored with the patient</source>
         <translation>L = %1 V + %2 m (r² %3) aus %4 Gehstrecken, beim Patienten gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="573"/>
+        <location filename="../ui/review_page.cpp" line="574"/>
         <source>The same sensor&apos;s walks at other paces</source>
         <translation>Die Gehstrecken desselben Sensors in anderen Tempi</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="577"/>
-        <location filename="../ui/review_page.cpp" line="600"/>
+        <location filename="../ui/review_page.cpp" line="578"/>
+        <location filename="../ui/review_page.cpp" line="601"/>
         <source>Speed calibration</source>
         <translation>Geschwindigkeitskalibrierung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="579"/>
+        <location filename="../ui/review_page.cpp" line="580"/>
         <source>Distance of each walk between its first and its last initial contact (m):</source>
         <translation>Strecke jeder Gehstrecke zwischen ihrem ersten und letzten Initialkontakt (m):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="581"/>
+        <location filename="../ui/review_page.cpp" line="582"/>
         <source>This recording</source>
         <translation>Diese Aufzeichnung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="600"/>
+        <location filename="../ui/review_page.cpp" line="601"/>
         <source>No regression was stored: %1</source>
         <translation>Keine Regression gespeichert: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="606"/>
+        <location filename="../ui/review_page.cpp" line="607"/>
         <source>open the shank recording first: the thigh goes with the same leg&apos;s shank</source>
         <translation>zuerst die Unterschenkelaufnahme öffnen: der Oberschenkel gehört zum Unterschenkel desselben Beins</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="627"/>
+        <location filename="../ui/review_page.cpp" line="628"/>
         <source>Thigh recording %1 added: double-segment stride length</source>
         <translation>Oberschenkelaufnahme %1 hinzugefügt: Doppelschrittlänge aus zwei Segmenten</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="633"/>
+        <location filename="../ui/review_page.cpp" line="634"/>
         <source>The same leg&apos;s thigh recording</source>
         <translation>Die Oberschenkelaufnahme desselben Beins</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="574"/>
-        <location filename="../ui/review_page.cpp" line="633"/>
-        <location filename="../ui/review_page.cpp" line="954"/>
+        <location filename="../ui/review_page.cpp" line="575"/>
+        <location filename="../ui/review_page.cpp" line="634"/>
+        <location filename="../ui/review_page.cpp" line="955"/>
         <source>Recording (*.csv)</source>
         <translation>Aufnahme (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="637"/>
+        <location filename="../ui/review_page.cpp" line="638"/>
         <source>Thigh sensor</source>
         <translation>Oberschenkelsensor</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="637"/>
+        <location filename="../ui/review_page.cpp" line="638"/>
         <source>The thigh recording was not used: %1</source>
         <translation>Die Oberschenkelaufnahme wurde nicht verwendet: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="644"/>
-        <location filename="../ui/review_page.cpp" line="649"/>
+        <location filename="../ui/review_page.cpp" line="645"/>
+        <location filename="../ui/review_page.cpp" line="650"/>
         <source>Personal K</source>
         <translation>Persönliches K</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="644"/>
+        <location filename="../ui/review_page.cpp" line="645"/>
         <source>Distance walked between the first and the last heel strike of this recording (m):</source>
         <translation>Gehstrecke zwischen dem ersten und dem letzten Fersenauftritt dieser Aufnahme (m):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="649"/>
+        <location filename="../ui/review_page.cpp" line="650"/>
         <source>No constant was stored: %1</source>
         <translation>Keine Konstante gespeichert: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="671"/>
+        <location filename="../ui/review_page.cpp" line="672"/>
         <source>Analysing %1 min of walking…</source>
         <translation>Analyse von %1 min Gehen…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="671"/>
+        <location filename="../ui/review_page.cpp" line="672"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="726"/>
+        <location filename="../ui/review_page.cpp" line="727"/>
         <source>Angular rate</source>
         <translation>Drehrate</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="726"/>
-        <location filename="../ui/review_page.cpp" line="809"/>
+        <location filename="../ui/review_page.cpp" line="727"/>
+        <location filename="../ui/review_page.cpp" line="810"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="727"/>
+        <location filename="../ui/review_page.cpp" line="728"/>
         <source>Specific force</source>
         <translation>Spezifische Kraft</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="727"/>
+        <location filename="../ui/review_page.cpp" line="728"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="732"/>
+        <location filename="../ui/review_page.cpp" line="733"/>
         <source>&lt;b&gt;%1&lt;/b&gt; — %2 samples at %3 Hz, %4 s; %5 repeated timestamps, %6 gaps, %7 short holes</source>
         <translation>&lt;b&gt;%1&lt;/b&gt; — %2 Messwerte mit %3 Hz, %4 s; %5 wiederholte Zeitstempel, %6 Lücken, %7 kurze Aussetzer</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="699"/>
+        <location filename="../ui/review_page.cpp" line="700"/>
         <source>nominal gains of the recording</source>
         <translation>Nennverstärkungen der Aufnahme</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="413"/>
+        <location filename="../ui/review_page.cpp" line="414"/>
         <source>No gait analysis: %1</source>
         <translation>Keine Ganganalyse: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="693"/>
+        <location filename="../ui/review_page.cpp" line="694"/>
         <source>the workspace&apos;s calibration of %1 (%2)</source>
         <translation>die im Arbeitsbereich gespeicherte Kalibrierung von %1 (%2)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="740"/>
+        <location filename="../ui/review_page.cpp" line="741"/>
         <source>calibration: %1</source>
         <translation>Kalibrierung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="807"/>
+        <location filename="../ui/review_page.cpp" line="808"/>
         <source>heel strike</source>
         <translation>Fersenaufsatz</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="807"/>
+        <location filename="../ui/review_page.cpp" line="808"/>
         <source>toe-off</source>
         <translation>Zehenablösung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="808"/>
+        <location filename="../ui/review_page.cpp" line="809"/>
         <source>Foot pitch</source>
         <translation>Nickwinkel des Fußes</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="808"/>
+        <location filename="../ui/review_page.cpp" line="809"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="809"/>
+        <location filename="../ui/review_page.cpp" line="810"/>
         <source>Pitch rate</source>
         <translation>Nickrate</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="847"/>
+        <location filename="../ui/review_page.cpp" line="848"/>
         <source> (CV %1 %)</source>
         <translation> (VK %1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="857"/>
+        <location filename="../ui/review_page.cpp" line="858"/>
         <source>paced at &lt;b&gt;%1&lt;/b&gt; steps/min (%2 strides/min), walked at %3</source>
         <translation>Takt &lt;b&gt;%1&lt;/b&gt; Schritte/min (%2 Doppelschritte/min), gegangen mit %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="868"/>
+        <location filename="../ui/review_page.cpp" line="869"/>
         <source>; %1 events moved, %2 strides excluded by you</source>
         <translation>; %1 Ereignisse verschoben, %2 Doppelschritte von Ihnen ausgeschlossen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="878"/>
+        <location filename="../ui/review_page.cpp" line="879"/>
         <source>%1 strides (%2 in the summary)%3</source>
         <translation>%1 Doppelschritte (%2 in der Zusammenfassung)%3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="891"/>
+        <location filename="../ui/review_page.cpp" line="892"/>
         <source>open one foot&apos;s recording first: the other foot&apos;s is compared with it</source>
         <translation>zuerst die Aufnahme eines Fußes öffnen: die des anderen Fußes wird mit ihr verglichen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="884"/>
+        <location filename="../ui/review_page.cpp" line="885"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry</source>
         <translation>Aufnahme des anderen Fußes %1 hinzugefügt: Links-rechts-Symmetrie</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="835"/>
+        <location filename="../ui/review_page.cpp" line="836"/>
         <source>right foot (triangles)</source>
         <translation>rechter Fuß (Dreiecke)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="835"/>
+        <location filename="../ui/review_page.cpp" line="836"/>
         <source>left foot (triangles)</source>
         <translation>linker Fuß (Dreiecke)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="873"/>
+        <location filename="../ui/review_page.cpp" line="874"/>
         <source>&lt;b&gt;Left foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Linker Fuß&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="873"/>
+        <location filename="../ui/review_page.cpp" line="874"/>
         <source>&lt;b&gt;Right foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Rechter Fuß&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="901"/>
+        <location filename="../ui/review_page.cpp" line="902"/>
         <source>%1 is a %2 recording; the other foot&apos;s (%3) is needed</source>
         <translation>%1 ist eine %2-Aufnahme; die des anderen Fußes (%3) wird gebraucht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="930"/>
+        <location filename="../ui/review_page.cpp" line="931"/>
         <source>add the other foot&apos;s recording first</source>
         <translation>zuerst die Aufnahme des anderen Fußes hinzufügen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="948"/>
+        <location filename="../ui/review_page.cpp" line="949"/>
         <source>Showing %1; %2 is compared with it</source>
         <translation>%1 wird gezeigt; %2 wird damit verglichen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="953"/>
+        <location filename="../ui/review_page.cpp" line="954"/>
         <source>The other foot&apos;s recording of this walk</source>
         <translation>Die Aufnahme des anderen Fußes dieses Gangs</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="958"/>
+        <location filename="../ui/review_page.cpp" line="959"/>
         <source>Other foot</source>
         <translation>Anderer Fuß</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="958"/>
+        <location filename="../ui/review_page.cpp" line="959"/>
         <source>The other foot&apos;s recording was not used: %1</source>
         <translation>Die Aufnahme des anderen Fußes wurde nicht verwendet: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="965"/>
+        <location filename="../ui/review_page.cpp" line="966"/>
         <source>&lt;b&gt;Left / right&lt;/b&gt;: %1</source>
         <translation>&lt;b&gt;Links / rechts&lt;/b&gt;: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="999"/>
+        <location filename="../ui/review_page.cpp" line="1000"/>
         <source>select a stride first</source>
         <translation>zuerst einen Doppelschritt wählen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1005"/>
+        <location filename="../ui/review_page.cpp" line="1006"/>
         <source>this stride has no such event</source>
         <translation>dieser Doppelschritt hat dieses Ereignis nicht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1034"/>
+        <location filename="../ui/review_page.cpp" line="1035"/>
         <source>no analysis to report</source>
         <translation>keine Analyse für einen Befund</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1051"/>
+        <location filename="../ui/review_page.cpp" line="1052"/>
         <source>no analysis to export</source>
         <translation>keine Analyse zum Exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1072"/>
+        <location filename="../ui/review_page.cpp" line="1073"/>
         <source>no recording open</source>
         <translation>keine Aufnahme geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1087"/>
+        <location filename="../ui/review_page.cpp" line="1088"/>
         <source>Export the report</source>
         <translation>Befund exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1087"/>
+        <location filename="../ui/review_page.cpp" line="1088"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1091"/>
+        <location filename="../ui/review_page.cpp" line="1092"/>
         <source>Report</source>
         <translation>Befund</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1091"/>
+        <location filename="../ui/review_page.cpp" line="1092"/>
         <source>The report could not be written: %1</source>
         <translation>Der Befund konnte nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1093"/>
+        <location filename="../ui/review_page.cpp" line="1094"/>
         <source>Report written to %1</source>
         <translation>Befund geschrieben nach %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1098"/>
+        <location filename="../ui/review_page.cpp" line="1099"/>
         <source>Export the stride table</source>
         <translation>Doppelschritt-Tabelle exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1098"/>
+        <location filename="../ui/review_page.cpp" line="1099"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1102"/>
+        <location filename="../ui/review_page.cpp" line="1103"/>
         <source>CSV</source>
         <translation>CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1102"/>
+        <location filename="../ui/review_page.cpp" line="1103"/>
         <source>The CSV files could not be written: %1</source>
         <translation>Die CSV-Dateien konnten nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1104"/>
+        <location filename="../ui/review_page.cpp" line="1105"/>
         <source>Stride table and summary written beside %1</source>
         <translation>Doppelschritt-Tabelle und Zusammenfassung neben %1 geschrieben</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1109"/>
+        <location filename="../ui/review_page.cpp" line="1110"/>
         <source>BIDS dataset folder</source>
         <translation>Ordner des BIDS-Datensatzes</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1112"/>
-        <location filename="../ui/review_page.cpp" line="1117"/>
+        <location filename="../ui/review_page.cpp" line="1113"/>
+        <location filename="../ui/review_page.cpp" line="1118"/>
         <source>BIDS</source>
         <translation>BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1112"/>
+        <location filename="../ui/review_page.cpp" line="1113"/>
         <source>Subject label (letters and digits):</source>
         <translation>Probandenkennung (Buchstaben und Ziffern):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1117"/>
+        <location filename="../ui/review_page.cpp" line="1118"/>
         <source>The BIDS files could not be written: %1</source>
         <translation>Die BIDS-Dateien konnten nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1119"/>
+        <location filename="../ui/review_page.cpp" line="1120"/>
         <source>BIDS motion files written to %1</source>
         <translation>BIDS-Motion-Dateien geschrieben nach %1</translation>
     </message>
@@ -2529,12 +2539,12 @@
         <translation>Doppelschrittparameter im Verlauf</translation>
     </message>
     <message>
-        <location filename="../ui/stride_trend_chart.cpp" line="63"/>
+        <location filename="../ui/stride_trend_chart.cpp" line="99"/>
         <source>Time (s)</source>
         <translation>Zeit (s)</translation>
     </message>
     <message>
-        <location filename="../ui/stride_trend_chart.cpp" line="65"/>
+        <location filename="../ui/stride_trend_chart.cpp" line="101"/>
         <source>m, m/s, s</source>
         <translation>m, m/s, s</translation>
     </message>

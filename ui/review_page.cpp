@@ -334,7 +334,8 @@ bool ReviewPage::showSegmentAnalysis(const Recording& si, const std::string& pla
   if (const QString turns = ReportLabels::trunkTurns(a->turns); !turns.isEmpty()) {
     text += "<br>" + tr("Turns (El-Gohary et al. 2014): %1.").arg(turns);
   }
-  text += protocolResultLine(progressOf(*a));
+  m_symmetry = sidedStepSymmetry(*a);  // the lower back's steps by the side that lands; a leg's are one side's
+  text += protocolResultLine(progressOf(*a)) + symmetryLine();
   for (const std::string& w : a->warnings) text += "<br>" + tr("Warning: %1").arg(QString::fromStdString(w));
   text += "<br><i>" +
           tr("Events from %1. The gait-cycle plots and 3D path are for foot sensors; the raw signals are in "
@@ -1024,6 +1025,7 @@ bool ReviewPage::exportPdf(const QString& path, QString* error) {
     // A shank, thigh or lower-back sensor: its own report (no path, no foot phases).
     ReportContext context = m_context;
     context.placement = QString::fromStdString(m_segment->placement);
+    context.symmetry = m_symmetry;  // the lower back's steps by side
     if (auto ok = writeSegmentReportPdf(path, *m_segment, context); !ok) {
       *error = QString::fromStdString(ok.error().describe());
       return false;

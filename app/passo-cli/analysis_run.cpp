@@ -128,6 +128,7 @@ nlohmann::ordered_json AnalysisRun::json(const std::string& walk) const {
 }
 
 std::vector<SymmetryItem> AnalysisRun::symmetry() const {
+  if (segment) return sidedStepSymmetry(*segment);
   if (!foot || !otherFoot) return {};
   if (!otherFoot->onOneTimeBase) return leftRightSymmetry(placement, foot->summary, otherFoot->analysis.summary);
   const double offset = otherFoot->analysis.start_s - foot->start_s;

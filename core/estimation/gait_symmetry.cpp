@@ -1,6 +1,9 @@
 #include "estimation/gait_symmetry.h"
 
+#include <algorithm>
 #include <cmath>
+
+#include "estimation/stride_parameters.h"
 
 namespace passo {
 
@@ -46,6 +49,23 @@ std::vector<SymmetryItem> leftRightSymmetry(const std::string& placement, const 
   add("step_time_s", "s", l.stepTime_s.mean, r.stepTime_s.mean, 2);
   add("double_support_pct", "%", l.doubleSupportPct.mean, r.doubleSupportPct.mean, 1);
   return items;
+}
+
+std::vector<SymmetryItem> sidedStepSymmetry(const SegmentAnalysis& a) {
+  std::vector<double> left, right;
+  const std::vector<double>& contacts = a.initialContacts_s;
+  for (const SegmentStride& s : a.strides) {
+    if (s.flags.any() || s.side == Side::Unknown) continue;
+    // The stride's second step: from the contact between its two of the same side to its end.
+    const auto end = std::lower_bound(contacts.begin(), contacts.end(), s.end_s);
+    if (end == contacts.begin() || end == contacts.end() || *end != s.end_s) continue;
+    const double previous = *(end - 1);
+    if (previous <= s.start_s) continue;
+    (s.side == Side::Left ? left : right).push_back(s.end_s - previous);
+  }
+  if (left.size() < kMinStepsPerSide || right.size() < kMinStepsPerSide) return {};
+  const double l = statistic(left).mean, r = statistic(right).mean;
+  return {{"step_time_s", "s", l, r, 100 * (l - r) / ((l + r) / 2), 2}};
 }
 
 }  // namespace passo

@@ -5,6 +5,7 @@
 
 #include "estimation/bilateral_timing.h"
 #include "estimation/gait_result.h"
+#include "estimation/segment_analysis.h"
 
 namespace passo {
 
@@ -28,5 +29,14 @@ std::vector<SymmetryItem> leftRightSymmetry(const std::string& placement, const 
 std::vector<SymmetryItem> leftRightSymmetry(const std::string& placement, const GaitSummary& thisFoot,
                                             const GaitSummary& otherFoot, const BilateralTiming& thisTiming,
                                             const BilateralTiming& otherTiming);
+
+// One sensor's left / right step times, where its initial contacts know their sides (the lower back's, from
+// the pelvis's turning): each step runs from one initial contact to the next and is the side of the foot
+// that lands, as BTS G-Walk reports a step's symmetry. The steps that end a stride in the summary count
+// (strides flagged as turns, partial or low quality are left out, as from the summary); empty with fewer
+// than kMinStepsPerSide on either side.
+std::vector<SymmetryItem> sidedStepSymmetry(const SegmentAnalysis& analysis);
+
+inline constexpr std::size_t kMinStepsPerSide = 3;
 
 }  // namespace passo

@@ -4,6 +4,7 @@
 #include "io/analysis_json.h"
 #include "io/number_text.h"
 #include "io/stride_csv.h"
+#include "io/walk_outcome_json.h"
 
 namespace passo {
 
@@ -73,15 +74,18 @@ Json segmentAnalysisJson(const SegmentAnalysis& a, const std::string& inputFile)
   Json quality = {{"warnings", a.warnings}, {"event_method", a.eventMethod}};
   if (!a.lengthModel.empty()) quality["length_model"] = a.lengthModel;
 
-  return {{"format", "passo-analysis"},
-          {"version", 1},
-          {"algorithm_version", std::string(algorithmVersion())},
-          {"placement", a.placement},
-          {"input", inputJson(inputFile, a.samples, a.sampleRateHz, a.duration_s, a.timing)},
-          {"summary", summary},
-          {"strides", strides},
-          {"events", events},
-          {"quality", quality}};
+  Json out = {{"format", "passo-analysis"},
+              {"version", 1},
+              {"algorithm_version", std::string(algorithmVersion())},
+              {"placement", a.placement},
+              {"input", inputJson(inputFile, a.samples, a.sampleRateHz, a.duration_s, a.timing)},
+              {"summary", summary},
+              {"strides", strides},
+              {"events", events},
+              {"quality", quality}};
+  // Left / right steps where the contacts know their sides (the lower back's).
+  if (const auto symmetry = sidedStepSymmetry(a); !symmetry.empty()) out["symmetry"] = symmetryJson(symmetry);
+  return out;
 }
 
 std::string formatSegmentStrideCsv(const SegmentAnalysis& a) {

@@ -1,6 +1,7 @@
 // The lower-back placement against the Mobilise-D example data (../shared/data/mobgap-lowerback): initial
 // contacts against the INDIP and stereophotogrammetric references, and cadence, stride length and speed
 // per reference walking bout. And the methods on synthetic signals whose truth is known exactly.
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -10,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "estimation/gait_symmetry.h"
 #include "estimation/protocol_outcome.h"
 #include "estimation/signal_filters.h"
 #include "estimation/stride_models.h"
@@ -611,6 +613,72 @@ TEST(WaistAnalysis, RefusesRecordingsWithoutWalking) {
   auto a = analyzeWaist(rec);
   ASSERT_FALSE(a);
   EXPECT_NE(a.error().message.find("no walking"), std::string::npos) << a.error().message;
+}
+
+// Left / right step times from the lower back alone (sidedStepSymmetry), against optical motion capture's
+// steps of the same straight walks. Compared step by step: each of our summary's steps whose two contacts
+// match the reference's within 0.1 s, against the reference's step between them (the landing foot's side).
+// Stereophotogrammetry, not the insoles: for the person with MS, INDIP's right contacts come 0.12-0.23 s
+// after the cameras' (a forefoot landing the insole's pressure sees late), and its steps read a 41 %
+// asymmetry the cameras do not see (ours and theirs: under 10 %).
+TEST(WaistAnalysis, MobgapStepTimesBySide) {
+  PASSO_REQUIRE_FILE(mobgap() / "reference_parameters.json");
+  const nlohmann::json reference = readJson(mobgap() / "reference_parameters.json");
+  std::size_t trials = 0, steps = 0;
+  double worst = 0;
+  for (const auto& [trial, ref] : reference.items()) {
+    if (trial.find("Test5") == std::string::npos || ref["Stereophoto"]["MicroWB"].empty()) continue;
+    auto rec = readMobgapTrial(trialCsv(trial));
+    ASSERT_TRUE(rec) << trial;
+    auto a = analyzeWaist(*rec);
+    ASSERT_TRUE(a) << trial;
+    std::vector<double> refTimes;
+    std::vector<std::string> refSides;
+    for (const auto& wb : ref["Stereophoto"]["MicroWB"]) {
+      for (std::size_t i = 0; i < wb["InitialContact_Event"].size(); ++i) {
+        if (!wb["InitialContact_Event"][i].is_number()) continue;
+        refTimes.push_back(wb["InitialContact_Event"][i]);
+        refSides.push_back(wb["InitialContact_LeftRight"][i]);
+      }
+    }
+    auto nearest = [&](double t) {
+      std::size_t best = 0;
+      for (std::size_t i = 1; i < refTimes.size(); ++i)
+        if (std::abs(refTimes[i] - t) < std::abs(refTimes[best] - t)) best = i;
+      return best;
+    };
+    std::vector<double> oursBySide[2], refBySide[2];
+    for (const SegmentStride& st : a->strides) {
+      if (st.flags.any() || st.side == Side::Unknown || refTimes.size() < 2) continue;
+      const auto end = std::lower_bound(a->initialContacts_s.begin(), a->initialContacts_s.end(), st.end_s);
+      const double from = *(end - 1);
+      const std::size_t r1 = nearest(st.end_s), r0 = nearest(from);
+      if (r1 != r0 + 1 || std::abs(refTimes[r1] - st.end_s) > 0.1 || std::abs(refTimes[r0] - from) > 0.1) continue;
+      const int side = st.side == Side::Left ? 0 : 1;
+      EXPECT_EQ(refSides[r1], side == 0 ? "Left" : "Right") << trial << " at " << st.end_s;
+      oursBySide[side].push_back(st.end_s - from);
+      refBySide[side].push_back(refTimes[r1] - refTimes[r0]);
+    }
+    const auto items = sidedStepSymmetry(*a);
+    if (items.empty()) continue;  // under kMinStepsPerSide steps a side in the summary
+    const double l = mean(refBySide[0]), r = mean(refBySide[1]);
+    std::printf(
+        "[ figures ] %s: step time left %.3f s (cameras %.3f over the same %zu steps), right %.3f s (cameras %.3f, "
+        "%zu), SI %+.1f %% (cameras %+.1f %%)\n",
+        trial.c_str(), items[0].left, l, refBySide[0].size(), items[0].right, r, refBySide[1].size(), items[0].indexPct,
+        100 * (l - r) / ((l + r) / 2));
+    worst = std::max(worst, std::max(std::abs(mean(oursBySide[0]) - l), std::abs(mean(oursBySide[1]) - r)));
+    // The index over 3-4 steps a side: within 8 points of the cameras' (-3.6 / -0.7, -1.2 / +6.5, -8.6 / -1.8 %).
+    EXPECT_NEAR(items[0].indexPct, 100 * (l - r) / ((l + r) / 2), 8.0) << trial;
+    steps += refBySide[0].size() + refBySide[1].size();
+    ++trials;
+  }
+  std::printf("[ figures ] %zu trials, %zu steps: worst side's mean step time %.3f s off the cameras\n", trials, steps,
+              worst);
+  // Each contact is 0.02-0.03 s from the cameras' (IC timing above): a side's mean step over 3-4 steps is
+  // within 0.033 s.
+  EXPECT_GE(trials, 3u);
+  EXPECT_LT(worst, 0.035);
 }
 
 }  // namespace

@@ -36,6 +36,7 @@
 #include "signal_chart.h"
 #include "stride_table_model.h"
 #include "stride_table_view.h"
+#include "test_data.h"
 #include "visits_view.h"
 
 using namespace passo;
@@ -592,6 +593,34 @@ class ReviewTest : public QObject {
         lowestWarning > 0 && lowestWarning < signatureTop,
         qPrintable(
             QStringLiteral("warnings down to %1 pt, signature block from %2 pt").arg(lowestWarning).arg(signatureTop)));
+  }
+
+  // A real lower-back walk (mobgap's HA001, straight): the summary gives the steps' times by the side that
+  // lands, as the report's table does (WaistAnalysis.MobgapStepTimesBySide checks them against the cameras).
+  void aLowerBackRecordingShowsItsStepsBySide() {
+    const auto trial =
+        test::sharedData() / "mobgap-lowerback" / "data_csv" / "HA" / "001" / "TimeMeasure1_Test5_Trial1.csv";
+    if (!std::filesystem::exists(trial)) QSKIP("mobgap's example data is not here");
+    const QString path = m_dir.filePath(QStringLiteral("lower_back.csv"));
+    {
+      QFile out(path);
+      QVERIFY(out.open(QIODevice::WriteOnly));
+      out.write(QByteArray::fromStdString(test::mobgapAsPassoRecording(trial)));
+    }
+    ReviewPage page;
+    QString error;
+    QVERIFY2(page.openRecording(path, &error), qPrintable(error));
+    QVERIFY2(page.summaryText().contains(QStringLiteral("<b>Left / right</b>: Step time 0.58 / 0.61 s (SI -3.6 %)")),
+             qPrintable(page.summaryText()));
+    const QString pdf = m_dir.filePath(QStringLiteral("lower_back.pdf"));
+    QVERIFY2(page.exportPdf(pdf, &error), qPrintable(error));
+    QProcess text;
+    text.start(QStandardPaths::findExecutable(QStringLiteral("pdftotext")),
+               {QStringLiteral("-layout"), pdf, QStringLiteral("-")});
+    QVERIFY(text.waitForFinished(20000));
+    const QString printed = QString::fromUtf8(text.readAllStandardOutput());
+    QVERIFY2(QRegularExpression(QStringLiteral("Step time \\(s\\) +0\\.58 +0\\.61 +-3\\.6")).match(printed).hasMatch(),
+             qPrintable(printed));
   }
 
   void aShankRecordingIsAnalysedForItsPlacement() {

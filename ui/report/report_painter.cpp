@@ -104,7 +104,7 @@ void ReportPainter::summaryTable(double& y, const std::vector<SummaryItem>& item
   y += paragraph(kMarginMm, y, kTextWidthMm, notes, 7.5, Qt::darkGray);
 }
 
-void ReportPainter::symmetryTable(double& y, const std::vector<SymmetryItem>& items) {
+void ReportPainter::symmetryTable(double& y, const std::vector<SymmetryItem>& items, const QString& note) {
   const std::vector<double> cols{kMarginMm, kMarginMm + 52, kMarginMm + 76, kMarginMm + 100};
   const QStringList titles{tr("Left / right"), tr("Left"), tr("Right"), tr("Symmetry index (%)")};
   for (int i = 0; i < titles.size(); ++i) text(cols[static_cast<std::size_t>(i)], y, 50, titles[i], 8.5, true);
@@ -122,20 +122,11 @@ void ReportPainter::symmetryTable(double& y, const std::vector<SymmetryItem>& it
   }
   rule(y);
   y += 1.5;
-  QString note = tr("Symmetry index (Robinson et al. 1987): (left - right) / mean of the two x 100 %; 0 is "
-                    "symmetric, positive where the left is the larger. The strides, plots and path of this report "
-                    "are the %1's.")
-                     .arg(m_c.placement == QStringLiteral("foot_left") ? tr("left foot") : tr("right foot"));
-  const bool timed =
-      std::any_of(items.begin(), items.end(), [](const SymmetryItem& i) { return i.key == "step_time_s"; });
-  if (timed) {
-    note += QStringLiteral(" ") +
-            tr("Step time: from the other foot's heel strike to this foot's. Double support: both feet on the "
-               "ground, from this foot's heel strike to the other's toe-off and from the other's heel strike to "
-               "this foot's toe-off, in % of this foot's gait cycle (Perry 1992); from both recordings on one "
-               "clock.");
-  }
-  y += paragraph(kMarginMm, y, kTextWidthMm, note, 7.5, Qt::darkGray);
+  y += paragraph(kMarginMm, y, kTextWidthMm,
+                 tr("Symmetry index (Robinson et al. 1987): (left - right) / mean of the two x 100 %; 0 is "
+                    "symmetric, positive where the left is the larger.") +
+                     QStringLiteral(" ") + note,
+                 7.5, Qt::darkGray);
 }
 
 void ReportPainter::newPage() {

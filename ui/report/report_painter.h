@@ -61,7 +61,8 @@ class ReportPainter {
   // band's source is added).
   void summaryTable(double& y, const std::vector<SummaryItem>& items, QString notes);
   // Both feet: each mean, left and right, and their symmetry index (gait_symmetry.h), with how to read it.
-  void symmetryTable(double& y, const std::vector<SymmetryItem>& items);
+  // Left / right means and their symmetry index; `note` under it says where they come from.
+  void symmetryTable(double& y, const std::vector<SymmetryItem>& items, const QString& note);
 
   static QColor ink() { return {0x20, 0x24, 0x2a}; }
   static QColor accent() { return {0x1f, 0x5f, 0x99}; }

@@ -56,6 +56,12 @@ class SegmentReportWriter : public ReportPainter {
                  tr("Strides in the summary: those with no flag. Variability (CV) only from %1 strides. Cadence in "
                     "steps (both feet) per minute.")
                      .arg(kMinStridesForVariability));
+    if (!m_c.symmetry.empty()) {  // the lower back's steps by the side that lands (gait_symmetry.h)
+      y += 2;
+      symmetryTable(y, m_c.symmetry,
+                    tr("Each step from one initial contact to the next, the side of the foot that lands (from the "
+                       "pelvis's turning); the steps of the strides in the summary."));
+    }
     y += 4;
     heading(y, tr("Strides, method and warnings"));
     y += 8;
