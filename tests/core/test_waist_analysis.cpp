@@ -551,7 +551,7 @@ TEST(WaistAnalysis, MobgapTurnsAreWhereTheWalksTurn) {
         std::count_if(a->strides.begin(), a->strides.end(), [](const SegmentStride& s) { return s.flags.turn; }));
     const bool isStraight = trial.find("Test5") != std::string::npos;
     // The trunk's turns of 45 deg or more: none in a straight walk; the daily activities turn 12-21 times
-    // (HA001, HA002, MS001), from 48 to 353 deg. No reference marks the turns.
+    // (HA001, HA002, MS001), from 48 to 353 deg (against the cameras' turns: MobgapTrunkTurnsAgainstTheCameras).
     if (isStraight) {
       EXPECT_TRUE(a->turns.empty()) << trial;
     } else {
@@ -566,6 +566,56 @@ TEST(WaistAnalysis, MobgapTurnsAreWhereTheWalksTurn) {
   EXPECT_GT(daily, 250u);
   EXPECT_GT(dailyTurns, daily * 4 / 10);
   EXPECT_LT(dailyTurns, daily * 7 / 10);
+}
+
+// The trunk's turns against the cameras' (stereophotogrammetry's Turn_Angle: each bout's turns, in order,
+// without their times). Ours are whole turns; one running past a bout's ends counts the share of its angle
+// inside the bout (its rate taken as even). Turns of 45 deg or more on both sides.
+TEST(WaistAnalysis, MobgapTrunkTurnsAgainstTheCameras) {
+  PASSO_REQUIRE_FILE(mobgap() / "reference_parameters.json");
+  const nlohmann::json reference = readJson(mobgap() / "reference_parameters.json");
+  std::size_t bouts = 0, sameCount = 0, theirs = 0, ours = 0, paired = 0, sameWay = 0;
+  std::vector<double> angleErrors;
+  for (const auto& [trial, ref] : reference.items()) {
+    auto rec = readMobgapTrial(trialCsv(trial));
+    ASSERT_TRUE(rec) << trial;
+    auto a = analyzeWaist(*rec);
+    if (!a) continue;
+    for (const auto& wb : ref["Stereophoto"]["MicroWB"]) {
+      std::vector<double> cameras;
+      const auto& angles = wb["Turn_Angle"];
+      for (const auto& angle : angles.is_array() ? angles : nlohmann::json::array({angles})) {
+        if (angle.is_number() && std::abs(angle.get<double>()) >= kTrunkTurnDeg) cameras.push_back(angle);
+      }
+      std::vector<double> found;
+      const double from = wb["Start"].get<double>(), to = wb["End"].get<double>();
+      for (const WalkTurn& t : a->turns) {
+        const double inside = std::min(t.end_s, to) - std::max(t.start_s, from);
+        if (inside <= 0) continue;
+        const double angle = t.deg * inside / (t.end_s - t.start_s);
+        if (std::abs(angle) >= kTrunkTurnDeg) found.push_back(angle);
+      }
+      ++bouts;
+      theirs += cameras.size();
+      ours += found.size();
+      if (cameras.size() != found.size()) continue;
+      ++sameCount;
+      for (std::size_t i = 0; i < cameras.size(); ++i) {
+        ++paired;
+        if (cameras[i] * found[i] > 0) ++sameWay;
+        angleErrors.push_back(std::abs(cameras[i] - found[i]));
+      }
+    }
+  }
+  std::printf(
+      "[ figures ] trunk turns against the cameras: %zu bouts, %zu with as many turns; %zu turns theirs, %zu "
+      "ours; %zu paired, %zu the same way, angle error median %.0f deg, mean %.0f deg\n",
+      bouts, sameCount, theirs, ours, paired, sameWay, median(angleErrors), mean(angleErrors));
+  EXPECT_GE(bouts, 15u);
+  EXPECT_GE(sameCount, bouts * 8 / 10);
+  EXPECT_GE(sameWay + 1, paired);
+  EXPECT_GE(paired, 10u);
+  EXPECT_LE(median(angleErrors), 20.0);
 }
 
 // Lost samples (a dropped radio packet): a hole under 0.1 s keeps the walking bout, its strides and
