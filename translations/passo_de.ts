@@ -471,11 +471,13 @@
     </message>
     <message>
         <location filename="../ui/report/report_pdf.cpp" line="91"/>
+        <location filename="../ui/report/report_pdf.cpp" line="191"/>
         <source>left foot</source>
         <translation>linken Fußes</translation>
     </message>
     <message>
         <location filename="../ui/report/report_pdf.cpp" line="91"/>
+        <location filename="../ui/report/report_pdf.cpp" line="191"/>
         <source>right foot</source>
         <translation>rechten Fußes</translation>
     </message>
@@ -501,13 +503,13 @@
     </message>
     <message>
         <location filename="../ui/report/report_pdf.cpp" line="139"/>
-        <location filename="../ui/report/report_pdf.cpp" line="190"/>
+        <location filename="../ui/report/report_pdf.cpp" line="193"/>
         <source>Time (s)</source>
         <translation>Zeit (s)</translation>
     </message>
     <message>
         <location filename="../ui/report/report_pdf.cpp" line="140"/>
-        <location filename="../ui/report/report_pdf.cpp" line="216"/>
+        <location filename="../ui/report/report_pdf.cpp" line="226"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
@@ -527,57 +529,62 @@
         <translation>Zehenablösung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="189"/>
+        <location filename="../ui/report/report_pdf.cpp" line="190"/>
+        <source>Stride length and speed, both feet (the %1&apos;s as triangles)</source>
+        <translation>Doppelschrittlänge und Geschwindigkeit, beide Füße (die des %1 als Dreiecke)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_pdf.cpp" line="192"/>
         <source>Stride length and speed over the walk (strides in the summary)</source>
         <translation>Doppelschrittlänge und Geschwindigkeit im Verlauf (Doppelschritte der Zusammenfassung)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="191"/>
+        <location filename="../ui/report/report_pdf.cpp" line="194"/>
         <source>m, m/s</source>
         <translation>m, m/s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="209"/>
+        <location filename="../ui/report/report_pdf.cpp" line="219"/>
         <source>Gait phases and gait cycle</source>
         <translation>Gangphasen und Gangzyklus</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="214"/>
+        <location filename="../ui/report/report_pdf.cpp" line="224"/>
         <source>Foot pitch</source>
         <translation>Nickwinkel des Fußes</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="214"/>
+        <location filename="../ui/report/report_pdf.cpp" line="224"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="216"/>
+        <location filename="../ui/report/report_pdf.cpp" line="226"/>
         <source>Pitch rate</source>
         <translation>Nickrate</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="221"/>
+        <location filename="../ui/report/report_pdf.cpp" line="231"/>
         <source>HS heel strike, FF foot-flat, HO heel-off, TO toe-off (Sabatini et al. 2005). Pitch: toes up positive.</source>
         <translation>HS Fersenaufsatz, FF Fußsohlenkontakt, HO Fersenablösung, TO Zehenablösung (Sabatini et al. 2005). Nickwinkel: Zehen hoch positiv.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="260"/>
+        <location filename="../ui/report/report_pdf.cpp" line="270"/>
         <source>Top view; grid %1 m; colour: speed, blue slow to red fast; dots: foot-flat</source>
         <translation>Draufsicht; Raster %1 m; Farbe: Geschwindigkeit, blau langsam bis rot schnell; Punkte: Fußsohlenkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="274"/>
+        <location filename="../ui/report/report_pdf.cpp" line="284"/>
         <source>Flags</source>
         <translation>Markierungen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="295"/>
+        <location filename="../ui/report/report_pdf.cpp" line="305"/>
         <source>Foot path</source>
         <translation>Fußbahn</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="305"/>
+        <location filename="../ui/report/report_pdf.cpp" line="315"/>
         <source>Stride table</source>
         <translation>Doppelschritt-Tabelle</translation>
     </message>
@@ -2370,93 +2377,93 @@
         <translation>dieser Doppelschritt hat dieses Ereignis nicht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1035"/>
+        <location filename="../ui/review_page.cpp" line="1036"/>
         <source>no analysis to report</source>
         <translation>keine Analyse für einen Befund</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1052"/>
+        <location filename="../ui/review_page.cpp" line="1057"/>
         <source>no analysis to export</source>
         <translation>keine Analyse zum Exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1073"/>
+        <location filename="../ui/review_page.cpp" line="1078"/>
         <source>no recording open</source>
         <translation>keine Aufnahme geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1088"/>
+        <location filename="../ui/review_page.cpp" line="1093"/>
         <source>Export the report</source>
         <translation>Befund exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1088"/>
+        <location filename="../ui/review_page.cpp" line="1093"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1092"/>
+        <location filename="../ui/review_page.cpp" line="1097"/>
         <source>Report</source>
         <translation>Befund</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1092"/>
+        <location filename="../ui/review_page.cpp" line="1097"/>
         <source>The report could not be written: %1</source>
         <translation>Der Befund konnte nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1094"/>
+        <location filename="../ui/review_page.cpp" line="1099"/>
         <source>Report written to %1</source>
         <translation>Befund geschrieben nach %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1099"/>
+        <location filename="../ui/review_page.cpp" line="1104"/>
         <source>Export the stride table</source>
         <translation>Doppelschritt-Tabelle exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1099"/>
+        <location filename="../ui/review_page.cpp" line="1104"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1103"/>
+        <location filename="../ui/review_page.cpp" line="1108"/>
         <source>CSV</source>
         <translation>CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1103"/>
+        <location filename="../ui/review_page.cpp" line="1108"/>
         <source>The CSV files could not be written: %1</source>
         <translation>Die CSV-Dateien konnten nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1105"/>
+        <location filename="../ui/review_page.cpp" line="1110"/>
         <source>Stride table and summary written beside %1</source>
         <translation>Doppelschritt-Tabelle und Zusammenfassung neben %1 geschrieben</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1110"/>
+        <location filename="../ui/review_page.cpp" line="1115"/>
         <source>BIDS dataset folder</source>
         <translation>Ordner des BIDS-Datensatzes</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1113"/>
         <location filename="../ui/review_page.cpp" line="1118"/>
+        <location filename="../ui/review_page.cpp" line="1123"/>
         <source>BIDS</source>
         <translation>BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1113"/>
+        <location filename="../ui/review_page.cpp" line="1118"/>
         <source>Subject label (letters and digits):</source>
         <translation>Probandenkennung (Buchstaben und Ziffern):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1118"/>
+        <location filename="../ui/review_page.cpp" line="1123"/>
         <source>The BIDS files could not be written: %1</source>
         <translation>Die BIDS-Dateien konnten nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1120"/>
+        <location filename="../ui/review_page.cpp" line="1125"/>
         <source>BIDS motion files written to %1</source>
         <translation>BIDS-Motion-Dateien geschrieben nach %1</translation>
     </message>

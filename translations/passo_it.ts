@@ -471,11 +471,13 @@
     </message>
     <message>
         <location filename="../ui/report/report_pdf.cpp" line="91"/>
+        <location filename="../ui/report/report_pdf.cpp" line="191"/>
         <source>left foot</source>
         <translation>piede sinistro</translation>
     </message>
     <message>
         <location filename="../ui/report/report_pdf.cpp" line="91"/>
+        <location filename="../ui/report/report_pdf.cpp" line="191"/>
         <source>right foot</source>
         <translation>piede destro</translation>
     </message>
@@ -501,13 +503,13 @@
     </message>
     <message>
         <location filename="../ui/report/report_pdf.cpp" line="139"/>
-        <location filename="../ui/report/report_pdf.cpp" line="190"/>
+        <location filename="../ui/report/report_pdf.cpp" line="193"/>
         <source>Time (s)</source>
         <translation>Tempo (s)</translation>
     </message>
     <message>
         <location filename="../ui/report/report_pdf.cpp" line="140"/>
-        <location filename="../ui/report/report_pdf.cpp" line="216"/>
+        <location filename="../ui/report/report_pdf.cpp" line="226"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
@@ -527,57 +529,62 @@
         <translation>distacco</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="189"/>
+        <location filename="../ui/report/report_pdf.cpp" line="190"/>
+        <source>Stride length and speed, both feet (the %1&apos;s as triangles)</source>
+        <translation>Lunghezza del ciclo e velocità, entrambi i piedi (quelli del %1 come triangoli)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_pdf.cpp" line="192"/>
         <source>Stride length and speed over the walk (strides in the summary)</source>
         <translation>Lunghezza del ciclo e velocità lungo il cammino (cicli nel riepilogo)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="191"/>
+        <location filename="../ui/report/report_pdf.cpp" line="194"/>
         <source>m, m/s</source>
         <translation>m, m/s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="209"/>
+        <location filename="../ui/report/report_pdf.cpp" line="219"/>
         <source>Gait phases and gait cycle</source>
         <translation>Fasi e ciclo del cammino</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="214"/>
+        <location filename="../ui/report/report_pdf.cpp" line="224"/>
         <source>Foot pitch</source>
         <translation>Beccheggio del piede</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="214"/>
+        <location filename="../ui/report/report_pdf.cpp" line="224"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="216"/>
+        <location filename="../ui/report/report_pdf.cpp" line="226"/>
         <source>Pitch rate</source>
         <translation>Velocità di beccheggio</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="221"/>
+        <location filename="../ui/report/report_pdf.cpp" line="231"/>
         <source>HS heel strike, FF foot-flat, HO heel-off, TO toe-off (Sabatini et al. 2005). Pitch: toes up positive.</source>
         <translation>HS contatto del tallone, FF piede piatto, HO sollevamento del tallone, TO distacco delle dita (Sabatini et al. 2005). Beccheggio: positivo con le punte in su.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="260"/>
+        <location filename="../ui/report/report_pdf.cpp" line="270"/>
         <source>Top view; grid %1 m; colour: speed, blue slow to red fast; dots: foot-flat</source>
         <translation>Vista dall&apos;alto; griglia %1 m; colore: velocità, blu lento, rosso veloce; punti: piede piatto</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="274"/>
+        <location filename="../ui/report/report_pdf.cpp" line="284"/>
         <source>Flags</source>
         <translation>Segnalazioni</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="295"/>
+        <location filename="../ui/report/report_pdf.cpp" line="305"/>
         <source>Foot path</source>
         <translation>Traiettoria del piede</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="305"/>
+        <location filename="../ui/report/report_pdf.cpp" line="315"/>
         <source>Stride table</source>
         <translation>Tabella dei cicli</translation>
     </message>
@@ -2370,93 +2377,93 @@
         <translation>questo ciclo non ha questo evento</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1035"/>
+        <location filename="../ui/review_page.cpp" line="1036"/>
         <source>no analysis to report</source>
         <translation>nessuna analisi da refertare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1052"/>
+        <location filename="../ui/review_page.cpp" line="1057"/>
         <source>no analysis to export</source>
         <translation>nessuna analisi da esportare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1073"/>
+        <location filename="../ui/review_page.cpp" line="1078"/>
         <source>no recording open</source>
         <translation>nessuna registrazione aperta</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1088"/>
+        <location filename="../ui/review_page.cpp" line="1093"/>
         <source>Export the report</source>
         <translation>Esporta il referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1088"/>
+        <location filename="../ui/review_page.cpp" line="1093"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1092"/>
+        <location filename="../ui/review_page.cpp" line="1097"/>
         <source>Report</source>
         <translation>Referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1092"/>
+        <location filename="../ui/review_page.cpp" line="1097"/>
         <source>The report could not be written: %1</source>
         <translation>Impossibile scrivere il referto: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1094"/>
+        <location filename="../ui/review_page.cpp" line="1099"/>
         <source>Report written to %1</source>
         <translation>Referto scritto in %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1099"/>
+        <location filename="../ui/review_page.cpp" line="1104"/>
         <source>Export the stride table</source>
         <translation>Esporta la tabella dei cicli</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1099"/>
+        <location filename="../ui/review_page.cpp" line="1104"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1103"/>
+        <location filename="../ui/review_page.cpp" line="1108"/>
         <source>CSV</source>
         <translation>CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1103"/>
+        <location filename="../ui/review_page.cpp" line="1108"/>
         <source>The CSV files could not be written: %1</source>
         <translation>Impossibile scrivere i file CSV: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1105"/>
+        <location filename="../ui/review_page.cpp" line="1110"/>
         <source>Stride table and summary written beside %1</source>
         <translation>Tabella dei cicli e riepilogo scritti accanto a %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1110"/>
+        <location filename="../ui/review_page.cpp" line="1115"/>
         <source>BIDS dataset folder</source>
         <translation>Cartella del dataset BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1113"/>
         <location filename="../ui/review_page.cpp" line="1118"/>
+        <location filename="../ui/review_page.cpp" line="1123"/>
         <source>BIDS</source>
         <translation>BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1113"/>
+        <location filename="../ui/review_page.cpp" line="1118"/>
         <source>Subject label (letters and digits):</source>
         <translation>Etichetta del soggetto (lettere e cifre):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1118"/>
+        <location filename="../ui/review_page.cpp" line="1123"/>
         <source>The BIDS files could not be written: %1</source>
         <translation>Impossibile scrivere i file BIDS: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1120"/>
+        <location filename="../ui/review_page.cpp" line="1125"/>
         <source>BIDS motion files written to %1</source>
         <translation>File BIDS motion scritti in %1</translation>
     </message>

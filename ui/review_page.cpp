@@ -1038,6 +1038,10 @@ bool ReviewPage::exportPdf(const QString& path, QString* error) {
   }
   ReportContext context = m_context;
   context.symmetry = m_symmetry;
+  if (m_otherFoot && m_otherFoot->offset_s) {
+    context.otherFootStrides = m_otherFoot->strides;
+    context.otherFootOffset_s = m_otherFoot->offset_s;
+  }
   // The 3D view as the clinician left it; without an OpenGL context the report draws a top view.
   if (m_pathView->isValid() && m_pathView->isVisible()) context.path3d = m_pathView->grabFramebuffer();
   if (auto ok = writeReportPdf(path, m_session->analysis(), context); !ok) {

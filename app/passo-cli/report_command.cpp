@@ -34,7 +34,13 @@ Result<void> writeReport(const AnalyzeOptions& o, const AnalysisRun& run, const 
                                             : QString::fromStdString(calibration);
   context.clinician = QString::fromStdString(o.clinician);
   context.symmetry = run.symmetry();
-  if (run.otherFoot) context.otherFootRecording = QString::fromStdString(run.otherFoot->file);
+  if (run.otherFoot) {
+    context.otherFootRecording = QString::fromStdString(run.otherFoot->file);
+    if (run.otherFoot->onOneTimeBase) {
+      context.otherFootStrides = run.otherFoot->analysis.strides;
+      context.otherFootOffset_s = run.otherFoot->analysis.start_s - run.foot->start_s;
+    }
+  }
   if (run.segment) return writeSegmentReportPdf(QString::fromStdString(o.pdfOut), *run.segment, context);
   return writeReportPdf(QString::fromStdString(o.pdfOut), *run.foot, context);
 }

@@ -210,6 +210,9 @@ file(READ ${WORK}/walked.txt text)
 if(NOT text MATCHES "Step time \\(s\\) +0\\.5[45] +0\\.5[45]" OR NOT text MATCHES "Double support \\(%\\) +(19|20)\\.[0-9]")
   message(FATAL_ERROR "the report lacks step time and double support:\n${text}")
 endif()
+if(NOT text MATCHES "Stride length and speed, both feet \\(the left foot's as triangles\\)")
+  message(FATAL_ERROR "the report's plot over the walk does not show both feet:\n${text}")
+endif()
 
 # The other foot's own sensor and calibration: walk-90 in raw counts from unit 9, calibrated by its own
 # simulated session. Through it the left strides are walk-90's 1.16 m; through the nominal gains they are

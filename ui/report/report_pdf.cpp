@@ -186,21 +186,32 @@ class ReportWriter : public ReportPainter {
 
   Plot perStridePlot() const {
     Plot plot;
-    plot.title = tr("Stride length and speed over the walk (strides in the summary)");
+    const bool bothFeet = m_c.otherFootOffset_s && !m_c.otherFootStrides.empty();
+    plot.title = bothFeet ? tr("Stride length and speed, both feet (the %1's as triangles)")
+                                .arg(m_c.placement == QStringLiteral("foot_left") ? tr("right foot") : tr("left foot"))
+                          : tr("Stride length and speed over the walk (strides in the summary)");
     plot.xLabel = tr("Time (s)");
     plot.yLabel = tr("m, m/s");
-    PlotLine length{{}, {}, kAccent, ReportLabels::withUnit("length_m", "m"), true};
-    PlotLine speed{{}, {}, QColor(0xd3, 0x54, 0x00), ReportLabels::withUnit("speed_mps", "m/s"), true};
-    for (const StrideResult& s : m_a.strides) {
-      if (s.flags.any()) continue;
-      length.x.push_back(s.end_s);
-      length.y.push_back(s.length_m);
-      if (s.speed_mps) {
-        speed.x.push_back(s.end_s);
-        speed.y.push_back(*s.speed_mps);
+    const QColor speedColour(0xd3, 0x54, 0x00);
+    auto foot = [&](const std::vector<StrideResult>& strides, double offset_s, bool triangles) {
+      PlotLine length{{},   {},       kAccent, triangles ? QString() : ReportLabels::withUnit("length_m", "m"),
+                      true, triangles};
+      PlotLine speed{{},   {},       speedColour, triangles ? QString() : ReportLabels::withUnit("speed_mps", "m/s"),
+                     true, triangles};
+      for (const StrideResult& s : strides) {
+        if (s.flags.any()) continue;
+        length.x.push_back(s.end_s + offset_s);
+        length.y.push_back(s.length_m);
+        if (s.speed_mps) {
+          speed.x.push_back(s.end_s + offset_s);
+          speed.y.push_back(*s.speed_mps);
+        }
       }
-    }
-    plot.lines = {length, speed};
+      plot.lines.push_back(length);
+      plot.lines.push_back(speed);
+    };
+    foot(m_a.strides, 0, false);
+    if (bothFeet) foot(m_c.otherFootStrides, *m_c.otherFootOffset_s, true);
     return plot;
   }
 

@@ -25,7 +25,11 @@ struct ReportContext {
   QString protocolResult;              // the protocol's own result (ReportLabels::protocolResult); the writers fill it
   std::vector<SymmetryItem> symmetry;  // both feet recorded: left / right (gait_symmetry.h); empty: one
   QString otherFootRecording;          // both feet recorded: the other foot's file (compared, not tabled)
-  QImage path3d;                       // the Review's 3D view; empty: a top view is drawn instead
+  // Both feet on one clock: the other foot's strides, its first sample on this recording's clock (from this
+  // one's first sample), for the plot over the walk.
+  std::vector<StrideResult> otherFootStrides;
+  std::optional<double> otherFootOffset_s;
+  QImage path3d;  // the Review's 3D view; empty: a top view is drawn instead
 };
 
 // The gait report as a PDF (A4, fonts embedded): header, summary against normative bands with the

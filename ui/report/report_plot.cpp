@@ -135,7 +135,16 @@ void paintPlot(QPainter& p, const QRectF& area, const Plot& plot, double mm) {
       p.setPen(Qt::NoPen);
       p.setBrush(l.colour);
       for (std::size_t i = 0; i < l.x.size(); ++i) {
-        if (std::isfinite(l.y[i])) p.drawEllipse(QPointF(X(l.x[i]), Y(l.y[i])), 0.6 * mm, 0.6 * mm);
+        if (!std::isfinite(l.y[i])) continue;
+        const QPointF c(X(l.x[i]), Y(l.y[i]));
+        if (l.triangles) {
+          const double r = 0.8 * mm;
+          const QPointF corners[3] = {c + QPointF(0, -r), c + QPointF(0.87 * r, 0.5 * r),
+                                      c + QPointF(-0.87 * r, 0.5 * r)};
+          p.drawPolygon(corners, 3);
+        } else {
+          p.drawEllipse(c, 0.6 * mm, 0.6 * mm);
+        }
       }
       p.setBrush(Qt::NoBrush);
       continue;

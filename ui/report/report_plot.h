@@ -16,7 +16,8 @@ struct PlotLine {
   std::vector<double> y;
   QColor colour;
   QString name;
-  bool dots = false;  // one marker a point (per-stride values) instead of a line
+  bool dots = false;       // one marker a point (per-stride values) instead of a line
+  bool triangles = false;  // with dots: triangles (the other foot's strides beside this foot's dots)
 };
 
 struct PlotBand {
