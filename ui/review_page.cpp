@@ -882,7 +882,20 @@ void ReviewPage::updateSummary() {
 
 bool ReviewPage::addOtherFoot(const QString& path, QString* error) {
   if (!compareWithOtherFoot(path, {}, error)) return false;
-  emit message(tr("The other foot's recording %1 added: left-right symmetry").arg(QFileInfo(path).fileName()));
+  const bool timed =
+      std::any_of(m_symmetry.begin(), m_symmetry.end(), [](const SymmetryItem& i) { return i.key == "step_time_s"; });
+  if (timed) {
+    emit message(tr("The other foot's recording %1 added: left-right symmetry, step time and double support")
+                     .arg(QFileInfo(path).fileName()));
+  } else if (m_otherFoot->offset_s) {
+    emit message(tr("The other foot's recording %1 added: left-right symmetry of the means (the feet do not keep "
+                    "one rhythm: no step time or double support)")
+                     .arg(QFileInfo(path).fileName()));
+  } else {
+    emit message(tr("The other foot's recording %1 added: left-right symmetry of the means (the two recordings "
+                    "are not on one clock: no step time or double support)")
+                     .arg(QFileInfo(path).fileName()));
+  }
   return true;
 }
 

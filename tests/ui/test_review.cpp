@@ -312,7 +312,11 @@ class ReviewTest : public QObject {
     page.setReportContext(context);
     QString error;
     QVERIFY(page.openRecording(m_walk, &error));
+    QSignalSpy said(&page, &ReviewPage::message);
     QVERIFY2(page.addOtherFoot(left, &error), qPrintable(error));
+    // walk-90 beside walk-100 is not one walk: the means are compared, not the steps.
+    QVERIFY2(!said.isEmpty() && said.last().at(0).toString().contains(QStringLiteral("do not keep one rhythm")),
+             qPrintable(said.isEmpty() ? QString() : said.last().at(0).toString()));
     QVERIFY(!page.symmetry().empty());
     const SymmetryItem& length = page.symmetry().front();
     QCOMPARE(QString::fromStdString(length.key), QStringLiteral("stride_length_m"));
@@ -357,7 +361,9 @@ class ReviewTest : public QObject {
     page.setReportContext(context);
     QString error;
     QVERIFY(page.openRecording(m_walk, &error));
+    QSignalSpy said(&page, &ReviewPage::message);
     QVERIFY2(page.addOtherFoot(left, &error), qPrintable(error));
+    QVERIFY(!said.isEmpty() && said.last().at(0).toString().endsWith(QStringLiteral("step time and double support")));
     for (int shown = 0; shown < 2; ++shown) {
       QVERIFY2(page.summaryText().contains(QStringLiteral("Step time 0.60 / 0.60 s (SI ")) &&
                    page.summaryText().contains(QStringLiteral("Double support 19.")),
