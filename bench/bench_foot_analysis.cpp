@@ -5,6 +5,7 @@
 
 #include <sys/resource.h>
 
+#include "estimation/bilateral_timing.h"
 #include "estimation/foot_analysis.h"
 #include "estimation/gait_events.h"
 #include "estimation/orientation_filter.h"
@@ -91,5 +92,24 @@ void BM_GaitEvents(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(rec.size()));
 }
 BENCHMARK(BM_GaitEvents)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// Both feet's timing over an hour (bilateral_timing.h): the other foot's 3000 strides against this foot's,
+// half a stride apart. Events only: the analyses themselves are BM_FootAnalysisOneHour200Hz's.
+void BM_BilateralTimingOneHour(benchmark::State& state) {
+  std::vector<passo::StrideResult> right, left;
+  for (int k = 1; k <= 3000; ++k) {
+    passo::StrideResult s;
+    s.heelStrike_s = 1.2 * k;
+    s.toeOff_s = 1.2 * k - 0.48;
+    s.duration_s = 1.2;
+    right.push_back(s);
+    *s.heelStrike_s += 0.6;
+    *s.toeOff_s += 0.6;
+    left.push_back(s);
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(passo::bilateralTiming(right, left, 0));
+  state.counters["strides"] = 3000;
+}
+BENCHMARK(BM_BilateralTimingOneHour)->Unit(benchmark::kMillisecond);
 
 }  // namespace
