@@ -187,6 +187,7 @@ void MainWindow::joinSecondSensor(const QString& path, const PairedRecording& pa
 }
 
 void MainWindow::openRecordedWalk(const QString& path) {
+  m_review->setSessionRecording(path, m_recording->sessionId());  // its analysis is the session's visit
   if (!openRecording(path)) return;  // the second sensor's file joins it there when Review pairs the two
   const QString second = m_recording->secondOutputPath();
   if (second.isEmpty() || second == path) return;

@@ -38,6 +38,7 @@ class RecordingPage : public QWidget {
   void refreshDevices();
   void setPatient(const QString& pseudonym) { m_patient = pseudonym; }
   void setSession(qint64 sessionId) { m_sessionId = sessionId; }
+  [[nodiscard]] qint64 sessionId() const { return m_sessionId; }
   // Where the sensor is (foot_right, shank_left, waist, ...): written in the recording and the workspace,
   // and the simulated device walks that segment.
   void setPlacement(const QString& placement);

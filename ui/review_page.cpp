@@ -49,6 +49,7 @@
 #include "io/summary_csv.h"
 #include "io/text_file.h"
 #include "io/visit_history.h"
+#include "io/walk_outcome_json.h"
 #include "io/workspace.h"
 #include "path_view.h"
 #include "report_labels.h"
@@ -260,6 +261,34 @@ void ReviewPage::setWorkspace(Workspace* workspace) {
 void ReviewPage::setPatient(std::int64_t patientId, const BodyMeasures& body) {
   m_patientId = patientId;
   m_body = body;
+  QString error;
+  if (m_workspace && patientId > 0 && !showVisits(*m_workspace, patientId, &error)) emit message(error);
+}
+
+void ReviewPage::setSessionRecording(const QString& path, std::int64_t sessionId) {
+  m_sessionRecording = path;
+  m_sessionId = sessionId;
+}
+
+// The session's analysis into the workspace (its latest is the visit's), without the path (the recording's
+// to recompute: an hour's is megabytes), then the visits again. Only for the recording the session made.
+void ReviewPage::storeSessionAnalysis() {
+  if (!m_workspace || m_sessionId <= 0 || m_sessionRecording.isEmpty()) return;
+  const QString open = m_context.recordingFile;
+  if (!(m_segment || m_session->hasAnalysis()) || QFileInfo(open) != QFileInfo(m_sessionRecording)) return;
+  const std::string file = QFileInfo(open).fileName().toStdString();
+  nlohmann::ordered_json json =
+      m_segment ? segmentAnalysisJson(*m_segment, file) : analysisJson(m_session->analysis(), file);
+  json.erase("trajectory");
+  if (!m_symmetry.empty()) json["symmetry"] = symmetryJson(m_symmetry);
+  QString error;
+  if (auto stored = m_workspace->storeAnalysis(m_sessionId, std::nullopt, json.dump(), std::string(algorithmVersion()));
+      !stored) {
+    emit message(
+        tr("The analysis was not stored in the workspace: %1").arg(QString::fromStdString(stored.error().describe())));
+  } else if (m_patientId > 0 && !showVisits(*m_workspace, m_patientId, &error)) {
+    emit message(error);
+  }
 }
 
 // A shank, thigh or lower-back sensor: its own analysis (placement_analysis.h) with the patient's
@@ -352,6 +381,7 @@ bool ReviewPage::showSegmentAnalysis(const Recording& si, const std::string& pla
   showViewsForFoot(false);
   m_tabs->setCurrentIndex(kPhasesTab);
   m_signalsForced = false;
+  storeSessionAnalysis();
   return true;
 }
 
@@ -878,6 +908,7 @@ void ReviewPage::updateSummary() {
       m_signalText + "<br>" + foot +
       tr("%1 strides (%2 in the summary)%3").arg(a.summary.stridesFound).arg(a.summary.strides).arg(corrections) +
       "<br>" + parts.join(QStringLiteral(" · ")) + protocolResultLine(progressOf(a)) + symmetryLine());
+  storeSessionAnalysis();
 }
 
 bool ReviewPage::addOtherFoot(const QString& path, QString* error) {

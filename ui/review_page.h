@@ -63,6 +63,9 @@ class ReviewPage : public QWidget {
   [[nodiscard]] const std::optional<SegmentAnalysis>& segmentAnalysis() const { return m_segment; }
   // The patient's visits from the workspace, in the Visits tab; false with `error` when unreadable.
   bool showVisits(Workspace& workspace, std::int64_t patientId, QString* error);
+  // The recording a session just made (the Recording page's): its analysis, as the clinician leaves it
+  // (corrections included), is stored in the workspace as the session's, and the Visits tab shows it.
+  void setSessionRecording(const QString& path, std::int64_t sessionId);
   [[nodiscard]] VisitsView* visitsView() const { return m_visits; }
 
   void selectStride(std::optional<std::size_t> stride);
@@ -123,6 +126,7 @@ class ReviewPage : public QWidget {
   // False (with the reason in `error` and the summary) when the placement's analysis refuses the recording.
   bool showSegmentAnalysis(const Recording& si, const std::string& placement, QString* error = nullptr);
   void updateSummary();
+  void storeSessionAnalysis();
   [[nodiscard]] QString protocolResultLine(const WalkProgress& walk) const;
   [[nodiscard]] QString symmetryLine() const;
   void chooseAndExportPdf();
@@ -181,6 +185,8 @@ class ReviewPage : public QWidget {
   QWidget* m_pathPanel = nullptr;
   QWidget* m_cycles = nullptr;  // the foot's mean gait cycle plots
   std::int64_t m_patientId = 0;
+  QString m_sessionRecording;  // setSessionRecording's: the file whose analyses are its session's
+  std::int64_t m_sessionId = 0;
   Workspace* m_workspace = nullptr;
   BodyMeasures m_body;
   std::optional<Recording> m_recording;  // SI units, for the BIDS export

@@ -18,6 +18,8 @@
 #include <cstdio>
 #include <optional>
 
+#include <nlohmann/json.hpp>
+
 #include "calibration_page.h"
 #include "calibration_wizard.h"
 #include "device/serial_port_list.h"
@@ -29,6 +31,7 @@
 #include "recording_page.h"
 #include "review_page.h"
 #include "review_session.h"
+#include "visits_view.h"
 #include "workspace_location.h"
 
 using namespace passo;
@@ -386,6 +389,16 @@ class RecordingTest : public QObject {
     auto calibrations = ws->calibrationsOf("passo-sim-unit-1");
     QVERIFY(calibrations && !calibrations->empty());
     QVERIFY(ws->unfinishedRecordings()->empty());
+    // The session's analysis is stored as its visit, and the Visits tab shows it (without the path: the
+    // recording's to recompute).
+    auto analyses = ws->analysesOf(sessions->front().id);
+    QVERIFY(analyses && !analyses->empty());
+    const auto stored = nlohmann::json::parse(analyses->back().resultJson);
+    QCOMPARE(stored["summary"]["strides_found"].get<std::size_t>(),
+             window.reviewPage()->session()->analysis().summary.stridesFound);
+    QVERIFY(!stored.contains("trajectory"));
+    QCOMPARE(window.reviewPage()->visitsView()->visitCount(), 1);
+    QVERIFY(window.reviewPage()->visitsView()->trendPointCount() >= 3);
   }
 
  private:
