@@ -399,6 +399,9 @@ class RecordingTest : public QObject {
     QVERIFY(!stored.contains("trajectory"));
     QCOMPARE(window.reviewPage()->visitsView()->visitCount(), 1);
     QVERIFY(window.reviewPage()->visitsView()->trendPointCount() >= 3);
+    window.reviewPage()->tabs()->setCurrentWidget(window.reviewPage()->visitsView());
+    QTest::qWait(100);
+    shot("5_visits");
   }
 
  private:
