@@ -498,11 +498,19 @@ Result<nlohmann::ordered_json> Workspace::exportPatient(std::int64_t patientId) 
       }
       recordings.push_back({{"placement", st->text(1)}, {"device", st->text(2)}, {"samples", rows}});
     }
+    auto stored = analysesOf(s.id);  // the session's analyses (the latest is its visit)
+    if (!stored) return failure<nlohmann::ordered_json>(stored.error());
+    nlohmann::ordered_json analyses = nlohmann::ordered_json::array();
+    for (const StoredAnalysis& a : *stored) {
+      analyses.push_back(
+          {{"algorithm_version", a.algorithmVersion}, {"created", a.created}, {"result_json", a.resultJson}});
+    }
     out["sessions"].push_back({{"date", s.date},
                                {"protocol", s.protocol},
                                {"placement", s.placement},
                                {"device", s.device},
-                               {"recordings", recordings}});
+                               {"recordings", recordings},
+                               {"analyses", analyses}});
   }
   // The personal stride-length models, every one (oldest first: the latest stays the latest on import).
   auto models = m_db.prepare(
@@ -531,11 +539,33 @@ Result<nlohmann::ordered_json> Workspace::exportPatient(std::int64_t patientId) 
   return out;
 }
 
-Result<std::int64_t> Workspace::importPatient(const nlohmann::ordered_json& in) {
+namespace {
+
+// A patient export read whole before anything is written: a malformed one changes nothing.
+struct ImportedRecording {
+  std::string placement, device;
+  std::vector<DeviceSample> samples;
+};
+struct ImportedAnalysis {
+  std::string algorithmVersion, created, resultJson;
+};
+struct ImportedSession {
+  SessionRecord session;
+  std::vector<ImportedRecording> recordings;
+  std::vector<ImportedAnalysis> analyses;
+};
+struct ImportedPatient {
+  Patient patient;
+  std::vector<ImportedSession> sessions;
+  std::vector<GaitModel> models;
+};
+
+Result<ImportedPatient> readPatientExport(const nlohmann::ordered_json& in) {
   if (!in.is_object() || in.value("format", "") != "passo-patient-export") return fail("not a Passo patient export");
   try {
+    ImportedPatient out;
     const auto& j = in.at("patient");
-    Patient p;
+    Patient& p = out.patient;
     p.pseudonym = j.at("pseudonym").get<std::string>();
     p.name = j.value("name", "");
     if (!j["birth_year"].is_null()) p.birthYear = j["birth_year"].get<int>();
@@ -544,33 +574,38 @@ Result<std::int64_t> Workspace::importPatient(const nlohmann::ordered_json& in) 
     if (!j["leg_length_m"].is_null()) p.legLength_m = j["leg_length_m"].get<double>();
     if (!j["foot_length_m"].is_null()) p.footLength_m = j["foot_length_m"].get<double>();
     p.notes = j.value("notes", "");
-    auto patientId = addPatient(p);
-    if (!patientId) return patientId;
     for (const auto& s : in.at("sessions")) {
-      auto sessionId = addSession({0, *patientId, s.at("date").get<std::string>(), s.at("protocol").get<std::string>(),
-                                   s.value("placement", ""), s.value("device", ""), std::nullopt});
-      if (!sessionId) return sessionId;
+      ImportedSession session;
+      session.session = {0,
+                         0,
+                         s.at("date").get<std::string>(),
+                         s.at("protocol").get<std::string>(),
+                         s.value("placement", ""),
+                         s.value("device", ""),
+                         std::nullopt};
       for (const auto& r : s.at("recordings")) {
-        auto recordingId = beginRecording(*sessionId, r.value("placement", ""), r.value("device", ""));
-        if (!recordingId) return recordingId;
-        std::vector<DeviceSample> samples;
+        ImportedRecording recording{r.value("placement", ""), r.value("device", ""), {}};
         for (const auto& row : r.at("samples")) {
           DeviceSample d;
-          d.deviceTime_s = row[0].get<double>();
-          d.acc = Eigen::Vector3d(row[1].get<double>(), row[2].get<double>(), row[3].get<double>());
-          d.gyr = Eigen::Vector3d(row[4].get<double>(), row[5].get<double>(), row[6].get<double>());
-          if (!row[7].is_null())
-            d.mag = Eigen::Vector3d(row[7][0].get<double>(), row[7][1].get<double>(), row[7][2].get<double>());
-          if (!row[8].is_null()) d.seq = row[8].get<std::uint64_t>();
-          samples.push_back(d);
+          d.deviceTime_s = row.at(0).get<double>();
+          d.acc = Eigen::Vector3d(row.at(1).get<double>(), row.at(2).get<double>(), row.at(3).get<double>());
+          d.gyr = Eigen::Vector3d(row.at(4).get<double>(), row.at(5).get<double>(), row.at(6).get<double>());
+          if (!row.at(7).is_null())
+            d.mag = Eigen::Vector3d(row[7].at(0).get<double>(), row[7].at(1).get<double>(), row[7].at(2).get<double>());
+          if (!row.at(8).is_null()) d.seq = row[8].get<std::uint64_t>();
+          recording.samples.push_back(d);
         }
-        if (auto ok = appendSamples(*recordingId, samples); !ok) return failure<std::int64_t>(ok.error());
-        if (auto ok = finishRecording(*recordingId); !ok) return failure<std::int64_t>(ok.error());
+        session.recordings.push_back(std::move(recording));
       }
+      // The session's stored analyses (its visit), from an export that has them.
+      for (const auto& a : s.value("analyses", nlohmann::ordered_json::array())) {
+        session.analyses.push_back({a.at("algorithm_version").get<std::string>(), a.at("created").get<std::string>(),
+                                    a.at("result_json").get<std::string>()});
+      }
+      out.sessions.push_back(std::move(session));
     }
     for (const auto& m : in.value("gait_models", nlohmann::ordered_json::array())) {
       GaitModel model;
-      model.patientId = *patientId;
       model.placement = m.at("placement").get<std::string>();
       model.lengthModel = m.value("length_model", "");
       model.k = m.at("k").get<double>();
@@ -585,13 +620,55 @@ Result<std::int64_t> Workspace::importPatient(const nlohmann::ordered_json& in) 
         model.speedRegression = SpeedRegression{m.at("slope_m_per_mps").get<double>(),
                                                 m.at("intercept_m").get<double>(), m.value("r2", 0.0)};
       }
-      if (auto ok = storeGaitModel(model); !ok) return ok;
+      out.models.push_back(model);
     }
-    (void)audit("patient imported", p.pseudonym);
-    return patientId;
+    return out;
   } catch (const nlohmann::json::exception& e) {
     return fail(std::string("the patient export is malformed: ") + e.what());
   }
+}
+
+}  // namespace
+
+Result<std::int64_t> Workspace::importPatient(const nlohmann::ordered_json& in) {
+  auto imported = readPatientExport(in);
+  if (!imported) return failure<std::int64_t>(imported.error());
+  auto existing = findPatients(imported->patient.pseudonym);
+  if (!existing) return failure<std::int64_t>(existing.error());
+  for (const Patient& p : *existing) {
+    if (p.pseudonym == imported->patient.pseudonym) {
+      return fail("a patient '" + p.pseudonym + "' is already in this workspace: nothing imported", m_db.file());
+    }
+  }
+  auto patientId = addPatient(imported->patient);
+  if (!patientId) return patientId;
+  for (ImportedSession& s : imported->sessions) {
+    s.session.patientId = *patientId;
+    auto sessionId = addSession(s.session);
+    if (!sessionId) return sessionId;
+    for (const ImportedRecording& r : s.recordings) {
+      auto recordingId = beginRecording(*sessionId, r.placement, r.device);
+      if (!recordingId) return recordingId;
+      if (auto ok = appendSamples(*recordingId, r.samples); !ok) return failure<std::int64_t>(ok.error());
+      if (auto ok = finishRecording(*recordingId); !ok) return failure<std::int64_t>(ok.error());
+    }
+    for (const ImportedAnalysis& a : s.analyses) {
+      auto st = m_db.prepare(
+          "INSERT INTO analysis(session_id, recording_id, algorithm_version, created, result_json) "
+          "VALUES(?, NULL, ?, ?, ?)");
+      if (!st) return failure<std::int64_t>(st.error());
+      if (auto ok = st->bind(1, *sessionId).bind(2, a.algorithmVersion).bind(3, a.created).bind(4, a.resultJson).run();
+          !ok) {
+        return failure<std::int64_t>(ok.error());
+      }
+    }
+  }
+  for (GaitModel& model : imported->models) {
+    model.patientId = *patientId;
+    if (auto ok = storeGaitModel(model); !ok) return failure<std::int64_t>(ok.error());
+  }
+  (void)audit("patient imported", imported->patient.pseudonym);
+  return patientId;
 }
 
 }  // namespace passo

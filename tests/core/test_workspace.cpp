@@ -330,7 +330,26 @@ TEST(Workspace, ResultsCalibrationsAndExportImport) {
   auto sessions = b->sessionsOf(*imported);
   ASSERT_EQ(sessions->size(), 1u);
   EXPECT_EQ(sessions->front().protocol, "6-minute walk");
+  // The session's analysis (its visit) travels with it, dated when it was made.
+  auto moved = b->analysesOf(sessions->front().id);
+  ASSERT_TRUE(moved);
+  ASSERT_EQ(moved->size(), 1u);
+  EXPECT_EQ(moved->front().resultJson, "{\"format\": \"passo-analysis\"}");
+  EXPECT_EQ(moved->front().created, a->analysesOf(*session)->front().created);
   EXPECT_FALSE(b->importPatient(nlohmann::ordered_json{{"format", "other"}}));
+  // Read whole before anything is written: a pseudonym already there, or an export cut in its last
+  // recording, leaves the workspace as it was.
+  const auto sessionCount = [&] { return b->sessionsOf(*imported)->size(); };
+  auto again = b->importPatient(*exported);
+  EXPECT_FALSE(again);
+  EXPECT_EQ(sessionCount(), 1u);
+  nlohmann::ordered_json cut = *exported;
+  cut["patient"]["pseudonym"] = "P-8";
+  cut["sessions"][0]["recordings"][0]["samples"].back() = nlohmann::ordered_json::array({0.1, 1.0});
+  auto broken = b->importPatient(cut);
+  ASSERT_FALSE(broken);
+  EXPECT_NE(broken.error().message.find("malformed"), std::string::npos) << broken.error().message;
+  EXPECT_TRUE(b->findPatients("P-8")->empty());
 }
 
 }  // namespace passo
