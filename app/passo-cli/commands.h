@@ -72,6 +72,16 @@ struct BidsOptions {
 
 int bids(const BidsOptions& options);
 
+// `patient export` (the patient's pseudonym to `file`) or `patient import` (`file` into the workspace).
+struct PatientOptions {
+  std::string action;  // "export" or "import"
+  std::string workspace;
+  std::string patient;
+  std::string file;
+};
+
+int patient(const PatientOptions& options);
+
 struct ImportOptions {
   std::string file;       // an APDM Mobility Lab CSV or Xsens MT Manager text export
   std::string sensor;     // its label; may be empty when the export holds one sensor

@@ -196,6 +196,19 @@ int main(int argc, char** argv) {
                      "foot_left, shank_right, waist, ... (default: from the label)");
   import->add_option("-o,--output", importOptions.out, "Passo recording (.csv)")->required();
 
+  CLI::App* patient = app.add_subcommand("patient", "Move a patient between workspaces: export, import");
+  patient->require_subcommand(1);
+  PatientOptions patientOptions;
+  CLI::App* patientExport = patient->add_subcommand("export",
+                                                    "A patient with their sessions, recordings, analyses "
+                                                    "and models, as one JSON file");
+  patientExport->add_option("--workspace", patientOptions.workspace, "Workspace (SQLite)")->required();
+  patientExport->add_option("--patient", patientOptions.patient, "The patient's pseudonymous id")->required();
+  patientExport->add_option("-o,--output", patientOptions.file, "Patient export (.json)")->required();
+  CLI::App* patientImport = patient->add_subcommand("import", "A patient export into this workspace (a new patient)");
+  patientImport->add_option("--workspace", patientOptions.workspace, "Workspace (SQLite)")->required();
+  patientImport->add_option("export", patientOptions.file, "Patient export (.json)")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -219,6 +232,10 @@ int main(int argc, char** argv) {
     if (fit->parsed()) return passo::cli::fitModel(fitOptions);
     if (bids->parsed()) return passo::cli::bids(bidsOptions);
     if (import->parsed()) return passo::cli::importExport(importOptions);
+    if (patient->parsed()) {
+      patientOptions.action = patientExport->parsed() ? "export" : "import";
+      return passo::cli::patient(patientOptions);
+    }
   } catch (const std::exception& e) {
     std::cerr << "passo-cli: internal error: " << e.what() << '\n';
     return kExitInternal;

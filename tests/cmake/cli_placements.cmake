@@ -228,3 +228,19 @@ run(0 "HA001: K [0-9.]+ fitted .* on 5\\.12" analyze waist.csv --workspace ws.pa
 # Over the same walk, the fitted constant reproduces the distance: strides of about 2 x 5.12 m / 9 steps.
 expect_length_and_model(d.json 1.0 1.3 "l = 0\\.84" "with the stored model")
 run(2 "--workspace needs --patient" analyze waist.csv --workspace ws.passo)
+
+# The patient moves to another clinic's workspace with their record and stored constant: the same analysis
+# there. A second import of the same pseudonym is refused, a broken export changes nothing, and an export
+# from a workspace that is not there creates none.
+run(0 "HA001: 0 session\\(s\\) -> ha001.json" patient export --workspace ws.passo --patient HA001 -o ha001.json)
+run(0 "HA001 imported into" patient import --workspace other.passo ha001.json)
+run(0 "HA001: K [0-9.]+ fitted .* on 5\\.12" analyze waist.csv --workspace other.passo --patient HA001 --json e.json)
+expect_length_and_model(e.json 1.0 1.3 "l = 0\\.84" "with the moved model")
+run(2 "a patient 'HA001' is already in this workspace: nothing imported" patient import --workspace other.passo ha001.json)
+file(WRITE ${WORK}/broken.json "{\"format\": \"passo-patient-export\", \"patient\": {\"pseudonym\": \"X1\"}}")
+run(2 "broken.json: the patient export is malformed" patient import --workspace other.passo broken.json)
+run(2 "no patient 'X1'" patient export --workspace other.passo --patient X1 -o x1.json)
+run(2 "nowhere.passo: no workspace there" patient export --workspace nowhere.passo --patient HA001 -o y.json)
+if(EXISTS ${WORK}/nowhere.passo OR EXISTS ${WORK}/x1.json OR EXISTS ${WORK}/y.json)
+  message(FATAL_ERROR "a refused patient export left a file behind")
+endif()
