@@ -18,6 +18,7 @@
 #include "app_settings.h"
 #include "estimation/version.h"
 #include "io/recording_csv.h"
+#include "io/text_file.h"
 #include "io/vendor_export.h"
 #include "io/workspace.h"
 
@@ -149,6 +150,9 @@ void MainWindow::buildMenus() {
   open->setShortcut(QKeySequence::Open);
   file->addAction(tr("&Import APDM or Xsens export…"), this, &MainWindow::chooseExport);
   file->addSeparator();
+  file->addAction(tr("E&xport patient…"), this, &MainWindow::choosePatientExport);
+  file->addAction(tr("Im&port patient…"), this, &MainWindow::choosePatientImport);
+  file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), qApp, &QApplication::closeAllWindows);
   quit->setShortcut(QKeySequence::Quit);
 
@@ -157,6 +161,69 @@ void MainWindow::buildMenus() {
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About Passo"), this, &MainWindow::showAbout);
+}
+
+bool MainWindow::exportPatient(const QString& path, QString* error) {
+  const std::optional<Patient> patient = m_patients->currentPatient();
+  if (!m_workspace || !patient) {
+    *error = tr("choose the patient on the Patient & session page first");
+    return false;
+  }
+  auto exported = m_workspace->exportPatient(patient->id);
+  if (!exported) {
+    *error = QString::fromStdString(exported.error().describe());
+    return false;
+  }
+  if (auto ok = writeFileAtomically(path.toStdString(), exported->dump()); !ok) {
+    *error = QString::fromStdString(ok.error().describe());
+    return false;
+  }
+  statusBar()->showMessage(tr("%1 exported to %2").arg(QString::fromStdString(patient->pseudonym), path));
+  return true;
+}
+
+bool MainWindow::importPatient(const QString& path, QString* error) {
+  if (!m_workspace) {
+    *error = tr("no workspace is open");
+    return false;
+  }
+  auto text = readTextFile(path.toStdString());
+  if (!text) {
+    *error = QString::fromStdString(text.error().describe());
+    return false;
+  }
+  const auto in = nlohmann::ordered_json::parse(*text, nullptr, false);
+  if (in.is_discarded()) {
+    *error = tr("%1 is not a patient export (not JSON)").arg(path);
+    return false;
+  }
+  if (auto id = m_workspace->importPatient(in); !id) {
+    *error = QFileInfo(path).fileName() + ": " + QString::fromStdString(id.error().message);
+    return false;
+  }
+  const QString pseudonym = QString::fromStdString(in["patient"].value("pseudonym", ""));
+  m_patients->search(pseudonym);  // the newcomer listed
+  statusBar()->showMessage(tr("%1 imported with their sessions").arg(pseudonym));
+  return true;
+}
+
+void MainWindow::choosePatientExport() {
+  const std::optional<Patient> patient = m_patients->currentPatient();
+  const QString suggested =
+      patient ? QString::fromStdString(patient->pseudonym) + QStringLiteral(".passo-patient.json") : QString();
+  const QString path =
+      QFileDialog::getSaveFileName(this, tr("Export patient"), suggested, tr("Passo patient exports (*.json)"));
+  if (path.isEmpty()) return;
+  QString error;
+  if (!exportPatient(path, &error)) QMessageBox::warning(this, tr("Export patient"), error);
+}
+
+void MainWindow::choosePatientImport() {
+  const QString path =
+      QFileDialog::getOpenFileName(this, tr("Import patient"), QString(), tr("Passo patient exports (*.json)"));
+  if (path.isEmpty()) return;
+  QString error;
+  if (!importPatient(path, &error)) QMessageBox::warning(this, tr("Import patient"), error);
 }
 
 bool MainWindow::openRecording(const QString& path) {

@@ -37,6 +37,11 @@ class MainWindow : public QMainWindow {
   // into the workspace's recordings folder and opened in Review. `rateHz` 0: the export's own. On failure
   // `error` says why (no message box: chooseExport shows it).
   bool importExport(const QString& path, const QString& sensor, double rateHz, QString* error);
+  // The patient chosen on the Patient & session page, with everything of theirs, as one JSON file for
+  // another clinic's workspace (Workspace::exportPatient); and such a file into this workspace as a new
+  // patient, who is then listed. On failure `error` says why; nothing is written.
+  bool exportPatient(const QString& path, QString* error);
+  bool importPatient(const QString& path, QString* error);
   void showStep(int index);
 
   [[nodiscard]] QListWidget* workflowList() const { return m_steps; }
@@ -53,6 +58,8 @@ class MainWindow : public QMainWindow {
   void joinSecondSensor(const QString& path, const PairedRecording& pair);
   void chooseRecording();
   void chooseExport();
+  void choosePatientExport();
+  void choosePatientImport();
   void chooseLanguage();
   void showAbout();
 

@@ -51,6 +51,41 @@ class MainWindowTest : public QObject {
     QCOMPARE(window.findChild<QStackedWidget*>()->currentIndex(), 3);
   }
 
+  // File > Export patient and Import patient: the patient of one clinic's workspace, with their session,
+  // into another's; a second import of the same pseudonym is refused, and without a patient chosen there
+  // is nothing to export.
+  void aPatientMovesToAnotherWorkspace() {
+    QTemporaryDir dir;
+    const QString file = dir.filePath(QStringLiteral("P-0900.passo-patient.json"));
+    QString error;
+    {
+      setWorkspaceOverride(dir.filePath(QStringLiteral("first.passo")));
+      MainWindow window;
+      QVERIFY(!window.exportPatient(file, &error));
+      QVERIFY2(error.contains(QStringLiteral("choose the patient")), qPrintable(error));
+      Patient patient;
+      patient.pseudonym = "P-0900";
+      patient.height_m = 1.72;
+      window.patientPage()->editNewPatient();
+      window.patientPage()->setForm(patient);
+      QVERIFY2(window.patientPage()->startSession(QStringLiteral("10 m walk"), QStringLiteral("foot_right"), &error),
+               qPrintable(error));
+      QVERIFY2(window.exportPatient(file, &error), qPrintable(error));
+    }
+    setWorkspaceOverride(dir.filePath(QStringLiteral("second.passo")));
+    MainWindow other;
+    QVERIFY2(other.importPatient(file, &error), qPrintable(error));
+    QCOMPARE(other.patientPage()->listedPatients(), 1);
+    auto found = other.workspace()->findPatients("P-0900");
+    QVERIFY(found && found->size() == 1);
+    QCOMPARE(found->front().height_m.value_or(0), 1.72);
+    auto sessions = other.workspace()->sessionsOf(found->front().id);
+    QVERIFY(sessions && sessions->size() == 1);
+    QCOMPARE(QString::fromStdString(sessions->front().protocol), QStringLiteral("10 m walk"));
+    QVERIFY(!other.importPatient(file, &error));
+    QVERIFY2(error.contains(QStringLiteral("already in this workspace")), qPrintable(error));
+  }
+
   // A session may put the sensor on any segment the analysis knows, and the recording is told which.
   void aSessionsPlacementReachesTheRecording() {
     QTemporaryDir dir;  // a workspace of its own: the patient is new in it on every run
