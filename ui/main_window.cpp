@@ -201,7 +201,7 @@ bool MainWindow::importPatient(const QString& path, QString* error) {
     *error = QFileInfo(path).fileName() + ": " + QString::fromStdString(id.error().message);
     return false;
   }
-  const QString pseudonym = QString::fromStdString(in["patient"].value("pseudonym", ""));
+  const QString pseudonym = QString::fromStdString(in.at("patient").value("pseudonym", ""));
   m_patients->search(pseudonym);  // the newcomer listed
   statusBar()->showMessage(tr("%1 imported with their sessions").arg(pseudonym));
   return true;

@@ -51,8 +51,8 @@ int patient(const PatientOptions& o) {
   }
   auto id = ws->importPatient(in);
   if (!id) return badInput(o.file + ": " + id.error().message);
-  std::cerr << "passo-cli: " << in["patient"].value("pseudonym", "") << " imported into " << o.workspace << " ("
-            << in["sessions"].size() << " session(s))\n";
+  std::cerr << "passo-cli: " << in.at("patient").value("pseudonym", "") << " imported into " << o.workspace << " ("
+            << in.at("sessions").size() << " session(s))\n";
   return kExitOk;
 }
 

@@ -568,11 +568,13 @@ Result<ImportedPatient> readPatientExport(const nlohmann::ordered_json& in) {
     Patient& p = out.patient;
     p.pseudonym = j.at("pseudonym").get<std::string>();
     p.name = j.value("name", "");
-    if (!j["birth_year"].is_null()) p.birthYear = j["birth_year"].get<int>();
+    // Optional fields may be absent or null (a const json's [] on an absent key is undefined behaviour).
+    auto given = [&](const char* key) { return j.contains(key) && !j.at(key).is_null(); };
+    if (given("birth_year")) p.birthYear = j.at("birth_year").get<int>();
     p.sex = j.value("sex", "");
-    if (!j["height_m"].is_null()) p.height_m = j["height_m"].get<double>();
-    if (!j["leg_length_m"].is_null()) p.legLength_m = j["leg_length_m"].get<double>();
-    if (!j["foot_length_m"].is_null()) p.footLength_m = j["foot_length_m"].get<double>();
+    if (given("height_m")) p.height_m = j.at("height_m").get<double>();
+    if (given("leg_length_m")) p.legLength_m = j.at("leg_length_m").get<double>();
+    if (given("foot_length_m")) p.footLength_m = j.at("foot_length_m").get<double>();
     p.notes = j.value("notes", "");
     for (const auto& s : in.at("sessions")) {
       ImportedSession session;
