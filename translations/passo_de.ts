@@ -1179,7 +1179,7 @@
         <translation>%1 mit den Sitzungen importiert</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="214"/>
+        <location filename="../ui/main_window.cpp" line="215"/>
         <location filename="../ui/main_window.cpp" line="218"/>
         <source>Export patient</source>
         <translation>Patient exportieren</translation>
@@ -2627,37 +2627,42 @@
 <context>
     <name>passo::VisitsView</name>
     <message>
-        <location filename="../ui/visits_view.cpp" line="45"/>
+        <location filename="../ui/visits_view.cpp" line="48"/>
         <source>Key parameters over the visits</source>
         <translation>Wichtige Parameter über die Besuche</translation>
     </message>
     <message>
-        <location filename="../ui/visits_view.cpp" line="70"/>
+        <location filename="../ui/visits_view.cpp" line="73"/>
         <source>Date</source>
         <translation>Datum</translation>
     </message>
     <message>
-        <location filename="../ui/visits_view.cpp" line="70"/>
+        <location filename="../ui/visits_view.cpp" line="73"/>
         <source>Protocol</source>
         <translation>Protokoll</translation>
     </message>
     <message>
-        <location filename="../ui/visits_view.cpp" line="72"/>
+        <location filename="../ui/visits_view.cpp" line="75"/>
+        <source>%1, left / right (SI %)</source>
+        <translation>%1, links / rechts (SI %)</translation>
+    </message>
+    <message>
+        <location filename="../ui/visits_view.cpp" line="76"/>
         <source>Algorithm</source>
         <translation>Algorithmus</translation>
     </message>
     <message>
-        <location filename="../ui/visits_view.cpp" line="83"/>
+        <location filename="../ui/visits_view.cpp" line="87"/>
         <source>Visit</source>
         <translation>Besuch</translation>
     </message>
     <message>
-        <location filename="../ui/visits_view.cpp" line="86"/>
+        <location filename="../ui/visits_view.cpp" line="90"/>
         <source>m, m/s, s</source>
         <translation>m, m/s, s</translation>
     </message>
     <message>
-        <location filename="../ui/visits_view.cpp" line="127"/>
+        <location filename="../ui/visits_view.cpp" line="131"/>
         <source>not analysed</source>
         <translation>nicht analysiert</translation>
     </message>

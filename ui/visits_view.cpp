@@ -34,6 +34,9 @@ const std::array<TrendKey, 4> kKeys{{
     {"cadence_strides_per_min", "strides/min", 1, QColor(0x8e, 0x44, 0xad), true},
 }};
 
+// Left / right over the visits (a rehabilitation's asymmetry): the symmetry index of these, where measured.
+const std::array<const char*, 2> kSymmetryKeys{"stride_length_m", "step_time_s"};
+
 }  // namespace
 
 VisitsView::VisitsView(QWidget* parent) : QWidget(parent) {
@@ -69,6 +72,7 @@ int VisitsView::trendPointCount() const {
 void VisitsView::setVisits(const std::vector<Visit>& visits) {
   QStringList header{tr("Date"), tr("Protocol")};
   for (const TrendKey& k : kKeys) header << ReportLabels::withUnit(k.key, k.unit);
+  for (const char* key : kSymmetryKeys) header << tr("%1, left / right (SI %)").arg(ReportLabels::parameter(key));
   header << tr("Algorithm");
   m_table->clear();
   m_table->setColumnCount(static_cast<int>(header.size()));
@@ -127,7 +131,12 @@ void VisitsView::setVisits(const std::vector<Visit>& visits) {
                                : tr("not analysed");
       m_table->setItem(r, static_cast<int>(k) + 2, new QTableWidgetItem(text));
     }
-    m_table->setItem(r, static_cast<int>(kKeys.size()) + 2,
+    for (std::size_t k = 0; k < kSymmetryKeys.size(); ++k) {
+      const std::optional<double> index = visitSymmetryIndex(v, kSymmetryKeys[k]);
+      m_table->setItem(r, static_cast<int>(kKeys.size() + k) + 2,
+                       new QTableWidgetItem(index ? QString::number(*index, 'f', 1) : QStringLiteral("—")));
+    }
+    m_table->setItem(r, static_cast<int>(kKeys.size() + kSymmetryKeys.size()) + 2,
                      new QTableWidgetItem(QString::fromStdString(v.algorithmVersion)));
   }
   m_table->resizeColumnsToContents();

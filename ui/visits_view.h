@@ -22,6 +22,7 @@ class VisitsView : public QWidget {
   void setVisits(const std::vector<Visit>& visits);
   [[nodiscard]] int visitCount() const;
   [[nodiscard]] int trendPointCount() const;
+  [[nodiscard]] const QTableWidget* table() const { return m_table; }
 
  private:
   QTableWidget* m_table = nullptr;

@@ -14,7 +14,8 @@ namespace passo {
 // visits a clinician compares over time.
 struct Visit {
   SessionRecord session;
-  std::optional<nlohmann::ordered_json> summary;  // the analysis JSON's "summary"
+  std::optional<nlohmann::ordered_json> summary;   // the analysis JSON's "summary"
+  std::optional<nlohmann::ordered_json> symmetry;  // its "symmetry" (both feet, or the lower back's steps)
   std::string algorithmVersion;
 };
 
@@ -23,5 +24,8 @@ Result<std::vector<Visit>> visitHistory(Workspace& workspace, std::int64_t patie
 
 // A summary statistic's mean ("speed_mps") or a plain value ("cadence_strides_per_min") of a visit.
 std::optional<double> visitValue(const Visit& visit, const std::string& key);
+
+// The left / right symmetry index (%) of a visit's quantity ("step_time_s"); none when not measured.
+std::optional<double> visitSymmetryIndex(const Visit& visit, const std::string& key);
 
 }  // namespace passo

@@ -13,6 +13,7 @@
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTabWidget>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QToolButton>
@@ -28,6 +29,7 @@
 #include "io/calibration_json.h"
 #include "io/recording_csv.h"
 #include "io/sqlite_db.h"
+#include "io/walk_outcome_json.h"
 #include "io/workspace.h"
 #include "path_view.h"
 #include "review_page.h"
@@ -307,11 +309,8 @@ class ReviewTest : public QObject {
     const QString left = writeSlowerLeftFoot(QStringLiteral("left.csv"));
     QVERIFY(!left.isEmpty());
     ReviewPage page;
-    ReportContext context;
-    context.placement = QStringLiteral("foot_right");
-    page.setReportContext(context);
+    QVERIFY(openRightFoot(page));
     QString error;
-    QVERIFY(page.openRecording(m_walk, &error));
     QSignalSpy said(&page, &ReviewPage::message);
     QVERIFY2(page.addOtherFoot(left, &error), qPrintable(error));
     // walk-90 beside walk-100 is not one walk: the means are compared, not the steps.
@@ -356,11 +355,8 @@ class ReviewTest : public QObject {
     const QString left = m_dir.filePath(QStringLiteral("left_of_the_walk.csv"));
     QVERIFY(writeRecordingCsv(*si, left.toStdString()));
     ReviewPage page;
-    ReportContext context;
-    context.placement = QStringLiteral("foot_right");
-    page.setReportContext(context);
+    QVERIFY(openRightFoot(page));
     QString error;
-    QVERIFY(page.openRecording(m_walk, &error));
     QSignalSpy said(&page, &ReviewPage::message);
     QVERIFY2(page.addOtherFoot(left, &error), qPrintable(error));
     QVERIFY(!said.isEmpty() && said.last().at(0).toString().endsWith(QStringLiteral("step time and double support")));
@@ -391,11 +387,8 @@ class ReviewTest : public QObject {
     const QString left = writeSlowerLeftFoot(QStringLiteral("left_shown.csv"));
     QVERIFY(!left.isEmpty());
     ReviewPage page;
-    ReportContext context;
-    context.placement = QStringLiteral("foot_right");
-    page.setReportContext(context);
+    QVERIFY(openRightFoot(page));
     QString error;
-    QVERIFY(page.openRecording(m_walk, &error));
     QVERIFY(page.otherFootButton()->isEnabled());
     QVERIFY(!page.switchFootButton()->isEnabled());
     QVERIFY(!page.showOtherFoot(&error));
@@ -906,7 +899,10 @@ class ReviewTest : public QObject {
       auto sim = simulateScenario(scenarios[k], 20 + k);
       auto a = analyzeFoot(*applyCalibration(sim->recording, truthCalibration(sim->model, sim->site.fieldUt)));
       QVERIFY(a);
-      QVERIFY(ws->storeAnalysis(*sessionId, std::nullopt, analysisJson(*a, "walk.csv").dump(), "0.1.0"));
+      auto json = analysisJson(*a, "walk.csv");
+      // The last visit had both feet: its step-time asymmetry is stored with it.
+      if (k == 2) json["symmetry"] = symmetryJson({{"step_time_s", "s", 0.52, 0.58, -10.9, 2}});
+      QVERIFY(ws->storeAnalysis(*sessionId, std::nullopt, json.dump(), "0.1.0"));
     }
     SessionRecord pending;
     pending.patientId = *id;
@@ -918,12 +914,30 @@ class ReviewTest : public QObject {
     QVERIFY2(page.showVisits(*ws, *id, &error), qPrintable(error));
     QCOMPARE(page.visitsView()->visitCount(), 4);
     QCOMPARE(page.visitsView()->trendPointCount(), 4 * 3);  // four parameters, three analysed visits
+    // Left / right over the visits, where measured: the step time's index on the third visit only.
+    const QTableWidget* table = page.visitsView()->table();
+    int stepColumn = -1;
+    for (int c = 0; c < table->columnCount(); ++c) {
+      if (table->horizontalHeaderItem(c)->text().startsWith(QStringLiteral("Step time"))) stepColumn = c;
+    }
+    QVERIFY(stepColumn >= 0);
+    QCOMPARE(table->item(2, stepColumn)->text(), QStringLiteral("-10.9"));
+    QCOMPARE(table->item(1, stepColumn)->text(), QStringLiteral("—"));
     page.visitsView()->resize(900, 600);
     QDir().mkpath(QStringLiteral(PASSO_SCREENSHOT_DIR));
     QVERIFY(page.visitsView()->grab().save(QStringLiteral(PASSO_SCREENSHOT_DIR "/review_visits.png")));
   }
 
  private:
+  // m_walk in `page` as a session's right foot (the other foot's recording is then the left's).
+  bool openRightFoot(ReviewPage& page) {
+    ReportContext context;
+    context.placement = QStringLiteral("foot_right");
+    page.setReportContext(context);
+    QString error;
+    return page.openRecording(m_walk, &error);
+  }
+
   // The simulator walks one foot: a "left" foot is walk-90 (1.16 m strides in 1.33 s) to stand beside the
   // right foot's walk-100 (1.27 m, 1.2 s), a known asymmetry. Its path in m_dir; empty when not written.
   QString writeSlowerLeftFoot(const QString& name) {
