@@ -39,7 +39,8 @@ std::optional<double> visitValue(const Visit& visit, const std::string& key) {
 std::optional<double> visitSymmetryIndex(const Visit& visit, const std::string& key) {
   if (!visit.symmetry) return std::nullopt;
   for (const auto& item : *visit.symmetry) {
-    if (item.value("parameter", "") == key && item.contains("index_pct") && item["index_pct"].is_number()) {
+    if (item.is_object() && item.value("parameter", "") == key && item.contains("index_pct") &&
+        item["index_pct"].is_number()) {
       return item["index_pct"].get<double>();
     }
   }
