@@ -1,4 +1,4 @@
-add_executable(passo-cli main.cpp analysis_run.cpp analysis_run.h analyze_command.cpp batch_command.cpp bids_command.cpp calibrate_command.cpp fit_model_command.cpp import_command.cpp patient_command.cpp patient_models.cpp patient_models.h simulate_command.cpp commands.h)
+add_executable(passo-cli main.cpp analysis_run.cpp analysis_run.h analyze_command.cpp audit_command.cpp batch_command.cpp bids_command.cpp calibrate_command.cpp fit_model_command.cpp import_command.cpp patient_command.cpp patient_models.cpp patient_models.h simulate_command.cpp commands.h)
 target_link_libraries(passo-cli PRIVATE passo_io passo_core CLI11::CLI11 passo_options)
 # `record` is the GUI's recording code: passo_device (QtCore and QtSerialPort, never Gui or Widgets).
 if(TARGET passo_device)

@@ -82,6 +82,14 @@ struct PatientOptions {
 
 int patient(const PatientOptions& options);
 
+// `audit`: the workspace's audit log as CSV.
+struct AuditOptions {
+  std::string workspace;
+  std::string out;
+};
+
+int audit(const AuditOptions& options);
+
 struct ImportOptions {
   std::string file;       // an APDM Mobility Lab CSV or Xsens MT Manager text export
   std::string sensor;     // its label; may be empty when the export holds one sensor

@@ -209,6 +209,11 @@ int main(int argc, char** argv) {
   patientImport->add_option("--workspace", patientOptions.workspace, "Workspace (SQLite)")->required();
   patientImport->add_option("export", patientOptions.file, "Patient export (.json)")->required();
 
+  CLI::App* audit = app.add_subcommand("audit", "The workspace's audit log (what changed, when, by whom) as CSV");
+  AuditOptions auditOptions;
+  audit->add_option("--workspace", auditOptions.workspace, "Workspace (SQLite)")->required();
+  audit->add_option("-o,--output", auditOptions.out, "Audit log (.csv)")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -232,6 +237,7 @@ int main(int argc, char** argv) {
     if (fit->parsed()) return passo::cli::fitModel(fitOptions);
     if (bids->parsed()) return passo::cli::bids(bidsOptions);
     if (import->parsed()) return passo::cli::importExport(importOptions);
+    if (audit->parsed()) return passo::cli::audit(auditOptions);
     if (patient->parsed()) {
       patientOptions.action = patientExport->parsed() ? "export" : "import";
       return passo::cli::patient(patientOptions);

@@ -244,3 +244,10 @@ run(2 "nowhere.passo: no workspace there" patient export --workspace nowhere.pas
 if(EXISTS ${WORK}/nowhere.passo OR EXISTS ${WORK}/x1.json OR EXISTS ${WORK}/y.json)
   message(FATAL_ERROR "a refused patient export left a file behind")
 endif()
+# The audit log says the patient came in (and the refused imports left no entry).
+run(0 "3 audit entries -> audit.csv" audit --workspace other.passo -o audit.csv)
+file(READ ${WORK}/audit.csv auditText)
+if(NOT auditText MATCHES "^at,user,action,details\n" OR NOT auditText MATCHES "\"patient imported\",\"HA001\"")
+  message(FATAL_ERROR "the audit log:\n${auditText}")
+endif()
+run(2 "nowhere.passo: no workspace there" audit --workspace nowhere.passo -o a2.csv)
