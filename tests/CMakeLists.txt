@@ -133,7 +133,8 @@ if(PASSO_BUILD_GUI)
   # Widget tests without a display.
   add_executable(ui_tests ui/test_main_window.cpp)
   set_target_properties(ui_tests PROPERTIES AUTOMOC ON)
-  target_compile_definitions(ui_tests PRIVATE ${PASSO_TEST_DEFINITIONS})
+  target_compile_definitions(ui_tests PRIVATE ${PASSO_TEST_DEFINITIONS}
+                             PASSO_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/screenshots")
   target_link_libraries(ui_tests PRIVATE passo_ui Qt6::Test passo_options)
   add_test(NAME ui.widgets COMMAND ui_tests)
   set_tests_properties(ui.widgets PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")

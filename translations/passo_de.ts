@@ -836,6 +836,29 @@
     </message>
 </context>
 <context>
+    <name>passo::AuditLogView</name>
+    <message>
+        <location filename="../ui/audit_log_view.cpp" line="11"/>
+        <source>When (UTC)</source>
+        <translation>Wann (UTC)</translation>
+    </message>
+    <message>
+        <location filename="../ui/audit_log_view.cpp" line="11"/>
+        <source>User</source>
+        <translation>Benutzer</translation>
+    </message>
+    <message>
+        <location filename="../ui/audit_log_view.cpp" line="11"/>
+        <source>Action</source>
+        <translation>Aktion</translation>
+    </message>
+    <message>
+        <location filename="../ui/audit_log_view.cpp" line="11"/>
+        <source>Details</source>
+        <translation>Einzelheiten</translation>
+    </message>
+</context>
+<context>
     <name>passo::CalibrationPage</name>
     <message>
         <location filename="../ui/calibration_page.cpp" line="14"/>
@@ -1071,32 +1094,32 @@
 <context>
     <name>passo::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="38"/>
+        <location filename="../ui/main_window.cpp" line="42"/>
         <source>Passo — gait assessment</source>
         <translation>Passo — Ganganalyse</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="72"/>
+        <location filename="../ui/main_window.cpp" line="76"/>
         <source>Print the gait report as PDF or export the strides as CSV.</source>
         <translation>Drucken Sie den Gangbericht als PDF oder exportieren Sie die Doppelschritte als CSV.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="85"/>
+        <location filename="../ui/main_window.cpp" line="89"/>
         <source>Ready</source>
         <translation>Bereit</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="114"/>
+        <location filename="../ui/main_window.cpp" line="118"/>
         <source>Session started for %1: calibrate, then record</source>
         <translation>Sitzung für %1 begonnen: kalibrieren, dann aufnehmen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="125"/>
+        <location filename="../ui/main_window.cpp" line="129"/>
         <source>The workspace could not be opened: %1</source>
         <translation>Der Arbeitsbereich konnte nicht geöffnet werden: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="131"/>
+        <location filename="../ui/main_window.cpp" line="135"/>
         <source>%n unfinished recording(s) recovered in the workspace</source>
         <translation>
             <numerusform>%n unvollendete Aufnahme im Arbeitsbereich wiederhergestellt</numerusform>
@@ -1104,202 +1127,219 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="148"/>
+        <location filename="../ui/main_window.cpp" line="152"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="149"/>
+        <location filename="../ui/main_window.cpp" line="153"/>
         <source>&amp;Open recording…</source>
         <translation>Aufnahme ö&amp;ffnen…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="151"/>
+        <location filename="../ui/main_window.cpp" line="155"/>
         <source>&amp;Import APDM or Xsens export…</source>
         <translation>APDM- oder Xsens-Export &amp;importieren…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="153"/>
+        <location filename="../ui/main_window.cpp" line="157"/>
         <source>E&amp;xport patient…</source>
         <translation>Patient e&amp;xportieren…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="154"/>
+        <location filename="../ui/main_window.cpp" line="158"/>
         <source>Im&amp;port patient…</source>
         <translation>Patient im&amp;portieren…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="156"/>
+        <location filename="../ui/main_window.cpp" line="160"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="159"/>
+        <location filename="../ui/main_window.cpp" line="163"/>
         <source>&amp;Settings</source>
         <translation>&amp;Einstellungen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="160"/>
+        <location filename="../ui/main_window.cpp" line="164"/>
         <source>&amp;Language…</source>
         <translation>&amp;Sprache…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="162"/>
+        <location filename="../ui/main_window.cpp" line="166"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="163"/>
+        <location filename="../ui/main_window.cpp" line="167"/>
+        <source>Audit &amp;log…</source>
+        <translation>Prüf&amp;protokoll…</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="168"/>
         <source>&amp;About Passo</source>
         <translation>Ü&amp;ber Passo</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="169"/>
+        <location filename="../ui/main_window.cpp" line="174"/>
         <source>choose the patient on the Patient &amp; session page first</source>
         <translation>zuerst den Patienten auf der Seite Patient und Sitzung wählen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="181"/>
+        <location filename="../ui/main_window.cpp" line="186"/>
         <source>%1 exported to %2</source>
         <translation>%1 exportiert nach %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="187"/>
+        <location filename="../ui/main_window.cpp" line="192"/>
+        <location filename="../ui/main_window.cpp" line="353"/>
         <source>no workspace is open</source>
         <translation>kein Arbeitsbereich ist geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="197"/>
+        <location filename="../ui/main_window.cpp" line="202"/>
         <source>%1 is not a patient export (not JSON)</source>
         <translation>%1 ist kein Patientenexport (kein JSON)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="206"/>
+        <location filename="../ui/main_window.cpp" line="211"/>
         <source>%1 imported with their sessions</source>
         <translation>%1 mit den Sitzungen importiert</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="215"/>
-        <location filename="../ui/main_window.cpp" line="218"/>
+        <location filename="../ui/main_window.cpp" line="220"/>
+        <location filename="../ui/main_window.cpp" line="223"/>
         <source>Export patient</source>
         <translation>Patient exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="215"/>
-        <location filename="../ui/main_window.cpp" line="223"/>
+        <location filename="../ui/main_window.cpp" line="220"/>
+        <location filename="../ui/main_window.cpp" line="228"/>
         <source>Passo patient exports (*.json)</source>
         <translation>Passo-Patientenexporte (*.json)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="223"/>
-        <location filename="../ui/main_window.cpp" line="226"/>
+        <location filename="../ui/main_window.cpp" line="228"/>
+        <location filename="../ui/main_window.cpp" line="231"/>
         <source>Import patient</source>
         <translation>Patient importieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="232"/>
-        <location filename="../ui/main_window.cpp" line="233"/>
+        <location filename="../ui/main_window.cpp" line="237"/>
+        <location filename="../ui/main_window.cpp" line="238"/>
         <source>Could not open the recording</source>
         <translation>Die Aufnahme konnte nicht geöffnet werden</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="238"/>
+        <location filename="../ui/main_window.cpp" line="243"/>
         <source>Opened %1</source>
         <translation>%1 geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="247"/>
+        <location filename="../ui/main_window.cpp" line="252"/>
         <source>Opened %1 with the %2 sensor&apos;s %3</source>
         <translation>%1 geöffnet, mit %3 des Sensors %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="250"/>
+        <location filename="../ui/main_window.cpp" line="255"/>
         <source>The thigh recording was not added: %1</source>
         <translation>Die Oberschenkelaufnahme wurde nicht hinzugefügt: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="252"/>
+        <location filename="../ui/main_window.cpp" line="257"/>
         <source>The other foot&apos;s recording was not compared: %1</source>
         <translation>Die Aufnahme des anderen Fußes wurde nicht verglichen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="264"/>
+        <location filename="../ui/main_window.cpp" line="269"/>
         <source>Opened %1; the %2 sensor&apos;s recording is %3 (File &gt; Open recording)</source>
         <translation>%1 geöffnet; die Aufnahme des Sensors %2 ist %3 (Datei &gt; Aufnahme öffnen)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="269"/>
+        <location filename="../ui/main_window.cpp" line="274"/>
         <source>Open recording</source>
         <translation>Aufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="270"/>
+        <location filename="../ui/main_window.cpp" line="275"/>
         <source>Passo recordings (*.csv)</source>
         <translation>Passo-Aufnahmen (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="285"/>
+        <location filename="../ui/main_window.cpp" line="290"/>
         <source>The export holds %1 sensors: choose one.</source>
         <translation>Der Export enthält %1 Sensoren: einen wählen.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="286"/>
+        <location filename="../ui/main_window.cpp" line="291"/>
         <source>The export holds no sensor &apos;%1&apos;.</source>
         <translation>Der Export enthält keinen Sensor &apos;%1&apos;.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="301"/>
+        <location filename="../ui/main_window.cpp" line="306"/>
         <source>Import an export</source>
         <translation>Export importieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="302"/>
+        <location filename="../ui/main_window.cpp" line="307"/>
         <source>APDM or Xsens exports (*.csv *.txt)</source>
         <translation>APDM- oder Xsens-Exporte (*.csv *.txt)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="309"/>
+        <location filename="../ui/main_window.cpp" line="314"/>
         <source>Sample rate</source>
         <translation>Abtastrate</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="310"/>
+        <location filename="../ui/main_window.cpp" line="315"/>
         <source>The export does not say its sample rate. Sample rate (Hz):</source>
         <translation>Der Export nennt seine Abtastrate nicht. Abtastrate (Hz):</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="320"/>
+        <location filename="../ui/main_window.cpp" line="325"/>
         <source>Sensor</source>
         <translation>Sensor</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="320"/>
+        <location filename="../ui/main_window.cpp" line="325"/>
         <source>The export holds several sensors. Sensor:</source>
         <translation>Der Export enthält mehrere Sensoren. Sensor:</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="331"/>
-        <location filename="../ui/main_window.cpp" line="332"/>
+        <location filename="../ui/main_window.cpp" line="336"/>
+        <location filename="../ui/main_window.cpp" line="337"/>
         <source>Could not import the export</source>
         <translation>Der Export konnte nicht importiert werden</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="341"/>
+        <location filename="../ui/main_window.cpp" line="346"/>
         <source>Language</source>
         <translation>Sprache</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="341"/>
+        <location filename="../ui/main_window.cpp" line="346"/>
         <source>Language (applies at the next start):</source>
         <translation>Sprache (gilt ab dem nächsten Start):</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="348"/>
+        <location filename="../ui/main_window.cpp" line="353"/>
+        <location filename="../ui/main_window.cpp" line="362"/>
+        <source>Audit log</source>
+        <translation>Prüfprotokoll</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="357"/>
+        <source>Audit log of %1</source>
+        <translation>Prüfprotokoll von %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="376"/>
         <source>About Passo</source>
         <translation>Über Passo</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="349"/>
+        <location filename="../ui/main_window.cpp" line="377"/>
         <source>&lt;h3&gt;Passo %1&lt;/h3&gt;&lt;p&gt;Clinical gait assessment with body-worn inertial sensors.&lt;/p&gt;&lt;p&gt;Algorithm version %2&lt;/p&gt;&lt;p&gt;Open source. The demo walk is x-io Technologies&apos; Gait-Tracking recording (MIT licence).&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Passo %1&lt;/h3&gt;&lt;p&gt;Klinische Ganganalyse mit am Körper getragenen Inertialsensoren.&lt;/p&gt;&lt;p&gt;Algorithmusversion %2&lt;/p&gt;&lt;p&gt;Open Source. Der Demo-Gang ist die Gait-Tracking-Aufnahme von x-io Technologies (MIT-Lizenz).&lt;/p&gt;</translation>
     </message>

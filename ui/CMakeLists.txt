@@ -8,6 +8,7 @@ add_subdirectory(report)
 
 set(PASSO_UI_SOURCES
   app_settings.cpp app_settings.h
+  audit_log_view.cpp audit_log_view.h
   calibration_page.cpp calibration_page.h
   calibration_wizard.cpp calibration_wizard.h
   device_stream.cpp device_stream.h

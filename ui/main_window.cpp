@@ -2,6 +2,8 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QDialog>
+#include <QDialogButtonBox>
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -13,9 +15,11 @@
 #include <QRegularExpression>
 #include <QStackedWidget>
 #include <QStatusBar>
+#include <QVBoxLayout>
 
 #include <QDate>
 #include "app_settings.h"
+#include "audit_log_view.h"
 #include "estimation/version.h"
 #include "io/recording_csv.h"
 #include "io/text_file.h"
@@ -160,6 +164,7 @@ void MainWindow::buildMenus() {
   settings->addAction(tr("&Language…"), this, &MainWindow::chooseLanguage);
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("Audit &log…"), this, &MainWindow::showAuditLog);
   help->addAction(tr("&About Passo"), this, &MainWindow::showAbout);
 }
 
@@ -341,6 +346,29 @@ void MainWindow::chooseLanguage() {
   const QString chosen = QInputDialog::getItem(this, tr("Language"), tr("Language (applies at the next start):"), names,
                                                current, false, &ok);
   if (ok) AppSettings::setLanguage(codes.at(names.indexOf(chosen)));
+}
+
+void MainWindow::showAuditLog() {
+  if (!m_workspace) {
+    QMessageBox::warning(this, tr("Audit log"), tr("no workspace is open"));
+    return;
+  }
+  QDialog dialog(this);
+  dialog.setWindowTitle(tr("Audit log of %1").arg(QString::fromStdString(m_workspace->path())));
+  auto* view = new AuditLogView;
+  QString error;
+  if (!view->load(*m_workspace, &error)) {
+    delete view;
+    QMessageBox::warning(this, tr("Audit log"), error);
+    return;
+  }
+  auto* layout = new QVBoxLayout(&dialog);
+  layout->addWidget(view);
+  auto* close = new QDialogButtonBox(QDialogButtonBox::Close);
+  connect(close, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+  layout->addWidget(close);
+  dialog.resize(900, 500);
+  dialog.exec();
 }
 
 void MainWindow::showAbout() {

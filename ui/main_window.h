@@ -62,6 +62,7 @@ class MainWindow : public QMainWindow {
   void choosePatientImport();
   void chooseLanguage();
   void showAbout();
+  void showAuditLog();
 
   QListWidget* m_steps = nullptr;
   QStackedWidget* m_pages = nullptr;

@@ -1,6 +1,7 @@
 // Widget tests that need no display (QT_QPA_PLATFORM=offscreen).
 #include <QApplication>
 #include <QComboBox>
+#include <QDir>
 #include <QFileInfo>
 #include <QListWidget>
 #include <QSettings>
@@ -13,6 +14,7 @@
 #include <QTranslator>
 
 #include "app_settings.h"
+#include "audit_log_view.h"
 #include "estimation/calibration.h"
 #include "estimation/simulation_scenarios.h"
 #include "io/recording_csv.h"
@@ -84,6 +86,16 @@ class MainWindowTest : public QObject {
     QCOMPARE(QString::fromStdString(sessions->front().protocol), QStringLiteral("10 m walk"));
     QVERIFY(!other.importPatient(file, &error));
     QVERIFY2(error.contains(QStringLiteral("already in this workspace")), qPrintable(error));
+    // Help > Audit log: the import is there, by this machine's user; the refused one left no entry.
+    AuditLogView log;
+    QVERIFY2(log.load(*other.workspace(), &error), qPrintable(error));
+    QStringList actions;
+    for (int row = 0; row < log.rowCount(); ++row) actions << log.item(row, 2)->text();
+    QCOMPARE(actions.count(QStringLiteral("patient imported")), 1);
+    QVERIFY(!log.item(0, 1)->text().isEmpty());
+    log.resize(900, 300);
+    QDir().mkpath(QStringLiteral(PASSO_SCREENSHOT_DIR));
+    QVERIFY(log.grab().save(QStringLiteral(PASSO_SCREENSHOT_DIR "/audit_log.png")));
   }
 
   // A session may put the sensor on any segment the analysis knows, and the recording is told which.
