@@ -850,14 +850,8 @@ void ReviewPage::refresh() {
 void ReviewPage::updateSummary() {
   const FootAnalysis& a = m_session->analysis();
   if (m_otherFoot) {  // this foot's summary follows the clinician's corrections: so does the comparison
-    const std::string placement = m_context.placement.toStdString();
-    if (const auto offset = m_otherFoot->offset_s) {
-      m_symmetry = leftRightSymmetry(placement, a.summary, m_otherFoot->summary,
-                                     bilateralTiming(a.strides, m_otherFoot->strides, *offset),
-                                     bilateralTiming(m_otherFoot->strides, a.strides, -*offset));
-    } else {
-      m_symmetry = leftRightSymmetry(placement, a.summary, m_otherFoot->summary);
-    }
+    m_symmetry = twoFeetSymmetry(m_context.placement.toStdString(), a.summary, a.strides, m_otherFoot->summary,
+                                 m_otherFoot->strides, m_otherFoot->offset_s);
   }
   // Both feet over the walk when their clocks agree; a walk's feet on two clocks would mislead side by side.
   if (m_otherFoot && m_otherFoot->offset_s) {
@@ -913,9 +907,7 @@ void ReviewPage::updateSummary() {
 
 bool ReviewPage::addOtherFoot(const QString& path, QString* error) {
   if (!compareWithOtherFoot(path, {}, error)) return false;
-  const bool timed =
-      std::any_of(m_symmetry.begin(), m_symmetry.end(), [](const SymmetryItem& i) { return i.key == "step_time_s"; });
-  if (timed) {
+  if (timesSteps(m_symmetry)) {
     emit message(tr("The other foot's recording %1 added: left-right symmetry, step time and double support")
                      .arg(QFileInfo(path).fileName()));
   } else if (m_otherFoot->offset_s) {

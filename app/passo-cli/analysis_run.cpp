@@ -130,11 +130,13 @@ nlohmann::ordered_json AnalysisRun::json(const std::string& walk) const {
 std::vector<SymmetryItem> AnalysisRun::symmetry() const {
   if (segment) return sidedStepSymmetry(*segment);
   if (!foot || !otherFoot) return {};
-  if (!otherFoot->onOneTimeBase) return leftRightSymmetry(placement, foot->summary, otherFoot->analysis.summary);
-  const double offset = otherFoot->analysis.start_s - foot->start_s;
-  return leftRightSymmetry(placement, foot->summary, otherFoot->analysis.summary,
-                           bilateralTiming(foot->strides, otherFoot->analysis.strides, offset),
-                           bilateralTiming(otherFoot->analysis.strides, foot->strides, -offset));
+  return twoFeetSymmetry(placement, foot->summary, foot->strides, otherFoot->analysis.summary,
+                         otherFoot->analysis.strides, otherFootOffset());
+}
+
+std::optional<double> AnalysisRun::otherFootOffset() const {
+  if (!foot || !otherFoot || !otherFoot->onOneTimeBase) return std::nullopt;
+  return otherFoot->analysis.start_s - foot->start_s;
 }
 
 std::string AnalysisRun::strideCsv() const {

@@ -41,6 +41,9 @@ struct AnalysisRun {
 
   // Left / right of a foot and its other foot; empty with one foot.
   [[nodiscard]] std::vector<SymmetryItem> symmetry() const;
+  // The other foot's first sample on this recording's clock, from this one's first; none without both feet
+  // on one time base.
+  [[nodiscard]] std::optional<double> otherFootOffset() const;
 
   [[nodiscard]] nlohmann::ordered_json json(const std::string& walk) const;
   [[nodiscard]] std::string strideCsv() const;

@@ -12,19 +12,6 @@
 
 namespace passo::cli {
 
-namespace {
-
-Result<std::int64_t> patientId(Workspace& ws, const std::string& pseudonym) {
-  auto found = ws.findPatients(pseudonym);
-  if (!found) return tl::unexpected(found.error());
-  for (const Patient& p : *found) {
-    if (p.pseudonym == pseudonym) return p.id;
-  }
-  return fail("no patient '" + pseudonym + "'", ws.path());
-}
-
-}  // namespace
-
 int patient(const PatientOptions& o) {
   // An export reads a workspace that is there; an import may start a new one.
   if (o.action == "export" && !std::filesystem::exists(o.workspace))
@@ -32,9 +19,10 @@ int patient(const PatientOptions& o) {
   auto ws = Workspace::open(o.workspace);
   if (!ws) return badInput(ws.error().describe());
   if (o.action == "export") {
-    auto id = patientId(*ws, o.patient);
-    if (!id) return badInput(id.error().describe());
-    auto exported = ws->exportPatient(*id);
+    auto found = ws->patientByPseudonym(o.patient);
+    if (!found) return badInput(found.error().describe());
+    if (!*found) return badInput(ws->path() + ": no patient '" + o.patient + "'");
+    auto exported = ws->exportPatient((*found)->id);
     if (!exported) return badInput(exported.error().describe());
     if (auto ok = writeFileAtomically(o.file, exported->dump()); !ok) return badInput(ok.error().describe());
     std::cerr << "passo-cli: " << o.patient << ": " << (*exported)["sessions"].size() << " session(s) -> " << o.file

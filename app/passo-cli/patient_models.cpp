@@ -12,12 +12,10 @@ namespace {
 Result<std::pair<Workspace, Patient>> openPatient(const std::string& workspace, const std::string& pseudonym) {
   auto ws = Workspace::open(workspace);
   if (!ws) return tl::unexpected(ws.error());
-  auto found = ws->findPatients(pseudonym);
+  auto found = ws->patientByPseudonym(pseudonym);
   if (!found) return tl::unexpected(found.error());
-  for (const Patient& p : *found) {
-    if (p.pseudonym == pseudonym) return std::pair<Workspace, Patient>{std::move(*ws), p};
-  }
-  return fail("no patient '" + pseudonym + "' in the workspace", workspace);
+  if (!*found) return fail("no patient '" + pseudonym + "' in the workspace", workspace);
+  return std::pair<Workspace, Patient>{std::move(*ws), **found};
 }
 
 }  // namespace

@@ -36,9 +36,9 @@ Result<void> writeReport(const AnalyzeOptions& o, const AnalysisRun& run, const 
   context.symmetry = run.symmetry();
   if (run.otherFoot) {
     context.otherFootRecording = QString::fromStdString(run.otherFoot->file);
-    if (run.otherFoot->onOneTimeBase) {
+    if (const auto offset = run.otherFootOffset()) {
       context.otherFootStrides = run.otherFoot->analysis.strides;
-      context.otherFootOffset_s = run.otherFoot->analysis.start_s - run.foot->start_s;
+      context.otherFootOffset_s = offset;
     }
   }
   if (run.segment) return writeSegmentReportPdf(QString::fromStdString(o.pdfOut), *run.segment, context);

@@ -8,19 +8,19 @@
 namespace passo {
 
 std::vector<SymmetryItem> gaitSymmetry(const GaitSummary& left, const GaitSummary& right) {
-  struct Quantity {
+  struct Compared {
     const char* key;
     const char* unit;
     int decimals;  // the summary's (report_values.cpp)
     Statistic GaitSummary::*field;
   };
   // Stance and swing are one figure's two sides (they add up to 100 %): stance alone.
-  static constexpr Quantity kQuantities[] = {{"stride_length_m", "m", 2, &GaitSummary::strideLength_m},
+  static constexpr Compared kQuantities[] = {{"stride_length_m", "m", 2, &GaitSummary::strideLength_m},
                                              {"stride_time_s", "s", 2, &GaitSummary::strideTime_s},
                                              {"speed_mps", "m/s", 2, &GaitSummary::speed_mps},
                                              {"stance_pct", "%", 1, &GaitSummary::stancePct}};
   std::vector<SymmetryItem> items;
-  for (const Quantity& q : kQuantities) {
+  for (const Compared& q : kQuantities) {
     const Statistic& l = left.*q.field;
     const Statistic& r = right.*q.field;
     const double mean = (l.mean + r.mean) / 2;
@@ -49,6 +49,20 @@ std::vector<SymmetryItem> leftRightSymmetry(const std::string& placement, const 
   add("step_time_s", "s", l.stepTime_s.mean, r.stepTime_s.mean, 2);
   add("double_support_pct", "%", l.doubleSupportPct.mean, r.doubleSupportPct.mean, 1);
   return items;
+}
+
+std::vector<SymmetryItem> twoFeetSymmetry(const std::string& placement, const GaitSummary& thisSummary,
+                                          const std::vector<StrideResult>& thisStrides, const GaitSummary& otherSummary,
+                                          const std::vector<StrideResult>& otherStrides,
+                                          std::optional<double> otherOffset_s) {
+  if (!otherOffset_s) return leftRightSymmetry(placement, thisSummary, otherSummary);
+  return leftRightSymmetry(placement, thisSummary, otherSummary,
+                           bilateralTiming(thisStrides, otherStrides, *otherOffset_s),
+                           bilateralTiming(otherStrides, thisStrides, -*otherOffset_s));
+}
+
+bool timesSteps(const std::vector<SymmetryItem>& items) {
+  return std::any_of(items.begin(), items.end(), [](const SymmetryItem& i) { return i.key == "step_time_s"; });
 }
 
 std::vector<SymmetryItem> sidedStepSymmetry(const SegmentAnalysis& a) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,17 @@ std::vector<SymmetryItem> leftRightSymmetry(const std::string& placement, const 
 std::vector<SymmetryItem> leftRightSymmetry(const std::string& placement, const GaitSummary& thisFoot,
                                             const GaitSummary& otherFoot, const BilateralTiming& thisTiming,
                                             const BilateralTiming& otherTiming);
+
+// Both feet's comparison from their analyses: the summaries' means, and, when the two recordings are on one
+// time base, step time and double support too. `otherOffset_s`: the other recording's first sample on this
+// one's clock, from this one's first sample; none when the clocks could not be aligned.
+std::vector<SymmetryItem> twoFeetSymmetry(const std::string& placement, const GaitSummary& thisSummary,
+                                          const std::vector<StrideResult>& thisStrides, const GaitSummary& otherSummary,
+                                          const std::vector<StrideResult>& otherStrides,
+                                          std::optional<double> otherOffset_s);
+
+// Whether a comparison times the steps (step_time_s is among its items).
+bool timesSteps(const std::vector<SymmetryItem>& items);
 
 // One sensor's left / right step times, where its initial contacts know their sides (the lower back's, from
 // the pelvis's turning): each step runs from one initial contact to the next and is the side of the foot

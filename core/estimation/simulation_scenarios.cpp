@@ -187,15 +187,22 @@ Result<SimulatedSession> simulateWalkSession(const std::string& name, const Walk
   return s;
 }
 
-Result<SimulatedSession> simulateLeftFootSession(const std::string& name, std::uint64_t seed, double rateHz) {
+namespace {
+// The seed's cadence a scenario's name ends in ("shank-walk-110": 110), if it is one of its four.
+std::optional<double> seedCadenceOf(const std::string& name) {
   const std::string cadence = name.substr(name.rfind('-') + 1);
-  if (cadence != "90" && cadence != "100" && cadence != "110" && cadence != "120") {
-    return fail("unknown scenario '" + name + "' (left-walk-90/100/110/120)");
-  }
+  if (cadence != "90" && cadence != "100" && cadence != "110" && cadence != "120") return std::nullopt;
+  return std::stod(cadence);
+}
+}  // namespace
+
+Result<SimulatedSession> simulateLeftFootSession(const std::string& name, std::uint64_t seed, double rateHz) {
+  const auto cadence = seedCadenceOf(name);
+  if (!cadence) return fail("unknown scenario '" + name + "' (left-walk-90/100/110/120)");
   // The feet alternate: the left lands half a stride after the right, on the same clock. The simulated
   // walk is straight and level, so the left foot's motion is the right's, later (the stance still at the
   // end is as much longer).
-  WalkSpec spec = straightWalkSpec(std::stod(cadence), 20);
+  WalkSpec spec = straightWalkSpec(*cadence, 20);
   spec.standStill_s += spec.strides.front().duration_s / 2;
   auto s = simulateWalkSession(name, spec, seed, rateHz);
   if (s) s->recording.placement = "foot_left";
@@ -204,11 +211,9 @@ Result<SimulatedSession> simulateLeftFootSession(const std::string& name, std::u
 
 Result<SimulatedSession> simulateLegSession(const std::string& name, std::uint64_t seed, double rateHz) {
   // "shank-walk-110": the leg of walk-110 (the seed's cadences 90, 100, 110, 120).
-  const std::string cadence = name.substr(name.rfind('-') + 1);
-  if (cadence != "90" && cadence != "100" && cadence != "110" && cadence != "120") {
-    return fail("unknown scenario '" + name + "' (shank-walk-90/100/110/120, thigh-walk-...)");
-  }
-  const WalkSpec spec = straightWalkSpec(std::stod(cadence), 20);
+  const auto cadence = seedCadenceOf(name);
+  if (!cadence) return fail("unknown scenario '" + name + "' (shank-walk-90/100/110/120, thigh-walk-...)");
+  const WalkSpec spec = straightWalkSpec(*cadence, 20);
   auto s = simulateWalkSession(name, spec, seed, rateHz);
   if (!s) return s;
   const WalkTruth foot{s->truth, s->strides, s->distance_m};

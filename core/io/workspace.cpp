@@ -217,6 +217,15 @@ Result<std::vector<Patient>> Workspace::findPatients(const std::string& text) {
   return out;
 }
 
+Result<std::optional<Patient>> Workspace::patientByPseudonym(const std::string& pseudonym) {
+  auto found = findPatients(pseudonym);
+  if (!found) return failure<std::optional<Patient>>(found.error());
+  for (const Patient& p : *found) {
+    if (p.pseudonym == pseudonym) return std::optional<Patient>(p);
+  }
+  return std::optional<Patient>();
+}
+
 Result<std::int64_t> Workspace::addSession(const SessionRecord& s) {
   auto st = m_db.prepare(
       "INSERT INTO session(patient_id, date, protocol, placement, device, calibration_id) VALUES(?, ?, ?, ?, ?, ?)");
@@ -635,12 +644,11 @@ Result<ImportedPatient> readPatientExport(const nlohmann::ordered_json& in) {
 Result<std::int64_t> Workspace::importPatient(const nlohmann::ordered_json& in) {
   auto imported = readPatientExport(in);
   if (!imported) return failure<std::int64_t>(imported.error());
-  auto existing = findPatients(imported->patient.pseudonym);
+  auto existing = patientByPseudonym(imported->patient.pseudonym);
   if (!existing) return failure<std::int64_t>(existing.error());
-  for (const Patient& p : *existing) {
-    if (p.pseudonym == imported->patient.pseudonym) {
-      return fail("a patient '" + p.pseudonym + "' is already in this workspace: nothing imported", m_db.file());
-    }
+  if (*existing) {
+    return fail("a patient '" + imported->patient.pseudonym + "' is already in this workspace: nothing imported",
+                m_db.file());
   }
   auto patientId = addPatient(imported->patient);
   if (!patientId) return patientId;

@@ -89,8 +89,9 @@ class Workspace {
   [[nodiscard]] const std::string& path() const { return m_db.file(); }
 
   Result<std::int64_t> addPatient(const Patient& patient);
-  Result<void> updatePatient(const Patient& patient);                       // by id; audited
-  Result<std::vector<Patient>> findPatients(const std::string& text = {});  // pseudonym or name contains text
+  Result<void> updatePatient(const Patient& patient);                               // by id; audited
+  Result<std::vector<Patient>> findPatients(const std::string& text = {});          // pseudonym or name contains text
+  Result<std::optional<Patient>> patientByPseudonym(const std::string& pseudonym);  // exactly that one
   Result<std::int64_t> addSession(const SessionRecord& session);
   Result<std::vector<SessionRecord>> sessionsOf(std::int64_t patientId);
 

@@ -89,9 +89,7 @@ class ReportWriter : public ReportPainter {
       y += 2;
       QString note = tr("The strides, plots and path of this report are the %1's.")
                          .arg(m_c.placement == QStringLiteral("foot_left") ? tr("left foot") : tr("right foot"));
-      const bool timed = std::any_of(m_c.symmetry.begin(), m_c.symmetry.end(),
-                                     [](const SymmetryItem& i) { return i.key == "step_time_s"; });
-      if (timed) {
+      if (timesSteps(m_c.symmetry)) {
         note += QStringLiteral(" ") +
                 tr("Step time: from the other foot's heel strike to this foot's. Double support: both feet on the "
                    "ground, from this foot's heel strike to the other's toe-off and from the other's heel strike "
