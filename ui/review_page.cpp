@@ -1099,7 +1099,8 @@ bool ReviewPage::exportCsv(const QString& stridesPath, QString* error) {
   const std::string strides = segment ? formatSegmentStrideCsv(*m_segment) : formatStrideCsv(m_session->analysis());
   const QFileInfo info(stridesPath);
   const QString summaryPath = info.dir().filePath(info.completeBaseName() + QStringLiteral("_summary.csv"));
-  const std::string summary = summaryCsvHeader() + "\n" + summaryCsvCells(json["summary"]) + "\n";
+  const std::string summary =
+      summaryCsvHeader() + "\n" + summaryCsvCells(json.at("summary"), symmetryJson(m_symmetry)) + "\n";
   for (const auto& [file, text] : {std::pair{stridesPath, strides}, std::pair{summaryPath, summary}}) {
     if (auto ok = writeFileAtomically(file.toStdString(), text); !ok) {
       *error = QString::fromStdString(ok.error().describe());

@@ -64,7 +64,8 @@ int analyze(const AnalyzeOptions& o) {
     return badInput(ok.error().describe());
   }
   if (!o.summaryCsvOut.empty()) {
-    const std::string text = summaryCsvHeader() + "\n" + summaryCsvCells(run->json(o.walk)["summary"]) + "\n";
+    auto json = run->json(o.walk);
+    const std::string text = summaryCsvHeader() + "\n" + summaryCsvCells(json["summary"], json["symmetry"]) + "\n";
     if (auto ok = writeFileAtomically(o.summaryCsvOut, text); !ok) return badInput(ok.error().describe());
   }
 #ifdef PASSO_HAVE_REPORT

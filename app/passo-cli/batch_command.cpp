@@ -2,7 +2,10 @@
 // Every recording (*.csv, in DIR and its subfolders) of a cohort, analysed on a pool of threads: DIR2
 // mirrors DIR with NAME.json (the analysis) and NAME.strides.csv for each, and a cohort summary CSV with
 // one row per recording, failures included with their reason. Already-analysed recordings (their JSON is
-// newer than the recording) are skipped, so an interrupted batch resumes where it stopped.
+// newer than the recording) are skipped, so an interrupted batch resumes where it stopped. A walk recorded
+// with both feet at once (`<time>-foot_left.csv` beside `<time>-foot_right.csv`: io/recording_pair.h) is
+// analysed as `analyze --other-foot` would: each foot's row has the left / right comparison. (A shank's
+// thigh is not joined: the double-segment model needs the leg's lengths, which a batch does not have.)
 #include <algorithm>
 #include <atomic>
 #include <filesystem>
@@ -15,6 +18,7 @@
 #include "analysis_run.h"
 #include "commands.h"
 #include "io/json_util.h"
+#include "io/recording_pair.h"
 #include "io/summary_csv.h"
 #include "io/text_file.h"
 
@@ -31,10 +35,13 @@ struct Item {
   std::string name;  // relative to DIR, '/'-separated: the recording's name in the summary
   fs::path json;
   fs::path strides;
-  fs::path calibration;  // empty: nominal gains
+  fs::path calibration;                       // empty: nominal gains
+  std::optional<RecordingPartner> otherFoot;  // the other foot of the same walk
+  fs::path otherFootCalibration;
   Outcome outcome = Outcome::Failed;
   std::string message;
   nlohmann::ordered_json summary;
+  nlohmann::ordered_json symmetry;  // null without a left / right comparison
 };
 
 struct Shard {
@@ -73,6 +80,14 @@ std::vector<fs::path> findRecordings(const fs::path& dir, const fs::path& outDir
   return found;
 }
 
+// A calibration beside the recording (NAME.calibration.json) is this unit's; else the batch's.
+fs::path calibrationOf(const fs::path& recording, const std::string& batchCalibration) {
+  fs::path sidecar = recording;
+  sidecar.replace_extension(".calibration.json");
+  if (fs::exists(sidecar)) return sidecar;
+  return batchCalibration;
+}
+
 Item makeItem(const fs::path& input, const fs::path& dir, const fs::path& outDir, const std::string& calibration) {
   Item item;
   item.input = input;
@@ -82,33 +97,52 @@ Item makeItem(const fs::path& input, const fs::path& dir, const fs::path& outDir
   base.replace_extension();
   item.json = base.string() + ".json";
   item.strides = base.string() + ".strides.csv";
-  // A calibration beside the recording (NAME.calibration.json) is this unit's; else the batch's.
-  fs::path sidecar = input;
-  sidecar.replace_extension(".calibration.json");
-  if (fs::exists(sidecar)) {
-    item.calibration = sidecar;
-  } else if (!calibration.empty()) {
-    item.calibration = calibration;
-  }
+  item.calibration = calibrationOf(input, calibration);
+  item.otherFoot = recordingPartner(input);
+  if (item.otherFoot && !item.otherFoot->placement.starts_with("foot_")) item.otherFoot.reset();
+  if (item.otherFoot) item.otherFootCalibration = calibrationOf(item.otherFoot->path, calibration);
   return item;
 }
 
-// The summary of an earlier run, if its JSON is newer than the recording and readable.
+// The summary of an earlier run, if its JSON is newer than the recording (and the other foot's) and readable.
 bool loadEarlierResult(Item& item) {
   std::error_code ec;
   if (!fs::exists(item.json, ec) || fs::last_write_time(item.json, ec) < fs::last_write_time(item.input, ec)) {
     return false;
   }
+  if (item.otherFoot && fs::last_write_time(item.json, ec) < fs::last_write_time(item.otherFoot->path, ec))
+    return false;
   auto text = readTextFile(item.json.string());
   if (!text) return false;
   auto json = parseJson(*text, item.json.string());
   if (!json || !json->contains("summary")) return false;
   item.summary = (*json)["summary"];
+  if (json->contains("symmetry")) item.symmetry = (*json)["symmetry"];
   return true;
 }
 
+// The recording's analysis with the other foot's when there is one. An other foot that cannot be used
+// (unreadable, another placement inside than its name says, no strides) leaves this foot analysed alone,
+// and `note` says why: the other foot's own row reports its failure.
+Result<AnalysisRun> analyseWithOtherFoot(const Item& item, std::string& note) {
+  const std::string walk = item.input.string();
+  std::string placement;
+  auto si = siRecordingFile(walk, item.calibration.string(), "", placement);
+  if (!si) return tl::unexpected(si.error());
+  auto run = analyzeRecording(*si, placement, {}, walk);
+  if (!run || !run->foot || !item.otherFoot) return run;
+  auto other = analyzeOtherFoot(item.otherFoot->path.string(), item.otherFootCalibration.string(), *si, placement, "");
+  if (other) {
+    run->otherFoot = std::move(*other);
+  } else {
+    note = "analysed without the other foot: " + other.error().describe();
+  }
+  return run;
+}
+
 void analyse(Item& item) {
-  auto run = analyzeRecordingFile(item.input.string(), item.calibration.string(), "");
+  std::string note;
+  auto run = analyseWithOtherFoot(item, note);
   if (!run) {
     item.message = run.error().describe();
     std::error_code ec;  // an earlier result of a recording that now fails must not stay behind
@@ -120,9 +154,11 @@ void analyse(Item& item) {
     item.message = ok.error().describe();
     return;
   }
-  item.summary = run->json(item.input.string())["summary"];
+  auto json = run->json(item.input.string());
+  item.summary = json["summary"];
+  item.symmetry = json["symmetry"];
   item.outcome = Outcome::Analysed;
-  item.message = run->describe();
+  item.message = run->describe() + (note.empty() ? "" : "; " + note);
 }
 
 const char* outcomeName(Outcome o) {
@@ -138,7 +174,8 @@ std::string summaryCsv(const std::vector<Item>& items) {
   std::string out = "recording,status,message," + summaryCsvHeader() + "\n";
   for (const Item& item : items) {
     out += csvText(item.name) + "," + outcomeName(item.outcome) + "," +
-           csvText(item.outcome == Outcome::Failed ? item.message : "") + "," + summaryCsvCells(item.summary) + "\n";
+           csvText(item.outcome == Outcome::Failed ? item.message : "") + "," +
+           summaryCsvCells(item.summary, item.symmetry) + "\n";
   }
   return out;
 }

@@ -12,6 +12,7 @@ add_library(passo_io STATIC
   protocol_decoder.cpp
   protocol_encoder.cpp
   recording_csv.cpp
+  recording_pair.cpp
   recording_writer.cpp
   segment_analysis_json.cpp
   simulated_device.cpp

@@ -16,6 +16,25 @@ constexpr std::array<std::string_view, 6> kStatistics{"stride_length_m", "stride
                                                       "stance_pct",      "swing_pct",     "incline_pct"};
 constexpr std::array<std::string_view, 3> kStatisticFields{"mean", "sd", "cv_pct"};
 constexpr std::array<std::string_view, 4> kScalars{"strides", "strides_found", "distance_m", "duration_s"};
+// The left / right comparisons (gait_symmetry.h), each as its left and right means and the symmetry index.
+constexpr std::array<std::string_view, 6> kCompared{"stride_length_m", "stride_time_s", "speed_mps",
+                                                    "stance_pct",      "step_time_s",   "double_support_pct"};
+
+// "stride_length_m" -> "stride_length": an index has no unit.
+std::string_view withoutUnit(std::string_view key) {
+  return key.substr(0, key.rfind('_'));
+}
+
+const Json& symmetryItem(const Json& symmetry, std::string_view parameter) {
+  static const Json kNull;
+  if (!symmetry.is_array()) return kNull;
+  for (const Json& item : symmetry) {
+    if (!item.is_object()) continue;
+    const auto name = item.find("parameter");
+    if (name != item.end() && name->is_string() && name->get_ref<const std::string&>() == parameter) return item;
+  }
+  return kNull;
+}
 
 // Every cell but the first starts with its comma, so that an empty first cell still counts.
 void appendCell(std::string& out, const Json& value, bool first = false) {
@@ -48,7 +67,7 @@ std::string summaryCsvHeader() {
       // "stride_length_m_mean", "stride_length_cv_pct": the unit belongs to mean and sd only.
       out += ',';
       if (f == "cv_pct") {
-        out += s.substr(0, s.rfind('_'));
+        out += withoutUnit(s);
         out += "_cv_pct";
       } else {
         out += s;
@@ -58,10 +77,22 @@ std::string summaryCsvHeader() {
     }
   }
   out += ",altitude_change_m";
+  // Added after the first columns, so that a reader of the earlier layout still finds them in place.
+  out += ",cadence_steps_per_min";
+  for (std::string_view c : kCompared) {
+    for (std::string_view side : {"_left", "_right"}) {
+      out += ',';
+      out += c;
+      out += side;
+    }
+    out += ',';
+    out += withoutUnit(c);
+    out += "_si_pct";
+  }
   return out;
 }
 
-std::string summaryCsvCells(const Json& summary) {
+std::string summaryCsvCells(const Json& summary, const Json& symmetry) {
   std::string out;
   bool first = true;
   for (std::string_view s : kScalars) {
@@ -73,6 +104,11 @@ std::string summaryCsvCells(const Json& summary) {
     for (std::string_view f : kStatisticFields) appendCell(out, member(member(summary, s), f));
   }
   appendCell(out, member(summary, "altitude_change_m"));
+  appendCell(out, member(summary, "cadence_steps_per_min"));
+  for (std::string_view c : kCompared) {
+    const Json& item = symmetryItem(symmetry, c);
+    for (std::string_view field : {"left", "right", "index_pct"}) appendCell(out, member(item, field));
+  }
   return out;
 }
 

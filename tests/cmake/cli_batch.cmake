@@ -1,6 +1,8 @@
 # passo-cli batch end to end: a small cohort in nested folders with one broken recording; the summary,
-# the failure listed without stopping the batch, resuming, and shards that split the cohort exactly.
+# the failure listed without stopping the batch, resuming, and shards that split the cohort exactly; a walk
+# recorded with both feet, whose rows compare the two.
 # -DCLI=passo-cli -DWORK=scratch folder
+cmake_policy(SET CMP0007 NEW)  # empty summary cells stay list elements
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK}/cohort/site1 ${WORK}/cohort/site2)
 include(${CMAKE_CURRENT_LIST_DIR}/run_cli.cmake)
@@ -60,3 +62,60 @@ if(NOT n1 EQUAL 3 OR NOT n2 EQUAL 2)
 endif()
 run(2 "passo-cli: --shard '0/2': expected i/N" batch cohort --out shards --shard 0/2)
 run(2 "passo-cli: nowhere: not a folder" batch nowhere --out results)
+
+# A walk recorded with both feet at once (<time>-foot_left.csv beside <time>-foot_right.csv, the names the
+# recorder gives a two-sensor session) is analysed as analyze --other-foot: each foot's row has the left /
+# right comparison, step time and double support included. Simulated truth: steps of 0.6 s, the two feet
+# the same (symmetry index 0), double support 20 % of the cycle from the simulator's phase timing.
+file(MAKE_DIRECTORY ${WORK}/pair/lab)
+run(0 "" simulate walk-100 -o pair/lab/20261215-101500-foot_right --seed 21 --si)
+run(0 "" simulate left-walk-100 -o pair/lab/20261215-101500-foot_left --seed 22 --si)
+run(0 "" simulate walk-90 -o pair/lab/p06 --seed 23 --si)
+file(GLOB truths ${WORK}/pair/lab/*.truth.json)
+file(REMOVE ${truths})
+run(0 "3 recordings: 3 analysed" batch pair --out paired --jobs 2)
+
+# The value of column `name` in a summary row (no cell of these rows holds a comma).
+function(csv_cell out_var header row name)
+  string(REPLACE "," ";" names "${header}")
+  string(REPLACE "," ";" cells "${row}")
+  list(FIND names ${name} at)
+  if(at LESS 0)
+    message(FATAL_ERROR "cohort_summary.csv has no column ${name}")
+  endif()
+  list(GET cells ${at} value)
+  set(${out_var} "${value}" PARENT_SCOPE)
+endfunction()
+
+file(STRINGS ${WORK}/paired/cohort_summary.csv lines)
+list(GET lines 0 header)
+foreach(row IN ITEMS 1 2)
+  list(GET lines ${row} line)
+  csv_cell(left "${header}" "${line}" step_time_s_left)
+  csv_cell(right "${header}" "${line}" step_time_s_right)
+  csv_cell(index "${header}" "${line}" step_time_si_pct)
+  csv_cell(support "${header}" "${line}" double_support_pct_left)
+  csv_cell(lengthIndex "${header}" "${line}" stride_length_si_pct)
+  if(NOT left MATCHES "^0\\.(59[5-9]|60[0-5])" OR NOT right MATCHES "^0\\.(59[5-9]|60[0-5])"
+     OR NOT index MATCHES "^-?0\\.[0-9]" OR NOT support MATCHES "^(19\\.[5-9]|20\\.[0-4])"
+     OR NOT lengthIndex MATCHES "^-?0\\.[0-4]")
+    message(FATAL_ERROR "two feet's row: step times ${left} / ${right} s (truth 0.6), index ${index} %, "
+                        "double support ${support} % (truth 20), stride length index ${lengthIndex} %\n${line}")
+  endif()
+endforeach()
+list(GET lines 3 single)
+csv_cell(alone "${header}" "${single}" step_time_s_left)
+if(NOT single MATCHES "^\"lab/p06.csv\",analysed" OR NOT alone STREQUAL "")
+  message(FATAL_ERROR "a one-foot recording has a left / right comparison: ${single}")
+endif()
+
+# Resuming: the other foot's recording changed, so both feet are analysed again.
+file(TOUCH ${WORK}/pair/lab/20261215-101500-foot_left.csv)
+run(0 "2 analysed, 1 skipped" batch pair --out paired)
+# An other foot that is not one (its header names the right foot too): that foot is analysed alone, and
+# says why; its own row is analysed as the right foot it says it is.
+file(READ ${WORK}/pair/lab/20261215-101500-foot_left.csv text)
+string(REPLACE "# placement: foot_left" "# placement: foot_right" text "${text}")
+file(WRITE ${WORK}/pair/lab/20261215-101500-foot_left.csv "${text}")
+run(0 "foot_right.csv: analysed \\(20 strides \\(18 in the summary\\), [0-9.]+ m; analysed without the other foot: .*foot_left.csv: --other-foot: the file is a foot_right recording"
+    batch pair --out paired)

@@ -125,6 +125,18 @@ TEST(ReportValues, SummaryCsvHasAColumnForEveryCell) {
   EXPECT_EQ(header.substr(0, 36), "strides,strides_found,distance_m,dur");
   EXPECT_NE(header.find("stride_length_m_mean,stride_length_m_sd,stride_length_cv_pct"), std::string::npos);
   EXPECT_EQ(csvText("a \"b\", c"), "\"a \"\"b\"\", c\"");
+  // The left / right comparison: each parameter's two means and index, in the analysis JSON's form.
+  const nlohmann::ordered_json symmetry = nlohmann::ordered_json::parse(
+      R"([{"parameter": "step_time_s", "unit": "s", "left": 0.65, "right": 0.55, "index_pct": 16.7}])");
+  const std::string both = summaryCsvCells(empty, symmetry);
+  EXPECT_EQ(std::count(both.begin(), both.end(), ','), std::count(header.begin(), header.end(), ','));
+  EXPECT_NE(header.find(",step_time_s_left,step_time_s_right,step_time_si_pct,"), std::string::npos);
+  EXPECT_NE(both.find(",0.65,0.55,16.7,"), std::string::npos) << both;
+  // The values sit under their names: as many cells before them as columns before the names.
+  const auto commasBefore = [](const std::string& text, const std::string& what) {
+    return std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(text.find(what)), ',');
+  };
+  EXPECT_EQ(commasBefore(header, ",step_time_s_left"), commasBefore(both, ",0.65"));
 }
 
 }  // namespace passo

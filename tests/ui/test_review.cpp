@@ -367,6 +367,19 @@ class ReviewTest : public QObject {
       if (shown == 0) QVERIFY2(page.showOtherFoot(&error), qPrintable(error));
     }
     QCOMPARE(page.reportContext().placement, QStringLiteral("foot_left"));
+    // The summary CSV of the export carries the comparison (the columns of passo-cli's summary CSVs).
+    QVERIFY2(page.exportCsv(m_dir.filePath(QStringLiteral("two_feet.csv")), &error), qPrintable(error));
+    QFile summary(m_dir.filePath(QStringLiteral("two_feet_summary.csv")));
+    QVERIFY(summary.open(QIODevice::ReadOnly));
+    const QStringList lines = QString::fromUtf8(summary.readAll()).split(QLatin1Char('\n'));
+    QVERIFY(lines.size() >= 2);
+    const QStringList columns = lines[0].split(QLatin1Char(','));
+    const QStringList cells = lines[1].split(QLatin1Char(','));
+    QCOMPARE(cells.size(), columns.size());
+    for (const char* column : {"step_time_s_left", "step_time_s_right"}) {
+      const double stepTime = cells[columns.indexOf(QLatin1String(column))].toDouble();
+      QVERIFY2(std::abs(stepTime - 0.6) < 0.005, column);  // the simulated truth
+    }
     // Over the walk: both feet's strides on the one clock, the right foot's as triangles.
     page.tabs()->setCurrentIndex(1);
     page.resize(1400, 900);
