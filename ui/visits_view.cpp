@@ -5,6 +5,7 @@
 #include <QDateTime>
 #include <QDateTimeAxis>
 #include <QHeaderView>
+#include <QLegendMarker>
 #include <QLineSeries>
 #include <QScatterSeries>
 #include <QSplitter>
@@ -37,6 +38,47 @@ const std::array<TrendKey, 4> kKeys{{
 // Left / right over the visits (a rehabilitation's asymmetry): the symmetry index of these, where measured.
 const std::array<const char*, 2> kSymmetryKeys{"stride_length_m", "step_time_s"};
 
+// A visit's date as the chart's x (ms since the epoch); none when the stored date is not ISO 8601.
+std::optional<double> visitTime(const Visit& visit) {
+  const QDateTime date = QDateTime::fromString(QString::fromStdString(visit.session.date), Qt::ISODate);
+  if (!date.isValid()) return std::nullopt;
+  return static_cast<double>(date.toMSecsSinceEpoch());
+}
+
+// The dates' axis: a week either side of the visits.
+QDateTimeAxis* visitAxis(const std::vector<Visit>& visits) {
+  auto* time = new QDateTimeAxis;
+  time->setFormat(QStringLiteral("yyyy-MM-dd"));
+  time->setTitleText(VisitsView::tr("Visit"));
+  time->setTickCount(std::clamp(static_cast<int>(visits.size()) + 1, 2, 6));
+  std::optional<double> first;
+  std::optional<double> last;
+  for (const Visit& v : visits) {
+    const auto t = visitTime(v);
+    if (!t) continue;
+    first = first ? std::min(*first, *t) : *t;
+    last = last ? std::max(*last, *t) : *t;
+  }
+  if (first) {
+    time->setRange(QDateTime::fromMSecsSinceEpoch(static_cast<qint64>(*first)).addDays(-7),
+                   QDateTime::fromMSecsSinceEpoch(static_cast<qint64>(*last)).addDays(7));
+  }
+  return time;
+}
+
+void clearChart(QChart* c) {
+  c->removeAllSeries();
+  for (QAbstractAxis* axis : c->axes()) c->removeAxis(axis);
+}
+
+int pointCount(const QChartView* view) {
+  int n = 0;
+  for (QAbstractSeries* s : view->chart()->series()) {
+    if (auto* line = qobject_cast<QLineSeries*>(s); line && line->pointsVisible()) n += static_cast<int>(line->count());
+  }
+  return n;
+}
+
 }  // namespace
 
 VisitsView::VisitsView(QWidget* parent) : QWidget(parent) {
@@ -46,12 +88,20 @@ VisitsView::VisitsView(QWidget* parent) : QWidget(parent) {
   m_chart = new QChartView;
   m_chart->setRenderHint(QPainter::Antialiasing);
   m_chart->chart()->setTitle(tr("Key parameters over the visits"));
+  m_symmetryChart = new QChartView;
+  m_symmetryChart->setRenderHint(QPainter::Antialiasing);
+  m_symmetryChart->chart()->setTitle(
+      tr("Left / right symmetry index over the visits (%: + the left greater, 0 symmetric)"));
   auto* split = new QSplitter(Qt::Vertical);
   split->addWidget(m_chart);
+  split->addWidget(m_symmetryChart);
   split->addWidget(m_table);
   split->setStretchFactor(0, 3);
-  split->setStretchFactor(1, 1);
+  split->setStretchFactor(1, 2);
+  split->setStretchFactor(2, 1);
+  split->setSizes({400, 260, 160});  // in proportion: the table scrolls, the plots need the height
   m_chart->setMinimumHeight(260);
+  m_symmetryChart->setMinimumHeight(220);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(split);
@@ -62,14 +112,99 @@ int VisitsView::visitCount() const {
 }
 
 int VisitsView::trendPointCount() const {
-  int n = 0;
-  for (QAbstractSeries* s : m_chart->chart()->series()) {
-    if (auto* line = qobject_cast<QLineSeries*>(s)) n += static_cast<int>(line->count());
-  }
-  return n;
+  return pointCount(m_chart);
+}
+
+int VisitsView::symmetryPointCount() const {
+  return m_symmetryChart->isHidden() ? 0 : pointCount(m_symmetryChart);
 }
 
 void VisitsView::setVisits(const std::vector<Visit>& visits) {
+  fillTrendChart(visits);
+  fillSymmetryChart(visits);
+  fillTable(visits);
+}
+
+void VisitsView::fillTrendChart(const std::vector<Visit>& visits) {
+  QChart* c = m_chart->chart();
+  clearChart(c);
+  auto* time = visitAxis(visits);
+  auto* left = new QValueAxis;
+  left->setTitleText(tr("m, m/s, s"));
+  auto* right = new QValueAxis;
+  right->setTitleText(ReportLabels::unit("strides/min"));
+  c->addAxis(time, Qt::AlignBottom);
+  c->addAxis(left, Qt::AlignLeft);
+  c->addAxis(right, Qt::AlignRight);
+  double leftHi = 0.1;
+  double rightHi = 1;
+  for (const TrendKey& k : kKeys) {
+    auto* series = new QLineSeries;
+    series->setName(ReportLabels::parameter(k.key));
+    series->setPen(QPen(k.colour, 2));
+    series->setPointsVisible(true);
+    for (const Visit& visit : visits) {
+      const std::optional<double> v = visitValue(visit, k.key);
+      const auto t = visitTime(visit);
+      if (!v || !t) continue;
+      series->append(*t, *v);
+      (k.rightAxis ? rightHi : leftHi) = std::max(k.rightAxis ? rightHi : leftHi, *v);
+    }
+    c->addSeries(series);
+    series->attachAxis(time);
+    series->attachAxis(k.rightAxis ? right : left);
+  }
+  left->setRange(0, leftHi * 1.15);
+  right->setRange(0, rightHi * 1.15);
+}
+
+// The symmetry index (Robinson et al. 1987: 100 (L - R) / mean) of each visit where it was measured, about
+// a zero line, on a range symmetric about it so that a side's excess reads the same either way. Hidden when
+// no visit measured one (a single sensor on one foot, a leg segment).
+void VisitsView::fillSymmetryChart(const std::vector<Visit>& visits) {
+  QChart* c = m_symmetryChart->chart();
+  clearChart(c);
+  auto* time = visitAxis(visits);
+  auto* index = new QValueAxis;
+  index->setTitleText(tr("SI (%)"));
+  index->setTickCount(5);
+  index->setLabelFormat(QStringLiteral("%.0f"));
+  c->addAxis(time, Qt::AlignBottom);
+  c->addAxis(index, Qt::AlignLeft);
+  double largest = 0;
+  bool measured = false;
+  for (std::size_t k = 0; k < kSymmetryKeys.size(); ++k) {
+    auto* series = new QLineSeries;
+    series->setName(ReportLabels::parameter(kSymmetryKeys[k]));
+    series->setPen(QPen(kKeys[k + 1].colour, 2));  // stride length's colour, then stride time's for step time
+    series->setPointsVisible(true);
+    for (const Visit& visit : visits) {
+      const std::optional<double> si = visitSymmetryIndex(visit, kSymmetryKeys[k]);
+      const auto t = visitTime(visit);
+      if (!si || !t) continue;
+      series->append(*t, *si);
+      largest = std::max(largest, std::abs(*si));
+      measured = true;
+    }
+    c->addSeries(series);
+    series->attachAxis(time);
+    series->attachAxis(index);
+  }
+  const double range = std::max(10.0, std::ceil(largest * 1.2 / 10) * 10);  // ticks at round tens
+  index->setRange(-range, range);
+  auto* zero = new QLineSeries;
+  zero->setName(tr("symmetric"));
+  zero->setPen(QPen(Qt::gray, 1, Qt::DashLine));
+  zero->append(static_cast<double>(time->min().toMSecsSinceEpoch()), 0);
+  zero->append(static_cast<double>(time->max().toMSecsSinceEpoch()), 0);
+  c->addSeries(zero);
+  zero->attachAxis(time);
+  zero->attachAxis(index);
+  for (QLegendMarker* marker : c->legend()->markers(zero)) marker->setVisible(false);
+  m_symmetryChart->setVisible(measured);
+}
+
+void VisitsView::fillTable(const std::vector<Visit>& visits) {
   QStringList header{tr("Date"), tr("Protocol")};
   for (const TrendKey& k : kKeys) header << ReportLabels::withUnit(k.key, k.unit);
   for (const char* key : kSymmetryKeys) header << tr("%1, left / right (SI %)").arg(ReportLabels::parameter(key));
@@ -78,48 +213,6 @@ void VisitsView::setVisits(const std::vector<Visit>& visits) {
   m_table->setColumnCount(static_cast<int>(header.size()));
   m_table->setHorizontalHeaderLabels(header);
   m_table->setRowCount(static_cast<int>(visits.size()));
-
-  QChart* c = m_chart->chart();
-  c->removeAllSeries();
-  for (QAbstractAxis* axis : c->axes()) c->removeAxis(axis);
-  auto* time = new QDateTimeAxis;
-  time->setFormat(QStringLiteral("yyyy-MM-dd"));
-  time->setTitleText(tr("Visit"));
-  time->setTickCount(std::clamp(static_cast<int>(visits.size()) + 1, 2, 6));
-  auto* left = new QValueAxis;
-  left->setTitleText(tr("m, m/s, s"));
-  auto* right = new QValueAxis;
-  right->setTitleText(ReportLabels::unit("strides/min"));
-  c->addAxis(time, Qt::AlignBottom);
-  c->addAxis(left, Qt::AlignLeft);
-  c->addAxis(right, Qt::AlignRight);
-
-  double leftHi = 0.1;
-  double rightHi = 1;
-  QDateTime first;
-  QDateTime last;
-  for (const TrendKey& k : kKeys) {
-    auto* series = new QLineSeries;
-    series->setName(ReportLabels::parameter(k.key));
-    series->setPen(QPen(k.colour, 2));
-    series->setPointsVisible(true);
-    for (std::size_t row = 0; row < visits.size(); ++row) {
-      const QDateTime date = QDateTime::fromString(QString::fromStdString(visits[row].session.date), Qt::ISODate);
-      const std::optional<double> v = visitValue(visits[row], k.key);
-      if (!v || !date.isValid()) continue;
-      series->append(static_cast<double>(date.toMSecsSinceEpoch()), *v);
-      (k.rightAxis ? rightHi : leftHi) = std::max(k.rightAxis ? rightHi : leftHi, *v);
-      if (!first.isValid() || date < first) first = date;
-      if (!last.isValid() || date > last) last = date;
-    }
-    c->addSeries(series);
-    series->attachAxis(time);
-    series->attachAxis(k.rightAxis ? right : left);
-  }
-  left->setRange(0, leftHi * 1.15);
-  right->setRange(0, rightHi * 1.15);
-  if (first.isValid()) time->setRange(first.addDays(-7), last.addDays(7));
-
   for (std::size_t row = 0; row < visits.size(); ++row) {
     const Visit& v = visits[row];
     const int r = static_cast<int>(row);

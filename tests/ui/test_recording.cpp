@@ -399,6 +399,7 @@ class RecordingTest : public QObject {
     QVERIFY(!stored.contains("trajectory"));
     QCOMPARE(window.reviewPage()->visitsView()->visitCount(), 1);
     QVERIFY(window.reviewPage()->visitsView()->trendPointCount() >= 3);
+    QCOMPARE(window.reviewPage()->visitsView()->symmetryPointCount(), 0);  // one foot: no left / right
     window.reviewPage()->tabs()->setCurrentWidget(window.reviewPage()->visitsView());
     QTest::qWait(100);
     shot("5_visits");

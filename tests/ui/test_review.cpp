@@ -913,7 +913,8 @@ class ReviewTest : public QObject {
       auto a = analyzeFoot(*applyCalibration(sim->recording, truthCalibration(sim->model, sim->site.fieldUt)));
       QVERIFY(a);
       auto json = analysisJson(*a, "walk.csv");
-      // The last visit had both feet: its step-time asymmetry is stored with it.
+      // The last two visits had both feet: their asymmetry is stored with them.
+      if (k == 1) json["symmetry"] = symmetryJson({{"stride_length_m", "m", 1.25, 1.29, -3.1, 2}});
       if (k == 2) json["symmetry"] = symmetryJson({{"step_time_s", "s", 0.52, 0.58, -10.9, 2}});
       QVERIFY(ws->storeAnalysis(*sessionId, std::nullopt, json.dump(), "0.1.0"));
     }
@@ -936,7 +937,9 @@ class ReviewTest : public QObject {
     QVERIFY(stepColumn >= 0);
     QCOMPARE(table->item(2, stepColumn)->text(), QStringLiteral("-10.9"));
     QCOMPARE(table->item(1, stepColumn)->text(), QStringLiteral("—"));
-    page.visitsView()->resize(900, 600);
+    // And plotted: one stride-length index, one step-time index.
+    QCOMPARE(page.visitsView()->symmetryPointCount(), 2);
+    page.visitsView()->resize(900, 800);
     QDir().mkpath(QStringLiteral(PASSO_SCREENSHOT_DIR));
     QVERIFY(page.visitsView()->grab().save(QStringLiteral(PASSO_SCREENSHOT_DIR "/review_visits.png")));
   }
