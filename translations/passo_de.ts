@@ -427,17 +427,22 @@
         <translation>Warnung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="204"/>
+        <location filename="../ui/report/report_painter.cpp" line="206"/>
+        <source>%1: on page 2.</source>
+        <translation>%1: auf Seite 2.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="222"/>
         <source>Clinical interpretation</source>
         <translation>Klinische Beurteilung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="207"/>
+        <location filename="../ui/report/report_painter.cpp" line="225"/>
         <source>Reviewed by: ____________________</source>
         <translation>Geprüft von: ____________________</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="208"/>
+        <location filename="../ui/report/report_painter.cpp" line="226"/>
         <source>Date: ______________</source>
         <translation>Datum: ______________</translation>
     </message>
@@ -471,13 +476,13 @@
     </message>
     <message>
         <location filename="../ui/report/report_pdf.cpp" line="91"/>
-        <location filename="../ui/report/report_pdf.cpp" line="189"/>
+        <location filename="../ui/report/report_pdf.cpp" line="186"/>
         <source>left foot</source>
         <translation>linken Fußes</translation>
     </message>
     <message>
         <location filename="../ui/report/report_pdf.cpp" line="91"/>
-        <location filename="../ui/report/report_pdf.cpp" line="189"/>
+        <location filename="../ui/report/report_pdf.cpp" line="186"/>
         <source>right foot</source>
         <translation>rechten Fußes</translation>
     </message>
@@ -487,104 +492,104 @@
         <translation>Schrittzeit: vom Fersenaufsatz des anderen Fußes bis zu dem dieses Fußes. Doppelstandphase: beide Füße am Boden, vom Fersenaufsatz dieses Fußes bis zur Zehenablösung des anderen und vom Fersenaufsatz des anderen bis zur Zehenablösung dieses Fußes, in % seines Gangzyklus (Perry 1992); aus beiden Aufzeichnungen auf einer Uhr.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="120"/>
+        <location filename="../ui/report/report_pdf.cpp" line="117"/>
         <source>%1 strides found, %2 in the summary. Flagged: %3 partial (gait initiation or termination), %4 turns, %5 saturated, %6 low quality, %7 excluded by the clinician.</source>
         <translation>%1 Doppelschritte gefunden, %2 in der Zusammenfassung. Markiert: %3 unvollständig (Gangbeginn oder -ende), %4 Kurven, %5 gesättigt, %6 geringe Qualität, %7 vom Untersucher ausgeschlossen.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="129"/>
+        <location filename="../ui/report/report_pdf.cpp" line="126"/>
         <source>%1 steps back (walked backwards).</source>
         <translation>%1 Schritte zurück (rückwärts gegangen).</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="136"/>
+        <location filename="../ui/report/report_pdf.cpp" line="133"/>
         <source>Gait phases: foot pitch rate, stance shaded</source>
         <translation>Gangphasen: Nickrate des Fußes, Standphase schattiert</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="137"/>
-        <location filename="../ui/report/report_pdf.cpp" line="191"/>
+        <location filename="../ui/report/report_pdf.cpp" line="134"/>
+        <location filename="../ui/report/report_pdf.cpp" line="188"/>
         <source>Time (s)</source>
         <translation>Zeit (s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="138"/>
-        <location filename="../ui/report/report_pdf.cpp" line="225"/>
+        <location filename="../ui/report/report_pdf.cpp" line="135"/>
+        <location filename="../ui/report/report_pdf.cpp" line="222"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="168"/>
+        <location filename="../ui/report/report_pdf.cpp" line="165"/>
         <source>%1, mean ± SD of %2 cycles</source>
         <translation>%1, Mittelwert ± SA von %2 Zyklen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="169"/>
+        <location filename="../ui/report/report_pdf.cpp" line="166"/>
         <source>Gait cycle (%), heel strike to heel strike</source>
         <translation>Gangzyklus (%), Fersenaufsatz bis Fersenaufsatz</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="181"/>
+        <location filename="../ui/report/report_pdf.cpp" line="178"/>
         <source>toe-off</source>
         <translation>Zehenablösung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="188"/>
+        <location filename="../ui/report/report_pdf.cpp" line="185"/>
         <source>Stride length and speed, both feet (the %1&apos;s as triangles)</source>
         <translation>Doppelschrittlänge und Geschwindigkeit, beide Füße (die des %1 als Dreiecke)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="190"/>
+        <location filename="../ui/report/report_pdf.cpp" line="187"/>
         <source>Stride length and speed over the walk (strides in the summary)</source>
         <translation>Doppelschrittlänge und Geschwindigkeit im Verlauf (Doppelschritte der Zusammenfassung)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="192"/>
+        <location filename="../ui/report/report_pdf.cpp" line="189"/>
         <source>m, m/s</source>
         <translation>m, m/s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="218"/>
+        <location filename="../ui/report/report_pdf.cpp" line="215"/>
         <source>Gait phases and gait cycle</source>
         <translation>Gangphasen und Gangzyklus</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="223"/>
+        <location filename="../ui/report/report_pdf.cpp" line="220"/>
         <source>Foot pitch</source>
         <translation>Nickwinkel des Fußes</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="223"/>
+        <location filename="../ui/report/report_pdf.cpp" line="220"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="225"/>
+        <location filename="../ui/report/report_pdf.cpp" line="222"/>
         <source>Pitch rate</source>
         <translation>Nickrate</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="230"/>
+        <location filename="../ui/report/report_pdf.cpp" line="227"/>
         <source>HS heel strike, FF foot-flat, HO heel-off, TO toe-off (Sabatini et al. 2005). Pitch: toes up positive.</source>
         <translation>HS Fersenaufsatz, FF Fußsohlenkontakt, HO Fersenablösung, TO Zehenablösung (Sabatini et al. 2005). Nickwinkel: Zehen hoch positiv.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="269"/>
+        <location filename="../ui/report/report_pdf.cpp" line="266"/>
         <source>Top view; grid %1 m; colour: speed, blue slow to red fast; dots: foot-flat</source>
         <translation>Draufsicht; Raster %1 m; Farbe: Geschwindigkeit, blau langsam bis rot schnell; Punkte: Fußsohlenkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="283"/>
+        <location filename="../ui/report/report_pdf.cpp" line="280"/>
         <source>Flags</source>
         <translation>Markierungen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="304"/>
+        <location filename="../ui/report/report_pdf.cpp" line="301"/>
         <source>Foot path</source>
         <translation>Fußbahn</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="314"/>
+        <location filename="../ui/report/report_pdf.cpp" line="311"/>
         <source>Stride table</source>
         <translation>Doppelschritt-Tabelle</translation>
     </message>
@@ -617,88 +622,88 @@
         <translation>Doppelschritte, Methode und Warnungen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="78"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="75"/>
         <source>%1 of low quality: an implausible time or length</source>
         <translation>%1 von geringer Qualität: unplausible Dauer oder Länge</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="80"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="77"/>
         <source>%1 turning: the heading changed by more than %2 deg; </source>
         <translation>%1 in einer Kurve: die Gehrichtung änderte sich um mehr als %2°; </translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="83"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="80"/>
         <source>%1 strides found, %2 in the summary (%3). %4 initial contacts in %5 walking bouts.</source>
         <translation>%1 Doppelschritte gefunden, %2 in der Zusammenfassung (%3). %4 Initialkontakte in %5 Gehabschnitten.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="89"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="86"/>
         <source>Gait events: %1.</source>
         <translation>Gangereignisse: %1.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="92"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="89"/>
         <source>Turns of the trunk (yaw rate; El-Gohary et al. 2014): %1.</source>
         <translation>Drehungen des Rumpfes (Gierrate; El-Gohary et al. 2014): %1.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="96"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="93"/>
         <source>Stride length: not estimated (the model needs the patient&apos;s leg length or height).</source>
         <translation>Doppelschrittlänge: nicht geschätzt (das Modell braucht die Beinlänge oder Körpergröße des Patienten).</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="97"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="94"/>
         <source>Stride length: %1.</source>
         <translation>Doppelschrittlänge: %1.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="104"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="101"/>
         <source>Gait events: %1</source>
         <translation>Gangereignisse: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="105"/>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="140"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="102"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="137"/>
         <source>Time (s)</source>
         <translation>Zeit (s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="138"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="135"/>
         <source>Stride time and length over the walk (strides in the summary)</source>
         <translation>Doppelschrittdauer und -länge über den Gang (Doppelschritte in der Zusammenfassung)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="139"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="136"/>
         <source>Stride time over the walk (strides in the summary)</source>
         <translation>Doppelschrittdauer über den Gang (Doppelschritte in der Zusammenfassung)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="141"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="138"/>
         <source>s, m</source>
         <translation>s, m</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="141"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="138"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="175"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="172"/>
         <source>Flags</source>
         <translation>Markierungen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="198"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="195"/>
         <source>Gait events and strides</source>
         <translation>Gangereignisse und Doppelschritte</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="204"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="201"/>
         <source>Stride table</source>
         <translation>Doppelschritt-Tabelle</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="221"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="218"/>
         <source>No strides.</source>
         <translation>Keine Doppelschritte.</translation>
     </message>
@@ -2672,37 +2677,37 @@
         <translation>Wichtige Parameter über die Besuche</translation>
     </message>
     <message>
-        <location filename="../ui/visits_view.cpp" line="93"/>
+        <location filename="../ui/visits_view.cpp" line="94"/>
         <source>Left / right symmetry index over the visits (%: + the left greater, 0 symmetric)</source>
         <translation>Symmetrieindex links / rechts über die Besuche (%: + links größer, 0 symmetrisch)</translation>
     </message>
     <message>
-        <location filename="../ui/visits_view.cpp" line="168"/>
+        <location filename="../ui/visits_view.cpp" line="169"/>
         <source>SI (%)</source>
         <translation>SI (%)</translation>
     </message>
     <message>
-        <location filename="../ui/visits_view.cpp" line="195"/>
+        <location filename="../ui/visits_view.cpp" line="196"/>
         <source>symmetric</source>
         <translation>symmetrisch</translation>
     </message>
     <message>
-        <location filename="../ui/visits_view.cpp" line="207"/>
+        <location filename="../ui/visits_view.cpp" line="208"/>
         <source>Date</source>
         <translation>Datum</translation>
     </message>
     <message>
-        <location filename="../ui/visits_view.cpp" line="207"/>
+        <location filename="../ui/visits_view.cpp" line="208"/>
         <source>Protocol</source>
         <translation>Protokoll</translation>
     </message>
     <message>
-        <location filename="../ui/visits_view.cpp" line="209"/>
+        <location filename="../ui/visits_view.cpp" line="210"/>
         <source>%1, left / right (SI %)</source>
         <translation>%1, links / rechts (SI %)</translation>
     </message>
     <message>
-        <location filename="../ui/visits_view.cpp" line="210"/>
+        <location filename="../ui/visits_view.cpp" line="211"/>
         <source>Algorithm</source>
         <translation>Algorithmus</translation>
     </message>
@@ -2712,12 +2717,12 @@
         <translation>Besuch</translation>
     </message>
     <message>
-        <location filename="../ui/visits_view.cpp" line="132"/>
+        <location filename="../ui/visits_view.cpp" line="133"/>
         <source>m, m/s, s</source>
         <translation>m, m/s, s</translation>
     </message>
     <message>
-        <location filename="../ui/visits_view.cpp" line="223"/>
+        <location filename="../ui/visits_view.cpp" line="224"/>
         <source>not analysed</source>
         <translation>nicht analysiert</translation>
     </message>

@@ -427,17 +427,22 @@
         <translation>Avviso: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="204"/>
+        <location filename="../ui/report/report_painter.cpp" line="206"/>
+        <source>%1: on page 2.</source>
+        <translation>%1: a pagina 2.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="222"/>
         <source>Clinical interpretation</source>
         <translation>Interpretazione clinica</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="207"/>
+        <location filename="../ui/report/report_painter.cpp" line="225"/>
         <source>Reviewed by: ____________________</source>
         <translation>Revisionato da: ____________________</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="208"/>
+        <location filename="../ui/report/report_painter.cpp" line="226"/>
         <source>Date: ______________</source>
         <translation>Data: ______________</translation>
     </message>
@@ -471,13 +476,13 @@
     </message>
     <message>
         <location filename="../ui/report/report_pdf.cpp" line="91"/>
-        <location filename="../ui/report/report_pdf.cpp" line="189"/>
+        <location filename="../ui/report/report_pdf.cpp" line="186"/>
         <source>left foot</source>
         <translation>piede sinistro</translation>
     </message>
     <message>
         <location filename="../ui/report/report_pdf.cpp" line="91"/>
-        <location filename="../ui/report/report_pdf.cpp" line="189"/>
+        <location filename="../ui/report/report_pdf.cpp" line="186"/>
         <source>right foot</source>
         <translation>piede destro</translation>
     </message>
@@ -487,104 +492,104 @@
         <translation>Durata del passo: dal contatto del tallone dell&apos;altro piede a quello di questo piede. Doppio appoggio: entrambi i piedi a terra, dal contatto del tallone di questo piede al distacco dell&apos;altro e dal contatto del tallone dell&apos;altro al distacco di questo piede, in % del suo ciclo (Perry 1992); dalle due registrazioni su un unico orologio.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="120"/>
+        <location filename="../ui/report/report_pdf.cpp" line="117"/>
         <source>%1 strides found, %2 in the summary. Flagged: %3 partial (gait initiation or termination), %4 turns, %5 saturated, %6 low quality, %7 excluded by the clinician.</source>
         <translation>%1 cicli trovati, %2 nel riepilogo. Segnalati: %3 parziali (inizio o fine del cammino), %4 in curva, %5 saturati, %6 di bassa qualità, %7 esclusi dal clinico.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="129"/>
+        <location filename="../ui/report/report_pdf.cpp" line="126"/>
         <source>%1 steps back (walked backwards).</source>
         <translation>%1 passi indietro (camminato all&apos;indietro).</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="136"/>
+        <location filename="../ui/report/report_pdf.cpp" line="133"/>
         <source>Gait phases: foot pitch rate, stance shaded</source>
         <translation>Fasi del cammino: velocità di beccheggio del piede, appoggio ombreggiato</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="137"/>
-        <location filename="../ui/report/report_pdf.cpp" line="191"/>
+        <location filename="../ui/report/report_pdf.cpp" line="134"/>
+        <location filename="../ui/report/report_pdf.cpp" line="188"/>
         <source>Time (s)</source>
         <translation>Tempo (s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="138"/>
-        <location filename="../ui/report/report_pdf.cpp" line="225"/>
+        <location filename="../ui/report/report_pdf.cpp" line="135"/>
+        <location filename="../ui/report/report_pdf.cpp" line="222"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="168"/>
+        <location filename="../ui/report/report_pdf.cpp" line="165"/>
         <source>%1, mean ± SD of %2 cycles</source>
         <translation>%1, media ± DS di %2 cicli</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="169"/>
+        <location filename="../ui/report/report_pdf.cpp" line="166"/>
         <source>Gait cycle (%), heel strike to heel strike</source>
         <translation>Ciclo del passo (%), da contatto a contatto del tallone</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="181"/>
+        <location filename="../ui/report/report_pdf.cpp" line="178"/>
         <source>toe-off</source>
         <translation>distacco</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="188"/>
+        <location filename="../ui/report/report_pdf.cpp" line="185"/>
         <source>Stride length and speed, both feet (the %1&apos;s as triangles)</source>
         <translation>Lunghezza del ciclo e velocità, entrambi i piedi (quelli del %1 come triangoli)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="190"/>
+        <location filename="../ui/report/report_pdf.cpp" line="187"/>
         <source>Stride length and speed over the walk (strides in the summary)</source>
         <translation>Lunghezza del ciclo e velocità lungo il cammino (cicli nel riepilogo)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="192"/>
+        <location filename="../ui/report/report_pdf.cpp" line="189"/>
         <source>m, m/s</source>
         <translation>m, m/s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="218"/>
+        <location filename="../ui/report/report_pdf.cpp" line="215"/>
         <source>Gait phases and gait cycle</source>
         <translation>Fasi e ciclo del cammino</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="223"/>
+        <location filename="../ui/report/report_pdf.cpp" line="220"/>
         <source>Foot pitch</source>
         <translation>Beccheggio del piede</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="223"/>
+        <location filename="../ui/report/report_pdf.cpp" line="220"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="225"/>
+        <location filename="../ui/report/report_pdf.cpp" line="222"/>
         <source>Pitch rate</source>
         <translation>Velocità di beccheggio</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="230"/>
+        <location filename="../ui/report/report_pdf.cpp" line="227"/>
         <source>HS heel strike, FF foot-flat, HO heel-off, TO toe-off (Sabatini et al. 2005). Pitch: toes up positive.</source>
         <translation>HS contatto del tallone, FF piede piatto, HO sollevamento del tallone, TO distacco delle dita (Sabatini et al. 2005). Beccheggio: positivo con le punte in su.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="269"/>
+        <location filename="../ui/report/report_pdf.cpp" line="266"/>
         <source>Top view; grid %1 m; colour: speed, blue slow to red fast; dots: foot-flat</source>
         <translation>Vista dall&apos;alto; griglia %1 m; colore: velocità, blu lento, rosso veloce; punti: piede piatto</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="283"/>
+        <location filename="../ui/report/report_pdf.cpp" line="280"/>
         <source>Flags</source>
         <translation>Segnalazioni</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="304"/>
+        <location filename="../ui/report/report_pdf.cpp" line="301"/>
         <source>Foot path</source>
         <translation>Traiettoria del piede</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="314"/>
+        <location filename="../ui/report/report_pdf.cpp" line="311"/>
         <source>Stride table</source>
         <translation>Tabella dei cicli</translation>
     </message>
@@ -617,88 +622,88 @@
         <translation>Cicli, metodo e avvertenze</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="78"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="75"/>
         <source>%1 of low quality: an implausible time or length</source>
         <translation>%1 di bassa qualità: durata o lunghezza non plausibile</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="80"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="77"/>
         <source>%1 turning: the heading changed by more than %2 deg; </source>
         <translation>%1 in curva: la direzione è cambiata di più di %2°; </translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="83"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="80"/>
         <source>%1 strides found, %2 in the summary (%3). %4 initial contacts in %5 walking bouts.</source>
         <translation>%1 cicli trovati, %2 nel riepilogo (%3). %4 contatti iniziali in %5 tratti di cammino.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="89"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="86"/>
         <source>Gait events: %1.</source>
         <translation>Eventi del passo: %1.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="92"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="89"/>
         <source>Turns of the trunk (yaw rate; El-Gohary et al. 2014): %1.</source>
         <translation>Rotazioni del tronco (velocità di imbardata; El-Gohary et al. 2014): %1.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="96"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="93"/>
         <source>Stride length: not estimated (the model needs the patient&apos;s leg length or height).</source>
         <translation>Lunghezza del ciclo: non stimata (il modello richiede la lunghezza della gamba o l&apos;altezza del paziente).</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="97"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="94"/>
         <source>Stride length: %1.</source>
         <translation>Lunghezza del ciclo: %1.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="104"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="101"/>
         <source>Gait events: %1</source>
         <translation>Eventi del passo: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="105"/>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="140"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="102"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="137"/>
         <source>Time (s)</source>
         <translation>Tempo (s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="138"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="135"/>
         <source>Stride time and length over the walk (strides in the summary)</source>
         <translation>Durata e lunghezza dei cicli durante il cammino (cicli nel riepilogo)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="139"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="136"/>
         <source>Stride time over the walk (strides in the summary)</source>
         <translation>Durata dei cicli durante il cammino (cicli nel riepilogo)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="141"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="138"/>
         <source>s, m</source>
         <translation>s, m</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="141"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="138"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="175"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="172"/>
         <source>Flags</source>
         <translation>Segnalazioni</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="198"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="195"/>
         <source>Gait events and strides</source>
         <translation>Eventi del passo e cicli</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="204"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="201"/>
         <source>Stride table</source>
         <translation>Tabella dei cicli</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="221"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="218"/>
         <source>No strides.</source>
         <translation>Nessun ciclo.</translation>
     </message>
@@ -2672,37 +2677,37 @@
         <translation>Parametri principali nelle visite</translation>
     </message>
     <message>
-        <location filename="../ui/visits_view.cpp" line="93"/>
+        <location filename="../ui/visits_view.cpp" line="94"/>
         <source>Left / right symmetry index over the visits (%: + the left greater, 0 symmetric)</source>
         <translation>Indice di simmetria sinistra / destra nelle visite (%: + il sinistro maggiore, 0 simmetrico)</translation>
     </message>
     <message>
-        <location filename="../ui/visits_view.cpp" line="168"/>
+        <location filename="../ui/visits_view.cpp" line="169"/>
         <source>SI (%)</source>
         <translation>IS (%)</translation>
     </message>
     <message>
-        <location filename="../ui/visits_view.cpp" line="195"/>
+        <location filename="../ui/visits_view.cpp" line="196"/>
         <source>symmetric</source>
         <translation>simmetrico</translation>
     </message>
     <message>
-        <location filename="../ui/visits_view.cpp" line="207"/>
+        <location filename="../ui/visits_view.cpp" line="208"/>
         <source>Date</source>
         <translation>Data</translation>
     </message>
     <message>
-        <location filename="../ui/visits_view.cpp" line="207"/>
+        <location filename="../ui/visits_view.cpp" line="208"/>
         <source>Protocol</source>
         <translation>Protocollo</translation>
     </message>
     <message>
-        <location filename="../ui/visits_view.cpp" line="209"/>
+        <location filename="../ui/visits_view.cpp" line="210"/>
         <source>%1, left / right (SI %)</source>
         <translation>%1, sinistra / destra (SI %)</translation>
     </message>
     <message>
-        <location filename="../ui/visits_view.cpp" line="210"/>
+        <location filename="../ui/visits_view.cpp" line="211"/>
         <source>Algorithm</source>
         <translation>Algoritmo</translation>
     </message>
@@ -2712,12 +2717,12 @@
         <translation>Visita</translation>
     </message>
     <message>
-        <location filename="../ui/visits_view.cpp" line="132"/>
+        <location filename="../ui/visits_view.cpp" line="133"/>
         <source>m, m/s, s</source>
         <translation>m, m/s, s</translation>
     </message>
     <message>
-        <location filename="../ui/visits_view.cpp" line="223"/>
+        <location filename="../ui/visits_view.cpp" line="224"/>
         <source>not analysed</source>
         <translation>non analizzato</translation>
     </message>

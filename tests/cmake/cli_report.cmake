@@ -213,6 +213,19 @@ endif()
 if(NOT text MATCHES "Stride length and speed, both feet \\(the left foot's as triangles\\)")
   message(FATAL_ERROR "the report's plot over the walk does not show both feet:\n${text}")
 endif()
+# A crowded first page (both feet's comparison, the test's result and the normal ranges for an age and
+# sex): the strides, flags and warnings go to a page of their own rather than into the signature block.
+run(0 "20 strides" analyze walk.csv --other-foot leftwalk.csv --age 60 --sex male --protocol "10 m walk"
+    --pdf crowded.pdf)
+execute_process(COMMAND ${PDFTOTEXT} -layout -f 1 -l 1 crowded.pdf crowded1.txt WORKING_DIRECTORY ${WORK})
+execute_process(COMMAND ${PDFTOTEXT} -layout -f 2 -l 2 crowded.pdf crowded2.txt WORKING_DIRECTORY ${WORK})
+file(READ ${WORK}/crowded1.txt first)
+file(READ ${WORK}/crowded2.txt second)
+# (pdftotext writes the "fl" of "flags" as its ligature.)
+if(NOT first MATCHES "and warnings: on page 2\\.[^\n]*\n.*Clinical interpretation.*Page 1 of 4"
+   OR first MATCHES "strides found" OR NOT second MATCHES "^[ \n]*Strides, [^\n]*and warnings *\n+ *20 strides found")
+  message(FATAL_ERROR "the crowded report's first pages:\n${first}\n----\n${second}")
+endif()
 
 # The other foot's own sensor and calibration: walk-90 in raw counts from unit 9, calibrated by its own
 # simulated session. Through it the left strides are walk-90's 1.16 m; through the nominal gains they are

@@ -186,7 +186,7 @@ void ReportPainter::warnings(double& y, const std::vector<std::string>& list) {
   if (list.empty()) y += paragraph(kMarginMm, y, kTextWidthMm, tr("No warnings."));
   for (std::size_t i = 0; i < list.size(); ++i) {
     // Room for this warning and the count line after it, above the signature block's heading.
-    if (i + 1 < list.size() && y + 3 * kRowMm > kSignatureTopMm - 2) {
+    if (i + 1 < list.size() && y + 3 * kRowMm > m_textBottomMm - 2) {
       y += paragraph(
           kMarginMm, y, kTextWidthMm,
           tr("… and %n more warning(s): Review and the analysis JSON (passo-cli analyze --json) list them all.",
@@ -197,6 +197,24 @@ void ReportPainter::warnings(double& y, const std::vector<std::string>& list) {
     y += paragraph(kMarginMm, y, kTextWidthMm, tr("Warning: %1").arg(QString::fromStdString(list[i])), 8.5,
                    warningColour());
   }
+}
+
+void ReportPainter::lastSectionOfTheFirstPage(double& y, const QString& title,
+                                              const std::function<void(double&)>& body) {
+  constexpr double kLeastMm = 8 + 3 * kRowMm;  // the heading and three lines
+  if (y + kLeastMm > kSignatureTopMm - 2) {
+    if (y + kRowMm <= kSignatureTopMm - 2) paragraph(kMarginMm, y, kTextWidthMm, tr("%1: on page 2.").arg(title));
+    signature();
+    ++m_pages;
+    newPage();
+    y = kMarginMm;
+    m_textBottomMm = kPageHeightMm - kMarginMm - 3;  // above the footer: this page has no signature
+  }
+  heading(y, title);
+  y += 8;
+  body(y);
+  if (m_page == 1) signature();
+  m_textBottomMm = kSignatureTopMm;
 }
 
 void ReportPainter::signature() {

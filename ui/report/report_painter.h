@@ -52,9 +52,16 @@ class ReportPainter {
   // The clinician's part: interpretation and signature, at the foot of the first page, from here down.
   static constexpr double kSignatureTopMm = kPageHeightMm - kMarginMm - 62;
   void signature();
-  // The analysis's warnings, one paragraph each, or "No warnings."; those that would run into the
-  // signature block are counted in one line instead (the analysis JSON has every one).
+  // The analysis's warnings, one paragraph each, or "No warnings."; those that would run past the page's
+  // text (into the signature block on the first page) are counted in one line instead (the analysis JSON
+  // has every one).
   void warnings(double& y, const std::vector<std::string>& warnings);
+  // The first page's last section (strides, flags and warnings) and the signature block: the section, its
+  // heading and `body`, below `y` when it starts with room above the signature; else the first page says
+  // where it is and ends with the signature, and the section gets a page of its own (the report grows by a
+  // page: call it on the first page, before its footer is drawn). A long summary with both feet's
+  // comparison and the patient's age and sex had run the section into the signature block.
+  void lastSectionOfTheFirstPage(double& y, const QString& title, const std::function<void(double&)>& body);
   // A row's light background (tables shade every other row).
   void shade(double y);
   // The summary against the normal ranges: parameter, mean, SD, CV, band, strides; `notes` under it (the
@@ -74,7 +81,8 @@ class ReportPainter {
   QPainter m_p;
   double m_mm;
   int m_page = 1;
-  int m_pages = 0;  // set before the first page is painted: the footers say "of N"
+  int m_pages = 0;                          // set before the first page is painted: the footers say "of N"
+  double m_textBottomMm = kSignatureTopMm;  // where this page's text must end
 };
 
 // Writes a PDF through a temporary file (complete or absent): A4, no printer margins, 300 dpi; `paint`

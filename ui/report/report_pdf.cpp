@@ -99,10 +99,7 @@ class ReportWriter : public ReportPainter {
       symmetryTable(y, m_c.symmetry, note);
     }
     y += 4;
-    heading(y, tr("Strides, flags and warnings"));
-    y += 8;
-    flagsAndWarnings(y);
-    signature();
+    lastSectionOfTheFirstPage(y, tr("Strides, flags and warnings"), [this](double& at) { flagsAndWarnings(at); });
   }
 
   void flagsAndWarnings(double& y) {

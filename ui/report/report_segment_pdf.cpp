@@ -63,10 +63,7 @@ class SegmentReportWriter : public ReportPainter {
                        "pelvis's turning); the steps of the strides in the summary."));
     }
     y += 4;
-    heading(y, tr("Strides, method and warnings"));
-    y += 8;
-    methodAndWarnings(y);
-    signature();
+    lastSectionOfTheFirstPage(y, tr("Strides, method and warnings"), [this](double& at) { methodAndWarnings(at); });
   }
 
   void methodAndWarnings(double& y) {
