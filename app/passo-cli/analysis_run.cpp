@@ -78,14 +78,6 @@ Result<OtherFoot> analyzeOtherFoot(const std::string& file, const std::string& c
   return other;
 }
 
-Result<AnalysisRun> analyzeRecordingFile(const std::string& walk, const std::string& calibration,
-                                         const std::string& placementOption, const ModelOptions& model) {
-  std::string placement;
-  auto si = siRecordingFile(walk, calibration, placementOption, placement);
-  if (!si) return tl::unexpected(si.error());
-  return analyzeRecording(*si, placement, model, walk);
-}
-
 Result<AnalysisRun> analyzeRecording(const Recording& si, const std::string& placement, const ModelOptions& model,
                                      const std::string& walk, const FootAnalysisSettings& foot) {
   AnalysisRun run;

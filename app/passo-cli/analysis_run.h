@@ -28,9 +28,8 @@ struct OtherFoot {
   bool onOneTimeBase = false;
 };
 
-// Reads a recording, applies its calibration (or the nominal gains) and analyses it for its placement:
-// the one path from a file to an analysis that `analyze`, `batch` and `fit-model` share. Placement: the
-// argument, else the recording's header, else a foot (interfaces.md: never guessed from the file name).
+// A recording's analysis for its placement (siRecordingFile, then analyzeRecording: the one path from a
+// file to an analysis that `analyze`, `batch` and `fit-model` share).
 struct AnalysisRun {
   std::string placement;                       // as resolved
   std::optional<FootAnalysis> foot;            // foot_left, foot_right
@@ -50,8 +49,6 @@ struct AnalysisRun {
   [[nodiscard]] const std::vector<std::string>& warnings() const;
   [[nodiscard]] std::string describe() const;  // "12 strides (10 in the summary), 15.2 m"
 };
-Result<AnalysisRun> analyzeRecordingFile(const std::string& walk, const std::string& calibration,
-                                         const std::string& placement, const ModelOptions& model = {});
 
 // Reads the same leg's thigh recording (`--thigh`, nominal gains) into the model's inputs, on the shank's
 // time base (two devices recorded at once: each file's device clock, io/device_clock.h).
@@ -71,7 +68,8 @@ Result<OtherFoot> analyzeOtherFoot(const std::string& file, const std::string& c
 Result<AnalysisRun> analyzeRecording(const Recording& si, const std::string& placement, const ModelOptions& model,
                                      const std::string& walk, const FootAnalysisSettings& foot = {});
 
-// Reads and converts a recording to SI with its calibration (or the nominal gains); resolves the placement.
+// Reads and converts a recording to SI with its calibration (or the nominal gains); resolves the placement:
+// the argument, else the recording's header, else a foot (interfaces.md: never guessed from the file name).
 // Without a calibration file, a `workspace` gives the latest calibration it holds for the recording's unit
 // (its `# device:`), the one the GUI's wizard stored.
 Result<Recording> siRecordingFile(const std::string& walk, const std::string& calibration, const std::string& placement,

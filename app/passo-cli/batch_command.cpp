@@ -40,6 +40,7 @@ struct Item {
   fs::path otherFootCalibration;
   Outcome outcome = Outcome::Failed;
   std::string message;
+  std::string caveat;  // analysed, but not as asked: the other foot could not be used, and why
   nlohmann::ordered_json summary;
   nlohmann::ordered_json symmetry;  // null without a left / right comparison
 };
@@ -123,7 +124,7 @@ bool loadEarlierResult(Item& item) {
 
 // The recording's analysis with the other foot's when there is one. An other foot that cannot be used
 // (unreadable, another placement inside than its name says, no strides) leaves this foot analysed alone,
-// and `note` says why: the other foot's own row reports its failure.
+// and `note` says why (in the summary's message cell); the other foot's own row reports its own failure.
 Result<AnalysisRun> analyseWithOtherFoot(const Item& item, std::string& note) {
   const std::string walk = item.input.string();
   std::string placement;
@@ -141,8 +142,7 @@ Result<AnalysisRun> analyseWithOtherFoot(const Item& item, std::string& note) {
 }
 
 void analyse(Item& item) {
-  std::string note;
-  auto run = analyseWithOtherFoot(item, note);
+  auto run = analyseWithOtherFoot(item, item.caveat);
   if (!run) {
     item.message = run.error().describe();
     std::error_code ec;  // an earlier result of a recording that now fails must not stay behind
@@ -158,7 +158,7 @@ void analyse(Item& item) {
   item.summary = json["summary"];
   item.symmetry = json["symmetry"];
   item.outcome = Outcome::Analysed;
-  item.message = run->describe() + (note.empty() ? "" : "; " + note);
+  item.message = run->describe() + (item.caveat.empty() ? "" : "; " + item.caveat);
 }
 
 const char* outcomeName(Outcome o) {
@@ -174,7 +174,7 @@ std::string summaryCsv(const std::vector<Item>& items) {
   std::string out = "recording,status,message," + summaryCsvHeader() + "\n";
   for (const Item& item : items) {
     out += csvText(item.name) + "," + outcomeName(item.outcome) + "," +
-           csvText(item.outcome == Outcome::Failed ? item.message : "") + "," +
+           csvText(item.outcome == Outcome::Failed ? item.message : item.caveat) + "," +
            summaryCsvCells(item.summary, item.symmetry) + "\n";
   }
   return out;

@@ -119,3 +119,8 @@ string(REPLACE "# placement: foot_left" "# placement: foot_right" text "${text}"
 file(WRITE ${WORK}/pair/lab/20261215-101500-foot_left.csv "${text}")
 run(0 "foot_right.csv: analysed \\(20 strides \\(18 in the summary\\), [0-9.]+ m; analysed without the other foot: .*foot_left.csv: --other-foot: the file is a foot_right recording"
     batch pair --out paired)
+file(STRINGS ${WORK}/paired/cohort_summary.csv lines)
+list(GET lines 2 right)
+if(NOT right MATCHES "^\"lab/20261215-101500-foot_right.csv\",analysed,\"analysed without the other foot: [^\"]+\",")
+  message(FATAL_ERROR "the summary row of a foot analysed alone does not say why: ${right}")
+endif()
