@@ -223,198 +223,243 @@
 <context>
     <name>ReportPainter</name>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="65"/>
+        <location filename="../ui/report/report_painter.cpp" line="68"/>
         <source>Parameter</source>
         <translation>Parameter</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="65"/>
+        <location filename="../ui/report/report_painter.cpp" line="68"/>
         <source>Mean</source>
         <translation>Mittelwert</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="65"/>
+        <location filename="../ui/report/report_painter.cpp" line="68"/>
         <source>SD</source>
         <translation>SA</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="65"/>
+        <location filename="../ui/report/report_painter.cpp" line="68"/>
         <source>CV %</source>
         <translation>VK %</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="65"/>
+        <location filename="../ui/report/report_painter.cpp" line="68"/>
         <source>Normal range ¹</source>
         <translation>Normbereich ¹</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="65"/>
+        <location filename="../ui/report/report_painter.cpp" line="68"/>
         <source>Strides</source>
         <translation>Doppelschritte</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="87"/>
+        <location filename="../ui/report/report_painter.cpp" line="90"/>
         <source>within</source>
         <translation>innerhalb</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="88"/>
+        <location filename="../ui/report/report_painter.cpp" line="91"/>
         <source>outside</source>
         <translation>außerhalb</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="99"/>
+        <location filename="../ui/report/report_painter.cpp" line="102"/>
         <source>Normal range: mean ± 1 SD of healthy adults of this age decade and sex, comfortable speed (%1).</source>
         <translation>Normbereich: Mittelwert ± 1 SA gesunder Erwachsener dieses Altersjahrzehnts und Geschlechts, bequeme Geschwindigkeit (%1).</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="102"/>
+        <location filename="../ui/report/report_painter.cpp" line="105"/>
         <source>No normative band: age and sex not given.</source>
         <translation>Kein Normbereich: Alter und Geschlecht nicht angegeben.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="109"/>
+        <location filename="../ui/report/report_painter.cpp" line="112"/>
         <source>Left / right</source>
         <translation>Links / rechts</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="109"/>
+        <location filename="../ui/report/report_painter.cpp" line="112"/>
         <source>Left</source>
         <translation>Links</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="109"/>
+        <location filename="../ui/report/report_painter.cpp" line="112"/>
         <source>Right</source>
         <translation>Rechts</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="109"/>
+        <location filename="../ui/report/report_painter.cpp" line="112"/>
         <source>Symmetry index (%)</source>
         <translation>Symmetrieindex (%)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="142"/>
+        <location filename="../ui/report/report_painter.cpp" line="145"/>
         <source>Passo %1, algorithm %2 — %3</source>
         <translation>Passo %1, Algorithmus %2 — %3</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="145"/>
+        <location filename="../ui/report/report_painter.cpp" line="148"/>
         <source>no patient</source>
         <translation>kein Patient</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="147"/>
+        <location filename="../ui/report/report_painter.cpp" line="150"/>
         <source>Page %1 of %2</source>
         <translation>Seite %1 von %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="153"/>
+        <location filename="../ui/report/report_painter.cpp" line="156"/>
         <source>%1 samples at %2 Hz, %3 s</source>
         <translation>%1 Abtastwerte bei %2 Hz, %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="155"/>
+        <location filename="../ui/report/report_painter.cpp" line="158"/>
         <source>Gait assessment report</source>
         <translation>Befund der Ganganalyse</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="158"/>
+        <location filename="../ui/report/report_painter.cpp" line="161"/>
         <source>female</source>
         <translation>weiblich</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="158"/>
+        <location filename="../ui/report/report_painter.cpp" line="161"/>
         <source>male</source>
         <translation>männlich</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="159"/>
+        <location filename="../ui/report/report_painter.cpp" line="162"/>
         <source>%1 years</source>
         <translation>%1 Jahre</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="159"/>
-        <location filename="../ui/report/report_painter.cpp" line="161"/>
+        <location filename="../ui/report/report_painter.cpp" line="162"/>
+        <location filename="../ui/report/report_painter.cpp" line="164"/>
         <source>not given</source>
         <translation>nicht angegeben</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="161"/>
+        <location filename="../ui/report/report_painter.cpp" line="164"/>
         <source>Patient</source>
         <translation>Patient</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="162"/>
+        <location filename="../ui/report/report_painter.cpp" line="165"/>
         <source>Age, sex</source>
         <translation>Alter, Geschlecht</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="163"/>
+        <location filename="../ui/report/report_painter.cpp" line="166"/>
         <source>Session</source>
         <translation>Sitzung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="164"/>
+        <location filename="../ui/report/report_painter.cpp" line="167"/>
         <source>Test protocol</source>
         <translation>Testprotokoll</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="164"/>
+        <location filename="../ui/report/report_painter.cpp" line="167"/>
         <source>free walk</source>
         <translation>freies Gehen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="165"/>
+        <location filename="../ui/report/report_painter.cpp" line="168"/>
         <source>Test result</source>
         <translation>Testergebnis</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="165"/>
+        <location filename="../ui/report/report_painter.cpp" line="168"/>
         <source>none for this protocol</source>
         <translation>keines für dieses Protokoll</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="166"/>
+        <location filename="../ui/report/report_painter.cpp" line="169"/>
         <source>Sensor placement</source>
         <translation>Sensorposition</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="167"/>
+        <location filename="../ui/report/report_painter.cpp" line="170"/>
         <source>Recording</source>
         <translation>Aufnahme</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="174"/>
+        <location filename="../ui/report/report_painter.cpp" line="177"/>
         <source>Calibration</source>
         <translation>Kalibrierung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="175"/>
+        <location filename="../ui/report/report_painter.cpp" line="178"/>
         <source>Clinician</source>
         <translation>Untersucher</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="171"/>
+        <location filename="../ui/report/report_painter.cpp" line="277"/>
+        <source>The patient&apos;s visits</source>
+        <translation>Die Besuche des Patienten</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="279"/>
+        <source>Each visit&apos;s analysis as stored in the workspace (as the clinician left it); this report&apos;s in bold. SI: the left / right symmetry index (Robinson et al. 1987), where both feet or the lower back&apos;s steps by side were measured.</source>
+        <translation>Die Analyse jedes Besuchs, wie sie im Arbeitsbereich gespeichert ist (wie der Kliniker sie hinterlassen hat); die dieses Berichts fett. SI: der Symmetrieindex links / rechts (Robinson et al. 1987), wo beide Füße oder die Schritte des unteren Rückens nach Seite gemessen wurden.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="283"/>
+        <source>The latest %1 of %2 visits.</source>
+        <translation>Die letzten %1 von %2 Besuchen.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="289"/>
+        <source>Date</source>
+        <translation>Datum</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="290"/>
+        <source>Protocol</source>
+        <translation>Protokoll</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="294"/>
+        <source>%1 SI (%)</source>
+        <translation>%1 SI (%)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="325"/>
+        <source>Speed and stride length over the visits</source>
+        <translation>Geschwindigkeit und Doppelschrittlänge über die Besuche</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="331"/>
+        <source>Days since the first of these visits (%1)</source>
+        <translation>Tage seit dem ersten dieser Besuche (%1)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="332"/>
+        <source>m/s, m</source>
+        <translation>m/s, m</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="174"/>
         <source>Other foot</source>
         <translation>Anderer Fuß</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="126"/>
+        <location filename="../ui/report/report_painter.cpp" line="129"/>
         <source>Symmetry index (Robinson et al. 1987): (left - right) / mean of the two x 100 %; 0 is symmetric, positive where the left is the larger.</source>
         <translation>Symmetrieindex (Robinson et al. 1987): (links - rechts) / Mittel der beiden x 100 %; 0 ist symmetrisch, positiv, wo links größer ist.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="172"/>
+        <location filename="../ui/report/report_painter.cpp" line="175"/>
         <source>%1 — in the left / right comparison under the summary</source>
         <translation>%1 — im Links-rechts-Vergleich unter der Zusammenfassung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="186"/>
+        <location filename="../ui/report/report_painter.cpp" line="189"/>
         <source>No warnings.</source>
         <translation>Keine Warnungen.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/report_painter.cpp" line="192"/>
+        <location filename="../ui/report/report_painter.cpp" line="195"/>
         <source>… and %n more warning(s): Review and the analysis JSON (passo-cli analyze --json) list them all.</source>
         <translation>
             <numerusform>… und %n weitere Warnung: die Auswertung und das Analyse-JSON (passo-cli analyze --json) führen alle auf.</numerusform>
@@ -422,27 +467,27 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="197"/>
+        <location filename="../ui/report/report_painter.cpp" line="200"/>
         <source>Warning: %1</source>
         <translation>Warnung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="206"/>
+        <location filename="../ui/report/report_painter.cpp" line="209"/>
         <source>%1: on page 2.</source>
         <translation>%1: auf Seite 2.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="222"/>
+        <location filename="../ui/report/report_painter.cpp" line="225"/>
         <source>Clinical interpretation</source>
         <translation>Klinische Beurteilung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="225"/>
+        <location filename="../ui/report/report_painter.cpp" line="228"/>
         <source>Reviewed by: ____________________</source>
         <translation>Geprüft von: ____________________</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="226"/>
+        <location filename="../ui/report/report_painter.cpp" line="229"/>
         <source>Date: ______________</source>
         <translation>Datum: ______________</translation>
     </message>
@@ -450,146 +495,146 @@
 <context>
     <name>ReportWriter</name>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="80"/>
+        <location filename="../ui/report/report_pdf.cpp" line="85"/>
         <source>Foot-mounted inertial sensor, zero-velocity-aided navigation</source>
         <translation>Inertialsensor am Fuß, Navigation mit Nullgeschwindigkeits-Stützung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="82"/>
+        <location filename="../ui/report/report_pdf.cpp" line="87"/>
         <source>Summary</source>
         <translation>Zusammenfassung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="102"/>
+        <location filename="../ui/report/report_pdf.cpp" line="107"/>
         <source>Strides, flags and warnings</source>
         <translation>Doppelschritte, Markierungen und Warnungen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="85"/>
+        <location filename="../ui/report/report_pdf.cpp" line="90"/>
         <source>Strides in the summary: those with no flag. Variability (CV) only from %1 strides. Cadence in strides (one foot) per minute.</source>
         <translation>In der Zusammenfassung: Doppelschritte ohne Markierung. Variabilität (VK) erst ab %1 Doppelschritten. Kadenz in Doppelschritten (ein Fuß) pro Minute.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="90"/>
+        <location filename="../ui/report/report_pdf.cpp" line="95"/>
         <source>The strides, plots and path of this report are the %1&apos;s.</source>
         <translation>Die Doppelschritte, Diagramme und der Pfad dieses Berichts sind die des %1.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="91"/>
-        <location filename="../ui/report/report_pdf.cpp" line="186"/>
+        <location filename="../ui/report/report_pdf.cpp" line="96"/>
+        <location filename="../ui/report/report_pdf.cpp" line="191"/>
         <source>left foot</source>
         <translation>linken Fußes</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="91"/>
-        <location filename="../ui/report/report_pdf.cpp" line="186"/>
+        <location filename="../ui/report/report_pdf.cpp" line="96"/>
+        <location filename="../ui/report/report_pdf.cpp" line="191"/>
         <source>right foot</source>
         <translation>rechten Fußes</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="94"/>
+        <location filename="../ui/report/report_pdf.cpp" line="99"/>
         <source>Step time: from the other foot&apos;s heel strike to this foot&apos;s. Double support: both feet on the ground, from this foot&apos;s heel strike to the other&apos;s toe-off and from the other&apos;s heel strike to this foot&apos;s toe-off, in % of this foot&apos;s gait cycle (Perry 1992); from both recordings on one clock.</source>
         <translation>Schrittzeit: vom Fersenaufsatz des anderen Fußes bis zu dem dieses Fußes. Doppelstandphase: beide Füße am Boden, vom Fersenaufsatz dieses Fußes bis zur Zehenablösung des anderen und vom Fersenaufsatz des anderen bis zur Zehenablösung dieses Fußes, in % seines Gangzyklus (Perry 1992); aus beiden Aufzeichnungen auf einer Uhr.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="117"/>
+        <location filename="../ui/report/report_pdf.cpp" line="122"/>
         <source>%1 strides found, %2 in the summary. Flagged: %3 partial (gait initiation or termination), %4 turns, %5 saturated, %6 low quality, %7 excluded by the clinician.</source>
         <translation>%1 Doppelschritte gefunden, %2 in der Zusammenfassung. Markiert: %3 unvollständig (Gangbeginn oder -ende), %4 Kurven, %5 gesättigt, %6 geringe Qualität, %7 vom Untersucher ausgeschlossen.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="126"/>
+        <location filename="../ui/report/report_pdf.cpp" line="131"/>
         <source>%1 steps back (walked backwards).</source>
         <translation>%1 Schritte zurück (rückwärts gegangen).</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="133"/>
+        <location filename="../ui/report/report_pdf.cpp" line="138"/>
         <source>Gait phases: foot pitch rate, stance shaded</source>
         <translation>Gangphasen: Nickrate des Fußes, Standphase schattiert</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="134"/>
-        <location filename="../ui/report/report_pdf.cpp" line="188"/>
+        <location filename="../ui/report/report_pdf.cpp" line="139"/>
+        <location filename="../ui/report/report_pdf.cpp" line="193"/>
         <source>Time (s)</source>
         <translation>Zeit (s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="135"/>
-        <location filename="../ui/report/report_pdf.cpp" line="222"/>
+        <location filename="../ui/report/report_pdf.cpp" line="140"/>
+        <location filename="../ui/report/report_pdf.cpp" line="227"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="165"/>
+        <location filename="../ui/report/report_pdf.cpp" line="170"/>
         <source>%1, mean ± SD of %2 cycles</source>
         <translation>%1, Mittelwert ± SA von %2 Zyklen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="166"/>
+        <location filename="../ui/report/report_pdf.cpp" line="171"/>
         <source>Gait cycle (%), heel strike to heel strike</source>
         <translation>Gangzyklus (%), Fersenaufsatz bis Fersenaufsatz</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="178"/>
+        <location filename="../ui/report/report_pdf.cpp" line="183"/>
         <source>toe-off</source>
         <translation>Zehenablösung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="185"/>
+        <location filename="../ui/report/report_pdf.cpp" line="190"/>
         <source>Stride length and speed, both feet (the %1&apos;s as triangles)</source>
         <translation>Doppelschrittlänge und Geschwindigkeit, beide Füße (die des %1 als Dreiecke)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="187"/>
+        <location filename="../ui/report/report_pdf.cpp" line="192"/>
         <source>Stride length and speed over the walk (strides in the summary)</source>
         <translation>Doppelschrittlänge und Geschwindigkeit im Verlauf (Doppelschritte der Zusammenfassung)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="189"/>
+        <location filename="../ui/report/report_pdf.cpp" line="194"/>
         <source>m, m/s</source>
         <translation>m, m/s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="215"/>
+        <location filename="../ui/report/report_pdf.cpp" line="220"/>
         <source>Gait phases and gait cycle</source>
         <translation>Gangphasen und Gangzyklus</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="220"/>
+        <location filename="../ui/report/report_pdf.cpp" line="225"/>
         <source>Foot pitch</source>
         <translation>Nickwinkel des Fußes</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="220"/>
+        <location filename="../ui/report/report_pdf.cpp" line="225"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="222"/>
+        <location filename="../ui/report/report_pdf.cpp" line="227"/>
         <source>Pitch rate</source>
         <translation>Nickrate</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="227"/>
+        <location filename="../ui/report/report_pdf.cpp" line="232"/>
         <source>HS heel strike, FF foot-flat, HO heel-off, TO toe-off (Sabatini et al. 2005). Pitch: toes up positive.</source>
         <translation>HS Fersenaufsatz, FF Fußsohlenkontakt, HO Fersenablösung, TO Zehenablösung (Sabatini et al. 2005). Nickwinkel: Zehen hoch positiv.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="266"/>
+        <location filename="../ui/report/report_pdf.cpp" line="271"/>
         <source>Top view; grid %1 m; colour: speed, blue slow to red fast; dots: foot-flat</source>
         <translation>Draufsicht; Raster %1 m; Farbe: Geschwindigkeit, blau langsam bis rot schnell; Punkte: Fußsohlenkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="280"/>
+        <location filename="../ui/report/report_pdf.cpp" line="285"/>
         <source>Flags</source>
         <translation>Markierungen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="301"/>
+        <location filename="../ui/report/report_pdf.cpp" line="306"/>
         <source>Foot path</source>
         <translation>Fußbahn</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="311"/>
+        <location filename="../ui/report/report_pdf.cpp" line="316"/>
         <source>Stride table</source>
         <translation>Doppelschritt-Tabelle</translation>
     </message>
@@ -597,113 +642,113 @@
 <context>
     <name>SegmentReportWriter</name>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="50"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="56"/>
         <source>Body-worn inertial sensor: gait events from the segment&apos;s signal, stride length from a model</source>
         <translation>Am Körper getragener Inertialsensor: Gangereignisse aus dem Signal des Segments, Doppelschrittlänge aus einem Modell</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="53"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="59"/>
         <source>Summary</source>
         <translation>Zusammenfassung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="56"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="62"/>
         <source>Strides in the summary: those with no flag. Variability (CV) only from %1 strides. Cadence in steps (both feet) per minute.</source>
         <translation>Doppelschritte in der Zusammenfassung: die ohne Markierung. Variabilität (CV) erst ab %1 Doppelschritten. Kadenz in Schritten (beide Füße) pro Minute.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="62"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="68"/>
         <source>Each step from one initial contact to the next, the side of the foot that lands (from the pelvis&apos;s turning); the steps of the strides in the summary.</source>
         <translation>Jeder Schritt von einem Erstkontakt zum nächsten, die Seite des aufsetzenden Fußes (aus der Drehung des Beckens); die Schritte der Doppelschritte in der Zusammenfassung.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="66"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="72"/>
         <source>Strides, method and warnings</source>
         <translation>Doppelschritte, Methode und Warnungen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="75"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="81"/>
         <source>%1 of low quality: an implausible time or length</source>
         <translation>%1 von geringer Qualität: unplausible Dauer oder Länge</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="77"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="83"/>
         <source>%1 turning: the heading changed by more than %2 deg; </source>
         <translation>%1 in einer Kurve: die Gehrichtung änderte sich um mehr als %2°; </translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="80"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="86"/>
         <source>%1 strides found, %2 in the summary (%3). %4 initial contacts in %5 walking bouts.</source>
         <translation>%1 Doppelschritte gefunden, %2 in der Zusammenfassung (%3). %4 Initialkontakte in %5 Gehabschnitten.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="86"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="92"/>
         <source>Gait events: %1.</source>
         <translation>Gangereignisse: %1.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="89"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="95"/>
         <source>Turns of the trunk (yaw rate; El-Gohary et al. 2014): %1.</source>
         <translation>Drehungen des Rumpfes (Gierrate; El-Gohary et al. 2014): %1.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="93"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="99"/>
         <source>Stride length: not estimated (the model needs the patient&apos;s leg length or height).</source>
         <translation>Doppelschrittlänge: nicht geschätzt (das Modell braucht die Beinlänge oder Körpergröße des Patienten).</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="94"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="100"/>
         <source>Stride length: %1.</source>
         <translation>Doppelschrittlänge: %1.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="101"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="107"/>
         <source>Gait events: %1</source>
         <translation>Gangereignisse: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="102"/>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="137"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="108"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="143"/>
         <source>Time (s)</source>
         <translation>Zeit (s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="135"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="141"/>
         <source>Stride time and length over the walk (strides in the summary)</source>
         <translation>Doppelschrittdauer und -länge über den Gang (Doppelschritte in der Zusammenfassung)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="136"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="142"/>
         <source>Stride time over the walk (strides in the summary)</source>
         <translation>Doppelschrittdauer über den Gang (Doppelschritte in der Zusammenfassung)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="138"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="144"/>
         <source>s, m</source>
         <translation>s, m</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="138"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="144"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="172"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="178"/>
         <source>Flags</source>
         <translation>Markierungen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="195"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="201"/>
         <source>Gait events and strides</source>
         <translation>Gangereignisse und Doppelschritte</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="201"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="207"/>
         <source>Stride table</source>
         <translation>Doppelschritt-Tabelle</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="218"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="224"/>
         <source>No strides.</source>
         <translation>Keine Doppelschritte.</translation>
     </message>
@@ -1902,7 +1947,7 @@
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="122"/>
-        <location filename="../ui/review_page.cpp" line="1047"/>
+        <location filename="../ui/review_page.cpp" line="1057"/>
         <source>Correction refused: %1</source>
         <translation>Korrektur abgelehnt: %1</translation>
     </message>
@@ -2273,7 +2318,7 @@
     <message>
         <location filename="../ui/review_page.cpp" line="605"/>
         <location filename="../ui/review_page.cpp" line="664"/>
-        <location filename="../ui/review_page.cpp" line="991"/>
+        <location filename="../ui/review_page.cpp" line="1001"/>
         <source>Recording (*.csv)</source>
         <translation>Aufnahme (*.csv)</translation>
     </message>
@@ -2304,43 +2349,43 @@
         <translation>Keine Konstante gespeichert: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="702"/>
+        <location filename="../ui/review_page.cpp" line="712"/>
         <source>Analysing %1 min of walking…</source>
         <translation>Analyse von %1 min Gehen…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="702"/>
+        <location filename="../ui/review_page.cpp" line="712"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="757"/>
+        <location filename="../ui/review_page.cpp" line="767"/>
         <source>Angular rate</source>
         <translation>Drehrate</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="757"/>
-        <location filename="../ui/review_page.cpp" line="840"/>
+        <location filename="../ui/review_page.cpp" line="767"/>
+        <location filename="../ui/review_page.cpp" line="850"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="758"/>
+        <location filename="../ui/review_page.cpp" line="768"/>
         <source>Specific force</source>
         <translation>Spezifische Kraft</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="758"/>
+        <location filename="../ui/review_page.cpp" line="768"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="763"/>
+        <location filename="../ui/review_page.cpp" line="773"/>
         <source>&lt;b&gt;%1&lt;/b&gt; — %2 samples at %3 Hz, %4 s; %5 repeated timestamps, %6 gaps, %7 short holes</source>
         <translation>&lt;b&gt;%1&lt;/b&gt; — %2 Messwerte mit %3 Hz, %4 s; %5 wiederholte Zeitstempel, %6 Lücken, %7 kurze Aussetzer</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="730"/>
+        <location filename="../ui/review_page.cpp" line="740"/>
         <source>nominal gains of the recording</source>
         <translation>Nennverstärkungen der Aufnahme</translation>
     </message>
@@ -2350,233 +2395,233 @@
         <translation>Keine Ganganalyse: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="724"/>
+        <location filename="../ui/review_page.cpp" line="734"/>
         <source>the workspace&apos;s calibration of %1 (%2)</source>
         <translation>die im Arbeitsbereich gespeicherte Kalibrierung von %1 (%2)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="771"/>
+        <location filename="../ui/review_page.cpp" line="781"/>
         <source>calibration: %1</source>
         <translation>Kalibrierung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="838"/>
+        <location filename="../ui/review_page.cpp" line="848"/>
         <source>heel strike</source>
         <translation>Fersenaufsatz</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="838"/>
+        <location filename="../ui/review_page.cpp" line="848"/>
         <source>toe-off</source>
         <translation>Zehenablösung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="839"/>
+        <location filename="../ui/review_page.cpp" line="849"/>
         <source>Foot pitch</source>
         <translation>Nickwinkel des Fußes</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="839"/>
+        <location filename="../ui/review_page.cpp" line="849"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="840"/>
+        <location filename="../ui/review_page.cpp" line="850"/>
         <source>Pitch rate</source>
         <translation>Nickrate</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="872"/>
+        <location filename="../ui/review_page.cpp" line="882"/>
         <source> (CV %1 %)</source>
         <translation> (VK %1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="882"/>
+        <location filename="../ui/review_page.cpp" line="892"/>
         <source>paced at &lt;b&gt;%1&lt;/b&gt; steps/min (%2 strides/min), walked at %3</source>
         <translation>Takt &lt;b&gt;%1&lt;/b&gt; Schritte/min (%2 Doppelschritte/min), gegangen mit %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="893"/>
+        <location filename="../ui/review_page.cpp" line="903"/>
         <source>; %1 events moved, %2 strides excluded by you</source>
         <translation>; %1 Ereignisse verschoben, %2 Doppelschritte von Ihnen ausgeschlossen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="903"/>
+        <location filename="../ui/review_page.cpp" line="913"/>
         <source>%1 strides (%2 in the summary)%3</source>
         <translation>%1 Doppelschritte (%2 in der Zusammenfassung)%3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="928"/>
+        <location filename="../ui/review_page.cpp" line="938"/>
         <source>open one foot&apos;s recording first: the other foot&apos;s is compared with it</source>
         <translation>zuerst die Aufnahme eines Fußes öffnen: die des anderen Fußes wird mit ihr verglichen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="860"/>
+        <location filename="../ui/review_page.cpp" line="870"/>
         <source>right foot (triangles)</source>
         <translation>rechter Fuß (Dreiecke)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="860"/>
+        <location filename="../ui/review_page.cpp" line="870"/>
         <source>left foot (triangles)</source>
         <translation>linker Fuß (Dreiecke)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="898"/>
+        <location filename="../ui/review_page.cpp" line="908"/>
         <source>&lt;b&gt;Left foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Linker Fuß&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="898"/>
+        <location filename="../ui/review_page.cpp" line="908"/>
         <source>&lt;b&gt;Right foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Rechter Fuß&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="911"/>
+        <location filename="../ui/review_page.cpp" line="921"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry, step time and double support</source>
         <translation>Aufnahme des anderen Fußes %1 hinzugefügt: Links-rechts-Symmetrie, Schrittzeit und Doppelstandphase</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="914"/>
+        <location filename="../ui/review_page.cpp" line="924"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry of the means (the feet do not keep one rhythm: no step time or double support)</source>
         <translation>Aufnahme des anderen Fußes %1 hinzugefügt: Links-rechts-Symmetrie der Mittelwerte (die Füße halten keinen gemeinsamen Rhythmus: keine Schrittzeit, keine Doppelstandphase)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="918"/>
+        <location filename="../ui/review_page.cpp" line="928"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry of the means (the two recordings are not on one clock: no step time or double support)</source>
         <translation>Aufnahme des anderen Fußes %1 hinzugefügt: Links-rechts-Symmetrie der Mittelwerte (die beiden Aufnahmen laufen nicht auf einer Uhr: keine Schrittzeit, keine Doppelstandphase)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="938"/>
+        <location filename="../ui/review_page.cpp" line="948"/>
         <source>%1 is a %2 recording; the other foot&apos;s (%3) is needed</source>
         <translation>%1 ist eine %2-Aufnahme; die des anderen Fußes (%3) wird gebraucht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="967"/>
+        <location filename="../ui/review_page.cpp" line="977"/>
         <source>add the other foot&apos;s recording first</source>
         <translation>zuerst die Aufnahme des anderen Fußes hinzufügen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="985"/>
+        <location filename="../ui/review_page.cpp" line="995"/>
         <source>Showing %1; %2 is compared with it</source>
         <translation>%1 wird gezeigt; %2 wird damit verglichen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="990"/>
+        <location filename="../ui/review_page.cpp" line="1000"/>
         <source>The other foot&apos;s recording of this walk</source>
         <translation>Die Aufnahme des anderen Fußes dieses Gangs</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="995"/>
+        <location filename="../ui/review_page.cpp" line="1005"/>
         <source>Other foot</source>
         <translation>Anderer Fuß</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="995"/>
+        <location filename="../ui/review_page.cpp" line="1005"/>
         <source>The other foot&apos;s recording was not used: %1</source>
         <translation>Die Aufnahme des anderen Fußes wurde nicht verwendet: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1002"/>
+        <location filename="../ui/review_page.cpp" line="1012"/>
         <source>&lt;b&gt;Left / right&lt;/b&gt;: %1</source>
         <translation>&lt;b&gt;Links / rechts&lt;/b&gt;: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1036"/>
+        <location filename="../ui/review_page.cpp" line="1046"/>
         <source>select a stride first</source>
         <translation>zuerst einen Doppelschritt wählen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1042"/>
+        <location filename="../ui/review_page.cpp" line="1052"/>
         <source>this stride has no such event</source>
         <translation>dieser Doppelschritt hat dieses Ereignis nicht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1072"/>
+        <location filename="../ui/review_page.cpp" line="1083"/>
         <source>no analysis to report</source>
         <translation>keine Analyse für einen Befund</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1093"/>
+        <location filename="../ui/review_page.cpp" line="1105"/>
         <source>no analysis to export</source>
         <translation>keine Analyse zum Exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1115"/>
+        <location filename="../ui/review_page.cpp" line="1127"/>
         <source>no recording open</source>
         <translation>keine Aufnahme geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1130"/>
+        <location filename="../ui/review_page.cpp" line="1142"/>
         <source>Export the report</source>
         <translation>Befund exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1130"/>
+        <location filename="../ui/review_page.cpp" line="1142"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1134"/>
+        <location filename="../ui/review_page.cpp" line="1146"/>
         <source>Report</source>
         <translation>Befund</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1134"/>
+        <location filename="../ui/review_page.cpp" line="1146"/>
         <source>The report could not be written: %1</source>
         <translation>Der Befund konnte nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1136"/>
+        <location filename="../ui/review_page.cpp" line="1148"/>
         <source>Report written to %1</source>
         <translation>Befund geschrieben nach %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1141"/>
+        <location filename="../ui/review_page.cpp" line="1153"/>
         <source>Export the stride table</source>
         <translation>Doppelschritt-Tabelle exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1141"/>
+        <location filename="../ui/review_page.cpp" line="1153"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1145"/>
+        <location filename="../ui/review_page.cpp" line="1157"/>
         <source>CSV</source>
         <translation>CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1145"/>
+        <location filename="../ui/review_page.cpp" line="1157"/>
         <source>The CSV files could not be written: %1</source>
         <translation>Die CSV-Dateien konnten nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1147"/>
+        <location filename="../ui/review_page.cpp" line="1159"/>
         <source>Stride table and summary written beside %1</source>
         <translation>Doppelschritt-Tabelle und Zusammenfassung neben %1 geschrieben</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1152"/>
+        <location filename="../ui/review_page.cpp" line="1164"/>
         <source>BIDS dataset folder</source>
         <translation>Ordner des BIDS-Datensatzes</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1155"/>
-        <location filename="../ui/review_page.cpp" line="1160"/>
+        <location filename="../ui/review_page.cpp" line="1167"/>
+        <location filename="../ui/review_page.cpp" line="1172"/>
         <source>BIDS</source>
         <translation>BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1155"/>
+        <location filename="../ui/review_page.cpp" line="1167"/>
         <source>Subject label (letters and digits):</source>
         <translation>Probandenkennung (Buchstaben und Ziffern):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1160"/>
+        <location filename="../ui/review_page.cpp" line="1172"/>
         <source>The BIDS files could not be written: %1</source>
         <translation>Die BIDS-Dateien konnten nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1162"/>
+        <location filename="../ui/review_page.cpp" line="1174"/>
         <source>BIDS motion files written to %1</source>
         <translation>BIDS-Motion-Dateien geschrieben nach %1</translation>
     </message>

@@ -223,198 +223,243 @@
 <context>
     <name>ReportPainter</name>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="65"/>
+        <location filename="../ui/report/report_painter.cpp" line="68"/>
         <source>Parameter</source>
         <translation>Parametro</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="65"/>
+        <location filename="../ui/report/report_painter.cpp" line="68"/>
         <source>Mean</source>
         <translation>Media</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="65"/>
+        <location filename="../ui/report/report_painter.cpp" line="68"/>
         <source>SD</source>
         <translation>DS</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="65"/>
+        <location filename="../ui/report/report_painter.cpp" line="68"/>
         <source>CV %</source>
         <translation>CV %</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="65"/>
+        <location filename="../ui/report/report_painter.cpp" line="68"/>
         <source>Normal range ¹</source>
         <translation>Intervallo normale ¹</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="65"/>
+        <location filename="../ui/report/report_painter.cpp" line="68"/>
         <source>Strides</source>
         <translation>Cicli</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="87"/>
+        <location filename="../ui/report/report_painter.cpp" line="90"/>
         <source>within</source>
         <translation>entro</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="88"/>
+        <location filename="../ui/report/report_painter.cpp" line="91"/>
         <source>outside</source>
         <translation>fuori</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="99"/>
+        <location filename="../ui/report/report_painter.cpp" line="102"/>
         <source>Normal range: mean ± 1 SD of healthy adults of this age decade and sex, comfortable speed (%1).</source>
         <translation>Intervallo normale: media ± 1 DS di adulti sani di questa decade di età e sesso, velocità confortevole (%1).</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="102"/>
+        <location filename="../ui/report/report_painter.cpp" line="105"/>
         <source>No normative band: age and sex not given.</source>
         <translation>Nessun intervallo normativo: età e sesso non indicati.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="109"/>
+        <location filename="../ui/report/report_painter.cpp" line="112"/>
         <source>Left / right</source>
         <translation>Sinistra / destra</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="109"/>
+        <location filename="../ui/report/report_painter.cpp" line="112"/>
         <source>Left</source>
         <translation>Sinistra</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="109"/>
+        <location filename="../ui/report/report_painter.cpp" line="112"/>
         <source>Right</source>
         <translation>Destra</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="109"/>
+        <location filename="../ui/report/report_painter.cpp" line="112"/>
         <source>Symmetry index (%)</source>
         <translation>Indice di simmetria (%)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="142"/>
+        <location filename="../ui/report/report_painter.cpp" line="145"/>
         <source>Passo %1, algorithm %2 — %3</source>
         <translation>Passo %1, algoritmo %2 — %3</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="145"/>
+        <location filename="../ui/report/report_painter.cpp" line="148"/>
         <source>no patient</source>
         <translation>nessun paziente</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="147"/>
+        <location filename="../ui/report/report_painter.cpp" line="150"/>
         <source>Page %1 of %2</source>
         <translation>Pagina %1 di %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="153"/>
+        <location filename="../ui/report/report_painter.cpp" line="156"/>
         <source>%1 samples at %2 Hz, %3 s</source>
         <translation>%1 campioni a %2 Hz, %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="155"/>
+        <location filename="../ui/report/report_painter.cpp" line="158"/>
         <source>Gait assessment report</source>
         <translation>Referto di analisi del cammino</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="158"/>
+        <location filename="../ui/report/report_painter.cpp" line="161"/>
         <source>female</source>
         <translation>femmina</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="158"/>
+        <location filename="../ui/report/report_painter.cpp" line="161"/>
         <source>male</source>
         <translation>maschio</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="159"/>
+        <location filename="../ui/report/report_painter.cpp" line="162"/>
         <source>%1 years</source>
         <translation>%1 anni</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="159"/>
-        <location filename="../ui/report/report_painter.cpp" line="161"/>
+        <location filename="../ui/report/report_painter.cpp" line="162"/>
+        <location filename="../ui/report/report_painter.cpp" line="164"/>
         <source>not given</source>
         <translation>non indicato</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="161"/>
+        <location filename="../ui/report/report_painter.cpp" line="164"/>
         <source>Patient</source>
         <translation>Paziente</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="162"/>
+        <location filename="../ui/report/report_painter.cpp" line="165"/>
         <source>Age, sex</source>
         <translation>Età, sesso</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="163"/>
+        <location filename="../ui/report/report_painter.cpp" line="166"/>
         <source>Session</source>
         <translation>Sessione</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="164"/>
+        <location filename="../ui/report/report_painter.cpp" line="167"/>
         <source>Test protocol</source>
         <translation>Protocollo del test</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="164"/>
+        <location filename="../ui/report/report_painter.cpp" line="167"/>
         <source>free walk</source>
         <translation>cammino libero</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="165"/>
+        <location filename="../ui/report/report_painter.cpp" line="168"/>
         <source>Test result</source>
         <translation>Risultato del test</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="165"/>
+        <location filename="../ui/report/report_painter.cpp" line="168"/>
         <source>none for this protocol</source>
         <translation>nessuno per questo protocollo</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="166"/>
+        <location filename="../ui/report/report_painter.cpp" line="169"/>
         <source>Sensor placement</source>
         <translation>Posizione del sensore</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="167"/>
+        <location filename="../ui/report/report_painter.cpp" line="170"/>
         <source>Recording</source>
         <translation>Registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="174"/>
+        <location filename="../ui/report/report_painter.cpp" line="177"/>
         <source>Calibration</source>
         <translation>Calibrazione</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="175"/>
+        <location filename="../ui/report/report_painter.cpp" line="178"/>
         <source>Clinician</source>
         <translation>Clinico</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="171"/>
+        <location filename="../ui/report/report_painter.cpp" line="277"/>
+        <source>The patient&apos;s visits</source>
+        <translation>Le visite del paziente</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="279"/>
+        <source>Each visit&apos;s analysis as stored in the workspace (as the clinician left it); this report&apos;s in bold. SI: the left / right symmetry index (Robinson et al. 1987), where both feet or the lower back&apos;s steps by side were measured.</source>
+        <translation>L&apos;analisi di ogni visita com&apos;è conservata nell&apos;archivio (come l&apos;ha lasciata il clinico); quella di questo referto in grassetto. IS: l&apos;indice di simmetria sinistra / destra (Robinson et al. 1987), dove sono stati misurati entrambi i piedi o i passi per lato della zona lombare.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="283"/>
+        <source>The latest %1 of %2 visits.</source>
+        <translation>Le ultime %1 di %2 visite.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="289"/>
+        <source>Date</source>
+        <translation>Data</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="290"/>
+        <source>Protocol</source>
+        <translation>Protocollo</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="294"/>
+        <source>%1 SI (%)</source>
+        <translation>%1 IS (%)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="325"/>
+        <source>Speed and stride length over the visits</source>
+        <translation>Velocità e lunghezza del ciclo nelle visite</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="331"/>
+        <source>Days since the first of these visits (%1)</source>
+        <translation>Giorni dalla prima di queste visite (%1)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="332"/>
+        <source>m/s, m</source>
+        <translation>m/s, m</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="174"/>
         <source>Other foot</source>
         <translation>Altro piede</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="126"/>
+        <location filename="../ui/report/report_painter.cpp" line="129"/>
         <source>Symmetry index (Robinson et al. 1987): (left - right) / mean of the two x 100 %; 0 is symmetric, positive where the left is the larger.</source>
         <translation>Indice di simmetria (Robinson et al. 1987): (sinistra - destra) / media dei due x 100 %; 0 è simmetrico, positivo dove il sinistro è maggiore.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="172"/>
+        <location filename="../ui/report/report_painter.cpp" line="175"/>
         <source>%1 — in the left / right comparison under the summary</source>
         <translation>%1 — nel confronto sinistro / destro sotto il riepilogo</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="186"/>
+        <location filename="../ui/report/report_painter.cpp" line="189"/>
         <source>No warnings.</source>
         <translation>Nessun avviso.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/report_painter.cpp" line="192"/>
+        <location filename="../ui/report/report_painter.cpp" line="195"/>
         <source>… and %n more warning(s): Review and the analysis JSON (passo-cli analyze --json) list them all.</source>
         <translation>
             <numerusform>… e %n altro avviso: la Revisione e il JSON dell&apos;analisi (passo-cli analyze --json) li elencano tutti.</numerusform>
@@ -422,27 +467,27 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="197"/>
+        <location filename="../ui/report/report_painter.cpp" line="200"/>
         <source>Warning: %1</source>
         <translation>Avviso: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="206"/>
+        <location filename="../ui/report/report_painter.cpp" line="209"/>
         <source>%1: on page 2.</source>
         <translation>%1: a pagina 2.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="222"/>
+        <location filename="../ui/report/report_painter.cpp" line="225"/>
         <source>Clinical interpretation</source>
         <translation>Interpretazione clinica</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="225"/>
+        <location filename="../ui/report/report_painter.cpp" line="228"/>
         <source>Reviewed by: ____________________</source>
         <translation>Revisionato da: ____________________</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="226"/>
+        <location filename="../ui/report/report_painter.cpp" line="229"/>
         <source>Date: ______________</source>
         <translation>Data: ______________</translation>
     </message>
@@ -450,146 +495,146 @@
 <context>
     <name>ReportWriter</name>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="80"/>
+        <location filename="../ui/report/report_pdf.cpp" line="85"/>
         <source>Foot-mounted inertial sensor, zero-velocity-aided navigation</source>
         <translation>Sensore inerziale sul piede, navigazione con aggiornamenti a velocità nulla</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="82"/>
+        <location filename="../ui/report/report_pdf.cpp" line="87"/>
         <source>Summary</source>
         <translation>Riepilogo</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="102"/>
+        <location filename="../ui/report/report_pdf.cpp" line="107"/>
         <source>Strides, flags and warnings</source>
         <translation>Cicli, segnalazioni e avvisi</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="85"/>
+        <location filename="../ui/report/report_pdf.cpp" line="90"/>
         <source>Strides in the summary: those with no flag. Variability (CV) only from %1 strides. Cadence in strides (one foot) per minute.</source>
         <translation>Cicli nel riepilogo: quelli senza segnalazioni. Variabilità (CV) solo da %1 cicli. Cadenza in cicli (un piede) al minuto.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="90"/>
+        <location filename="../ui/report/report_pdf.cpp" line="95"/>
         <source>The strides, plots and path of this report are the %1&apos;s.</source>
         <translation>I cicli, i grafici e il percorso di questo referto sono del %1.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="91"/>
-        <location filename="../ui/report/report_pdf.cpp" line="186"/>
+        <location filename="../ui/report/report_pdf.cpp" line="96"/>
+        <location filename="../ui/report/report_pdf.cpp" line="191"/>
         <source>left foot</source>
         <translation>piede sinistro</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="91"/>
-        <location filename="../ui/report/report_pdf.cpp" line="186"/>
+        <location filename="../ui/report/report_pdf.cpp" line="96"/>
+        <location filename="../ui/report/report_pdf.cpp" line="191"/>
         <source>right foot</source>
         <translation>piede destro</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="94"/>
+        <location filename="../ui/report/report_pdf.cpp" line="99"/>
         <source>Step time: from the other foot&apos;s heel strike to this foot&apos;s. Double support: both feet on the ground, from this foot&apos;s heel strike to the other&apos;s toe-off and from the other&apos;s heel strike to this foot&apos;s toe-off, in % of this foot&apos;s gait cycle (Perry 1992); from both recordings on one clock.</source>
         <translation>Durata del passo: dal contatto del tallone dell&apos;altro piede a quello di questo piede. Doppio appoggio: entrambi i piedi a terra, dal contatto del tallone di questo piede al distacco dell&apos;altro e dal contatto del tallone dell&apos;altro al distacco di questo piede, in % del suo ciclo (Perry 1992); dalle due registrazioni su un unico orologio.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="117"/>
+        <location filename="../ui/report/report_pdf.cpp" line="122"/>
         <source>%1 strides found, %2 in the summary. Flagged: %3 partial (gait initiation or termination), %4 turns, %5 saturated, %6 low quality, %7 excluded by the clinician.</source>
         <translation>%1 cicli trovati, %2 nel riepilogo. Segnalati: %3 parziali (inizio o fine del cammino), %4 in curva, %5 saturati, %6 di bassa qualità, %7 esclusi dal clinico.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="126"/>
+        <location filename="../ui/report/report_pdf.cpp" line="131"/>
         <source>%1 steps back (walked backwards).</source>
         <translation>%1 passi indietro (camminato all&apos;indietro).</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="133"/>
+        <location filename="../ui/report/report_pdf.cpp" line="138"/>
         <source>Gait phases: foot pitch rate, stance shaded</source>
         <translation>Fasi del cammino: velocità di beccheggio del piede, appoggio ombreggiato</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="134"/>
-        <location filename="../ui/report/report_pdf.cpp" line="188"/>
+        <location filename="../ui/report/report_pdf.cpp" line="139"/>
+        <location filename="../ui/report/report_pdf.cpp" line="193"/>
         <source>Time (s)</source>
         <translation>Tempo (s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="135"/>
-        <location filename="../ui/report/report_pdf.cpp" line="222"/>
+        <location filename="../ui/report/report_pdf.cpp" line="140"/>
+        <location filename="../ui/report/report_pdf.cpp" line="227"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="165"/>
+        <location filename="../ui/report/report_pdf.cpp" line="170"/>
         <source>%1, mean ± SD of %2 cycles</source>
         <translation>%1, media ± DS di %2 cicli</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="166"/>
+        <location filename="../ui/report/report_pdf.cpp" line="171"/>
         <source>Gait cycle (%), heel strike to heel strike</source>
         <translation>Ciclo del passo (%), da contatto a contatto del tallone</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="178"/>
+        <location filename="../ui/report/report_pdf.cpp" line="183"/>
         <source>toe-off</source>
         <translation>distacco</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="185"/>
+        <location filename="../ui/report/report_pdf.cpp" line="190"/>
         <source>Stride length and speed, both feet (the %1&apos;s as triangles)</source>
         <translation>Lunghezza del ciclo e velocità, entrambi i piedi (quelli del %1 come triangoli)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="187"/>
+        <location filename="../ui/report/report_pdf.cpp" line="192"/>
         <source>Stride length and speed over the walk (strides in the summary)</source>
         <translation>Lunghezza del ciclo e velocità lungo il cammino (cicli nel riepilogo)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="189"/>
+        <location filename="../ui/report/report_pdf.cpp" line="194"/>
         <source>m, m/s</source>
         <translation>m, m/s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="215"/>
+        <location filename="../ui/report/report_pdf.cpp" line="220"/>
         <source>Gait phases and gait cycle</source>
         <translation>Fasi e ciclo del cammino</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="220"/>
+        <location filename="../ui/report/report_pdf.cpp" line="225"/>
         <source>Foot pitch</source>
         <translation>Beccheggio del piede</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="220"/>
+        <location filename="../ui/report/report_pdf.cpp" line="225"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="222"/>
+        <location filename="../ui/report/report_pdf.cpp" line="227"/>
         <source>Pitch rate</source>
         <translation>Velocità di beccheggio</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="227"/>
+        <location filename="../ui/report/report_pdf.cpp" line="232"/>
         <source>HS heel strike, FF foot-flat, HO heel-off, TO toe-off (Sabatini et al. 2005). Pitch: toes up positive.</source>
         <translation>HS contatto del tallone, FF piede piatto, HO sollevamento del tallone, TO distacco delle dita (Sabatini et al. 2005). Beccheggio: positivo con le punte in su.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="266"/>
+        <location filename="../ui/report/report_pdf.cpp" line="271"/>
         <source>Top view; grid %1 m; colour: speed, blue slow to red fast; dots: foot-flat</source>
         <translation>Vista dall&apos;alto; griglia %1 m; colore: velocità, blu lento, rosso veloce; punti: piede piatto</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="280"/>
+        <location filename="../ui/report/report_pdf.cpp" line="285"/>
         <source>Flags</source>
         <translation>Segnalazioni</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="301"/>
+        <location filename="../ui/report/report_pdf.cpp" line="306"/>
         <source>Foot path</source>
         <translation>Traiettoria del piede</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="311"/>
+        <location filename="../ui/report/report_pdf.cpp" line="316"/>
         <source>Stride table</source>
         <translation>Tabella dei cicli</translation>
     </message>
@@ -597,113 +642,113 @@
 <context>
     <name>SegmentReportWriter</name>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="50"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="56"/>
         <source>Body-worn inertial sensor: gait events from the segment&apos;s signal, stride length from a model</source>
         <translation>Sensore inerziale indossato: eventi del passo dal segnale del segmento, lunghezza del ciclo da un modello</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="53"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="59"/>
         <source>Summary</source>
         <translation>Riepilogo</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="56"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="62"/>
         <source>Strides in the summary: those with no flag. Variability (CV) only from %1 strides. Cadence in steps (both feet) per minute.</source>
         <translation>Cicli nel riepilogo: quelli senza segnalazioni. Variabilità (CV) solo da %1 cicli. Cadenza in passi (entrambi i piedi) al minuto.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="62"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="68"/>
         <source>Each step from one initial contact to the next, the side of the foot that lands (from the pelvis&apos;s turning); the steps of the strides in the summary.</source>
         <translation>Ogni passo da un contatto iniziale al successivo, il lato del piede che appoggia (dalla rotazione del bacino); i passi dei cicli nella sintesi.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="66"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="72"/>
         <source>Strides, method and warnings</source>
         <translation>Cicli, metodo e avvertenze</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="75"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="81"/>
         <source>%1 of low quality: an implausible time or length</source>
         <translation>%1 di bassa qualità: durata o lunghezza non plausibile</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="77"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="83"/>
         <source>%1 turning: the heading changed by more than %2 deg; </source>
         <translation>%1 in curva: la direzione è cambiata di più di %2°; </translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="80"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="86"/>
         <source>%1 strides found, %2 in the summary (%3). %4 initial contacts in %5 walking bouts.</source>
         <translation>%1 cicli trovati, %2 nel riepilogo (%3). %4 contatti iniziali in %5 tratti di cammino.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="86"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="92"/>
         <source>Gait events: %1.</source>
         <translation>Eventi del passo: %1.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="89"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="95"/>
         <source>Turns of the trunk (yaw rate; El-Gohary et al. 2014): %1.</source>
         <translation>Rotazioni del tronco (velocità di imbardata; El-Gohary et al. 2014): %1.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="93"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="99"/>
         <source>Stride length: not estimated (the model needs the patient&apos;s leg length or height).</source>
         <translation>Lunghezza del ciclo: non stimata (il modello richiede la lunghezza della gamba o l&apos;altezza del paziente).</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="94"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="100"/>
         <source>Stride length: %1.</source>
         <translation>Lunghezza del ciclo: %1.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="101"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="107"/>
         <source>Gait events: %1</source>
         <translation>Eventi del passo: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="102"/>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="137"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="108"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="143"/>
         <source>Time (s)</source>
         <translation>Tempo (s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="135"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="141"/>
         <source>Stride time and length over the walk (strides in the summary)</source>
         <translation>Durata e lunghezza dei cicli durante il cammino (cicli nel riepilogo)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="136"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="142"/>
         <source>Stride time over the walk (strides in the summary)</source>
         <translation>Durata dei cicli durante il cammino (cicli nel riepilogo)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="138"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="144"/>
         <source>s, m</source>
         <translation>s, m</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="138"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="144"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="172"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="178"/>
         <source>Flags</source>
         <translation>Segnalazioni</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="195"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="201"/>
         <source>Gait events and strides</source>
         <translation>Eventi del passo e cicli</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="201"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="207"/>
         <source>Stride table</source>
         <translation>Tabella dei cicli</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="218"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="224"/>
         <source>No strides.</source>
         <translation>Nessun ciclo.</translation>
     </message>
@@ -1902,7 +1947,7 @@
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="122"/>
-        <location filename="../ui/review_page.cpp" line="1047"/>
+        <location filename="../ui/review_page.cpp" line="1057"/>
         <source>Correction refused: %1</source>
         <translation>Correzione rifiutata: %1</translation>
     </message>
@@ -2273,7 +2318,7 @@
     <message>
         <location filename="../ui/review_page.cpp" line="605"/>
         <location filename="../ui/review_page.cpp" line="664"/>
-        <location filename="../ui/review_page.cpp" line="991"/>
+        <location filename="../ui/review_page.cpp" line="1001"/>
         <source>Recording (*.csv)</source>
         <translation>Registrazione (*.csv)</translation>
     </message>
@@ -2304,43 +2349,43 @@
         <translation>Nessuna costante salvata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="702"/>
+        <location filename="../ui/review_page.cpp" line="712"/>
         <source>Analysing %1 min of walking…</source>
         <translation>Analisi di %1 min di cammino…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="702"/>
+        <location filename="../ui/review_page.cpp" line="712"/>
         <source>Cancel</source>
         <translation>Annulla</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="757"/>
+        <location filename="../ui/review_page.cpp" line="767"/>
         <source>Angular rate</source>
         <translation>Velocità angolare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="757"/>
-        <location filename="../ui/review_page.cpp" line="840"/>
+        <location filename="../ui/review_page.cpp" line="767"/>
+        <location filename="../ui/review_page.cpp" line="850"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="758"/>
+        <location filename="../ui/review_page.cpp" line="768"/>
         <source>Specific force</source>
         <translation>Forza specifica</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="758"/>
+        <location filename="../ui/review_page.cpp" line="768"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="763"/>
+        <location filename="../ui/review_page.cpp" line="773"/>
         <source>&lt;b&gt;%1&lt;/b&gt; — %2 samples at %3 Hz, %4 s; %5 repeated timestamps, %6 gaps, %7 short holes</source>
         <translation>&lt;b&gt;%1&lt;/b&gt; — %2 campioni a %3 Hz, %4 s; %5 tempi ripetuti, %6 interruzioni, %7 brevi perdite di campioni</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="730"/>
+        <location filename="../ui/review_page.cpp" line="740"/>
         <source>nominal gains of the recording</source>
         <translation>guadagni nominali della registrazione</translation>
     </message>
@@ -2350,233 +2395,233 @@
         <translation>Nessuna analisi del cammino: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="724"/>
+        <location filename="../ui/review_page.cpp" line="734"/>
         <source>the workspace&apos;s calibration of %1 (%2)</source>
         <translation>la calibrazione di %1 salvata nell&apos;archivio (%2)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="771"/>
+        <location filename="../ui/review_page.cpp" line="781"/>
         <source>calibration: %1</source>
         <translation>calibrazione: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="838"/>
+        <location filename="../ui/review_page.cpp" line="848"/>
         <source>heel strike</source>
         <translation>contatto del tallone</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="838"/>
+        <location filename="../ui/review_page.cpp" line="848"/>
         <source>toe-off</source>
         <translation>distacco</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="839"/>
+        <location filename="../ui/review_page.cpp" line="849"/>
         <source>Foot pitch</source>
         <translation>Beccheggio del piede</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="839"/>
+        <location filename="../ui/review_page.cpp" line="849"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="840"/>
+        <location filename="../ui/review_page.cpp" line="850"/>
         <source>Pitch rate</source>
         <translation>Velocità di beccheggio</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="872"/>
+        <location filename="../ui/review_page.cpp" line="882"/>
         <source> (CV %1 %)</source>
         <translation> (CV %1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="882"/>
+        <location filename="../ui/review_page.cpp" line="892"/>
         <source>paced at &lt;b&gt;%1&lt;/b&gt; steps/min (%2 strides/min), walked at %3</source>
         <translation>ritmo imposto &lt;b&gt;%1&lt;/b&gt; passi/min (%2 cicli/min), camminato a %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="893"/>
+        <location filename="../ui/review_page.cpp" line="903"/>
         <source>; %1 events moved, %2 strides excluded by you</source>
         <translation>; %1 eventi spostati, %2 cicli esclusi da te</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="903"/>
+        <location filename="../ui/review_page.cpp" line="913"/>
         <source>%1 strides (%2 in the summary)%3</source>
         <translation>%1 cicli (%2 nel riepilogo)%3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="928"/>
+        <location filename="../ui/review_page.cpp" line="938"/>
         <source>open one foot&apos;s recording first: the other foot&apos;s is compared with it</source>
         <translation>aprite prima la registrazione di un piede: quella dell&apos;altro piede è confrontata con essa</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="860"/>
+        <location filename="../ui/review_page.cpp" line="870"/>
         <source>right foot (triangles)</source>
         <translation>piede destro (triangoli)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="860"/>
+        <location filename="../ui/review_page.cpp" line="870"/>
         <source>left foot (triangles)</source>
         <translation>piede sinistro (triangoli)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="898"/>
+        <location filename="../ui/review_page.cpp" line="908"/>
         <source>&lt;b&gt;Left foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Piede sinistro&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="898"/>
+        <location filename="../ui/review_page.cpp" line="908"/>
         <source>&lt;b&gt;Right foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Piede destro&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="911"/>
+        <location filename="../ui/review_page.cpp" line="921"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry, step time and double support</source>
         <translation>Registrazione dell&apos;altro piede %1 aggiunta: simmetria sinistra-destra, durata del passo e doppio appoggio</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="914"/>
+        <location filename="../ui/review_page.cpp" line="924"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry of the means (the feet do not keep one rhythm: no step time or double support)</source>
         <translation>Registrazione dell&apos;altro piede %1 aggiunta: simmetria sinistra-destra delle medie (i piedi non tengono un unico ritmo: niente durata del passo né doppio appoggio)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="918"/>
+        <location filename="../ui/review_page.cpp" line="928"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry of the means (the two recordings are not on one clock: no step time or double support)</source>
         <translation>Registrazione dell&apos;altro piede %1 aggiunta: simmetria sinistra-destra delle medie (le due registrazioni non sono su un unico orologio: niente durata del passo né doppio appoggio)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="938"/>
+        <location filename="../ui/review_page.cpp" line="948"/>
         <source>%1 is a %2 recording; the other foot&apos;s (%3) is needed</source>
         <translation>%1 è una registrazione %2; serve quella dell&apos;altro piede (%3)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="967"/>
+        <location filename="../ui/review_page.cpp" line="977"/>
         <source>add the other foot&apos;s recording first</source>
         <translation>aggiungi prima la registrazione dell&apos;altro piede</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="985"/>
+        <location filename="../ui/review_page.cpp" line="995"/>
         <source>Showing %1; %2 is compared with it</source>
         <translation>Mostrato %1; %2 è confrontato con esso</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="990"/>
+        <location filename="../ui/review_page.cpp" line="1000"/>
         <source>The other foot&apos;s recording of this walk</source>
         <translation>La registrazione dell&apos;altro piede di questo cammino</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="995"/>
+        <location filename="../ui/review_page.cpp" line="1005"/>
         <source>Other foot</source>
         <translation>Altro piede</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="995"/>
+        <location filename="../ui/review_page.cpp" line="1005"/>
         <source>The other foot&apos;s recording was not used: %1</source>
         <translation>La registrazione dell&apos;altro piede non è stata usata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1002"/>
+        <location filename="../ui/review_page.cpp" line="1012"/>
         <source>&lt;b&gt;Left / right&lt;/b&gt;: %1</source>
         <translation>&lt;b&gt;Sinistra / destra&lt;/b&gt;: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1036"/>
+        <location filename="../ui/review_page.cpp" line="1046"/>
         <source>select a stride first</source>
         <translation>seleziona prima un ciclo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1042"/>
+        <location filename="../ui/review_page.cpp" line="1052"/>
         <source>this stride has no such event</source>
         <translation>questo ciclo non ha questo evento</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1072"/>
+        <location filename="../ui/review_page.cpp" line="1083"/>
         <source>no analysis to report</source>
         <translation>nessuna analisi da refertare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1093"/>
+        <location filename="../ui/review_page.cpp" line="1105"/>
         <source>no analysis to export</source>
         <translation>nessuna analisi da esportare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1115"/>
+        <location filename="../ui/review_page.cpp" line="1127"/>
         <source>no recording open</source>
         <translation>nessuna registrazione aperta</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1130"/>
+        <location filename="../ui/review_page.cpp" line="1142"/>
         <source>Export the report</source>
         <translation>Esporta il referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1130"/>
+        <location filename="../ui/review_page.cpp" line="1142"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1134"/>
+        <location filename="../ui/review_page.cpp" line="1146"/>
         <source>Report</source>
         <translation>Referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1134"/>
+        <location filename="../ui/review_page.cpp" line="1146"/>
         <source>The report could not be written: %1</source>
         <translation>Impossibile scrivere il referto: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1136"/>
+        <location filename="../ui/review_page.cpp" line="1148"/>
         <source>Report written to %1</source>
         <translation>Referto scritto in %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1141"/>
+        <location filename="../ui/review_page.cpp" line="1153"/>
         <source>Export the stride table</source>
         <translation>Esporta la tabella dei cicli</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1141"/>
+        <location filename="../ui/review_page.cpp" line="1153"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1145"/>
+        <location filename="../ui/review_page.cpp" line="1157"/>
         <source>CSV</source>
         <translation>CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1145"/>
+        <location filename="../ui/review_page.cpp" line="1157"/>
         <source>The CSV files could not be written: %1</source>
         <translation>Impossibile scrivere i file CSV: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1147"/>
+        <location filename="../ui/review_page.cpp" line="1159"/>
         <source>Stride table and summary written beside %1</source>
         <translation>Tabella dei cicli e riepilogo scritti accanto a %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1152"/>
+        <location filename="../ui/review_page.cpp" line="1164"/>
         <source>BIDS dataset folder</source>
         <translation>Cartella del dataset BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1155"/>
-        <location filename="../ui/review_page.cpp" line="1160"/>
+        <location filename="../ui/review_page.cpp" line="1167"/>
+        <location filename="../ui/review_page.cpp" line="1172"/>
         <source>BIDS</source>
         <translation>BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1155"/>
+        <location filename="../ui/review_page.cpp" line="1167"/>
         <source>Subject label (letters and digits):</source>
         <translation>Etichetta del soggetto (lettere e cifre):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1160"/>
+        <location filename="../ui/review_page.cpp" line="1172"/>
         <source>The BIDS files could not be written: %1</source>
         <translation>Impossibile scrivere i file BIDS: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1162"/>
+        <location filename="../ui/review_page.cpp" line="1174"/>
         <source>BIDS motion files written to %1</source>
         <translation>File BIDS motion scritti in %1</translation>
     </message>

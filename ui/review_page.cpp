@@ -688,7 +688,18 @@ bool ReviewPage::showVisits(Workspace& workspace, std::int64_t patientId, QStrin
     return false;
   }
   m_visits->setVisits(*visits);
+  m_visitList = std::move(*visits);
   return true;
+}
+
+void ReviewPage::addVisits(ReportContext& context) const {
+  if (m_sessionId <= 0 || m_sessionRecording.isEmpty() ||
+      QFileInfo(context.recordingFile) != QFileInfo(m_sessionRecording))
+    return;
+  for (std::size_t i = 0; i < m_visitList.size(); ++i) {
+    if (m_visitList[i].session.id == m_sessionId) context.thisVisit = i;
+  }
+  if (context.thisVisit) context.visits = m_visitList;
 }
 
 // The analysis on a worker thread; for a long recording a progress dialog keeps the window alive and can
@@ -1062,6 +1073,7 @@ bool ReviewPage::exportPdf(const QString& path, QString* error) {
     ReportContext context = m_context;
     context.placement = QString::fromStdString(m_segment->placement);
     context.symmetry = m_symmetry;  // the lower back's steps by side
+    addVisits(context);
     if (auto ok = writeSegmentReportPdf(path, *m_segment, context); !ok) {
       *error = QString::fromStdString(ok.error().describe());
       return false;
@@ -1074,6 +1086,7 @@ bool ReviewPage::exportPdf(const QString& path, QString* error) {
   }
   ReportContext context = m_context;
   context.symmetry = m_symmetry;
+  addVisits(context);
   if (m_otherFoot && m_otherFoot->offset_s) {
     context.otherFootStrides = m_otherFoot->strides;
     context.otherFootOffset_s = m_otherFoot->offset_s;

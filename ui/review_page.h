@@ -129,6 +129,8 @@ class ReviewPage : public QWidget {
   void storeSessionAnalysis();
   [[nodiscard]] QString protocolResultLine(const WalkProgress& walk) const;
   [[nodiscard]] QString symmetryLine() const;
+  // The patient's visits for the report, when the recording shown is this session's (one of them).
+  void addVisits(ReportContext& context) const;
   void chooseAndExportPdf();
   void chooseAndExportCsv();
   void chooseAndExportBids();
@@ -188,6 +190,7 @@ class ReviewPage : public QWidget {
   QString m_sessionRecording;  // setSessionRecording's: the file whose analyses are its session's
   std::int64_t m_sessionId = 0;
   Workspace* m_workspace = nullptr;
+  std::vector<Visit> m_visitList;  // the patient's, as the Visits tab shows them
   BodyMeasures m_body;
   std::optional<Recording> m_recording;  // SI units, for the BIDS export
   // The other foot's recording of the walk, when added: its summary, and its strides with its first

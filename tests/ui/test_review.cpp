@@ -944,6 +944,72 @@ class ReviewTest : public QObject {
     QVERIFY(page.visitsView()->grab().save(QStringLiteral(PASSO_SCREENSHOT_DIR "/review_visits.png")));
   }
 
+  // The report of a session's walk ends with the patient's visits (theirs and this one, in bold), the
+  // change since the earlier ones; a recording that is not the session's has no such page.
+  void theReportEndsWithThePatientsVisits() {
+    auto ws = Workspace::open(m_dir.filePath(QStringLiteral("report_visits.passo")).toStdString());
+    QVERIFY(ws);
+    Patient patient;
+    patient.pseudonym = "P-0200";
+    auto id = ws->addPatient(patient);
+    QVERIFY(id);
+    auto addSession = [&](const std::string& date) {
+      SessionRecord session;
+      session.patientId = *id;
+      session.date = date;
+      session.protocol = "10 m walk";
+      return ws->addSession(session);
+    };
+    auto sim = simulateScenario("walk-90", 31);
+    auto earlier = analyzeFoot(*applyCalibration(sim->recording, truthCalibration(sim->model, sim->site.fieldUt)));
+    QVERIFY(earlier);
+    for (const char* date : {"2026-01-15T10:00:00Z", "2026-02-15T10:00:00Z"}) {
+      auto session = addSession(date);
+      QVERIFY(session);
+      QVERIFY(ws->storeAnalysis(*session, std::nullopt, analysisJson(*earlier, "walk.csv").dump(), "0.4.0"));
+    }
+    auto today = addSession("2026-03-15T10:00:00Z");
+    QVERIFY(today);
+    ReviewPage page;
+    page.setWorkspace(&*ws);
+    page.setPatient(*id, {});
+    page.setSessionRecording(m_walk, *today);
+    ReportContext context;
+    context.patientId = QStringLiteral("P-0200");
+    page.setReportContext(context);
+    QString error;
+    QVERIFY2(page.openRecording(m_walk, &error), qPrintable(error));  // stored as the third visit
+    QCOMPARE(page.visitsView()->visitCount(), 3);
+    const QString pdftotext = QStandardPaths::findExecutable(QStringLiteral("pdftotext"));
+    QVERIFY(!pdftotext.isEmpty());
+    auto pdfText = [&](const QString& pdf) {
+      QProcess p;
+      p.start(pdftotext, {QStringLiteral("-layout"), pdf, QStringLiteral("-")});
+      return p.waitForFinished(20000) ? QString::fromUtf8(p.readAllStandardOutput()) : QString();
+    };
+    const QString pdf = m_dir.filePath(QStringLiteral("visits_report.pdf"));
+    QVERIFY2(page.exportPdf(pdf, &error), qPrintable(error));
+    const QString text = pdfText(pdf);
+    QVERIFY2(text.contains(QStringLiteral("The patient's visits")) && text.contains(QStringLiteral("Page 4 of 4")),
+             qPrintable(text));
+    // walk-90's visits (0.87 m/s, 1.16 m) and this one, walk-100's (1.06 m/s, 1.27 m).
+    for (const char* row :
+         {"2026-01-15 +10 m walk +0\\.87 +1\\.16 +1\\.33", "2026-03-15 +10 m walk +1\\.06 +1\\.27 +1\\.20"}) {
+      QVERIFY2(text.contains(QRegularExpression(QLatin1String(row))), row);
+    }
+    QVERIFY(text.contains(QStringLiteral("Speed and stride length over the visits")));
+    QDir().mkpath(QStringLiteral(PASSO_SCREENSHOT_DIR));  // to look at: pdftoppm -f 4 report_visits.pdf
+    QFile::remove(QStringLiteral(PASSO_SCREENSHOT_DIR "/report_visits.pdf"));
+    QVERIFY(QFile::copy(pdf, QStringLiteral(PASSO_SCREENSHOT_DIR "/report_visits.pdf")));
+    // Another file opened: its report is not the session's, and has no visits page.
+    const QString other = writeSlowerLeftFoot(QStringLiteral("not_the_session.csv"));
+    QVERIFY2(page.openRecording(other, &error), qPrintable(error));
+    const QString otherPdf = m_dir.filePath(QStringLiteral("not_the_session.pdf"));
+    QVERIFY2(page.exportPdf(otherPdf, &error), qPrintable(error));
+    const QString otherText = pdfText(otherPdf);
+    QVERIFY(!otherText.contains(QStringLiteral("The patient's visits")) && otherText.contains(QStringLiteral("of 3")));
+  }
+
  private:
   // m_walk in `page` as a session's right foot (the other foot's recording is then the left's).
   bool openRightFoot(ReviewPage& page) {

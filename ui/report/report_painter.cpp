@@ -1,13 +1,16 @@
 #include "report_painter.h"
 
 #include <algorithm>
+#include <array>
 
+#include <QDateTime>
 #include <QFileInfo>
 #include <QPageSize>
 #include <QSaveFile>
 
 #include "estimation/version.h"
 #include "report_labels.h"
+#include "report_plot.h"
 
 namespace passo {
 
@@ -224,6 +227,132 @@ void ReportPainter::signature() {
   m_p.drawRect(box(kMarginMm, top + 8, kTextWidthMm, 34));
   text(kMarginMm, top + 48, 90, tr("Reviewed by: ____________________"), 9);
   text(kMarginMm + 100, top + 48, 78, tr("Date: ______________"), 9);
+}
+
+namespace {
+
+// The visits' columns: a visit's value (io/visit_history.h), its heading and decimals.
+struct VisitColumn {
+  const char* key;
+  const char* unit;
+  int decimals;
+  bool symmetryIndex;  // the left / right index of `key`, not its value
+};
+constexpr std::array<VisitColumn, 6> kVisitColumns{{{"speed_mps", "m/s", 2, false},
+                                                    {"stride_length_m", "m", 2, false},
+                                                    {"stride_time_s", "s", 2, false},
+                                                    {"cadence_strides_per_min", "strides/min", 1, false},
+                                                    {"stride_length_m", "%", 1, true},
+                                                    {"step_time_s", "%", 1, true}}};
+constexpr std::size_t kMaxVisitRows = 30;
+
+std::vector<std::size_t> analysedVisits(const std::vector<Visit>& visits) {
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < visits.size(); ++i) {
+    if (visits[i].summary) out.push_back(i);
+  }
+  return out;
+}
+
+std::optional<double> visitCell(const Visit& v, const VisitColumn& c) {
+  return c.symmetryIndex ? visitSymmetryIndex(v, c.key) : visitValue(v, c.key);
+}
+
+// Days from the first dated visit; none for a date that is not ISO 8601.
+std::optional<double> visitDay(const Visit& v, const QDateTime& first) {
+  const QDateTime date = QDateTime::fromString(QString::fromStdString(v.session.date), Qt::ISODate);
+  if (!date.isValid() || !first.isValid()) return std::nullopt;
+  return static_cast<double>(first.secsTo(date)) / 86400.0;
+}
+
+}  // namespace
+
+bool ReportPainter::hasVisitsPage() const {
+  return analysedVisits(m_c.visits).size() >= 2;
+}
+
+void ReportPainter::visitsPage() {
+  std::vector<std::size_t> rows = analysedVisits(m_c.visits);
+  double y = kMarginMm;
+  heading(y, tr("The patient's visits"));
+  y += 8;
+  QString note =
+      tr("Each visit's analysis as stored in the workspace (as the clinician left it); this report's "
+         "in bold. SI: the left / right symmetry index (Robinson et al. 1987), where both feet or the "
+         "lower back's steps by side were measured.");
+  if (rows.size() > kMaxVisitRows) {
+    note += QStringLiteral(" ") + tr("The latest %1 of %2 visits.").arg(kMaxVisitRows).arg(rows.size());
+    rows.erase(rows.begin(), rows.end() - static_cast<std::ptrdiff_t>(kMaxVisitRows));
+  }
+  y += paragraph(kMarginMm, y, kTextWidthMm, note, 7.5, Qt::darkGray) + 1;
+  const double dateW = 22, protocolW = 38;
+  const double w = (kTextWidthMm - dateW - protocolW) / static_cast<double>(kVisitColumns.size());
+  text(kMarginMm, y, dateW, tr("Date"), 7.5, true);
+  text(kMarginMm + dateW, y, protocolW, tr("Protocol"), 7.5, true);
+  double headerH = kRowMm;
+  for (std::size_t c = 0; c < kVisitColumns.size(); ++c) {
+    const VisitColumn& col = kVisitColumns[c];
+    const QString title = col.symmetryIndex ? tr("%1 SI (%)").arg(ReportLabels::parameter(col.key))
+                                            : ReportLabels::withUnit(col.key, col.unit);
+    m_p.setFont(font(7.5, true));
+    m_p.setPen(ink());
+    const QRectF cell = box(kMarginMm + dateW + protocolW + static_cast<double>(c) * w, y, w - 1, 12);
+    m_p.drawText(cell, Qt::AlignRight | Qt::AlignTop | Qt::TextWordWrap, title);
+    headerH = std::max(headerH,
+                       m_p.boundingRect(cell, Qt::AlignRight | Qt::AlignTop | Qt::TextWordWrap, title).height() / m_mm);
+  }
+  y += headerH + 1;
+  rule(y);
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const Visit& v = m_c.visits[rows[r]];
+    const bool bold = m_c.thisVisit == rows[r];
+    if (r % 2 == 1) shade(y);
+    text(kMarginMm, y, dateW, QString::fromStdString(v.session.date.substr(0, 10)), 7.5, bold);
+    text(kMarginMm + dateW, y, protocolW, QString::fromStdString(v.session.protocol), 7.5, bold);
+    for (std::size_t c = 0; c < kVisitColumns.size(); ++c) {
+      const std::optional<double> value = visitCell(v, kVisitColumns[c]);
+      text(kMarginMm + dateW + protocolW + static_cast<double>(c) * w, y, w - 1,
+           value ? QString::fromStdString(formatValue(value, kVisitColumns[c].decimals)) : QStringLiteral("—"), 7.5,
+           bold, Qt::AlignRight);
+    }
+    y += kRowMm;
+  }
+  rule(y);
+  y += 8;
+  paintPlot(m_p, box(kMarginMm, y, kTextWidthMm, 80), visitsPlot(rows), m_mm);
+}
+
+Plot ReportPainter::visitsPlot(const std::vector<std::size_t>& rows) const {
+  Plot plot;
+  plot.title = tr("Speed and stride length over the visits");
+  QDateTime first;
+  for (std::size_t i : rows) {
+    const QDateTime date = QDateTime::fromString(QString::fromStdString(m_c.visits[i].session.date), Qt::ISODate);
+    if (date.isValid() && (!first.isValid() || date < first)) first = date;
+  }
+  plot.xLabel = tr("Days since the first of these visits (%1)").arg(first.date().toString(Qt::ISODate));
+  plot.yLabel = tr("m/s, m");
+  plot.xMargin = 0.04;  // the first and last visits' points inside the frame
+  const std::array<std::pair<const char*, QColor>, 2> lines{
+      {{"speed_mps", QColor(0xd3, 0x54, 0x00)}, {"stride_length_m", QColor(0x1f, 0x5f, 0x99)}}};
+  for (const auto& [key, colour] : lines) {
+    PlotLine line;
+    line.colour = colour;
+    line.name = ReportLabels::parameter(key);
+    for (std::size_t i : rows) {
+      const auto day = visitDay(m_c.visits[i], first);
+      const auto value = visitValue(m_c.visits[i], key);
+      if (!day || !value) continue;
+      line.x.push_back(*day);
+      line.y.push_back(*value);
+    }
+    PlotLine points = line;
+    points.dots = true;
+    points.name.clear();
+    plot.lines.push_back(std::move(line));
+    plot.lines.push_back(std::move(points));
+  }
+  return plot;
 }
 
 Result<void> writePdfAtomically(const QString& path, const QString& title,

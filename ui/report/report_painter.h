@@ -14,6 +14,7 @@
 #include "estimation/error.h"
 #include "estimation/report_values.h"
 #include "report_pdf.h"
+#include "report_plot.h"
 
 namespace passo {
 
@@ -70,6 +71,13 @@ class ReportPainter {
   // Both feet: each mean, left and right, and their symmetry index (gait_symmetry.h), with how to read it.
   // Left / right means and their symmetry index; `note` under it says where they come from.
   void symmetryTable(double& y, const std::vector<SymmetryItem>& items, const QString& note);
+
+  // Whether the report ends with the patient's visits (two analysed or more), and that page: a table of
+  // every visit's key parameters and left / right indices, this one's in bold, and the speed and stride
+  // length over the days since the first.
+  [[nodiscard]] bool hasVisitsPage() const;
+  void visitsPage();
+  [[nodiscard]] Plot visitsPlot(const std::vector<std::size_t>& rows) const;
 
   static QColor ink() { return {0x20, 0x24, 0x2a}; }
   static QColor accent() { return {0x1f, 0x5f, 0x99}; }

@@ -45,7 +45,7 @@ class ReportWriter : public ReportPainter {
   void write() {
     m_rowsFirstTablePage = static_cast<int>((kTableBottomMm - kFirstTableTopMm) / kRowMm);
     m_rowsPerTablePage = static_cast<int>((kTableBottomMm - kTableTopMm) / kRowMm);
-    m_pages = 3 + tablePagesAfterTheFirst();
+    m_pages = 3 + tablePagesAfterTheFirst() + (hasVisitsPage() ? 1 : 0);
     if (!m_p.begin(&m_pdf)) return;
     m_p.setFont(font(9));
     summaryPage();
@@ -53,6 +53,11 @@ class ReportWriter : public ReportPainter {
     plotsPage();
     newPage();
     pathAndTablePages();
+    if (hasVisitsPage()) {
+      newPage();
+      visitsPage();
+    }
+    footer();  // the last page's (newPage() draws the others')
     m_p.end();
   }
 
@@ -325,7 +330,6 @@ class ReportWriter : public ReportPainter {
       y += kRowMm;
       ++onPage;
     }
-    footer();
   }
 
   const FootAnalysis& m_a;

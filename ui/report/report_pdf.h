@@ -9,6 +9,7 @@
 #include "estimation/foot_analysis.h"
 #include "estimation/gait_symmetry.h"
 #include "estimation/normative_bands.h"
+#include "io/visit_history.h"
 
 namespace passo {
 
@@ -30,6 +31,10 @@ struct ReportContext {
   std::vector<StrideResult> otherFootStrides;
   std::optional<double> otherFootOffset_s;
   QImage path3d;  // the Review's 3D view; empty: a top view is drawn instead
+  // The patient's visits by date (io/visit_history.h), this report's among them at `thisVisit`: from two
+  // analysed visits on, the report ends with a page of them (the change since the earlier visits).
+  std::vector<Visit> visits;
+  std::optional<std::size_t> thisVisit;
 };
 
 // The gait report as a PDF (A4, fonts embedded): header, summary against normative bands with the

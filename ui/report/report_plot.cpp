@@ -65,6 +65,9 @@ void paintPlot(QPainter& p, const QRectF& area, const Plot& plot, double mm) {
   }
   xr.pad();
   yr.pad();
+  const double xMargin = plot.xMargin * (xr.hi - xr.lo);
+  xr.lo -= xMargin;
+  xr.hi += xMargin;
   const double margin = 0.06 * (yr.hi - yr.lo);
   yr.lo -= margin;
   yr.hi += margin;

@@ -47,6 +47,7 @@ struct Plot {
   std::vector<PlotBand> bands;
   std::vector<PlotMarker> markers;
   std::vector<PlotSpan> spans;
+  double xMargin = 0;  // room either side of the data, a fraction of its span (0: the data fills the width)
 };
 
 // Paints the plot into `area` (device units); `unit` is one millimetre in device units.

@@ -36,11 +36,17 @@ class SegmentReportWriter : public ReportPainter {
     m_firstRows = static_cast<int>((kTableBottomMm - kFirstTableTopMm) / kRowMm);
     m_rowsPerPage = static_cast<int>((kTableBottomMm - kTableTopMm) / kRowMm);
     const auto rows = static_cast<int>(m_a.strides.size());
-    m_pages = 2 + (rows > m_firstRows ? (rows - m_firstRows + m_rowsPerPage - 1) / m_rowsPerPage : 0);
+    m_pages = 2 + (rows > m_firstRows ? (rows - m_firstRows + m_rowsPerPage - 1) / m_rowsPerPage : 0) +
+              (hasVisitsPage() ? 1 : 0);
     if (!m_p.begin(&m_pdf)) return false;
     summaryPage();
     newPage();
     eventsAndTablePages();
+    if (hasVisitsPage()) {
+      newPage();
+      visitsPage();
+    }
+    footer();  // the last page's (newPage() draws the others')
     m_p.end();
     return true;
   }
@@ -216,7 +222,6 @@ class SegmentReportWriter : public ReportPainter {
       ++onPage;
     }
     if (m_a.strides.empty()) text(kMarginMm, y, kTextWidthMm, tr("No strides."), 8.5);
-    footer();
   }
 
   const SegmentAnalysis& m_a;
