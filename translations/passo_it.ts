@@ -253,213 +253,213 @@
         <translation>Cicli</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="90"/>
+        <location filename="../ui/report/report_painter.cpp" line="92"/>
         <source>within</source>
         <translation>entro</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="91"/>
+        <location filename="../ui/report/report_painter.cpp" line="93"/>
         <source>outside</source>
         <translation>fuori</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="102"/>
+        <location filename="../ui/report/report_painter.cpp" line="104"/>
         <source>Normal range: mean ± 1 SD of healthy adults of this age decade and sex, comfortable speed (%1).</source>
         <translation>Intervallo normale: media ± 1 DS di adulti sani di questa decade di età e sesso, velocità confortevole (%1).</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="105"/>
+        <location filename="../ui/report/report_painter.cpp" line="107"/>
         <source>No normative band: age and sex not given.</source>
         <translation>Nessun intervallo normativo: età e sesso non indicati.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="112"/>
+        <location filename="../ui/report/report_painter.cpp" line="114"/>
         <source>Left / right</source>
         <translation>Sinistra / destra</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="112"/>
+        <location filename="../ui/report/report_painter.cpp" line="114"/>
         <source>Left</source>
         <translation>Sinistra</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="112"/>
+        <location filename="../ui/report/report_painter.cpp" line="114"/>
         <source>Right</source>
         <translation>Destra</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="112"/>
+        <location filename="../ui/report/report_painter.cpp" line="114"/>
         <source>Symmetry index (%)</source>
         <translation>Indice di simmetria (%)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="145"/>
+        <location filename="../ui/report/report_painter.cpp" line="147"/>
         <source>Passo %1, algorithm %2 — %3</source>
         <translation>Passo %1, algoritmo %2 — %3</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="148"/>
+        <location filename="../ui/report/report_painter.cpp" line="150"/>
         <source>no patient</source>
         <translation>nessun paziente</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="150"/>
+        <location filename="../ui/report/report_painter.cpp" line="152"/>
         <source>Page %1 of %2</source>
         <translation>Pagina %1 di %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="156"/>
+        <location filename="../ui/report/report_painter.cpp" line="158"/>
         <source>%1 samples at %2 Hz, %3 s</source>
         <translation>%1 campioni a %2 Hz, %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="158"/>
+        <location filename="../ui/report/report_painter.cpp" line="160"/>
         <source>Gait assessment report</source>
         <translation>Referto di analisi del cammino</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="161"/>
+        <location filename="../ui/report/report_painter.cpp" line="163"/>
         <source>female</source>
         <translation>femmina</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="161"/>
+        <location filename="../ui/report/report_painter.cpp" line="163"/>
         <source>male</source>
         <translation>maschio</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="162"/>
+        <location filename="../ui/report/report_painter.cpp" line="164"/>
         <source>%1 years</source>
         <translation>%1 anni</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="162"/>
         <location filename="../ui/report/report_painter.cpp" line="164"/>
+        <location filename="../ui/report/report_painter.cpp" line="166"/>
         <source>not given</source>
         <translation>non indicato</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="164"/>
+        <location filename="../ui/report/report_painter.cpp" line="166"/>
         <source>Patient</source>
         <translation>Paziente</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="165"/>
+        <location filename="../ui/report/report_painter.cpp" line="167"/>
         <source>Age, sex</source>
         <translation>Età, sesso</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="166"/>
+        <location filename="../ui/report/report_painter.cpp" line="168"/>
         <source>Session</source>
         <translation>Sessione</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="167"/>
+        <location filename="../ui/report/report_painter.cpp" line="169"/>
         <source>Test protocol</source>
         <translation>Protocollo del test</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="167"/>
+        <location filename="../ui/report/report_painter.cpp" line="169"/>
         <source>free walk</source>
         <translation>cammino libero</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="168"/>
+        <location filename="../ui/report/report_painter.cpp" line="170"/>
         <source>Test result</source>
         <translation>Risultato del test</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="168"/>
+        <location filename="../ui/report/report_painter.cpp" line="170"/>
         <source>none for this protocol</source>
         <translation>nessuno per questo protocollo</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="169"/>
+        <location filename="../ui/report/report_painter.cpp" line="171"/>
         <source>Sensor placement</source>
         <translation>Posizione del sensore</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="170"/>
+        <location filename="../ui/report/report_painter.cpp" line="172"/>
         <source>Recording</source>
         <translation>Registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="177"/>
+        <location filename="../ui/report/report_painter.cpp" line="179"/>
         <source>Calibration</source>
         <translation>Calibrazione</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="178"/>
+        <location filename="../ui/report/report_painter.cpp" line="180"/>
         <source>Clinician</source>
         <translation>Clinico</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="277"/>
+        <location filename="../ui/report/report_painter.cpp" line="289"/>
         <source>The patient&apos;s visits</source>
         <translation>Le visite del paziente</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="279"/>
+        <location filename="../ui/report/report_painter.cpp" line="292"/>
         <source>Each visit&apos;s analysis as stored in the workspace (as the clinician left it); this report&apos;s in bold. SI: the left / right symmetry index (Robinson et al. 1987), where both feet or the lower back&apos;s steps by side were measured.</source>
         <translation>L&apos;analisi di ogni visita com&apos;è conservata nell&apos;archivio (come l&apos;ha lasciata il clinico); quella di questo referto in grassetto. IS: l&apos;indice di simmetria sinistra / destra (Robinson et al. 1987), dove sono stati misurati entrambi i piedi o i passi per lato della zona lombare.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="283"/>
+        <location filename="../ui/report/report_painter.cpp" line="296"/>
         <source>The latest %1 of %2 visits.</source>
         <translation>Le ultime %1 di %2 visite.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="289"/>
+        <location filename="../ui/report/report_painter.cpp" line="302"/>
         <source>Date</source>
         <translation>Data</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="290"/>
+        <location filename="../ui/report/report_painter.cpp" line="303"/>
         <source>Protocol</source>
         <translation>Protocollo</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="294"/>
+        <location filename="../ui/report/report_painter.cpp" line="307"/>
         <source>%1 SI (%)</source>
         <translation>%1 IS (%)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="325"/>
+        <location filename="../ui/report/report_painter.cpp" line="339"/>
         <source>Speed and stride length over the visits</source>
         <translation>Velocità e lunghezza del ciclo nelle visite</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="331"/>
+        <location filename="../ui/report/report_painter.cpp" line="345"/>
         <source>Days since the first of these visits (%1)</source>
         <translation>Giorni dalla prima di queste visite (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="332"/>
+        <location filename="../ui/report/report_painter.cpp" line="346"/>
         <source>m/s, m</source>
         <translation>m/s, m</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="174"/>
+        <location filename="../ui/report/report_painter.cpp" line="176"/>
         <source>Other foot</source>
         <translation>Altro piede</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="129"/>
+        <location filename="../ui/report/report_painter.cpp" line="131"/>
         <source>Symmetry index (Robinson et al. 1987): (left - right) / mean of the two x 100 %; 0 is symmetric, positive where the left is the larger.</source>
         <translation>Indice di simmetria (Robinson et al. 1987): (sinistra - destra) / media dei due x 100 %; 0 è simmetrico, positivo dove il sinistro è maggiore.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="175"/>
+        <location filename="../ui/report/report_painter.cpp" line="177"/>
         <source>%1 — in the left / right comparison under the summary</source>
         <translation>%1 — nel confronto sinistro / destro sotto il riepilogo</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="189"/>
+        <location filename="../ui/report/report_painter.cpp" line="195"/>
         <source>No warnings.</source>
         <translation>Nessun avviso.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/report_painter.cpp" line="195"/>
+        <location filename="../ui/report/report_painter.cpp" line="201"/>
         <source>… and %n more warning(s): Review and the analysis JSON (passo-cli analyze --json) list them all.</source>
         <translation>
             <numerusform>… e %n altro avviso: la Revisione e il JSON dell&apos;analisi (passo-cli analyze --json) li elencano tutti.</numerusform>
@@ -467,27 +467,27 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="200"/>
+        <location filename="../ui/report/report_painter.cpp" line="206"/>
         <source>Warning: %1</source>
         <translation>Avviso: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="209"/>
+        <location filename="../ui/report/report_painter.cpp" line="216"/>
         <source>%1: on page 2.</source>
         <translation>%1: a pagina 2.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="225"/>
+        <location filename="../ui/report/report_painter.cpp" line="237"/>
         <source>Clinical interpretation</source>
         <translation>Interpretazione clinica</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="228"/>
+        <location filename="../ui/report/report_painter.cpp" line="240"/>
         <source>Reviewed by: ____________________</source>
         <translation>Revisionato da: ____________________</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="229"/>
+        <location filename="../ui/report/report_painter.cpp" line="241"/>
         <source>Date: ______________</source>
         <translation>Data: ______________</translation>
     </message>
@@ -1947,7 +1947,7 @@
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="122"/>
-        <location filename="../ui/review_page.cpp" line="1057"/>
+        <location filename="../ui/review_page.cpp" line="1058"/>
         <source>Correction refused: %1</source>
         <translation>Correzione rifiutata: %1</translation>
     </message>
@@ -2318,7 +2318,7 @@
     <message>
         <location filename="../ui/review_page.cpp" line="605"/>
         <location filename="../ui/review_page.cpp" line="664"/>
-        <location filename="../ui/review_page.cpp" line="1001"/>
+        <location filename="../ui/review_page.cpp" line="1002"/>
         <source>Recording (*.csv)</source>
         <translation>Registrazione (*.csv)</translation>
     </message>
@@ -2349,43 +2349,43 @@
         <translation>Nessuna costante salvata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="712"/>
+        <location filename="../ui/review_page.cpp" line="713"/>
         <source>Analysing %1 min of walking…</source>
         <translation>Analisi di %1 min di cammino…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="712"/>
+        <location filename="../ui/review_page.cpp" line="713"/>
         <source>Cancel</source>
         <translation>Annulla</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="767"/>
+        <location filename="../ui/review_page.cpp" line="768"/>
         <source>Angular rate</source>
         <translation>Velocità angolare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="767"/>
-        <location filename="../ui/review_page.cpp" line="850"/>
+        <location filename="../ui/review_page.cpp" line="768"/>
+        <location filename="../ui/review_page.cpp" line="851"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="768"/>
+        <location filename="../ui/review_page.cpp" line="769"/>
         <source>Specific force</source>
         <translation>Forza specifica</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="768"/>
+        <location filename="../ui/review_page.cpp" line="769"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="773"/>
+        <location filename="../ui/review_page.cpp" line="774"/>
         <source>&lt;b&gt;%1&lt;/b&gt; — %2 samples at %3 Hz, %4 s; %5 repeated timestamps, %6 gaps, %7 short holes</source>
         <translation>&lt;b&gt;%1&lt;/b&gt; — %2 campioni a %3 Hz, %4 s; %5 tempi ripetuti, %6 interruzioni, %7 brevi perdite di campioni</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="740"/>
+        <location filename="../ui/review_page.cpp" line="741"/>
         <source>nominal gains of the recording</source>
         <translation>guadagni nominali della registrazione</translation>
     </message>
@@ -2395,233 +2395,233 @@
         <translation>Nessuna analisi del cammino: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="734"/>
+        <location filename="../ui/review_page.cpp" line="735"/>
         <source>the workspace&apos;s calibration of %1 (%2)</source>
         <translation>la calibrazione di %1 salvata nell&apos;archivio (%2)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="781"/>
+        <location filename="../ui/review_page.cpp" line="782"/>
         <source>calibration: %1</source>
         <translation>calibrazione: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="848"/>
+        <location filename="../ui/review_page.cpp" line="849"/>
         <source>heel strike</source>
         <translation>contatto del tallone</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="848"/>
+        <location filename="../ui/review_page.cpp" line="849"/>
         <source>toe-off</source>
         <translation>distacco</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="849"/>
+        <location filename="../ui/review_page.cpp" line="850"/>
         <source>Foot pitch</source>
         <translation>Beccheggio del piede</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="849"/>
+        <location filename="../ui/review_page.cpp" line="850"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="850"/>
+        <location filename="../ui/review_page.cpp" line="851"/>
         <source>Pitch rate</source>
         <translation>Velocità di beccheggio</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="882"/>
+        <location filename="../ui/review_page.cpp" line="883"/>
         <source> (CV %1 %)</source>
         <translation> (CV %1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="892"/>
+        <location filename="../ui/review_page.cpp" line="893"/>
         <source>paced at &lt;b&gt;%1&lt;/b&gt; steps/min (%2 strides/min), walked at %3</source>
         <translation>ritmo imposto &lt;b&gt;%1&lt;/b&gt; passi/min (%2 cicli/min), camminato a %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="903"/>
+        <location filename="../ui/review_page.cpp" line="904"/>
         <source>; %1 events moved, %2 strides excluded by you</source>
         <translation>; %1 eventi spostati, %2 cicli esclusi da te</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="913"/>
+        <location filename="../ui/review_page.cpp" line="914"/>
         <source>%1 strides (%2 in the summary)%3</source>
         <translation>%1 cicli (%2 nel riepilogo)%3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="938"/>
+        <location filename="../ui/review_page.cpp" line="939"/>
         <source>open one foot&apos;s recording first: the other foot&apos;s is compared with it</source>
         <translation>aprite prima la registrazione di un piede: quella dell&apos;altro piede è confrontata con essa</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="870"/>
+        <location filename="../ui/review_page.cpp" line="871"/>
         <source>right foot (triangles)</source>
         <translation>piede destro (triangoli)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="870"/>
+        <location filename="../ui/review_page.cpp" line="871"/>
         <source>left foot (triangles)</source>
         <translation>piede sinistro (triangoli)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="908"/>
+        <location filename="../ui/review_page.cpp" line="909"/>
         <source>&lt;b&gt;Left foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Piede sinistro&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="908"/>
+        <location filename="../ui/review_page.cpp" line="909"/>
         <source>&lt;b&gt;Right foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Piede destro&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="921"/>
+        <location filename="../ui/review_page.cpp" line="922"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry, step time and double support</source>
         <translation>Registrazione dell&apos;altro piede %1 aggiunta: simmetria sinistra-destra, durata del passo e doppio appoggio</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="924"/>
+        <location filename="../ui/review_page.cpp" line="925"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry of the means (the feet do not keep one rhythm: no step time or double support)</source>
         <translation>Registrazione dell&apos;altro piede %1 aggiunta: simmetria sinistra-destra delle medie (i piedi non tengono un unico ritmo: niente durata del passo né doppio appoggio)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="928"/>
+        <location filename="../ui/review_page.cpp" line="929"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry of the means (the two recordings are not on one clock: no step time or double support)</source>
         <translation>Registrazione dell&apos;altro piede %1 aggiunta: simmetria sinistra-destra delle medie (le due registrazioni non sono su un unico orologio: niente durata del passo né doppio appoggio)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="948"/>
+        <location filename="../ui/review_page.cpp" line="949"/>
         <source>%1 is a %2 recording; the other foot&apos;s (%3) is needed</source>
         <translation>%1 è una registrazione %2; serve quella dell&apos;altro piede (%3)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="977"/>
+        <location filename="../ui/review_page.cpp" line="978"/>
         <source>add the other foot&apos;s recording first</source>
         <translation>aggiungi prima la registrazione dell&apos;altro piede</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="995"/>
+        <location filename="../ui/review_page.cpp" line="996"/>
         <source>Showing %1; %2 is compared with it</source>
         <translation>Mostrato %1; %2 è confrontato con esso</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1000"/>
+        <location filename="../ui/review_page.cpp" line="1001"/>
         <source>The other foot&apos;s recording of this walk</source>
         <translation>La registrazione dell&apos;altro piede di questo cammino</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1005"/>
+        <location filename="../ui/review_page.cpp" line="1006"/>
         <source>Other foot</source>
         <translation>Altro piede</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1005"/>
+        <location filename="../ui/review_page.cpp" line="1006"/>
         <source>The other foot&apos;s recording was not used: %1</source>
         <translation>La registrazione dell&apos;altro piede non è stata usata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1012"/>
+        <location filename="../ui/review_page.cpp" line="1013"/>
         <source>&lt;b&gt;Left / right&lt;/b&gt;: %1</source>
         <translation>&lt;b&gt;Sinistra / destra&lt;/b&gt;: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1046"/>
+        <location filename="../ui/review_page.cpp" line="1047"/>
         <source>select a stride first</source>
         <translation>seleziona prima un ciclo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1052"/>
+        <location filename="../ui/review_page.cpp" line="1053"/>
         <source>this stride has no such event</source>
         <translation>questo ciclo non ha questo evento</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1083"/>
+        <location filename="../ui/review_page.cpp" line="1084"/>
         <source>no analysis to report</source>
         <translation>nessuna analisi da refertare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1105"/>
+        <location filename="../ui/review_page.cpp" line="1106"/>
         <source>no analysis to export</source>
         <translation>nessuna analisi da esportare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1127"/>
+        <location filename="../ui/review_page.cpp" line="1128"/>
         <source>no recording open</source>
         <translation>nessuna registrazione aperta</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1142"/>
+        <location filename="../ui/review_page.cpp" line="1143"/>
         <source>Export the report</source>
         <translation>Esporta il referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1142"/>
+        <location filename="../ui/review_page.cpp" line="1143"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1146"/>
+        <location filename="../ui/review_page.cpp" line="1147"/>
         <source>Report</source>
         <translation>Referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1146"/>
+        <location filename="../ui/review_page.cpp" line="1147"/>
         <source>The report could not be written: %1</source>
         <translation>Impossibile scrivere il referto: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1148"/>
+        <location filename="../ui/review_page.cpp" line="1149"/>
         <source>Report written to %1</source>
         <translation>Referto scritto in %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1153"/>
+        <location filename="../ui/review_page.cpp" line="1154"/>
         <source>Export the stride table</source>
         <translation>Esporta la tabella dei cicli</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1153"/>
+        <location filename="../ui/review_page.cpp" line="1154"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1157"/>
+        <location filename="../ui/review_page.cpp" line="1158"/>
         <source>CSV</source>
         <translation>CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1157"/>
+        <location filename="../ui/review_page.cpp" line="1158"/>
         <source>The CSV files could not be written: %1</source>
         <translation>Impossibile scrivere i file CSV: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1159"/>
+        <location filename="../ui/review_page.cpp" line="1160"/>
         <source>Stride table and summary written beside %1</source>
         <translation>Tabella dei cicli e riepilogo scritti accanto a %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1164"/>
+        <location filename="../ui/review_page.cpp" line="1165"/>
         <source>BIDS dataset folder</source>
         <translation>Cartella del dataset BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1167"/>
-        <location filename="../ui/review_page.cpp" line="1172"/>
+        <location filename="../ui/review_page.cpp" line="1168"/>
+        <location filename="../ui/review_page.cpp" line="1173"/>
         <source>BIDS</source>
         <translation>BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1167"/>
+        <location filename="../ui/review_page.cpp" line="1168"/>
         <source>Subject label (letters and digits):</source>
         <translation>Etichetta del soggetto (lettere e cifre):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1172"/>
+        <location filename="../ui/review_page.cpp" line="1173"/>
         <source>The BIDS files could not be written: %1</source>
         <translation>Impossibile scrivere i file BIDS: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1174"/>
+        <location filename="../ui/review_page.cpp" line="1175"/>
         <source>BIDS motion files written to %1</source>
         <translation>File BIDS motion scritti in %1</translation>
     </message>

@@ -17,6 +17,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QToolButton>
+#include <QTranslator>
 #include <QUndoStack>
 
 #include <cmath>
@@ -1008,6 +1009,55 @@ class ReviewTest : public QObject {
     QVERIFY2(page.exportPdf(otherPdf, &error), qPrintable(error));
     const QString otherText = pdfText(otherPdf);
     QVERIFY(!otherText.contains(QStringLiteral("The patient's visits")) && otherText.contains(QStringLiteral("of 3")));
+  }
+
+  // The reports in Italian and German (longer words): both feet, the test's result and the normal ranges
+  // for an age and sex crowd the first page, whose last section then has a page of its own, in any
+  // language. The pages are rendered for a look (build/screenshots/report_<language>-N.png).
+  void aTranslatedReportKeepsItsLayout() {
+    auto session = simulateScenario("left-walk-100", 10);
+    QVERIFY(session);
+    auto si = applyCalibration(session->recording, truthCalibration(session->model, session->site.fieldUt));
+    QVERIFY(si);
+    const QString left = m_dir.filePath(QStringLiteral("left_translated.csv"));
+    QVERIFY(writeRecordingCsv(*si, left.toStdString()));
+    for (const QString& code : {QStringLiteral("it"), QStringLiteral("de")}) {
+      QTranslator translator;
+      QVERIFY(translator.load(QStringLiteral(":/i18n/passo_%1.qm").arg(code)));
+      QCoreApplication::installTranslator(&translator);
+      ReviewPage page;
+      ReportContext context;
+      context.placement = QStringLiteral("foot_right");
+      context.patientId = QStringLiteral("P-0300");
+      context.demographics = Demographics{60, Sex::Male};
+      context.protocol = QStringLiteral("10 m walk");
+      page.setReportContext(context);
+      QString error;
+      QVERIFY2(page.openRecording(m_walk, &error), qPrintable(error));
+      QVERIFY2(page.addOtherFoot(left, &error), qPrintable(error));
+      const QString pdf = QStringLiteral(PASSO_SCREENSHOT_DIR "/report_%1.pdf").arg(code);
+      QDir().mkpath(QStringLiteral(PASSO_SCREENSHOT_DIR));
+      QVERIFY2(page.exportPdf(pdf, &error), qPrintable(error));
+      QCoreApplication::removeTranslator(&translator);
+      QProcess render;
+      render.start(QStandardPaths::findExecutable(QStringLiteral("pdftoppm")),
+                   {QStringLiteral("-r"), QStringLiteral("60"), QStringLiteral("-png"), pdf,
+                    QStringLiteral(PASSO_SCREENSHOT_DIR "/report_%1").arg(code)});
+      QVERIFY(render.waitForFinished(20000) && render.exitCode() == 0);
+      QProcess text;
+      text.start(QStandardPaths::findExecutable(QStringLiteral("pdftotext")),
+                 {QStringLiteral("-layout"), QStringLiteral("-f"), QStringLiteral("1"), QStringLiteral("-l"),
+                  QStringLiteral("1"), pdf, QStringLiteral("-")});
+      QVERIFY(text.waitForFinished(20000));
+      const QString first = QString::fromUtf8(text.readAllStandardOutput());
+      // The flags paragraph ("20 ... 18 ...") is not on the first page: it went to the second.
+      QVERIFY2(!first.contains(QRegularExpression(
+                   QStringLiteral("\\b20\\b[^\\n]*\\b18\\b[^\\n]*Flag|20 [^\\n]*18 [^\\n]*[Ss]egnalat"))),
+               qPrintable(first));
+      QVERIFY2(first.contains(QStringLiteral("%1 2").arg(code == QStringLiteral("it") ? QStringLiteral("pagina")
+                                                                                      : QStringLiteral("Seite"))),
+               qPrintable(first));
+    }
   }
 
  private:

@@ -66,7 +66,9 @@ void ReportPainter::summaryTable(double& y, const std::vector<SummaryItem>& item
   const std::vector<double> cols{kMarginMm,      kMarginMm + 52,  kMarginMm + 76,
                                  kMarginMm + 94, kMarginMm + 110, kMarginMm + 164};
   const QStringList titles{tr("Parameter"), tr("Mean"), tr("SD"), tr("CV %"), tr("Normal range ¹"), tr("Strides")};
-  for (int i = 0; i < titles.size(); ++i) text(cols[static_cast<std::size_t>(i)], y, 50, titles[i], 8.5, true);
+  for (int i = 0; i + 1 < titles.size(); ++i) text(cols[static_cast<std::size_t>(i)], y, 50, titles[i], 8.5, true);
+  // The counts' title ends where they do, at the right margin ("Doppelschritte" ran past it).
+  text(kMarginMm + kTextWidthMm - 40, y, 40, titles.back(), 8.5, true, Qt::AlignRight);
   y += kRowMm;
   rule(y);
   bool shaded = false;
@@ -176,9 +178,13 @@ double ReportPainter::titleAndHeader(const QString& subtitle, std::size_t sample
   }
   header.emplace_back(tr("Calibration"), m_c.calibration);
   header.emplace_back(tr("Clinician"), m_c.clinician);
+  // The values start after the widest label, in any language ("Posizione del sensore" filled 40 mm).
+  m_p.setFont(font(9, true));
+  double labelMm = 40;
+  for (const auto& row : header) labelMm = std::max(labelMm, m_p.fontMetrics().horizontalAdvance(row.first) / m_mm + 3);
   for (const auto& [key, value] : header) {
-    text(kMarginMm, y, 40, key, 9, true);
-    y += rowText(kMarginMm + 40, y, kTextWidthMm - 40, value);  // a Timed Up and Go's phases wrap
+    text(kMarginMm, y, labelMm, key, 9, true);
+    y += rowText(kMarginMm + labelMm, y, kTextWidthMm - labelMm, value);  // a Timed Up and Go's phases wrap
   }
   y += 3;
   rule(y);
@@ -206,7 +212,13 @@ void ReportPainter::lastSectionOfTheFirstPage(double& y, const QString& title,
                                               const std::function<void(double&)>& body) {
   constexpr double kLeastMm = 8 + 3 * kRowMm;  // the heading and three lines
   if (y + kLeastMm > kSignatureTopMm - 2) {
-    if (y + kRowMm <= kSignatureTopMm - 2) paragraph(kMarginMm, y, kTextWidthMm, tr("%1: on page 2.").arg(title));
+    // Where the section went: under the page's text, or beside the signature's heading when no room is left.
+    const QString pointer = tr("%1: on page 2.").arg(title);
+    if (y + kRowMm <= kSignatureTopMm - 2) {
+      paragraph(kMarginMm, y, kTextWidthMm, pointer);
+    } else {
+      text(kMarginMm + 70, kSignatureTopMm, kTextWidthMm - 70, pointer, 7.5, false, Qt::AlignRight, Qt::darkGray);
+    }
     signature();
     ++m_pages;
     newPage();
