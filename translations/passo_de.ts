@@ -6,44 +6,44 @@
     <message>
         <location filename="../ui/report/report_labels.cpp" line="12"/>
         <source>Stride</source>
-        <translation>Doppelschritt</translation>
+        <translation>Doppel­schritt</translation>
     </message>
     <message>
         <location filename="../ui/report/report_labels.cpp" line="13"/>
         <source>Heel strike</source>
-        <translation>Fersenaufsatz</translation>
+        <translation>Fersen­auf­satz</translation>
     </message>
     <message>
         <location filename="../ui/report/report_labels.cpp" line="14"/>
         <source>Toe-off</source>
-        <translation>Zehenablösung</translation>
+        <translation>Zehen­ab­lösung</translation>
     </message>
     <message>
         <location filename="../ui/report/report_labels.cpp" line="15"/>
         <location filename="../ui/report/report_labels.cpp" line="16"/>
         <source>Stride length</source>
-        <translation>Doppelschrittlänge</translation>
+        <translation>Doppel­schritt­länge</translation>
     </message>
     <message>
         <location filename="../ui/report/report_labels.cpp" line="17"/>
         <location filename="../ui/report/report_labels.cpp" line="18"/>
         <source>Stride time</source>
-        <translation>Doppelschrittzeit</translation>
+        <translation>Doppel­schritt­zeit</translation>
     </message>
     <message>
         <location filename="../ui/report/report_labels.cpp" line="19"/>
         <source>Speed</source>
-        <translation>Geschwindigkeit</translation>
+        <translation>Geschwin­dig­keit</translation>
     </message>
     <message>
         <location filename="../ui/report/report_labels.cpp" line="20"/>
         <source>Stance</source>
-        <translation>Standphase</translation>
+        <translation>Stand­phase</translation>
     </message>
     <message>
         <location filename="../ui/report/report_labels.cpp" line="21"/>
         <source>Swing</source>
-        <translation>Schwungphase</translation>
+        <translation>Schwung­phase</translation>
     </message>
     <message>
         <location filename="../ui/report/report_labels.cpp" line="22"/>
@@ -53,22 +53,22 @@
     <message>
         <location filename="../ui/report/report_labels.cpp" line="23"/>
         <source>Double support</source>
-        <translation>Doppelstandphase</translation>
+        <translation>Doppel­stand­phase</translation>
     </message>
     <message>
         <location filename="../ui/report/report_labels.cpp" line="24"/>
         <source>Clearance</source>
-        <translation>Bodenfreiheit</translation>
+        <translation>Boden­frei­heit</translation>
     </message>
     <message>
         <location filename="../ui/report/report_labels.cpp" line="25"/>
         <source>Strike angle</source>
-        <translation>Aufsatzwinkel</translation>
+        <translation>Auf­satz­winkel</translation>
     </message>
     <message>
         <location filename="../ui/report/report_labels.cpp" line="26"/>
         <source>Toe-off angle</source>
-        <translation>Abstoßwinkel</translation>
+        <translation>Ab­stoß­winkel</translation>
     </message>
     <message>
         <location filename="../ui/report/report_labels.cpp" line="27"/>
@@ -223,243 +223,243 @@
 <context>
     <name>ReportPainter</name>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="68"/>
+        <location filename="../ui/report/report_painter.cpp" line="89"/>
         <source>Parameter</source>
         <translation>Parameter</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="68"/>
+        <location filename="../ui/report/report_painter.cpp" line="89"/>
         <source>Mean</source>
         <translation>Mittelwert</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="68"/>
+        <location filename="../ui/report/report_painter.cpp" line="89"/>
         <source>SD</source>
         <translation>SA</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="68"/>
+        <location filename="../ui/report/report_painter.cpp" line="89"/>
         <source>CV %</source>
         <translation>VK %</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="68"/>
+        <location filename="../ui/report/report_painter.cpp" line="89"/>
         <source>Normal range ¹</source>
         <translation>Normbereich ¹</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="68"/>
+        <location filename="../ui/report/report_painter.cpp" line="89"/>
         <source>Strides</source>
         <translation>Doppelschritte</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="92"/>
+        <location filename="../ui/report/report_painter.cpp" line="113"/>
         <source>within</source>
         <translation>innerhalb</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="93"/>
+        <location filename="../ui/report/report_painter.cpp" line="114"/>
         <source>outside</source>
         <translation>außerhalb</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="104"/>
+        <location filename="../ui/report/report_painter.cpp" line="125"/>
         <source>Normal range: mean ± 1 SD of healthy adults of this age decade and sex, comfortable speed (%1).</source>
         <translation>Normbereich: Mittelwert ± 1 SA gesunder Erwachsener dieses Altersjahrzehnts und Geschlechts, bequeme Geschwindigkeit (%1).</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="107"/>
+        <location filename="../ui/report/report_painter.cpp" line="128"/>
         <source>No normative band: age and sex not given.</source>
         <translation>Kein Normbereich: Alter und Geschlecht nicht angegeben.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="114"/>
+        <location filename="../ui/report/report_painter.cpp" line="135"/>
         <source>Left / right</source>
         <translation>Links / rechts</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="114"/>
+        <location filename="../ui/report/report_painter.cpp" line="135"/>
         <source>Left</source>
         <translation>Links</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="114"/>
+        <location filename="../ui/report/report_painter.cpp" line="135"/>
         <source>Right</source>
         <translation>Rechts</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="114"/>
+        <location filename="../ui/report/report_painter.cpp" line="135"/>
         <source>Symmetry index (%)</source>
         <translation>Symmetrieindex (%)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="147"/>
+        <location filename="../ui/report/report_painter.cpp" line="168"/>
         <source>Passo %1, algorithm %2 — %3</source>
         <translation>Passo %1, Algorithmus %2 — %3</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="150"/>
+        <location filename="../ui/report/report_painter.cpp" line="171"/>
         <source>no patient</source>
         <translation>kein Patient</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="152"/>
+        <location filename="../ui/report/report_painter.cpp" line="173"/>
         <source>Page %1 of %2</source>
         <translation>Seite %1 von %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="158"/>
+        <location filename="../ui/report/report_painter.cpp" line="179"/>
         <source>%1 samples at %2 Hz, %3 s</source>
         <translation>%1 Abtastwerte bei %2 Hz, %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="160"/>
+        <location filename="../ui/report/report_painter.cpp" line="181"/>
         <source>Gait assessment report</source>
         <translation>Befund der Ganganalyse</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="163"/>
+        <location filename="../ui/report/report_painter.cpp" line="184"/>
         <source>female</source>
         <translation>weiblich</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="163"/>
+        <location filename="../ui/report/report_painter.cpp" line="184"/>
         <source>male</source>
         <translation>männlich</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="164"/>
+        <location filename="../ui/report/report_painter.cpp" line="185"/>
         <source>%1 years</source>
         <translation>%1 Jahre</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="164"/>
-        <location filename="../ui/report/report_painter.cpp" line="166"/>
+        <location filename="../ui/report/report_painter.cpp" line="185"/>
+        <location filename="../ui/report/report_painter.cpp" line="187"/>
         <source>not given</source>
         <translation>nicht angegeben</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="166"/>
+        <location filename="../ui/report/report_painter.cpp" line="187"/>
         <source>Patient</source>
         <translation>Patient</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="167"/>
+        <location filename="../ui/report/report_painter.cpp" line="188"/>
         <source>Age, sex</source>
         <translation>Alter, Geschlecht</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="168"/>
+        <location filename="../ui/report/report_painter.cpp" line="189"/>
         <source>Session</source>
         <translation>Sitzung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="169"/>
+        <location filename="../ui/report/report_painter.cpp" line="190"/>
         <source>Test protocol</source>
         <translation>Testprotokoll</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="169"/>
+        <location filename="../ui/report/report_painter.cpp" line="190"/>
         <source>free walk</source>
         <translation>freies Gehen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="170"/>
+        <location filename="../ui/report/report_painter.cpp" line="191"/>
         <source>Test result</source>
         <translation>Testergebnis</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="170"/>
+        <location filename="../ui/report/report_painter.cpp" line="191"/>
         <source>none for this protocol</source>
         <translation>keines für dieses Protokoll</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="171"/>
+        <location filename="../ui/report/report_painter.cpp" line="192"/>
         <source>Sensor placement</source>
         <translation>Sensorposition</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="172"/>
+        <location filename="../ui/report/report_painter.cpp" line="193"/>
         <source>Recording</source>
         <translation>Aufnahme</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="179"/>
+        <location filename="../ui/report/report_painter.cpp" line="200"/>
         <source>Calibration</source>
         <translation>Kalibrierung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="180"/>
+        <location filename="../ui/report/report_painter.cpp" line="201"/>
         <source>Clinician</source>
         <translation>Untersucher</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="289"/>
+        <location filename="../ui/report/report_painter.cpp" line="310"/>
         <source>The patient&apos;s visits</source>
         <translation>Die Besuche des Patienten</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="292"/>
+        <location filename="../ui/report/report_painter.cpp" line="313"/>
         <source>Each visit&apos;s analysis as stored in the workspace (as the clinician left it); this report&apos;s in bold. SI: the left / right symmetry index (Robinson et al. 1987), where both feet or the lower back&apos;s steps by side were measured.</source>
         <translation>Die Analyse jedes Besuchs, wie sie im Arbeitsbereich gespeichert ist (wie der Kliniker sie hinterlassen hat); die dieses Berichts fett. SI: der Symmetrieindex links / rechts (Robinson et al. 1987), wo beide Füße oder die Schritte des unteren Rückens nach Seite gemessen wurden.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="296"/>
+        <location filename="../ui/report/report_painter.cpp" line="317"/>
         <source>The latest %1 of %2 visits.</source>
         <translation>Die letzten %1 von %2 Besuchen.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="302"/>
+        <location filename="../ui/report/report_painter.cpp" line="323"/>
         <source>Date</source>
         <translation>Datum</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="303"/>
+        <location filename="../ui/report/report_painter.cpp" line="324"/>
         <source>Protocol</source>
         <translation>Protokoll</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="307"/>
+        <location filename="../ui/report/report_painter.cpp" line="328"/>
         <source>%1 SI (%)</source>
         <translation>%1 SI (%)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="339"/>
+        <location filename="../ui/report/report_painter.cpp" line="360"/>
         <source>Speed and stride length over the visits</source>
         <translation>Geschwindigkeit und Doppelschrittlänge über die Besuche</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="345"/>
+        <location filename="../ui/report/report_painter.cpp" line="366"/>
         <source>Days since the first of these visits (%1)</source>
         <translation>Tage seit dem ersten dieser Besuche (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="346"/>
+        <location filename="../ui/report/report_painter.cpp" line="367"/>
         <source>m/s, m</source>
         <translation>m/s, m</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="176"/>
+        <location filename="../ui/report/report_painter.cpp" line="197"/>
         <source>Other foot</source>
         <translation>Anderer Fuß</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="131"/>
+        <location filename="../ui/report/report_painter.cpp" line="152"/>
         <source>Symmetry index (Robinson et al. 1987): (left - right) / mean of the two x 100 %; 0 is symmetric, positive where the left is the larger.</source>
         <translation>Symmetrieindex (Robinson et al. 1987): (links - rechts) / Mittel der beiden x 100 %; 0 ist symmetrisch, positiv, wo links größer ist.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="177"/>
+        <location filename="../ui/report/report_painter.cpp" line="198"/>
         <source>%1 — in the left / right comparison under the summary</source>
         <translation>%1 — im Links-rechts-Vergleich unter der Zusammenfassung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="195"/>
+        <location filename="../ui/report/report_painter.cpp" line="216"/>
         <source>No warnings.</source>
         <translation>Keine Warnungen.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/report_painter.cpp" line="201"/>
+        <location filename="../ui/report/report_painter.cpp" line="222"/>
         <source>… and %n more warning(s): Review and the analysis JSON (passo-cli analyze --json) list them all.</source>
         <translation>
             <numerusform>… und %n weitere Warnung: die Auswertung und das Analyse-JSON (passo-cli analyze --json) führen alle auf.</numerusform>
@@ -467,27 +467,27 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="206"/>
+        <location filename="../ui/report/report_painter.cpp" line="227"/>
         <source>Warning: %1</source>
         <translation>Warnung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="216"/>
+        <location filename="../ui/report/report_painter.cpp" line="237"/>
         <source>%1: on page 2.</source>
         <translation>%1: auf Seite 2.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="237"/>
+        <location filename="../ui/report/report_painter.cpp" line="258"/>
         <source>Clinical interpretation</source>
         <translation>Klinische Beurteilung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="240"/>
+        <location filename="../ui/report/report_painter.cpp" line="261"/>
         <source>Reviewed by: ____________________</source>
         <translation>Geprüft von: ____________________</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="241"/>
+        <location filename="../ui/report/report_painter.cpp" line="262"/>
         <source>Date: ______________</source>
         <translation>Datum: ______________</translation>
     </message>
@@ -624,17 +624,17 @@
         <translation>Draufsicht; Raster %1 m; Farbe: Geschwindigkeit, blau langsam bis rot schnell; Punkte: Fußsohlenkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="285"/>
+        <location filename="../ui/report/report_pdf.cpp" line="282"/>
         <source>Flags</source>
         <translation>Markierungen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="306"/>
+        <location filename="../ui/report/report_pdf.cpp" line="303"/>
         <source>Foot path</source>
         <translation>Fußbahn</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="316"/>
+        <location filename="../ui/report/report_pdf.cpp" line="313"/>
         <source>Stride table</source>
         <translation>Doppelschritt-Tabelle</translation>
     </message>
@@ -733,22 +733,22 @@
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="178"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="175"/>
         <source>Flags</source>
         <translation>Markierungen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="201"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="198"/>
         <source>Gait events and strides</source>
         <translation>Gangereignisse und Doppelschritte</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="207"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="204"/>
         <source>Stride table</source>
         <translation>Doppelschritt-Tabelle</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="224"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="221"/>
         <source>No strides.</source>
         <translation>Keine Doppelschritte.</translation>
     </message>

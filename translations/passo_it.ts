@@ -223,243 +223,243 @@
 <context>
     <name>ReportPainter</name>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="68"/>
+        <location filename="../ui/report/report_painter.cpp" line="89"/>
         <source>Parameter</source>
         <translation>Parametro</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="68"/>
+        <location filename="../ui/report/report_painter.cpp" line="89"/>
         <source>Mean</source>
         <translation>Media</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="68"/>
+        <location filename="../ui/report/report_painter.cpp" line="89"/>
         <source>SD</source>
         <translation>DS</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="68"/>
+        <location filename="../ui/report/report_painter.cpp" line="89"/>
         <source>CV %</source>
         <translation>CV %</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="68"/>
+        <location filename="../ui/report/report_painter.cpp" line="89"/>
         <source>Normal range ¹</source>
         <translation>Intervallo normale ¹</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="68"/>
+        <location filename="../ui/report/report_painter.cpp" line="89"/>
         <source>Strides</source>
         <translation>Cicli</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="92"/>
+        <location filename="../ui/report/report_painter.cpp" line="113"/>
         <source>within</source>
         <translation>entro</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="93"/>
+        <location filename="../ui/report/report_painter.cpp" line="114"/>
         <source>outside</source>
         <translation>fuori</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="104"/>
+        <location filename="../ui/report/report_painter.cpp" line="125"/>
         <source>Normal range: mean ± 1 SD of healthy adults of this age decade and sex, comfortable speed (%1).</source>
         <translation>Intervallo normale: media ± 1 DS di adulti sani di questa decade di età e sesso, velocità confortevole (%1).</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="107"/>
+        <location filename="../ui/report/report_painter.cpp" line="128"/>
         <source>No normative band: age and sex not given.</source>
         <translation>Nessun intervallo normativo: età e sesso non indicati.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="114"/>
+        <location filename="../ui/report/report_painter.cpp" line="135"/>
         <source>Left / right</source>
         <translation>Sinistra / destra</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="114"/>
+        <location filename="../ui/report/report_painter.cpp" line="135"/>
         <source>Left</source>
         <translation>Sinistra</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="114"/>
+        <location filename="../ui/report/report_painter.cpp" line="135"/>
         <source>Right</source>
         <translation>Destra</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="114"/>
+        <location filename="../ui/report/report_painter.cpp" line="135"/>
         <source>Symmetry index (%)</source>
         <translation>Indice di simmetria (%)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="147"/>
+        <location filename="../ui/report/report_painter.cpp" line="168"/>
         <source>Passo %1, algorithm %2 — %3</source>
         <translation>Passo %1, algoritmo %2 — %3</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="150"/>
+        <location filename="../ui/report/report_painter.cpp" line="171"/>
         <source>no patient</source>
         <translation>nessun paziente</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="152"/>
+        <location filename="../ui/report/report_painter.cpp" line="173"/>
         <source>Page %1 of %2</source>
         <translation>Pagina %1 di %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="158"/>
+        <location filename="../ui/report/report_painter.cpp" line="179"/>
         <source>%1 samples at %2 Hz, %3 s</source>
         <translation>%1 campioni a %2 Hz, %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="160"/>
+        <location filename="../ui/report/report_painter.cpp" line="181"/>
         <source>Gait assessment report</source>
         <translation>Referto di analisi del cammino</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="163"/>
+        <location filename="../ui/report/report_painter.cpp" line="184"/>
         <source>female</source>
         <translation>femmina</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="163"/>
+        <location filename="../ui/report/report_painter.cpp" line="184"/>
         <source>male</source>
         <translation>maschio</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="164"/>
+        <location filename="../ui/report/report_painter.cpp" line="185"/>
         <source>%1 years</source>
         <translation>%1 anni</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="164"/>
-        <location filename="../ui/report/report_painter.cpp" line="166"/>
+        <location filename="../ui/report/report_painter.cpp" line="185"/>
+        <location filename="../ui/report/report_painter.cpp" line="187"/>
         <source>not given</source>
         <translation>non indicato</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="166"/>
+        <location filename="../ui/report/report_painter.cpp" line="187"/>
         <source>Patient</source>
         <translation>Paziente</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="167"/>
+        <location filename="../ui/report/report_painter.cpp" line="188"/>
         <source>Age, sex</source>
         <translation>Età, sesso</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="168"/>
+        <location filename="../ui/report/report_painter.cpp" line="189"/>
         <source>Session</source>
         <translation>Sessione</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="169"/>
+        <location filename="../ui/report/report_painter.cpp" line="190"/>
         <source>Test protocol</source>
         <translation>Protocollo del test</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="169"/>
+        <location filename="../ui/report/report_painter.cpp" line="190"/>
         <source>free walk</source>
         <translation>cammino libero</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="170"/>
+        <location filename="../ui/report/report_painter.cpp" line="191"/>
         <source>Test result</source>
         <translation>Risultato del test</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="170"/>
+        <location filename="../ui/report/report_painter.cpp" line="191"/>
         <source>none for this protocol</source>
         <translation>nessuno per questo protocollo</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="171"/>
+        <location filename="../ui/report/report_painter.cpp" line="192"/>
         <source>Sensor placement</source>
         <translation>Posizione del sensore</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="172"/>
+        <location filename="../ui/report/report_painter.cpp" line="193"/>
         <source>Recording</source>
         <translation>Registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="179"/>
+        <location filename="../ui/report/report_painter.cpp" line="200"/>
         <source>Calibration</source>
         <translation>Calibrazione</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="180"/>
+        <location filename="../ui/report/report_painter.cpp" line="201"/>
         <source>Clinician</source>
         <translation>Clinico</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="289"/>
+        <location filename="../ui/report/report_painter.cpp" line="310"/>
         <source>The patient&apos;s visits</source>
         <translation>Le visite del paziente</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="292"/>
+        <location filename="../ui/report/report_painter.cpp" line="313"/>
         <source>Each visit&apos;s analysis as stored in the workspace (as the clinician left it); this report&apos;s in bold. SI: the left / right symmetry index (Robinson et al. 1987), where both feet or the lower back&apos;s steps by side were measured.</source>
         <translation>L&apos;analisi di ogni visita com&apos;è conservata nell&apos;archivio (come l&apos;ha lasciata il clinico); quella di questo referto in grassetto. IS: l&apos;indice di simmetria sinistra / destra (Robinson et al. 1987), dove sono stati misurati entrambi i piedi o i passi per lato della zona lombare.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="296"/>
+        <location filename="../ui/report/report_painter.cpp" line="317"/>
         <source>The latest %1 of %2 visits.</source>
         <translation>Le ultime %1 di %2 visite.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="302"/>
+        <location filename="../ui/report/report_painter.cpp" line="323"/>
         <source>Date</source>
         <translation>Data</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="303"/>
+        <location filename="../ui/report/report_painter.cpp" line="324"/>
         <source>Protocol</source>
         <translation>Protocollo</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="307"/>
+        <location filename="../ui/report/report_painter.cpp" line="328"/>
         <source>%1 SI (%)</source>
         <translation>%1 IS (%)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="339"/>
+        <location filename="../ui/report/report_painter.cpp" line="360"/>
         <source>Speed and stride length over the visits</source>
         <translation>Velocità e lunghezza del ciclo nelle visite</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="345"/>
+        <location filename="../ui/report/report_painter.cpp" line="366"/>
         <source>Days since the first of these visits (%1)</source>
         <translation>Giorni dalla prima di queste visite (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="346"/>
+        <location filename="../ui/report/report_painter.cpp" line="367"/>
         <source>m/s, m</source>
         <translation>m/s, m</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="176"/>
+        <location filename="../ui/report/report_painter.cpp" line="197"/>
         <source>Other foot</source>
         <translation>Altro piede</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="131"/>
+        <location filename="../ui/report/report_painter.cpp" line="152"/>
         <source>Symmetry index (Robinson et al. 1987): (left - right) / mean of the two x 100 %; 0 is symmetric, positive where the left is the larger.</source>
         <translation>Indice di simmetria (Robinson et al. 1987): (sinistra - destra) / media dei due x 100 %; 0 è simmetrico, positivo dove il sinistro è maggiore.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="177"/>
+        <location filename="../ui/report/report_painter.cpp" line="198"/>
         <source>%1 — in the left / right comparison under the summary</source>
         <translation>%1 — nel confronto sinistro / destro sotto il riepilogo</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="195"/>
+        <location filename="../ui/report/report_painter.cpp" line="216"/>
         <source>No warnings.</source>
         <translation>Nessun avviso.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/report_painter.cpp" line="201"/>
+        <location filename="../ui/report/report_painter.cpp" line="222"/>
         <source>… and %n more warning(s): Review and the analysis JSON (passo-cli analyze --json) list them all.</source>
         <translation>
             <numerusform>… e %n altro avviso: la Revisione e il JSON dell&apos;analisi (passo-cli analyze --json) li elencano tutti.</numerusform>
@@ -467,27 +467,27 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="206"/>
+        <location filename="../ui/report/report_painter.cpp" line="227"/>
         <source>Warning: %1</source>
         <translation>Avviso: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="216"/>
+        <location filename="../ui/report/report_painter.cpp" line="237"/>
         <source>%1: on page 2.</source>
         <translation>%1: a pagina 2.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="237"/>
+        <location filename="../ui/report/report_painter.cpp" line="258"/>
         <source>Clinical interpretation</source>
         <translation>Interpretazione clinica</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="240"/>
+        <location filename="../ui/report/report_painter.cpp" line="261"/>
         <source>Reviewed by: ____________________</source>
         <translation>Revisionato da: ____________________</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="241"/>
+        <location filename="../ui/report/report_painter.cpp" line="262"/>
         <source>Date: ______________</source>
         <translation>Data: ______________</translation>
     </message>
@@ -624,17 +624,17 @@
         <translation>Vista dall&apos;alto; griglia %1 m; colore: velocità, blu lento, rosso veloce; punti: piede piatto</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="285"/>
+        <location filename="../ui/report/report_pdf.cpp" line="282"/>
         <source>Flags</source>
         <translation>Segnalazioni</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="306"/>
+        <location filename="../ui/report/report_pdf.cpp" line="303"/>
         <source>Foot path</source>
         <translation>Traiettoria del piede</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="316"/>
+        <location filename="../ui/report/report_pdf.cpp" line="313"/>
         <source>Stride table</source>
         <translation>Tabella dei cicli</translation>
     </message>
@@ -733,22 +733,22 @@
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="178"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="175"/>
         <source>Flags</source>
         <translation>Segnalazioni</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="201"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="198"/>
         <source>Gait events and strides</source>
         <translation>Eventi del passo e cicli</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="207"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="204"/>
         <source>Stride table</source>
         <translation>Tabella dei cicli</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="224"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="221"/>
         <source>No strides.</source>
         <translation>Nessun ciclo.</translation>
     </message>

@@ -6,6 +6,7 @@
 #include <QDateTime>
 #include <QFileInfo>
 #include <QPageSize>
+#include <QRegularExpression>
 #include <QSaveFile>
 
 #include "estimation/version.h"
@@ -47,6 +48,26 @@ double ReportPainter::rowText(double x, double y, double w, const QString& s) {
   const double top = std::max(0.0, (kRowMm - h) / 2);  // one line: centred in its row, as text() draws it
   m_p.drawText(box(x, y + top, w, 200), flags, s);
   return std::max(kRowMm, h + 1.2);
+}
+
+void ReportPainter::columnHeading(double x, double y, double w, double h, const QString& label, double points,
+                                  Qt::Alignment vertical) {
+  const QRectF area = box(x, y, w, h);
+  const auto flags = Qt::AlignRight | vertical | Qt::TextWordWrap;
+  for (; points > 4.5; points -= 0.25) {
+    m_p.setFont(font(points, true));
+    const QFontMetricsF fm(m_p.font(), m_p.device());
+    // A soft hyphen (U+00AD, in the translations of long compounds) is a place to break a word too.
+    const QStringList words = label.split(QRegularExpression(QStringLiteral("[ \\x{00AD}]")), Qt::SkipEmptyParts);
+    const bool wordsFit = std::all_of(words.begin(), words.end(),
+                                      [&](const QString& word) {  // with the hyphen a break may add
+                                        return fm.horizontalAdvance(word + QLatin1Char('-')) <= area.width();
+                                      });
+    if (wordsFit && m_p.boundingRect(area, flags, label).height() <= area.height()) break;
+  }
+  m_p.setFont(font(points, true));
+  m_p.setPen(ink());
+  m_p.drawText(area, flags, label);
 }
 
 void ReportPainter::rule(double y) {

@@ -44,6 +44,11 @@ class ReportPainter {
   // A header row's value: one line as text() draws it, wrapped under itself when longer; the row's height.
   double rowText(double x, double y, double w, const QString& s);
   void rule(double y);
+  // A table column's heading in its box, right-aligned and wrapped; the type shrinks from `points` (down to
+  // 4.5) until its longest word fits the width and its lines the height: German's compound words
+  // ("Doppelschrittlänge") do not wrap, and had run into their neighbours.
+  void columnHeading(double x, double y, double w, double h, const QString& label, double points,
+                     Qt::Alignment vertical);
   void heading(double y, const QString& s);
   void newPage();
   void footer();

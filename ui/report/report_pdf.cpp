@@ -276,11 +276,8 @@ class ReportWriter : public ReportPainter {
     const auto& columns = strideColumns();
     const double w = (kPageWidthMm - 2 * kMarginMm - 26) / static_cast<double>(columns.size());
     for (std::size_t c = 0; c < columns.size(); ++c) {
-      m_p.setFont(font(6, true));
-      m_p.setPen(kInk);
-      m_p.drawText(box(kMarginMm + static_cast<double>(c) * w, y, w - 0.8, kTableHeaderMm),
-                   Qt::AlignRight | Qt::AlignVCenter | Qt::TextWordWrap,
-                   ReportLabels::withUnit(columns[c].key, columns[c].unit));
+      columnHeading(kMarginMm + static_cast<double>(c) * w, y, w - 0.8, kTableHeaderMm,
+                    ReportLabels::withUnit(columns[c].key, columns[c].unit), 6, Qt::AlignVCenter);
     }
     text(kPageWidthMm - kMarginMm - 24, y + kTableHeaderMm - kRowMm, 24, tr("Flags"), 6, true);
     y += kTableHeaderMm;

@@ -82,12 +82,25 @@ void paintPlot(QPainter& p, const QRectF& area, const Plot& plot, double mm) {
   auto X = [&](double x) { return frame.left() + (x - xr.lo) / (xr.hi - xr.lo) * frame.width(); };
   auto Y = [&](double y) { return frame.bottom() - (y - yr.lo) / (yr.hi - yr.lo) * frame.height(); };
 
+  // The title ends before the legend (drawn last, top right): a long one (German's) is set smaller, down to
+  // 6.5 pt, and then cut with an ellipsis, rather than run under the legend or into the next plot.
+  double legendWidth = 0;
+  for (const PlotLine& l : plot.lines) {
+    if (!l.name.isEmpty()) legendWidth += fm.horizontalAdvance(l.name) + 8 * mm;
+  }
+  const double titleRoom = frame.right() - legendWidth - 2 * mm - area.left();
   QFont titleFont = font;
   titleFont.setBold(true);
-  titleFont.setPointSizeF(8.5);
+  double titlePoints = 8.5;
+  for (; titlePoints > 6.5; titlePoints -= 0.25) {
+    titleFont.setPointSizeF(titlePoints);
+    if (QFontMetricsF(titleFont, p.device()).horizontalAdvance(plot.title) <= titleRoom) break;
+  }
+  titleFont.setPointSizeF(titlePoints);
   p.setFont(titleFont);
   p.setPen(Qt::black);
-  p.drawText(QRectF(area.left(), area.top(), area.width(), 5 * mm), Qt::AlignLeft | Qt::AlignVCenter, plot.title);
+  p.drawText(QRectF(area.left(), area.top(), titleRoom, 5 * mm), Qt::AlignLeft | Qt::AlignVCenter,
+             QFontMetricsF(titleFont, p.device()).elidedText(plot.title, Qt::ElideRight, titleRoom));
   p.setFont(font);
 
   p.setClipRect(frame);

@@ -165,13 +165,10 @@ class SegmentReportWriter : public ReportPainter {
   void tableHeader(double& y) {
     const auto& columns = m_columns;
     const double w = columnWidth();
-    m_p.setFont(font(6, true));
-    m_p.setPen(ink());
     for (std::size_t c = 0; c < columns.size(); ++c) {
-      const QString label = ReportLabels::segmentColumn(columns[c]->key, columns[c]->unit);
       // Bottom-aligned like the side and flags headings; a gap of 3 mm keeps wrapped neighbours apart.
-      m_p.drawText(box(kMarginMm + static_cast<double>(c) * w + 3, y, w - 3.8, kTableHeaderMm - 0.6),
-                   Qt::AlignRight | Qt::AlignBottom | Qt::TextWordWrap, label);
+      columnHeading(kMarginMm + static_cast<double>(c) * w + 3, y, w - 3.8, kTableHeaderMm - 0.6,
+                    ReportLabels::segmentColumn(columns[c]->key, columns[c]->unit), 6, Qt::AlignBottom);
     }
     const double sideX = kMarginMm + static_cast<double>(columns.size()) * w + 2;
     text(sideX, y + kTableHeaderMm - kRowMm, kSideMm, ReportLabels::parameter("side"), 6, true);
