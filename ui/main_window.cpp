@@ -18,6 +18,9 @@
 #include <QVBoxLayout>
 
 #include <QDate>
+
+#include <algorithm>
+
 #include "app_settings.h"
 #include "audit_log_view.h"
 #include "estimation/version.h"
@@ -77,6 +80,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
         break;
     }
   }
+  // As wide as its longest step ("Patient und Sitzung"), never squeezed to clip them.
+  m_steps->setMinimumWidth(std::min(230, m_steps->sizeHintForColumn(0) + 2 * m_steps->frameWidth() + 12));
   connect(m_steps, &QListWidget::currentRowChanged, m_pages, &QStackedWidget::setCurrentIndex);
 
   auto* central = new QWidget;

@@ -145,8 +145,12 @@ RecordingPage::RecordingPage(QWidget* parent) : QWidget(parent) {
   layout->addLayout(live);
   layout->addWidget(m_statsLabel);
   layout->addWidget(m_gyroChart, 2);
-  layout->addWidget(m_accChart, 1);
-  layout->addWidget(m_magChart, 1);
+  // Specific force and field side by side under the rate: stacked, the page needed 770 px, more than a
+  // 1366 x 768 laptop's screen has.
+  auto* lower = new QHBoxLayout;
+  lower->addWidget(m_accChart);
+  lower->addWidget(m_magChart);
+  layout->addLayout(lower, 1);
 
   m_redrawTimer = new QTimer(this);
   m_redrawTimer->setInterval(kRedrawMs);

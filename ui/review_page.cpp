@@ -38,6 +38,7 @@
 #include "estimation/stride_models.h"
 #include "estimation/version.h"
 #include "event_colours.h"
+#include "flow_layout.h"
 #include "gait_cycle_chart.h"
 #include "gait_phase_chart.h"
 #include "io/analysis_json.h"
@@ -140,10 +141,19 @@ ReviewPage::ReviewPage(QWidget* parent) : QWidget(parent) {
   connect(m_session, &ReviewSession::analysisChanged, this, &ReviewPage::refresh);
 }
 
+// The buttons in groups (undo, corrections, the models and the other foot, exports) that wrap onto a second
+// row when the window is narrow or the language long (FlowLayout).
 QWidget* ReviewPage::buildToolbar() {
   auto* bar = new QWidget;
-  auto* row = new QHBoxLayout(bar);
-  row->setContentsMargins(0, 0, 0, 0);
+  auto* flow = new FlowLayout(bar, 12);
+  QHBoxLayout* row = nullptr;
+  auto group = [&] {
+    auto* box = new QWidget;
+    row = new QHBoxLayout(box);
+    row->setContentsMargins(0, 0, 0, 0);
+    flow->addWidget(box);
+  };
+  group();
   auto button = [&](const QString& text, const QString& tip, auto slot, const QKeySequence& key = {}) {
     auto* b = new QToolButton;
     b->setText(text);
@@ -162,7 +172,7 @@ QWidget* ReviewPage::buildToolbar() {
   redoButton->setEnabled(false);
   connect(undo, &QUndoStack::canUndoChanged, undoButton, &QWidget::setEnabled);
   connect(undo, &QUndoStack::canRedoChanged, redoButton, &QWidget::setEnabled);
-  row->addSpacing(12);
+  group();
   m_correctionButtons << button(
       tr("Exclude / include"), tr("Leave the selected stride out of the summary, or take it back"),
       [this] { toggleSelectedExcluded(); }, QKeySequence(Qt::Key_Delete));
@@ -178,7 +188,7 @@ QWidget* ReviewPage::buildToolbar() {
   m_correctionButtons << button(
       tr("TO ▶"), tr("Toe-off of the selected stride 10 ms later"),
       [this] { nudgeSelectedEvent(GaitEvent::ToeOff, kNudgeS); }, QKeySequence(Qt::SHIFT | Qt::ALT | Qt::Key_Right));
-  row->addSpacing(12);
+  group();
   m_fitButton = button(tr("Personal K…"),
                        tr("This recording is a walk of known distance (a 10 m walk test): fit the patient's "
                           "stride-length constant for this sensor and store it with the patient"),
@@ -206,7 +216,7 @@ QWidget* ReviewPage::buildToolbar() {
                               });
   m_otherFootButton->setEnabled(false);
   m_switchFootButton->setEnabled(false);
-  row->addStretch();
+  group();
   m_reportButton = button(
       tr("Report (PDF)…"), tr("Export the gait report as PDF"), [this] { chooseAndExportPdf(); },
       QKeySequence(Qt::CTRL | Qt::Key_P));

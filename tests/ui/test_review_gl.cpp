@@ -1,12 +1,16 @@
 // OpenGL tests: the Review page on the demo walk, under a real X server (xvfb-run, QT_QPA_PLATFORM=xcb).
 // Without a display they exit 77, which ctest counts as skipped.
+#include <QAbstractButton>
 #include <QApplication>
 #include <QDir>
 #include <QFileInfo>
 #include <QImage>
+#include <QLabel>
 #include <QListWidget>
+#include <QStackedWidget>
 #include <QStandardPaths>
 #include <QTest>
+#include <QTranslator>
 
 #include <cstdlib>
 #include <iostream>
@@ -37,6 +41,62 @@ class ReviewGlTest : public QObject {
   Q_OBJECT
 
  private slots:
+  // Every workflow page in every language, with the window at its smallest: that fits a laptop's screen,
+  // and each visible button, one-line label and workflow step is as wide as its text needs (Italian and
+  // German run longer than English; Review's buttons in one row had needed 1300-1600 px, the Recording
+  // page 830 px of height). The pages are saved for a look (build/screenshots/pages_<language>_<step>.png).
+  void everyPageFitsItsTextInEveryLanguage() {
+    for (const QString& code : {QStringLiteral("en"), QStringLiteral("it"), QStringLiteral("de")}) {
+      QTranslator translator;
+      if (code != QStringLiteral("en")) {
+        QVERIFY(translator.load(QStringLiteral(":/i18n/passo_%1.qm").arg(code)));
+        QCoreApplication::installTranslator(&translator);
+      }
+      {
+        MainWindow window;
+        // At its smallest: what a laptop's 1366 x 768 screen (less a task bar) must hold, in any language.
+        window.resize(400, 300);
+        window.show();
+        QCoreApplication::processEvents();
+        QVERIFY2(window.width() <= 1366 && window.height() <= 720,
+                 qPrintable(QStringLiteral("%1: the window is at least %2 x %3 px")
+                                .arg(code)
+                                .arg(window.width())
+                                .arg(window.height())));
+        QDir().mkpath(QStringLiteral(PASSO_SCREENSHOT_DIR));
+        for (int step = 0; step < window.workflowList()->count(); ++step) {
+          window.showStep(step);
+          QCoreApplication::processEvents();
+          QWidget* page = window.findChild<QStackedWidget*>()->currentWidget();
+          QStringList squeezed;
+          const QListWidget* steps = window.workflowList();
+          if (steps->width() < steps->sizeHintForColumn(0) + 2 * steps->frameWidth())
+            squeezed
+                << QStringLiteral("the workflow list %1 < %2 px").arg(steps->width()).arg(steps->sizeHintForColumn(0));
+          for (QAbstractButton* button : page->findChildren<QAbstractButton*>()) {
+            if (button->isVisibleTo(page) && !button->text().isEmpty() && button->width() < button->sizeHint().width())
+              squeezed << QStringLiteral("button '%1' %2 < %3 px")
+                              .arg(button->text())
+                              .arg(button->width())
+                              .arg(button->sizeHint().width());
+          }
+          for (QLabel* label : page->findChildren<QLabel*>()) {
+            if (label->isVisibleTo(page) && !label->wordWrap() && !label->text().isEmpty() &&
+                label->pixmap().isNull() && label->width() < label->sizeHint().width())
+              squeezed << QStringLiteral("label '%1' %2 < %3 px")
+                              .arg(label->text().left(60))
+                              .arg(label->width())
+                              .arg(label->sizeHint().width());
+          }
+          QVERIFY(window.grab().save(QStringLiteral(PASSO_SCREENSHOT_DIR "/pages_%1_%2.png").arg(code).arg(step)));
+          QVERIFY2(squeezed.isEmpty(), qPrintable(code + QStringLiteral(" step ") + QString::number(step) +
+                                                  QStringLiteral(": ") + squeezed.join(QStringLiteral("; "))));
+        }
+      }
+      QCoreApplication::removeTranslator(&translator);
+    }
+  }
+
   void demoShowsChartAndThreeDPath() {
     MainWindow window;
     window.resize(1500, 900);
