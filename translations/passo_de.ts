@@ -5,184 +5,249 @@
     <name>ReportLabels</name>
     <message>
         <location filename="../ui/report/report_labels.cpp" line="12"/>
+        <source>right foot</source>
+        <translation>rechter Fuß</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="13"/>
+        <source>left foot</source>
+        <translation>linker Fuß</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="14"/>
+        <source>right shank</source>
+        <translation>rechter Unterschenkel</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="15"/>
+        <source>left shank</source>
+        <translation>linker Unterschenkel</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="16"/>
+        <source>right thigh</source>
+        <translation>rechter Oberschenkel</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="17"/>
+        <source>left thigh</source>
+        <translation>linker Oberschenkel</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="18"/>
+        <source>lower back</source>
+        <translation>unterer Rücken</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="23"/>
+        <source>10 m walk</source>
+        <translation>10-m-Gehtest</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="24"/>
+        <source>2-minute walk</source>
+        <translation>2-Minuten-Gehtest</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="25"/>
+        <source>6-minute walk</source>
+        <translation>6-Minuten-Gehtest</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="26"/>
+        <source>Timed Up and Go</source>
+        <translation>Timed Up and Go</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="27"/>
+        <source>free walk</source>
+        <translation>freies Gehen</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="28"/>
+        <source>treadmill</source>
+        <translation>Laufband</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="33"/>
         <source>Stride</source>
         <translation>Doppel­schritt</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="13"/>
+        <location filename="../ui/report/report_labels.cpp" line="34"/>
         <source>Heel strike</source>
         <translation>Fersen­auf­satz</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="14"/>
+        <location filename="../ui/report/report_labels.cpp" line="35"/>
         <source>Toe-off</source>
         <translation>Zehen­ab­lösung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="15"/>
-        <location filename="../ui/report/report_labels.cpp" line="16"/>
+        <location filename="../ui/report/report_labels.cpp" line="36"/>
+        <location filename="../ui/report/report_labels.cpp" line="37"/>
         <source>Stride length</source>
         <translation>Doppel­schritt­länge</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="17"/>
-        <location filename="../ui/report/report_labels.cpp" line="18"/>
+        <location filename="../ui/report/report_labels.cpp" line="38"/>
+        <location filename="../ui/report/report_labels.cpp" line="39"/>
         <source>Stride time</source>
         <translation>Doppel­schritt­zeit</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="19"/>
+        <location filename="../ui/report/report_labels.cpp" line="40"/>
         <source>Speed</source>
         <translation>Geschwin­dig­keit</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="20"/>
+        <location filename="../ui/report/report_labels.cpp" line="41"/>
         <source>Stance</source>
         <translation>Stand­phase</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="21"/>
+        <location filename="../ui/report/report_labels.cpp" line="42"/>
         <source>Swing</source>
         <translation>Schwung­phase</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="22"/>
+        <location filename="../ui/report/report_labels.cpp" line="43"/>
         <source>Step time</source>
         <translation>Schrittzeit</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="23"/>
+        <location filename="../ui/report/report_labels.cpp" line="44"/>
         <source>Double support</source>
         <translation>Doppel­stand­phase</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="24"/>
+        <location filename="../ui/report/report_labels.cpp" line="45"/>
         <source>Clearance</source>
         <translation>Boden­frei­heit</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="25"/>
+        <location filename="../ui/report/report_labels.cpp" line="46"/>
         <source>Strike angle</source>
         <translation>Auf­satz­winkel</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="26"/>
+        <location filename="../ui/report/report_labels.cpp" line="47"/>
         <source>Toe-off angle</source>
         <translation>Ab­stoß­winkel</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="27"/>
+        <location filename="../ui/report/report_labels.cpp" line="48"/>
         <source>Incline</source>
         <translation>Steigung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="28"/>
+        <location filename="../ui/report/report_labels.cpp" line="49"/>
         <source>Turn</source>
         <translation>Drehung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="29"/>
-        <location filename="../ui/report/report_labels.cpp" line="31"/>
+        <location filename="../ui/report/report_labels.cpp" line="50"/>
+        <location filename="../ui/report/report_labels.cpp" line="52"/>
         <source>Cadence</source>
         <translation>Kadenz</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="30"/>
+        <location filename="../ui/report/report_labels.cpp" line="51"/>
         <source>Distance walked</source>
         <translation>Gehstrecke</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="32"/>
+        <location filename="../ui/report/report_labels.cpp" line="53"/>
         <source>Walking time</source>
         <translation>Gehzeit</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="33"/>
+        <location filename="../ui/report/report_labels.cpp" line="54"/>
         <source>Side</source>
         <translation>Seite</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="38"/>
+        <location filename="../ui/report/report_labels.cpp" line="59"/>
         <source>strides/min</source>
         <translation>Doppelschritte/min</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="39"/>
+        <location filename="../ui/report/report_labels.cpp" line="60"/>
         <source>steps/min</source>
         <translation>Schritte/min</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="50"/>
+        <location filename="../ui/report/report_labels.cpp" line="71"/>
         <source>partial</source>
         <translation>unvollständig</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="51"/>
+        <location filename="../ui/report/report_labels.cpp" line="72"/>
         <source>turn</source>
         <translation>Kurve</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="52"/>
+        <location filename="../ui/report/report_labels.cpp" line="73"/>
         <source>saturated</source>
         <translation>gesättigt</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="53"/>
+        <location filename="../ui/report/report_labels.cpp" line="74"/>
         <source>low quality</source>
         <translation>geringe Qualität</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="54"/>
+        <location filename="../ui/report/report_labels.cpp" line="75"/>
         <source>backward</source>
         <translation>rückwärts</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="55"/>
+        <location filename="../ui/report/report_labels.cpp" line="76"/>
         <source>excluded</source>
         <translation>ausgeschlossen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="60"/>
+        <location filename="../ui/report/report_labels.cpp" line="81"/>
         <source>Initial contact (s)</source>
         <translation>Initialkontakt (s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="61"/>
+        <location filename="../ui/report/report_labels.cpp" line="82"/>
         <source>Final contact (s)</source>
         <translation>Endkontakt (s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="71"/>
+        <location filename="../ui/report/report_labels.cpp" line="92"/>
         <source>not measured: %1</source>
         <translation>nicht gemessen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="75"/>
+        <location filename="../ui/report/report_labels.cpp" line="96"/>
         <source>%1 s, from the first way-point to the last (%2 way-points; %3 m walked)</source>
         <translation>%1 s, vom ersten bis zum letzten Wegpunkt (%2 Wegpunkte; %3 m gegangen)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="79"/>
+        <location filename="../ui/report/report_labels.cpp" line="100"/>
         <source>%1 s, from the first way-point to the last (%2 way-points)</source>
         <translation>%1 s, vom ersten bis zum letzten Wegpunkt (%2 Wegpunkte)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="83"/>
+        <location filename="../ui/report/report_labels.cpp" line="104"/>
         <source>; phases %1 s</source>
         <translation>; Phasen %1 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="89"/>
+        <location filename="../ui/report/report_labels.cpp" line="110"/>
         <source>%1 m/s, speed over the middle 10 m (10 m in %2 s; %3 m walked)</source>
         <translation>%1 m/s, Geschwindigkeit auf den mittleren 10 m (10 m in %2 s; %3 m gegangen)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="94"/>
+        <location filename="../ui/report/report_labels.cpp" line="115"/>
         <source>%1 m, distance in %2 minutes (from the recording&apos;s start; %3 m/s on average)</source>
         <translation>%1 m, Strecke in %2 Minuten (ab Beginn der Aufnahme; im Mittel %3 m/s)</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/report_labels.cpp" line="103"/>
+        <location filename="../ui/report/report_labels.cpp" line="124"/>
         <source>%n turn(s) of %1° or more, %2° in %3 s on average</source>
         <translation>
             <numerusform>%n Drehung von %1° oder mehr, im Mittel %2° in %3 s</numerusform>
@@ -190,32 +255,32 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="113"/>
+        <location filename="../ui/report/report_labels.cpp" line="134"/>
         <source>rise %1 s</source>
         <translation>Aufstehen %1 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="114"/>
+        <location filename="../ui/report/report_labels.cpp" line="135"/>
         <source>walk out %1 s</source>
         <translation>Hinweg %1 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="115"/>
+        <location filename="../ui/report/report_labels.cpp" line="136"/>
         <source>turn %1 s (%2°)</source>
         <translation>Wende %1 s (%2°)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="116"/>
+        <location filename="../ui/report/report_labels.cpp" line="137"/>
         <source>walk back %1 s</source>
         <translation>Rückweg %1 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="117"/>
+        <location filename="../ui/report/report_labels.cpp" line="138"/>
         <source>turn and sit %1 s</source>
         <translation>Drehen und Hinsetzen %1 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="126"/>
+        <location filename="../ui/report/report_labels.cpp" line="147"/>
         <source>%1 %2 / %3 %4 (SI %5 %)</source>
         <translation>%1 %2 / %3 %4 (SI %5 %)</translation>
     </message>
@@ -1144,32 +1209,32 @@
 <context>
     <name>passo::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="42"/>
+        <location filename="../ui/main_window.cpp" line="45"/>
         <source>Passo — gait assessment</source>
         <translation>Passo — Ganganalyse</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="76"/>
+        <location filename="../ui/main_window.cpp" line="79"/>
         <source>Print the gait report as PDF or export the strides as CSV.</source>
         <translation>Drucken Sie den Gangbericht als PDF oder exportieren Sie die Doppelschritte als CSV.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="89"/>
+        <location filename="../ui/main_window.cpp" line="94"/>
         <source>Ready</source>
         <translation>Bereit</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="118"/>
+        <location filename="../ui/main_window.cpp" line="123"/>
         <source>Session started for %1: calibrate, then record</source>
         <translation>Sitzung für %1 begonnen: kalibrieren, dann aufnehmen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="129"/>
+        <location filename="../ui/main_window.cpp" line="134"/>
         <source>The workspace could not be opened: %1</source>
         <translation>Der Arbeitsbereich konnte nicht geöffnet werden: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="135"/>
+        <location filename="../ui/main_window.cpp" line="140"/>
         <source>%n unfinished recording(s) recovered in the workspace</source>
         <translation>
             <numerusform>%n unvollendete Aufnahme im Arbeitsbereich wiederhergestellt</numerusform>
@@ -1177,219 +1242,219 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="152"/>
+        <location filename="../ui/main_window.cpp" line="157"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="153"/>
+        <location filename="../ui/main_window.cpp" line="158"/>
         <source>&amp;Open recording…</source>
         <translation>Aufnahme ö&amp;ffnen…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="155"/>
+        <location filename="../ui/main_window.cpp" line="160"/>
         <source>&amp;Import APDM or Xsens export…</source>
         <translation>APDM- oder Xsens-Export &amp;importieren…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="157"/>
+        <location filename="../ui/main_window.cpp" line="162"/>
         <source>E&amp;xport patient…</source>
         <translation>Patient e&amp;xportieren…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="158"/>
+        <location filename="../ui/main_window.cpp" line="163"/>
         <source>Im&amp;port patient…</source>
         <translation>Patient im&amp;portieren…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="160"/>
+        <location filename="../ui/main_window.cpp" line="165"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="163"/>
+        <location filename="../ui/main_window.cpp" line="168"/>
         <source>&amp;Settings</source>
         <translation>&amp;Einstellungen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="164"/>
+        <location filename="../ui/main_window.cpp" line="169"/>
         <source>&amp;Language…</source>
         <translation>&amp;Sprache…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="166"/>
+        <location filename="../ui/main_window.cpp" line="171"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="167"/>
+        <location filename="../ui/main_window.cpp" line="172"/>
         <source>Audit &amp;log…</source>
         <translation>Prüf&amp;protokoll…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="168"/>
+        <location filename="../ui/main_window.cpp" line="173"/>
         <source>&amp;About Passo</source>
         <translation>Ü&amp;ber Passo</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="174"/>
+        <location filename="../ui/main_window.cpp" line="179"/>
         <source>choose the patient on the Patient &amp; session page first</source>
         <translation>zuerst den Patienten auf der Seite Patient und Sitzung wählen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="186"/>
+        <location filename="../ui/main_window.cpp" line="191"/>
         <source>%1 exported to %2</source>
         <translation>%1 exportiert nach %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="192"/>
-        <location filename="../ui/main_window.cpp" line="353"/>
+        <location filename="../ui/main_window.cpp" line="197"/>
+        <location filename="../ui/main_window.cpp" line="358"/>
         <source>no workspace is open</source>
         <translation>kein Arbeitsbereich ist geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="202"/>
+        <location filename="../ui/main_window.cpp" line="207"/>
         <source>%1 is not a patient export (not JSON)</source>
         <translation>%1 ist kein Patientenexport (kein JSON)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="211"/>
+        <location filename="../ui/main_window.cpp" line="216"/>
         <source>%1 imported with their sessions</source>
         <translation>%1 mit den Sitzungen importiert</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="220"/>
-        <location filename="../ui/main_window.cpp" line="223"/>
+        <location filename="../ui/main_window.cpp" line="225"/>
+        <location filename="../ui/main_window.cpp" line="228"/>
         <source>Export patient</source>
         <translation>Patient exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="220"/>
-        <location filename="../ui/main_window.cpp" line="228"/>
+        <location filename="../ui/main_window.cpp" line="225"/>
+        <location filename="../ui/main_window.cpp" line="233"/>
         <source>Passo patient exports (*.json)</source>
         <translation>Passo-Patientenexporte (*.json)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="228"/>
-        <location filename="../ui/main_window.cpp" line="231"/>
+        <location filename="../ui/main_window.cpp" line="233"/>
+        <location filename="../ui/main_window.cpp" line="236"/>
         <source>Import patient</source>
         <translation>Patient importieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="237"/>
-        <location filename="../ui/main_window.cpp" line="238"/>
+        <location filename="../ui/main_window.cpp" line="242"/>
+        <location filename="../ui/main_window.cpp" line="243"/>
         <source>Could not open the recording</source>
         <translation>Die Aufnahme konnte nicht geöffnet werden</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="243"/>
+        <location filename="../ui/main_window.cpp" line="248"/>
         <source>Opened %1</source>
         <translation>%1 geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="252"/>
+        <location filename="../ui/main_window.cpp" line="257"/>
         <source>Opened %1 with the %2 sensor&apos;s %3</source>
         <translation>%1 geöffnet, mit %3 des Sensors %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="255"/>
+        <location filename="../ui/main_window.cpp" line="260"/>
         <source>The thigh recording was not added: %1</source>
         <translation>Die Oberschenkelaufnahme wurde nicht hinzugefügt: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="257"/>
+        <location filename="../ui/main_window.cpp" line="262"/>
         <source>The other foot&apos;s recording was not compared: %1</source>
         <translation>Die Aufnahme des anderen Fußes wurde nicht verglichen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="269"/>
+        <location filename="../ui/main_window.cpp" line="274"/>
         <source>Opened %1; the %2 sensor&apos;s recording is %3 (File &gt; Open recording)</source>
         <translation>%1 geöffnet; die Aufnahme des Sensors %2 ist %3 (Datei &gt; Aufnahme öffnen)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="274"/>
+        <location filename="../ui/main_window.cpp" line="279"/>
         <source>Open recording</source>
         <translation>Aufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="275"/>
+        <location filename="../ui/main_window.cpp" line="280"/>
         <source>Passo recordings (*.csv)</source>
         <translation>Passo-Aufnahmen (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="290"/>
+        <location filename="../ui/main_window.cpp" line="295"/>
         <source>The export holds %1 sensors: choose one.</source>
         <translation>Der Export enthält %1 Sensoren: einen wählen.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="291"/>
+        <location filename="../ui/main_window.cpp" line="296"/>
         <source>The export holds no sensor &apos;%1&apos;.</source>
         <translation>Der Export enthält keinen Sensor &apos;%1&apos;.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="306"/>
+        <location filename="../ui/main_window.cpp" line="311"/>
         <source>Import an export</source>
         <translation>Export importieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="307"/>
+        <location filename="../ui/main_window.cpp" line="312"/>
         <source>APDM or Xsens exports (*.csv *.txt)</source>
         <translation>APDM- oder Xsens-Exporte (*.csv *.txt)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="314"/>
+        <location filename="../ui/main_window.cpp" line="319"/>
         <source>Sample rate</source>
         <translation>Abtastrate</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="315"/>
+        <location filename="../ui/main_window.cpp" line="320"/>
         <source>The export does not say its sample rate. Sample rate (Hz):</source>
         <translation>Der Export nennt seine Abtastrate nicht. Abtastrate (Hz):</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="325"/>
+        <location filename="../ui/main_window.cpp" line="330"/>
         <source>Sensor</source>
         <translation>Sensor</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="325"/>
+        <location filename="../ui/main_window.cpp" line="330"/>
         <source>The export holds several sensors. Sensor:</source>
         <translation>Der Export enthält mehrere Sensoren. Sensor:</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="336"/>
-        <location filename="../ui/main_window.cpp" line="337"/>
+        <location filename="../ui/main_window.cpp" line="341"/>
+        <location filename="../ui/main_window.cpp" line="342"/>
         <source>Could not import the export</source>
         <translation>Der Export konnte nicht importiert werden</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="346"/>
+        <location filename="../ui/main_window.cpp" line="351"/>
         <source>Language</source>
         <translation>Sprache</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="346"/>
+        <location filename="../ui/main_window.cpp" line="351"/>
         <source>Language (applies at the next start):</source>
         <translation>Sprache (gilt ab dem nächsten Start):</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="353"/>
-        <location filename="../ui/main_window.cpp" line="362"/>
+        <location filename="../ui/main_window.cpp" line="358"/>
+        <location filename="../ui/main_window.cpp" line="367"/>
         <source>Audit log</source>
         <translation>Prüfprotokoll</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="357"/>
+        <location filename="../ui/main_window.cpp" line="362"/>
         <source>Audit log of %1</source>
         <translation>Prüfprotokoll von %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="376"/>
+        <location filename="../ui/main_window.cpp" line="381"/>
         <source>About Passo</source>
         <translation>Über Passo</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="377"/>
+        <location filename="../ui/main_window.cpp" line="382"/>
         <source>&lt;h3&gt;Passo %1&lt;/h3&gt;&lt;p&gt;Clinical gait assessment with body-worn inertial sensors.&lt;/p&gt;&lt;p&gt;Algorithm version %2&lt;/p&gt;&lt;p&gt;Open source. The demo walk is x-io Technologies&apos; Gait-Tracking recording (MIT licence).&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Passo %1&lt;/h3&gt;&lt;p&gt;Klinische Ganganalyse mit am Körper getragenen Inertialsensoren.&lt;/p&gt;&lt;p&gt;Algorithmusversion %2&lt;/p&gt;&lt;p&gt;Open Source. Der Demo-Gang ist die Gait-Tracking-Aufnahme von x-io Technologies (MIT-Lizenz).&lt;/p&gt;</translation>
     </message>
@@ -1405,187 +1470,187 @@
 <context>
     <name>passo::PatientPage</name>
     <message>
-        <location filename="../ui/patient_page.cpp" line="43"/>
+        <location filename="../ui/patient_page.cpp" line="44"/>
         <source>Search by id or name</source>
         <translation>Nach Kennung oder Name suchen</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="50"/>
+        <location filename="../ui/patient_page.cpp" line="51"/>
         <source>New patient</source>
         <translation>Neuer Patient</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="58"/>
+        <location filename="../ui/patient_page.cpp" line="59"/>
         <source>e.g. P-0042 (no names needed)</source>
         <translation>z. B. P-0042 (keine Namen nötig)</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="62"/>
+        <location filename="../ui/patient_page.cpp" line="63"/>
         <source>not given</source>
         <translation>nicht angegeben</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="66"/>
+        <location filename="../ui/patient_page.cpp" line="67"/>
         <source>not recorded</source>
         <translation>nicht erfasst</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="67"/>
+        <location filename="../ui/patient_page.cpp" line="68"/>
         <source>female</source>
         <translation>weiblich</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="68"/>
+        <location filename="../ui/patient_page.cpp" line="69"/>
         <source>male</source>
         <translation>männlich</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="69"/>
+        <location filename="../ui/patient_page.cpp" line="70"/>
         <source>other</source>
         <translation>divers</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="76"/>
+        <location filename="../ui/patient_page.cpp" line="77"/>
         <source>Patient id</source>
         <translation>Patientenkennung</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="77"/>
+        <location filename="../ui/patient_page.cpp" line="78"/>
         <source>Name (optional)</source>
         <translation>Name (optional)</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="78"/>
+        <location filename="../ui/patient_page.cpp" line="79"/>
         <source>Birth year</source>
         <translation>Geburtsjahr</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="79"/>
+        <location filename="../ui/patient_page.cpp" line="80"/>
         <source>Sex</source>
         <translation>Geschlecht</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="80"/>
+        <location filename="../ui/patient_page.cpp" line="81"/>
         <source>Height</source>
         <translation>Körpergröße</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="81"/>
+        <location filename="../ui/patient_page.cpp" line="82"/>
         <source>Leg length</source>
         <translation>Beinlänge</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="82"/>
+        <location filename="../ui/patient_page.cpp" line="83"/>
         <source>Foot length</source>
         <translation>Fußlänge</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="83"/>
+        <location filename="../ui/patient_page.cpp" line="84"/>
         <source>Notes</source>
         <translation>Notizen</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="84"/>
+        <location filename="../ui/patient_page.cpp" line="85"/>
         <source>Save patient</source>
         <translation>Patient speichern</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="87"/>
+        <location filename="../ui/patient_page.cpp" line="88"/>
         <source>Patient saved</source>
         <translation>Patient gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="89"/>
+        <location filename="../ui/patient_page.cpp" line="90"/>
         <source>Patient</source>
         <translation>Patient</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="101"/>
+        <location filename="../ui/patient_page.cpp" line="102"/>
         <source>none</source>
         <translation>keiner</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="106"/>
+        <location filename="../ui/patient_page.cpp" line="107"/>
         <source>A second sensor recorded at the same time: the other foot, or the thigh of the shank&apos;s leg (double-segment stride length)</source>
         <translation>Ein zweiter, gleichzeitig aufgenommener Sensor: der andere Fuß oder der Oberschenkel des Beins mit dem Unterschenkelsensor (Doppelschrittlänge aus zwei Segmenten)</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="110"/>
+        <location filename="../ui/patient_page.cpp" line="111"/>
         <source>Start the session</source>
         <translation>Sitzung beginnen</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="123"/>
+        <location filename="../ui/patient_page.cpp" line="124"/>
         <source>Test protocol</source>
         <translation>Testprotokoll</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="124"/>
+        <location filename="../ui/patient_page.cpp" line="125"/>
         <source>Sensor placement</source>
         <translation>Sensorposition</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="125"/>
+        <location filename="../ui/patient_page.cpp" line="126"/>
         <source>Second sensor</source>
         <translation>Zweiter Sensor</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="126"/>
+        <location filename="../ui/patient_page.cpp" line="127"/>
         <source>New session</source>
         <translation>Neue Sitzung</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="146"/>
+        <location filename="../ui/patient_page.cpp" line="147"/>
         <source>Mark 14 m on the floor; the patient walks at their usual speed; the middle 10 m count.</source>
         <translation>Markieren Sie 14 m am Boden; der Patient geht in gewohntem Tempo; die mittleren 10 m zählen.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="148"/>
+        <location filename="../ui/patient_page.cpp" line="149"/>
         <source>Two minutes of walking as far as possible, turning at the cones.</source>
         <translation>Zwei Minuten so weit wie möglich gehen, an den Hütchen wenden.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="150"/>
+        <location filename="../ui/patient_page.cpp" line="151"/>
         <source>Six minutes back and forth along a 30 m corridor; rests are allowed, the clock runs on.</source>
         <translation>Sechs Minuten hin und her auf einem 30-m-Flur; Pausen sind erlaubt, die Zeit läuft weiter.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="152"/>
+        <location filename="../ui/patient_page.cpp" line="153"/>
         <source>From a chair: stand up, walk 3 m, turn, walk back, sit down.</source>
         <translation>Vom Stuhl: aufstehen, 3 m gehen, wenden, zurückgehen, hinsetzen.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="154"/>
+        <location filename="../ui/patient_page.cpp" line="155"/>
         <source>Set the belt speed and incline; record once the walking is steady.</source>
         <translation>Bandgeschwindigkeit und Steigung einstellen; aufnehmen, sobald das Gehen gleichmäßig ist.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="156"/>
+        <location filename="../ui/patient_page.cpp" line="157"/>
         <source>Walk at the usual speed along a straight path, with turns if needed.</source>
         <translation>In gewohntem Tempo geradeaus gehen, bei Bedarf mit Wendungen.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="159"/>
+        <location filename="../ui/patient_page.cpp" line="160"/>
         <source>Strap the sensor on the instep, x forward if the strap allows (any orientation works).</source>
         <translation>Den Sensor auf dem Fußrücken befestigen, x nach vorn, wenn der Gurt es erlaubt (jede Ausrichtung funktioniert).</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="224"/>
+        <location filename="../ui/patient_page.cpp" line="225"/>
         <source>No workspace is open.</source>
         <translation>Kein Arbeitsbereich geöffnet.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="229"/>
+        <location filename="../ui/patient_page.cpp" line="230"/>
         <source>Give the patient an id (a pseudonym such as P-0042).</source>
         <translation>Geben Sie dem Patienten eine Kennung (ein Pseudonym wie P-0042).</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="240"/>
+        <location filename="../ui/patient_page.cpp" line="241"/>
         <source>The patient could not be saved: %1</source>
         <translation>Der Patient konnte nicht gespeichert werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="253"/>
+        <location filename="../ui/patient_page.cpp" line="254"/>
         <source>The second sensor is on %1 too: choose another segment for it</source>
         <translation>Der zweite Sensor ist auch auf %1: wählen Sie für ihn ein anderes Segment</translation>
     </message>
@@ -1593,224 +1658,224 @@
 <context>
     <name>passo::RecordingPage</name>
     <message>
-        <location filename="../ui/recording_page.cpp" line="61"/>
+        <location filename="../ui/recording_page.cpp" line="62"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="62"/>
+        <location filename="../ui/recording_page.cpp" line="63"/>
         <source>until stopped</source>
         <translation>bis zum Anhalten</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="63"/>
+        <location filename="../ui/recording_page.cpp" line="64"/>
         <source>Refresh</source>
         <translation>Aktualisieren</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="71"/>
+        <location filename="../ui/recording_page.cpp" line="72"/>
         <source>Where the sensor is strapped: the session&apos;s placement (Patient and session)</source>
         <translation>Wo der Sensor befestigt ist: die Sensorposition der Sitzung (Patient und Sitzung)</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="72"/>
+        <location filename="../ui/recording_page.cpp" line="73"/>
         <source>Sensor placement</source>
         <translation>Sensorposition</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="73"/>
+        <location filename="../ui/recording_page.cpp" line="74"/>
         <source>Device</source>
         <translation>Gerät</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="74"/>
+        <location filename="../ui/recording_page.cpp" line="75"/>
         <source>Second sensor&apos;s device</source>
         <translation>Gerät des zweiten Sensors</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="76"/>
+        <location filename="../ui/recording_page.cpp" line="77"/>
         <source>Protocol</source>
         <translation>Protokoll</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="77"/>
+        <location filename="../ui/recording_page.cpp" line="78"/>
         <source>Duration</source>
         <translation>Dauer</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="80"/>
+        <location filename="../ui/recording_page.cpp" line="81"/>
         <source>Start recording</source>
         <translation>Aufnahme starten</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="81"/>
+        <location filename="../ui/recording_page.cpp" line="82"/>
         <source>Stop</source>
         <translation>Anhalten</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="91"/>
+        <location filename="../ui/recording_page.cpp" line="92"/>
         <source>Mark way-point</source>
         <translation>Wegpunkt markieren</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="92"/>
+        <location filename="../ui/recording_page.cpp" line="93"/>
         <source>Note this moment in the recording (a cone passed, a turn) (W)</source>
         <translation>Diesen Moment in der Aufnahme vermerken (Hütchen passiert, Wendung) (W)</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="103"/>
+        <location filename="../ui/recording_page.cpp" line="104"/>
         <source> steps/min</source>
         <translation> Schritte/min</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="104"/>
+        <location filename="../ui/recording_page.cpp" line="105"/>
         <source>off</source>
         <translation>aus</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="121"/>
+        <location filename="../ui/recording_page.cpp" line="122"/>
         <source>Metronome</source>
         <translation>Metronom</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="126"/>
+        <location filename="../ui/recording_page.cpp" line="127"/>
         <source>Not recording.</source>
         <translation>Keine Aufnahme.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="133"/>
+        <location filename="../ui/recording_page.cpp" line="134"/>
         <source>Angular rate, last 10 s</source>
         <translation>Drehrate, letzte 10 s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="133"/>
+        <location filename="../ui/recording_page.cpp" line="134"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="134"/>
+        <location filename="../ui/recording_page.cpp" line="135"/>
         <source>Specific force, last 10 s</source>
         <translation>Spezifische Kraft, letzte 10 s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="134"/>
+        <location filename="../ui/recording_page.cpp" line="135"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="135"/>
+        <location filename="../ui/recording_page.cpp" line="136"/>
         <source>Magnetic field, last 10 s</source>
         <translation>Magnetfeld, letzte 10 s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="135"/>
+        <location filename="../ui/recording_page.cpp" line="136"/>
         <source>field</source>
         <translation>Feld</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="174"/>
+        <location filename="../ui/recording_page.cpp" line="179"/>
         <source>Recording problem (%1): %2</source>
         <translation>Aufnahmeproblem (%1): %2</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="191"/>
+        <location filename="../ui/recording_page.cpp" line="196"/>
         <source>Simulated device (a walking patient)</source>
         <translation>Simuliertes Gerät (ein gehender Patient)</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="163"/>
+        <location filename="../ui/recording_page.cpp" line="168"/>
         <source>Recording problem: %1</source>
         <translation>Problem bei der Aufnahme: %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="216"/>
+        <location filename="../ui/recording_page.cpp" line="222"/>
         <source>&lt;b&gt;%1&lt;/b&gt; and &lt;b&gt;%2&lt;/b&gt;</source>
         <translation>&lt;b&gt;%1&lt;/b&gt; und &lt;b&gt;%2&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="225"/>
+        <location filename="../ui/recording_page.cpp" line="232"/>
         <source>Both sensors are on %1: choose the second sensor&apos;s own device</source>
         <translation>Beide Sensoren sind auf %1: wählen Sie das eigene Gerät des zweiten Sensors</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="231"/>
+        <location filename="../ui/recording_page.cpp" line="238"/>
         <source>The simulated device walks a foot, a shank or a thigh, not a %1: choose a sensor</source>
         <translation>Das simulierte Gerät geht mit einem Fuß, Unterschenkel oder Oberschenkel, nicht mit %1: wählen Sie einen Sensor</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="292"/>
+        <location filename="../ui/recording_page.cpp" line="299"/>
         <source>Recording to %1</source>
         <translation>Aufnahme nach %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="327"/>
-        <location filename="../ui/recording_page.cpp" line="381"/>
+        <location filename="../ui/recording_page.cpp" line="334"/>
+        <location filename="../ui/recording_page.cpp" line="389"/>
         <source>Strides: %1</source>
         <translation>Doppelschritte: %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="328"/>
+        <location filename="../ui/recording_page.cpp" line="335"/>
         <source>%1 s of %2 s</source>
         <translation>%1 s von %2 s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="329"/>
+        <location filename="../ui/recording_page.cpp" line="336"/>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="340"/>
+        <location filename="../ui/recording_page.cpp" line="347"/>
         <source>%1 samples, %2 Hz; %3 lost, %4 corrupted</source>
         <translation>%1 Messwerte, %2 Hz; %3 verloren, %4 beschädigt</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="346"/>
+        <location filename="../ui/recording_page.cpp" line="353"/>
         <source>&lt;b&gt;The device is disconnected&lt;/b&gt;: reconnecting… </source>
         <translation>&lt;b&gt;Das Gerät ist getrennt&lt;/b&gt;: Verbindung wird wiederhergestellt… </translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="348"/>
+        <location filename="../ui/recording_page.cpp" line="355"/>
         <source>&lt;b style=&apos;color:#a33a00&apos;&gt;Data is being lost on the link&lt;/b&gt; (move closer, check the cable): </source>
         <translation>&lt;b style=&apos;color:#a33a00&apos;&gt;Auf der Verbindung gehen Daten verloren&lt;/b&gt; (näher herangehen, Kabel prüfen): </translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="387"/>
-        <location filename="../ui/recording_page.cpp" line="389"/>
+        <location filename="../ui/recording_page.cpp" line="395"/>
+        <location filename="../ui/recording_page.cpp" line="397"/>
         <source>Recorded %1 samples to %2</source>
         <translation>%1 Messwerte aufgenommen nach %2</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="405"/>
+        <location filename="../ui/recording_page.cpp" line="413"/>
         <source>10 m walk: the patient walks 14 m at their usual speed; the middle 10 m are timed. Stop after the line.</source>
         <translation>10-m-Gehtest: der Patient geht 14 m in gewohntem Tempo; die mittleren 10 m werden gemessen. Nach der Linie anhalten.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="407"/>
+        <location filename="../ui/recording_page.cpp" line="415"/>
         <source>2-minute walk: walk as far as possible for two minutes, turning at the cones.</source>
         <translation>2-Minuten-Gehtest: zwei Minuten so weit wie möglich gehen, an den Hütchen wenden.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="409"/>
+        <location filename="../ui/recording_page.cpp" line="417"/>
         <source>6-minute walk: walk as far as possible for six minutes back and forth along the corridor; rests are allowed.</source>
         <translation>6-Minuten-Gehtest: sechs Minuten so weit wie möglich auf dem Flur hin und her gehen; Pausen sind erlaubt.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="412"/>
+        <location filename="../ui/recording_page.cpp" line="420"/>
         <source>Timed Up and Go: stand up from the chair, walk 3 m, turn, walk back and sit down. Mark a way-point (W) at &quot;go&quot; and when seated again: the test is timed between them, and a foot or lower-back sensor splits it into rise, walk out, turn, walk back, turn and sit.</source>
         <translation>Timed Up and Go: vom Stuhl aufstehen, 3 m gehen, umdrehen, zurückgehen und hinsetzen. Einen Wegpunkt (W) beim „Los“ und beim Wiederhinsetzen markieren: der Test wird dazwischen gemessen, und ein Sensor am Fuß oder am unteren Rücken teilt ihn in Aufstehen, Hinweg, Wende, Rückweg, Drehen und Hinsetzen.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="416"/>
+        <location filename="../ui/recording_page.cpp" line="424"/>
         <source>Free walk: walk at the usual speed; stop when enough strides are recorded.</source>
         <translation>Freies Gehen: in gewohntem Tempo gehen; anhalten, wenn genug Doppelschritte aufgenommen sind.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="418"/>
+        <location filename="../ui/recording_page.cpp" line="426"/>
         <source>Treadmill: set the belt speed and incline, wait for steady walking, then record.</source>
         <translation>Laufband: Geschwindigkeit und Steigung einstellen, auf gleichmäßiges Gehen warten, dann aufnehmen.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="432"/>
+        <location filename="../ui/recording_page.cpp" line="440"/>
         <source>Way-point %1 marked</source>
         <translation>Wegpunkt %1 markiert</translation>
     </message>
@@ -1911,268 +1976,268 @@
 <context>
     <name>passo::ReviewPage</name>
     <message>
-        <location filename="../ui/review_page.cpp" line="76"/>
+        <location filename="../ui/review_page.cpp" line="77"/>
         <source>No recording open. Use File &gt; Open recording, or start Passo with --demo.</source>
         <translation>Keine Aufnahme geöffnet. Verwenden Sie Datei &gt; Aufnahme öffnen oder starten Sie Passo mit --demo.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="230"/>
+        <location filename="../ui/review_page.cpp" line="240"/>
         <source>Top view</source>
         <translation>Draufsicht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="231"/>
+        <location filename="../ui/review_page.cpp" line="241"/>
         <source>Side view</source>
         <translation>Seitenansicht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="97"/>
+        <location filename="../ui/review_page.cpp" line="98"/>
         <source>Gait phases and cycle</source>
         <translation>Gangphasen und Zyklus</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="98"/>
+        <location filename="../ui/review_page.cpp" line="99"/>
         <source>Over the walk</source>
         <translation>Im Verlauf</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="99"/>
+        <location filename="../ui/review_page.cpp" line="100"/>
         <source>Signals</source>
         <translation>Signale</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="101"/>
+        <location filename="../ui/review_page.cpp" line="102"/>
         <source>Visits</source>
         <translation>Besuche</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="122"/>
-        <location filename="../ui/review_page.cpp" line="1058"/>
+        <location filename="../ui/review_page.cpp" line="123"/>
+        <location filename="../ui/review_page.cpp" line="1068"/>
         <source>Correction refused: %1</source>
         <translation>Korrektur abgelehnt: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="158"/>
+        <location filename="../ui/review_page.cpp" line="168"/>
         <source>Undo</source>
         <translation>Rückgängig</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="158"/>
+        <location filename="../ui/review_page.cpp" line="168"/>
         <source>Undo the last correction</source>
         <translation>Letzte Korrektur rückgängig machen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="160"/>
+        <location filename="../ui/review_page.cpp" line="170"/>
         <source>Redo</source>
         <translation>Wiederholen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="160"/>
+        <location filename="../ui/review_page.cpp" line="170"/>
         <source>Redo the correction</source>
         <translation>Korrektur wiederholen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="167"/>
+        <location filename="../ui/review_page.cpp" line="177"/>
         <source>Exclude / include</source>
         <translation>Ausschließen / einschließen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="167"/>
+        <location filename="../ui/review_page.cpp" line="177"/>
         <source>Leave the selected stride out of the summary, or take it back</source>
         <translation>Den gewählten Doppelschritt aus der Zusammenfassung nehmen oder wieder aufnehmen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="170"/>
+        <location filename="../ui/review_page.cpp" line="180"/>
         <source>HS ◀</source>
         <translation>HS ◀</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="170"/>
+        <location filename="../ui/review_page.cpp" line="180"/>
         <source>Heel strike of the selected stride 10 ms earlier</source>
         <translation>Fersenaufsatz des gewählten Doppelschritts 10 ms früher</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="173"/>
+        <location filename="../ui/review_page.cpp" line="183"/>
         <source>HS ▶</source>
         <translation>HS ▶</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="173"/>
+        <location filename="../ui/review_page.cpp" line="183"/>
         <source>Heel strike of the selected stride 10 ms later</source>
         <translation>Fersenaufsatz des gewählten Doppelschritts 10 ms später</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="176"/>
+        <location filename="../ui/review_page.cpp" line="186"/>
         <source>TO ◀</source>
         <translation>TO ◀</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="176"/>
+        <location filename="../ui/review_page.cpp" line="186"/>
         <source>Toe-off of the selected stride 10 ms earlier</source>
         <translation>Zehenablösung des gewählten Doppelschritts 10 ms früher</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="179"/>
+        <location filename="../ui/review_page.cpp" line="189"/>
         <source>TO ▶</source>
         <translation>TO ▶</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="179"/>
+        <location filename="../ui/review_page.cpp" line="189"/>
         <source>Toe-off of the selected stride 10 ms later</source>
         <translation>Zehenablösung des gewählten Doppelschritts 10 ms später</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="182"/>
+        <location filename="../ui/review_page.cpp" line="192"/>
         <source>Personal K…</source>
         <translation>Persönliches K…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="183"/>
+        <location filename="../ui/review_page.cpp" line="193"/>
         <source>This recording is a walk of known distance (a 10 m walk test): fit the patient&apos;s stride-length constant for this sensor and store it with the patient</source>
         <translation>Diese Aufnahme ist ein Gang bekannter Länge (ein 10-m-Gehtest): die Schrittlängenkonstante des Patienten für diesen Sensor anpassen und beim Patienten speichern</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="187"/>
+        <location filename="../ui/review_page.cpp" line="197"/>
         <source>Speed calibration…</source>
         <translation>Geschwindigkeitskalibrierung…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="188"/>
+        <location filename="../ui/review_page.cpp" line="198"/>
         <source>This recording and two or more of the same sensor at other paces, each a walk of known distance: fit the patient&apos;s stride length against walking speed (L = a V + b) and store it with the patient</source>
         <translation>Diese Aufzeichnung und zwei oder mehr desselben Sensors in anderen Tempi, jede eine Gehstrecke bekannter Länge: die Doppelschrittlänge des Patienten über der Gehgeschwindigkeit anpassen (L = a V + b) und beim Patienten speichern</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="193"/>
+        <location filename="../ui/review_page.cpp" line="203"/>
         <source>Thigh sensor…</source>
         <translation>Oberschenkelsensor…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="194"/>
+        <location filename="../ui/review_page.cpp" line="204"/>
         <source>Add the same leg&apos;s thigh recording (one time base): stride length from the thigh and shank double-segment model (Aminian et al. 2002)</source>
         <translation>Die Oberschenkelaufnahme desselben Beins hinzufügen (eine Zeitbasis): Doppelschrittlänge aus dem Zwei-Segment-Modell von Ober- und Unterschenkel (Aminian et al. 2002)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="198"/>
+        <location filename="../ui/review_page.cpp" line="208"/>
         <source>Other foot…</source>
         <translation>Anderer Fuß…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="199"/>
+        <location filename="../ui/review_page.cpp" line="209"/>
         <source>Add the other foot&apos;s recording of the same walk: left-right symmetry in the summary and the report</source>
         <translation>Die Aufnahme des anderen Fußes desselben Gangs hinzufügen: Links-rechts-Symmetrie in Zusammenfassung und Bericht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="202"/>
+        <location filename="../ui/review_page.cpp" line="212"/>
         <source>Show the other foot</source>
         <translation>Anderen Fuß zeigen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="203"/>
+        <location filename="../ui/review_page.cpp" line="213"/>
         <source>Show the other foot&apos;s strides, plots and path; this foot&apos;s stay compared</source>
         <translation>Doppelschritte, Diagramme und Pfad des anderen Fußes zeigen; die dieses Fußes bleiben im Vergleich</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="211"/>
+        <location filename="../ui/review_page.cpp" line="221"/>
         <source>Report (PDF)…</source>
         <translation>Befund (PDF)…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="211"/>
+        <location filename="../ui/review_page.cpp" line="221"/>
         <source>Export the gait report as PDF</source>
         <translation>Den Gangbefund als PDF exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="214"/>
+        <location filename="../ui/review_page.cpp" line="224"/>
         <source>CSV…</source>
         <translation>CSV…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="214"/>
+        <location filename="../ui/review_page.cpp" line="224"/>
         <source>Export the stride table and the summary as CSV</source>
         <translation>Doppelschritt-Tabelle und Zusammenfassung als CSV exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="215"/>
+        <location filename="../ui/review_page.cpp" line="225"/>
         <source>BIDS…</source>
         <translation>BIDS…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="215"/>
+        <location filename="../ui/review_page.cpp" line="225"/>
         <source>Export the raw recording as a BIDS motion dataset</source>
         <translation>Die Rohaufzeichnung als BIDS-Motion-Datensatz exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="223"/>
+        <location filename="../ui/review_page.cpp" line="233"/>
         <source>3D path (colour: speed; grid 1 m)</source>
         <translation>3D-Bahn (Farbe: Geschwindigkeit; Raster 1 m)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="232"/>
+        <location filename="../ui/review_page.cpp" line="242"/>
         <source>Follow</source>
         <translation>Folgen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="233"/>
+        <location filename="../ui/review_page.cpp" line="243"/>
         <source>PNG…</source>
         <translation>PNG…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="234"/>
+        <location filename="../ui/review_page.cpp" line="244"/>
         <source>Save the 3D view as a PNG image</source>
         <translation>Die 3D-Ansicht als PNG-Bild speichern</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="236"/>
+        <location filename="../ui/review_page.cpp" line="246"/>
         <source>Save the 3D view</source>
         <translation>3D-Ansicht speichern</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="236"/>
+        <location filename="../ui/review_page.cpp" line="246"/>
         <source>PNG image (*.png)</source>
         <translation>PNG-Bild (*.png)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="237"/>
+        <location filename="../ui/review_page.cpp" line="247"/>
         <source>Could not save %1</source>
         <translation>%1 konnte nicht gespeichert werden</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="288"/>
+        <location filename="../ui/review_page.cpp" line="298"/>
         <source>The analysis was not stored in the workspace: %1</source>
         <translation>Die Analyse wurde nicht im Arbeitsbereich gespeichert: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="306"/>
+        <location filename="../ui/review_page.cpp" line="316"/>
         <source>the model&apos;s general constant</source>
         <translation>der allgemeinen Konstante des Modells</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="315"/>
+        <location filename="../ui/review_page.cpp" line="325"/>
         <source>the patient&apos;s speed regression (fitted %1)</source>
         <translation>der Geschwindigkeitsregression des Patienten (bestimmt am %1)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="316"/>
+        <location filename="../ui/review_page.cpp" line="326"/>
         <source>the patient&apos;s constant K = %1 (fitted %2)</source>
         <translation>der Konstante des Patienten K = %1 (bestimmt am %2)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="321"/>
+        <location filename="../ui/review_page.cpp" line="331"/>
         <source> — fitted by algorithm %1, this is %2: fit it again</source>
         <translation> — angepasst mit Algorithmus %1, dies ist %2: bitte neu anpassen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="323"/>
+        <location filename="../ui/review_page.cpp" line="333"/>
         <source> — fitted by an earlier algorithm (not recorded), this is %1: fit it again</source>
         <translation> — angepasst mit einem früheren Algorithmus (nicht erfasst), dies ist %1: bitte neu anpassen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="345"/>
+        <location filename="../ui/review_page.cpp" line="355"/>
         <source>%1 &lt;b&gt;%2&lt;/b&gt; steps/min</source>
         <translation>%1 &lt;b&gt;%2&lt;/b&gt; Schritte/min</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/review_page.cpp" line="355"/>
+        <location filename="../ui/review_page.cpp" line="365"/>
         <source>&lt;b&gt;%1&lt;/b&gt;: %2 strides (%3 in the summary) in %n walking bout(s)</source>
         <translation>
             <numerusform>&lt;b&gt;%1&lt;/b&gt;: %2 Doppelschritte (%3 in der Zusammenfassung) in %n Gehabschnitt</numerusform>
@@ -2180,448 +2245,448 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="361"/>
+        <location filename="../ui/review_page.cpp" line="371"/>
         <source>Stride length: %1, with %2.</source>
         <translation>Doppelschrittlänge: %1, mit %2.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="364"/>
+        <location filename="../ui/review_page.cpp" line="374"/>
         <source>Turns (El-Gohary et al. 2014): %1.</source>
         <translation>Drehungen (El-Gohary et al. 2014): %1.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="368"/>
+        <location filename="../ui/review_page.cpp" line="378"/>
         <source>Warning: %1</source>
         <translation>Warnung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="370"/>
+        <location filename="../ui/review_page.cpp" line="380"/>
         <source>Events from %1. The gait-cycle plots and 3D path are for foot sensors; the raw signals are in the Signals tab.</source>
         <translation>Ereignisse aus %1. Die Gangzyklusdiagramme und der 3D-Pfad gelten für Fußsensoren; die Rohsignale stehen im Register Signale.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="378"/>
+        <location filename="../ui/review_page.cpp" line="388"/>
         <source>initial contact</source>
         <translation>Initialkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="378"/>
+        <location filename="../ui/review_page.cpp" line="388"/>
         <source>final contact</source>
         <translation>Endkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="424"/>
+        <location filename="../ui/review_page.cpp" line="434"/>
         <source>Show the left foot</source>
         <translation>Linken Fuß zeigen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="425"/>
+        <location filename="../ui/review_page.cpp" line="435"/>
         <source>Show the right foot</source>
         <translation>Rechten Fuß zeigen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="478"/>
+        <location filename="../ui/review_page.cpp" line="488"/>
         <source>open a shank, thigh or lower-back recording first (a foot sensor measures its strides)</source>
         <translation>zuerst eine Aufnahme von Unterschenkel, Oberschenkel oder unterem Rücken öffnen (ein Fußsensor misst seine Doppelschritte selbst)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="498"/>
+        <location filename="../ui/review_page.cpp" line="508"/>
         <source>choose the patient first: the constant is stored with them</source>
         <translation>zuerst den Patienten wählen: die Konstante wird bei ihm gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="522"/>
+        <location filename="../ui/review_page.cpp" line="532"/>
         <source>K = %1 from %2 %3 over %4 m, stored with the patient</source>
         <translation>K = %1 aus %2 %3 über %4 m, beim Patienten gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="525"/>
+        <location filename="../ui/review_page.cpp" line="535"/>
         <source>steps</source>
         <translation>Schritten</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="525"/>
+        <location filename="../ui/review_page.cpp" line="535"/>
         <source>strides</source>
         <translation>Doppelschritten</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="535"/>
+        <location filename="../ui/review_page.cpp" line="545"/>
         <source>choose the patient first: the regression is stored with them</source>
         <translation>zuerst den Patienten wählen: die Regression wird bei ihm gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="550"/>
+        <location filename="../ui/review_page.cpp" line="560"/>
         <source>%1 is a %2 recording, this one %3</source>
         <translation>%1 ist eine %2-Aufzeichnung, diese %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="558"/>
+        <location filename="../ui/review_page.cpp" line="568"/>
         <source>three or more walks at different paces (this one and two others)</source>
         <translation>drei oder mehr Gehstrecken in verschiedenen Tempi (diese und zwei weitere)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="562"/>
+        <location filename="../ui/review_page.cpp" line="572"/>
         <source>a distance for each walk</source>
         <translation>eine Strecke für jede Gehstrecke</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="569"/>
+        <location filename="../ui/review_page.cpp" line="579"/>
         <source>this recording</source>
         <translation>diese Aufzeichnung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="593"/>
+        <location filename="../ui/review_page.cpp" line="603"/>
         <source>L = %1 V + %2 m (r² %3) from %4 walks, stored with the patient</source>
         <translation>L = %1 V + %2 m (r² %3) aus %4 Gehstrecken, beim Patienten gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="604"/>
+        <location filename="../ui/review_page.cpp" line="614"/>
         <source>The same sensor&apos;s walks at other paces</source>
         <translation>Die Gehstrecken desselben Sensors in anderen Tempi</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="608"/>
-        <location filename="../ui/review_page.cpp" line="631"/>
+        <location filename="../ui/review_page.cpp" line="618"/>
+        <location filename="../ui/review_page.cpp" line="641"/>
         <source>Speed calibration</source>
         <translation>Geschwindigkeitskalibrierung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="610"/>
+        <location filename="../ui/review_page.cpp" line="620"/>
         <source>Distance of each walk between its first and its last initial contact (m):</source>
         <translation>Strecke jeder Gehstrecke zwischen ihrem ersten und letzten Initialkontakt (m):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="612"/>
+        <location filename="../ui/review_page.cpp" line="622"/>
         <source>This recording</source>
         <translation>Diese Aufzeichnung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="631"/>
+        <location filename="../ui/review_page.cpp" line="641"/>
         <source>No regression was stored: %1</source>
         <translation>Keine Regression gespeichert: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="637"/>
+        <location filename="../ui/review_page.cpp" line="647"/>
         <source>open the shank recording first: the thigh goes with the same leg&apos;s shank</source>
         <translation>zuerst die Unterschenkelaufnahme öffnen: der Oberschenkel gehört zum Unterschenkel desselben Beins</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="658"/>
+        <location filename="../ui/review_page.cpp" line="668"/>
         <source>Thigh recording %1 added: double-segment stride length</source>
         <translation>Oberschenkelaufnahme %1 hinzugefügt: Doppelschrittlänge aus zwei Segmenten</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="664"/>
+        <location filename="../ui/review_page.cpp" line="674"/>
         <source>The same leg&apos;s thigh recording</source>
         <translation>Die Oberschenkelaufnahme desselben Beins</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="605"/>
-        <location filename="../ui/review_page.cpp" line="664"/>
-        <location filename="../ui/review_page.cpp" line="1002"/>
+        <location filename="../ui/review_page.cpp" line="615"/>
+        <location filename="../ui/review_page.cpp" line="674"/>
+        <location filename="../ui/review_page.cpp" line="1012"/>
         <source>Recording (*.csv)</source>
         <translation>Aufnahme (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="668"/>
+        <location filename="../ui/review_page.cpp" line="678"/>
         <source>Thigh sensor</source>
         <translation>Oberschenkelsensor</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="668"/>
+        <location filename="../ui/review_page.cpp" line="678"/>
         <source>The thigh recording was not used: %1</source>
         <translation>Die Oberschenkelaufnahme wurde nicht verwendet: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="675"/>
-        <location filename="../ui/review_page.cpp" line="680"/>
+        <location filename="../ui/review_page.cpp" line="685"/>
+        <location filename="../ui/review_page.cpp" line="690"/>
         <source>Personal K</source>
         <translation>Persönliches K</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="675"/>
+        <location filename="../ui/review_page.cpp" line="685"/>
         <source>Distance walked between the first and the last heel strike of this recording (m):</source>
         <translation>Gehstrecke zwischen dem ersten und dem letzten Fersenauftritt dieser Aufnahme (m):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="680"/>
+        <location filename="../ui/review_page.cpp" line="690"/>
         <source>No constant was stored: %1</source>
         <translation>Keine Konstante gespeichert: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="713"/>
+        <location filename="../ui/review_page.cpp" line="723"/>
         <source>Analysing %1 min of walking…</source>
         <translation>Analyse von %1 min Gehen…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="713"/>
+        <location filename="../ui/review_page.cpp" line="723"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="768"/>
+        <location filename="../ui/review_page.cpp" line="778"/>
         <source>Angular rate</source>
         <translation>Drehrate</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="768"/>
-        <location filename="../ui/review_page.cpp" line="851"/>
+        <location filename="../ui/review_page.cpp" line="778"/>
+        <location filename="../ui/review_page.cpp" line="861"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="769"/>
+        <location filename="../ui/review_page.cpp" line="779"/>
         <source>Specific force</source>
         <translation>Spezifische Kraft</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="769"/>
+        <location filename="../ui/review_page.cpp" line="779"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="774"/>
+        <location filename="../ui/review_page.cpp" line="784"/>
         <source>&lt;b&gt;%1&lt;/b&gt; — %2 samples at %3 Hz, %4 s; %5 repeated timestamps, %6 gaps, %7 short holes</source>
         <translation>&lt;b&gt;%1&lt;/b&gt; — %2 Messwerte mit %3 Hz, %4 s; %5 wiederholte Zeitstempel, %6 Lücken, %7 kurze Aussetzer</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="741"/>
+        <location filename="../ui/review_page.cpp" line="751"/>
         <source>nominal gains of the recording</source>
         <translation>Nennverstärkungen der Aufnahme</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="444"/>
+        <location filename="../ui/review_page.cpp" line="454"/>
         <source>No gait analysis: %1</source>
         <translation>Keine Ganganalyse: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="735"/>
+        <location filename="../ui/review_page.cpp" line="745"/>
         <source>the workspace&apos;s calibration of %1 (%2)</source>
         <translation>die im Arbeitsbereich gespeicherte Kalibrierung von %1 (%2)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="782"/>
+        <location filename="../ui/review_page.cpp" line="792"/>
         <source>calibration: %1</source>
         <translation>Kalibrierung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="849"/>
+        <location filename="../ui/review_page.cpp" line="859"/>
         <source>heel strike</source>
         <translation>Fersenaufsatz</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="849"/>
+        <location filename="../ui/review_page.cpp" line="859"/>
         <source>toe-off</source>
         <translation>Zehenablösung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="850"/>
+        <location filename="../ui/review_page.cpp" line="860"/>
         <source>Foot pitch</source>
         <translation>Nickwinkel des Fußes</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="850"/>
+        <location filename="../ui/review_page.cpp" line="860"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="851"/>
+        <location filename="../ui/review_page.cpp" line="861"/>
         <source>Pitch rate</source>
         <translation>Nickrate</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="883"/>
+        <location filename="../ui/review_page.cpp" line="893"/>
         <source> (CV %1 %)</source>
         <translation> (VK %1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="893"/>
+        <location filename="../ui/review_page.cpp" line="903"/>
         <source>paced at &lt;b&gt;%1&lt;/b&gt; steps/min (%2 strides/min), walked at %3</source>
         <translation>Takt &lt;b&gt;%1&lt;/b&gt; Schritte/min (%2 Doppelschritte/min), gegangen mit %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="904"/>
+        <location filename="../ui/review_page.cpp" line="914"/>
         <source>; %1 events moved, %2 strides excluded by you</source>
         <translation>; %1 Ereignisse verschoben, %2 Doppelschritte von Ihnen ausgeschlossen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="914"/>
+        <location filename="../ui/review_page.cpp" line="924"/>
         <source>%1 strides (%2 in the summary)%3</source>
         <translation>%1 Doppelschritte (%2 in der Zusammenfassung)%3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="939"/>
+        <location filename="../ui/review_page.cpp" line="949"/>
         <source>open one foot&apos;s recording first: the other foot&apos;s is compared with it</source>
         <translation>zuerst die Aufnahme eines Fußes öffnen: die des anderen Fußes wird mit ihr verglichen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="871"/>
+        <location filename="../ui/review_page.cpp" line="881"/>
         <source>right foot (triangles)</source>
         <translation>rechter Fuß (Dreiecke)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="871"/>
+        <location filename="../ui/review_page.cpp" line="881"/>
         <source>left foot (triangles)</source>
         <translation>linker Fuß (Dreiecke)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="909"/>
+        <location filename="../ui/review_page.cpp" line="919"/>
         <source>&lt;b&gt;Left foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Linker Fuß&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="909"/>
+        <location filename="../ui/review_page.cpp" line="919"/>
         <source>&lt;b&gt;Right foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Rechter Fuß&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="922"/>
+        <location filename="../ui/review_page.cpp" line="932"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry, step time and double support</source>
         <translation>Aufnahme des anderen Fußes %1 hinzugefügt: Links-rechts-Symmetrie, Schrittzeit und Doppelstandphase</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="925"/>
+        <location filename="../ui/review_page.cpp" line="935"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry of the means (the feet do not keep one rhythm: no step time or double support)</source>
         <translation>Aufnahme des anderen Fußes %1 hinzugefügt: Links-rechts-Symmetrie der Mittelwerte (die Füße halten keinen gemeinsamen Rhythmus: keine Schrittzeit, keine Doppelstandphase)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="929"/>
+        <location filename="../ui/review_page.cpp" line="939"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry of the means (the two recordings are not on one clock: no step time or double support)</source>
         <translation>Aufnahme des anderen Fußes %1 hinzugefügt: Links-rechts-Symmetrie der Mittelwerte (die beiden Aufnahmen laufen nicht auf einer Uhr: keine Schrittzeit, keine Doppelstandphase)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="949"/>
+        <location filename="../ui/review_page.cpp" line="959"/>
         <source>%1 is a %2 recording; the other foot&apos;s (%3) is needed</source>
         <translation>%1 ist eine %2-Aufnahme; die des anderen Fußes (%3) wird gebraucht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="978"/>
+        <location filename="../ui/review_page.cpp" line="988"/>
         <source>add the other foot&apos;s recording first</source>
         <translation>zuerst die Aufnahme des anderen Fußes hinzufügen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="996"/>
+        <location filename="../ui/review_page.cpp" line="1006"/>
         <source>Showing %1; %2 is compared with it</source>
         <translation>%1 wird gezeigt; %2 wird damit verglichen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1001"/>
+        <location filename="../ui/review_page.cpp" line="1011"/>
         <source>The other foot&apos;s recording of this walk</source>
         <translation>Die Aufnahme des anderen Fußes dieses Gangs</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1006"/>
+        <location filename="../ui/review_page.cpp" line="1016"/>
         <source>Other foot</source>
         <translation>Anderer Fuß</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1006"/>
+        <location filename="../ui/review_page.cpp" line="1016"/>
         <source>The other foot&apos;s recording was not used: %1</source>
         <translation>Die Aufnahme des anderen Fußes wurde nicht verwendet: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1013"/>
+        <location filename="../ui/review_page.cpp" line="1023"/>
         <source>&lt;b&gt;Left / right&lt;/b&gt;: %1</source>
         <translation>&lt;b&gt;Links / rechts&lt;/b&gt;: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1047"/>
+        <location filename="../ui/review_page.cpp" line="1057"/>
         <source>select a stride first</source>
         <translation>zuerst einen Doppelschritt wählen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1053"/>
+        <location filename="../ui/review_page.cpp" line="1063"/>
         <source>this stride has no such event</source>
         <translation>dieser Doppelschritt hat dieses Ereignis nicht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1084"/>
+        <location filename="../ui/review_page.cpp" line="1094"/>
         <source>no analysis to report</source>
         <translation>keine Analyse für einen Befund</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1106"/>
+        <location filename="../ui/review_page.cpp" line="1116"/>
         <source>no analysis to export</source>
         <translation>keine Analyse zum Exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1128"/>
+        <location filename="../ui/review_page.cpp" line="1138"/>
         <source>no recording open</source>
         <translation>keine Aufnahme geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1143"/>
+        <location filename="../ui/review_page.cpp" line="1153"/>
         <source>Export the report</source>
         <translation>Befund exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1143"/>
+        <location filename="../ui/review_page.cpp" line="1153"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1147"/>
+        <location filename="../ui/review_page.cpp" line="1157"/>
         <source>Report</source>
         <translation>Befund</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1147"/>
+        <location filename="../ui/review_page.cpp" line="1157"/>
         <source>The report could not be written: %1</source>
         <translation>Der Befund konnte nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1149"/>
+        <location filename="../ui/review_page.cpp" line="1159"/>
         <source>Report written to %1</source>
         <translation>Befund geschrieben nach %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1154"/>
+        <location filename="../ui/review_page.cpp" line="1164"/>
         <source>Export the stride table</source>
         <translation>Doppelschritt-Tabelle exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1154"/>
+        <location filename="../ui/review_page.cpp" line="1164"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1158"/>
+        <location filename="../ui/review_page.cpp" line="1168"/>
         <source>CSV</source>
         <translation>CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1158"/>
+        <location filename="../ui/review_page.cpp" line="1168"/>
         <source>The CSV files could not be written: %1</source>
         <translation>Die CSV-Dateien konnten nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1160"/>
+        <location filename="../ui/review_page.cpp" line="1170"/>
         <source>Stride table and summary written beside %1</source>
         <translation>Doppelschritt-Tabelle und Zusammenfassung neben %1 geschrieben</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1165"/>
+        <location filename="../ui/review_page.cpp" line="1175"/>
         <source>BIDS dataset folder</source>
         <translation>Ordner des BIDS-Datensatzes</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1168"/>
-        <location filename="../ui/review_page.cpp" line="1173"/>
+        <location filename="../ui/review_page.cpp" line="1178"/>
+        <location filename="../ui/review_page.cpp" line="1183"/>
         <source>BIDS</source>
         <translation>BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1168"/>
+        <location filename="../ui/review_page.cpp" line="1178"/>
         <source>Subject label (letters and digits):</source>
         <translation>Probandenkennung (Buchstaben und Ziffern):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1173"/>
+        <location filename="../ui/review_page.cpp" line="1183"/>
         <source>The BIDS files could not be written: %1</source>
         <translation>Die BIDS-Dateien konnten nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1175"/>
+        <location filename="../ui/review_page.cpp" line="1185"/>
         <source>BIDS motion files written to %1</source>
         <translation>BIDS-Motion-Dateien geschrieben nach %1</translation>
     </message>

@@ -5,184 +5,249 @@
     <name>ReportLabels</name>
     <message>
         <location filename="../ui/report/report_labels.cpp" line="12"/>
+        <source>right foot</source>
+        <translation>piede destro</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="13"/>
+        <source>left foot</source>
+        <translation>piede sinistro</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="14"/>
+        <source>right shank</source>
+        <translation>gamba destra</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="15"/>
+        <source>left shank</source>
+        <translation>gamba sinistra</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="16"/>
+        <source>right thigh</source>
+        <translation>coscia destra</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="17"/>
+        <source>left thigh</source>
+        <translation>coscia sinistra</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="18"/>
+        <source>lower back</source>
+        <translation>zona lombare</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="23"/>
+        <source>10 m walk</source>
+        <translation>cammino di 10 m</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="24"/>
+        <source>2-minute walk</source>
+        <translation>cammino di 2 minuti</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="25"/>
+        <source>6-minute walk</source>
+        <translation>cammino di 6 minuti</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="26"/>
+        <source>Timed Up and Go</source>
+        <translation>Timed Up and Go</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="27"/>
+        <source>free walk</source>
+        <translation>cammino libero</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="28"/>
+        <source>treadmill</source>
+        <translation>tapis roulant</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_labels.cpp" line="33"/>
         <source>Stride</source>
         <translation>Ciclo</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="13"/>
+        <location filename="../ui/report/report_labels.cpp" line="34"/>
         <source>Heel strike</source>
         <translation>Contatto del tallone</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="14"/>
+        <location filename="../ui/report/report_labels.cpp" line="35"/>
         <source>Toe-off</source>
         <translation>Distacco delle dita</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="15"/>
-        <location filename="../ui/report/report_labels.cpp" line="16"/>
+        <location filename="../ui/report/report_labels.cpp" line="36"/>
+        <location filename="../ui/report/report_labels.cpp" line="37"/>
         <source>Stride length</source>
         <translation>Lunghezza del ciclo</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="17"/>
-        <location filename="../ui/report/report_labels.cpp" line="18"/>
+        <location filename="../ui/report/report_labels.cpp" line="38"/>
+        <location filename="../ui/report/report_labels.cpp" line="39"/>
         <source>Stride time</source>
         <translation>Durata del ciclo</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="19"/>
+        <location filename="../ui/report/report_labels.cpp" line="40"/>
         <source>Speed</source>
         <translation>Velocità</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="20"/>
+        <location filename="../ui/report/report_labels.cpp" line="41"/>
         <source>Stance</source>
         <translation>Appoggio</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="21"/>
+        <location filename="../ui/report/report_labels.cpp" line="42"/>
         <source>Swing</source>
         <translation>Oscillazione</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="22"/>
+        <location filename="../ui/report/report_labels.cpp" line="43"/>
         <source>Step time</source>
         <translation>Durata del passo</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="23"/>
+        <location filename="../ui/report/report_labels.cpp" line="44"/>
         <source>Double support</source>
         <translation>Doppio appoggio</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="24"/>
+        <location filename="../ui/report/report_labels.cpp" line="45"/>
         <source>Clearance</source>
         <translation>Altezza del piede</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="25"/>
+        <location filename="../ui/report/report_labels.cpp" line="46"/>
         <source>Strike angle</source>
         <translation>Angolo al contatto</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="26"/>
+        <location filename="../ui/report/report_labels.cpp" line="47"/>
         <source>Toe-off angle</source>
         <translation>Angolo al distacco</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="27"/>
+        <location filename="../ui/report/report_labels.cpp" line="48"/>
         <source>Incline</source>
         <translation>Pendenza</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="28"/>
+        <location filename="../ui/report/report_labels.cpp" line="49"/>
         <source>Turn</source>
         <translation>Rotazione</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="29"/>
-        <location filename="../ui/report/report_labels.cpp" line="31"/>
+        <location filename="../ui/report/report_labels.cpp" line="50"/>
+        <location filename="../ui/report/report_labels.cpp" line="52"/>
         <source>Cadence</source>
         <translation>Cadenza</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="30"/>
+        <location filename="../ui/report/report_labels.cpp" line="51"/>
         <source>Distance walked</source>
         <translation>Distanza percorsa</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="32"/>
+        <location filename="../ui/report/report_labels.cpp" line="53"/>
         <source>Walking time</source>
         <translation>Tempo di cammino</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="33"/>
+        <location filename="../ui/report/report_labels.cpp" line="54"/>
         <source>Side</source>
         <translation>Lato</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="38"/>
+        <location filename="../ui/report/report_labels.cpp" line="59"/>
         <source>strides/min</source>
         <translation>cicli/min</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="39"/>
+        <location filename="../ui/report/report_labels.cpp" line="60"/>
         <source>steps/min</source>
         <translation>passi/min</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="50"/>
+        <location filename="../ui/report/report_labels.cpp" line="71"/>
         <source>partial</source>
         <translation>parziale</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="51"/>
+        <location filename="../ui/report/report_labels.cpp" line="72"/>
         <source>turn</source>
         <translation>curva</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="52"/>
+        <location filename="../ui/report/report_labels.cpp" line="73"/>
         <source>saturated</source>
         <translation>saturato</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="53"/>
+        <location filename="../ui/report/report_labels.cpp" line="74"/>
         <source>low quality</source>
         <translation>bassa qualità</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="54"/>
+        <location filename="../ui/report/report_labels.cpp" line="75"/>
         <source>backward</source>
         <translation>all&apos;indietro</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="55"/>
+        <location filename="../ui/report/report_labels.cpp" line="76"/>
         <source>excluded</source>
         <translation>escluso</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="60"/>
+        <location filename="../ui/report/report_labels.cpp" line="81"/>
         <source>Initial contact (s)</source>
         <translation>Contatto iniziale (s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="61"/>
+        <location filename="../ui/report/report_labels.cpp" line="82"/>
         <source>Final contact (s)</source>
         <translation>Contatto finale (s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="71"/>
+        <location filename="../ui/report/report_labels.cpp" line="92"/>
         <source>not measured: %1</source>
         <translation>non misurato: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="75"/>
+        <location filename="../ui/report/report_labels.cpp" line="96"/>
         <source>%1 s, from the first way-point to the last (%2 way-points; %3 m walked)</source>
         <translation>%1 s, dal primo all&apos;ultimo punto di passaggio (%2 punti di passaggio; %3 m percorsi)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="79"/>
+        <location filename="../ui/report/report_labels.cpp" line="100"/>
         <source>%1 s, from the first way-point to the last (%2 way-points)</source>
         <translation>%1 s, dal primo all&apos;ultimo punto di passaggio (%2 punti di passaggio)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="83"/>
+        <location filename="../ui/report/report_labels.cpp" line="104"/>
         <source>; phases %1 s</source>
         <translation>; fasi %1 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="89"/>
+        <location filename="../ui/report/report_labels.cpp" line="110"/>
         <source>%1 m/s, speed over the middle 10 m (10 m in %2 s; %3 m walked)</source>
         <translation>%1 m/s, velocità sui 10 m centrali (10 m in %2 s; %3 m percorsi)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="94"/>
+        <location filename="../ui/report/report_labels.cpp" line="115"/>
         <source>%1 m, distance in %2 minutes (from the recording&apos;s start; %3 m/s on average)</source>
         <translation>%1 m, distanza in %2 minuti (dall&apos;inizio della registrazione; %3 m/s in media)</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/report_labels.cpp" line="103"/>
+        <location filename="../ui/report/report_labels.cpp" line="124"/>
         <source>%n turn(s) of %1° or more, %2° in %3 s on average</source>
         <translation>
             <numerusform>%n rotazione di %1° o più, in media %2° in %3 s</numerusform>
@@ -190,32 +255,32 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="113"/>
+        <location filename="../ui/report/report_labels.cpp" line="134"/>
         <source>rise %1 s</source>
         <translation>alzata %1 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="114"/>
+        <location filename="../ui/report/report_labels.cpp" line="135"/>
         <source>walk out %1 s</source>
         <translation>andata %1 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="115"/>
+        <location filename="../ui/report/report_labels.cpp" line="136"/>
         <source>turn %1 s (%2°)</source>
         <translation>giro %1 s (%2°)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="116"/>
+        <location filename="../ui/report/report_labels.cpp" line="137"/>
         <source>walk back %1 s</source>
         <translation>ritorno %1 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="117"/>
+        <location filename="../ui/report/report_labels.cpp" line="138"/>
         <source>turn and sit %1 s</source>
         <translation>giro e seduta %1 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_labels.cpp" line="126"/>
+        <location filename="../ui/report/report_labels.cpp" line="147"/>
         <source>%1 %2 / %3 %4 (SI %5 %)</source>
         <translation>%1 %2 / %3 %4 (SI %5 %)</translation>
     </message>
@@ -1144,32 +1209,32 @@
 <context>
     <name>passo::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="42"/>
+        <location filename="../ui/main_window.cpp" line="45"/>
         <source>Passo — gait assessment</source>
         <translation>Passo — analisi del cammino</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="76"/>
+        <location filename="../ui/main_window.cpp" line="79"/>
         <source>Print the gait report as PDF or export the strides as CSV.</source>
         <translation>Stampate il referto del cammino in PDF o esportate i cicli in CSV.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="89"/>
+        <location filename="../ui/main_window.cpp" line="94"/>
         <source>Ready</source>
         <translation>Pronto</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="118"/>
+        <location filename="../ui/main_window.cpp" line="123"/>
         <source>Session started for %1: calibrate, then record</source>
         <translation>Sessione avviata per %1: calibrate, poi registrate</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="129"/>
+        <location filename="../ui/main_window.cpp" line="134"/>
         <source>The workspace could not be opened: %1</source>
         <translation>Impossibile aprire l&apos;archivio: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="135"/>
+        <location filename="../ui/main_window.cpp" line="140"/>
         <source>%n unfinished recording(s) recovered in the workspace</source>
         <translation>
             <numerusform>%n registrazione non terminata recuperata nell&apos;archivio</numerusform>
@@ -1177,219 +1242,219 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="152"/>
+        <location filename="../ui/main_window.cpp" line="157"/>
         <source>&amp;File</source>
         <translation>&amp;File</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="153"/>
+        <location filename="../ui/main_window.cpp" line="158"/>
         <source>&amp;Open recording…</source>
         <translation>&amp;Apri registrazione…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="155"/>
+        <location filename="../ui/main_window.cpp" line="160"/>
         <source>&amp;Import APDM or Xsens export…</source>
         <translation>&amp;Importa un export APDM o Xsens…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="157"/>
+        <location filename="../ui/main_window.cpp" line="162"/>
         <source>E&amp;xport patient…</source>
         <translation>E&amp;sporta paziente…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="158"/>
+        <location filename="../ui/main_window.cpp" line="163"/>
         <source>Im&amp;port patient…</source>
         <translation>Im&amp;porta paziente…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="160"/>
+        <location filename="../ui/main_window.cpp" line="165"/>
         <source>&amp;Quit</source>
         <translation>&amp;Esci</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="163"/>
+        <location filename="../ui/main_window.cpp" line="168"/>
         <source>&amp;Settings</source>
         <translation>&amp;Impostazioni</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="164"/>
+        <location filename="../ui/main_window.cpp" line="169"/>
         <source>&amp;Language…</source>
         <translation>&amp;Lingua…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="166"/>
+        <location filename="../ui/main_window.cpp" line="171"/>
         <source>&amp;Help</source>
         <translation>&amp;Aiuto</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="167"/>
+        <location filename="../ui/main_window.cpp" line="172"/>
         <source>Audit &amp;log…</source>
         <translation>Registro di &amp;controllo…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="168"/>
+        <location filename="../ui/main_window.cpp" line="173"/>
         <source>&amp;About Passo</source>
         <translation>&amp;Informazioni su Passo</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="174"/>
+        <location filename="../ui/main_window.cpp" line="179"/>
         <source>choose the patient on the Patient &amp; session page first</source>
         <translation>scegliere prima il paziente nella pagina Paziente e sessione</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="186"/>
+        <location filename="../ui/main_window.cpp" line="191"/>
         <source>%1 exported to %2</source>
         <translation>%1 esportato in %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="192"/>
-        <location filename="../ui/main_window.cpp" line="353"/>
+        <location filename="../ui/main_window.cpp" line="197"/>
+        <location filename="../ui/main_window.cpp" line="358"/>
         <source>no workspace is open</source>
         <translation>nessun archivio è aperto</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="202"/>
+        <location filename="../ui/main_window.cpp" line="207"/>
         <source>%1 is not a patient export (not JSON)</source>
         <translation>%1 non è un export di paziente (non è JSON)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="211"/>
+        <location filename="../ui/main_window.cpp" line="216"/>
         <source>%1 imported with their sessions</source>
         <translation>%1 importato con le sue sessioni</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="220"/>
-        <location filename="../ui/main_window.cpp" line="223"/>
+        <location filename="../ui/main_window.cpp" line="225"/>
+        <location filename="../ui/main_window.cpp" line="228"/>
         <source>Export patient</source>
         <translation>Esporta paziente</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="220"/>
-        <location filename="../ui/main_window.cpp" line="228"/>
+        <location filename="../ui/main_window.cpp" line="225"/>
+        <location filename="../ui/main_window.cpp" line="233"/>
         <source>Passo patient exports (*.json)</source>
         <translation>Export di pazienti Passo (*.json)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="228"/>
-        <location filename="../ui/main_window.cpp" line="231"/>
+        <location filename="../ui/main_window.cpp" line="233"/>
+        <location filename="../ui/main_window.cpp" line="236"/>
         <source>Import patient</source>
         <translation>Importa paziente</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="237"/>
-        <location filename="../ui/main_window.cpp" line="238"/>
+        <location filename="../ui/main_window.cpp" line="242"/>
+        <location filename="../ui/main_window.cpp" line="243"/>
         <source>Could not open the recording</source>
         <translation>Impossibile aprire la registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="243"/>
+        <location filename="../ui/main_window.cpp" line="248"/>
         <source>Opened %1</source>
         <translation>Aperto %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="252"/>
+        <location filename="../ui/main_window.cpp" line="257"/>
         <source>Opened %1 with the %2 sensor&apos;s %3</source>
         <translation>Aperto %1 con %3 del sensore %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="255"/>
+        <location filename="../ui/main_window.cpp" line="260"/>
         <source>The thigh recording was not added: %1</source>
         <translation>La registrazione della coscia non è stata aggiunta: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="257"/>
+        <location filename="../ui/main_window.cpp" line="262"/>
         <source>The other foot&apos;s recording was not compared: %1</source>
         <translation>La registrazione dell&apos;altro piede non è stata confrontata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="269"/>
+        <location filename="../ui/main_window.cpp" line="274"/>
         <source>Opened %1; the %2 sensor&apos;s recording is %3 (File &gt; Open recording)</source>
         <translation>Aperto %1; la registrazione del sensore %2 è %3 (File &gt; Apri registrazione)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="274"/>
+        <location filename="../ui/main_window.cpp" line="279"/>
         <source>Open recording</source>
         <translation>Apri registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="275"/>
+        <location filename="../ui/main_window.cpp" line="280"/>
         <source>Passo recordings (*.csv)</source>
         <translation>Registrazioni Passo (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="290"/>
+        <location filename="../ui/main_window.cpp" line="295"/>
         <source>The export holds %1 sensors: choose one.</source>
         <translation>L&apos;export contiene %1 sensori: sceglierne uno.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="291"/>
+        <location filename="../ui/main_window.cpp" line="296"/>
         <source>The export holds no sensor &apos;%1&apos;.</source>
         <translation>L&apos;export non contiene il sensore &apos;%1&apos;.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="306"/>
+        <location filename="../ui/main_window.cpp" line="311"/>
         <source>Import an export</source>
         <translation>Importa un export</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="307"/>
+        <location filename="../ui/main_window.cpp" line="312"/>
         <source>APDM or Xsens exports (*.csv *.txt)</source>
         <translation>Export APDM o Xsens (*.csv *.txt)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="314"/>
+        <location filename="../ui/main_window.cpp" line="319"/>
         <source>Sample rate</source>
         <translation>Frequenza di campionamento</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="315"/>
+        <location filename="../ui/main_window.cpp" line="320"/>
         <source>The export does not say its sample rate. Sample rate (Hz):</source>
         <translation>L&apos;export non indica la frequenza di campionamento. Frequenza (Hz):</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="325"/>
+        <location filename="../ui/main_window.cpp" line="330"/>
         <source>Sensor</source>
         <translation>Sensore</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="325"/>
+        <location filename="../ui/main_window.cpp" line="330"/>
         <source>The export holds several sensors. Sensor:</source>
         <translation>L&apos;export contiene più sensori. Sensore:</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="336"/>
-        <location filename="../ui/main_window.cpp" line="337"/>
+        <location filename="../ui/main_window.cpp" line="341"/>
+        <location filename="../ui/main_window.cpp" line="342"/>
         <source>Could not import the export</source>
         <translation>Impossibile importare l&apos;export</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="346"/>
+        <location filename="../ui/main_window.cpp" line="351"/>
         <source>Language</source>
         <translation>Lingua</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="346"/>
+        <location filename="../ui/main_window.cpp" line="351"/>
         <source>Language (applies at the next start):</source>
         <translation>Lingua (attiva dal prossimo avvio):</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="353"/>
-        <location filename="../ui/main_window.cpp" line="362"/>
+        <location filename="../ui/main_window.cpp" line="358"/>
+        <location filename="../ui/main_window.cpp" line="367"/>
         <source>Audit log</source>
         <translation>Registro di controllo</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="357"/>
+        <location filename="../ui/main_window.cpp" line="362"/>
         <source>Audit log of %1</source>
         <translation>Registro di controllo di %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="376"/>
+        <location filename="../ui/main_window.cpp" line="381"/>
         <source>About Passo</source>
         <translation>Informazioni su Passo</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="377"/>
+        <location filename="../ui/main_window.cpp" line="382"/>
         <source>&lt;h3&gt;Passo %1&lt;/h3&gt;&lt;p&gt;Clinical gait assessment with body-worn inertial sensors.&lt;/p&gt;&lt;p&gt;Algorithm version %2&lt;/p&gt;&lt;p&gt;Open source. The demo walk is x-io Technologies&apos; Gait-Tracking recording (MIT licence).&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Passo %1&lt;/h3&gt;&lt;p&gt;Analisi clinica del cammino con sensori inerziali indossabili.&lt;/p&gt;&lt;p&gt;Versione degli algoritmi %2&lt;/p&gt;&lt;p&gt;Open source. Il cammino dimostrativo è la registrazione Gait-Tracking di x-io Technologies (licenza MIT).&lt;/p&gt;</translation>
     </message>
@@ -1405,187 +1470,187 @@
 <context>
     <name>passo::PatientPage</name>
     <message>
-        <location filename="../ui/patient_page.cpp" line="43"/>
+        <location filename="../ui/patient_page.cpp" line="44"/>
         <source>Search by id or name</source>
         <translation>Cerca per codice o nome</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="50"/>
+        <location filename="../ui/patient_page.cpp" line="51"/>
         <source>New patient</source>
         <translation>Nuovo paziente</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="58"/>
+        <location filename="../ui/patient_page.cpp" line="59"/>
         <source>e.g. P-0042 (no names needed)</source>
         <translation>es. P-0042 (non servono nomi)</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="62"/>
+        <location filename="../ui/patient_page.cpp" line="63"/>
         <source>not given</source>
         <translation>non indicato</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="66"/>
+        <location filename="../ui/patient_page.cpp" line="67"/>
         <source>not recorded</source>
         <translation>non registrato</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="67"/>
+        <location filename="../ui/patient_page.cpp" line="68"/>
         <source>female</source>
         <translation>femmina</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="68"/>
+        <location filename="../ui/patient_page.cpp" line="69"/>
         <source>male</source>
         <translation>maschio</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="69"/>
+        <location filename="../ui/patient_page.cpp" line="70"/>
         <source>other</source>
         <translation>altro</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="76"/>
+        <location filename="../ui/patient_page.cpp" line="77"/>
         <source>Patient id</source>
         <translation>Codice paziente</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="77"/>
+        <location filename="../ui/patient_page.cpp" line="78"/>
         <source>Name (optional)</source>
         <translation>Nome (facoltativo)</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="78"/>
+        <location filename="../ui/patient_page.cpp" line="79"/>
         <source>Birth year</source>
         <translation>Anno di nascita</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="79"/>
+        <location filename="../ui/patient_page.cpp" line="80"/>
         <source>Sex</source>
         <translation>Sesso</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="80"/>
+        <location filename="../ui/patient_page.cpp" line="81"/>
         <source>Height</source>
         <translation>Altezza</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="81"/>
+        <location filename="../ui/patient_page.cpp" line="82"/>
         <source>Leg length</source>
         <translation>Lunghezza della gamba</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="82"/>
+        <location filename="../ui/patient_page.cpp" line="83"/>
         <source>Foot length</source>
         <translation>Lunghezza del piede</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="83"/>
+        <location filename="../ui/patient_page.cpp" line="84"/>
         <source>Notes</source>
         <translation>Note</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="84"/>
+        <location filename="../ui/patient_page.cpp" line="85"/>
         <source>Save patient</source>
         <translation>Salva paziente</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="87"/>
+        <location filename="../ui/patient_page.cpp" line="88"/>
         <source>Patient saved</source>
         <translation>Paziente salvato</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="89"/>
+        <location filename="../ui/patient_page.cpp" line="90"/>
         <source>Patient</source>
         <translation>Paziente</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="101"/>
+        <location filename="../ui/patient_page.cpp" line="102"/>
         <source>none</source>
         <translation>nessuno</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="106"/>
+        <location filename="../ui/patient_page.cpp" line="107"/>
         <source>A second sensor recorded at the same time: the other foot, or the thigh of the shank&apos;s leg (double-segment stride length)</source>
         <translation>Un secondo sensore registrato contemporaneamente: l&apos;altro piede, o la coscia dello stesso arto della gamba (lunghezza del ciclo a due segmenti)</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="110"/>
+        <location filename="../ui/patient_page.cpp" line="111"/>
         <source>Start the session</source>
         <translation>Avvia la sessione</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="123"/>
+        <location filename="../ui/patient_page.cpp" line="124"/>
         <source>Test protocol</source>
         <translation>Protocollo del test</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="124"/>
+        <location filename="../ui/patient_page.cpp" line="125"/>
         <source>Sensor placement</source>
         <translation>Posizione del sensore</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="125"/>
+        <location filename="../ui/patient_page.cpp" line="126"/>
         <source>Second sensor</source>
         <translation>Secondo sensore</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="126"/>
+        <location filename="../ui/patient_page.cpp" line="127"/>
         <source>New session</source>
         <translation>Nuova sessione</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="146"/>
+        <location filename="../ui/patient_page.cpp" line="147"/>
         <source>Mark 14 m on the floor; the patient walks at their usual speed; the middle 10 m count.</source>
         <translation>Segnate 14 m sul pavimento; il paziente cammina alla sua velocità abituale; contano i 10 m centrali.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="148"/>
+        <location filename="../ui/patient_page.cpp" line="149"/>
         <source>Two minutes of walking as far as possible, turning at the cones.</source>
         <translation>Due minuti di cammino percorrendo la massima distanza, girando ai coni.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="150"/>
+        <location filename="../ui/patient_page.cpp" line="151"/>
         <source>Six minutes back and forth along a 30 m corridor; rests are allowed, the clock runs on.</source>
         <translation>Sei minuti avanti e indietro in un corridoio di 30 m; le pause sono ammesse, il tempo continua.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="152"/>
+        <location filename="../ui/patient_page.cpp" line="153"/>
         <source>From a chair: stand up, walk 3 m, turn, walk back, sit down.</source>
         <translation>Da una sedia: alzarsi, camminare 3 m, girarsi, tornare, sedersi.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="154"/>
+        <location filename="../ui/patient_page.cpp" line="155"/>
         <source>Set the belt speed and incline; record once the walking is steady.</source>
         <translation>Impostate velocità e pendenza del nastro; registrate quando il cammino è stabile.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="156"/>
+        <location filename="../ui/patient_page.cpp" line="157"/>
         <source>Walk at the usual speed along a straight path, with turns if needed.</source>
         <translation>Camminare alla velocità abituale su un percorso rettilineo, con curve se necessario.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="159"/>
+        <location filename="../ui/patient_page.cpp" line="160"/>
         <source>Strap the sensor on the instep, x forward if the strap allows (any orientation works).</source>
         <translation>Fissate il sensore sul collo del piede, x in avanti se la fascia lo consente (va bene qualsiasi orientamento).</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="224"/>
+        <location filename="../ui/patient_page.cpp" line="225"/>
         <source>No workspace is open.</source>
         <translation>Nessun archivio aperto.</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="229"/>
+        <location filename="../ui/patient_page.cpp" line="230"/>
         <source>Give the patient an id (a pseudonym such as P-0042).</source>
         <translation>Date al paziente un codice (uno pseudonimo come P-0042).</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="240"/>
+        <location filename="../ui/patient_page.cpp" line="241"/>
         <source>The patient could not be saved: %1</source>
         <translation>Impossibile salvare il paziente: %1</translation>
     </message>
     <message>
-        <location filename="../ui/patient_page.cpp" line="253"/>
+        <location filename="../ui/patient_page.cpp" line="254"/>
         <source>The second sensor is on %1 too: choose another segment for it</source>
         <translation>Anche il secondo sensore è su %1: sceglietegli un altro segmento</translation>
     </message>
@@ -1593,224 +1658,224 @@
 <context>
     <name>passo::RecordingPage</name>
     <message>
-        <location filename="../ui/recording_page.cpp" line="61"/>
+        <location filename="../ui/recording_page.cpp" line="62"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="62"/>
+        <location filename="../ui/recording_page.cpp" line="63"/>
         <source>until stopped</source>
         <translation>fino all&apos;arresto</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="63"/>
+        <location filename="../ui/recording_page.cpp" line="64"/>
         <source>Refresh</source>
         <translation>Aggiorna</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="71"/>
+        <location filename="../ui/recording_page.cpp" line="72"/>
         <source>Where the sensor is strapped: the session&apos;s placement (Patient and session)</source>
         <translation>Dove è fissato il sensore: la posizione della sessione (Paziente e sessione)</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="72"/>
+        <location filename="../ui/recording_page.cpp" line="73"/>
         <source>Sensor placement</source>
         <translation>Posizione del sensore</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="73"/>
+        <location filename="../ui/recording_page.cpp" line="74"/>
         <source>Device</source>
         <translation>Dispositivo</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="74"/>
+        <location filename="../ui/recording_page.cpp" line="75"/>
         <source>Second sensor&apos;s device</source>
         <translation>Dispositivo del secondo sensore</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="76"/>
+        <location filename="../ui/recording_page.cpp" line="77"/>
         <source>Protocol</source>
         <translation>Protocollo</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="77"/>
+        <location filename="../ui/recording_page.cpp" line="78"/>
         <source>Duration</source>
         <translation>Durata</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="80"/>
+        <location filename="../ui/recording_page.cpp" line="81"/>
         <source>Start recording</source>
         <translation>Avvia la registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="81"/>
+        <location filename="../ui/recording_page.cpp" line="82"/>
         <source>Stop</source>
         <translation>Ferma</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="91"/>
+        <location filename="../ui/recording_page.cpp" line="92"/>
         <source>Mark way-point</source>
         <translation>Segna punto di passaggio</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="92"/>
+        <location filename="../ui/recording_page.cpp" line="93"/>
         <source>Note this moment in the recording (a cone passed, a turn) (W)</source>
         <translation>Annota questo momento nella registrazione (un cono superato, una curva) (W)</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="103"/>
+        <location filename="../ui/recording_page.cpp" line="104"/>
         <source> steps/min</source>
         <translation> passi/min</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="104"/>
+        <location filename="../ui/recording_page.cpp" line="105"/>
         <source>off</source>
         <translation>spento</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="121"/>
+        <location filename="../ui/recording_page.cpp" line="122"/>
         <source>Metronome</source>
         <translation>Metronomo</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="126"/>
+        <location filename="../ui/recording_page.cpp" line="127"/>
         <source>Not recording.</source>
         <translation>Registrazione non in corso.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="133"/>
+        <location filename="../ui/recording_page.cpp" line="134"/>
         <source>Angular rate, last 10 s</source>
         <translation>Velocità angolare, ultimi 10 s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="133"/>
+        <location filename="../ui/recording_page.cpp" line="134"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="134"/>
+        <location filename="../ui/recording_page.cpp" line="135"/>
         <source>Specific force, last 10 s</source>
         <translation>Forza specifica, ultimi 10 s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="134"/>
+        <location filename="../ui/recording_page.cpp" line="135"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="135"/>
+        <location filename="../ui/recording_page.cpp" line="136"/>
         <source>Magnetic field, last 10 s</source>
         <translation>Campo magnetico, ultimi 10 s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="135"/>
+        <location filename="../ui/recording_page.cpp" line="136"/>
         <source>field</source>
         <translation>campo</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="174"/>
+        <location filename="../ui/recording_page.cpp" line="179"/>
         <source>Recording problem (%1): %2</source>
         <translation>Problema di registrazione (%1): %2</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="191"/>
+        <location filename="../ui/recording_page.cpp" line="196"/>
         <source>Simulated device (a walking patient)</source>
         <translation>Dispositivo simulato (un paziente che cammina)</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="163"/>
+        <location filename="../ui/recording_page.cpp" line="168"/>
         <source>Recording problem: %1</source>
         <translation>Problema di registrazione: %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="216"/>
+        <location filename="../ui/recording_page.cpp" line="222"/>
         <source>&lt;b&gt;%1&lt;/b&gt; and &lt;b&gt;%2&lt;/b&gt;</source>
         <translation>&lt;b&gt;%1&lt;/b&gt; e &lt;b&gt;%2&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="225"/>
+        <location filename="../ui/recording_page.cpp" line="232"/>
         <source>Both sensors are on %1: choose the second sensor&apos;s own device</source>
         <translation>Entrambi i sensori sono su %1: scegliete il dispositivo del secondo sensore</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="231"/>
+        <location filename="../ui/recording_page.cpp" line="238"/>
         <source>The simulated device walks a foot, a shank or a thigh, not a %1: choose a sensor</source>
         <translation>Il dispositivo simulato cammina con un piede, una gamba o una coscia, non con %1: scegliete un sensore</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="292"/>
+        <location filename="../ui/recording_page.cpp" line="299"/>
         <source>Recording to %1</source>
         <translation>Registrazione in %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="327"/>
-        <location filename="../ui/recording_page.cpp" line="381"/>
+        <location filename="../ui/recording_page.cpp" line="334"/>
+        <location filename="../ui/recording_page.cpp" line="389"/>
         <source>Strides: %1</source>
         <translation>Cicli: %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="328"/>
+        <location filename="../ui/recording_page.cpp" line="335"/>
         <source>%1 s of %2 s</source>
         <translation>%1 s di %2 s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="329"/>
+        <location filename="../ui/recording_page.cpp" line="336"/>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="340"/>
+        <location filename="../ui/recording_page.cpp" line="347"/>
         <source>%1 samples, %2 Hz; %3 lost, %4 corrupted</source>
         <translation>%1 campioni, %2 Hz; %3 persi, %4 corrotti</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="346"/>
+        <location filename="../ui/recording_page.cpp" line="353"/>
         <source>&lt;b&gt;The device is disconnected&lt;/b&gt;: reconnecting… </source>
         <translation>&lt;b&gt;Il dispositivo è scollegato&lt;/b&gt;: riconnessione… </translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="348"/>
+        <location filename="../ui/recording_page.cpp" line="355"/>
         <source>&lt;b style=&apos;color:#a33a00&apos;&gt;Data is being lost on the link&lt;/b&gt; (move closer, check the cable): </source>
         <translation>&lt;b style=&apos;color:#a33a00&apos;&gt;Si stanno perdendo dati sul collegamento&lt;/b&gt; (avvicinatevi, controllate il cavo): </translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="387"/>
-        <location filename="../ui/recording_page.cpp" line="389"/>
+        <location filename="../ui/recording_page.cpp" line="395"/>
+        <location filename="../ui/recording_page.cpp" line="397"/>
         <source>Recorded %1 samples to %2</source>
         <translation>Registrati %1 campioni in %2</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="405"/>
+        <location filename="../ui/recording_page.cpp" line="413"/>
         <source>10 m walk: the patient walks 14 m at their usual speed; the middle 10 m are timed. Stop after the line.</source>
         <translation>Cammino di 10 m: il paziente percorre 14 m alla velocità abituale; si cronometrano i 10 m centrali. Fermatevi dopo la linea.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="407"/>
+        <location filename="../ui/recording_page.cpp" line="415"/>
         <source>2-minute walk: walk as far as possible for two minutes, turning at the cones.</source>
         <translation>Cammino di 2 minuti: percorrere la massima distanza in due minuti, girando ai coni.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="409"/>
+        <location filename="../ui/recording_page.cpp" line="417"/>
         <source>6-minute walk: walk as far as possible for six minutes back and forth along the corridor; rests are allowed.</source>
         <translation>Cammino di 6 minuti: percorrere la massima distanza in sei minuti avanti e indietro nel corridoio; le pause sono ammesse.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="412"/>
+        <location filename="../ui/recording_page.cpp" line="420"/>
         <source>Timed Up and Go: stand up from the chair, walk 3 m, turn, walk back and sit down. Mark a way-point (W) at &quot;go&quot; and when seated again: the test is timed between them, and a foot or lower-back sensor splits it into rise, walk out, turn, walk back, turn and sit.</source>
         <translation>Timed Up and Go: alzarsi dalla sedia, camminare 3 m, girarsi, tornare e sedersi. Segnate un punto di passaggio (W) al &quot;via&quot; e quando è di nuovo seduto: il test è cronometrato tra i due, e un sensore al piede o nella zona lombare lo divide in alzata, andata, giro, ritorno, giro e seduta.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="416"/>
+        <location filename="../ui/recording_page.cpp" line="424"/>
         <source>Free walk: walk at the usual speed; stop when enough strides are recorded.</source>
         <translation>Cammino libero: camminare alla velocità abituale; fermatevi quando sono registrati abbastanza cicli.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="418"/>
+        <location filename="../ui/recording_page.cpp" line="426"/>
         <source>Treadmill: set the belt speed and incline, wait for steady walking, then record.</source>
         <translation>Tapis roulant: impostate velocità e pendenza, attendete un cammino stabile, poi registrate.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="432"/>
+        <location filename="../ui/recording_page.cpp" line="440"/>
         <source>Way-point %1 marked</source>
         <translation>Punto di passaggio %1 segnato</translation>
     </message>
@@ -1911,268 +1976,268 @@
 <context>
     <name>passo::ReviewPage</name>
     <message>
-        <location filename="../ui/review_page.cpp" line="76"/>
+        <location filename="../ui/review_page.cpp" line="77"/>
         <source>No recording open. Use File &gt; Open recording, or start Passo with --demo.</source>
         <translation>Nessuna registrazione aperta. Usate File &gt; Apri registrazione, o avviate Passo con --demo.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="230"/>
+        <location filename="../ui/review_page.cpp" line="240"/>
         <source>Top view</source>
         <translation>Vista dall&apos;alto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="231"/>
+        <location filename="../ui/review_page.cpp" line="241"/>
         <source>Side view</source>
         <translation>Vista laterale</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="97"/>
+        <location filename="../ui/review_page.cpp" line="98"/>
         <source>Gait phases and cycle</source>
         <translation>Fasi e ciclo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="98"/>
+        <location filename="../ui/review_page.cpp" line="99"/>
         <source>Over the walk</source>
         <translation>Lungo il cammino</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="99"/>
+        <location filename="../ui/review_page.cpp" line="100"/>
         <source>Signals</source>
         <translation>Segnali</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="101"/>
+        <location filename="../ui/review_page.cpp" line="102"/>
         <source>Visits</source>
         <translation>Visite</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="122"/>
-        <location filename="../ui/review_page.cpp" line="1058"/>
+        <location filename="../ui/review_page.cpp" line="123"/>
+        <location filename="../ui/review_page.cpp" line="1068"/>
         <source>Correction refused: %1</source>
         <translation>Correzione rifiutata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="158"/>
+        <location filename="../ui/review_page.cpp" line="168"/>
         <source>Undo</source>
         <translation>Annulla</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="158"/>
+        <location filename="../ui/review_page.cpp" line="168"/>
         <source>Undo the last correction</source>
         <translation>Annulla l&apos;ultima correzione</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="160"/>
+        <location filename="../ui/review_page.cpp" line="170"/>
         <source>Redo</source>
         <translation>Ripeti</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="160"/>
+        <location filename="../ui/review_page.cpp" line="170"/>
         <source>Redo the correction</source>
         <translation>Ripeti la correzione</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="167"/>
+        <location filename="../ui/review_page.cpp" line="177"/>
         <source>Exclude / include</source>
         <translation>Escludi / includi</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="167"/>
+        <location filename="../ui/review_page.cpp" line="177"/>
         <source>Leave the selected stride out of the summary, or take it back</source>
         <translation>Escludi il ciclo selezionato dal riepilogo, o reinseriscilo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="170"/>
+        <location filename="../ui/review_page.cpp" line="180"/>
         <source>HS ◀</source>
         <translation>HS ◀</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="170"/>
+        <location filename="../ui/review_page.cpp" line="180"/>
         <source>Heel strike of the selected stride 10 ms earlier</source>
         <translation>Contatto del tallone del ciclo selezionato 10 ms prima</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="173"/>
+        <location filename="../ui/review_page.cpp" line="183"/>
         <source>HS ▶</source>
         <translation>HS ▶</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="173"/>
+        <location filename="../ui/review_page.cpp" line="183"/>
         <source>Heel strike of the selected stride 10 ms later</source>
         <translation>Contatto del tallone del ciclo selezionato 10 ms dopo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="176"/>
+        <location filename="../ui/review_page.cpp" line="186"/>
         <source>TO ◀</source>
         <translation>TO ◀</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="176"/>
+        <location filename="../ui/review_page.cpp" line="186"/>
         <source>Toe-off of the selected stride 10 ms earlier</source>
         <translation>Distacco delle dita del ciclo selezionato 10 ms prima</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="179"/>
+        <location filename="../ui/review_page.cpp" line="189"/>
         <source>TO ▶</source>
         <translation>TO ▶</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="179"/>
+        <location filename="../ui/review_page.cpp" line="189"/>
         <source>Toe-off of the selected stride 10 ms later</source>
         <translation>Distacco delle dita del ciclo selezionato 10 ms dopo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="182"/>
+        <location filename="../ui/review_page.cpp" line="192"/>
         <source>Personal K…</source>
         <translation>K personale…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="183"/>
+        <location filename="../ui/review_page.cpp" line="193"/>
         <source>This recording is a walk of known distance (a 10 m walk test): fit the patient&apos;s stride-length constant for this sensor and store it with the patient</source>
         <translation>Questa registrazione è una camminata di distanza nota (un test dei 10 m): stima la costante della lunghezza del ciclo del paziente per questo sensore e salvala con il paziente</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="187"/>
+        <location filename="../ui/review_page.cpp" line="197"/>
         <source>Speed calibration…</source>
         <translation>Calibrazione della velocità…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="188"/>
+        <location filename="../ui/review_page.cpp" line="198"/>
         <source>This recording and two or more of the same sensor at other paces, each a walk of known distance: fit the patient&apos;s stride length against walking speed (L = a V + b) and store it with the patient</source>
         <translation>Questa registrazione e altre due o più dello stesso sensore a velocità diverse, ciascuna un cammino di distanza nota: stima la lunghezza del ciclo del paziente in funzione della velocità del cammino (L = a V + b) e la salva con il paziente</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="193"/>
+        <location filename="../ui/review_page.cpp" line="203"/>
         <source>Thigh sensor…</source>
         <translation>Sensore sulla coscia…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="194"/>
+        <location filename="../ui/review_page.cpp" line="204"/>
         <source>Add the same leg&apos;s thigh recording (one time base): stride length from the thigh and shank double-segment model (Aminian et al. 2002)</source>
         <translation>Aggiungi la registrazione della coscia dello stesso arto (stessa base dei tempi): lunghezza del ciclo dal modello a due segmenti coscia e gamba (Aminian et al. 2002)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="198"/>
+        <location filename="../ui/review_page.cpp" line="208"/>
         <source>Other foot…</source>
         <translation>Altro piede…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="199"/>
+        <location filename="../ui/review_page.cpp" line="209"/>
         <source>Add the other foot&apos;s recording of the same walk: left-right symmetry in the summary and the report</source>
         <translation>Aggiungi la registrazione dell&apos;altro piede dello stesso cammino: simmetria sinistra-destra nel riepilogo e nel referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="202"/>
+        <location filename="../ui/review_page.cpp" line="212"/>
         <source>Show the other foot</source>
         <translation>Mostra l&apos;altro piede</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="203"/>
+        <location filename="../ui/review_page.cpp" line="213"/>
         <source>Show the other foot&apos;s strides, plots and path; this foot&apos;s stay compared</source>
         <translation>Mostra i cicli, i grafici e il percorso dell&apos;altro piede; quelli di questo piede restano nel confronto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="211"/>
+        <location filename="../ui/review_page.cpp" line="221"/>
         <source>Report (PDF)…</source>
         <translation>Referto (PDF)…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="211"/>
+        <location filename="../ui/review_page.cpp" line="221"/>
         <source>Export the gait report as PDF</source>
         <translation>Esporta il referto del cammino in PDF</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="214"/>
+        <location filename="../ui/review_page.cpp" line="224"/>
         <source>CSV…</source>
         <translation>CSV…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="214"/>
+        <location filename="../ui/review_page.cpp" line="224"/>
         <source>Export the stride table and the summary as CSV</source>
         <translation>Esporta la tabella dei cicli e il riepilogo in CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="215"/>
+        <location filename="../ui/review_page.cpp" line="225"/>
         <source>BIDS…</source>
         <translation>BIDS…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="215"/>
+        <location filename="../ui/review_page.cpp" line="225"/>
         <source>Export the raw recording as a BIDS motion dataset</source>
         <translation>Esporta la registrazione grezza come dataset BIDS motion</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="223"/>
+        <location filename="../ui/review_page.cpp" line="233"/>
         <source>3D path (colour: speed; grid 1 m)</source>
         <translation>Traiettoria 3D (colore: velocità; griglia 1 m)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="232"/>
+        <location filename="../ui/review_page.cpp" line="242"/>
         <source>Follow</source>
         <translation>Segui</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="233"/>
+        <location filename="../ui/review_page.cpp" line="243"/>
         <source>PNG…</source>
         <translation>PNG…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="234"/>
+        <location filename="../ui/review_page.cpp" line="244"/>
         <source>Save the 3D view as a PNG image</source>
         <translation>Salva la vista 3D come immagine PNG</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="236"/>
+        <location filename="../ui/review_page.cpp" line="246"/>
         <source>Save the 3D view</source>
         <translation>Salva la vista 3D</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="236"/>
+        <location filename="../ui/review_page.cpp" line="246"/>
         <source>PNG image (*.png)</source>
         <translation>Immagine PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="237"/>
+        <location filename="../ui/review_page.cpp" line="247"/>
         <source>Could not save %1</source>
         <translation>Impossibile salvare %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="288"/>
+        <location filename="../ui/review_page.cpp" line="298"/>
         <source>The analysis was not stored in the workspace: %1</source>
         <translation>L&apos;analisi non è stata salvata nell&apos;archivio: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="306"/>
+        <location filename="../ui/review_page.cpp" line="316"/>
         <source>the model&apos;s general constant</source>
         <translation>la costante generale del modello</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="315"/>
+        <location filename="../ui/review_page.cpp" line="325"/>
         <source>the patient&apos;s speed regression (fitted %1)</source>
         <translation>la regressione sulla velocità del paziente (stimata il %1)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="316"/>
+        <location filename="../ui/review_page.cpp" line="326"/>
         <source>the patient&apos;s constant K = %1 (fitted %2)</source>
         <translation>la costante del paziente K = %1 (stimata il %2)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="321"/>
+        <location filename="../ui/review_page.cpp" line="331"/>
         <source> — fitted by algorithm %1, this is %2: fit it again</source>
         <translation> — stimata con l&apos;algoritmo %1, questo è il %2: stimatela di nuovo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="323"/>
+        <location filename="../ui/review_page.cpp" line="333"/>
         <source> — fitted by an earlier algorithm (not recorded), this is %1: fit it again</source>
         <translation> — stimata con un algoritmo precedente (non registrato), questo è il %1: stimatela di nuovo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="345"/>
+        <location filename="../ui/review_page.cpp" line="355"/>
         <source>%1 &lt;b&gt;%2&lt;/b&gt; steps/min</source>
         <translation>%1 &lt;b&gt;%2&lt;/b&gt; passi/min</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/review_page.cpp" line="355"/>
+        <location filename="../ui/review_page.cpp" line="365"/>
         <source>&lt;b&gt;%1&lt;/b&gt;: %2 strides (%3 in the summary) in %n walking bout(s)</source>
         <translation>
             <numerusform>&lt;b&gt;%1&lt;/b&gt;: %2 cicli (%3 nel riepilogo) in %n tratto di cammino</numerusform>
@@ -2180,448 +2245,448 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="361"/>
+        <location filename="../ui/review_page.cpp" line="371"/>
         <source>Stride length: %1, with %2.</source>
         <translation>Lunghezza del ciclo: %1, con %2.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="364"/>
+        <location filename="../ui/review_page.cpp" line="374"/>
         <source>Turns (El-Gohary et al. 2014): %1.</source>
         <translation>Rotazioni (El-Gohary et al. 2014): %1.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="368"/>
+        <location filename="../ui/review_page.cpp" line="378"/>
         <source>Warning: %1</source>
         <translation>Avviso: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="370"/>
+        <location filename="../ui/review_page.cpp" line="380"/>
         <source>Events from %1. The gait-cycle plots and 3D path are for foot sensors; the raw signals are in the Signals tab.</source>
         <translation>Eventi da %1. I grafici del ciclo del passo e il percorso 3D sono per i sensori sul piede; i segnali grezzi sono nella scheda Segnali.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="378"/>
+        <location filename="../ui/review_page.cpp" line="388"/>
         <source>initial contact</source>
         <translation>contatto iniziale</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="378"/>
+        <location filename="../ui/review_page.cpp" line="388"/>
         <source>final contact</source>
         <translation>contatto finale</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="424"/>
+        <location filename="../ui/review_page.cpp" line="434"/>
         <source>Show the left foot</source>
         <translation>Mostra il piede sinistro</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="425"/>
+        <location filename="../ui/review_page.cpp" line="435"/>
         <source>Show the right foot</source>
         <translation>Mostra il piede destro</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="478"/>
+        <location filename="../ui/review_page.cpp" line="488"/>
         <source>open a shank, thigh or lower-back recording first (a foot sensor measures its strides)</source>
         <translation>apri prima una registrazione di gamba, coscia o zona lombare (un sensore sul piede misura direttamente i suoi cicli)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="498"/>
+        <location filename="../ui/review_page.cpp" line="508"/>
         <source>choose the patient first: the constant is stored with them</source>
         <translation>scegli prima il paziente: la costante viene salvata con lui</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="522"/>
+        <location filename="../ui/review_page.cpp" line="532"/>
         <source>K = %1 from %2 %3 over %4 m, stored with the patient</source>
         <translation>K = %1 da %2 %3 su %4 m, salvata con il paziente</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="525"/>
+        <location filename="../ui/review_page.cpp" line="535"/>
         <source>steps</source>
         <translation>passi</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="525"/>
+        <location filename="../ui/review_page.cpp" line="535"/>
         <source>strides</source>
         <translation>cicli</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="535"/>
+        <location filename="../ui/review_page.cpp" line="545"/>
         <source>choose the patient first: the regression is stored with them</source>
         <translation>scegliere prima il paziente: la regressione viene salvata con lui</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="550"/>
+        <location filename="../ui/review_page.cpp" line="560"/>
         <source>%1 is a %2 recording, this one %3</source>
         <translation>%1 è una registrazione %2, questa %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="558"/>
+        <location filename="../ui/review_page.cpp" line="568"/>
         <source>three or more walks at different paces (this one and two others)</source>
         <translation>tre o più cammini a velocità diverse (questo e altri due)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="562"/>
+        <location filename="../ui/review_page.cpp" line="572"/>
         <source>a distance for each walk</source>
         <translation>una distanza per ogni cammino</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="569"/>
+        <location filename="../ui/review_page.cpp" line="579"/>
         <source>this recording</source>
         <translation>questa registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="593"/>
+        <location filename="../ui/review_page.cpp" line="603"/>
         <source>L = %1 V + %2 m (r² %3) from %4 walks, stored with the patient</source>
         <translation>L = %1 V + %2 m (r² %3) da %4 cammini, salvata con il paziente</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="604"/>
+        <location filename="../ui/review_page.cpp" line="614"/>
         <source>The same sensor&apos;s walks at other paces</source>
         <translation>I cammini dello stesso sensore ad altre velocità</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="608"/>
-        <location filename="../ui/review_page.cpp" line="631"/>
+        <location filename="../ui/review_page.cpp" line="618"/>
+        <location filename="../ui/review_page.cpp" line="641"/>
         <source>Speed calibration</source>
         <translation>Calibrazione della velocità</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="610"/>
+        <location filename="../ui/review_page.cpp" line="620"/>
         <source>Distance of each walk between its first and its last initial contact (m):</source>
         <translation>Distanza di ogni cammino tra il primo e l&apos;ultimo contatto iniziale (m):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="612"/>
+        <location filename="../ui/review_page.cpp" line="622"/>
         <source>This recording</source>
         <translation>Questa registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="631"/>
+        <location filename="../ui/review_page.cpp" line="641"/>
         <source>No regression was stored: %1</source>
         <translation>Nessuna regressione salvata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="637"/>
+        <location filename="../ui/review_page.cpp" line="647"/>
         <source>open the shank recording first: the thigh goes with the same leg&apos;s shank</source>
         <translation>apri prima la registrazione della gamba: la coscia va con la gamba dello stesso arto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="658"/>
+        <location filename="../ui/review_page.cpp" line="668"/>
         <source>Thigh recording %1 added: double-segment stride length</source>
         <translation>Registrazione della coscia %1 aggiunta: lunghezza del ciclo a due segmenti</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="664"/>
+        <location filename="../ui/review_page.cpp" line="674"/>
         <source>The same leg&apos;s thigh recording</source>
         <translation>La registrazione della coscia dello stesso arto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="605"/>
-        <location filename="../ui/review_page.cpp" line="664"/>
-        <location filename="../ui/review_page.cpp" line="1002"/>
+        <location filename="../ui/review_page.cpp" line="615"/>
+        <location filename="../ui/review_page.cpp" line="674"/>
+        <location filename="../ui/review_page.cpp" line="1012"/>
         <source>Recording (*.csv)</source>
         <translation>Registrazione (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="668"/>
+        <location filename="../ui/review_page.cpp" line="678"/>
         <source>Thigh sensor</source>
         <translation>Sensore sulla coscia</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="668"/>
+        <location filename="../ui/review_page.cpp" line="678"/>
         <source>The thigh recording was not used: %1</source>
         <translation>La registrazione della coscia non è stata usata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="675"/>
-        <location filename="../ui/review_page.cpp" line="680"/>
+        <location filename="../ui/review_page.cpp" line="685"/>
+        <location filename="../ui/review_page.cpp" line="690"/>
         <source>Personal K</source>
         <translation>K personale</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="675"/>
+        <location filename="../ui/review_page.cpp" line="685"/>
         <source>Distance walked between the first and the last heel strike of this recording (m):</source>
         <translation>Distanza percorsa tra il primo e l&apos;ultimo appoggio del tallone di questa registrazione (m):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="680"/>
+        <location filename="../ui/review_page.cpp" line="690"/>
         <source>No constant was stored: %1</source>
         <translation>Nessuna costante salvata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="713"/>
+        <location filename="../ui/review_page.cpp" line="723"/>
         <source>Analysing %1 min of walking…</source>
         <translation>Analisi di %1 min di cammino…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="713"/>
+        <location filename="../ui/review_page.cpp" line="723"/>
         <source>Cancel</source>
         <translation>Annulla</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="768"/>
+        <location filename="../ui/review_page.cpp" line="778"/>
         <source>Angular rate</source>
         <translation>Velocità angolare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="768"/>
-        <location filename="../ui/review_page.cpp" line="851"/>
+        <location filename="../ui/review_page.cpp" line="778"/>
+        <location filename="../ui/review_page.cpp" line="861"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="769"/>
+        <location filename="../ui/review_page.cpp" line="779"/>
         <source>Specific force</source>
         <translation>Forza specifica</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="769"/>
+        <location filename="../ui/review_page.cpp" line="779"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="774"/>
+        <location filename="../ui/review_page.cpp" line="784"/>
         <source>&lt;b&gt;%1&lt;/b&gt; — %2 samples at %3 Hz, %4 s; %5 repeated timestamps, %6 gaps, %7 short holes</source>
         <translation>&lt;b&gt;%1&lt;/b&gt; — %2 campioni a %3 Hz, %4 s; %5 tempi ripetuti, %6 interruzioni, %7 brevi perdite di campioni</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="741"/>
+        <location filename="../ui/review_page.cpp" line="751"/>
         <source>nominal gains of the recording</source>
         <translation>guadagni nominali della registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="444"/>
+        <location filename="../ui/review_page.cpp" line="454"/>
         <source>No gait analysis: %1</source>
         <translation>Nessuna analisi del cammino: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="735"/>
+        <location filename="../ui/review_page.cpp" line="745"/>
         <source>the workspace&apos;s calibration of %1 (%2)</source>
         <translation>la calibrazione di %1 salvata nell&apos;archivio (%2)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="782"/>
+        <location filename="../ui/review_page.cpp" line="792"/>
         <source>calibration: %1</source>
         <translation>calibrazione: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="849"/>
+        <location filename="../ui/review_page.cpp" line="859"/>
         <source>heel strike</source>
         <translation>contatto del tallone</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="849"/>
+        <location filename="../ui/review_page.cpp" line="859"/>
         <source>toe-off</source>
         <translation>distacco</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="850"/>
+        <location filename="../ui/review_page.cpp" line="860"/>
         <source>Foot pitch</source>
         <translation>Beccheggio del piede</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="850"/>
+        <location filename="../ui/review_page.cpp" line="860"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="851"/>
+        <location filename="../ui/review_page.cpp" line="861"/>
         <source>Pitch rate</source>
         <translation>Velocità di beccheggio</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="883"/>
+        <location filename="../ui/review_page.cpp" line="893"/>
         <source> (CV %1 %)</source>
         <translation> (CV %1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="893"/>
+        <location filename="../ui/review_page.cpp" line="903"/>
         <source>paced at &lt;b&gt;%1&lt;/b&gt; steps/min (%2 strides/min), walked at %3</source>
         <translation>ritmo imposto &lt;b&gt;%1&lt;/b&gt; passi/min (%2 cicli/min), camminato a %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="904"/>
+        <location filename="../ui/review_page.cpp" line="914"/>
         <source>; %1 events moved, %2 strides excluded by you</source>
         <translation>; %1 eventi spostati, %2 cicli esclusi da te</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="914"/>
+        <location filename="../ui/review_page.cpp" line="924"/>
         <source>%1 strides (%2 in the summary)%3</source>
         <translation>%1 cicli (%2 nel riepilogo)%3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="939"/>
+        <location filename="../ui/review_page.cpp" line="949"/>
         <source>open one foot&apos;s recording first: the other foot&apos;s is compared with it</source>
         <translation>aprite prima la registrazione di un piede: quella dell&apos;altro piede è confrontata con essa</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="871"/>
+        <location filename="../ui/review_page.cpp" line="881"/>
         <source>right foot (triangles)</source>
         <translation>piede destro (triangoli)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="871"/>
+        <location filename="../ui/review_page.cpp" line="881"/>
         <source>left foot (triangles)</source>
         <translation>piede sinistro (triangoli)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="909"/>
+        <location filename="../ui/review_page.cpp" line="919"/>
         <source>&lt;b&gt;Left foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Piede sinistro&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="909"/>
+        <location filename="../ui/review_page.cpp" line="919"/>
         <source>&lt;b&gt;Right foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Piede destro&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="922"/>
+        <location filename="../ui/review_page.cpp" line="932"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry, step time and double support</source>
         <translation>Registrazione dell&apos;altro piede %1 aggiunta: simmetria sinistra-destra, durata del passo e doppio appoggio</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="925"/>
+        <location filename="../ui/review_page.cpp" line="935"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry of the means (the feet do not keep one rhythm: no step time or double support)</source>
         <translation>Registrazione dell&apos;altro piede %1 aggiunta: simmetria sinistra-destra delle medie (i piedi non tengono un unico ritmo: niente durata del passo né doppio appoggio)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="929"/>
+        <location filename="../ui/review_page.cpp" line="939"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry of the means (the two recordings are not on one clock: no step time or double support)</source>
         <translation>Registrazione dell&apos;altro piede %1 aggiunta: simmetria sinistra-destra delle medie (le due registrazioni non sono su un unico orologio: niente durata del passo né doppio appoggio)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="949"/>
+        <location filename="../ui/review_page.cpp" line="959"/>
         <source>%1 is a %2 recording; the other foot&apos;s (%3) is needed</source>
         <translation>%1 è una registrazione %2; serve quella dell&apos;altro piede (%3)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="978"/>
+        <location filename="../ui/review_page.cpp" line="988"/>
         <source>add the other foot&apos;s recording first</source>
         <translation>aggiungi prima la registrazione dell&apos;altro piede</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="996"/>
+        <location filename="../ui/review_page.cpp" line="1006"/>
         <source>Showing %1; %2 is compared with it</source>
         <translation>Mostrato %1; %2 è confrontato con esso</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1001"/>
+        <location filename="../ui/review_page.cpp" line="1011"/>
         <source>The other foot&apos;s recording of this walk</source>
         <translation>La registrazione dell&apos;altro piede di questo cammino</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1006"/>
+        <location filename="../ui/review_page.cpp" line="1016"/>
         <source>Other foot</source>
         <translation>Altro piede</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1006"/>
+        <location filename="../ui/review_page.cpp" line="1016"/>
         <source>The other foot&apos;s recording was not used: %1</source>
         <translation>La registrazione dell&apos;altro piede non è stata usata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1013"/>
+        <location filename="../ui/review_page.cpp" line="1023"/>
         <source>&lt;b&gt;Left / right&lt;/b&gt;: %1</source>
         <translation>&lt;b&gt;Sinistra / destra&lt;/b&gt;: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1047"/>
+        <location filename="../ui/review_page.cpp" line="1057"/>
         <source>select a stride first</source>
         <translation>seleziona prima un ciclo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1053"/>
+        <location filename="../ui/review_page.cpp" line="1063"/>
         <source>this stride has no such event</source>
         <translation>questo ciclo non ha questo evento</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1084"/>
+        <location filename="../ui/review_page.cpp" line="1094"/>
         <source>no analysis to report</source>
         <translation>nessuna analisi da refertare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1106"/>
+        <location filename="../ui/review_page.cpp" line="1116"/>
         <source>no analysis to export</source>
         <translation>nessuna analisi da esportare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1128"/>
+        <location filename="../ui/review_page.cpp" line="1138"/>
         <source>no recording open</source>
         <translation>nessuna registrazione aperta</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1143"/>
+        <location filename="../ui/review_page.cpp" line="1153"/>
         <source>Export the report</source>
         <translation>Esporta il referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1143"/>
+        <location filename="../ui/review_page.cpp" line="1153"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1147"/>
+        <location filename="../ui/review_page.cpp" line="1157"/>
         <source>Report</source>
         <translation>Referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1147"/>
+        <location filename="../ui/review_page.cpp" line="1157"/>
         <source>The report could not be written: %1</source>
         <translation>Impossibile scrivere il referto: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1149"/>
+        <location filename="../ui/review_page.cpp" line="1159"/>
         <source>Report written to %1</source>
         <translation>Referto scritto in %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1154"/>
+        <location filename="../ui/review_page.cpp" line="1164"/>
         <source>Export the stride table</source>
         <translation>Esporta la tabella dei cicli</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1154"/>
+        <location filename="../ui/review_page.cpp" line="1164"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1158"/>
+        <location filename="../ui/review_page.cpp" line="1168"/>
         <source>CSV</source>
         <translation>CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1158"/>
+        <location filename="../ui/review_page.cpp" line="1168"/>
         <source>The CSV files could not be written: %1</source>
         <translation>Impossibile scrivere i file CSV: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1160"/>
+        <location filename="../ui/review_page.cpp" line="1170"/>
         <source>Stride table and summary written beside %1</source>
         <translation>Tabella dei cicli e riepilogo scritti accanto a %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1165"/>
+        <location filename="../ui/review_page.cpp" line="1175"/>
         <source>BIDS dataset folder</source>
         <translation>Cartella del dataset BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1168"/>
-        <location filename="../ui/review_page.cpp" line="1173"/>
+        <location filename="../ui/review_page.cpp" line="1178"/>
+        <location filename="../ui/review_page.cpp" line="1183"/>
         <source>BIDS</source>
         <translation>BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1168"/>
+        <location filename="../ui/review_page.cpp" line="1178"/>
         <source>Subject label (letters and digits):</source>
         <translation>Etichetta del soggetto (lettere e cifre):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1173"/>
+        <location filename="../ui/review_page.cpp" line="1183"/>
         <source>The BIDS files could not be written: %1</source>
         <translation>Impossibile scrivere i file BIDS: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1175"/>
+        <location filename="../ui/review_page.cpp" line="1185"/>
         <source>BIDS motion files written to %1</source>
         <translation>File BIDS motion scritti in %1</translation>
     </message>

@@ -16,6 +16,7 @@
 #include <QVBoxLayout>
 
 #include "estimation/recording.h"
+#include "report_labels.h"
 
 namespace passo {
 
@@ -92,7 +93,7 @@ PatientPage::PatientPage(QWidget* parent) : QWidget(parent) {
   patientLayout->addWidget(saveButton, 0, Qt::AlignRight);
 
   m_protocol = new QComboBox;
-  for (const QString& p : protocols()) m_protocol->addItem(p, p);
+  for (const QString& p : protocols()) m_protocol->addItem(ReportLabels::protocol(p.toStdString()), p);
   connect(m_protocol, &QComboBox::currentIndexChanged, this, &PatientPage::showInstructions);
   m_placement = new QComboBox;
   m_placement->setObjectName(QStringLiteral("placement"));
@@ -100,7 +101,7 @@ PatientPage::PatientPage(QWidget* parent) : QWidget(parent) {
   m_secondPlacement->setObjectName(QStringLiteral("secondPlacement"));
   m_secondPlacement->addItem(tr("none"), QString());
   for (QComboBox* box : {m_placement, m_secondPlacement}) {
-    for (const std::string& p : knownPlacements()) box->addItem(QString::fromStdString(p), QString::fromStdString(p));
+    for (const std::string& p : knownPlacements()) box->addItem(ReportLabels::placement(p), QString::fromStdString(p));
   }
   m_secondPlacement->setToolTip(
       tr("A second sensor recorded at the same time: the other foot, or the thigh of the "

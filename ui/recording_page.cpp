@@ -19,6 +19,7 @@
 #include "device/serial_port_list.h"
 #include "device_stream.h"
 #include "live_chart.h"
+#include "report_labels.h"
 #include "workspace_location.h"
 
 namespace passo {
@@ -216,8 +217,10 @@ void RecordingPage::setPlacement(const QString& placement) {
 void RecordingPage::setSecondPlacement(const QString& placement) {
   m_secondPlacement = placement;
   m_form->setRowVisible(m_secondDevice, !placement.isEmpty());
-  m_placementLabel->setText(placement.isEmpty() ? QStringLiteral("<b>%1</b>").arg(m_placement)
-                                                : tr("<b>%1</b> and <b>%2</b>").arg(m_placement, placement));
+  const QString first = ReportLabels::placement(m_placement.toStdString());
+  m_placementLabel->setText(
+      placement.isEmpty() ? QStringLiteral("<b>%1</b>").arg(first)
+                          : tr("<b>%1</b> and <b>%2</b>").arg(first, ReportLabels::placement(placement.toStdString())));
 }
 
 // Why the chosen devices cannot record these placements; empty when they can.
@@ -357,8 +360,10 @@ QString RecordingPage::linkText(const LinkStats& s, quint64 lostBefore) {
 void RecordingPage::showStats() {
   QString text = linkText(m_lastStats, m_lostShown);
   if (!m_secondPlacement.isEmpty()) {
-    text = QStringLiteral("<b>%1</b>: %2<br><b>%3</b>: %4")
-               .arg(m_placement, text, m_secondPlacement, linkText(m_secondStats, m_secondLostShown));
+    text =
+        QStringLiteral("<b>%1</b>: %2<br><b>%3</b>: %4")
+            .arg(ReportLabels::placement(m_placement.toStdString()), text,
+                 ReportLabels::placement(m_secondPlacement.toStdString()), linkText(m_secondStats, m_secondLostShown));
   }
   m_lostShown = m_lastStats.dropped + m_lastStats.corrupted;
   m_secondLostShown = m_secondStats.dropped + m_secondStats.corrupted;

@@ -363,7 +363,7 @@ bool ReviewPage::showSegmentAnalysis(const Recording& si, const std::string& pla
   QString text =
       m_signalText + "<br>" +
       tr("<b>%1</b>: %2 strides (%3 in the summary) in %n walking bout(s)", nullptr, static_cast<int>(a->bouts.size()))
-          .arg(QString::fromStdString(placement))
+          .arg(ReportLabels::placement(placement))
           .arg(s.stridesFound)
           .arg(s.strides) +
       "<br>" + parts.join(QStringLiteral(" · "));
@@ -1028,7 +1028,8 @@ QString ReviewPage::symmetryLine() const {
 QString ReviewPage::protocolResultLine(const WalkProgress& walk) const {
   const QString result = ReportLabels::protocolResult(m_context.protocol.toStdString(), walk);
   if (result.isEmpty()) return {};
-  return QStringLiteral("<br><b>%1</b>: %2").arg(m_context.protocol.toHtmlEscaped(), result.toHtmlEscaped());
+  return QStringLiteral("<br><b>%1</b>: %2")
+      .arg(ReportLabels::protocol(m_context.protocol.toStdString()).toHtmlEscaped(), result.toHtmlEscaped());
 }
 
 void ReviewPage::selectStride(std::optional<std::size_t> stride) {

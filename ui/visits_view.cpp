@@ -217,7 +217,7 @@ void VisitsView::fillTable(const std::vector<Visit>& visits) {
     const Visit& v = visits[row];
     const int r = static_cast<int>(row);
     m_table->setItem(r, 0, new QTableWidgetItem(QString::fromStdString(v.session.date)));
-    m_table->setItem(r, 1, new QTableWidgetItem(QString::fromStdString(v.session.protocol)));
+    m_table->setItem(r, 1, new QTableWidgetItem(ReportLabels::protocol(v.session.protocol)));
     for (std::size_t k = 0; k < kKeys.size(); ++k) {
       const QString text = v.summary
                                ? QString::fromStdString(formatValue(visitValue(v, kKeys[k].key), kKeys[k].decimals))

@@ -277,7 +277,7 @@ if(NOT text MATCHES "Cadence \\(steps/min\\) +${shown}")
   message(FATAL_ERROR "the shank report does not show cadence ${shown} steps/min (JSON ${cadence})")
 endif()
 # The contacts' headings may wrap ("Initial" above "contact (s)").
-foreach(expected "shank_right" "Final contact" "Initial[ \n]+(contact|Final)" "Gait events: sagittal angular rate" "Stride table"
+foreach(expected "Sensor placement +right shank" "Final contact" "Initial[ \n]+(contact|Final)" "Gait events: sagittal angular rate" "Stride table"
                  "Reviewed by" "Page 2 of")
   if(NOT text MATCHES "${expected}")
     message(FATAL_ERROR "the shank report lacks '${expected}'")

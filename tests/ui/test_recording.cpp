@@ -158,7 +158,7 @@ class RecordingTest : public QObject {
     // 20 s of the simulated walk-100 on a shank: its strides, at its cadence, from the shank's own method.
     const QString summary = review.summaryText();
     const QRegularExpressionMatch strides =
-        QRegularExpression(QStringLiteral("<b>shank_left</b>: (\\d+) strides")).match(summary);
+        QRegularExpression(QStringLiteral("<b>left shank</b>: (\\d+) strides")).match(summary);
     QVERIFY2(strides.hasMatch() && strides.captured(1).toInt() >= 8, qPrintable(summary));
     // The live count, by the shank's own method over the last seconds, is the one Review shows.
     QCOMPARE(page.liveStrides(), static_cast<std::size_t>(strides.captured(1).toInt()));

@@ -726,7 +726,7 @@ class ReviewTest : public QObject {
     text.start(QStringLiteral("pdftotext"), {QStringLiteral("-layout"), pdf, QStringLiteral("-")});
     QVERIFY(text.waitForFinished(10000));
     const QString report = QString::fromUtf8(text.readAllStandardOutput());
-    QVERIFY2(report.contains(QStringLiteral("shank_right")) && report.contains(QStringLiteral("K = 0.88")) &&
+    QVERIFY2(report.contains(QStringLiteral("right shank")) && report.contains(QStringLiteral("K = 0.88")) &&
                  report.contains(QStringLiteral("Final contact")) && report.contains(QStringLiteral("Page 2 of")),
              qPrintable(report));
     page.resize(1400, 900);

@@ -8,6 +8,27 @@
 
 namespace passo {
 
+QString ReportLabels::placement(const std::string& key) {
+  if (key == "foot_right") return tr("right foot");
+  if (key == "foot_left") return tr("left foot");
+  if (key == "shank_right") return tr("right shank");
+  if (key == "shank_left") return tr("left shank");
+  if (key == "thigh_right") return tr("right thigh");
+  if (key == "thigh_left") return tr("left thigh");
+  if (key == "waist") return tr("lower back");
+  return QString::fromStdString(key);
+}
+
+QString ReportLabels::protocol(const std::string& key) {
+  if (key == "10 m walk") return tr("10 m walk");
+  if (key == "2-minute walk") return tr("2-minute walk");
+  if (key == "6-minute walk") return tr("6-minute walk");
+  if (key == "Timed Up and Go") return tr("Timed Up and Go");
+  if (key == "free walk") return tr("free walk");
+  if (key == "treadmill") return tr("treadmill");
+  return QString::fromStdString(key);
+}
+
 QString ReportLabels::parameter(const std::string& key) {
   if (key == "index") return tr("Stride");
   if (key == "heel_strike_s") return tr("Heel strike");

@@ -26,6 +26,11 @@ class ReportLabels {
   // a segment's events are contacts ("Initial contact (s)").
   static QString segmentColumn(const std::string& key, const std::string& unit);
   static QString sideLetter(Side side);  // "L", "R", "" when unknown
+  // The names people read for the keys the files and the workspace keep (interfaces.md): "foot_right" ->
+  // "right foot", "waist" -> "lower back"; a test protocol's ("10 m walk") in the interface's language.
+  // An unknown key is shown as it is.
+  static QString placement(const std::string& key);
+  static QString protocol(const std::string& key);
   // The test protocol's own result (protocol_outcome.h), "1.06 m/s, speed over the middle 10 m (...)";
   // why it was not measured; empty for a protocol without one.
   static QString protocolResult(const std::string& protocol, const WalkProgress& walk);

@@ -187,9 +187,10 @@ double ReportPainter::titleAndHeader(const QString& subtitle, std::size_t sample
       {tr("Patient"), m_c.patientId.isEmpty() ? tr("not given") : m_c.patientId},
       {tr("Age, sex"), sex.isEmpty() ? age : age + QStringLiteral(", ") + sex},
       {tr("Session"), m_c.sessionDate},
-      {tr("Test protocol"), m_c.protocol.isEmpty() ? tr("free walk") : m_c.protocol},
+      {tr("Test protocol"),
+       m_c.protocol.isEmpty() ? tr("free walk") : ReportLabels::protocol(m_c.protocol.toStdString())},
       {tr("Test result"), m_c.protocolResult.isEmpty() ? tr("none for this protocol") : m_c.protocolResult},
-      {tr("Sensor placement"), m_c.placement},
+      {tr("Sensor placement"), ReportLabels::placement(m_c.placement.toStdString())},
       {tr("Recording"), QStringLiteral("%1 — %2").arg(QFileInfo(m_c.recordingFile).fileName(), recordingLine)},
   };
   if (!m_c.otherFootRecording.isEmpty()) {  // the strides below are the first foot's; this one is compared
@@ -341,7 +342,7 @@ void ReportPainter::visitsPage() {
     const bool bold = m_c.thisVisit == rows[r];
     if (r % 2 == 1) shade(y);
     text(kMarginMm, y, dateW, QString::fromStdString(v.session.date.substr(0, 10)), 7.5, bold);
-    text(kMarginMm + dateW, y, protocolW, QString::fromStdString(v.session.protocol), 7.5, bold);
+    text(kMarginMm + dateW, y, protocolW, ReportLabels::protocol(v.session.protocol), 7.5, bold);
     for (std::size_t c = 0; c < kVisitColumns.size(); ++c) {
       const std::optional<double> value = visitCell(v, kVisitColumns[c]);
       text(kMarginMm + dateW + protocolW + static_cast<double>(c) * w, y, w - 1,
