@@ -424,87 +424,87 @@
         <translation>Testprotokoll</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="190"/>
+        <location filename="../ui/report/report_painter.cpp" line="191"/>
         <source>free walk</source>
         <translation>freies Gehen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="191"/>
+        <location filename="../ui/report/report_painter.cpp" line="192"/>
         <source>Test result</source>
         <translation>Testergebnis</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="191"/>
+        <location filename="../ui/report/report_painter.cpp" line="192"/>
         <source>none for this protocol</source>
         <translation>keines für dieses Protokoll</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="192"/>
+        <location filename="../ui/report/report_painter.cpp" line="193"/>
         <source>Sensor placement</source>
         <translation>Sensorposition</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="193"/>
+        <location filename="../ui/report/report_painter.cpp" line="194"/>
         <source>Recording</source>
         <translation>Aufnahme</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="200"/>
+        <location filename="../ui/report/report_painter.cpp" line="201"/>
         <source>Calibration</source>
         <translation>Kalibrierung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="201"/>
+        <location filename="../ui/report/report_painter.cpp" line="202"/>
         <source>Clinician</source>
         <translation>Untersucher</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="310"/>
+        <location filename="../ui/report/report_painter.cpp" line="311"/>
         <source>The patient&apos;s visits</source>
         <translation>Die Besuche des Patienten</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="313"/>
+        <location filename="../ui/report/report_painter.cpp" line="314"/>
         <source>Each visit&apos;s analysis as stored in the workspace (as the clinician left it); this report&apos;s in bold. SI: the left / right symmetry index (Robinson et al. 1987), where both feet or the lower back&apos;s steps by side were measured.</source>
         <translation>Die Analyse jedes Besuchs, wie sie im Arbeitsbereich gespeichert ist (wie der Kliniker sie hinterlassen hat); die dieses Berichts fett. SI: der Symmetrieindex links / rechts (Robinson et al. 1987), wo beide Füße oder die Schritte des unteren Rückens nach Seite gemessen wurden.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="317"/>
+        <location filename="../ui/report/report_painter.cpp" line="318"/>
         <source>The latest %1 of %2 visits.</source>
         <translation>Die letzten %1 von %2 Besuchen.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="323"/>
+        <location filename="../ui/report/report_painter.cpp" line="324"/>
         <source>Date</source>
         <translation>Datum</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="324"/>
+        <location filename="../ui/report/report_painter.cpp" line="325"/>
         <source>Protocol</source>
         <translation>Protokoll</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="328"/>
+        <location filename="../ui/report/report_painter.cpp" line="329"/>
         <source>%1 SI (%)</source>
         <translation>%1 SI (%)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="360"/>
+        <location filename="../ui/report/report_painter.cpp" line="361"/>
         <source>Speed and stride length over the visits</source>
         <translation>Geschwindigkeit und Doppelschrittlänge über die Besuche</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="366"/>
+        <location filename="../ui/report/report_painter.cpp" line="367"/>
         <source>Days since the first of these visits (%1)</source>
         <translation>Tage seit dem ersten dieser Besuche (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="367"/>
+        <location filename="../ui/report/report_painter.cpp" line="368"/>
         <source>m/s, m</source>
         <translation>m/s, m</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="197"/>
+        <location filename="../ui/report/report_painter.cpp" line="198"/>
         <source>Other foot</source>
         <translation>Anderer Fuß</translation>
     </message>
@@ -514,17 +514,17 @@
         <translation>Symmetrieindex (Robinson et al. 1987): (links - rechts) / Mittel der beiden x 100 %; 0 ist symmetrisch, positiv, wo links größer ist.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="198"/>
+        <location filename="../ui/report/report_painter.cpp" line="199"/>
         <source>%1 — in the left / right comparison under the summary</source>
         <translation>%1 — im Links-rechts-Vergleich unter der Zusammenfassung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="216"/>
+        <location filename="../ui/report/report_painter.cpp" line="217"/>
         <source>No warnings.</source>
         <translation>Keine Warnungen.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/report_painter.cpp" line="222"/>
+        <location filename="../ui/report/report_painter.cpp" line="223"/>
         <source>… and %n more warning(s): Review and the analysis JSON (passo-cli analyze --json) list them all.</source>
         <translation>
             <numerusform>… und %n weitere Warnung: die Auswertung und das Analyse-JSON (passo-cli analyze --json) führen alle auf.</numerusform>
@@ -532,27 +532,27 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="227"/>
+        <location filename="../ui/report/report_painter.cpp" line="228"/>
         <source>Warning: %1</source>
         <translation>Warnung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="237"/>
+        <location filename="../ui/report/report_painter.cpp" line="238"/>
         <source>%1: on page 2.</source>
         <translation>%1: auf Seite 2.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="258"/>
+        <location filename="../ui/report/report_painter.cpp" line="259"/>
         <source>Clinical interpretation</source>
         <translation>Klinische Beurteilung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="261"/>
+        <location filename="../ui/report/report_painter.cpp" line="262"/>
         <source>Reviewed by: ____________________</source>
         <translation>Geprüft von: ____________________</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="262"/>
+        <location filename="../ui/report/report_painter.cpp" line="263"/>
         <source>Date: ______________</source>
         <translation>Datum: ______________</translation>
     </message>
@@ -977,26 +977,26 @@
     <name>passo::CalibrationPage</name>
     <message>
         <location filename="../ui/calibration_page.cpp" line="14"/>
-        <source>&lt;h2&gt;Calibration&lt;/h2&gt;&lt;p&gt;Calibrate the sensor in the room before the walk (Sabatini: body-fixed sensors need frequent calibration): six accelerometer flips on the table, a gyroscope rest, a magnetometer rotation away from metal. It takes about two minutes; the wizard guides each step.&lt;/p&gt;</source>
-        <translation>&lt;h2&gt;Kalibrierung&lt;/h2&gt;&lt;p&gt;Kalibrieren Sie den Sensor im Raum vor dem Gehen (Sabatini: am Körper getragene Sensoren brauchen häufige Kalibrierung): sechs Lagen des Beschleunigungssensors auf dem Tisch, eine Ruhephase des Gyroskops, eine Drehung des Magnetometers fern von Metall. Das dauert etwa zwei Minuten; der Assistent führt durch jeden Schritt.&lt;/p&gt;</translation>
+        <source>&lt;h2&gt;Calibration&lt;/h2&gt;&lt;p&gt;Calibrate the sensor in the room before the walk (Sabatini: body-fixed sensors need frequent calibration): the sensor on each of its six faces and six of its edges on the table (the turns between them calibrate the gyroscope as well as the accelerometer), a gyroscope rest, a magnetometer rotation away from metal. It takes about three minutes; the wizard guides each step.&lt;/p&gt;</source>
+        <translation>&lt;h2&gt;Kalibrierung&lt;/h2&gt;&lt;p&gt;Kalibrieren Sie den Sensor im Raum vor dem Gehen (Sabatini: am Körper getragene Sensoren brauchen häufige Kalibrierung): der Sensor auf jeder seiner sechs Flächen und auf sechs seiner Kanten auf dem Tisch (die Drehungen dazwischen kalibrieren das Gyroskop wie den Beschleunigungssensor), eine Ruhephase des Gyroskops, eine Drehung des Magnetometers fern von Metall. Das dauert etwa drei Minuten; der Assistent führt durch jeden Schritt.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_page.cpp" line="18"/>
+        <location filename="../ui/calibration_page.cpp" line="19"/>
         <source>Start the calibration wizard</source>
         <translation>Kalibrierungsassistent starten</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_page.cpp" line="19"/>
+        <location filename="../ui/calibration_page.cpp" line="20"/>
         <source>Skip: the device is factory-calibrated</source>
         <translation>Überspringen: das Gerät ist werkskalibriert</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_page.cpp" line="39"/>
+        <location filename="../ui/calibration_page.cpp" line="40"/>
         <source>Calibration saved for %1.</source>
         <translation>Kalibrierung für %1 gespeichert.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_page.cpp" line="40"/>
+        <location filename="../ui/calibration_page.cpp" line="41"/>
         <source>No calibration saved.</source>
         <translation>Keine Kalibrierung gespeichert.</translation>
     </message>
@@ -1788,7 +1788,7 @@
         <translation>Problem bei der Aufnahme: %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="222"/>
+        <location filename="../ui/recording_page.cpp" line="223"/>
         <source>&lt;b&gt;%1&lt;/b&gt; and &lt;b&gt;%2&lt;/b&gt;</source>
         <translation>&lt;b&gt;%1&lt;/b&gt; und &lt;b&gt;%2&lt;/b&gt;</translation>
     </message>
@@ -1809,7 +1809,7 @@
     </message>
     <message>
         <location filename="../ui/recording_page.cpp" line="334"/>
-        <location filename="../ui/recording_page.cpp" line="389"/>
+        <location filename="../ui/recording_page.cpp" line="390"/>
         <source>Strides: %1</source>
         <translation>Doppelschritte: %1</translation>
     </message>
@@ -1839,43 +1839,43 @@
         <translation>&lt;b style=&apos;color:#a33a00&apos;&gt;Auf der Verbindung gehen Daten verloren&lt;/b&gt; (näher herangehen, Kabel prüfen): </translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="395"/>
-        <location filename="../ui/recording_page.cpp" line="397"/>
+        <location filename="../ui/recording_page.cpp" line="396"/>
+        <location filename="../ui/recording_page.cpp" line="398"/>
         <source>Recorded %1 samples to %2</source>
         <translation>%1 Messwerte aufgenommen nach %2</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="413"/>
+        <location filename="../ui/recording_page.cpp" line="414"/>
         <source>10 m walk: the patient walks 14 m at their usual speed; the middle 10 m are timed. Stop after the line.</source>
         <translation>10-m-Gehtest: der Patient geht 14 m in gewohntem Tempo; die mittleren 10 m werden gemessen. Nach der Linie anhalten.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="415"/>
+        <location filename="../ui/recording_page.cpp" line="416"/>
         <source>2-minute walk: walk as far as possible for two minutes, turning at the cones.</source>
         <translation>2-Minuten-Gehtest: zwei Minuten so weit wie möglich gehen, an den Hütchen wenden.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="417"/>
+        <location filename="../ui/recording_page.cpp" line="418"/>
         <source>6-minute walk: walk as far as possible for six minutes back and forth along the corridor; rests are allowed.</source>
         <translation>6-Minuten-Gehtest: sechs Minuten so weit wie möglich auf dem Flur hin und her gehen; Pausen sind erlaubt.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="420"/>
+        <location filename="../ui/recording_page.cpp" line="421"/>
         <source>Timed Up and Go: stand up from the chair, walk 3 m, turn, walk back and sit down. Mark a way-point (W) at &quot;go&quot; and when seated again: the test is timed between them, and a foot or lower-back sensor splits it into rise, walk out, turn, walk back, turn and sit.</source>
         <translation>Timed Up and Go: vom Stuhl aufstehen, 3 m gehen, umdrehen, zurückgehen und hinsetzen. Einen Wegpunkt (W) beim „Los“ und beim Wiederhinsetzen markieren: der Test wird dazwischen gemessen, und ein Sensor am Fuß oder am unteren Rücken teilt ihn in Aufstehen, Hinweg, Wende, Rückweg, Drehen und Hinsetzen.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="424"/>
+        <location filename="../ui/recording_page.cpp" line="425"/>
         <source>Free walk: walk at the usual speed; stop when enough strides are recorded.</source>
         <translation>Freies Gehen: in gewohntem Tempo gehen; anhalten, wenn genug Doppelschritte aufgenommen sind.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="426"/>
+        <location filename="../ui/recording_page.cpp" line="427"/>
         <source>Treadmill: set the belt speed and incline, wait for steady walking, then record.</source>
         <translation>Laufband: Geschwindigkeit und Steigung einstellen, auf gleichmäßiges Gehen warten, dann aufnehmen.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="440"/>
+        <location filename="../ui/recording_page.cpp" line="441"/>
         <source>Way-point %1 marked</source>
         <translation>Wegpunkt %1 markiert</translation>
     </message>
@@ -2012,7 +2012,7 @@
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="123"/>
-        <location filename="../ui/review_page.cpp" line="1068"/>
+        <location filename="../ui/review_page.cpp" line="1069"/>
         <source>Correction refused: %1</source>
         <translation>Korrektur abgelehnt: %1</translation>
     </message>
@@ -2590,103 +2590,103 @@
         <translation>&lt;b&gt;Links / rechts&lt;/b&gt;: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1057"/>
+        <location filename="../ui/review_page.cpp" line="1058"/>
         <source>select a stride first</source>
         <translation>zuerst einen Doppelschritt wählen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1063"/>
+        <location filename="../ui/review_page.cpp" line="1064"/>
         <source>this stride has no such event</source>
         <translation>dieser Doppelschritt hat dieses Ereignis nicht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1094"/>
+        <location filename="../ui/review_page.cpp" line="1095"/>
         <source>no analysis to report</source>
         <translation>keine Analyse für einen Befund</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1116"/>
+        <location filename="../ui/review_page.cpp" line="1117"/>
         <source>no analysis to export</source>
         <translation>keine Analyse zum Exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1138"/>
+        <location filename="../ui/review_page.cpp" line="1139"/>
         <source>no recording open</source>
         <translation>keine Aufnahme geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1153"/>
+        <location filename="../ui/review_page.cpp" line="1154"/>
         <source>Export the report</source>
         <translation>Befund exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1153"/>
+        <location filename="../ui/review_page.cpp" line="1154"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1157"/>
+        <location filename="../ui/review_page.cpp" line="1158"/>
         <source>Report</source>
         <translation>Befund</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1157"/>
+        <location filename="../ui/review_page.cpp" line="1158"/>
         <source>The report could not be written: %1</source>
         <translation>Der Befund konnte nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1159"/>
+        <location filename="../ui/review_page.cpp" line="1160"/>
         <source>Report written to %1</source>
         <translation>Befund geschrieben nach %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1164"/>
+        <location filename="../ui/review_page.cpp" line="1165"/>
         <source>Export the stride table</source>
         <translation>Doppelschritt-Tabelle exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1164"/>
+        <location filename="../ui/review_page.cpp" line="1165"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1168"/>
+        <location filename="../ui/review_page.cpp" line="1169"/>
         <source>CSV</source>
         <translation>CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1168"/>
+        <location filename="../ui/review_page.cpp" line="1169"/>
         <source>The CSV files could not be written: %1</source>
         <translation>Die CSV-Dateien konnten nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1170"/>
+        <location filename="../ui/review_page.cpp" line="1171"/>
         <source>Stride table and summary written beside %1</source>
         <translation>Doppelschritt-Tabelle und Zusammenfassung neben %1 geschrieben</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1175"/>
+        <location filename="../ui/review_page.cpp" line="1176"/>
         <source>BIDS dataset folder</source>
         <translation>Ordner des BIDS-Datensatzes</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1178"/>
-        <location filename="../ui/review_page.cpp" line="1183"/>
+        <location filename="../ui/review_page.cpp" line="1179"/>
+        <location filename="../ui/review_page.cpp" line="1184"/>
         <source>BIDS</source>
         <translation>BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1178"/>
+        <location filename="../ui/review_page.cpp" line="1179"/>
         <source>Subject label (letters and digits):</source>
         <translation>Probandenkennung (Buchstaben und Ziffern):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1183"/>
+        <location filename="../ui/review_page.cpp" line="1184"/>
         <source>The BIDS files could not be written: %1</source>
         <translation>Die BIDS-Dateien konnten nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1185"/>
+        <location filename="../ui/review_page.cpp" line="1186"/>
         <source>BIDS motion files written to %1</source>
         <translation>BIDS-Motion-Dateien geschrieben nach %1</translation>
     </message>

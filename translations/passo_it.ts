@@ -424,87 +424,87 @@
         <translation>Protocollo del test</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="190"/>
+        <location filename="../ui/report/report_painter.cpp" line="191"/>
         <source>free walk</source>
         <translation>cammino libero</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="191"/>
+        <location filename="../ui/report/report_painter.cpp" line="192"/>
         <source>Test result</source>
         <translation>Risultato del test</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="191"/>
+        <location filename="../ui/report/report_painter.cpp" line="192"/>
         <source>none for this protocol</source>
         <translation>nessuno per questo protocollo</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="192"/>
+        <location filename="../ui/report/report_painter.cpp" line="193"/>
         <source>Sensor placement</source>
         <translation>Posizione del sensore</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="193"/>
+        <location filename="../ui/report/report_painter.cpp" line="194"/>
         <source>Recording</source>
         <translation>Registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="200"/>
+        <location filename="../ui/report/report_painter.cpp" line="201"/>
         <source>Calibration</source>
         <translation>Calibrazione</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="201"/>
+        <location filename="../ui/report/report_painter.cpp" line="202"/>
         <source>Clinician</source>
         <translation>Clinico</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="310"/>
+        <location filename="../ui/report/report_painter.cpp" line="311"/>
         <source>The patient&apos;s visits</source>
         <translation>Le visite del paziente</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="313"/>
+        <location filename="../ui/report/report_painter.cpp" line="314"/>
         <source>Each visit&apos;s analysis as stored in the workspace (as the clinician left it); this report&apos;s in bold. SI: the left / right symmetry index (Robinson et al. 1987), where both feet or the lower back&apos;s steps by side were measured.</source>
         <translation>L&apos;analisi di ogni visita com&apos;è conservata nell&apos;archivio (come l&apos;ha lasciata il clinico); quella di questo referto in grassetto. IS: l&apos;indice di simmetria sinistra / destra (Robinson et al. 1987), dove sono stati misurati entrambi i piedi o i passi per lato della zona lombare.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="317"/>
+        <location filename="../ui/report/report_painter.cpp" line="318"/>
         <source>The latest %1 of %2 visits.</source>
         <translation>Le ultime %1 di %2 visite.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="323"/>
+        <location filename="../ui/report/report_painter.cpp" line="324"/>
         <source>Date</source>
         <translation>Data</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="324"/>
+        <location filename="../ui/report/report_painter.cpp" line="325"/>
         <source>Protocol</source>
         <translation>Protocollo</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="328"/>
+        <location filename="../ui/report/report_painter.cpp" line="329"/>
         <source>%1 SI (%)</source>
         <translation>%1 IS (%)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="360"/>
+        <location filename="../ui/report/report_painter.cpp" line="361"/>
         <source>Speed and stride length over the visits</source>
         <translation>Velocità e lunghezza del ciclo nelle visite</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="366"/>
+        <location filename="../ui/report/report_painter.cpp" line="367"/>
         <source>Days since the first of these visits (%1)</source>
         <translation>Giorni dalla prima di queste visite (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="367"/>
+        <location filename="../ui/report/report_painter.cpp" line="368"/>
         <source>m/s, m</source>
         <translation>m/s, m</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="197"/>
+        <location filename="../ui/report/report_painter.cpp" line="198"/>
         <source>Other foot</source>
         <translation>Altro piede</translation>
     </message>
@@ -514,17 +514,17 @@
         <translation>Indice di simmetria (Robinson et al. 1987): (sinistra - destra) / media dei due x 100 %; 0 è simmetrico, positivo dove il sinistro è maggiore.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="198"/>
+        <location filename="../ui/report/report_painter.cpp" line="199"/>
         <source>%1 — in the left / right comparison under the summary</source>
         <translation>%1 — nel confronto sinistro / destro sotto il riepilogo</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="216"/>
+        <location filename="../ui/report/report_painter.cpp" line="217"/>
         <source>No warnings.</source>
         <translation>Nessun avviso.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/report_painter.cpp" line="222"/>
+        <location filename="../ui/report/report_painter.cpp" line="223"/>
         <source>… and %n more warning(s): Review and the analysis JSON (passo-cli analyze --json) list them all.</source>
         <translation>
             <numerusform>… e %n altro avviso: la Revisione e il JSON dell&apos;analisi (passo-cli analyze --json) li elencano tutti.</numerusform>
@@ -532,27 +532,27 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="227"/>
+        <location filename="../ui/report/report_painter.cpp" line="228"/>
         <source>Warning: %1</source>
         <translation>Avviso: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="237"/>
+        <location filename="../ui/report/report_painter.cpp" line="238"/>
         <source>%1: on page 2.</source>
         <translation>%1: a pagina 2.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="258"/>
+        <location filename="../ui/report/report_painter.cpp" line="259"/>
         <source>Clinical interpretation</source>
         <translation>Interpretazione clinica</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="261"/>
+        <location filename="../ui/report/report_painter.cpp" line="262"/>
         <source>Reviewed by: ____________________</source>
         <translation>Revisionato da: ____________________</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="262"/>
+        <location filename="../ui/report/report_painter.cpp" line="263"/>
         <source>Date: ______________</source>
         <translation>Data: ______________</translation>
     </message>
@@ -977,26 +977,26 @@
     <name>passo::CalibrationPage</name>
     <message>
         <location filename="../ui/calibration_page.cpp" line="14"/>
-        <source>&lt;h2&gt;Calibration&lt;/h2&gt;&lt;p&gt;Calibrate the sensor in the room before the walk (Sabatini: body-fixed sensors need frequent calibration): six accelerometer flips on the table, a gyroscope rest, a magnetometer rotation away from metal. It takes about two minutes; the wizard guides each step.&lt;/p&gt;</source>
-        <translation>&lt;h2&gt;Calibrazione&lt;/h2&gt;&lt;p&gt;Calibrate il sensore nella stanza prima del cammino (Sabatini: i sensori fissati al corpo vanno calibrati spesso): sei ribaltamenti dell&apos;accelerometro sul tavolo, un riposo del giroscopio, una rotazione del magnetometro lontano dai metalli. Richiede circa due minuti; la procedura guida ogni passaggio.&lt;/p&gt;</translation>
+        <source>&lt;h2&gt;Calibration&lt;/h2&gt;&lt;p&gt;Calibrate the sensor in the room before the walk (Sabatini: body-fixed sensors need frequent calibration): the sensor on each of its six faces and six of its edges on the table (the turns between them calibrate the gyroscope as well as the accelerometer), a gyroscope rest, a magnetometer rotation away from metal. It takes about three minutes; the wizard guides each step.&lt;/p&gt;</source>
+        <translation>&lt;h2&gt;Calibrazione&lt;/h2&gt;&lt;p&gt;Calibrate il sensore nella stanza prima del cammino (Sabatini: i sensori indossati richiedono calibrazioni frequenti): il sensore su ciascuna delle sue sei facce e su sei dei suoi spigoli sul tavolo (le rotazioni fra l&apos;una e l&apos;altra calibrano il giroscopio oltre all&apos;accelerometro), una pausa del giroscopio, una rotazione del magnetometro lontano dai metalli. Richiede circa tre minuti; l&apos;assistente guida ogni passaggio.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_page.cpp" line="18"/>
+        <location filename="../ui/calibration_page.cpp" line="19"/>
         <source>Start the calibration wizard</source>
         <translation>Avvia la procedura di calibrazione</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_page.cpp" line="19"/>
+        <location filename="../ui/calibration_page.cpp" line="20"/>
         <source>Skip: the device is factory-calibrated</source>
         <translation>Salta: il dispositivo è calibrato in fabbrica</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_page.cpp" line="39"/>
+        <location filename="../ui/calibration_page.cpp" line="40"/>
         <source>Calibration saved for %1.</source>
         <translation>Calibrazione salvata per %1.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_page.cpp" line="40"/>
+        <location filename="../ui/calibration_page.cpp" line="41"/>
         <source>No calibration saved.</source>
         <translation>Nessuna calibrazione salvata.</translation>
     </message>
@@ -1788,7 +1788,7 @@
         <translation>Problema di registrazione: %1</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="222"/>
+        <location filename="../ui/recording_page.cpp" line="223"/>
         <source>&lt;b&gt;%1&lt;/b&gt; and &lt;b&gt;%2&lt;/b&gt;</source>
         <translation>&lt;b&gt;%1&lt;/b&gt; e &lt;b&gt;%2&lt;/b&gt;</translation>
     </message>
@@ -1809,7 +1809,7 @@
     </message>
     <message>
         <location filename="../ui/recording_page.cpp" line="334"/>
-        <location filename="../ui/recording_page.cpp" line="389"/>
+        <location filename="../ui/recording_page.cpp" line="390"/>
         <source>Strides: %1</source>
         <translation>Cicli: %1</translation>
     </message>
@@ -1839,43 +1839,43 @@
         <translation>&lt;b style=&apos;color:#a33a00&apos;&gt;Si stanno perdendo dati sul collegamento&lt;/b&gt; (avvicinatevi, controllate il cavo): </translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="395"/>
-        <location filename="../ui/recording_page.cpp" line="397"/>
+        <location filename="../ui/recording_page.cpp" line="396"/>
+        <location filename="../ui/recording_page.cpp" line="398"/>
         <source>Recorded %1 samples to %2</source>
         <translation>Registrati %1 campioni in %2</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="413"/>
+        <location filename="../ui/recording_page.cpp" line="414"/>
         <source>10 m walk: the patient walks 14 m at their usual speed; the middle 10 m are timed. Stop after the line.</source>
         <translation>Cammino di 10 m: il paziente percorre 14 m alla velocità abituale; si cronometrano i 10 m centrali. Fermatevi dopo la linea.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="415"/>
+        <location filename="../ui/recording_page.cpp" line="416"/>
         <source>2-minute walk: walk as far as possible for two minutes, turning at the cones.</source>
         <translation>Cammino di 2 minuti: percorrere la massima distanza in due minuti, girando ai coni.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="417"/>
+        <location filename="../ui/recording_page.cpp" line="418"/>
         <source>6-minute walk: walk as far as possible for six minutes back and forth along the corridor; rests are allowed.</source>
         <translation>Cammino di 6 minuti: percorrere la massima distanza in sei minuti avanti e indietro nel corridoio; le pause sono ammesse.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="420"/>
+        <location filename="../ui/recording_page.cpp" line="421"/>
         <source>Timed Up and Go: stand up from the chair, walk 3 m, turn, walk back and sit down. Mark a way-point (W) at &quot;go&quot; and when seated again: the test is timed between them, and a foot or lower-back sensor splits it into rise, walk out, turn, walk back, turn and sit.</source>
         <translation>Timed Up and Go: alzarsi dalla sedia, camminare 3 m, girarsi, tornare e sedersi. Segnate un punto di passaggio (W) al &quot;via&quot; e quando è di nuovo seduto: il test è cronometrato tra i due, e un sensore al piede o nella zona lombare lo divide in alzata, andata, giro, ritorno, giro e seduta.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="424"/>
+        <location filename="../ui/recording_page.cpp" line="425"/>
         <source>Free walk: walk at the usual speed; stop when enough strides are recorded.</source>
         <translation>Cammino libero: camminare alla velocità abituale; fermatevi quando sono registrati abbastanza cicli.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="426"/>
+        <location filename="../ui/recording_page.cpp" line="427"/>
         <source>Treadmill: set the belt speed and incline, wait for steady walking, then record.</source>
         <translation>Tapis roulant: impostate velocità e pendenza, attendete un cammino stabile, poi registrate.</translation>
     </message>
     <message>
-        <location filename="../ui/recording_page.cpp" line="440"/>
+        <location filename="../ui/recording_page.cpp" line="441"/>
         <source>Way-point %1 marked</source>
         <translation>Punto di passaggio %1 segnato</translation>
     </message>
@@ -2012,7 +2012,7 @@
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="123"/>
-        <location filename="../ui/review_page.cpp" line="1068"/>
+        <location filename="../ui/review_page.cpp" line="1069"/>
         <source>Correction refused: %1</source>
         <translation>Correzione rifiutata: %1</translation>
     </message>
@@ -2590,103 +2590,103 @@
         <translation>&lt;b&gt;Sinistra / destra&lt;/b&gt;: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1057"/>
+        <location filename="../ui/review_page.cpp" line="1058"/>
         <source>select a stride first</source>
         <translation>seleziona prima un ciclo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1063"/>
+        <location filename="../ui/review_page.cpp" line="1064"/>
         <source>this stride has no such event</source>
         <translation>questo ciclo non ha questo evento</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1094"/>
+        <location filename="../ui/review_page.cpp" line="1095"/>
         <source>no analysis to report</source>
         <translation>nessuna analisi da refertare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1116"/>
+        <location filename="../ui/review_page.cpp" line="1117"/>
         <source>no analysis to export</source>
         <translation>nessuna analisi da esportare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1138"/>
+        <location filename="../ui/review_page.cpp" line="1139"/>
         <source>no recording open</source>
         <translation>nessuna registrazione aperta</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1153"/>
+        <location filename="../ui/review_page.cpp" line="1154"/>
         <source>Export the report</source>
         <translation>Esporta il referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1153"/>
+        <location filename="../ui/review_page.cpp" line="1154"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1157"/>
+        <location filename="../ui/review_page.cpp" line="1158"/>
         <source>Report</source>
         <translation>Referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1157"/>
+        <location filename="../ui/review_page.cpp" line="1158"/>
         <source>The report could not be written: %1</source>
         <translation>Impossibile scrivere il referto: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1159"/>
+        <location filename="../ui/review_page.cpp" line="1160"/>
         <source>Report written to %1</source>
         <translation>Referto scritto in %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1164"/>
+        <location filename="../ui/review_page.cpp" line="1165"/>
         <source>Export the stride table</source>
         <translation>Esporta la tabella dei cicli</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1164"/>
+        <location filename="../ui/review_page.cpp" line="1165"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1168"/>
+        <location filename="../ui/review_page.cpp" line="1169"/>
         <source>CSV</source>
         <translation>CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1168"/>
+        <location filename="../ui/review_page.cpp" line="1169"/>
         <source>The CSV files could not be written: %1</source>
         <translation>Impossibile scrivere i file CSV: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1170"/>
+        <location filename="../ui/review_page.cpp" line="1171"/>
         <source>Stride table and summary written beside %1</source>
         <translation>Tabella dei cicli e riepilogo scritti accanto a %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1175"/>
+        <location filename="../ui/review_page.cpp" line="1176"/>
         <source>BIDS dataset folder</source>
         <translation>Cartella del dataset BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1178"/>
-        <location filename="../ui/review_page.cpp" line="1183"/>
+        <location filename="../ui/review_page.cpp" line="1179"/>
+        <location filename="../ui/review_page.cpp" line="1184"/>
         <source>BIDS</source>
         <translation>BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1178"/>
+        <location filename="../ui/review_page.cpp" line="1179"/>
         <source>Subject label (letters and digits):</source>
         <translation>Etichetta del soggetto (lettere e cifre):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1183"/>
+        <location filename="../ui/review_page.cpp" line="1184"/>
         <source>The BIDS files could not be written: %1</source>
         <translation>Impossibile scrivere i file BIDS: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1185"/>
+        <location filename="../ui/review_page.cpp" line="1186"/>
         <source>BIDS motion files written to %1</source>
         <translation>File BIDS motion scritti in %1</translation>
     </message>

@@ -12,8 +12,9 @@ CalibrationPage::CalibrationPage(std::function<DeviceStream::Source()> source, Q
     : QWidget(parent), m_source(std::move(source)) {
   auto* text = new QLabel(
       tr("<h2>Calibration</h2><p>Calibrate the sensor in the room before the walk (Sabatini: body-fixed sensors need "
-         "frequent calibration): six accelerometer flips on the table, a gyroscope rest, a magnetometer rotation "
-         "away from metal. It takes about two minutes; the wizard guides each step.</p>"));
+         "frequent calibration): the sensor on each of its six faces and six of its edges on the table (the turns "
+         "between them calibrate the gyroscope as well as the accelerometer), a gyroscope rest, a magnetometer "
+         "rotation away from metal. It takes about three minutes; the wizard guides each step.</p>"));
   text->setWordWrap(true);
   auto* start = new QPushButton(tr("Start the calibration wizard"));
   auto* skip = new QPushButton(tr("Skip: the device is factory-calibrated"));
