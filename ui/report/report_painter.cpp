@@ -321,21 +321,17 @@ void ReportPainter::visitsPage() {
   y += paragraph(kMarginMm, y, kTextWidthMm, note, 7.5, Qt::darkGray) + 1;
   const double dateW = 22, protocolW = 38;
   const double w = (kTextWidthMm - dateW - protocolW) / static_cast<double>(kVisitColumns.size());
-  text(kMarginMm, y, dateW, tr("Date"), 7.5, true);
-  text(kMarginMm + dateW, y, protocolW, tr("Protocol"), 7.5, true);
-  double headerH = kRowMm;
+  constexpr double kHeadingMm = 10;  // three lines of 7.5 pt: "Cadence (strides/min)" wraps
+  text(kMarginMm, y + kHeadingMm - kRowMm, dateW, tr("Date"), 7.5, true);
+  text(kMarginMm + dateW, y + kHeadingMm - kRowMm, protocolW, tr("Protocol"), 7.5, true);
   for (std::size_t c = 0; c < kVisitColumns.size(); ++c) {
     const VisitColumn& col = kVisitColumns[c];
     const QString title = col.symmetryIndex ? tr("%1 SI (%)").arg(ReportLabels::parameter(col.key))
                                             : ReportLabels::withUnit(col.key, col.unit);
-    m_p.setFont(font(7.5, true));
-    m_p.setPen(ink());
-    const QRectF cell = box(kMarginMm + dateW + protocolW + static_cast<double>(c) * w, y, w - 1, 12);
-    m_p.drawText(cell, Qt::AlignRight | Qt::AlignTop | Qt::TextWordWrap, title);
-    headerH = std::max(headerH,
-                       m_p.boundingRect(cell, Qt::AlignRight | Qt::AlignTop | Qt::TextWordWrap, title).height() / m_mm);
+    columnHeading(kMarginMm + dateW + protocolW + static_cast<double>(c) * w, y, w - 1, kHeadingMm, title, 7.5,
+                  Qt::AlignBottom);
   }
-  y += headerH + 1;
+  y += kHeadingMm + 1;
   rule(y);
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const Visit& v = m_c.visits[rows[r]];
