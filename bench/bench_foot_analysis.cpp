@@ -3,14 +3,13 @@
 // Issue 4 asks under 3 s on one core and under 250 MB.
 #include <benchmark/benchmark.h>
 
-#include <sys/resource.h>
-
 #include "estimation/bilateral_timing.h"
 #include "estimation/foot_analysis.h"
 #include "estimation/gait_events.h"
 #include "estimation/orientation_filter.h"
 #include "estimation/simulation_scenarios.h"
 #include "estimation/zero_velocity.h"
+#include "peak_memory.h"
 
 namespace {
 
@@ -31,13 +30,12 @@ const passo::Recording& hourOfWalking() {
 
 void BM_FootAnalysisOneHour200Hz(benchmark::State& state) {
   const passo::Recording& rec = hourOfWalking();
+  passo::bench::resetPeakMemory();  // the recording stays in; the simulator's truth does not
   for (auto _ : state) benchmark::DoNotOptimize(passo::analyzeFoot(rec));
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
   state.counters["samples"] = static_cast<double>(rec.size());
   state.counters["ns_per_sample"] = benchmark::Counter(
       static_cast<double>(rec.size()), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
-  state.counters["peak_rss_MB"] = static_cast<double>(usage.ru_maxrss) / 1024.0;
+  state.counters["peak_rss_MB"] = passo::bench::peakMemoryMb();
 }
 BENCHMARK(BM_FootAnalysisOneHour200Hz)->Unit(benchmark::kMillisecond)->Iterations(2);
 

@@ -8,10 +8,9 @@
 
 #include <cmath>
 
-#include <sys/resource.h>
-
 #include "estimation/simulation_scenarios.h"
 #include "io/recording_csv.h"
+#include "peak_memory.h"
 #include "review_page.h"
 #include "review_session.h"
 
@@ -41,14 +40,13 @@ void BM_ReviewOpenOneHour(benchmark::State& state) {
   QTemporaryDir dir;
   const QString path = hourOfWalkingCsv(dir);
   passo::ReviewPage page;
+  passo::bench::resetPeakMemory();  // not the simulated hour's truth, written to the file above
   for (auto _ : state) {
     QString error;
     if (!page.openRecording(path, &error)) state.SkipWithError(error.toStdString().c_str());
   }
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
   state.counters["strides"] = static_cast<double>(page.session()->analysis().strides.size());
-  state.counters["peak_rss_MB"] = static_cast<double>(usage.ru_maxrss) / 1024.0;
+  state.counters["peak_rss_MB"] = passo::bench::peakMemoryMb();
 }
 BENCHMARK(BM_ReviewOpenOneHour)->Unit(benchmark::kMillisecond)->Iterations(5);
 
