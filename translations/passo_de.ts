@@ -474,12 +474,12 @@
         <translation>Die letzten %1 von %2 Besuchen.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="324"/>
+        <location filename="../ui/report/report_painter.cpp" line="325"/>
         <source>Date</source>
         <translation>Datum</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="325"/>
+        <location filename="../ui/report/report_painter.cpp" line="326"/>
         <source>Protocol</source>
         <translation>Protokoll</translation>
     </message>
@@ -489,17 +489,17 @@
         <translation>%1 SI (%)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="361"/>
+        <location filename="../ui/report/report_painter.cpp" line="357"/>
         <source>Speed and stride length over the visits</source>
         <translation>Geschwindigkeit und Doppelschrittlänge über die Besuche</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="367"/>
+        <location filename="../ui/report/report_painter.cpp" line="363"/>
         <source>Days since the first of these visits (%1)</source>
         <translation>Tage seit dem ersten dieser Besuche (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="368"/>
+        <location filename="../ui/report/report_painter.cpp" line="364"/>
         <source>m/s, m</source>
         <translation>m/s, m</translation>
     </message>
@@ -1054,100 +1054,100 @@
     <name>passo::GaitPhaseChart</name>
     <message>
         <location filename="../ui/gait_phase_chart.cpp" line="44"/>
-        <location filename="../ui/gait_phase_chart.cpp" line="176"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="207"/>
         <source>Gait phases: foot pitch rate, stance shaded</source>
         <translation>Gangphasen: Nickrate des Fußes, Standphase schattiert</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="50"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="52"/>
         <source>Time (s)</source>
         <translation>Zeit (s)</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="53"/>
-        <location filename="../ui/gait_phase_chart.cpp" line="178"/>
-        <location filename="../ui/gait_phase_chart.cpp" line="225"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="55"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="210"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="258"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="65"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="67"/>
         <source>stance</source>
         <translation>Standphase</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="70"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="72"/>
         <source>selected stride</source>
         <translation>gewählter Doppelschritt</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="75"/>
-        <location filename="../ui/gait_phase_chart.cpp" line="177"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="77"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="209"/>
         <source>pitch rate</source>
         <translation>Nickrate</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="144"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="146"/>
         <source>heel strike</source>
         <translation>Fersenaufsatz</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="145"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="147"/>
         <source>foot-flat</source>
         <translation>Fußsohlenkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="146"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="148"/>
         <source>heel-off</source>
         <translation>Fersenablösung</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="147"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="149"/>
         <source>toe-off</source>
         <translation>Zehenablösung</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="149"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="151"/>
         <source>initial contact</source>
         <translation>Initialkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="149"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="151"/>
         <source>initial contact, left</source>
         <translation>Initialkontakt, links</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="150"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="152"/>
         <source>initial contact, right</source>
         <translation>Initialkontakt, rechts</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="151"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="153"/>
         <source>initial contact, side unknown</source>
         <translation>Initialkontakt, Seite unbekannt</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="152"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="154"/>
         <source>final contact</source>
         <translation>Endkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="222"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="254"/>
         <source>Gait events: vertical acceleration of the lower back</source>
         <translation>Gangereignisse: vertikale Beschleunigung des unteren Rückens</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="223"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="255"/>
         <source>Gait events: sagittal angular rate of the shank, stance shaded</source>
         <translation>Gangereignisse: sagittale Winkelgeschwindigkeit des Unterschenkels, Standphase schattiert</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="224"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="256"/>
         <source>Gait events: sagittal angular rate of the thigh</source>
         <translation>Gangereignisse: sagittale Winkelgeschwindigkeit des Oberschenkels</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="225"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="258"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>

@@ -474,12 +474,12 @@
         <translation>Le ultime %1 di %2 visite.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="324"/>
+        <location filename="../ui/report/report_painter.cpp" line="325"/>
         <source>Date</source>
         <translation>Data</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="325"/>
+        <location filename="../ui/report/report_painter.cpp" line="326"/>
         <source>Protocol</source>
         <translation>Protocollo</translation>
     </message>
@@ -489,17 +489,17 @@
         <translation>%1 IS (%)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="361"/>
+        <location filename="../ui/report/report_painter.cpp" line="357"/>
         <source>Speed and stride length over the visits</source>
         <translation>Velocità e lunghezza del ciclo nelle visite</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="367"/>
+        <location filename="../ui/report/report_painter.cpp" line="363"/>
         <source>Days since the first of these visits (%1)</source>
         <translation>Giorni dalla prima di queste visite (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="368"/>
+        <location filename="../ui/report/report_painter.cpp" line="364"/>
         <source>m/s, m</source>
         <translation>m/s, m</translation>
     </message>
@@ -1054,100 +1054,100 @@
     <name>passo::GaitPhaseChart</name>
     <message>
         <location filename="../ui/gait_phase_chart.cpp" line="44"/>
-        <location filename="../ui/gait_phase_chart.cpp" line="176"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="207"/>
         <source>Gait phases: foot pitch rate, stance shaded</source>
         <translation>Fasi del cammino: velocità di beccheggio del piede, appoggio ombreggiato</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="50"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="52"/>
         <source>Time (s)</source>
         <translation>Tempo (s)</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="53"/>
-        <location filename="../ui/gait_phase_chart.cpp" line="178"/>
-        <location filename="../ui/gait_phase_chart.cpp" line="225"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="55"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="210"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="258"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="65"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="67"/>
         <source>stance</source>
         <translation>appoggio</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="70"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="72"/>
         <source>selected stride</source>
         <translation>ciclo selezionato</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="75"/>
-        <location filename="../ui/gait_phase_chart.cpp" line="177"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="77"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="209"/>
         <source>pitch rate</source>
         <translation>velocità di beccheggio</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="144"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="146"/>
         <source>heel strike</source>
         <translation>contatto del tallone</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="145"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="147"/>
         <source>foot-flat</source>
         <translation>piede piatto</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="146"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="148"/>
         <source>heel-off</source>
         <translation>sollevamento del tallone</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="147"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="149"/>
         <source>toe-off</source>
         <translation>distacco</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="149"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="151"/>
         <source>initial contact</source>
         <translation>contatto iniziale</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="149"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="151"/>
         <source>initial contact, left</source>
         <translation>contatto iniziale, sinistro</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="150"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="152"/>
         <source>initial contact, right</source>
         <translation>contatto iniziale, destro</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="151"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="153"/>
         <source>initial contact, side unknown</source>
         <translation>contatto iniziale, lato sconosciuto</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="152"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="154"/>
         <source>final contact</source>
         <translation>contatto finale</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="222"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="254"/>
         <source>Gait events: vertical acceleration of the lower back</source>
         <translation>Eventi del passo: accelerazione verticale della zona lombare</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="223"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="255"/>
         <source>Gait events: sagittal angular rate of the shank, stance shaded</source>
         <translation>Eventi del passo: velocità angolare sagittale della gamba, appoggio ombreggiato</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="224"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="256"/>
         <source>Gait events: sagittal angular rate of the thigh</source>
         <translation>Eventi del passo: velocità angolare sagittale della coscia</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="225"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="258"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>

@@ -44,6 +44,8 @@ GaitPhaseChart::GaitPhaseChart(QWidget* parent) : QChartView(parent) {
   c->setTitle(tr("Gait phases: foot pitch rate, stance shaded"));
   c->legend()->setAlignment(Qt::AlignTop);
   c->legend()->setMarkerShape(QLegend::MarkerShapeFromSeries);  // the events' shapes, not squares
+  m_legendFont = c->legend()->font();
+  m_titleFont = c->titleFont();
   c->setMargins(QMargins(4, 4, 4, 4));
 
   m_time = new QValueAxis;
@@ -158,6 +160,35 @@ void GaitPhaseChart::nameSeries(bool foot, bool sides) {
   }
   const std::array<bool, 4> shown{true, foot || sides, foot, true};
   for (std::size_t i = 0; i < 4; ++i) showEvents(i, shown[i]);
+  fitLegend();
+}
+
+void GaitPhaseChart::resizeEvent(QResizeEvent* event) {
+  QChartView::resizeEvent(event);
+  fitLegend();
+}
+
+void GaitPhaseChart::fitLegend() {
+  QLegend* legend = chart()->legend();
+  QFont font = m_legendFont;
+  const double full = font.pointSizeF();
+  for (double points = full; points >= 0.7 * full; points -= 0.5) {
+    font.setPointSizeF(points);
+    const QFontMetricsF fm(font);
+    double needed = 0;
+    for (QLegendMarker* m : legend->markers()) {
+      if (m->isVisible()) needed += fm.horizontalAdvance(m->label()) + 3 * fm.height();  // marker and gaps
+    }
+    if (needed <= width() - 40) break;
+  }
+  legend->setFont(font);
+  // The title likewise ("Fasi del cammino: velocità di beccheggio del piede, appoggio ombreggiato").
+  QFont title = m_titleFont;
+  for (double points = m_titleFont.pointSizeF(); points >= 0.7 * m_titleFont.pointSizeF(); points -= 0.5) {
+    title.setPointSizeF(points);
+    if (QFontMetricsF(title).horizontalAdvance(chart()->title()) <= width() - 40) break;
+  }
+  chart()->setTitleFont(title);
 }
 
 void GaitPhaseChart::showEvents(std::size_t series, bool shown) {
@@ -174,6 +205,7 @@ void GaitPhaseChart::setAnalysis(const FootAnalysis& a) {
   setSignal(t, std::move(rateDeg));
   nameSeries(true, false);
   chart()->setTitle(tr("Gait phases: foot pitch rate, stance shaded"));
+  fitLegend();
   m_rate->setName(tr("pitch rate"));
   m_value->setTitleText(tr("deg/s"));
   const std::vector<double>& rate = m_values;
@@ -222,6 +254,7 @@ void GaitPhaseChart::setSegmentAnalysis(const SegmentAnalysis& a) {
   chart()->setTitle(trunk    ? tr("Gait events: vertical acceleration of the lower back")
                     : stance ? tr("Gait events: sagittal angular rate of the shank, stance shaded")
                              : tr("Gait events: sagittal angular rate of the thigh"));
+  fitLegend();
   m_value->setTitleText(trunk ? tr("m/s²") : tr("deg/s"));
   auto at = [&](double time) {
     return m_values[std::min(t.size() - 1,

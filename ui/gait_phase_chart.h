@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QChartView>
+#include <QFont>
 
 #include <optional>
 
@@ -33,7 +34,14 @@ class GaitPhaseChart : public QChartView {
   [[nodiscard]] int eventMarkerCount() const;
   [[nodiscard]] int ratePointCount() const;
 
+ protected:
+  void resizeEvent(QResizeEvent* event) override;
+
  private:
+  // The legend's and the title's type, smaller (to 70 %) while they do not fit the chart's width: Italian
+  // and German event names ("sollevamento del tallone") had been cut with an ellipsis in Review's
+  // half-width pane.
+  void fitLegend();
   void redraw(double from_s, double to_s);
   void setSignal(std::vector<double> time_s, std::vector<double> values);
   void nameSeries(bool foot, bool sides);
@@ -50,6 +58,8 @@ class GaitPhaseChart : public QChartView {
   std::vector<std::pair<double, double>> m_strideSpans;
   double m_lo = -1;
   double m_hi = 1;
+  QFont m_legendFont;  // as the style gives them
+  QFont m_titleFont;
 };
 
 }  // namespace passo
