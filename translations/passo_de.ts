@@ -1025,27 +1025,27 @@
 <context>
     <name>passo::GaitCycleChart</name>
     <message>
-        <location filename="../ui/gait_cycle_chart.cpp" line="26"/>
+        <location filename="../ui/gait_cycle_chart.cpp" line="38"/>
         <source>%1: mean ± SD of %2 cycles</source>
         <translation>%1: Mittelwert ± SA von %2 Zyklen</translation>
     </message>
     <message>
-        <location filename="../ui/gait_cycle_chart.cpp" line="28"/>
+        <location filename="../ui/gait_cycle_chart.cpp" line="40"/>
         <source>Gait cycle (%)</source>
         <translation>Gangzyklus (%)</translation>
     </message>
     <message>
-        <location filename="../ui/gait_cycle_chart.cpp" line="52"/>
+        <location filename="../ui/gait_cycle_chart.cpp" line="67"/>
         <source>± SD</source>
         <translation>± SA</translation>
     </message>
     <message>
-        <location filename="../ui/gait_cycle_chart.cpp" line="55"/>
+        <location filename="../ui/gait_cycle_chart.cpp" line="70"/>
         <source>mean</source>
         <translation>Mittelwert</translation>
     </message>
     <message>
-        <location filename="../ui/gait_cycle_chart.cpp" line="58"/>
+        <location filename="../ui/gait_cycle_chart.cpp" line="73"/>
         <source>toe-off</source>
         <translation>Zehenablösung</translation>
     </message>
@@ -1053,101 +1053,101 @@
 <context>
     <name>passo::GaitPhaseChart</name>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="44"/>
-        <location filename="../ui/gait_phase_chart.cpp" line="207"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="45"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="194"/>
         <source>Gait phases: foot pitch rate, stance shaded</source>
         <translation>Gangphasen: Nickrate des Fußes, Standphase schattiert</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="52"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="53"/>
         <source>Time (s)</source>
         <translation>Zeit (s)</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="55"/>
-        <location filename="../ui/gait_phase_chart.cpp" line="210"/>
-        <location filename="../ui/gait_phase_chart.cpp" line="258"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="56"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="197"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="245"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="67"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="68"/>
         <source>stance</source>
         <translation>Standphase</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="72"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="73"/>
         <source>selected stride</source>
         <translation>gewählter Doppelschritt</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="77"/>
-        <location filename="../ui/gait_phase_chart.cpp" line="209"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="78"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="196"/>
         <source>pitch rate</source>
         <translation>Nickrate</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="146"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="147"/>
         <source>heel strike</source>
         <translation>Fersenaufsatz</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="147"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="148"/>
         <source>foot-flat</source>
         <translation>Fußsohlenkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="148"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="149"/>
         <source>heel-off</source>
         <translation>Fersenablösung</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="149"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="150"/>
         <source>toe-off</source>
         <translation>Zehenablösung</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="151"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="152"/>
         <source>initial contact</source>
         <translation>Initialkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="151"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="152"/>
         <source>initial contact, left</source>
         <translation>Initialkontakt, links</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="152"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="153"/>
         <source>initial contact, right</source>
         <translation>Initialkontakt, rechts</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="153"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="154"/>
         <source>initial contact, side unknown</source>
         <translation>Initialkontakt, Seite unbekannt</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="154"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="155"/>
         <source>final contact</source>
         <translation>Endkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="254"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="241"/>
         <source>Gait events: vertical acceleration of the lower back</source>
         <translation>Gangereignisse: vertikale Beschleunigung des unteren Rückens</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="255"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="242"/>
         <source>Gait events: sagittal angular rate of the shank, stance shaded</source>
         <translation>Gangereignisse: sagittale Winkelgeschwindigkeit des Unterschenkels, Standphase schattiert</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="256"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="243"/>
         <source>Gait events: sagittal angular rate of the thigh</source>
         <translation>Gangereignisse: sagittale Winkelgeschwindigkeit des Oberschenkels</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="258"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="245"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>

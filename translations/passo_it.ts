@@ -1025,27 +1025,27 @@
 <context>
     <name>passo::GaitCycleChart</name>
     <message>
-        <location filename="../ui/gait_cycle_chart.cpp" line="26"/>
+        <location filename="../ui/gait_cycle_chart.cpp" line="38"/>
         <source>%1: mean ± SD of %2 cycles</source>
         <translation>%1: media ± DS di %2 cicli</translation>
     </message>
     <message>
-        <location filename="../ui/gait_cycle_chart.cpp" line="28"/>
+        <location filename="../ui/gait_cycle_chart.cpp" line="40"/>
         <source>Gait cycle (%)</source>
         <translation>Ciclo del passo (%)</translation>
     </message>
     <message>
-        <location filename="../ui/gait_cycle_chart.cpp" line="52"/>
+        <location filename="../ui/gait_cycle_chart.cpp" line="67"/>
         <source>± SD</source>
         <translation>± DS</translation>
     </message>
     <message>
-        <location filename="../ui/gait_cycle_chart.cpp" line="55"/>
+        <location filename="../ui/gait_cycle_chart.cpp" line="70"/>
         <source>mean</source>
         <translation>media</translation>
     </message>
     <message>
-        <location filename="../ui/gait_cycle_chart.cpp" line="58"/>
+        <location filename="../ui/gait_cycle_chart.cpp" line="73"/>
         <source>toe-off</source>
         <translation>distacco</translation>
     </message>
@@ -1053,101 +1053,101 @@
 <context>
     <name>passo::GaitPhaseChart</name>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="44"/>
-        <location filename="../ui/gait_phase_chart.cpp" line="207"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="45"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="194"/>
         <source>Gait phases: foot pitch rate, stance shaded</source>
         <translation>Fasi del cammino: velocità di beccheggio del piede, appoggio ombreggiato</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="52"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="53"/>
         <source>Time (s)</source>
         <translation>Tempo (s)</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="55"/>
-        <location filename="../ui/gait_phase_chart.cpp" line="210"/>
-        <location filename="../ui/gait_phase_chart.cpp" line="258"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="56"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="197"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="245"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="67"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="68"/>
         <source>stance</source>
         <translation>appoggio</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="72"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="73"/>
         <source>selected stride</source>
         <translation>ciclo selezionato</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="77"/>
-        <location filename="../ui/gait_phase_chart.cpp" line="209"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="78"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="196"/>
         <source>pitch rate</source>
         <translation>velocità di beccheggio</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="146"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="147"/>
         <source>heel strike</source>
         <translation>contatto del tallone</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="147"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="148"/>
         <source>foot-flat</source>
         <translation>piede piatto</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="148"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="149"/>
         <source>heel-off</source>
         <translation>sollevamento del tallone</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="149"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="150"/>
         <source>toe-off</source>
         <translation>distacco</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="151"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="152"/>
         <source>initial contact</source>
         <translation>contatto iniziale</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="151"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="152"/>
         <source>initial contact, left</source>
         <translation>contatto iniziale, sinistro</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="152"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="153"/>
         <source>initial contact, right</source>
         <translation>contatto iniziale, destro</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="153"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="154"/>
         <source>initial contact, side unknown</source>
         <translation>contatto iniziale, lato sconosciuto</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="154"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="155"/>
         <source>final contact</source>
         <translation>contatto finale</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="254"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="241"/>
         <source>Gait events: vertical acceleration of the lower back</source>
         <translation>Eventi del passo: accelerazione verticale della zona lombare</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="255"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="242"/>
         <source>Gait events: sagittal angular rate of the shank, stance shaded</source>
         <translation>Eventi del passo: velocità angolare sagittale della gamba, appoggio ombreggiato</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="256"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="243"/>
         <source>Gait events: sagittal angular rate of the thigh</source>
         <translation>Eventi del passo: velocità angolare sagittale della coscia</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="258"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="245"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>

@@ -13,6 +13,7 @@ set(PASSO_UI_SOURCES
   calibration_wizard.cpp calibration_wizard.h
   device_stream.cpp device_stream.h
   gait_cycle_chart.cpp gait_cycle_chart.h
+  chart_text_fit.cpp chart_text_fit.h
   flow_layout.cpp flow_layout.h
   gait_phase_chart.cpp gait_phase_chart.h
   main_window.cpp main_window.h

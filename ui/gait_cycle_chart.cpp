@@ -7,15 +7,27 @@
 
 #include <algorithm>
 
+#include "chart_text_fit.h"
 #include "event_colours.h"
 
 namespace passo {
+
+namespace {
+constexpr int kTitleMarginPx = 56;  // the chart's margins and the title's own padding (measured on screen)
+}  // namespace
 
 GaitCycleChart::GaitCycleChart(QWidget* parent) : QChartView(parent) {
   setRenderHint(QPainter::Antialiasing);
   setMinimumHeight(200);
   chart()->legend()->hide();  // the title says what the band and the line are
   chart()->setMargins(QMargins(4, 4, 4, 4));
+  m_titleFont = chart()->titleFont();
+  m_axisTitleFont = QValueAxis().titleFont();
+}
+
+void GaitCycleChart::resizeEvent(QResizeEvent* event) {
+  QChartView::resizeEvent(event);
+  fitChartTitles(*chart(), m_titleFont, m_axisTitleFont, width() - kTitleMarginPx);
 }
 
 void GaitCycleChart::setCurve(const GaitCycleCurve& curve, const QString& title, const QString& unit, double scale) {
@@ -34,7 +46,10 @@ void GaitCycleChart::setCurve(const GaitCycleCurve& curve, const QString& title,
   y->setLabelFormat(QStringLiteral("%.0f"));
   c->addAxis(x, Qt::AlignBottom);
   c->addAxis(y, Qt::AlignLeft);
-  if (curve.strides == 0) return;
+  if (curve.strides == 0) {
+    fitChartTitles(*c, m_titleFont, m_axisTitleFont, width() - kTitleMarginPx);
+    return;
+  }
 
   auto* upper = new QLineSeries;
   auto* lower = new QLineSeries;
@@ -67,6 +82,7 @@ void GaitCycleChart::setCurve(const GaitCycleCurve& curve, const QString& title,
   }
   y->setRange(lo - margin, hi + margin);
   y->applyNiceNumbers();
+  fitChartTitles(*c, m_titleFont, m_axisTitleFont, width() - kTitleMarginPx);
 }
 
 }  // namespace passo

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QChartView>
+#include <QFont>
 
 #include "estimation/gait_cycle.h"
 
@@ -17,8 +18,13 @@ class GaitCycleChart : public QChartView {
   void setCurve(const GaitCycleCurve& curve, const QString& title, const QString& unit, double scale);
   [[nodiscard]] int strides() const { return m_strides; }
 
+ protected:
+  void resizeEvent(QResizeEvent* event) override;
+
  private:
   int m_strides = 0;
+  QFont m_titleFont;  // as the style gives them: the titles shrink from these to fit (chart_text_fit.h)
+  QFont m_axisTitleFont;
 };
 
 }  // namespace passo

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <numbers>
 
+#include "chart_text_fit.h"
 #include "estimation/decimation.h"
 #include "event_colours.h"
 
@@ -169,26 +170,12 @@ void GaitPhaseChart::resizeEvent(QResizeEvent* event) {
 }
 
 void GaitPhaseChart::fitLegend() {
-  QLegend* legend = chart()->legend();
-  QFont font = m_legendFont;
-  const double full = font.pointSizeF();
-  for (double points = full; points >= 0.7 * full; points -= 0.5) {
-    font.setPointSizeF(points);
-    const QFontMetricsF fm(font);
-    double needed = 0;
-    for (QLegendMarker* m : legend->markers()) {
-      if (m->isVisible()) needed += fm.horizontalAdvance(m->label()) + 3 * fm.height();  // marker and gaps
-    }
-    if (needed <= width() - 40) break;
+  QString names;  // the visible markers' labels, with room for each marker and the gaps
+  for (QLegendMarker* m : chart()->legend()->markers()) {
+    if (m->isVisible()) names += m->label() + QStringLiteral("      ");
   }
-  legend->setFont(font);
-  // The title likewise ("Fasi del cammino: velocità di beccheggio del piede, appoggio ombreggiato").
-  QFont title = m_titleFont;
-  for (double points = m_titleFont.pointSizeF(); points >= 0.7 * m_titleFont.pointSizeF(); points -= 0.5) {
-    title.setPointSizeF(points);
-    if (QFontMetricsF(title).horizontalAdvance(chart()->title()) <= width() - 40) break;
-  }
-  chart()->setTitleFont(title);
+  chart()->legend()->setFont(fontThatFits(m_legendFont, names, width() - 40));
+  chart()->setTitleFont(fontThatFits(m_titleFont, chart()->title(), width() - 40));
 }
 
 void GaitPhaseChart::showEvents(std::size_t series, bool shown) {
