@@ -22,7 +22,6 @@ GaitCycleChart::GaitCycleChart(QWidget* parent) : QChartView(parent) {
   chart()->legend()->hide();  // the title says what the band and the line are
   chart()->setMargins(QMargins(4, 4, 4, 4));
   m_titleFont = chart()->titleFont();
-  m_axisTitleFont = QValueAxis().titleFont();
 }
 
 void GaitCycleChart::resizeEvent(QResizeEvent* event) {
@@ -46,6 +45,7 @@ void GaitCycleChart::setCurve(const GaitCycleCurve& curve, const QString& title,
   y->setLabelFormat(QStringLiteral("%.0f"));
   c->addAxis(x, Qt::AlignBottom);
   c->addAxis(y, Qt::AlignLeft);
+  m_axisTitleFont = x->titleFont();  // the theme's, given as the axis joins the chart
   if (curve.strides == 0) {
     fitChartTitles(*c, m_titleFont, m_axisTitleFont, width() - kTitleMarginPx);
     return;
