@@ -13,6 +13,8 @@
 #include <QVBoxLayout>
 #include <QValueAxis>
 
+#include <functional>
+
 #include "estimation/report_values.h"
 #include "report_labels.h"
 
@@ -64,6 +66,21 @@ QDateTimeAxis* visitAxis(const std::vector<Visit>& visits) {
                    QDateTime::fromMSecsSinceEpoch(static_cast<qint64>(*last)).addDays(7));
   }
   return time;
+}
+
+// One quantity over the visits: a point at each dated visit that has it.
+QLineSeries* visitSeries(const std::vector<Visit>& visits, const QString& name, const QColor& colour,
+                         const std::function<std::optional<double>(const Visit&)>& value) {
+  auto* series = new QLineSeries;
+  series->setName(name);
+  series->setPen(QPen(colour, 2));
+  series->setPointsVisible(true);
+  for (const Visit& visit : visits) {
+    const std::optional<double> v = value(visit);
+    const auto t = visitTime(visit);
+    if (v && t) series->append(*t, *v);
+  }
+  return series;
 }
 
 void clearChart(QChart* c) {
@@ -139,17 +156,10 @@ void VisitsView::fillTrendChart(const std::vector<Visit>& visits) {
   double leftHi = 0.1;
   double rightHi = 1;
   for (const TrendKey& k : kKeys) {
-    auto* series = new QLineSeries;
-    series->setName(ReportLabels::parameter(k.key));
-    series->setPen(QPen(k.colour, 2));
-    series->setPointsVisible(true);
-    for (const Visit& visit : visits) {
-      const std::optional<double> v = visitValue(visit, k.key);
-      const auto t = visitTime(visit);
-      if (!v || !t) continue;
-      series->append(*t, *v);
-      (k.rightAxis ? rightHi : leftHi) = std::max(k.rightAxis ? rightHi : leftHi, *v);
-    }
+    QLineSeries* series = visitSeries(visits, ReportLabels::parameter(k.key), k.colour,
+                                      [&](const Visit& v) { return visitValue(v, k.key); });
+    double& hi = k.rightAxis ? rightHi : leftHi;
+    for (const QPointF& point : series->points()) hi = std::max(hi, point.y());
     c->addSeries(series);
     series->attachAxis(time);
     series->attachAxis(k.rightAxis ? right : left);
@@ -174,18 +184,11 @@ void VisitsView::fillSymmetryChart(const std::vector<Visit>& visits) {
   double largest = 0;
   bool measured = false;
   for (std::size_t k = 0; k < kSymmetryKeys.size(); ++k) {
-    auto* series = new QLineSeries;
-    series->setName(ReportLabels::parameter(kSymmetryKeys[k]));
-    series->setPen(QPen(kKeys[k + 1].colour, 2));  // stride length's colour, then stride time's for step time
-    series->setPointsVisible(true);
-    for (const Visit& visit : visits) {
-      const std::optional<double> si = visitSymmetryIndex(visit, kSymmetryKeys[k]);
-      const auto t = visitTime(visit);
-      if (!si || !t) continue;
-      series->append(*t, *si);
-      largest = std::max(largest, std::abs(*si));
-      measured = true;
-    }
+    // Stride length's colour, then stride time's for step time.
+    QLineSeries* series = visitSeries(visits, ReportLabels::parameter(kSymmetryKeys[k]), kKeys[k + 1].colour,
+                                      [&](const Visit& v) { return visitSymmetryIndex(v, kSymmetryKeys[k]); });
+    for (const QPointF& point : series->points()) largest = std::max(largest, std::abs(point.y()));
+    measured = measured || series->count() > 0;
     c->addSeries(series);
     series->attachAxis(time);
     series->attachAxis(index);

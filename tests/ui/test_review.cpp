@@ -44,6 +44,25 @@
 
 using namespace passo;
 
+namespace {
+
+// A PDF's text as `pdftotext -layout` lays it out: page `page` only, or every page (0); empty when pdftotext
+// is missing or fails.
+QString pdfText(const QString& pdf, int page = 0) {
+  const QString tool = QStandardPaths::findExecutable(QStringLiteral("pdftotext"));
+  if (tool.isEmpty()) return {};
+  QStringList arguments{QStringLiteral("-layout")};
+  if (page > 0)
+    arguments << QStringLiteral("-f") << QString::number(page) << QStringLiteral("-l") << QString::number(page);
+  arguments << pdf << QStringLiteral("-");
+  QProcess process;
+  process.start(tool, arguments);
+  if (!process.waitForFinished(20000) || process.exitCode() != 0) return {};
+  return QString::fromUtf8(process.readAllStandardOutput());
+}
+
+}  // namespace
+
 class ReviewTest : public QObject {
   Q_OBJECT
 
@@ -276,12 +295,8 @@ class ReviewTest : public QObject {
     QFile file(pdf);
     QVERIFY(file.open(QIODevice::ReadOnly));
     QVERIFY(file.read(5) == "%PDF-");
-    const QString pdftotext = QStandardPaths::findExecutable(QStringLiteral("pdftotext"));
-    if (!pdftotext.isEmpty()) {
-      QProcess p;
-      p.start(pdftotext, {QStringLiteral("-layout"), pdf, QStringLiteral("-")});
-      QVERIFY(p.waitForFinished(20000));
-      const QString text = QString::fromUtf8(p.readAllStandardOutput());
+    if (!QStandardPaths::findExecutable(QStringLiteral("pdftotext")).isEmpty()) {
+      const QString text = pdfText(pdf);
       QVERIFY(text.contains(QStringLiteral("P-0007")));
       QVERIFY(text.contains(QStringLiteral("1 excluded by the clinician")));
       QVERIFY(text.contains(QStringLiteral("Page 3 of 3")));
@@ -331,12 +346,7 @@ class ReviewTest : public QObject {
     // The report prints the comparison under its summary.
     const QString pdf = m_dir.filePath(QStringLiteral("two_feet.pdf"));
     QVERIFY2(page.exportPdf(pdf, &error), qPrintable(error));
-    const QString pdftotext = QStandardPaths::findExecutable(QStringLiteral("pdftotext"));
-    QVERIFY(!pdftotext.isEmpty());
-    QProcess text;
-    text.start(pdftotext, {QStringLiteral("-layout"), pdf, QStringLiteral("-")});
-    QVERIFY(text.waitForFinished(20000));
-    const QString report = QString::fromUtf8(text.readAllStandardOutput()).simplified();
+    const QString report = pdfText(pdf).simplified();
     QVERIFY2(report.contains(QStringLiteral("Stride length (m) 1.16 1.27 -9.")) &&
                  report.contains(QStringLiteral("Symmetry index (Robinson et al. 1987)")),
              qPrintable(report.left(3000)));
@@ -504,11 +514,7 @@ class ReviewTest : public QObject {
              qPrintable(page.summaryText()));
     const QString pdf = m_dir.filePath(QStringLiteral("tug.pdf"));
     QVERIFY2(page.exportPdf(pdf, &error), qPrintable(error));
-    QProcess text;
-    text.start(QStandardPaths::findExecutable(QStringLiteral("pdftotext")),
-               {QStringLiteral("-layout"), pdf, QStringLiteral("-")});
-    QVERIFY(text.waitForFinished(20000));
-    const QString report = QString::fromUtf8(text.readAllStandardOutput()).simplified();
+    const QString report = pdfText(pdf).simplified();
     // (The PDF's text has the "fi" ligature: matched around it.)
     QVERIFY2(report.contains(QStringLiteral("Test result 13.3 s, from the ")) &&
                  report.contains(QStringLiteral("way-point to the last (3 way-points; ")),
@@ -627,11 +633,7 @@ class ReviewTest : public QObject {
              qPrintable(page.summaryText()));
     const QString pdf = m_dir.filePath(QStringLiteral("lower_back.pdf"));
     QVERIFY2(page.exportPdf(pdf, &error), qPrintable(error));
-    QProcess text;
-    text.start(QStandardPaths::findExecutable(QStringLiteral("pdftotext")),
-               {QStringLiteral("-layout"), pdf, QStringLiteral("-")});
-    QVERIFY(text.waitForFinished(20000));
-    const QString printed = QString::fromUtf8(text.readAllStandardOutput());
+    const QString printed = pdfText(pdf);
     QVERIFY2(QRegularExpression(QStringLiteral("Step time \\(s\\) +0\\.58 +0\\.61 +-3\\.6")).match(printed).hasMatch(),
              qPrintable(printed));
   }
@@ -722,10 +724,7 @@ class ReviewTest : public QObject {
     // Its report is the segment's: the placement, the model with the stored K, its strides.
     const QString pdf = m_dir.filePath(QStringLiteral("shank.pdf"));
     QVERIFY2(page.exportPdf(pdf, &error), qPrintable(error));
-    QProcess text;
-    text.start(QStringLiteral("pdftotext"), {QStringLiteral("-layout"), pdf, QStringLiteral("-")});
-    QVERIFY(text.waitForFinished(10000));
-    const QString report = QString::fromUtf8(text.readAllStandardOutput());
+    const QString report = pdfText(pdf);
     QVERIFY2(report.contains(QStringLiteral("right shank")) && report.contains(QStringLiteral("K = 0.88")) &&
                  report.contains(QStringLiteral("Final contact")) && report.contains(QStringLiteral("Page 2 of")),
              qPrintable(report));
@@ -981,13 +980,6 @@ class ReviewTest : public QObject {
     QString error;
     QVERIFY2(page.openRecording(m_walk, &error), qPrintable(error));  // stored as the third visit
     QCOMPARE(page.visitsView()->visitCount(), 3);
-    const QString pdftotext = QStandardPaths::findExecutable(QStringLiteral("pdftotext"));
-    QVERIFY(!pdftotext.isEmpty());
-    auto pdfText = [&](const QString& pdf) {
-      QProcess p;
-      p.start(pdftotext, {QStringLiteral("-layout"), pdf, QStringLiteral("-")});
-      return p.waitForFinished(20000) ? QString::fromUtf8(p.readAllStandardOutput()) : QString();
-    };
     const QString pdf = m_dir.filePath(QStringLiteral("visits_report.pdf"));
     QVERIFY2(page.exportPdf(pdf, &error), qPrintable(error));
     const QString text = pdfText(pdf);
@@ -1044,12 +1036,7 @@ class ReviewTest : public QObject {
                    {QStringLiteral("-r"), QStringLiteral("60"), QStringLiteral("-png"), pdf,
                     QStringLiteral(PASSO_SCREENSHOT_DIR "/report_%1").arg(code)});
       QVERIFY(render.waitForFinished(20000) && render.exitCode() == 0);
-      QProcess text;
-      text.start(QStandardPaths::findExecutable(QStringLiteral("pdftotext")),
-                 {QStringLiteral("-layout"), QStringLiteral("-f"), QStringLiteral("1"), QStringLiteral("-l"),
-                  QStringLiteral("1"), pdf, QStringLiteral("-")});
-      QVERIFY(text.waitForFinished(20000));
-      const QString first = QString::fromUtf8(text.readAllStandardOutput());
+      const QString first = pdfText(pdf, 1);
       // The flags paragraph ("20 ... 18 ...") is not on the first page: it went to the second.
       QVERIFY2(!first.contains(QRegularExpression(
                    QStringLiteral("\\b20\\b[^\\n]*\\b18\\b[^\\n]*Flag|20 [^\\n]*18 [^\\n]*[Ss]egnalat"))),
