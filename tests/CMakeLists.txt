@@ -22,6 +22,7 @@ add_executable(core_tests
   core/test_imucal_reference.cpp
   core/test_leg_segments.cpp
   core/test_live_segment_strides.cpp
+  core/test_navigation_filter.cpp
   core/test_orientation_filter.cpp
   core/test_protocol_decoders.cpp
   core/test_protocol_outcome.cpp

@@ -47,7 +47,16 @@ void inject(State& s, const Vector15& dx) {
   s.bg += dx.segment<3>(kBg);
 }
 
-// A linear update z = H dx + noise on three states starting at `first`, with innovation y.
+// How long the stance that starts at sample `first` goes without a vertical update: the loading response,
+// but never more than half the stance, so a brief foot-flat (a brisk walk's, an equinus gait's: a tenth of a
+// second) still has its height held; the sole's compression is over by mid-stance.
+double loadingResponseOf(const std::vector<double>& time_s, const std::vector<bool>& stationary, std::size_t first,
+                         double loadingResponseS) {
+  std::size_t last = first;
+  while (last + 1 < stationary.size() && stationary[last + 1]) ++last;
+  return std::min(loadingResponseS, 0.5 * (time_s[last] - time_s[first]));
+}
+
 // After a gap the attitude is unknown by however much the foot turned in it (a swing turns it by tens of
 // degrees): the first stance after it aligns the tilt again on gravity, as at the start, by the smallest
 // rotation (about a horizontal axis, so the heading is kept), with the velocity zero and the tilt's
@@ -63,6 +72,7 @@ void realignTilt(State& s, Matrix15& P, const Eigen::Vector3d& meanF, double ini
   P(kTheta, kTheta) = P(kTheta + 1, kTheta + 1) = initialTiltVar;
 }
 
+// A linear update z = H dx + noise on three states starting at `first`, with innovation y.
 Vector15 update3(Matrix15& P, int first, const Eigen::Vector3d& y, double sigma) {
   const Eigen::Matrix<double, 15, 3> pht = P.middleCols<3>(first);
   Eigen::Matrix3d s = P.block<3, 3>(first, first);
@@ -309,6 +319,7 @@ Result<NavigationSolution> navigate(const Recording& si, const std::vector<bool>
   bool realignAfterGap = false;
   Eigen::Vector3d previousAcc = s.q * (si.acc[begin] - s.ba) - settings.gravityMps2 * kUp;
   double stillSince = si.time_s[begin];
+  double loadingResponse = 0;  // of the stance under way (the first, standing, has none)
   double quietSince = si.time_s[begin];
   const double gyrVar = settings.gyrNoise * settings.gyrNoise;
   const double accVar = settings.accNoise * settings.accNoise;
@@ -402,9 +413,10 @@ Result<NavigationSolution> navigate(const Recording& si, const std::vector<bool>
       if (stanceStart) {
         out.zuptResidualMps.emplace_back(k, s.v.norm());
         stillSince = si.time_s[k];
+        loadingResponse = loadingResponseOf(si.time_s, stationary, k, settings.loadingResponseS);
       }
       Eigen::Vector3d sigma = Eigen::Vector3d::Constant(settings.zuptSigmaMps);
-      if (si.time_s[k] - stillSince < settings.loadingResponseS) sigma.z() = kNoInformationMps;
+      if (si.time_s[k] - stillSince < loadingResponse) sigma.z() = kNoInformationMps;
       Vector15 dx = zeroVelocityUpdate(P, s.v, sigma);
       inject(s, dx);
       correction += dx;

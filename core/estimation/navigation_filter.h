@@ -34,7 +34,8 @@ struct NavigationSettings {
   double zuptSigmaMps = 0.01;                      // the foot's residual speed at stance
   // The loading response (Perry 1992: the first 10 % of the gait cycle, 0.1 s at a normal cadence): the
   // sole and the heel pad compress under the body's weight and the foot still sinks, so no vertical
-  // zero-velocity update over this long after a stance starts (its horizontal part applies).
+  // zero-velocity update over this long after a stance starts (its horizontal part applies), nor over more
+  // than the first half of a stance: a brief foot-flat keeps its height held.
   double loadingResponseS = 0.1;
   double zaruSigmaRadps = 0.002;   // angular rate when standing still
   bool gravityUpdate = false;      // explicit tilt re-alignment on the accelerometer at stance (measured: no gain over
