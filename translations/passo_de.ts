@@ -474,52 +474,52 @@
         <translation>Geprüft von: %1, ____________________</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="342"/>
+        <location filename="../ui/report/report_painter.cpp" line="337"/>
         <source>The patient&apos;s visits</source>
         <translation>Die Besuche des Patienten</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="345"/>
+        <location filename="../ui/report/report_painter.cpp" line="340"/>
         <source>Each visit&apos;s analysis as stored in the workspace (as the clinician left it); this report&apos;s in bold. SI: the left / right symmetry index (Robinson et al. 1987), where both feet or the lower back&apos;s steps by side were measured.</source>
         <translation>Die Analyse jedes Besuchs, wie sie im Arbeitsbereich gespeichert ist (wie der Kliniker sie hinterlassen hat); die dieses Berichts fett. SI: der Symmetrieindex links / rechts (Robinson et al. 1987), wo beide Füße oder die Schritte des unteren Rückens nach Seite gemessen wurden.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="350"/>
+        <location filename="../ui/report/report_painter.cpp" line="346"/>
         <source>This report&apos;s walk is not one of the workspace&apos;s sessions: it is stored nowhere.</source>
         <translation>Der Gang dieses Befunds ist keine Sitzung des Arbeitsbereichs: er ist nirgends gespeichert.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="352"/>
+        <location filename="../ui/report/report_painter.cpp" line="348"/>
         <source>The latest %1 of %2 visits.</source>
         <translation>Die letzten %1 von %2 Besuchen.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="359"/>
+        <location filename="../ui/report/report_painter.cpp" line="355"/>
         <source>Date</source>
         <translation>Datum</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="360"/>
+        <location filename="../ui/report/report_painter.cpp" line="356"/>
         <source>Protocol</source>
         <translation>Protokoll</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="363"/>
+        <location filename="../ui/report/report_painter.cpp" line="359"/>
         <source>%1 SI (%)</source>
         <translation>%1 SI (%)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="391"/>
+        <location filename="../ui/report/report_painter.cpp" line="387"/>
         <source>Speed and stride length over the visits</source>
         <translation>Geschwindigkeit und Doppelschrittlänge über die Besuche</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="397"/>
+        <location filename="../ui/report/report_painter.cpp" line="393"/>
         <source>Days since the first of these visits (%1)</source>
         <translation>Tage seit dem ersten dieser Besuche (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="398"/>
+        <location filename="../ui/report/report_painter.cpp" line="394"/>
         <source>m/s, m</source>
         <translation>m/s, m</translation>
     </message>
@@ -1898,54 +1898,79 @@
 <context>
     <name>passo::ReportPage</name>
     <message>
-        <location filename="../ui/report_page.cpp" line="28"/>
+        <location filename="../ui/report_page.cpp" line="29"/>
         <source>e.g. Dr A. Rossi</source>
         <translation>z. B. Dr. A. Rossi</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="31"/>
+        <location filename="../ui/report_page.cpp" line="32"/>
         <source>Printed in the report&apos;s interpretation box. Left empty, the box is there to be written by hand.</source>
         <translation>Wird in das Beurteilungsfeld des Befunds gedruckt. Leer bleibt das Feld zum Ausfüllen von Hand.</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="34"/>
+        <location filename="../ui/report_page.cpp" line="37"/>
         <source>Clinician</source>
         <translation>Untersucher</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="35"/>
+        <location filename="../ui/report_page.cpp" line="38"/>
         <source>Clinical interpretation</source>
         <translation>Klinische Beurteilung</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="37"/>
+        <location filename="../ui/report_page.cpp" line="41"/>
         <source>Save the report (PDF)…</source>
         <translation>Befund speichern (PDF)…</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="38"/>
+        <location filename="../ui/report_page.cpp" line="42"/>
         <source>Export the strides (CSV)…</source>
         <translation>Doppelschritte exportieren (CSV)…</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="68"/>
+        <location filename="../ui/report_page.cpp" line="74"/>
         <source>No walk to report yet: record one, or open a recording, and review it.</source>
         <translation>Noch kein Gang für einen Befund: nehmen Sie einen auf oder öffnen Sie eine Aufnahme und werten Sie sie aus.</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="73"/>
+        <location filename="../ui/report_page.cpp" line="79"/>
         <source>no patient</source>
         <translation>kein Patient</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="73"/>
+        <location filename="../ui/report_page.cpp" line="79"/>
         <source>patient %1</source>
         <translation>Patient %1</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="76"/>
+        <location filename="../ui/report_page.cpp" line="82"/>
         <source>The report of %1 (%2), as reviewed: the corrections made in Review are in it.</source>
         <translation>Der Befund von %1 (%2), wie ausgewertet: die Korrekturen der Auswertung sind enthalten.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report_page.cpp" line="114"/>
+        <source>The session&apos;s interpretation could not be read: %1</source>
+        <translation>Die Beurteilung der Sitzung konnte nicht gelesen werden: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/report_page.cpp" line="118"/>
+        <source>Kept with the session, written %1.</source>
+        <translation>Bei der Sitzung gespeichert, geschrieben am %1.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report_page.cpp" line="121"/>
+        <source>This walk is no session of the workspace: its interpretation is in its PDF only.</source>
+        <translation>Diese Aufnahme ist keine Sitzung des Arbeitsbereichs: ihre Beurteilung steht nur in ihrem PDF.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report_page.cpp" line="133"/>
+        <source>The interpretation was not kept in the workspace: %1</source>
+        <translation>Die Beurteilung wurde nicht im Arbeitsbereich gespeichert: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/report_page.cpp" line="137"/>
+        <source>Kept with the session.</source>
+        <translation>Bei der Sitzung gespeichert.</translation>
     </message>
 </context>
 <context>
@@ -2080,7 +2105,7 @@
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="123"/>
-        <location filename="../ui/review_page.cpp" line="1066"/>
+        <location filename="../ui/review_page.cpp" line="1071"/>
         <source>Correction refused: %1</source>
         <translation>Korrektur abgelehnt: %1</translation>
     </message>
@@ -2270,42 +2295,42 @@
         <translation>%1 konnte nicht gespeichert werden</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="298"/>
+        <location filename="../ui/review_page.cpp" line="303"/>
         <source>The analysis was not stored in the workspace: %1</source>
         <translation>Die Analyse wurde nicht im Arbeitsbereich gespeichert: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="316"/>
+        <location filename="../ui/review_page.cpp" line="321"/>
         <source>the model&apos;s general constant</source>
         <translation>der allgemeinen Konstante des Modells</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="325"/>
+        <location filename="../ui/review_page.cpp" line="330"/>
         <source>the patient&apos;s speed regression (fitted %1)</source>
         <translation>der Geschwindigkeitsregression des Patienten (bestimmt am %1)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="326"/>
+        <location filename="../ui/review_page.cpp" line="331"/>
         <source>the patient&apos;s constant K = %1 (fitted %2)</source>
         <translation>der Konstante des Patienten K = %1 (bestimmt am %2)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="331"/>
+        <location filename="../ui/review_page.cpp" line="336"/>
         <source> — fitted by algorithm %1, this is %2: fit it again</source>
         <translation> — angepasst mit Algorithmus %1, dies ist %2: bitte neu anpassen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="333"/>
+        <location filename="../ui/review_page.cpp" line="338"/>
         <source> — fitted by an earlier algorithm (not recorded), this is %1: fit it again</source>
         <translation> — angepasst mit einem früheren Algorithmus (nicht erfasst), dies ist %1: bitte neu anpassen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="355"/>
+        <location filename="../ui/review_page.cpp" line="360"/>
         <source>%1 &lt;b&gt;%2&lt;/b&gt; steps/min</source>
         <translation>%1 &lt;b&gt;%2&lt;/b&gt; Schritte/min</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/review_page.cpp" line="365"/>
+        <location filename="../ui/review_page.cpp" line="370"/>
         <source>&lt;b&gt;%1&lt;/b&gt;: %2 strides (%3 in the summary) in %n walking bout(s)</source>
         <translation>
             <numerusform>&lt;b&gt;%1&lt;/b&gt;: %2 Doppelschritte (%3 in der Zusammenfassung) in %n Gehabschnitt</numerusform>
@@ -2313,443 +2338,443 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="371"/>
+        <location filename="../ui/review_page.cpp" line="376"/>
         <source>Stride length: %1, with %2.</source>
         <translation>Doppelschrittlänge: %1, mit %2.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="374"/>
+        <location filename="../ui/review_page.cpp" line="379"/>
         <source>Turns (El-Gohary et al. 2014): %1.</source>
         <translation>Drehungen (El-Gohary et al. 2014): %1.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="378"/>
+        <location filename="../ui/review_page.cpp" line="383"/>
         <source>Warning: %1</source>
         <translation>Warnung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="380"/>
+        <location filename="../ui/review_page.cpp" line="385"/>
         <source>Events from %1. The gait-cycle plots and 3D path are for foot sensors; the raw signals are in the Signals tab.</source>
         <translation>Ereignisse aus %1. Die Gangzyklusdiagramme und der 3D-Pfad gelten für Fußsensoren; die Rohsignale stehen im Register Signale.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="388"/>
+        <location filename="../ui/review_page.cpp" line="393"/>
         <source>initial contact</source>
         <translation>Initialkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="388"/>
+        <location filename="../ui/review_page.cpp" line="393"/>
         <source>final contact</source>
         <translation>Endkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="434"/>
+        <location filename="../ui/review_page.cpp" line="439"/>
         <source>Show the left foot</source>
         <translation>Linken Fuß zeigen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="435"/>
+        <location filename="../ui/review_page.cpp" line="440"/>
         <source>Show the right foot</source>
         <translation>Rechten Fuß zeigen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="488"/>
+        <location filename="../ui/review_page.cpp" line="493"/>
         <source>open a shank, thigh or lower-back recording first (a foot sensor measures its strides)</source>
         <translation>zuerst eine Aufnahme von Unterschenkel, Oberschenkel oder unterem Rücken öffnen (ein Fußsensor misst seine Doppelschritte selbst)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="508"/>
+        <location filename="../ui/review_page.cpp" line="513"/>
         <source>choose the patient first: the constant is stored with them</source>
         <translation>zuerst den Patienten wählen: die Konstante wird bei ihm gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="532"/>
+        <location filename="../ui/review_page.cpp" line="537"/>
         <source>K = %1 from %2 %3 over %4 m, stored with the patient</source>
         <translation>K = %1 aus %2 %3 über %4 m, beim Patienten gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="535"/>
+        <location filename="../ui/review_page.cpp" line="540"/>
         <source>steps</source>
         <translation>Schritten</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="535"/>
+        <location filename="../ui/review_page.cpp" line="540"/>
         <source>strides</source>
         <translation>Doppelschritten</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="545"/>
+        <location filename="../ui/review_page.cpp" line="550"/>
         <source>choose the patient first: the regression is stored with them</source>
         <translation>zuerst den Patienten wählen: die Regression wird bei ihm gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="560"/>
+        <location filename="../ui/review_page.cpp" line="565"/>
         <source>%1 is a %2 recording, this one %3</source>
         <translation>%1 ist eine %2-Aufzeichnung, diese %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="568"/>
+        <location filename="../ui/review_page.cpp" line="573"/>
         <source>three or more walks at different paces (this one and two others)</source>
         <translation>drei oder mehr Gehstrecken in verschiedenen Tempi (diese und zwei weitere)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="572"/>
+        <location filename="../ui/review_page.cpp" line="577"/>
         <source>a distance for each walk</source>
         <translation>eine Strecke für jede Gehstrecke</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="579"/>
+        <location filename="../ui/review_page.cpp" line="584"/>
         <source>this recording</source>
         <translation>diese Aufzeichnung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="603"/>
+        <location filename="../ui/review_page.cpp" line="608"/>
         <source>L = %1 V + %2 m (r² %3) from %4 walks, stored with the patient</source>
         <translation>L = %1 V + %2 m (r² %3) aus %4 Gehstrecken, beim Patienten gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="614"/>
+        <location filename="../ui/review_page.cpp" line="619"/>
         <source>The same sensor&apos;s walks at other paces</source>
         <translation>Die Gehstrecken desselben Sensors in anderen Tempi</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="618"/>
-        <location filename="../ui/review_page.cpp" line="641"/>
+        <location filename="../ui/review_page.cpp" line="623"/>
+        <location filename="../ui/review_page.cpp" line="646"/>
         <source>Speed calibration</source>
         <translation>Geschwindigkeitskalibrierung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="620"/>
+        <location filename="../ui/review_page.cpp" line="625"/>
         <source>Distance of each walk between its first and its last initial contact (m):</source>
         <translation>Strecke jeder Gehstrecke zwischen ihrem ersten und letzten Initialkontakt (m):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="622"/>
+        <location filename="../ui/review_page.cpp" line="627"/>
         <source>This recording</source>
         <translation>Diese Aufzeichnung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="641"/>
+        <location filename="../ui/review_page.cpp" line="646"/>
         <source>No regression was stored: %1</source>
         <translation>Keine Regression gespeichert: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="647"/>
+        <location filename="../ui/review_page.cpp" line="652"/>
         <source>open the shank recording first: the thigh goes with the same leg&apos;s shank</source>
         <translation>zuerst die Unterschenkelaufnahme öffnen: der Oberschenkel gehört zum Unterschenkel desselben Beins</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="668"/>
+        <location filename="../ui/review_page.cpp" line="673"/>
         <source>Thigh recording %1 added: double-segment stride length</source>
         <translation>Oberschenkelaufnahme %1 hinzugefügt: Doppelschrittlänge aus zwei Segmenten</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="674"/>
+        <location filename="../ui/review_page.cpp" line="679"/>
         <source>The same leg&apos;s thigh recording</source>
         <translation>Die Oberschenkelaufnahme desselben Beins</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="615"/>
-        <location filename="../ui/review_page.cpp" line="674"/>
-        <location filename="../ui/review_page.cpp" line="1009"/>
+        <location filename="../ui/review_page.cpp" line="620"/>
+        <location filename="../ui/review_page.cpp" line="679"/>
+        <location filename="../ui/review_page.cpp" line="1014"/>
         <source>Recording (*.csv)</source>
         <translation>Aufnahme (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="678"/>
+        <location filename="../ui/review_page.cpp" line="683"/>
         <source>Thigh sensor</source>
         <translation>Oberschenkelsensor</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="678"/>
+        <location filename="../ui/review_page.cpp" line="683"/>
         <source>The thigh recording was not used: %1</source>
         <translation>Die Oberschenkelaufnahme wurde nicht verwendet: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="685"/>
         <location filename="../ui/review_page.cpp" line="690"/>
+        <location filename="../ui/review_page.cpp" line="695"/>
         <source>Personal K</source>
         <translation>Persönliches K</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="685"/>
+        <location filename="../ui/review_page.cpp" line="690"/>
         <source>Distance walked between the first and the last heel strike of this recording (m):</source>
         <translation>Gehstrecke zwischen dem ersten und dem letzten Fersenauftritt dieser Aufnahme (m):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="690"/>
+        <location filename="../ui/review_page.cpp" line="695"/>
         <source>No constant was stored: %1</source>
         <translation>Keine Konstante gespeichert: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="723"/>
+        <location filename="../ui/review_page.cpp" line="728"/>
         <source>Analysing %1 min of walking…</source>
         <translation>Analyse von %1 min Gehen…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="723"/>
+        <location filename="../ui/review_page.cpp" line="728"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="775"/>
+        <location filename="../ui/review_page.cpp" line="780"/>
         <source>Angular rate</source>
         <translation>Drehrate</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="775"/>
-        <location filename="../ui/review_page.cpp" line="858"/>
+        <location filename="../ui/review_page.cpp" line="780"/>
+        <location filename="../ui/review_page.cpp" line="863"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="776"/>
+        <location filename="../ui/review_page.cpp" line="781"/>
         <source>Specific force</source>
         <translation>Spezifische Kraft</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="776"/>
+        <location filename="../ui/review_page.cpp" line="781"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="781"/>
+        <location filename="../ui/review_page.cpp" line="786"/>
         <source>&lt;b&gt;%1&lt;/b&gt; — %2 samples at %3 Hz, %4 s; %5 repeated timestamps, %6 gaps, %7 short holes</source>
         <translation>&lt;b&gt;%1&lt;/b&gt; — %2 Messwerte mit %3 Hz, %4 s; %5 wiederholte Zeitstempel, %6 Lücken, %7 kurze Aussetzer</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="748"/>
+        <location filename="../ui/review_page.cpp" line="753"/>
         <source>nominal gains of the recording</source>
         <translation>Nennverstärkungen der Aufnahme</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="454"/>
+        <location filename="../ui/review_page.cpp" line="459"/>
         <source>No gait analysis: %1</source>
         <translation>Keine Ganganalyse: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="789"/>
+        <location filename="../ui/review_page.cpp" line="794"/>
         <source>calibration: %1</source>
         <translation>Kalibrierung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="856"/>
+        <location filename="../ui/review_page.cpp" line="861"/>
         <source>heel strike</source>
         <translation>Fersenaufsatz</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="856"/>
+        <location filename="../ui/review_page.cpp" line="861"/>
         <source>toe-off</source>
         <translation>Zehenablösung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="857"/>
+        <location filename="../ui/review_page.cpp" line="862"/>
         <source>Foot pitch</source>
         <translation>Nickwinkel des Fußes</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="857"/>
+        <location filename="../ui/review_page.cpp" line="862"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="858"/>
+        <location filename="../ui/review_page.cpp" line="863"/>
         <source>Pitch rate</source>
         <translation>Nickrate</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="890"/>
+        <location filename="../ui/review_page.cpp" line="895"/>
         <source> (CV %1 %)</source>
         <translation> (VK %1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="900"/>
+        <location filename="../ui/review_page.cpp" line="905"/>
         <source>paced at &lt;b&gt;%1&lt;/b&gt; steps/min (%2 strides/min), walked at %3</source>
         <translation>Takt &lt;b&gt;%1&lt;/b&gt; Schritte/min (%2 Doppelschritte/min), gegangen mit %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="911"/>
+        <location filename="../ui/review_page.cpp" line="916"/>
         <source>; %1 events moved, %2 strides excluded by you</source>
         <translation>; %1 Ereignisse verschoben, %2 Doppelschritte von Ihnen ausgeschlossen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="921"/>
+        <location filename="../ui/review_page.cpp" line="926"/>
         <source>%1 strides (%2 in the summary)%3</source>
         <translation>%1 Doppelschritte (%2 in der Zusammenfassung)%3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="946"/>
+        <location filename="../ui/review_page.cpp" line="951"/>
         <source>open one foot&apos;s recording first: the other foot&apos;s is compared with it</source>
         <translation>zuerst die Aufnahme eines Fußes öffnen: die des anderen Fußes wird mit ihr verglichen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="878"/>
+        <location filename="../ui/review_page.cpp" line="883"/>
         <source>right foot (triangles)</source>
         <translation>rechter Fuß (Dreiecke)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="878"/>
+        <location filename="../ui/review_page.cpp" line="883"/>
         <source>left foot (triangles)</source>
         <translation>linker Fuß (Dreiecke)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="916"/>
+        <location filename="../ui/review_page.cpp" line="921"/>
         <source>&lt;b&gt;Left foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Linker Fuß&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="916"/>
+        <location filename="../ui/review_page.cpp" line="921"/>
         <source>&lt;b&gt;Right foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Rechter Fuß&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="929"/>
+        <location filename="../ui/review_page.cpp" line="934"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry, step time and double support</source>
         <translation>Aufnahme des anderen Fußes %1 hinzugefügt: Links-rechts-Symmetrie, Schrittzeit und Doppelstandphase</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="932"/>
+        <location filename="../ui/review_page.cpp" line="937"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry of the means (the feet do not keep one rhythm: no step time or double support)</source>
         <translation>Aufnahme des anderen Fußes %1 hinzugefügt: Links-rechts-Symmetrie der Mittelwerte (die Füße halten keinen gemeinsamen Rhythmus: keine Schrittzeit, keine Doppelstandphase)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="936"/>
+        <location filename="../ui/review_page.cpp" line="941"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry of the means (the two recordings are not on one clock: no step time or double support)</source>
         <translation>Aufnahme des anderen Fußes %1 hinzugefügt: Links-rechts-Symmetrie der Mittelwerte (die beiden Aufnahmen laufen nicht auf einer Uhr: keine Schrittzeit, keine Doppelstandphase)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="956"/>
+        <location filename="../ui/review_page.cpp" line="961"/>
         <source>%1 is a %2 recording; the other foot&apos;s (%3) is needed</source>
         <translation>%1 ist eine %2-Aufnahme; die des anderen Fußes (%3) wird gebraucht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="985"/>
+        <location filename="../ui/review_page.cpp" line="990"/>
         <source>add the other foot&apos;s recording first</source>
         <translation>zuerst die Aufnahme des anderen Fußes hinzufügen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1003"/>
+        <location filename="../ui/review_page.cpp" line="1008"/>
         <source>Showing %1; %2 is compared with it</source>
         <translation>%1 wird gezeigt; %2 wird damit verglichen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1008"/>
+        <location filename="../ui/review_page.cpp" line="1013"/>
         <source>The other foot&apos;s recording of this walk</source>
         <translation>Die Aufnahme des anderen Fußes dieses Gangs</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1013"/>
+        <location filename="../ui/review_page.cpp" line="1018"/>
         <source>Other foot</source>
         <translation>Anderer Fuß</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1013"/>
+        <location filename="../ui/review_page.cpp" line="1018"/>
         <source>The other foot&apos;s recording was not used: %1</source>
         <translation>Die Aufnahme des anderen Fußes wurde nicht verwendet: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1020"/>
+        <location filename="../ui/review_page.cpp" line="1025"/>
         <source>&lt;b&gt;Left / right&lt;/b&gt;: %1</source>
         <translation>&lt;b&gt;Links / rechts&lt;/b&gt;: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1055"/>
+        <location filename="../ui/review_page.cpp" line="1060"/>
         <source>select a stride first</source>
         <translation>zuerst einen Doppelschritt wählen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1061"/>
+        <location filename="../ui/review_page.cpp" line="1066"/>
         <source>this stride has no such event</source>
         <translation>dieser Doppelschritt hat dieses Ereignis nicht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1099"/>
+        <location filename="../ui/review_page.cpp" line="1104"/>
         <source>no analysis to report</source>
         <translation>keine Analyse für einen Befund</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1121"/>
+        <location filename="../ui/review_page.cpp" line="1126"/>
         <source>no analysis to export</source>
         <translation>keine Analyse zum Exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1143"/>
+        <location filename="../ui/review_page.cpp" line="1148"/>
         <source>no recording open</source>
         <translation>keine Aufnahme geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1158"/>
+        <location filename="../ui/review_page.cpp" line="1163"/>
         <source>Export the report</source>
         <translation>Befund exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1158"/>
+        <location filename="../ui/review_page.cpp" line="1163"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1162"/>
+        <location filename="../ui/review_page.cpp" line="1167"/>
         <source>Report</source>
         <translation>Befund</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1162"/>
+        <location filename="../ui/review_page.cpp" line="1167"/>
         <source>The report could not be written: %1</source>
         <translation>Der Befund konnte nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1164"/>
+        <location filename="../ui/review_page.cpp" line="1169"/>
         <source>Report written to %1</source>
         <translation>Befund geschrieben nach %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1169"/>
+        <location filename="../ui/review_page.cpp" line="1174"/>
         <source>Export the stride table</source>
         <translation>Doppelschritt-Tabelle exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1169"/>
+        <location filename="../ui/review_page.cpp" line="1174"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1173"/>
+        <location filename="../ui/review_page.cpp" line="1178"/>
         <source>CSV</source>
         <translation>CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1173"/>
+        <location filename="../ui/review_page.cpp" line="1178"/>
         <source>The CSV files could not be written: %1</source>
         <translation>Die CSV-Dateien konnten nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1175"/>
+        <location filename="../ui/review_page.cpp" line="1180"/>
         <source>Stride table and summary written beside %1</source>
         <translation>Doppelschritt-Tabelle und Zusammenfassung neben %1 geschrieben</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1180"/>
+        <location filename="../ui/review_page.cpp" line="1185"/>
         <source>BIDS dataset folder</source>
         <translation>Ordner des BIDS-Datensatzes</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1183"/>
         <location filename="../ui/review_page.cpp" line="1188"/>
+        <location filename="../ui/review_page.cpp" line="1193"/>
         <source>BIDS</source>
         <translation>BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1183"/>
+        <location filename="../ui/review_page.cpp" line="1188"/>
         <source>Subject label (letters and digits):</source>
         <translation>Probandenkennung (Buchstaben und Ziffern):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1188"/>
+        <location filename="../ui/review_page.cpp" line="1193"/>
         <source>The BIDS files could not be written: %1</source>
         <translation>Die BIDS-Dateien konnten nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1190"/>
+        <location filename="../ui/review_page.cpp" line="1195"/>
         <source>BIDS motion files written to %1</source>
         <translation>BIDS-Motion-Dateien geschrieben nach %1</translation>
     </message>

@@ -474,52 +474,52 @@
         <translation>Revisionato da: %1, ____________________</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="342"/>
+        <location filename="../ui/report/report_painter.cpp" line="337"/>
         <source>The patient&apos;s visits</source>
         <translation>Le visite del paziente</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="345"/>
+        <location filename="../ui/report/report_painter.cpp" line="340"/>
         <source>Each visit&apos;s analysis as stored in the workspace (as the clinician left it); this report&apos;s in bold. SI: the left / right symmetry index (Robinson et al. 1987), where both feet or the lower back&apos;s steps by side were measured.</source>
         <translation>L&apos;analisi di ogni visita com&apos;è conservata nell&apos;archivio (come l&apos;ha lasciata il clinico); quella di questo referto in grassetto. IS: l&apos;indice di simmetria sinistra / destra (Robinson et al. 1987), dove sono stati misurati entrambi i piedi o i passi per lato della zona lombare.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="350"/>
+        <location filename="../ui/report/report_painter.cpp" line="346"/>
         <source>This report&apos;s walk is not one of the workspace&apos;s sessions: it is stored nowhere.</source>
         <translation>Il cammino di questo referto non è una delle sessioni dell&apos;archivio: non è salvato da nessuna parte.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="352"/>
+        <location filename="../ui/report/report_painter.cpp" line="348"/>
         <source>The latest %1 of %2 visits.</source>
         <translation>Le ultime %1 di %2 visite.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="359"/>
+        <location filename="../ui/report/report_painter.cpp" line="355"/>
         <source>Date</source>
         <translation>Data</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="360"/>
+        <location filename="../ui/report/report_painter.cpp" line="356"/>
         <source>Protocol</source>
         <translation>Protocollo</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="363"/>
+        <location filename="../ui/report/report_painter.cpp" line="359"/>
         <source>%1 SI (%)</source>
         <translation>%1 IS (%)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="391"/>
+        <location filename="../ui/report/report_painter.cpp" line="387"/>
         <source>Speed and stride length over the visits</source>
         <translation>Velocità e lunghezza del ciclo nelle visite</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="397"/>
+        <location filename="../ui/report/report_painter.cpp" line="393"/>
         <source>Days since the first of these visits (%1)</source>
         <translation>Giorni dalla prima di queste visite (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="398"/>
+        <location filename="../ui/report/report_painter.cpp" line="394"/>
         <source>m/s, m</source>
         <translation>m/s, m</translation>
     </message>
@@ -1898,54 +1898,79 @@
 <context>
     <name>passo::ReportPage</name>
     <message>
-        <location filename="../ui/report_page.cpp" line="28"/>
+        <location filename="../ui/report_page.cpp" line="29"/>
         <source>e.g. Dr A. Rossi</source>
         <translation>es. dott.ssa A. Rossi</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="31"/>
+        <location filename="../ui/report_page.cpp" line="32"/>
         <source>Printed in the report&apos;s interpretation box. Left empty, the box is there to be written by hand.</source>
         <translation>Stampata nel riquadro dell&apos;interpretazione del referto. Se vuota, il riquadro resta da compilare a mano.</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="34"/>
+        <location filename="../ui/report_page.cpp" line="37"/>
         <source>Clinician</source>
         <translation>Clinico</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="35"/>
+        <location filename="../ui/report_page.cpp" line="38"/>
         <source>Clinical interpretation</source>
         <translation>Interpretazione clinica</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="37"/>
+        <location filename="../ui/report_page.cpp" line="41"/>
         <source>Save the report (PDF)…</source>
         <translation>Salva il referto (PDF)…</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="38"/>
+        <location filename="../ui/report_page.cpp" line="42"/>
         <source>Export the strides (CSV)…</source>
         <translation>Esporta i cicli (CSV)…</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="68"/>
+        <location filename="../ui/report_page.cpp" line="74"/>
         <source>No walk to report yet: record one, or open a recording, and review it.</source>
         <translation>Nessun cammino da refertare: registratene uno, o aprite una registrazione, e rivedetelo.</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="73"/>
+        <location filename="../ui/report_page.cpp" line="79"/>
         <source>no patient</source>
         <translation>nessun paziente</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="73"/>
+        <location filename="../ui/report_page.cpp" line="79"/>
         <source>patient %1</source>
         <translation>paziente %1</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="76"/>
+        <location filename="../ui/report_page.cpp" line="82"/>
         <source>The report of %1 (%2), as reviewed: the corrections made in Review are in it.</source>
         <translation>Il referto di %1 (%2), come rivisto: contiene le correzioni fatte in Revisione.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report_page.cpp" line="114"/>
+        <source>The session&apos;s interpretation could not be read: %1</source>
+        <translation>Non è stato possibile leggere l&apos;interpretazione della sessione: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/report_page.cpp" line="118"/>
+        <source>Kept with the session, written %1.</source>
+        <translation>Conservata con la sessione, scritta il %1.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report_page.cpp" line="121"/>
+        <source>This walk is no session of the workspace: its interpretation is in its PDF only.</source>
+        <translation>Questo cammino non è una sessione dell&apos;archivio: la sua interpretazione è solo nel suo PDF.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report_page.cpp" line="133"/>
+        <source>The interpretation was not kept in the workspace: %1</source>
+        <translation>L&apos;interpretazione non è stata conservata nell&apos;archivio: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/report_page.cpp" line="137"/>
+        <source>Kept with the session.</source>
+        <translation>Conservata con la sessione.</translation>
     </message>
 </context>
 <context>
@@ -2080,7 +2105,7 @@
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="123"/>
-        <location filename="../ui/review_page.cpp" line="1066"/>
+        <location filename="../ui/review_page.cpp" line="1071"/>
         <source>Correction refused: %1</source>
         <translation>Correzione rifiutata: %1</translation>
     </message>
@@ -2270,42 +2295,42 @@
         <translation>Impossibile salvare %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="298"/>
+        <location filename="../ui/review_page.cpp" line="303"/>
         <source>The analysis was not stored in the workspace: %1</source>
         <translation>L&apos;analisi non è stata salvata nell&apos;archivio: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="316"/>
+        <location filename="../ui/review_page.cpp" line="321"/>
         <source>the model&apos;s general constant</source>
         <translation>la costante generale del modello</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="325"/>
+        <location filename="../ui/review_page.cpp" line="330"/>
         <source>the patient&apos;s speed regression (fitted %1)</source>
         <translation>la regressione sulla velocità del paziente (stimata il %1)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="326"/>
+        <location filename="../ui/review_page.cpp" line="331"/>
         <source>the patient&apos;s constant K = %1 (fitted %2)</source>
         <translation>la costante del paziente K = %1 (stimata il %2)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="331"/>
+        <location filename="../ui/review_page.cpp" line="336"/>
         <source> — fitted by algorithm %1, this is %2: fit it again</source>
         <translation> — stimata con l&apos;algoritmo %1, questo è il %2: stimatela di nuovo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="333"/>
+        <location filename="../ui/review_page.cpp" line="338"/>
         <source> — fitted by an earlier algorithm (not recorded), this is %1: fit it again</source>
         <translation> — stimata con un algoritmo precedente (non registrato), questo è il %1: stimatela di nuovo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="355"/>
+        <location filename="../ui/review_page.cpp" line="360"/>
         <source>%1 &lt;b&gt;%2&lt;/b&gt; steps/min</source>
         <translation>%1 &lt;b&gt;%2&lt;/b&gt; passi/min</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/review_page.cpp" line="365"/>
+        <location filename="../ui/review_page.cpp" line="370"/>
         <source>&lt;b&gt;%1&lt;/b&gt;: %2 strides (%3 in the summary) in %n walking bout(s)</source>
         <translation>
             <numerusform>&lt;b&gt;%1&lt;/b&gt;: %2 cicli (%3 nel riepilogo) in %n tratto di cammino</numerusform>
@@ -2313,443 +2338,443 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="371"/>
+        <location filename="../ui/review_page.cpp" line="376"/>
         <source>Stride length: %1, with %2.</source>
         <translation>Lunghezza del ciclo: %1, con %2.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="374"/>
+        <location filename="../ui/review_page.cpp" line="379"/>
         <source>Turns (El-Gohary et al. 2014): %1.</source>
         <translation>Rotazioni (El-Gohary et al. 2014): %1.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="378"/>
+        <location filename="../ui/review_page.cpp" line="383"/>
         <source>Warning: %1</source>
         <translation>Avviso: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="380"/>
+        <location filename="../ui/review_page.cpp" line="385"/>
         <source>Events from %1. The gait-cycle plots and 3D path are for foot sensors; the raw signals are in the Signals tab.</source>
         <translation>Eventi da %1. I grafici del ciclo del passo e il percorso 3D sono per i sensori sul piede; i segnali grezzi sono nella scheda Segnali.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="388"/>
+        <location filename="../ui/review_page.cpp" line="393"/>
         <source>initial contact</source>
         <translation>contatto iniziale</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="388"/>
+        <location filename="../ui/review_page.cpp" line="393"/>
         <source>final contact</source>
         <translation>contatto finale</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="434"/>
+        <location filename="../ui/review_page.cpp" line="439"/>
         <source>Show the left foot</source>
         <translation>Mostra il piede sinistro</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="435"/>
+        <location filename="../ui/review_page.cpp" line="440"/>
         <source>Show the right foot</source>
         <translation>Mostra il piede destro</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="488"/>
+        <location filename="../ui/review_page.cpp" line="493"/>
         <source>open a shank, thigh or lower-back recording first (a foot sensor measures its strides)</source>
         <translation>apri prima una registrazione di gamba, coscia o zona lombare (un sensore sul piede misura direttamente i suoi cicli)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="508"/>
+        <location filename="../ui/review_page.cpp" line="513"/>
         <source>choose the patient first: the constant is stored with them</source>
         <translation>scegli prima il paziente: la costante viene salvata con lui</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="532"/>
+        <location filename="../ui/review_page.cpp" line="537"/>
         <source>K = %1 from %2 %3 over %4 m, stored with the patient</source>
         <translation>K = %1 da %2 %3 su %4 m, salvata con il paziente</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="535"/>
+        <location filename="../ui/review_page.cpp" line="540"/>
         <source>steps</source>
         <translation>passi</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="535"/>
+        <location filename="../ui/review_page.cpp" line="540"/>
         <source>strides</source>
         <translation>cicli</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="545"/>
+        <location filename="../ui/review_page.cpp" line="550"/>
         <source>choose the patient first: the regression is stored with them</source>
         <translation>scegliere prima il paziente: la regressione viene salvata con lui</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="560"/>
+        <location filename="../ui/review_page.cpp" line="565"/>
         <source>%1 is a %2 recording, this one %3</source>
         <translation>%1 è una registrazione %2, questa %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="568"/>
+        <location filename="../ui/review_page.cpp" line="573"/>
         <source>three or more walks at different paces (this one and two others)</source>
         <translation>tre o più cammini a velocità diverse (questo e altri due)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="572"/>
+        <location filename="../ui/review_page.cpp" line="577"/>
         <source>a distance for each walk</source>
         <translation>una distanza per ogni cammino</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="579"/>
+        <location filename="../ui/review_page.cpp" line="584"/>
         <source>this recording</source>
         <translation>questa registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="603"/>
+        <location filename="../ui/review_page.cpp" line="608"/>
         <source>L = %1 V + %2 m (r² %3) from %4 walks, stored with the patient</source>
         <translation>L = %1 V + %2 m (r² %3) da %4 cammini, salvata con il paziente</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="614"/>
+        <location filename="../ui/review_page.cpp" line="619"/>
         <source>The same sensor&apos;s walks at other paces</source>
         <translation>I cammini dello stesso sensore ad altre velocità</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="618"/>
-        <location filename="../ui/review_page.cpp" line="641"/>
+        <location filename="../ui/review_page.cpp" line="623"/>
+        <location filename="../ui/review_page.cpp" line="646"/>
         <source>Speed calibration</source>
         <translation>Calibrazione della velocità</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="620"/>
+        <location filename="../ui/review_page.cpp" line="625"/>
         <source>Distance of each walk between its first and its last initial contact (m):</source>
         <translation>Distanza di ogni cammino tra il primo e l&apos;ultimo contatto iniziale (m):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="622"/>
+        <location filename="../ui/review_page.cpp" line="627"/>
         <source>This recording</source>
         <translation>Questa registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="641"/>
+        <location filename="../ui/review_page.cpp" line="646"/>
         <source>No regression was stored: %1</source>
         <translation>Nessuna regressione salvata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="647"/>
+        <location filename="../ui/review_page.cpp" line="652"/>
         <source>open the shank recording first: the thigh goes with the same leg&apos;s shank</source>
         <translation>apri prima la registrazione della gamba: la coscia va con la gamba dello stesso arto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="668"/>
+        <location filename="../ui/review_page.cpp" line="673"/>
         <source>Thigh recording %1 added: double-segment stride length</source>
         <translation>Registrazione della coscia %1 aggiunta: lunghezza del ciclo a due segmenti</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="674"/>
+        <location filename="../ui/review_page.cpp" line="679"/>
         <source>The same leg&apos;s thigh recording</source>
         <translation>La registrazione della coscia dello stesso arto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="615"/>
-        <location filename="../ui/review_page.cpp" line="674"/>
-        <location filename="../ui/review_page.cpp" line="1009"/>
+        <location filename="../ui/review_page.cpp" line="620"/>
+        <location filename="../ui/review_page.cpp" line="679"/>
+        <location filename="../ui/review_page.cpp" line="1014"/>
         <source>Recording (*.csv)</source>
         <translation>Registrazione (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="678"/>
+        <location filename="../ui/review_page.cpp" line="683"/>
         <source>Thigh sensor</source>
         <translation>Sensore sulla coscia</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="678"/>
+        <location filename="../ui/review_page.cpp" line="683"/>
         <source>The thigh recording was not used: %1</source>
         <translation>La registrazione della coscia non è stata usata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="685"/>
         <location filename="../ui/review_page.cpp" line="690"/>
+        <location filename="../ui/review_page.cpp" line="695"/>
         <source>Personal K</source>
         <translation>K personale</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="685"/>
+        <location filename="../ui/review_page.cpp" line="690"/>
         <source>Distance walked between the first and the last heel strike of this recording (m):</source>
         <translation>Distanza percorsa tra il primo e l&apos;ultimo appoggio del tallone di questa registrazione (m):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="690"/>
+        <location filename="../ui/review_page.cpp" line="695"/>
         <source>No constant was stored: %1</source>
         <translation>Nessuna costante salvata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="723"/>
+        <location filename="../ui/review_page.cpp" line="728"/>
         <source>Analysing %1 min of walking…</source>
         <translation>Analisi di %1 min di cammino…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="723"/>
+        <location filename="../ui/review_page.cpp" line="728"/>
         <source>Cancel</source>
         <translation>Annulla</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="775"/>
+        <location filename="../ui/review_page.cpp" line="780"/>
         <source>Angular rate</source>
         <translation>Velocità angolare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="775"/>
-        <location filename="../ui/review_page.cpp" line="858"/>
+        <location filename="../ui/review_page.cpp" line="780"/>
+        <location filename="../ui/review_page.cpp" line="863"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="776"/>
+        <location filename="../ui/review_page.cpp" line="781"/>
         <source>Specific force</source>
         <translation>Forza specifica</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="776"/>
+        <location filename="../ui/review_page.cpp" line="781"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="781"/>
+        <location filename="../ui/review_page.cpp" line="786"/>
         <source>&lt;b&gt;%1&lt;/b&gt; — %2 samples at %3 Hz, %4 s; %5 repeated timestamps, %6 gaps, %7 short holes</source>
         <translation>&lt;b&gt;%1&lt;/b&gt; — %2 campioni a %3 Hz, %4 s; %5 tempi ripetuti, %6 interruzioni, %7 brevi perdite di campioni</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="748"/>
+        <location filename="../ui/review_page.cpp" line="753"/>
         <source>nominal gains of the recording</source>
         <translation>guadagni nominali della registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="454"/>
+        <location filename="../ui/review_page.cpp" line="459"/>
         <source>No gait analysis: %1</source>
         <translation>Nessuna analisi del cammino: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="789"/>
+        <location filename="../ui/review_page.cpp" line="794"/>
         <source>calibration: %1</source>
         <translation>calibrazione: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="856"/>
+        <location filename="../ui/review_page.cpp" line="861"/>
         <source>heel strike</source>
         <translation>contatto del tallone</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="856"/>
+        <location filename="../ui/review_page.cpp" line="861"/>
         <source>toe-off</source>
         <translation>distacco</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="857"/>
+        <location filename="../ui/review_page.cpp" line="862"/>
         <source>Foot pitch</source>
         <translation>Beccheggio del piede</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="857"/>
+        <location filename="../ui/review_page.cpp" line="862"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="858"/>
+        <location filename="../ui/review_page.cpp" line="863"/>
         <source>Pitch rate</source>
         <translation>Velocità di beccheggio</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="890"/>
+        <location filename="../ui/review_page.cpp" line="895"/>
         <source> (CV %1 %)</source>
         <translation> (CV %1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="900"/>
+        <location filename="../ui/review_page.cpp" line="905"/>
         <source>paced at &lt;b&gt;%1&lt;/b&gt; steps/min (%2 strides/min), walked at %3</source>
         <translation>ritmo imposto &lt;b&gt;%1&lt;/b&gt; passi/min (%2 cicli/min), camminato a %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="911"/>
+        <location filename="../ui/review_page.cpp" line="916"/>
         <source>; %1 events moved, %2 strides excluded by you</source>
         <translation>; %1 eventi spostati, %2 cicli esclusi da te</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="921"/>
+        <location filename="../ui/review_page.cpp" line="926"/>
         <source>%1 strides (%2 in the summary)%3</source>
         <translation>%1 cicli (%2 nel riepilogo)%3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="946"/>
+        <location filename="../ui/review_page.cpp" line="951"/>
         <source>open one foot&apos;s recording first: the other foot&apos;s is compared with it</source>
         <translation>aprite prima la registrazione di un piede: quella dell&apos;altro piede è confrontata con essa</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="878"/>
+        <location filename="../ui/review_page.cpp" line="883"/>
         <source>right foot (triangles)</source>
         <translation>piede destro (triangoli)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="878"/>
+        <location filename="../ui/review_page.cpp" line="883"/>
         <source>left foot (triangles)</source>
         <translation>piede sinistro (triangoli)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="916"/>
+        <location filename="../ui/review_page.cpp" line="921"/>
         <source>&lt;b&gt;Left foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Piede sinistro&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="916"/>
+        <location filename="../ui/review_page.cpp" line="921"/>
         <source>&lt;b&gt;Right foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Piede destro&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="929"/>
+        <location filename="../ui/review_page.cpp" line="934"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry, step time and double support</source>
         <translation>Registrazione dell&apos;altro piede %1 aggiunta: simmetria sinistra-destra, durata del passo e doppio appoggio</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="932"/>
+        <location filename="../ui/review_page.cpp" line="937"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry of the means (the feet do not keep one rhythm: no step time or double support)</source>
         <translation>Registrazione dell&apos;altro piede %1 aggiunta: simmetria sinistra-destra delle medie (i piedi non tengono un unico ritmo: niente durata del passo né doppio appoggio)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="936"/>
+        <location filename="../ui/review_page.cpp" line="941"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry of the means (the two recordings are not on one clock: no step time or double support)</source>
         <translation>Registrazione dell&apos;altro piede %1 aggiunta: simmetria sinistra-destra delle medie (le due registrazioni non sono su un unico orologio: niente durata del passo né doppio appoggio)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="956"/>
+        <location filename="../ui/review_page.cpp" line="961"/>
         <source>%1 is a %2 recording; the other foot&apos;s (%3) is needed</source>
         <translation>%1 è una registrazione %2; serve quella dell&apos;altro piede (%3)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="985"/>
+        <location filename="../ui/review_page.cpp" line="990"/>
         <source>add the other foot&apos;s recording first</source>
         <translation>aggiungi prima la registrazione dell&apos;altro piede</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1003"/>
+        <location filename="../ui/review_page.cpp" line="1008"/>
         <source>Showing %1; %2 is compared with it</source>
         <translation>Mostrato %1; %2 è confrontato con esso</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1008"/>
+        <location filename="../ui/review_page.cpp" line="1013"/>
         <source>The other foot&apos;s recording of this walk</source>
         <translation>La registrazione dell&apos;altro piede di questo cammino</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1013"/>
+        <location filename="../ui/review_page.cpp" line="1018"/>
         <source>Other foot</source>
         <translation>Altro piede</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1013"/>
+        <location filename="../ui/review_page.cpp" line="1018"/>
         <source>The other foot&apos;s recording was not used: %1</source>
         <translation>La registrazione dell&apos;altro piede non è stata usata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1020"/>
+        <location filename="../ui/review_page.cpp" line="1025"/>
         <source>&lt;b&gt;Left / right&lt;/b&gt;: %1</source>
         <translation>&lt;b&gt;Sinistra / destra&lt;/b&gt;: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1055"/>
+        <location filename="../ui/review_page.cpp" line="1060"/>
         <source>select a stride first</source>
         <translation>seleziona prima un ciclo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1061"/>
+        <location filename="../ui/review_page.cpp" line="1066"/>
         <source>this stride has no such event</source>
         <translation>questo ciclo non ha questo evento</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1099"/>
+        <location filename="../ui/review_page.cpp" line="1104"/>
         <source>no analysis to report</source>
         <translation>nessuna analisi da refertare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1121"/>
+        <location filename="../ui/review_page.cpp" line="1126"/>
         <source>no analysis to export</source>
         <translation>nessuna analisi da esportare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1143"/>
+        <location filename="../ui/review_page.cpp" line="1148"/>
         <source>no recording open</source>
         <translation>nessuna registrazione aperta</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1158"/>
+        <location filename="../ui/review_page.cpp" line="1163"/>
         <source>Export the report</source>
         <translation>Esporta il referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1158"/>
+        <location filename="../ui/review_page.cpp" line="1163"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1162"/>
+        <location filename="../ui/review_page.cpp" line="1167"/>
         <source>Report</source>
         <translation>Referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1162"/>
+        <location filename="../ui/review_page.cpp" line="1167"/>
         <source>The report could not be written: %1</source>
         <translation>Impossibile scrivere il referto: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1164"/>
+        <location filename="../ui/review_page.cpp" line="1169"/>
         <source>Report written to %1</source>
         <translation>Referto scritto in %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1169"/>
+        <location filename="../ui/review_page.cpp" line="1174"/>
         <source>Export the stride table</source>
         <translation>Esporta la tabella dei cicli</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1169"/>
+        <location filename="../ui/review_page.cpp" line="1174"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1173"/>
+        <location filename="../ui/review_page.cpp" line="1178"/>
         <source>CSV</source>
         <translation>CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1173"/>
+        <location filename="../ui/review_page.cpp" line="1178"/>
         <source>The CSV files could not be written: %1</source>
         <translation>Impossibile scrivere i file CSV: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1175"/>
+        <location filename="../ui/review_page.cpp" line="1180"/>
         <source>Stride table and summary written beside %1</source>
         <translation>Tabella dei cicli e riepilogo scritti accanto a %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1180"/>
+        <location filename="../ui/review_page.cpp" line="1185"/>
         <source>BIDS dataset folder</source>
         <translation>Cartella del dataset BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1183"/>
         <location filename="../ui/review_page.cpp" line="1188"/>
+        <location filename="../ui/review_page.cpp" line="1193"/>
         <source>BIDS</source>
         <translation>BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1183"/>
+        <location filename="../ui/review_page.cpp" line="1188"/>
         <source>Subject label (letters and digits):</source>
         <translation>Etichetta del soggetto (lettere e cifre):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1188"/>
+        <location filename="../ui/review_page.cpp" line="1193"/>
         <source>The BIDS files could not be written: %1</source>
         <translation>Impossibile scrivere i file BIDS: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1190"/>
+        <location filename="../ui/review_page.cpp" line="1195"/>
         <source>BIDS motion files written to %1</source>
         <translation>File BIDS motion scritti in %1</translation>
     </message>

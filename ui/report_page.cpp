@@ -1,5 +1,6 @@
 #include "report_page.h"
 
+#include <QDateTime>
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QHBoxLayout>
@@ -10,6 +11,7 @@
 #include <QVBoxLayout>
 
 #include "app_settings.h"
+#include "io/workspace.h"
 #include "report_labels.h"
 #include "review_page.h"
 #include "workflow.h"
@@ -30,14 +32,18 @@ ReportPage::ReportPage(ReviewPage* review, QWidget* parent) : QWidget(parent), m
   m_interpretation->setPlaceholderText(
       tr("Printed in the report's interpretation box. Left empty, the box is there to be written by hand."));
   m_interpretation->setMinimumHeight(120);
+  m_kept = new QLabel;
+  m_kept->setWordWrap(true);
   auto* form = new QFormLayout;
   form->addRow(tr("Clinician"), m_clinician);
   form->addRow(tr("Clinical interpretation"), m_interpretation);
+  form->addRow(QString(), m_kept);
   // Large buttons, as on the Recording page: the step's two actions.
   m_pdf = new QPushButton(tr("Save the report (PDF)…"));
   m_csv = new QPushButton(tr("Export the strides (CSV)…"));
   for (QPushButton* b : {m_pdf, m_csv}) b->setMinimumHeight(44);
   connect(m_pdf, &QPushButton::clicked, m_review, &ReviewPage::chooseAndExportPdf);
+  connect(m_pdf, &QPushButton::clicked, this, &ReportPage::keepInterpretation);
   connect(m_csv, &QPushButton::clicked, m_review, &ReviewPage::chooseAndExportCsv);
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(m_pdf);
@@ -53,7 +59,8 @@ ReportPage::ReportPage(ReviewPage* review, QWidget* parent) : QWidget(parent), m
   connect(m_clinician, &QLineEdit::editingFinished, this, [this] { AppSettings::setClinician(m_clinician->text()); });
   connect(m_interpretation, &QPlainTextEdit::textChanged, this, [this] { passNotes(); });
   connect(m_review, &ReviewPage::recordingOpened, this, [this] {
-    m_interpretation->clear();  // another walk: its own interpretation
+    keepInterpretation();  // the walk's before this one's
+    loadInterpretation();  // another walk: its own interpretation
     refresh();
   });
   passNotes();
@@ -90,9 +97,58 @@ QString ReportPage::subjectText() const {
   return m_subject->text();
 }
 
+QString ReportPage::interpretation() const {
+  return m_interpretation->toPlainText();
+}
+
+QString ReportPage::keptText() const {
+  return m_kept->text();
+}
+
+void ReportPage::loadInterpretation() {
+  m_interpretationSession = m_review->openSessionId();
+  m_keptInterpretation.clear();
+  m_kept->clear();
+  if (m_interpretationSession > 0) {
+    auto written = m_review->workspace()->interpretationsOf(m_interpretationSession);
+    if (!written) {
+      m_kept->setText(tr("The session's interpretation could not be read: %1")
+                          .arg(QString::fromStdString(written.error().describe())));
+    } else if (!written->empty()) {
+      m_keptInterpretation = QString::fromStdString(written->back().text);
+      const QString iso = QString::fromStdString(written->back().written);
+      const QDateTime when = QDateTime::fromString(iso, Qt::ISODate);
+      m_kept->setText(tr("Kept with the session, written %1.")
+                          .arg(when.isValid() ? when.toLocalTime().toString(QStringLiteral("yyyy-MM-dd HH:mm")) : iso));
+    }
+  } else if (m_review->hasReport()) {
+    m_kept->setText(tr("This walk is no session of the workspace: its interpretation is in its PDF only."));
+  }
+  m_interpretation->setPlainText(m_keptInterpretation);
+}
+
+void ReportPage::keepInterpretation() {
+  const QString text = m_interpretation->toPlainText().trimmed();
+  if (m_interpretationSession <= 0 || !m_review->workspace() || text == m_keptInterpretation) return;
+  const Interpretation interpretation{
+      m_interpretationSession, m_clinician->text().trimmed().toStdString(), text.toStdString(), {}};
+  if (auto ok = m_review->workspace()->storeInterpretation(interpretation); !ok) {
+    m_kept->setText(
+        tr("The interpretation was not kept in the workspace: %1").arg(QString::fromStdString(ok.error().describe())));
+    return;
+  }
+  m_keptInterpretation = text;
+  m_kept->setText(tr("Kept with the session."));
+}
+
 void ReportPage::showEvent(QShowEvent* event) {
   QWidget::showEvent(event);
   refresh();
+}
+
+void ReportPage::hideEvent(QHideEvent* event) {
+  keepInterpretation();  // the step left: what was written stays
+  QWidget::hideEvent(event);
 }
 
 void ReportPage::passNotes() {

@@ -2,6 +2,8 @@
 
 #include <QWidget>
 
+#include <cstdint>
+
 class QLabel;
 class QLineEdit;
 class QPlainTextEdit;
@@ -13,7 +15,9 @@ class ReviewPage;
 
 // The workflow's last step: the report of the walk open in Review. The clinician's name and interpretation
 // go into the PDF (the header's "Clinician" line, the interpretation box); the PDF and the stride CSV are
-// written from here as from Review's buttons. The name is kept for the next report (AppSettings).
+// written from here as from Review's buttons. The name is kept for the next report (AppSettings); the
+// interpretation of a session's walk is kept with the session in the workspace (when the report is saved,
+// when the step is left, when another walk is opened), and comes back when the walk is reviewed again.
 class ReportPage : public QWidget {
   Q_OBJECT
 
@@ -25,19 +29,28 @@ class ReportPage : public QWidget {
   void setClinician(const QString& name);
   void setInterpretation(const QString& text);
   [[nodiscard]] QString subjectText() const;
+  [[nodiscard]] QString interpretation() const;
+  [[nodiscard]] QString keptText() const;
+  // The interpretation into the workspace, if it belongs to a session's walk and changed since it was kept.
+  void keepInterpretation();
   [[nodiscard]] QPushButton* pdfButton() const { return m_pdf; }
   [[nodiscard]] QPushButton* csvButton() const { return m_csv; }
 
  protected:
   void showEvent(QShowEvent* event) override;
+  void hideEvent(QHideEvent* event) override;
 
  private:
   void passNotes();
+  void loadInterpretation();
 
   ReviewPage* m_review;
   QLabel* m_subject = nullptr;
   QLineEdit* m_clinician = nullptr;
   QPlainTextEdit* m_interpretation = nullptr;
+  QLabel* m_kept = nullptr;                  // where the interpretation is kept, or why it is not
+  std::int64_t m_interpretationSession = 0;  // the session the interpretation is of (0: none)
+  QString m_keptInterpretation;              // as the workspace has it
   QPushButton* m_pdf = nullptr;
   QPushButton* m_csv = nullptr;
 };

@@ -280,6 +280,11 @@ void ReviewPage::setSessionRecording(const QString& path, std::int64_t sessionId
   m_sessionId = sessionId;
 }
 
+std::int64_t ReviewPage::openSessionId() const {
+  if (!m_workspace || m_sessionId <= 0 || m_sessionRecording.isEmpty() || m_context.recordingFile.isEmpty()) return 0;
+  return QFileInfo(m_context.recordingFile) == QFileInfo(m_sessionRecording) ? m_sessionId : 0;
+}
+
 // The session's analysis into the workspace (its latest is the visit's), without the path (the recording's
 // to recompute: an hour's is megabytes), then the visits again. Only for the recording the session made.
 void ReviewPage::storeSessionAnalysis() {

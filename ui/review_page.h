@@ -66,6 +66,9 @@ class ReviewPage : public QWidget {
   // The recording a session just made (the Recording page's): its analysis, as the clinician leaves it
   // (corrections included), is stored in the workspace as the session's, and the Visits tab shows it.
   void setSessionRecording(const QString& path, std::int64_t sessionId);
+  // The workspace's session whose recording is open, or 0 (a file opened by hand is no session's).
+  [[nodiscard]] std::int64_t openSessionId() const;
+  [[nodiscard]] Workspace* workspace() const { return m_workspace; }
   [[nodiscard]] VisitsView* visitsView() const { return m_visits; }
 
   void selectStride(std::optional<std::size_t> stride);

@@ -59,6 +59,13 @@ ALTER TABLE gait_model ADD COLUMN r2 REAL;
     R"sql(
 ALTER TABLE gait_model ADD COLUMN algorithm_version TEXT NOT NULL DEFAULT '';
 )sql",
+    // 4 -> 5: the clinician's interpretation of a session's walk, as the report prints it; every one written
+    // is kept (the latest is the session's).
+    R"sql(
+CREATE TABLE interpretation(
+  id INTEGER PRIMARY KEY, session_id INTEGER NOT NULL REFERENCES session(id), clinician TEXT NOT NULL DEFAULT '',
+  text TEXT NOT NULL, written TEXT NOT NULL);
+)sql",
 };
 
 constexpr int kFields = 11;  // device time, acc xyz, gyr xyz, mag xyz (NaN: none), seq (-1: none)
@@ -277,6 +284,32 @@ Result<std::vector<StoredAnalysis>> Workspace::analysesOf(std::int64_t sessionId
   return out;
 }
 
+Result<void> Workspace::storeInterpretation(const Interpretation& interpretation) {
+  auto st = m_db.prepare("INSERT INTO interpretation(session_id, clinician, text, written) VALUES(?, ?, ?, ?)");
+  if (!st) return tl::unexpected(st.error());
+  const std::string written = interpretation.written.empty() ? isoTimestampNow() : interpretation.written;
+  st->bind(1, interpretation.sessionId).bind(2, interpretation.clinician).bind(3, interpretation.text).bind(4, written);
+  if (auto ok = st->run(); !ok) return ok;
+  return audit("interpretation written",
+               "session " + std::to_string(interpretation.sessionId) + ", by " +
+                   (interpretation.clinician.empty() ? "(no name)" : interpretation.clinician));
+}
+
+Result<std::vector<Interpretation>> Workspace::interpretationsOf(std::int64_t sessionId) {
+  auto st =
+      m_db.prepare("SELECT session_id, clinician, text, written FROM interpretation WHERE session_id = ? ORDER BY id");
+  if (!st) return failure<std::vector<Interpretation>>(st.error());
+  st->bind(1, sessionId);
+  std::vector<Interpretation> out;
+  while (true) {
+    auto row = st->step();
+    if (!row) return failure<std::vector<Interpretation>>(row.error());
+    if (!*row) break;
+    out.push_back({st->integer(0), st->text(1), st->text(2), st->text(3)});
+  }
+  return out;
+}
+
 Result<std::int64_t> Workspace::beginRecording(std::int64_t sessionId, const std::string& placement,
                                                const std::string& device) {
   auto st = m_db.prepare("INSERT INTO recording(session_id, placement, device, started) VALUES(?, ?, ?, ?)");
@@ -409,7 +442,7 @@ Result<std::optional<Calibration>> Workspace::latestCalibration(const std::strin
 namespace {
 
 // "0.4.1" -> "0.4": what a fitted model depends on. A patch version changes only what no fitted model reads
-// (0.4.1: the foot's height).
+// (0.4.1 and 0.4.2: the foot's height).
 std::string majorMinor(std::string_view version) {
   const std::size_t first = version.find('.');
   return std::string(first == std::string_view::npos ? version : version.substr(0, version.find('.', first + 1)));
@@ -526,12 +559,19 @@ Result<nlohmann::ordered_json> Workspace::exportPatient(std::int64_t patientId) 
       analyses.push_back(
           {{"algorithm_version", a.algorithmVersion}, {"created", a.created}, {"result_json", a.resultJson}});
     }
+    auto written = interpretationsOf(s.id);  // oldest first: the latest stays the latest on import
+    if (!written) return failure<nlohmann::ordered_json>(written.error());
+    nlohmann::ordered_json interpretations = nlohmann::ordered_json::array();
+    for (const Interpretation& i : *written) {
+      interpretations.push_back({{"clinician", i.clinician}, {"text", i.text}, {"written", i.written}});
+    }
     out["sessions"].push_back({{"date", s.date},
                                {"protocol", s.protocol},
                                {"placement", s.placement},
                                {"device", s.device},
                                {"recordings", recordings},
-                               {"analyses", analyses}});
+                               {"analyses", analyses},
+                               {"interpretations", interpretations}});
   }
   // The personal stride-length models, every one (oldest first: the latest stays the latest on import).
   auto models = m_db.prepare(
@@ -574,6 +614,7 @@ struct ImportedSession {
   SessionRecord session;
   std::vector<ImportedRecording> recordings;
   std::vector<ImportedAnalysis> analyses;
+  std::vector<Interpretation> interpretations;
 };
 struct ImportedPatient {
   Patient patient;
@@ -624,6 +665,10 @@ Result<ImportedPatient> readPatientExport(const nlohmann::ordered_json& in) {
       for (const auto& a : s.value("analyses", nlohmann::ordered_json::array())) {
         session.analyses.push_back({a.at("algorithm_version").get<std::string>(), a.at("created").get<std::string>(),
                                     a.at("result_json").get<std::string>()});
+      }
+      for (const auto& i : s.value("interpretations", nlohmann::ordered_json::array())) {
+        session.interpretations.push_back(
+            {0, i.value("clinician", ""), i.at("text").get<std::string>(), i.at("written").get<std::string>()});
       }
       out.sessions.push_back(std::move(session));
     }
@@ -683,6 +728,10 @@ Result<std::int64_t> Workspace::importPatient(const nlohmann::ordered_json& in) 
           !ok) {
         return failure<std::int64_t>(ok.error());
       }
+    }
+    for (Interpretation& i : s.interpretations) {
+      i.sessionId = *sessionId;
+      if (auto ok = storeInterpretation(i); !ok) return failure<std::int64_t>(ok.error());
     }
   }
   for (GaitModel& model : imported->models) {

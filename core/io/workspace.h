@@ -45,6 +45,14 @@ struct StoredAnalysis {
   std::string resultJson;
 };
 
+// The clinician's interpretation of a session's walk, as its report prints it (the Report step's).
+struct Interpretation {
+  std::int64_t sessionId = 0;
+  std::string clinician;
+  std::string text;
+  std::string written;  // ISO-8601; empty when storing: now
+};
+
 // A person's constant of a stride-length model (stride_models.h), fitted on a walk of known distance.
 struct GaitModel {
   std::int64_t id = 0;
@@ -83,7 +91,7 @@ struct AuditEntry {
 // finished (a crash) is found at the next start and recovered, never lost.
 class Workspace {
  public:
-  static constexpr int kSchemaVersion = 4;
+  static constexpr int kSchemaVersion = 5;
 
   static Result<Workspace> open(const std::string& path);
   [[nodiscard]] int schemaVersion() const { return m_version; }
@@ -96,6 +104,10 @@ class Workspace {
   Result<std::int64_t> addSession(const SessionRecord& session);
   Result<std::vector<SessionRecord>> sessionsOf(std::int64_t patientId);
 
+  // Every interpretation written is kept (audited), the latest being the session's: a report reissued with a
+  // changed interpretation leaves the earlier one on record.
+  Result<void> storeInterpretation(const Interpretation& interpretation);
+  Result<std::vector<Interpretation>> interpretationsOf(std::int64_t sessionId);  // oldest first
   Result<std::int64_t> beginRecording(std::int64_t sessionId, const std::string& placement, const std::string& device);
   Result<void> appendSamples(std::int64_t recordingId, const std::vector<DeviceSample>& samples);
   Result<void> finishRecording(std::int64_t recordingId);

@@ -2,6 +2,7 @@
 // survive a crash, results, calibrations per unit, the append-only audit log, export and import.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <optional>
 
@@ -84,11 +85,11 @@ TEST(Workspace, MigratesVersionOneAndStoresGaitModels) {
   }
   {  // back to version 1, as a workspace of the previous release would be
     auto db = SqliteDb::open(file);
-    ASSERT_TRUE(db->exec("DROP TABLE gait_model; PRAGMA user_version=1;"));
+    ASSERT_TRUE(db->exec("DROP TABLE interpretation; DROP TABLE gait_model; PRAGMA user_version=1;"));
   }
   auto ws = Workspace::open(file);
   ASSERT_TRUE(ws) << ws.error().describe();
-  EXPECT_EQ(ws->schemaVersion(), 4);
+  EXPECT_EQ(ws->schemaVersion(), Workspace::kSchemaVersion);
   auto patients = ws->findPatients("P-7");
   ASSERT_TRUE(patients);
   ASSERT_EQ(patients->size(), 1u);
@@ -143,13 +144,14 @@ TEST(Workspace, MigratesVersionTwoAndStoresASpeedRegression) {
   {  // back to version 2, as a workspace of the previous release would be
     auto db = SqliteDb::open(file);
     ASSERT_TRUE(
-        db->exec("ALTER TABLE gait_model DROP COLUMN slope_m_per_mps; ALTER TABLE gait_model DROP COLUMN "
+        db->exec("DROP TABLE interpretation; ALTER TABLE gait_model DROP COLUMN slope_m_per_mps; ALTER TABLE "
+                 "gait_model DROP COLUMN "
                  "intercept_m; ALTER TABLE gait_model DROP COLUMN r2; ALTER TABLE gait_model DROP COLUMN "
                  "algorithm_version; PRAGMA user_version=2;"));
   }
   auto ws = Workspace::open(file);
   ASSERT_TRUE(ws) << ws.error().describe();
-  EXPECT_EQ(ws->schemaVersion(), 4);
+  EXPECT_EQ(ws->schemaVersion(), Workspace::kSchemaVersion);
   auto constant = ws->latestGaitModel(id, "shank_right");
   ASSERT_TRUE(constant && constant->has_value());
   EXPECT_DOUBLE_EQ((*constant)->k, 0.91);
@@ -198,11 +200,13 @@ TEST(Workspace, ModelsKeepTheAlgorithmThatFittedThem) {
   }
   {  // back to version 3, as a workspace of the previous release would be
     auto db = SqliteDb::open(file);
-    ASSERT_TRUE(db->exec("ALTER TABLE gait_model DROP COLUMN algorithm_version; PRAGMA user_version=3;"));
+    ASSERT_TRUE(
+        db->exec("DROP TABLE interpretation; ALTER TABLE gait_model DROP COLUMN algorithm_version; "
+                 "PRAGMA user_version=3;"));
   }
   auto ws = Workspace::open(file);
   ASSERT_TRUE(ws) << ws.error().describe();
-  EXPECT_EQ(ws->schemaVersion(), 4);
+  EXPECT_EQ(ws->schemaVersion(), Workspace::kSchemaVersion);
   auto old = ws->latestGaitModel(id, "waist");
   ASSERT_TRUE(old && old->has_value());
   EXPECT_EQ((*old)->algorithmVersion, "");
@@ -281,6 +285,41 @@ TEST(Workspace, PatientsSessionsAndTheAuditLog) {
   EXPECT_FALSE(db->exec("DELETE FROM audit"));
 }
 
+// A clinician's interpretation is kept with its session, every version of it, and each one written is in the
+// audit log; a workspace of the previous release (schema 4) gains the table.
+TEST(Workspace, KeepsEveryInterpretationOfASession) {
+  TempDir dir;
+  const std::string file = (dir.path / "w.sqlite").string();
+  std::int64_t session = 0;
+  {
+    auto ws = Workspace::open(file);
+    auto patient =
+        ws->addPatient(Patient{0, "P-9", "", std::nullopt, "", std::nullopt, std::nullopt, std::nullopt, ""});
+    session = *ws->addSession({0, *patient, "2026-12-15T09:00:00Z", "10 m walk", "foot_right", "", std::nullopt});
+  }
+  {  // back to version 4, as a workspace of the previous release would be
+    auto db = SqliteDb::open(file);
+    ASSERT_TRUE(db->exec("DROP TABLE interpretation; PRAGMA user_version=4;"));
+  }
+  auto ws = Workspace::open(file);
+  ASSERT_TRUE(ws) << ws.error().describe();
+  EXPECT_EQ(ws->schemaVersion(), Workspace::kSchemaVersion);
+  EXPECT_TRUE(ws->interpretationsOf(session)->empty());
+  ASSERT_TRUE(ws->storeInterpretation({session, "Dr B. Weber", "Antalgic gait, left.", ""}));
+  ASSERT_TRUE(ws->storeInterpretation({session, "", "Antalgic gait, left; stance 64 %.", ""}));
+  auto written = ws->interpretationsOf(session);
+  ASSERT_EQ(written->size(), 2u);
+  EXPECT_EQ(written->back().text, "Antalgic gait, left; stance 64 %.");
+  EXPECT_FALSE(written->back().written.empty());  // dated now
+  EXPECT_TRUE(ws->interpretationsOf(session + 1)->empty());
+  auto log = ws->auditLog();
+  const auto entries = std::count_if(log->begin(), log->end(), [&](const AuditEntry& e) {
+    return e.action == "interpretation written" && e.details.starts_with("session " + std::to_string(session));
+  });
+  EXPECT_EQ(entries, 2);
+  EXPECT_EQ(log->back().details, "session " + std::to_string(session) + ", by (no name)");
+}
+
 TEST(Workspace, AnUnfinishedRecordingIsRecoveredWhole) {
   TempDir dir;
   const std::string file = (dir.path / "w.sqlite").string();
@@ -320,6 +359,8 @@ TEST(Workspace, ResultsCalibrationsAndExportImport) {
   ASSERT_TRUE(a->appendSamples(*recording, samples(40, 0)));
   ASSERT_TRUE(a->finishRecording(*recording));
   ASSERT_TRUE(a->storeAnalysis(*session, *recording, "{\"format\": \"passo-analysis\"}", "0.1.0"));
+  ASSERT_TRUE(a->storeInterpretation({*session, "Dr A. Rossi", "Slow, symmetric gait.", "2026-12-01T10:00:00Z"}));
+  ASSERT_TRUE(a->storeInterpretation({*session, "Dr A. Rossi", "Slow, symmetric gait; review in 3 months.", ""}));
   ASSERT_TRUE(a->storeCalibration("imu-3", "{\"created\": \"first\"}"));
   ASSERT_TRUE(a->storeCalibration("imu-3", "{\"created\": \"second\"}"));
   auto cals = a->calibrationsOf("imu-3");
@@ -343,6 +384,14 @@ TEST(Workspace, ResultsCalibrationsAndExportImport) {
   ASSERT_EQ(moved->size(), 1u);
   EXPECT_EQ(moved->front().resultJson, "{\"format\": \"passo-analysis\"}");
   EXPECT_EQ(moved->front().created, a->analysesOf(*session)->front().created);
+  // And its interpretations, the earlier one too, each dated when it was written.
+  auto written = b->interpretationsOf(sessions->front().id);
+  ASSERT_TRUE(written);
+  ASSERT_EQ(written->size(), 2u);
+  EXPECT_EQ(written->front().written, "2026-12-01T10:00:00Z");
+  EXPECT_EQ(written->back().text, "Slow, symmetric gait; review in 3 months.");
+  EXPECT_EQ(written->back().clinician, "Dr A. Rossi");
+  EXPECT_EQ(written->back().written, a->interpretationsOf(*session)->back().written);
   EXPECT_FALSE(b->importPatient(nlohmann::ordered_json{{"format", "other"}}));
   // Read whole before anything is written: a pseudonym already there, or an export cut in its last
   // recording, leaves the workspace as it was.

@@ -1060,6 +1060,50 @@ class ReviewTest : public QObject {
              qPrintable(next));
   }
 
+  // The interpretation of a session's walk is kept with the session: written, left, and found again when the
+  // walk is reviewed again; a walk that is no session's starts empty and says where its interpretation is.
+  void theInterpretationIsKeptWithTheSession() {
+    auto ws = Workspace::open(m_dir.filePath(QStringLiteral("interpreted.passo")).toStdString());
+    QVERIFY(ws);
+    auto patient =
+        ws->addPatient(Patient{0, "P-0401", "", std::nullopt, "", std::nullopt, std::nullopt, std::nullopt, ""});
+    auto session = ws->addSession({0, *patient, "2026-12-15T09:00:00Z", "10 m walk", "foot_right", "", std::nullopt});
+    QVERIFY(session);
+    ReviewPage review;
+    review.setWorkspace(&*ws);
+    ReportPage report(&review);
+    review.setSessionRecording(m_walk, *session);
+    QString error;
+    QVERIFY2(review.openRecording(m_walk, &error), qPrintable(error));
+    QVERIFY(report.interpretation().isEmpty() && report.keptText().isEmpty());
+    const QString text = QStringLiteral("Antalgic gait on the left; stance 64 %. Review in 3 months.");
+    report.setClinician(QStringLiteral("Dr B. Weber"));
+    report.setInterpretation(text);
+    report.keepInterpretation();
+    report.keepInterpretation();  // unchanged: not written twice
+    auto written = ws->interpretationsOf(*session);
+    QVERIFY(written);
+    QCOMPARE(written->size(), std::size_t{1});
+    QCOMPARE(QString::fromStdString(written->back().text), text);
+    QCOMPARE(QString::fromStdString(written->back().clinician), QStringLiteral("Dr B. Weber"));
+    QVERIFY2(report.keptText().contains(QStringLiteral("Kept with the session")), qPrintable(report.keptText()));
+
+    const QString other = m_dir.filePath(QStringLiteral("not_a_session.csv"));
+    QFile::remove(other);
+    QVERIFY(QFile::copy(m_walk, other));
+    QVERIFY2(review.openRecording(other, &error), qPrintable(error));
+    QVERIFY(report.interpretation().isEmpty());
+    QVERIFY2(report.keptText().contains(QStringLiteral("no session")), qPrintable(report.keptText()));
+    report.setInterpretation(QStringLiteral("A walk outside the workspace."));
+    QVERIFY2(review.openRecording(m_walk, &error), qPrintable(error));  // back to the session's walk
+    QCOMPARE(report.interpretation(), text);
+    QVERIFY2(report.keptText().contains(QStringLiteral("written 20")), qPrintable(report.keptText()));
+    QCOMPARE(ws->interpretationsOf(*session)->size(), std::size_t{1});  // the other walk's went nowhere
+    report.setInterpretation(text + QStringLiteral(" Orthotic advised."));
+    QVERIFY2(review.openRecording(other, &error), qPrintable(error));  // leaving it keeps the change
+    QCOMPARE(ws->interpretationsOf(*session)->size(), std::size_t{2});
+  }
+
   // A gait-cycle plot's title in a narrow pane: Italian's "Beccheggio del piede: media ± DS di 7 cicli" was
   // cut with an ellipsis at 70 % of its size; it now breaks after its colon and reads whole at 85 % or
   // more, and a wide pane keeps it on one line. The cycle's ticks are its quarters.
