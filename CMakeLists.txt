@@ -32,8 +32,8 @@ set(PASSO_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "Pub
 
 if(PASSO_BUILD_GUI)
   # Found once here: Qt's imported targets are directory-scoped and needed by every layer above io.
-  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts OpenGL OpenGLWidgets SerialPort Test
-                                           LinguistTools)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts OpenGL OpenGLWidgets SerialPort Pdf PdfWidgets
+                                           Test LinguistTools)
 endif()
 
 add_subdirectory(core)

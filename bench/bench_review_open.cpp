@@ -1,9 +1,11 @@
 // Opening one hour of walking (200 Hz, 720 k samples) in Review: reading the CSV, the foot analysis, and
 // every view (charts, stride table, 3D path data). Qt offscreen; issue 7 asks under 2 s. The file is what
-// a device session is: raw counts, 30 bytes a sample.
+// a device session is: raw counts, 30 bytes a sample. And the report of that hour, as the Report step's
+// preview writes it.
 #include <benchmark/benchmark.h>
 
 #include <QApplication>
+#include <QFileInfo>
 #include <QTemporaryDir>
 
 #include <cmath>
@@ -49,6 +51,23 @@ void BM_ReviewOpenOneHour(benchmark::State& state) {
   state.counters["peak_rss_MB"] = passo::bench::peakMemoryMb();
 }
 BENCHMARK(BM_ReviewOpenOneHour)->Unit(benchmark::kMillisecond)->Iterations(5);
+
+// The Report step's preview of that hour: the PDF written as Save writes it (what a clinician waits for
+// after the typing stops; rendering the pages is Qt PDF's, page by page as they come into view).
+void BM_ReportPdfOneHour(benchmark::State& state) {
+  QTemporaryDir dir;
+  const QString path = hourOfWalkingCsv(dir);
+  passo::ReviewPage page;
+  QString error;
+  if (!page.openRecording(path, &error)) state.SkipWithError(error.toStdString().c_str());
+  page.setReportNotes(QStringLiteral("Dr A. Rossi"), QStringLiteral("An hour of walking."));
+  const QString pdf = dir.filePath(QStringLiteral("report.pdf"));
+  for (auto _ : state) {
+    if (!page.exportPdf(pdf, &error)) state.SkipWithError(error.toStdString().c_str());
+  }
+  state.counters["pdf_kB"] = static_cast<double>(QFileInfo(pdf).size()) / 1024;
+}
+BENCHMARK(BM_ReportPdfOneHour)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 

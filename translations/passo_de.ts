@@ -1898,79 +1898,117 @@
 <context>
     <name>passo::ReportPage</name>
     <message>
-        <location filename="../ui/report_page.cpp" line="29"/>
+        <location filename="../ui/report_page.cpp" line="34"/>
         <source>e.g. Dr A. Rossi</source>
         <translation>z. B. Dr. A. Rossi</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="32"/>
+        <location filename="../ui/report_page.cpp" line="37"/>
         <source>Printed in the report&apos;s interpretation box. Left empty, the box is there to be written by hand.</source>
         <translation>Wird in das Beurteilungsfeld des Befunds gedruckt. Leer bleibt das Feld zum Ausfüllen von Hand.</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="37"/>
+        <location filename="../ui/report_page.cpp" line="42"/>
         <source>Clinician</source>
         <translation>Untersucher</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="38"/>
+        <location filename="../ui/report_page.cpp" line="43"/>
         <source>Clinical interpretation</source>
         <translation>Klinische Beurteilung</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="41"/>
+        <location filename="../ui/report_page.cpp" line="46"/>
         <source>Save the report (PDF)…</source>
         <translation>Befund speichern (PDF)…</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="42"/>
+        <location filename="../ui/report_page.cpp" line="47"/>
         <source>Export the strides (CSV)…</source>
         <translation>Doppelschritte exportieren (CSV)…</translation>
     </message>
     <message>
         <location filename="../ui/report_page.cpp" line="74"/>
+        <source>Page width</source>
+        <translation>Seitenbreite</translation>
+    </message>
+    <message>
+        <location filename="../ui/report_page.cpp" line="75"/>
+        <source>Whole page</source>
+        <translation>Ganze Seite</translation>
+    </message>
+    <message>
+        <location filename="../ui/report_page.cpp" line="112"/>
         <source>No walk to report yet: record one, or open a recording, and review it.</source>
         <translation>Noch kein Gang für einen Befund: nehmen Sie einen auf oder öffnen Sie eine Aufnahme und werten Sie sie aus.</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="79"/>
+        <location filename="../ui/report_page.cpp" line="113"/>
+        <source>The report&apos;s pages show here once a walk is reviewed.</source>
+        <translation>Die Seiten des Befunds erscheinen hier, sobald ein Gang geprüft ist.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report_page.cpp" line="118"/>
         <source>no patient</source>
         <translation>kein Patient</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="79"/>
+        <location filename="../ui/report_page.cpp" line="118"/>
         <source>patient %1</source>
         <translation>Patient %1</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="82"/>
+        <location filename="../ui/report_page.cpp" line="121"/>
         <source>The report of %1 (%2), as reviewed: the corrections made in Review are in it.</source>
         <translation>Der Befund von %1 (%2), wie ausgewertet: die Korrekturen der Auswertung sind enthalten.</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="114"/>
+        <location filename="../ui/report_page.cpp" line="153"/>
         <source>The session&apos;s interpretation could not be read: %1</source>
         <translation>Die Beurteilung der Sitzung konnte nicht gelesen werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="118"/>
+        <location filename="../ui/report_page.cpp" line="159"/>
         <source>Kept with the session, written %1.</source>
         <translation>Bei der Sitzung gespeichert, geschrieben am %1.</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="121"/>
+        <location filename="../ui/report_page.cpp" line="163"/>
         <source>This walk is no session of the workspace: its interpretation is in its PDF only.</source>
         <translation>Diese Aufnahme ist keine Sitzung des Arbeitsbereichs: ihre Beurteilung steht nur in ihrem PDF.</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="133"/>
+        <location filename="../ui/report_page.cpp" line="175"/>
         <source>The interpretation was not kept in the workspace: %1</source>
         <translation>Die Beurteilung wurde nicht im Arbeitsbereich gespeichert: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="137"/>
+        <location filename="../ui/report_page.cpp" line="179"/>
         <source>Kept with the session.</source>
         <translation>Bei der Sitzung gespeichert.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report_page.cpp" line="191"/>
+        <source>No preview: no temporary folder (%1).</source>
+        <translation>Keine Vorschau: kein temporärer Ordner (%1).</translation>
+    </message>
+    <message>
+        <location filename="../ui/report_page.cpp" line="199"/>
+        <source>No preview: the report could not be written: %1</source>
+        <translation>Keine Vorschau: der Befund konnte nicht geschrieben werden: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/report_page.cpp" line="203"/>
+        <source>No preview: the report&apos;s PDF could not be read back.</source>
+        <translation>Keine Vorschau: das PDF des Befunds konnte nicht wieder gelesen werden.</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../ui/report_page.cpp" line="206"/>
+        <source>The report as it will be saved: %n page(s).</source>
+        <translation>
+            <numerusform>Der Befund, wie er gespeichert wird: %n Seite.</numerusform>
+            <numerusform>Der Befund, wie er gespeichert wird: %n Seiten.</numerusform>
+        </translation>
     </message>
 </context>
 <context>

@@ -1898,79 +1898,117 @@
 <context>
     <name>passo::ReportPage</name>
     <message>
-        <location filename="../ui/report_page.cpp" line="29"/>
+        <location filename="../ui/report_page.cpp" line="34"/>
         <source>e.g. Dr A. Rossi</source>
         <translation>es. dott.ssa A. Rossi</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="32"/>
+        <location filename="../ui/report_page.cpp" line="37"/>
         <source>Printed in the report&apos;s interpretation box. Left empty, the box is there to be written by hand.</source>
         <translation>Stampata nel riquadro dell&apos;interpretazione del referto. Se vuota, il riquadro resta da compilare a mano.</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="37"/>
+        <location filename="../ui/report_page.cpp" line="42"/>
         <source>Clinician</source>
         <translation>Clinico</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="38"/>
+        <location filename="../ui/report_page.cpp" line="43"/>
         <source>Clinical interpretation</source>
         <translation>Interpretazione clinica</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="41"/>
+        <location filename="../ui/report_page.cpp" line="46"/>
         <source>Save the report (PDF)…</source>
         <translation>Salva il referto (PDF)…</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="42"/>
+        <location filename="../ui/report_page.cpp" line="47"/>
         <source>Export the strides (CSV)…</source>
         <translation>Esporta i cicli (CSV)…</translation>
     </message>
     <message>
         <location filename="../ui/report_page.cpp" line="74"/>
+        <source>Page width</source>
+        <translation>Larghezza della pagina</translation>
+    </message>
+    <message>
+        <location filename="../ui/report_page.cpp" line="75"/>
+        <source>Whole page</source>
+        <translation>Pagina intera</translation>
+    </message>
+    <message>
+        <location filename="../ui/report_page.cpp" line="112"/>
         <source>No walk to report yet: record one, or open a recording, and review it.</source>
         <translation>Nessun cammino da refertare: registratene uno, o aprite una registrazione, e rivedetelo.</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="79"/>
+        <location filename="../ui/report_page.cpp" line="113"/>
+        <source>The report&apos;s pages show here once a walk is reviewed.</source>
+        <translation>Le pagine del referto compaiono qui quando un cammino è stato rivisto.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report_page.cpp" line="118"/>
         <source>no patient</source>
         <translation>nessun paziente</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="79"/>
+        <location filename="../ui/report_page.cpp" line="118"/>
         <source>patient %1</source>
         <translation>paziente %1</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="82"/>
+        <location filename="../ui/report_page.cpp" line="121"/>
         <source>The report of %1 (%2), as reviewed: the corrections made in Review are in it.</source>
         <translation>Il referto di %1 (%2), come rivisto: contiene le correzioni fatte in Revisione.</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="114"/>
+        <location filename="../ui/report_page.cpp" line="153"/>
         <source>The session&apos;s interpretation could not be read: %1</source>
         <translation>Non è stato possibile leggere l&apos;interpretazione della sessione: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="118"/>
+        <location filename="../ui/report_page.cpp" line="159"/>
         <source>Kept with the session, written %1.</source>
         <translation>Conservata con la sessione, scritta il %1.</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="121"/>
+        <location filename="../ui/report_page.cpp" line="163"/>
         <source>This walk is no session of the workspace: its interpretation is in its PDF only.</source>
         <translation>Questo cammino non è una sessione dell&apos;archivio: la sua interpretazione è solo nel suo PDF.</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="133"/>
+        <location filename="../ui/report_page.cpp" line="175"/>
         <source>The interpretation was not kept in the workspace: %1</source>
         <translation>L&apos;interpretazione non è stata conservata nell&apos;archivio: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="137"/>
+        <location filename="../ui/report_page.cpp" line="179"/>
         <source>Kept with the session.</source>
         <translation>Conservata con la sessione.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report_page.cpp" line="191"/>
+        <source>No preview: no temporary folder (%1).</source>
+        <translation>Nessuna anteprima: nessuna cartella temporanea (%1).</translation>
+    </message>
+    <message>
+        <location filename="../ui/report_page.cpp" line="199"/>
+        <source>No preview: the report could not be written: %1</source>
+        <translation>Nessuna anteprima: non è stato possibile scrivere il referto: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/report_page.cpp" line="203"/>
+        <source>No preview: the report&apos;s PDF could not be read back.</source>
+        <translation>Nessuna anteprima: non è stato possibile rileggere il PDF del referto.</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../ui/report_page.cpp" line="206"/>
+        <source>The report as it will be saved: %n page(s).</source>
+        <translation>
+            <numerusform>Il referto come sarà salvato: %n pagina.</numerusform>
+            <numerusform>Il referto come sarà salvato: %n pagine.</numerusform>
+        </translation>
     </message>
 </context>
 <context>

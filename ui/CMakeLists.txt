@@ -1,4 +1,4 @@
-# passo_ui: Qt Widgets, Qt Charts and VTK over the core, io and device layers.
+# passo_ui: Qt Widgets, Qt Charts, Qt PDF (the report's preview) and VTK over the core, io and device layers.
 # List VTK components: a bare find_package(VTK) asks for Debian's Qt 5 modules (platform-notes.md).
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonColor FiltersSources FiltersCore RenderingCore RenderingOpenGL2
@@ -43,7 +43,7 @@ set_target_properties(passo_ui PROPERTIES AUTOMOC ON)
 target_include_directories(passo_ui PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(passo_ui PUBLIC
   passo_report passo_device passo_io passo_core
-  Qt6::Widgets Qt6::Charts Qt6::OpenGL Qt6::OpenGLWidgets
+  Qt6::Widgets Qt6::Charts Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Pdf Qt6::PdfWidgets
   ${VTK_LIBRARIES} passo_options)
 # Without the VTK auto-init the scene silently renders black (platform-notes.md).
 vtk_module_autoinit(TARGETS passo_ui MODULES ${VTK_LIBRARIES})

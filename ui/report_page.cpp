@@ -1,13 +1,17 @@
 #include "report_page.h"
 
+#include <QComboBox>
 #include <QDateTime>
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QPdfDocument>
+#include <QPdfView>
 #include <QPlainTextEdit>
 #include <QPushButton>
+#include <QTimer>
 #include <QVBoxLayout>
 
 #include "app_settings.h"
@@ -48,12 +52,43 @@ ReportPage::ReportPage(ReviewPage* review, QWidget* parent) : QWidget(parent), m
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(m_pdf);
   buttons->addWidget(m_csv);
-  auto* layout = new QVBoxLayout(this);
-  layout->addWidget(heading);
-  layout->addWidget(m_subject);
-  layout->addLayout(form);
-  layout->addLayout(buttons);
-  layout->addStretch();
+  auto* notes = new QVBoxLayout;
+  notes->addWidget(heading);
+  notes->addWidget(m_subject);
+  notes->addLayout(form);
+  notes->addLayout(buttons);
+  notes->addStretch();
+  auto* notesPanel = new QWidget;
+  notesPanel->setLayout(notes);
+  notesPanel->setMaximumWidth(560);
+
+  m_document = new QPdfDocument(this);
+  m_preview = new QPdfView;
+  m_preview->setDocument(m_document);
+  m_preview->setPageMode(QPdfView::PageMode::MultiPage);
+  m_preview->setZoomMode(QPdfView::ZoomMode::FitToWidth);
+  m_preview->setPageSpacing(12);
+  m_previewStatus = new QLabel;
+  m_previewStatus->setWordWrap(true);
+  auto* zoom = new QComboBox;
+  zoom->addItem(tr("Page width"), QVariant::fromValue(QPdfView::ZoomMode::FitToWidth));
+  zoom->addItem(tr("Whole page"), QVariant::fromValue(QPdfView::ZoomMode::FitInView));
+  connect(zoom, &QComboBox::currentIndexChanged, this,
+          [this, zoom] { m_preview->setZoomMode(zoom->currentData().value<QPdfView::ZoomMode>()); });
+  auto* previewBar = new QHBoxLayout;
+  previewBar->addWidget(m_previewStatus, 1);
+  previewBar->addWidget(zoom);
+  auto* previewColumn = new QVBoxLayout;
+  previewColumn->addLayout(previewBar);
+  previewColumn->addWidget(m_preview, 1);
+  m_previewTimer = new QTimer(this);
+  m_previewTimer->setSingleShot(true);
+  m_previewTimer->setInterval(800);
+  connect(m_previewTimer, &QTimer::timeout, this, &ReportPage::updatePreview);
+
+  auto* layout = new QHBoxLayout(this);
+  layout->addWidget(notesPanel);
+  layout->addLayout(previewColumn, 1);
 
   connect(m_clinician, &QLineEdit::textChanged, this, [this] { passNotes(); });
   connect(m_clinician, &QLineEdit::editingFinished, this, [this] { AppSettings::setClinician(m_clinician->text()); });
@@ -62,6 +97,8 @@ ReportPage::ReportPage(ReviewPage* review, QWidget* parent) : QWidget(parent), m
     keepInterpretation();  // the walk's before this one's
     loadInterpretation();  // another walk: its own interpretation
     refresh();
+    m_previewStale = true;
+    updatePreview();
   });
   passNotes();
   refresh();
@@ -73,6 +110,7 @@ void ReportPage::refresh() {
   m_csv->setEnabled(ready);
   if (!ready) {
     m_subject->setText(tr("No walk to report yet: record one, or open a recording, and review it."));
+    clearPreview(tr("The report's pages show here once a walk is reviewed."));
     return;
   }
   const ReportContext& c = m_review->reportContext();
@@ -141,9 +179,46 @@ void ReportPage::keepInterpretation() {
   m_kept->setText(tr("Kept with the session."));
 }
 
+void ReportPage::updatePreview() {
+  m_previewTimer->stop();
+  if (!isVisible()) {
+    m_previewStale = true;  // written when the step is entered: no PDF for a page nobody sees
+    return;
+  }
+  m_previewStale = false;
+  if (!m_review->hasReport()) return;  // refresh() says why
+  if (!m_previewDir.isValid()) {
+    clearPreview(tr("No preview: no temporary folder (%1).").arg(m_previewDir.errorString()));
+    return;
+  }
+  // The document lets go of the file before it is written again.
+  m_document->close();
+  const QString path = m_previewDir.filePath(QStringLiteral("report-preview.pdf"));
+  QString error;
+  if (!m_review->exportPdf(path, &error)) {
+    clearPreview(tr("No preview: the report could not be written: %1").arg(error));
+    return;
+  }
+  if (m_document->load(path) != QPdfDocument::Error::None) {
+    clearPreview(tr("No preview: the report's PDF could not be read back."));
+    return;
+  }
+  m_previewStatus->setText(tr("The report as it will be saved: %n page(s).", nullptr, m_document->pageCount()));
+}
+
+QString ReportPage::previewStatus() const {
+  return m_previewStatus->text();
+}
+
+void ReportPage::clearPreview(const QString& why) {
+  m_document->close();
+  m_previewStatus->setText(why);
+}
+
 void ReportPage::showEvent(QShowEvent* event) {
   QWidget::showEvent(event);
   refresh();
+  if (m_previewStale) updatePreview();
 }
 
 void ReportPage::hideEvent(QHideEvent* event) {
@@ -153,6 +228,8 @@ void ReportPage::hideEvent(QHideEvent* event) {
 
 void ReportPage::passNotes() {
   m_review->setReportNotes(m_clinician->text().trimmed(), m_interpretation->toPlainText().trimmed());
+  m_previewStale = true;
+  m_previewTimer->start();  // restarted by each key: written once the typing pauses
 }
 
 }  // namespace passo

@@ -1,13 +1,17 @@
 #pragma once
 
+#include <QTemporaryDir>
 #include <QWidget>
 
 #include <cstdint>
 
 class QLabel;
 class QLineEdit;
+class QPdfDocument;
+class QPdfView;
 class QPlainTextEdit;
 class QPushButton;
+class QTimer;
 
 namespace passo {
 
@@ -18,6 +22,9 @@ class ReviewPage;
 // written from here as from Review's buttons. The name is kept for the next report (AppSettings); the
 // interpretation of a session's walk is kept with the session in the workspace (when the report is saved,
 // when the step is left, when another walk is opened), and comes back when the walk is reviewed again.
+// Beside them, the PDF itself: the report written as Save would write it, rendered, so the clinician reads
+// what will be signed before saving it (rewritten when the step is entered, a walk is opened, and a moment
+// after the name or the interpretation stops changing).
 class ReportPage : public QWidget {
   Q_OBJECT
 
@@ -35,6 +42,11 @@ class ReportPage : public QWidget {
   void keepInterpretation();
   [[nodiscard]] QPushButton* pdfButton() const { return m_pdf; }
   [[nodiscard]] QPushButton* csvButton() const { return m_csv; }
+  // The preview: rewritten now if the page is shown, else when it is next shown.
+  void updatePreview();
+  [[nodiscard]] QPdfDocument* preview() const { return m_document; }
+  [[nodiscard]] QPdfView* previewView() const { return m_preview; }
+  [[nodiscard]] QString previewStatus() const;
 
  protected:
   void showEvent(QShowEvent* event) override;
@@ -43,6 +55,7 @@ class ReportPage : public QWidget {
  private:
   void passNotes();
   void loadInterpretation();
+  void clearPreview(const QString& why);
 
   ReviewPage* m_review;
   QLabel* m_subject = nullptr;
@@ -53,6 +66,12 @@ class ReportPage : public QWidget {
   QString m_keptInterpretation;              // as the workspace has it
   QPushButton* m_pdf = nullptr;
   QPushButton* m_csv = nullptr;
+  QTemporaryDir m_previewDir;  // the preview's PDF, gone with the page
+  QPdfDocument* m_document = nullptr;
+  QPdfView* m_preview = nullptr;
+  QLabel* m_previewStatus = nullptr;
+  QTimer* m_previewTimer = nullptr;  // the preview a moment after typing stops
+  bool m_previewStale = true;        // changed while the page was hidden
 };
 
 }  // namespace passo

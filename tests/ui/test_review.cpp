@@ -9,6 +9,10 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QFontMetricsF>
+#include <QPainter>
+#include <QPdfDocument>
+#include <QPdfSelection>
+#include <QPdfView>
 #include <QProcess>
 #include <QPushButton>
 #include <QRegularExpression>
@@ -64,6 +68,24 @@ QString pdfText(const QString& pdf, int page = 0) {
   process.start(tool, arguments);
   if (!process.waitForFinished(20000) || process.exitCode() != 0) return {};
   return QString::fromUtf8(process.readAllStandardOutput());
+}
+
+// `image` drawn on white paper (a PDF page renders with a transparent background).
+QImage onWhite(const QImage& image) {
+  QImage paper(image.size(), QImage::Format_RGB32);
+  paper.fill(Qt::white);
+  QPainter(&paper).drawImage(0, 0, image);
+  return paper;
+}
+
+// The share of `image`'s pixels that are dark: text, lines and plots on a page.
+double inkFraction(const QImage& image) {
+  const QImage rgb = image.convertToFormat(QImage::Format_RGB32);
+  qsizetype ink = 0;
+  for (int y = 0; y < rgb.height(); ++y) {
+    for (int x = 0; x < rgb.width(); ++x) ink += qGray(rgb.pixel(x, y)) < 160 ? 1 : 0;
+  }
+  return rgb.isNull() ? 0.0 : static_cast<double>(ink) / (static_cast<double>(rgb.width()) * rgb.height());
 }
 
 }  // namespace
@@ -1058,6 +1080,51 @@ class ReviewTest : public QObject {
     const QString next = pdfText(pdf, 1);
     QVERIFY2(!next.contains(QStringLiteral("Sentence")) && next.contains(QStringLiteral("Dr A. Rossi")),
              qPrintable(next));
+  }
+
+  // The Report step shows the PDF that Save writes, rendered: as many pages, the clinician's name and
+  // interpretation in it a moment after the typing stops; nothing is written while the step is hidden.
+  void theReportPagePreviewsThePdfItWillSave() {
+    ReviewPage review;
+    ReportPage report(&review);
+    report.resize(1400, 900);
+    report.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&report));
+    QCOMPARE(report.preview()->pageCount(), 0);
+    QVERIFY2(report.previewStatus().contains(QStringLiteral("once a walk is reviewed")),
+             qPrintable(report.previewStatus()));
+    QString error;
+    QVERIFY2(openRightFoot(review), "walk");
+    const QString pdf = m_dir.filePath(QStringLiteral("previewed.pdf"));
+    QVERIFY2(review.exportPdf(pdf, &error), qPrintable(error));
+    const auto pages = static_cast<int>(pdfText(pdf).count(QChar(u'\f')));  // pdftotext ends each page with a form feed
+    QVERIFY(pages >= 2);
+    QCOMPARE(report.preview()->pageCount(), pages);
+    QVERIFY2(report.previewStatus().contains(QStringLiteral("saved: %1 page").arg(pages)),
+             qPrintable(report.previewStatus()));
+    const QString typed = QStringLiteral("Cadence within the normal band; no change since March.");
+    report.setClinician(QStringLiteral("Dr A. Rossi"));
+    report.setInterpretation(typed);
+    QVERIFY(!report.preview()->getAllText(0).text().contains(QStringLiteral("no change since March")));  // typing
+    QTRY_VERIFY_WITH_TIMEOUT(report.preview()->getAllText(0).text().contains(QStringLiteral("no change since March")),
+                             5000);
+    QVERIFY2(report.preview()->getAllText(0).text().contains(QStringLiteral("Dr A. Rossi")),
+             qPrintable(report.preview()->getAllText(0).text()));
+    // Page 1 as the document renders it, and the view drawing it: pages with ink on white paper.
+    const QImage first = onWhite(report.preview()->render(0, QSize(827, 1170)));
+    const double pageInk = inkFraction(first);
+    QVERIFY2(pageInk > 0.02 && pageInk < 0.4, qPrintable(QString::number(pageInk)));
+    QTRY_VERIFY_WITH_TIMEOUT(inkFraction(report.previewView()->viewport()->grab().toImage()) > 0.02, 5000);
+    QDir().mkpath(QStringLiteral(PASSO_SCREENSHOT_DIR));
+    first.save(QStringLiteral(PASSO_SCREENSHOT_DIR "/report_preview_page1.png"));
+    report.grab().save(QStringLiteral(PASSO_SCREENSHOT_DIR "/report_page_preview.png"));
+    // Hidden, the step writes nothing; shown again, it catches up with what changed.
+    report.hide();
+    report.setInterpretation(QStringLiteral("Changed while the step was hidden."));
+    QTest::qWait(1200);
+    QVERIFY(report.preview()->getAllText(0).text().contains(QStringLiteral("no change since March")));
+    report.show();
+    QVERIFY(report.preview()->getAllText(0).text().contains(QStringLiteral("Changed while the step was hidden")));
   }
 
   // The interpretation of a session's walk is kept with the session: written, left, and found again when the

@@ -7,6 +7,8 @@
 #include <QImage>
 #include <QLabel>
 #include <QListWidget>
+#include <QPdfDocument>
+#include <QPdfView>
 #include <QPushButton>
 #include <QRegularExpression>
 #include <QStackedWidget>
@@ -137,6 +139,10 @@ class ReviewGlTest : public QObject {
     QVERIFY(window.reportPage()->pdfButton()->isEnabled());
     QVERIFY2(window.reportPage()->subjectText().contains(QStringLiteral("xio_short_walk.csv")),
              qPrintable(window.reportPage()->subjectText()));
+    // Beside the notes, the PDF's pages as Save writes them, drawn once they are rendered.
+    QVERIFY2(window.reportPage()->preview()->pageCount() >= 2, qPrintable(window.reportPage()->previewStatus()));
+    QTRY_VERIFY_WITH_TIMEOUT(distinctColours(window.reportPage()->previewView()->viewport()->grab().toImage()) > 20,
+                             5000);
     QVERIFY(window.grab().save(QStringLiteral(PASSO_SCREENSHOT_DIR "/report_page_demo.png")));
   }
 
