@@ -163,16 +163,15 @@ WalkTruth simulateWalk(const WalkSpec& spec, double rateHz, double gravity) {
     }
   }
 
-  WalkTruth truth;
-  const auto samples = static_cast<std::size_t>(std::floor(end * rateHz)) + 1;
-  truth.motion.reserve(samples);
-  std::size_t stance = 0;
-  for (std::size_t i = 0; i < samples; ++i) {
-    const double t = static_cast<double>(i) / rateHz;
-    while (stance < n && t >= stances[stance].toeOff && stances[stance].toeOff >= 0 &&
-           t >= stances[stance + 1].heelStrike) {
-      ++stance;
+  // The stance whose ground contact (or swing, after its toe-off) time t is in, from `from` on.
+  auto stanceAt = [&](double t, std::size_t from) {
+    while (from < n && t >= stances[from].toeOff && stances[from].toeOff >= 0 && t >= stances[from + 1].heelStrike) {
+      ++from;
     }
+    return from;
+  };
+  // The sensor's pose, angular rate and specific force at one instant, in stance `stance`.
+  auto motionAt = [&](double t, std::size_t stance) {
     double th, thd, tha, ps, psd;
     angles(t, th, thd, tha, ps, psd);
     Kinematics k;
@@ -225,6 +224,36 @@ WalkTruth simulateWalk(const WalkSpec& spec, double rateHz, double gravity) {
     m.position_m = k.p;
     m.angularRate_radps = m.sensorToNav.conjugate() * omegaNav;
     m.specificForce_mps2 = m.sensorToNav.conjugate() * (k.a + Eigen::Vector3d(0, 0, gravity));
+    return m;
+  };
+
+  // Each sample's rate and specific force are their means over the sample's interval, centred on its
+  // time: the output of a sensor with an ideal anti-aliasing filter (its delta-angle and delta-velocity
+  // over the interval, divided by it). Sampled at single instants, the heel strike's ringing (4 ms
+  // decay: content well above 100 Hz) aliased at the same phase every stride, a velocity step the
+  // samples integrate to that no real sensor shows: an ideal sensor's walk climbed 2 mm a stride at
+  // 200 Hz (41 mm over walk-120's 20 strides; 0.25 mm a stride without impacts, 0.01 at 1000 Hz).
+  // The pose stays the one at the sample's time. Where the motion is smooth, the mean differs from the
+  // instant by dt^2 / 24 times its second derivative.
+  constexpr int kSubsamples = 8;
+  WalkTruth truth;
+  const auto samples = static_cast<std::size_t>(std::floor(end * rateHz)) + 1;
+  truth.motion.reserve(samples);
+  std::size_t stance = 0;
+  for (std::size_t i = 0; i < samples; ++i) {
+    const double t = static_cast<double>(i) / rateHz;
+    const double from = std::max(0.0, t - 0.5 / rateHz), to = std::min(end, t + 0.5 / rateHz);
+    stance = stanceAt(from, stance);
+    Eigen::Vector3d rate = Eigen::Vector3d::Zero(), force = Eigen::Vector3d::Zero();
+    for (int j = 0; j < kSubsamples; ++j) {
+      const double tj = from + (j + 0.5) / kSubsamples * (to - from);
+      const MotionSample mj = motionAt(tj, stanceAt(tj, stance));
+      rate += mj.angularRate_radps;
+      force += mj.specificForce_mps2;
+    }
+    MotionSample m = motionAt(t, stanceAt(t, stance));
+    m.angularRate_radps = rate / kSubsamples;
+    m.specificForce_mps2 = force / kSubsamples;
     truth.motion.push_back(m);
   }
 

@@ -56,7 +56,8 @@ struct WalkTruth {
 // Foot motion through the seed's gait phases (Sabatini 2005: heel strike, foot-flat, heel-off, toe-off,
 // swing): heel and toe rockers as rotations about the heel and the toe on the ground, a C2 quintic swing
 // with clearance, turns during swing, slopes and stairs. Kinematically consistent: angular rate and
-// specific force are the exact derivatives of the pose. Phase timing as a share of the stride:
+// specific force are the exact derivatives of the pose, each sample's the mean over its interval (an ideal
+// sensor's anti-aliasing filter; the pose is the one at the sample's time). Phase timing as a share of the stride:
 // foot-flat at 10 %, heel-off 38 %, toe-off 60 % (Perry, Gait Analysis, 1992).
 WalkTruth simulateWalk(const WalkSpec& spec, double rateHz, double gravity);
 

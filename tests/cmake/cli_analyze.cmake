@@ -91,7 +91,7 @@ run(2 "passo-cli: bad.csv:3:3: not a number: 'zero'" analyze bad.csv --json bad.
 
 # Treadmill mode: the simulated belt at 4 km/h and 5 % grade, steady strides between 10 and 50 s.
 run(0 "" simulate treadmill -o belt --seed 3 --si)
-run(0 "treadmill: belt 4\\.0[0-2][0-9]* km/h, incline (4\\.9|5\\.0)[0-9]* % over [0-9]+ strides"
+run(0 "treadmill: belt (3\\.99[89]|4\\.0[0-2])[0-9]* km/h, incline (4\\.9|5\\.0)[0-9]* % over [0-9]+ strides"
     analyze belt.csv --treadmill --from 10 --to 50 --json belt.json)
 file(READ ${WORK}/belt.json belt)
 string(JSON beltKmh GET "${belt}" treadmill belt_speed_kmh)

@@ -44,9 +44,10 @@ double worstStanceHeightError(const NavigationSolution& nav, const SimulatedSess
 }  // namespace
 
 // The loading response's window without a vertical update (NavigationSettings::loadingResponseS, 0.1 s) is at
-// most half the stance: a foot that stands still for 0.08 s still has its height held, where the whole window
-// would leave such stances with no vertical update at all, the height free to drift with the accelerometer's
-// residual bias.
+// most half the stance: a foot that stands still for 0.08 s still gets its vertical velocity zeroed, where the
+// whole window would leave such stances with no vertical update at all, the vertical velocity left as the swing
+// ended (1.6-3.2 mm/s here with seeds 3, 8, 21; 49-52 mm/s with a 0.05 m/s^2 accelerometer drift the
+// calibration does not know, against 0.16-0.30 mm/s with the cap).
 TEST(NavigationFilter, ABriefFootFlatStillHoldsTheHeight) {
   auto session = simulateScenario("walk-120", 8);
   ASSERT_TRUE(session);
@@ -63,14 +64,20 @@ TEST(NavigationFilter, ABriefFootFlatStillHoldsTheHeight) {
   auto cut = navigate(*si, brief);
   ASSERT_TRUE(cut) << cut.error().describe();
   const double briefError = worstStanceHeightError(*cut, *session, brief);
+  double worstVerticalSpeed = 0;  // at the end of each brief stance
+  for (const Stance& st : stancesOf(brief))
+    worstVerticalSpeed = std::max(worstVerticalSpeed, std::abs(cut->velocity_mps[st.last].z()));
 
   std::cout << "[ figures ] walk-120's worst stance height error: " << 1000 * wholeError << " mm with its stances, "
-            << 1000 * briefError << " mm with 0.08 s of each\n";
-  // 52 and 81 mm (the whole loading response in each brief stance: 106 mm). The simulated walk climbs 2.6 mm a
-  // stride with its whole stances: its heel strikes' 20 Hz ringing sampled at 200 Hz, at the same phase every
-  // stride (0.25 mm a stride without it, 0.1 mm at 1000 Hz).
-  EXPECT_LT(wholeError, 0.06);
-  EXPECT_LT(briefError, 0.095);
+            << 1000 * briefError << " mm with 0.08 s of each, whose vertical velocity ends within "
+            << 1000 * worstVerticalSpeed << " mm/s\n";
+  // 0.10 mm/s (3.2 mm/s with the whole window in each brief stance). The heights: 12 and 7 mm (8.8 mm with the
+  // whole window: over 20 strides an accurate sensor hardly drifts in height either way). They were 52 and
+  // 81 mm while the simulator's samples aliased the heel strikes' ringing (walk_simulator.cpp): the walk
+  // climbed 2.6 mm a stride.
+  EXPECT_LT(worstVerticalSpeed, 0.0005);
+  EXPECT_LT(wholeError, 0.02);
+  EXPECT_LT(briefError, 0.012);
 }
 
 }  // namespace passo

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <numbers>
 
 #include "estimation/calibration.h"
@@ -91,6 +92,27 @@ TEST(WalkSimulator, ImpactsKeepOrientationAndAddOnlyVibration) {
   double peak = 0;
   for (const MotionSample& m : truth.motion) peak = std::max(peak, m.specificForce_mps2.norm());
   EXPECT_GT(peak, 15.0);  // heel strikes are felt
+}
+
+// Each sample is its interval's mean (an ideal anti-aliasing filter): at 200 Hz the heel strikes' ringing,
+// sampled at the same phase every stride, no longer integrates to a velocity step. The specific force of an
+// ideal sensor, rotated by the true attitude and integrated (trapezoids) over walk-120's 20 strides, leaves
+// the foot nearly still at the last foot-flat.
+TEST(WalkSimulator, SamplesAtTwoHundredHertzDoNotAliasTheHeelStrikes) {
+  const WalkTruth truth = simulateWalk(straightWalk(20, 120), 200, kG);
+  const std::vector<MotionSample>& m = truth.motion;
+  const double still = 0.5 * (truth.strides.back().footFlat_s + truth.strides.back().heelOff_s);
+  Eigen::Vector3d v = Eigen::Vector3d::Zero();
+  auto accelerationAt = [&](std::size_t k) {
+    return Eigen::Vector3d(m[k].sensorToNav * m[k].specificForce_mps2 - Eigen::Vector3d(0, 0, kG));
+  };
+  for (std::size_t k = 1; k < m.size() && m[k].time_s <= still; ++k)
+    v += 0.5 * (accelerationAt(k - 1) + accelerationAt(k)) * (m[k].time_s - m[k - 1].time_s);
+  std::cout << "[ figures ] walk-120 at 200 Hz, an ideal sensor: velocity at the last foot-flat " << 1000 * v.norm()
+            << " mm/s (vertical " << 1000 * v.z() << ")\n";
+  // 7.2 mm/s, 0.36 mm/s a stride (123 mm/s when each sample was the instant's; 6.2 mm/s with 32 points a
+  // sample instead of 8: the rest is the attitude turning within each interval, which the trapezoids leave out).
+  EXPECT_LT(v.norm(), 0.012);
 }
 
 TEST(WalkSimulator, StridesFollowTheSeedsTableAndStandStillAtFootFlat) {
