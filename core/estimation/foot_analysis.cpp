@@ -149,8 +149,21 @@ Result<FootAnalysis> analyzeFoot(const Recording& si, const FootAnalysisSettings
                 "to measure strides from?");
   }
 
-  auto nav = navigate(si, out.stationary, settings.navigation);
+  // The magnetometer steers the heading only when it is the site's field: calibrated, and passing the
+  // strength and dip checks at most stances. A field that fails them at most stances is not the site's,
+  // and the few stances it passes at are chance: their headings would steer the walk (an uncalibrated
+  // unit's loop at 200 Hz came out 13 % long, 1.6 % short on the gyro alone), so the walk is navigated
+  // again on the gyro alone.
+  NavigationSettings navigation = settings.navigation;
+  if (si.magNominalOnly) navigation.useMagnetometer = false;
+  auto nav = navigate(si, out.stationary, navigation);
   if (!nav) return tl::unexpected(nav.error());
+  const bool fieldDisturbed = navigation.useMagnetometer && si.hasMag() && nav->magRejected > nav->magUpdates;
+  if (fieldDisturbed) {
+    navigation.useMagnetometer = false;
+    nav = navigate(si, out.stationary, navigation);
+    if (!nav) return tl::unexpected(nav.error());
+  }
   out.navigation = std::move(*nav);
   alignToFirstStride(out.navigation, stances);
 
@@ -222,7 +235,11 @@ Result<FootAnalysis> analyzeFoot(const Recording& si, const FootAnalysisSettings
   if (out.summary.strides == 0) {
     out.warnings.push_back("no stride qualifies for the summary (all are partial, turns or low quality)");
   }
-  if (si.hasMag() && out.navigation.magRejected > out.navigation.magUpdates) {
+  if (si.hasMag() && si.magNominalOnly && settings.navigation.useMagnetometer) {
+    out.warnings.push_back(
+        "the magnetometer has no calibration (its nominal gain only, no hard- and soft-iron correction): heading "
+        "from the gyro only; calibrate it (the magnetometer rotation) to have the heading from it");
+  } else if (fieldDisturbed) {
     out.warnings.push_back("the magnetic field was disturbed at most stances: heading from the gyro only");
   }
   return out;

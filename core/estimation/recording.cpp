@@ -203,6 +203,7 @@ Result<Recording> toSi(const Recording& recording) {
   out.accUnit = *acc;
   out.gyrUnit = *gyr;
   if (out.hasMag()) {
+    if (out.magUnit == Unit::Raw) out.magNominalOnly = true;
     auto mag = scaleChannel(out.mag, out.magUnit, out.nominalGain.mag, Quantity::MagneticField, "mag");
     if (!mag) return tl::unexpected(mag.error());
     out.magUnit = *mag;

@@ -47,6 +47,10 @@ struct Recording {
   // Samples where a channel was at its limit, found in the values as the device wrote them (toSi and
   // applyCalibration set it: a calibration mixes the axes, after which a clipped axis no longer shows).
   std::vector<bool> clipped;
+  // The magnetometer's values are its counts through the nominal gain alone (toSi): no hard- and soft-iron
+  // correction, so the field it shows carries the sensor's own offset, which turns with the sensor and
+  // tilts the heading by tens of degrees as the walker turns. Not a heading reference.
+  bool magNominalOnly = false;
 
   [[nodiscard]] std::size_t size() const { return time_s.size(); }
   [[nodiscard]] bool hasMag() const { return !mag.empty(); }

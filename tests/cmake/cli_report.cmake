@@ -270,7 +270,7 @@ foreach(case "it:Velocità \\(m/s\\):Lunghezza del ciclo \\(m\\):la calibrazione
   file(READ ${WORK}/left9-${lang}.json json)
   expect_means("${text}" "${json}" "the ${lang} report" "speed_mps:2:${speedLabel}" "stride_length_m:2:${lengthLabel}")
   string(REGEX REPLACE "[ \n]+" " " oneLine "${text}")
-  if(NOT oneLine MATCHES "${calibrationLine}" OR text MATCHES "Stride length|nominal")
+  if(NOT oneLine MATCHES "${calibrationLine}" OR text MATCHES "Stride length|nominal gains")
     message(FATAL_ERROR "the ${lang} report's calibration or labels:\n${text}")
   endif()
 endforeach()

@@ -128,6 +128,56 @@ TEST(FootAnalysis, TheInFieldCalibrationGivesCentimetreStrides) {
   }
 }
 
+// The magnetometer steers the heading only as the site's field. Without its own calibration (hard and soft
+// iron) its field carries the sensor's offset, which turns with the foot: the walk is navigated on the gyro
+// alone, and says why. A calibrated one that a steel buckle, strapped on after the calibration, offsets fails
+// the strength and dip checks at most stances: the walk is navigated again on the gyro alone, rather than
+// steered by the few stances the buckle's field passed at by chance. Before (algorithm 0.4.2) the loop came out
+// 16.9 % long with the uncalibrated magnetometer and 0.46 % with the buckle; on the gyro alone -0.007 %.
+TEST(FootAnalysis, OnlyTheSitesFieldSteersTheHeading) {
+  auto session = simulateScenario("loop", 5);
+  ASSERT_TRUE(session);
+  const Calibration cal = calibrateUnitInField(5);
+  Calibration withoutMag = cal;
+  withoutMag.mag.reset();
+  auto calibrated = applyCalibration(session->recording, cal);
+  auto uncalibratedMag = applyCalibration(session->recording, withoutMag);
+  ASSERT_TRUE(calibrated && uncalibratedMag);
+  EXPECT_TRUE(uncalibratedMag->magNominalOnly);
+  EXPECT_FALSE(calibrated->magNominalOnly);
+  Recording noMagnetometer = *calibrated;
+  noMagnetometer.mag.clear();
+  Recording buckled = *calibrated;
+  for (Eigen::Vector3d& m : buckled.mag) m += Eigen::Vector3d(18, -12, 9);  // uT, fixed to the sensor
+  auto hasWarning = [](const FootAnalysis& a, const std::string& text) {
+    return std::any_of(a.warnings.begin(), a.warnings.end(),
+                       [&](const std::string& w) { return w.find(text) != std::string::npos; });
+  };
+
+  auto gyroOnly = analyzeFoot(noMagnetometer);
+  auto withField = analyzeFoot(*calibrated);
+  auto nominal = analyzeFoot(*uncalibratedMag);
+  auto disturbed = analyzeFoot(buckled);
+  ASSERT_TRUE(gyroOnly && withField && nominal && disturbed);
+  const Scored g = score(*gyroOnly, *session), f = score(*withField, *session), n = score(*nominal, *session),
+               d = score(*disturbed, *session);
+  std::printf(
+      "[ figures ] loop, unit 5: distance %+.3f %% with the calibrated field (end %.3f %%), %+.3f %% on the gyro "
+      "alone (end %.3f %%); with an uncalibrated magnetometer %+.3f %%, with a buckle's field %+.3f %%\n",
+      f.distanceErrorPct, f.endErrorPct, g.distanceErrorPct, g.endErrorPct, n.distanceErrorPct, d.distanceErrorPct);
+  EXPECT_TRUE(withField->navigation.headingFromMagnetometer);
+  EXPECT_LE(std::abs(f.distanceErrorPct), 0.3);
+  EXPECT_FALSE(nominal->navigation.headingFromMagnetometer);
+  EXPECT_EQ(nominal->navigation.magUpdates, 0u);
+  EXPECT_TRUE(hasWarning(*nominal, "the magnetometer has no calibration")) << nominal->warnings.size();
+  EXPECT_FALSE(disturbed->navigation.headingFromMagnetometer);
+  EXPECT_TRUE(hasWarning(*disturbed, "disturbed at most stances: heading from the gyro only"));
+  // Both then are the gyro-only walk.
+  EXPECT_NEAR(n.distanceErrorPct, g.distanceErrorPct, 1e-9);
+  EXPECT_NEAR(d.distanceErrorPct, g.distanceErrorPct, 1e-9);
+  EXPECT_LE(std::abs(g.distanceErrorPct), 0.3);
+}
+
 TEST(FootAnalysis, StairsAndInclinesClimbTheirHeight) {
   for (const char* name : {"stairs", "treadmill"}) {
     auto session = simulateScenario(name, 4);
