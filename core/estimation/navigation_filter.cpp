@@ -195,9 +195,14 @@ class SwingSmoother {
   explicit SwingSmoother(NavigationSolution& out) : m_out(out), m_worker([this] { run(); }) {}
   ~SwingSmoother() { finish(); }
 
+  // Waits while kMaxQueued swings wait for the worker: the smoother is the slower of the two (1.2 s an
+  // hour against the forward filter's 0.7), and each queued swing sample holds three 15x15 matrices
+  // (5.4 kB). Unbounded, the queue held up to 40 % of an hour's swings: 230-700 MB from run to run on two
+  // cores, as the scheduler went.
   void add(std::vector<SmootherStep> swing, const Vector15& correction) {
     {
-      const std::lock_guard lock(m_mutex);
+      std::unique_lock lock(m_mutex);
+      m_room.wait(lock, [this] { return m_jobs.size() < kMaxQueued; });
       m_jobs.push_back(Job{std::move(swing), correction});
     }
     m_wake.notify_one();
@@ -227,13 +232,16 @@ class SwingSmoother {
         job = std::move(m_jobs.front());
         m_jobs.pop_front();
       }
+      m_room.notify_one();
       smoothSwing(job.swing, job.correction, m_out);
     }
   }
 
   NavigationSolution& m_out;
   std::mutex m_mutex;
+  static constexpr std::size_t kMaxQueued = 8;
   std::condition_variable m_wake;
+  std::condition_variable m_room;  // the queue has room again
   std::deque<Job> m_jobs;
   bool m_done = false;
   std::thread m_worker;  // last: starts once the members it uses exist
