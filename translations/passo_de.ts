@@ -298,253 +298,253 @@
 <context>
     <name>ReportPainter</name>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="89"/>
+        <location filename="../ui/report/report_painter.cpp" line="90"/>
         <source>Parameter</source>
         <translation>Parameter</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="89"/>
+        <location filename="../ui/report/report_painter.cpp" line="90"/>
         <source>Mean</source>
         <translation>Mittelwert</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="89"/>
+        <location filename="../ui/report/report_painter.cpp" line="90"/>
         <source>SD</source>
         <translation>SA</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="89"/>
+        <location filename="../ui/report/report_painter.cpp" line="90"/>
         <source>CV %</source>
         <translation>VK %</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="89"/>
+        <location filename="../ui/report/report_painter.cpp" line="90"/>
         <source>Normal range ¹</source>
         <translation>Normbereich ¹</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="89"/>
+        <location filename="../ui/report/report_painter.cpp" line="90"/>
         <source>Strides</source>
         <translation>Doppelschritte</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="113"/>
+        <location filename="../ui/report/report_painter.cpp" line="114"/>
         <source>within</source>
         <translation>innerhalb</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="114"/>
+        <location filename="../ui/report/report_painter.cpp" line="115"/>
         <source>outside</source>
         <translation>außerhalb</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="125"/>
+        <location filename="../ui/report/report_painter.cpp" line="126"/>
         <source>Normal range: mean ± 1 SD of healthy adults of this age decade and sex, comfortable speed (%1).</source>
         <translation>Normbereich: Mittelwert ± 1 SA gesunder Erwachsener dieses Altersjahrzehnts und Geschlechts, bequeme Geschwindigkeit (%1).</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="128"/>
+        <location filename="../ui/report/report_painter.cpp" line="129"/>
         <source>No normative band: age and sex not given.</source>
         <translation>Kein Normbereich: Alter und Geschlecht nicht angegeben.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="135"/>
+        <location filename="../ui/report/report_painter.cpp" line="136"/>
         <source>Left / right</source>
         <translation>Links / rechts</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="135"/>
+        <location filename="../ui/report/report_painter.cpp" line="136"/>
         <source>Left</source>
         <translation>Links</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="135"/>
+        <location filename="../ui/report/report_painter.cpp" line="136"/>
         <source>Right</source>
         <translation>Rechts</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="135"/>
+        <location filename="../ui/report/report_painter.cpp" line="136"/>
         <source>Symmetry index (%)</source>
         <translation>Symmetrieindex (%)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="168"/>
+        <location filename="../ui/report/report_painter.cpp" line="169"/>
         <source>Passo %1, algorithm %2 — %3</source>
         <translation>Passo %1, Algorithmus %2 — %3</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="171"/>
+        <location filename="../ui/report/report_painter.cpp" line="172"/>
         <source>no patient</source>
         <translation>kein Patient</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="173"/>
+        <location filename="../ui/report/report_painter.cpp" line="174"/>
         <source>Page %1 of %2</source>
         <translation>Seite %1 von %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="179"/>
+        <location filename="../ui/report/report_painter.cpp" line="180"/>
         <source>%1 samples at %2 Hz, %3 s</source>
         <translation>%1 Abtastwerte bei %2 Hz, %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="181"/>
+        <location filename="../ui/report/report_painter.cpp" line="182"/>
         <source>Gait assessment report</source>
         <translation>Befund der Ganganalyse</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="184"/>
+        <location filename="../ui/report/report_painter.cpp" line="185"/>
         <source>female</source>
         <translation>weiblich</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="184"/>
+        <location filename="../ui/report/report_painter.cpp" line="185"/>
         <source>male</source>
         <translation>männlich</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="185"/>
+        <location filename="../ui/report/report_painter.cpp" line="186"/>
         <source>%1 years</source>
         <translation>%1 Jahre</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="185"/>
-        <location filename="../ui/report/report_painter.cpp" line="187"/>
+        <location filename="../ui/report/report_painter.cpp" line="186"/>
+        <location filename="../ui/report/report_painter.cpp" line="188"/>
         <source>not given</source>
         <translation>nicht angegeben</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="187"/>
+        <location filename="../ui/report/report_painter.cpp" line="188"/>
         <source>Patient</source>
         <translation>Patient</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="188"/>
+        <location filename="../ui/report/report_painter.cpp" line="189"/>
         <source>Age, sex</source>
         <translation>Alter, Geschlecht</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="189"/>
+        <location filename="../ui/report/report_painter.cpp" line="190"/>
         <source>Session</source>
         <translation>Sitzung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="190"/>
+        <location filename="../ui/report/report_painter.cpp" line="191"/>
         <source>Test protocol</source>
         <translation>Testprotokoll</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="191"/>
+        <location filename="../ui/report/report_painter.cpp" line="192"/>
         <source>free walk</source>
         <translation>freies Gehen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="192"/>
+        <location filename="../ui/report/report_painter.cpp" line="193"/>
         <source>Test result</source>
         <translation>Testergebnis</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="192"/>
+        <location filename="../ui/report/report_painter.cpp" line="193"/>
         <source>none for this protocol</source>
         <translation>keines für dieses Protokoll</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="193"/>
+        <location filename="../ui/report/report_painter.cpp" line="194"/>
         <source>Sensor placement</source>
         <translation>Sensorposition</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="194"/>
+        <location filename="../ui/report/report_painter.cpp" line="195"/>
         <source>Recording</source>
         <translation>Aufnahme</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="201"/>
+        <location filename="../ui/report/report_painter.cpp" line="202"/>
         <source>Calibration</source>
         <translation>Kalibrierung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="202"/>
+        <location filename="../ui/report/report_painter.cpp" line="203"/>
         <source>Clinician</source>
         <translation>Untersucher</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="266"/>
+        <location filename="../ui/report/report_painter.cpp" line="267"/>
         <source>Reviewed by: %1, ____________________</source>
         <translation>Geprüft von: %1, ____________________</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="337"/>
+        <location filename="../ui/report/report_painter.cpp" line="338"/>
         <source>The patient&apos;s visits</source>
         <translation>Die Besuche des Patienten</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="340"/>
+        <location filename="../ui/report/report_painter.cpp" line="341"/>
         <source>Each visit&apos;s analysis as stored in the workspace (as the clinician left it); this report&apos;s in bold. SI: the left / right symmetry index (Robinson et al. 1987), where both feet or the lower back&apos;s steps by side were measured.</source>
         <translation>Die Analyse jedes Besuchs, wie sie im Arbeitsbereich gespeichert ist (wie der Kliniker sie hinterlassen hat); die dieses Berichts fett. SI: der Symmetrieindex links / rechts (Robinson et al. 1987), wo beide Füße oder die Schritte des unteren Rückens nach Seite gemessen wurden.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="346"/>
+        <location filename="../ui/report/report_painter.cpp" line="347"/>
         <source>This report&apos;s walk is not one of the workspace&apos;s sessions: it is stored nowhere.</source>
         <translation>Der Gang dieses Befunds ist keine Sitzung des Arbeitsbereichs: er ist nirgends gespeichert.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="348"/>
+        <location filename="../ui/report/report_painter.cpp" line="349"/>
         <source>The latest %1 of %2 visits.</source>
         <translation>Die letzten %1 von %2 Besuchen.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="355"/>
+        <location filename="../ui/report/report_painter.cpp" line="356"/>
         <source>Date</source>
         <translation>Datum</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="356"/>
+        <location filename="../ui/report/report_painter.cpp" line="357"/>
         <source>Protocol</source>
         <translation>Protokoll</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="359"/>
+        <location filename="../ui/report/report_painter.cpp" line="360"/>
         <source>%1 SI (%)</source>
         <translation>%1 SI (%)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="387"/>
+        <location filename="../ui/report/report_painter.cpp" line="388"/>
         <source>Speed and stride length over the visits</source>
         <translation>Geschwindigkeit und Doppelschrittlänge über die Besuche</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="393"/>
+        <location filename="../ui/report/report_painter.cpp" line="394"/>
         <source>Days since the first of these visits (%1)</source>
         <translation>Tage seit dem ersten dieser Besuche (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="394"/>
+        <location filename="../ui/report/report_painter.cpp" line="395"/>
         <source>m/s, m</source>
         <translation>m/s, m</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="198"/>
+        <location filename="../ui/report/report_painter.cpp" line="199"/>
         <source>Other foot</source>
         <translation>Anderer Fuß</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="152"/>
+        <location filename="../ui/report/report_painter.cpp" line="153"/>
         <source>Symmetry index (Robinson et al. 1987): (left - right) / mean of the two x 100 %; 0 is symmetric, positive where the left is the larger.</source>
         <translation>Symmetrieindex (Robinson et al. 1987): (links - rechts) / Mittel der beiden x 100 %; 0 ist symmetrisch, positiv, wo links größer ist.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="199"/>
+        <location filename="../ui/report/report_painter.cpp" line="200"/>
         <source>%1 — in the left / right comparison under the summary</source>
         <translation>%1 — im Links-rechts-Vergleich unter der Zusammenfassung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="217"/>
+        <location filename="../ui/report/report_painter.cpp" line="218"/>
         <source>No warnings.</source>
         <translation>Keine Warnungen.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/report_painter.cpp" line="223"/>
+        <location filename="../ui/report/report_painter.cpp" line="224"/>
         <source>… and %n more warning(s): Review and the analysis JSON (passo-cli analyze --json) list them all.</source>
         <translation>
             <numerusform>… und %n weitere Warnung: die Auswertung und das Analyse-JSON (passo-cli analyze --json) führen alle auf.</numerusform>
@@ -552,27 +552,27 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="228"/>
+        <location filename="../ui/report/report_painter.cpp" line="229"/>
         <source>Warning: %1</source>
         <translation>Warnung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="238"/>
+        <location filename="../ui/report/report_painter.cpp" line="239"/>
         <source>%1: on page 2.</source>
         <translation>%1: auf Seite 2.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="259"/>
+        <location filename="../ui/report/report_painter.cpp" line="260"/>
         <source>Clinical interpretation</source>
         <translation>Klinische Beurteilung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="265"/>
+        <location filename="../ui/report/report_painter.cpp" line="266"/>
         <source>Reviewed by: ____________________</source>
         <translation>Geprüft von: ____________________</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="270"/>
+        <location filename="../ui/report/report_painter.cpp" line="271"/>
         <source>Date: ______________</source>
         <translation>Datum: ______________</translation>
     </message>
@@ -836,6 +836,122 @@
         <location filename="../ui/report/report_segment_pdf.cpp" line="221"/>
         <source>No strides.</source>
         <translation>Keine Doppelschritte.</translation>
+    </message>
+</context>
+<context>
+    <name>WarningText</name>
+    <message>
+        <location filename="../ui/report/warning_text.cpp" line="22"/>
+        <source>the swings do not rotate mostly about one axis: is the sensor firmly on the foot?</source>
+        <translation>die Schwungphasen drehen sich nicht überwiegend um eine Achse: sitzt der Sensor fest am Fuß?</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../ui/report/warning_text.cpp" line="25"/>
+        <source>%n gap(s) over %1 s in the recording: no stride is measured across a gap; %2 m of the distance walked is their time at the walk&apos;s mean speed</source>
+        <translation>
+            <numerusform>%n Lücke über %1 s in der Aufnahme: über eine Lücke hinweg wird kein Doppelschritt gemessen; %2 m der Gehstrecke sind ihre Dauer bei der mittleren Gehgeschwindigkeit</numerusform>
+            <numerusform>%n Lücken über %1 s in der Aufnahme: über eine Lücke hinweg wird kein Doppelschritt gemessen; %2 m der Gehstrecke sind ihre Dauer bei der mittleren Gehgeschwindigkeit</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../ui/report/warning_text.cpp" line="30"/>
+        <source>%n gap(s) over %1 s in the recording: no stride is measured across a gap</source>
+        <translation>
+            <numerusform>%n Lücke über %1 s in der Aufnahme: über eine Lücke hinweg wird kein Doppelschritt gemessen</numerusform>
+            <numerusform>%n Lücken über %1 s in der Aufnahme: über eine Lücke hinweg wird kein Doppelschritt gemessen</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../ui/report/warning_text.cpp" line="33"/>
+        <source>%n short hole(s) in the recording (under %1 s: lost samples) integrated across</source>
+        <translation>
+            <numerusform>%n kurze Lücke in der Aufnahme (unter %1 s: verlorene Messwerte), über die hinweg integriert wurde</numerusform>
+            <numerusform>%n kurze Lücken in der Aufnahme (unter %1 s: verlorene Messwerte), über die hinweg integriert wurde</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../ui/report/warning_text.cpp" line="36"/>
+        <source>%n short hole(s) in the recording (under %1 s: lost samples) bridged</source>
+        <translation>
+            <numerusform>%n kurze Lücke in der Aufnahme (unter %1 s: verlorene Messwerte) überbrückt</numerusform>
+            <numerusform>%n kurze Lücken in der Aufnahme (unter %1 s: verlorene Messwerte) überbrückt</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../ui/report/warning_text.cpp" line="38"/>
+        <source>gap of %1 s at %2 s: walking bouts end there</source>
+        <translation>Lücke von %1 s bei %2 s: dort enden die Gehabschnitte</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/warning_text.cpp" line="40"/>
+        <source>the accelerometer reads %1 g at rest, not 1 g: its calibration is off (stride lengths may be off by as much): calibrate the unit</source>
+        <translation>der Beschleunigungssensor misst in Ruhe %1 g, nicht 1 g: seine Kalibrierung stimmt nicht (die Doppelschrittlängen können um ebenso viel abweichen): kalibrieren Sie die Einheit</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../ui/report/warning_text.cpp" line="45"/>
+        <source>%n stride(s) with a sensor axis at its limit (saturated): left out of the summary; this walk needs a sensor with a wider range</source>
+        <translation>
+            <numerusform>%n Doppelschritt mit einer Sensorachse an ihrer Grenze (gesättigt): nicht in der Zusammenfassung; dieser Gang braucht einen Sensor mit größerem Messbereich</numerusform>
+            <numerusform>%n Doppelschritte mit einer Sensorachse an ihrer Grenze (gesättigt): nicht in der Zusammenfassung; dieser Gang braucht einen Sensor mit größerem Messbereich</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../ui/report/warning_text.cpp" line="50"/>
+        <source>no stride qualifies for the summary (all are partial, turns or low quality)</source>
+        <translation>kein Doppelschritt kommt für die Zusammenfassung in Frage (alle unvollständig, Kurven oder geringe Qualität)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/warning_text.cpp" line="53"/>
+        <source>the magnetometer has no calibration (its nominal gain only, no hard- and soft-iron correction): heading from the gyro only; calibrate it (the magnetometer rotation) to have the heading from it</source>
+        <translation>das Magnetometer ist nicht kalibriert (nur seine Nennverstärkung, keine Hart- und Weicheisenkorrektur): Gehrichtung nur aus dem Gyroskop; kalibrieren Sie es (die Magnetometer-Drehung), um die Gehrichtung daraus zu erhalten</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/warning_text.cpp" line="59"/>
+        <source>the magnetic field was disturbed at most stances: heading from the gyro only</source>
+        <translation>das Magnetfeld war in den meisten Standphasen gestört: Gehrichtung nur aus dem Gyroskop</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/warning_text.cpp" line="62"/>
+        <source>stride length from the general constant K = 1, not validated for a shank alone (13 % long on the simulated leg): fit the patient&apos;s K on a walk of known distance, or add the thigh sensor</source>
+        <translation>Doppelschrittlänge aus der allgemeinen Konstante K = 1, für den Unterschenkel allein nicht validiert (13 % zu lang am simulierten Bein): bestimmen Sie das K des Patienten an einem Gang bekannter Länge, oder fügen Sie den Oberschenkelsensor hinzu</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/warning_text.cpp" line="67"/>
+        <source>no stride length: the pendulum model needs the leg length (or the body height)</source>
+        <translation>keine Doppelschrittlänge: das Pendelmodell braucht die Beinlänge (oder die Körpergröße)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/warning_text.cpp" line="70"/>
+        <source>the sensor stands still for %1 % of each gait cycle, as a foot does through its foot-flat, where a shank turns through its stance: is the sensor on the foot (analyse it as foot_%2)?</source>
+        <translation>der Sensor steht %1 % jedes Gangzyklus still, wie ein Fuß mit voller Sohle am Boden, wo sich ein Unterschenkel durch seine Standphase dreht: ist der Sensor am Fuß (analysieren Sie ihn als foot_%2)?</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/warning_text.cpp" line="75"/>
+        <source>the sensor stands still for %1 % of each gait cycle, as a foot does through its foot-flat, where a thigh turns through its stance: is the sensor on the foot (analyse it as foot_%2)?</source>
+        <translation>der Sensor steht %1 % jedes Gangzyklus still, wie ein Fuß mit voller Sohle am Boden, wo sich ein Oberschenkel durch seine Standphase dreht: ist der Sensor am Fuß (analysieren Sie ihn als foot_%2)?</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/warning_text.cpp" line="80"/>
+        <source>no stride length: the inverted pendulum needs the sensor&apos;s height (leg length)</source>
+        <translation>keine Doppelschrittlänge: das inverse Pendel braucht die Höhe des Sensors (Beinlänge)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/warning_text.cpp" line="83"/>
+        <source>no stride length: the peak-to-peak model needs the person&apos;s constant K</source>
+        <translation>keine Doppelschrittlänge: das Spitze-Spitze-Modell braucht die Konstante K der Person</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/warning_text.cpp" line="85"/>
+        <source>%1:%2: the last line is incomplete (file cut off?) and was ignored</source>
+        <translation>%1:%2: die letzte Zeile ist unvollständig (Datei abgeschnitten?) und wurde ignoriert</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../ui/report/warning_text.cpp" line="87"/>
+        <source>%n sample(s) of &apos;%1&apos; with empty or NaN cells left out (lost samples: holes in the timing)</source>
+        <translation>
+            <numerusform>%n Messwert von &apos;%1&apos; mit leeren oder NaN-Zellen ausgelassen (verlorene Messwerte: Lücken in der Zeitbasis)</numerusform>
+            <numerusform>%n Messwerte von &apos;%1&apos; mit leeren oder NaN-Zellen ausgelassen (verlorene Messwerte: Lücken in der Zeitbasis)</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -2107,268 +2223,268 @@
 <context>
     <name>passo::ReviewPage</name>
     <message>
-        <location filename="../ui/review_page.cpp" line="77"/>
+        <location filename="../ui/review_page.cpp" line="78"/>
         <source>No recording open. Use File &gt; Open recording, or start Passo with --demo.</source>
         <translation>Keine Aufnahme geöffnet. Verwenden Sie Datei &gt; Aufnahme öffnen oder starten Sie Passo mit --demo.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="240"/>
+        <location filename="../ui/review_page.cpp" line="241"/>
         <source>Top view</source>
         <translation>Draufsicht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="241"/>
+        <location filename="../ui/review_page.cpp" line="242"/>
         <source>Side view</source>
         <translation>Seitenansicht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="98"/>
+        <location filename="../ui/review_page.cpp" line="99"/>
         <source>Gait phases and cycle</source>
         <translation>Gangphasen und Zyklus</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="99"/>
+        <location filename="../ui/review_page.cpp" line="100"/>
         <source>Over the walk</source>
         <translation>Im Verlauf</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="100"/>
+        <location filename="../ui/review_page.cpp" line="101"/>
         <source>Signals</source>
         <translation>Signale</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="102"/>
+        <location filename="../ui/review_page.cpp" line="103"/>
         <source>Visits</source>
         <translation>Besuche</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="123"/>
-        <location filename="../ui/review_page.cpp" line="1071"/>
+        <location filename="../ui/review_page.cpp" line="124"/>
+        <location filename="../ui/review_page.cpp" line="1072"/>
         <source>Correction refused: %1</source>
         <translation>Korrektur abgelehnt: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="168"/>
+        <location filename="../ui/review_page.cpp" line="169"/>
         <source>Undo</source>
         <translation>Rückgängig</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="168"/>
+        <location filename="../ui/review_page.cpp" line="169"/>
         <source>Undo the last correction</source>
         <translation>Letzte Korrektur rückgängig machen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="170"/>
+        <location filename="../ui/review_page.cpp" line="171"/>
         <source>Redo</source>
         <translation>Wiederholen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="170"/>
+        <location filename="../ui/review_page.cpp" line="171"/>
         <source>Redo the correction</source>
         <translation>Korrektur wiederholen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="177"/>
+        <location filename="../ui/review_page.cpp" line="178"/>
         <source>Exclude / include</source>
         <translation>Ausschließen / einschließen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="177"/>
+        <location filename="../ui/review_page.cpp" line="178"/>
         <source>Leave the selected stride out of the summary, or take it back</source>
         <translation>Den gewählten Doppelschritt aus der Zusammenfassung nehmen oder wieder aufnehmen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="180"/>
+        <location filename="../ui/review_page.cpp" line="181"/>
         <source>HS ◀</source>
         <translation>HS ◀</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="180"/>
+        <location filename="../ui/review_page.cpp" line="181"/>
         <source>Heel strike of the selected stride 10 ms earlier</source>
         <translation>Fersenaufsatz des gewählten Doppelschritts 10 ms früher</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="183"/>
+        <location filename="../ui/review_page.cpp" line="184"/>
         <source>HS ▶</source>
         <translation>HS ▶</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="183"/>
+        <location filename="../ui/review_page.cpp" line="184"/>
         <source>Heel strike of the selected stride 10 ms later</source>
         <translation>Fersenaufsatz des gewählten Doppelschritts 10 ms später</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="186"/>
+        <location filename="../ui/review_page.cpp" line="187"/>
         <source>TO ◀</source>
         <translation>TO ◀</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="186"/>
+        <location filename="../ui/review_page.cpp" line="187"/>
         <source>Toe-off of the selected stride 10 ms earlier</source>
         <translation>Zehenablösung des gewählten Doppelschritts 10 ms früher</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="189"/>
+        <location filename="../ui/review_page.cpp" line="190"/>
         <source>TO ▶</source>
         <translation>TO ▶</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="189"/>
+        <location filename="../ui/review_page.cpp" line="190"/>
         <source>Toe-off of the selected stride 10 ms later</source>
         <translation>Zehenablösung des gewählten Doppelschritts 10 ms später</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="192"/>
+        <location filename="../ui/review_page.cpp" line="193"/>
         <source>Personal K…</source>
         <translation>Persönliches K…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="193"/>
+        <location filename="../ui/review_page.cpp" line="194"/>
         <source>This recording is a walk of known distance (a 10 m walk test): fit the patient&apos;s stride-length constant for this sensor and store it with the patient</source>
         <translation>Diese Aufnahme ist ein Gang bekannter Länge (ein 10-m-Gehtest): die Schrittlängenkonstante des Patienten für diesen Sensor anpassen und beim Patienten speichern</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="197"/>
+        <location filename="../ui/review_page.cpp" line="198"/>
         <source>Speed calibration…</source>
         <translation>Geschwindigkeitskalibrierung…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="198"/>
+        <location filename="../ui/review_page.cpp" line="199"/>
         <source>This recording and two or more of the same sensor at other paces, each a walk of known distance: fit the patient&apos;s stride length against walking speed (L = a V + b) and store it with the patient</source>
         <translation>Diese Aufzeichnung und zwei oder mehr desselben Sensors in anderen Tempi, jede eine Gehstrecke bekannter Länge: die Doppelschrittlänge des Patienten über der Gehgeschwindigkeit anpassen (L = a V + b) und beim Patienten speichern</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="203"/>
+        <location filename="../ui/review_page.cpp" line="204"/>
         <source>Thigh sensor…</source>
         <translation>Oberschenkelsensor…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="204"/>
+        <location filename="../ui/review_page.cpp" line="205"/>
         <source>Add the same leg&apos;s thigh recording (one time base): stride length from the thigh and shank double-segment model (Aminian et al. 2002)</source>
         <translation>Die Oberschenkelaufnahme desselben Beins hinzufügen (eine Zeitbasis): Doppelschrittlänge aus dem Zwei-Segment-Modell von Ober- und Unterschenkel (Aminian et al. 2002)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="208"/>
+        <location filename="../ui/review_page.cpp" line="209"/>
         <source>Other foot…</source>
         <translation>Anderer Fuß…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="209"/>
+        <location filename="../ui/review_page.cpp" line="210"/>
         <source>Add the other foot&apos;s recording of the same walk: left-right symmetry in the summary and the report</source>
         <translation>Die Aufnahme des anderen Fußes desselben Gangs hinzufügen: Links-rechts-Symmetrie in Zusammenfassung und Bericht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="212"/>
+        <location filename="../ui/review_page.cpp" line="213"/>
         <source>Show the other foot</source>
         <translation>Anderen Fuß zeigen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="213"/>
+        <location filename="../ui/review_page.cpp" line="214"/>
         <source>Show the other foot&apos;s strides, plots and path; this foot&apos;s stay compared</source>
         <translation>Doppelschritte, Diagramme und Pfad des anderen Fußes zeigen; die dieses Fußes bleiben im Vergleich</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="221"/>
+        <location filename="../ui/review_page.cpp" line="222"/>
         <source>Report (PDF)…</source>
         <translation>Befund (PDF)…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="221"/>
+        <location filename="../ui/review_page.cpp" line="222"/>
         <source>Export the gait report as PDF</source>
         <translation>Den Gangbefund als PDF exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="224"/>
+        <location filename="../ui/review_page.cpp" line="225"/>
         <source>CSV…</source>
         <translation>CSV…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="224"/>
+        <location filename="../ui/review_page.cpp" line="225"/>
         <source>Export the stride table and the summary as CSV</source>
         <translation>Doppelschritt-Tabelle und Zusammenfassung als CSV exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="225"/>
+        <location filename="../ui/review_page.cpp" line="226"/>
         <source>BIDS…</source>
         <translation>BIDS…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="225"/>
+        <location filename="../ui/review_page.cpp" line="226"/>
         <source>Export the raw recording as a BIDS motion dataset</source>
         <translation>Die Rohaufzeichnung als BIDS-Motion-Datensatz exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="233"/>
+        <location filename="../ui/review_page.cpp" line="234"/>
         <source>3D path (colour: speed; grid 1 m)</source>
         <translation>3D-Bahn (Farbe: Geschwindigkeit; Raster 1 m)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="242"/>
+        <location filename="../ui/review_page.cpp" line="243"/>
         <source>Follow</source>
         <translation>Folgen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="243"/>
+        <location filename="../ui/review_page.cpp" line="244"/>
         <source>PNG…</source>
         <translation>PNG…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="244"/>
+        <location filename="../ui/review_page.cpp" line="245"/>
         <source>Save the 3D view as a PNG image</source>
         <translation>Die 3D-Ansicht als PNG-Bild speichern</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="246"/>
+        <location filename="../ui/review_page.cpp" line="247"/>
         <source>Save the 3D view</source>
         <translation>3D-Ansicht speichern</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="246"/>
+        <location filename="../ui/review_page.cpp" line="247"/>
         <source>PNG image (*.png)</source>
         <translation>PNG-Bild (*.png)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="247"/>
+        <location filename="../ui/review_page.cpp" line="248"/>
         <source>Could not save %1</source>
         <translation>%1 konnte nicht gespeichert werden</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="303"/>
+        <location filename="../ui/review_page.cpp" line="304"/>
         <source>The analysis was not stored in the workspace: %1</source>
         <translation>Die Analyse wurde nicht im Arbeitsbereich gespeichert: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="321"/>
+        <location filename="../ui/review_page.cpp" line="322"/>
         <source>the model&apos;s general constant</source>
         <translation>der allgemeinen Konstante des Modells</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="330"/>
+        <location filename="../ui/review_page.cpp" line="331"/>
         <source>the patient&apos;s speed regression (fitted %1)</source>
         <translation>der Geschwindigkeitsregression des Patienten (bestimmt am %1)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="331"/>
+        <location filename="../ui/review_page.cpp" line="332"/>
         <source>the patient&apos;s constant K = %1 (fitted %2)</source>
         <translation>der Konstante des Patienten K = %1 (bestimmt am %2)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="336"/>
+        <location filename="../ui/review_page.cpp" line="337"/>
         <source> — fitted by algorithm %1, this is %2: fit it again</source>
         <translation> — angepasst mit Algorithmus %1, dies ist %2: bitte neu anpassen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="338"/>
+        <location filename="../ui/review_page.cpp" line="339"/>
         <source> — fitted by an earlier algorithm (not recorded), this is %1: fit it again</source>
         <translation> — angepasst mit einem früheren Algorithmus (nicht erfasst), dies ist %1: bitte neu anpassen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="360"/>
+        <location filename="../ui/review_page.cpp" line="361"/>
         <source>%1 &lt;b&gt;%2&lt;/b&gt; steps/min</source>
         <translation>%1 &lt;b&gt;%2&lt;/b&gt; Schritte/min</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/review_page.cpp" line="370"/>
+        <location filename="../ui/review_page.cpp" line="371"/>
         <source>&lt;b&gt;%1&lt;/b&gt;: %2 strides (%3 in the summary) in %n walking bout(s)</source>
         <translation>
             <numerusform>&lt;b&gt;%1&lt;/b&gt;: %2 Doppelschritte (%3 in der Zusammenfassung) in %n Gehabschnitt</numerusform>
@@ -2376,443 +2492,443 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="376"/>
+        <location filename="../ui/review_page.cpp" line="377"/>
         <source>Stride length: %1, with %2.</source>
         <translation>Doppelschrittlänge: %1, mit %2.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="379"/>
+        <location filename="../ui/review_page.cpp" line="380"/>
         <source>Turns (El-Gohary et al. 2014): %1.</source>
         <translation>Drehungen (El-Gohary et al. 2014): %1.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="383"/>
+        <location filename="../ui/review_page.cpp" line="384"/>
         <source>Warning: %1</source>
         <translation>Warnung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="385"/>
+        <location filename="../ui/review_page.cpp" line="386"/>
         <source>Events from %1. The gait-cycle plots and 3D path are for foot sensors; the raw signals are in the Signals tab.</source>
         <translation>Ereignisse aus %1. Die Gangzyklusdiagramme und der 3D-Pfad gelten für Fußsensoren; die Rohsignale stehen im Register Signale.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="393"/>
+        <location filename="../ui/review_page.cpp" line="394"/>
         <source>initial contact</source>
         <translation>Initialkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="393"/>
+        <location filename="../ui/review_page.cpp" line="394"/>
         <source>final contact</source>
         <translation>Endkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="439"/>
+        <location filename="../ui/review_page.cpp" line="440"/>
         <source>Show the left foot</source>
         <translation>Linken Fuß zeigen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="440"/>
+        <location filename="../ui/review_page.cpp" line="441"/>
         <source>Show the right foot</source>
         <translation>Rechten Fuß zeigen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="493"/>
+        <location filename="../ui/review_page.cpp" line="494"/>
         <source>open a shank, thigh or lower-back recording first (a foot sensor measures its strides)</source>
         <translation>zuerst eine Aufnahme von Unterschenkel, Oberschenkel oder unterem Rücken öffnen (ein Fußsensor misst seine Doppelschritte selbst)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="513"/>
+        <location filename="../ui/review_page.cpp" line="514"/>
         <source>choose the patient first: the constant is stored with them</source>
         <translation>zuerst den Patienten wählen: die Konstante wird bei ihm gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="537"/>
+        <location filename="../ui/review_page.cpp" line="538"/>
         <source>K = %1 from %2 %3 over %4 m, stored with the patient</source>
         <translation>K = %1 aus %2 %3 über %4 m, beim Patienten gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="540"/>
+        <location filename="../ui/review_page.cpp" line="541"/>
         <source>steps</source>
         <translation>Schritten</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="540"/>
+        <location filename="../ui/review_page.cpp" line="541"/>
         <source>strides</source>
         <translation>Doppelschritten</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="550"/>
+        <location filename="../ui/review_page.cpp" line="551"/>
         <source>choose the patient first: the regression is stored with them</source>
         <translation>zuerst den Patienten wählen: die Regression wird bei ihm gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="565"/>
+        <location filename="../ui/review_page.cpp" line="566"/>
         <source>%1 is a %2 recording, this one %3</source>
         <translation>%1 ist eine %2-Aufzeichnung, diese %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="573"/>
+        <location filename="../ui/review_page.cpp" line="574"/>
         <source>three or more walks at different paces (this one and two others)</source>
         <translation>drei oder mehr Gehstrecken in verschiedenen Tempi (diese und zwei weitere)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="577"/>
+        <location filename="../ui/review_page.cpp" line="578"/>
         <source>a distance for each walk</source>
         <translation>eine Strecke für jede Gehstrecke</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="584"/>
+        <location filename="../ui/review_page.cpp" line="585"/>
         <source>this recording</source>
         <translation>diese Aufzeichnung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="608"/>
+        <location filename="../ui/review_page.cpp" line="609"/>
         <source>L = %1 V + %2 m (r² %3) from %4 walks, stored with the patient</source>
         <translation>L = %1 V + %2 m (r² %3) aus %4 Gehstrecken, beim Patienten gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="619"/>
+        <location filename="../ui/review_page.cpp" line="620"/>
         <source>The same sensor&apos;s walks at other paces</source>
         <translation>Die Gehstrecken desselben Sensors in anderen Tempi</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="623"/>
-        <location filename="../ui/review_page.cpp" line="646"/>
+        <location filename="../ui/review_page.cpp" line="624"/>
+        <location filename="../ui/review_page.cpp" line="647"/>
         <source>Speed calibration</source>
         <translation>Geschwindigkeitskalibrierung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="625"/>
+        <location filename="../ui/review_page.cpp" line="626"/>
         <source>Distance of each walk between its first and its last initial contact (m):</source>
         <translation>Strecke jeder Gehstrecke zwischen ihrem ersten und letzten Initialkontakt (m):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="627"/>
+        <location filename="../ui/review_page.cpp" line="628"/>
         <source>This recording</source>
         <translation>Diese Aufzeichnung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="646"/>
+        <location filename="../ui/review_page.cpp" line="647"/>
         <source>No regression was stored: %1</source>
         <translation>Keine Regression gespeichert: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="652"/>
+        <location filename="../ui/review_page.cpp" line="653"/>
         <source>open the shank recording first: the thigh goes with the same leg&apos;s shank</source>
         <translation>zuerst die Unterschenkelaufnahme öffnen: der Oberschenkel gehört zum Unterschenkel desselben Beins</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="673"/>
+        <location filename="../ui/review_page.cpp" line="674"/>
         <source>Thigh recording %1 added: double-segment stride length</source>
         <translation>Oberschenkelaufnahme %1 hinzugefügt: Doppelschrittlänge aus zwei Segmenten</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="679"/>
+        <location filename="../ui/review_page.cpp" line="680"/>
         <source>The same leg&apos;s thigh recording</source>
         <translation>Die Oberschenkelaufnahme desselben Beins</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="620"/>
-        <location filename="../ui/review_page.cpp" line="679"/>
-        <location filename="../ui/review_page.cpp" line="1014"/>
+        <location filename="../ui/review_page.cpp" line="621"/>
+        <location filename="../ui/review_page.cpp" line="680"/>
+        <location filename="../ui/review_page.cpp" line="1015"/>
         <source>Recording (*.csv)</source>
         <translation>Aufnahme (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="683"/>
+        <location filename="../ui/review_page.cpp" line="684"/>
         <source>Thigh sensor</source>
         <translation>Oberschenkelsensor</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="683"/>
+        <location filename="../ui/review_page.cpp" line="684"/>
         <source>The thigh recording was not used: %1</source>
         <translation>Die Oberschenkelaufnahme wurde nicht verwendet: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="690"/>
-        <location filename="../ui/review_page.cpp" line="695"/>
+        <location filename="../ui/review_page.cpp" line="691"/>
+        <location filename="../ui/review_page.cpp" line="696"/>
         <source>Personal K</source>
         <translation>Persönliches K</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="690"/>
+        <location filename="../ui/review_page.cpp" line="691"/>
         <source>Distance walked between the first and the last heel strike of this recording (m):</source>
         <translation>Gehstrecke zwischen dem ersten und dem letzten Fersenauftritt dieser Aufnahme (m):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="695"/>
+        <location filename="../ui/review_page.cpp" line="696"/>
         <source>No constant was stored: %1</source>
         <translation>Keine Konstante gespeichert: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="728"/>
+        <location filename="../ui/review_page.cpp" line="729"/>
         <source>Analysing %1 min of walking…</source>
         <translation>Analyse von %1 min Gehen…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="728"/>
+        <location filename="../ui/review_page.cpp" line="729"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="780"/>
+        <location filename="../ui/review_page.cpp" line="781"/>
         <source>Angular rate</source>
         <translation>Drehrate</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="780"/>
-        <location filename="../ui/review_page.cpp" line="863"/>
+        <location filename="../ui/review_page.cpp" line="781"/>
+        <location filename="../ui/review_page.cpp" line="864"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="781"/>
+        <location filename="../ui/review_page.cpp" line="782"/>
         <source>Specific force</source>
         <translation>Spezifische Kraft</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="781"/>
+        <location filename="../ui/review_page.cpp" line="782"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="786"/>
+        <location filename="../ui/review_page.cpp" line="787"/>
         <source>&lt;b&gt;%1&lt;/b&gt; — %2 samples at %3 Hz, %4 s; %5 repeated timestamps, %6 gaps, %7 short holes</source>
         <translation>&lt;b&gt;%1&lt;/b&gt; — %2 Messwerte mit %3 Hz, %4 s; %5 wiederholte Zeitstempel, %6 Lücken, %7 kurze Aussetzer</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="753"/>
+        <location filename="../ui/review_page.cpp" line="754"/>
         <source>nominal gains of the recording</source>
         <translation>Nennverstärkungen der Aufnahme</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="459"/>
+        <location filename="../ui/review_page.cpp" line="460"/>
         <source>No gait analysis: %1</source>
         <translation>Keine Ganganalyse: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="794"/>
+        <location filename="../ui/review_page.cpp" line="795"/>
         <source>calibration: %1</source>
         <translation>Kalibrierung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="861"/>
+        <location filename="../ui/review_page.cpp" line="862"/>
         <source>heel strike</source>
         <translation>Fersenaufsatz</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="861"/>
+        <location filename="../ui/review_page.cpp" line="862"/>
         <source>toe-off</source>
         <translation>Zehenablösung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="862"/>
+        <location filename="../ui/review_page.cpp" line="863"/>
         <source>Foot pitch</source>
         <translation>Nickwinkel des Fußes</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="862"/>
+        <location filename="../ui/review_page.cpp" line="863"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="863"/>
+        <location filename="../ui/review_page.cpp" line="864"/>
         <source>Pitch rate</source>
         <translation>Nickrate</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="895"/>
+        <location filename="../ui/review_page.cpp" line="896"/>
         <source> (CV %1 %)</source>
         <translation> (VK %1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="905"/>
+        <location filename="../ui/review_page.cpp" line="906"/>
         <source>paced at &lt;b&gt;%1&lt;/b&gt; steps/min (%2 strides/min), walked at %3</source>
         <translation>Takt &lt;b&gt;%1&lt;/b&gt; Schritte/min (%2 Doppelschritte/min), gegangen mit %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="916"/>
+        <location filename="../ui/review_page.cpp" line="917"/>
         <source>; %1 events moved, %2 strides excluded by you</source>
         <translation>; %1 Ereignisse verschoben, %2 Doppelschritte von Ihnen ausgeschlossen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="926"/>
+        <location filename="../ui/review_page.cpp" line="927"/>
         <source>%1 strides (%2 in the summary)%3</source>
         <translation>%1 Doppelschritte (%2 in der Zusammenfassung)%3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="951"/>
+        <location filename="../ui/review_page.cpp" line="952"/>
         <source>open one foot&apos;s recording first: the other foot&apos;s is compared with it</source>
         <translation>zuerst die Aufnahme eines Fußes öffnen: die des anderen Fußes wird mit ihr verglichen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="883"/>
+        <location filename="../ui/review_page.cpp" line="884"/>
         <source>right foot (triangles)</source>
         <translation>rechter Fuß (Dreiecke)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="883"/>
+        <location filename="../ui/review_page.cpp" line="884"/>
         <source>left foot (triangles)</source>
         <translation>linker Fuß (Dreiecke)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="921"/>
+        <location filename="../ui/review_page.cpp" line="922"/>
         <source>&lt;b&gt;Left foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Linker Fuß&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="921"/>
+        <location filename="../ui/review_page.cpp" line="922"/>
         <source>&lt;b&gt;Right foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Rechter Fuß&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="934"/>
+        <location filename="../ui/review_page.cpp" line="935"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry, step time and double support</source>
         <translation>Aufnahme des anderen Fußes %1 hinzugefügt: Links-rechts-Symmetrie, Schrittzeit und Doppelstandphase</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="937"/>
+        <location filename="../ui/review_page.cpp" line="938"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry of the means (the feet do not keep one rhythm: no step time or double support)</source>
         <translation>Aufnahme des anderen Fußes %1 hinzugefügt: Links-rechts-Symmetrie der Mittelwerte (die Füße halten keinen gemeinsamen Rhythmus: keine Schrittzeit, keine Doppelstandphase)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="941"/>
+        <location filename="../ui/review_page.cpp" line="942"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry of the means (the two recordings are not on one clock: no step time or double support)</source>
         <translation>Aufnahme des anderen Fußes %1 hinzugefügt: Links-rechts-Symmetrie der Mittelwerte (die beiden Aufnahmen laufen nicht auf einer Uhr: keine Schrittzeit, keine Doppelstandphase)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="961"/>
+        <location filename="../ui/review_page.cpp" line="962"/>
         <source>%1 is a %2 recording; the other foot&apos;s (%3) is needed</source>
         <translation>%1 ist eine %2-Aufnahme; die des anderen Fußes (%3) wird gebraucht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="990"/>
+        <location filename="../ui/review_page.cpp" line="991"/>
         <source>add the other foot&apos;s recording first</source>
         <translation>zuerst die Aufnahme des anderen Fußes hinzufügen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1008"/>
+        <location filename="../ui/review_page.cpp" line="1009"/>
         <source>Showing %1; %2 is compared with it</source>
         <translation>%1 wird gezeigt; %2 wird damit verglichen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1013"/>
+        <location filename="../ui/review_page.cpp" line="1014"/>
         <source>The other foot&apos;s recording of this walk</source>
         <translation>Die Aufnahme des anderen Fußes dieses Gangs</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1018"/>
+        <location filename="../ui/review_page.cpp" line="1019"/>
         <source>Other foot</source>
         <translation>Anderer Fuß</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1018"/>
+        <location filename="../ui/review_page.cpp" line="1019"/>
         <source>The other foot&apos;s recording was not used: %1</source>
         <translation>Die Aufnahme des anderen Fußes wurde nicht verwendet: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1025"/>
+        <location filename="../ui/review_page.cpp" line="1026"/>
         <source>&lt;b&gt;Left / right&lt;/b&gt;: %1</source>
         <translation>&lt;b&gt;Links / rechts&lt;/b&gt;: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1060"/>
+        <location filename="../ui/review_page.cpp" line="1061"/>
         <source>select a stride first</source>
         <translation>zuerst einen Doppelschritt wählen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1066"/>
+        <location filename="../ui/review_page.cpp" line="1067"/>
         <source>this stride has no such event</source>
         <translation>dieser Doppelschritt hat dieses Ereignis nicht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1104"/>
+        <location filename="../ui/review_page.cpp" line="1105"/>
         <source>no analysis to report</source>
         <translation>keine Analyse für einen Befund</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1126"/>
+        <location filename="../ui/review_page.cpp" line="1127"/>
         <source>no analysis to export</source>
         <translation>keine Analyse zum Exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1148"/>
+        <location filename="../ui/review_page.cpp" line="1149"/>
         <source>no recording open</source>
         <translation>keine Aufnahme geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1163"/>
+        <location filename="../ui/review_page.cpp" line="1164"/>
         <source>Export the report</source>
         <translation>Befund exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1163"/>
+        <location filename="../ui/review_page.cpp" line="1164"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1167"/>
+        <location filename="../ui/review_page.cpp" line="1168"/>
         <source>Report</source>
         <translation>Befund</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1167"/>
+        <location filename="../ui/review_page.cpp" line="1168"/>
         <source>The report could not be written: %1</source>
         <translation>Der Befund konnte nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1169"/>
+        <location filename="../ui/review_page.cpp" line="1170"/>
         <source>Report written to %1</source>
         <translation>Befund geschrieben nach %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1174"/>
+        <location filename="../ui/review_page.cpp" line="1175"/>
         <source>Export the stride table</source>
         <translation>Doppelschritt-Tabelle exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1174"/>
+        <location filename="../ui/review_page.cpp" line="1175"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1178"/>
+        <location filename="../ui/review_page.cpp" line="1179"/>
         <source>CSV</source>
         <translation>CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1178"/>
+        <location filename="../ui/review_page.cpp" line="1179"/>
         <source>The CSV files could not be written: %1</source>
         <translation>Die CSV-Dateien konnten nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1180"/>
+        <location filename="../ui/review_page.cpp" line="1181"/>
         <source>Stride table and summary written beside %1</source>
         <translation>Doppelschritt-Tabelle und Zusammenfassung neben %1 geschrieben</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1185"/>
+        <location filename="../ui/review_page.cpp" line="1186"/>
         <source>BIDS dataset folder</source>
         <translation>Ordner des BIDS-Datensatzes</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1188"/>
-        <location filename="../ui/review_page.cpp" line="1193"/>
+        <location filename="../ui/review_page.cpp" line="1189"/>
+        <location filename="../ui/review_page.cpp" line="1194"/>
         <source>BIDS</source>
         <translation>BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1188"/>
+        <location filename="../ui/review_page.cpp" line="1189"/>
         <source>Subject label (letters and digits):</source>
         <translation>Probandenkennung (Buchstaben und Ziffern):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1193"/>
+        <location filename="../ui/review_page.cpp" line="1194"/>
         <source>The BIDS files could not be written: %1</source>
         <translation>Die BIDS-Dateien konnten nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1195"/>
+        <location filename="../ui/review_page.cpp" line="1196"/>
         <source>BIDS motion files written to %1</source>
         <translation>BIDS-Motion-Dateien geschrieben nach %1</translation>
     </message>

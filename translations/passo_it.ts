@@ -298,253 +298,253 @@
 <context>
     <name>ReportPainter</name>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="89"/>
+        <location filename="../ui/report/report_painter.cpp" line="90"/>
         <source>Parameter</source>
         <translation>Parametro</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="89"/>
+        <location filename="../ui/report/report_painter.cpp" line="90"/>
         <source>Mean</source>
         <translation>Media</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="89"/>
+        <location filename="../ui/report/report_painter.cpp" line="90"/>
         <source>SD</source>
         <translation>DS</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="89"/>
+        <location filename="../ui/report/report_painter.cpp" line="90"/>
         <source>CV %</source>
         <translation>CV %</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="89"/>
+        <location filename="../ui/report/report_painter.cpp" line="90"/>
         <source>Normal range ¹</source>
         <translation>Intervallo normale ¹</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="89"/>
+        <location filename="../ui/report/report_painter.cpp" line="90"/>
         <source>Strides</source>
         <translation>Cicli</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="113"/>
+        <location filename="../ui/report/report_painter.cpp" line="114"/>
         <source>within</source>
         <translation>entro</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="114"/>
+        <location filename="../ui/report/report_painter.cpp" line="115"/>
         <source>outside</source>
         <translation>fuori</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="125"/>
+        <location filename="../ui/report/report_painter.cpp" line="126"/>
         <source>Normal range: mean ± 1 SD of healthy adults of this age decade and sex, comfortable speed (%1).</source>
         <translation>Intervallo normale: media ± 1 DS di adulti sani di questa decade di età e sesso, velocità confortevole (%1).</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="128"/>
+        <location filename="../ui/report/report_painter.cpp" line="129"/>
         <source>No normative band: age and sex not given.</source>
         <translation>Nessun intervallo normativo: età e sesso non indicati.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="135"/>
+        <location filename="../ui/report/report_painter.cpp" line="136"/>
         <source>Left / right</source>
         <translation>Sinistra / destra</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="135"/>
+        <location filename="../ui/report/report_painter.cpp" line="136"/>
         <source>Left</source>
         <translation>Sinistra</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="135"/>
+        <location filename="../ui/report/report_painter.cpp" line="136"/>
         <source>Right</source>
         <translation>Destra</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="135"/>
+        <location filename="../ui/report/report_painter.cpp" line="136"/>
         <source>Symmetry index (%)</source>
         <translation>Indice di simmetria (%)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="168"/>
+        <location filename="../ui/report/report_painter.cpp" line="169"/>
         <source>Passo %1, algorithm %2 — %3</source>
         <translation>Passo %1, algoritmo %2 — %3</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="171"/>
+        <location filename="../ui/report/report_painter.cpp" line="172"/>
         <source>no patient</source>
         <translation>nessun paziente</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="173"/>
+        <location filename="../ui/report/report_painter.cpp" line="174"/>
         <source>Page %1 of %2</source>
         <translation>Pagina %1 di %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="179"/>
+        <location filename="../ui/report/report_painter.cpp" line="180"/>
         <source>%1 samples at %2 Hz, %3 s</source>
         <translation>%1 campioni a %2 Hz, %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="181"/>
+        <location filename="../ui/report/report_painter.cpp" line="182"/>
         <source>Gait assessment report</source>
         <translation>Referto di analisi del cammino</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="184"/>
+        <location filename="../ui/report/report_painter.cpp" line="185"/>
         <source>female</source>
         <translation>femmina</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="184"/>
+        <location filename="../ui/report/report_painter.cpp" line="185"/>
         <source>male</source>
         <translation>maschio</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="185"/>
+        <location filename="../ui/report/report_painter.cpp" line="186"/>
         <source>%1 years</source>
         <translation>%1 anni</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="185"/>
-        <location filename="../ui/report/report_painter.cpp" line="187"/>
+        <location filename="../ui/report/report_painter.cpp" line="186"/>
+        <location filename="../ui/report/report_painter.cpp" line="188"/>
         <source>not given</source>
         <translation>non indicato</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="187"/>
+        <location filename="../ui/report/report_painter.cpp" line="188"/>
         <source>Patient</source>
         <translation>Paziente</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="188"/>
+        <location filename="../ui/report/report_painter.cpp" line="189"/>
         <source>Age, sex</source>
         <translation>Età, sesso</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="189"/>
+        <location filename="../ui/report/report_painter.cpp" line="190"/>
         <source>Session</source>
         <translation>Sessione</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="190"/>
+        <location filename="../ui/report/report_painter.cpp" line="191"/>
         <source>Test protocol</source>
         <translation>Protocollo del test</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="191"/>
+        <location filename="../ui/report/report_painter.cpp" line="192"/>
         <source>free walk</source>
         <translation>cammino libero</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="192"/>
+        <location filename="../ui/report/report_painter.cpp" line="193"/>
         <source>Test result</source>
         <translation>Risultato del test</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="192"/>
+        <location filename="../ui/report/report_painter.cpp" line="193"/>
         <source>none for this protocol</source>
         <translation>nessuno per questo protocollo</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="193"/>
+        <location filename="../ui/report/report_painter.cpp" line="194"/>
         <source>Sensor placement</source>
         <translation>Posizione del sensore</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="194"/>
+        <location filename="../ui/report/report_painter.cpp" line="195"/>
         <source>Recording</source>
         <translation>Registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="201"/>
+        <location filename="../ui/report/report_painter.cpp" line="202"/>
         <source>Calibration</source>
         <translation>Calibrazione</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="202"/>
+        <location filename="../ui/report/report_painter.cpp" line="203"/>
         <source>Clinician</source>
         <translation>Clinico</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="266"/>
+        <location filename="../ui/report/report_painter.cpp" line="267"/>
         <source>Reviewed by: %1, ____________________</source>
         <translation>Revisionato da: %1, ____________________</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="337"/>
+        <location filename="../ui/report/report_painter.cpp" line="338"/>
         <source>The patient&apos;s visits</source>
         <translation>Le visite del paziente</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="340"/>
+        <location filename="../ui/report/report_painter.cpp" line="341"/>
         <source>Each visit&apos;s analysis as stored in the workspace (as the clinician left it); this report&apos;s in bold. SI: the left / right symmetry index (Robinson et al. 1987), where both feet or the lower back&apos;s steps by side were measured.</source>
         <translation>L&apos;analisi di ogni visita com&apos;è conservata nell&apos;archivio (come l&apos;ha lasciata il clinico); quella di questo referto in grassetto. IS: l&apos;indice di simmetria sinistra / destra (Robinson et al. 1987), dove sono stati misurati entrambi i piedi o i passi per lato della zona lombare.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="346"/>
+        <location filename="../ui/report/report_painter.cpp" line="347"/>
         <source>This report&apos;s walk is not one of the workspace&apos;s sessions: it is stored nowhere.</source>
         <translation>Il cammino di questo referto non è una delle sessioni dell&apos;archivio: non è salvato da nessuna parte.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="348"/>
+        <location filename="../ui/report/report_painter.cpp" line="349"/>
         <source>The latest %1 of %2 visits.</source>
         <translation>Le ultime %1 di %2 visite.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="355"/>
+        <location filename="../ui/report/report_painter.cpp" line="356"/>
         <source>Date</source>
         <translation>Data</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="356"/>
+        <location filename="../ui/report/report_painter.cpp" line="357"/>
         <source>Protocol</source>
         <translation>Protocollo</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="359"/>
+        <location filename="../ui/report/report_painter.cpp" line="360"/>
         <source>%1 SI (%)</source>
         <translation>%1 IS (%)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="387"/>
+        <location filename="../ui/report/report_painter.cpp" line="388"/>
         <source>Speed and stride length over the visits</source>
         <translation>Velocità e lunghezza del ciclo nelle visite</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="393"/>
+        <location filename="../ui/report/report_painter.cpp" line="394"/>
         <source>Days since the first of these visits (%1)</source>
         <translation>Giorni dalla prima di queste visite (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="394"/>
+        <location filename="../ui/report/report_painter.cpp" line="395"/>
         <source>m/s, m</source>
         <translation>m/s, m</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="198"/>
+        <location filename="../ui/report/report_painter.cpp" line="199"/>
         <source>Other foot</source>
         <translation>Altro piede</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="152"/>
+        <location filename="../ui/report/report_painter.cpp" line="153"/>
         <source>Symmetry index (Robinson et al. 1987): (left - right) / mean of the two x 100 %; 0 is symmetric, positive where the left is the larger.</source>
         <translation>Indice di simmetria (Robinson et al. 1987): (sinistra - destra) / media dei due x 100 %; 0 è simmetrico, positivo dove il sinistro è maggiore.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="199"/>
+        <location filename="../ui/report/report_painter.cpp" line="200"/>
         <source>%1 — in the left / right comparison under the summary</source>
         <translation>%1 — nel confronto sinistro / destro sotto il riepilogo</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="217"/>
+        <location filename="../ui/report/report_painter.cpp" line="218"/>
         <source>No warnings.</source>
         <translation>Nessun avviso.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/report_painter.cpp" line="223"/>
+        <location filename="../ui/report/report_painter.cpp" line="224"/>
         <source>… and %n more warning(s): Review and the analysis JSON (passo-cli analyze --json) list them all.</source>
         <translation>
             <numerusform>… e %n altro avviso: la Revisione e il JSON dell&apos;analisi (passo-cli analyze --json) li elencano tutti.</numerusform>
@@ -552,27 +552,27 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="228"/>
+        <location filename="../ui/report/report_painter.cpp" line="229"/>
         <source>Warning: %1</source>
         <translation>Avviso: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="238"/>
+        <location filename="../ui/report/report_painter.cpp" line="239"/>
         <source>%1: on page 2.</source>
         <translation>%1: a pagina 2.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="259"/>
+        <location filename="../ui/report/report_painter.cpp" line="260"/>
         <source>Clinical interpretation</source>
         <translation>Interpretazione clinica</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="265"/>
+        <location filename="../ui/report/report_painter.cpp" line="266"/>
         <source>Reviewed by: ____________________</source>
         <translation>Revisionato da: ____________________</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="270"/>
+        <location filename="../ui/report/report_painter.cpp" line="271"/>
         <source>Date: ______________</source>
         <translation>Data: ______________</translation>
     </message>
@@ -836,6 +836,122 @@
         <location filename="../ui/report/report_segment_pdf.cpp" line="221"/>
         <source>No strides.</source>
         <translation>Nessun ciclo.</translation>
+    </message>
+</context>
+<context>
+    <name>WarningText</name>
+    <message>
+        <location filename="../ui/report/warning_text.cpp" line="22"/>
+        <source>the swings do not rotate mostly about one axis: is the sensor firmly on the foot?</source>
+        <translation>le oscillazioni non ruotano soprattutto attorno a un asse: il sensore è ben fissato al piede?</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../ui/report/warning_text.cpp" line="25"/>
+        <source>%n gap(s) over %1 s in the recording: no stride is measured across a gap; %2 m of the distance walked is their time at the walk&apos;s mean speed</source>
+        <translation>
+            <numerusform>%n interruzione di oltre %1 s nella registrazione: nessun ciclo è misurato attraverso un&apos;interruzione; %2 m della distanza percorsa sono la sua durata alla velocità media del cammino</numerusform>
+            <numerusform>%n interruzioni di oltre %1 s nella registrazione: nessun ciclo è misurato attraverso un&apos;interruzione; %2 m della distanza percorsa sono la loro durata alla velocità media del cammino</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../ui/report/warning_text.cpp" line="30"/>
+        <source>%n gap(s) over %1 s in the recording: no stride is measured across a gap</source>
+        <translation>
+            <numerusform>%n interruzione di oltre %1 s nella registrazione: nessun ciclo è misurato attraverso un&apos;interruzione</numerusform>
+            <numerusform>%n interruzioni di oltre %1 s nella registrazione: nessun ciclo è misurato attraverso un&apos;interruzione</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../ui/report/warning_text.cpp" line="33"/>
+        <source>%n short hole(s) in the recording (under %1 s: lost samples) integrated across</source>
+        <translation>
+            <numerusform>%n breve lacuna nella registrazione (sotto %1 s: campioni persi), integrata</numerusform>
+            <numerusform>%n brevi lacune nella registrazione (sotto %1 s: campioni persi), integrate</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../ui/report/warning_text.cpp" line="36"/>
+        <source>%n short hole(s) in the recording (under %1 s: lost samples) bridged</source>
+        <translation>
+            <numerusform>%n breve lacuna nella registrazione (sotto %1 s: campioni persi), colmata</numerusform>
+            <numerusform>%n brevi lacune nella registrazione (sotto %1 s: campioni persi), colmate</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../ui/report/warning_text.cpp" line="38"/>
+        <source>gap of %1 s at %2 s: walking bouts end there</source>
+        <translation>interruzione di %1 s a %2 s: lì terminano i tratti di cammino</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/warning_text.cpp" line="40"/>
+        <source>the accelerometer reads %1 g at rest, not 1 g: its calibration is off (stride lengths may be off by as much): calibrate the unit</source>
+        <translation>l&apos;accelerometro legge %1 g a riposo, non 1 g: la sua calibrazione è errata (le lunghezze dei cicli possono esserlo altrettanto): calibrate l&apos;unità</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../ui/report/warning_text.cpp" line="45"/>
+        <source>%n stride(s) with a sensor axis at its limit (saturated): left out of the summary; this walk needs a sensor with a wider range</source>
+        <translation>
+            <numerusform>%n ciclo con un asse del sensore al suo limite (saturato): escluso dal riepilogo; questo cammino richiede un sensore con una portata maggiore</numerusform>
+            <numerusform>%n cicli con un asse del sensore al suo limite (saturati): esclusi dal riepilogo; questo cammino richiede un sensore con una portata maggiore</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../ui/report/warning_text.cpp" line="50"/>
+        <source>no stride qualifies for the summary (all are partial, turns or low quality)</source>
+        <translation>nessun ciclo è idoneo per il riepilogo (tutti parziali, in curva o di bassa qualità)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/warning_text.cpp" line="53"/>
+        <source>the magnetometer has no calibration (its nominal gain only, no hard- and soft-iron correction): heading from the gyro only; calibrate it (the magnetometer rotation) to have the heading from it</source>
+        <translation>il magnetometro non è calibrato (solo il guadagno nominale, nessuna correzione hard e soft iron): direzione dal solo giroscopio; calibratelo (la rotazione del magnetometro) per avere la direzione da esso</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/warning_text.cpp" line="59"/>
+        <source>the magnetic field was disturbed at most stances: heading from the gyro only</source>
+        <translation>il campo magnetico era disturbato nella maggior parte degli appoggi: direzione dal solo giroscopio</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/warning_text.cpp" line="62"/>
+        <source>stride length from the general constant K = 1, not validated for a shank alone (13 % long on the simulated leg): fit the patient&apos;s K on a walk of known distance, or add the thigh sensor</source>
+        <translation>lunghezza del ciclo dalla costante generale K = 1, non validata per la sola gamba (13 % più lunga sulla gamba simulata): stimate la K del paziente su un cammino di distanza nota, o aggiungete il sensore della coscia</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/warning_text.cpp" line="67"/>
+        <source>no stride length: the pendulum model needs the leg length (or the body height)</source>
+        <translation>nessuna lunghezza del ciclo: il modello a pendolo richiede la lunghezza della gamba (o la statura)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/warning_text.cpp" line="70"/>
+        <source>the sensor stands still for %1 % of each gait cycle, as a foot does through its foot-flat, where a shank turns through its stance: is the sensor on the foot (analyse it as foot_%2)?</source>
+        <translation>il sensore resta fermo per il %1 % di ogni ciclo del passo, come un piede durante l&apos;appoggio completo, mentre una gamba ruota durante l&apos;appoggio: il sensore è sul piede (analizzatelo come foot_%2)?</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/warning_text.cpp" line="75"/>
+        <source>the sensor stands still for %1 % of each gait cycle, as a foot does through its foot-flat, where a thigh turns through its stance: is the sensor on the foot (analyse it as foot_%2)?</source>
+        <translation>il sensore resta fermo per il %1 % di ogni ciclo del passo, come un piede durante l&apos;appoggio completo, mentre una coscia ruota durante l&apos;appoggio: il sensore è sul piede (analizzatelo come foot_%2)?</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/warning_text.cpp" line="80"/>
+        <source>no stride length: the inverted pendulum needs the sensor&apos;s height (leg length)</source>
+        <translation>nessuna lunghezza del ciclo: il pendolo inverso richiede l&apos;altezza del sensore (lunghezza della gamba)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/warning_text.cpp" line="83"/>
+        <source>no stride length: the peak-to-peak model needs the person&apos;s constant K</source>
+        <translation>nessuna lunghezza del ciclo: il modello picco-picco richiede la costante K della persona</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/warning_text.cpp" line="85"/>
+        <source>%1:%2: the last line is incomplete (file cut off?) and was ignored</source>
+        <translation>%1:%2: l&apos;ultima riga è incompleta (file troncato?) ed è stata ignorata</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../ui/report/warning_text.cpp" line="87"/>
+        <source>%n sample(s) of &apos;%1&apos; with empty or NaN cells left out (lost samples: holes in the timing)</source>
+        <translation>
+            <numerusform>%n campione di &apos;%1&apos; con celle vuote o NaN escluso (campioni persi: lacune nei tempi)</numerusform>
+            <numerusform>%n campioni di &apos;%1&apos; con celle vuote o NaN esclusi (campioni persi: lacune nei tempi)</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -2107,268 +2223,268 @@
 <context>
     <name>passo::ReviewPage</name>
     <message>
-        <location filename="../ui/review_page.cpp" line="77"/>
+        <location filename="../ui/review_page.cpp" line="78"/>
         <source>No recording open. Use File &gt; Open recording, or start Passo with --demo.</source>
         <translation>Nessuna registrazione aperta. Usate File &gt; Apri registrazione, o avviate Passo con --demo.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="240"/>
+        <location filename="../ui/review_page.cpp" line="241"/>
         <source>Top view</source>
         <translation>Vista dall&apos;alto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="241"/>
+        <location filename="../ui/review_page.cpp" line="242"/>
         <source>Side view</source>
         <translation>Vista laterale</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="98"/>
+        <location filename="../ui/review_page.cpp" line="99"/>
         <source>Gait phases and cycle</source>
         <translation>Fasi e ciclo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="99"/>
+        <location filename="../ui/review_page.cpp" line="100"/>
         <source>Over the walk</source>
         <translation>Lungo il cammino</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="100"/>
+        <location filename="../ui/review_page.cpp" line="101"/>
         <source>Signals</source>
         <translation>Segnali</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="102"/>
+        <location filename="../ui/review_page.cpp" line="103"/>
         <source>Visits</source>
         <translation>Visite</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="123"/>
-        <location filename="../ui/review_page.cpp" line="1071"/>
+        <location filename="../ui/review_page.cpp" line="124"/>
+        <location filename="../ui/review_page.cpp" line="1072"/>
         <source>Correction refused: %1</source>
         <translation>Correzione rifiutata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="168"/>
+        <location filename="../ui/review_page.cpp" line="169"/>
         <source>Undo</source>
         <translation>Annulla</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="168"/>
+        <location filename="../ui/review_page.cpp" line="169"/>
         <source>Undo the last correction</source>
         <translation>Annulla l&apos;ultima correzione</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="170"/>
+        <location filename="../ui/review_page.cpp" line="171"/>
         <source>Redo</source>
         <translation>Ripeti</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="170"/>
+        <location filename="../ui/review_page.cpp" line="171"/>
         <source>Redo the correction</source>
         <translation>Ripeti la correzione</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="177"/>
+        <location filename="../ui/review_page.cpp" line="178"/>
         <source>Exclude / include</source>
         <translation>Escludi / includi</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="177"/>
+        <location filename="../ui/review_page.cpp" line="178"/>
         <source>Leave the selected stride out of the summary, or take it back</source>
         <translation>Escludi il ciclo selezionato dal riepilogo, o reinseriscilo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="180"/>
+        <location filename="../ui/review_page.cpp" line="181"/>
         <source>HS ◀</source>
         <translation>HS ◀</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="180"/>
+        <location filename="../ui/review_page.cpp" line="181"/>
         <source>Heel strike of the selected stride 10 ms earlier</source>
         <translation>Contatto del tallone del ciclo selezionato 10 ms prima</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="183"/>
+        <location filename="../ui/review_page.cpp" line="184"/>
         <source>HS ▶</source>
         <translation>HS ▶</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="183"/>
+        <location filename="../ui/review_page.cpp" line="184"/>
         <source>Heel strike of the selected stride 10 ms later</source>
         <translation>Contatto del tallone del ciclo selezionato 10 ms dopo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="186"/>
+        <location filename="../ui/review_page.cpp" line="187"/>
         <source>TO ◀</source>
         <translation>TO ◀</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="186"/>
+        <location filename="../ui/review_page.cpp" line="187"/>
         <source>Toe-off of the selected stride 10 ms earlier</source>
         <translation>Distacco delle dita del ciclo selezionato 10 ms prima</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="189"/>
+        <location filename="../ui/review_page.cpp" line="190"/>
         <source>TO ▶</source>
         <translation>TO ▶</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="189"/>
+        <location filename="../ui/review_page.cpp" line="190"/>
         <source>Toe-off of the selected stride 10 ms later</source>
         <translation>Distacco delle dita del ciclo selezionato 10 ms dopo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="192"/>
+        <location filename="../ui/review_page.cpp" line="193"/>
         <source>Personal K…</source>
         <translation>K personale…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="193"/>
+        <location filename="../ui/review_page.cpp" line="194"/>
         <source>This recording is a walk of known distance (a 10 m walk test): fit the patient&apos;s stride-length constant for this sensor and store it with the patient</source>
         <translation>Questa registrazione è una camminata di distanza nota (un test dei 10 m): stima la costante della lunghezza del ciclo del paziente per questo sensore e salvala con il paziente</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="197"/>
+        <location filename="../ui/review_page.cpp" line="198"/>
         <source>Speed calibration…</source>
         <translation>Calibrazione della velocità…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="198"/>
+        <location filename="../ui/review_page.cpp" line="199"/>
         <source>This recording and two or more of the same sensor at other paces, each a walk of known distance: fit the patient&apos;s stride length against walking speed (L = a V + b) and store it with the patient</source>
         <translation>Questa registrazione e altre due o più dello stesso sensore a velocità diverse, ciascuna un cammino di distanza nota: stima la lunghezza del ciclo del paziente in funzione della velocità del cammino (L = a V + b) e la salva con il paziente</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="203"/>
+        <location filename="../ui/review_page.cpp" line="204"/>
         <source>Thigh sensor…</source>
         <translation>Sensore sulla coscia…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="204"/>
+        <location filename="../ui/review_page.cpp" line="205"/>
         <source>Add the same leg&apos;s thigh recording (one time base): stride length from the thigh and shank double-segment model (Aminian et al. 2002)</source>
         <translation>Aggiungi la registrazione della coscia dello stesso arto (stessa base dei tempi): lunghezza del ciclo dal modello a due segmenti coscia e gamba (Aminian et al. 2002)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="208"/>
+        <location filename="../ui/review_page.cpp" line="209"/>
         <source>Other foot…</source>
         <translation>Altro piede…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="209"/>
+        <location filename="../ui/review_page.cpp" line="210"/>
         <source>Add the other foot&apos;s recording of the same walk: left-right symmetry in the summary and the report</source>
         <translation>Aggiungi la registrazione dell&apos;altro piede dello stesso cammino: simmetria sinistra-destra nel riepilogo e nel referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="212"/>
+        <location filename="../ui/review_page.cpp" line="213"/>
         <source>Show the other foot</source>
         <translation>Mostra l&apos;altro piede</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="213"/>
+        <location filename="../ui/review_page.cpp" line="214"/>
         <source>Show the other foot&apos;s strides, plots and path; this foot&apos;s stay compared</source>
         <translation>Mostra i cicli, i grafici e il percorso dell&apos;altro piede; quelli di questo piede restano nel confronto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="221"/>
+        <location filename="../ui/review_page.cpp" line="222"/>
         <source>Report (PDF)…</source>
         <translation>Referto (PDF)…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="221"/>
+        <location filename="../ui/review_page.cpp" line="222"/>
         <source>Export the gait report as PDF</source>
         <translation>Esporta il referto del cammino in PDF</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="224"/>
+        <location filename="../ui/review_page.cpp" line="225"/>
         <source>CSV…</source>
         <translation>CSV…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="224"/>
+        <location filename="../ui/review_page.cpp" line="225"/>
         <source>Export the stride table and the summary as CSV</source>
         <translation>Esporta la tabella dei cicli e il riepilogo in CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="225"/>
+        <location filename="../ui/review_page.cpp" line="226"/>
         <source>BIDS…</source>
         <translation>BIDS…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="225"/>
+        <location filename="../ui/review_page.cpp" line="226"/>
         <source>Export the raw recording as a BIDS motion dataset</source>
         <translation>Esporta la registrazione grezza come dataset BIDS motion</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="233"/>
+        <location filename="../ui/review_page.cpp" line="234"/>
         <source>3D path (colour: speed; grid 1 m)</source>
         <translation>Traiettoria 3D (colore: velocità; griglia 1 m)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="242"/>
+        <location filename="../ui/review_page.cpp" line="243"/>
         <source>Follow</source>
         <translation>Segui</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="243"/>
+        <location filename="../ui/review_page.cpp" line="244"/>
         <source>PNG…</source>
         <translation>PNG…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="244"/>
+        <location filename="../ui/review_page.cpp" line="245"/>
         <source>Save the 3D view as a PNG image</source>
         <translation>Salva la vista 3D come immagine PNG</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="246"/>
+        <location filename="../ui/review_page.cpp" line="247"/>
         <source>Save the 3D view</source>
         <translation>Salva la vista 3D</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="246"/>
+        <location filename="../ui/review_page.cpp" line="247"/>
         <source>PNG image (*.png)</source>
         <translation>Immagine PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="247"/>
+        <location filename="../ui/review_page.cpp" line="248"/>
         <source>Could not save %1</source>
         <translation>Impossibile salvare %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="303"/>
+        <location filename="../ui/review_page.cpp" line="304"/>
         <source>The analysis was not stored in the workspace: %1</source>
         <translation>L&apos;analisi non è stata salvata nell&apos;archivio: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="321"/>
+        <location filename="../ui/review_page.cpp" line="322"/>
         <source>the model&apos;s general constant</source>
         <translation>la costante generale del modello</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="330"/>
+        <location filename="../ui/review_page.cpp" line="331"/>
         <source>the patient&apos;s speed regression (fitted %1)</source>
         <translation>la regressione sulla velocità del paziente (stimata il %1)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="331"/>
+        <location filename="../ui/review_page.cpp" line="332"/>
         <source>the patient&apos;s constant K = %1 (fitted %2)</source>
         <translation>la costante del paziente K = %1 (stimata il %2)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="336"/>
+        <location filename="../ui/review_page.cpp" line="337"/>
         <source> — fitted by algorithm %1, this is %2: fit it again</source>
         <translation> — stimata con l&apos;algoritmo %1, questo è il %2: stimatela di nuovo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="338"/>
+        <location filename="../ui/review_page.cpp" line="339"/>
         <source> — fitted by an earlier algorithm (not recorded), this is %1: fit it again</source>
         <translation> — stimata con un algoritmo precedente (non registrato), questo è il %1: stimatela di nuovo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="360"/>
+        <location filename="../ui/review_page.cpp" line="361"/>
         <source>%1 &lt;b&gt;%2&lt;/b&gt; steps/min</source>
         <translation>%1 &lt;b&gt;%2&lt;/b&gt; passi/min</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/review_page.cpp" line="370"/>
+        <location filename="../ui/review_page.cpp" line="371"/>
         <source>&lt;b&gt;%1&lt;/b&gt;: %2 strides (%3 in the summary) in %n walking bout(s)</source>
         <translation>
             <numerusform>&lt;b&gt;%1&lt;/b&gt;: %2 cicli (%3 nel riepilogo) in %n tratto di cammino</numerusform>
@@ -2376,443 +2492,443 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="376"/>
+        <location filename="../ui/review_page.cpp" line="377"/>
         <source>Stride length: %1, with %2.</source>
         <translation>Lunghezza del ciclo: %1, con %2.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="379"/>
+        <location filename="../ui/review_page.cpp" line="380"/>
         <source>Turns (El-Gohary et al. 2014): %1.</source>
         <translation>Rotazioni (El-Gohary et al. 2014): %1.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="383"/>
+        <location filename="../ui/review_page.cpp" line="384"/>
         <source>Warning: %1</source>
         <translation>Avviso: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="385"/>
+        <location filename="../ui/review_page.cpp" line="386"/>
         <source>Events from %1. The gait-cycle plots and 3D path are for foot sensors; the raw signals are in the Signals tab.</source>
         <translation>Eventi da %1. I grafici del ciclo del passo e il percorso 3D sono per i sensori sul piede; i segnali grezzi sono nella scheda Segnali.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="393"/>
+        <location filename="../ui/review_page.cpp" line="394"/>
         <source>initial contact</source>
         <translation>contatto iniziale</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="393"/>
+        <location filename="../ui/review_page.cpp" line="394"/>
         <source>final contact</source>
         <translation>contatto finale</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="439"/>
+        <location filename="../ui/review_page.cpp" line="440"/>
         <source>Show the left foot</source>
         <translation>Mostra il piede sinistro</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="440"/>
+        <location filename="../ui/review_page.cpp" line="441"/>
         <source>Show the right foot</source>
         <translation>Mostra il piede destro</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="493"/>
+        <location filename="../ui/review_page.cpp" line="494"/>
         <source>open a shank, thigh or lower-back recording first (a foot sensor measures its strides)</source>
         <translation>apri prima una registrazione di gamba, coscia o zona lombare (un sensore sul piede misura direttamente i suoi cicli)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="513"/>
+        <location filename="../ui/review_page.cpp" line="514"/>
         <source>choose the patient first: the constant is stored with them</source>
         <translation>scegli prima il paziente: la costante viene salvata con lui</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="537"/>
+        <location filename="../ui/review_page.cpp" line="538"/>
         <source>K = %1 from %2 %3 over %4 m, stored with the patient</source>
         <translation>K = %1 da %2 %3 su %4 m, salvata con il paziente</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="540"/>
+        <location filename="../ui/review_page.cpp" line="541"/>
         <source>steps</source>
         <translation>passi</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="540"/>
+        <location filename="../ui/review_page.cpp" line="541"/>
         <source>strides</source>
         <translation>cicli</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="550"/>
+        <location filename="../ui/review_page.cpp" line="551"/>
         <source>choose the patient first: the regression is stored with them</source>
         <translation>scegliere prima il paziente: la regressione viene salvata con lui</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="565"/>
+        <location filename="../ui/review_page.cpp" line="566"/>
         <source>%1 is a %2 recording, this one %3</source>
         <translation>%1 è una registrazione %2, questa %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="573"/>
+        <location filename="../ui/review_page.cpp" line="574"/>
         <source>three or more walks at different paces (this one and two others)</source>
         <translation>tre o più cammini a velocità diverse (questo e altri due)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="577"/>
+        <location filename="../ui/review_page.cpp" line="578"/>
         <source>a distance for each walk</source>
         <translation>una distanza per ogni cammino</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="584"/>
+        <location filename="../ui/review_page.cpp" line="585"/>
         <source>this recording</source>
         <translation>questa registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="608"/>
+        <location filename="../ui/review_page.cpp" line="609"/>
         <source>L = %1 V + %2 m (r² %3) from %4 walks, stored with the patient</source>
         <translation>L = %1 V + %2 m (r² %3) da %4 cammini, salvata con il paziente</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="619"/>
+        <location filename="../ui/review_page.cpp" line="620"/>
         <source>The same sensor&apos;s walks at other paces</source>
         <translation>I cammini dello stesso sensore ad altre velocità</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="623"/>
-        <location filename="../ui/review_page.cpp" line="646"/>
+        <location filename="../ui/review_page.cpp" line="624"/>
+        <location filename="../ui/review_page.cpp" line="647"/>
         <source>Speed calibration</source>
         <translation>Calibrazione della velocità</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="625"/>
+        <location filename="../ui/review_page.cpp" line="626"/>
         <source>Distance of each walk between its first and its last initial contact (m):</source>
         <translation>Distanza di ogni cammino tra il primo e l&apos;ultimo contatto iniziale (m):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="627"/>
+        <location filename="../ui/review_page.cpp" line="628"/>
         <source>This recording</source>
         <translation>Questa registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="646"/>
+        <location filename="../ui/review_page.cpp" line="647"/>
         <source>No regression was stored: %1</source>
         <translation>Nessuna regressione salvata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="652"/>
+        <location filename="../ui/review_page.cpp" line="653"/>
         <source>open the shank recording first: the thigh goes with the same leg&apos;s shank</source>
         <translation>apri prima la registrazione della gamba: la coscia va con la gamba dello stesso arto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="673"/>
+        <location filename="../ui/review_page.cpp" line="674"/>
         <source>Thigh recording %1 added: double-segment stride length</source>
         <translation>Registrazione della coscia %1 aggiunta: lunghezza del ciclo a due segmenti</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="679"/>
+        <location filename="../ui/review_page.cpp" line="680"/>
         <source>The same leg&apos;s thigh recording</source>
         <translation>La registrazione della coscia dello stesso arto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="620"/>
-        <location filename="../ui/review_page.cpp" line="679"/>
-        <location filename="../ui/review_page.cpp" line="1014"/>
+        <location filename="../ui/review_page.cpp" line="621"/>
+        <location filename="../ui/review_page.cpp" line="680"/>
+        <location filename="../ui/review_page.cpp" line="1015"/>
         <source>Recording (*.csv)</source>
         <translation>Registrazione (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="683"/>
+        <location filename="../ui/review_page.cpp" line="684"/>
         <source>Thigh sensor</source>
         <translation>Sensore sulla coscia</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="683"/>
+        <location filename="../ui/review_page.cpp" line="684"/>
         <source>The thigh recording was not used: %1</source>
         <translation>La registrazione della coscia non è stata usata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="690"/>
-        <location filename="../ui/review_page.cpp" line="695"/>
+        <location filename="../ui/review_page.cpp" line="691"/>
+        <location filename="../ui/review_page.cpp" line="696"/>
         <source>Personal K</source>
         <translation>K personale</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="690"/>
+        <location filename="../ui/review_page.cpp" line="691"/>
         <source>Distance walked between the first and the last heel strike of this recording (m):</source>
         <translation>Distanza percorsa tra il primo e l&apos;ultimo appoggio del tallone di questa registrazione (m):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="695"/>
+        <location filename="../ui/review_page.cpp" line="696"/>
         <source>No constant was stored: %1</source>
         <translation>Nessuna costante salvata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="728"/>
+        <location filename="../ui/review_page.cpp" line="729"/>
         <source>Analysing %1 min of walking…</source>
         <translation>Analisi di %1 min di cammino…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="728"/>
+        <location filename="../ui/review_page.cpp" line="729"/>
         <source>Cancel</source>
         <translation>Annulla</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="780"/>
+        <location filename="../ui/review_page.cpp" line="781"/>
         <source>Angular rate</source>
         <translation>Velocità angolare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="780"/>
-        <location filename="../ui/review_page.cpp" line="863"/>
+        <location filename="../ui/review_page.cpp" line="781"/>
+        <location filename="../ui/review_page.cpp" line="864"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="781"/>
+        <location filename="../ui/review_page.cpp" line="782"/>
         <source>Specific force</source>
         <translation>Forza specifica</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="781"/>
+        <location filename="../ui/review_page.cpp" line="782"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="786"/>
+        <location filename="../ui/review_page.cpp" line="787"/>
         <source>&lt;b&gt;%1&lt;/b&gt; — %2 samples at %3 Hz, %4 s; %5 repeated timestamps, %6 gaps, %7 short holes</source>
         <translation>&lt;b&gt;%1&lt;/b&gt; — %2 campioni a %3 Hz, %4 s; %5 tempi ripetuti, %6 interruzioni, %7 brevi perdite di campioni</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="753"/>
+        <location filename="../ui/review_page.cpp" line="754"/>
         <source>nominal gains of the recording</source>
         <translation>guadagni nominali della registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="459"/>
+        <location filename="../ui/review_page.cpp" line="460"/>
         <source>No gait analysis: %1</source>
         <translation>Nessuna analisi del cammino: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="794"/>
+        <location filename="../ui/review_page.cpp" line="795"/>
         <source>calibration: %1</source>
         <translation>calibrazione: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="861"/>
+        <location filename="../ui/review_page.cpp" line="862"/>
         <source>heel strike</source>
         <translation>contatto del tallone</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="861"/>
+        <location filename="../ui/review_page.cpp" line="862"/>
         <source>toe-off</source>
         <translation>distacco</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="862"/>
+        <location filename="../ui/review_page.cpp" line="863"/>
         <source>Foot pitch</source>
         <translation>Beccheggio del piede</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="862"/>
+        <location filename="../ui/review_page.cpp" line="863"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="863"/>
+        <location filename="../ui/review_page.cpp" line="864"/>
         <source>Pitch rate</source>
         <translation>Velocità di beccheggio</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="895"/>
+        <location filename="../ui/review_page.cpp" line="896"/>
         <source> (CV %1 %)</source>
         <translation> (CV %1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="905"/>
+        <location filename="../ui/review_page.cpp" line="906"/>
         <source>paced at &lt;b&gt;%1&lt;/b&gt; steps/min (%2 strides/min), walked at %3</source>
         <translation>ritmo imposto &lt;b&gt;%1&lt;/b&gt; passi/min (%2 cicli/min), camminato a %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="916"/>
+        <location filename="../ui/review_page.cpp" line="917"/>
         <source>; %1 events moved, %2 strides excluded by you</source>
         <translation>; %1 eventi spostati, %2 cicli esclusi da te</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="926"/>
+        <location filename="../ui/review_page.cpp" line="927"/>
         <source>%1 strides (%2 in the summary)%3</source>
         <translation>%1 cicli (%2 nel riepilogo)%3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="951"/>
+        <location filename="../ui/review_page.cpp" line="952"/>
         <source>open one foot&apos;s recording first: the other foot&apos;s is compared with it</source>
         <translation>aprite prima la registrazione di un piede: quella dell&apos;altro piede è confrontata con essa</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="883"/>
+        <location filename="../ui/review_page.cpp" line="884"/>
         <source>right foot (triangles)</source>
         <translation>piede destro (triangoli)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="883"/>
+        <location filename="../ui/review_page.cpp" line="884"/>
         <source>left foot (triangles)</source>
         <translation>piede sinistro (triangoli)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="921"/>
+        <location filename="../ui/review_page.cpp" line="922"/>
         <source>&lt;b&gt;Left foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Piede sinistro&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="921"/>
+        <location filename="../ui/review_page.cpp" line="922"/>
         <source>&lt;b&gt;Right foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Piede destro&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="934"/>
+        <location filename="../ui/review_page.cpp" line="935"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry, step time and double support</source>
         <translation>Registrazione dell&apos;altro piede %1 aggiunta: simmetria sinistra-destra, durata del passo e doppio appoggio</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="937"/>
+        <location filename="../ui/review_page.cpp" line="938"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry of the means (the feet do not keep one rhythm: no step time or double support)</source>
         <translation>Registrazione dell&apos;altro piede %1 aggiunta: simmetria sinistra-destra delle medie (i piedi non tengono un unico ritmo: niente durata del passo né doppio appoggio)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="941"/>
+        <location filename="../ui/review_page.cpp" line="942"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry of the means (the two recordings are not on one clock: no step time or double support)</source>
         <translation>Registrazione dell&apos;altro piede %1 aggiunta: simmetria sinistra-destra delle medie (le due registrazioni non sono su un unico orologio: niente durata del passo né doppio appoggio)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="961"/>
+        <location filename="../ui/review_page.cpp" line="962"/>
         <source>%1 is a %2 recording; the other foot&apos;s (%3) is needed</source>
         <translation>%1 è una registrazione %2; serve quella dell&apos;altro piede (%3)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="990"/>
+        <location filename="../ui/review_page.cpp" line="991"/>
         <source>add the other foot&apos;s recording first</source>
         <translation>aggiungi prima la registrazione dell&apos;altro piede</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1008"/>
+        <location filename="../ui/review_page.cpp" line="1009"/>
         <source>Showing %1; %2 is compared with it</source>
         <translation>Mostrato %1; %2 è confrontato con esso</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1013"/>
+        <location filename="../ui/review_page.cpp" line="1014"/>
         <source>The other foot&apos;s recording of this walk</source>
         <translation>La registrazione dell&apos;altro piede di questo cammino</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1018"/>
+        <location filename="../ui/review_page.cpp" line="1019"/>
         <source>Other foot</source>
         <translation>Altro piede</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1018"/>
+        <location filename="../ui/review_page.cpp" line="1019"/>
         <source>The other foot&apos;s recording was not used: %1</source>
         <translation>La registrazione dell&apos;altro piede non è stata usata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1025"/>
+        <location filename="../ui/review_page.cpp" line="1026"/>
         <source>&lt;b&gt;Left / right&lt;/b&gt;: %1</source>
         <translation>&lt;b&gt;Sinistra / destra&lt;/b&gt;: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1060"/>
+        <location filename="../ui/review_page.cpp" line="1061"/>
         <source>select a stride first</source>
         <translation>seleziona prima un ciclo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1066"/>
+        <location filename="../ui/review_page.cpp" line="1067"/>
         <source>this stride has no such event</source>
         <translation>questo ciclo non ha questo evento</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1104"/>
+        <location filename="../ui/review_page.cpp" line="1105"/>
         <source>no analysis to report</source>
         <translation>nessuna analisi da refertare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1126"/>
+        <location filename="../ui/review_page.cpp" line="1127"/>
         <source>no analysis to export</source>
         <translation>nessuna analisi da esportare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1148"/>
+        <location filename="../ui/review_page.cpp" line="1149"/>
         <source>no recording open</source>
         <translation>nessuna registrazione aperta</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1163"/>
+        <location filename="../ui/review_page.cpp" line="1164"/>
         <source>Export the report</source>
         <translation>Esporta il referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1163"/>
+        <location filename="../ui/review_page.cpp" line="1164"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1167"/>
+        <location filename="../ui/review_page.cpp" line="1168"/>
         <source>Report</source>
         <translation>Referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1167"/>
+        <location filename="../ui/review_page.cpp" line="1168"/>
         <source>The report could not be written: %1</source>
         <translation>Impossibile scrivere il referto: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1169"/>
+        <location filename="../ui/review_page.cpp" line="1170"/>
         <source>Report written to %1</source>
         <translation>Referto scritto in %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1174"/>
+        <location filename="../ui/review_page.cpp" line="1175"/>
         <source>Export the stride table</source>
         <translation>Esporta la tabella dei cicli</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1174"/>
+        <location filename="../ui/review_page.cpp" line="1175"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1178"/>
+        <location filename="../ui/review_page.cpp" line="1179"/>
         <source>CSV</source>
         <translation>CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1178"/>
+        <location filename="../ui/review_page.cpp" line="1179"/>
         <source>The CSV files could not be written: %1</source>
         <translation>Impossibile scrivere i file CSV: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1180"/>
+        <location filename="../ui/review_page.cpp" line="1181"/>
         <source>Stride table and summary written beside %1</source>
         <translation>Tabella dei cicli e riepilogo scritti accanto a %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1185"/>
+        <location filename="../ui/review_page.cpp" line="1186"/>
         <source>BIDS dataset folder</source>
         <translation>Cartella del dataset BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1188"/>
-        <location filename="../ui/review_page.cpp" line="1193"/>
+        <location filename="../ui/review_page.cpp" line="1189"/>
+        <location filename="../ui/review_page.cpp" line="1194"/>
         <source>BIDS</source>
         <translation>BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1188"/>
+        <location filename="../ui/review_page.cpp" line="1189"/>
         <source>Subject label (letters and digits):</source>
         <translation>Etichetta del soggetto (lettere e cifre):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1193"/>
+        <location filename="../ui/review_page.cpp" line="1194"/>
         <source>The BIDS files could not be written: %1</source>
         <translation>Impossibile scrivere i file BIDS: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1195"/>
+        <location filename="../ui/review_page.cpp" line="1196"/>
         <source>BIDS motion files written to %1</source>
         <translation>File BIDS motion scritti in %1</translation>
     </message>

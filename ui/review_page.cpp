@@ -61,6 +61,7 @@
 #include "stride_table_view.h"
 #include "stride_trend_chart.h"
 #include "visits_view.h"
+#include "warning_text.h"
 
 namespace passo {
 
@@ -380,7 +381,7 @@ bool ReviewPage::showSegmentAnalysis(const Recording& si, const std::string& pla
   }
   m_symmetry = sidedStepSymmetry(*a);  // the lower back's steps by the side that lands; a leg's are one side's
   text += protocolResultLine(progressOf(*a)) + symmetryLine();
-  for (const std::string& w : a->warnings) text += "<br>" + tr("Warning: %1").arg(QString::fromStdString(w));
+  for (const std::string& w : a->warnings) text += "<br>" + tr("Warning: %1").arg(WarningText::of(w));
   text += "<br><i>" +
           tr("Events from %1. The gait-cycle plots and 3D path are for foot sensors; the raw signals are in "
              "the Signals tab.")

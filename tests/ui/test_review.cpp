@@ -50,6 +50,7 @@
 #include "stride_table_view.h"
 #include "test_data.h"
 #include "visits_view.h"
+#include "warning_text.h"
 
 using namespace passo;
 
@@ -1080,6 +1081,47 @@ class ReviewTest : public QObject {
     const QString next = pdfText(pdf, 1);
     QVERIFY2(!next.contains(QStringLiteral("Sentence")) && next.contains(QStringLiteral("Dr A. Rossi")),
              qPrintable(next));
+  }
+
+  // The core's warnings reach the reader in the reader's language: those of real analyses (the demo's
+  // x-io walk: short holes; a raw simulated walk without a calibration: its magnetometer) are each known and
+  // translated, their numbers kept; a warning nobody has translated stays in English, not lost.
+  void theCoresWarningsAreTranslated() {
+    auto raw = simulateScenario("loop", 5);
+    QVERIFY(raw);
+    const QString rawWalk = m_dir.filePath(QStringLiteral("raw_loop.csv"));
+    QVERIFY(writeRecordingCsv(raw->recording, rawWalk.toStdString()));
+    std::vector<std::string> warnings;
+    for (const QString& walk : {QStringLiteral(PASSO_RESOURCES_DIR "/demo/xio_short_walk.csv"), rawWalk}) {
+      ReviewPage page;
+      QString error;
+      QVERIFY2(page.openRecording(walk, &error), qPrintable(error));
+      const auto& found = page.session()->analysis().warnings;
+      warnings.insert(warnings.end(), found.begin(), found.end());
+    }
+    const auto has = [&](const char* text) {
+      return std::any_of(warnings.begin(), warnings.end(),
+                         [&](const std::string& w) { return w.find(text) != std::string::npos; });
+    };
+    QVERIFY2(has("short hole(s)") && has("the magnetometer has no calibration"),
+             qPrintable(QString::number(warnings.size())));
+    for (const std::string& w : warnings) QCOMPARE(WarningText::of(w), QString::fromStdString(w));  // English
+    QTranslator italian;
+    QVERIFY(italian.load(QStringLiteral(":/i18n/passo_it.qm")));
+    QCoreApplication::installTranslator(&italian);
+    for (const std::string& w : warnings) {
+      const QString translated = WarningText::of(w);
+      QVERIFY2(translated != QString::fromStdString(w), w.c_str());
+      // The numbers carried over: the first number of the English is in the Italian.
+      const QRegularExpressionMatch number =
+          QRegularExpression(QStringLiteral("[0-9]+(\\.[0-9]+)?")).match(QString::fromStdString(w));
+      if (number.hasMatch()) QVERIFY2(translated.contains(number.captured()), qPrintable(translated));
+    }
+    const QString holes =
+        WarningText::of("16 short hole(s) in the recording (under 0.1 s: lost samples) integrated across");
+    QCOMPARE(holes, QStringLiteral("16 brevi lacune nella registrazione (sotto 0.1 s: campioni persi), integrate"));
+    QCOMPARE(WarningText::of("a warning no table knows"), QStringLiteral("a warning no table knows"));
+    QCoreApplication::removeTranslator(&italian);
   }
 
   // The Report step shows the PDF that Save writes, rendered: as many pages, the clinician's name and
