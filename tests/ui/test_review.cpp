@@ -30,8 +30,12 @@
 #include <cmath>
 
 #include "estimation/calibration.h"
+#include "estimation/foot_analysis.h"
+#include "estimation/imu_simulator.h"
+#include "estimation/leg_segment_analysis.h"
 #include "estimation/report_values.h"
 #include "estimation/simulation_scenarios.h"
+#include "estimation/waist_analysis.h"
 #include "gait_cycle_chart.h"
 #include "gait_phase_chart.h"
 #include "io/analysis_json.h"
@@ -1083,45 +1087,94 @@ class ReviewTest : public QObject {
              qPrintable(next));
   }
 
-  // The core's warnings reach the reader in the reader's language: those of real analyses (the demo's
-  // x-io walk: short holes; a raw simulated walk without a calibration: its magnetometer) are each known and
-  // translated, their numbers kept; a warning nobody has translated stays in English, not lost.
+  // The core's warnings reach the reader in the reader's language: those of real analyses, each made to
+  // happen (a foot walk's short holes, a gap, an accelerometer reading 1.05 g, a raw walk's uncalibrated
+  // magnetometer, a recording cut off mid-line; a shank without the leg length and with the general K; a
+  // lower back without the sensor's height) are each known and translated, their numbers kept. A warning
+  // nobody has translated stays in English, not lost. The table matches the core's English whole, so this
+  // is what tells it from a core whose wording changed.
   void theCoresWarningsAreTranslated() {
+    std::vector<std::string> warnings;
+    auto keep = [&](const auto& analysis) {
+      QVERIFY(analysis);
+      warnings.insert(warnings.end(), analysis->warnings.begin(), analysis->warnings.end());
+    };
     auto raw = simulateScenario("loop", 5);
     QVERIFY(raw);
-    const QString rawWalk = m_dir.filePath(QStringLiteral("raw_loop.csv"));
-    QVERIFY(writeRecordingCsv(raw->recording, rawWalk.toStdString()));
-    std::vector<std::string> warnings;
-    for (const QString& walk : {QStringLiteral(PASSO_RESOURCES_DIR "/demo/xio_short_walk.csv"), rawWalk}) {
-      ReviewPage page;
-      QString error;
-      QVERIFY2(page.openRecording(walk, &error), qPrintable(error));
-      const auto& found = page.session()->analysis().warnings;
-      warnings.insert(warnings.end(), found.begin(), found.end());
+    auto loop = applyCalibration(raw->recording, truthCalibration(raw->model, raw->site.fieldUt));
+    QVERIFY(loop);
+    Recording gap = *loop, heavy = *loop;
+    for (std::size_t k = 0; k < gap.size(); ++k) {
+      if (gap.time_s[k] > 20 && gap.time_s[k] < 20.3) gap.time_s[k] = -1;  // 0.3 s lost
     }
-    const auto has = [&](const char* text) {
-      return std::any_of(warnings.begin(), warnings.end(),
-                         [&](const std::string& w) { return w.find(text) != std::string::npos; });
-    };
-    QVERIFY2(has("short hole(s)") && has("the magnetometer has no calibration"),
-             qPrintable(QString::number(warnings.size())));
+    for (auto* channel : {&gap.acc, &gap.gyr, &gap.mag}) {
+      std::size_t at = 0;
+      for (std::size_t k = 0; k < gap.size(); ++k) {
+        if (gap.time_s[k] >= 0) (*channel)[at++] = (*channel)[k];
+      }
+      channel->resize(at);
+    }
+    std::erase(gap.time_s, -1.0);
+    gap.clipped.clear();
+    for (Eigen::Vector3d& f : heavy.acc) f *= 1.05;
+    keep(analyzeFoot(gap));
+    keep(analyzeFoot(heavy));
+    keep(analyzeFoot(*toSi(raw->recording)));
+    const QString cut = m_dir.filePath(QStringLiteral("cut_off.csv"));
+    QVERIFY(writeRecordingCsv(*loop, cut.toStdString()));
+    QFile file(cut);
+    QVERIFY(file.resize(file.size() - 20));  // the last line loses its end
+    auto cutOff = readRecordingCsv(cut.toStdString());
+    QVERIFY(cutOff);
+    keep(analyzeFoot(*cutOff));
+    ReviewPage demo;
+    QString error;
+    QVERIFY2(demo.openRecording(QStringLiteral(PASSO_RESOURCES_DIR "/demo/xio_short_walk.csv"), &error),
+             qPrintable(error));
+    warnings.insert(warnings.end(), demo.session()->analysis().warnings.begin(),
+                    demo.session()->analysis().warnings.end());
+    auto shank = simulateScenario("shank-walk-100", 5);
+    QVERIFY(shank);
+    auto shankSi = applyCalibration(shank->recording, truthCalibration(shank->model, shank->site.fieldUt));
+    QVERIFY(shankSi);
+    keep(analyzeShank(*shankSi, Side::Right));
+    LegSegmentSettings withLeg;
+    withLeg.legLength_m = 0.9;
+    keep(analyzeShank(*shankSi, Side::Right, withLeg));
+    const auto lowerBack =
+        test::sharedData() / "mobgap-lowerback" / "data_csv" / "HA" / "001" / "TimeMeasure1_Test5_Trial1.csv";
+    if (QFileInfo::exists(QString::fromStdString(lowerBack.string()))) {
+      auto trunk = parseRecordingCsv(test::mobgapAsPassoRecording(lowerBack), lowerBack.string());
+      QVERIFY(trunk);
+      keep(analyzeWaist(*toSi(*trunk)));
+    }
+    for (const char* expected :
+         {"short hole(s)", "gap(s) over", "the accelerometer reads 1.05", "the magnetometer has no calibration",
+          "the last line is incomplete", "the pendulum model needs the leg length", "general constant K = 1"}) {
+      QVERIFY2(std::any_of(warnings.begin(), warnings.end(),
+                           [&](const std::string& w) { return w.find(expected) != std::string::npos; }),
+               expected);
+    }
     for (const std::string& w : warnings) QCOMPARE(WarningText::of(w), QString::fromStdString(w));  // English
-    QTranslator italian;
-    QVERIFY(italian.load(QStringLiteral(":/i18n/passo_it.qm")));
-    QCoreApplication::installTranslator(&italian);
-    for (const std::string& w : warnings) {
-      const QString translated = WarningText::of(w);
-      QVERIFY2(translated != QString::fromStdString(w), w.c_str());
-      // The numbers carried over: the first number of the English is in the Italian.
-      const QRegularExpressionMatch number =
-          QRegularExpression(QStringLiteral("[0-9]+(\\.[0-9]+)?")).match(QString::fromStdString(w));
-      if (number.hasMatch()) QVERIFY2(translated.contains(number.captured()), qPrintable(translated));
+    for (const QString& language : {QStringLiteral("it"), QStringLiteral("de")}) {
+      QTranslator translator;
+      QVERIFY(translator.load(QStringLiteral(":/i18n/passo_%1.qm").arg(language)));
+      QCoreApplication::installTranslator(&translator);
+      for (const std::string& w : warnings) {
+        const QString translated = WarningText::of(w);
+        QVERIFY2(translated != QString::fromStdString(w), qPrintable(language + QStringLiteral(": ") + translated));
+        // The numbers carried over: the English's first number is in the translation.
+        const QRegularExpressionMatch number =
+            QRegularExpression(QStringLiteral("[0-9]+(\\.[0-9]+)?")).match(QString::fromStdString(w));
+        if (number.hasMatch()) QVERIFY2(translated.contains(number.captured()), qPrintable(translated));
+      }
+      if (language == QStringLiteral("it")) {
+        QCOMPARE(WarningText::of("16 short hole(s) in the recording (under 0.1 s: lost samples) integrated across"),
+                 QStringLiteral("16 brevi lacune nella registrazione (sotto 0.1 s: campioni persi), integrate"));
+      }
+      QCOMPARE(WarningText::of("a warning no table knows"), QStringLiteral("a warning no table knows"));
+      QCoreApplication::removeTranslator(&translator);
     }
-    const QString holes =
-        WarningText::of("16 short hole(s) in the recording (under 0.1 s: lost samples) integrated across");
-    QCOMPARE(holes, QStringLiteral("16 brevi lacune nella registrazione (sotto 0.1 s: campioni persi), integrate"));
-    QCOMPARE(WarningText::of("a warning no table knows"), QStringLiteral("a warning no table knows"));
-    QCoreApplication::removeTranslator(&italian);
   }
 
   // The Report step shows the PDF that Save writes, rendered: as many pages, the clinician's name and
