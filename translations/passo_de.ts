@@ -2,6 +2,172 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de_DE" sourcelanguage="en">
 <context>
+    <name>CoreText</name>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="23"/>
+        <source>the swings do not rotate mostly about one axis: is the sensor firmly on the foot?</source>
+        <translation>die Schwungphasen drehen sich nicht überwiegend um eine Achse: sitzt der Sensor fest am Fuß?</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../ui/report/core_text.cpp" line="27"/>
+        <source>%n gap(s) over %1 s in the recording: no stride is measured across a gap; %2 m of the distance walked is their time at the walk&apos;s mean speed</source>
+        <translation>
+            <numerusform>%n Lücke über %1 s in der Aufnahme: über eine Lücke hinweg wird kein Doppelschritt gemessen; %2 m der Gehstrecke sind ihre Dauer bei der mittleren Gehgeschwindigkeit</numerusform>
+            <numerusform>%n Lücken über %1 s in der Aufnahme: über eine Lücke hinweg wird kein Doppelschritt gemessen; %2 m der Gehstrecke sind ihre Dauer bei der mittleren Gehgeschwindigkeit</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../ui/report/core_text.cpp" line="32"/>
+        <source>%n gap(s) over %1 s in the recording: no stride is measured across a gap</source>
+        <translation>
+            <numerusform>%n Lücke über %1 s in der Aufnahme: über eine Lücke hinweg wird kein Doppelschritt gemessen</numerusform>
+            <numerusform>%n Lücken über %1 s in der Aufnahme: über eine Lücke hinweg wird kein Doppelschritt gemessen</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../ui/report/core_text.cpp" line="35"/>
+        <source>%n short hole(s) in the recording (under %1 s: lost samples) integrated across</source>
+        <translation>
+            <numerusform>%n kurze Lücke in der Aufnahme (unter %1 s: verlorene Messwerte), über die hinweg integriert wurde</numerusform>
+            <numerusform>%n kurze Lücken in der Aufnahme (unter %1 s: verlorene Messwerte), über die hinweg integriert wurde</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../ui/report/core_text.cpp" line="39"/>
+        <source>%n short hole(s) in the recording (under %1 s: lost samples) bridged</source>
+        <translation>
+            <numerusform>%n kurze Lücke in der Aufnahme (unter %1 s: verlorene Messwerte) überbrückt</numerusform>
+            <numerusform>%n kurze Lücken in der Aufnahme (unter %1 s: verlorene Messwerte) überbrückt</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="41"/>
+        <source>gap of %1 s at %2 s: walking bouts end there</source>
+        <translation>Lücke von %1 s bei %2 s: dort enden die Gehabschnitte</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="43"/>
+        <source>the accelerometer reads %1 g at rest, not 1 g: its calibration is off (stride lengths may be off by as much): calibrate the unit</source>
+        <translation>der Beschleunigungssensor misst in Ruhe %1 g, nicht 1 g: seine Kalibrierung stimmt nicht (die Doppelschrittlängen können um ebenso viel abweichen): kalibrieren Sie die Einheit</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../ui/report/core_text.cpp" line="48"/>
+        <source>%n stride(s) with a sensor axis at its limit (saturated): left out of the summary; this walk needs a sensor with a wider range</source>
+        <translation>
+            <numerusform>%n Doppelschritt mit einer Sensorachse an ihrer Grenze (gesättigt): nicht in der Zusammenfassung; dieser Gang braucht einen Sensor mit größerem Messbereich</numerusform>
+            <numerusform>%n Doppelschritte mit einer Sensorachse an ihrer Grenze (gesättigt): nicht in der Zusammenfassung; dieser Gang braucht einen Sensor mit größerem Messbereich</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="53"/>
+        <source>no stride qualifies for the summary (all are partial, turns or low quality)</source>
+        <translation>kein Doppelschritt kommt für die Zusammenfassung in Frage (alle unvollständig, Kurven oder geringe Qualität)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="56"/>
+        <source>the magnetometer has no calibration (its nominal gain only, no hard- and soft-iron correction): heading from the gyro only; calibrate it (the magnetometer rotation) to have the heading from it</source>
+        <translation>das Magnetometer ist nicht kalibriert (nur seine Nennverstärkung, keine Hart- und Weicheisenkorrektur): Gehrichtung nur aus dem Gyroskop; kalibrieren Sie es (die Magnetometer-Drehung), um die Gehrichtung daraus zu erhalten</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="62"/>
+        <source>the magnetic field was disturbed at most stances: heading from the gyro only</source>
+        <translation>das Magnetfeld war in den meisten Standphasen gestört: Gehrichtung nur aus dem Gyroskop</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="65"/>
+        <source>stride length from the general constant K = 1, not validated for a shank alone (13 % long on the simulated leg): fit the patient&apos;s K on a walk of known distance, or add the thigh sensor</source>
+        <translation>Doppelschrittlänge aus der allgemeinen Konstante K = 1, für den Unterschenkel allein nicht validiert (13 % zu lang am simulierten Bein): bestimmen Sie das K des Patienten an einem Gang bekannter Länge, oder fügen Sie den Oberschenkelsensor hinzu</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="70"/>
+        <source>no stride length: the pendulum model needs the leg length (or the body height)</source>
+        <translation>keine Doppelschrittlänge: das Pendelmodell braucht die Beinlänge (oder die Körpergröße)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="73"/>
+        <source>the sensor stands still for %1 % of each gait cycle, as a foot does through its foot-flat, where a shank turns through its stance: is the sensor on the foot (analyse it as foot_%2)?</source>
+        <translation>der Sensor steht %1 % jedes Gangzyklus still, wie ein Fuß mit voller Sohle am Boden, wo sich ein Unterschenkel durch seine Standphase dreht: ist der Sensor am Fuß (analysieren Sie ihn als foot_%2)?</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="78"/>
+        <source>the sensor stands still for %1 % of each gait cycle, as a foot does through its foot-flat, where a thigh turns through its stance: is the sensor on the foot (analyse it as foot_%2)?</source>
+        <translation>der Sensor steht %1 % jedes Gangzyklus still, wie ein Fuß mit voller Sohle am Boden, wo sich ein Oberschenkel durch seine Standphase dreht: ist der Sensor am Fuß (analysieren Sie ihn als foot_%2)?</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="83"/>
+        <source>no stride length: the inverted pendulum needs the sensor&apos;s height (leg length)</source>
+        <translation>keine Doppelschrittlänge: das inverse Pendel braucht die Höhe des Sensors (Beinlänge)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="86"/>
+        <source>no stride length: the peak-to-peak model needs the person&apos;s constant K</source>
+        <translation>keine Doppelschrittlänge: das Spitze-Spitze-Modell braucht die Konstante K der Person</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="88"/>
+        <source>%1:%2: the last line is incomplete (file cut off?) and was ignored</source>
+        <translation>%1:%2: die letzte Zeile ist unvollständig (Datei abgeschnitten?) und wurde ignoriert</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../ui/report/core_text.cpp" line="90"/>
+        <source>%n sample(s) of &apos;%1&apos; with empty or NaN cells left out (lost samples: holes in the timing)</source>
+        <translation>
+            <numerusform>%n Messwert von &apos;%1&apos; mit leeren oder NaN-Zellen ausgelassen (verlorene Messwerte: Lücken in der Zeitbasis)</numerusform>
+            <numerusform>%n Messwerte von &apos;%1&apos; mit leeren oder NaN-Zellen ausgelassen (verlorene Messwerte: Lücken in der Zeitbasis)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="95"/>
+        <source>sagittal angular rate: mid-swing peaks, contacts at the minima around them (Aminian et al. 2002; Salarian et al. 2004)</source>
+        <translation>sagittale Winkelgeschwindigkeit: Spitzen in der Mitte der Schwungphase, Kontakte an den Minima um sie herum (Aminian et al. 2002; Salarian et al. 2004)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="100"/>
+        <source>vertical acceleration loading peaks (Zijlstra and Hof 2003; McCamley et al. 2012)</source>
+        <translation>Belastungsspitzen der vertikalen Beschleunigung (Zijlstra und Hof 2003; McCamley et al. 2012)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="102"/>
+        <source>sagittal angular rate (rad/s)</source>
+        <translation>sagittale Winkelgeschwindigkeit (rad/s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="103"/>
+        <source>vertical acceleration (m/s^2)</source>
+        <translation>vertikale Beschleunigung (m/s^2)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="105"/>
+        <source>thigh pendulum (Miyazaki 1997), L = %1 m, K = %2</source>
+        <translation>Oberschenkelpendel (Miyazaki 1997), L = %1 m, K = %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="107"/>
+        <source>leg pendulum over stance from the shank&apos;s excursion, L = %1 m, K = %2</source>
+        <translation>Beinpendel über die Standphase aus der Auslenkung des Unterschenkels, L = %1 m, K = %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="109"/>
+        <source>thigh and shank double segment (Aminian et al. 2002), thigh %1 m, shank %2 m, K = %3</source>
+        <translation>Doppelsegment Ober- und Unterschenkel (Aminian et al. 2002), Oberschenkel %1 m, Unterschenkel %2 m, K = %3</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="112"/>
+        <source>inverted pendulum (Zijlstra and Hof 2003), l = %1 m, K = %2</source>
+        <translation>inverses Pendel (Zijlstra und Hof 2003), l = %1 m, K = %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="114"/>
+        <source>peak-to-peak vertical acceleration (Fang et al. 2005), K = %1</source>
+        <translation>Spitze-Spitze der vertikalen Beschleunigung (Fang et al. 2005), K = %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="116"/>
+        <source>personal speed regression L = %1 V + %2 m (the seed&apos;s walking-speed calibration), from each stride&apos;s time</source>
+        <translation>persönliche Geschwindigkeitsregression L = %1 V + %2 m (die Gehgeschwindigkeits-Kalibrierung der Vorlesung), aus der Dauer jedes Doppelschritts</translation>
+    </message>
+</context>
+<context>
     <name>ReportLabels</name>
     <message>
         <location filename="../ui/report/report_labels.cpp" line="12"/>
@@ -469,57 +635,57 @@
         <translation>Untersucher</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="267"/>
+        <location filename="../ui/report/report_painter.cpp" line="266"/>
         <source>Reviewed by: %1, ____________________</source>
         <translation>Geprüft von: %1, ____________________</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="338"/>
+        <location filename="../ui/report/report_painter.cpp" line="337"/>
         <source>The patient&apos;s visits</source>
         <translation>Die Besuche des Patienten</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="341"/>
+        <location filename="../ui/report/report_painter.cpp" line="340"/>
         <source>Each visit&apos;s analysis as stored in the workspace (as the clinician left it); this report&apos;s in bold. SI: the left / right symmetry index (Robinson et al. 1987), where both feet or the lower back&apos;s steps by side were measured.</source>
         <translation>Die Analyse jedes Besuchs, wie sie im Arbeitsbereich gespeichert ist (wie der Kliniker sie hinterlassen hat); die dieses Berichts fett. SI: der Symmetrieindex links / rechts (Robinson et al. 1987), wo beide Füße oder die Schritte des unteren Rückens nach Seite gemessen wurden.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="347"/>
+        <location filename="../ui/report/report_painter.cpp" line="346"/>
         <source>This report&apos;s walk is not one of the workspace&apos;s sessions: it is stored nowhere.</source>
         <translation>Der Gang dieses Befunds ist keine Sitzung des Arbeitsbereichs: er ist nirgends gespeichert.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="349"/>
+        <location filename="../ui/report/report_painter.cpp" line="348"/>
         <source>The latest %1 of %2 visits.</source>
         <translation>Die letzten %1 von %2 Besuchen.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="356"/>
+        <location filename="../ui/report/report_painter.cpp" line="355"/>
         <source>Date</source>
         <translation>Datum</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="357"/>
+        <location filename="../ui/report/report_painter.cpp" line="356"/>
         <source>Protocol</source>
         <translation>Protokoll</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="360"/>
+        <location filename="../ui/report/report_painter.cpp" line="359"/>
         <source>%1 SI (%)</source>
         <translation>%1 SI (%)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="388"/>
+        <location filename="../ui/report/report_painter.cpp" line="387"/>
         <source>Speed and stride length over the visits</source>
         <translation>Geschwindigkeit und Doppelschrittlänge über die Besuche</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="394"/>
+        <location filename="../ui/report/report_painter.cpp" line="393"/>
         <source>Days since the first of these visits (%1)</source>
         <translation>Tage seit dem ersten dieser Besuche (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="395"/>
+        <location filename="../ui/report/report_painter.cpp" line="394"/>
         <source>m/s, m</source>
         <translation>m/s, m</translation>
     </message>
@@ -557,22 +723,22 @@
         <translation>Warnung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="239"/>
+        <location filename="../ui/report/report_painter.cpp" line="238"/>
         <source>%1: on page 2.</source>
         <translation>%1: auf Seite 2.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="260"/>
+        <location filename="../ui/report/report_painter.cpp" line="259"/>
         <source>Clinical interpretation</source>
         <translation>Klinische Beurteilung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="266"/>
+        <location filename="../ui/report/report_painter.cpp" line="265"/>
         <source>Reviewed by: ____________________</source>
         <translation>Geprüft von: ____________________</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="271"/>
+        <location filename="../ui/report/report_painter.cpp" line="270"/>
         <source>Date: ______________</source>
         <translation>Datum: ______________</translation>
     </message>
@@ -727,231 +893,115 @@
 <context>
     <name>SegmentReportWriter</name>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="56"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="57"/>
         <source>Body-worn inertial sensor: gait events from the segment&apos;s signal, stride length from a model</source>
         <translation>Am Körper getragener Inertialsensor: Gangereignisse aus dem Signal des Segments, Doppelschrittlänge aus einem Modell</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="59"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="60"/>
         <source>Summary</source>
         <translation>Zusammenfassung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="62"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="63"/>
         <source>Strides in the summary: those with no flag. Variability (CV) only from %1 strides. Cadence in steps (both feet) per minute.</source>
         <translation>Doppelschritte in der Zusammenfassung: die ohne Markierung. Variabilität (CV) erst ab %1 Doppelschritten. Kadenz in Schritten (beide Füße) pro Minute.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="68"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="69"/>
         <source>Each step from one initial contact to the next, the side of the foot that lands (from the pelvis&apos;s turning); the steps of the strides in the summary.</source>
         <translation>Jeder Schritt von einem Erstkontakt zum nächsten, die Seite des aufsetzenden Fußes (aus der Drehung des Beckens); die Schritte der Doppelschritte in der Zusammenfassung.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="72"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="73"/>
         <source>Strides, method and warnings</source>
         <translation>Doppelschritte, Methode und Warnungen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="81"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="82"/>
         <source>%1 of low quality: an implausible time or length</source>
         <translation>%1 von geringer Qualität: unplausible Dauer oder Länge</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="83"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="84"/>
         <source>%1 turning: the heading changed by more than %2 deg; </source>
         <translation>%1 in einer Kurve: die Gehrichtung änderte sich um mehr als %2°; </translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="86"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="87"/>
         <source>%1 strides found, %2 in the summary (%3). %4 initial contacts in %5 walking bouts.</source>
         <translation>%1 Doppelschritte gefunden, %2 in der Zusammenfassung (%3). %4 Initialkontakte in %5 Gehabschnitten.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="92"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="93"/>
         <source>Gait events: %1.</source>
         <translation>Gangereignisse: %1.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="95"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="96"/>
         <source>Turns of the trunk (yaw rate; El-Gohary et al. 2014): %1.</source>
         <translation>Drehungen des Rumpfes (Gierrate; El-Gohary et al. 2014): %1.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="99"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="100"/>
         <source>Stride length: not estimated (the model needs the patient&apos;s leg length or height).</source>
         <translation>Doppelschrittlänge: nicht geschätzt (das Modell braucht die Beinlänge oder Körpergröße des Patienten).</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="100"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="101"/>
         <source>Stride length: %1.</source>
         <translation>Doppelschrittlänge: %1.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="107"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="108"/>
         <source>Gait events: %1</source>
         <translation>Gangereignisse: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="108"/>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="143"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="109"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="144"/>
         <source>Time (s)</source>
         <translation>Zeit (s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="141"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="142"/>
         <source>Stride time and length over the walk (strides in the summary)</source>
         <translation>Doppelschrittdauer und -länge über den Gang (Doppelschritte in der Zusammenfassung)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="142"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="143"/>
         <source>Stride time over the walk (strides in the summary)</source>
         <translation>Doppelschrittdauer über den Gang (Doppelschritte in der Zusammenfassung)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="144"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="145"/>
         <source>s, m</source>
         <translation>s, m</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="144"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="145"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="175"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="176"/>
         <source>Flags</source>
         <translation>Markierungen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="198"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="199"/>
         <source>Gait events and strides</source>
         <translation>Gangereignisse und Doppelschritte</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="204"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="205"/>
         <source>Stride table</source>
         <translation>Doppelschritt-Tabelle</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="221"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="222"/>
         <source>No strides.</source>
         <translation>Keine Doppelschritte.</translation>
-    </message>
-</context>
-<context>
-    <name>WarningText</name>
-    <message>
-        <location filename="../ui/report/warning_text.cpp" line="22"/>
-        <source>the swings do not rotate mostly about one axis: is the sensor firmly on the foot?</source>
-        <translation>die Schwungphasen drehen sich nicht überwiegend um eine Achse: sitzt der Sensor fest am Fuß?</translation>
-    </message>
-    <message numerus="yes">
-        <location filename="../ui/report/warning_text.cpp" line="25"/>
-        <source>%n gap(s) over %1 s in the recording: no stride is measured across a gap; %2 m of the distance walked is their time at the walk&apos;s mean speed</source>
-        <translation>
-            <numerusform>%n Lücke über %1 s in der Aufnahme: über eine Lücke hinweg wird kein Doppelschritt gemessen; %2 m der Gehstrecke sind ihre Dauer bei der mittleren Gehgeschwindigkeit</numerusform>
-            <numerusform>%n Lücken über %1 s in der Aufnahme: über eine Lücke hinweg wird kein Doppelschritt gemessen; %2 m der Gehstrecke sind ihre Dauer bei der mittleren Gehgeschwindigkeit</numerusform>
-        </translation>
-    </message>
-    <message numerus="yes">
-        <location filename="../ui/report/warning_text.cpp" line="30"/>
-        <source>%n gap(s) over %1 s in the recording: no stride is measured across a gap</source>
-        <translation>
-            <numerusform>%n Lücke über %1 s in der Aufnahme: über eine Lücke hinweg wird kein Doppelschritt gemessen</numerusform>
-            <numerusform>%n Lücken über %1 s in der Aufnahme: über eine Lücke hinweg wird kein Doppelschritt gemessen</numerusform>
-        </translation>
-    </message>
-    <message numerus="yes">
-        <location filename="../ui/report/warning_text.cpp" line="33"/>
-        <source>%n short hole(s) in the recording (under %1 s: lost samples) integrated across</source>
-        <translation>
-            <numerusform>%n kurze Lücke in der Aufnahme (unter %1 s: verlorene Messwerte), über die hinweg integriert wurde</numerusform>
-            <numerusform>%n kurze Lücken in der Aufnahme (unter %1 s: verlorene Messwerte), über die hinweg integriert wurde</numerusform>
-        </translation>
-    </message>
-    <message numerus="yes">
-        <location filename="../ui/report/warning_text.cpp" line="36"/>
-        <source>%n short hole(s) in the recording (under %1 s: lost samples) bridged</source>
-        <translation>
-            <numerusform>%n kurze Lücke in der Aufnahme (unter %1 s: verlorene Messwerte) überbrückt</numerusform>
-            <numerusform>%n kurze Lücken in der Aufnahme (unter %1 s: verlorene Messwerte) überbrückt</numerusform>
-        </translation>
-    </message>
-    <message>
-        <location filename="../ui/report/warning_text.cpp" line="38"/>
-        <source>gap of %1 s at %2 s: walking bouts end there</source>
-        <translation>Lücke von %1 s bei %2 s: dort enden die Gehabschnitte</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/warning_text.cpp" line="40"/>
-        <source>the accelerometer reads %1 g at rest, not 1 g: its calibration is off (stride lengths may be off by as much): calibrate the unit</source>
-        <translation>der Beschleunigungssensor misst in Ruhe %1 g, nicht 1 g: seine Kalibrierung stimmt nicht (die Doppelschrittlängen können um ebenso viel abweichen): kalibrieren Sie die Einheit</translation>
-    </message>
-    <message numerus="yes">
-        <location filename="../ui/report/warning_text.cpp" line="45"/>
-        <source>%n stride(s) with a sensor axis at its limit (saturated): left out of the summary; this walk needs a sensor with a wider range</source>
-        <translation>
-            <numerusform>%n Doppelschritt mit einer Sensorachse an ihrer Grenze (gesättigt): nicht in der Zusammenfassung; dieser Gang braucht einen Sensor mit größerem Messbereich</numerusform>
-            <numerusform>%n Doppelschritte mit einer Sensorachse an ihrer Grenze (gesättigt): nicht in der Zusammenfassung; dieser Gang braucht einen Sensor mit größerem Messbereich</numerusform>
-        </translation>
-    </message>
-    <message>
-        <location filename="../ui/report/warning_text.cpp" line="50"/>
-        <source>no stride qualifies for the summary (all are partial, turns or low quality)</source>
-        <translation>kein Doppelschritt kommt für die Zusammenfassung in Frage (alle unvollständig, Kurven oder geringe Qualität)</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/warning_text.cpp" line="53"/>
-        <source>the magnetometer has no calibration (its nominal gain only, no hard- and soft-iron correction): heading from the gyro only; calibrate it (the magnetometer rotation) to have the heading from it</source>
-        <translation>das Magnetometer ist nicht kalibriert (nur seine Nennverstärkung, keine Hart- und Weicheisenkorrektur): Gehrichtung nur aus dem Gyroskop; kalibrieren Sie es (die Magnetometer-Drehung), um die Gehrichtung daraus zu erhalten</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/warning_text.cpp" line="59"/>
-        <source>the magnetic field was disturbed at most stances: heading from the gyro only</source>
-        <translation>das Magnetfeld war in den meisten Standphasen gestört: Gehrichtung nur aus dem Gyroskop</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/warning_text.cpp" line="62"/>
-        <source>stride length from the general constant K = 1, not validated for a shank alone (13 % long on the simulated leg): fit the patient&apos;s K on a walk of known distance, or add the thigh sensor</source>
-        <translation>Doppelschrittlänge aus der allgemeinen Konstante K = 1, für den Unterschenkel allein nicht validiert (13 % zu lang am simulierten Bein): bestimmen Sie das K des Patienten an einem Gang bekannter Länge, oder fügen Sie den Oberschenkelsensor hinzu</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/warning_text.cpp" line="67"/>
-        <source>no stride length: the pendulum model needs the leg length (or the body height)</source>
-        <translation>keine Doppelschrittlänge: das Pendelmodell braucht die Beinlänge (oder die Körpergröße)</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/warning_text.cpp" line="70"/>
-        <source>the sensor stands still for %1 % of each gait cycle, as a foot does through its foot-flat, where a shank turns through its stance: is the sensor on the foot (analyse it as foot_%2)?</source>
-        <translation>der Sensor steht %1 % jedes Gangzyklus still, wie ein Fuß mit voller Sohle am Boden, wo sich ein Unterschenkel durch seine Standphase dreht: ist der Sensor am Fuß (analysieren Sie ihn als foot_%2)?</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/warning_text.cpp" line="75"/>
-        <source>the sensor stands still for %1 % of each gait cycle, as a foot does through its foot-flat, where a thigh turns through its stance: is the sensor on the foot (analyse it as foot_%2)?</source>
-        <translation>der Sensor steht %1 % jedes Gangzyklus still, wie ein Fuß mit voller Sohle am Boden, wo sich ein Oberschenkel durch seine Standphase dreht: ist der Sensor am Fuß (analysieren Sie ihn als foot_%2)?</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/warning_text.cpp" line="80"/>
-        <source>no stride length: the inverted pendulum needs the sensor&apos;s height (leg length)</source>
-        <translation>keine Doppelschrittlänge: das inverse Pendel braucht die Höhe des Sensors (Beinlänge)</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/warning_text.cpp" line="83"/>
-        <source>no stride length: the peak-to-peak model needs the person&apos;s constant K</source>
-        <translation>keine Doppelschrittlänge: das Spitze-Spitze-Modell braucht die Konstante K der Person</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/warning_text.cpp" line="85"/>
-        <source>%1:%2: the last line is incomplete (file cut off?) and was ignored</source>
-        <translation>%1:%2: die letzte Zeile ist unvollständig (Datei abgeschnitten?) und wurde ignoriert</translation>
-    </message>
-    <message numerus="yes">
-        <location filename="../ui/report/warning_text.cpp" line="87"/>
-        <source>%n sample(s) of &apos;%1&apos; with empty or NaN cells left out (lost samples: holes in the timing)</source>
-        <translation>
-            <numerusform>%n Messwert von &apos;%1&apos; mit leeren oder NaN-Zellen ausgelassen (verlorene Messwerte: Lücken in der Zeitbasis)</numerusform>
-            <numerusform>%n Messwerte von &apos;%1&apos; mit leeren oder NaN-Zellen ausgelassen (verlorene Messwerte: Lücken in der Zeitbasis)</numerusform>
-        </translation>
     </message>
 </context>
 <context>

@@ -2,6 +2,172 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="it_IT" sourcelanguage="en">
 <context>
+    <name>CoreText</name>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="23"/>
+        <source>the swings do not rotate mostly about one axis: is the sensor firmly on the foot?</source>
+        <translation>le oscillazioni non ruotano soprattutto attorno a un asse: il sensore è ben fissato al piede?</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../ui/report/core_text.cpp" line="27"/>
+        <source>%n gap(s) over %1 s in the recording: no stride is measured across a gap; %2 m of the distance walked is their time at the walk&apos;s mean speed</source>
+        <translation>
+            <numerusform>%n interruzione di oltre %1 s nella registrazione: nessun ciclo è misurato attraverso un&apos;interruzione; %2 m della distanza percorsa sono la sua durata alla velocità media del cammino</numerusform>
+            <numerusform>%n interruzioni di oltre %1 s nella registrazione: nessun ciclo è misurato attraverso un&apos;interruzione; %2 m della distanza percorsa sono la loro durata alla velocità media del cammino</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../ui/report/core_text.cpp" line="32"/>
+        <source>%n gap(s) over %1 s in the recording: no stride is measured across a gap</source>
+        <translation>
+            <numerusform>%n interruzione di oltre %1 s nella registrazione: nessun ciclo è misurato attraverso un&apos;interruzione</numerusform>
+            <numerusform>%n interruzioni di oltre %1 s nella registrazione: nessun ciclo è misurato attraverso un&apos;interruzione</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../ui/report/core_text.cpp" line="35"/>
+        <source>%n short hole(s) in the recording (under %1 s: lost samples) integrated across</source>
+        <translation>
+            <numerusform>%n breve lacuna nella registrazione (sotto %1 s: campioni persi), integrata</numerusform>
+            <numerusform>%n brevi lacune nella registrazione (sotto %1 s: campioni persi), integrate</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../ui/report/core_text.cpp" line="39"/>
+        <source>%n short hole(s) in the recording (under %1 s: lost samples) bridged</source>
+        <translation>
+            <numerusform>%n breve lacuna nella registrazione (sotto %1 s: campioni persi), colmata</numerusform>
+            <numerusform>%n brevi lacune nella registrazione (sotto %1 s: campioni persi), colmate</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="41"/>
+        <source>gap of %1 s at %2 s: walking bouts end there</source>
+        <translation>interruzione di %1 s a %2 s: lì terminano i tratti di cammino</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="43"/>
+        <source>the accelerometer reads %1 g at rest, not 1 g: its calibration is off (stride lengths may be off by as much): calibrate the unit</source>
+        <translation>l&apos;accelerometro legge %1 g a riposo, non 1 g: la sua calibrazione è errata (le lunghezze dei cicli possono esserlo altrettanto): calibrate l&apos;unità</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../ui/report/core_text.cpp" line="48"/>
+        <source>%n stride(s) with a sensor axis at its limit (saturated): left out of the summary; this walk needs a sensor with a wider range</source>
+        <translation>
+            <numerusform>%n ciclo con un asse del sensore al suo limite (saturato): escluso dal riepilogo; questo cammino richiede un sensore con una portata maggiore</numerusform>
+            <numerusform>%n cicli con un asse del sensore al suo limite (saturati): esclusi dal riepilogo; questo cammino richiede un sensore con una portata maggiore</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="53"/>
+        <source>no stride qualifies for the summary (all are partial, turns or low quality)</source>
+        <translation>nessun ciclo è idoneo per il riepilogo (tutti parziali, in curva o di bassa qualità)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="56"/>
+        <source>the magnetometer has no calibration (its nominal gain only, no hard- and soft-iron correction): heading from the gyro only; calibrate it (the magnetometer rotation) to have the heading from it</source>
+        <translation>il magnetometro non è calibrato (solo il guadagno nominale, nessuna correzione hard e soft iron): direzione dal solo giroscopio; calibratelo (la rotazione del magnetometro) per avere la direzione da esso</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="62"/>
+        <source>the magnetic field was disturbed at most stances: heading from the gyro only</source>
+        <translation>il campo magnetico era disturbato nella maggior parte degli appoggi: direzione dal solo giroscopio</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="65"/>
+        <source>stride length from the general constant K = 1, not validated for a shank alone (13 % long on the simulated leg): fit the patient&apos;s K on a walk of known distance, or add the thigh sensor</source>
+        <translation>lunghezza del ciclo dalla costante generale K = 1, non validata per la sola gamba (13 % più lunga sulla gamba simulata): stimate la K del paziente su un cammino di distanza nota, o aggiungete il sensore della coscia</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="70"/>
+        <source>no stride length: the pendulum model needs the leg length (or the body height)</source>
+        <translation>nessuna lunghezza del ciclo: il modello a pendolo richiede la lunghezza della gamba (o la statura)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="73"/>
+        <source>the sensor stands still for %1 % of each gait cycle, as a foot does through its foot-flat, where a shank turns through its stance: is the sensor on the foot (analyse it as foot_%2)?</source>
+        <translation>il sensore resta fermo per il %1 % di ogni ciclo del passo, come un piede durante l&apos;appoggio completo, mentre una gamba ruota durante l&apos;appoggio: il sensore è sul piede (analizzatelo come foot_%2)?</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="78"/>
+        <source>the sensor stands still for %1 % of each gait cycle, as a foot does through its foot-flat, where a thigh turns through its stance: is the sensor on the foot (analyse it as foot_%2)?</source>
+        <translation>il sensore resta fermo per il %1 % di ogni ciclo del passo, come un piede durante l&apos;appoggio completo, mentre una coscia ruota durante l&apos;appoggio: il sensore è sul piede (analizzatelo come foot_%2)?</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="83"/>
+        <source>no stride length: the inverted pendulum needs the sensor&apos;s height (leg length)</source>
+        <translation>nessuna lunghezza del ciclo: il pendolo inverso richiede l&apos;altezza del sensore (lunghezza della gamba)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="86"/>
+        <source>no stride length: the peak-to-peak model needs the person&apos;s constant K</source>
+        <translation>nessuna lunghezza del ciclo: il modello picco-picco richiede la costante K della persona</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="88"/>
+        <source>%1:%2: the last line is incomplete (file cut off?) and was ignored</source>
+        <translation>%1:%2: l&apos;ultima riga è incompleta (file troncato?) ed è stata ignorata</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../ui/report/core_text.cpp" line="90"/>
+        <source>%n sample(s) of &apos;%1&apos; with empty or NaN cells left out (lost samples: holes in the timing)</source>
+        <translation>
+            <numerusform>%n campione di &apos;%1&apos; con celle vuote o NaN escluso (campioni persi: lacune nei tempi)</numerusform>
+            <numerusform>%n campioni di &apos;%1&apos; con celle vuote o NaN esclusi (campioni persi: lacune nei tempi)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="95"/>
+        <source>sagittal angular rate: mid-swing peaks, contacts at the minima around them (Aminian et al. 2002; Salarian et al. 2004)</source>
+        <translation>velocità angolare sagittale: picchi di metà oscillazione, contatti ai minimi attorno a essi (Aminian et al. 2002; Salarian et al. 2004)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="100"/>
+        <source>vertical acceleration loading peaks (Zijlstra and Hof 2003; McCamley et al. 2012)</source>
+        <translation>picchi di carico dell&apos;accelerazione verticale (Zijlstra e Hof 2003; McCamley et al. 2012)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="102"/>
+        <source>sagittal angular rate (rad/s)</source>
+        <translation>velocità angolare sagittale (rad/s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="103"/>
+        <source>vertical acceleration (m/s^2)</source>
+        <translation>accelerazione verticale (m/s^2)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="105"/>
+        <source>thigh pendulum (Miyazaki 1997), L = %1 m, K = %2</source>
+        <translation>pendolo della coscia (Miyazaki 1997), L = %1 m, K = %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="107"/>
+        <source>leg pendulum over stance from the shank&apos;s excursion, L = %1 m, K = %2</source>
+        <translation>pendolo della gamba in appoggio dall&apos;escursione della gamba, L = %1 m, K = %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="109"/>
+        <source>thigh and shank double segment (Aminian et al. 2002), thigh %1 m, shank %2 m, K = %3</source>
+        <translation>doppio segmento coscia e gamba (Aminian et al. 2002), coscia %1 m, gamba %2 m, K = %3</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="112"/>
+        <source>inverted pendulum (Zijlstra and Hof 2003), l = %1 m, K = %2</source>
+        <translation>pendolo inverso (Zijlstra e Hof 2003), l = %1 m, K = %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="114"/>
+        <source>peak-to-peak vertical acceleration (Fang et al. 2005), K = %1</source>
+        <translation>accelerazione verticale picco-picco (Fang et al. 2005), K = %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="116"/>
+        <source>personal speed regression L = %1 V + %2 m (the seed&apos;s walking-speed calibration), from each stride&apos;s time</source>
+        <translation>regressione personale sulla velocità L = %1 V + %2 m (la calibrazione della velocità di cammino della lezione), dalla durata di ogni ciclo</translation>
+    </message>
+</context>
+<context>
     <name>ReportLabels</name>
     <message>
         <location filename="../ui/report/report_labels.cpp" line="12"/>
@@ -469,57 +635,57 @@
         <translation>Clinico</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="267"/>
+        <location filename="../ui/report/report_painter.cpp" line="266"/>
         <source>Reviewed by: %1, ____________________</source>
         <translation>Revisionato da: %1, ____________________</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="338"/>
+        <location filename="../ui/report/report_painter.cpp" line="337"/>
         <source>The patient&apos;s visits</source>
         <translation>Le visite del paziente</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="341"/>
+        <location filename="../ui/report/report_painter.cpp" line="340"/>
         <source>Each visit&apos;s analysis as stored in the workspace (as the clinician left it); this report&apos;s in bold. SI: the left / right symmetry index (Robinson et al. 1987), where both feet or the lower back&apos;s steps by side were measured.</source>
         <translation>L&apos;analisi di ogni visita com&apos;è conservata nell&apos;archivio (come l&apos;ha lasciata il clinico); quella di questo referto in grassetto. IS: l&apos;indice di simmetria sinistra / destra (Robinson et al. 1987), dove sono stati misurati entrambi i piedi o i passi per lato della zona lombare.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="347"/>
+        <location filename="../ui/report/report_painter.cpp" line="346"/>
         <source>This report&apos;s walk is not one of the workspace&apos;s sessions: it is stored nowhere.</source>
         <translation>Il cammino di questo referto non è una delle sessioni dell&apos;archivio: non è salvato da nessuna parte.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="349"/>
+        <location filename="../ui/report/report_painter.cpp" line="348"/>
         <source>The latest %1 of %2 visits.</source>
         <translation>Le ultime %1 di %2 visite.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="356"/>
+        <location filename="../ui/report/report_painter.cpp" line="355"/>
         <source>Date</source>
         <translation>Data</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="357"/>
+        <location filename="../ui/report/report_painter.cpp" line="356"/>
         <source>Protocol</source>
         <translation>Protocollo</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="360"/>
+        <location filename="../ui/report/report_painter.cpp" line="359"/>
         <source>%1 SI (%)</source>
         <translation>%1 IS (%)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="388"/>
+        <location filename="../ui/report/report_painter.cpp" line="387"/>
         <source>Speed and stride length over the visits</source>
         <translation>Velocità e lunghezza del ciclo nelle visite</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="394"/>
+        <location filename="../ui/report/report_painter.cpp" line="393"/>
         <source>Days since the first of these visits (%1)</source>
         <translation>Giorni dalla prima di queste visite (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="395"/>
+        <location filename="../ui/report/report_painter.cpp" line="394"/>
         <source>m/s, m</source>
         <translation>m/s, m</translation>
     </message>
@@ -557,22 +723,22 @@
         <translation>Avviso: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="239"/>
+        <location filename="../ui/report/report_painter.cpp" line="238"/>
         <source>%1: on page 2.</source>
         <translation>%1: a pagina 2.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="260"/>
+        <location filename="../ui/report/report_painter.cpp" line="259"/>
         <source>Clinical interpretation</source>
         <translation>Interpretazione clinica</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="266"/>
+        <location filename="../ui/report/report_painter.cpp" line="265"/>
         <source>Reviewed by: ____________________</source>
         <translation>Revisionato da: ____________________</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="271"/>
+        <location filename="../ui/report/report_painter.cpp" line="270"/>
         <source>Date: ______________</source>
         <translation>Data: ______________</translation>
     </message>
@@ -727,231 +893,115 @@
 <context>
     <name>SegmentReportWriter</name>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="56"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="57"/>
         <source>Body-worn inertial sensor: gait events from the segment&apos;s signal, stride length from a model</source>
         <translation>Sensore inerziale indossato: eventi del passo dal segnale del segmento, lunghezza del ciclo da un modello</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="59"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="60"/>
         <source>Summary</source>
         <translation>Riepilogo</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="62"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="63"/>
         <source>Strides in the summary: those with no flag. Variability (CV) only from %1 strides. Cadence in steps (both feet) per minute.</source>
         <translation>Cicli nel riepilogo: quelli senza segnalazioni. Variabilità (CV) solo da %1 cicli. Cadenza in passi (entrambi i piedi) al minuto.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="68"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="69"/>
         <source>Each step from one initial contact to the next, the side of the foot that lands (from the pelvis&apos;s turning); the steps of the strides in the summary.</source>
         <translation>Ogni passo da un contatto iniziale al successivo, il lato del piede che appoggia (dalla rotazione del bacino); i passi dei cicli nella sintesi.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="72"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="73"/>
         <source>Strides, method and warnings</source>
         <translation>Cicli, metodo e avvertenze</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="81"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="82"/>
         <source>%1 of low quality: an implausible time or length</source>
         <translation>%1 di bassa qualità: durata o lunghezza non plausibile</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="83"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="84"/>
         <source>%1 turning: the heading changed by more than %2 deg; </source>
         <translation>%1 in curva: la direzione è cambiata di più di %2°; </translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="86"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="87"/>
         <source>%1 strides found, %2 in the summary (%3). %4 initial contacts in %5 walking bouts.</source>
         <translation>%1 cicli trovati, %2 nel riepilogo (%3). %4 contatti iniziali in %5 tratti di cammino.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="92"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="93"/>
         <source>Gait events: %1.</source>
         <translation>Eventi del passo: %1.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="95"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="96"/>
         <source>Turns of the trunk (yaw rate; El-Gohary et al. 2014): %1.</source>
         <translation>Rotazioni del tronco (velocità di imbardata; El-Gohary et al. 2014): %1.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="99"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="100"/>
         <source>Stride length: not estimated (the model needs the patient&apos;s leg length or height).</source>
         <translation>Lunghezza del ciclo: non stimata (il modello richiede la lunghezza della gamba o l&apos;altezza del paziente).</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="100"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="101"/>
         <source>Stride length: %1.</source>
         <translation>Lunghezza del ciclo: %1.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="107"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="108"/>
         <source>Gait events: %1</source>
         <translation>Eventi del passo: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="108"/>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="143"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="109"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="144"/>
         <source>Time (s)</source>
         <translation>Tempo (s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="141"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="142"/>
         <source>Stride time and length over the walk (strides in the summary)</source>
         <translation>Durata e lunghezza dei cicli durante il cammino (cicli nel riepilogo)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="142"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="143"/>
         <source>Stride time over the walk (strides in the summary)</source>
         <translation>Durata dei cicli durante il cammino (cicli nel riepilogo)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="144"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="145"/>
         <source>s, m</source>
         <translation>s, m</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="144"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="145"/>
         <source>s</source>
         <translation>s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="175"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="176"/>
         <source>Flags</source>
         <translation>Segnalazioni</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="198"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="199"/>
         <source>Gait events and strides</source>
         <translation>Eventi del passo e cicli</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="204"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="205"/>
         <source>Stride table</source>
         <translation>Tabella dei cicli</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_segment_pdf.cpp" line="221"/>
+        <location filename="../ui/report/report_segment_pdf.cpp" line="222"/>
         <source>No strides.</source>
         <translation>Nessun ciclo.</translation>
-    </message>
-</context>
-<context>
-    <name>WarningText</name>
-    <message>
-        <location filename="../ui/report/warning_text.cpp" line="22"/>
-        <source>the swings do not rotate mostly about one axis: is the sensor firmly on the foot?</source>
-        <translation>le oscillazioni non ruotano soprattutto attorno a un asse: il sensore è ben fissato al piede?</translation>
-    </message>
-    <message numerus="yes">
-        <location filename="../ui/report/warning_text.cpp" line="25"/>
-        <source>%n gap(s) over %1 s in the recording: no stride is measured across a gap; %2 m of the distance walked is their time at the walk&apos;s mean speed</source>
-        <translation>
-            <numerusform>%n interruzione di oltre %1 s nella registrazione: nessun ciclo è misurato attraverso un&apos;interruzione; %2 m della distanza percorsa sono la sua durata alla velocità media del cammino</numerusform>
-            <numerusform>%n interruzioni di oltre %1 s nella registrazione: nessun ciclo è misurato attraverso un&apos;interruzione; %2 m della distanza percorsa sono la loro durata alla velocità media del cammino</numerusform>
-        </translation>
-    </message>
-    <message numerus="yes">
-        <location filename="../ui/report/warning_text.cpp" line="30"/>
-        <source>%n gap(s) over %1 s in the recording: no stride is measured across a gap</source>
-        <translation>
-            <numerusform>%n interruzione di oltre %1 s nella registrazione: nessun ciclo è misurato attraverso un&apos;interruzione</numerusform>
-            <numerusform>%n interruzioni di oltre %1 s nella registrazione: nessun ciclo è misurato attraverso un&apos;interruzione</numerusform>
-        </translation>
-    </message>
-    <message numerus="yes">
-        <location filename="../ui/report/warning_text.cpp" line="33"/>
-        <source>%n short hole(s) in the recording (under %1 s: lost samples) integrated across</source>
-        <translation>
-            <numerusform>%n breve lacuna nella registrazione (sotto %1 s: campioni persi), integrata</numerusform>
-            <numerusform>%n brevi lacune nella registrazione (sotto %1 s: campioni persi), integrate</numerusform>
-        </translation>
-    </message>
-    <message numerus="yes">
-        <location filename="../ui/report/warning_text.cpp" line="36"/>
-        <source>%n short hole(s) in the recording (under %1 s: lost samples) bridged</source>
-        <translation>
-            <numerusform>%n breve lacuna nella registrazione (sotto %1 s: campioni persi), colmata</numerusform>
-            <numerusform>%n brevi lacune nella registrazione (sotto %1 s: campioni persi), colmate</numerusform>
-        </translation>
-    </message>
-    <message>
-        <location filename="../ui/report/warning_text.cpp" line="38"/>
-        <source>gap of %1 s at %2 s: walking bouts end there</source>
-        <translation>interruzione di %1 s a %2 s: lì terminano i tratti di cammino</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/warning_text.cpp" line="40"/>
-        <source>the accelerometer reads %1 g at rest, not 1 g: its calibration is off (stride lengths may be off by as much): calibrate the unit</source>
-        <translation>l&apos;accelerometro legge %1 g a riposo, non 1 g: la sua calibrazione è errata (le lunghezze dei cicli possono esserlo altrettanto): calibrate l&apos;unità</translation>
-    </message>
-    <message numerus="yes">
-        <location filename="../ui/report/warning_text.cpp" line="45"/>
-        <source>%n stride(s) with a sensor axis at its limit (saturated): left out of the summary; this walk needs a sensor with a wider range</source>
-        <translation>
-            <numerusform>%n ciclo con un asse del sensore al suo limite (saturato): escluso dal riepilogo; questo cammino richiede un sensore con una portata maggiore</numerusform>
-            <numerusform>%n cicli con un asse del sensore al suo limite (saturati): esclusi dal riepilogo; questo cammino richiede un sensore con una portata maggiore</numerusform>
-        </translation>
-    </message>
-    <message>
-        <location filename="../ui/report/warning_text.cpp" line="50"/>
-        <source>no stride qualifies for the summary (all are partial, turns or low quality)</source>
-        <translation>nessun ciclo è idoneo per il riepilogo (tutti parziali, in curva o di bassa qualità)</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/warning_text.cpp" line="53"/>
-        <source>the magnetometer has no calibration (its nominal gain only, no hard- and soft-iron correction): heading from the gyro only; calibrate it (the magnetometer rotation) to have the heading from it</source>
-        <translation>il magnetometro non è calibrato (solo il guadagno nominale, nessuna correzione hard e soft iron): direzione dal solo giroscopio; calibratelo (la rotazione del magnetometro) per avere la direzione da esso</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/warning_text.cpp" line="59"/>
-        <source>the magnetic field was disturbed at most stances: heading from the gyro only</source>
-        <translation>il campo magnetico era disturbato nella maggior parte degli appoggi: direzione dal solo giroscopio</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/warning_text.cpp" line="62"/>
-        <source>stride length from the general constant K = 1, not validated for a shank alone (13 % long on the simulated leg): fit the patient&apos;s K on a walk of known distance, or add the thigh sensor</source>
-        <translation>lunghezza del ciclo dalla costante generale K = 1, non validata per la sola gamba (13 % più lunga sulla gamba simulata): stimate la K del paziente su un cammino di distanza nota, o aggiungete il sensore della coscia</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/warning_text.cpp" line="67"/>
-        <source>no stride length: the pendulum model needs the leg length (or the body height)</source>
-        <translation>nessuna lunghezza del ciclo: il modello a pendolo richiede la lunghezza della gamba (o la statura)</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/warning_text.cpp" line="70"/>
-        <source>the sensor stands still for %1 % of each gait cycle, as a foot does through its foot-flat, where a shank turns through its stance: is the sensor on the foot (analyse it as foot_%2)?</source>
-        <translation>il sensore resta fermo per il %1 % di ogni ciclo del passo, come un piede durante l&apos;appoggio completo, mentre una gamba ruota durante l&apos;appoggio: il sensore è sul piede (analizzatelo come foot_%2)?</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/warning_text.cpp" line="75"/>
-        <source>the sensor stands still for %1 % of each gait cycle, as a foot does through its foot-flat, where a thigh turns through its stance: is the sensor on the foot (analyse it as foot_%2)?</source>
-        <translation>il sensore resta fermo per il %1 % di ogni ciclo del passo, come un piede durante l&apos;appoggio completo, mentre una coscia ruota durante l&apos;appoggio: il sensore è sul piede (analizzatelo come foot_%2)?</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/warning_text.cpp" line="80"/>
-        <source>no stride length: the inverted pendulum needs the sensor&apos;s height (leg length)</source>
-        <translation>nessuna lunghezza del ciclo: il pendolo inverso richiede l&apos;altezza del sensore (lunghezza della gamba)</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/warning_text.cpp" line="83"/>
-        <source>no stride length: the peak-to-peak model needs the person&apos;s constant K</source>
-        <translation>nessuna lunghezza del ciclo: il modello picco-picco richiede la costante K della persona</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/warning_text.cpp" line="85"/>
-        <source>%1:%2: the last line is incomplete (file cut off?) and was ignored</source>
-        <translation>%1:%2: l&apos;ultima riga è incompleta (file troncato?) ed è stata ignorata</translation>
-    </message>
-    <message numerus="yes">
-        <location filename="../ui/report/warning_text.cpp" line="87"/>
-        <source>%n sample(s) of &apos;%1&apos; with empty or NaN cells left out (lost samples: holes in the timing)</source>
-        <translation>
-            <numerusform>%n campione di &apos;%1&apos; con celle vuote o NaN escluso (campioni persi: lacune nei tempi)</numerusform>
-            <numerusform>%n campioni di &apos;%1&apos; con celle vuote o NaN esclusi (campioni persi: lacune nei tempi)</numerusform>
-        </translation>
     </message>
 </context>
 <context>

@@ -30,6 +30,7 @@
 #include <numbers>
 #include <numeric>
 
+#include "core_text.h"
 #include "estimation/calibration.h"
 #include "estimation/gait_cycle.h"
 #include "estimation/placement_analysis.h"
@@ -61,7 +62,6 @@
 #include "stride_table_view.h"
 #include "stride_trend_chart.h"
 #include "visits_view.h"
-#include "warning_text.h"
 
 namespace passo {
 
@@ -374,18 +374,18 @@ bool ReviewPage::showSegmentAnalysis(const Recording& si, const std::string& pla
           .arg(s.strides) +
       "<br>" + parts.join(QStringLiteral(" · "));
   if (!a->lengthModel.empty()) {
-    text += "<br>" + tr("Stride length: %1, with %2.").arg(QString::fromStdString(a->lengthModel), model);
+    text += "<br>" + tr("Stride length: %1, with %2.").arg(CoreText::of(a->lengthModel), model);
   }
   if (const QString turns = ReportLabels::trunkTurns(a->turns); !turns.isEmpty()) {
     text += "<br>" + tr("Turns (El-Gohary et al. 2014): %1.").arg(turns);
   }
   m_symmetry = sidedStepSymmetry(*a);  // the lower back's steps by the side that lands; a leg's are one side's
   text += protocolResultLine(progressOf(*a)) + symmetryLine();
-  for (const std::string& w : a->warnings) text += "<br>" + tr("Warning: %1").arg(WarningText::of(w));
+  for (const std::string& w : a->warnings) text += "<br>" + tr("Warning: %1").arg(CoreText::of(w));
   text += "<br><i>" +
           tr("Events from %1. The gait-cycle plots and 3D path are for foot sensors; the raw signals are in "
              "the Signals tab.")
-              .arg(QString::fromStdString(a->eventMethod)) +
+              .arg(CoreText::of(a->eventMethod)) +
           "</i>";
   m_summary->setText(text);
   m_segment = std::move(*a);

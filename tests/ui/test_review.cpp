@@ -29,6 +29,7 @@
 
 #include <cmath>
 
+#include "core_text.h"
 #include "estimation/calibration.h"
 #include "estimation/foot_analysis.h"
 #include "estimation/imu_simulator.h"
@@ -54,7 +55,6 @@
 #include "stride_table_view.h"
 #include "test_data.h"
 #include "visits_view.h"
-#include "warning_text.h"
 
 using namespace passo;
 
@@ -1087,17 +1087,22 @@ class ReviewTest : public QObject {
              qPrintable(next));
   }
 
-  // The core's warnings reach the reader in the reader's language: those of real analyses, each made to
-  // happen (a foot walk's short holes, a gap, an accelerometer reading 1.05 g, a raw walk's uncalibrated
-  // magnetometer, a recording cut off mid-line; a shank without the leg length and with the general K; a
-  // lower back without the sensor's height) are each known and translated, their numbers kept. A warning
-  // nobody has translated stays in English, not lost. The table matches the core's English whole, so this
-  // is what tells it from a core whose wording changed.
+  // The core's warnings, and a segment's method, model and signal, reach the reader in the reader's language:
+  // those of real analyses, each made to happen (a foot walk's short holes, a gap, an accelerometer reading
+  // 1.05 g, a raw walk's uncalibrated magnetometer, a recording cut off mid-line; a shank without the leg
+  // length and with the general K; a lower back without and with the sensor's height) are each known and
+  // translated, their numbers kept. A sentence nobody has translated stays in English, not lost. The table
+  // matches the core's English whole, so this is what tells it from a core whose wording changed.
   void theCoresWarningsAreTranslated() {
     std::vector<std::string> warnings;
     auto keep = [&](const auto& analysis) {
       QVERIFY(analysis);
       warnings.insert(warnings.end(), analysis->warnings.begin(), analysis->warnings.end());
+      if constexpr (requires { analysis->eventMethod; }) {  // a segment's method, model and signal too
+        for (const std::string* said : {&analysis->eventMethod, &analysis->lengthModel, &analysis->signalName}) {
+          if (!said->empty()) warnings.push_back(*said);
+        }
+      }
     };
     auto raw = simulateScenario("loop", 5);
     QVERIFY(raw);
@@ -1147,6 +1152,9 @@ class ReviewTest : public QObject {
       auto trunk = parseRecordingCsv(test::mobgapAsPassoRecording(lowerBack), lowerBack.string());
       QVERIFY(trunk);
       keep(analyzeWaist(*toSi(*trunk)));
+      WaistSettings withHeight;
+      withHeight.pendulumLength_m = 0.95;
+      keep(analyzeWaist(*toSi(*trunk), withHeight));
     }
     for (const char* expected :
          {"short hole(s)", "gap(s) over", "the accelerometer reads 1.05", "the magnetometer has no calibration",
@@ -1155,13 +1163,13 @@ class ReviewTest : public QObject {
                            [&](const std::string& w) { return w.find(expected) != std::string::npos; }),
                expected);
     }
-    for (const std::string& w : warnings) QCOMPARE(WarningText::of(w), QString::fromStdString(w));  // English
+    for (const std::string& w : warnings) QCOMPARE(CoreText::of(w), QString::fromStdString(w));  // English
     for (const QString& language : {QStringLiteral("it"), QStringLiteral("de")}) {
       QTranslator translator;
       QVERIFY(translator.load(QStringLiteral(":/i18n/passo_%1.qm").arg(language)));
       QCoreApplication::installTranslator(&translator);
       for (const std::string& w : warnings) {
-        const QString translated = WarningText::of(w);
+        const QString translated = CoreText::of(w);
         QVERIFY2(translated != QString::fromStdString(w), qPrintable(language + QStringLiteral(": ") + translated));
         // The numbers carried over: the English's first number is in the translation.
         const QRegularExpressionMatch number =
@@ -1169,10 +1177,10 @@ class ReviewTest : public QObject {
         if (number.hasMatch()) QVERIFY2(translated.contains(number.captured()), qPrintable(translated));
       }
       if (language == QStringLiteral("it")) {
-        QCOMPARE(WarningText::of("16 short hole(s) in the recording (under 0.1 s: lost samples) integrated across"),
+        QCOMPARE(CoreText::of("16 short hole(s) in the recording (under 0.1 s: lost samples) integrated across"),
                  QStringLiteral("16 brevi lacune nella registrazione (sotto 0.1 s: campioni persi), integrate"));
       }
-      QCOMPARE(WarningText::of("a warning no table knows"), QStringLiteral("a warning no table knows"));
+      QCOMPARE(CoreText::of("a warning no table knows"), QStringLiteral("a warning no table knows"));
       QCoreApplication::removeTranslator(&translator);
     }
   }

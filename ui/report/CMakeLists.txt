@@ -8,7 +8,7 @@ set(PASSO_REPORT_SOURCES
   report_painter.cpp report_painter.h
   report_plot.cpp report_plot.h
   translations.cpp translations.h
-  warning_text.cpp warning_text.h
+  core_text.cpp core_text.h
 )
 add_library(passo_report STATIC ${PASSO_REPORT_SOURCES})
 list(TRANSFORM PASSO_REPORT_SOURCES PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/")

@@ -9,10 +9,10 @@
 #include <QRegularExpression>
 #include <QSaveFile>
 
+#include "core_text.h"
 #include "estimation/version.h"
 #include "report_labels.h"
 #include "report_plot.h"
-#include "warning_text.h"
 
 namespace passo {
 
@@ -226,7 +226,7 @@ void ReportPainter::warnings(double& y, const std::vector<std::string>& list) {
           8.5, warningColour());
       return;
     }
-    y += paragraph(kMarginMm, y, kTextWidthMm, tr("Warning: %1").arg(WarningText::of(list[i])), 8.5, warningColour());
+    y += paragraph(kMarginMm, y, kTextWidthMm, tr("Warning: %1").arg(CoreText::of(list[i])), 8.5, warningColour());
   }
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core_text.h"
 #include "estimation/report_values.h"
 #include "event_colours.h"
 #include "report_labels.h"
@@ -89,7 +90,7 @@ class SegmentReportWriter : public ReportPainter {
                        .arg(leftOut)
                        .arg(m_a.initialContacts_s.size())
                        .arg(m_a.bouts.size()));
-    y += paragraph(kMarginMm, y, kTextWidthMm, tr("Gait events: %1.").arg(QString::fromStdString(m_a.eventMethod)));
+    y += paragraph(kMarginMm, y, kTextWidthMm, tr("Gait events: %1.").arg(CoreText::of(m_a.eventMethod)));
     if (const QString trunk = ReportLabels::trunkTurns(m_a.turns); !trunk.isEmpty()) {
       y += paragraph(kMarginMm, y, kTextWidthMm,
                      tr("Turns of the trunk (yaw rate; El-Gohary et al. 2014): %1.").arg(trunk));
@@ -97,14 +98,14 @@ class SegmentReportWriter : public ReportPainter {
     y += paragraph(kMarginMm, y, kTextWidthMm,
                    m_a.lengthModel.empty()
                        ? tr("Stride length: not estimated (the model needs the patient's leg length or height).")
-                       : tr("Stride length: %1.").arg(QString::fromStdString(m_a.lengthModel)));
+                       : tr("Stride length: %1.").arg(CoreText::of(m_a.lengthModel)));
     warnings(y, m_a.warnings);
   }
 
   // The longest bout's middle stretch: the signal the events came from, with each contact marked.
   Plot signalPlot() const {
     Plot plot;
-    plot.title = tr("Gait events: %1").arg(QString::fromStdString(m_a.signalName));
+    plot.title = tr("Gait events: %1").arg(CoreText::of(m_a.signalName));
     plot.xLabel = tr("Time (s)");
     if (m_a.bouts.empty() || m_a.signal.empty() || m_a.signalTime_s.size() != m_a.signal.size()) return plot;
     const WalkingBout longest = *std::max_element(m_a.bouts.begin(), m_a.bouts.end(), [](const auto& a, const auto& b) {

@@ -1,4 +1,4 @@
-#include "warning_text.h"
+#include "core_text.h"
 
 #include <regex>
 
@@ -6,89 +6,115 @@ namespace passo {
 
 namespace {
 
-// A warning's English form as the core writes it (foot_analysis.cpp, segment_analysis.cpp,
-// leg_segment_analysis.cpp, waist_analysis.cpp, recording_csv.cpp, vendor_export.cpp), and the template its
-// translation fills: with `counted`, %n is the first number and %1, %2 ... the next; else %1, %2 ... in order.
-struct KnownWarning {
+// A sentence's English form as the core writes it (foot_analysis.cpp, segment_analysis.cpp,
+// leg_segment_analysis.cpp, waist_analysis.cpp, placement_analysis.cpp, recording_csv.cpp, vendor_export.cpp),
+// '#' for a number, and the template its translation fills: with `counted`, %n is the first number and %1,
+// %2 ... the next; else %1, %2 ... in order.
+struct KnownSentence {
   const char* pattern;
   const char* text;
   bool counted;
 };
 
-constexpr const char* kNumber = R"(([0-9]+(?:\.[0-9]+)?(?:e[-+]?[0-9]+)?))";
+constexpr const char* kNumber = R"((-?[0-9]+(?:\.[0-9]+)?(?:e[-+]?[0-9]+)?))";
 
-const KnownWarning kKnown[] = {
+const KnownSentence kKnown[] = {
     {R"(the swings do not rotate mostly about one axis: is the sensor firmly on the foot\?)",
-     QT_TRANSLATE_NOOP("WarningText",
-                       "the swings do not rotate mostly about one axis: is the sensor firmly on the foot?"),
+     QT_TRANSLATE_NOOP("CoreText", "the swings do not rotate mostly about one axis: is the sensor firmly on the foot?"),
      false},
     {R"((\d+) gap\(s\) over # s in the recording: no stride is measured across a gap; # m of the distance walked is their time at the walk's mean speed)",
-     QT_TRANSLATE_N_NOOP("WarningText",
+     QT_TRANSLATE_N_NOOP("CoreText",
                          "%n gap(s) over %1 s in the recording: no stride is measured across a gap; %2 m of the "
                          "distance walked is their time at the walk's mean speed"),
      true},
     {R"((\d+) gap\(s\) over # s in the recording: no stride is measured across a gap)",
-     QT_TRANSLATE_N_NOOP("WarningText", "%n gap(s) over %1 s in the recording: no stride is measured across a gap"),
-     true},
+     QT_TRANSLATE_N_NOOP("CoreText", "%n gap(s) over %1 s in the recording: no stride is measured across a gap"), true},
     {R"((\d+) short hole\(s\) in the recording \(under # s: lost samples\) integrated across)",
-     QT_TRANSLATE_N_NOOP("WarningText",
-                         "%n short hole(s) in the recording (under %1 s: lost samples) integrated across"),
+     QT_TRANSLATE_N_NOOP("CoreText", "%n short hole(s) in the recording (under %1 s: lost samples) integrated across"),
      true},
     {R"((\d+) short hole\(s\) in the recording \(under # s: lost samples\) bridged)",
-     QT_TRANSLATE_N_NOOP("WarningText", "%n short hole(s) in the recording (under %1 s: lost samples) bridged"), true},
+     QT_TRANSLATE_N_NOOP("CoreText", "%n short hole(s) in the recording (under %1 s: lost samples) bridged"), true},
     {R"(gap of # s at # s: walking bouts end there)",
-     QT_TRANSLATE_NOOP("WarningText", "gap of %1 s at %2 s: walking bouts end there"), false},
+     QT_TRANSLATE_NOOP("CoreText", "gap of %1 s at %2 s: walking bouts end there"), false},
     {R"(the accelerometer reads # g at rest, not 1 g: its calibration is off \(stride lengths may be off by as much\): calibrate the unit)",
-     QT_TRANSLATE_NOOP("WarningText",
+     QT_TRANSLATE_NOOP("CoreText",
                        "the accelerometer reads %1 g at rest, not 1 g: its calibration is off (stride lengths may be "
                        "off by as much): calibrate the unit"),
      false},
     {R"((\d+) strides with a sensor axis at its limit \(saturated\): left out of the summary; this walk needs a sensor with a wider range)",
-     QT_TRANSLATE_N_NOOP("WarningText",
+     QT_TRANSLATE_N_NOOP("CoreText",
                          "%n stride(s) with a sensor axis at its limit (saturated): left out of the summary; this walk "
                          "needs a sensor with a wider range"),
      true},
     {R"(no stride qualifies for the summary \(all are partial, turns or low quality\))",
-     QT_TRANSLATE_NOOP("WarningText", "no stride qualifies for the summary (all are partial, turns or low quality)"),
+     QT_TRANSLATE_NOOP("CoreText", "no stride qualifies for the summary (all are partial, turns or low quality)"),
      false},
     {R"(the magnetometer has no calibration \(its nominal gain only, no hard- and soft-iron correction\): heading from the gyro only; calibrate it \(the magnetometer rotation\) to have the heading from it)",
-     QT_TRANSLATE_NOOP("WarningText",
+     QT_TRANSLATE_NOOP("CoreText",
                        "the magnetometer has no calibration (its nominal gain only, no hard- and soft-iron "
                        "correction): heading from the gyro only; calibrate it (the magnetometer rotation) to have "
                        "the heading from it"),
      false},
     {R"(the magnetic field was disturbed at most stances: heading from the gyro only)",
-     QT_TRANSLATE_NOOP("WarningText", "the magnetic field was disturbed at most stances: heading from the gyro only"),
+     QT_TRANSLATE_NOOP("CoreText", "the magnetic field was disturbed at most stances: heading from the gyro only"),
      false},
     {R"(stride length from the general constant K = 1, not validated for a shank alone \(13 % long on the simulated leg\): fit the patient's K on a walk of known distance, or add the thigh sensor)",
-     QT_TRANSLATE_NOOP("WarningText",
+     QT_TRANSLATE_NOOP("CoreText",
                        "stride length from the general constant K = 1, not validated for a shank alone (13 % long on "
                        "the simulated leg): fit the patient's K on a walk of known distance, or add the thigh sensor"),
      false},
     {R"(no stride length: the pendulum model needs the leg length \(or the body height\))",
-     QT_TRANSLATE_NOOP("WarningText", "no stride length: the pendulum model needs the leg length (or the body height)"),
+     QT_TRANSLATE_NOOP("CoreText", "no stride length: the pendulum model needs the leg length (or the body height)"),
      false},
     {R"(the sensor stands still for (\d+) % of each gait cycle, as a foot does through its foot-flat, where a shank turns through its stance: is the sensor on the foot \(analyse it as foot_(left|right)\)\?)",
-     QT_TRANSLATE_NOOP("WarningText",
+     QT_TRANSLATE_NOOP("CoreText",
                        "the sensor stands still for %1 % of each gait cycle, as a foot does through its foot-flat, "
                        "where a shank turns through its stance: is the sensor on the foot (analyse it as foot_%2)?"),
      false},
     {R"(the sensor stands still for (\d+) % of each gait cycle, as a foot does through its foot-flat, where a thigh turns through its stance: is the sensor on the foot \(analyse it as foot_(left|right)\)\?)",
-     QT_TRANSLATE_NOOP("WarningText",
+     QT_TRANSLATE_NOOP("CoreText",
                        "the sensor stands still for %1 % of each gait cycle, as a foot does through its foot-flat, "
                        "where a thigh turns through its stance: is the sensor on the foot (analyse it as foot_%2)?"),
      false},
     {R"(no stride length: the inverted pendulum needs the sensor's height \(leg length\))",
-     QT_TRANSLATE_NOOP("WarningText", "no stride length: the inverted pendulum needs the sensor's height (leg length)"),
+     QT_TRANSLATE_NOOP("CoreText", "no stride length: the inverted pendulum needs the sensor's height (leg length)"),
      false},
     {R"(no stride length: the peak-to-peak model needs the person's constant K)",
-     QT_TRANSLATE_NOOP("WarningText", "no stride length: the peak-to-peak model needs the person's constant K"), false},
+     QT_TRANSLATE_NOOP("CoreText", "no stride length: the peak-to-peak model needs the person's constant K"), false},
     {R"((.+):(\d+): the last line is incomplete \(file cut off\?\) and was ignored)",
-     QT_TRANSLATE_NOOP("WarningText", "%1:%2: the last line is incomplete (file cut off?) and was ignored"), false},
+     QT_TRANSLATE_NOOP("CoreText", "%1:%2: the last line is incomplete (file cut off?) and was ignored"), false},
     {R"((\d+) samples of '(.+)' with empty or NaN cells left out \(lost samples: holes in the timing\))",
-     QT_TRANSLATE_N_NOOP("WarningText",
+     QT_TRANSLATE_N_NOOP("CoreText",
                          "%n sample(s) of '%1' with empty or NaN cells left out (lost samples: holes in the timing)"),
      true},
+    // The methods, models and signals of the shank, thigh and lower back.
+    {R"(sagittal angular rate: mid-swing peaks, contacts at the minima around them \(Aminian et al\. 2002; Salarian et al\. 2004\))",
+     QT_TRANSLATE_NOOP("CoreText",
+                       "sagittal angular rate: mid-swing peaks, contacts at the minima around them (Aminian et al. "
+                       "2002; Salarian et al. 2004)"),
+     false},
+    {R"(vertical acceleration loading peaks \(Zijlstra and Hof 2003; McCamley et al\. 2012\))",
+     QT_TRANSLATE_NOOP("CoreText", "vertical acceleration loading peaks (Zijlstra and Hof 2003; McCamley et al. 2012)"),
+     false},
+    {R"(sagittal angular rate \(rad/s\))", QT_TRANSLATE_NOOP("CoreText", "sagittal angular rate (rad/s)"), false},
+    {R"(vertical acceleration \(m/s\^2\))", QT_TRANSLATE_NOOP("CoreText", "vertical acceleration (m/s^2)"), false},
+    {R"(thigh pendulum \(Miyazaki 1997\), L = # m, K = #)",
+     QT_TRANSLATE_NOOP("CoreText", "thigh pendulum (Miyazaki 1997), L = %1 m, K = %2"), false},
+    {R"(leg pendulum over stance from the shank's excursion, L = # m, K = #)",
+     QT_TRANSLATE_NOOP("CoreText", "leg pendulum over stance from the shank's excursion, L = %1 m, K = %2"), false},
+    {R"(thigh and shank double segment \(Aminian et al\. 2002\), thigh # m, shank # m, K = #)",
+     QT_TRANSLATE_NOOP("CoreText",
+                       "thigh and shank double segment (Aminian et al. 2002), thigh %1 m, shank %2 m, K = %3"),
+     false},
+    {R"(inverted pendulum \(Zijlstra and Hof 2003\), l = # m, K = #)",
+     QT_TRANSLATE_NOOP("CoreText", "inverted pendulum (Zijlstra and Hof 2003), l = %1 m, K = %2"), false},
+    {R"(peak-to-peak vertical acceleration \(Fang et al\. 2005\), K = #)",
+     QT_TRANSLATE_NOOP("CoreText", "peak-to-peak vertical acceleration (Fang et al. 2005), K = %1"), false},
+    {R"(personal speed regression L = # V \+ # m \(the seed's walking-speed calibration\), from each stride's time)",
+     QT_TRANSLATE_NOOP("CoreText",
+                       "personal speed regression L = %1 V + %2 m (the seed's walking-speed calibration), from each "
+                       "stride's time"),
+     false},
 };
 
 // The pattern with each '#' a captured number.
@@ -106,26 +132,26 @@ std::regex compiled(const char* pattern) {
 
 }  // namespace
 
-QString WarningText::of(const std::string& warning) {
+QString CoreText::of(const std::string& sentence) {
   static const std::vector<std::regex> patterns = [] {
     std::vector<std::regex> out;
-    for (const KnownWarning& k : kKnown) out.push_back(compiled(k.pattern));
+    for (const KnownSentence& k : kKnown) out.push_back(compiled(k.pattern));
     return out;
   }();
   for (std::size_t i = 0; i < patterns.size(); ++i) {
     std::smatch m;
-    if (!std::regex_match(warning, m, patterns[i])) continue;
-    const KnownWarning& k = kKnown[i];
+    if (!std::regex_match(sentence, m, patterns[i])) continue;
+    const KnownSentence& k = kKnown[i];
     const int n = k.counted ? std::stoi(m[1].str()) : -1;
-    QString text = QCoreApplication::translate("WarningText", k.text, nullptr, n);
+    QString text = QCoreApplication::translate("CoreText", k.text, nullptr, n);
     // Untranslated (English): the core's own words, not the template's "(s)".
     if (text == QString::fromUtf8(k.text).replace(QStringLiteral("%n"), QString::number(n))) {
-      return QString::fromStdString(warning);
+      return QString::fromStdString(sentence);
     }
     for (std::size_t g = k.counted ? 2 : 1; g < m.size(); ++g) text = text.arg(QString::fromStdString(m[g].str()));
     return text;
   }
-  return QString::fromStdString(warning);
+  return QString::fromStdString(sentence);
 }
 
 }  // namespace passo
