@@ -130,6 +130,7 @@ void PathView::setPath(const std::vector<Eigen::Vector3d>& position_m, const std
   m_pathMapper->SetScalarRange(0.0, top);
   m_speedColours->SetTableRange(0.0, top);
   m_speedScale->SetNumberOfLabels(top <= 5 ? static_cast<int>(top) + 1 : 2);
+  m_speedScale->SetVisibility(position_m.empty() ? 0 : 1);  // no key for an empty view
   m_path->Modified();
 
   vtkNew<vtkPoints> flats;
@@ -153,6 +154,8 @@ void PathView::addSpeedScale() {
   scale->SetTitle(tr("speed (m/s)").toStdString().c_str());
   scale->SetOrientationToHorizontal();
   scale->SetLabelFormat("%.0f");
+  scale->SetNumberOfLabels(2);     // whole m/s (setPath); VTK's default 5 read "0 0 0 1 1" over 0-1
+  scale->SetVisibility(0);         // until there is a path
   scale->SetPosition(0.02, 0.02);  // viewport fractions: bottom left
   scale->SetWidth(0.32);
   scale->SetHeight(0.13);
