@@ -9,7 +9,7 @@
         <translation>die Schwungphasen drehen sich nicht überwiegend um eine Achse: sitzt der Sensor fest am Fuß?</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="27"/>
+        <location filename="../ui/report/core_text.cpp" line="26"/>
         <source>%n gap(s) over %1 s in the recording: no stride is measured across a gap; %2 m of the distance walked is their time at the walk&apos;s mean speed</source>
         <translation>
             <numerusform>%n Lücke über %1 s in der Aufnahme: über eine Lücke hinweg wird kein Doppelschritt gemessen; %2 m der Gehstrecke sind ihre Dauer bei der mittleren Gehgeschwindigkeit</numerusform>
@@ -17,7 +17,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="32"/>
+        <location filename="../ui/report/core_text.cpp" line="31"/>
         <source>%n gap(s) over %1 s in the recording: no stride is measured across a gap</source>
         <translation>
             <numerusform>%n Lücke über %1 s in der Aufnahme: über eine Lücke hinweg wird kein Doppelschritt gemessen</numerusform>
@@ -25,7 +25,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="35"/>
+        <location filename="../ui/report/core_text.cpp" line="33"/>
         <source>%n short hole(s) in the recording (under %1 s: lost samples) integrated across</source>
         <translation>
             <numerusform>%n kurze Lücke in der Aufnahme (unter %1 s: verlorene Messwerte), über die hinweg integriert wurde</numerusform>
@@ -33,7 +33,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="39"/>
+        <location filename="../ui/report/core_text.cpp" line="36"/>
         <source>%n short hole(s) in the recording (under %1 s: lost samples) bridged</source>
         <translation>
             <numerusform>%n kurze Lücke in der Aufnahme (unter %1 s: verlorene Messwerte) überbrückt</numerusform>
@@ -41,17 +41,17 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="41"/>
+        <location filename="../ui/report/core_text.cpp" line="38"/>
         <source>gap of %1 s at %2 s: walking bouts end there</source>
         <translation>Lücke von %1 s bei %2 s: dort enden die Gehabschnitte</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="43"/>
+        <location filename="../ui/report/core_text.cpp" line="40"/>
         <source>the accelerometer reads %1 g at rest, not 1 g: its calibration is off (stride lengths may be off by as much): calibrate the unit</source>
         <translation>der Beschleunigungssensor misst in Ruhe %1 g, nicht 1 g: seine Kalibrierung stimmt nicht (die Doppelschrittlängen können um ebenso viel abweichen): kalibrieren Sie die Einheit</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="48"/>
+        <location filename="../ui/report/core_text.cpp" line="45"/>
         <source>%n stride(s) with a sensor axis at its limit (saturated): left out of the summary; this walk needs a sensor with a wider range</source>
         <translation>
             <numerusform>%n Doppelschritt mit einer Sensorachse an ihrer Grenze (gesättigt): nicht in der Zusammenfassung; dieser Gang braucht einen Sensor mit größerem Messbereich</numerusform>
@@ -59,57 +59,57 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="53"/>
+        <location filename="../ui/report/core_text.cpp" line="50"/>
         <source>no stride qualifies for the summary (all are partial, turns or low quality)</source>
         <translation>kein Doppelschritt kommt für die Zusammenfassung in Frage (alle unvollständig, Kurven oder geringe Qualität)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="56"/>
+        <location filename="../ui/report/core_text.cpp" line="53"/>
         <source>the magnetometer has no calibration (its nominal gain only, no hard- and soft-iron correction): heading from the gyro only; calibrate it (the magnetometer rotation) to have the heading from it</source>
         <translation>das Magnetometer ist nicht kalibriert (nur seine Nennverstärkung, keine Hart- und Weicheisenkorrektur): Gehrichtung nur aus dem Gyroskop; kalibrieren Sie es (die Magnetometer-Drehung), um die Gehrichtung daraus zu erhalten</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="62"/>
+        <location filename="../ui/report/core_text.cpp" line="59"/>
         <source>the magnetic field was disturbed at most stances: heading from the gyro only</source>
         <translation>das Magnetfeld war in den meisten Standphasen gestört: Gehrichtung nur aus dem Gyroskop</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="65"/>
+        <location filename="../ui/report/core_text.cpp" line="62"/>
         <source>stride length from the general constant K = 1, not validated for a shank alone (13 % long on the simulated leg): fit the patient&apos;s K on a walk of known distance, or add the thigh sensor</source>
         <translation>Doppelschrittlänge aus der allgemeinen Konstante K = 1, für den Unterschenkel allein nicht validiert (13 % zu lang am simulierten Bein): bestimmen Sie das K des Patienten an einem Gang bekannter Länge, oder fügen Sie den Oberschenkelsensor hinzu</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="70"/>
+        <location filename="../ui/report/core_text.cpp" line="67"/>
         <source>no stride length: the pendulum model needs the leg length (or the body height)</source>
         <translation>keine Doppelschrittlänge: das Pendelmodell braucht die Beinlänge (oder die Körpergröße)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="73"/>
+        <location filename="../ui/report/core_text.cpp" line="70"/>
         <source>the sensor stands still for %1 % of each gait cycle, as a foot does through its foot-flat, where a shank turns through its stance: is the sensor on the foot (analyse it as foot_%2)?</source>
         <translation>der Sensor steht %1 % jedes Gangzyklus still, wie ein Fuß mit voller Sohle am Boden, wo sich ein Unterschenkel durch seine Standphase dreht: ist der Sensor am Fuß (analysieren Sie ihn als foot_%2)?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="78"/>
+        <location filename="../ui/report/core_text.cpp" line="75"/>
         <source>the sensor stands still for %1 % of each gait cycle, as a foot does through its foot-flat, where a thigh turns through its stance: is the sensor on the foot (analyse it as foot_%2)?</source>
         <translation>der Sensor steht %1 % jedes Gangzyklus still, wie ein Fuß mit voller Sohle am Boden, wo sich ein Oberschenkel durch seine Standphase dreht: ist der Sensor am Fuß (analysieren Sie ihn als foot_%2)?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="83"/>
+        <location filename="../ui/report/core_text.cpp" line="80"/>
         <source>no stride length: the inverted pendulum needs the sensor&apos;s height (leg length)</source>
         <translation>keine Doppelschrittlänge: das inverse Pendel braucht die Höhe des Sensors (Beinlänge)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="86"/>
+        <location filename="../ui/report/core_text.cpp" line="83"/>
         <source>no stride length: the peak-to-peak model needs the person&apos;s constant K</source>
         <translation>keine Doppelschrittlänge: das Spitze-Spitze-Modell braucht die Konstante K der Person</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="88"/>
+        <location filename="../ui/report/core_text.cpp" line="85"/>
         <source>%1:%2: the last line is incomplete (file cut off?) and was ignored</source>
         <translation>%1:%2: die letzte Zeile ist unvollständig (Datei abgeschnitten?) und wurde ignoriert</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="90"/>
+        <location filename="../ui/report/core_text.cpp" line="87"/>
         <source>%n sample(s) of &apos;%1&apos; with empty or NaN cells left out (lost samples: holes in the timing)</source>
         <translation>
             <numerusform>%n Messwert von &apos;%1&apos; mit leeren oder NaN-Zellen ausgelassen (verlorene Messwerte: Lücken in der Zeitbasis)</numerusform>
@@ -117,52 +117,152 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="95"/>
+        <location filename="../ui/report/core_text.cpp" line="92"/>
+        <source>the recording is too short to analyse: %1 s (at least %2 s)</source>
+        <translation>die Aufnahme ist zu kurz für eine Analyse: %1 s (mindestens %2 s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="94"/>
+        <source>too short to analyse: %1 s (at least 3 s of walking)</source>
+        <translation>zu kurz für eine Analyse: %1 s (mindestens 3 s Gehen)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="96"/>
+        <source>no walking found: the foot never left the ground (only standing?)</source>
+        <translation>kein Gehen gefunden: der Fuß hat den Boden nie verlassen (nur Stehen?)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="98"/>
+        <source>no walking found: the foot never left the ground, and the gyroscope never turns faster than %1 deg/s while the accelerometer shows movement: are its units right (rad/s written as deg/s)?</source>
+        <translation>kein Gehen gefunden: der Fuß hat den Boden nie verlassen, und das Gyroskop dreht nie schneller als %1 deg/s, während der Beschleunigungssensor Bewegung zeigt: stimmen seine Einheiten (rad/s als deg/s geschrieben)?</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="103"/>
+        <source>the sensor stands still for only %1 % of each gait cycle, where a foot stands still through its foot-flat (20-30 %): is the sensor on the thigh or the shank (analyse it with that placement), or has this gait no foot-flat to measure strides from?</source>
+        <translation>der Sensor steht nur %1 % jedes Gangzyklus still, wo ein Fuß mit voller Sohle am Boden stillsteht (20-30 %): ist der Sensor am Ober- oder Unterschenkel (analysieren Sie ihn mit dieser Position), oder hat dieser Gang keine Phase mit voller Sohle, aus der sich Doppelschritte messen lassen?</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="109"/>
+        <source>no valid stride: a sensor axis was at its limit (saturated) in %1 of %2 swings, so they cannot be tracked: this walk needs a sensor with a wider range</source>
+        <translation>kein gültiger Doppelschritt: eine Sensorachse war in %1 von %2 Schwungphasen an ihrer Grenze (gesättigt), die sich daher nicht verfolgen lassen: dieser Gang braucht einen Sensor mit größerem Messbereich</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="114"/>
+        <source>no valid stride found in %1 stance-to-stance movements: is the sensor on a foot, and did the patient walk?</source>
+        <translation>kein gültiger Doppelschritt in %1 Bewegungen von Standphase zu Standphase gefunden: ist der Sensor an einem Fuß, und ist der Patient gegangen?</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="119"/>
+        <source>no valid stride found in %1 stance-to-stance movements, and the gyroscope never turns faster than %2 deg/s while the accelerometer shows movement: are its units right (rad/s written as deg/s)?</source>
+        <translation>kein gültiger Doppelschritt in %1 Bewegungen von Standphase zu Standphase gefunden, und das Gyroskop dreht nie schneller als %2 deg/s, während der Beschleunigungssensor Bewegung zeigt: stimmen seine Einheiten (rad/s als deg/s geschrieben)?</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="125"/>
+        <source>the movements between the still moments do not rotate about one axis as a foot&apos;s swings do (%1 % about the main axis): is the sensor on a foot?</source>
+        <translation>die Bewegungen zwischen den Ruhemomenten drehen sich nicht um eine Achse wie die Schwungphasen eines Fußes (%1 % um die Hauptachse): ist der Sensor an einem Fuß?</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="130"/>
+        <source>the foot never stands still: the gyroscope never reads under %1 deg/s, where a sensor at rest reads about 0: are the columns right (the accelerometer&apos;s in the gyroscope&apos;s?), or its bias?</source>
+        <translation>der Fuß steht nie still: das Gyroskop misst nie unter %1 deg/s, wo ein ruhender Sensor etwa 0 misst: stimmen die Spalten (die des Beschleunigungssensors in denen des Gyroskops?), oder sein Offset?</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="135"/>
+        <source>the foot never stands still: no zero-velocity period (is the sensor on a foot?)</source>
+        <translation>der Fuß steht nie still: keine Phase ohne Geschwindigkeit (ist der Sensor an einem Fuß?)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="138"/>
+        <source>the accelerometer reads %1 g (%2 m/s^2) while the gyroscope shows the sensor at rest, where it must read 1 g: are the recording&apos;s units or its calibration right?</source>
+        <translation>der Beschleunigungssensor misst %1 g (%2 m/s^2), während das Gyroskop den Sensor in Ruhe zeigt, wo er 1 g messen muss: stimmen die Einheiten der Aufnahme oder ihre Kalibrierung?</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="143"/>
+        <source>does not move like a lower back: its angular rate reaches %1 deg/s (99th percentile; a trunk turns below %2 deg/s): is the sensor on a foot or a leg?</source>
+        <translation>bewegt sich nicht wie ein unterer Rücken: seine Winkelgeschwindigkeit erreicht %1 deg/s (99. Perzentil; ein Rumpf dreht sich unter %2 deg/s): ist der Sensor an einem Fuß oder einem Bein?</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="148"/>
+        <source>no walking found: no %1 steps in a row (a lower-back sensor shows a loading peak at each heel strike)</source>
+        <translation>kein Gehen gefunden: keine %1 Schritte in Folge (ein Sensor am unteren Rücken zeigt bei jedem Fersenkontakt eine Belastungsspitze)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="153"/>
+        <source>does not move like a shank: %1 % of its rotation is about the vertical, as a trunk turns (a leg swings about a horizontal axis): is the sensor on the lower back?</source>
+        <translation>bewegt sich nicht wie ein Unterschenkel: %1 % seiner Drehung ist um die Vertikale, wie ein Rumpf sich dreht (ein Bein schwingt um eine horizontale Achse): ist der Sensor am unteren Rücken?</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="158"/>
+        <source>does not move like a thigh: %1 % of its rotation is about the vertical, as a trunk turns (a leg swings about a horizontal axis): is the sensor on the lower back?</source>
+        <translation>bewegt sich nicht wie ein Oberschenkel: %1 % seiner Drehung ist um die Vertikale, wie ein Rumpf sich dreht (ein Bein schwingt um eine horizontale Achse): ist der Sensor am unteren Rücken?</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="163"/>
+        <source>does not move like a shank: only %1 % of its rotation is about one axis (a leg&apos;s swing is): is the sensor on the leg?</source>
+        <translation>bewegt sich nicht wie ein Unterschenkel: nur %1 % seiner Drehung ist um eine Achse (wie der Schwung eines Beins): ist der Sensor am Bein?</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="168"/>
+        <source>does not move like a thigh: only %1 % of its rotation is about one axis (a leg&apos;s swing is): is the sensor on the leg?</source>
+        <translation>bewegt sich nicht wie ein Oberschenkel: nur %1 % seiner Drehung ist um eine Achse (wie der Schwung eines Beins): ist der Sensor am Bein?</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="173"/>
+        <source>no walking found: fewer than three swings in a row (a sensor on the shank shows one fast sagittal rotation at each swing)</source>
+        <translation>kein Gehen gefunden: weniger als drei Schwungphasen in Folge (ein Sensor am Unterschenkel zeigt bei jedem Schwung eine schnelle sagittale Drehung)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="178"/>
+        <source>no walking found: fewer than three swings in a row (a sensor on the thigh shows one fast sagittal rotation at each swing)</source>
+        <translation>kein Gehen gefunden: weniger als drei Schwungphasen in Folge (ein Sensor am Oberschenkel zeigt bei jedem Schwung eine schnelle sagittale Drehung)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="184"/>
         <source>sagittal angular rate: mid-swing peaks, contacts at the minima around them (Aminian et al. 2002; Salarian et al. 2004)</source>
         <translation>sagittale Winkelgeschwindigkeit: Spitzen in der Mitte der Schwungphase, Kontakte an den Minima um sie herum (Aminian et al. 2002; Salarian et al. 2004)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="100"/>
+        <location filename="../ui/report/core_text.cpp" line="189"/>
         <source>vertical acceleration loading peaks (Zijlstra and Hof 2003; McCamley et al. 2012)</source>
         <translation>Belastungsspitzen der vertikalen Beschleunigung (Zijlstra und Hof 2003; McCamley et al. 2012)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="102"/>
+        <location filename="../ui/report/core_text.cpp" line="191"/>
         <source>sagittal angular rate (rad/s)</source>
         <translation>sagittale Winkelgeschwindigkeit (rad/s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="103"/>
+        <location filename="../ui/report/core_text.cpp" line="192"/>
         <source>vertical acceleration (m/s^2)</source>
         <translation>vertikale Beschleunigung (m/s^2)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="105"/>
+        <location filename="../ui/report/core_text.cpp" line="194"/>
         <source>thigh pendulum (Miyazaki 1997), L = %1 m, K = %2</source>
         <translation>Oberschenkelpendel (Miyazaki 1997), L = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="107"/>
+        <location filename="../ui/report/core_text.cpp" line="196"/>
         <source>leg pendulum over stance from the shank&apos;s excursion, L = %1 m, K = %2</source>
         <translation>Beinpendel über die Standphase aus der Auslenkung des Unterschenkels, L = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="109"/>
+        <location filename="../ui/report/core_text.cpp" line="198"/>
         <source>thigh and shank double segment (Aminian et al. 2002), thigh %1 m, shank %2 m, K = %3</source>
         <translation>Doppelsegment Ober- und Unterschenkel (Aminian et al. 2002), Oberschenkel %1 m, Unterschenkel %2 m, K = %3</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="112"/>
+        <location filename="../ui/report/core_text.cpp" line="202"/>
         <source>inverted pendulum (Zijlstra and Hof 2003), l = %1 m, K = %2</source>
         <translation>inverses Pendel (Zijlstra und Hof 2003), l = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="114"/>
+        <location filename="../ui/report/core_text.cpp" line="204"/>
         <source>peak-to-peak vertical acceleration (Fang et al. 2005), K = %1</source>
         <translation>Spitze-Spitze der vertikalen Beschleunigung (Fang et al. 2005), K = %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="116"/>
+        <location filename="../ui/report/core_text.cpp" line="206"/>
         <source>personal speed regression L = %1 V + %2 m (the seed&apos;s walking-speed calibration), from each stride&apos;s time</source>
         <translation>persönliche Geschwindigkeitsregression L = %1 V + %2 m (die Gehgeschwindigkeits-Kalibrierung der Vorlesung), aus der Dauer jedes Doppelschritts</translation>
     </message>
@@ -1643,7 +1743,7 @@
 <context>
     <name>passo::PathView</name>
     <message>
-        <location filename="../ui/path_view.cpp" line="153"/>
+        <location filename="../ui/path_view.cpp" line="154"/>
         <source>speed (m/s)</source>
         <translation>Geschwindigkeit (m/s)</translation>
     </message>

@@ -9,7 +9,7 @@
         <translation>le oscillazioni non ruotano soprattutto attorno a un asse: il sensore è ben fissato al piede?</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="27"/>
+        <location filename="../ui/report/core_text.cpp" line="26"/>
         <source>%n gap(s) over %1 s in the recording: no stride is measured across a gap; %2 m of the distance walked is their time at the walk&apos;s mean speed</source>
         <translation>
             <numerusform>%n interruzione di oltre %1 s nella registrazione: nessun ciclo è misurato attraverso un&apos;interruzione; %2 m della distanza percorsa sono la sua durata alla velocità media del cammino</numerusform>
@@ -17,7 +17,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="32"/>
+        <location filename="../ui/report/core_text.cpp" line="31"/>
         <source>%n gap(s) over %1 s in the recording: no stride is measured across a gap</source>
         <translation>
             <numerusform>%n interruzione di oltre %1 s nella registrazione: nessun ciclo è misurato attraverso un&apos;interruzione</numerusform>
@@ -25,7 +25,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="35"/>
+        <location filename="../ui/report/core_text.cpp" line="33"/>
         <source>%n short hole(s) in the recording (under %1 s: lost samples) integrated across</source>
         <translation>
             <numerusform>%n breve lacuna nella registrazione (sotto %1 s: campioni persi), integrata</numerusform>
@@ -33,7 +33,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="39"/>
+        <location filename="../ui/report/core_text.cpp" line="36"/>
         <source>%n short hole(s) in the recording (under %1 s: lost samples) bridged</source>
         <translation>
             <numerusform>%n breve lacuna nella registrazione (sotto %1 s: campioni persi), colmata</numerusform>
@@ -41,17 +41,17 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="41"/>
+        <location filename="../ui/report/core_text.cpp" line="38"/>
         <source>gap of %1 s at %2 s: walking bouts end there</source>
         <translation>interruzione di %1 s a %2 s: lì terminano i tratti di cammino</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="43"/>
+        <location filename="../ui/report/core_text.cpp" line="40"/>
         <source>the accelerometer reads %1 g at rest, not 1 g: its calibration is off (stride lengths may be off by as much): calibrate the unit</source>
         <translation>l&apos;accelerometro legge %1 g a riposo, non 1 g: la sua calibrazione è errata (le lunghezze dei cicli possono esserlo altrettanto): calibrate l&apos;unità</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="48"/>
+        <location filename="../ui/report/core_text.cpp" line="45"/>
         <source>%n stride(s) with a sensor axis at its limit (saturated): left out of the summary; this walk needs a sensor with a wider range</source>
         <translation>
             <numerusform>%n ciclo con un asse del sensore al suo limite (saturato): escluso dal riepilogo; questo cammino richiede un sensore con una portata maggiore</numerusform>
@@ -59,57 +59,57 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="53"/>
+        <location filename="../ui/report/core_text.cpp" line="50"/>
         <source>no stride qualifies for the summary (all are partial, turns or low quality)</source>
         <translation>nessun ciclo è idoneo per il riepilogo (tutti parziali, in curva o di bassa qualità)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="56"/>
+        <location filename="../ui/report/core_text.cpp" line="53"/>
         <source>the magnetometer has no calibration (its nominal gain only, no hard- and soft-iron correction): heading from the gyro only; calibrate it (the magnetometer rotation) to have the heading from it</source>
         <translation>il magnetometro non è calibrato (solo il guadagno nominale, nessuna correzione hard e soft iron): direzione dal solo giroscopio; calibratelo (la rotazione del magnetometro) per avere la direzione da esso</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="62"/>
+        <location filename="../ui/report/core_text.cpp" line="59"/>
         <source>the magnetic field was disturbed at most stances: heading from the gyro only</source>
         <translation>il campo magnetico era disturbato nella maggior parte degli appoggi: direzione dal solo giroscopio</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="65"/>
+        <location filename="../ui/report/core_text.cpp" line="62"/>
         <source>stride length from the general constant K = 1, not validated for a shank alone (13 % long on the simulated leg): fit the patient&apos;s K on a walk of known distance, or add the thigh sensor</source>
         <translation>lunghezza del ciclo dalla costante generale K = 1, non validata per la sola gamba (13 % più lunga sulla gamba simulata): stimate la K del paziente su un cammino di distanza nota, o aggiungete il sensore della coscia</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="70"/>
+        <location filename="../ui/report/core_text.cpp" line="67"/>
         <source>no stride length: the pendulum model needs the leg length (or the body height)</source>
         <translation>nessuna lunghezza del ciclo: il modello a pendolo richiede la lunghezza della gamba (o la statura)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="73"/>
+        <location filename="../ui/report/core_text.cpp" line="70"/>
         <source>the sensor stands still for %1 % of each gait cycle, as a foot does through its foot-flat, where a shank turns through its stance: is the sensor on the foot (analyse it as foot_%2)?</source>
         <translation>il sensore resta fermo per il %1 % di ogni ciclo del passo, come un piede durante l&apos;appoggio completo, mentre una gamba ruota durante l&apos;appoggio: il sensore è sul piede (analizzatelo come foot_%2)?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="78"/>
+        <location filename="../ui/report/core_text.cpp" line="75"/>
         <source>the sensor stands still for %1 % of each gait cycle, as a foot does through its foot-flat, where a thigh turns through its stance: is the sensor on the foot (analyse it as foot_%2)?</source>
         <translation>il sensore resta fermo per il %1 % di ogni ciclo del passo, come un piede durante l&apos;appoggio completo, mentre una coscia ruota durante l&apos;appoggio: il sensore è sul piede (analizzatelo come foot_%2)?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="83"/>
+        <location filename="../ui/report/core_text.cpp" line="80"/>
         <source>no stride length: the inverted pendulum needs the sensor&apos;s height (leg length)</source>
         <translation>nessuna lunghezza del ciclo: il pendolo inverso richiede l&apos;altezza del sensore (lunghezza della gamba)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="86"/>
+        <location filename="../ui/report/core_text.cpp" line="83"/>
         <source>no stride length: the peak-to-peak model needs the person&apos;s constant K</source>
         <translation>nessuna lunghezza del ciclo: il modello picco-picco richiede la costante K della persona</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="88"/>
+        <location filename="../ui/report/core_text.cpp" line="85"/>
         <source>%1:%2: the last line is incomplete (file cut off?) and was ignored</source>
         <translation>%1:%2: l&apos;ultima riga è incompleta (file troncato?) ed è stata ignorata</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="90"/>
+        <location filename="../ui/report/core_text.cpp" line="87"/>
         <source>%n sample(s) of &apos;%1&apos; with empty or NaN cells left out (lost samples: holes in the timing)</source>
         <translation>
             <numerusform>%n campione di &apos;%1&apos; con celle vuote o NaN escluso (campioni persi: lacune nei tempi)</numerusform>
@@ -117,52 +117,152 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="95"/>
+        <location filename="../ui/report/core_text.cpp" line="92"/>
+        <source>the recording is too short to analyse: %1 s (at least %2 s)</source>
+        <translation>la registrazione è troppo breve per essere analizzata: %1 s (almeno %2 s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="94"/>
+        <source>too short to analyse: %1 s (at least 3 s of walking)</source>
+        <translation>troppo breve per essere analizzata: %1 s (almeno 3 s di cammino)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="96"/>
+        <source>no walking found: the foot never left the ground (only standing?)</source>
+        <translation>nessun cammino trovato: il piede non ha mai lasciato il suolo (solo in piedi?)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="98"/>
+        <source>no walking found: the foot never left the ground, and the gyroscope never turns faster than %1 deg/s while the accelerometer shows movement: are its units right (rad/s written as deg/s)?</source>
+        <translation>nessun cammino trovato: il piede non ha mai lasciato il suolo, e il giroscopio non ruota mai più veloce di %1 deg/s mentre l&apos;accelerometro mostra movimento: le sue unità sono giuste (rad/s scritti come deg/s)?</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="103"/>
+        <source>the sensor stands still for only %1 % of each gait cycle, where a foot stands still through its foot-flat (20-30 %): is the sensor on the thigh or the shank (analyse it with that placement), or has this gait no foot-flat to measure strides from?</source>
+        <translation>il sensore resta fermo solo per il %1 % di ogni ciclo del passo, dove un piede resta fermo durante l&apos;appoggio completo (20-30 %): il sensore è sulla coscia o sulla gamba (analizzatelo con quella posizione), o questo cammino non ha un appoggio completo da cui misurare i cicli?</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="109"/>
+        <source>no valid stride: a sensor axis was at its limit (saturated) in %1 of %2 swings, so they cannot be tracked: this walk needs a sensor with a wider range</source>
+        <translation>nessun ciclo valido: un asse del sensore era al suo limite (saturato) in %1 di %2 oscillazioni, che quindi non si possono seguire: questo cammino richiede un sensore con una portata maggiore</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="114"/>
+        <source>no valid stride found in %1 stance-to-stance movements: is the sensor on a foot, and did the patient walk?</source>
+        <translation>nessun ciclo valido trovato in %1 movimenti da appoggio ad appoggio: il sensore è su un piede, e il paziente ha camminato?</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="119"/>
+        <source>no valid stride found in %1 stance-to-stance movements, and the gyroscope never turns faster than %2 deg/s while the accelerometer shows movement: are its units right (rad/s written as deg/s)?</source>
+        <translation>nessun ciclo valido trovato in %1 movimenti da appoggio ad appoggio, e il giroscopio non ruota mai più veloce di %2 deg/s mentre l&apos;accelerometro mostra movimento: le sue unità sono giuste (rad/s scritti come deg/s)?</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="125"/>
+        <source>the movements between the still moments do not rotate about one axis as a foot&apos;s swings do (%1 % about the main axis): is the sensor on a foot?</source>
+        <translation>i movimenti tra i momenti di quiete non ruotano attorno a un asse come le oscillazioni di un piede (%1 % attorno all&apos;asse principale): il sensore è su un piede?</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="130"/>
+        <source>the foot never stands still: the gyroscope never reads under %1 deg/s, where a sensor at rest reads about 0: are the columns right (the accelerometer&apos;s in the gyroscope&apos;s?), or its bias?</source>
+        <translation>il piede non resta mai fermo: il giroscopio non legge mai meno di %1 deg/s, dove un sensore a riposo legge circa 0: le colonne sono giuste (quelle dell&apos;accelerometro al posto di quelle del giroscopio?), o il suo offset?</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="135"/>
+        <source>the foot never stands still: no zero-velocity period (is the sensor on a foot?)</source>
+        <translation>il piede non resta mai fermo: nessun periodo a velocità nulla (il sensore è su un piede?)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="138"/>
+        <source>the accelerometer reads %1 g (%2 m/s^2) while the gyroscope shows the sensor at rest, where it must read 1 g: are the recording&apos;s units or its calibration right?</source>
+        <translation>l&apos;accelerometro legge %1 g (%2 m/s^2) mentre il giroscopio mostra il sensore a riposo, dove deve leggere 1 g: le unità della registrazione o la sua calibrazione sono giuste?</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="143"/>
+        <source>does not move like a lower back: its angular rate reaches %1 deg/s (99th percentile; a trunk turns below %2 deg/s): is the sensor on a foot or a leg?</source>
+        <translation>non si muove come una zona lombare: la sua velocità angolare raggiunge %1 deg/s (99° percentile; un tronco ruota sotto %2 deg/s): il sensore è su un piede o su una gamba?</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="148"/>
+        <source>no walking found: no %1 steps in a row (a lower-back sensor shows a loading peak at each heel strike)</source>
+        <translation>nessun cammino trovato: nessuna sequenza di %1 passi (un sensore lombare mostra un picco di carico a ogni contatto del tallone)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="153"/>
+        <source>does not move like a shank: %1 % of its rotation is about the vertical, as a trunk turns (a leg swings about a horizontal axis): is the sensor on the lower back?</source>
+        <translation>non si muove come una gamba: il %1 % della sua rotazione è attorno alla verticale, come ruota un tronco (una gamba oscilla attorno a un asse orizzontale): il sensore è sulla zona lombare?</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="158"/>
+        <source>does not move like a thigh: %1 % of its rotation is about the vertical, as a trunk turns (a leg swings about a horizontal axis): is the sensor on the lower back?</source>
+        <translation>non si muove come una coscia: il %1 % della sua rotazione è attorno alla verticale, come ruota un tronco (una gamba oscilla attorno a un asse orizzontale): il sensore è sulla zona lombare?</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="163"/>
+        <source>does not move like a shank: only %1 % of its rotation is about one axis (a leg&apos;s swing is): is the sensor on the leg?</source>
+        <translation>non si muove come una gamba: solo il %1 % della sua rotazione è attorno a un asse (come l&apos;oscillazione di una gamba): il sensore è sulla gamba?</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="168"/>
+        <source>does not move like a thigh: only %1 % of its rotation is about one axis (a leg&apos;s swing is): is the sensor on the leg?</source>
+        <translation>non si muove come una coscia: solo il %1 % della sua rotazione è attorno a un asse (come l&apos;oscillazione di una gamba): il sensore è sulla gamba?</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="173"/>
+        <source>no walking found: fewer than three swings in a row (a sensor on the shank shows one fast sagittal rotation at each swing)</source>
+        <translation>nessun cammino trovato: meno di tre oscillazioni di seguito (un sensore sulla gamba mostra una rotazione sagittale rapida a ogni oscillazione)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="178"/>
+        <source>no walking found: fewer than three swings in a row (a sensor on the thigh shows one fast sagittal rotation at each swing)</source>
+        <translation>nessun cammino trovato: meno di tre oscillazioni di seguito (un sensore sulla coscia mostra una rotazione sagittale rapida a ogni oscillazione)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="184"/>
         <source>sagittal angular rate: mid-swing peaks, contacts at the minima around them (Aminian et al. 2002; Salarian et al. 2004)</source>
         <translation>velocità angolare sagittale: picchi di metà oscillazione, contatti ai minimi attorno a essi (Aminian et al. 2002; Salarian et al. 2004)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="100"/>
+        <location filename="../ui/report/core_text.cpp" line="189"/>
         <source>vertical acceleration loading peaks (Zijlstra and Hof 2003; McCamley et al. 2012)</source>
         <translation>picchi di carico dell&apos;accelerazione verticale (Zijlstra e Hof 2003; McCamley et al. 2012)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="102"/>
+        <location filename="../ui/report/core_text.cpp" line="191"/>
         <source>sagittal angular rate (rad/s)</source>
         <translation>velocità angolare sagittale (rad/s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="103"/>
+        <location filename="../ui/report/core_text.cpp" line="192"/>
         <source>vertical acceleration (m/s^2)</source>
         <translation>accelerazione verticale (m/s^2)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="105"/>
+        <location filename="../ui/report/core_text.cpp" line="194"/>
         <source>thigh pendulum (Miyazaki 1997), L = %1 m, K = %2</source>
         <translation>pendolo della coscia (Miyazaki 1997), L = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="107"/>
+        <location filename="../ui/report/core_text.cpp" line="196"/>
         <source>leg pendulum over stance from the shank&apos;s excursion, L = %1 m, K = %2</source>
         <translation>pendolo della gamba in appoggio dall&apos;escursione della gamba, L = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="109"/>
+        <location filename="../ui/report/core_text.cpp" line="198"/>
         <source>thigh and shank double segment (Aminian et al. 2002), thigh %1 m, shank %2 m, K = %3</source>
         <translation>doppio segmento coscia e gamba (Aminian et al. 2002), coscia %1 m, gamba %2 m, K = %3</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="112"/>
+        <location filename="../ui/report/core_text.cpp" line="202"/>
         <source>inverted pendulum (Zijlstra and Hof 2003), l = %1 m, K = %2</source>
         <translation>pendolo inverso (Zijlstra e Hof 2003), l = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="114"/>
+        <location filename="../ui/report/core_text.cpp" line="204"/>
         <source>peak-to-peak vertical acceleration (Fang et al. 2005), K = %1</source>
         <translation>accelerazione verticale picco-picco (Fang et al. 2005), K = %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="116"/>
+        <location filename="../ui/report/core_text.cpp" line="206"/>
         <source>personal speed regression L = %1 V + %2 m (the seed&apos;s walking-speed calibration), from each stride&apos;s time</source>
         <translation>regressione personale sulla velocità L = %1 V + %2 m (la calibrazione della velocità di cammino della lezione), dalla durata di ogni ciclo</translation>
     </message>
@@ -1643,7 +1743,7 @@
 <context>
     <name>passo::PathView</name>
     <message>
-        <location filename="../ui/path_view.cpp" line="153"/>
+        <location filename="../ui/path_view.cpp" line="154"/>
         <source>speed (m/s)</source>
         <translation>velocità (m/s)</translation>
     </message>

@@ -343,7 +343,7 @@ bool ReviewPage::showSegmentAnalysis(const Recording& si, const std::string& pla
   }
   auto a = analyzeSegmentPlacement(si, placement, inputs);
   if (!a) {
-    if (error) *error = QString::fromStdString(a.error().message);
+    if (error) *error = CoreText::of(a.error().message);
     showNoAnalysis(a.error().message);
     return false;
   }
@@ -457,7 +457,7 @@ void ReviewPage::placeFlagsAfterStrideNumber() {
 }
 
 void ReviewPage::showNoAnalysis(const std::string& reason) {
-  m_summary->setText(m_signalText + "<br>" + tr("No gait analysis: %1").arg(QString::fromStdString(reason)));
+  m_summary->setText(m_signalText + "<br>" + tr("No gait analysis: %1").arg(CoreText::of(reason)));
   m_tabs->setCurrentIndex(kSignalsTab);  // what the recording holds, for the clinician to judge
   m_signalsForced = true;
   m_results->setVisible(false);  // the path and the stride table: nothing to show

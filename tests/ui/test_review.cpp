@@ -1090,7 +1090,8 @@ class ReviewTest : public QObject {
   // The core's warnings, and a segment's method, model and signal, reach the reader in the reader's language:
   // those of real analyses, each made to happen (a foot walk's short holes, a gap, an accelerometer reading
   // 1.05 g, a raw walk's uncalibrated magnetometer, a recording cut off mid-line; a shank without the leg
-  // length and with the general K; a lower back without and with the sensor's height) are each known and
+  // length and with the general K; a lower back without and with the sensor's height), and why a recording
+  // has no analysis (too short, only standing, the wrong placement), are each known and
   // translated, their numbers kept. A sentence nobody has translated stays in English, not lost. The table
   // matches the core's English whole, so this is what tells it from a core whose wording changed.
   void theCoresWarningsAreTranslated() {
@@ -1156,9 +1157,36 @@ class ReviewTest : public QObject {
       withHeight.pendulumLength_m = 0.95;
       keep(analyzeWaist(*toSi(*trunk), withHeight));
     }
+    // And the refusals: a walk too short, a foot only standing, a shank read as a foot, a foot read as a
+    // lower back, a lower back read as a shank.
+    auto refused = [&](const auto& analysis) {
+      QVERIFY(!analysis);
+      warnings.push_back(analysis.error().message);
+    };
+    Recording brief = *loop, standing;
+    brief.time_s.resize(200);
+    brief.acc.resize(200);
+    brief.gyr.resize(200);
+    brief.mag.resize(200);
+    brief.clipped.clear();
+    for (int k = 0; k < 1000; ++k) {
+      standing.time_s.push_back(k * 0.01);
+      standing.acc.emplace_back(0.01 * std::sin(k), 0, 9.81);
+      standing.gyr.emplace_back(0, 0.001 * std::cos(k), 0);
+    }
+    refused(analyzeFoot(brief));
+    refused(analyzeFoot(standing));
+    refused(analyzeFoot(*shankSi));
+    refused(analyzeWaist(*loop));
+    if (QFileInfo::exists(QString::fromStdString(lowerBack.string()))) {
+      auto trunk = parseRecordingCsv(test::mobgapAsPassoRecording(lowerBack), lowerBack.string());
+      refused(analyzeShank(*toSi(*trunk), Side::Right));
+    }
     for (const char* expected :
          {"short hole(s)", "gap(s) over", "the accelerometer reads 1.05", "the magnetometer has no calibration",
-          "the last line is incomplete", "the pendulum model needs the leg length", "general constant K = 1"}) {
+          "the last line is incomplete", "the pendulum model needs the leg length", "general constant K = 1",
+          "leg pendulum over stance", "mid-swing peaks", "too short to analyse", "the foot never left the ground",
+          "no valid stride found", "does not move like a lower back", "does not move like a shank"}) {
       QVERIFY2(std::any_of(warnings.begin(), warnings.end(),
                            [&](const std::string& w) { return w.find(expected) != std::string::npos; }),
                expected);

@@ -87,6 +87,101 @@ const KnownSentence kKnown[] = {
      QT_TRANSLATE_N_NOOP("CoreText",
                          "%n sample(s) of '%1' with empty or NaN cells left out (lost samples: holes in the timing)"),
      true},
+    // Why a recording has no analysis (the refusals a clinician meets: the wrong placement, no walking).
+    {R"(the recording is too short to analyse: # s \(at least # s\))",
+     QT_TRANSLATE_NOOP("CoreText", "the recording is too short to analyse: %1 s (at least %2 s)"), false},
+    {R"(too short to analyse: # s \(at least 3 s of walking\))",
+     QT_TRANSLATE_NOOP("CoreText", "too short to analyse: %1 s (at least 3 s of walking)"), false},
+    {R"(no walking found: the foot never left the ground \(only standing\?\))",
+     QT_TRANSLATE_NOOP("CoreText", "no walking found: the foot never left the ground (only standing?)"), false},
+    {R"(no walking found: the foot never left the ground, and the gyroscope never turns faster than # deg/s while the accelerometer shows movement: are its units right \(rad/s written as deg/s\)\?)",
+     QT_TRANSLATE_NOOP("CoreText",
+                       "no walking found: the foot never left the ground, and the gyroscope never turns faster than %1 "
+                       "deg/s while the accelerometer shows movement: are its units right (rad/s written as deg/s)?"),
+     false},
+    {R"(the sensor stands still for only (\d+) % of each gait cycle, where a foot stands still through its foot-flat \(20-30 %\): is the sensor on the thigh or the shank \(analyse it with that placement\), or has this gait no foot-flat to measure strides from\?)",
+     QT_TRANSLATE_NOOP(
+         "CoreText",
+         "the sensor stands still for only %1 % of each gait cycle, where a foot stands still through its "
+         "foot-flat (20-30 %): is the sensor on the thigh or the shank (analyse it with that placement), "
+         "or has this gait no foot-flat to measure strides from?"),
+     false},
+    {R"(no valid stride: a sensor axis was at its limit \(saturated\) in (\d+) of (\d+) swings, so they cannot be tracked: this walk needs a sensor with a wider range)",
+     QT_TRANSLATE_NOOP("CoreText",
+                       "no valid stride: a sensor axis was at its limit (saturated) in %1 of %2 swings, so they cannot "
+                       "be tracked: this walk needs a sensor with a wider range"),
+     false},
+    {R"(no valid stride found in (\d+) stance-to-stance movements: is the sensor on a foot, and did the patient walk\?)",
+     QT_TRANSLATE_NOOP("CoreText",
+                       "no valid stride found in %1 stance-to-stance movements: is the sensor on a foot, and did the "
+                       "patient walk?"),
+     false},
+    {R"(no valid stride found in (\d+) stance-to-stance movements, and the gyroscope never turns faster than # deg/s while the accelerometer shows movement: are its units right \(rad/s written as deg/s\)\?)",
+     QT_TRANSLATE_NOOP("CoreText",
+                       "no valid stride found in %1 stance-to-stance movements, and the gyroscope never turns faster "
+                       "than %2 deg/s while the accelerometer shows movement: are its units right (rad/s written as "
+                       "deg/s)?"),
+     false},
+    {R"(the movements between the still moments do not rotate about one axis as a foot's swings do \((\d+) % about the main axis\): is the sensor on a foot\?)",
+     QT_TRANSLATE_NOOP("CoreText",
+                       "the movements between the still moments do not rotate about one axis as a foot's swings do (%1 "
+                       "% about the main axis): is the sensor on a foot?"),
+     false},
+    {R"(the foot never stands still: the gyroscope never reads under (\d+) deg/s, where a sensor at rest reads about 0: are the columns right \(the accelerometer's in the gyroscope's\?\), or its bias\?)",
+     QT_TRANSLATE_NOOP("CoreText",
+                       "the foot never stands still: the gyroscope never reads under %1 deg/s, where a sensor at rest "
+                       "reads about 0: are the columns right (the accelerometer's in the gyroscope's?), or its bias?"),
+     false},
+    {R"(the foot never stands still: no zero-velocity period \(is the sensor on a foot\?\))",
+     QT_TRANSLATE_NOOP("CoreText", "the foot never stands still: no zero-velocity period (is the sensor on a foot?)"),
+     false},
+    {R"(the accelerometer reads # g \(# m/s\^2\) while the gyroscope shows the sensor at rest, where it must read 1 g: are the recording's units or its calibration right\?)",
+     QT_TRANSLATE_NOOP("CoreText",
+                       "the accelerometer reads %1 g (%2 m/s^2) while the gyroscope shows the sensor at rest, where it "
+                       "must read 1 g: are the recording's units or its calibration right?"),
+     false},
+    {R"(does not move like a lower back: its angular rate reaches (\d+) deg/s \(99th percentile; a trunk turns below (\d+) deg/s\): is the sensor on a foot or a leg\?)",
+     QT_TRANSLATE_NOOP("CoreText",
+                       "does not move like a lower back: its angular rate reaches %1 deg/s (99th percentile; a trunk "
+                       "turns below %2 deg/s): is the sensor on a foot or a leg?"),
+     false},
+    {R"(no walking found: no (\d+) steps in a row \(a lower-back sensor shows a loading peak at each heel strike\))",
+     QT_TRANSLATE_NOOP("CoreText",
+                       "no walking found: no %1 steps in a row (a lower-back sensor shows a loading peak at each heel "
+                       "strike)"),
+     false},
+    {R"(does not move like a shank: (\d+) % of its rotation is about the vertical, as a trunk turns \(a leg swings about a horizontal axis\): is the sensor on the lower back\?)",
+     QT_TRANSLATE_NOOP(
+         "CoreText",
+         "does not move like a shank: %1 % of its rotation is about the vertical, as a trunk turns (a leg "
+         "swings about a horizontal axis): is the sensor on the lower back?"),
+     false},
+    {R"(does not move like a thigh: (\d+) % of its rotation is about the vertical, as a trunk turns \(a leg swings about a horizontal axis\): is the sensor on the lower back\?)",
+     QT_TRANSLATE_NOOP(
+         "CoreText",
+         "does not move like a thigh: %1 % of its rotation is about the vertical, as a trunk turns (a leg "
+         "swings about a horizontal axis): is the sensor on the lower back?"),
+     false},
+    {R"(does not move like a shank: only (\d+) % of its rotation is about one axis \(a leg's swing is\): is the sensor on the leg\?)",
+     QT_TRANSLATE_NOOP("CoreText",
+                       "does not move like a shank: only %1 % of its rotation is about one axis (a leg's swing is): is "
+                       "the sensor on the leg?"),
+     false},
+    {R"(does not move like a thigh: only (\d+) % of its rotation is about one axis \(a leg's swing is\): is the sensor on the leg\?)",
+     QT_TRANSLATE_NOOP("CoreText",
+                       "does not move like a thigh: only %1 % of its rotation is about one axis (a leg's swing is): is "
+                       "the sensor on the leg?"),
+     false},
+    {R"(no walking found: fewer than three swings in a row \(a sensor on the shank shows one fast sagittal rotation at each swing\))",
+     QT_TRANSLATE_NOOP("CoreText",
+                       "no walking found: fewer than three swings in a row (a sensor on the shank shows one fast "
+                       "sagittal rotation at each swing)"),
+     false},
+    {R"(no walking found: fewer than three swings in a row \(a sensor on the thigh shows one fast sagittal rotation at each swing\))",
+     QT_TRANSLATE_NOOP("CoreText",
+                       "no walking found: fewer than three swings in a row (a sensor on the thigh shows one fast "
+                       "sagittal rotation at each swing)"),
+     false},
     // The methods, models and signals of the shank, thigh and lower back.
     {R"(sagittal angular rate: mid-swing peaks, contacts at the minima around them \(Aminian et al\. 2002; Salarian et al\. 2004\))",
      QT_TRANSLATE_NOOP("CoreText",

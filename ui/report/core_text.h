@@ -7,10 +7,10 @@
 
 namespace passo {
 
-// The core's sentences (English, as the JSON and the command line give them: warnings, the event method,
-// the length model, the signal's name) in the reader's language, for the reports and Review. Each known
-// sentence is matched whole, its numbers carried over; one the table does not know stays in English rather
-// than being lost.
+// The core's sentences (English, as the JSON and the command line give them: warnings, why a recording has
+// no analysis, the event method, the length model, the signal's name) in the reader's language, for the reports and
+// Review. Each known sentence is matched whole, its numbers carried over; one the table does not know stays in English
+// rather than being lost.
 class CoreText {
   Q_DECLARE_TR_FUNCTIONS(CoreText)
 
