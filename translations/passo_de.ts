@@ -4,12 +4,12 @@
 <context>
     <name>CoreText</name>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="23"/>
+        <location filename="../ui/report/core_text.cpp" line="24"/>
         <source>the swings do not rotate mostly about one axis: is the sensor firmly on the foot?</source>
         <translation>die Schwungphasen drehen sich nicht überwiegend um eine Achse: sitzt der Sensor fest am Fuß?</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="26"/>
+        <location filename="../ui/report/core_text.cpp" line="27"/>
         <source>%n gap(s) over %1 s in the recording: no stride is measured across a gap; %2 m of the distance walked is their time at the walk&apos;s mean speed</source>
         <translation>
             <numerusform>%n Lücke über %1 s in der Aufnahme: über eine Lücke hinweg wird kein Doppelschritt gemessen; %2 m der Gehstrecke sind ihre Dauer bei der mittleren Gehgeschwindigkeit</numerusform>
@@ -17,7 +17,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="31"/>
+        <location filename="../ui/report/core_text.cpp" line="32"/>
         <source>%n gap(s) over %1 s in the recording: no stride is measured across a gap</source>
         <translation>
             <numerusform>%n Lücke über %1 s in der Aufnahme: über eine Lücke hinweg wird kein Doppelschritt gemessen</numerusform>
@@ -25,7 +25,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="33"/>
+        <location filename="../ui/report/core_text.cpp" line="34"/>
         <source>%n short hole(s) in the recording (under %1 s: lost samples) integrated across</source>
         <translation>
             <numerusform>%n kurze Lücke in der Aufnahme (unter %1 s: verlorene Messwerte), über die hinweg integriert wurde</numerusform>
@@ -33,7 +33,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="36"/>
+        <location filename="../ui/report/core_text.cpp" line="37"/>
         <source>%n short hole(s) in the recording (under %1 s: lost samples) bridged</source>
         <translation>
             <numerusform>%n kurze Lücke in der Aufnahme (unter %1 s: verlorene Messwerte) überbrückt</numerusform>
@@ -41,17 +41,17 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="38"/>
+        <location filename="../ui/report/core_text.cpp" line="39"/>
         <source>gap of %1 s at %2 s: walking bouts end there</source>
         <translation>Lücke von %1 s bei %2 s: dort enden die Gehabschnitte</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="40"/>
+        <location filename="../ui/report/core_text.cpp" line="41"/>
         <source>the accelerometer reads %1 g at rest, not 1 g: its calibration is off (stride lengths may be off by as much): calibrate the unit</source>
         <translation>der Beschleunigungssensor misst in Ruhe %1 g, nicht 1 g: seine Kalibrierung stimmt nicht (die Doppelschrittlängen können um ebenso viel abweichen): kalibrieren Sie die Einheit</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="45"/>
+        <location filename="../ui/report/core_text.cpp" line="46"/>
         <source>%n stride(s) with a sensor axis at its limit (saturated): left out of the summary; this walk needs a sensor with a wider range</source>
         <translation>
             <numerusform>%n Doppelschritt mit einer Sensorachse an ihrer Grenze (gesättigt): nicht in der Zusammenfassung; dieser Gang braucht einen Sensor mit größerem Messbereich</numerusform>
@@ -59,57 +59,57 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="50"/>
+        <location filename="../ui/report/core_text.cpp" line="51"/>
         <source>no stride qualifies for the summary (all are partial, turns or low quality)</source>
         <translation>kein Doppelschritt kommt für die Zusammenfassung in Frage (alle unvollständig, Kurven oder geringe Qualität)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="53"/>
+        <location filename="../ui/report/core_text.cpp" line="54"/>
         <source>the magnetometer has no calibration (its nominal gain only, no hard- and soft-iron correction): heading from the gyro only; calibrate it (the magnetometer rotation) to have the heading from it</source>
         <translation>das Magnetometer ist nicht kalibriert (nur seine Nennverstärkung, keine Hart- und Weicheisenkorrektur): Gehrichtung nur aus dem Gyroskop; kalibrieren Sie es (die Magnetometer-Drehung), um die Gehrichtung daraus zu erhalten</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="59"/>
+        <location filename="../ui/report/core_text.cpp" line="60"/>
         <source>the magnetic field was disturbed at most stances: heading from the gyro only</source>
         <translation>das Magnetfeld war in den meisten Standphasen gestört: Gehrichtung nur aus dem Gyroskop</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="62"/>
+        <location filename="../ui/report/core_text.cpp" line="63"/>
         <source>stride length from the general constant K = 1, not validated for a shank alone (13 % long on the simulated leg): fit the patient&apos;s K on a walk of known distance, or add the thigh sensor</source>
         <translation>Doppelschrittlänge aus der allgemeinen Konstante K = 1, für den Unterschenkel allein nicht validiert (13 % zu lang am simulierten Bein): bestimmen Sie das K des Patienten an einem Gang bekannter Länge, oder fügen Sie den Oberschenkelsensor hinzu</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="67"/>
+        <location filename="../ui/report/core_text.cpp" line="68"/>
         <source>no stride length: the pendulum model needs the leg length (or the body height)</source>
         <translation>keine Doppelschrittlänge: das Pendelmodell braucht die Beinlänge (oder die Körpergröße)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="70"/>
+        <location filename="../ui/report/core_text.cpp" line="71"/>
         <source>the sensor stands still for %1 % of each gait cycle, as a foot does through its foot-flat, where a shank turns through its stance: is the sensor on the foot (analyse it as foot_%2)?</source>
         <translation>der Sensor steht %1 % jedes Gangzyklus still, wie ein Fuß mit voller Sohle am Boden, wo sich ein Unterschenkel durch seine Standphase dreht: ist der Sensor am Fuß (analysieren Sie ihn als foot_%2)?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="75"/>
+        <location filename="../ui/report/core_text.cpp" line="76"/>
         <source>the sensor stands still for %1 % of each gait cycle, as a foot does through its foot-flat, where a thigh turns through its stance: is the sensor on the foot (analyse it as foot_%2)?</source>
         <translation>der Sensor steht %1 % jedes Gangzyklus still, wie ein Fuß mit voller Sohle am Boden, wo sich ein Oberschenkel durch seine Standphase dreht: ist der Sensor am Fuß (analysieren Sie ihn als foot_%2)?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="80"/>
+        <location filename="../ui/report/core_text.cpp" line="81"/>
         <source>no stride length: the inverted pendulum needs the sensor&apos;s height (leg length)</source>
         <translation>keine Doppelschrittlänge: das inverse Pendel braucht die Höhe des Sensors (Beinlänge)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="83"/>
+        <location filename="../ui/report/core_text.cpp" line="84"/>
         <source>no stride length: the peak-to-peak model needs the person&apos;s constant K</source>
         <translation>keine Doppelschrittlänge: das Spitze-Spitze-Modell braucht die Konstante K der Person</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="85"/>
+        <location filename="../ui/report/core_text.cpp" line="86"/>
         <source>%1:%2: the last line is incomplete (file cut off?) and was ignored</source>
         <translation>%1:%2: die letzte Zeile ist unvollständig (Datei abgeschnitten?) und wurde ignoriert</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="87"/>
+        <location filename="../ui/report/core_text.cpp" line="88"/>
         <source>%n sample(s) of &apos;%1&apos; with empty or NaN cells left out (lost samples: holes in the timing)</source>
         <translation>
             <numerusform>%n Messwert von &apos;%1&apos; mit leeren oder NaN-Zellen ausgelassen (verlorene Messwerte: Lücken in der Zeitbasis)</numerusform>
@@ -117,152 +117,180 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="92"/>
+        <location filename="../ui/report/core_text.cpp" line="93"/>
         <source>the recording is too short to analyse: %1 s (at least %2 s)</source>
         <translation>die Aufnahme ist zu kurz für eine Analyse: %1 s (mindestens %2 s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="94"/>
+        <location filename="../ui/report/core_text.cpp" line="95"/>
         <source>too short to analyse: %1 s (at least 3 s of walking)</source>
         <translation>zu kurz für eine Analyse: %1 s (mindestens 3 s Gehen)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="96"/>
+        <location filename="../ui/report/core_text.cpp" line="97"/>
         <source>no walking found: the foot never left the ground (only standing?)</source>
         <translation>kein Gehen gefunden: der Fuß hat den Boden nie verlassen (nur Stehen?)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="98"/>
+        <location filename="../ui/report/core_text.cpp" line="99"/>
         <source>no walking found: the foot never left the ground, and the gyroscope never turns faster than %1 deg/s while the accelerometer shows movement: are its units right (rad/s written as deg/s)?</source>
         <translation>kein Gehen gefunden: der Fuß hat den Boden nie verlassen, und das Gyroskop dreht nie schneller als %1 deg/s, während der Beschleunigungssensor Bewegung zeigt: stimmen seine Einheiten (rad/s als deg/s geschrieben)?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="103"/>
+        <location filename="../ui/report/core_text.cpp" line="104"/>
         <source>the sensor stands still for only %1 % of each gait cycle, where a foot stands still through its foot-flat (20-30 %): is the sensor on the thigh or the shank (analyse it with that placement), or has this gait no foot-flat to measure strides from?</source>
         <translation>der Sensor steht nur %1 % jedes Gangzyklus still, wo ein Fuß mit voller Sohle am Boden stillsteht (20-30 %): ist der Sensor am Ober- oder Unterschenkel (analysieren Sie ihn mit dieser Position), oder hat dieser Gang keine Phase mit voller Sohle, aus der sich Doppelschritte messen lassen?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="109"/>
+        <location filename="../ui/report/core_text.cpp" line="111"/>
         <source>no valid stride: a sensor axis was at its limit (saturated) in %1 of %2 swings, so they cannot be tracked: this walk needs a sensor with a wider range</source>
         <translation>kein gültiger Doppelschritt: eine Sensorachse war in %1 von %2 Schwungphasen an ihrer Grenze (gesättigt), die sich daher nicht verfolgen lassen: dieser Gang braucht einen Sensor mit größerem Messbereich</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="114"/>
+        <location filename="../ui/report/core_text.cpp" line="116"/>
         <source>no valid stride found in %1 stance-to-stance movements: is the sensor on a foot, and did the patient walk?</source>
         <translation>kein gültiger Doppelschritt in %1 Bewegungen von Standphase zu Standphase gefunden: ist der Sensor an einem Fuß, und ist der Patient gegangen?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="119"/>
+        <location filename="../ui/report/core_text.cpp" line="121"/>
         <source>no valid stride found in %1 stance-to-stance movements, and the gyroscope never turns faster than %2 deg/s while the accelerometer shows movement: are its units right (rad/s written as deg/s)?</source>
         <translation>kein gültiger Doppelschritt in %1 Bewegungen von Standphase zu Standphase gefunden, und das Gyroskop dreht nie schneller als %2 deg/s, während der Beschleunigungssensor Bewegung zeigt: stimmen seine Einheiten (rad/s als deg/s geschrieben)?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="125"/>
+        <location filename="../ui/report/core_text.cpp" line="127"/>
         <source>the movements between the still moments do not rotate about one axis as a foot&apos;s swings do (%1 % about the main axis): is the sensor on a foot?</source>
         <translation>die Bewegungen zwischen den Ruhemomenten drehen sich nicht um eine Achse wie die Schwungphasen eines Fußes (%1 % um die Hauptachse): ist der Sensor an einem Fuß?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="130"/>
+        <location filename="../ui/report/core_text.cpp" line="132"/>
         <source>the foot never stands still: the gyroscope never reads under %1 deg/s, where a sensor at rest reads about 0: are the columns right (the accelerometer&apos;s in the gyroscope&apos;s?), or its bias?</source>
         <translation>der Fuß steht nie still: das Gyroskop misst nie unter %1 deg/s, wo ein ruhender Sensor etwa 0 misst: stimmen die Spalten (die des Beschleunigungssensors in denen des Gyroskops?), oder sein Offset?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="135"/>
+        <location filename="../ui/report/core_text.cpp" line="137"/>
         <source>the foot never stands still: no zero-velocity period (is the sensor on a foot?)</source>
         <translation>der Fuß steht nie still: keine Phase ohne Geschwindigkeit (ist der Sensor an einem Fuß?)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="138"/>
+        <location filename="../ui/report/core_text.cpp" line="140"/>
         <source>the accelerometer reads %1 g (%2 m/s^2) while the gyroscope shows the sensor at rest, where it must read 1 g: are the recording&apos;s units or its calibration right?</source>
         <translation>der Beschleunigungssensor misst %1 g (%2 m/s^2), während das Gyroskop den Sensor in Ruhe zeigt, wo er 1 g messen muss: stimmen die Einheiten der Aufnahme oder ihre Kalibrierung?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="143"/>
+        <location filename="../ui/report/core_text.cpp" line="145"/>
         <source>does not move like a lower back: its angular rate reaches %1 deg/s (99th percentile; a trunk turns below %2 deg/s): is the sensor on a foot or a leg?</source>
         <translation>bewegt sich nicht wie ein unterer Rücken: seine Winkelgeschwindigkeit erreicht %1 deg/s (99. Perzentil; ein Rumpf dreht sich unter %2 deg/s): ist der Sensor an einem Fuß oder einem Bein?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="148"/>
+        <location filename="../ui/report/core_text.cpp" line="150"/>
         <source>no walking found: no %1 steps in a row (a lower-back sensor shows a loading peak at each heel strike)</source>
         <translation>kein Gehen gefunden: keine %1 Schritte in Folge (ein Sensor am unteren Rücken zeigt bei jedem Fersenkontakt eine Belastungsspitze)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="153"/>
+        <location filename="../ui/report/core_text.cpp" line="155"/>
         <source>does not move like a shank: %1 % of its rotation is about the vertical, as a trunk turns (a leg swings about a horizontal axis): is the sensor on the lower back?</source>
         <translation>bewegt sich nicht wie ein Unterschenkel: %1 % seiner Drehung ist um die Vertikale, wie ein Rumpf sich dreht (ein Bein schwingt um eine horizontale Achse): ist der Sensor am unteren Rücken?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="158"/>
+        <location filename="../ui/report/core_text.cpp" line="161"/>
         <source>does not move like a thigh: %1 % of its rotation is about the vertical, as a trunk turns (a leg swings about a horizontal axis): is the sensor on the lower back?</source>
         <translation>bewegt sich nicht wie ein Oberschenkel: %1 % seiner Drehung ist um die Vertikale, wie ein Rumpf sich dreht (ein Bein schwingt um eine horizontale Achse): ist der Sensor am unteren Rücken?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="163"/>
+        <location filename="../ui/report/core_text.cpp" line="167"/>
         <source>does not move like a shank: only %1 % of its rotation is about one axis (a leg&apos;s swing is): is the sensor on the leg?</source>
         <translation>bewegt sich nicht wie ein Unterschenkel: nur %1 % seiner Drehung ist um eine Achse (wie der Schwung eines Beins): ist der Sensor am Bein?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="168"/>
+        <location filename="../ui/report/core_text.cpp" line="172"/>
         <source>does not move like a thigh: only %1 % of its rotation is about one axis (a leg&apos;s swing is): is the sensor on the leg?</source>
         <translation>bewegt sich nicht wie ein Oberschenkel: nur %1 % seiner Drehung ist um eine Achse (wie der Schwung eines Beins): ist der Sensor am Bein?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="173"/>
+        <location filename="../ui/report/core_text.cpp" line="177"/>
         <source>no walking found: fewer than three swings in a row (a sensor on the shank shows one fast sagittal rotation at each swing)</source>
         <translation>kein Gehen gefunden: weniger als drei Schwungphasen in Folge (ein Sensor am Unterschenkel zeigt bei jedem Schwung eine schnelle sagittale Drehung)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="178"/>
+        <location filename="../ui/report/core_text.cpp" line="182"/>
         <source>no walking found: fewer than three swings in a row (a sensor on the thigh shows one fast sagittal rotation at each swing)</source>
         <translation>kein Gehen gefunden: weniger als drei Schwungphasen in Folge (ein Sensor am Oberschenkel zeigt bei jedem Schwung eine schnelle sagittale Drehung)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="184"/>
+        <location filename="../ui/report/core_text.cpp" line="188"/>
+        <source>the pose at %1 s does not fit the calibration (|f| - g = %2 m/s^2): was the sensor still?</source>
+        <translation>die Lage bei %1 s passt nicht zur Kalibrierung (|f| - g = %2 m/s^2): lag der Sensor still?</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="192"/>
+        <source>the gyro bias changed by %1 deg/s during the session: let the sensor warm up and calibrate again</source>
+        <translation>der Nullpunkt des Gyroskops änderte sich während der Sitzung um %1 deg/s: lassen Sie den Sensor warm werden und kalibrieren Sie erneut</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="197"/>
+        <source>turns were found about some axes only: gain left at the nominal value</source>
+        <translation>Drehungen nur um einige Achsen gefunden: Verstärkung auf dem Nennwert belassen</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="199"/>
+        <source>the magnetometer could not be aligned with the accelerometer (too few slow moments): headings may be off by the axes&apos; misalignment</source>
+        <translation>das Magnetometer konnte nicht am Beschleunigungssensor ausgerichtet werden (zu wenige langsame Momente): die Richtungen können um die Fehlausrichtung der Achsen abweichen</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../ui/report/core_text.cpp" line="204"/>
+        <source>%n sample(s) were rejected as disturbed: calibrate away from metal and electronics</source>
+        <translation>
+            <numerusform>%n Messwert wurde als gestört verworfen: kalibrieren Sie entfernt von Metall und Elektronik</numerusform>
+            <numerusform>%n Messwerte wurden als gestört verworfen: kalibrieren Sie entfernt von Metall und Elektronik</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="209"/>
         <source>sagittal angular rate: mid-swing peaks, contacts at the minima around them (Aminian et al. 2002; Salarian et al. 2004)</source>
         <translation>sagittale Winkelgeschwindigkeit: Spitzen in der Mitte der Schwungphase, Kontakte an den Minima um sie herum (Aminian et al. 2002; Salarian et al. 2004)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="189"/>
+        <location filename="../ui/report/core_text.cpp" line="214"/>
         <source>vertical acceleration loading peaks (Zijlstra and Hof 2003; McCamley et al. 2012)</source>
         <translation>Belastungsspitzen der vertikalen Beschleunigung (Zijlstra und Hof 2003; McCamley et al. 2012)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="191"/>
+        <location filename="../ui/report/core_text.cpp" line="216"/>
         <source>sagittal angular rate (rad/s)</source>
         <translation>sagittale Winkelgeschwindigkeit (rad/s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="192"/>
+        <location filename="../ui/report/core_text.cpp" line="217"/>
         <source>vertical acceleration (m/s^2)</source>
         <translation>vertikale Beschleunigung (m/s^2)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="194"/>
+        <location filename="../ui/report/core_text.cpp" line="219"/>
         <source>thigh pendulum (Miyazaki 1997), L = %1 m, K = %2</source>
         <translation>Oberschenkelpendel (Miyazaki 1997), L = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="196"/>
+        <location filename="../ui/report/core_text.cpp" line="221"/>
         <source>leg pendulum over stance from the shank&apos;s excursion, L = %1 m, K = %2</source>
         <translation>Beinpendel über die Standphase aus der Auslenkung des Unterschenkels, L = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="198"/>
+        <location filename="../ui/report/core_text.cpp" line="223"/>
         <source>thigh and shank double segment (Aminian et al. 2002), thigh %1 m, shank %2 m, K = %3</source>
         <translation>Doppelsegment Ober- und Unterschenkel (Aminian et al. 2002), Oberschenkel %1 m, Unterschenkel %2 m, K = %3</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="202"/>
+        <location filename="../ui/report/core_text.cpp" line="227"/>
         <source>inverted pendulum (Zijlstra and Hof 2003), l = %1 m, K = %2</source>
         <translation>inverses Pendel (Zijlstra und Hof 2003), l = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="204"/>
+        <location filename="../ui/report/core_text.cpp" line="229"/>
         <source>peak-to-peak vertical acceleration (Fang et al. 2005), K = %1</source>
         <translation>Spitze-Spitze der vertikalen Beschleunigung (Fang et al. 2005), K = %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="206"/>
+        <location filename="../ui/report/core_text.cpp" line="231"/>
         <source>personal speed regression L = %1 V + %2 m (the seed&apos;s walking-speed calibration), from each stride&apos;s time</source>
         <translation>persönliche Geschwindigkeitsregression L = %1 V + %2 m (die Gehgeschwindigkeits-Kalibrierung der Vorlesung), aus der Dauer jedes Doppelschritts</translation>
     </message>
@@ -1135,103 +1163,103 @@
 <context>
     <name>passo::AccelFlipsPage</name>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="118"/>
+        <location filename="../ui/calibration_wizard.cpp" line="119"/>
         <source>Accelerometer: six faces and six edges</source>
         <translation>Beschleunigungssensor: sechs Seiten und sechs Kanten</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="119"/>
+        <location filename="../ui/calibration_wizard.cpp" line="120"/>
         <source>Lay the sensor on each of its six faces, then on six of its edges, %1 s still each: the poses calibrate the accelerometer, the turns between them the gyroscope&apos;s gain.</source>
         <translation>Legen Sie den Sensor auf jede seiner sechs Seiten, dann auf sechs seiner Kanten, jeweils %1 s still: die Lagen kalibrieren den Beschleunigungssensor, die Drehungen dazwischen die Verstärkung des Gyroskops.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="123"/>
+        <location filename="../ui/calibration_wizard.cpp" line="124"/>
         <source>+X up</source>
         <translation>+X oben</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="123"/>
+        <location filename="../ui/calibration_wizard.cpp" line="124"/>
         <source>−X up</source>
         <translation>−X oben</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="123"/>
+        <location filename="../ui/calibration_wizard.cpp" line="124"/>
         <source>+Y up</source>
         <translation>+Y oben</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="123"/>
+        <location filename="../ui/calibration_wizard.cpp" line="124"/>
         <source>−Y up</source>
         <translation>−Y oben</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="123"/>
+        <location filename="../ui/calibration_wizard.cpp" line="124"/>
         <source>+Z up</source>
         <translation>+Z oben</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="123"/>
+        <location filename="../ui/calibration_wizard.cpp" line="124"/>
         <source>−Z up</source>
         <translation>−Z oben</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="137"/>
+        <location filename="../ui/calibration_wizard.cpp" line="138"/>
         <source>still %p %</source>
         <translation>ruhig %p %</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="144"/>
+        <location filename="../ui/calibration_wizard.cpp" line="145"/>
         <source>Stillness</source>
         <translation>Ruhe</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="160"/>
+        <location filename="../ui/calibration_wizard.cpp" line="161"/>
         <source>Edges: %1 of %2</source>
         <translation>Kanten: %1 von %2</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="165"/>
+        <location filename="../ui/calibration_wizard.cpp" line="166"/>
         <source>Moving: rest the sensor on an edge and let go.</source>
         <translation>In Bewegung: den Sensor auf eine Kante legen und loslassen.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="169"/>
+        <location filename="../ui/calibration_wizard.cpp" line="170"/>
         <source>Flat on a face: tilt it onto an edge, between two faces.</source>
         <translation>Flach auf einer Seite: auf eine Kante kippen, zwischen zwei Seiten.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="175"/>
+        <location filename="../ui/calibration_wizard.cpp" line="176"/>
         <source>This edge is done: rest it on another one.</source>
         <translation>Diese Kante ist erledigt: auf eine andere legen.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="185"/>
+        <location filename="../ui/calibration_wizard.cpp" line="186"/>
         <source>All six faces and six edges taken.</source>
         <translation>Alle sechs Seiten und sechs Kanten übernommen.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="204"/>
+        <location filename="../ui/calibration_wizard.cpp" line="205"/>
         <source>Moving: put the sensor down on a face and let go.</source>
         <translation>Bewegung: legen Sie den Sensor auf eine Seite und lassen Sie los.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="208"/>
+        <location filename="../ui/calibration_wizard.cpp" line="209"/>
         <source>Not flat (%1° off a face): lay it flat on the table.</source>
         <translation>Nicht flach (%1° neben einer Seite): flach auf den Tisch legen.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="212"/>
+        <location filename="../ui/calibration_wizard.cpp" line="213"/>
         <source>This face is done: turn the sensor to a face not yet ticked.</source>
         <translation>Diese Seite ist erledigt: drehen Sie den Sensor auf eine noch nicht abgehakte Seite.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="221"/>
+        <location filename="../ui/calibration_wizard.cpp" line="222"/>
         <source>All six faces taken: now six edges.</source>
         <translation>Alle sechs Seiten übernommen: jetzt sechs Kanten.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="179"/>
-        <location filename="../ui/calibration_wizard.cpp" line="215"/>
+        <location filename="../ui/calibration_wizard.cpp" line="180"/>
+        <location filename="../ui/calibration_wizard.cpp" line="216"/>
         <source>Hold still…</source>
         <translation>Still halten…</translation>
     </message>
@@ -1290,7 +1318,7 @@
 <context>
     <name>passo::CalibrationWizard</name>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="508"/>
+        <location filename="../ui/calibration_wizard.cpp" line="518"/>
         <source>Calibration</source>
         <translation>Kalibrierung</translation>
     </message>
@@ -1441,12 +1469,12 @@
 <context>
     <name>passo::GyroRestPage</name>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="243"/>
+        <location filename="../ui/calibration_wizard.cpp" line="244"/>
         <source>Gyroscope: rest</source>
         <translation>Gyroskop: Ruhe</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="251"/>
+        <location filename="../ui/calibration_wizard.cpp" line="252"/>
         <source>Leave the sensor still on the table for %1 s. The countdown starts again if it moves.</source>
         <translation>Lassen Sie den Sensor %1 s ruhig auf dem Tisch liegen. Der Countdown beginnt neu, wenn er sich bewegt.</translation>
     </message>
@@ -1462,32 +1490,32 @@
 <context>
     <name>passo::MagRotationPage</name>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="286"/>
+        <location filename="../ui/calibration_wizard.cpp" line="287"/>
         <source>Magnetometer: rotation</source>
         <translation>Magnetometer: Drehung</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="287"/>
+        <location filename="../ui/calibration_wizard.cpp" line="288"/>
         <source>Away from metal, turn the sensor slowly in every direction, like painting the inside of a ball, until the coverage reaches %1 %.</source>
         <translation>Fern von Metall den Sensor langsam in alle Richtungen drehen, als würden Sie eine Kugel innen anmalen, bis die Abdeckung %1 % erreicht.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="292"/>
+        <location filename="../ui/calibration_wizard.cpp" line="293"/>
         <source>sphere covered: %p %</source>
         <translation>Kugel abgedeckt: %p %</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="299"/>
+        <location filename="../ui/calibration_wizard.cpp" line="300"/>
         <source>Field directions seen (the whole map is the whole sphere)</source>
         <translation>Gesehene Feldrichtungen (die ganze Karte ist die ganze Kugel)</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="307"/>
+        <location filename="../ui/calibration_wizard.cpp" line="308"/>
         <source>around (°)</source>
         <translation>rundum (°)</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="310"/>
+        <location filename="../ui/calibration_wizard.cpp" line="311"/>
         <source>up / down</source>
         <translation>oben / unten</translation>
     </message>
@@ -2280,34 +2308,34 @@
 <context>
     <name>passo::ResultPage</name>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="374"/>
+        <location filename="../ui/calibration_wizard.cpp" line="375"/>
         <source>Result</source>
         <translation>Ergebnis</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="380"/>
+        <location filename="../ui/calibration_wizard.cpp" line="381"/>
         <source>The calibration from the recorded steps. Save it to use it for this sensor&apos;s recordings.</source>
         <translation>Die Kalibrierung aus den aufgenommenen Schritten. Speichern Sie sie, um sie für die Aufnahmen dieses Sensors zu verwenden.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="376"/>
+        <location filename="../ui/calibration_wizard.cpp" line="377"/>
         <source>Save to the workspace</source>
         <translation>Im Arbeitsbereich speichern</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="404"/>
+        <location filename="../ui/calibration_wizard.cpp" line="405"/>
         <source>&lt;h3&gt;Accelerometer&lt;/h3&gt;&lt;p&gt;%1 poses; residual |f| − g: %2 m/s² RMS.&lt;br&gt;Scale factors %3 counts per m/s²; axes off their nominal directions %4°.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Beschleunigungssensor&lt;/h3&gt;&lt;p&gt;%1 Lagen; Rest |f| − g: %2 m/s² RMS.&lt;br&gt;Skalenfaktoren %3 Zähler pro m/s²; Achsen neben ihrer Sollrichtung %4°.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="411"/>
+        <location filename="../ui/calibration_wizard.cpp" line="413"/>
         <source>&lt;h3&gt;Accelerometer&lt;/h3&gt;&lt;p style=&apos;color:#a33a00&apos;&gt;%1&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Beschleunigungssensor&lt;/h3&gt;&lt;p style=&apos;color:#a33a00&apos;&gt;%1&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="419"/>
-        <source>&lt;h3&gt;Gyroscope&lt;/h3&gt;&lt;p&gt;Bias %1 °/s from %2 s of rest.%3&lt;/p&gt;</source>
-        <translation>&lt;h3&gt;Gyroskop&lt;/h3&gt;&lt;p&gt;Nullpunkt %1 °/s aus %2 s Ruhe.%3&lt;/p&gt;</translation>
+        <location filename="../ui/calibration_wizard.cpp" line="421"/>
+        <source>&lt;h3&gt;Gyroscope&lt;/h3&gt;&lt;p&gt;Bias %1 °/s from %2 s of rest.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;Gyroskop&lt;/h3&gt;&lt;p&gt;Nullpunkt %1 °/s aus %2 s Ruhe.&lt;/p&gt;</translation>
     </message>
     <message>
         <location filename="../ui/calibration_wizard.cpp" line="430"/>
@@ -2330,42 +2358,42 @@
         <translation>&lt;h3&gt;Magnetometer&lt;/h3&gt;&lt;p&gt;Hard Iron %1; %2 % der Kugel abgedeckt, %3 Messwerte verwendet, %4 verworfen.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="456"/>
+        <location filename="../ui/calibration_wizard.cpp" line="457"/>
         <source>&lt;h3&gt;Magnetometer&lt;/h3&gt;&lt;p style=&apos;color:#a33a00&apos;&gt;%1&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Magnetometer&lt;/h3&gt;&lt;p style=&apos;color:#a33a00&apos;&gt;%1&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="462"/>
+        <location filename="../ui/calibration_wizard.cpp" line="463"/>
         <source>&lt;p&gt;Every step was skipped: the device&apos;s own calibration is used.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Alle Schritte übersprungen: die Kalibrierung des Geräts wird verwendet.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="472"/>
+        <location filename="../ui/calibration_wizard.cpp" line="482"/>
         <source>&lt;p&gt;This is the first calibration of this sensor.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Dies ist die erste Kalibrierung dieses Sensors.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="475"/>
+        <location filename="../ui/calibration_wizard.cpp" line="485"/>
         <source>&lt;h3&gt;Against the previous calibration&lt;/h3&gt;</source>
         <translation>&lt;h3&gt;Gegenüber der vorigen Kalibrierung&lt;/h3&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="478"/>
+        <location filename="../ui/calibration_wizard.cpp" line="488"/>
         <source>&lt;p&gt;Accelerometer: scale changed %1 %, an axis turned up to %2°.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Beschleunigungssensor: Skala um %1 % geändert, eine Achse bis zu %2° gedreht.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="484"/>
+        <location filename="../ui/calibration_wizard.cpp" line="494"/>
         <source>&lt;p&gt;Gyroscope: bias changed %1 rad/s.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Gyroskop: Nullpunkt um %1 rad/s geändert.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="495"/>
+        <location filename="../ui/calibration_wizard.cpp" line="505"/>
         <source>Saved</source>
         <translation>Gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="495"/>
+        <location filename="../ui/calibration_wizard.cpp" line="505"/>
         <source>Not saved: %1</source>
         <translation>Nicht gespeichert: %1</translation>
     </message>
@@ -3125,7 +3153,7 @@
 <context>
     <name>passo::StreamPage</name>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="74"/>
+        <location filename="../ui/calibration_wizard.cpp" line="75"/>
         <source>Skip: the device is factory-calibrated</source>
         <translation>Überspringen: das Gerät ist werkskalibriert</translation>
     </message>

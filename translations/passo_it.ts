@@ -4,12 +4,12 @@
 <context>
     <name>CoreText</name>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="23"/>
+        <location filename="../ui/report/core_text.cpp" line="24"/>
         <source>the swings do not rotate mostly about one axis: is the sensor firmly on the foot?</source>
         <translation>le oscillazioni non ruotano soprattutto attorno a un asse: il sensore è ben fissato al piede?</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="26"/>
+        <location filename="../ui/report/core_text.cpp" line="27"/>
         <source>%n gap(s) over %1 s in the recording: no stride is measured across a gap; %2 m of the distance walked is their time at the walk&apos;s mean speed</source>
         <translation>
             <numerusform>%n interruzione di oltre %1 s nella registrazione: nessun ciclo è misurato attraverso un&apos;interruzione; %2 m della distanza percorsa sono la sua durata alla velocità media del cammino</numerusform>
@@ -17,7 +17,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="31"/>
+        <location filename="../ui/report/core_text.cpp" line="32"/>
         <source>%n gap(s) over %1 s in the recording: no stride is measured across a gap</source>
         <translation>
             <numerusform>%n interruzione di oltre %1 s nella registrazione: nessun ciclo è misurato attraverso un&apos;interruzione</numerusform>
@@ -25,7 +25,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="33"/>
+        <location filename="../ui/report/core_text.cpp" line="34"/>
         <source>%n short hole(s) in the recording (under %1 s: lost samples) integrated across</source>
         <translation>
             <numerusform>%n breve lacuna nella registrazione (sotto %1 s: campioni persi), integrata</numerusform>
@@ -33,7 +33,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="36"/>
+        <location filename="../ui/report/core_text.cpp" line="37"/>
         <source>%n short hole(s) in the recording (under %1 s: lost samples) bridged</source>
         <translation>
             <numerusform>%n breve lacuna nella registrazione (sotto %1 s: campioni persi), colmata</numerusform>
@@ -41,17 +41,17 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="38"/>
+        <location filename="../ui/report/core_text.cpp" line="39"/>
         <source>gap of %1 s at %2 s: walking bouts end there</source>
         <translation>interruzione di %1 s a %2 s: lì terminano i tratti di cammino</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="40"/>
+        <location filename="../ui/report/core_text.cpp" line="41"/>
         <source>the accelerometer reads %1 g at rest, not 1 g: its calibration is off (stride lengths may be off by as much): calibrate the unit</source>
         <translation>l&apos;accelerometro legge %1 g a riposo, non 1 g: la sua calibrazione è errata (le lunghezze dei cicli possono esserlo altrettanto): calibrate l&apos;unità</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="45"/>
+        <location filename="../ui/report/core_text.cpp" line="46"/>
         <source>%n stride(s) with a sensor axis at its limit (saturated): left out of the summary; this walk needs a sensor with a wider range</source>
         <translation>
             <numerusform>%n ciclo con un asse del sensore al suo limite (saturato): escluso dal riepilogo; questo cammino richiede un sensore con una portata maggiore</numerusform>
@@ -59,57 +59,57 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="50"/>
+        <location filename="../ui/report/core_text.cpp" line="51"/>
         <source>no stride qualifies for the summary (all are partial, turns or low quality)</source>
         <translation>nessun ciclo è idoneo per il riepilogo (tutti parziali, in curva o di bassa qualità)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="53"/>
+        <location filename="../ui/report/core_text.cpp" line="54"/>
         <source>the magnetometer has no calibration (its nominal gain only, no hard- and soft-iron correction): heading from the gyro only; calibrate it (the magnetometer rotation) to have the heading from it</source>
         <translation>il magnetometro non è calibrato (solo il guadagno nominale, nessuna correzione hard e soft iron): direzione dal solo giroscopio; calibratelo (la rotazione del magnetometro) per avere la direzione da esso</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="59"/>
+        <location filename="../ui/report/core_text.cpp" line="60"/>
         <source>the magnetic field was disturbed at most stances: heading from the gyro only</source>
         <translation>il campo magnetico era disturbato nella maggior parte degli appoggi: direzione dal solo giroscopio</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="62"/>
+        <location filename="../ui/report/core_text.cpp" line="63"/>
         <source>stride length from the general constant K = 1, not validated for a shank alone (13 % long on the simulated leg): fit the patient&apos;s K on a walk of known distance, or add the thigh sensor</source>
         <translation>lunghezza del ciclo dalla costante generale K = 1, non validata per la sola gamba (13 % più lunga sulla gamba simulata): stimate la K del paziente su un cammino di distanza nota, o aggiungete il sensore della coscia</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="67"/>
+        <location filename="../ui/report/core_text.cpp" line="68"/>
         <source>no stride length: the pendulum model needs the leg length (or the body height)</source>
         <translation>nessuna lunghezza del ciclo: il modello a pendolo richiede la lunghezza della gamba (o la statura)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="70"/>
+        <location filename="../ui/report/core_text.cpp" line="71"/>
         <source>the sensor stands still for %1 % of each gait cycle, as a foot does through its foot-flat, where a shank turns through its stance: is the sensor on the foot (analyse it as foot_%2)?</source>
         <translation>il sensore resta fermo per il %1 % di ogni ciclo del passo, come un piede durante l&apos;appoggio completo, mentre una gamba ruota durante l&apos;appoggio: il sensore è sul piede (analizzatelo come foot_%2)?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="75"/>
+        <location filename="../ui/report/core_text.cpp" line="76"/>
         <source>the sensor stands still for %1 % of each gait cycle, as a foot does through its foot-flat, where a thigh turns through its stance: is the sensor on the foot (analyse it as foot_%2)?</source>
         <translation>il sensore resta fermo per il %1 % di ogni ciclo del passo, come un piede durante l&apos;appoggio completo, mentre una coscia ruota durante l&apos;appoggio: il sensore è sul piede (analizzatelo come foot_%2)?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="80"/>
+        <location filename="../ui/report/core_text.cpp" line="81"/>
         <source>no stride length: the inverted pendulum needs the sensor&apos;s height (leg length)</source>
         <translation>nessuna lunghezza del ciclo: il pendolo inverso richiede l&apos;altezza del sensore (lunghezza della gamba)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="83"/>
+        <location filename="../ui/report/core_text.cpp" line="84"/>
         <source>no stride length: the peak-to-peak model needs the person&apos;s constant K</source>
         <translation>nessuna lunghezza del ciclo: il modello picco-picco richiede la costante K della persona</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="85"/>
+        <location filename="../ui/report/core_text.cpp" line="86"/>
         <source>%1:%2: the last line is incomplete (file cut off?) and was ignored</source>
         <translation>%1:%2: l&apos;ultima riga è incompleta (file troncato?) ed è stata ignorata</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="87"/>
+        <location filename="../ui/report/core_text.cpp" line="88"/>
         <source>%n sample(s) of &apos;%1&apos; with empty or NaN cells left out (lost samples: holes in the timing)</source>
         <translation>
             <numerusform>%n campione di &apos;%1&apos; con celle vuote o NaN escluso (campioni persi: lacune nei tempi)</numerusform>
@@ -117,152 +117,180 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="92"/>
+        <location filename="../ui/report/core_text.cpp" line="93"/>
         <source>the recording is too short to analyse: %1 s (at least %2 s)</source>
         <translation>la registrazione è troppo breve per essere analizzata: %1 s (almeno %2 s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="94"/>
+        <location filename="../ui/report/core_text.cpp" line="95"/>
         <source>too short to analyse: %1 s (at least 3 s of walking)</source>
         <translation>troppo breve per essere analizzata: %1 s (almeno 3 s di cammino)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="96"/>
+        <location filename="../ui/report/core_text.cpp" line="97"/>
         <source>no walking found: the foot never left the ground (only standing?)</source>
         <translation>nessun cammino trovato: il piede non ha mai lasciato il suolo (solo in piedi?)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="98"/>
+        <location filename="../ui/report/core_text.cpp" line="99"/>
         <source>no walking found: the foot never left the ground, and the gyroscope never turns faster than %1 deg/s while the accelerometer shows movement: are its units right (rad/s written as deg/s)?</source>
         <translation>nessun cammino trovato: il piede non ha mai lasciato il suolo, e il giroscopio non ruota mai più veloce di %1 deg/s mentre l&apos;accelerometro mostra movimento: le sue unità sono giuste (rad/s scritti come deg/s)?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="103"/>
+        <location filename="../ui/report/core_text.cpp" line="104"/>
         <source>the sensor stands still for only %1 % of each gait cycle, where a foot stands still through its foot-flat (20-30 %): is the sensor on the thigh or the shank (analyse it with that placement), or has this gait no foot-flat to measure strides from?</source>
         <translation>il sensore resta fermo solo per il %1 % di ogni ciclo del passo, dove un piede resta fermo durante l&apos;appoggio completo (20-30 %): il sensore è sulla coscia o sulla gamba (analizzatelo con quella posizione), o questo cammino non ha un appoggio completo da cui misurare i cicli?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="109"/>
+        <location filename="../ui/report/core_text.cpp" line="111"/>
         <source>no valid stride: a sensor axis was at its limit (saturated) in %1 of %2 swings, so they cannot be tracked: this walk needs a sensor with a wider range</source>
         <translation>nessun ciclo valido: un asse del sensore era al suo limite (saturato) in %1 di %2 oscillazioni, che quindi non si possono seguire: questo cammino richiede un sensore con una portata maggiore</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="114"/>
+        <location filename="../ui/report/core_text.cpp" line="116"/>
         <source>no valid stride found in %1 stance-to-stance movements: is the sensor on a foot, and did the patient walk?</source>
         <translation>nessun ciclo valido trovato in %1 movimenti da appoggio ad appoggio: il sensore è su un piede, e il paziente ha camminato?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="119"/>
+        <location filename="../ui/report/core_text.cpp" line="121"/>
         <source>no valid stride found in %1 stance-to-stance movements, and the gyroscope never turns faster than %2 deg/s while the accelerometer shows movement: are its units right (rad/s written as deg/s)?</source>
         <translation>nessun ciclo valido trovato in %1 movimenti da appoggio ad appoggio, e il giroscopio non ruota mai più veloce di %2 deg/s mentre l&apos;accelerometro mostra movimento: le sue unità sono giuste (rad/s scritti come deg/s)?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="125"/>
+        <location filename="../ui/report/core_text.cpp" line="127"/>
         <source>the movements between the still moments do not rotate about one axis as a foot&apos;s swings do (%1 % about the main axis): is the sensor on a foot?</source>
         <translation>i movimenti tra i momenti di quiete non ruotano attorno a un asse come le oscillazioni di un piede (%1 % attorno all&apos;asse principale): il sensore è su un piede?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="130"/>
+        <location filename="../ui/report/core_text.cpp" line="132"/>
         <source>the foot never stands still: the gyroscope never reads under %1 deg/s, where a sensor at rest reads about 0: are the columns right (the accelerometer&apos;s in the gyroscope&apos;s?), or its bias?</source>
         <translation>il piede non resta mai fermo: il giroscopio non legge mai meno di %1 deg/s, dove un sensore a riposo legge circa 0: le colonne sono giuste (quelle dell&apos;accelerometro al posto di quelle del giroscopio?), o il suo offset?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="135"/>
+        <location filename="../ui/report/core_text.cpp" line="137"/>
         <source>the foot never stands still: no zero-velocity period (is the sensor on a foot?)</source>
         <translation>il piede non resta mai fermo: nessun periodo a velocità nulla (il sensore è su un piede?)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="138"/>
+        <location filename="../ui/report/core_text.cpp" line="140"/>
         <source>the accelerometer reads %1 g (%2 m/s^2) while the gyroscope shows the sensor at rest, where it must read 1 g: are the recording&apos;s units or its calibration right?</source>
         <translation>l&apos;accelerometro legge %1 g (%2 m/s^2) mentre il giroscopio mostra il sensore a riposo, dove deve leggere 1 g: le unità della registrazione o la sua calibrazione sono giuste?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="143"/>
+        <location filename="../ui/report/core_text.cpp" line="145"/>
         <source>does not move like a lower back: its angular rate reaches %1 deg/s (99th percentile; a trunk turns below %2 deg/s): is the sensor on a foot or a leg?</source>
         <translation>non si muove come una zona lombare: la sua velocità angolare raggiunge %1 deg/s (99° percentile; un tronco ruota sotto %2 deg/s): il sensore è su un piede o su una gamba?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="148"/>
+        <location filename="../ui/report/core_text.cpp" line="150"/>
         <source>no walking found: no %1 steps in a row (a lower-back sensor shows a loading peak at each heel strike)</source>
         <translation>nessun cammino trovato: nessuna sequenza di %1 passi (un sensore lombare mostra un picco di carico a ogni contatto del tallone)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="153"/>
+        <location filename="../ui/report/core_text.cpp" line="155"/>
         <source>does not move like a shank: %1 % of its rotation is about the vertical, as a trunk turns (a leg swings about a horizontal axis): is the sensor on the lower back?</source>
         <translation>non si muove come una gamba: il %1 % della sua rotazione è attorno alla verticale, come ruota un tronco (una gamba oscilla attorno a un asse orizzontale): il sensore è sulla zona lombare?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="158"/>
+        <location filename="../ui/report/core_text.cpp" line="161"/>
         <source>does not move like a thigh: %1 % of its rotation is about the vertical, as a trunk turns (a leg swings about a horizontal axis): is the sensor on the lower back?</source>
         <translation>non si muove come una coscia: il %1 % della sua rotazione è attorno alla verticale, come ruota un tronco (una gamba oscilla attorno a un asse orizzontale): il sensore è sulla zona lombare?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="163"/>
+        <location filename="../ui/report/core_text.cpp" line="167"/>
         <source>does not move like a shank: only %1 % of its rotation is about one axis (a leg&apos;s swing is): is the sensor on the leg?</source>
         <translation>non si muove come una gamba: solo il %1 % della sua rotazione è attorno a un asse (come l&apos;oscillazione di una gamba): il sensore è sulla gamba?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="168"/>
+        <location filename="../ui/report/core_text.cpp" line="172"/>
         <source>does not move like a thigh: only %1 % of its rotation is about one axis (a leg&apos;s swing is): is the sensor on the leg?</source>
         <translation>non si muove come una coscia: solo il %1 % della sua rotazione è attorno a un asse (come l&apos;oscillazione di una gamba): il sensore è sulla gamba?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="173"/>
+        <location filename="../ui/report/core_text.cpp" line="177"/>
         <source>no walking found: fewer than three swings in a row (a sensor on the shank shows one fast sagittal rotation at each swing)</source>
         <translation>nessun cammino trovato: meno di tre oscillazioni di seguito (un sensore sulla gamba mostra una rotazione sagittale rapida a ogni oscillazione)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="178"/>
+        <location filename="../ui/report/core_text.cpp" line="182"/>
         <source>no walking found: fewer than three swings in a row (a sensor on the thigh shows one fast sagittal rotation at each swing)</source>
         <translation>nessun cammino trovato: meno di tre oscillazioni di seguito (un sensore sulla coscia mostra una rotazione sagittale rapida a ogni oscillazione)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="184"/>
+        <location filename="../ui/report/core_text.cpp" line="188"/>
+        <source>the pose at %1 s does not fit the calibration (|f| - g = %2 m/s^2): was the sensor still?</source>
+        <translation>la posa a %1 s non concorda con la calibrazione (|f| - g = %2 m/s^2): il sensore era fermo?</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="192"/>
+        <source>the gyro bias changed by %1 deg/s during the session: let the sensor warm up and calibrate again</source>
+        <translation>l&apos;offset del giroscopio è cambiato di %1 deg/s durante la sessione: lasciate scaldare il sensore e calibrate di nuovo</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="197"/>
+        <source>turns were found about some axes only: gain left at the nominal value</source>
+        <translation>rotazioni trovate solo attorno ad alcuni assi: guadagno lasciato al valore nominale</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="199"/>
+        <source>the magnetometer could not be aligned with the accelerometer (too few slow moments): headings may be off by the axes&apos; misalignment</source>
+        <translation>non è stato possibile allineare il magnetometro con l&apos;accelerometro (troppo pochi momenti lenti): le direzioni possono essere sbagliate del disallineamento degli assi</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../ui/report/core_text.cpp" line="204"/>
+        <source>%n sample(s) were rejected as disturbed: calibrate away from metal and electronics</source>
+        <translation>
+            <numerusform>%n campione è stato scartato perché disturbato: calibrate lontano da metalli ed elettronica</numerusform>
+            <numerusform>%n campioni sono stati scartati perché disturbati: calibrate lontano da metalli ed elettronica</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="209"/>
         <source>sagittal angular rate: mid-swing peaks, contacts at the minima around them (Aminian et al. 2002; Salarian et al. 2004)</source>
         <translation>velocità angolare sagittale: picchi di metà oscillazione, contatti ai minimi attorno a essi (Aminian et al. 2002; Salarian et al. 2004)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="189"/>
+        <location filename="../ui/report/core_text.cpp" line="214"/>
         <source>vertical acceleration loading peaks (Zijlstra and Hof 2003; McCamley et al. 2012)</source>
         <translation>picchi di carico dell&apos;accelerazione verticale (Zijlstra e Hof 2003; McCamley et al. 2012)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="191"/>
+        <location filename="../ui/report/core_text.cpp" line="216"/>
         <source>sagittal angular rate (rad/s)</source>
         <translation>velocità angolare sagittale (rad/s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="192"/>
+        <location filename="../ui/report/core_text.cpp" line="217"/>
         <source>vertical acceleration (m/s^2)</source>
         <translation>accelerazione verticale (m/s^2)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="194"/>
+        <location filename="../ui/report/core_text.cpp" line="219"/>
         <source>thigh pendulum (Miyazaki 1997), L = %1 m, K = %2</source>
         <translation>pendolo della coscia (Miyazaki 1997), L = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="196"/>
+        <location filename="../ui/report/core_text.cpp" line="221"/>
         <source>leg pendulum over stance from the shank&apos;s excursion, L = %1 m, K = %2</source>
         <translation>pendolo della gamba in appoggio dall&apos;escursione della gamba, L = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="198"/>
+        <location filename="../ui/report/core_text.cpp" line="223"/>
         <source>thigh and shank double segment (Aminian et al. 2002), thigh %1 m, shank %2 m, K = %3</source>
         <translation>doppio segmento coscia e gamba (Aminian et al. 2002), coscia %1 m, gamba %2 m, K = %3</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="202"/>
+        <location filename="../ui/report/core_text.cpp" line="227"/>
         <source>inverted pendulum (Zijlstra and Hof 2003), l = %1 m, K = %2</source>
         <translation>pendolo inverso (Zijlstra e Hof 2003), l = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="204"/>
+        <location filename="../ui/report/core_text.cpp" line="229"/>
         <source>peak-to-peak vertical acceleration (Fang et al. 2005), K = %1</source>
         <translation>accelerazione verticale picco-picco (Fang et al. 2005), K = %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="206"/>
+        <location filename="../ui/report/core_text.cpp" line="231"/>
         <source>personal speed regression L = %1 V + %2 m (the seed&apos;s walking-speed calibration), from each stride&apos;s time</source>
         <translation>regressione personale sulla velocità L = %1 V + %2 m (la calibrazione della velocità di cammino della lezione), dalla durata di ogni ciclo</translation>
     </message>
@@ -1135,103 +1163,103 @@
 <context>
     <name>passo::AccelFlipsPage</name>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="118"/>
+        <location filename="../ui/calibration_wizard.cpp" line="119"/>
         <source>Accelerometer: six faces and six edges</source>
         <translation>Accelerometro: sei facce e sei spigoli</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="119"/>
+        <location filename="../ui/calibration_wizard.cpp" line="120"/>
         <source>Lay the sensor on each of its six faces, then on six of its edges, %1 s still each: the poses calibrate the accelerometer, the turns between them the gyroscope&apos;s gain.</source>
         <translation>Appoggiate il sensore su ciascuna delle sue sei facce, poi su sei dei suoi spigoli, fermo %1 s ogni volta: le pose calibrano l&apos;accelerometro, le rotazioni tra una posa e l&apos;altra il guadagno del giroscopio.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="123"/>
+        <location filename="../ui/calibration_wizard.cpp" line="124"/>
         <source>+X up</source>
         <translation>+X in alto</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="123"/>
+        <location filename="../ui/calibration_wizard.cpp" line="124"/>
         <source>−X up</source>
         <translation>−X in alto</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="123"/>
+        <location filename="../ui/calibration_wizard.cpp" line="124"/>
         <source>+Y up</source>
         <translation>+Y in alto</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="123"/>
+        <location filename="../ui/calibration_wizard.cpp" line="124"/>
         <source>−Y up</source>
         <translation>−Y in alto</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="123"/>
+        <location filename="../ui/calibration_wizard.cpp" line="124"/>
         <source>+Z up</source>
         <translation>+Z in alto</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="123"/>
+        <location filename="../ui/calibration_wizard.cpp" line="124"/>
         <source>−Z up</source>
         <translation>−Z in alto</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="137"/>
+        <location filename="../ui/calibration_wizard.cpp" line="138"/>
         <source>still %p %</source>
         <translation>fermo %p %</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="144"/>
+        <location filename="../ui/calibration_wizard.cpp" line="145"/>
         <source>Stillness</source>
         <translation>Immobilità</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="160"/>
+        <location filename="../ui/calibration_wizard.cpp" line="161"/>
         <source>Edges: %1 of %2</source>
         <translation>Spigoli: %1 di %2</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="165"/>
+        <location filename="../ui/calibration_wizard.cpp" line="166"/>
         <source>Moving: rest the sensor on an edge and let go.</source>
         <translation>In movimento: appoggiate il sensore su uno spigolo e lasciatelo.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="169"/>
+        <location filename="../ui/calibration_wizard.cpp" line="170"/>
         <source>Flat on a face: tilt it onto an edge, between two faces.</source>
         <translation>Piatto su una faccia: inclinatelo su uno spigolo, tra due facce.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="175"/>
+        <location filename="../ui/calibration_wizard.cpp" line="176"/>
         <source>This edge is done: rest it on another one.</source>
         <translation>Questo spigolo è fatto: appoggiatelo su un altro.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="185"/>
+        <location filename="../ui/calibration_wizard.cpp" line="186"/>
         <source>All six faces and six edges taken.</source>
         <translation>Tutte e sei le facce e sei spigoli acquisiti.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="204"/>
+        <location filename="../ui/calibration_wizard.cpp" line="205"/>
         <source>Moving: put the sensor down on a face and let go.</source>
         <translation>In movimento: appoggiate il sensore su una faccia e lasciatelo.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="208"/>
+        <location filename="../ui/calibration_wizard.cpp" line="209"/>
         <source>Not flat (%1° off a face): lay it flat on the table.</source>
         <translation>Non in piano (%1° da una faccia): appoggiatelo in piano sul tavolo.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="212"/>
+        <location filename="../ui/calibration_wizard.cpp" line="213"/>
         <source>This face is done: turn the sensor to a face not yet ticked.</source>
         <translation>Questa faccia è fatta: girate il sensore su una faccia non ancora spuntata.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="221"/>
+        <location filename="../ui/calibration_wizard.cpp" line="222"/>
         <source>All six faces taken: now six edges.</source>
         <translation>Tutte e sei le facce acquisite: ora sei spigoli.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="179"/>
-        <location filename="../ui/calibration_wizard.cpp" line="215"/>
+        <location filename="../ui/calibration_wizard.cpp" line="180"/>
+        <location filename="../ui/calibration_wizard.cpp" line="216"/>
         <source>Hold still…</source>
         <translation>Tenete fermo…</translation>
     </message>
@@ -1290,7 +1318,7 @@
 <context>
     <name>passo::CalibrationWizard</name>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="508"/>
+        <location filename="../ui/calibration_wizard.cpp" line="518"/>
         <source>Calibration</source>
         <translation>Calibrazione</translation>
     </message>
@@ -1441,12 +1469,12 @@
 <context>
     <name>passo::GyroRestPage</name>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="243"/>
+        <location filename="../ui/calibration_wizard.cpp" line="244"/>
         <source>Gyroscope: rest</source>
         <translation>Giroscopio: riposo</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="251"/>
+        <location filename="../ui/calibration_wizard.cpp" line="252"/>
         <source>Leave the sensor still on the table for %1 s. The countdown starts again if it moves.</source>
         <translation>Lasciate il sensore fermo sul tavolo per %1 s. Il conto alla rovescia riparte se si muove.</translation>
     </message>
@@ -1462,32 +1490,32 @@
 <context>
     <name>passo::MagRotationPage</name>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="286"/>
+        <location filename="../ui/calibration_wizard.cpp" line="287"/>
         <source>Magnetometer: rotation</source>
         <translation>Magnetometro: rotazione</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="287"/>
+        <location filename="../ui/calibration_wizard.cpp" line="288"/>
         <source>Away from metal, turn the sensor slowly in every direction, like painting the inside of a ball, until the coverage reaches %1 %.</source>
         <translation>Lontano dai metalli, ruotate lentamente il sensore in ogni direzione, come per dipingere l&apos;interno di una palla, finché la copertura raggiunge il %1 %.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="292"/>
+        <location filename="../ui/calibration_wizard.cpp" line="293"/>
         <source>sphere covered: %p %</source>
         <translation>sfera coperta: %p %</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="299"/>
+        <location filename="../ui/calibration_wizard.cpp" line="300"/>
         <source>Field directions seen (the whole map is the whole sphere)</source>
         <translation>Direzioni del campo viste (la mappa intera è la sfera intera)</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="307"/>
+        <location filename="../ui/calibration_wizard.cpp" line="308"/>
         <source>around (°)</source>
         <translation>intorno (°)</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="310"/>
+        <location filename="../ui/calibration_wizard.cpp" line="311"/>
         <source>up / down</source>
         <translation>su / giù</translation>
     </message>
@@ -2280,34 +2308,34 @@
 <context>
     <name>passo::ResultPage</name>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="374"/>
+        <location filename="../ui/calibration_wizard.cpp" line="375"/>
         <source>Result</source>
         <translation>Risultato</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="380"/>
+        <location filename="../ui/calibration_wizard.cpp" line="381"/>
         <source>The calibration from the recorded steps. Save it to use it for this sensor&apos;s recordings.</source>
         <translation>La calibrazione dai passaggi registrati. Salvatela per usarla con le registrazioni di questo sensore.</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="376"/>
+        <location filename="../ui/calibration_wizard.cpp" line="377"/>
         <source>Save to the workspace</source>
         <translation>Salva nell&apos;archivio</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="404"/>
+        <location filename="../ui/calibration_wizard.cpp" line="405"/>
         <source>&lt;h3&gt;Accelerometer&lt;/h3&gt;&lt;p&gt;%1 poses; residual |f| − g: %2 m/s² RMS.&lt;br&gt;Scale factors %3 counts per m/s²; axes off their nominal directions %4°.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Accelerometro&lt;/h3&gt;&lt;p&gt;%1 pose; residuo |f| − g: %2 m/s² RMS.&lt;br&gt;Fattori di scala %3 conteggi per m/s²; assi fuori dalle direzioni nominali %4°.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="411"/>
+        <location filename="../ui/calibration_wizard.cpp" line="413"/>
         <source>&lt;h3&gt;Accelerometer&lt;/h3&gt;&lt;p style=&apos;color:#a33a00&apos;&gt;%1&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Accelerometro&lt;/h3&gt;&lt;p style=&apos;color:#a33a00&apos;&gt;%1&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="419"/>
-        <source>&lt;h3&gt;Gyroscope&lt;/h3&gt;&lt;p&gt;Bias %1 °/s from %2 s of rest.%3&lt;/p&gt;</source>
-        <translation>&lt;h3&gt;Giroscopio&lt;/h3&gt;&lt;p&gt;Offset %1 °/s da %2 s di riposo.%3&lt;/p&gt;</translation>
+        <location filename="../ui/calibration_wizard.cpp" line="421"/>
+        <source>&lt;h3&gt;Gyroscope&lt;/h3&gt;&lt;p&gt;Bias %1 °/s from %2 s of rest.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;Giroscopio&lt;/h3&gt;&lt;p&gt;Offset %1 °/s da %2 s di riposo.&lt;/p&gt;</translation>
     </message>
     <message>
         <location filename="../ui/calibration_wizard.cpp" line="430"/>
@@ -2330,42 +2358,42 @@
         <translation>&lt;h3&gt;Magnetometro&lt;/h3&gt;&lt;p&gt;Hard iron %1; %2 % della sfera coperta, %3 campioni usati, %4 scartati.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="456"/>
+        <location filename="../ui/calibration_wizard.cpp" line="457"/>
         <source>&lt;h3&gt;Magnetometer&lt;/h3&gt;&lt;p style=&apos;color:#a33a00&apos;&gt;%1&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Magnetometro&lt;/h3&gt;&lt;p style=&apos;color:#a33a00&apos;&gt;%1&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="462"/>
+        <location filename="../ui/calibration_wizard.cpp" line="463"/>
         <source>&lt;p&gt;Every step was skipped: the device&apos;s own calibration is used.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Ogni passaggio è stato saltato: si usa la calibrazione del dispositivo.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="472"/>
+        <location filename="../ui/calibration_wizard.cpp" line="482"/>
         <source>&lt;p&gt;This is the first calibration of this sensor.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Questa è la prima calibrazione di questo sensore.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="475"/>
+        <location filename="../ui/calibration_wizard.cpp" line="485"/>
         <source>&lt;h3&gt;Against the previous calibration&lt;/h3&gt;</source>
         <translation>&lt;h3&gt;Rispetto alla calibrazione precedente&lt;/h3&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="478"/>
+        <location filename="../ui/calibration_wizard.cpp" line="488"/>
         <source>&lt;p&gt;Accelerometer: scale changed %1 %, an axis turned up to %2°.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Accelerometro: scala cambiata del %1 %, un asse ruotato fino a %2°.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="484"/>
+        <location filename="../ui/calibration_wizard.cpp" line="494"/>
         <source>&lt;p&gt;Gyroscope: bias changed %1 rad/s.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Giroscopio: offset cambiato di %1 rad/s.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="495"/>
+        <location filename="../ui/calibration_wizard.cpp" line="505"/>
         <source>Saved</source>
         <translation>Salvato</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="495"/>
+        <location filename="../ui/calibration_wizard.cpp" line="505"/>
         <source>Not saved: %1</source>
         <translation>Non salvato: %1</translation>
     </message>
@@ -3125,7 +3153,7 @@
 <context>
     <name>passo::StreamPage</name>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="74"/>
+        <location filename="../ui/calibration_wizard.cpp" line="75"/>
         <source>Skip: the device is factory-calibrated</source>
         <translation>Salta: il dispositivo è calibrato in fabbrica</translation>
     </message>

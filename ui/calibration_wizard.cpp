@@ -20,6 +20,7 @@
 #include <deque>
 #include <numbers>
 
+#include "core_text.h"
 #include "estimation/accel_calibration.h"
 #include "estimation/calibration_comparison.h"
 #include "estimation/gyro_calibration.h"
@@ -406,7 +407,8 @@ class ResultPage : public QWizardPage {
                     .arg(a->poses.size())
                     .arg(a->calibration.residualMps2, 0, 'f', 4)
                     .arg(vectorText(a->split.scale, 4))
-                    .arg(vectorText(a->split.axisAngleDeg, 2));
+                    .arg(vectorText(a->split.axisAngleDeg, 2))
+             << warningsHtml(a->warnings);
       } else {
         html << tr("<h3>Accelerometer</h3><p style='color:#a33a00'>%1</p>")
                     .arg(QString::fromStdString(a.error().message));
@@ -416,12 +418,10 @@ class ResultPage : public QWizardPage {
       auto g = calibrateGyroscope(*rec, cal.accel);
       if (g) {
         cal.gyro = g->calibration;
-        html << tr("<h3>Gyroscope</h3><p>Bias %1 °/s from %2 s of rest.%3</p>")
+        html << tr("<h3>Gyroscope</h3><p>Bias %1 °/s from %2 s of rest.</p>")
                     .arg(vectorText(g->calibration.bias * (180 / std::numbers::pi) / g->calibration.gain(0, 0), 3))
                     .arg(g->restS, 0, 'f', 0)
-                    .arg(g->warnings.empty()
-                             ? QString()
-                             : QStringLiteral("<br><b>%1</b>").arg(QString::fromStdString(g->warnings.front())));
+             << warningsHtml(g->warnings);
         // No turntable here: the gain and axes from the flips between the accelerometer's poses.
         if (g->calibration.method == "rest" && accelSession && cal.accel) {
           if (auto flips = gyroGainFromFlipSession(*accelSession, *cal.accel, g->calibration)) {
@@ -451,7 +451,8 @@ class ResultPage : public QWizardPage {
                    .arg(vectorText(m->calibration.hardIron, 2))
                    .arg(m->coveragePct, 0, 'f', 0)
                    .arg(m->used)
-                   .arg(m->rejected);
+                   .arg(m->rejected)
+            << warningsHtml(m->warnings);
       } else {
         html << tr("<h3>Magnetometer</h3><p style='color:#a33a00'>%1</p>")
                     .arg(QString::fromStdString(m.error().message));
@@ -466,6 +467,15 @@ class ResultPage : public QWizardPage {
   }
 
  private:
+  // A step's warnings (a pose that does not fit, a bias that drifted, a disturbed field), each in bold: what
+  // the clinician may want to record again.
+  static QString warningsHtml(const std::vector<std::string>& warnings) {
+    QString html;
+    for (const std::string& w : warnings)
+      html += QStringLiteral("<p style='color:#a33a00'><b>%1</b></p>").arg(CoreText::of(w).toHtmlEscaped());
+    return html;
+  }
+
   QString previousComparison(const Calibration& now) {
     if (!m_wizard->workspace()) return {};
     auto earlier = m_wizard->workspace()->calibrationsOf(m_wizard->device().toStdString());

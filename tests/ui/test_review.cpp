@@ -30,7 +30,9 @@
 #include <cmath>
 
 #include "core_text.h"
+#include "estimation/accel_calibration.h"
 #include "estimation/calibration.h"
+#include "estimation/calibration_sessions.h"
 #include "estimation/foot_analysis.h"
 #include "estimation/imu_simulator.h"
 #include "estimation/leg_segment_analysis.h"
@@ -1182,11 +1184,24 @@ class ReviewTest : public QObject {
       auto trunk = parseRecordingCsv(test::mobgapAsPassoRecording(lowerBack), lowerBack.string());
       refused(analyzeShank(*toSi(*trunk), Side::Right));
     }
+    // And a calibration's: a free-hand pose held with the sensor not quite still (its specific force 3 % off).
+    {
+      const ImuModel model = randomImuModel(11);
+      const SiteField site;
+      Recording poses = simulateImu(freeHandScript(311).sample(200, site.gravityMps2), model, site, 19);
+      for (std::size_t k = 0; k < poses.size(); ++k) {
+        if (poses.time_s[k] > 10 && poses.time_s[k] < 11.5) poses.acc[k] *= 1.03;
+      }
+      auto accel = calibrateAccelerometer(poses);
+      QVERIFY(accel);
+      warnings.insert(warnings.end(), accel->warnings.begin(), accel->warnings.end());
+    }
     for (const char* expected :
          {"short hole(s)", "gap(s) over", "the accelerometer reads 1.05", "the magnetometer has no calibration",
           "the last line is incomplete", "the pendulum model needs the leg length", "general constant K = 1",
           "leg pendulum over stance", "mid-swing peaks", "too short to analyse", "the foot never left the ground",
-          "no valid stride found", "does not move like a lower back", "does not move like a shank"}) {
+          "no valid stride found", "does not move like a lower back", "does not move like a shank",
+          "does not fit the calibration"}) {
       QVERIFY2(std::any_of(warnings.begin(), warnings.end(),
                            [&](const std::string& w) { return w.find(expected) != std::string::npos; }),
                expected);

@@ -7,7 +7,8 @@ namespace passo {
 namespace {
 
 // A sentence's English form as the core writes it (foot_analysis.cpp, segment_analysis.cpp,
-// leg_segment_analysis.cpp, waist_analysis.cpp, placement_analysis.cpp, recording_csv.cpp, vendor_export.cpp),
+// leg_segment_analysis.cpp, waist_analysis.cpp, placement_analysis.cpp, recording_csv.cpp, vendor_export.cpp,
+// the calibrations),
 // '#' for a number, and the template its translation fills: with `counted`, %n is the first number and %1,
 // %2 ... the next; else %1, %2 ... in order.
 struct KnownSentence {
@@ -182,6 +183,27 @@ const KnownSentence kKnown[] = {
                        "no walking found: fewer than three swings in a row (a sensor on the thigh shows one fast "
                        "sagittal rotation at each swing)"),
      false},
+    // The calibrations' (accel_calibration.cpp, gyro_calibration.cpp, mag_calibration.cpp).
+    {R"(the pose at # s does not fit the calibration \(\|f\| - g = # m/s\^2\): was the sensor still\?)",
+     QT_TRANSLATE_NOOP("CoreText",
+                       "the pose at %1 s does not fit the calibration (|f| - g = %2 m/s^2): was the sensor still?"),
+     false},
+    {R"(the gyro bias changed by # deg/s during the session: let the sensor warm up and calibrate again)",
+     QT_TRANSLATE_NOOP("CoreText",
+                       "the gyro bias changed by %1 deg/s during the session: let the sensor warm up and calibrate "
+                       "again"),
+     false},
+    {R"(turns were found about some axes only: gain left at the nominal value)",
+     QT_TRANSLATE_NOOP("CoreText", "turns were found about some axes only: gain left at the nominal value"), false},
+    {R"(the magnetometer could not be aligned with the accelerometer \(too few slow moments\): headings may be off by the axes' misalignment)",
+     QT_TRANSLATE_NOOP("CoreText",
+                       "the magnetometer could not be aligned with the accelerometer (too few slow moments): headings "
+                       "may be off by the axes' misalignment"),
+     false},
+    {R"((\d+) samples were rejected as disturbed: calibrate away from metal and electronics)",
+     QT_TRANSLATE_N_NOOP("CoreText",
+                         "%n sample(s) were rejected as disturbed: calibrate away from metal and electronics"),
+     true},
     // The methods, models and signals of the shank, thigh and lower back.
     {R"(sagittal angular rate: mid-swing peaks, contacts at the minima around them \(Aminian et al\. 2002; Salarian et al\. 2004\))",
      QT_TRANSLATE_NOOP("CoreText",
