@@ -2368,6 +2368,11 @@
         <translation>&lt;p&gt;Alle Schritte übersprungen: die Kalibrierung des Geräts wird verwendet.&lt;/p&gt;</translation>
     </message>
     <message>
+        <location filename="../ui/calibration_wizard.cpp" line="475"/>
+        <source>Warning: %1</source>
+        <translation>Warnung: %1</translation>
+    </message>
+    <message>
         <location filename="../ui/calibration_wizard.cpp" line="482"/>
         <source>&lt;p&gt;This is the first calibration of this sensor.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Dies ist die erste Kalibrierung dieses Sensors.&lt;/p&gt;</translation>

@@ -2368,6 +2368,11 @@
         <translation>&lt;p&gt;Ogni passaggio è stato saltato: si usa la calibrazione del dispositivo.&lt;/p&gt;</translation>
     </message>
     <message>
+        <location filename="../ui/calibration_wizard.cpp" line="475"/>
+        <source>Warning: %1</source>
+        <translation>Avviso: %1</translation>
+    </message>
+    <message>
         <location filename="../ui/calibration_wizard.cpp" line="482"/>
         <source>&lt;p&gt;This is the first calibration of this sensor.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Questa è la prima calibrazione di questo sensore.&lt;/p&gt;</translation>

@@ -472,7 +472,8 @@ class ResultPage : public QWizardPage {
   static QString warningsHtml(const std::vector<std::string>& warnings) {
     QString html;
     for (const std::string& w : warnings)
-      html += QStringLiteral("<p style='color:#a33a00'><b>%1</b></p>").arg(CoreText::of(w).toHtmlEscaped());
+      html += QStringLiteral("<p style='color:#a33a00'><b>%1</b></p>")
+                  .arg(tr("Warning: %1").arg(CoreText::of(w)).toHtmlEscaped());
     return html;
   }
 

@@ -18,6 +18,7 @@
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTextBrowser>
 #include <QTranslator>
 #include <cstdio>
 #include <optional>
@@ -27,6 +28,8 @@
 #include "calibration_page.h"
 #include "calibration_wizard.h"
 #include "device/serial_port_list.h"
+#include "estimation/calibration_sessions.h"
+#include "estimation/imu_simulator.h"
 #include "io/device_clock.h"
 #include "io/recording_csv.h"
 #include "io/workspace.h"
@@ -326,6 +329,35 @@ class RecordingTest : public QObject {
     QVERIFY(stored && stored->size() == 1);
     wizard.resize(720, 560);
     QVERIFY(wizard.grab().save(QStringLiteral(PASSO_SCREENSHOT_DIR "/calibration_result.png")));
+  }
+
+  // The result page says what each step's calibration warns of: here a free-hand pose held with the sensor
+  // not quite still (its specific force 3 % off for 1.5 s), shown under the accelerometer's figures.
+  void calibrationResultShowsEachStepsWarnings() {
+    const ImuModel model = randomImuModel(11);
+    const SiteField site;
+    Recording poses = simulateImu(freeHandScript(311).sample(200, site.gravityMps2), model, site, 19);
+    for (std::size_t k = 0; k < poses.size(); ++k) {
+      if (poses.time_s[k] > 10 && poses.time_s[k] < 11.5) poses.acc[k] *= 1.03;
+    }
+    QTemporaryDir dir;
+    const QString file = dir.filePath(QStringLiteral("poses.csv"));
+    QVERIFY(writeRecordingCsv(poses, file.toStdString()));
+    DeviceStream::Source source;
+    CalibrationWizard wizard(source, QStringLiteral("passo-sim-unit-11"), nullptr);
+    wizard.accelFile = file;
+    wizard.setStartId(CalibrationWizard::ResultPage);
+    wizard.restart();
+    auto* text = wizard.currentPage()->findChild<QTextBrowser*>();
+    QVERIFY(text);
+    const QString shown = text->toPlainText();
+    QVERIFY2(shown.contains(QRegularExpression(QStringLiteral("Accelerometer.*poses.*the pose at 10\\.[0-9]+ s does "
+                                                              "not fit the calibration.*was the sensor still\\?"),
+                                               QRegularExpression::DotMatchesEverythingOption)),
+             qPrintable(shown));
+    QVERIFY(wizard.calibration && wizard.calibration->accel);
+    wizard.resize(720, 560);
+    QVERIFY(wizard.grab().save(QStringLiteral(PASSO_SCREENSHOT_DIR "/calibration_result_warning.png")));
   }
 
   // Each page of the calibration wizard, its own window, in Italian and German at its smallest: it fits a
