@@ -245,52 +245,107 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="209"/>
+        <location filename="../ui/report/core_text.cpp" line="208"/>
+        <source>free-hand calibration needs at least 9 static poses, found %1</source>
+        <translation>die Kalibrierung aus freier Hand braucht mindestens 9 ruhende Lagen, gefunden %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="210"/>
+        <source>the gyro was never still long enough: %1 s of rest found in %2 s, at least %3 s needed</source>
+        <translation>das Gyroskop lag nie lange genug still: %1 s Ruhe in %2 s gefunden, mindestens %3 s nötig</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="214"/>
+        <source>the session has no magnetometer columns (mag_x, mag_y, mag_z)</source>
+        <translation>die Sitzung hat keine Magnetometer-Spalten (mag_x, mag_y, mag_z)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="216"/>
+        <source>too few magnetometer samples for a calibration: %1, at least %2 needed</source>
+        <translation>zu wenige Magnetometer-Messwerte für eine Kalibrierung: %1, mindestens %2 nötig</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="218"/>
+        <source>the rotation covered only %1 % of the sphere (at least %2 % needed, %3 samples over %4 s): turn the sensor through every orientation and calibrate again</source>
+        <translation>die Drehung deckte nur %1 % der Kugel ab (mindestens %2 % nötig, %3 Messwerte über %4 s): drehen Sie den Sensor in jede Richtung und kalibrieren Sie erneut</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="223"/>
+        <source>the rotation stayed mostly in one plane (%1 s looked at): tilt the sensor through every orientation, not only about one axis</source>
+        <translation>die Drehung blieb meist in einer Ebene (%1 s betrachtet): kippen Sie den Sensor in jede Richtung, nicht nur um eine Achse</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="228"/>
+        <source>the magnetometer never changed: no rotation in the session</source>
+        <translation>das Magnetometer änderte sich nie: keine Drehung in der Sitzung</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="230"/>
+        <source>the magnetometer samples do not lie on an ellipsoid</source>
+        <translation>die Magnetometer-Messwerte liegen nicht auf einem Ellipsoid</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="232"/>
+        <source>the moves between the poses do not turn the sensor about every axis (turn it over different edges between the poses)</source>
+        <translation>die Bewegungen zwischen den Lagen drehen den Sensor nicht um jede Achse (kippen Sie ihn zwischen den Lagen über verschiedene Kanten)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="237"/>
+        <source>the gyro&apos;s turns and the accelerometer&apos;s gravity disagree by %1 deg RMS over the %2 moves between the poses (at most %3): a pose not still, or an accelerometer calibrated from too few poses</source>
+        <translation>die Drehungen des Gyroskops und die Schwerkraft des Beschleunigungssensors weichen um %1 deg RMS über die %2 Bewegungen zwischen den Lagen ab (höchstens %3): eine Lage nicht ruhig, oder ein Beschleunigungssensor aus zu wenigen Lagen kalibriert</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="243"/>
+        <source>%1 moves between still poses turned the sensor by 20 deg or more; %2 are needed (six faces alone give five: add the edges)</source>
+        <translation>%1 Bewegungen zwischen ruhenden Lagen drehten den Sensor um 20 deg oder mehr; %2 sind nötig (die sechs Flächen allein ergeben fünf: fügen Sie die Kanten hinzu)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="249"/>
         <source>sagittal angular rate: mid-swing peaks, contacts at the minima around them (Aminian et al. 2002; Salarian et al. 2004)</source>
         <translation>sagittale Winkelgeschwindigkeit: Spitzen in der Mitte der Schwungphase, Kontakte an den Minima um sie herum (Aminian et al. 2002; Salarian et al. 2004)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="214"/>
+        <location filename="../ui/report/core_text.cpp" line="254"/>
         <source>vertical acceleration loading peaks (Zijlstra and Hof 2003; McCamley et al. 2012)</source>
         <translation>Belastungsspitzen der vertikalen Beschleunigung (Zijlstra und Hof 2003; McCamley et al. 2012)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="216"/>
+        <location filename="../ui/report/core_text.cpp" line="256"/>
         <source>sagittal angular rate (rad/s)</source>
         <translation>sagittale Winkelgeschwindigkeit (rad/s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="217"/>
+        <location filename="../ui/report/core_text.cpp" line="257"/>
         <source>vertical acceleration (m/s^2)</source>
         <translation>vertikale Beschleunigung (m/s^2)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="219"/>
+        <location filename="../ui/report/core_text.cpp" line="259"/>
         <source>thigh pendulum (Miyazaki 1997), L = %1 m, K = %2</source>
         <translation>Oberschenkelpendel (Miyazaki 1997), L = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="221"/>
+        <location filename="../ui/report/core_text.cpp" line="261"/>
         <source>leg pendulum over stance from the shank&apos;s excursion, L = %1 m, K = %2</source>
         <translation>Beinpendel über die Standphase aus der Auslenkung des Unterschenkels, L = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="223"/>
+        <location filename="../ui/report/core_text.cpp" line="263"/>
         <source>thigh and shank double segment (Aminian et al. 2002), thigh %1 m, shank %2 m, K = %3</source>
         <translation>Doppelsegment Ober- und Unterschenkel (Aminian et al. 2002), Oberschenkel %1 m, Unterschenkel %2 m, K = %3</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="227"/>
+        <location filename="../ui/report/core_text.cpp" line="267"/>
         <source>inverted pendulum (Zijlstra and Hof 2003), l = %1 m, K = %2</source>
         <translation>inverses Pendel (Zijlstra und Hof 2003), l = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="229"/>
+        <location filename="../ui/report/core_text.cpp" line="269"/>
         <source>peak-to-peak vertical acceleration (Fang et al. 2005), K = %1</source>
         <translation>Spitze-Spitze der vertikalen Beschleunigung (Fang et al. 2005), K = %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="231"/>
+        <location filename="../ui/report/core_text.cpp" line="271"/>
         <source>personal speed regression L = %1 V + %2 m (the seed&apos;s walking-speed calibration), from each stride&apos;s time</source>
         <translation>persönliche Geschwindigkeitsregression L = %1 V + %2 m (die Gehgeschwindigkeits-Kalibrierung der Vorlesung), aus der Dauer jedes Doppelschritts</translation>
     </message>
@@ -1318,7 +1373,7 @@
 <context>
     <name>passo::CalibrationWizard</name>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="518"/>
+        <location filename="../ui/calibration_wizard.cpp" line="519"/>
         <source>Calibration</source>
         <translation>Kalibrierung</translation>
     </message>
@@ -2368,37 +2423,37 @@
         <translation>&lt;p&gt;Alle Schritte übersprungen: die Kalibrierung des Geräts wird verwendet.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="475"/>
+        <location filename="../ui/calibration_wizard.cpp" line="476"/>
         <source>Warning: %1</source>
         <translation>Warnung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="482"/>
+        <location filename="../ui/calibration_wizard.cpp" line="483"/>
         <source>&lt;p&gt;This is the first calibration of this sensor.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Dies ist die erste Kalibrierung dieses Sensors.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="485"/>
+        <location filename="../ui/calibration_wizard.cpp" line="486"/>
         <source>&lt;h3&gt;Against the previous calibration&lt;/h3&gt;</source>
         <translation>&lt;h3&gt;Gegenüber der vorigen Kalibrierung&lt;/h3&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="488"/>
+        <location filename="../ui/calibration_wizard.cpp" line="489"/>
         <source>&lt;p&gt;Accelerometer: scale changed %1 %, an axis turned up to %2°.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Beschleunigungssensor: Skala um %1 % geändert, eine Achse bis zu %2° gedreht.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="494"/>
+        <location filename="../ui/calibration_wizard.cpp" line="495"/>
         <source>&lt;p&gt;Gyroscope: bias changed %1 rad/s.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Gyroskop: Nullpunkt um %1 rad/s geändert.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="505"/>
+        <location filename="../ui/calibration_wizard.cpp" line="506"/>
         <source>Saved</source>
         <translation>Gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="505"/>
+        <location filename="../ui/calibration_wizard.cpp" line="506"/>
         <source>Not saved: %1</source>
         <translation>Nicht gespeichert: %1</translation>
     </message>

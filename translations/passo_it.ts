@@ -245,52 +245,107 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="209"/>
+        <location filename="../ui/report/core_text.cpp" line="208"/>
+        <source>free-hand calibration needs at least 9 static poses, found %1</source>
+        <translation>la calibrazione a mano libera richiede almeno 9 pose statiche, trovate %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="210"/>
+        <source>the gyro was never still long enough: %1 s of rest found in %2 s, at least %3 s needed</source>
+        <translation>il giroscopio non è mai rimasto fermo abbastanza a lungo: %1 s di riposo trovati in %2 s, ne servono almeno %3 s</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="214"/>
+        <source>the session has no magnetometer columns (mag_x, mag_y, mag_z)</source>
+        <translation>la sessione non ha colonne del magnetometro (mag_x, mag_y, mag_z)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="216"/>
+        <source>too few magnetometer samples for a calibration: %1, at least %2 needed</source>
+        <translation>troppo pochi campioni del magnetometro per una calibrazione: %1, ne servono almeno %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="218"/>
+        <source>the rotation covered only %1 % of the sphere (at least %2 % needed, %3 samples over %4 s): turn the sensor through every orientation and calibrate again</source>
+        <translation>la rotazione ha coperto solo il %1 % della sfera (ne serve almeno il %2 %, %3 campioni in %4 s): ruotate il sensore in ogni orientamento e calibrate di nuovo</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="223"/>
+        <source>the rotation stayed mostly in one plane (%1 s looked at): tilt the sensor through every orientation, not only about one axis</source>
+        <translation>la rotazione è rimasta per lo più in un piano (%1 s esaminati): inclinate il sensore in ogni orientamento, non solo attorno a un asse</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="228"/>
+        <source>the magnetometer never changed: no rotation in the session</source>
+        <translation>il magnetometro non è mai cambiato: nessuna rotazione nella sessione</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="230"/>
+        <source>the magnetometer samples do not lie on an ellipsoid</source>
+        <translation>i campioni del magnetometro non giacciono su un ellissoide</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="232"/>
+        <source>the moves between the poses do not turn the sensor about every axis (turn it over different edges between the poses)</source>
+        <translation>i movimenti tra le pose non ruotano il sensore attorno a ogni asse (giratelo su spigoli diversi tra le pose)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="237"/>
+        <source>the gyro&apos;s turns and the accelerometer&apos;s gravity disagree by %1 deg RMS over the %2 moves between the poses (at most %3): a pose not still, or an accelerometer calibrated from too few poses</source>
+        <translation>le rotazioni del giroscopio e la gravità dell&apos;accelerometro differiscono di %1 deg RMS sui %2 movimenti tra le pose (al massimo %3): una posa non ferma, o un accelerometro calibrato da troppo poche pose</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="243"/>
+        <source>%1 moves between still poses turned the sensor by 20 deg or more; %2 are needed (six faces alone give five: add the edges)</source>
+        <translation>%1 movimenti tra pose ferme hanno ruotato il sensore di 20 deg o più; ne servono %2 (le sei facce da sole ne danno cinque: aggiungete gli spigoli)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="249"/>
         <source>sagittal angular rate: mid-swing peaks, contacts at the minima around them (Aminian et al. 2002; Salarian et al. 2004)</source>
         <translation>velocità angolare sagittale: picchi di metà oscillazione, contatti ai minimi attorno a essi (Aminian et al. 2002; Salarian et al. 2004)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="214"/>
+        <location filename="../ui/report/core_text.cpp" line="254"/>
         <source>vertical acceleration loading peaks (Zijlstra and Hof 2003; McCamley et al. 2012)</source>
         <translation>picchi di carico dell&apos;accelerazione verticale (Zijlstra e Hof 2003; McCamley et al. 2012)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="216"/>
+        <location filename="../ui/report/core_text.cpp" line="256"/>
         <source>sagittal angular rate (rad/s)</source>
         <translation>velocità angolare sagittale (rad/s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="217"/>
+        <location filename="../ui/report/core_text.cpp" line="257"/>
         <source>vertical acceleration (m/s^2)</source>
         <translation>accelerazione verticale (m/s^2)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="219"/>
+        <location filename="../ui/report/core_text.cpp" line="259"/>
         <source>thigh pendulum (Miyazaki 1997), L = %1 m, K = %2</source>
         <translation>pendolo della coscia (Miyazaki 1997), L = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="221"/>
+        <location filename="../ui/report/core_text.cpp" line="261"/>
         <source>leg pendulum over stance from the shank&apos;s excursion, L = %1 m, K = %2</source>
         <translation>pendolo della gamba in appoggio dall&apos;escursione della gamba, L = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="223"/>
+        <location filename="../ui/report/core_text.cpp" line="263"/>
         <source>thigh and shank double segment (Aminian et al. 2002), thigh %1 m, shank %2 m, K = %3</source>
         <translation>doppio segmento coscia e gamba (Aminian et al. 2002), coscia %1 m, gamba %2 m, K = %3</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="227"/>
+        <location filename="../ui/report/core_text.cpp" line="267"/>
         <source>inverted pendulum (Zijlstra and Hof 2003), l = %1 m, K = %2</source>
         <translation>pendolo inverso (Zijlstra e Hof 2003), l = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="229"/>
+        <location filename="../ui/report/core_text.cpp" line="269"/>
         <source>peak-to-peak vertical acceleration (Fang et al. 2005), K = %1</source>
         <translation>accelerazione verticale picco-picco (Fang et al. 2005), K = %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="231"/>
+        <location filename="../ui/report/core_text.cpp" line="271"/>
         <source>personal speed regression L = %1 V + %2 m (the seed&apos;s walking-speed calibration), from each stride&apos;s time</source>
         <translation>regressione personale sulla velocità L = %1 V + %2 m (la calibrazione della velocità di cammino della lezione), dalla durata di ogni ciclo</translation>
     </message>
@@ -1318,7 +1373,7 @@
 <context>
     <name>passo::CalibrationWizard</name>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="518"/>
+        <location filename="../ui/calibration_wizard.cpp" line="519"/>
         <source>Calibration</source>
         <translation>Calibrazione</translation>
     </message>
@@ -2368,37 +2423,37 @@
         <translation>&lt;p&gt;Ogni passaggio è stato saltato: si usa la calibrazione del dispositivo.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="475"/>
+        <location filename="../ui/calibration_wizard.cpp" line="476"/>
         <source>Warning: %1</source>
         <translation>Avviso: %1</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="482"/>
+        <location filename="../ui/calibration_wizard.cpp" line="483"/>
         <source>&lt;p&gt;This is the first calibration of this sensor.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Questa è la prima calibrazione di questo sensore.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="485"/>
+        <location filename="../ui/calibration_wizard.cpp" line="486"/>
         <source>&lt;h3&gt;Against the previous calibration&lt;/h3&gt;</source>
         <translation>&lt;h3&gt;Rispetto alla calibrazione precedente&lt;/h3&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="488"/>
+        <location filename="../ui/calibration_wizard.cpp" line="489"/>
         <source>&lt;p&gt;Accelerometer: scale changed %1 %, an axis turned up to %2°.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Accelerometro: scala cambiata del %1 %, un asse ruotato fino a %2°.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="494"/>
+        <location filename="../ui/calibration_wizard.cpp" line="495"/>
         <source>&lt;p&gt;Gyroscope: bias changed %1 rad/s.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Giroscopio: offset cambiato di %1 rad/s.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="505"/>
+        <location filename="../ui/calibration_wizard.cpp" line="506"/>
         <source>Saved</source>
         <translation>Salvato</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="505"/>
+        <location filename="../ui/calibration_wizard.cpp" line="506"/>
         <source>Not saved: %1</source>
         <translation>Non salvato: %1</translation>
     </message>

@@ -410,8 +410,7 @@ class ResultPage : public QWizardPage {
                     .arg(vectorText(a->split.axisAngleDeg, 2))
              << warningsHtml(a->warnings);
       } else {
-        html << tr("<h3>Accelerometer</h3><p style='color:#a33a00'>%1</p>")
-                    .arg(QString::fromStdString(a.error().message));
+        html << tr("<h3>Accelerometer</h3><p style='color:#a33a00'>%1</p>").arg(CoreText::of(a.error().message));
       }
     }
     if (auto rec = load(m_wizard->gyroFile)) {
@@ -433,11 +432,11 @@ class ResultPage : public QWizardPage {
                         .arg(vectorText(split.axisAngleDeg, 2));
           } else {
             html << tr("<p>Gain: nominal, not fitted from the accelerometer's poses: %1.</p>")
-                        .arg(QString::fromStdString(flips.error().message));
+                        .arg(CoreText::of(flips.error().message));
           }
         }
       } else {
-        html << tr("<h3>Gyroscope</h3><p style='color:#a33a00'>%1</p>").arg(QString::fromStdString(g.error().message));
+        html << tr("<h3>Gyroscope</h3><p style='color:#a33a00'>%1</p>").arg(CoreText::of(g.error().message));
       }
     }
     if (auto rec = load(m_wizard->magFile)) {
@@ -454,8 +453,7 @@ class ResultPage : public QWizardPage {
                    .arg(m->rejected)
             << warningsHtml(m->warnings);
       } else {
-        html << tr("<h3>Magnetometer</h3><p style='color:#a33a00'>%1</p>")
-                    .arg(QString::fromStdString(m.error().message));
+        html << tr("<h3>Magnetometer</h3><p style='color:#a33a00'>%1</p>").arg(CoreText::of(m.error().message));
       }
     }
     html << previousComparison(cal);

@@ -34,8 +34,10 @@
 #include "estimation/calibration.h"
 #include "estimation/calibration_sessions.h"
 #include "estimation/foot_analysis.h"
+#include "estimation/gyro_calibration.h"
 #include "estimation/imu_simulator.h"
 #include "estimation/leg_segment_analysis.h"
+#include "estimation/mag_calibration.h"
 #include "estimation/report_values.h"
 #include "estimation/simulation_scenarios.h"
 #include "estimation/waist_analysis.h"
@@ -1195,13 +1197,19 @@ class ReviewTest : public QObject {
       auto accel = calibrateAccelerometer(poses);
       QVERIFY(accel);
       warnings.insert(warnings.end(), accel->warnings.begin(), accel->warnings.end());
+      // And two refusals: a gyro "rest" that is a free rotation, a magnetometer session without its columns.
+      refused(calibrateGyroscope(simulateImu(magRotationScript(211).sample(200, site.gravityMps2), model, site, 18)));
+      Recording noMag = poses;
+      noMag.mag.clear();
+      refused(calibrateMagnetometer(noMag));
     }
     for (const char* expected :
          {"short hole(s)", "gap(s) over", "the accelerometer reads 1.05", "the magnetometer has no calibration",
           "the last line is incomplete", "the pendulum model needs the leg length", "general constant K = 1",
           "leg pendulum over stance", "mid-swing peaks", "too short to analyse", "the foot never left the ground",
           "no valid stride found", "does not move like a lower back", "does not move like a shank",
-          "does not fit the calibration"}) {
+          "does not fit the calibration", "the gyro was never still long enough",
+          "the session has no magnetometer columns"}) {
       QVERIFY2(std::any_of(warnings.begin(), warnings.end(),
                            [&](const std::string& w) { return w.find(expected) != std::string::npos; }),
                expected);

@@ -204,6 +204,47 @@ const KnownSentence kKnown[] = {
      QT_TRANSLATE_N_NOOP("CoreText",
                          "%n sample(s) were rejected as disturbed: calibrate away from metal and electronics"),
      true},
+    {R"(free-hand calibration needs at least 9 static poses, found (\d+))",
+     QT_TRANSLATE_NOOP("CoreText", "free-hand calibration needs at least 9 static poses, found %1"), false},
+    {R"(the gyro was never still long enough: # s of rest found in # s, at least # s needed)",
+     QT_TRANSLATE_NOOP("CoreText",
+                       "the gyro was never still long enough: %1 s of rest found in %2 s, at least %3 s needed"),
+     false},
+    {R"(the session has no magnetometer columns \(mag_x, mag_y, mag_z\))",
+     QT_TRANSLATE_NOOP("CoreText", "the session has no magnetometer columns (mag_x, mag_y, mag_z)"), false},
+    {R"(too few magnetometer samples for a calibration: (\d+), at least (\d+) needed)",
+     QT_TRANSLATE_NOOP("CoreText", "too few magnetometer samples for a calibration: %1, at least %2 needed"), false},
+    {R"(the rotation covered only # % of the sphere \(at least # % needed, (\d+) samples over # s\): turn the sensor through every orientation and calibrate again)",
+     QT_TRANSLATE_NOOP(
+         "CoreText",
+         "the rotation covered only %1 % of the sphere (at least %2 % needed, %3 samples over %4 s): turn "
+         "the sensor through every orientation and calibrate again"),
+     false},
+    {R"(the rotation stayed mostly in one plane \(# s looked at\): tilt the sensor through every orientation, not only about one axis)",
+     QT_TRANSLATE_NOOP("CoreText",
+                       "the rotation stayed mostly in one plane (%1 s looked at): tilt the sensor through every "
+                       "orientation, not only about one axis"),
+     false},
+    {R"(the magnetometer never changed: no rotation in the session)",
+     QT_TRANSLATE_NOOP("CoreText", "the magnetometer never changed: no rotation in the session"), false},
+    {R"(the magnetometer samples do not lie on an ellipsoid)",
+     QT_TRANSLATE_NOOP("CoreText", "the magnetometer samples do not lie on an ellipsoid"), false},
+    {R"(the moves between the poses do not turn the sensor about every axis \(turn it over different edges between the poses\))",
+     QT_TRANSLATE_NOOP("CoreText",
+                       "the moves between the poses do not turn the sensor about every axis (turn it over different "
+                       "edges between the poses)"),
+     false},
+    {R"(the gyro's turns and the accelerometer's gravity disagree by # deg RMS over the (\d+) moves between the poses \(at most #\): a pose not still, or an accelerometer calibrated from too few poses)",
+     QT_TRANSLATE_NOOP("CoreText",
+                       "the gyro's turns and the accelerometer's gravity disagree by %1 deg RMS over the %2 moves "
+                       "between the poses (at most %3): a pose not still, or an accelerometer calibrated from too few "
+                       "poses"),
+     false},
+    {R"((\d+) moves between still poses turned the sensor by 20 deg or more; (\d+) are needed \(six faces alone give five: add the edges\))",
+     QT_TRANSLATE_NOOP("CoreText",
+                       "%1 moves between still poses turned the sensor by 20 deg or more; %2 are needed (six faces "
+                       "alone give five: add the edges)"),
+     false},
     // The methods, models and signals of the shank, thigh and lower back.
     {R"(sagittal angular rate: mid-swing peaks, contacts at the minima around them \(Aminian et al\. 2002; Salarian et al\. 2004\))",
      QT_TRANSLATE_NOOP("CoreText",
