@@ -815,11 +815,14 @@ bool ReviewPage::openRecordingAs(const QString& path, const QString& placementWi
     emit recordingOpened(path);
     return true;
   }
+  // The walk shown before goes first: an hour's recording and analysis hold some 300 MB, and the new
+  // one's would be built beside them.
+  m_recording.reset();
+  m_session->clear();
   auto analysis = analyzeWithProgress(*si);
   m_recording = std::move(*si);
   m_selected.reset();
   if (!analysis) {
-    m_session->clear();
     showNoAnalysis(analysis.error().message);
     m_lastOpenS = static_cast<double>(timer.nsecsElapsed()) * 1e-9;
     emit recordingOpened(path);
