@@ -117,127 +117,147 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="93"/>
+        <location filename="../ui/report/core_text.cpp" line="94"/>
+        <source>the gyroscope reads up to %1 deg/s, beyond what any gyroscope measures (4000 deg/s): are its units right (deg/s written as rad/s)?</source>
+        <translation>das Gyroskop misst bis zu %1 deg/s, mehr als jedes Gyroskop misst (4000 deg/s): stimmen seine Einheiten (deg/s als rad/s geschrieben)?</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="99"/>
+        <source>the header declares %1 Hz but the timestamps are %2 s apart (%3 Hz): is time_s in milliseconds or microseconds?</source>
+        <translation>der Kopf gibt %1 Hz an, aber die Zeitstempel liegen %2 s auseinander (%3 Hz): ist time_s in Millisekunden oder Mikrosekunden?</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="104"/>
+        <source>the header declares %1 Hz but the timestamps are %2 s apart (%3 Hz): is the header&apos;s sample rate right?</source>
+        <translation>der Kopf gibt %1 Hz an, aber die Zeitstempel liegen %2 s auseinander (%3 Hz): stimmt die Abtastrate im Kopf?</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="109"/>
+        <source>the samples are %1 s apart (%2 Hz): gait analysis needs 10 Hz at least (is time_s in milliseconds or microseconds?)</source>
+        <translation>die Messwerte liegen %1 s auseinander (%2 Hz): die Ganganalyse braucht mindestens 10 Hz (ist time_s in Millisekunden oder Mikrosekunden?)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="114"/>
         <source>the recording is too short to analyse: %1 s (at least %2 s)</source>
         <translation>die Aufnahme ist zu kurz für eine Analyse: %1 s (mindestens %2 s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="95"/>
+        <location filename="../ui/report/core_text.cpp" line="116"/>
         <source>too short to analyse: %1 s (at least 3 s of walking)</source>
         <translation>zu kurz für eine Analyse: %1 s (mindestens 3 s Gehen)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="97"/>
+        <location filename="../ui/report/core_text.cpp" line="118"/>
         <source>no walking found: the foot never left the ground (only standing?)</source>
         <translation>kein Gehen gefunden: der Fuß hat den Boden nie verlassen (nur Stehen?)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="99"/>
+        <location filename="../ui/report/core_text.cpp" line="120"/>
         <source>no walking found: the foot never left the ground, and the gyroscope never turns faster than %1 deg/s while the accelerometer shows movement: are its units right (rad/s written as deg/s)?</source>
         <translation>kein Gehen gefunden: der Fuß hat den Boden nie verlassen, und das Gyroskop dreht nie schneller als %1 deg/s, während der Beschleunigungssensor Bewegung zeigt: stimmen seine Einheiten (rad/s als deg/s geschrieben)?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="104"/>
+        <location filename="../ui/report/core_text.cpp" line="125"/>
         <source>the sensor stands still for only %1 % of each gait cycle, where a foot stands still through its foot-flat (20-30 %): is the sensor on the thigh or the shank (analyse it with that placement), or has this gait no foot-flat to measure strides from?</source>
         <translation>der Sensor steht nur %1 % jedes Gangzyklus still, wo ein Fuß mit voller Sohle am Boden stillsteht (20-30 %): ist der Sensor am Ober- oder Unterschenkel (analysieren Sie ihn mit dieser Position), oder hat dieser Gang keine Phase mit voller Sohle, aus der sich Doppelschritte messen lassen?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="111"/>
+        <location filename="../ui/report/core_text.cpp" line="132"/>
         <source>no valid stride: a sensor axis was at its limit (saturated) in %1 of %2 swings, so they cannot be tracked: this walk needs a sensor with a wider range</source>
         <translation>kein gültiger Doppelschritt: eine Sensorachse war in %1 von %2 Schwungphasen an ihrer Grenze (gesättigt), die sich daher nicht verfolgen lassen: dieser Gang braucht einen Sensor mit größerem Messbereich</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="116"/>
+        <location filename="../ui/report/core_text.cpp" line="137"/>
         <source>no valid stride found in %1 stance-to-stance movements: is the sensor on a foot, and did the patient walk?</source>
         <translation>kein gültiger Doppelschritt in %1 Bewegungen von Standphase zu Standphase gefunden: ist der Sensor an einem Fuß, und ist der Patient gegangen?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="121"/>
+        <location filename="../ui/report/core_text.cpp" line="142"/>
         <source>no valid stride found in %1 stance-to-stance movements, and the gyroscope never turns faster than %2 deg/s while the accelerometer shows movement: are its units right (rad/s written as deg/s)?</source>
         <translation>kein gültiger Doppelschritt in %1 Bewegungen von Standphase zu Standphase gefunden, und das Gyroskop dreht nie schneller als %2 deg/s, während der Beschleunigungssensor Bewegung zeigt: stimmen seine Einheiten (rad/s als deg/s geschrieben)?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="127"/>
+        <location filename="../ui/report/core_text.cpp" line="148"/>
         <source>the movements between the still moments do not rotate about one axis as a foot&apos;s swings do (%1 % about the main axis): is the sensor on a foot?</source>
         <translation>die Bewegungen zwischen den Ruhemomenten drehen sich nicht um eine Achse wie die Schwungphasen eines Fußes (%1 % um die Hauptachse): ist der Sensor an einem Fuß?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="132"/>
+        <location filename="../ui/report/core_text.cpp" line="153"/>
         <source>the foot never stands still: the gyroscope never reads under %1 deg/s, where a sensor at rest reads about 0: are the columns right (the accelerometer&apos;s in the gyroscope&apos;s?), or its bias?</source>
         <translation>der Fuß steht nie still: das Gyroskop misst nie unter %1 deg/s, wo ein ruhender Sensor etwa 0 misst: stimmen die Spalten (die des Beschleunigungssensors in denen des Gyroskops?), oder sein Offset?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="137"/>
+        <location filename="../ui/report/core_text.cpp" line="158"/>
         <source>the foot never stands still: no zero-velocity period (is the sensor on a foot?)</source>
         <translation>der Fuß steht nie still: keine Phase ohne Geschwindigkeit (ist der Sensor an einem Fuß?)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="140"/>
+        <location filename="../ui/report/core_text.cpp" line="161"/>
         <source>the accelerometer reads %1 g (%2 m/s^2) while the gyroscope shows the sensor at rest, where it must read 1 g: are the recording&apos;s units or its calibration right?</source>
         <translation>der Beschleunigungssensor misst %1 g (%2 m/s^2), während das Gyroskop den Sensor in Ruhe zeigt, wo er 1 g messen muss: stimmen die Einheiten der Aufnahme oder ihre Kalibrierung?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="145"/>
+        <location filename="../ui/report/core_text.cpp" line="166"/>
         <source>does not move like a lower back: its angular rate reaches %1 deg/s (99th percentile; a trunk turns below %2 deg/s): is the sensor on a foot or a leg?</source>
         <translation>bewegt sich nicht wie ein unterer Rücken: seine Winkelgeschwindigkeit erreicht %1 deg/s (99. Perzentil; ein Rumpf dreht sich unter %2 deg/s): ist der Sensor an einem Fuß oder einem Bein?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="150"/>
+        <location filename="../ui/report/core_text.cpp" line="171"/>
         <source>no walking found: no %1 steps in a row (a lower-back sensor shows a loading peak at each heel strike)</source>
         <translation>kein Gehen gefunden: keine %1 Schritte in Folge (ein Sensor am unteren Rücken zeigt bei jedem Fersenkontakt eine Belastungsspitze)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="155"/>
+        <location filename="../ui/report/core_text.cpp" line="176"/>
         <source>does not move like a shank: %1 % of its rotation is about the vertical, as a trunk turns (a leg swings about a horizontal axis): is the sensor on the lower back?</source>
         <translation>bewegt sich nicht wie ein Unterschenkel: %1 % seiner Drehung ist um die Vertikale, wie ein Rumpf sich dreht (ein Bein schwingt um eine horizontale Achse): ist der Sensor am unteren Rücken?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="161"/>
+        <location filename="../ui/report/core_text.cpp" line="182"/>
         <source>does not move like a thigh: %1 % of its rotation is about the vertical, as a trunk turns (a leg swings about a horizontal axis): is the sensor on the lower back?</source>
         <translation>bewegt sich nicht wie ein Oberschenkel: %1 % seiner Drehung ist um die Vertikale, wie ein Rumpf sich dreht (ein Bein schwingt um eine horizontale Achse): ist der Sensor am unteren Rücken?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="167"/>
+        <location filename="../ui/report/core_text.cpp" line="188"/>
         <source>does not move like a shank: only %1 % of its rotation is about one axis (a leg&apos;s swing is): is the sensor on the leg?</source>
         <translation>bewegt sich nicht wie ein Unterschenkel: nur %1 % seiner Drehung ist um eine Achse (wie der Schwung eines Beins): ist der Sensor am Bein?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="172"/>
+        <location filename="../ui/report/core_text.cpp" line="193"/>
         <source>does not move like a thigh: only %1 % of its rotation is about one axis (a leg&apos;s swing is): is the sensor on the leg?</source>
         <translation>bewegt sich nicht wie ein Oberschenkel: nur %1 % seiner Drehung ist um eine Achse (wie der Schwung eines Beins): ist der Sensor am Bein?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="177"/>
+        <location filename="../ui/report/core_text.cpp" line="198"/>
         <source>no walking found: fewer than three swings in a row (a sensor on the shank shows one fast sagittal rotation at each swing)</source>
         <translation>kein Gehen gefunden: weniger als drei Schwungphasen in Folge (ein Sensor am Unterschenkel zeigt bei jedem Schwung eine schnelle sagittale Drehung)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="182"/>
+        <location filename="../ui/report/core_text.cpp" line="203"/>
         <source>no walking found: fewer than three swings in a row (a sensor on the thigh shows one fast sagittal rotation at each swing)</source>
         <translation>kein Gehen gefunden: weniger als drei Schwungphasen in Folge (ein Sensor am Oberschenkel zeigt bei jedem Schwung eine schnelle sagittale Drehung)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="188"/>
+        <location filename="../ui/report/core_text.cpp" line="209"/>
         <source>the pose at %1 s does not fit the calibration (|f| - g = %2 m/s^2): was the sensor still?</source>
         <translation>die Lage bei %1 s passt nicht zur Kalibrierung (|f| - g = %2 m/s^2): lag der Sensor still?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="192"/>
+        <location filename="../ui/report/core_text.cpp" line="213"/>
         <source>the gyro bias changed by %1 deg/s during the session: let the sensor warm up and calibrate again</source>
         <translation>der Nullpunkt des Gyroskops änderte sich während der Sitzung um %1 deg/s: lassen Sie den Sensor warm werden und kalibrieren Sie erneut</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="197"/>
+        <location filename="../ui/report/core_text.cpp" line="218"/>
         <source>turns were found about some axes only: gain left at the nominal value</source>
         <translation>Drehungen nur um einige Achsen gefunden: Verstärkung auf dem Nennwert belassen</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="199"/>
+        <location filename="../ui/report/core_text.cpp" line="220"/>
         <source>the magnetometer could not be aligned with the accelerometer (too few slow moments): headings may be off by the axes&apos; misalignment</source>
         <translation>das Magnetometer konnte nicht am Beschleunigungssensor ausgerichtet werden (zu wenige langsame Momente): die Richtungen können um die Fehlausrichtung der Achsen abweichen</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="204"/>
+        <location filename="../ui/report/core_text.cpp" line="225"/>
         <source>%n sample(s) were rejected as disturbed: calibrate away from metal and electronics</source>
         <translation>
             <numerusform>%n Messwert wurde als gestört verworfen: kalibrieren Sie entfernt von Metall und Elektronik</numerusform>
@@ -245,107 +265,107 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="208"/>
+        <location filename="../ui/report/core_text.cpp" line="229"/>
         <source>free-hand calibration needs at least 9 static poses, found %1</source>
         <translation>die Kalibrierung aus freier Hand braucht mindestens 9 ruhende Lagen, gefunden %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="210"/>
+        <location filename="../ui/report/core_text.cpp" line="231"/>
         <source>the gyro was never still long enough: %1 s of rest found in %2 s, at least %3 s needed</source>
         <translation>das Gyroskop lag nie lange genug still: %1 s Ruhe in %2 s gefunden, mindestens %3 s nötig</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="214"/>
+        <location filename="../ui/report/core_text.cpp" line="235"/>
         <source>the session has no magnetometer columns (mag_x, mag_y, mag_z)</source>
         <translation>die Sitzung hat keine Magnetometer-Spalten (mag_x, mag_y, mag_z)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="216"/>
+        <location filename="../ui/report/core_text.cpp" line="237"/>
         <source>too few magnetometer samples for a calibration: %1, at least %2 needed</source>
         <translation>zu wenige Magnetometer-Messwerte für eine Kalibrierung: %1, mindestens %2 nötig</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="218"/>
+        <location filename="../ui/report/core_text.cpp" line="239"/>
         <source>the rotation covered only %1 % of the sphere (at least %2 % needed, %3 samples over %4 s): turn the sensor through every orientation and calibrate again</source>
         <translation>die Drehung deckte nur %1 % der Kugel ab (mindestens %2 % nötig, %3 Messwerte über %4 s): drehen Sie den Sensor in jede Richtung und kalibrieren Sie erneut</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="223"/>
+        <location filename="../ui/report/core_text.cpp" line="245"/>
         <source>the rotation stayed mostly in one plane (%1 s looked at): tilt the sensor through every orientation, not only about one axis</source>
         <translation>die Drehung blieb meist in einer Ebene (%1 s betrachtet): kippen Sie den Sensor in jede Richtung, nicht nur um eine Achse</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="228"/>
+        <location filename="../ui/report/core_text.cpp" line="250"/>
         <source>the magnetometer never changed: no rotation in the session</source>
         <translation>das Magnetometer änderte sich nie: keine Drehung in der Sitzung</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="230"/>
+        <location filename="../ui/report/core_text.cpp" line="252"/>
         <source>the magnetometer samples do not lie on an ellipsoid</source>
         <translation>die Magnetometer-Messwerte liegen nicht auf einem Ellipsoid</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="232"/>
+        <location filename="../ui/report/core_text.cpp" line="254"/>
         <source>the moves between the poses do not turn the sensor about every axis (turn it over different edges between the poses)</source>
         <translation>die Bewegungen zwischen den Lagen drehen den Sensor nicht um jede Achse (kippen Sie ihn zwischen den Lagen über verschiedene Kanten)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="237"/>
+        <location filename="../ui/report/core_text.cpp" line="259"/>
         <source>the gyro&apos;s turns and the accelerometer&apos;s gravity disagree by %1 deg RMS over the %2 moves between the poses (at most %3): a pose not still, or an accelerometer calibrated from too few poses</source>
         <translation>die Drehungen des Gyroskops und die Schwerkraft des Beschleunigungssensors weichen um %1 deg RMS über die %2 Bewegungen zwischen den Lagen ab (höchstens %3): eine Lage nicht ruhig, oder ein Beschleunigungssensor aus zu wenigen Lagen kalibriert</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="243"/>
+        <location filename="../ui/report/core_text.cpp" line="265"/>
         <source>%1 moves between still poses turned the sensor by 20 deg or more; %2 are needed (six faces alone give five: add the edges)</source>
         <translation>%1 Bewegungen zwischen ruhenden Lagen drehten den Sensor um 20 deg oder mehr; %2 sind nötig (die sechs Flächen allein ergeben fünf: fügen Sie die Kanten hinzu)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="249"/>
+        <location filename="../ui/report/core_text.cpp" line="271"/>
         <source>sagittal angular rate: mid-swing peaks, contacts at the minima around them (Aminian et al. 2002; Salarian et al. 2004)</source>
         <translation>sagittale Winkelgeschwindigkeit: Spitzen in der Mitte der Schwungphase, Kontakte an den Minima um sie herum (Aminian et al. 2002; Salarian et al. 2004)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="254"/>
+        <location filename="../ui/report/core_text.cpp" line="276"/>
         <source>vertical acceleration loading peaks (Zijlstra and Hof 2003; McCamley et al. 2012)</source>
         <translation>Belastungsspitzen der vertikalen Beschleunigung (Zijlstra und Hof 2003; McCamley et al. 2012)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="256"/>
+        <location filename="../ui/report/core_text.cpp" line="278"/>
         <source>sagittal angular rate (rad/s)</source>
         <translation>sagittale Winkelgeschwindigkeit (rad/s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="257"/>
+        <location filename="../ui/report/core_text.cpp" line="279"/>
         <source>vertical acceleration (m/s^2)</source>
         <translation>vertikale Beschleunigung (m/s^2)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="259"/>
+        <location filename="../ui/report/core_text.cpp" line="281"/>
         <source>thigh pendulum (Miyazaki 1997), L = %1 m, K = %2</source>
         <translation>Oberschenkelpendel (Miyazaki 1997), L = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="261"/>
+        <location filename="../ui/report/core_text.cpp" line="283"/>
         <source>leg pendulum over stance from the shank&apos;s excursion, L = %1 m, K = %2</source>
         <translation>Beinpendel über die Standphase aus der Auslenkung des Unterschenkels, L = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="263"/>
+        <location filename="../ui/report/core_text.cpp" line="285"/>
         <source>thigh and shank double segment (Aminian et al. 2002), thigh %1 m, shank %2 m, K = %3</source>
         <translation>Doppelsegment Ober- und Unterschenkel (Aminian et al. 2002), Oberschenkel %1 m, Unterschenkel %2 m, K = %3</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="267"/>
+        <location filename="../ui/report/core_text.cpp" line="289"/>
         <source>inverted pendulum (Zijlstra and Hof 2003), l = %1 m, K = %2</source>
         <translation>inverses Pendel (Zijlstra und Hof 2003), l = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="269"/>
+        <location filename="../ui/report/core_text.cpp" line="291"/>
         <source>peak-to-peak vertical acceleration (Fang et al. 2005), K = %1</source>
         <translation>Spitze-Spitze der vertikalen Beschleunigung (Fang et al. 2005), K = %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="271"/>
+        <location filename="../ui/report/core_text.cpp" line="293"/>
         <source>personal speed regression L = %1 V + %2 m (the seed&apos;s walking-speed calibration), from each stride&apos;s time</source>
         <translation>persönliche Geschwindigkeitsregression L = %1 V + %2 m (die Gehgeschwindigkeits-Kalibrierung der Vorlesung), aus der Dauer jedes Doppelschritts</translation>
     </message>
@@ -1373,7 +1393,7 @@
 <context>
     <name>passo::CalibrationWizard</name>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="519"/>
+        <location filename="../ui/calibration_wizard.cpp" line="517"/>
         <source>Calibration</source>
         <translation>Kalibrierung</translation>
     </message>
@@ -2388,72 +2408,72 @@
         <translation>&lt;h3&gt;Beschleunigungssensor&lt;/h3&gt;&lt;p style=&apos;color:#a33a00&apos;&gt;%1&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="421"/>
+        <location filename="../ui/calibration_wizard.cpp" line="420"/>
         <source>&lt;h3&gt;Gyroscope&lt;/h3&gt;&lt;p&gt;Bias %1 °/s from %2 s of rest.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Gyroskop&lt;/h3&gt;&lt;p&gt;Nullpunkt %1 °/s aus %2 s Ruhe.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="430"/>
+        <location filename="../ui/calibration_wizard.cpp" line="429"/>
         <source>&lt;p&gt;Gain and axes from the turns between the accelerometer&apos;s poses (Tedaldi et al. 2014): scale factors %1 counts per rad/s; axes off their nominal directions %2°.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Verstärkung und Achsen aus den Drehungen zwischen den Lagen des Beschleunigungssensors (Tedaldi et al. 2014): Skalenfaktoren %1 Zähler pro rad/s; Achsen neben ihrer Sollrichtung %2°.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="435"/>
+        <location filename="../ui/calibration_wizard.cpp" line="434"/>
         <source>&lt;p&gt;Gain: nominal, not fitted from the accelerometer&apos;s poses: %1.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Verstärkung: nominal, nicht aus den Lagen des Beschleunigungssensors angepasst: %1.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="440"/>
+        <location filename="../ui/calibration_wizard.cpp" line="439"/>
         <source>&lt;h3&gt;Gyroscope&lt;/h3&gt;&lt;p style=&apos;color:#a33a00&apos;&gt;%1&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Gyroskop&lt;/h3&gt;&lt;p style=&apos;color:#a33a00&apos;&gt;%1&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="450"/>
+        <location filename="../ui/calibration_wizard.cpp" line="449"/>
         <source>&lt;h3&gt;Magnetometer&lt;/h3&gt;&lt;p&gt;Hard iron %1; %2 % of the sphere covered, %3 samples used, %4 rejected.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Magnetometer&lt;/h3&gt;&lt;p&gt;Hard Iron %1; %2 % der Kugel abgedeckt, %3 Messwerte verwendet, %4 verworfen.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="457"/>
+        <location filename="../ui/calibration_wizard.cpp" line="456"/>
         <source>&lt;h3&gt;Magnetometer&lt;/h3&gt;&lt;p style=&apos;color:#a33a00&apos;&gt;%1&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Magnetometer&lt;/h3&gt;&lt;p style=&apos;color:#a33a00&apos;&gt;%1&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="463"/>
+        <location filename="../ui/calibration_wizard.cpp" line="461"/>
         <source>&lt;p&gt;Every step was skipped: the device&apos;s own calibration is used.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Alle Schritte übersprungen: die Kalibrierung des Geräts wird verwendet.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="476"/>
+        <location filename="../ui/calibration_wizard.cpp" line="474"/>
         <source>Warning: %1</source>
         <translation>Warnung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="483"/>
+        <location filename="../ui/calibration_wizard.cpp" line="481"/>
         <source>&lt;p&gt;This is the first calibration of this sensor.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Dies ist die erste Kalibrierung dieses Sensors.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="486"/>
+        <location filename="../ui/calibration_wizard.cpp" line="484"/>
         <source>&lt;h3&gt;Against the previous calibration&lt;/h3&gt;</source>
         <translation>&lt;h3&gt;Gegenüber der vorigen Kalibrierung&lt;/h3&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="489"/>
+        <location filename="../ui/calibration_wizard.cpp" line="487"/>
         <source>&lt;p&gt;Accelerometer: scale changed %1 %, an axis turned up to %2°.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Beschleunigungssensor: Skala um %1 % geändert, eine Achse bis zu %2° gedreht.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="495"/>
+        <location filename="../ui/calibration_wizard.cpp" line="493"/>
         <source>&lt;p&gt;Gyroscope: bias changed %1 rad/s.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Gyroskop: Nullpunkt um %1 rad/s geändert.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="506"/>
+        <location filename="../ui/calibration_wizard.cpp" line="504"/>
         <source>Saved</source>
         <translation>Gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="506"/>
+        <location filename="../ui/calibration_wizard.cpp" line="504"/>
         <source>Not saved: %1</source>
         <translation>Nicht gespeichert: %1</translation>
     </message>
@@ -2497,7 +2517,7 @@
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="124"/>
-        <location filename="../ui/review_page.cpp" line="1072"/>
+        <location filename="../ui/review_page.cpp" line="1075"/>
         <source>Correction refused: %1</source>
         <translation>Korrektur abgelehnt: %1</translation>
     </message>
@@ -2868,7 +2888,7 @@
     <message>
         <location filename="../ui/review_page.cpp" line="621"/>
         <location filename="../ui/review_page.cpp" line="680"/>
-        <location filename="../ui/review_page.cpp" line="1015"/>
+        <location filename="../ui/review_page.cpp" line="1018"/>
         <source>Recording (*.csv)</source>
         <translation>Aufnahme (*.csv)</translation>
     </message>
@@ -2915,7 +2935,7 @@
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="781"/>
-        <location filename="../ui/review_page.cpp" line="864"/>
+        <location filename="../ui/review_page.cpp" line="867"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
@@ -2950,223 +2970,223 @@
         <translation>Kalibrierung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="862"/>
+        <location filename="../ui/review_page.cpp" line="865"/>
         <source>heel strike</source>
         <translation>Fersenaufsatz</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="862"/>
+        <location filename="../ui/review_page.cpp" line="865"/>
         <source>toe-off</source>
         <translation>Zehenablösung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="863"/>
+        <location filename="../ui/review_page.cpp" line="866"/>
         <source>Foot pitch</source>
         <translation>Nickwinkel des Fußes</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="863"/>
+        <location filename="../ui/review_page.cpp" line="866"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="864"/>
+        <location filename="../ui/review_page.cpp" line="867"/>
         <source>Pitch rate</source>
         <translation>Nickrate</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="896"/>
+        <location filename="../ui/review_page.cpp" line="899"/>
         <source> (CV %1 %)</source>
         <translation> (VK %1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="906"/>
+        <location filename="../ui/review_page.cpp" line="909"/>
         <source>paced at &lt;b&gt;%1&lt;/b&gt; steps/min (%2 strides/min), walked at %3</source>
         <translation>Takt &lt;b&gt;%1&lt;/b&gt; Schritte/min (%2 Doppelschritte/min), gegangen mit %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="917"/>
+        <location filename="../ui/review_page.cpp" line="920"/>
         <source>; %1 events moved, %2 strides excluded by you</source>
         <translation>; %1 Ereignisse verschoben, %2 Doppelschritte von Ihnen ausgeschlossen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="927"/>
+        <location filename="../ui/review_page.cpp" line="930"/>
         <source>%1 strides (%2 in the summary)%3</source>
         <translation>%1 Doppelschritte (%2 in der Zusammenfassung)%3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="952"/>
+        <location filename="../ui/review_page.cpp" line="955"/>
         <source>open one foot&apos;s recording first: the other foot&apos;s is compared with it</source>
         <translation>zuerst die Aufnahme eines Fußes öffnen: die des anderen Fußes wird mit ihr verglichen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="884"/>
+        <location filename="../ui/review_page.cpp" line="887"/>
         <source>right foot (triangles)</source>
         <translation>rechter Fuß (Dreiecke)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="884"/>
+        <location filename="../ui/review_page.cpp" line="887"/>
         <source>left foot (triangles)</source>
         <translation>linker Fuß (Dreiecke)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="922"/>
+        <location filename="../ui/review_page.cpp" line="925"/>
         <source>&lt;b&gt;Left foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Linker Fuß&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="922"/>
+        <location filename="../ui/review_page.cpp" line="925"/>
         <source>&lt;b&gt;Right foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Rechter Fuß&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="935"/>
+        <location filename="../ui/review_page.cpp" line="938"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry, step time and double support</source>
         <translation>Aufnahme des anderen Fußes %1 hinzugefügt: Links-rechts-Symmetrie, Schrittzeit und Doppelstandphase</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="938"/>
+        <location filename="../ui/review_page.cpp" line="941"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry of the means (the feet do not keep one rhythm: no step time or double support)</source>
         <translation>Aufnahme des anderen Fußes %1 hinzugefügt: Links-rechts-Symmetrie der Mittelwerte (die Füße halten keinen gemeinsamen Rhythmus: keine Schrittzeit, keine Doppelstandphase)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="942"/>
+        <location filename="../ui/review_page.cpp" line="945"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry of the means (the two recordings are not on one clock: no step time or double support)</source>
         <translation>Aufnahme des anderen Fußes %1 hinzugefügt: Links-rechts-Symmetrie der Mittelwerte (die beiden Aufnahmen laufen nicht auf einer Uhr: keine Schrittzeit, keine Doppelstandphase)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="962"/>
+        <location filename="../ui/review_page.cpp" line="965"/>
         <source>%1 is a %2 recording; the other foot&apos;s (%3) is needed</source>
         <translation>%1 ist eine %2-Aufnahme; die des anderen Fußes (%3) wird gebraucht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="991"/>
+        <location filename="../ui/review_page.cpp" line="994"/>
         <source>add the other foot&apos;s recording first</source>
         <translation>zuerst die Aufnahme des anderen Fußes hinzufügen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1009"/>
+        <location filename="../ui/review_page.cpp" line="1012"/>
         <source>Showing %1; %2 is compared with it</source>
         <translation>%1 wird gezeigt; %2 wird damit verglichen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1014"/>
+        <location filename="../ui/review_page.cpp" line="1017"/>
         <source>The other foot&apos;s recording of this walk</source>
         <translation>Die Aufnahme des anderen Fußes dieses Gangs</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1019"/>
+        <location filename="../ui/review_page.cpp" line="1022"/>
         <source>Other foot</source>
         <translation>Anderer Fuß</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1019"/>
+        <location filename="../ui/review_page.cpp" line="1022"/>
         <source>The other foot&apos;s recording was not used: %1</source>
         <translation>Die Aufnahme des anderen Fußes wurde nicht verwendet: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1026"/>
+        <location filename="../ui/review_page.cpp" line="1029"/>
         <source>&lt;b&gt;Left / right&lt;/b&gt;: %1</source>
         <translation>&lt;b&gt;Links / rechts&lt;/b&gt;: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1061"/>
+        <location filename="../ui/review_page.cpp" line="1064"/>
         <source>select a stride first</source>
         <translation>zuerst einen Doppelschritt wählen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1067"/>
+        <location filename="../ui/review_page.cpp" line="1070"/>
         <source>this stride has no such event</source>
         <translation>dieser Doppelschritt hat dieses Ereignis nicht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1105"/>
+        <location filename="../ui/review_page.cpp" line="1108"/>
         <source>no analysis to report</source>
         <translation>keine Analyse für einen Befund</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1127"/>
+        <location filename="../ui/review_page.cpp" line="1130"/>
         <source>no analysis to export</source>
         <translation>keine Analyse zum Exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1149"/>
+        <location filename="../ui/review_page.cpp" line="1152"/>
         <source>no recording open</source>
         <translation>keine Aufnahme geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1164"/>
+        <location filename="../ui/review_page.cpp" line="1167"/>
         <source>Export the report</source>
         <translation>Befund exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1164"/>
+        <location filename="../ui/review_page.cpp" line="1167"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1168"/>
+        <location filename="../ui/review_page.cpp" line="1171"/>
         <source>Report</source>
         <translation>Befund</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1168"/>
+        <location filename="../ui/review_page.cpp" line="1171"/>
         <source>The report could not be written: %1</source>
         <translation>Der Befund konnte nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1170"/>
+        <location filename="../ui/review_page.cpp" line="1173"/>
         <source>Report written to %1</source>
         <translation>Befund geschrieben nach %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1175"/>
+        <location filename="../ui/review_page.cpp" line="1178"/>
         <source>Export the stride table</source>
         <translation>Doppelschritt-Tabelle exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1175"/>
+        <location filename="../ui/review_page.cpp" line="1178"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1179"/>
+        <location filename="../ui/review_page.cpp" line="1182"/>
         <source>CSV</source>
         <translation>CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1179"/>
+        <location filename="../ui/review_page.cpp" line="1182"/>
         <source>The CSV files could not be written: %1</source>
         <translation>Die CSV-Dateien konnten nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1181"/>
+        <location filename="../ui/review_page.cpp" line="1184"/>
         <source>Stride table and summary written beside %1</source>
         <translation>Doppelschritt-Tabelle und Zusammenfassung neben %1 geschrieben</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1186"/>
+        <location filename="../ui/review_page.cpp" line="1189"/>
         <source>BIDS dataset folder</source>
         <translation>Ordner des BIDS-Datensatzes</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1189"/>
-        <location filename="../ui/review_page.cpp" line="1194"/>
+        <location filename="../ui/review_page.cpp" line="1192"/>
+        <location filename="../ui/review_page.cpp" line="1197"/>
         <source>BIDS</source>
         <translation>BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1189"/>
+        <location filename="../ui/review_page.cpp" line="1192"/>
         <source>Subject label (letters and digits):</source>
         <translation>Probandenkennung (Buchstaben und Ziffern):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1194"/>
+        <location filename="../ui/review_page.cpp" line="1197"/>
         <source>The BIDS files could not be written: %1</source>
         <translation>Die BIDS-Dateien konnten nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1196"/>
+        <location filename="../ui/review_page.cpp" line="1199"/>
         <source>BIDS motion files written to %1</source>
         <translation>BIDS-Motion-Dateien geschrieben nach %1</translation>
     </message>

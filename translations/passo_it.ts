@@ -117,127 +117,147 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="93"/>
+        <location filename="../ui/report/core_text.cpp" line="94"/>
+        <source>the gyroscope reads up to %1 deg/s, beyond what any gyroscope measures (4000 deg/s): are its units right (deg/s written as rad/s)?</source>
+        <translation>il giroscopio legge fino a %1 deg/s, oltre ciò che qualsiasi giroscopio misura (4000 deg/s): le sue unità sono giuste (deg/s scritti come rad/s)?</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="99"/>
+        <source>the header declares %1 Hz but the timestamps are %2 s apart (%3 Hz): is time_s in milliseconds or microseconds?</source>
+        <translation>l&apos;intestazione dichiara %1 Hz ma i tempi distano %2 s (%3 Hz): time_s è in millisecondi o microsecondi?</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="104"/>
+        <source>the header declares %1 Hz but the timestamps are %2 s apart (%3 Hz): is the header&apos;s sample rate right?</source>
+        <translation>l&apos;intestazione dichiara %1 Hz ma i tempi distano %2 s (%3 Hz): la frequenza di campionamento dell&apos;intestazione è giusta?</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="109"/>
+        <source>the samples are %1 s apart (%2 Hz): gait analysis needs 10 Hz at least (is time_s in milliseconds or microseconds?)</source>
+        <translation>i campioni distano %1 s (%2 Hz): l&apos;analisi del cammino richiede almeno 10 Hz (time_s è in millisecondi o microsecondi?)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="114"/>
         <source>the recording is too short to analyse: %1 s (at least %2 s)</source>
         <translation>la registrazione è troppo breve per essere analizzata: %1 s (almeno %2 s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="95"/>
+        <location filename="../ui/report/core_text.cpp" line="116"/>
         <source>too short to analyse: %1 s (at least 3 s of walking)</source>
         <translation>troppo breve per essere analizzata: %1 s (almeno 3 s di cammino)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="97"/>
+        <location filename="../ui/report/core_text.cpp" line="118"/>
         <source>no walking found: the foot never left the ground (only standing?)</source>
         <translation>nessun cammino trovato: il piede non ha mai lasciato il suolo (solo in piedi?)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="99"/>
+        <location filename="../ui/report/core_text.cpp" line="120"/>
         <source>no walking found: the foot never left the ground, and the gyroscope never turns faster than %1 deg/s while the accelerometer shows movement: are its units right (rad/s written as deg/s)?</source>
         <translation>nessun cammino trovato: il piede non ha mai lasciato il suolo, e il giroscopio non ruota mai più veloce di %1 deg/s mentre l&apos;accelerometro mostra movimento: le sue unità sono giuste (rad/s scritti come deg/s)?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="104"/>
+        <location filename="../ui/report/core_text.cpp" line="125"/>
         <source>the sensor stands still for only %1 % of each gait cycle, where a foot stands still through its foot-flat (20-30 %): is the sensor on the thigh or the shank (analyse it with that placement), or has this gait no foot-flat to measure strides from?</source>
         <translation>il sensore resta fermo solo per il %1 % di ogni ciclo del passo, dove un piede resta fermo durante l&apos;appoggio completo (20-30 %): il sensore è sulla coscia o sulla gamba (analizzatelo con quella posizione), o questo cammino non ha un appoggio completo da cui misurare i cicli?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="111"/>
+        <location filename="../ui/report/core_text.cpp" line="132"/>
         <source>no valid stride: a sensor axis was at its limit (saturated) in %1 of %2 swings, so they cannot be tracked: this walk needs a sensor with a wider range</source>
         <translation>nessun ciclo valido: un asse del sensore era al suo limite (saturato) in %1 di %2 oscillazioni, che quindi non si possono seguire: questo cammino richiede un sensore con una portata maggiore</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="116"/>
+        <location filename="../ui/report/core_text.cpp" line="137"/>
         <source>no valid stride found in %1 stance-to-stance movements: is the sensor on a foot, and did the patient walk?</source>
         <translation>nessun ciclo valido trovato in %1 movimenti da appoggio ad appoggio: il sensore è su un piede, e il paziente ha camminato?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="121"/>
+        <location filename="../ui/report/core_text.cpp" line="142"/>
         <source>no valid stride found in %1 stance-to-stance movements, and the gyroscope never turns faster than %2 deg/s while the accelerometer shows movement: are its units right (rad/s written as deg/s)?</source>
         <translation>nessun ciclo valido trovato in %1 movimenti da appoggio ad appoggio, e il giroscopio non ruota mai più veloce di %2 deg/s mentre l&apos;accelerometro mostra movimento: le sue unità sono giuste (rad/s scritti come deg/s)?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="127"/>
+        <location filename="../ui/report/core_text.cpp" line="148"/>
         <source>the movements between the still moments do not rotate about one axis as a foot&apos;s swings do (%1 % about the main axis): is the sensor on a foot?</source>
         <translation>i movimenti tra i momenti di quiete non ruotano attorno a un asse come le oscillazioni di un piede (%1 % attorno all&apos;asse principale): il sensore è su un piede?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="132"/>
+        <location filename="../ui/report/core_text.cpp" line="153"/>
         <source>the foot never stands still: the gyroscope never reads under %1 deg/s, where a sensor at rest reads about 0: are the columns right (the accelerometer&apos;s in the gyroscope&apos;s?), or its bias?</source>
         <translation>il piede non resta mai fermo: il giroscopio non legge mai meno di %1 deg/s, dove un sensore a riposo legge circa 0: le colonne sono giuste (quelle dell&apos;accelerometro al posto di quelle del giroscopio?), o il suo offset?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="137"/>
+        <location filename="../ui/report/core_text.cpp" line="158"/>
         <source>the foot never stands still: no zero-velocity period (is the sensor on a foot?)</source>
         <translation>il piede non resta mai fermo: nessun periodo a velocità nulla (il sensore è su un piede?)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="140"/>
+        <location filename="../ui/report/core_text.cpp" line="161"/>
         <source>the accelerometer reads %1 g (%2 m/s^2) while the gyroscope shows the sensor at rest, where it must read 1 g: are the recording&apos;s units or its calibration right?</source>
         <translation>l&apos;accelerometro legge %1 g (%2 m/s^2) mentre il giroscopio mostra il sensore a riposo, dove deve leggere 1 g: le unità della registrazione o la sua calibrazione sono giuste?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="145"/>
+        <location filename="../ui/report/core_text.cpp" line="166"/>
         <source>does not move like a lower back: its angular rate reaches %1 deg/s (99th percentile; a trunk turns below %2 deg/s): is the sensor on a foot or a leg?</source>
         <translation>non si muove come una zona lombare: la sua velocità angolare raggiunge %1 deg/s (99° percentile; un tronco ruota sotto %2 deg/s): il sensore è su un piede o su una gamba?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="150"/>
+        <location filename="../ui/report/core_text.cpp" line="171"/>
         <source>no walking found: no %1 steps in a row (a lower-back sensor shows a loading peak at each heel strike)</source>
         <translation>nessun cammino trovato: nessuna sequenza di %1 passi (un sensore lombare mostra un picco di carico a ogni contatto del tallone)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="155"/>
+        <location filename="../ui/report/core_text.cpp" line="176"/>
         <source>does not move like a shank: %1 % of its rotation is about the vertical, as a trunk turns (a leg swings about a horizontal axis): is the sensor on the lower back?</source>
         <translation>non si muove come una gamba: il %1 % della sua rotazione è attorno alla verticale, come ruota un tronco (una gamba oscilla attorno a un asse orizzontale): il sensore è sulla zona lombare?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="161"/>
+        <location filename="../ui/report/core_text.cpp" line="182"/>
         <source>does not move like a thigh: %1 % of its rotation is about the vertical, as a trunk turns (a leg swings about a horizontal axis): is the sensor on the lower back?</source>
         <translation>non si muove come una coscia: il %1 % della sua rotazione è attorno alla verticale, come ruota un tronco (una gamba oscilla attorno a un asse orizzontale): il sensore è sulla zona lombare?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="167"/>
+        <location filename="../ui/report/core_text.cpp" line="188"/>
         <source>does not move like a shank: only %1 % of its rotation is about one axis (a leg&apos;s swing is): is the sensor on the leg?</source>
         <translation>non si muove come una gamba: solo il %1 % della sua rotazione è attorno a un asse (come l&apos;oscillazione di una gamba): il sensore è sulla gamba?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="172"/>
+        <location filename="../ui/report/core_text.cpp" line="193"/>
         <source>does not move like a thigh: only %1 % of its rotation is about one axis (a leg&apos;s swing is): is the sensor on the leg?</source>
         <translation>non si muove come una coscia: solo il %1 % della sua rotazione è attorno a un asse (come l&apos;oscillazione di una gamba): il sensore è sulla gamba?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="177"/>
+        <location filename="../ui/report/core_text.cpp" line="198"/>
         <source>no walking found: fewer than three swings in a row (a sensor on the shank shows one fast sagittal rotation at each swing)</source>
         <translation>nessun cammino trovato: meno di tre oscillazioni di seguito (un sensore sulla gamba mostra una rotazione sagittale rapida a ogni oscillazione)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="182"/>
+        <location filename="../ui/report/core_text.cpp" line="203"/>
         <source>no walking found: fewer than three swings in a row (a sensor on the thigh shows one fast sagittal rotation at each swing)</source>
         <translation>nessun cammino trovato: meno di tre oscillazioni di seguito (un sensore sulla coscia mostra una rotazione sagittale rapida a ogni oscillazione)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="188"/>
+        <location filename="../ui/report/core_text.cpp" line="209"/>
         <source>the pose at %1 s does not fit the calibration (|f| - g = %2 m/s^2): was the sensor still?</source>
         <translation>la posa a %1 s non concorda con la calibrazione (|f| - g = %2 m/s^2): il sensore era fermo?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="192"/>
+        <location filename="../ui/report/core_text.cpp" line="213"/>
         <source>the gyro bias changed by %1 deg/s during the session: let the sensor warm up and calibrate again</source>
         <translation>l&apos;offset del giroscopio è cambiato di %1 deg/s durante la sessione: lasciate scaldare il sensore e calibrate di nuovo</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="197"/>
+        <location filename="../ui/report/core_text.cpp" line="218"/>
         <source>turns were found about some axes only: gain left at the nominal value</source>
         <translation>rotazioni trovate solo attorno ad alcuni assi: guadagno lasciato al valore nominale</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="199"/>
+        <location filename="../ui/report/core_text.cpp" line="220"/>
         <source>the magnetometer could not be aligned with the accelerometer (too few slow moments): headings may be off by the axes&apos; misalignment</source>
         <translation>non è stato possibile allineare il magnetometro con l&apos;accelerometro (troppo pochi momenti lenti): le direzioni possono essere sbagliate del disallineamento degli assi</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="204"/>
+        <location filename="../ui/report/core_text.cpp" line="225"/>
         <source>%n sample(s) were rejected as disturbed: calibrate away from metal and electronics</source>
         <translation>
             <numerusform>%n campione è stato scartato perché disturbato: calibrate lontano da metalli ed elettronica</numerusform>
@@ -245,107 +265,107 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="208"/>
+        <location filename="../ui/report/core_text.cpp" line="229"/>
         <source>free-hand calibration needs at least 9 static poses, found %1</source>
         <translation>la calibrazione a mano libera richiede almeno 9 pose statiche, trovate %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="210"/>
+        <location filename="../ui/report/core_text.cpp" line="231"/>
         <source>the gyro was never still long enough: %1 s of rest found in %2 s, at least %3 s needed</source>
         <translation>il giroscopio non è mai rimasto fermo abbastanza a lungo: %1 s di riposo trovati in %2 s, ne servono almeno %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="214"/>
+        <location filename="../ui/report/core_text.cpp" line="235"/>
         <source>the session has no magnetometer columns (mag_x, mag_y, mag_z)</source>
         <translation>la sessione non ha colonne del magnetometro (mag_x, mag_y, mag_z)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="216"/>
+        <location filename="../ui/report/core_text.cpp" line="237"/>
         <source>too few magnetometer samples for a calibration: %1, at least %2 needed</source>
         <translation>troppo pochi campioni del magnetometro per una calibrazione: %1, ne servono almeno %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="218"/>
+        <location filename="../ui/report/core_text.cpp" line="239"/>
         <source>the rotation covered only %1 % of the sphere (at least %2 % needed, %3 samples over %4 s): turn the sensor through every orientation and calibrate again</source>
         <translation>la rotazione ha coperto solo il %1 % della sfera (ne serve almeno il %2 %, %3 campioni in %4 s): ruotate il sensore in ogni orientamento e calibrate di nuovo</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="223"/>
+        <location filename="../ui/report/core_text.cpp" line="245"/>
         <source>the rotation stayed mostly in one plane (%1 s looked at): tilt the sensor through every orientation, not only about one axis</source>
         <translation>la rotazione è rimasta per lo più in un piano (%1 s esaminati): inclinate il sensore in ogni orientamento, non solo attorno a un asse</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="228"/>
+        <location filename="../ui/report/core_text.cpp" line="250"/>
         <source>the magnetometer never changed: no rotation in the session</source>
         <translation>il magnetometro non è mai cambiato: nessuna rotazione nella sessione</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="230"/>
+        <location filename="../ui/report/core_text.cpp" line="252"/>
         <source>the magnetometer samples do not lie on an ellipsoid</source>
         <translation>i campioni del magnetometro non giacciono su un ellissoide</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="232"/>
+        <location filename="../ui/report/core_text.cpp" line="254"/>
         <source>the moves between the poses do not turn the sensor about every axis (turn it over different edges between the poses)</source>
         <translation>i movimenti tra le pose non ruotano il sensore attorno a ogni asse (giratelo su spigoli diversi tra le pose)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="237"/>
+        <location filename="../ui/report/core_text.cpp" line="259"/>
         <source>the gyro&apos;s turns and the accelerometer&apos;s gravity disagree by %1 deg RMS over the %2 moves between the poses (at most %3): a pose not still, or an accelerometer calibrated from too few poses</source>
         <translation>le rotazioni del giroscopio e la gravità dell&apos;accelerometro differiscono di %1 deg RMS sui %2 movimenti tra le pose (al massimo %3): una posa non ferma, o un accelerometro calibrato da troppo poche pose</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="243"/>
+        <location filename="../ui/report/core_text.cpp" line="265"/>
         <source>%1 moves between still poses turned the sensor by 20 deg or more; %2 are needed (six faces alone give five: add the edges)</source>
         <translation>%1 movimenti tra pose ferme hanno ruotato il sensore di 20 deg o più; ne servono %2 (le sei facce da sole ne danno cinque: aggiungete gli spigoli)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="249"/>
+        <location filename="../ui/report/core_text.cpp" line="271"/>
         <source>sagittal angular rate: mid-swing peaks, contacts at the minima around them (Aminian et al. 2002; Salarian et al. 2004)</source>
         <translation>velocità angolare sagittale: picchi di metà oscillazione, contatti ai minimi attorno a essi (Aminian et al. 2002; Salarian et al. 2004)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="254"/>
+        <location filename="../ui/report/core_text.cpp" line="276"/>
         <source>vertical acceleration loading peaks (Zijlstra and Hof 2003; McCamley et al. 2012)</source>
         <translation>picchi di carico dell&apos;accelerazione verticale (Zijlstra e Hof 2003; McCamley et al. 2012)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="256"/>
+        <location filename="../ui/report/core_text.cpp" line="278"/>
         <source>sagittal angular rate (rad/s)</source>
         <translation>velocità angolare sagittale (rad/s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="257"/>
+        <location filename="../ui/report/core_text.cpp" line="279"/>
         <source>vertical acceleration (m/s^2)</source>
         <translation>accelerazione verticale (m/s^2)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="259"/>
+        <location filename="../ui/report/core_text.cpp" line="281"/>
         <source>thigh pendulum (Miyazaki 1997), L = %1 m, K = %2</source>
         <translation>pendolo della coscia (Miyazaki 1997), L = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="261"/>
+        <location filename="../ui/report/core_text.cpp" line="283"/>
         <source>leg pendulum over stance from the shank&apos;s excursion, L = %1 m, K = %2</source>
         <translation>pendolo della gamba in appoggio dall&apos;escursione della gamba, L = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="263"/>
+        <location filename="../ui/report/core_text.cpp" line="285"/>
         <source>thigh and shank double segment (Aminian et al. 2002), thigh %1 m, shank %2 m, K = %3</source>
         <translation>doppio segmento coscia e gamba (Aminian et al. 2002), coscia %1 m, gamba %2 m, K = %3</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="267"/>
+        <location filename="../ui/report/core_text.cpp" line="289"/>
         <source>inverted pendulum (Zijlstra and Hof 2003), l = %1 m, K = %2</source>
         <translation>pendolo inverso (Zijlstra e Hof 2003), l = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="269"/>
+        <location filename="../ui/report/core_text.cpp" line="291"/>
         <source>peak-to-peak vertical acceleration (Fang et al. 2005), K = %1</source>
         <translation>accelerazione verticale picco-picco (Fang et al. 2005), K = %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="271"/>
+        <location filename="../ui/report/core_text.cpp" line="293"/>
         <source>personal speed regression L = %1 V + %2 m (the seed&apos;s walking-speed calibration), from each stride&apos;s time</source>
         <translation>regressione personale sulla velocità L = %1 V + %2 m (la calibrazione della velocità di cammino della lezione), dalla durata di ogni ciclo</translation>
     </message>
@@ -1373,7 +1393,7 @@
 <context>
     <name>passo::CalibrationWizard</name>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="519"/>
+        <location filename="../ui/calibration_wizard.cpp" line="517"/>
         <source>Calibration</source>
         <translation>Calibrazione</translation>
     </message>
@@ -2388,72 +2408,72 @@
         <translation>&lt;h3&gt;Accelerometro&lt;/h3&gt;&lt;p style=&apos;color:#a33a00&apos;&gt;%1&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="421"/>
+        <location filename="../ui/calibration_wizard.cpp" line="420"/>
         <source>&lt;h3&gt;Gyroscope&lt;/h3&gt;&lt;p&gt;Bias %1 °/s from %2 s of rest.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Giroscopio&lt;/h3&gt;&lt;p&gt;Offset %1 °/s da %2 s di riposo.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="430"/>
+        <location filename="../ui/calibration_wizard.cpp" line="429"/>
         <source>&lt;p&gt;Gain and axes from the turns between the accelerometer&apos;s poses (Tedaldi et al. 2014): scale factors %1 counts per rad/s; axes off their nominal directions %2°.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Guadagno e assi dalle rotazioni tra le pose dell&apos;accelerometro (Tedaldi et al. 2014): fattori di scala %1 conteggi per rad/s; assi fuori dalla direzione nominale di %2°.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="435"/>
+        <location filename="../ui/calibration_wizard.cpp" line="434"/>
         <source>&lt;p&gt;Gain: nominal, not fitted from the accelerometer&apos;s poses: %1.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Guadagno: nominale, non stimato dalle pose dell&apos;accelerometro: %1.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="440"/>
+        <location filename="../ui/calibration_wizard.cpp" line="439"/>
         <source>&lt;h3&gt;Gyroscope&lt;/h3&gt;&lt;p style=&apos;color:#a33a00&apos;&gt;%1&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Giroscopio&lt;/h3&gt;&lt;p style=&apos;color:#a33a00&apos;&gt;%1&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="450"/>
+        <location filename="../ui/calibration_wizard.cpp" line="449"/>
         <source>&lt;h3&gt;Magnetometer&lt;/h3&gt;&lt;p&gt;Hard iron %1; %2 % of the sphere covered, %3 samples used, %4 rejected.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Magnetometro&lt;/h3&gt;&lt;p&gt;Hard iron %1; %2 % della sfera coperta, %3 campioni usati, %4 scartati.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="457"/>
+        <location filename="../ui/calibration_wizard.cpp" line="456"/>
         <source>&lt;h3&gt;Magnetometer&lt;/h3&gt;&lt;p style=&apos;color:#a33a00&apos;&gt;%1&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Magnetometro&lt;/h3&gt;&lt;p style=&apos;color:#a33a00&apos;&gt;%1&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="463"/>
+        <location filename="../ui/calibration_wizard.cpp" line="461"/>
         <source>&lt;p&gt;Every step was skipped: the device&apos;s own calibration is used.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Ogni passaggio è stato saltato: si usa la calibrazione del dispositivo.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="476"/>
+        <location filename="../ui/calibration_wizard.cpp" line="474"/>
         <source>Warning: %1</source>
         <translation>Avviso: %1</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="483"/>
+        <location filename="../ui/calibration_wizard.cpp" line="481"/>
         <source>&lt;p&gt;This is the first calibration of this sensor.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Questa è la prima calibrazione di questo sensore.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="486"/>
+        <location filename="../ui/calibration_wizard.cpp" line="484"/>
         <source>&lt;h3&gt;Against the previous calibration&lt;/h3&gt;</source>
         <translation>&lt;h3&gt;Rispetto alla calibrazione precedente&lt;/h3&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="489"/>
+        <location filename="../ui/calibration_wizard.cpp" line="487"/>
         <source>&lt;p&gt;Accelerometer: scale changed %1 %, an axis turned up to %2°.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Accelerometro: scala cambiata del %1 %, un asse ruotato fino a %2°.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="495"/>
+        <location filename="../ui/calibration_wizard.cpp" line="493"/>
         <source>&lt;p&gt;Gyroscope: bias changed %1 rad/s.&lt;/p&gt;</source>
         <translation>&lt;p&gt;Giroscopio: offset cambiato di %1 rad/s.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="506"/>
+        <location filename="../ui/calibration_wizard.cpp" line="504"/>
         <source>Saved</source>
         <translation>Salvato</translation>
     </message>
     <message>
-        <location filename="../ui/calibration_wizard.cpp" line="506"/>
+        <location filename="../ui/calibration_wizard.cpp" line="504"/>
         <source>Not saved: %1</source>
         <translation>Non salvato: %1</translation>
     </message>
@@ -2497,7 +2517,7 @@
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="124"/>
-        <location filename="../ui/review_page.cpp" line="1072"/>
+        <location filename="../ui/review_page.cpp" line="1075"/>
         <source>Correction refused: %1</source>
         <translation>Correzione rifiutata: %1</translation>
     </message>
@@ -2868,7 +2888,7 @@
     <message>
         <location filename="../ui/review_page.cpp" line="621"/>
         <location filename="../ui/review_page.cpp" line="680"/>
-        <location filename="../ui/review_page.cpp" line="1015"/>
+        <location filename="../ui/review_page.cpp" line="1018"/>
         <source>Recording (*.csv)</source>
         <translation>Registrazione (*.csv)</translation>
     </message>
@@ -2915,7 +2935,7 @@
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="781"/>
-        <location filename="../ui/review_page.cpp" line="864"/>
+        <location filename="../ui/review_page.cpp" line="867"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
@@ -2950,223 +2970,223 @@
         <translation>calibrazione: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="862"/>
+        <location filename="../ui/review_page.cpp" line="865"/>
         <source>heel strike</source>
         <translation>contatto del tallone</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="862"/>
+        <location filename="../ui/review_page.cpp" line="865"/>
         <source>toe-off</source>
         <translation>distacco</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="863"/>
+        <location filename="../ui/review_page.cpp" line="866"/>
         <source>Foot pitch</source>
         <translation>Beccheggio del piede</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="863"/>
+        <location filename="../ui/review_page.cpp" line="866"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="864"/>
+        <location filename="../ui/review_page.cpp" line="867"/>
         <source>Pitch rate</source>
         <translation>Velocità di beccheggio</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="896"/>
+        <location filename="../ui/review_page.cpp" line="899"/>
         <source> (CV %1 %)</source>
         <translation> (CV %1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="906"/>
+        <location filename="../ui/review_page.cpp" line="909"/>
         <source>paced at &lt;b&gt;%1&lt;/b&gt; steps/min (%2 strides/min), walked at %3</source>
         <translation>ritmo imposto &lt;b&gt;%1&lt;/b&gt; passi/min (%2 cicli/min), camminato a %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="917"/>
+        <location filename="../ui/review_page.cpp" line="920"/>
         <source>; %1 events moved, %2 strides excluded by you</source>
         <translation>; %1 eventi spostati, %2 cicli esclusi da te</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="927"/>
+        <location filename="../ui/review_page.cpp" line="930"/>
         <source>%1 strides (%2 in the summary)%3</source>
         <translation>%1 cicli (%2 nel riepilogo)%3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="952"/>
+        <location filename="../ui/review_page.cpp" line="955"/>
         <source>open one foot&apos;s recording first: the other foot&apos;s is compared with it</source>
         <translation>aprite prima la registrazione di un piede: quella dell&apos;altro piede è confrontata con essa</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="884"/>
+        <location filename="../ui/review_page.cpp" line="887"/>
         <source>right foot (triangles)</source>
         <translation>piede destro (triangoli)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="884"/>
+        <location filename="../ui/review_page.cpp" line="887"/>
         <source>left foot (triangles)</source>
         <translation>piede sinistro (triangoli)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="922"/>
+        <location filename="../ui/review_page.cpp" line="925"/>
         <source>&lt;b&gt;Left foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Piede sinistro&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="922"/>
+        <location filename="../ui/review_page.cpp" line="925"/>
         <source>&lt;b&gt;Right foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Piede destro&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="935"/>
+        <location filename="../ui/review_page.cpp" line="938"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry, step time and double support</source>
         <translation>Registrazione dell&apos;altro piede %1 aggiunta: simmetria sinistra-destra, durata del passo e doppio appoggio</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="938"/>
+        <location filename="../ui/review_page.cpp" line="941"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry of the means (the feet do not keep one rhythm: no step time or double support)</source>
         <translation>Registrazione dell&apos;altro piede %1 aggiunta: simmetria sinistra-destra delle medie (i piedi non tengono un unico ritmo: niente durata del passo né doppio appoggio)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="942"/>
+        <location filename="../ui/review_page.cpp" line="945"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry of the means (the two recordings are not on one clock: no step time or double support)</source>
         <translation>Registrazione dell&apos;altro piede %1 aggiunta: simmetria sinistra-destra delle medie (le due registrazioni non sono su un unico orologio: niente durata del passo né doppio appoggio)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="962"/>
+        <location filename="../ui/review_page.cpp" line="965"/>
         <source>%1 is a %2 recording; the other foot&apos;s (%3) is needed</source>
         <translation>%1 è una registrazione %2; serve quella dell&apos;altro piede (%3)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="991"/>
+        <location filename="../ui/review_page.cpp" line="994"/>
         <source>add the other foot&apos;s recording first</source>
         <translation>aggiungi prima la registrazione dell&apos;altro piede</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1009"/>
+        <location filename="../ui/review_page.cpp" line="1012"/>
         <source>Showing %1; %2 is compared with it</source>
         <translation>Mostrato %1; %2 è confrontato con esso</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1014"/>
+        <location filename="../ui/review_page.cpp" line="1017"/>
         <source>The other foot&apos;s recording of this walk</source>
         <translation>La registrazione dell&apos;altro piede di questo cammino</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1019"/>
+        <location filename="../ui/review_page.cpp" line="1022"/>
         <source>Other foot</source>
         <translation>Altro piede</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1019"/>
+        <location filename="../ui/review_page.cpp" line="1022"/>
         <source>The other foot&apos;s recording was not used: %1</source>
         <translation>La registrazione dell&apos;altro piede non è stata usata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1026"/>
+        <location filename="../ui/review_page.cpp" line="1029"/>
         <source>&lt;b&gt;Left / right&lt;/b&gt;: %1</source>
         <translation>&lt;b&gt;Sinistra / destra&lt;/b&gt;: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1061"/>
+        <location filename="../ui/review_page.cpp" line="1064"/>
         <source>select a stride first</source>
         <translation>seleziona prima un ciclo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1067"/>
+        <location filename="../ui/review_page.cpp" line="1070"/>
         <source>this stride has no such event</source>
         <translation>questo ciclo non ha questo evento</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1105"/>
+        <location filename="../ui/review_page.cpp" line="1108"/>
         <source>no analysis to report</source>
         <translation>nessuna analisi da refertare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1127"/>
+        <location filename="../ui/review_page.cpp" line="1130"/>
         <source>no analysis to export</source>
         <translation>nessuna analisi da esportare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1149"/>
+        <location filename="../ui/review_page.cpp" line="1152"/>
         <source>no recording open</source>
         <translation>nessuna registrazione aperta</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1164"/>
+        <location filename="../ui/review_page.cpp" line="1167"/>
         <source>Export the report</source>
         <translation>Esporta il referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1164"/>
+        <location filename="../ui/review_page.cpp" line="1167"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1168"/>
+        <location filename="../ui/review_page.cpp" line="1171"/>
         <source>Report</source>
         <translation>Referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1168"/>
+        <location filename="../ui/review_page.cpp" line="1171"/>
         <source>The report could not be written: %1</source>
         <translation>Impossibile scrivere il referto: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1170"/>
+        <location filename="../ui/review_page.cpp" line="1173"/>
         <source>Report written to %1</source>
         <translation>Referto scritto in %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1175"/>
+        <location filename="../ui/review_page.cpp" line="1178"/>
         <source>Export the stride table</source>
         <translation>Esporta la tabella dei cicli</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1175"/>
+        <location filename="../ui/review_page.cpp" line="1178"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1179"/>
+        <location filename="../ui/review_page.cpp" line="1182"/>
         <source>CSV</source>
         <translation>CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1179"/>
+        <location filename="../ui/review_page.cpp" line="1182"/>
         <source>The CSV files could not be written: %1</source>
         <translation>Impossibile scrivere i file CSV: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1181"/>
+        <location filename="../ui/review_page.cpp" line="1184"/>
         <source>Stride table and summary written beside %1</source>
         <translation>Tabella dei cicli e riepilogo scritti accanto a %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1186"/>
+        <location filename="../ui/review_page.cpp" line="1189"/>
         <source>BIDS dataset folder</source>
         <translation>Cartella del dataset BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1189"/>
-        <location filename="../ui/review_page.cpp" line="1194"/>
+        <location filename="../ui/review_page.cpp" line="1192"/>
+        <location filename="../ui/review_page.cpp" line="1197"/>
         <source>BIDS</source>
         <translation>BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1189"/>
+        <location filename="../ui/review_page.cpp" line="1192"/>
         <source>Subject label (letters and digits):</source>
         <translation>Etichetta del soggetto (lettere e cifre):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1194"/>
+        <location filename="../ui/review_page.cpp" line="1197"/>
         <source>The BIDS files could not be written: %1</source>
         <translation>Impossibile scrivere i file BIDS: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1196"/>
+        <location filename="../ui/review_page.cpp" line="1199"/>
         <source>BIDS motion files written to %1</source>
         <translation>File BIDS motion scritti in %1</translation>
     </message>

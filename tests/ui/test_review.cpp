@@ -28,6 +28,7 @@
 #include <QValueAxis>
 
 #include <cmath>
+#include <numbers>
 
 #include "core_text.h"
 #include "estimation/accel_calibration.h"
@@ -1161,8 +1162,9 @@ class ReviewTest : public QObject {
       withHeight.pendulumLength_m = 0.95;
       keep(analyzeWaist(*toSi(*trunk), withHeight));
     }
-    // And the refusals: a walk too short, a foot only standing, a shank read as a foot, a foot read as a
-    // lower back, a lower back read as a shank.
+    // And the refusals: a gyroscope in the wrong units, times in milliseconds (with a header's rate and
+    // without), a walk too short, a foot only standing, a shank read as a foot, a foot read as a lower back,
+    // a lower back read as a shank.
     auto refused = [&](const auto& analysis) {
       QVERIFY(!analysis);
       warnings.push_back(analysis.error().message);
@@ -1178,6 +1180,14 @@ class ReviewTest : public QObject {
       standing.acc.emplace_back(0.01 * std::sin(k), 0, 9.81);
       standing.gyr.emplace_back(0, 0.001 * std::cos(k), 0);
     }
+    Recording degrees = *loop, milliseconds = *loop, undeclared = *loop;
+    for (Eigen::Vector3d& w : degrees.gyr) w *= 180 / std::numbers::pi;  // deg/s read as rad/s
+    for (double& t : milliseconds.time_s) t *= 1000;
+    undeclared.headerSampleRateHz.reset();
+    for (double& t : undeclared.time_s) t *= 1000;
+    refused(analyzeFoot(degrees));
+    refused(analyzeFoot(milliseconds));
+    refused(analyzeFoot(undeclared));
     refused(analyzeFoot(brief));
     refused(analyzeFoot(standing));
     refused(analyzeFoot(*shankSi));
@@ -1203,13 +1213,26 @@ class ReviewTest : public QObject {
       noMag.mag.clear();
       refused(calibrateMagnetometer(noMag));
     }
-    for (const char* expected :
-         {"short hole(s)", "gap(s) over", "the accelerometer reads 1.05", "the magnetometer has no calibration",
-          "the last line is incomplete", "the pendulum model needs the leg length", "general constant K = 1",
-          "leg pendulum over stance", "mid-swing peaks", "too short to analyse", "the foot never left the ground",
-          "no valid stride found", "does not move like a lower back", "does not move like a shank",
-          "does not fit the calibration", "the gyro was never still long enough",
-          "the session has no magnetometer columns"}) {
+    for (const char* expected : {"short hole(s)",
+                                 "gap(s) over",
+                                 "the accelerometer reads 1.05",
+                                 "the magnetometer has no calibration",
+                                 "the last line is incomplete",
+                                 "the pendulum model needs the leg length",
+                                 "general constant K = 1",
+                                 "leg pendulum over stance",
+                                 "mid-swing peaks",
+                                 "too short to analyse",
+                                 "the foot never left the ground",
+                                 "no valid stride found",
+                                 "does not move like a lower back",
+                                 "does not move like a shank",
+                                 "does not fit the calibration",
+                                 "the gyro was never still long enough",
+                                 "the session has no magnetometer columns",
+                                 "beyond what any gyroscope measures",
+                                 "is time_s in milliseconds or microseconds",
+                                 "gait analysis needs 10 Hz at least"}) {
       QVERIFY2(std::any_of(warnings.begin(), warnings.end(),
                            [&](const std::string& w) { return w.find(expected) != std::string::npos; }),
                expected);

@@ -88,7 +88,29 @@ const KnownSentence kKnown[] = {
      QT_TRANSLATE_N_NOOP("CoreText",
                          "%n sample(s) of '%1' with empty or NaN cells left out (lost samples: holes in the timing)"),
      true},
-    // Why a recording has no analysis (the refusals a clinician meets: the wrong placement, no walking).
+    // Why a recording has no analysis (the refusals a clinician meets: the units, the wrong placement, no
+    // walking).
+    {R"(the gyroscope reads up to (\d+) deg/s, beyond what any gyroscope measures \(4000 deg/s\): are its units right \(deg/s written as rad/s\)\?)",
+     QT_TRANSLATE_NOOP("CoreText",
+                       "the gyroscope reads up to %1 deg/s, beyond what any gyroscope measures (4000 deg/s): are its "
+                       "units right (deg/s written as rad/s)?"),
+     false},
+    {R"(the header declares # Hz but the timestamps are # s apart \(# Hz\): is time_s in milliseconds or microseconds\?)",
+     QT_TRANSLATE_NOOP("CoreText",
+                       "the header declares %1 Hz but the timestamps are %2 s apart (%3 Hz): is time_s in milliseconds "
+                       "or microseconds?"),
+     false},
+    {R"(the header declares # Hz but the timestamps are # s apart \(# Hz\): is the header's sample rate right\?)",
+     QT_TRANSLATE_NOOP(
+         "CoreText",
+         "the header declares %1 Hz but the timestamps are %2 s apart (%3 Hz): is the header's sample rate "
+         "right?"),
+     false},
+    {R"(the samples are # s apart \(# Hz\): gait analysis needs 10 Hz at least \(is time_s in milliseconds or microseconds\?\))",
+     QT_TRANSLATE_NOOP("CoreText",
+                       "the samples are %1 s apart (%2 Hz): gait analysis needs 10 Hz at least (is time_s in "
+                       "milliseconds or microseconds?)"),
+     false},
     {R"(the recording is too short to analyse: # s \(at least # s\))",
      QT_TRANSLATE_NOOP("CoreText", "the recording is too short to analyse: %1 s (at least %2 s)"), false},
     {R"(too short to analyse: # s \(at least 3 s of walking\))",
