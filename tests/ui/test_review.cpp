@@ -1255,6 +1255,17 @@ class ReviewTest : public QObject {
                  QStringLiteral("16 brevi lacune nella registrazione (sotto 0.1 s: campioni persi), integrate"));
       }
       QCOMPARE(CoreText::of("a warning no table knows"), QStringLiteral("a warning no table knows"));
+      // A sentence carrying a file's own text (a cut-off file's name, a vendor export's sensor label) as long
+      // as a hostile file makes it: translated, not a crash (libstdc++'s std::regex, which recursed once a
+      // character, overflowed the stack here).
+      const std::string longName(200000, 'x');
+      const std::string longWarning = longName + ":3: the last line is incomplete (file cut off?) and was ignored";
+      const QString longTranslated = CoreText::of(longWarning);
+      QVERIFY(longTranslated.startsWith(QString::fromStdString(longName)) &&
+              longTranslated != QString::fromStdString(longWarning));
+      const std::string usualName =
+          std::string(200, 'x') + ".csv:3: the last line is incomplete (file cut off?) and was ignored";
+      QVERIFY(CoreText::of(usualName) != QString::fromStdString(usualName));
       QCoreApplication::removeTranslator(&translator);
     }
   }

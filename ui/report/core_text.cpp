@@ -1,6 +1,8 @@
 #include "core_text.h"
 
-#include <regex>
+#include <QRegularExpression>
+
+#include <vector>
 
 namespace passo {
 
@@ -297,41 +299,34 @@ const KnownSentence kKnown[] = {
      false},
 };
 
-// The pattern with each '#' a captured number.
-std::regex compiled(const char* pattern) {
-  std::string p;
-  for (const char* c = pattern; *c; ++c) {
-    if (*c == '#') {
-      p += kNumber;
-    } else {
-      p += *c;
-    }
-  }
-  return std::regex(p);
+// The pattern with each '#' a captured number, matched whole.
+QRegularExpression compiled(const char* pattern) {
+  QString p;
+  for (const char* c = pattern; *c; ++c) p += *c == '#' ? QString::fromLatin1(kNumber) : QString(QChar::fromLatin1(*c));
+  return QRegularExpression(QRegularExpression::anchoredPattern(p));
 }
 
 }  // namespace
 
 QString CoreText::of(const std::string& sentence) {
-  static const std::vector<std::regex> patterns = [] {
-    std::vector<std::regex> out;
+  static const std::vector<QRegularExpression> patterns = [] {
+    std::vector<QRegularExpression> out;
     for (const KnownSentence& k : kKnown) out.push_back(compiled(k.pattern));
     return out;
   }();
+  const QString english = QString::fromStdString(sentence);
   for (std::size_t i = 0; i < patterns.size(); ++i) {
-    std::smatch m;
-    if (!std::regex_match(sentence, m, patterns[i])) continue;
+    const QRegularExpressionMatch m = patterns[i].match(english);
+    if (!m.hasMatch()) continue;
     const KnownSentence& k = kKnown[i];
-    const int n = k.counted ? std::stoi(m[1].str()) : -1;
+    const int n = k.counted ? m.captured(1).toInt() : -1;
     QString text = QCoreApplication::translate("CoreText", k.text, nullptr, n);
     // Untranslated (English): the core's own words, not the template's "(s)".
-    if (text == QString::fromUtf8(k.text).replace(QStringLiteral("%n"), QString::number(n))) {
-      return QString::fromStdString(sentence);
-    }
-    for (std::size_t g = k.counted ? 2 : 1; g < m.size(); ++g) text = text.arg(QString::fromStdString(m[g].str()));
+    if (text == QString::fromUtf8(k.text).replace(QStringLiteral("%n"), QString::number(n))) return english;
+    for (int g = k.counted ? 2 : 1; g <= m.lastCapturedIndex(); ++g) text = text.arg(m.captured(g));
     return text;
   }
-  return QString::fromStdString(sentence);
+  return english;
 }
 
 }  // namespace passo
