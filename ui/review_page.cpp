@@ -801,6 +801,7 @@ bool ReviewPage::openRecordingAs(const QString& path, const QString& placementWi
   m_segment.reset();
   m_thigh.reset();
   m_otherFoot.reset();
+  m_pathViewAsLeft = QImage();  // another walk's path
   m_otherFootCorrections = {};
   m_context.otherFootRecording.clear();
   m_symmetry.clear();
@@ -837,6 +838,12 @@ bool ReviewPage::openRecordingAs(const QString& path, const QString& placementWi
   m_lastOpenS = static_cast<double>(timer.nsecsElapsed()) * 1e-9;
   emit recordingOpened(path);
   return true;
+}
+
+void ReviewPage::hideEvent(QHideEvent* event) {
+  // The view the clinician turned the path to, for the report saved from the next step.
+  if (m_pathView->isValid() && m_pathView->pathPointCount() > 0) m_pathViewAsLeft = m_pathView->grabFramebuffer();
+  QWidget::hideEvent(event);
 }
 
 // Every view from the session's (corrected) analysis.
@@ -1116,7 +1123,7 @@ bool ReviewPage::exportPdf(const QString& path, QString* error) {
     context.otherFootOffset_s = m_otherFoot->offset_s;
   }
   // The 3D view as the clinician left it; without an OpenGL context the report draws a top view.
-  if (m_pathView->isValid() && m_pathView->isVisible()) context.path3d = m_pathView->grabFramebuffer();
+  context.path3d = m_pathView->isValid() && m_pathView->isVisible() ? m_pathView->grabFramebuffer() : m_pathViewAsLeft;
   if (auto ok = writeReportPdf(path, m_session->analysis(), context); !ok) {
     *error = QString::fromStdString(ok.error().describe());
     return false;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <QImage>
 #include <QList>
 #include <QString>
 #include <QWidget>
@@ -124,10 +125,16 @@ class ReviewPage : public QWidget {
   [[nodiscard]] QToolButton* otherFootButton() const { return m_otherFootButton; }
   [[nodiscard]] QToolButton* switchFootButton() const { return m_switchFootButton; }
   [[nodiscard]] double lastOpenSeconds() const { return m_lastOpenS; }
+  // The 3D view as the clinician left Review (grabbed as the page hides): the PDF's path when the report is
+  // written from elsewhere (the Report step). Empty without OpenGL or a path.
+  [[nodiscard]] const QImage& pathViewAsLeft() const { return m_pathViewAsLeft; }
 
  signals:
   void recordingOpened(const QString& path);
   void message(const QString& text);
+
+ protected:
+  void hideEvent(QHideEvent* event) override;
 
  private:
   QWidget* buildToolbar();
@@ -179,6 +186,7 @@ class ReviewPage : public QWidget {
   SignalChart* m_gyroChart = nullptr;
   SignalChart* m_accChart = nullptr;
   PathView* m_pathView = nullptr;
+  QImage m_pathViewAsLeft;
   VisitsView* m_visits = nullptr;
   QString m_signalText;
   std::optional<std::size_t> m_selected;

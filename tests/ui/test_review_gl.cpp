@@ -139,11 +139,20 @@ class ReviewGlTest : public QObject {
     QVERIFY(window.reportPage()->pdfButton()->isEnabled());
     QVERIFY2(window.reportPage()->subjectText().contains(QStringLiteral("xio_short_walk.csv")),
              qPrintable(window.reportPage()->subjectText()));
+    // Its PDF has the 3D view as Review was left (grabbed as Review hid), not the top view drawn without one.
+    QVERIFY2(distinctColours(window.reviewPage()->pathViewAsLeft()) > 20,
+             qPrintable(QString::number(distinctColours(window.reviewPage()->pathViewAsLeft()))));
     // Beside the notes, the PDF's pages as Save writes them, drawn once they are rendered.
     QVERIFY2(window.reportPage()->preview()->pageCount() >= 2, qPrintable(window.reportPage()->previewStatus()));
     QTRY_VERIFY_WITH_TIMEOUT(distinctColours(window.reportPage()->previewView()->viewport()->grab().toImage()) > 20,
                              5000);
     QVERIFY(window.grab().save(QStringLiteral(PASSO_SCREENSHOT_DIR "/report_page_demo.png")));
+    for (int page = 0; page < window.reportPage()->preview()->pageCount(); ++page) {  // to look at
+      window.reportPage()
+          ->preview()
+          ->render(page, QSize(827, 1170))
+          .save(QStringLiteral(PASSO_SCREENSHOT_DIR "/report_page_demo_pdf_%1.png").arg(page + 1));
+    }
   }
 
   // A selected stride is drawn amber in the 3D view; the follow camera still shows it; the PDF carries
