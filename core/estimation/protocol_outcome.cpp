@@ -160,12 +160,19 @@ std::vector<WalkTurn> walkTurns(const std::vector<StrideResult>& strides) {
     if (current && std::abs(current->deg) >= kTugTurnDeg) turns.push_back(*current);
     current.reset();
   };
-  for (const StrideResult& s : strides) {
+  for (std::size_t k = 0; k < strides.size(); ++k) {
+    const StrideResult& s = strides[k];
     // A turn starts with a stride turning kTurnDeg or more; a stride turning half that the same way keeps
-    // it going (on the spot, the other foot may take most of one step's turn).
+    // it going (on the spot, the other foot may take most of one step's turn). One stride that turns less,
+    // between two that keep the turn going, is a pause in it, not its end: a 180 deg turn on the spot as 100,
+    // 5 and 75 deg strides is one turn, not two.
+    const auto keepsGoing = [&](const StrideResult& t) {
+      return current && (current->deg > 0) == (t.turnDeg > 0) && std::abs(t.turnDeg) >= kTurnDeg / 2;
+    };
     const bool sameWay = current && (current->deg > 0) == (s.turnDeg > 0);
-    const bool turning = std::abs(s.turnDeg) >= (sameWay ? kTurnDeg / 2 : kTurnDeg);
-    if (!turning || (current && !sameWay)) close();
+    const bool paused = current && !keepsGoing(s) && k + 1 < strides.size() && keepsGoing(strides[k + 1]);
+    const bool turning = paused || std::abs(s.turnDeg) >= (sameWay ? kTurnDeg / 2 : kTurnDeg);
+    if (!turning || (current && !sameWay && !paused)) close();
     if (!turning) continue;
     if (!current) current = WalkTurn{s.toeOff_s.value_or(s.start_s), s.end_s, 0};
     current->end_s = s.end_s;

@@ -131,7 +131,8 @@ TEST(ProtocolOutcome, TimedUpAndGoBetweenTheWayPoints) {
 }
 
 // A foot's turns: strides turning the same way by kTurnDeg or more in a row, a stride of half that keeping a
-// turn going; a turn the other way, or a straight stride, ends it; under kTugTurnDeg is a bend, no turn.
+// turn going, one stride less between two that keep it going a pause; a turn the other way, or two straight
+// strides, end it; under kTugTurnDeg is a bend, no turn.
 TEST(ProtocolOutcome, AFootsTurnsFromItsStrides) {
   auto stridesTurning = [](std::vector<double> degrees) {
     std::vector<StrideResult> strides = steadyStrides(static_cast<int>(degrees.size()), 1.0, 1.0, 0.0);
@@ -149,6 +150,14 @@ TEST(ProtocolOutcome, AFootsTurnsFromItsStrides) {
   EXPECT_TRUE(walkTurns(stridesTurning({0, 30, 30, 0})).empty());
   // Left then right at once: two turns, not one of 10 deg.
   EXPECT_EQ(walkTurns(stridesTurning({50, 50, -50, -50})).size(), 2u);
+  // One stride that turns less inside a turn is a pause in it (on the spot, the other foot turned): one turn of
+  // 205 deg, where two of 100 were counted; a straight stride and another after it end the turn.
+  const auto paused = walkTurns(stridesTurning({0, 100, 5, 100, 0}));
+  ASSERT_EQ(paused.size(), 1u);
+  EXPECT_NEAR(paused[0].deg, 205, 1e-9);
+  EXPECT_EQ(walkTurns(stridesTurning({0, 100, 5, 0, 100, 0})).size(), 2u);
+  EXPECT_EQ(walkTurns(stridesTurning({0, 100, -5, 100, 0})).size(), 1u);  // a paused stride may turn back a little
+  EXPECT_EQ(walkTurns(stridesTurning({0, 100, 5, -100, 0})).size(), 2u);  // the other way: another turn
 }
 
 // A simulated Timed Up and Go (3 m out, 180 degrees, back, a turn to sit): the instrumented test's named
