@@ -8,6 +8,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPdfDocument>
+#include <QPdfPageNavigator>
 #include <QPdfView>
 #include <QPlainTextEdit>
 #include <QPushButton>
@@ -191,7 +192,8 @@ void ReportPage::updatePreview() {
     clearPreview(tr("No preview: no temporary folder (%1).").arg(m_previewDir.errorString()));
     return;
   }
-  // The document lets go of the file before it is written again.
+  // The document lets go of the file before it is written again; the page being read stays in view.
+  const int page = m_preview->pageNavigator()->currentPage();
   m_document->close();
   const QString path = m_previewDir.filePath(QStringLiteral("report-preview.pdf"));
   QString error;
@@ -203,6 +205,7 @@ void ReportPage::updatePreview() {
     clearPreview(tr("No preview: the report's PDF could not be read back."));
     return;
   }
+  if (page > 0 && page < m_document->pageCount()) m_preview->pageNavigator()->jump(page, {});
   m_previewStatus->setText(tr("The report as it will be saved: %n page(s).", nullptr, m_document->pageCount()));
 }
 

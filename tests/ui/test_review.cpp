@@ -11,6 +11,7 @@
 #include <QFontMetricsF>
 #include <QPainter>
 #include <QPdfDocument>
+#include <QPdfPageNavigator>
 #include <QPdfSelection>
 #include <QPdfView>
 #include <QProcess>
@@ -1306,6 +1307,12 @@ class ReviewTest : public QObject {
     QDir().mkpath(QStringLiteral(PASSO_SCREENSHOT_DIR));
     first.save(QStringLiteral(PASSO_SCREENSHOT_DIR "/report_preview_page1.png"));
     report.grab().save(QStringLiteral(PASSO_SCREENSHOT_DIR "/report_page_preview.png"));
+    // Rewritten while the clinician reads page 2, the preview stays on page 2.
+    report.previewView()->pageNavigator()->jump(1, {});
+    report.setInterpretation(typed + QStringLiteral(" Reviewed on page 2."));
+    QTRY_VERIFY_WITH_TIMEOUT(report.preview()->getAllText(0).text().contains(QStringLiteral("Reviewed on page 2")),
+                             5000);
+    QCOMPARE(report.previewView()->pageNavigator()->currentPage(), 1);
     // Hidden, the step writes nothing; shown again, it catches up with what changed.
     report.hide();
     report.setInterpretation(QStringLiteral("Changed while the step was hidden."));
