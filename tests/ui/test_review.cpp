@@ -1093,127 +1093,13 @@ class ReviewTest : public QObject {
              qPrintable(next));
   }
 
-  // The core's warnings, and a segment's method, model and signal, reach the reader in the reader's language:
-  // those of real analyses, each made to happen (a foot walk's short holes, a gap, an accelerometer reading
-  // 1.05 g, a raw walk's uncalibrated magnetometer, a recording cut off mid-line; a shank without the leg
-  // length and with the general K; a lower back without and with the sensor's height), and why a recording
-  // has no analysis (too short, only standing, the wrong placement), are each known and
-  // translated, their numbers kept. A sentence nobody has translated stays in English, not lost. The table
+  // The core's sentences reach the reader in the reader's language: each of collectCoreSentences's is known
+  // and translated, its numbers kept; a sentence nobody has translated stays in English, not lost. The table
   // matches the core's English whole, so this is what tells it from a core whose wording changed.
   void theCoresWarningsAreTranslated() {
     std::vector<std::string> warnings;
-    auto keep = [&](const auto& analysis) {
-      QVERIFY(analysis);
-      warnings.insert(warnings.end(), analysis->warnings.begin(), analysis->warnings.end());
-      if constexpr (requires { analysis->eventMethod; }) {  // a segment's method, model and signal too
-        for (const std::string* said : {&analysis->eventMethod, &analysis->lengthModel, &analysis->signalName}) {
-          if (!said->empty()) warnings.push_back(*said);
-        }
-      }
-    };
-    auto raw = simulateScenario("loop", 5);
-    QVERIFY(raw);
-    auto loop = applyCalibration(raw->recording, truthCalibration(raw->model, raw->site.fieldUt));
-    QVERIFY(loop);
-    Recording gap = *loop, heavy = *loop;
-    for (std::size_t k = 0; k < gap.size(); ++k) {
-      if (gap.time_s[k] > 20 && gap.time_s[k] < 20.3) gap.time_s[k] = -1;  // 0.3 s lost
-    }
-    for (auto* channel : {&gap.acc, &gap.gyr, &gap.mag}) {
-      std::size_t at = 0;
-      for (std::size_t k = 0; k < gap.size(); ++k) {
-        if (gap.time_s[k] >= 0) (*channel)[at++] = (*channel)[k];
-      }
-      channel->resize(at);
-    }
-    std::erase(gap.time_s, -1.0);
-    gap.clipped.clear();
-    for (Eigen::Vector3d& f : heavy.acc) f *= 1.05;
-    keep(analyzeFoot(gap));
-    keep(analyzeFoot(heavy));
-    keep(analyzeFoot(*toSi(raw->recording)));
-    const QString cut = m_dir.filePath(QStringLiteral("cut_off.csv"));
-    QVERIFY(writeRecordingCsv(*loop, cut.toStdString()));
-    QFile file(cut);
-    QVERIFY(file.resize(file.size() - 20));  // the last line loses its end
-    auto cutOff = readRecordingCsv(cut.toStdString());
-    QVERIFY(cutOff);
-    keep(analyzeFoot(*cutOff));
-    ReviewPage demo;
-    QString error;
-    QVERIFY2(demo.openRecording(QStringLiteral(PASSO_RESOURCES_DIR "/demo/xio_short_walk.csv"), &error),
-             qPrintable(error));
-    warnings.insert(warnings.end(), demo.session()->analysis().warnings.begin(),
-                    demo.session()->analysis().warnings.end());
-    auto shank = simulateScenario("shank-walk-100", 5);
-    QVERIFY(shank);
-    auto shankSi = applyCalibration(shank->recording, truthCalibration(shank->model, shank->site.fieldUt));
-    QVERIFY(shankSi);
-    keep(analyzeShank(*shankSi, Side::Right));
-    LegSegmentSettings withLeg;
-    withLeg.legLength_m = 0.9;
-    keep(analyzeShank(*shankSi, Side::Right, withLeg));
-    const auto lowerBack =
-        test::sharedData() / "mobgap-lowerback" / "data_csv" / "HA" / "001" / "TimeMeasure1_Test5_Trial1.csv";
-    if (QFileInfo::exists(QString::fromStdString(lowerBack.string()))) {
-      auto trunk = parseRecordingCsv(test::mobgapAsPassoRecording(lowerBack), lowerBack.string());
-      QVERIFY(trunk);
-      keep(analyzeWaist(*toSi(*trunk)));
-      WaistSettings withHeight;
-      withHeight.pendulumLength_m = 0.95;
-      keep(analyzeWaist(*toSi(*trunk), withHeight));
-    }
-    // And the refusals: a gyroscope in the wrong units, times in milliseconds (with a header's rate and
-    // without), a walk too short, a foot only standing, a shank read as a foot, a foot read as a lower back,
-    // a lower back read as a shank.
-    auto refused = [&](const auto& analysis) {
-      QVERIFY(!analysis);
-      warnings.push_back(analysis.error().message);
-    };
-    Recording brief = *loop, standing;
-    brief.time_s.resize(200);
-    brief.acc.resize(200);
-    brief.gyr.resize(200);
-    brief.mag.resize(200);
-    brief.clipped.clear();
-    for (int k = 0; k < 1000; ++k) {
-      standing.time_s.push_back(k * 0.01);
-      standing.acc.emplace_back(0.01 * std::sin(k), 0, 9.81);
-      standing.gyr.emplace_back(0, 0.001 * std::cos(k), 0);
-    }
-    Recording degrees = *loop, milliseconds = *loop, undeclared = *loop;
-    for (Eigen::Vector3d& w : degrees.gyr) w *= 180 / std::numbers::pi;  // deg/s read as rad/s
-    for (double& t : milliseconds.time_s) t *= 1000;
-    undeclared.headerSampleRateHz.reset();
-    for (double& t : undeclared.time_s) t *= 1000;
-    refused(analyzeFoot(degrees));
-    refused(analyzeFoot(milliseconds));
-    refused(analyzeFoot(undeclared));
-    refused(analyzeFoot(brief));
-    refused(analyzeFoot(standing));
-    refused(analyzeFoot(*shankSi));
-    refused(analyzeWaist(*loop));
-    if (QFileInfo::exists(QString::fromStdString(lowerBack.string()))) {
-      auto trunk = parseRecordingCsv(test::mobgapAsPassoRecording(lowerBack), lowerBack.string());
-      refused(analyzeShank(*toSi(*trunk), Side::Right));
-    }
-    // And a calibration's: a free-hand pose held with the sensor not quite still (its specific force 3 % off).
-    {
-      const ImuModel model = randomImuModel(11);
-      const SiteField site;
-      Recording poses = simulateImu(freeHandScript(311).sample(200, site.gravityMps2), model, site, 19);
-      for (std::size_t k = 0; k < poses.size(); ++k) {
-        if (poses.time_s[k] > 10 && poses.time_s[k] < 11.5) poses.acc[k] *= 1.03;
-      }
-      auto accel = calibrateAccelerometer(poses);
-      QVERIFY(accel);
-      warnings.insert(warnings.end(), accel->warnings.begin(), accel->warnings.end());
-      // And two refusals: a gyro "rest" that is a free rotation, a magnetometer session without its columns.
-      refused(calibrateGyroscope(simulateImu(magRotationScript(211).sample(200, site.gravityMps2), model, site, 18)));
-      Recording noMag = poses;
-      noMag.mag.clear();
-      refused(calibrateMagnetometer(noMag));
-    }
+    collectCoreSentences(warnings);
+    if (QTest::currentTestFailed()) return;
     for (const char* expected : {"short hole(s)",
                                  "gap(s) over",
                                  "the accelerometer reads 1.05",
@@ -1447,6 +1333,126 @@ class ReviewTest : public QObject {
   }
 
  private:
+  // What the core says of real analyses and calibrations, each sentence made to happen: warnings (a foot
+  // walk's short holes, a gap, an accelerometer reading 1.05 g, a raw walk's uncalibrated magnetometer, a
+  // recording cut off mid-line, a shank with and without the leg length, a lower back with and without its
+  // height, a free-hand pose not still), a segment's method, model and signal, and refusals (the units, too
+  // short, only standing, the wrong placement, a calibration session that cannot calibrate).
+  void collectCoreSentences(std::vector<std::string>& warnings) {
+    auto keep = [&](const auto& analysis) {
+      QVERIFY(analysis);
+      warnings.insert(warnings.end(), analysis->warnings.begin(), analysis->warnings.end());
+      if constexpr (requires { analysis->eventMethod; }) {  // a segment's method, model and signal too
+        for (const std::string* said : {&analysis->eventMethod, &analysis->lengthModel, &analysis->signalName}) {
+          if (!said->empty()) warnings.push_back(*said);
+        }
+      }
+    };
+    auto raw = simulateScenario("loop", 5);
+    QVERIFY(raw);
+    auto loop = applyCalibration(raw->recording, truthCalibration(raw->model, raw->site.fieldUt));
+    QVERIFY(loop);
+    Recording gap = *loop, heavy = *loop;
+    for (std::size_t k = 0; k < gap.size(); ++k) {
+      if (gap.time_s[k] > 20 && gap.time_s[k] < 20.3) gap.time_s[k] = -1;  // 0.3 s lost
+    }
+    for (auto* channel : {&gap.acc, &gap.gyr, &gap.mag}) {
+      std::size_t at = 0;
+      for (std::size_t k = 0; k < gap.size(); ++k) {
+        if (gap.time_s[k] >= 0) (*channel)[at++] = (*channel)[k];
+      }
+      channel->resize(at);
+    }
+    std::erase(gap.time_s, -1.0);
+    gap.clipped.clear();
+    for (Eigen::Vector3d& f : heavy.acc) f *= 1.05;
+    keep(analyzeFoot(gap));
+    keep(analyzeFoot(heavy));
+    keep(analyzeFoot(*toSi(raw->recording)));
+    const QString cut = m_dir.filePath(QStringLiteral("cut_off.csv"));
+    QVERIFY(writeRecordingCsv(*loop, cut.toStdString()));
+    QFile file(cut);
+    QVERIFY(file.resize(file.size() - 20));  // the last line loses its end
+    auto cutOff = readRecordingCsv(cut.toStdString());
+    QVERIFY(cutOff);
+    keep(analyzeFoot(*cutOff));
+    ReviewPage demo;
+    QString error;
+    QVERIFY2(demo.openRecording(QStringLiteral(PASSO_RESOURCES_DIR "/demo/xio_short_walk.csv"), &error),
+             qPrintable(error));
+    warnings.insert(warnings.end(), demo.session()->analysis().warnings.begin(),
+                    demo.session()->analysis().warnings.end());
+    auto shank = simulateScenario("shank-walk-100", 5);
+    QVERIFY(shank);
+    auto shankSi = applyCalibration(shank->recording, truthCalibration(shank->model, shank->site.fieldUt));
+    QVERIFY(shankSi);
+    keep(analyzeShank(*shankSi, Side::Right));
+    LegSegmentSettings withLeg;
+    withLeg.legLength_m = 0.9;
+    keep(analyzeShank(*shankSi, Side::Right, withLeg));
+    const auto lowerBack =
+        test::sharedData() / "mobgap-lowerback" / "data_csv" / "HA" / "001" / "TimeMeasure1_Test5_Trial1.csv";
+    if (QFileInfo::exists(QString::fromStdString(lowerBack.string()))) {
+      auto trunk = parseRecordingCsv(test::mobgapAsPassoRecording(lowerBack), lowerBack.string());
+      QVERIFY(trunk);
+      keep(analyzeWaist(*toSi(*trunk)));
+      WaistSettings withHeight;
+      withHeight.pendulumLength_m = 0.95;
+      keep(analyzeWaist(*toSi(*trunk), withHeight));
+    }
+    // And the refusals: a gyroscope in the wrong units, times in milliseconds (with a header's rate and
+    // without), a walk too short, a foot only standing, a shank read as a foot, a foot read as a lower back,
+    // a lower back read as a shank.
+    auto refused = [&](const auto& analysis) {
+      QVERIFY(!analysis);
+      warnings.push_back(analysis.error().message);
+    };
+    Recording brief = *loop, standing;
+    brief.time_s.resize(200);
+    brief.acc.resize(200);
+    brief.gyr.resize(200);
+    brief.mag.resize(200);
+    brief.clipped.clear();
+    for (int k = 0; k < 1000; ++k) {
+      standing.time_s.push_back(k * 0.01);
+      standing.acc.emplace_back(0.01 * std::sin(k), 0, 9.81);
+      standing.gyr.emplace_back(0, 0.001 * std::cos(k), 0);
+    }
+    Recording degrees = *loop, milliseconds = *loop, undeclared = *loop;
+    for (Eigen::Vector3d& w : degrees.gyr) w *= 180 / std::numbers::pi;  // deg/s read as rad/s
+    for (double& t : milliseconds.time_s) t *= 1000;
+    undeclared.headerSampleRateHz.reset();
+    for (double& t : undeclared.time_s) t *= 1000;
+    refused(analyzeFoot(degrees));
+    refused(analyzeFoot(milliseconds));
+    refused(analyzeFoot(undeclared));
+    refused(analyzeFoot(brief));
+    refused(analyzeFoot(standing));
+    refused(analyzeFoot(*shankSi));
+    refused(analyzeWaist(*loop));
+    if (QFileInfo::exists(QString::fromStdString(lowerBack.string()))) {
+      auto trunk = parseRecordingCsv(test::mobgapAsPassoRecording(lowerBack), lowerBack.string());
+      refused(analyzeShank(*toSi(*trunk), Side::Right));
+    }
+    // And a calibration's: a free-hand pose held with the sensor not quite still (its specific force 3 % off).
+    {
+      const ImuModel model = randomImuModel(11);
+      const SiteField site;
+      Recording poses = simulateImu(freeHandScript(311).sample(200, site.gravityMps2), model, site, 19);
+      for (std::size_t k = 0; k < poses.size(); ++k) {
+        if (poses.time_s[k] > 10 && poses.time_s[k] < 11.5) poses.acc[k] *= 1.03;
+      }
+      auto accel = calibrateAccelerometer(poses);
+      QVERIFY(accel);
+      warnings.insert(warnings.end(), accel->warnings.begin(), accel->warnings.end());
+      // And two refusals: a gyro "rest" that is a free rotation, a magnetometer session without its columns.
+      refused(calibrateGyroscope(simulateImu(magRotationScript(211).sample(200, site.gravityMps2), model, site, 18)));
+      Recording noMag = poses;
+      noMag.mag.clear();
+      refused(calibrateMagnetometer(noMag));
+    }
+  }
+
   // m_walk in `page` as a session's right foot (the other foot's recording is then the left's).
   bool openRightFoot(ReviewPage& page) {
     ReportContext context;

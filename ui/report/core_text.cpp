@@ -9,10 +9,9 @@ namespace passo {
 namespace {
 
 // A sentence's English form as the core writes it (foot_analysis.cpp, segment_analysis.cpp,
-// leg_segment_analysis.cpp, waist_analysis.cpp, placement_analysis.cpp, recording_csv.cpp, vendor_export.cpp,
-// the calibrations),
-// '#' for a number, and the template its translation fills: with `counted`, %n is the first number and %1,
-// %2 ... the next; else %1, %2 ... in order.
+// leg_segment_analysis.cpp, waist_analysis.cpp, placement_analysis.cpp, recording.cpp, recording_csv.cpp,
+// vendor_export.cpp, the calibrations), '#' for a number, and the template its translation fills: with
+// `counted`, %n is the first number and %1, %2 ... the next; else %1, %2 ... in order.
 struct KnownSentence {
   const char* pattern;
   const char* text;
