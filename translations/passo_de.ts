@@ -4,12 +4,12 @@
 <context>
     <name>CoreText</name>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="24"/>
+        <location filename="../ui/report/core_text.cpp" line="25"/>
         <source>the swings do not rotate mostly about one axis: is the sensor firmly on the foot?</source>
         <translation>die Schwungphasen drehen sich nicht überwiegend um eine Achse: sitzt der Sensor fest am Fuß?</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="27"/>
+        <location filename="../ui/report/core_text.cpp" line="28"/>
         <source>%n gap(s) over %1 s in the recording: no stride is measured across a gap; %2 m of the distance walked is their time at the walk&apos;s mean speed</source>
         <translation>
             <numerusform>%n Lücke über %1 s in der Aufnahme: über eine Lücke hinweg wird kein Doppelschritt gemessen; %2 m der Gehstrecke sind ihre Dauer bei der mittleren Gehgeschwindigkeit</numerusform>
@@ -17,7 +17,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="32"/>
+        <location filename="../ui/report/core_text.cpp" line="33"/>
         <source>%n gap(s) over %1 s in the recording: no stride is measured across a gap</source>
         <translation>
             <numerusform>%n Lücke über %1 s in der Aufnahme: über eine Lücke hinweg wird kein Doppelschritt gemessen</numerusform>
@@ -25,7 +25,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="34"/>
+        <location filename="../ui/report/core_text.cpp" line="35"/>
         <source>%n short hole(s) in the recording (under %1 s: lost samples) integrated across</source>
         <translation>
             <numerusform>%n kurze Lücke in der Aufnahme (unter %1 s: verlorene Messwerte), über die hinweg integriert wurde</numerusform>
@@ -33,7 +33,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="37"/>
+        <location filename="../ui/report/core_text.cpp" line="38"/>
         <source>%n short hole(s) in the recording (under %1 s: lost samples) bridged</source>
         <translation>
             <numerusform>%n kurze Lücke in der Aufnahme (unter %1 s: verlorene Messwerte) überbrückt</numerusform>
@@ -41,17 +41,17 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="39"/>
+        <location filename="../ui/report/core_text.cpp" line="40"/>
         <source>gap of %1 s at %2 s: walking bouts end there</source>
         <translation>Lücke von %1 s bei %2 s: dort enden die Gehabschnitte</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="41"/>
+        <location filename="../ui/report/core_text.cpp" line="42"/>
         <source>the accelerometer reads %1 g at rest, not 1 g: its calibration is off (stride lengths may be off by as much): calibrate the unit</source>
         <translation>der Beschleunigungssensor misst in Ruhe %1 g, nicht 1 g: seine Kalibrierung stimmt nicht (die Doppelschrittlängen können um ebenso viel abweichen): kalibrieren Sie die Einheit</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="46"/>
+        <location filename="../ui/report/core_text.cpp" line="47"/>
         <source>%n stride(s) with a sensor axis at its limit (saturated): left out of the summary; this walk needs a sensor with a wider range</source>
         <translation>
             <numerusform>%n Doppelschritt mit einer Sensorachse an ihrer Grenze (gesättigt): nicht in der Zusammenfassung; dieser Gang braucht einen Sensor mit größerem Messbereich</numerusform>
@@ -59,57 +59,57 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="51"/>
+        <location filename="../ui/report/core_text.cpp" line="52"/>
         <source>no stride qualifies for the summary (all are partial, turns or low quality)</source>
         <translation>kein Doppelschritt kommt für die Zusammenfassung in Frage (alle unvollständig, Kurven oder geringe Qualität)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="54"/>
+        <location filename="../ui/report/core_text.cpp" line="55"/>
         <source>the magnetometer has no calibration (its nominal gain only, no hard- and soft-iron correction): heading from the gyro only; calibrate it (the magnetometer rotation) to have the heading from it</source>
         <translation>das Magnetometer ist nicht kalibriert (nur seine Nennverstärkung, keine Hart- und Weicheisenkorrektur): Gehrichtung nur aus dem Gyroskop; kalibrieren Sie es (die Magnetometer-Drehung), um die Gehrichtung daraus zu erhalten</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="60"/>
+        <location filename="../ui/report/core_text.cpp" line="61"/>
         <source>the magnetic field was disturbed at most stances: heading from the gyro only</source>
         <translation>das Magnetfeld war in den meisten Standphasen gestört: Gehrichtung nur aus dem Gyroskop</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="63"/>
+        <location filename="../ui/report/core_text.cpp" line="64"/>
         <source>stride length from the general constant K = 1, not validated for a shank alone (13 % long on the simulated leg): fit the patient&apos;s K on a walk of known distance, or add the thigh sensor</source>
         <translation>Doppelschrittlänge aus der allgemeinen Konstante K = 1, für den Unterschenkel allein nicht validiert (13 % zu lang am simulierten Bein): bestimmen Sie das K des Patienten an einem Gang bekannter Länge, oder fügen Sie den Oberschenkelsensor hinzu</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="68"/>
+        <location filename="../ui/report/core_text.cpp" line="69"/>
         <source>no stride length: the pendulum model needs the leg length (or the body height)</source>
         <translation>keine Doppelschrittlänge: das Pendelmodell braucht die Beinlänge (oder die Körpergröße)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="71"/>
+        <location filename="../ui/report/core_text.cpp" line="72"/>
         <source>the sensor stands still for %1 % of each gait cycle, as a foot does through its foot-flat, where a shank turns through its stance: is the sensor on the foot (analyse it as foot_%2)?</source>
         <translation>der Sensor steht %1 % jedes Gangzyklus still, wie ein Fuß mit voller Sohle am Boden, wo sich ein Unterschenkel durch seine Standphase dreht: ist der Sensor am Fuß (analysieren Sie ihn als foot_%2)?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="76"/>
+        <location filename="../ui/report/core_text.cpp" line="77"/>
         <source>the sensor stands still for %1 % of each gait cycle, as a foot does through its foot-flat, where a thigh turns through its stance: is the sensor on the foot (analyse it as foot_%2)?</source>
         <translation>der Sensor steht %1 % jedes Gangzyklus still, wie ein Fuß mit voller Sohle am Boden, wo sich ein Oberschenkel durch seine Standphase dreht: ist der Sensor am Fuß (analysieren Sie ihn als foot_%2)?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="81"/>
+        <location filename="../ui/report/core_text.cpp" line="82"/>
         <source>no stride length: the inverted pendulum needs the sensor&apos;s height (leg length)</source>
         <translation>keine Doppelschrittlänge: das inverse Pendel braucht die Höhe des Sensors (Beinlänge)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="84"/>
+        <location filename="../ui/report/core_text.cpp" line="85"/>
         <source>no stride length: the peak-to-peak model needs the person&apos;s constant K</source>
         <translation>keine Doppelschrittlänge: das Spitze-Spitze-Modell braucht die Konstante K der Person</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="86"/>
+        <location filename="../ui/report/core_text.cpp" line="87"/>
         <source>%1:%2: the last line is incomplete (file cut off?) and was ignored</source>
         <translation>%1:%2: die letzte Zeile ist unvollständig (Datei abgeschnitten?) und wurde ignoriert</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="88"/>
+        <location filename="../ui/report/core_text.cpp" line="89"/>
         <source>%n sample(s) of &apos;%1&apos; with empty or NaN cells left out (lost samples: holes in the timing)</source>
         <translation>
             <numerusform>%n Messwert von &apos;%1&apos; mit leeren oder NaN-Zellen ausgelassen (verlorene Messwerte: Lücken in der Zeitbasis)</numerusform>
@@ -117,147 +117,147 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="94"/>
+        <location filename="../ui/report/core_text.cpp" line="95"/>
         <source>the gyroscope reads up to %1 deg/s, beyond what any gyroscope measures (4000 deg/s): are its units right (deg/s written as rad/s)?</source>
         <translation>das Gyroskop misst bis zu %1 deg/s, mehr als jedes Gyroskop misst (4000 deg/s): stimmen seine Einheiten (deg/s als rad/s geschrieben)?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="99"/>
+        <location filename="../ui/report/core_text.cpp" line="100"/>
         <source>the header declares %1 Hz but the timestamps are %2 s apart (%3 Hz): is time_s in milliseconds or microseconds?</source>
         <translation>der Kopf gibt %1 Hz an, aber die Zeitstempel liegen %2 s auseinander (%3 Hz): ist time_s in Millisekunden oder Mikrosekunden?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="104"/>
+        <location filename="../ui/report/core_text.cpp" line="105"/>
         <source>the header declares %1 Hz but the timestamps are %2 s apart (%3 Hz): is the header&apos;s sample rate right?</source>
         <translation>der Kopf gibt %1 Hz an, aber die Zeitstempel liegen %2 s auseinander (%3 Hz): stimmt die Abtastrate im Kopf?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="109"/>
+        <location filename="../ui/report/core_text.cpp" line="111"/>
         <source>the samples are %1 s apart (%2 Hz): gait analysis needs 10 Hz at least (is time_s in milliseconds or microseconds?)</source>
         <translation>die Messwerte liegen %1 s auseinander (%2 Hz): die Ganganalyse braucht mindestens 10 Hz (ist time_s in Millisekunden oder Mikrosekunden?)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="114"/>
+        <location filename="../ui/report/core_text.cpp" line="116"/>
         <source>the recording is too short to analyse: %1 s (at least %2 s)</source>
         <translation>die Aufnahme ist zu kurz für eine Analyse: %1 s (mindestens %2 s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="116"/>
+        <location filename="../ui/report/core_text.cpp" line="118"/>
         <source>too short to analyse: %1 s (at least 3 s of walking)</source>
         <translation>zu kurz für eine Analyse: %1 s (mindestens 3 s Gehen)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="118"/>
+        <location filename="../ui/report/core_text.cpp" line="120"/>
         <source>no walking found: the foot never left the ground (only standing?)</source>
         <translation>kein Gehen gefunden: der Fuß hat den Boden nie verlassen (nur Stehen?)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="120"/>
+        <location filename="../ui/report/core_text.cpp" line="122"/>
         <source>no walking found: the foot never left the ground, and the gyroscope never turns faster than %1 deg/s while the accelerometer shows movement: are its units right (rad/s written as deg/s)?</source>
         <translation>kein Gehen gefunden: der Fuß hat den Boden nie verlassen, und das Gyroskop dreht nie schneller als %1 deg/s, während der Beschleunigungssensor Bewegung zeigt: stimmen seine Einheiten (rad/s als deg/s geschrieben)?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="125"/>
+        <location filename="../ui/report/core_text.cpp" line="127"/>
         <source>the sensor stands still for only %1 % of each gait cycle, where a foot stands still through its foot-flat (20-30 %): is the sensor on the thigh or the shank (analyse it with that placement), or has this gait no foot-flat to measure strides from?</source>
         <translation>der Sensor steht nur %1 % jedes Gangzyklus still, wo ein Fuß mit voller Sohle am Boden stillsteht (20-30 %): ist der Sensor am Ober- oder Unterschenkel (analysieren Sie ihn mit dieser Position), oder hat dieser Gang keine Phase mit voller Sohle, aus der sich Doppelschritte messen lassen?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="132"/>
+        <location filename="../ui/report/core_text.cpp" line="134"/>
         <source>no valid stride: a sensor axis was at its limit (saturated) in %1 of %2 swings, so they cannot be tracked: this walk needs a sensor with a wider range</source>
         <translation>kein gültiger Doppelschritt: eine Sensorachse war in %1 von %2 Schwungphasen an ihrer Grenze (gesättigt), die sich daher nicht verfolgen lassen: dieser Gang braucht einen Sensor mit größerem Messbereich</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="137"/>
+        <location filename="../ui/report/core_text.cpp" line="139"/>
         <source>no valid stride found in %1 stance-to-stance movements: is the sensor on a foot, and did the patient walk?</source>
         <translation>kein gültiger Doppelschritt in %1 Bewegungen von Standphase zu Standphase gefunden: ist der Sensor an einem Fuß, und ist der Patient gegangen?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="142"/>
+        <location filename="../ui/report/core_text.cpp" line="144"/>
         <source>no valid stride found in %1 stance-to-stance movements, and the gyroscope never turns faster than %2 deg/s while the accelerometer shows movement: are its units right (rad/s written as deg/s)?</source>
         <translation>kein gültiger Doppelschritt in %1 Bewegungen von Standphase zu Standphase gefunden, und das Gyroskop dreht nie schneller als %2 deg/s, während der Beschleunigungssensor Bewegung zeigt: stimmen seine Einheiten (rad/s als deg/s geschrieben)?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="148"/>
+        <location filename="../ui/report/core_text.cpp" line="150"/>
         <source>the movements between the still moments do not rotate about one axis as a foot&apos;s swings do (%1 % about the main axis): is the sensor on a foot?</source>
         <translation>die Bewegungen zwischen den Ruhemomenten drehen sich nicht um eine Achse wie die Schwungphasen eines Fußes (%1 % um die Hauptachse): ist der Sensor an einem Fuß?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="153"/>
+        <location filename="../ui/report/core_text.cpp" line="155"/>
         <source>the foot never stands still: the gyroscope never reads under %1 deg/s, where a sensor at rest reads about 0: are the columns right (the accelerometer&apos;s in the gyroscope&apos;s?), or its bias?</source>
         <translation>der Fuß steht nie still: das Gyroskop misst nie unter %1 deg/s, wo ein ruhender Sensor etwa 0 misst: stimmen die Spalten (die des Beschleunigungssensors in denen des Gyroskops?), oder sein Offset?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="158"/>
+        <location filename="../ui/report/core_text.cpp" line="160"/>
         <source>the foot never stands still: no zero-velocity period (is the sensor on a foot?)</source>
         <translation>der Fuß steht nie still: keine Phase ohne Geschwindigkeit (ist der Sensor an einem Fuß?)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="161"/>
+        <location filename="../ui/report/core_text.cpp" line="163"/>
         <source>the accelerometer reads %1 g (%2 m/s^2) while the gyroscope shows the sensor at rest, where it must read 1 g: are the recording&apos;s units or its calibration right?</source>
         <translation>der Beschleunigungssensor misst %1 g (%2 m/s^2), während das Gyroskop den Sensor in Ruhe zeigt, wo er 1 g messen muss: stimmen die Einheiten der Aufnahme oder ihre Kalibrierung?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="166"/>
+        <location filename="../ui/report/core_text.cpp" line="168"/>
         <source>does not move like a lower back: its angular rate reaches %1 deg/s (99th percentile; a trunk turns below %2 deg/s): is the sensor on a foot or a leg?</source>
         <translation>bewegt sich nicht wie ein unterer Rücken: seine Winkelgeschwindigkeit erreicht %1 deg/s (99. Perzentil; ein Rumpf dreht sich unter %2 deg/s): ist der Sensor an einem Fuß oder einem Bein?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="171"/>
+        <location filename="../ui/report/core_text.cpp" line="173"/>
         <source>no walking found: no %1 steps in a row (a lower-back sensor shows a loading peak at each heel strike)</source>
         <translation>kein Gehen gefunden: keine %1 Schritte in Folge (ein Sensor am unteren Rücken zeigt bei jedem Fersenkontakt eine Belastungsspitze)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="176"/>
+        <location filename="../ui/report/core_text.cpp" line="178"/>
         <source>does not move like a shank: %1 % of its rotation is about the vertical, as a trunk turns (a leg swings about a horizontal axis): is the sensor on the lower back?</source>
         <translation>bewegt sich nicht wie ein Unterschenkel: %1 % seiner Drehung ist um die Vertikale, wie ein Rumpf sich dreht (ein Bein schwingt um eine horizontale Achse): ist der Sensor am unteren Rücken?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="182"/>
+        <location filename="../ui/report/core_text.cpp" line="184"/>
         <source>does not move like a thigh: %1 % of its rotation is about the vertical, as a trunk turns (a leg swings about a horizontal axis): is the sensor on the lower back?</source>
         <translation>bewegt sich nicht wie ein Oberschenkel: %1 % seiner Drehung ist um die Vertikale, wie ein Rumpf sich dreht (ein Bein schwingt um eine horizontale Achse): ist der Sensor am unteren Rücken?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="188"/>
+        <location filename="../ui/report/core_text.cpp" line="190"/>
         <source>does not move like a shank: only %1 % of its rotation is about one axis (a leg&apos;s swing is): is the sensor on the leg?</source>
         <translation>bewegt sich nicht wie ein Unterschenkel: nur %1 % seiner Drehung ist um eine Achse (wie der Schwung eines Beins): ist der Sensor am Bein?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="193"/>
+        <location filename="../ui/report/core_text.cpp" line="195"/>
         <source>does not move like a thigh: only %1 % of its rotation is about one axis (a leg&apos;s swing is): is the sensor on the leg?</source>
         <translation>bewegt sich nicht wie ein Oberschenkel: nur %1 % seiner Drehung ist um eine Achse (wie der Schwung eines Beins): ist der Sensor am Bein?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="198"/>
+        <location filename="../ui/report/core_text.cpp" line="200"/>
         <source>no walking found: fewer than three swings in a row (a sensor on the shank shows one fast sagittal rotation at each swing)</source>
         <translation>kein Gehen gefunden: weniger als drei Schwungphasen in Folge (ein Sensor am Unterschenkel zeigt bei jedem Schwung eine schnelle sagittale Drehung)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="203"/>
+        <location filename="../ui/report/core_text.cpp" line="205"/>
         <source>no walking found: fewer than three swings in a row (a sensor on the thigh shows one fast sagittal rotation at each swing)</source>
         <translation>kein Gehen gefunden: weniger als drei Schwungphasen in Folge (ein Sensor am Oberschenkel zeigt bei jedem Schwung eine schnelle sagittale Drehung)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="209"/>
+        <location filename="../ui/report/core_text.cpp" line="211"/>
         <source>the pose at %1 s does not fit the calibration (|f| - g = %2 m/s^2): was the sensor still?</source>
         <translation>die Lage bei %1 s passt nicht zur Kalibrierung (|f| - g = %2 m/s^2): lag der Sensor still?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="213"/>
+        <location filename="../ui/report/core_text.cpp" line="215"/>
         <source>the gyro bias changed by %1 deg/s during the session: let the sensor warm up and calibrate again</source>
         <translation>der Nullpunkt des Gyroskops änderte sich während der Sitzung um %1 deg/s: lassen Sie den Sensor warm werden und kalibrieren Sie erneut</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="218"/>
+        <location filename="../ui/report/core_text.cpp" line="220"/>
         <source>turns were found about some axes only: gain left at the nominal value</source>
         <translation>Drehungen nur um einige Achsen gefunden: Verstärkung auf dem Nennwert belassen</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="220"/>
+        <location filename="../ui/report/core_text.cpp" line="222"/>
         <source>the magnetometer could not be aligned with the accelerometer (too few slow moments): headings may be off by the axes&apos; misalignment</source>
         <translation>das Magnetometer konnte nicht am Beschleunigungssensor ausgerichtet werden (zu wenige langsame Momente): die Richtungen können um die Fehlausrichtung der Achsen abweichen</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="225"/>
+        <location filename="../ui/report/core_text.cpp" line="227"/>
         <source>%n sample(s) were rejected as disturbed: calibrate away from metal and electronics</source>
         <translation>
             <numerusform>%n Messwert wurde als gestört verworfen: kalibrieren Sie entfernt von Metall und Elektronik</numerusform>
@@ -265,107 +265,112 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="229"/>
+        <location filename="../ui/report/core_text.cpp" line="231"/>
+        <source>not enough static poses: no pose with the %1 axis along gravity, and fewer than %2 distinct poses for a free-hand calibration (looked at %3 s, found %4 static poses of at least %5 s)</source>
+        <translation>zu wenige ruhende Lagen: keine Lage mit der Achse %1 entlang der Schwerkraft, und weniger als %2 verschiedene Lagen für eine Kalibrierung aus freier Hand (%3 s betrachtet, %4 ruhende Lagen von mindestens %5 s gefunden)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="236"/>
         <source>free-hand calibration needs at least 9 static poses, found %1</source>
         <translation>die Kalibrierung aus freier Hand braucht mindestens 9 ruhende Lagen, gefunden %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="231"/>
+        <location filename="../ui/report/core_text.cpp" line="238"/>
         <source>the gyro was never still long enough: %1 s of rest found in %2 s, at least %3 s needed</source>
         <translation>das Gyroskop lag nie lange genug still: %1 s Ruhe in %2 s gefunden, mindestens %3 s nötig</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="235"/>
+        <location filename="../ui/report/core_text.cpp" line="242"/>
         <source>the session has no magnetometer columns (mag_x, mag_y, mag_z)</source>
         <translation>die Sitzung hat keine Magnetometer-Spalten (mag_x, mag_y, mag_z)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="237"/>
+        <location filename="../ui/report/core_text.cpp" line="244"/>
         <source>too few magnetometer samples for a calibration: %1, at least %2 needed</source>
         <translation>zu wenige Magnetometer-Messwerte für eine Kalibrierung: %1, mindestens %2 nötig</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="239"/>
+        <location filename="../ui/report/core_text.cpp" line="246"/>
         <source>the rotation covered only %1 % of the sphere (at least %2 % needed, %3 samples over %4 s): turn the sensor through every orientation and calibrate again</source>
         <translation>die Drehung deckte nur %1 % der Kugel ab (mindestens %2 % nötig, %3 Messwerte über %4 s): drehen Sie den Sensor in jede Richtung und kalibrieren Sie erneut</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="245"/>
+        <location filename="../ui/report/core_text.cpp" line="252"/>
         <source>the rotation stayed mostly in one plane (%1 s looked at): tilt the sensor through every orientation, not only about one axis</source>
         <translation>die Drehung blieb meist in einer Ebene (%1 s betrachtet): kippen Sie den Sensor in jede Richtung, nicht nur um eine Achse</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="250"/>
+        <location filename="../ui/report/core_text.cpp" line="257"/>
         <source>the magnetometer never changed: no rotation in the session</source>
         <translation>das Magnetometer änderte sich nie: keine Drehung in der Sitzung</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="252"/>
+        <location filename="../ui/report/core_text.cpp" line="259"/>
         <source>the magnetometer samples do not lie on an ellipsoid</source>
         <translation>die Magnetometer-Messwerte liegen nicht auf einem Ellipsoid</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="254"/>
+        <location filename="../ui/report/core_text.cpp" line="261"/>
         <source>the moves between the poses do not turn the sensor about every axis (turn it over different edges between the poses)</source>
         <translation>die Bewegungen zwischen den Lagen drehen den Sensor nicht um jede Achse (kippen Sie ihn zwischen den Lagen über verschiedene Kanten)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="259"/>
+        <location filename="../ui/report/core_text.cpp" line="266"/>
         <source>the gyro&apos;s turns and the accelerometer&apos;s gravity disagree by %1 deg RMS over the %2 moves between the poses (at most %3): a pose not still, or an accelerometer calibrated from too few poses</source>
         <translation>die Drehungen des Gyroskops und die Schwerkraft des Beschleunigungssensors weichen um %1 deg RMS über die %2 Bewegungen zwischen den Lagen ab (höchstens %3): eine Lage nicht ruhig, oder ein Beschleunigungssensor aus zu wenigen Lagen kalibriert</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="265"/>
+        <location filename="../ui/report/core_text.cpp" line="272"/>
         <source>%1 moves between still poses turned the sensor by 20 deg or more; %2 are needed (six faces alone give five: add the edges)</source>
         <translation>%1 Bewegungen zwischen ruhenden Lagen drehten den Sensor um 20 deg oder mehr; %2 sind nötig (die sechs Flächen allein ergeben fünf: fügen Sie die Kanten hinzu)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="271"/>
+        <location filename="../ui/report/core_text.cpp" line="278"/>
         <source>sagittal angular rate: mid-swing peaks, contacts at the minima around them (Aminian et al. 2002; Salarian et al. 2004)</source>
         <translation>sagittale Winkelgeschwindigkeit: Spitzen in der Mitte der Schwungphase, Kontakte an den Minima um sie herum (Aminian et al. 2002; Salarian et al. 2004)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="276"/>
+        <location filename="../ui/report/core_text.cpp" line="283"/>
         <source>vertical acceleration loading peaks (Zijlstra and Hof 2003; McCamley et al. 2012)</source>
         <translation>Belastungsspitzen der vertikalen Beschleunigung (Zijlstra und Hof 2003; McCamley et al. 2012)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="278"/>
+        <location filename="../ui/report/core_text.cpp" line="285"/>
         <source>sagittal angular rate (rad/s)</source>
         <translation>sagittale Winkelgeschwindigkeit (rad/s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="279"/>
+        <location filename="../ui/report/core_text.cpp" line="286"/>
         <source>vertical acceleration (m/s^2)</source>
         <translation>vertikale Beschleunigung (m/s^2)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="281"/>
+        <location filename="../ui/report/core_text.cpp" line="288"/>
         <source>thigh pendulum (Miyazaki 1997), L = %1 m, K = %2</source>
         <translation>Oberschenkelpendel (Miyazaki 1997), L = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="283"/>
+        <location filename="../ui/report/core_text.cpp" line="290"/>
         <source>leg pendulum over stance from the shank&apos;s excursion, L = %1 m, K = %2</source>
         <translation>Beinpendel über die Standphase aus der Auslenkung des Unterschenkels, L = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="285"/>
+        <location filename="../ui/report/core_text.cpp" line="292"/>
         <source>thigh and shank double segment (Aminian et al. 2002), thigh %1 m, shank %2 m, K = %3</source>
         <translation>Doppelsegment Ober- und Unterschenkel (Aminian et al. 2002), Oberschenkel %1 m, Unterschenkel %2 m, K = %3</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="289"/>
+        <location filename="../ui/report/core_text.cpp" line="296"/>
         <source>inverted pendulum (Zijlstra and Hof 2003), l = %1 m, K = %2</source>
         <translation>inverses Pendel (Zijlstra und Hof 2003), l = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="291"/>
+        <location filename="../ui/report/core_text.cpp" line="298"/>
         <source>peak-to-peak vertical acceleration (Fang et al. 2005), K = %1</source>
         <translation>Spitze-Spitze der vertikalen Beschleunigung (Fang et al. 2005), K = %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="293"/>
+        <location filename="../ui/report/core_text.cpp" line="300"/>
         <source>personal speed regression L = %1 V + %2 m (the seed&apos;s walking-speed calibration), from each stride&apos;s time</source>
         <translation>persönliche Geschwindigkeitsregression L = %1 V + %2 m (die Gehgeschwindigkeits-Kalibrierung der Vorlesung), aus der Dauer jedes Doppelschritts</translation>
     </message>
@@ -2267,112 +2272,112 @@
 <context>
     <name>passo::ReportPage</name>
     <message>
-        <location filename="../ui/report_page.cpp" line="34"/>
+        <location filename="../ui/report_page.cpp" line="35"/>
         <source>e.g. Dr A. Rossi</source>
         <translation>z. B. Dr. A. Rossi</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="37"/>
+        <location filename="../ui/report_page.cpp" line="38"/>
         <source>Printed in the report&apos;s interpretation box. Left empty, the box is there to be written by hand.</source>
         <translation>Wird in das Beurteilungsfeld des Befunds gedruckt. Leer bleibt das Feld zum Ausfüllen von Hand.</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="42"/>
+        <location filename="../ui/report_page.cpp" line="43"/>
         <source>Clinician</source>
         <translation>Untersucher</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="43"/>
+        <location filename="../ui/report_page.cpp" line="44"/>
         <source>Clinical interpretation</source>
         <translation>Klinische Beurteilung</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="46"/>
+        <location filename="../ui/report_page.cpp" line="47"/>
         <source>Save the report (PDF)…</source>
         <translation>Befund speichern (PDF)…</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="47"/>
+        <location filename="../ui/report_page.cpp" line="48"/>
         <source>Export the strides (CSV)…</source>
         <translation>Doppelschritte exportieren (CSV)…</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="74"/>
+        <location filename="../ui/report_page.cpp" line="75"/>
         <source>Page width</source>
         <translation>Seitenbreite</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="75"/>
+        <location filename="../ui/report_page.cpp" line="76"/>
         <source>Whole page</source>
         <translation>Ganze Seite</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="112"/>
+        <location filename="../ui/report_page.cpp" line="113"/>
         <source>No walk to report yet: record one, or open a recording, and review it.</source>
         <translation>Noch kein Gang für einen Befund: nehmen Sie einen auf oder öffnen Sie eine Aufnahme und werten Sie sie aus.</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="113"/>
+        <location filename="../ui/report_page.cpp" line="114"/>
         <source>The report&apos;s pages show here once a walk is reviewed.</source>
         <translation>Die Seiten des Befunds erscheinen hier, sobald ein Gang geprüft ist.</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="118"/>
+        <location filename="../ui/report_page.cpp" line="119"/>
         <source>no patient</source>
         <translation>kein Patient</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="118"/>
+        <location filename="../ui/report_page.cpp" line="119"/>
         <source>patient %1</source>
         <translation>Patient %1</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="121"/>
+        <location filename="../ui/report_page.cpp" line="122"/>
         <source>The report of %1 (%2), as reviewed: the corrections made in Review are in it.</source>
         <translation>Der Befund von %1 (%2), wie ausgewertet: die Korrekturen der Auswertung sind enthalten.</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="153"/>
+        <location filename="../ui/report_page.cpp" line="154"/>
         <source>The session&apos;s interpretation could not be read: %1</source>
         <translation>Die Beurteilung der Sitzung konnte nicht gelesen werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="159"/>
+        <location filename="../ui/report_page.cpp" line="160"/>
         <source>Kept with the session, written %1.</source>
         <translation>Bei der Sitzung gespeichert, geschrieben am %1.</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="163"/>
+        <location filename="../ui/report_page.cpp" line="164"/>
         <source>This walk is no session of the workspace: its interpretation is in its PDF only.</source>
         <translation>Diese Aufnahme ist keine Sitzung des Arbeitsbereichs: ihre Beurteilung steht nur in ihrem PDF.</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="175"/>
+        <location filename="../ui/report_page.cpp" line="176"/>
         <source>The interpretation was not kept in the workspace: %1</source>
         <translation>Die Beurteilung wurde nicht im Arbeitsbereich gespeichert: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="179"/>
+        <location filename="../ui/report_page.cpp" line="180"/>
         <source>Kept with the session.</source>
         <translation>Bei der Sitzung gespeichert.</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="191"/>
+        <location filename="../ui/report_page.cpp" line="192"/>
         <source>No preview: no temporary folder (%1).</source>
         <translation>Keine Vorschau: kein temporärer Ordner (%1).</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="199"/>
+        <location filename="../ui/report_page.cpp" line="201"/>
         <source>No preview: the report could not be written: %1</source>
         <translation>Keine Vorschau: der Befund konnte nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="203"/>
+        <location filename="../ui/report_page.cpp" line="205"/>
         <source>No preview: the report&apos;s PDF could not be read back.</source>
         <translation>Keine Vorschau: das PDF des Befunds konnte nicht wieder gelesen werden.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report_page.cpp" line="206"/>
+        <location filename="../ui/report_page.cpp" line="209"/>
         <source>The report as it will be saved: %n page(s).</source>
         <translation>
             <numerusform>Der Befund, wie er gespeichert wird: %n Seite.</numerusform>
@@ -2517,7 +2522,7 @@
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="124"/>
-        <location filename="../ui/review_page.cpp" line="1075"/>
+        <location filename="../ui/review_page.cpp" line="1082"/>
         <source>Correction refused: %1</source>
         <translation>Korrektur abgelehnt: %1</translation>
     </message>
@@ -2888,7 +2893,7 @@
     <message>
         <location filename="../ui/review_page.cpp" line="621"/>
         <location filename="../ui/review_page.cpp" line="680"/>
-        <location filename="../ui/review_page.cpp" line="1018"/>
+        <location filename="../ui/review_page.cpp" line="1025"/>
         <source>Recording (*.csv)</source>
         <translation>Aufnahme (*.csv)</translation>
     </message>
@@ -2935,7 +2940,7 @@
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="781"/>
-        <location filename="../ui/review_page.cpp" line="867"/>
+        <location filename="../ui/review_page.cpp" line="874"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
@@ -2970,223 +2975,223 @@
         <translation>Kalibrierung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="865"/>
+        <location filename="../ui/review_page.cpp" line="872"/>
         <source>heel strike</source>
         <translation>Fersenaufsatz</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="865"/>
+        <location filename="../ui/review_page.cpp" line="872"/>
         <source>toe-off</source>
         <translation>Zehenablösung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="866"/>
+        <location filename="../ui/review_page.cpp" line="873"/>
         <source>Foot pitch</source>
         <translation>Nickwinkel des Fußes</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="866"/>
+        <location filename="../ui/review_page.cpp" line="873"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="867"/>
+        <location filename="../ui/review_page.cpp" line="874"/>
         <source>Pitch rate</source>
         <translation>Nickrate</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="899"/>
+        <location filename="../ui/review_page.cpp" line="906"/>
         <source> (CV %1 %)</source>
         <translation> (VK %1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="909"/>
+        <location filename="../ui/review_page.cpp" line="916"/>
         <source>paced at &lt;b&gt;%1&lt;/b&gt; steps/min (%2 strides/min), walked at %3</source>
         <translation>Takt &lt;b&gt;%1&lt;/b&gt; Schritte/min (%2 Doppelschritte/min), gegangen mit %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="920"/>
+        <location filename="../ui/review_page.cpp" line="927"/>
         <source>; %1 events moved, %2 strides excluded by you</source>
         <translation>; %1 Ereignisse verschoben, %2 Doppelschritte von Ihnen ausgeschlossen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="930"/>
+        <location filename="../ui/review_page.cpp" line="937"/>
         <source>%1 strides (%2 in the summary)%3</source>
         <translation>%1 Doppelschritte (%2 in der Zusammenfassung)%3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="955"/>
+        <location filename="../ui/review_page.cpp" line="962"/>
         <source>open one foot&apos;s recording first: the other foot&apos;s is compared with it</source>
         <translation>zuerst die Aufnahme eines Fußes öffnen: die des anderen Fußes wird mit ihr verglichen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="887"/>
+        <location filename="../ui/review_page.cpp" line="894"/>
         <source>right foot (triangles)</source>
         <translation>rechter Fuß (Dreiecke)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="887"/>
+        <location filename="../ui/review_page.cpp" line="894"/>
         <source>left foot (triangles)</source>
         <translation>linker Fuß (Dreiecke)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="925"/>
+        <location filename="../ui/review_page.cpp" line="932"/>
         <source>&lt;b&gt;Left foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Linker Fuß&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="925"/>
+        <location filename="../ui/review_page.cpp" line="932"/>
         <source>&lt;b&gt;Right foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Rechter Fuß&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="938"/>
+        <location filename="../ui/review_page.cpp" line="945"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry, step time and double support</source>
         <translation>Aufnahme des anderen Fußes %1 hinzugefügt: Links-rechts-Symmetrie, Schrittzeit und Doppelstandphase</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="941"/>
+        <location filename="../ui/review_page.cpp" line="948"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry of the means (the feet do not keep one rhythm: no step time or double support)</source>
         <translation>Aufnahme des anderen Fußes %1 hinzugefügt: Links-rechts-Symmetrie der Mittelwerte (die Füße halten keinen gemeinsamen Rhythmus: keine Schrittzeit, keine Doppelstandphase)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="945"/>
+        <location filename="../ui/review_page.cpp" line="952"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry of the means (the two recordings are not on one clock: no step time or double support)</source>
         <translation>Aufnahme des anderen Fußes %1 hinzugefügt: Links-rechts-Symmetrie der Mittelwerte (die beiden Aufnahmen laufen nicht auf einer Uhr: keine Schrittzeit, keine Doppelstandphase)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="965"/>
+        <location filename="../ui/review_page.cpp" line="972"/>
         <source>%1 is a %2 recording; the other foot&apos;s (%3) is needed</source>
         <translation>%1 ist eine %2-Aufnahme; die des anderen Fußes (%3) wird gebraucht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="994"/>
+        <location filename="../ui/review_page.cpp" line="1001"/>
         <source>add the other foot&apos;s recording first</source>
         <translation>zuerst die Aufnahme des anderen Fußes hinzufügen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1012"/>
+        <location filename="../ui/review_page.cpp" line="1019"/>
         <source>Showing %1; %2 is compared with it</source>
         <translation>%1 wird gezeigt; %2 wird damit verglichen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1017"/>
+        <location filename="../ui/review_page.cpp" line="1024"/>
         <source>The other foot&apos;s recording of this walk</source>
         <translation>Die Aufnahme des anderen Fußes dieses Gangs</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1022"/>
+        <location filename="../ui/review_page.cpp" line="1029"/>
         <source>Other foot</source>
         <translation>Anderer Fuß</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1022"/>
+        <location filename="../ui/review_page.cpp" line="1029"/>
         <source>The other foot&apos;s recording was not used: %1</source>
         <translation>Die Aufnahme des anderen Fußes wurde nicht verwendet: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1029"/>
+        <location filename="../ui/review_page.cpp" line="1036"/>
         <source>&lt;b&gt;Left / right&lt;/b&gt;: %1</source>
         <translation>&lt;b&gt;Links / rechts&lt;/b&gt;: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1064"/>
+        <location filename="../ui/review_page.cpp" line="1071"/>
         <source>select a stride first</source>
         <translation>zuerst einen Doppelschritt wählen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1070"/>
+        <location filename="../ui/review_page.cpp" line="1077"/>
         <source>this stride has no such event</source>
         <translation>dieser Doppelschritt hat dieses Ereignis nicht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1108"/>
+        <location filename="../ui/review_page.cpp" line="1115"/>
         <source>no analysis to report</source>
         <translation>keine Analyse für einen Befund</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1130"/>
+        <location filename="../ui/review_page.cpp" line="1137"/>
         <source>no analysis to export</source>
         <translation>keine Analyse zum Exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1152"/>
+        <location filename="../ui/review_page.cpp" line="1159"/>
         <source>no recording open</source>
         <translation>keine Aufnahme geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1167"/>
+        <location filename="../ui/review_page.cpp" line="1174"/>
         <source>Export the report</source>
         <translation>Befund exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1167"/>
+        <location filename="../ui/review_page.cpp" line="1174"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1171"/>
+        <location filename="../ui/review_page.cpp" line="1178"/>
         <source>Report</source>
         <translation>Befund</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1171"/>
+        <location filename="../ui/review_page.cpp" line="1178"/>
         <source>The report could not be written: %1</source>
         <translation>Der Befund konnte nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1173"/>
+        <location filename="../ui/review_page.cpp" line="1180"/>
         <source>Report written to %1</source>
         <translation>Befund geschrieben nach %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1178"/>
+        <location filename="../ui/review_page.cpp" line="1185"/>
         <source>Export the stride table</source>
         <translation>Doppelschritt-Tabelle exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1178"/>
+        <location filename="../ui/review_page.cpp" line="1185"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1182"/>
+        <location filename="../ui/review_page.cpp" line="1189"/>
         <source>CSV</source>
         <translation>CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1182"/>
+        <location filename="../ui/review_page.cpp" line="1189"/>
         <source>The CSV files could not be written: %1</source>
         <translation>Die CSV-Dateien konnten nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1184"/>
+        <location filename="../ui/review_page.cpp" line="1191"/>
         <source>Stride table and summary written beside %1</source>
         <translation>Doppelschritt-Tabelle und Zusammenfassung neben %1 geschrieben</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1189"/>
+        <location filename="../ui/review_page.cpp" line="1196"/>
         <source>BIDS dataset folder</source>
         <translation>Ordner des BIDS-Datensatzes</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1192"/>
-        <location filename="../ui/review_page.cpp" line="1197"/>
+        <location filename="../ui/review_page.cpp" line="1199"/>
+        <location filename="../ui/review_page.cpp" line="1204"/>
         <source>BIDS</source>
         <translation>BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1192"/>
+        <location filename="../ui/review_page.cpp" line="1199"/>
         <source>Subject label (letters and digits):</source>
         <translation>Probandenkennung (Buchstaben und Ziffern):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1197"/>
+        <location filename="../ui/review_page.cpp" line="1204"/>
         <source>The BIDS files could not be written: %1</source>
         <translation>Die BIDS-Dateien konnten nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1199"/>
+        <location filename="../ui/review_page.cpp" line="1206"/>
         <source>BIDS motion files written to %1</source>
         <translation>BIDS-Motion-Dateien geschrieben nach %1</translation>
     </message>

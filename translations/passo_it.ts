@@ -4,12 +4,12 @@
 <context>
     <name>CoreText</name>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="24"/>
+        <location filename="../ui/report/core_text.cpp" line="25"/>
         <source>the swings do not rotate mostly about one axis: is the sensor firmly on the foot?</source>
         <translation>le oscillazioni non ruotano soprattutto attorno a un asse: il sensore è ben fissato al piede?</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="27"/>
+        <location filename="../ui/report/core_text.cpp" line="28"/>
         <source>%n gap(s) over %1 s in the recording: no stride is measured across a gap; %2 m of the distance walked is their time at the walk&apos;s mean speed</source>
         <translation>
             <numerusform>%n interruzione di oltre %1 s nella registrazione: nessun ciclo è misurato attraverso un&apos;interruzione; %2 m della distanza percorsa sono la sua durata alla velocità media del cammino</numerusform>
@@ -17,7 +17,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="32"/>
+        <location filename="../ui/report/core_text.cpp" line="33"/>
         <source>%n gap(s) over %1 s in the recording: no stride is measured across a gap</source>
         <translation>
             <numerusform>%n interruzione di oltre %1 s nella registrazione: nessun ciclo è misurato attraverso un&apos;interruzione</numerusform>
@@ -25,7 +25,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="34"/>
+        <location filename="../ui/report/core_text.cpp" line="35"/>
         <source>%n short hole(s) in the recording (under %1 s: lost samples) integrated across</source>
         <translation>
             <numerusform>%n breve lacuna nella registrazione (sotto %1 s: campioni persi), integrata</numerusform>
@@ -33,7 +33,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="37"/>
+        <location filename="../ui/report/core_text.cpp" line="38"/>
         <source>%n short hole(s) in the recording (under %1 s: lost samples) bridged</source>
         <translation>
             <numerusform>%n breve lacuna nella registrazione (sotto %1 s: campioni persi), colmata</numerusform>
@@ -41,17 +41,17 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="39"/>
+        <location filename="../ui/report/core_text.cpp" line="40"/>
         <source>gap of %1 s at %2 s: walking bouts end there</source>
         <translation>interruzione di %1 s a %2 s: lì terminano i tratti di cammino</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="41"/>
+        <location filename="../ui/report/core_text.cpp" line="42"/>
         <source>the accelerometer reads %1 g at rest, not 1 g: its calibration is off (stride lengths may be off by as much): calibrate the unit</source>
         <translation>l&apos;accelerometro legge %1 g a riposo, non 1 g: la sua calibrazione è errata (le lunghezze dei cicli possono esserlo altrettanto): calibrate l&apos;unità</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="46"/>
+        <location filename="../ui/report/core_text.cpp" line="47"/>
         <source>%n stride(s) with a sensor axis at its limit (saturated): left out of the summary; this walk needs a sensor with a wider range</source>
         <translation>
             <numerusform>%n ciclo con un asse del sensore al suo limite (saturato): escluso dal riepilogo; questo cammino richiede un sensore con una portata maggiore</numerusform>
@@ -59,57 +59,57 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="51"/>
+        <location filename="../ui/report/core_text.cpp" line="52"/>
         <source>no stride qualifies for the summary (all are partial, turns or low quality)</source>
         <translation>nessun ciclo è idoneo per il riepilogo (tutti parziali, in curva o di bassa qualità)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="54"/>
+        <location filename="../ui/report/core_text.cpp" line="55"/>
         <source>the magnetometer has no calibration (its nominal gain only, no hard- and soft-iron correction): heading from the gyro only; calibrate it (the magnetometer rotation) to have the heading from it</source>
         <translation>il magnetometro non è calibrato (solo il guadagno nominale, nessuna correzione hard e soft iron): direzione dal solo giroscopio; calibratelo (la rotazione del magnetometro) per avere la direzione da esso</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="60"/>
+        <location filename="../ui/report/core_text.cpp" line="61"/>
         <source>the magnetic field was disturbed at most stances: heading from the gyro only</source>
         <translation>il campo magnetico era disturbato nella maggior parte degli appoggi: direzione dal solo giroscopio</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="63"/>
+        <location filename="../ui/report/core_text.cpp" line="64"/>
         <source>stride length from the general constant K = 1, not validated for a shank alone (13 % long on the simulated leg): fit the patient&apos;s K on a walk of known distance, or add the thigh sensor</source>
         <translation>lunghezza del ciclo dalla costante generale K = 1, non validata per la sola gamba (13 % più lunga sulla gamba simulata): stimate la K del paziente su un cammino di distanza nota, o aggiungete il sensore della coscia</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="68"/>
+        <location filename="../ui/report/core_text.cpp" line="69"/>
         <source>no stride length: the pendulum model needs the leg length (or the body height)</source>
         <translation>nessuna lunghezza del ciclo: il modello a pendolo richiede la lunghezza della gamba (o la statura)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="71"/>
+        <location filename="../ui/report/core_text.cpp" line="72"/>
         <source>the sensor stands still for %1 % of each gait cycle, as a foot does through its foot-flat, where a shank turns through its stance: is the sensor on the foot (analyse it as foot_%2)?</source>
         <translation>il sensore resta fermo per il %1 % di ogni ciclo del passo, come un piede durante l&apos;appoggio completo, mentre una gamba ruota durante l&apos;appoggio: il sensore è sul piede (analizzatelo come foot_%2)?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="76"/>
+        <location filename="../ui/report/core_text.cpp" line="77"/>
         <source>the sensor stands still for %1 % of each gait cycle, as a foot does through its foot-flat, where a thigh turns through its stance: is the sensor on the foot (analyse it as foot_%2)?</source>
         <translation>il sensore resta fermo per il %1 % di ogni ciclo del passo, come un piede durante l&apos;appoggio completo, mentre una coscia ruota durante l&apos;appoggio: il sensore è sul piede (analizzatelo come foot_%2)?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="81"/>
+        <location filename="../ui/report/core_text.cpp" line="82"/>
         <source>no stride length: the inverted pendulum needs the sensor&apos;s height (leg length)</source>
         <translation>nessuna lunghezza del ciclo: il pendolo inverso richiede l&apos;altezza del sensore (lunghezza della gamba)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="84"/>
+        <location filename="../ui/report/core_text.cpp" line="85"/>
         <source>no stride length: the peak-to-peak model needs the person&apos;s constant K</source>
         <translation>nessuna lunghezza del ciclo: il modello picco-picco richiede la costante K della persona</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="86"/>
+        <location filename="../ui/report/core_text.cpp" line="87"/>
         <source>%1:%2: the last line is incomplete (file cut off?) and was ignored</source>
         <translation>%1:%2: l&apos;ultima riga è incompleta (file troncato?) ed è stata ignorata</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="88"/>
+        <location filename="../ui/report/core_text.cpp" line="89"/>
         <source>%n sample(s) of &apos;%1&apos; with empty or NaN cells left out (lost samples: holes in the timing)</source>
         <translation>
             <numerusform>%n campione di &apos;%1&apos; con celle vuote o NaN escluso (campioni persi: lacune nei tempi)</numerusform>
@@ -117,147 +117,147 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="94"/>
+        <location filename="../ui/report/core_text.cpp" line="95"/>
         <source>the gyroscope reads up to %1 deg/s, beyond what any gyroscope measures (4000 deg/s): are its units right (deg/s written as rad/s)?</source>
         <translation>il giroscopio legge fino a %1 deg/s, oltre ciò che qualsiasi giroscopio misura (4000 deg/s): le sue unità sono giuste (deg/s scritti come rad/s)?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="99"/>
+        <location filename="../ui/report/core_text.cpp" line="100"/>
         <source>the header declares %1 Hz but the timestamps are %2 s apart (%3 Hz): is time_s in milliseconds or microseconds?</source>
         <translation>l&apos;intestazione dichiara %1 Hz ma i tempi distano %2 s (%3 Hz): time_s è in millisecondi o microsecondi?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="104"/>
+        <location filename="../ui/report/core_text.cpp" line="105"/>
         <source>the header declares %1 Hz but the timestamps are %2 s apart (%3 Hz): is the header&apos;s sample rate right?</source>
         <translation>l&apos;intestazione dichiara %1 Hz ma i tempi distano %2 s (%3 Hz): la frequenza di campionamento dell&apos;intestazione è giusta?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="109"/>
+        <location filename="../ui/report/core_text.cpp" line="111"/>
         <source>the samples are %1 s apart (%2 Hz): gait analysis needs 10 Hz at least (is time_s in milliseconds or microseconds?)</source>
         <translation>i campioni distano %1 s (%2 Hz): l&apos;analisi del cammino richiede almeno 10 Hz (time_s è in millisecondi o microsecondi?)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="114"/>
+        <location filename="../ui/report/core_text.cpp" line="116"/>
         <source>the recording is too short to analyse: %1 s (at least %2 s)</source>
         <translation>la registrazione è troppo breve per essere analizzata: %1 s (almeno %2 s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="116"/>
+        <location filename="../ui/report/core_text.cpp" line="118"/>
         <source>too short to analyse: %1 s (at least 3 s of walking)</source>
         <translation>troppo breve per essere analizzata: %1 s (almeno 3 s di cammino)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="118"/>
+        <location filename="../ui/report/core_text.cpp" line="120"/>
         <source>no walking found: the foot never left the ground (only standing?)</source>
         <translation>nessun cammino trovato: il piede non ha mai lasciato il suolo (solo in piedi?)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="120"/>
+        <location filename="../ui/report/core_text.cpp" line="122"/>
         <source>no walking found: the foot never left the ground, and the gyroscope never turns faster than %1 deg/s while the accelerometer shows movement: are its units right (rad/s written as deg/s)?</source>
         <translation>nessun cammino trovato: il piede non ha mai lasciato il suolo, e il giroscopio non ruota mai più veloce di %1 deg/s mentre l&apos;accelerometro mostra movimento: le sue unità sono giuste (rad/s scritti come deg/s)?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="125"/>
+        <location filename="../ui/report/core_text.cpp" line="127"/>
         <source>the sensor stands still for only %1 % of each gait cycle, where a foot stands still through its foot-flat (20-30 %): is the sensor on the thigh or the shank (analyse it with that placement), or has this gait no foot-flat to measure strides from?</source>
         <translation>il sensore resta fermo solo per il %1 % di ogni ciclo del passo, dove un piede resta fermo durante l&apos;appoggio completo (20-30 %): il sensore è sulla coscia o sulla gamba (analizzatelo con quella posizione), o questo cammino non ha un appoggio completo da cui misurare i cicli?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="132"/>
+        <location filename="../ui/report/core_text.cpp" line="134"/>
         <source>no valid stride: a sensor axis was at its limit (saturated) in %1 of %2 swings, so they cannot be tracked: this walk needs a sensor with a wider range</source>
         <translation>nessun ciclo valido: un asse del sensore era al suo limite (saturato) in %1 di %2 oscillazioni, che quindi non si possono seguire: questo cammino richiede un sensore con una portata maggiore</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="137"/>
+        <location filename="../ui/report/core_text.cpp" line="139"/>
         <source>no valid stride found in %1 stance-to-stance movements: is the sensor on a foot, and did the patient walk?</source>
         <translation>nessun ciclo valido trovato in %1 movimenti da appoggio ad appoggio: il sensore è su un piede, e il paziente ha camminato?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="142"/>
+        <location filename="../ui/report/core_text.cpp" line="144"/>
         <source>no valid stride found in %1 stance-to-stance movements, and the gyroscope never turns faster than %2 deg/s while the accelerometer shows movement: are its units right (rad/s written as deg/s)?</source>
         <translation>nessun ciclo valido trovato in %1 movimenti da appoggio ad appoggio, e il giroscopio non ruota mai più veloce di %2 deg/s mentre l&apos;accelerometro mostra movimento: le sue unità sono giuste (rad/s scritti come deg/s)?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="148"/>
+        <location filename="../ui/report/core_text.cpp" line="150"/>
         <source>the movements between the still moments do not rotate about one axis as a foot&apos;s swings do (%1 % about the main axis): is the sensor on a foot?</source>
         <translation>i movimenti tra i momenti di quiete non ruotano attorno a un asse come le oscillazioni di un piede (%1 % attorno all&apos;asse principale): il sensore è su un piede?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="153"/>
+        <location filename="../ui/report/core_text.cpp" line="155"/>
         <source>the foot never stands still: the gyroscope never reads under %1 deg/s, where a sensor at rest reads about 0: are the columns right (the accelerometer&apos;s in the gyroscope&apos;s?), or its bias?</source>
         <translation>il piede non resta mai fermo: il giroscopio non legge mai meno di %1 deg/s, dove un sensore a riposo legge circa 0: le colonne sono giuste (quelle dell&apos;accelerometro al posto di quelle del giroscopio?), o il suo offset?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="158"/>
+        <location filename="../ui/report/core_text.cpp" line="160"/>
         <source>the foot never stands still: no zero-velocity period (is the sensor on a foot?)</source>
         <translation>il piede non resta mai fermo: nessun periodo a velocità nulla (il sensore è su un piede?)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="161"/>
+        <location filename="../ui/report/core_text.cpp" line="163"/>
         <source>the accelerometer reads %1 g (%2 m/s^2) while the gyroscope shows the sensor at rest, where it must read 1 g: are the recording&apos;s units or its calibration right?</source>
         <translation>l&apos;accelerometro legge %1 g (%2 m/s^2) mentre il giroscopio mostra il sensore a riposo, dove deve leggere 1 g: le unità della registrazione o la sua calibrazione sono giuste?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="166"/>
+        <location filename="../ui/report/core_text.cpp" line="168"/>
         <source>does not move like a lower back: its angular rate reaches %1 deg/s (99th percentile; a trunk turns below %2 deg/s): is the sensor on a foot or a leg?</source>
         <translation>non si muove come una zona lombare: la sua velocità angolare raggiunge %1 deg/s (99° percentile; un tronco ruota sotto %2 deg/s): il sensore è su un piede o su una gamba?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="171"/>
+        <location filename="../ui/report/core_text.cpp" line="173"/>
         <source>no walking found: no %1 steps in a row (a lower-back sensor shows a loading peak at each heel strike)</source>
         <translation>nessun cammino trovato: nessuna sequenza di %1 passi (un sensore lombare mostra un picco di carico a ogni contatto del tallone)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="176"/>
+        <location filename="../ui/report/core_text.cpp" line="178"/>
         <source>does not move like a shank: %1 % of its rotation is about the vertical, as a trunk turns (a leg swings about a horizontal axis): is the sensor on the lower back?</source>
         <translation>non si muove come una gamba: il %1 % della sua rotazione è attorno alla verticale, come ruota un tronco (una gamba oscilla attorno a un asse orizzontale): il sensore è sulla zona lombare?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="182"/>
+        <location filename="../ui/report/core_text.cpp" line="184"/>
         <source>does not move like a thigh: %1 % of its rotation is about the vertical, as a trunk turns (a leg swings about a horizontal axis): is the sensor on the lower back?</source>
         <translation>non si muove come una coscia: il %1 % della sua rotazione è attorno alla verticale, come ruota un tronco (una gamba oscilla attorno a un asse orizzontale): il sensore è sulla zona lombare?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="188"/>
+        <location filename="../ui/report/core_text.cpp" line="190"/>
         <source>does not move like a shank: only %1 % of its rotation is about one axis (a leg&apos;s swing is): is the sensor on the leg?</source>
         <translation>non si muove come una gamba: solo il %1 % della sua rotazione è attorno a un asse (come l&apos;oscillazione di una gamba): il sensore è sulla gamba?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="193"/>
+        <location filename="../ui/report/core_text.cpp" line="195"/>
         <source>does not move like a thigh: only %1 % of its rotation is about one axis (a leg&apos;s swing is): is the sensor on the leg?</source>
         <translation>non si muove come una coscia: solo il %1 % della sua rotazione è attorno a un asse (come l&apos;oscillazione di una gamba): il sensore è sulla gamba?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="198"/>
+        <location filename="../ui/report/core_text.cpp" line="200"/>
         <source>no walking found: fewer than three swings in a row (a sensor on the shank shows one fast sagittal rotation at each swing)</source>
         <translation>nessun cammino trovato: meno di tre oscillazioni di seguito (un sensore sulla gamba mostra una rotazione sagittale rapida a ogni oscillazione)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="203"/>
+        <location filename="../ui/report/core_text.cpp" line="205"/>
         <source>no walking found: fewer than three swings in a row (a sensor on the thigh shows one fast sagittal rotation at each swing)</source>
         <translation>nessun cammino trovato: meno di tre oscillazioni di seguito (un sensore sulla coscia mostra una rotazione sagittale rapida a ogni oscillazione)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="209"/>
+        <location filename="../ui/report/core_text.cpp" line="211"/>
         <source>the pose at %1 s does not fit the calibration (|f| - g = %2 m/s^2): was the sensor still?</source>
         <translation>la posa a %1 s non concorda con la calibrazione (|f| - g = %2 m/s^2): il sensore era fermo?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="213"/>
+        <location filename="../ui/report/core_text.cpp" line="215"/>
         <source>the gyro bias changed by %1 deg/s during the session: let the sensor warm up and calibrate again</source>
         <translation>l&apos;offset del giroscopio è cambiato di %1 deg/s durante la sessione: lasciate scaldare il sensore e calibrate di nuovo</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="218"/>
+        <location filename="../ui/report/core_text.cpp" line="220"/>
         <source>turns were found about some axes only: gain left at the nominal value</source>
         <translation>rotazioni trovate solo attorno ad alcuni assi: guadagno lasciato al valore nominale</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="220"/>
+        <location filename="../ui/report/core_text.cpp" line="222"/>
         <source>the magnetometer could not be aligned with the accelerometer (too few slow moments): headings may be off by the axes&apos; misalignment</source>
         <translation>non è stato possibile allineare il magnetometro con l&apos;accelerometro (troppo pochi momenti lenti): le direzioni possono essere sbagliate del disallineamento degli assi</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="225"/>
+        <location filename="../ui/report/core_text.cpp" line="227"/>
         <source>%n sample(s) were rejected as disturbed: calibrate away from metal and electronics</source>
         <translation>
             <numerusform>%n campione è stato scartato perché disturbato: calibrate lontano da metalli ed elettronica</numerusform>
@@ -265,107 +265,112 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="229"/>
+        <location filename="../ui/report/core_text.cpp" line="231"/>
+        <source>not enough static poses: no pose with the %1 axis along gravity, and fewer than %2 distinct poses for a free-hand calibration (looked at %3 s, found %4 static poses of at least %5 s)</source>
+        <translation>pose statiche insufficienti: nessuna posa con l&apos;asse %1 lungo la gravità, e meno di %2 pose distinte per una calibrazione a mano libera (esaminati %3 s, trovate %4 pose statiche di almeno %5 s)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="236"/>
         <source>free-hand calibration needs at least 9 static poses, found %1</source>
         <translation>la calibrazione a mano libera richiede almeno 9 pose statiche, trovate %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="231"/>
+        <location filename="../ui/report/core_text.cpp" line="238"/>
         <source>the gyro was never still long enough: %1 s of rest found in %2 s, at least %3 s needed</source>
         <translation>il giroscopio non è mai rimasto fermo abbastanza a lungo: %1 s di riposo trovati in %2 s, ne servono almeno %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="235"/>
+        <location filename="../ui/report/core_text.cpp" line="242"/>
         <source>the session has no magnetometer columns (mag_x, mag_y, mag_z)</source>
         <translation>la sessione non ha colonne del magnetometro (mag_x, mag_y, mag_z)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="237"/>
+        <location filename="../ui/report/core_text.cpp" line="244"/>
         <source>too few magnetometer samples for a calibration: %1, at least %2 needed</source>
         <translation>troppo pochi campioni del magnetometro per una calibrazione: %1, ne servono almeno %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="239"/>
+        <location filename="../ui/report/core_text.cpp" line="246"/>
         <source>the rotation covered only %1 % of the sphere (at least %2 % needed, %3 samples over %4 s): turn the sensor through every orientation and calibrate again</source>
         <translation>la rotazione ha coperto solo il %1 % della sfera (ne serve almeno il %2 %, %3 campioni in %4 s): ruotate il sensore in ogni orientamento e calibrate di nuovo</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="245"/>
+        <location filename="../ui/report/core_text.cpp" line="252"/>
         <source>the rotation stayed mostly in one plane (%1 s looked at): tilt the sensor through every orientation, not only about one axis</source>
         <translation>la rotazione è rimasta per lo più in un piano (%1 s esaminati): inclinate il sensore in ogni orientamento, non solo attorno a un asse</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="250"/>
+        <location filename="../ui/report/core_text.cpp" line="257"/>
         <source>the magnetometer never changed: no rotation in the session</source>
         <translation>il magnetometro non è mai cambiato: nessuna rotazione nella sessione</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="252"/>
+        <location filename="../ui/report/core_text.cpp" line="259"/>
         <source>the magnetometer samples do not lie on an ellipsoid</source>
         <translation>i campioni del magnetometro non giacciono su un ellissoide</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="254"/>
+        <location filename="../ui/report/core_text.cpp" line="261"/>
         <source>the moves between the poses do not turn the sensor about every axis (turn it over different edges between the poses)</source>
         <translation>i movimenti tra le pose non ruotano il sensore attorno a ogni asse (giratelo su spigoli diversi tra le pose)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="259"/>
+        <location filename="../ui/report/core_text.cpp" line="266"/>
         <source>the gyro&apos;s turns and the accelerometer&apos;s gravity disagree by %1 deg RMS over the %2 moves between the poses (at most %3): a pose not still, or an accelerometer calibrated from too few poses</source>
         <translation>le rotazioni del giroscopio e la gravità dell&apos;accelerometro differiscono di %1 deg RMS sui %2 movimenti tra le pose (al massimo %3): una posa non ferma, o un accelerometro calibrato da troppo poche pose</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="265"/>
+        <location filename="../ui/report/core_text.cpp" line="272"/>
         <source>%1 moves between still poses turned the sensor by 20 deg or more; %2 are needed (six faces alone give five: add the edges)</source>
         <translation>%1 movimenti tra pose ferme hanno ruotato il sensore di 20 deg o più; ne servono %2 (le sei facce da sole ne danno cinque: aggiungete gli spigoli)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="271"/>
+        <location filename="../ui/report/core_text.cpp" line="278"/>
         <source>sagittal angular rate: mid-swing peaks, contacts at the minima around them (Aminian et al. 2002; Salarian et al. 2004)</source>
         <translation>velocità angolare sagittale: picchi di metà oscillazione, contatti ai minimi attorno a essi (Aminian et al. 2002; Salarian et al. 2004)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="276"/>
+        <location filename="../ui/report/core_text.cpp" line="283"/>
         <source>vertical acceleration loading peaks (Zijlstra and Hof 2003; McCamley et al. 2012)</source>
         <translation>picchi di carico dell&apos;accelerazione verticale (Zijlstra e Hof 2003; McCamley et al. 2012)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="278"/>
+        <location filename="../ui/report/core_text.cpp" line="285"/>
         <source>sagittal angular rate (rad/s)</source>
         <translation>velocità angolare sagittale (rad/s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="279"/>
+        <location filename="../ui/report/core_text.cpp" line="286"/>
         <source>vertical acceleration (m/s^2)</source>
         <translation>accelerazione verticale (m/s^2)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="281"/>
+        <location filename="../ui/report/core_text.cpp" line="288"/>
         <source>thigh pendulum (Miyazaki 1997), L = %1 m, K = %2</source>
         <translation>pendolo della coscia (Miyazaki 1997), L = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="283"/>
+        <location filename="../ui/report/core_text.cpp" line="290"/>
         <source>leg pendulum over stance from the shank&apos;s excursion, L = %1 m, K = %2</source>
         <translation>pendolo della gamba in appoggio dall&apos;escursione della gamba, L = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="285"/>
+        <location filename="../ui/report/core_text.cpp" line="292"/>
         <source>thigh and shank double segment (Aminian et al. 2002), thigh %1 m, shank %2 m, K = %3</source>
         <translation>doppio segmento coscia e gamba (Aminian et al. 2002), coscia %1 m, gamba %2 m, K = %3</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="289"/>
+        <location filename="../ui/report/core_text.cpp" line="296"/>
         <source>inverted pendulum (Zijlstra and Hof 2003), l = %1 m, K = %2</source>
         <translation>pendolo inverso (Zijlstra e Hof 2003), l = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="291"/>
+        <location filename="../ui/report/core_text.cpp" line="298"/>
         <source>peak-to-peak vertical acceleration (Fang et al. 2005), K = %1</source>
         <translation>accelerazione verticale picco-picco (Fang et al. 2005), K = %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="293"/>
+        <location filename="../ui/report/core_text.cpp" line="300"/>
         <source>personal speed regression L = %1 V + %2 m (the seed&apos;s walking-speed calibration), from each stride&apos;s time</source>
         <translation>regressione personale sulla velocità L = %1 V + %2 m (la calibrazione della velocità di cammino della lezione), dalla durata di ogni ciclo</translation>
     </message>
@@ -2267,112 +2272,112 @@
 <context>
     <name>passo::ReportPage</name>
     <message>
-        <location filename="../ui/report_page.cpp" line="34"/>
+        <location filename="../ui/report_page.cpp" line="35"/>
         <source>e.g. Dr A. Rossi</source>
         <translation>es. dott.ssa A. Rossi</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="37"/>
+        <location filename="../ui/report_page.cpp" line="38"/>
         <source>Printed in the report&apos;s interpretation box. Left empty, the box is there to be written by hand.</source>
         <translation>Stampata nel riquadro dell&apos;interpretazione del referto. Se vuota, il riquadro resta da compilare a mano.</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="42"/>
+        <location filename="../ui/report_page.cpp" line="43"/>
         <source>Clinician</source>
         <translation>Clinico</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="43"/>
+        <location filename="../ui/report_page.cpp" line="44"/>
         <source>Clinical interpretation</source>
         <translation>Interpretazione clinica</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="46"/>
+        <location filename="../ui/report_page.cpp" line="47"/>
         <source>Save the report (PDF)…</source>
         <translation>Salva il referto (PDF)…</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="47"/>
+        <location filename="../ui/report_page.cpp" line="48"/>
         <source>Export the strides (CSV)…</source>
         <translation>Esporta i cicli (CSV)…</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="74"/>
+        <location filename="../ui/report_page.cpp" line="75"/>
         <source>Page width</source>
         <translation>Larghezza della pagina</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="75"/>
+        <location filename="../ui/report_page.cpp" line="76"/>
         <source>Whole page</source>
         <translation>Pagina intera</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="112"/>
+        <location filename="../ui/report_page.cpp" line="113"/>
         <source>No walk to report yet: record one, or open a recording, and review it.</source>
         <translation>Nessun cammino da refertare: registratene uno, o aprite una registrazione, e rivedetelo.</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="113"/>
+        <location filename="../ui/report_page.cpp" line="114"/>
         <source>The report&apos;s pages show here once a walk is reviewed.</source>
         <translation>Le pagine del referto compaiono qui quando un cammino è stato rivisto.</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="118"/>
+        <location filename="../ui/report_page.cpp" line="119"/>
         <source>no patient</source>
         <translation>nessun paziente</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="118"/>
+        <location filename="../ui/report_page.cpp" line="119"/>
         <source>patient %1</source>
         <translation>paziente %1</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="121"/>
+        <location filename="../ui/report_page.cpp" line="122"/>
         <source>The report of %1 (%2), as reviewed: the corrections made in Review are in it.</source>
         <translation>Il referto di %1 (%2), come rivisto: contiene le correzioni fatte in Revisione.</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="153"/>
+        <location filename="../ui/report_page.cpp" line="154"/>
         <source>The session&apos;s interpretation could not be read: %1</source>
         <translation>Non è stato possibile leggere l&apos;interpretazione della sessione: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="159"/>
+        <location filename="../ui/report_page.cpp" line="160"/>
         <source>Kept with the session, written %1.</source>
         <translation>Conservata con la sessione, scritta il %1.</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="163"/>
+        <location filename="../ui/report_page.cpp" line="164"/>
         <source>This walk is no session of the workspace: its interpretation is in its PDF only.</source>
         <translation>Questo cammino non è una sessione dell&apos;archivio: la sua interpretazione è solo nel suo PDF.</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="175"/>
+        <location filename="../ui/report_page.cpp" line="176"/>
         <source>The interpretation was not kept in the workspace: %1</source>
         <translation>L&apos;interpretazione non è stata conservata nell&apos;archivio: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="179"/>
+        <location filename="../ui/report_page.cpp" line="180"/>
         <source>Kept with the session.</source>
         <translation>Conservata con la sessione.</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="191"/>
+        <location filename="../ui/report_page.cpp" line="192"/>
         <source>No preview: no temporary folder (%1).</source>
         <translation>Nessuna anteprima: nessuna cartella temporanea (%1).</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="199"/>
+        <location filename="../ui/report_page.cpp" line="201"/>
         <source>No preview: the report could not be written: %1</source>
         <translation>Nessuna anteprima: non è stato possibile scrivere il referto: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="203"/>
+        <location filename="../ui/report_page.cpp" line="205"/>
         <source>No preview: the report&apos;s PDF could not be read back.</source>
         <translation>Nessuna anteprima: non è stato possibile rileggere il PDF del referto.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report_page.cpp" line="206"/>
+        <location filename="../ui/report_page.cpp" line="209"/>
         <source>The report as it will be saved: %n page(s).</source>
         <translation>
             <numerusform>Il referto come sarà salvato: %n pagina.</numerusform>
@@ -2517,7 +2522,7 @@
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="124"/>
-        <location filename="../ui/review_page.cpp" line="1075"/>
+        <location filename="../ui/review_page.cpp" line="1082"/>
         <source>Correction refused: %1</source>
         <translation>Correzione rifiutata: %1</translation>
     </message>
@@ -2888,7 +2893,7 @@
     <message>
         <location filename="../ui/review_page.cpp" line="621"/>
         <location filename="../ui/review_page.cpp" line="680"/>
-        <location filename="../ui/review_page.cpp" line="1018"/>
+        <location filename="../ui/review_page.cpp" line="1025"/>
         <source>Recording (*.csv)</source>
         <translation>Registrazione (*.csv)</translation>
     </message>
@@ -2935,7 +2940,7 @@
     </message>
     <message>
         <location filename="../ui/review_page.cpp" line="781"/>
-        <location filename="../ui/review_page.cpp" line="867"/>
+        <location filename="../ui/review_page.cpp" line="874"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
@@ -2970,223 +2975,223 @@
         <translation>calibrazione: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="865"/>
+        <location filename="../ui/review_page.cpp" line="872"/>
         <source>heel strike</source>
         <translation>contatto del tallone</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="865"/>
+        <location filename="../ui/review_page.cpp" line="872"/>
         <source>toe-off</source>
         <translation>distacco</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="866"/>
+        <location filename="../ui/review_page.cpp" line="873"/>
         <source>Foot pitch</source>
         <translation>Beccheggio del piede</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="866"/>
+        <location filename="../ui/review_page.cpp" line="873"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="867"/>
+        <location filename="../ui/review_page.cpp" line="874"/>
         <source>Pitch rate</source>
         <translation>Velocità di beccheggio</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="899"/>
+        <location filename="../ui/review_page.cpp" line="906"/>
         <source> (CV %1 %)</source>
         <translation> (CV %1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="909"/>
+        <location filename="../ui/review_page.cpp" line="916"/>
         <source>paced at &lt;b&gt;%1&lt;/b&gt; steps/min (%2 strides/min), walked at %3</source>
         <translation>ritmo imposto &lt;b&gt;%1&lt;/b&gt; passi/min (%2 cicli/min), camminato a %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="920"/>
+        <location filename="../ui/review_page.cpp" line="927"/>
         <source>; %1 events moved, %2 strides excluded by you</source>
         <translation>; %1 eventi spostati, %2 cicli esclusi da te</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="930"/>
+        <location filename="../ui/review_page.cpp" line="937"/>
         <source>%1 strides (%2 in the summary)%3</source>
         <translation>%1 cicli (%2 nel riepilogo)%3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="955"/>
+        <location filename="../ui/review_page.cpp" line="962"/>
         <source>open one foot&apos;s recording first: the other foot&apos;s is compared with it</source>
         <translation>aprite prima la registrazione di un piede: quella dell&apos;altro piede è confrontata con essa</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="887"/>
+        <location filename="../ui/review_page.cpp" line="894"/>
         <source>right foot (triangles)</source>
         <translation>piede destro (triangoli)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="887"/>
+        <location filename="../ui/review_page.cpp" line="894"/>
         <source>left foot (triangles)</source>
         <translation>piede sinistro (triangoli)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="925"/>
+        <location filename="../ui/review_page.cpp" line="932"/>
         <source>&lt;b&gt;Left foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Piede sinistro&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="925"/>
+        <location filename="../ui/review_page.cpp" line="932"/>
         <source>&lt;b&gt;Right foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Piede destro&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="938"/>
+        <location filename="../ui/review_page.cpp" line="945"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry, step time and double support</source>
         <translation>Registrazione dell&apos;altro piede %1 aggiunta: simmetria sinistra-destra, durata del passo e doppio appoggio</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="941"/>
+        <location filename="../ui/review_page.cpp" line="948"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry of the means (the feet do not keep one rhythm: no step time or double support)</source>
         <translation>Registrazione dell&apos;altro piede %1 aggiunta: simmetria sinistra-destra delle medie (i piedi non tengono un unico ritmo: niente durata del passo né doppio appoggio)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="945"/>
+        <location filename="../ui/review_page.cpp" line="952"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry of the means (the two recordings are not on one clock: no step time or double support)</source>
         <translation>Registrazione dell&apos;altro piede %1 aggiunta: simmetria sinistra-destra delle medie (le due registrazioni non sono su un unico orologio: niente durata del passo né doppio appoggio)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="965"/>
+        <location filename="../ui/review_page.cpp" line="972"/>
         <source>%1 is a %2 recording; the other foot&apos;s (%3) is needed</source>
         <translation>%1 è una registrazione %2; serve quella dell&apos;altro piede (%3)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="994"/>
+        <location filename="../ui/review_page.cpp" line="1001"/>
         <source>add the other foot&apos;s recording first</source>
         <translation>aggiungi prima la registrazione dell&apos;altro piede</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1012"/>
+        <location filename="../ui/review_page.cpp" line="1019"/>
         <source>Showing %1; %2 is compared with it</source>
         <translation>Mostrato %1; %2 è confrontato con esso</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1017"/>
+        <location filename="../ui/review_page.cpp" line="1024"/>
         <source>The other foot&apos;s recording of this walk</source>
         <translation>La registrazione dell&apos;altro piede di questo cammino</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1022"/>
+        <location filename="../ui/review_page.cpp" line="1029"/>
         <source>Other foot</source>
         <translation>Altro piede</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1022"/>
+        <location filename="../ui/review_page.cpp" line="1029"/>
         <source>The other foot&apos;s recording was not used: %1</source>
         <translation>La registrazione dell&apos;altro piede non è stata usata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1029"/>
+        <location filename="../ui/review_page.cpp" line="1036"/>
         <source>&lt;b&gt;Left / right&lt;/b&gt;: %1</source>
         <translation>&lt;b&gt;Sinistra / destra&lt;/b&gt;: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1064"/>
+        <location filename="../ui/review_page.cpp" line="1071"/>
         <source>select a stride first</source>
         <translation>seleziona prima un ciclo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1070"/>
+        <location filename="../ui/review_page.cpp" line="1077"/>
         <source>this stride has no such event</source>
         <translation>questo ciclo non ha questo evento</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1108"/>
+        <location filename="../ui/review_page.cpp" line="1115"/>
         <source>no analysis to report</source>
         <translation>nessuna analisi da refertare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1130"/>
+        <location filename="../ui/review_page.cpp" line="1137"/>
         <source>no analysis to export</source>
         <translation>nessuna analisi da esportare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1152"/>
+        <location filename="../ui/review_page.cpp" line="1159"/>
         <source>no recording open</source>
         <translation>nessuna registrazione aperta</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1167"/>
+        <location filename="../ui/review_page.cpp" line="1174"/>
         <source>Export the report</source>
         <translation>Esporta il referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1167"/>
+        <location filename="../ui/review_page.cpp" line="1174"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1171"/>
+        <location filename="../ui/review_page.cpp" line="1178"/>
         <source>Report</source>
         <translation>Referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1171"/>
+        <location filename="../ui/review_page.cpp" line="1178"/>
         <source>The report could not be written: %1</source>
         <translation>Impossibile scrivere il referto: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1173"/>
+        <location filename="../ui/review_page.cpp" line="1180"/>
         <source>Report written to %1</source>
         <translation>Referto scritto in %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1178"/>
+        <location filename="../ui/review_page.cpp" line="1185"/>
         <source>Export the stride table</source>
         <translation>Esporta la tabella dei cicli</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1178"/>
+        <location filename="../ui/review_page.cpp" line="1185"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1182"/>
+        <location filename="../ui/review_page.cpp" line="1189"/>
         <source>CSV</source>
         <translation>CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1182"/>
+        <location filename="../ui/review_page.cpp" line="1189"/>
         <source>The CSV files could not be written: %1</source>
         <translation>Impossibile scrivere i file CSV: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1184"/>
+        <location filename="../ui/review_page.cpp" line="1191"/>
         <source>Stride table and summary written beside %1</source>
         <translation>Tabella dei cicli e riepilogo scritti accanto a %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1189"/>
+        <location filename="../ui/review_page.cpp" line="1196"/>
         <source>BIDS dataset folder</source>
         <translation>Cartella del dataset BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1192"/>
-        <location filename="../ui/review_page.cpp" line="1197"/>
+        <location filename="../ui/review_page.cpp" line="1199"/>
+        <location filename="../ui/review_page.cpp" line="1204"/>
         <source>BIDS</source>
         <translation>BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1192"/>
+        <location filename="../ui/review_page.cpp" line="1199"/>
         <source>Subject label (letters and digits):</source>
         <translation>Etichetta del soggetto (lettere e cifre):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1197"/>
+        <location filename="../ui/review_page.cpp" line="1204"/>
         <source>The BIDS files could not be written: %1</source>
         <translation>Impossibile scrivere i file BIDS: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1199"/>
+        <location filename="../ui/review_page.cpp" line="1206"/>
         <source>BIDS motion files written to %1</source>
         <translation>File BIDS motion scritti in %1</translation>
     </message>

@@ -1116,6 +1116,7 @@ class ReviewTest : public QObject {
                                  "does not move like a shank",
                                  "does not fit the calibration",
                                  "the gyro was never still long enough",
+                                 "not enough static poses",
                                  "the session has no magnetometer columns",
                                  "beyond what any gyroscope measures",
                                  "is time_s in milliseconds or microseconds",
@@ -1445,7 +1446,9 @@ class ReviewTest : public QObject {
       auto accel = calibrateAccelerometer(poses);
       QVERIFY(accel);
       warnings.insert(warnings.end(), accel->warnings.begin(), accel->warnings.end());
-      // And two refusals: a gyro "rest" that is a free rotation, a magnetometer session without its columns.
+      // And three refusals: an accelerometer session of one pose (a gyro rest), a gyro "rest" that is a free
+      // rotation, a magnetometer session without its columns.
+      refused(calibrateAccelerometer(simulateImu(restScript().sample(200, site.gravityMps2), model, site, 17)));
       refused(calibrateGyroscope(simulateImu(magRotationScript(211).sample(200, site.gravityMps2), model, site, 18)));
       Recording noMag = poses;
       noMag.mag.clear();

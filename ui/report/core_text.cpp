@@ -227,6 +227,11 @@ const KnownSentence kKnown[] = {
      QT_TRANSLATE_N_NOOP("CoreText",
                          "%n sample(s) were rejected as disturbed: calibrate away from metal and electronics"),
      true},
+    {R"(not enough static poses: no pose with the (.+) axis along gravity, and fewer than (\d+) distinct poses for a free-hand calibration \(looked at # s, found (\d+) static poses of at least # s\))",
+     QT_TRANSLATE_NOOP("CoreText",
+                       "not enough static poses: no pose with the %1 axis along gravity, and fewer than %2 distinct "
+                       "poses for a free-hand calibration (looked at %3 s, found %4 static poses of at least %5 s)"),
+     false},
     {R"(free-hand calibration needs at least 9 static poses, found (\d+))",
      QT_TRANSLATE_NOOP("CoreText", "free-hand calibration needs at least 9 static poses, found %1"), false},
     {R"(the gyro was never still long enough: # s of rest found in # s, at least # s needed)",
