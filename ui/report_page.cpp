@@ -98,8 +98,7 @@ ReportPage::ReportPage(ReviewPage* review, QWidget* parent) : QWidget(parent), m
     keepInterpretation();  // the walk's before this one's
     loadInterpretation();  // another walk: its own interpretation
     refresh();
-    m_previewStale = true;
-    updatePreview();
+    updatePreview();  // now if the step is shown, else when it is
   });
   passNotes();
   refresh();
