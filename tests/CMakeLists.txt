@@ -35,6 +35,7 @@ add_executable(core_tests
   core/test_waist_analysis.cpp
   core/test_walk_simulator.cpp
   core/test_workspace.cpp
+  core/test_signal_filters.cpp
   core/test_zero_velocity.cpp
   core/test_data.h
   core/simulated_unit.h

@@ -62,7 +62,7 @@ std::vector<double> boxGaussianSmooth(const std::vector<double>& x, double sigma
 std::vector<std::size_t> dominantPeaks(const std::vector<double>& x, std::size_t minDistance, double minValue) {
   std::vector<std::size_t> peaks;
   for (std::size_t k = 1; k + 1 < x.size(); ++k) {
-    if (x[k] < minValue || x[k] < x[k - 1] || x[k] <= x[k + 1]) continue;
+    if (x[k] < minValue || x[k] <= x[k - 1] || x[k] < x[k + 1]) continue;  // a plateau's first sample
     const std::size_t from = k > minDistance ? k - minDistance : 0;
     const std::size_t to = std::min(x.size() - 1, k + minDistance);
     if (argMax(x, from, to) == k) peaks.push_back(k);

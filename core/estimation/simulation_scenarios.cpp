@@ -35,6 +35,20 @@ WalkSpec straightWalkSpec(double cadence, int strides) {
   return spec;
 }
 
+WalkSpec slowWalkSpec(int strides) {
+  WalkSpec spec;
+  spec.sensorToFoot = instepMounting();
+  spec.heelStrikePitchDeg = 5;  // a flat landing
+  spec.toeOffPitchDeg = -25;    // a weak push-off
+  for (int i = 0; i < strides; ++i) {
+    // Stride to stride variability of about 7 % in length and 4 % in time, as a patient's.
+    StrideSpec s = stride(0.6 * (1 + 0.1 * std::sin(1.7 * i)), 1.7 * (1 + 0.06 * std::cos(2.3 * i)));
+    s.clearance_m = 0.015;
+    spec.strides.push_back(s);
+  }
+  return spec;
+}
+
 WalkSpec inclineWalkSpec(double speedKmh, double inclinePct, int strides) {
   WalkSpec spec;
   spec.sensorToFoot = instepMounting();
@@ -145,6 +159,8 @@ std::vector<std::pair<std::string, std::string>> simulationScenarios() {
       {"walk-100", "20 strides at cadence 100 (1.27 m, 1.20 s)"},
       {"walk-110", "20 strides at cadence 110 (1.33 m, 1.09 s)"},
       {"walk-120", "20 strides at cadence 120 (1.38 m, 1.00 s)"},
+      {"walk-slow",
+       "20 slow, shuffling strides (0.6 m, 1.7 s, 0.35 m/s; a flat landing, a weak push-off, 1.5 cm clearance)"},
       {"treadmill", "40 strides on a belt at 4 km/h up a 5 % grade (the belt's frame)"},
       {"loop", "a 10 m x 4 m rectangle walked twice, with turns"},
       {"stairs", "up 16 steps of 17 cm"},
@@ -233,6 +249,8 @@ Result<SimulatedSession> simulateScenario(const std::string& name, std::uint64_t
   std::optional<WalkSpec> walk;
   if (name == "walk-90" || name == "walk-100" || name == "walk-110" || name == "walk-120") {
     walk = straightWalkSpec(std::stod(name.substr(5)), 20);
+  } else if (name == "walk-slow") {
+    walk = slowWalkSpec(20);
   } else if (name == "treadmill") {
     walk = treadmillWalkSpec(4, 5, 40);
   } else if (name == "loop") {

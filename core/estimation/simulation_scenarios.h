@@ -29,6 +29,11 @@ struct SimulatedSession {
 // Walking scenarios, as specifications (tests build variants of them).
 // Level walking at one of the seed's cadences (steps per minute, as its table counts them).
 WalkSpec straightWalkSpec(double cadence, int strides);
+
+// A patient's slow, shuffling walk (0.35 m/s): short strides varying from one to the next, a flat landing,
+// a weak push-off, little clearance. Below the seed's cadences, where the foot's rockers turn slowly.
+WalkSpec slowWalkSpec(int strides);
+
 // Constant speed up or down a constant grade; stride length from the seed's treadmill regression
 // (L = 0.14 V + 0.69, V in km/h).
 WalkSpec inclineWalkSpec(double speedKmh, double inclinePct, int strides);

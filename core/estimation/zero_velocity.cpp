@@ -71,22 +71,63 @@ std::vector<double> shoeStatistic(const Recording& si, const ZeroVelocitySetting
   return statistic;
 }
 
-// The threshold of every sample: `threshold`, raised within each gait cycle (between the peak angular
-// rates of two swings, at least swingRateRadps and 0.4 s apart) by the speed its swings show.
+// The gamma of a gait cycle whose swings peak at `peak` rad/s: raised for a fast walk, lowered for a slow one.
+double gammaOfSwing(double peak, const ZeroVelocitySettings& settings) {
+  if (settings.adaptiveAboveRadps > 0 && peak > settings.adaptiveAboveRadps) {
+    const double faster = peak / settings.adaptiveAboveRadps;
+    return std::min(settings.threshold * faster * faster, settings.maxThreshold);
+  }
+  if (settings.adaptiveBelowRadps > 0 && peak < settings.adaptiveBelowRadps) {
+    const double slower = peak / settings.adaptiveBelowRadps;
+    return settings.threshold * slower * slower;
+  }
+  return settings.threshold;
+}
+
+// The threshold of every sample: each gait cycle's (between the peak angular rates of two swings, at least
+// swingRateRadps and 0.4 s apart) by the speed its swings show; before the first swing and after the last,
+// that swing's.
 std::vector<double> thresholds(const Recording& si, const ZeroVelocitySettings& settings) {
   std::vector<double> gamma(si.size(), settings.threshold);
-  if (settings.adaptiveAboveRadps <= 0) return gamma;
+  if (settings.adaptiveAboveRadps <= 0 && settings.adaptiveBelowRadps <= 0) return gamma;
   std::vector<double> rate(si.size());
   for (std::size_t k = 0; k < si.size(); ++k) rate[k] = si.gyr[k].norm();
   const auto swings = dominantPeaks(rate, static_cast<std::size_t>(0.4 * si.sampleRateHz()), settings.swingRateRadps);
+  if (swings.empty()) return gamma;
+  const auto at = [&](std::size_t k) { return gamma.begin() + static_cast<std::ptrdiff_t>(k); };
+  std::fill(gamma.begin(), at(swings.front()), gammaOfSwing(rate[swings.front()], settings));
   for (std::size_t p = 0; p + 1 < swings.size(); ++p) {
-    const double faster = 0.5 * (rate[swings[p]] + rate[swings[p + 1]]) / settings.adaptiveAboveRadps;
-    if (faster <= 1) continue;
-    const double g = std::min(settings.threshold * faster * faster, settings.maxThreshold);
-    std::fill(gamma.begin() + static_cast<std::ptrdiff_t>(swings[p]),
-              gamma.begin() + static_cast<std::ptrdiff_t>(swings[p + 1]), g);
+    std::fill(at(swings[p]), at(swings[p + 1]), gammaOfSwing(0.5 * (rate[swings[p]] + rate[swings[p + 1]]), settings));
   }
+  std::fill(at(swings.back()), gamma.end(), gammaOfSwing(rate[swings.back()], settings));
   return gamma;
+}
+
+// Stances at the fixed threshold (or a fast walk's higher one), then each held to its own cycle's lower
+// threshold where a slow walk's is, but never under noiseFloorFactor times its quietest fifth.
+std::vector<bool> shoeStill(const Recording& si, const ZeroVelocitySettings& settings, std::size_t half) {
+  const std::vector<double> statistic = shoeStatistic(si, settings, half);
+  const std::vector<double> gamma = thresholds(si, settings);
+  const std::size_t n = si.size();
+  std::vector<bool> still(n, false);
+  for (std::size_t k = 0; k < n; ++k) still[k] = statistic[k] < std::max(gamma[k], settings.threshold);
+  std::vector<double> run;
+  for (std::size_t k = 0; k < n;) {
+    std::size_t end = k;
+    while (end < n && still[end]) ++end;
+    if (end == k) {
+      ++k;
+      continue;
+    }
+    run.assign(statistic.begin() + static_cast<std::ptrdiff_t>(k),
+               statistic.begin() + static_cast<std::ptrdiff_t>(end));
+    const auto fifth = run.begin() + static_cast<std::ptrdiff_t>((run.size() - 1) / 5);
+    std::nth_element(run.begin(), fifth, run.end());
+    const double floor = std::min(settings.noiseFloorFactor * *fifth, settings.threshold);
+    for (std::size_t j = k; j < end; ++j) still[j] = statistic[j] < std::max(gamma[j], floor);
+    k = end;
+  }
+  return still;
 }
 
 // The seed's gait-phase state machine on the angular rate averaged over 2 half + 1 samples.
@@ -116,9 +157,7 @@ std::vector<bool> detectZeroVelocity(const Recording& si, const ZeroVelocitySett
   if (settings.detector == StanceDetector::GyroThreshold) {
     still = gyroThresholdStill(si, settings, half);
   } else {
-    const std::vector<double> statistic = shoeStatistic(si, settings, half);
-    const std::vector<double> gamma = thresholds(si, settings);
-    for (std::size_t k = 0; k < n; ++k) still[k] = statistic[k] < gamma[k];
+    still = shoeStill(si, settings, half);
   }
 
   // The window smears each stance by up to half a window at both ends, into the slow start and end of

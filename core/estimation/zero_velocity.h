@@ -34,8 +34,20 @@ struct ZeroVelocitySettings {
   // each gait cycle, from one swing's peak to the next, gets gamma (peak / adaptiveAboveRadps)^2 when its
   // swings peak faster than that, at most maxThreshold. Up to 120 steps/min, where gamma was validated, and
   // for any leg segment (slower swings), the threshold is fixed.
-  double adaptiveAboveRadps = 11.0;       // 0: a fixed threshold
-  double maxThreshold = 80.0;             // ten times gamma: a swing peaking at 35 rad/s
+  double adaptiveAboveRadps = 11.0;  // 0: a fixed threshold
+  double maxThreshold = 80.0;        // ten times gamma: a swing peaking at 35 rad/s
+  // And to a slow walk: its heel and toe rockers turn the foot slowly, under the fixed threshold, so a
+  // foot-flat found by it starts before the heel rocker ends and ends after the heel has risen, where the
+  // sensor already moves, and the filter carries that velocity error through the swing (walk-slow, 0.35 m/s:
+  // strides 1.35 cm RMSE and the walk 2.2 % short, 12 mm lower each stride; 0.12 cm and 0.13 % now). A cycle
+  // whose swings peak under `adaptiveBelowRadps` gets gamma (peak / adaptiveBelowRadps)^2, as the statistic
+  // grows with the square of the rockers' rate; under the seed's slowest cadence (8.3 rad/s at 90 steps/min).
+  // But never under `noiseFloorFactor` times the stance's own quietest fifth (the 20th percentile of its
+  // statistic), and never lowered past gamma: a foot-flat that is never that still (a real foot rolling in
+  // its shoe, a noisy sensor: x-io's are at 1.5-4) keeps the threshold that finds it, like a
+  // constant-false-alarm-rate detector.
+  double adaptiveBelowRadps = 7.0;  // 0: not lowered
+  double noiseFloorFactor = 4.0;
   double minStanceS = 0.05;               // shorter still stretches are not a physical foot-flat
   double startMarginS = 0.0;              // dropped from the start of each stance after a swing
   double endMarginS = 0.0;                // dropped from the end of each stance before a swing

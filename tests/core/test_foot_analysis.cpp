@@ -97,15 +97,15 @@ TEST_P(SimulatedWalk, EveryStrideFoundWithCentimetreLengths) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, SimulatedWalk,
-                         ::testing::Values("walk-90", "walk-100", "walk-110", "walk-120", "treadmill", "loop", "stairs",
-                                           "tug", "outdoor"));
+                         ::testing::Values("walk-90", "walk-100", "walk-110", "walk-120", "walk-slow", "treadmill",
+                                           "loop", "stairs", "tug", "outdoor"));
 
 // The Calibration page's flow (faces and edges, rest, free rotation; no turntable) is as good as a
 // Ferraris session once the gyro's gain comes from the flips between the poses. At its nominal gain the
 // gyro's scale and axis errors (rates 2-3 % off) make the walks 0.5-2 % short or long.
 TEST(FootAnalysis, TheInFieldCalibrationGivesCentimetreStrides) {
   for (std::uint64_t seed : {3u, 4u}) {
-    for (const char* name : {"walk-100", "loop", "tug"}) {
+    for (const char* name : {"walk-100", "walk-slow", "loop", "tug"}) {
       auto session = simulateScenario(name, seed);
       ASSERT_TRUE(session);
       auto scored = [&](const Calibration& cal) {

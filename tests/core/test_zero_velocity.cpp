@@ -1,6 +1,7 @@
 // The stance detector (SHOE, Skog et al. 2010) and its threshold adapting to walking speed, on synthetic
 // gait cycles whose stillness is known exactly.
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include <gtest/gtest.h>
@@ -56,6 +57,48 @@ TEST(ZeroVelocity, TheThresholdAdaptsToWalkingSpeed) {
   // A quieter foot-flat (0.3 rad/s) is found at either speed, with either threshold.
   EXPECT_EQ(stancesFound(gaitCycles(0.8, 16, 0.3, cycles), fixed), cycles + 1u);
   EXPECT_EQ(stancesFound(gaitCycles(1.3, 8, 0.3, cycles), adaptive), cycles + 1u);
+}
+
+// Samples a detector calls still inside the swings of gaitCycles(cycle_s, ...): the swing's slow start
+// (and end) taken for foot-flat, where the sensor already moves.
+std::size_t stillInSwings(const Recording& r, double cycle_s, const ZeroVelocitySettings& settings) {
+  const std::vector<bool> still = detectZeroVelocity(r, settings);
+  const double fs = 200, stance_s = 0.35 * cycle_s;
+  const auto swing = static_cast<std::size_t>((cycle_s - stance_s) * fs);
+  const auto stance = static_cast<std::size_t>(stance_s * fs);
+  std::size_t n = 0;
+  for (std::size_t begin = 200; begin + swing + stance <= still.size(); begin += swing + stance) {
+    for (std::size_t k = begin; k < begin + swing; ++k) n += still[k] ? 1 : 0;
+  }
+  return n;
+}
+
+// A slow walk (swings peaking at 3 rad/s, 1.7 s cycles): its swing starts and ends slowly, and under the fixed
+// threshold the detector takes 7 samples (35 ms) of each swing for foot-flat; under its lowered threshold none.
+// But the threshold is never held under four times the stance's own stillness: a foot-flat rolling at 0.3 rad/s
+// (over the lowered threshold) is still found, and is lost when that floor is taken away.
+TEST(ZeroVelocity, ASlowWalksFootFlatEndsWhereItsSwingStarts) {
+  const int cycles = 8;
+  ZeroVelocitySettings fixed;
+  fixed.adaptiveBelowRadps = 0;
+  const ZeroVelocitySettings adaptive;
+  const Recording quiet = gaitCycles(1.7, 3, 0, cycles);
+  EXPECT_EQ(stancesFound(quiet, fixed), cycles + 1u);
+  EXPECT_EQ(stancesFound(quiet, adaptive), cycles + 1u);
+  const std::size_t before = stillInSwings(quiet, 1.7, fixed), after = stillInSwings(quiet, 1.7, adaptive);
+  std::printf("[ figures ] slow walk: still samples in its swings %zu (fixed threshold), %zu (lowered)\n", before,
+              after);
+  EXPECT_GE(before, static_cast<std::size_t>(cycles) * 4);
+  EXPECT_LE(2 * after, before);
+  // Fast walks are not lowered: the brisk walk's swings are as before.
+  EXPECT_EQ(stillInSwings(gaitCycles(0.8, 16, 0, cycles), 0.8, fixed),
+            stillInSwings(gaitCycles(0.8, 16, 0, cycles), 0.8, adaptive));
+
+  const Recording rolling = gaitCycles(1.7, 3, 0.3, cycles);
+  EXPECT_EQ(stancesFound(rolling, adaptive), cycles + 1u);
+  ZeroVelocitySettings noFloor;
+  noFloor.noiseFloorFactor = 0;
+  EXPECT_EQ(stancesFound(rolling, noFloor), 2u);  // only the standing at both ends
 }
 
 std::size_t stridesCountedLive(const Recording& r, const LiveStrideCounter::Settings& settings) {
