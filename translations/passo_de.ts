@@ -784,6 +784,7 @@
     <message>
         <location filename="../ui/report/report_painter.cpp" line="186"/>
         <location filename="../ui/report/report_painter.cpp" line="188"/>
+        <location filename="../ui/report/report_painter.cpp" line="190"/>
         <source>not given</source>
         <translation>nicht angegeben</translation>
     </message>
@@ -823,82 +824,87 @@
         <translation>keines für dieses Protokoll</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="194"/>
+        <location filename="../ui/report/report_painter.cpp" line="195"/>
         <source>Sensor placement</source>
         <translation>Sensorposition</translation>
     </message>
     <message>
         <location filename="../ui/report/report_painter.cpp" line="195"/>
+        <source>right foot (assumed: the recording does not say)</source>
+        <translation>rechter Fuß (angenommen: die Aufnahme sagt es nicht)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="197"/>
         <source>Recording</source>
         <translation>Aufnahme</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="202"/>
+        <location filename="../ui/report/report_painter.cpp" line="204"/>
         <source>Calibration</source>
         <translation>Kalibrierung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="203"/>
+        <location filename="../ui/report/report_painter.cpp" line="205"/>
         <source>Clinician</source>
         <translation>Untersucher</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="266"/>
+        <location filename="../ui/report/report_painter.cpp" line="268"/>
         <source>Reviewed by: %1, ____________________</source>
         <translation>Geprüft von: %1, ____________________</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="337"/>
+        <location filename="../ui/report/report_painter.cpp" line="339"/>
         <source>The patient&apos;s visits</source>
         <translation>Die Besuche des Patienten</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="340"/>
+        <location filename="../ui/report/report_painter.cpp" line="342"/>
         <source>Each visit&apos;s analysis as stored in the workspace (as the clinician left it); this report&apos;s in bold. SI: the left / right symmetry index (Robinson et al. 1987), where both feet or the lower back&apos;s steps by side were measured.</source>
         <translation>Die Analyse jedes Besuchs, wie sie im Arbeitsbereich gespeichert ist (wie der Kliniker sie hinterlassen hat); die dieses Berichts fett. SI: der Symmetrieindex links / rechts (Robinson et al. 1987), wo beide Füße oder die Schritte des unteren Rückens nach Seite gemessen wurden.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="346"/>
+        <location filename="../ui/report/report_painter.cpp" line="348"/>
         <source>This report&apos;s walk is not one of the workspace&apos;s sessions: it is stored nowhere.</source>
         <translation>Der Gang dieses Befunds ist keine Sitzung des Arbeitsbereichs: er ist nirgends gespeichert.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="348"/>
+        <location filename="../ui/report/report_painter.cpp" line="350"/>
         <source>The latest %1 of %2 visits.</source>
         <translation>Die letzten %1 von %2 Besuchen.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="355"/>
+        <location filename="../ui/report/report_painter.cpp" line="357"/>
         <source>Date</source>
         <translation>Datum</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="356"/>
+        <location filename="../ui/report/report_painter.cpp" line="358"/>
         <source>Protocol</source>
         <translation>Protokoll</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="359"/>
+        <location filename="../ui/report/report_painter.cpp" line="361"/>
         <source>%1 SI (%)</source>
         <translation>%1 SI (%)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="387"/>
+        <location filename="../ui/report/report_painter.cpp" line="389"/>
         <source>Speed and stride length over the visits</source>
         <translation>Geschwindigkeit und Doppelschrittlänge über die Besuche</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="393"/>
+        <location filename="../ui/report/report_painter.cpp" line="395"/>
         <source>Days since the first of these visits (%1)</source>
         <translation>Tage seit dem ersten dieser Besuche (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="394"/>
+        <location filename="../ui/report/report_painter.cpp" line="396"/>
         <source>m/s, m</source>
         <translation>m/s, m</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="199"/>
+        <location filename="../ui/report/report_painter.cpp" line="201"/>
         <source>Other foot</source>
         <translation>Anderer Fuß</translation>
     </message>
@@ -908,17 +914,17 @@
         <translation>Symmetrieindex (Robinson et al. 1987): (links - rechts) / Mittel der beiden x 100 %; 0 ist symmetrisch, positiv, wo links größer ist.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="200"/>
+        <location filename="../ui/report/report_painter.cpp" line="202"/>
         <source>%1 — in the left / right comparison under the summary</source>
         <translation>%1 — im Links-rechts-Vergleich unter der Zusammenfassung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="218"/>
+        <location filename="../ui/report/report_painter.cpp" line="220"/>
         <source>No warnings.</source>
         <translation>Keine Warnungen.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/report_painter.cpp" line="224"/>
+        <location filename="../ui/report/report_painter.cpp" line="226"/>
         <source>… and %n more warning(s): Review and the analysis JSON (passo-cli analyze --json) list them all.</source>
         <translation>
             <numerusform>… und %n weitere Warnung: die Auswertung und das Analyse-JSON (passo-cli analyze --json) führen alle auf.</numerusform>
@@ -926,27 +932,27 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="229"/>
+        <location filename="../ui/report/report_painter.cpp" line="231"/>
         <source>Warning: %1</source>
         <translation>Warnung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="238"/>
+        <location filename="../ui/report/report_painter.cpp" line="240"/>
         <source>%1: on page 2.</source>
         <translation>%1: auf Seite 2.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="259"/>
+        <location filename="../ui/report/report_painter.cpp" line="261"/>
         <source>Clinical interpretation</source>
         <translation>Klinische Beurteilung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="265"/>
+        <location filename="../ui/report/report_painter.cpp" line="267"/>
         <source>Reviewed by: ____________________</source>
         <translation>Geprüft von: ____________________</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="270"/>
+        <location filename="../ui/report/report_painter.cpp" line="272"/>
         <source>Date: ______________</source>
         <translation>Datum: ______________</translation>
     </message>
@@ -2272,112 +2278,117 @@
 <context>
     <name>passo::ReportPage</name>
     <message>
-        <location filename="../ui/report_page.cpp" line="35"/>
+        <location filename="../ui/report_page.cpp" line="38"/>
         <source>e.g. Dr A. Rossi</source>
         <translation>z. B. Dr. A. Rossi</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="38"/>
+        <location filename="../ui/report_page.cpp" line="41"/>
         <source>Printed in the report&apos;s interpretation box. Left empty, the box is there to be written by hand.</source>
         <translation>Wird in das Beurteilungsfeld des Befunds gedruckt. Leer bleibt das Feld zum Ausfüllen von Hand.</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="43"/>
+        <location filename="../ui/report_page.cpp" line="46"/>
         <source>Clinician</source>
         <translation>Untersucher</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="44"/>
+        <location filename="../ui/report_page.cpp" line="47"/>
         <source>Clinical interpretation</source>
         <translation>Klinische Beurteilung</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="47"/>
+        <location filename="../ui/report_page.cpp" line="50"/>
         <source>Save the report (PDF)…</source>
         <translation>Befund speichern (PDF)…</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="48"/>
+        <location filename="../ui/report_page.cpp" line="51"/>
         <source>Export the strides (CSV)…</source>
         <translation>Doppelschritte exportieren (CSV)…</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="75"/>
+        <location filename="../ui/report_page.cpp" line="78"/>
         <source>Page width</source>
         <translation>Seitenbreite</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="76"/>
+        <location filename="../ui/report_page.cpp" line="79"/>
         <source>Whole page</source>
         <translation>Ganze Seite</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="113"/>
+        <location filename="../ui/report_page.cpp" line="115"/>
         <source>No walk to report yet: record one, or open a recording, and review it.</source>
         <translation>Noch kein Gang für einen Befund: nehmen Sie einen auf oder öffnen Sie eine Aufnahme und werten Sie sie aus.</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="114"/>
+        <location filename="../ui/report_page.cpp" line="116"/>
         <source>The report&apos;s pages show here once a walk is reviewed.</source>
         <translation>Die Seiten des Befunds erscheinen hier, sobald ein Gang geprüft ist.</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="119"/>
+        <location filename="../ui/report_page.cpp" line="121"/>
         <source>no patient</source>
         <translation>kein Patient</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="119"/>
+        <location filename="../ui/report_page.cpp" line="121"/>
         <source>patient %1</source>
         <translation>Patient %1</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="122"/>
+        <location filename="../ui/report_page.cpp" line="124"/>
         <source>The report of %1 (%2), as reviewed: the corrections made in Review are in it.</source>
         <translation>Der Befund von %1 (%2), wie ausgewertet: die Korrekturen der Auswertung sind enthalten.</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="154"/>
+        <location filename="../ui/report_page.cpp" line="156"/>
         <source>The session&apos;s interpretation could not be read: %1</source>
         <translation>Die Beurteilung der Sitzung konnte nicht gelesen werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="160"/>
+        <location filename="../ui/report_page.cpp" line="162"/>
         <source>Kept with the session, written %1.</source>
         <translation>Bei der Sitzung gespeichert, geschrieben am %1.</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="164"/>
+        <location filename="../ui/report_page.cpp" line="166"/>
         <source>This walk is no session of the workspace: its interpretation is in its PDF only.</source>
         <translation>Diese Aufnahme ist keine Sitzung des Arbeitsbereichs: ihre Beurteilung steht nur in ihrem PDF.</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="176"/>
+        <location filename="../ui/report_page.cpp" line="178"/>
         <source>The interpretation was not kept in the workspace: %1</source>
         <translation>Die Beurteilung wurde nicht im Arbeitsbereich gespeichert: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="180"/>
+        <location filename="../ui/report_page.cpp" line="182"/>
         <source>Kept with the session.</source>
         <translation>Bei der Sitzung gespeichert.</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="192"/>
+        <location filename="../ui/report_page.cpp" line="200"/>
         <source>No preview: no temporary folder (%1).</source>
         <translation>Keine Vorschau: kein temporärer Ordner (%1).</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="201"/>
+        <location filename="../ui/report_page.cpp" line="222"/>
+        <source>Writing the report&apos;s pages...</source>
+        <translation>Die Seiten des Befunds werden geschrieben...</translation>
+    </message>
+    <message>
+        <location filename="../ui/report_page.cpp" line="228"/>
         <source>No preview: the report could not be written: %1</source>
         <translation>Keine Vorschau: der Befund konnte nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="205"/>
+        <location filename="../ui/report_page.cpp" line="233"/>
         <source>No preview: the report&apos;s PDF could not be read back.</source>
         <translation>Keine Vorschau: das PDF des Befunds konnte nicht wieder gelesen werden.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report_page.cpp" line="209"/>
+        <location filename="../ui/report_page.cpp" line="237"/>
         <source>The report as it will be saved: %n page(s).</source>
         <translation>
             <numerusform>Der Befund, wie er gespeichert wird: %n Seite.</numerusform>
@@ -3105,93 +3116,93 @@
         <translation>dieser Doppelschritt hat dieses Ereignis nicht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1115"/>
+        <location filename="../ui/review_page.cpp" line="1121"/>
         <source>no analysis to report</source>
         <translation>keine Analyse für einen Befund</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1137"/>
+        <location filename="../ui/review_page.cpp" line="1141"/>
         <source>no analysis to export</source>
         <translation>keine Analyse zum Exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1159"/>
+        <location filename="../ui/review_page.cpp" line="1163"/>
         <source>no recording open</source>
         <translation>keine Aufnahme geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1174"/>
+        <location filename="../ui/review_page.cpp" line="1178"/>
         <source>Export the report</source>
         <translation>Befund exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1174"/>
+        <location filename="../ui/review_page.cpp" line="1178"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1178"/>
+        <location filename="../ui/review_page.cpp" line="1182"/>
         <source>Report</source>
         <translation>Befund</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1178"/>
+        <location filename="../ui/review_page.cpp" line="1182"/>
         <source>The report could not be written: %1</source>
         <translation>Der Befund konnte nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1180"/>
+        <location filename="../ui/review_page.cpp" line="1184"/>
         <source>Report written to %1</source>
         <translation>Befund geschrieben nach %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1185"/>
+        <location filename="../ui/review_page.cpp" line="1189"/>
         <source>Export the stride table</source>
         <translation>Doppelschritt-Tabelle exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1185"/>
+        <location filename="../ui/review_page.cpp" line="1189"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1189"/>
+        <location filename="../ui/review_page.cpp" line="1193"/>
         <source>CSV</source>
         <translation>CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1189"/>
+        <location filename="../ui/review_page.cpp" line="1193"/>
         <source>The CSV files could not be written: %1</source>
         <translation>Die CSV-Dateien konnten nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1191"/>
+        <location filename="../ui/review_page.cpp" line="1195"/>
         <source>Stride table and summary written beside %1</source>
         <translation>Doppelschritt-Tabelle und Zusammenfassung neben %1 geschrieben</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1196"/>
+        <location filename="../ui/review_page.cpp" line="1200"/>
         <source>BIDS dataset folder</source>
         <translation>Ordner des BIDS-Datensatzes</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1199"/>
-        <location filename="../ui/review_page.cpp" line="1204"/>
+        <location filename="../ui/review_page.cpp" line="1203"/>
+        <location filename="../ui/review_page.cpp" line="1208"/>
         <source>BIDS</source>
         <translation>BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1199"/>
+        <location filename="../ui/review_page.cpp" line="1203"/>
         <source>Subject label (letters and digits):</source>
         <translation>Probandenkennung (Buchstaben und Ziffern):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1204"/>
+        <location filename="../ui/review_page.cpp" line="1208"/>
         <source>The BIDS files could not be written: %1</source>
         <translation>Die BIDS-Dateien konnten nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1206"/>
+        <location filename="../ui/review_page.cpp" line="1210"/>
         <source>BIDS motion files written to %1</source>
         <translation>BIDS-Motion-Dateien geschrieben nach %1</translation>
     </message>

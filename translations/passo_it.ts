@@ -784,6 +784,7 @@
     <message>
         <location filename="../ui/report/report_painter.cpp" line="186"/>
         <location filename="../ui/report/report_painter.cpp" line="188"/>
+        <location filename="../ui/report/report_painter.cpp" line="190"/>
         <source>not given</source>
         <translation>non indicato</translation>
     </message>
@@ -823,82 +824,87 @@
         <translation>nessuno per questo protocollo</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="194"/>
+        <location filename="../ui/report/report_painter.cpp" line="195"/>
         <source>Sensor placement</source>
         <translation>Posizione del sensore</translation>
     </message>
     <message>
         <location filename="../ui/report/report_painter.cpp" line="195"/>
+        <source>right foot (assumed: the recording does not say)</source>
+        <translation>piede destro (presunto: la registrazione non lo dice)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_painter.cpp" line="197"/>
         <source>Recording</source>
         <translation>Registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="202"/>
+        <location filename="../ui/report/report_painter.cpp" line="204"/>
         <source>Calibration</source>
         <translation>Calibrazione</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="203"/>
+        <location filename="../ui/report/report_painter.cpp" line="205"/>
         <source>Clinician</source>
         <translation>Clinico</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="266"/>
+        <location filename="../ui/report/report_painter.cpp" line="268"/>
         <source>Reviewed by: %1, ____________________</source>
         <translation>Revisionato da: %1, ____________________</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="337"/>
+        <location filename="../ui/report/report_painter.cpp" line="339"/>
         <source>The patient&apos;s visits</source>
         <translation>Le visite del paziente</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="340"/>
+        <location filename="../ui/report/report_painter.cpp" line="342"/>
         <source>Each visit&apos;s analysis as stored in the workspace (as the clinician left it); this report&apos;s in bold. SI: the left / right symmetry index (Robinson et al. 1987), where both feet or the lower back&apos;s steps by side were measured.</source>
         <translation>L&apos;analisi di ogni visita com&apos;è conservata nell&apos;archivio (come l&apos;ha lasciata il clinico); quella di questo referto in grassetto. IS: l&apos;indice di simmetria sinistra / destra (Robinson et al. 1987), dove sono stati misurati entrambi i piedi o i passi per lato della zona lombare.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="346"/>
+        <location filename="../ui/report/report_painter.cpp" line="348"/>
         <source>This report&apos;s walk is not one of the workspace&apos;s sessions: it is stored nowhere.</source>
         <translation>Il cammino di questo referto non è una delle sessioni dell&apos;archivio: non è salvato da nessuna parte.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="348"/>
+        <location filename="../ui/report/report_painter.cpp" line="350"/>
         <source>The latest %1 of %2 visits.</source>
         <translation>Le ultime %1 di %2 visite.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="355"/>
+        <location filename="../ui/report/report_painter.cpp" line="357"/>
         <source>Date</source>
         <translation>Data</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="356"/>
+        <location filename="../ui/report/report_painter.cpp" line="358"/>
         <source>Protocol</source>
         <translation>Protocollo</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="359"/>
+        <location filename="../ui/report/report_painter.cpp" line="361"/>
         <source>%1 SI (%)</source>
         <translation>%1 IS (%)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="387"/>
+        <location filename="../ui/report/report_painter.cpp" line="389"/>
         <source>Speed and stride length over the visits</source>
         <translation>Velocità e lunghezza del ciclo nelle visite</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="393"/>
+        <location filename="../ui/report/report_painter.cpp" line="395"/>
         <source>Days since the first of these visits (%1)</source>
         <translation>Giorni dalla prima di queste visite (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="394"/>
+        <location filename="../ui/report/report_painter.cpp" line="396"/>
         <source>m/s, m</source>
         <translation>m/s, m</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="199"/>
+        <location filename="../ui/report/report_painter.cpp" line="201"/>
         <source>Other foot</source>
         <translation>Altro piede</translation>
     </message>
@@ -908,17 +914,17 @@
         <translation>Indice di simmetria (Robinson et al. 1987): (sinistra - destra) / media dei due x 100 %; 0 è simmetrico, positivo dove il sinistro è maggiore.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="200"/>
+        <location filename="../ui/report/report_painter.cpp" line="202"/>
         <source>%1 — in the left / right comparison under the summary</source>
         <translation>%1 — nel confronto sinistro / destro sotto il riepilogo</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="218"/>
+        <location filename="../ui/report/report_painter.cpp" line="220"/>
         <source>No warnings.</source>
         <translation>Nessun avviso.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/report_painter.cpp" line="224"/>
+        <location filename="../ui/report/report_painter.cpp" line="226"/>
         <source>… and %n more warning(s): Review and the analysis JSON (passo-cli analyze --json) list them all.</source>
         <translation>
             <numerusform>… e %n altro avviso: la Revisione e il JSON dell&apos;analisi (passo-cli analyze --json) li elencano tutti.</numerusform>
@@ -926,27 +932,27 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="229"/>
+        <location filename="../ui/report/report_painter.cpp" line="231"/>
         <source>Warning: %1</source>
         <translation>Avviso: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="238"/>
+        <location filename="../ui/report/report_painter.cpp" line="240"/>
         <source>%1: on page 2.</source>
         <translation>%1: a pagina 2.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="259"/>
+        <location filename="../ui/report/report_painter.cpp" line="261"/>
         <source>Clinical interpretation</source>
         <translation>Interpretazione clinica</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="265"/>
+        <location filename="../ui/report/report_painter.cpp" line="267"/>
         <source>Reviewed by: ____________________</source>
         <translation>Revisionato da: ____________________</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="270"/>
+        <location filename="../ui/report/report_painter.cpp" line="272"/>
         <source>Date: ______________</source>
         <translation>Data: ______________</translation>
     </message>
@@ -2272,112 +2278,117 @@
 <context>
     <name>passo::ReportPage</name>
     <message>
-        <location filename="../ui/report_page.cpp" line="35"/>
+        <location filename="../ui/report_page.cpp" line="38"/>
         <source>e.g. Dr A. Rossi</source>
         <translation>es. dott.ssa A. Rossi</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="38"/>
+        <location filename="../ui/report_page.cpp" line="41"/>
         <source>Printed in the report&apos;s interpretation box. Left empty, the box is there to be written by hand.</source>
         <translation>Stampata nel riquadro dell&apos;interpretazione del referto. Se vuota, il riquadro resta da compilare a mano.</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="43"/>
+        <location filename="../ui/report_page.cpp" line="46"/>
         <source>Clinician</source>
         <translation>Clinico</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="44"/>
+        <location filename="../ui/report_page.cpp" line="47"/>
         <source>Clinical interpretation</source>
         <translation>Interpretazione clinica</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="47"/>
+        <location filename="../ui/report_page.cpp" line="50"/>
         <source>Save the report (PDF)…</source>
         <translation>Salva il referto (PDF)…</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="48"/>
+        <location filename="../ui/report_page.cpp" line="51"/>
         <source>Export the strides (CSV)…</source>
         <translation>Esporta i cicli (CSV)…</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="75"/>
+        <location filename="../ui/report_page.cpp" line="78"/>
         <source>Page width</source>
         <translation>Larghezza della pagina</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="76"/>
+        <location filename="../ui/report_page.cpp" line="79"/>
         <source>Whole page</source>
         <translation>Pagina intera</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="113"/>
+        <location filename="../ui/report_page.cpp" line="115"/>
         <source>No walk to report yet: record one, or open a recording, and review it.</source>
         <translation>Nessun cammino da refertare: registratene uno, o aprite una registrazione, e rivedetelo.</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="114"/>
+        <location filename="../ui/report_page.cpp" line="116"/>
         <source>The report&apos;s pages show here once a walk is reviewed.</source>
         <translation>Le pagine del referto compaiono qui quando un cammino è stato rivisto.</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="119"/>
+        <location filename="../ui/report_page.cpp" line="121"/>
         <source>no patient</source>
         <translation>nessun paziente</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="119"/>
+        <location filename="../ui/report_page.cpp" line="121"/>
         <source>patient %1</source>
         <translation>paziente %1</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="122"/>
+        <location filename="../ui/report_page.cpp" line="124"/>
         <source>The report of %1 (%2), as reviewed: the corrections made in Review are in it.</source>
         <translation>Il referto di %1 (%2), come rivisto: contiene le correzioni fatte in Revisione.</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="154"/>
+        <location filename="../ui/report_page.cpp" line="156"/>
         <source>The session&apos;s interpretation could not be read: %1</source>
         <translation>Non è stato possibile leggere l&apos;interpretazione della sessione: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="160"/>
+        <location filename="../ui/report_page.cpp" line="162"/>
         <source>Kept with the session, written %1.</source>
         <translation>Conservata con la sessione, scritta il %1.</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="164"/>
+        <location filename="../ui/report_page.cpp" line="166"/>
         <source>This walk is no session of the workspace: its interpretation is in its PDF only.</source>
         <translation>Questo cammino non è una sessione dell&apos;archivio: la sua interpretazione è solo nel suo PDF.</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="176"/>
+        <location filename="../ui/report_page.cpp" line="178"/>
         <source>The interpretation was not kept in the workspace: %1</source>
         <translation>L&apos;interpretazione non è stata conservata nell&apos;archivio: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="180"/>
+        <location filename="../ui/report_page.cpp" line="182"/>
         <source>Kept with the session.</source>
         <translation>Conservata con la sessione.</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="192"/>
+        <location filename="../ui/report_page.cpp" line="200"/>
         <source>No preview: no temporary folder (%1).</source>
         <translation>Nessuna anteprima: nessuna cartella temporanea (%1).</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="201"/>
+        <location filename="../ui/report_page.cpp" line="222"/>
+        <source>Writing the report&apos;s pages...</source>
+        <translation>Scrittura delle pagine del referto...</translation>
+    </message>
+    <message>
+        <location filename="../ui/report_page.cpp" line="228"/>
         <source>No preview: the report could not be written: %1</source>
         <translation>Nessuna anteprima: non è stato possibile scrivere il referto: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report_page.cpp" line="205"/>
+        <location filename="../ui/report_page.cpp" line="233"/>
         <source>No preview: the report&apos;s PDF could not be read back.</source>
         <translation>Nessuna anteprima: non è stato possibile rileggere il PDF del referto.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report_page.cpp" line="209"/>
+        <location filename="../ui/report_page.cpp" line="237"/>
         <source>The report as it will be saved: %n page(s).</source>
         <translation>
             <numerusform>Il referto come sarà salvato: %n pagina.</numerusform>
@@ -3105,93 +3116,93 @@
         <translation>questo ciclo non ha questo evento</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1115"/>
+        <location filename="../ui/review_page.cpp" line="1121"/>
         <source>no analysis to report</source>
         <translation>nessuna analisi da refertare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1137"/>
+        <location filename="../ui/review_page.cpp" line="1141"/>
         <source>no analysis to export</source>
         <translation>nessuna analisi da esportare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1159"/>
+        <location filename="../ui/review_page.cpp" line="1163"/>
         <source>no recording open</source>
         <translation>nessuna registrazione aperta</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1174"/>
+        <location filename="../ui/review_page.cpp" line="1178"/>
         <source>Export the report</source>
         <translation>Esporta il referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1174"/>
+        <location filename="../ui/review_page.cpp" line="1178"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1178"/>
+        <location filename="../ui/review_page.cpp" line="1182"/>
         <source>Report</source>
         <translation>Referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1178"/>
+        <location filename="../ui/review_page.cpp" line="1182"/>
         <source>The report could not be written: %1</source>
         <translation>Impossibile scrivere il referto: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1180"/>
+        <location filename="../ui/review_page.cpp" line="1184"/>
         <source>Report written to %1</source>
         <translation>Referto scritto in %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1185"/>
+        <location filename="../ui/review_page.cpp" line="1189"/>
         <source>Export the stride table</source>
         <translation>Esporta la tabella dei cicli</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1185"/>
+        <location filename="../ui/review_page.cpp" line="1189"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1189"/>
+        <location filename="../ui/review_page.cpp" line="1193"/>
         <source>CSV</source>
         <translation>CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1189"/>
+        <location filename="../ui/review_page.cpp" line="1193"/>
         <source>The CSV files could not be written: %1</source>
         <translation>Impossibile scrivere i file CSV: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1191"/>
+        <location filename="../ui/review_page.cpp" line="1195"/>
         <source>Stride table and summary written beside %1</source>
         <translation>Tabella dei cicli e riepilogo scritti accanto a %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1196"/>
+        <location filename="../ui/review_page.cpp" line="1200"/>
         <source>BIDS dataset folder</source>
         <translation>Cartella del dataset BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1199"/>
-        <location filename="../ui/review_page.cpp" line="1204"/>
+        <location filename="../ui/review_page.cpp" line="1203"/>
+        <location filename="../ui/review_page.cpp" line="1208"/>
         <source>BIDS</source>
         <translation>BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1199"/>
+        <location filename="../ui/review_page.cpp" line="1203"/>
         <source>Subject label (letters and digits):</source>
         <translation>Etichetta del soggetto (lettere e cifre):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1204"/>
+        <location filename="../ui/review_page.cpp" line="1208"/>
         <source>The BIDS files could not be written: %1</source>
         <translation>Impossibile scrivere i file BIDS: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1206"/>
+        <location filename="../ui/review_page.cpp" line="1210"/>
         <source>BIDS motion files written to %1</source>
         <translation>File BIDS motion scritti in %1</translation>
     </message>

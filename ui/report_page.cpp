@@ -12,8 +12,11 @@
 #include <QPdfView>
 #include <QPlainTextEdit>
 #include <QPushButton>
+#include <QThread>
 #include <QTimer>
 #include <QVBoxLayout>
+
+#include <memory>
 
 #include "app_settings.h"
 #include "io/workspace.h"
@@ -179,6 +182,12 @@ void ReportPage::keepInterpretation() {
   m_kept->setText(tr("Kept with the session."));
 }
 
+ReportPage::~ReportPage() {
+  if (!m_writing) return;
+  m_writing->wait();  // it writes into m_previewDir
+  delete m_writing;
+}
+
 void ReportPage::updatePreview() {
   m_previewTimer->stop();
   if (!isVisible()) {
@@ -191,15 +200,35 @@ void ReportPage::updatePreview() {
     clearPreview(tr("No preview: no temporary folder (%1).").arg(m_previewDir.errorString()));
     return;
   }
-  // The document lets go of the file before it is written again; the page being read stays in view.
-  const int page = m_preview->pageNavigator()->currentPage();
-  m_document->close();
-  const QString path = m_previewDir.filePath(QStringLiteral("report-preview.pdf"));
-  QString error;
-  if (!m_review->exportPdf(path, &error)) {
+  if (m_writing) {
+    m_writeAgain = true;  // once this one is written
+    return;
+  }
+  // Into the file not on screen: the page being read stays in view while the next is written.
+  m_previewFile = 1 - m_previewFile;
+  const QString path = m_previewDir.filePath(QStringLiteral("report-preview-%1.pdf").arg(m_previewFile));
+  auto error = std::make_shared<QString>();
+  m_writing = QThread::create([write = m_review->reportWriter(), path, error] { *error = write(path); });
+  connect(m_writing, &QThread::finished, this, [this, path, error] {
+    m_writing->deleteLater();
+    m_writing = nullptr;
+    if (m_writeAgain) {  // already out of date: write the newer one instead
+      m_writeAgain = false;
+      updatePreview();
+      return;
+    }
+    if (m_review->hasReport()) showWrittenPreview(path, *error);  // else the walk was closed meanwhile
+  });
+  if (m_document->pageCount() == 0) m_previewStatus->setText(tr("Writing the report's pages..."));
+  m_writing->start();
+}
+
+void ReportPage::showWrittenPreview(const QString& path, const QString& error) {
+  if (!error.isEmpty()) {
     clearPreview(tr("No preview: the report could not be written: %1").arg(error));
     return;
   }
+  const int page = m_preview->pageNavigator()->currentPage();
   if (m_document->load(path) != QPdfDocument::Error::None) {
     clearPreview(tr("No preview: the report's PDF could not be read back."));
     return;

@@ -11,6 +11,7 @@ class QPdfDocument;
 class QPdfView;
 class QPlainTextEdit;
 class QPushButton;
+class QThread;
 class QTimer;
 
 namespace passo {
@@ -30,6 +31,7 @@ class ReportPage : public QWidget {
 
  public:
   explicit ReportPage(ReviewPage* review, QWidget* parent = nullptr);
+  ~ReportPage() override;  // waits for a preview being written
 
   // What is open in Review: the page says which walk the report is of, or why there is none.
   void refresh();
@@ -42,8 +44,10 @@ class ReportPage : public QWidget {
   void keepInterpretation();
   [[nodiscard]] QPushButton* pdfButton() const { return m_pdf; }
   [[nodiscard]] QPushButton* csvButton() const { return m_csv; }
-  // The preview: rewritten now if the page is shown, else when it is next shown.
+  // The preview: rewritten now if the page is shown, else when it is next shown. Written on a thread of its
+  // own (an hour's walk takes half a second), then shown; a change while it is written writes it again.
   void updatePreview();
+  [[nodiscard]] bool previewPending() const { return m_writing != nullptr; }
   [[nodiscard]] QPdfDocument* preview() const { return m_document; }
   [[nodiscard]] QPdfView* previewView() const { return m_preview; }
   [[nodiscard]] QString previewStatus() const;
@@ -56,6 +60,7 @@ class ReportPage : public QWidget {
   void passNotes();
   void loadInterpretation();
   void clearPreview(const QString& why);
+  void showWrittenPreview(const QString& path, const QString& error);
 
   ReviewPage* m_review;
   QLabel* m_subject = nullptr;
@@ -72,6 +77,9 @@ class ReportPage : public QWidget {
   QLabel* m_previewStatus = nullptr;
   QTimer* m_previewTimer = nullptr;  // the preview a moment after typing stops
   bool m_previewStale = true;        // changed while the page was hidden
+  QThread* m_writing = nullptr;      // the preview being written
+  bool m_writeAgain = false;         // changed while it was written
+  int m_previewFile = 0;             // the preview is written to one of two files, shown from the other
 };
 
 }  // namespace passo

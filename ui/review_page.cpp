@@ -1096,6 +1096,13 @@ bool ReviewPage::hasReport() const {
 }
 
 bool ReviewPage::exportPdf(const QString& path, QString* error) {
+  const QString why = reportWriter()(path);
+  if (why.isEmpty()) return true;
+  *error = why;
+  return false;
+}
+
+ReviewPage::ReportWriter ReviewPage::reportWriter() {
   ReportContext notes = m_context;
   if (!m_clinician.isEmpty()) notes.clinician = m_clinician;
   notes.interpretation = m_interpretation;
@@ -1105,15 +1112,13 @@ bool ReviewPage::exportPdf(const QString& path, QString* error) {
     context.placement = QString::fromStdString(m_segment->placement);
     context.symmetry = m_symmetry;  // the lower back's steps by side
     addVisits(context);
-    if (auto ok = writeSegmentReportPdf(path, *m_segment, context); !ok) {
-      *error = QString::fromStdString(ok.error().describe());
-      return false;
-    }
-    return true;
+    return [context, segment = *m_segment](const QString& path) {
+      auto ok = writeSegmentReportPdf(path, segment, context);
+      return ok ? QString() : QString::fromStdString(ok.error().describe());
+    };
   }
   if (!m_session->hasAnalysis()) {
-    *error = tr("no analysis to report");
-    return false;
+    return [why = tr("no analysis to report")](const QString&) { return why; };
   }
   ReportContext context = notes;
   context.symmetry = m_symmetry;
@@ -1124,11 +1129,10 @@ bool ReviewPage::exportPdf(const QString& path, QString* error) {
   }
   // The 3D view as the clinician left it; without an OpenGL context the report draws a top view.
   context.path3d = m_pathView->isValid() && m_pathView->isVisible() ? m_pathView->grabFramebuffer() : m_pathViewAsLeft;
-  if (auto ok = writeReportPdf(path, m_session->analysis(), context); !ok) {
-    *error = QString::fromStdString(ok.error().describe());
-    return false;
-  }
-  return true;
+  return [context, analysis = m_session->sharedAnalysis()](const QString& path) {
+    auto ok = writeReportPdf(path, *analysis, context);
+    return ok ? QString() : QString::fromStdString(ok.error().describe());
+  };
 }
 
 bool ReviewPage::exportCsv(const QString& stridesPath, QString* error) {

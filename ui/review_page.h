@@ -4,6 +4,7 @@
 #include <QList>
 #include <QString>
 #include <QWidget>
+#include <functional>
 
 #include <optional>
 
@@ -106,6 +107,10 @@ class ReviewPage : public QWidget {
   void chooseAndExportPdf();
   void chooseAndExportCsv();
   bool exportPdf(const QString& path, QString* error);
+  // The report as it is now, to be written later and on any thread: it holds its own copies (the notes, the
+  // 3D view grabbed now, the analysis shared). Returns an empty string once written, else why not.
+  using ReportWriter = std::function<QString(const QString& path)>;
+  [[nodiscard]] ReportWriter reportWriter();
   bool exportCsv(const QString& stridesPath, QString* error);  // and the summary beside it (_summary.csv)
   bool exportBids(const QString& folder, const QString& subject, const QString& task, QString* error);
 

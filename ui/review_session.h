@@ -27,6 +27,8 @@ class ReviewSession : public QObject {
   void clear();
   [[nodiscard]] bool hasAnalysis() const { return m_automatic != nullptr; }
   [[nodiscard]] const FootAnalysis& analysis() const { return *m_current; }
+  // The same, shared: it outlives a correction or another walk (a report written on another thread holds it).
+  [[nodiscard]] std::shared_ptr<const FootAnalysis> sharedAnalysis() const { return m_current; }
   [[nodiscard]] const AnalysisCorrections& corrections() const { return m_corrections; }
   [[nodiscard]] QString recording() const { return m_recording; }
   [[nodiscard]] QUndoStack* undoStack() { return &m_undo; }

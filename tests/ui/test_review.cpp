@@ -1171,6 +1171,11 @@ class ReviewTest : public QObject {
              qPrintable(report.previewStatus()));
     QString error;
     QVERIFY2(openRightFoot(review), "walk");
+    // Written on a thread of its own: the call returns at once, saying so while there is no page to show.
+    report.updatePreview();
+    QVERIFY(report.previewPending());
+    QVERIFY2(report.previewStatus().contains(QStringLiteral("Writing")), qPrintable(report.previewStatus()));
+    QTRY_VERIFY_WITH_TIMEOUT(!report.previewPending(), 10000);
     const QString pdf = m_dir.filePath(QStringLiteral("previewed.pdf"));
     QVERIFY2(review.exportPdf(pdf, &error), qPrintable(error));
     const auto pages = static_cast<int>(pdfText(pdf).count(QChar(u'\f')));  // pdftotext ends each page with a form feed
@@ -1206,7 +1211,8 @@ class ReviewTest : public QObject {
     QTest::qWait(1200);
     QVERIFY(report.preview()->getAllText(0).text().contains(QStringLiteral("no change since March")));
     report.show();
-    QVERIFY(report.preview()->getAllText(0).text().contains(QStringLiteral("Changed while the step was hidden")));
+    QTRY_VERIFY_WITH_TIMEOUT(
+        report.preview()->getAllText(0).text().contains(QStringLiteral("Changed while the step was hidden")), 5000);
   }
 
   // The interpretation of a session's walk is kept with the session: written, left, and found again when the

@@ -143,7 +143,12 @@ class ReviewGlTest : public QObject {
     QVERIFY2(distinctColours(window.reviewPage()->pathViewAsLeft()) > 20,
              qPrintable(QString::number(distinctColours(window.reviewPage()->pathViewAsLeft()))));
     // Beside the notes, the PDF's pages as Save writes them, drawn once they are rendered.
+    QTRY_VERIFY_WITH_TIMEOUT(!window.reportPage()->previewPending(), 10000);
     QVERIFY2(window.reportPage()->preview()->pageCount() >= 2, qPrintable(window.reportPage()->previewStatus()));
+    // x-io's file does not say which foot: the header says what the analysis assumed, not a blank.
+    QVERIFY2(window.reportPage()->preview()->getAllText(0).text().contains(
+                 QStringLiteral("right foot (assumed: the recording does not say)")),
+             qPrintable(window.reportPage()->preview()->getAllText(0).text()));
     QTRY_VERIFY_WITH_TIMEOUT(distinctColours(window.reportPage()->previewView()->viewport()->grab().toImage()) > 20,
                              5000);
     QVERIFY(window.grab().save(QStringLiteral(PASSO_SCREENSHOT_DIR "/report_page_demo.png")));

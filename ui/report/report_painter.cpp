@@ -187,11 +187,13 @@ double ReportPainter::titleAndHeader(const QString& subtitle, std::size_t sample
   std::vector<std::pair<QString, QString>> header{
       {tr("Patient"), m_c.patientId.isEmpty() ? tr("not given") : m_c.patientId},
       {tr("Age, sex"), sex.isEmpty() ? age : age + QStringLiteral(", ") + sex},
-      {tr("Session"), m_c.sessionDate},
+      {tr("Session"), m_c.sessionDate.isEmpty() ? tr("not given") : m_c.sessionDate},
       {tr("Test protocol"),
        m_c.protocol.isEmpty() ? tr("free walk") : ReportLabels::protocol(m_c.protocol.toStdString())},
       {tr("Test result"), m_c.protocolResult.isEmpty() ? tr("none for this protocol") : m_c.protocolResult},
-      {tr("Sensor placement"), ReportLabels::placement(m_c.placement.toStdString())},
+      // A foot's recording that does not say which is analysed as the right foot's, as passo-cli does.
+      {tr("Sensor placement"), m_c.placement.isEmpty() ? tr("right foot (assumed: the recording does not say)")
+                                                       : ReportLabels::placement(m_c.placement.toStdString())},
       {tr("Recording"), QStringLiteral("%1 — %2").arg(QFileInfo(m_c.recordingFile).fileName(), recordingLine)},
   };
   if (!m_c.otherFootRecording.isEmpty()) {  // the strides below are the first foot's; this one is compared
