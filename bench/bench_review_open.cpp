@@ -1,11 +1,13 @@
 // Opening one hour of walking (200 Hz, 720 k samples) in Review: reading the CSV, the foot analysis, and
 // every view (charts, stride table, 3D path data). Qt offscreen; issue 7 asks under 2 s. The file is what
 // a device session is: raw counts, 30 bytes a sample. And the report of that hour, as the Report step's
-// preview writes it.
+// preview writes it, and what of that the GUI thread waits for.
 #include <benchmark/benchmark.h>
 
 #include <QApplication>
+#include <QElapsedTimer>
 #include <QFileInfo>
+#include <QPdfDocument>
 #include <QTemporaryDir>
 
 #include <cmath>
@@ -13,6 +15,7 @@
 #include "estimation/simulation_scenarios.h"
 #include "io/recording_csv.h"
 #include "peak_memory.h"
+#include "report_page.h"
 #include "review_page.h"
 #include "review_session.h"
 
@@ -68,6 +71,31 @@ void BM_ReportPdfOneHour(benchmark::State& state) {
   state.counters["pdf_kB"] = static_cast<double>(QFileInfo(pdf).size()) / 1024;
 }
 BENCHMARK(BM_ReportPdfOneHour)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// What of that the GUI thread does when the preview is rewritten: the report's inputs taken (the writer's
+// copies), the write started on its own thread; the rest is the writer's. Real time: the write runs beside.
+void BM_ReportPreviewOnTheGuiThreadOneHour(benchmark::State& state) {
+  QTemporaryDir dir;
+  const QString path = hourOfWalkingCsv(dir);
+  passo::ReviewPage review;
+  QString error;
+  if (!review.openRecording(path, &error)) state.SkipWithError(error.toStdString().c_str());
+  passo::ReportPage report(&review);
+  report.show();
+  QElapsedTimer writing;
+  double writtenMs = 0;
+  for (auto _ : state) {
+    report.updatePreview();
+    state.PauseTiming();
+    writing.start();
+    while (report.previewPending()) QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents, 50);
+    writtenMs += static_cast<double>(writing.elapsed());
+    state.ResumeTiming();
+  }
+  state.counters["then_written_ms"] = writtenMs / static_cast<double>(state.iterations());
+  state.counters["pages"] = report.preview()->pageCount();
+}
+BENCHMARK(BM_ReportPreviewOnTheGuiThreadOneHour)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
 
 }  // namespace
 
