@@ -108,7 +108,9 @@ class ReviewPage : public QWidget {
   void chooseAndExportCsv();
   bool exportPdf(const QString& path, QString* error);
   // The report as it is now, to be written later and on any thread: it holds its own copies (the notes, the
-  // 3D view grabbed now, the analysis shared). Returns an empty string once written, else why not.
+  // 3D view grabbed now, the analysis shared). Returns an empty string once written, else why not. The
+  // writers paint on a QPdfWriter with fontconfig's fonts and QImages only, which Qt allows on any thread
+  // ("Painting in threads"); no widget, no pixmap.
   using ReportWriter = std::function<QString(const QString& path)>;
   [[nodiscard]] ReportWriter reportWriter();
   bool exportCsv(const QString& stridesPath, QString* error);  // and the summary beside it (_summary.csv)
