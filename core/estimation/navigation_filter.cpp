@@ -425,7 +425,10 @@ Result<NavigationSolution> navigate(const Recording& si, const std::vector<bool>
       }
       Eigen::Vector3d sigma = Eigen::Vector3d::Constant(settings.zuptSigmaMps);
       if (si.time_s[k] - stillSince < loadingResponse) sigma.z() = kNoInformationMps;
-      Vector15 dx = zeroVelocityUpdate(P, s.v, sigma);
+      // A stance's foot rolls on the floor (the heel rocker, the sole, the toes): the sensor, h above the contact,
+      // moves horizontally at h (w x z) whatever the contact's place along the sole (navigation_filter.h).
+      const Eigen::Vector3d rolling = settings.sensorHeightM * (s.q * (si.gyr[k] - s.bg)).cross(kUp);
+      Vector15 dx = zeroVelocityUpdate(P, s.v - rolling, sigma);
       inject(s, dx);
       correction += dx;
       // Gravity tilt re-alignment at rest: the accelerometer reads R^T g + b_a when the foot is still, so

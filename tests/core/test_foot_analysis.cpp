@@ -446,12 +446,16 @@ static Result<LoopEnd> analyzeXioLoop(const char* file, const FootAnalysisSettin
 }
 
 // The seed's gait-phase detector (the gyroscope's TH_FS / TH_HO state machine) in place of SHOE: every
-// stride of the simulated walks, within a centimetre, but the walks come out short. It takes the last slow
-// roll of the foot on its heel, and the first on its toes, as foot-flat (under TH_FS of rotation the sensor
-// still moves at w x r), which SHOE's accelerometer term refuses: that is why SHOE is the default.
+// stride of the simulated walks, within a centimetre. It takes the last slow roll of the foot on its heel, and
+// the first on its toes, as foot-flat (under TH_FS of rotation), where the sensor still moves at w x r: the
+// walks came out 0.1-1.2 % short. The zero-velocity update now expects the horizontal part of that motion,
+// the sensor rolling on the floor h below it (NavigationSettings::sensorHeightM): within 0.1 % (the sensor is
+// 7 cm up, the default 6 cm). SHOE, whose accelerometer term refuses most of the rockers, stays the default.
 TEST(FootAnalysis, TheSeedsGyroDetectorFindsTheSameStrides) {
   FootAnalysisSettings gyro;
   gyro.zeroVelocity.detector = StanceDetector::GyroThreshold;
+  FootAnalysisSettings notRolling = gyro;
+  notRolling.navigation.sensorHeightM = 0;
   for (const char* name : {"walk-90", "walk-120", "loop", "stairs"}) {
     auto session = simulateScenario(name, 21);
     ASSERT_TRUE(session) << name;
@@ -461,15 +465,15 @@ TEST(FootAnalysis, TheSeedsGyroDetectorFindsTheSameStrides) {
     ASSERT_TRUE(a) << name << ": " << a.error().describe();
     ASSERT_EQ(a->strides.size(), session->strides.size()) << name;
     const Scored s = score(*a, *session);
-    auto shoe = analyzeFoot(*si);
-    ASSERT_TRUE(shoe);
-    const Scored reference = score(*shoe, *session);
+    auto still = analyzeFoot(*si, notRolling);
+    ASSERT_TRUE(still);
+    const Scored withoutRolling = score(*still, *session);
     std::cout << "[ figures ] gyro detector, " << name << ": stride length RMSE " << 100 * s.lengthRmseM
-              << " cm, distance error " << s.distanceErrorPct << " % (SHOE " << reference.distanceErrorPct
-              << " %), heel strike MAE " << 1000 * s.heelStrikeMaeS << " ms\n";
+              << " cm, distance error " << s.distanceErrorPct << " % (" << withoutRolling.distanceErrorPct
+              << " % expecting no motion at stance), heel strike MAE " << 1000 * s.heelStrikeMaeS << " ms\n";
     EXPECT_LE(s.lengthRmseM, 0.01) << name;
-    EXPECT_LE(std::abs(s.distanceErrorPct), 1.5) << name;
-    EXPECT_LT(std::abs(reference.distanceErrorPct), std::abs(s.distanceErrorPct)) << name;
+    EXPECT_LE(std::abs(s.distanceErrorPct), 0.15) << name;
+    EXPECT_LT(withoutRolling.distanceErrorPct, -0.09) << name;  // short, each of them
     EXPECT_LE(s.heelStrikeMaeS, 0.015) << name;
   }
   PASSO_REQUIRE_FILE(test::sharedData() / "xio-gait-tracking" / "short_walk.csv");
@@ -492,8 +496,9 @@ TEST(FootAnalysis, XioLoopsClose) {
     double totalPct;
   };
   // The height from the vertical velocity residual alone and no vertical update in the loading response
-  // (navigation_filter.cpp): 1.36 % and 1.03 % before, the loops climbing 19 and 16 mm a stride.
-  for (const Case& c : {Case{"short_walk.csv", 0.25, 0.65}, Case{"long_walk.csv", 0.6, 0.6}}) {
+  // (navigation_filter.cpp): 1.36 % and 1.03 % before, the loops climbing 19 and 16 mm a stride. The stance's
+  // rolling expected (NavigationSettings::sensorHeightM): long 0.48 -> 0.41 %, short 0.52 -> 0.50 %.
+  for (const Case& c : {Case{"short_walk.csv", 0.25, 0.6}, Case{"long_walk.csv", 0.5, 0.5}}) {
     auto loop = analyzeXioLoop(c.file);
     ASSERT_TRUE(loop) << loop.error().describe();
     const Eigen::Vector3d end = loop->end_m;
