@@ -205,11 +205,11 @@ void ReportPage::updatePreview() {
     return;
   }
   // Into the file not on screen: the page being read stays in view while the next is written.
-  m_previewFile = 1 - m_previewFile;
-  const QString path = m_previewDir.filePath(QStringLiteral("report-preview-%1.pdf").arg(m_previewFile));
+  const int file = 1 - m_shownFile;
+  const QString path = m_previewDir.filePath(QStringLiteral("report-preview-%1.pdf").arg(file));
   auto error = std::make_shared<QString>();
   m_writing = QThread::create([write = m_review->reportWriter(), path, error] { *error = write(path); });
-  connect(m_writing, &QThread::finished, this, [this, path, error] {
+  connect(m_writing, &QThread::finished, this, [this, file, path, error] {
     m_writing->deleteLater();
     m_writing = nullptr;
     if (m_writeAgain) {  // already out of date: write the newer one instead
@@ -217,24 +217,25 @@ void ReportPage::updatePreview() {
       updatePreview();
       return;
     }
-    if (m_review->hasReport()) showWrittenPreview(path, *error);  // else the walk was closed meanwhile
+    if (m_review->hasReport() && showWrittenPreview(path, *error)) m_shownFile = file;  // else closed meanwhile
   });
   if (m_document->pageCount() == 0) m_previewStatus->setText(tr("Writing the report's pages..."));
   m_writing->start();
 }
 
-void ReportPage::showWrittenPreview(const QString& path, const QString& error) {
+bool ReportPage::showWrittenPreview(const QString& path, const QString& error) {
   if (!error.isEmpty()) {
     clearPreview(tr("No preview: the report could not be written: %1").arg(error));
-    return;
+    return false;
   }
   const int page = m_preview->pageNavigator()->currentPage();
   if (m_document->load(path) != QPdfDocument::Error::None) {
     clearPreview(tr("No preview: the report's PDF could not be read back."));
-    return;
+    return false;
   }
   if (page > 0 && page < m_document->pageCount()) m_preview->pageNavigator()->jump(page, {});
   m_previewStatus->setText(tr("The report as it will be saved: %n page(s).", nullptr, m_document->pageCount()));
+  return true;
 }
 
 QString ReportPage::previewStatus() const {

@@ -60,7 +60,7 @@ class ReportPage : public QWidget {
   void passNotes();
   void loadInterpretation();
   void clearPreview(const QString& why);
-  void showWrittenPreview(const QString& path, const QString& error);
+  bool showWrittenPreview(const QString& path, const QString& error);  // whether it is on screen now
 
   ReviewPage* m_review;
   QLabel* m_subject = nullptr;
@@ -79,7 +79,7 @@ class ReportPage : public QWidget {
   bool m_previewStale = true;        // changed while the page was hidden
   QThread* m_writing = nullptr;      // the preview being written
   bool m_writeAgain = false;         // changed while it was written
-  int m_previewFile = 0;             // the preview is written to one of two files, shown from the other
+  int m_shownFile = 1;               // of the preview's two files, the one on screen; the other is written
 };
 
 }  // namespace passo
