@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
+#include <numbers>
 
 #include "estimation/calibration.h"
 #include "estimation/gait_events.h"
@@ -78,6 +80,86 @@ TEST(NavigationFilter, ABriefFootFlatStillHoldsTheHeight) {
   EXPECT_LT(worstVerticalSpeed, 0.0005);
   EXPECT_LT(wholeError, 0.02);
   EXPECT_LT(briefError, 0.012);
+}
+
+namespace {
+
+// A foot rocking on the floor: a sensor h above its contact, standing 1 s, then pitching A (1 - cos 2 pi f t) / 2
+// about that contact (x-io's real foot-flats turn at 7-16 deg/s like this). The truth's tilt, and the sensor's
+// horizontal velocity, at every sample.
+struct Rocking {
+  Recording recording;
+  std::vector<Eigen::Matrix3d> sensorToNav;
+  std::vector<double> horizontalSpeed_mps;
+};
+
+Rocking rockingOnTheFloor(double h, double amplitudeDeg, double frequencyHz, double seconds) {
+  const double fs = 200, g = 9.81, a = amplitudeDeg * std::numbers::pi / 180, w = 2 * std::numbers::pi * frequencyHz;
+  Rocking out;
+  for (int k = 0; k < static_cast<int>(seconds * fs); ++k) {
+    const double t = k / fs, u = std::max(0.0, t - 1);
+    // From 0 to A and back, smoothly from rest: A (1 - cos w t) / 2.
+    const double th = 0.5 * a * (1 - std::cos(w * u)), thd = 0.5 * a * w * std::sin(w * u);
+    const double thdd = t < 1 ? 0 : 0.5 * a * w * w * std::cos(w * u);
+    const Eigen::Matrix3d r = Eigen::AngleAxisd(th, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    // p = (h sin th, 0, h cos th) about the contact at the origin.
+    const Eigen::Vector3d acc(h * (thdd * std::cos(th) - thd * thd * std::sin(th)), 0,
+                              h * (-thdd * std::sin(th) - thd * thd * std::cos(th)));
+    out.recording.time_s.push_back(t);
+    out.recording.gyr.emplace_back(0, thd, 0);
+    out.recording.acc.push_back(r.transpose() * (acc + Eigen::Vector3d(0, 0, g)));
+    out.sensorToNav.push_back(r);
+    out.horizontalSpeed_mps.push_back(std::abs(h * thd * std::cos(th)));
+  }
+  return out;
+}
+
+// The largest tilt error (the angle between the estimated and true up, in the sensor frame) from `from_s` on,
+// degrees.
+double worstTiltDeg(const NavigationSolution& nav, const Rocking& truth, double from_s) {
+  double worst = 0;
+  for (std::size_t k = 0; k < nav.sensorToNav.size(); ++k) {
+    if (nav.time_s[k] < from_s) continue;
+    const Eigen::Vector3d estimated = nav.sensorToNav[k].inverse() * Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d up = truth.sensorToNav[k].transpose() * Eigen::Vector3d::UnitZ();
+    worst = std::max(worst, std::acos(std::clamp(estimated.dot(up), -1.0, 1.0)) * 180 / std::numbers::pi);
+  }
+  return worst;
+}
+
+}  // namespace
+
+// The zero-velocity update expects a stance's rolling on the floor (NavigationSettings::sensorHeightM): a
+// foot rocking 3 deg and back each second (9.4 deg/s at its fastest), 6 cm under the sensor, flagged still,
+// keeps its tilt and its velocity true. Expecting no motion, the update stops the sensor's h w (1 cm/s) and
+// reads what it stopped as a tilt error, 25 times the other's.
+TEST(NavigationFilter, AFootRockingOnTheFloorKeepsItsTilt) {
+  const Rocking rocking = rockingOnTheFloor(0.06, 3, 1, 11);
+  // Standing, then rocking: two stances, so the first alignment is the level standing's.
+  std::vector<bool> still(rocking.recording.size(), true);
+  still[200] = false;
+  NavigationSettings expectingNoMotion;
+  expectingNoMotion.sensorHeightM = 0;
+  auto rolling = navigate(rocking.recording, still);
+  auto fixed = navigate(rocking.recording, still, expectingNoMotion);
+  ASSERT_TRUE(rolling && fixed);
+  const double withRolling = worstTiltDeg(*rolling, rocking, 0), without = worstTiltDeg(*fixed, rocking, 0);
+  const auto worstSpeedError = [&](const NavigationSolution& nav) {
+    double worst = 0;
+    for (std::size_t k = 0; k < nav.velocity_mps.size(); ++k) {
+      worst = std::max(worst, std::abs(nav.velocity_mps[k].head<2>().norm() - rocking.horizontalSpeed_mps[k]));
+    }
+    return worst;
+  };
+  const double speedError = worstSpeedError(*rolling), speedErrorWithout = worstSpeedError(*fixed);
+  std::printf(
+      "[ figures ] a foot rocking on the floor: worst tilt error %.4f deg (%.4f deg expecting no motion), "
+      "worst horizontal speed error %.2f mm/s (%.2f mm/s)\n",
+      withRolling, without, 1000 * speedError, 1000 * speedErrorWithout);
+  EXPECT_LT(withRolling, 0.005);
+  EXPECT_GT(without, 5 * withRolling);
+  EXPECT_LT(speedError, 0.0005);
+  EXPECT_GT(speedErrorWithout, 0.009);  // the rocking's own 9.9 mm/s: the update stops it
 }
 
 }  // namespace passo
