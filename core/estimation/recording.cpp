@@ -166,23 +166,63 @@ Result<Unit> scaleChannel(std::vector<Eigen::Vector3d>& values, Unit unit, std::
 
 }  // namespace
 
+namespace {
+
+// The smallest values a sensor's range ends at: no accelerometer has a full scale under +-2 g, no gyro one
+// under +-125 deg/s. A repeated extreme below these is a quiet axis's quantised value (a slow walk's lateral
+// gyro axis sits at its 49 counts, 0.05 rad/s, for a few samples), not a clip.
+constexpr double kMinClipAccMps2 = 1.5 * kStandardGravity;
+constexpr double kMinClipGyrRadps = 100 * std::numbers::pi / 180;
+
+// The SI value of one unit of a channel as written, when known (raw counts through their nominal gain).
+std::optional<double> siPerUnit(Unit unit, std::optional<double> nominalCounts) {
+  if (unit != Unit::Raw) return siFactor(unit);
+  if (!nominalCounts || *nominalCounts == 0.0) return std::nullopt;
+  return 1.0 / *nominalCounts;
+}
+
+// Whether the signal climbs past `limit` into the run [first, end) that sits at it: lines through the two
+// samples before the run and the two after, carried to its middle, meet beyond the limit by more than 1 % of
+// it. A clipped sensor's signal runs on past its limit; a smooth peak whose top the quantisation repeats (a
+// slow swing's, sampled fast) flattens out into it and its lines meet at the limit. At the recording's ends it
+// cannot be told, and the run counts as a clip.
+bool climbsPast(const std::vector<Eigen::Vector3d>& x, int axis, std::size_t first, std::size_t end, double limit) {
+  if (first < 2 || end + 2 > x.size()) return true;
+  const double sign = limit > 0 ? 1 : -1;  // a minimum is the negated signal's maximum
+  const auto at = [&](std::size_t k) { return sign * x[k][axis]; };
+  const double middle = 0.5 * static_cast<double>(first + end - 1);
+  const double left = at(first - 1) + (at(first - 1) - at(first - 2)) * (middle - static_cast<double>(first - 1));
+  const double right = at(end) + (at(end) - at(end + 1)) * (static_cast<double>(end) - middle);
+  return std::min(left, right) - sign * limit > 0.01 * std::abs(limit);
+}
+
+}  // namespace
+
 std::vector<bool> clippedSamples(const Recording& rec) {
   std::vector<bool> clipped(rec.size(), false);
-  for (const auto* channel : {&rec.acc, &rec.gyr}) {
+  const struct {
+    const std::vector<Eigen::Vector3d>* values;
+    std::optional<double> siPerUnit;
+    double minClip;
+  } channels[] = {{&rec.acc, siPerUnit(rec.accUnit, rec.nominalGain.acc), kMinClipAccMps2},
+                  {&rec.gyr, siPerUnit(rec.gyrUnit, rec.nominalGain.gyr), kMinClipGyrRadps}};
+  for (const auto& c : channels) {
+    const std::vector<Eigen::Vector3d>& channel = *c.values;
     for (int axis = 0; axis < 3; ++axis) {
       double lo = 0;
       double hi = 0;
-      for (const Eigen::Vector3d& v : *channel) {
+      for (const Eigen::Vector3d& v : channel) {
         lo = std::min(lo, v[axis]);
         hi = std::max(hi, v[axis]);
       }
       for (const double limit : {lo, hi}) {
         if (limit == 0) continue;
+        if (c.siPerUnit && std::abs(limit * *c.siPerUnit) < c.minClip) continue;  // within any sensor's range
         std::size_t k = 0;
-        while (k < channel->size()) {
+        while (k < channel.size()) {
           std::size_t end = k;
-          while (end < channel->size() && (*channel)[end][axis] == limit) ++end;
-          if (end - k >= 3)
+          while (end < channel.size() && channel[end][axis] == limit) ++end;
+          if (end - k >= 3 && climbsPast(channel, axis, k, end, limit))
             std::fill(clipped.begin() + static_cast<std::ptrdiff_t>(k),
                       clipped.begin() + static_cast<std::ptrdiff_t>(end), true);
           k = std::max(end, k + 1);

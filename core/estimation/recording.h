@@ -99,7 +99,9 @@ bool isKnownPlacement(const std::string& placement);
 const std::vector<std::string>& knownPlacements();  // the foot first, as a session's choice offers them
 
 // Samples where any axis of acc or gyro sits at the recording's extreme value for 3 or more samples
-// in a row: the signature of a clipped (saturated) sensor. Meaningful on the values as written.
+// in a row, the signal climbing into it: the signature of a clipped (saturated) sensor. Meaningful on the
+// values as written. A smooth peak's top repeated by the quantisation is none, nor is an extreme under 1.5 g
+// or 100 deg/s (when the units or the nominal gain tell): no sensor's range ends there.
 std::vector<bool> clippedSamples(const Recording& recording);
 
 // The `fraction` quantile (0.99: the 99th percentile) of the angular rate's magnitude; 0 without samples.

@@ -240,6 +240,43 @@ TEST(FootAnalysis, SaturatedSwingsAreFlaggedNotTrusted) {
   EXPECT_EQ(ok->summary.strides, 18u);
 }
 
+// A smooth peak whose top the quantisation repeats is no clip. walk-slow's swings peak at 2.4 rad/s, and in
+// raw counts one swing's top sat at its 2303 counts for three samples: that stride was flagged saturated, out
+// of the summary, with a warning that the walk needs a wider range. A real clip's signal climbs past its limit.
+TEST(FootAnalysis, AQuantisedPeakIsNoClip) {
+  Recording r;
+  r.gyrUnit = Unit::Raw;
+  r.nominalGain.gyr = 947.2;
+  r.accUnit = Unit::Raw;
+  r.nominalGain.acc = 400;
+  const auto peakOf = [](double top, double clipAt) {
+    std::vector<Eigen::Vector3d> gyr;
+    for (int k = -40; k <= 40; ++k) {
+      const double value = std::round(top * std::cos(k * 0.01));  // 0.4 s wide at 200 Hz: its top repeats
+      gyr.emplace_back(std::min(value, clipAt), 0, 0);
+    }
+    return gyr;
+  };
+  const auto clippedAny = [&](const std::vector<Eigen::Vector3d>& gyr) {
+    r.gyr = gyr;
+    r.acc.assign(gyr.size(), Eigen::Vector3d(0, 0, 3923));
+    r.time_s.resize(gyr.size());
+    const std::vector<bool> c = clippedSamples(r);
+    return std::count(c.begin(), c.end(), true);
+  };
+  EXPECT_EQ(clippedAny(peakOf(2303, 1e9)), 0);   // its top repeated, no clip
+  EXPECT_GE(clippedAny(peakOf(2303, 2200)), 3);  // the same swing through a sensor whose range ends lower
+  EXPECT_EQ(clippedAny(peakOf(49, 1e9)), 0);     // a quiet axis: 0.05 rad/s is no sensor's range
+  EXPECT_EQ(clippedAny(peakOf(49, 45)), 0);
+
+  auto session = simulateScenario("walk-slow", 4);
+  ASSERT_TRUE(session);
+  auto a = analyzeFoot(*toSi(session->recording));
+  ASSERT_TRUE(a) << a.error().describe();
+  EXPECT_TRUE(
+      std::none_of(a->strides.begin(), a->strides.end(), [](const StrideResult& s) { return s.flags.saturated; }));
+}
+
 TEST(FootAnalysis, RefusesWhatIsNotWalking) {
   auto rest = simulateScenario("gyro-rest", 2);
   auto si = toSi(rest->recording);
