@@ -164,10 +164,6 @@ Result<Unit> scaleChannel(std::vector<Eigen::Vector3d>& values, Unit unit, std::
   return siUnit(quantity);
 }
 
-}  // namespace
-
-namespace {
-
 // The smallest values a sensor's range ends at: no accelerometer has a full scale under +-2 g, no gyro one
 // under +-125 deg/s. A repeated extreme below these is a quiet axis's quantised value (a slow walk's lateral
 // gyro axis sits at its 49 counts, 0.05 rad/s, for a few samples), not a clip.
