@@ -33,13 +33,13 @@ struct NavigationSettings {
   double gyrBiasWalk = 2e-5;                       // rad/s per sqrt(s)
   double zuptSigmaMps = 0.01;                      // the foot's residual speed at stance
   // The sensor's height above the floor at stance. A foot in stance is never quite still: it rolls on the
-  // floor, on its heel, its sole, its toes (x-io's real foot-flats turn at 10-20 deg/s). A point h above a
+  // floor, on its heel, its sole, its toes (x-io's real foot-flats turn at 7-16 deg/s). A point h above a
   // contact on the floor, turning at w, moves horizontally at h (w x z), wherever the contact is along the
   // sole (its vertical speed depends on that, and is taken as zero; a turn about the vertical, through the
   // sensor). The zero-velocity update expects that velocity rather than none. Any h between none and twice
   // the true one is better than none: 6 cm is an instep sensor's (sole and instep), a lateral or heel-counter
   // mount sits 3-5 cm up. The seed's gyro detector, whose stances take in the rockers' slow ends, came out
-  // 0.3-1.2 % short on the simulated walks without it (sensor 7 cm up) and within 0.2 % with it.
+  // 0.1-1.2 % short on the simulated walks without it (sensor 7 cm up) and within 0.1 % with it.
   double sensorHeightM = 0.06;
   // The loading response (Perry 1992: the first 10 % of the gait cycle, 0.1 s at a normal cadence): the
   // sole and the heel pad compress under the body's weight and the foot still sinks, so no vertical

@@ -140,19 +140,23 @@ Result<void> checkSampleTiming(const Recording& recording, const TimingReport& t
 
 namespace {
 
+// The SI value of one unit of a channel as written, when known (raw counts through their nominal gain).
+std::optional<double> siPerUnit(Unit unit, std::optional<double> nominalCounts) {
+  if (unit != Unit::Raw) return siFactor(unit);
+  if (!nominalCounts || *nominalCounts == 0.0) return std::nullopt;
+  return 1.0 / *nominalCounts;
+}
+
 // Scales one channel to SI in place, or says why it cannot be.
 Result<Unit> scaleChannel(std::vector<Eigen::Vector3d>& values, Unit unit, std::optional<double> nominalCounts,
                           Quantity quantity, const char* name) {
   // A normalised magnetometer keeps its units: heading needs only the field's direction.
   if (unit == Unit::ArbitraryMagnetic) return unit;
-  std::optional<double> factor = siFactor(unit);
-  if (unit == Unit::Raw) {
-    if (!nominalCounts || *nominalCounts == 0.0) {
-      return fail(std::string(name) +
-                  " is in raw counts and the recording has no nominal_gain for it: "
-                  "apply a calibration file");
-    }
-    factor = 1.0 / *nominalCounts;
+  const std::optional<double> factor = siPerUnit(unit, nominalCounts);
+  if (!factor && unit == Unit::Raw) {
+    return fail(std::string(name) +
+                " is in raw counts and the recording has no nominal_gain for it: "
+                "apply a calibration file");
   }
   if (!factor) {
     return fail(std::string(name) + " is in '" + std::string(unitName(unit)) +
@@ -169,13 +173,6 @@ Result<Unit> scaleChannel(std::vector<Eigen::Vector3d>& values, Unit unit, std::
 // gyro axis sits at its 49 counts, 0.05 rad/s, for a few samples), not a clip.
 constexpr double kMinClipAccMps2 = 1.5 * kStandardGravity;
 constexpr double kMinClipGyrRadps = 100 * std::numbers::pi / 180;
-
-// The SI value of one unit of a channel as written, when known (raw counts through their nominal gain).
-std::optional<double> siPerUnit(Unit unit, std::optional<double> nominalCounts) {
-  if (unit != Unit::Raw) return siFactor(unit);
-  if (!nominalCounts || *nominalCounts == 0.0) return std::nullopt;
-  return 1.0 / *nominalCounts;
-}
 
 // Whether the signal climbs past `limit` into the run [first, end) that sits at it: lines through the two
 // samples before the run and the two after, carried to its middle, meet beyond the limit by more than 1 % of

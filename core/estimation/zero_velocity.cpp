@@ -111,21 +111,14 @@ std::vector<bool> shoeStill(const Recording& si, const ZeroVelocitySettings& set
   const std::size_t n = si.size();
   std::vector<bool> still(n, false);
   for (std::size_t k = 0; k < n; ++k) still[k] = statistic[k] < std::max(gamma[k], settings.threshold);
-  std::vector<double> run;
-  for (std::size_t k = 0; k < n;) {
-    std::size_t end = k;
-    while (end < n && still[end]) ++end;
-    if (end == k) {
-      ++k;
-      continue;
-    }
-    run.assign(statistic.begin() + static_cast<std::ptrdiff_t>(k),
-               statistic.begin() + static_cast<std::ptrdiff_t>(end));
-    const auto fifth = run.begin() + static_cast<std::ptrdiff_t>((run.size() - 1) / 5);
-    std::nth_element(run.begin(), fifth, run.end());
+  std::vector<double> values;
+  for (const Stance& run : stancesOf(still)) {
+    values.assign(statistic.begin() + static_cast<std::ptrdiff_t>(run.first),
+                  statistic.begin() + static_cast<std::ptrdiff_t>(run.last) + 1);
+    const auto fifth = values.begin() + static_cast<std::ptrdiff_t>((values.size() - 1) / 5);
+    std::nth_element(values.begin(), fifth, values.end());
     const double floor = std::min(settings.noiseFloorFactor * *fifth, settings.threshold);
-    for (std::size_t j = k; j < end; ++j) still[j] = statistic[j] < std::max(gamma[j], floor);
-    k = end;
+    for (std::size_t j = run.first; j <= run.last; ++j) still[j] = statistic[j] < std::max(gamma[j], floor);
   }
   return still;
 }
