@@ -22,6 +22,10 @@ Eigen::Matrix3d pitchRotation(double theta) {
 Eigen::Matrix3d yawRotation(double psi) {
   return Eigen::AngleAxisd(psi, Eigen::Vector3d::UnitZ()).toRotationMatrix();
 }
+// Roll about the foot's long axis (x forward, y left): positive raises the left edge.
+Eigen::Matrix3d rollRotation(double phi) {
+  return Eigen::AngleAxisd(phi, Eigen::Vector3d::UnitX()).toRotationMatrix();
+}
 
 struct Knot {
   double t;
@@ -59,6 +63,24 @@ struct Stance {
   double slope = 0;                                // rad
   Eigen::Vector3d heel = Eigen::Vector3d::Zero();  // heel pivot on the ground, nav
 };
+
+// The foot-flat's roll: phi = A 64 tau^3 (1 - tau)^3 from foot-flat (tau 0) to heel-off (tau 1), zero in
+// value, rate and acceleration at both ends, so the rockers either side join it smoothly. Its rate peaks
+// at 3.4 A / (heel-off - foot-flat), at 28 % and 72 % of the foot-flat: 1.5 deg over walk-100's 0.34 s,
+// 15 deg/s, as x-io's real foot-flats read.
+struct Roll {
+  double angle = 0, rate = 0, acc = 0;
+};
+
+Roll footFlatRoll(const Stance& st, double amplitudeRad, double t) {
+  if (amplitudeRad == 0 || st.heelStrike < 0 || st.heelOff < 0 || t <= st.footFlat || t >= st.heelOff) return {};
+  const double T = st.heelOff - st.footFlat;
+  const double tau = (t - st.footFlat) / T;
+  const double b = tau * (1 - tau);
+  const double c = 1 - 2 * tau;
+  return {amplitudeRad * 64 * b * b * b, amplitudeRad * 64 * 3 * b * b * c / T,
+          amplitudeRad * 64 * (6 * b * c * c - 6 * b * b) / (T * T)};
+}
 
 // A point fixed to the foot at `offset` (foot frame) while the foot rotates in pitch about `pivot`.
 Kinematics rocker(const Eigen::Vector3d& pivot, const Eigen::Vector3d& offset, double yaw, double theta,
@@ -143,9 +165,17 @@ WalkTruth simulateWalk(const WalkSpec& spec, double rateHz, double gravity) {
     yaw.evaluate(t, ps, psd, psa);
   };
   // The sensor's position, velocity and acceleration on the ground contact of stance k at time t.
+  const double rollAmplitude = spec.footFlatRollDeg * kRad;
   auto onStance = [&](const Stance& st, double t) -> Kinematics {
     double th, thd, tha, ps, psd;
     angles(t, th, thd, tha, ps, psd);
+    if (const Roll r = footFlatRoll(st, rollAmplitude, t); r.rate != 0 || r.angle != 0) {
+      // Rolling about the long axis through the heel's contact; pitch and yaw are constant here.
+      const Eigen::Matrix3d flat = yawRotation(st.yaw) * pitchRotation(st.slope);
+      const Eigen::Vector3d axis = flat * Eigen::Vector3d::UnitX();
+      const Eigen::Vector3d d = flat * rollRotation(r.angle) * spec.sensorFromHeel_m;
+      return {st.heel + d, r.rate * axis.cross(d), r.acc * axis.cross(d) + r.rate * r.rate * axis.cross(axis.cross(d))};
+    }
     const bool onToe = st.heelOff >= 0 && t >= st.heelOff;
     return onToe ? rocker(toePivot(st), spec.sensorFromHeel_m - toeFromHeel, st.yaw, th, thd, tha)
                  : rocker(st.heel, spec.sensorFromHeel_m, st.yaw, th, thd, tha);
@@ -215,9 +245,11 @@ WalkTruth simulateWalk(const WalkSpec& spec, double rateHz, double gravity) {
         k.a.z() += g2 * s + 2 * g1 * kOmega * co - g0 * kOmega * kOmega * s;
       }
     }
-    const Eigen::Matrix3d footToNav = yawRotation(ps) * pitchRotation(th);
-    const Eigen::Vector3d omegaNav =
-        psd * Eigen::Vector3d::UnitZ() + thd * (yawRotation(ps) * -Eigen::Vector3d::UnitY());
+    const Roll roll = swinging ? Roll{} : footFlatRoll(st, rollAmplitude, t);
+    const Eigen::Matrix3d footToNav = yawRotation(ps) * pitchRotation(th) * rollRotation(roll.angle);
+    const Eigen::Vector3d omegaNav = psd * Eigen::Vector3d::UnitZ() +
+                                     thd * (yawRotation(ps) * -Eigen::Vector3d::UnitY()) +
+                                     roll.rate * (yawRotation(ps) * pitchRotation(th) * Eigen::Vector3d::UnitX());
     MotionSample m;
     m.time_s = t;
     m.sensorToNav = (Eigen::Quaterniond(footToNav) * spec.sensorToFoot).normalized();

@@ -29,6 +29,10 @@ struct WalkSpec {
   double heelStrikePitchDeg = 18;                                       // toes up at heel strike
   double toeOffPitchDeg = -45;                                          // toes down at toe-off
   bool heelStrikeImpacts = true;  // a decaying 20 Hz vibration of the sensor at each heel strike
+  // The foot rolls about its long axis on the floor through each foot-flat and back (eversion and
+  // inversion of the subtalar joint), peaking at this angle: real foot-flats are not still (x-io's
+  // NGIMU on the foot reads 7-16 deg/s there, stride after stride). 0 keeps the foot-flat still.
+  double footFlatRollDeg = 1.5;
 };
 
 // The true events and positions of one stride: from the foot-flat before it to its own foot-flat.
@@ -58,7 +62,8 @@ struct WalkTruth {
 // with clearance, turns during swing, slopes and stairs. Kinematically consistent: angular rate and
 // specific force are the exact derivatives of the pose, each sample's the mean over its interval (an ideal
 // sensor's anti-aliasing filter; the pose is the one at the sample's time). Phase timing as a share of the stride:
-// foot-flat at 10 %, heel-off 38 %, toe-off 60 % (Perry, Gait Analysis, 1992).
+// foot-flat at 10 %, heel-off 38 %, toe-off 60 % (Perry, Gait Analysis, 1992). Between foot-flat and
+// heel-off the foot rolls about its long axis through the heel's contact and back (footFlatRollDeg).
 WalkTruth simulateWalk(const WalkSpec& spec, double rateHz, double gravity);
 
 // The seed's table of ground walking (Sabatini, "Experimental results - 2"): stride length at a cadence

@@ -115,17 +115,37 @@ TEST(WalkSimulator, SamplesAtTwoHundredHertzDoNotAliasTheHeelStrikes) {
   EXPECT_LT(v.norm(), 0.012);
 }
 
-TEST(WalkSimulator, StridesFollowTheSeedsTableAndStandStillAtFootFlat) {
-  const WalkTruth truth = simulateWalk(straightWalk(8, 90), 200, kG);
+TEST(WalkSimulator, StridesFollowTheSeedsTableAndRollOnTheFloorAtFootFlat) {
+  WalkSpec spec = straightWalk(8, 90);
+  const WalkTruth truth = simulateWalk(spec, 200, kG);
   ASSERT_EQ(truth.strides.size(), 8u);
   for (std::size_t k = 1; k < truth.strides.size(); ++k) {
     EXPECT_NEAR(truth.strides[k].length_m, 1.16, 1e-9);
     EXPECT_NEAR(truth.strides[k].duration_s, 120.0 / 90, 1e-9);  // the seed's table: 1.33 s
   }
   EXPECT_NEAR(truth.distance_m, 8 * 1.16, 1e-9);
-  // Still between foot-flat and heel-off: zero rate, gravity only.
+  // Between foot-flat and heel-off the foot rolls about its long axis (the sensor's x here) and back: its
+  // rate peaks at 3.43 A / T (the bump 64 tau^3 (1 - tau)^3), 13.8 deg/s over walk-90's 0.373 s foot-flat,
+  // and the sensor comes back to where it was at foot-flat, 7 cm above the contact.
+  const StrideTruth& s = truth.strides[3];
+  const double flat = s.heelOff_s - s.footFlat_s;
+  double peakDegps = 0, offAxis = 0;
+  Eigen::Vector3d atFootFlat = Eigen::Vector3d::Zero(), atHeelOff = Eigen::Vector3d::Zero();
   for (const MotionSample& m : truth.motion) {
-    const StrideTruth& s = truth.strides[3];
+    if (m.time_s > s.footFlat_s && m.time_s < s.heelOff_s) {
+      peakDegps = std::max(peakDegps, std::abs(m.angularRate_radps.x()) * 180 / std::numbers::pi);
+      offAxis = std::max(offAxis, m.angularRate_radps.tail<2>().norm());
+    }
+    if (std::abs(m.time_s - s.footFlat_s) < 1e-9) atFootFlat = m.position_m;
+    if (std::abs(m.time_s - s.heelOff_s) < 2.5e-3) atHeelOff = m.position_m;
+  }
+  EXPECT_NEAR(flat, 0.28 * 120.0 / 90, 1e-9);
+  EXPECT_NEAR(peakDegps, 3.4346 * spec.footFlatRollDeg / flat, 0.3);
+  EXPECT_LT(offAxis, 1e-9);
+  EXPECT_LT((atHeelOff - atFootFlat).norm(), 1e-6);
+  // With no roll the foot-flat is still: zero rate, gravity only.
+  spec.footFlatRollDeg = 0;
+  for (const MotionSample& m : simulateWalk(spec, 200, kG).motion) {
     if (m.time_s > s.footFlat_s + 0.01 && m.time_s < s.heelOff_s - 0.01) {
       EXPECT_LT(m.angularRate_radps.norm(), 1e-9);
       EXPECT_NEAR(m.specificForce_mps2.norm(), kG, 1e-9);
