@@ -23,10 +23,11 @@ struct Ellipsoid {
 Result<Ellipsoid> fitEllipsoid(const std::vector<Eigen::Vector3d>& points);
 
 struct MagCalibrationSettings {
-  double fieldUt = 50;         // local field strength (the geomagnetic model for the site; 50 when unknown)
-  double outlierSigmas = 3;    // samples further from the fitted surface (robust sigmas) are rejected
-  double minCoveragePct = 35;  // below this the rotation covered too little of the sphere
-  double minPlanarity = 0.04;  // smallest share of the direction spread: below it, mostly one plane
+  double fieldUt = 50;          // local field strength (the geomagnetic model for the site; 50 when unknown)
+  double outlierSigmas = 3;     // samples further from the fitted surface (robust sigmas) are rejected
+  int maxRejectionPasses = 10;  // fit, reject, fit again: until the samples kept stop changing
+  double minCoveragePct = 35;   // below this the rotation covered too little of the sphere
+  double minPlanarity = 0.04;   // smallest share of the direction spread: below it, mostly one plane
   std::size_t minSamples = 50;
   // The accelerometer's calibration, to align the magnetometer's axes with the accelerometer's (the
   // frame the navigation tilts by); without it the session's accelerometer directions as written.

@@ -378,6 +378,56 @@ TEST(MagCalibrationSim, AlignedWithTheAccelerometerTheDipHoldsInEveryPose) {
   }
 }
 
+// A phone carried past the sensor for 8 s of the minute's rotation: its field, added to the site's, puts
+// those samples off the ellipsoid. They are rejected, the calibration says so (and what to do), and the
+// field's direction keeps the undisturbed calibration's accuracy.
+TEST(MagCalibrationSim, ADisturbanceDuringTheRotationIsRejectedAndSaid) {
+  const ImuModel model = randomImuModel(2);
+  Session session = simulate(magRotationScript(2, 60), model, 102);
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& m : session.raw.mag) centre += m;
+  centre /= static_cast<double>(session.raw.size());
+  double radius = 0;
+  for (const Eigen::Vector3d& m : session.raw.mag) radius = std::max(radius, (m - centre).norm());
+  std::size_t disturbed = 0;
+  for (std::size_t k = 0; k < session.raw.size(); ++k) {
+    const double t = session.raw.time_s[k];
+    if (t < 20 || t > 28) continue;
+    // The phone comes and goes: its field rises to 40 % of the site's and falls again.
+    session.raw.mag[k] += 0.4 * radius * std::sin(std::numbers::pi * (t - 20) / 8) * Eigen::Vector3d(0.6, -0.8, 0);
+    ++disturbed;
+  }
+  MagCalibrationSettings settings;
+  settings.fieldUt = kSite.fieldUt;
+  settings.alignToAccelerometer = false;
+  auto result = calibrateMagnetometer(session.raw, settings);
+  ASSERT_TRUE(result) << result.error().describe();
+  std::cout << "[ figures ] mag unit 2 with a phone passing: " << result->rejected << " samples rejected of "
+            << disturbed << " disturbed (" << session.raw.size() << " in all), field residual "
+            << result->calibration.residualUt << " uT\n";
+  // The weakest part of the phone's field (its first and last moments) stays within the fit's noise.
+  EXPECT_GE(result->rejected, disturbed * 3 / 4);
+  EXPECT_LE(result->rejected, disturbed + session.raw.size() / 20);
+  EXPECT_EQ(result->warnings.size(), 1u);
+  if (!result->warnings.empty()) {
+    EXPECT_NE(result->warnings[0].find(std::to_string(result->rejected) + " samples were rejected as disturbed"),
+              std::string::npos)
+        << result->warnings[0];
+  }
+  const Session check = simulate(checkPosesScript(2), model, 202);
+  double sumSq = 0;
+  const auto poses = findStaticSegments(check.raw);
+  ASSERT_GE(poses.size(), 10u);
+  for (const Segment& p : poses) {
+    const Eigen::Vector3d measured = applyMag(result->calibration, segmentMean(check.raw.mag, p));
+    const Eigen::Vector3d truth = check.truth[p.begin].sensorToNav.conjugate() * kSite.magneticFieldNav();
+    sumSq += std::pow(std::acos(std::clamp(measured.normalized().dot(truth.normalized()), -1.0, 1.0)) * kDeg, 2);
+  }
+  const double rms = std::sqrt(sumSq / static_cast<double>(poses.size()));
+  std::cout << "[ figures ] mag unit 2 with a phone passing: direction error RMS " << rms << " deg\n";
+  EXPECT_LT(rms, 0.3);
+}
+
 TEST(MagCalibrationSim, TooLittleRotationIsRefused) {
   const ImuModel model = randomImuModel(4);
   MotionScript flat;

@@ -332,7 +332,8 @@ class RecordingTest : public QObject {
   }
 
   // The result page says what each step's calibration warns of: here a free-hand pose held with the sensor
-  // not quite still (its specific force 3 % off for 1.5 s), shown under the accelerometer's figures.
+  // not quite still (its specific force 3 % off for 1.5 s), shown under the accelerometer's figures, and a
+  // phone carried past the sensor for 8 s of its magnetometer rotation, under the magnetometer's.
   void calibrationResultShowsEachStepsWarnings() {
     const ImuModel model = randomImuModel(11);
     const SiteField site;
@@ -340,12 +341,26 @@ class RecordingTest : public QObject {
     for (std::size_t k = 0; k < poses.size(); ++k) {
       if (poses.time_s[k] > 10 && poses.time_s[k] < 11.5) poses.acc[k] *= 1.03;
     }
+    Recording rotation = simulateImu(magRotationScript(311, 60).sample(200, site.gravityMps2), model, site, 20);
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (const Eigen::Vector3d& m : rotation.mag) centre += m;
+    centre /= static_cast<double>(rotation.size());
+    double radius = 0;
+    for (const Eigen::Vector3d& m : rotation.mag) radius = std::max(radius, (m - centre).norm());
+    for (std::size_t k = 0; k < rotation.size(); ++k) {
+      const double t = rotation.time_s[k];
+      if (t > 20 && t < 28)
+        rotation.mag[k] += 0.4 * radius * std::sin(M_PI * (t - 20) / 8) * Eigen::Vector3d(0.6, -0.8, 0);
+    }
     QTemporaryDir dir;
     const QString file = dir.filePath(QStringLiteral("poses.csv"));
     QVERIFY(writeRecordingCsv(poses, file.toStdString()));
+    const QString magFile = dir.filePath(QStringLiteral("rotation.csv"));
+    QVERIFY(writeRecordingCsv(rotation, magFile.toStdString()));
     DeviceStream::Source source;
     CalibrationWizard wizard(source, QStringLiteral("passo-sim-unit-11"), nullptr);
     wizard.accelFile = file;
+    wizard.magFile = magFile;
     wizard.setStartId(CalibrationWizard::ResultPage);
     wizard.restart();
     auto* text = wizard.currentPage()->findChild<QTextBrowser*>();
@@ -355,7 +370,12 @@ class RecordingTest : public QObject {
                                                               "not fit the calibration.*was the sensor still\\?"),
                                                QRegularExpression::DotMatchesEverythingOption)),
              qPrintable(shown));
-    QVERIFY(wizard.calibration && wizard.calibration->accel);
+    QVERIFY2(shown.contains(QRegularExpression(QStringLiteral("Magnetometer.*[0-9]+ rejected.*Warning: [0-9]+ samples "
+                                                              "were rejected as disturbed: calibrate away from metal "
+                                                              "and electronics"),
+                                               QRegularExpression::DotMatchesEverythingOption)),
+             qPrintable(shown));
+    QVERIFY(wizard.calibration && wizard.calibration->accel && wizard.calibration->mag);
     wizard.resize(720, 560);
     QVERIFY(wizard.grab().save(QStringLiteral(PASSO_SCREENSHOT_DIR "/calibration_result_warning.png")));
   }
