@@ -257,6 +257,36 @@ TEST(GyroCalibrationSim, GainFromTheAccelerometersFreeHandFlips) {
     std::cout << "[ figures ] gyro unit " << unit << ": from six faces and six edges " << 100 * edgeError << " %\n";
     EXPECT_LT(edgeError, 0.002);
   }
+  // Samples lost in the middle of a move (a busy computer, a radio link): that move's turn cannot be
+  // integrated, and is left out; the others give the gain as before.
+  for (std::uint64_t unit : {1u, 2u, 3u}) {
+    const ImuModel model = randomImuModel(unit);
+    Session edges = simulate(facesAndEdgesScript(unit + 100), model, 700 + unit);
+    auto accel = calibrateAccelerometer(edges.raw);
+    ASSERT_TRUE(accel);
+    auto rest = calibrateGyroscope(simulate(restScript(30), model, 800 + unit).raw, accel->calibration);
+    ASSERT_TRUE(rest);
+    // 0.3 s lost at the fastest turn of the session's third move.
+    const std::vector<Segment> poses = findStaticSegments(edges.raw);
+    ASSERT_GE(poses.size(), 4u);
+    std::size_t fastest = poses[2].end;
+    for (std::size_t k = poses[2].end; k < poses[3].begin; ++k) {
+      if (edges.raw.gyr[k].norm() > edges.raw.gyr[fastest].norm()) fastest = k;
+    }
+    Recording& r = edges.raw;
+    const auto from = static_cast<std::ptrdiff_t>(fastest), to = from + static_cast<std::ptrdiff_t>(0.3 * kRate);
+    r.time_s.erase(r.time_s.begin() + from, r.time_s.begin() + to);
+    r.acc.erase(r.acc.begin() + from, r.acc.begin() + to);
+    r.gyr.erase(r.gyr.begin() + from, r.gyr.begin() + to);
+    if (r.hasMag()) r.mag.erase(r.mag.begin() + from, r.mag.begin() + to);
+    if (!r.clipped.empty()) r.clipped.erase(r.clipped.begin() + from, r.clipped.begin() + to);
+    auto withGap = gyroGainFromFlipSession(r, accel->calibration, rest->calibration);
+    ASSERT_TRUE(withGap) << withGap.error().describe();
+    const double error = gyroRateError(accel->calibration, *withGap, model, unit);
+    std::cout << "[ figures ] gyro unit " << unit << ": six faces and six edges with 0.3 s lost in a move "
+              << 100 * error << " %\n";
+    EXPECT_LT(error, 0.002);
+  }
   // Six faces alone turn the sensor too little about some axes (five flips): no gain.
   {
     const ImuModel model = randomImuModel(1);

@@ -320,7 +320,10 @@ class RecordingTest : public QObject {
     QCOMPARE(wizard.currentId(), int(CalibrationWizard::ResultPage));
     QVERIFY(!wizard.accelFile.isEmpty() && !wizard.gyroFile.isEmpty() && !wizard.magFile.isEmpty());
     QVERIFY(wizard.calibration && wizard.calibration->accel && wizard.calibration->gyro && wizard.calibration->mag);
-    QCOMPARE(QString::fromStdString(wizard.calibration->gyro->method), QStringLiteral("flips"));
+    auto* result = wizard.currentPage()->findChild<QTextBrowser*>();
+    QVERIFY(result);
+    // Said with the page's text, which tells why the flips gave no gain if they did not.
+    QVERIFY2(wizard.calibration->gyro->method == "flips", qPrintable(result->toPlainText()));
     auto* save = wizard.currentPage()->findChild<QPushButton*>();
     QVERIFY(save && save->isEnabled());
     save->click();
