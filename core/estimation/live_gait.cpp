@@ -16,8 +16,28 @@ double LiveStrideCounter::stillRateRadps() const {
   return m_settings.stillRateRadps * faster;
 }
 
+// A peak is confirmed once 0.4 s have passed without a faster rate (the offline detector's swing peaks).
+void LiveStrideCounter::trackSwingPeaks(double time_s, double rate) {
+  constexpr double kPeakSpacingS = 0.4;
+  if (m_peakCandidate && time_s - m_peakCandidate->first > kPeakSpacingS) {
+    m_peaks_s.push_back(m_peakCandidate->first);
+    if (m_peaks_s.size() > 3) m_peaks_s.pop_front();
+    m_peakCandidate.reset();
+  }
+  if (rate > m_settings.swingRateRadps && (!m_peakCandidate || rate > m_peakCandidate->second)) {
+    m_peakCandidate = std::make_pair(time_s, rate);
+  }
+}
+
+double LiveStrideCounter::shortestStillS() const {
+  double cycle = m_settings.typicalCycleS;  // until two intervals are known (one may be within a swing)
+  if (m_peaks_s.size() == 3) cycle = std::max(m_peaks_s[1] - m_peaks_s[0], m_peaks_s[2] - m_peaks_s[1]);
+  return std::max(m_settings.minStillS, m_settings.minStillShare * std::min(cycle, m_settings.maxCycleS));
+}
+
 std::optional<double> LiveStrideCounter::add(double time_s, const Eigen::Vector3d& acc, const Eigen::Vector3d& gyr) {
   const double rate = gyr.norm();
+  trackSwingPeaks(time_s, rate);
   if (rate > m_settings.swingRateRadps) {
     if (!m_swingSeen) m_swingPeakRadps = 0;  // a new swing: the last one's peak no longer applies
     m_swingSeen = true;
@@ -31,7 +51,7 @@ std::optional<double> LiveStrideCounter::add(double time_s, const Eigen::Vector3
     return std::nullopt;
   }
   if (!m_stillSince) m_stillSince = time_s;
-  if (m_inStance || time_s - *m_stillSince < m_settings.minStillS) return std::nullopt;
+  if (m_inStance || time_s - *m_stillSince < shortestStillS()) return std::nullopt;
   m_inStance = true;
   if (!m_swingSeen) return std::nullopt;  // standing still again without a swing: no stride
   m_swingSeen = false;

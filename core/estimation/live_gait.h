@@ -20,6 +20,13 @@ namespace passo {
 // adaptiveAboveRadps the still rate grows in proportion (the offline statistic grows with the square of
 // the rate, this limit with the rate itself), at most maxStillFactor times. Live, the swing before the
 // foot-flat is the one known; the offline detector also has the one after.
+//
+// And to a slow walk: its swing's foot turns through zero rate twice, as it reverses from plantar- to
+// dorsiflexion and back before landing, and looks still for 0.05-0.08 s each time (walk-frail, 2 s strides:
+// 40 strides counted for 20). A foot-flat lasts a fifth of its gait cycle or more, so a stillness counts as
+// one once it has lasted minStillShare of the cycle (from one swing's peak to the next, peaks under 0.4 s
+// apart taken as one; the longer of the last two; at most maxCycleS; typicalCycleS until they are known),
+// and at least minStillS.
 class LiveStrideCounter {
  public:
   struct Settings {
@@ -30,6 +37,9 @@ class LiveStrideCounter {
     double gravityMps2 = 9.81;
     double adaptiveAboveRadps = 11.0;  // 0: a fixed still rate
     double maxStillFactor = 3.16;      // sqrt of the offline detector's 10: a swing peaking at 35 rad/s
+    double minStillShare = 0.1;        // of the gait cycle, for a stillness to count as a foot-flat
+    double maxCycleS = 2.5;
+    double typicalCycleS = 1.2;  // the seed's 100 steps/min, until the walk's own cycle is known
   };
 
   LiveStrideCounter() = default;
@@ -47,8 +57,13 @@ class LiveStrideCounter {
   bool m_swingSeen = false;
   double m_swingPeakRadps = 0;  // the swing under way, or the last one while no new swing has started
   std::optional<double> m_stillSince;
+  // The swings' peaks for the cycle: the latest candidate (its time and rate) and the last three confirmed.
+  std::optional<std::pair<double, double>> m_peakCandidate;
+  std::deque<double> m_peaks_s;
 
   [[nodiscard]] double stillRateRadps() const;
+  void trackSwingPeaks(double time_s, double rate);
+  [[nodiscard]] double shortestStillS() const;
 };
 
 // How long a sensor has been still, as samples arrive (the calibration wizard's meter): still while the

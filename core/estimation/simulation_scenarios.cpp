@@ -35,18 +35,31 @@ WalkSpec straightWalkSpec(double cadence, int strides) {
   return spec;
 }
 
-WalkSpec slowWalkSpec(int strides) {
+namespace {
+
+// A patient's walk: a flat landing, a weak push-off, little clearance, strides varying about 7 % in length
+// and 4 % in time from one to the next.
+WalkSpec patientWalkSpec(int strides, double length_m, double duration_s, double clearance_m) {
   WalkSpec spec;
   spec.sensorToFoot = instepMounting();
   spec.heelStrikePitchDeg = 5;  // a flat landing
   spec.toeOffPitchDeg = -25;    // a weak push-off
   for (int i = 0; i < strides; ++i) {
-    // Stride to stride variability of about 7 % in length and 4 % in time, as a patient's.
-    StrideSpec s = stride(0.6 * (1 + 0.1 * std::sin(1.7 * i)), 1.7 * (1 + 0.06 * std::cos(2.3 * i)));
-    s.clearance_m = 0.015;
+    StrideSpec s = stride(length_m * (1 + 0.1 * std::sin(1.7 * i)), duration_s * (1 + 0.06 * std::cos(2.3 * i)));
+    s.clearance_m = clearance_m;
     spec.strides.push_back(s);
   }
   return spec;
+}
+
+}  // namespace
+
+WalkSpec slowWalkSpec(int strides) {
+  return patientWalkSpec(strides, 0.6, 1.7, 0.015);
+}
+
+WalkSpec frailWalkSpec(int strides) {
+  return patientWalkSpec(strides, 0.4, 2.0, 0.01);
 }
 
 WalkSpec inclineWalkSpec(double speedKmh, double inclinePct, int strides) {
@@ -161,6 +174,7 @@ std::vector<std::pair<std::string, std::string>> simulationScenarios() {
       {"walk-120", "20 strides at cadence 120 (1.38 m, 1.00 s)"},
       {"walk-slow",
        "20 slow, shuffling strides (0.6 m, 1.7 s, 0.35 m/s; a flat landing, a weak push-off, 1.5 cm clearance)"},
+      {"walk-frail", "20 frail strides (0.4 m, 2.0 s, 0.2 m/s; a flat landing, a weak push-off, 1 cm clearance)"},
       {"treadmill", "40 strides on a belt at 4 km/h up a 5 % grade (the belt's frame)"},
       {"loop", "a 10 m x 4 m rectangle walked twice, with turns"},
       {"stairs", "up 16 steps of 17 cm"},
@@ -251,6 +265,8 @@ Result<SimulatedSession> simulateScenario(const std::string& name, std::uint64_t
     walk = straightWalkSpec(std::stod(name.substr(5)), 20);
   } else if (name == "walk-slow") {
     walk = slowWalkSpec(20);
+  } else if (name == "walk-frail") {
+    walk = frailWalkSpec(20);
   } else if (name == "treadmill") {
     walk = treadmillWalkSpec(4, 5, 40);
   } else if (name == "loop") {

@@ -33,6 +33,8 @@ WalkSpec straightWalkSpec(double cadence, int strides);
 // A patient's slow, shuffling walk (0.35 m/s): short strides varying from one to the next, a flat landing,
 // a weak push-off, little clearance. Below the seed's cadences, where the foot's rockers turn slowly.
 WalkSpec slowWalkSpec(int strides);
+// Slower still, a frail patient's (0.2 m/s): 0.4 m strides in 2 s, 1 cm clearance.
+WalkSpec frailWalkSpec(int strides);
 
 // Constant speed up or down a constant grade; stride length from the seed's treadmill regression
 // (L = 0.14 V + 0.69, V in km/h).

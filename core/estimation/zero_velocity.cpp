@@ -87,12 +87,23 @@ double gammaOfSwing(double peak, const ZeroVelocitySettings& settings) {
 // The threshold of every sample: each gait cycle's (between the peak angular rates of two swings, at least
 // swingRateRadps and 0.4 s apart) by the speed its swings show; before the first swing and after the last,
 // that swing's.
+std::vector<double> angularRates(const Recording& si) {
+  std::vector<double> rate(si.size());
+  for (std::size_t k = 0; k < si.size(); ++k) rate[k] = si.gyr[k].norm();
+  return rate;
+}
+
+// The swings' peak angular rates: at least swingRateRadps and 0.4 s apart.
+std::vector<std::size_t> swingPeaks(const Recording& si, const std::vector<double>& rate,
+                                    const ZeroVelocitySettings& settings) {
+  return dominantPeaks(rate, static_cast<std::size_t>(0.4 * si.sampleRateHz()), settings.swingRateRadps);
+}
+
 std::vector<double> thresholds(const Recording& si, const ZeroVelocitySettings& settings) {
   std::vector<double> gamma(si.size(), settings.threshold);
   if (settings.adaptiveAboveRadps <= 0 && settings.adaptiveBelowRadps <= 0) return gamma;
-  std::vector<double> rate(si.size());
-  for (std::size_t k = 0; k < si.size(); ++k) rate[k] = si.gyr[k].norm();
-  const auto swings = dominantPeaks(rate, static_cast<std::size_t>(0.4 * si.sampleRateHz()), settings.swingRateRadps);
+  const std::vector<double> rate = angularRates(si);
+  const auto swings = swingPeaks(si, rate, settings);
   if (swings.empty()) return gamma;
   const auto at = [&](std::size_t k) { return gamma.begin() + static_cast<std::ptrdiff_t>(k); };
   std::fill(gamma.begin(), at(swings.front()), gammaOfSwing(rate[swings.front()], settings));
@@ -101,6 +112,28 @@ std::vector<double> thresholds(const Recording& si, const ZeroVelocitySettings& 
   }
   std::fill(at(swings.back()), gamma.end(), gammaOfSwing(rate[swings.back()], settings));
   return gamma;
+}
+
+// The shortest foot-flat of every sample's gait cycle (from one swing's peak to the next; before the first
+// and after the last, the nearest cycle's): minStanceShare of the cycle, at least minStanceS. A slow swing
+// can peak twice, at its push-off and as the foot dorsiflexes (0.4 s apart in walk-frail), so a cycle is the
+// longest of its own interval and its neighbours'.
+std::vector<double> shortestStances(const Recording& si, const ZeroVelocitySettings& settings) {
+  std::vector<double> shortest(si.size(), settings.minStanceS);
+  const auto swings = swingPeaks(si, angularRates(si), settings);
+  if (swings.size() < 2 || settings.minStanceShare <= 0) return shortest;
+  const auto at = [&](std::size_t k) { return shortest.begin() + static_cast<std::ptrdiff_t>(k); };
+  const auto interval = [&](std::size_t p) { return si.time_s[swings[p + 1]] - si.time_s[swings[p]]; };
+  const auto of = [&](std::size_t p) {
+    double cycle = interval(p);
+    if (p > 0) cycle = std::max(cycle, interval(p - 1));
+    if (p + 2 < swings.size()) cycle = std::max(cycle, interval(p + 1));
+    return std::max(settings.minStanceS, settings.minStanceShare * std::min(cycle, settings.maxCycleS));
+  };
+  std::fill(shortest.begin(), at(swings.front()), of(0));
+  for (std::size_t p = 0; p + 1 < swings.size(); ++p) std::fill(at(swings[p]), at(swings[p + 1]), of(p));
+  std::fill(at(swings.back()), shortest.end(), of(swings.size() - 2));
+  return shortest;
 }
 
 // Stances at the fixed threshold (or a fast walk's higher one), then each held to its own cycle's lower
@@ -156,7 +189,7 @@ std::vector<bool> detectZeroVelocity(const Recording& si, const ZeroVelocitySett
   // The window smears each stance by up to half a window at both ends, into the slow start and end of
   // the swing: erode each run by that much. Then drop runs too short to be a foot-flat (mid-swing
   // coincidences).
-  const auto minRun = static_cast<std::size_t>(std::ceil(settings.minStanceS * rate));
+  const std::vector<double> shortest = shortestStances(si, settings);
   std::size_t k = 0;
   while (k < n) {
     if (!still[k]) {
@@ -174,6 +207,7 @@ std::vector<bool> detectZeroVelocity(const Recording& si, const ZeroVelocitySett
         std::fill(still.begin() + static_cast<std::ptrdiff_t>(a), still.begin() + static_cast<std::ptrdiff_t>(b),
                   false);
     };
+    const auto minRun = static_cast<std::size_t>(std::ceil(shortest[k] * rate));
     if (last <= first || last - first < minRun) {
       fillFalse(k, end);
     } else {

@@ -48,7 +48,14 @@ struct ZeroVelocitySettings {
   // constant-false-alarm-rate detector.
   double adaptiveBelowRadps = 7.0;  // 0: not lowered
   double noiseFloorFactor = 4.0;
-  double minStanceS = 0.05;               // shorter still stretches are not a physical foot-flat
+  double minStanceS = 0.05;  // shorter still stretches are not a physical foot-flat
+  // Nor are those under this share of their gait cycle (the foot-flat lasts 20-27 % of it in the simulated
+  // walks, 24-26 % in x-io's real ones): a slow swing's foot, reversing from plantar- to dorsiflexion before
+  // it lands, turns through zero rate and can look still for 0.05 s while it still moves at 0.2 m/s
+  // (walk-frail, 0.2 m/s in 2 s strides: 13-24 % short at 100-400 Hz; 0.04-0.08 % now). It bites only in
+  // cycles over 1.25 s (4 % of them is minStanceS). Cycles over maxCycleS (a pause) count as maxCycleS.
+  double minStanceShare = 0.04;
+  double maxCycleS = 2.5;
   double startMarginS = 0.0;              // dropped from the start of each stance after a swing
   double endMarginS = 0.0;                // dropped from the end of each stance before a swing
   double maxPauseS = 0.4;                 // a break in a stance this short, with no swing in it, is bridged

@@ -97,8 +97,49 @@ TEST_P(SimulatedWalk, EveryStrideFoundWithCentimetreLengths) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, SimulatedWalk,
-                         ::testing::Values("walk-90", "walk-100", "walk-110", "walk-120", "walk-slow", "treadmill",
-                                           "loop", "stairs", "tug", "outdoor"));
+                         ::testing::Values("walk-90", "walk-100", "walk-110", "walk-120", "walk-slow", "walk-frail",
+                                           "treadmill", "loop", "stairs", "tug", "outdoor"));
+
+// A frail patient's walk (walk-frail: 0.4 m strides in 2 s, 0.2 m/s): before it lands, the slow swing's foot
+// reverses from plantar- to dorsiflexion, its rate passing through zero while it still moves at 0.2 m/s and
+// decelerates at 2 m/s^2, which SHOE's statistic barely sees (a horizontal acceleration only changes |f| by
+// a^2 / 2g). For 0.05 s it looked still: a zero-velocity update on a moving foot, and the walk came out 13-24 %
+// short at 100-400 Hz (37 % with every stride alike). A foot-flat lasts a fifth of its cycle or more; a still
+// stretch under 4 % of its cycle (ZeroVelocitySettings::minStanceShare) is taken for none.
+TEST(FootAnalysis, AFrailWalksSwingIsNotTakenForAFootFlat) {
+  for (double rate : {100.0, 200.0, 400.0}) {
+    auto session = simulateScenario("walk-frail", 5, rate);
+    ASSERT_TRUE(session);
+    auto si = applyCalibration(session->recording, calibrateUnit(5));
+    ASSERT_TRUE(si);
+    FootAnalysisSettings anyLength;
+    anyLength.zeroVelocity.minStanceShare = 0;
+    auto a = analyzeFoot(*si);
+    auto before = analyzeFoot(*si, anyLength);
+    ASSERT_TRUE(a && before);
+    ASSERT_EQ(a->strides.size(), session->strides.size()) << rate;
+    // Not one sample of a swing (toe-off to heel strike, 10 ms in from each) is taken for still.
+    std::size_t stillInSwings = 0, stillInSwingsBefore = 0;
+    for (const StrideTruth& t : session->strides) {
+      for (std::size_t k = 0; k < si->size(); ++k) {
+        if (si->time_s[k] > t.previousToeOff_s + 0.01 && si->time_s[k] < t.heelStrike_s - 0.01) {
+          stillInSwings += a->stationary[k] ? 1 : 0;
+          stillInSwingsBefore += before->stationary[k] ? 1 : 0;
+        }
+      }
+    }
+    const Scored s = score(*a, *session), b = score(*before, *session);
+    std::printf(
+        "[ figures ] walk-frail at %.0f Hz: RMSE %.2f cm, distance %+.2f %%, still samples in its swings %zu (%zu and "
+        "%+.1f %% taking still stretches of any length)\n",
+        rate, 100 * s.lengthRmseM, s.distanceErrorPct, stillInSwings, stillInSwingsBefore, b.distanceErrorPct);
+    EXPECT_EQ(stillInSwings, 0u) << rate;
+    EXPECT_LE(s.lengthRmseM, 0.01) << rate;
+    EXPECT_LE(std::abs(s.distanceErrorPct), 0.3) << rate;
+    EXPECT_GE(stillInSwingsBefore, session->strides.size() * 5) << rate;
+    EXPECT_LT(b.distanceErrorPct, -10) << rate;
+  }
+}
 
 // The Calibration page's flow (faces and edges, rest, free rotation; no turntable) is as good as a
 // Ferraris session once the gyro's gain comes from the flips between the poses. At its nominal gain the

@@ -161,7 +161,7 @@ namespace passo {
 // The live counter sees every stride of the seed's walks as the samples arrive: the simulated truth's
 // count, the first stride (from standing) included.
 TEST(LiveStrideCounter, CountsEveryStrideOfTheSimulatedWalks) {
-  for (const char* name : {"walk-90", "walk-120", "walk-slow", "loop"}) {
+  for (const char* name : {"walk-90", "walk-120", "walk-slow", "walk-frail", "loop"}) {
     auto session = simulateScenario(name, 7);
     ASSERT_TRUE(session);
     auto si = applyCalibration(session->recording, truthCalibration(session->model, session->site.fieldUt));
