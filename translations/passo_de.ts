@@ -258,119 +258,119 @@
     </message>
     <message numerus="yes">
         <location filename="../ui/report/core_text.cpp" line="227"/>
-        <source>%n sample(s) were rejected as disturbed: calibrate away from metal and electronics</source>
+        <source>%n sample(s) were rejected as disturbed (most between %1 and %2 s): calibrate away from metal and electronics</source>
         <translation>
-            <numerusform>%n Messwert wurde als gestört verworfen: kalibrieren Sie entfernt von Metall und Elektronik</numerusform>
-            <numerusform>%n Messwerte wurden als gestört verworfen: kalibrieren Sie entfernt von Metall und Elektronik</numerusform>
+            <numerusform>%n Messwert wurde als gestört verworfen (meist zwischen %1 und %2 s): kalibrieren Sie entfernt von Metall und Elektronik</numerusform>
+            <numerusform>%n Messwerte wurden als gestört verworfen (meist zwischen %1 und %2 s): kalibrieren Sie entfernt von Metall und Elektronik</numerusform>
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="231"/>
+        <location filename="../ui/report/core_text.cpp" line="232"/>
         <source>not enough static poses: no pose with the %1 axis along gravity, and fewer than %2 distinct poses for a free-hand calibration (looked at %3 s, found %4 static poses of at least %5 s)</source>
         <translation>zu wenige ruhende Lagen: keine Lage mit der Achse %1 entlang der Schwerkraft, und weniger als %2 verschiedene Lagen für eine Kalibrierung aus freier Hand (%3 s betrachtet, %4 ruhende Lagen von mindestens %5 s gefunden)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="236"/>
+        <location filename="../ui/report/core_text.cpp" line="237"/>
         <source>free-hand calibration needs at least 9 static poses, found %1</source>
         <translation>die Kalibrierung aus freier Hand braucht mindestens 9 ruhende Lagen, gefunden %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="238"/>
+        <location filename="../ui/report/core_text.cpp" line="239"/>
         <source>the gyro was never still long enough: %1 s of rest found in %2 s, at least %3 s needed</source>
         <translation>das Gyroskop lag nie lange genug still: %1 s Ruhe in %2 s gefunden, mindestens %3 s nötig</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="242"/>
+        <location filename="../ui/report/core_text.cpp" line="243"/>
         <source>the session has no magnetometer columns (mag_x, mag_y, mag_z)</source>
         <translation>die Sitzung hat keine Magnetometer-Spalten (mag_x, mag_y, mag_z)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="244"/>
+        <location filename="../ui/report/core_text.cpp" line="245"/>
         <source>too few magnetometer samples for a calibration: %1, at least %2 needed</source>
         <translation>zu wenige Magnetometer-Messwerte für eine Kalibrierung: %1, mindestens %2 nötig</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="246"/>
+        <location filename="../ui/report/core_text.cpp" line="247"/>
         <source>the rotation covered only %1 % of the sphere (at least %2 % needed, %3 samples over %4 s): turn the sensor through every orientation and calibrate again</source>
         <translation>die Drehung deckte nur %1 % der Kugel ab (mindestens %2 % nötig, %3 Messwerte über %4 s): drehen Sie den Sensor in jede Richtung und kalibrieren Sie erneut</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="252"/>
+        <location filename="../ui/report/core_text.cpp" line="253"/>
         <source>the rotation stayed mostly in one plane (%1 s looked at): tilt the sensor through every orientation, not only about one axis</source>
         <translation>die Drehung blieb meist in einer Ebene (%1 s betrachtet): kippen Sie den Sensor in jede Richtung, nicht nur um eine Achse</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="257"/>
+        <location filename="../ui/report/core_text.cpp" line="258"/>
         <source>the magnetometer never changed: no rotation in the session</source>
         <translation>das Magnetometer änderte sich nie: keine Drehung in der Sitzung</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="259"/>
+        <location filename="../ui/report/core_text.cpp" line="260"/>
         <source>the magnetometer samples do not lie on an ellipsoid</source>
         <translation>die Magnetometer-Messwerte liegen nicht auf einem Ellipsoid</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="261"/>
+        <location filename="../ui/report/core_text.cpp" line="262"/>
         <source>the moves between the poses do not turn the sensor about every axis (turn it over different edges between the poses)</source>
         <translation>die Bewegungen zwischen den Lagen drehen den Sensor nicht um jede Achse (kippen Sie ihn zwischen den Lagen über verschiedene Kanten)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="266"/>
+        <location filename="../ui/report/core_text.cpp" line="267"/>
         <source>the gyro&apos;s turns and the accelerometer&apos;s gravity disagree by %1 deg RMS over the %2 moves between the poses (at most %3): a pose not still, or an accelerometer calibrated from too few poses</source>
         <translation>die Drehungen des Gyroskops und die Schwerkraft des Beschleunigungssensors weichen um %1 deg RMS über die %2 Bewegungen zwischen den Lagen ab (höchstens %3): eine Lage nicht ruhig, oder ein Beschleunigungssensor aus zu wenigen Lagen kalibriert</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="272"/>
+        <location filename="../ui/report/core_text.cpp" line="273"/>
         <source>%1 moves between still poses turned the sensor by 20 deg or more; %2 are needed (six faces alone give five: add the edges)</source>
         <translation>%1 Bewegungen zwischen ruhenden Lagen drehten den Sensor um 20 deg oder mehr; %2 sind nötig (die sechs Flächen allein ergeben fünf: fügen Sie die Kanten hinzu)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="278"/>
+        <location filename="../ui/report/core_text.cpp" line="279"/>
         <source>sagittal angular rate: mid-swing peaks, contacts at the minima around them (Aminian et al. 2002; Salarian et al. 2004)</source>
         <translation>sagittale Winkelgeschwindigkeit: Spitzen in der Mitte der Schwungphase, Kontakte an den Minima um sie herum (Aminian et al. 2002; Salarian et al. 2004)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="283"/>
+        <location filename="../ui/report/core_text.cpp" line="284"/>
         <source>vertical acceleration loading peaks (Zijlstra and Hof 2003; McCamley et al. 2012)</source>
         <translation>Belastungsspitzen der vertikalen Beschleunigung (Zijlstra und Hof 2003; McCamley et al. 2012)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="285"/>
+        <location filename="../ui/report/core_text.cpp" line="286"/>
         <source>sagittal angular rate (rad/s)</source>
         <translation>sagittale Winkelgeschwindigkeit (rad/s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="286"/>
+        <location filename="../ui/report/core_text.cpp" line="287"/>
         <source>vertical acceleration (m/s^2)</source>
         <translation>vertikale Beschleunigung (m/s^2)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="288"/>
+        <location filename="../ui/report/core_text.cpp" line="289"/>
         <source>thigh pendulum (Miyazaki 1997), L = %1 m, K = %2</source>
         <translation>Oberschenkelpendel (Miyazaki 1997), L = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="290"/>
+        <location filename="../ui/report/core_text.cpp" line="291"/>
         <source>leg pendulum over stance from the shank&apos;s excursion, L = %1 m, K = %2</source>
         <translation>Beinpendel über die Standphase aus der Auslenkung des Unterschenkels, L = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="292"/>
+        <location filename="../ui/report/core_text.cpp" line="293"/>
         <source>thigh and shank double segment (Aminian et al. 2002), thigh %1 m, shank %2 m, K = %3</source>
         <translation>Doppelsegment Ober- und Unterschenkel (Aminian et al. 2002), Oberschenkel %1 m, Unterschenkel %2 m, K = %3</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="296"/>
+        <location filename="../ui/report/core_text.cpp" line="297"/>
         <source>inverted pendulum (Zijlstra and Hof 2003), l = %1 m, K = %2</source>
         <translation>inverses Pendel (Zijlstra und Hof 2003), l = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="298"/>
+        <location filename="../ui/report/core_text.cpp" line="299"/>
         <source>peak-to-peak vertical acceleration (Fang et al. 2005), K = %1</source>
         <translation>Spitze-Spitze der vertikalen Beschleunigung (Fang et al. 2005), K = %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="300"/>
+        <location filename="../ui/report/core_text.cpp" line="301"/>
         <source>personal speed regression L = %1 V + %2 m (the seed&apos;s walking-speed calibration), from each stride&apos;s time</source>
         <translation>persönliche Geschwindigkeitsregression L = %1 V + %2 m (die Gehgeschwindigkeits-Kalibrierung der Vorlesung), aus der Dauer jedes Doppelschritts</translation>
     </message>

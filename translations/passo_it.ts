@@ -258,119 +258,119 @@
     </message>
     <message numerus="yes">
         <location filename="../ui/report/core_text.cpp" line="227"/>
-        <source>%n sample(s) were rejected as disturbed: calibrate away from metal and electronics</source>
+        <source>%n sample(s) were rejected as disturbed (most between %1 and %2 s): calibrate away from metal and electronics</source>
         <translation>
-            <numerusform>%n campione è stato scartato perché disturbato: calibrate lontano da metalli ed elettronica</numerusform>
-            <numerusform>%n campioni sono stati scartati perché disturbati: calibrate lontano da metalli ed elettronica</numerusform>
+            <numerusform>%n campione è stato scartato perché disturbato (per lo più tra %1 e %2 s): calibrate lontano da metalli ed elettronica</numerusform>
+            <numerusform>%n campioni sono stati scartati perché disturbati (per lo più tra %1 e %2 s): calibrate lontano da metalli ed elettronica</numerusform>
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="231"/>
+        <location filename="../ui/report/core_text.cpp" line="232"/>
         <source>not enough static poses: no pose with the %1 axis along gravity, and fewer than %2 distinct poses for a free-hand calibration (looked at %3 s, found %4 static poses of at least %5 s)</source>
         <translation>pose statiche insufficienti: nessuna posa con l&apos;asse %1 lungo la gravità, e meno di %2 pose distinte per una calibrazione a mano libera (esaminati %3 s, trovate %4 pose statiche di almeno %5 s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="236"/>
+        <location filename="../ui/report/core_text.cpp" line="237"/>
         <source>free-hand calibration needs at least 9 static poses, found %1</source>
         <translation>la calibrazione a mano libera richiede almeno 9 pose statiche, trovate %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="238"/>
+        <location filename="../ui/report/core_text.cpp" line="239"/>
         <source>the gyro was never still long enough: %1 s of rest found in %2 s, at least %3 s needed</source>
         <translation>il giroscopio non è mai rimasto fermo abbastanza a lungo: %1 s di riposo trovati in %2 s, ne servono almeno %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="242"/>
+        <location filename="../ui/report/core_text.cpp" line="243"/>
         <source>the session has no magnetometer columns (mag_x, mag_y, mag_z)</source>
         <translation>la sessione non ha colonne del magnetometro (mag_x, mag_y, mag_z)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="244"/>
+        <location filename="../ui/report/core_text.cpp" line="245"/>
         <source>too few magnetometer samples for a calibration: %1, at least %2 needed</source>
         <translation>troppo pochi campioni del magnetometro per una calibrazione: %1, ne servono almeno %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="246"/>
+        <location filename="../ui/report/core_text.cpp" line="247"/>
         <source>the rotation covered only %1 % of the sphere (at least %2 % needed, %3 samples over %4 s): turn the sensor through every orientation and calibrate again</source>
         <translation>la rotazione ha coperto solo il %1 % della sfera (ne serve almeno il %2 %, %3 campioni in %4 s): ruotate il sensore in ogni orientamento e calibrate di nuovo</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="252"/>
+        <location filename="../ui/report/core_text.cpp" line="253"/>
         <source>the rotation stayed mostly in one plane (%1 s looked at): tilt the sensor through every orientation, not only about one axis</source>
         <translation>la rotazione è rimasta per lo più in un piano (%1 s esaminati): inclinate il sensore in ogni orientamento, non solo attorno a un asse</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="257"/>
+        <location filename="../ui/report/core_text.cpp" line="258"/>
         <source>the magnetometer never changed: no rotation in the session</source>
         <translation>il magnetometro non è mai cambiato: nessuna rotazione nella sessione</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="259"/>
+        <location filename="../ui/report/core_text.cpp" line="260"/>
         <source>the magnetometer samples do not lie on an ellipsoid</source>
         <translation>i campioni del magnetometro non giacciono su un ellissoide</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="261"/>
+        <location filename="../ui/report/core_text.cpp" line="262"/>
         <source>the moves between the poses do not turn the sensor about every axis (turn it over different edges between the poses)</source>
         <translation>i movimenti tra le pose non ruotano il sensore attorno a ogni asse (giratelo su spigoli diversi tra le pose)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="266"/>
+        <location filename="../ui/report/core_text.cpp" line="267"/>
         <source>the gyro&apos;s turns and the accelerometer&apos;s gravity disagree by %1 deg RMS over the %2 moves between the poses (at most %3): a pose not still, or an accelerometer calibrated from too few poses</source>
         <translation>le rotazioni del giroscopio e la gravità dell&apos;accelerometro differiscono di %1 deg RMS sui %2 movimenti tra le pose (al massimo %3): una posa non ferma, o un accelerometro calibrato da troppo poche pose</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="272"/>
+        <location filename="../ui/report/core_text.cpp" line="273"/>
         <source>%1 moves between still poses turned the sensor by 20 deg or more; %2 are needed (six faces alone give five: add the edges)</source>
         <translation>%1 movimenti tra pose ferme hanno ruotato il sensore di 20 deg o più; ne servono %2 (le sei facce da sole ne danno cinque: aggiungete gli spigoli)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="278"/>
+        <location filename="../ui/report/core_text.cpp" line="279"/>
         <source>sagittal angular rate: mid-swing peaks, contacts at the minima around them (Aminian et al. 2002; Salarian et al. 2004)</source>
         <translation>velocità angolare sagittale: picchi di metà oscillazione, contatti ai minimi attorno a essi (Aminian et al. 2002; Salarian et al. 2004)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="283"/>
+        <location filename="../ui/report/core_text.cpp" line="284"/>
         <source>vertical acceleration loading peaks (Zijlstra and Hof 2003; McCamley et al. 2012)</source>
         <translation>picchi di carico dell&apos;accelerazione verticale (Zijlstra e Hof 2003; McCamley et al. 2012)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="285"/>
+        <location filename="../ui/report/core_text.cpp" line="286"/>
         <source>sagittal angular rate (rad/s)</source>
         <translation>velocità angolare sagittale (rad/s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="286"/>
+        <location filename="../ui/report/core_text.cpp" line="287"/>
         <source>vertical acceleration (m/s^2)</source>
         <translation>accelerazione verticale (m/s^2)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="288"/>
+        <location filename="../ui/report/core_text.cpp" line="289"/>
         <source>thigh pendulum (Miyazaki 1997), L = %1 m, K = %2</source>
         <translation>pendolo della coscia (Miyazaki 1997), L = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="290"/>
+        <location filename="../ui/report/core_text.cpp" line="291"/>
         <source>leg pendulum over stance from the shank&apos;s excursion, L = %1 m, K = %2</source>
         <translation>pendolo della gamba in appoggio dall&apos;escursione della gamba, L = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="292"/>
+        <location filename="../ui/report/core_text.cpp" line="293"/>
         <source>thigh and shank double segment (Aminian et al. 2002), thigh %1 m, shank %2 m, K = %3</source>
         <translation>doppio segmento coscia e gamba (Aminian et al. 2002), coscia %1 m, gamba %2 m, K = %3</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="296"/>
+        <location filename="../ui/report/core_text.cpp" line="297"/>
         <source>inverted pendulum (Zijlstra and Hof 2003), l = %1 m, K = %2</source>
         <translation>pendolo inverso (Zijlstra e Hof 2003), l = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="298"/>
+        <location filename="../ui/report/core_text.cpp" line="299"/>
         <source>peak-to-peak vertical acceleration (Fang et al. 2005), K = %1</source>
         <translation>accelerazione verticale picco-picco (Fang et al. 2005), K = %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="300"/>
+        <location filename="../ui/report/core_text.cpp" line="301"/>
         <source>personal speed regression L = %1 V + %2 m (the seed&apos;s walking-speed calibration), from each stride&apos;s time</source>
         <translation>regressione personale sulla velocità L = %1 V + %2 m (la calibrazione della velocità di cammino della lezione), dalla durata di ogni ciclo</translation>
     </message>

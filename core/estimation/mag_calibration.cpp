@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <numbers>
 #include <sstream>
 
@@ -298,8 +299,17 @@ Result<MagCalibrationResult> calibrateMagnetometer(const Recording& session, con
     }
   }
   if (result.rejected > session.size() / 10) {
-    result.warnings.push_back(std::to_string(result.rejected) +
-                              " samples were rejected as disturbed: calibrate away from metal and electronics");
+    // When, so that the clinician can tell what it was (a phone carried past, a chair's frame): the middle
+    // 80 % of the rejected samples.
+    std::vector<double> when;
+    for (std::size_t i = 0; i < session.size(); ++i) {
+      if (!isInlier[i]) when.push_back(session.time_s[i]);
+    }
+    std::ostringstream why;
+    why << std::fixed << std::setprecision(1) << result.rejected << " samples were rejected as disturbed (most between "
+        << when[when.size() / 10] << " and " << when[when.size() * 9 / 10] << " s): calibrate away from metal and "
+        << "electronics";
+    result.warnings.push_back(why.str());
   }
   return result;
 }

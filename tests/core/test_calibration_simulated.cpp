@@ -443,6 +443,16 @@ TEST(MagCalibrationSim, ADisturbanceDuringTheRotationIsRejectedAndSaid) {
     EXPECT_NE(result->warnings[0].find(std::to_string(result->rejected) + " samples were rejected as disturbed"),
               std::string::npos)
         << result->warnings[0];
+    // And when: the phone's 20-28 s.
+    double from = 0, to = 0;
+    ASSERT_EQ(std::sscanf(result->warnings[0].c_str() + result->warnings[0].find("most between"),
+                          "most between %lf and %lf s", &from, &to),
+              2)
+        << result->warnings[0];
+    EXPECT_GE(from, 20.0);
+    EXPECT_LE(from, 22.0);
+    EXPECT_GE(to, 26.0);
+    EXPECT_LE(to, 28.0);
   }
   const Session check = simulate(checkPosesScript(2), model, 202);
   double sumSq = 0;

@@ -374,8 +374,9 @@ class RecordingTest : public QObject {
                                                QRegularExpression::DotMatchesEverythingOption)),
              qPrintable(shown));
     QVERIFY2(shown.contains(QRegularExpression(QStringLiteral("Magnetometer.*[0-9]+ rejected.*Warning: [0-9]+ samples "
-                                                              "were rejected as disturbed: calibrate away from metal "
-                                                              "and electronics"),
+                                                              "were rejected as disturbed \\(most between 2[0-9.]+ "
+                                                              "and 2[0-9.]+ s\\): calibrate away from metal and "
+                                                              "electronics"),
                                                QRegularExpression::DotMatchesEverythingOption)),
              qPrintable(shown));
     QVERIFY(wizard.calibration && wizard.calibration->accel && wizard.calibration->mag);

@@ -223,9 +223,10 @@ const KnownSentence kKnown[] = {
                        "the magnetometer could not be aligned with the accelerometer (too few slow moments): headings "
                        "may be off by the axes' misalignment"),
      false},
-    {R"((\d+) samples were rejected as disturbed: calibrate away from metal and electronics)",
+    {R"((\d+) samples were rejected as disturbed \(most between # and # s\): calibrate away from metal and electronics)",
      QT_TRANSLATE_N_NOOP("CoreText",
-                         "%n sample(s) were rejected as disturbed: calibrate away from metal and electronics"),
+                         "%n sample(s) were rejected as disturbed (most between %1 and %2 s): calibrate away from "
+                         "metal and electronics"),
      true},
     {R"(not enough static poses: no pose with the (.+) axis along gravity, and fewer than (\d+) distinct poses for a free-hand calibration \(looked at # s, found (\d+) static poses of at least # s\))",
      QT_TRANSLATE_NOOP("CoreText",
