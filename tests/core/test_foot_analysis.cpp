@@ -596,6 +596,56 @@ TEST(FootAnalysis, XioLoopsClose) {
 
 namespace passo {
 
+// A real walk with an unknown mounting: x-io's short loop as if its sensor had been strapped on at another
+// orientation (every sample's accelerometer and gyro turned by one rotation: the sensor rotated on the shoe
+// about its own centre). Nothing in the analysis reads an axis of the sensor as the foot's (the foot frame
+// comes from gravity and the swings; the stance detector and the filter are rotation invariant), so the
+// strides, their events and angles and the loop's closure are the same to rounding: a per-axis step (a
+// threshold on one axis, a mounting assumed) would show here.
+TEST(FootAnalysis, AnotherMountingOfARealWalkGivesTheSameGait) {
+  PASSO_REQUIRE_FILE(test::sharedData() / "xio-gait-tracking" / "short_walk.csv");
+  const char* file = "short_walk.csv";
+  auto rec = parseRecordingCsv(test::xioAsPassoRecording(test::sharedData() / "xio-gait-tracking" / file), file);
+  ASSERT_TRUE(rec);
+  auto si = toSi(*rec);
+  ASSERT_TRUE(si);
+  auto asMounted = analyzeFoot(*si);
+  ASSERT_TRUE(asMounted);
+  for (const Eigen::Vector3d& axis :
+       {Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(1, -2, 0.5), Eigen::Vector3d(1, 0, 0)}) {
+    const Eigen::Matrix3d turn = Eigen::AngleAxisd(2.0, axis.normalized()).toRotationMatrix();
+    Recording other = *si;
+    for (Eigen::Vector3d& f : other.acc) f = turn * f;
+    for (Eigen::Vector3d& w : other.gyr) w = turn * w;
+    auto a = analyzeFoot(other);
+    ASSERT_TRUE(a) << a.error().describe();
+    ASSERT_EQ(a->strides.size(), asMounted->strides.size());
+    double worstLength = 0, worstHeelStrike = 0, worstStrike = 0;
+    for (std::size_t i = 0; i < a->strides.size(); ++i) {
+      const StrideResult& s = a->strides[i];
+      const StrideResult& t = asMounted->strides[i];
+      worstLength = std::max(worstLength, std::abs(s.length_m - t.length_m));
+      if (s.heelStrike_s && t.heelStrike_s) {
+        worstHeelStrike = std::max(worstHeelStrike, std::abs(*s.heelStrike_s - *t.heelStrike_s));
+      }
+      if (s.footStrikeAngleDeg && t.footStrikeAngleDeg) {
+        worstStrike = std::max(worstStrike, std::abs(*s.footStrikeAngleDeg - *t.footStrikeAngleDeg));
+      }
+    }
+    const double closure = a->navigation.position_m.back().norm(),
+                 before = asMounted->navigation.position_m.back().norm();
+    std::printf(
+        "[ figures ] x-io short walk turned 2 rad about (%.1f, %.1f, %.1f): strides %zu, worst length change %.2g mm, "
+        "heel strike %.2g ms, foot-strike angle %.2g deg; end point %.4f mm (%.4f as mounted)\n",
+        axis.x(), axis.y(), axis.z(), a->strides.size(), 1000 * worstLength, 1000 * worstHeelStrike, worstStrike,
+        1000 * closure, 1000 * before);
+    EXPECT_LT(worstLength, 1e-5);
+    EXPECT_LT(worstHeelStrike, 1e-6);
+    EXPECT_LT(worstStrike, 1e-3);
+    EXPECT_NEAR(closure, before, 1e-4);
+  }
+}
+
 // A long analysis can be cancelled from another thread: it stops with "cancelled", not a partial result.
 TEST(FootAnalysis, CanBeCancelled) {
   auto session = simulateScenario("walk-100", 3);
