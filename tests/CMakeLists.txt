@@ -154,6 +154,7 @@ if(PASSO_BUILD_GUI)
   set_target_properties(recording_tests PROPERTIES AUTOMOC ON)
   target_compile_definitions(recording_tests PRIVATE PASSO_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/screenshots")
   target_link_libraries(recording_tests PRIVATE passo_ui Qt6::Test passo_options)
+  target_include_directories(recording_tests PRIVATE core)  # simulated_unit.h: a simulated unit's sessions
   add_test(NAME ui.recording COMMAND recording_tests)
   set_tests_properties(ui.recording PROPERTIES RUN_SERIAL TRUE TIMEOUT 120
                        ENVIRONMENT "QT_QPA_PLATFORM=offscreen;PASSO_IMU_SIM=$<TARGET_FILE:passo-imu-sim>")

@@ -1,5 +1,9 @@
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
 #include "estimation/accel_calibration.h"
 #include "estimation/calibration_sessions.h"
 #include "estimation/gyro_calibration.h"
@@ -7,6 +11,23 @@
 #include "estimation/mag_calibration.h"
 
 namespace passo::test {
+
+// A phone carried past the sensor from `from_s` to `to_s` of a magnetometer session (any units): its field
+// rises to `share` of the session's own spread (the ellipsoid's largest radius, near enough) and falls
+// again, along one direction.
+inline void carryAPhonePast(Recording& r, double from_s, double to_s, double share = 0.4) {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& m : r.mag) centre += m;
+  centre /= static_cast<double>(r.size());
+  double radius = 0;
+  for (const Eigen::Vector3d& m : r.mag) radius = std::max(radius, (m - centre).norm());
+  for (std::size_t k = 0; k < r.size(); ++k) {
+    const double t = r.time_s[k];
+    if (t <= from_s || t >= to_s) continue;
+    r.mag[k] +=
+        share * radius * std::sin(std::numbers::pi * (t - from_s) / (to_s - from_s)) * Eigen::Vector3d(0.6, -0.8, 0);
+  }
+}
 
 // The unit is calibrated the way a clinic would, through Passo's own calibration of sessions simulated
 // for the same unit: 18 free-hand poses (accelerometer), a Ferraris session (gyro turns) and a free

@@ -13,6 +13,7 @@
 #include "estimation/gyro_calibration.h"
 #include "estimation/imu_simulator.h"
 #include "estimation/mag_calibration.h"
+#include "simulated_unit.h"
 
 namespace passo {
 
@@ -338,6 +339,20 @@ TEST(GyroCalibrationSim, NoRestIsAnError) {
   EXPECT_NE(result.error().message.find("never still long enough"), std::string::npos);
 }
 
+// The calibrated field's direction against the truth over a unit's check poses (12 static poses), RMS.
+double fieldDirectionErrorRmsDeg(const MagCalibration& cal, const ImuModel& model, std::uint64_t unit) {
+  const Session check = simulate(checkPosesScript(unit), model, 200 + unit);
+  const auto poses = findStaticSegments(check.raw);
+  EXPECT_GE(poses.size(), 10u);
+  double sumSq = 0;
+  for (const Segment& p : poses) {
+    const Eigen::Vector3d measured = applyMag(cal, segmentMean(check.raw.mag, p));
+    const Eigen::Vector3d truth = check.truth[p.begin].sensorToNav.conjugate() * kSite.magneticFieldNav();
+    sumSq += std::pow(std::acos(std::clamp(measured.normalized().dot(truth.normalized()), -1.0, 1.0)) * kDeg, 2);
+  }
+  return std::sqrt(sumSq / static_cast<double>(poses.size()));
+}
+
 TEST(MagCalibrationSim, FieldDirectionWithinAThirdOfADegree) {
   for (std::uint64_t unit : {1u, 2u, 3u}) {
     const ImuModel model = randomImuModel(unit);
@@ -349,16 +364,7 @@ TEST(MagCalibrationSim, FieldDirectionWithinAThirdOfADegree) {
     ASSERT_TRUE(result) << result.error().describe();
     EXPECT_GT(result->coveragePct, 80);
     EXPECT_TRUE(result->warnings.empty());
-    const Session check = simulate(checkPosesScript(unit), model, 200 + unit);
-    double sumSq = 0;
-    const auto poses = findStaticSegments(check.raw);
-    ASSERT_GE(poses.size(), 10u);
-    for (const Segment& p : poses) {
-      const Eigen::Vector3d measured = applyMag(result->calibration, segmentMean(check.raw.mag, p));
-      const Eigen::Vector3d truth = check.truth[p.begin].sensorToNav.conjugate() * kSite.magneticFieldNav();
-      sumSq += std::pow(std::acos(std::clamp(measured.normalized().dot(truth.normalized()), -1.0, 1.0)) * kDeg, 2);
-    }
-    const double rms = std::sqrt(sumSq / static_cast<double>(poses.size()));
+    const double rms = fieldDirectionErrorRmsDeg(result->calibration, model, unit);
     std::cout << "[ figures ] mag unit " << unit << ": direction error RMS " << rms << " deg, field residual "
               << result->calibration.residualUt << " uT, coverage " << result->coveragePct << " %\n";
     EXPECT_LT(rms, 0.3);
@@ -414,19 +420,9 @@ TEST(MagCalibrationSim, AlignedWithTheAccelerometerTheDipHoldsInEveryPose) {
 TEST(MagCalibrationSim, ADisturbanceDuringTheRotationIsRejectedAndSaid) {
   const ImuModel model = randomImuModel(2);
   Session session = simulate(magRotationScript(2, 60), model, 102);
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-  for (const Eigen::Vector3d& m : session.raw.mag) centre += m;
-  centre /= static_cast<double>(session.raw.size());
-  double radius = 0;
-  for (const Eigen::Vector3d& m : session.raw.mag) radius = std::max(radius, (m - centre).norm());
+  test::carryAPhonePast(session.raw, 20, 28);
   std::size_t disturbed = 0;
-  for (std::size_t k = 0; k < session.raw.size(); ++k) {
-    const double t = session.raw.time_s[k];
-    if (t < 20 || t > 28) continue;
-    // The phone comes and goes: its field rises to 40 % of the site's and falls again.
-    session.raw.mag[k] += 0.4 * radius * std::sin(std::numbers::pi * (t - 20) / 8) * Eigen::Vector3d(0.6, -0.8, 0);
-    ++disturbed;
-  }
+  for (double t : session.raw.time_s) disturbed += t > 20 && t < 28 ? 1 : 0;
   MagCalibrationSettings settings;
   settings.fieldUt = kSite.fieldUt;
   settings.alignToAccelerometer = false;
@@ -454,16 +450,7 @@ TEST(MagCalibrationSim, ADisturbanceDuringTheRotationIsRejectedAndSaid) {
     EXPECT_GE(to, 26.0);
     EXPECT_LE(to, 28.0);
   }
-  const Session check = simulate(checkPosesScript(2), model, 202);
-  double sumSq = 0;
-  const auto poses = findStaticSegments(check.raw);
-  ASSERT_GE(poses.size(), 10u);
-  for (const Segment& p : poses) {
-    const Eigen::Vector3d measured = applyMag(result->calibration, segmentMean(check.raw.mag, p));
-    const Eigen::Vector3d truth = check.truth[p.begin].sensorToNav.conjugate() * kSite.magneticFieldNav();
-    sumSq += std::pow(std::acos(std::clamp(measured.normalized().dot(truth.normalized()), -1.0, 1.0)) * kDeg, 2);
-  }
-  const double rms = std::sqrt(sumSq / static_cast<double>(poses.size()));
+  const double rms = fieldDirectionErrorRmsDeg(result->calibration, model, 2);
   std::cout << "[ figures ] mag unit 2 with a phone passing: direction error RMS " << rms << " deg\n";
   EXPECT_LT(rms, 0.3);
 }

@@ -38,6 +38,7 @@
 #include "recording_page.h"
 #include "review_page.h"
 #include "review_session.h"
+#include "simulated_unit.h"
 #include "squeezed_text.h"
 #include "visits_view.h"
 #include "workspace_location.h"
@@ -345,16 +346,7 @@ class RecordingTest : public QObject {
       if (poses.time_s[k] > 10 && poses.time_s[k] < 11.5) poses.acc[k] *= 1.03;
     }
     Recording rotation = simulateImu(magRotationScript(311, 60).sample(200, site.gravityMps2), model, site, 20);
-    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-    for (const Eigen::Vector3d& m : rotation.mag) centre += m;
-    centre /= static_cast<double>(rotation.size());
-    double radius = 0;
-    for (const Eigen::Vector3d& m : rotation.mag) radius = std::max(radius, (m - centre).norm());
-    for (std::size_t k = 0; k < rotation.size(); ++k) {
-      const double t = rotation.time_s[k];
-      if (t > 20 && t < 28)
-        rotation.mag[k] += 0.4 * radius * std::sin(M_PI * (t - 20) / 8) * Eigen::Vector3d(0.6, -0.8, 0);
-    }
+    test::carryAPhonePast(rotation, 20, 28);
     QTemporaryDir dir;
     const QString file = dir.filePath(QStringLiteral("poses.csv"));
     QVERIFY(writeRecordingCsv(poses, file.toStdString()));

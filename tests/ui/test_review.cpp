@@ -57,6 +57,7 @@
 #include "review_session.h"
 #include "segment_stride_table_model.h"
 #include "signal_chart.h"
+#include "simulated_unit.h"
 #include "stride_table_model.h"
 #include "stride_table_view.h"
 #include "test_data.h"
@@ -1461,16 +1462,7 @@ class ReviewTest : public QObject {
       refused(calibrateMagnetometer(noMag));
       // And a magnetometer rotation with a phone carried past for 8 s of it.
       Recording rotation = simulateImu(magRotationScript(311, 60).sample(200, site.gravityMps2), model, site, 20);
-      Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-      for (const Eigen::Vector3d& m : rotation.mag) centre += m;
-      centre /= static_cast<double>(rotation.size());
-      double radius = 0;
-      for (const Eigen::Vector3d& m : rotation.mag) radius = std::max(radius, (m - centre).norm());
-      for (std::size_t k = 0; k < rotation.size(); ++k) {
-        const double t = rotation.time_s[k];
-        if (t > 20 && t < 28)
-          rotation.mag[k] += 0.4 * radius * std::sin(M_PI * (t - 20) / 8) * Eigen::Vector3d(0.6, -0.8, 0);
-      }
+      test::carryAPhonePast(rotation, 20, 28);
       auto mag = calibrateMagnetometer(rotation);
       QVERIFY(mag && !mag->warnings.empty());
       warnings.insert(warnings.end(), mag->warnings.begin(), mag->warnings.end());
