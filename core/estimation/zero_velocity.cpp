@@ -84,9 +84,6 @@ double gammaOfSwing(double peak, const ZeroVelocitySettings& settings) {
   return settings.threshold;
 }
 
-// The threshold of every sample: each gait cycle's (between the peak angular rates of two swings, at least
-// swingRateRadps and 0.4 s apart) by the speed its swings show; before the first swing and after the last,
-// that swing's.
 std::vector<double> angularRates(const Recording& si) {
   std::vector<double> rate(si.size());
   for (std::size_t k = 0; k < si.size(); ++k) rate[k] = si.gyr[k].norm();
@@ -99,6 +96,9 @@ std::vector<std::size_t> swingPeaks(const Recording& si, const std::vector<doubl
   return dominantPeaks(rate, static_cast<std::size_t>(0.4 * si.sampleRateHz()), settings.swingRateRadps);
 }
 
+// The threshold of every sample: each gait cycle's (between the peak angular rates of two swings, at least
+// swingRateRadps and 0.4 s apart) by the speed its swings show; before the first swing and after the last,
+// that swing's.
 std::vector<double> thresholds(const Recording& si, const ZeroVelocitySettings& settings) {
   std::vector<double> gamma(si.size(), settings.threshold);
   if (settings.adaptiveAboveRadps <= 0 && settings.adaptiveBelowRadps <= 0) return gamma;
