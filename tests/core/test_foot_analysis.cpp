@@ -146,7 +146,7 @@ TEST(FootAnalysis, AFrailWalksSwingIsNotTakenForAFootFlat) {
 // gyro's scale and axis errors (rates 2-3 % off) make the walks 0.5-2 % short or long.
 TEST(FootAnalysis, TheInFieldCalibrationGivesCentimetreStrides) {
   for (std::uint64_t seed : {3u, 4u}) {
-    for (const char* name : {"walk-100", "walk-slow", "loop", "tug"}) {
+    for (const char* name : {"walk-100", "walk-slow", "walk-frail", "loop", "tug"}) {
       auto session = simulateScenario(name, seed);
       ASSERT_TRUE(session);
       auto scored = [&](const Calibration& cal) {
