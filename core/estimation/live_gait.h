@@ -39,7 +39,7 @@ class LiveStrideCounter {
     double maxStillFactor = 3.16;      // sqrt of the offline detector's 10: a swing peaking at 35 rad/s
     double minStillShare = 0.1;        // of the gait cycle, for a stillness to count as a foot-flat
     double maxCycleS = 2.5;
-    double typicalCycleS = 1.2;  // the seed's 100 steps/min, until the walk's own cycle is known
+    double typicalCycleS = 1.0;  // the seed's fastest, 120 steps/min, until the walk's own cycle is known
   };
 
   LiveStrideCounter() = default;
