@@ -150,6 +150,22 @@ std::optional<std::string> footLikeWarning(const Recording& si, const char* segm
          " turns through its stance: is the sensor on the foot (analyse it as foot_" + sideName(side) + ")?";
 }
 
+// The swings: the sagittal rate's dominant peaks over minSwingPeakRadps, or, when the walk's own swings are
+// slower than twice that, over half of their median. A frail walker's thigh swings at 0.7-1.0 rad/s
+// (walk-frail, 0.2 m/s), on both sides of Salarian's 50 deg/s, which is a shank's: 6 of its 20 strides were
+// found. Never under minSlowSwingPeakRadps (20 deg/s), where a leg that is not walking still moves.
+std::vector<std::size_t> swingPeaks(const std::vector<double>& rate, std::size_t spacing, const LegSegmentSettings& s) {
+  auto candidates = dominantPeaks(rate, spacing, s.minSlowSwingPeakRadps);
+  if (candidates.empty()) return candidates;
+  std::vector<double> heights;
+  for (std::size_t p : candidates) heights.push_back(rate[p]);
+  const auto middle = heights.begin() + static_cast<std::ptrdiff_t>(heights.size() / 2);
+  std::nth_element(heights.begin(), middle, heights.end());
+  const double threshold = std::clamp(0.5 * *middle, s.minSlowSwingPeakRadps, s.minSwingPeakRadps);
+  std::erase_if(candidates, [&](std::size_t p) { return rate[p] < threshold; });
+  return candidates;
+}
+
 Result<SegmentAnalysis> analyzeLeg(const Recording& si, Side side, const LegSegmentSettings& s, Segment segment,
                                    bool unitK) {
   SegmentAnalysis a;
@@ -175,7 +191,7 @@ Result<SegmentAnalysis> analyzeLeg(const Recording& si, Side side, const LegSegm
   const std::vector<double> rate = gaussianSmooth(sagittalRate(si, shape.axis), 0.01 * fs);
   a.signal = rate;
   a.signalTime_s = si.time_s;
-  const auto peaks = dominantPeaks(rate, static_cast<std::size_t>(s.minStrideS * fs / 2), s.minSwingPeakRadps);
+  const auto peaks = swingPeaks(rate, static_cast<std::size_t>(s.minStrideS * fs / 2), s);
   // Contacts around each swing; a swing whose contact lies beyond a gap is dropped.
   const auto window = static_cast<std::size_t>(0.5 * fs);
   std::vector<std::size_t> ic, fc;

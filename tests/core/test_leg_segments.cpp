@@ -36,8 +36,7 @@ Recording recordingOf(const std::vector<MotionSample>& motion) {
   return r;
 }
 
-LegWalk legWalk(double cadence, int strides) {
-  const WalkSpec spec = straightWalkSpec(cadence, strides);
+LegWalk legWalk(const WalkSpec& spec) {
   LegWalk w;
   w.truth = simulateWalk(spec, 200, kStandardGravity);
   LegSpec leg;
@@ -50,12 +49,17 @@ LegWalk legWalk(double cadence, int strides) {
   return w;
 }
 
+LegWalk legWalk(double cadence, int strides) {
+  return legWalk(straightWalkSpec(cadence, strides));
+}
+
 struct EventErrors {
   std::size_t matched = 0;
   double icMax_s = 0, foMax_s = 0, durationMax_s = 0, lengthRms_m = 0, lengthBias_m = 0;
 };
 
-EventErrors compare(const SegmentAnalysis& a, const WalkTruth& truth) {
+// Each summary stride against the true stride whose heel strike is nearest its end, within `tolerance`.
+EventErrors compare(const SegmentAnalysis& a, const WalkTruth& truth, double tolerance = 0.3) {
   EventErrors e;
   double sq = 0, sum = 0;
   for (const SegmentStride& s : a.strides) {
@@ -65,7 +69,7 @@ EventErrors compare(const SegmentAnalysis& a, const WalkTruth& truth) {
     for (const StrideTruth& t : truth.strides) {
       if (!best || std::abs(t.heelStrike_s - s.end_s) < std::abs(best->heelStrike_s - s.end_s)) best = &t;
     }
-    if (!best || std::abs(best->heelStrike_s - s.end_s) > 0.3 || best->duration_s == 0) continue;
+    if (!best || std::abs(best->heelStrike_s - s.end_s) > tolerance || best->duration_s == 0) continue;
     ++e.matched;
     e.icMax_s = std::max(e.icMax_s, std::abs(best->heelStrike_s - s.end_s));
     e.durationMax_s = std::max(e.durationMax_s, std::abs(best->duration_s - s.duration_s));
@@ -145,6 +149,39 @@ TEST(LegSegments, ThighFindsEveryStride) {
   EXPECT_GE(e.matched, 18u);
   EXPECT_LT(e.durationMax_s, 0.02);
   EXPECT_LT(e.lengthRms_m, 0.25);
+}
+
+// A frail walker's legs (walk-frail, 0.2 m/s): the thigh's swings peak at 0.7-1.0 rad/s, on both sides of
+// Salarian's 50 deg/s (a shank's); at that fixed threshold 6 of its 20 strides were found. The threshold
+// falls to half the walk's own median swing (never under 20 deg/s), and every stride is found on both
+// segments, with its time (the shank's within 0.02 s, the thigh's 0.09), and the cadence. Not their initial
+// contacts: at this pace the shank's first minimum after the swing
+// comes 0.2 s after the heel strike and the thigh's 0.32-0.42 s before it (at the seed's cadences within
+// 0.01 s), so the strides are matched within 0.5 s here and the contacts' offsets are printed, not passed.
+// (The lengths of the general constant over-read such short strides: a personal K from the patient's own
+// 10 m walk is the remedy, PersonalConstantFromAKnownDistance.)
+TEST(LegSegments, AFrailWalkersLegFindsEveryStride) {
+  const LegWalk w = legWalk(frailWalkSpec(20));
+  LegSegmentSettings settings;
+  settings.legLength_m = w.legLength_m;
+  LegSegmentSettings fixed = settings;
+  fixed.minSlowSwingPeakRadps = fixed.minSwingPeakRadps;
+  for (const bool thigh : {false, true}) {
+    auto a = thigh ? analyzeThigh(w.thigh, Side::Right, settings) : analyzeShank(w.shank, Side::Right, settings);
+    ASSERT_TRUE(a) << a.error().describe();
+    const EventErrors e = compare(*a, w.truth, 0.5);
+    auto before = thigh ? analyzeThigh(w.thigh, Side::Right, fixed) : analyzeShank(w.shank, Side::Right, fixed);
+    const std::size_t strides = before ? before->strides.size() : 0;
+    std::printf(
+        "[ figures ] walk-frail %s: %zu strides, %zu matched, stride time max %.4f s, initial contact up to %.3f s "
+        "off (%zu strides at 50 deg/s)\n",
+        thigh ? "thigh" : "shank", a->strides.size(), e.matched, e.durationMax_s, e.icMax_s, strides);
+    EXPECT_GE(e.matched, 18u) << thigh;
+    // The thigh's contact, early, moves with each stride's own timing: its stride times err up to 0.09 s.
+    EXPECT_LT(e.durationMax_s, thigh ? 0.1 : 0.03) << thigh;
+    EXPECT_NEAR(*a->summary.cadenceStepsPerMin, 60.0, 1.5) << thigh;  // 2 s strides
+    if (thigh) EXPECT_LE(strides, 10u);
+  }
 }
 
 // A personal K from a walk of known distance at one cadence, applied at another.
