@@ -151,17 +151,18 @@ std::optional<std::string> footLikeWarning(const Recording& si, const char* segm
 }
 
 // The swings: the sagittal rate's dominant peaks over minSwingPeakRadps, or, when the walk's own swings are
-// slower than twice that, over half of their median. A frail walker's thigh swings at 0.7-1.0 rad/s
-// (walk-frail, 0.2 m/s), on both sides of Salarian's 50 deg/s, which is a shank's: 6 of its 20 strides were
-// found. Never under minSlowSwingPeakRadps (20 deg/s), where a leg that is not walking still moves.
+// slower than twice that, over half of them (the 80th percentile of the peaks: the swings are the tallest,
+// whatever small turns of a leg standing or fidgeting come in between). A frail walker's thigh swings at
+// 0.7-1.0 rad/s (walk-frail, 0.2 m/s), on both sides of Salarian's 50 deg/s, which is a shank's: 6 of its 20
+// strides were found. Never under minSlowSwingPeakRadps (20 deg/s), where a leg that is not walking still moves.
 std::vector<std::size_t> swingPeaks(const std::vector<double>& rate, std::size_t spacing, const LegSegmentSettings& s) {
   auto candidates = dominantPeaks(rate, spacing, s.minSlowSwingPeakRadps);
   if (candidates.empty()) return candidates;
   std::vector<double> heights;
   for (std::size_t p : candidates) heights.push_back(rate[p]);
-  const auto middle = heights.begin() + static_cast<std::ptrdiff_t>(heights.size() / 2);
-  std::nth_element(heights.begin(), middle, heights.end());
-  const double threshold = std::clamp(0.5 * *middle, s.minSlowSwingPeakRadps, s.minSwingPeakRadps);
+  const auto fast = heights.begin() + static_cast<std::ptrdiff_t>(heights.size() * 4 / 5);
+  std::nth_element(heights.begin(), fast, heights.end());
+  const double threshold = std::clamp(0.5 * *fast, s.minSlowSwingPeakRadps, s.minSwingPeakRadps);
   std::erase_if(candidates, [&](std::size_t p) { return rate[p] < threshold; });
   return candidates;
 }

@@ -14,7 +14,7 @@ struct LegSegmentSettings {
   std::optional<double> shankLength_m;  // knee to floor
   std::optional<double> k;              // personal constant of the model (fitModelConstant); 1 when unknown
   double minSwingPeakRadps = 0.87;      // 50 deg/s: a slower peak is no swing (Salarian et al. 2004)
-  double minSlowSwingPeakRadps = 0.35;  // 20 deg/s: a slow walker's swings, at most half their median, count
+  double minSlowSwingPeakRadps = 0.35;  // 20 deg/s: a slow walker's swings, half as fast as its faster ones, count
   double minStrideS = 0.6;              // two mid-swing peaks closer than this are one swing
   double maxStrideS = 3.0;              // a longer stride ends a walking bout
 };

@@ -153,7 +153,7 @@ TEST(LegSegments, ThighFindsEveryStride) {
 
 // A frail walker's legs (walk-frail, 0.2 m/s): the thigh's swings peak at 0.7-1.0 rad/s, on both sides of
 // Salarian's 50 deg/s (a shank's); at that fixed threshold 6 of its 20 strides were found. The threshold
-// falls to half the walk's own median swing (never under 20 deg/s), and every stride is found on both
+// falls to half the walk's faster swings (never under 20 deg/s), and every stride is found on both
 // segments, with its time (the shank's within 0.02 s, the thigh's 0.09), and the cadence. Not their initial
 // contacts: at this pace the shank's first minimum after the swing
 // comes 0.2 s after the heel strike and the thigh's 0.32-0.42 s before it (at the seed's cadences within
