@@ -1,6 +1,7 @@
 #include "estimation/leg_segment_analysis.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -150,12 +151,32 @@ std::optional<std::string> footLikeWarning(const Recording& si, const char* segm
          " turns through its stance: is the sensor on the foot (analyse it as foot_" + sideName(side) + ")?";
 }
 
+// Whether peak i of `peaks` keeps a walker's rhythm: it is one of four consecutive peaks (three strides) whose
+// intervals are within a quarter of their median and no longer than a stride can be. A walker's stride times
+// vary by a few percent (walk-frail's 4 %); a standing leg's small turns come when they come.
+bool inRhythm(const std::vector<std::size_t>& peaks, std::size_t i, const std::vector<double>& time_s,
+              double maxStrideS) {
+  for (std::size_t first = i >= 3 ? i - 3 : 0; first <= i && first + 3 < peaks.size(); ++first) {
+    std::array<double, 3> d{};
+    for (std::size_t j = 0; j < 3; ++j) d[j] = time_s[peaks[first + j + 1]] - time_s[peaks[first + j]];
+    std::array<double, 3> sorted = d;
+    std::sort(sorted.begin(), sorted.end());
+    const double median = sorted[1];
+    if (sorted[2] <= maxStrideS &&
+        std::all_of(d.begin(), d.end(), [&](double x) { return std::abs(x - median) <= 0.25 * median; })) {
+      return true;
+    }
+  }
+  return false;
+}
+
 // The swings: the sagittal rate's dominant peaks over minSwingPeakRadps, or, when the walk's own swings are
-// slower than twice that, over half of them (the 80th percentile of the peaks: the swings are the tallest,
-// whatever small turns of a leg standing or fidgeting come in between). A frail walker's thigh swings at
-// 0.7-1.0 rad/s (walk-frail, 0.2 m/s), on both sides of Salarian's 50 deg/s, which is a shank's: 6 of its 20
-// strides were found. Never under minSlowSwingPeakRadps (20 deg/s), where a leg that is not walking still moves.
-std::vector<std::size_t> swingPeaks(const std::vector<double>& rate, std::size_t spacing, const LegSegmentSettings& s) {
+// slower than twice that, over half of them (the 80th percentile of the peaks: the swings are the tallest)
+// and in a walker's rhythm (inRhythm: a leg's small turns while standing are not). A frail walker's thigh
+// swings at 0.7-1.0 rad/s (walk-frail, 0.2 m/s), on both sides of Salarian's 50 deg/s, which is a shank's: 6 of
+// its 20 strides were found. Never under minSlowSwingPeakRadps (20 deg/s).
+std::vector<std::size_t> swingPeaks(const std::vector<double>& rate, const std::vector<double>& time_s,
+                                    std::size_t spacing, const LegSegmentSettings& s) {
   auto candidates = dominantPeaks(rate, spacing, s.minSlowSwingPeakRadps);
   if (candidates.empty()) return candidates;
   std::vector<double> heights;
@@ -164,7 +185,13 @@ std::vector<std::size_t> swingPeaks(const std::vector<double>& rate, std::size_t
   std::nth_element(heights.begin(), fast, heights.end());
   const double threshold = std::clamp(0.5 * *fast, s.minSlowSwingPeakRadps, s.minSwingPeakRadps);
   std::erase_if(candidates, [&](std::size_t p) { return rate[p] < threshold; });
-  return candidates;
+  std::vector<std::size_t> swings;
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    if (rate[candidates[i]] >= s.minSwingPeakRadps || inRhythm(candidates, i, time_s, s.maxStrideS)) {
+      swings.push_back(candidates[i]);
+    }
+  }
+  return swings;
 }
 
 Result<SegmentAnalysis> analyzeLeg(const Recording& si, Side side, const LegSegmentSettings& s, Segment segment,
@@ -192,7 +219,7 @@ Result<SegmentAnalysis> analyzeLeg(const Recording& si, Side side, const LegSegm
   const std::vector<double> rate = gaussianSmooth(sagittalRate(si, shape.axis), 0.01 * fs);
   a.signal = rate;
   a.signalTime_s = si.time_s;
-  const auto peaks = swingPeaks(rate, static_cast<std::size_t>(s.minStrideS * fs / 2), s);
+  const auto peaks = swingPeaks(rate, si.time_s, static_cast<std::size_t>(s.minStrideS * fs / 2), s);
   // Contacts around each swing; a swing whose contact lies beyond a gap is dropped.
   const auto window = static_cast<std::size_t>(0.5 * fs);
   std::vector<std::size_t> ic, fc;

@@ -184,6 +184,28 @@ TEST(LegSegments, AFrailWalkersLegFindsEveryStride) {
   }
 }
 
+// A thigh standing for a minute, turning a little now and then (0.45-0.8 rad/s, 0.8-2.9 s apart, as they
+// come): these are no swings, though they are as fast as a frail walker's. Without the rhythm they were
+// taken for a slow walker's strides.
+TEST(LegSegments, AStandingLegsSmallTurnsAreNoWalk) {
+  Recording rec;
+  std::vector<std::pair<double, double>> turns;  // time, peak rate
+  for (double t = 2, j = 0; t < 58; t += 0.8 + 2.1 * std::fmod(j * 0.618034, 1.0), ++j) {
+    turns.emplace_back(t, 0.45 + 0.35 * std::fmod(j * 0.414214, 1.0));
+  }
+  for (int k = 0; k < 6000; ++k) {
+    const double t = k / 100.0;
+    double w = 0;
+    for (const auto& [at, peak] : turns) w += peak * std::exp(-0.5 * std::pow((t - at) / 0.12, 2));
+    rec.time_s.push_back(t);
+    rec.acc.emplace_back(0, 0, kStandardGravity);
+    rec.gyr.emplace_back(0.02 * w, w, 0.01 * w);
+  }
+  auto a = analyzeThigh(rec, Side::Left);
+  EXPECT_FALSE(a) << a->strides.size() << " strides";
+  if (!a) EXPECT_NE(a.error().message.find("no walking"), std::string::npos) << a.error().message;
+}
+
 // A personal K from a walk of known distance at one cadence, applied at another.
 TEST(LegSegments, PersonalConstantFromAKnownDistance) {
   // Calibrated at 100 steps/min, used at 120.
