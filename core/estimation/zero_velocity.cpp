@@ -84,26 +84,29 @@ double gammaOfSwing(double peak, const ZeroVelocitySettings& settings) {
   return settings.threshold;
 }
 
-std::vector<double> angularRates(const Recording& si) {
-  std::vector<double> rate(si.size());
-  for (std::size_t k = 0; k < si.size(); ++k) rate[k] = si.gyr[k].norm();
-  return rate;
-}
+// The angular rate of every sample and the swings' peaks in it (at least swingRateRadps and 0.4 s apart),
+// found once for the thresholds and the shortest foot-flats.
+struct Swings {
+  std::vector<double> rate;
+  std::vector<std::size_t> peaks;
+};
 
-// The swings' peak angular rates: at least swingRateRadps and 0.4 s apart.
-std::vector<std::size_t> swingPeaks(const Recording& si, const std::vector<double>& rate,
-                                    const ZeroVelocitySettings& settings) {
-  return dominantPeaks(rate, static_cast<std::size_t>(0.4 * si.sampleRateHz()), settings.swingRateRadps);
+Swings swingsOf(const Recording& si, const ZeroVelocitySettings& settings) {
+  Swings w;
+  w.rate.resize(si.size());
+  for (std::size_t k = 0; k < si.size(); ++k) w.rate[k] = si.gyr[k].norm();
+  w.peaks = dominantPeaks(w.rate, static_cast<std::size_t>(0.4 * si.sampleRateHz()), settings.swingRateRadps);
+  return w;
 }
 
 // The threshold of every sample: each gait cycle's (between the peak angular rates of two swings, at least
 // swingRateRadps and 0.4 s apart) by the speed its swings show; before the first swing and after the last,
 // that swing's.
-std::vector<double> thresholds(const Recording& si, const ZeroVelocitySettings& settings) {
+std::vector<double> thresholds(const Recording& si, const ZeroVelocitySettings& settings, const Swings& w) {
   std::vector<double> gamma(si.size(), settings.threshold);
   if (settings.adaptiveAboveRadps <= 0 && settings.adaptiveBelowRadps <= 0) return gamma;
-  const std::vector<double> rate = angularRates(si);
-  const auto swings = swingPeaks(si, rate, settings);
+  const std::vector<double>& rate = w.rate;
+  const std::vector<std::size_t>& swings = w.peaks;
   if (swings.empty()) return gamma;
   const auto at = [&](std::size_t k) { return gamma.begin() + static_cast<std::ptrdiff_t>(k); };
   std::fill(gamma.begin(), at(swings.front()), gammaOfSwing(rate[swings.front()], settings));
@@ -118,9 +121,9 @@ std::vector<double> thresholds(const Recording& si, const ZeroVelocitySettings& 
 // and after the last, the nearest cycle's): minStanceShare of the cycle, at least minStanceS. A slow swing
 // can peak twice, at its push-off and as the foot dorsiflexes (0.4 s apart in walk-frail), so a cycle is the
 // longest of its own interval and its neighbours'.
-std::vector<double> shortestStances(const Recording& si, const ZeroVelocitySettings& settings) {
+std::vector<double> shortestStances(const Recording& si, const ZeroVelocitySettings& settings,
+                                    const std::vector<std::size_t>& swings) {
   std::vector<double> shortest(si.size(), settings.minStanceS);
-  const auto swings = swingPeaks(si, angularRates(si), settings);
   if (swings.size() < 2 || settings.minStanceShare <= 0) return shortest;
   const auto at = [&](std::size_t k) { return shortest.begin() + static_cast<std::ptrdiff_t>(k); };
   const auto interval = [&](std::size_t p) { return si.time_s[swings[p + 1]] - si.time_s[swings[p]]; };
@@ -138,9 +141,10 @@ std::vector<double> shortestStances(const Recording& si, const ZeroVelocitySetti
 
 // Stances at the fixed threshold (or a fast walk's higher one), then each held to its own cycle's lower
 // threshold where a slow walk's is, but never under noiseFloorFactor times its quietest fifth.
-std::vector<bool> shoeStill(const Recording& si, const ZeroVelocitySettings& settings, std::size_t half) {
+std::vector<bool> shoeStill(const Recording& si, const ZeroVelocitySettings& settings, std::size_t half,
+                            const Swings& swings) {
   const std::vector<double> statistic = shoeStatistic(si, settings, half);
-  const std::vector<double> gamma = thresholds(si, settings);
+  const std::vector<double> gamma = thresholds(si, settings, swings);
   const std::size_t n = si.size();
   std::vector<bool> still(n, false);
   for (std::size_t k = 0; k < n; ++k) still[k] = statistic[k] < std::max(gamma[k], settings.threshold);
@@ -180,16 +184,17 @@ std::vector<bool> detectZeroVelocity(const Recording& si, const ZeroVelocitySett
   if (n == 0) return still;
   const double rate = si.sampleRateHz();
   const auto half = static_cast<std::size_t>(std::max(1.0, std::round(0.5 * settings.windowS * rate)));
+  const Swings swings = swingsOf(si, settings);
   if (settings.detector == StanceDetector::GyroThreshold) {
     still = gyroThresholdStill(si, settings, half);
   } else {
-    still = shoeStill(si, settings, half);
+    still = shoeStill(si, settings, half, swings);
   }
 
   // The window smears each stance by up to half a window at both ends, into the slow start and end of
   // the swing: erode each run by that much. Then drop runs too short to be a foot-flat (mid-swing
   // coincidences).
-  const std::vector<double> shortest = shortestStances(si, settings);
+  const std::vector<double> shortest = shortestStances(si, settings, swings.peaks);
   std::size_t k = 0;
   while (k < n) {
     if (!still[k]) {
