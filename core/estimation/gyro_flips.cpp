@@ -1,5 +1,6 @@
 #include "estimation/gyro_flips.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -84,20 +85,19 @@ Result<Eigen::Matrix<double, N, 1>> fit(const std::vector<GyroFlip>& flips, Rota
 std::vector<GyroFlip> gyroFlips(const Recording& session, const std::vector<Segment>& poses,
                                 const AccelCalibration& accel, const GyroCalibration& gyro) {
   std::vector<GyroFlip> flips;
-  // A move with samples lost in it (a gap: kGapFactor sample intervals) cannot be integrated: its turn is
+  // A move with samples lost in it (a gap, as analyzeTiming finds them) cannot be integrated: its turn is
   // left out, and the other moves give the gain (0.3 s lost at a move's fastest turn put the fit 0.49 deg
   // RMS out of agreement, and the gain was refused).
-  const double gapS = kGapFactor / session.sampleRateHz();
+  const std::vector<Gap> gaps = analyzeTiming(session.time_s).gaps;
   for (std::size_t k = 0; k + 1 < poses.size(); ++k) {
     GyroFlip f;
     f.before = applyAccel(accel, segmentMean(session.acc, poses[k])).normalized();
     f.after = applyAccel(accel, segmentMean(session.acc, poses[k + 1])).normalized();
     if (f.before.dot(f.after) > std::cos(20.0 / kDeg)) continue;
-    bool gap = false;
-    for (std::size_t i = poses[k].end; i < poses[k + 1].begin && i + 1 < session.size(); ++i) {
-      gap = gap || session.time_s[i + 1] - session.time_s[i] > gapS;
-    }
-    if (gap) continue;
+    const bool acrossGap = std::any_of(gaps.begin(), gaps.end(), [&](const Gap& g) {
+      return g.beforeIndex >= poses[k].end && g.beforeIndex < poses[k + 1].begin;
+    });
+    if (acrossGap) continue;
     for (std::size_t i = poses[k].end; i < poses[k + 1].begin && i + 1 < session.size(); ++i) {
       Eigen::Vector3d c = session.gyr[i] - gyro.bias;
       if (gyro.gSensitivity) c -= *gyro.gSensitivity * applyAccel(accel, session.acc[i]);
