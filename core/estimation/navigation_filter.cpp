@@ -72,18 +72,6 @@ void realignTilt(State& s, Matrix15& P, const Eigen::Vector3d& meanF, double ini
   P(kTheta, kTheta) = P(kTheta + 1, kTheta + 1) = initialTiltVar;
 }
 
-// A linear update z = H dx + noise on three states starting at `first`, with innovation y.
-Vector15 update3(Matrix15& P, int first, const Eigen::Vector3d& y, double sigma) {
-  const Eigen::Matrix<double, 15, 3> pht = P.middleCols<3>(first);
-  Eigen::Matrix3d s = P.block<3, 3>(first, first);
-  s.diagonal().array() += sigma * sigma;
-  const Eigen::Matrix<double, 15, 3> k = pht * s.inverse();
-  const Vector15 dx = k * y;
-  P -= k * pht.transpose();
-  P = 0.5 * (P + P.transpose()).eval();
-  return dx;
-}
-
 // The zero-velocity update (Foxlin 2005), z = v = 0 with noise `sigma` per axis, with one departure from
 // the optimal gain: the height is corrected by the vertical velocity residual alone, as the seed's per-stride
 // velocity de-drift does it (Sabatini et al. 2005; x-io's Gait-Tracking the same), never by the horizontal
@@ -120,6 +108,26 @@ Vector15 update1(Matrix15& P, int index, double y, double sigma) {
   const double s = P(index, index) + sigma * sigma;
   const Vector15 k = pht / s;
   P -= k * pht.transpose();
+  P = 0.5 * (P + P.transpose()).eval();
+  return k * y;
+}
+
+// The update of N states observed directly (from `first` on), innovation y, for a foot that stands: it
+// learns the biases and the attitude, never moves the foot (the gain's position and velocity rows are zero;
+// the zero-velocity update holds those). The optimal gain would, through the model's correlation of the
+// gyro's bias or the heading with the whole walk's drift, move a standing foot with every sample's noise
+// (x-io's long loop: 17 cm down and 8 cm sideways in the 14 s it stands at its end); the filter stays
+// consistent with the suboptimal gain through the Joseph form, P = (I - KH) P (I - KH)^T + K R K^T.
+template <int N>
+Vector15 updateStanding(Matrix15& P, int first, const Eigen::Matrix<double, N, 1>& y, double sigma) {
+  using Gain = Eigen::Matrix<double, 15, N>;
+  const Gain pht = P.middleCols<N>(first);
+  Eigen::Matrix<double, N, N> s = P.block<N, N>(first, first);
+  s.diagonal().array() += sigma * sigma;
+  Gain k = pht * s.inverse();
+  k.template middleRows<6>(kP).setZero();  // position and velocity
+  const Matrix15 khp = k * pht.transpose();
+  P += k * s * k.transpose() - khp - khp.transpose();
   P = 0.5 * (P + P.transpose()).eval();
   return k * y;
 }
@@ -453,7 +461,7 @@ Result<NavigationSolution> navigate(const Recording& si, const std::vector<bool>
       // stance alone is not enough): observes the gyro bias, heading's too.
       if ((si.gyr[k] - s.bg).norm() > settings.zaruQuietRadps) quietSince = si.time_s[k];
       if (si.time_s[k] - quietSince >= settings.zaruAfterS) {
-        dx = update3(P, kBg, si.gyr[k] - s.bg, settings.zaruSigmaRadps);
+        dx = updateStanding<3>(P, kBg, si.gyr[k] - s.bg, settings.zaruSigmaRadps);
         inject(s, dx);
         correction += dx;
       }
@@ -464,7 +472,11 @@ Result<NavigationSolution> navigate(const Recording& si, const std::vector<bool>
         if (fieldTrustworthy(reference, si.mag[k], si.acc[k], settings)) {
           const Eigen::Vector3d m = s.q * si.mag[k];
           const double headingError = std::atan2(m.x(), m.y());  // east component: a yaw error
-          dx = update1(P, kTheta + 2, headingError, settings.magHeadingSigmaRad);
+          // The first, as the stance begins, corrects the swing that ended (the zero-velocity update's
+          // moment); the later ones learn the heading of a foot that stands (updateStanding).
+          dx = stanceStart ? update1(P, kTheta + 2, headingError, settings.magHeadingSigmaRad)
+                           : updateStanding<1>(P, kTheta + 2, Eigen::Matrix<double, 1, 1>(headingError),
+                                               settings.magHeadingSigmaRad);
           inject(s, dx);
           correction += dx;
           ++out.magUpdates;

@@ -180,7 +180,9 @@ TEST(LegSegments, AFrailWalkersLegFindsEveryStride) {
     // The thigh's contact, early, moves with each stride's own timing: its stride times err up to 0.09 s.
     EXPECT_LT(e.durationMax_s, thigh ? 0.1 : 0.03) << thigh;
     EXPECT_NEAR(*a->summary.cadenceStepsPerMin, 60.0, 1.5) << thigh;  // 2 s strides
-    if (thigh) EXPECT_LE(strides, 10u);
+    if (thigh) {
+      EXPECT_LE(strides, 10u);
+    }
   }
 }
 
@@ -203,7 +205,9 @@ TEST(LegSegments, AStandingLegsSmallTurnsAreNoWalk) {
   }
   auto a = analyzeThigh(rec, Side::Left);
   EXPECT_FALSE(a) << a->strides.size() << " strides";
-  if (!a) EXPECT_NE(a.error().message.find("no walking"), std::string::npos) << a.error().message;
+  if (!a) {
+    EXPECT_NE(a.error().message.find("no walking"), std::string::npos) << a.error().message;
+  }
 }
 
 // A personal K from a walk of known distance at one cadence, applied at another.
