@@ -811,6 +811,33 @@ TEST(FootAnalysis, AGapInASwingCostsOnlyThatStride) {
                           [](const std::string& w) { return w.find("mean speed") != std::string::npos; }));
 }
 
+// How far the foot's position moves within its stances of at least `minS` after the first stride (the
+// standing before the walk is where the filter aligns), once it stands: the largest distance from where it
+// was half a second into the stance (the landing and its updates are over by then), in 3D and in height.
+struct StandingMotion {
+  std::size_t stances = 0;
+  double worst_m = 0, worstHeight_m = 0;
+};
+
+StandingMotion motionWhileStanding(const FootAnalysis& a, double minS) {
+  StandingMotion m;
+  const std::vector<Stance> stances = stancesOf(a.stationary);
+  const auto& p = a.navigation.position_m;
+  const auto& t = a.navigation.time_s;
+  for (std::size_t i = 1; i < stances.size(); ++i) {
+    const Stance& s = stances[i];
+    if (t[s.last] - t[s.first] < minS) continue;
+    ++m.stances;
+    std::size_t from = s.first;
+    while (t[from] < t[s.first] + 0.5) ++from;
+    for (std::size_t k = from; k <= s.last; ++k) {
+      m.worst_m = std::max(m.worst_m, (p[k] - p[from]).norm());
+      m.worstHeight_m = std::max(m.worstHeight_m, std::abs(p[k].z() - p[from].z()));
+    }
+  }
+  return m;
+}
+
 // `once` twice, end to end.
 Recording twice(const Recording& once) {
   Recording out = once;
@@ -847,54 +874,23 @@ TEST(FootAnalysis, StandingStillMidWalk) {
   EXPECT_NEAR(a->summary.strideLength_m.mean, 1.27, 0.003);
   EXPECT_NEAR(a->summary.distance_m, 2 * session->distance_m, 0.003 * 2 * session->distance_m);
   EXPECT_TRUE(a->strides[session->strides.size() - 1].flags.partial);  // into the stand
-}
-
-// How far the foot's position moves within its stances of at least `minS` after the first stride (the
-// standing before the walk is where the filter aligns), once it stands: the largest distance from where it
-// was half a second into the stance (the landing and its updates are over by then), in 3D and in height.
-struct StandingMotion {
-  std::size_t stances = 0;
-  double worst_m = 0, worstHeight_m = 0;
-};
-
-StandingMotion motionWhileStanding(const FootAnalysis& a, double minS) {
-  StandingMotion m;
-  const std::vector<Stance> stances = stancesOf(a.stationary);
-  const auto& p = a.navigation.position_m;
-  const auto& t = a.navigation.time_s;
-  for (std::size_t i = 1; i < stances.size(); ++i) {
-    const Stance& s = stances[i];
-    if (t[s.last] - t[s.first] < minS) continue;
-    ++m.stances;
-    std::size_t from = s.first;
-    while (t[from] < t[s.first] + 0.5) ++from;
-    for (std::size_t k = from; k <= s.last; ++k) {
-      m.worst_m = std::max(m.worst_m, (p[k] - p[from]).norm());
-      m.worstHeight_m = std::max(m.worstHeight_m, std::abs(p[k].z() - p[from].z()));
-    }
-  }
-  return m;
+  // Where it stands, it stays (AStandingFootStaysWhereItStands): 26 mm sideways with the heading updates'
+  // optimal gain, 14 mm on the gyro alone.
+  const StandingMotion stand = motionWhileStanding(*a, 2.0);
+  std::printf("[ figures ] standing 6 s mid-walk: the foot moves %.2f mm (%.2f mm in height)\n", 1000 * stand.worst_m,
+              1000 * stand.worstHeight_m);
+  EXPECT_EQ(stand.stances, 2u);  // the pause, and the walk's end
+  EXPECT_LT(stand.worst_m, 0.002);
 }
 
 // A foot that stands still stays where it stands. The zero-angular-rate update, which learns the gyro's
 // bias once the foot has been quiet for half a second, must not move it: through the model's correlation
 // of that bias with the whole walk's drift it did, sample after sample with the foot's tiny turns
 // (x-io's long loop: 17 cm down and 8 cm sideways in the 14 s standing at its end, and back up 5 cm), and so
-// did the magnetometer's heading updates (the simulated pause: 26 mm sideways). A pause mid-walk carried
+// did the magnetometer's heading updates (the simulated pause of StandingStillMidWalk: 26 mm). A pause carried
 // that into the next stride; held, the simulated loop's, TUG's and outdoor route's stride lengths are
 // 0.31 -> 0.18, 0.18 -> 0.10 and 0.14 -> 0.09 cm RMSE.
 TEST(FootAnalysis, AStandingFootStaysWhereItStands) {
-  auto session = simulateScenario("walk-100", 21);
-  ASSERT_TRUE(session);
-  auto once = applyCalibration(session->recording, calibrateUnit(21));
-  ASSERT_TRUE(once);
-  auto simulated = analyzeFoot(twice(*once));  // a walk, 6 s standing, the walk again (StandingStillMidWalk)
-  ASSERT_TRUE(simulated) << simulated.error().describe();
-  const StandingMotion mid = motionWhileStanding(*simulated, 2.0);
-  std::printf("[ figures ] simulated, standing 6 s mid-walk: the foot moves %.2f mm (%.2f mm in height)\n",
-              1000 * mid.worst_m, 1000 * mid.worstHeight_m);
-  EXPECT_GE(mid.stances, 1u);
-  EXPECT_LT(mid.worst_m, 0.002);  // 26 mm sideways with the heading updates' optimal gain, 14 mm on the gyro alone
   PASSO_REQUIRE_FILE(test::sharedData() / "xio-gait-tracking" / "long_walk.csv");
   for (const char* file : {"short_walk.csv", "long_walk.csv"}) {
     auto rec = parseRecordingCsv(test::xioAsPassoRecording(test::sharedData() / "xio-gait-tracking" / file), file);
@@ -905,7 +901,8 @@ TEST(FootAnalysis, AStandingFootStaysWhereItStands) {
     std::printf("[ figures ] x-io %s, standing at its end: the foot moves %.2f mm (%.2f mm in height)\n", file,
                 1000 * m.worst_m, 1000 * m.worstHeight_m);
     EXPECT_EQ(m.stances, 1u) << file;
-    // What is left is the rolling the update expects of the foot's small turns (a few tenths of a mm/s).
+    // What is left is the rolling the update expects of the foot's own turns: it turns at up to 4 deg/s in
+    // the recordings' last seconds.
     EXPECT_LT(m.worst_m, 0.015) << file;
     EXPECT_LT(m.worstHeight_m, 0.005) << file;
   }
