@@ -102,24 +102,19 @@ Vector15 zeroVelocityUpdate(Matrix15& P, const Eigen::Vector3d& velocity, const 
   return k * -velocity;
 }
 
-// A scalar update on one state.
-Vector15 update1(Matrix15& P, int index, double y, double sigma) {
-  const Vector15 pht = P.col(index);
-  const double s = P(index, index) + sigma * sigma;
-  const Vector15 k = pht / s;
-  P -= k * pht.transpose();
-  P = 0.5 * (P + P.transpose()).eval();
-  return k * y;
-}
-
-// The update of N states observed directly (from `first` on), innovation y, for a foot that stands: it
-// learns the biases and the attitude, never moves the foot (the gain's position and velocity rows are zero;
-// the zero-velocity update holds those). The optimal gain would, through the model's correlation of the
-// gyro's bias or the heading with the whole walk's drift, move a standing foot with every sample's noise
-// (x-io's long loop: 17 cm down and 8 cm sideways in the 14 s it stands at its end); the filter stays
-// consistent with the suboptimal gain through the Joseph form, P = (I - KH) P (I - KH)^T + K R K^T.
+// The update of N states observed directly (from `first` on), innovation y, for a foot that stands (the
+// zero-angular-rate and heading updates): it learns the biases and the attitude and never moves the foot,
+// the gain's position and velocity rows zero (the zero-velocity update holds those). The optimal gain
+// moves the position by the model's correlation of the gyro's bias or the heading with the whole walk's
+// path (a heading error 100 m into a walk puts the foot 100 m x that error off): a revision of the past
+// path, put into where the foot is now. A standing foot moved with every sample's noise (x-io's long loop:
+// 17 cm down and 8 cm sideways in the 14 s it stands at its end), and through the smoother each stride
+// took in the revision made at its end: the simulated loop's strides came out 0.31 cm RMSE, 0.04 cm held
+// (outdoor 0.14 -> 0.04 cm). The end points lose what the revision knew (loop 0.08 -> 0.15 %, outdoor
+// 0.01 -> 0.10 %). The filter stays consistent with the suboptimal gain through the Joseph form,
+// P = (I - KH) P (I - KH)^T + K R K^T.
 template <int N>
-Vector15 updateStanding(Matrix15& P, int first, const Eigen::Matrix<double, N, 1>& y, double sigma) {
+Vector15 updateHoldingTheFoot(Matrix15& P, int first, const Eigen::Matrix<double, N, 1>& y, double sigma) {
   using Gain = Eigen::Matrix<double, 15, N>;
   const Gain pht = P.middleCols<N>(first);
   Eigen::Matrix<double, N, N> s = P.block<N, N>(first, first);
@@ -461,7 +456,7 @@ Result<NavigationSolution> navigate(const Recording& si, const std::vector<bool>
       // stance alone is not enough): observes the gyro bias, heading's too.
       if ((si.gyr[k] - s.bg).norm() > settings.zaruQuietRadps) quietSince = si.time_s[k];
       if (si.time_s[k] - quietSince >= settings.zaruAfterS) {
-        dx = updateStanding<3>(P, kBg, si.gyr[k] - s.bg, settings.zaruSigmaRadps);
+        dx = updateHoldingTheFoot<3>(P, kBg, si.gyr[k] - s.bg, settings.zaruSigmaRadps);
         inject(s, dx);
         correction += dx;
       }
@@ -472,11 +467,8 @@ Result<NavigationSolution> navigate(const Recording& si, const std::vector<bool>
         if (fieldTrustworthy(reference, si.mag[k], si.acc[k], settings)) {
           const Eigen::Vector3d m = s.q * si.mag[k];
           const double headingError = std::atan2(m.x(), m.y());  // east component: a yaw error
-          // The first, as the stance begins, corrects the swing that ended (the zero-velocity update's
-          // moment); the later ones learn the heading of a foot that stands (updateStanding).
-          dx = stanceStart ? update1(P, kTheta + 2, headingError, settings.magHeadingSigmaRad)
-                           : updateStanding<1>(P, kTheta + 2, Eigen::Matrix<double, 1, 1>(headingError),
-                                               settings.magHeadingSigmaRad);
+          dx = updateHoldingTheFoot<1>(P, kTheta + 2, Eigen::Matrix<double, 1, 1>(headingError),
+                                       settings.magHeadingSigmaRad);
           inject(s, dx);
           correction += dx;
           ++out.magUpdates;

@@ -22,8 +22,8 @@ namespace passo {
 //  - a zero-angular-rate update while the foot stands still for longer (gyro bias),
 //  - magnetometer heading updates at stance when the field's strength and dip match the site's
 //    (the seed's "quaternion-based EKF with in-line compensation of magnetic errors"),
-//  - a foot that stands does not move: past its stance's first sample, the angular-rate and heading
-//    updates correct the attitude and the biases, never the position (navigation_filter.cpp says why),
+//  - a foot that stands does not move: the angular-rate and heading updates correct the attitude and
+//    the biases, never the position or the velocity (navigation_filter.cpp says why),
 //  - for offline review, a Rauch-Tung-Striebel smoother over each swing (Colomar, Nilsson and Handel
 //    2012, "Smoothing for ZUPT-aided INSs"); without it the filter is forward-only, as for live use.
 // Attitude errors are small rotations in the navigation frame: R_true = (I + [dtheta]x) R_est.

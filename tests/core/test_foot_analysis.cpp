@@ -85,11 +85,16 @@ TEST_P(SimulatedWalk, EveryStrideFoundWithCentimetreLengths) {
             << s.distanceErrorPct << " %, end-point error " << s.endErrorPct << " % of " << session->distance_m
             << " m, heel strike MAE " << 1000 * s.heelStrikeMaeS << " ms, stride time MAE " << 1000 * s.strideTimeMaeS
             << " ms\n";
-  EXPECT_LE(s.lengthRmseM, 0.01);                // issue 4: stride length RMSE <= 1 cm
+  EXPECT_LE(s.lengthRmseM, 0.01);  // issue 4: stride length RMSE <= 1 cm
+  // Held to a millimetre: the walks that turn most came out 0.31 (loop), 0.18 (Timed Up and Go) and 0.14 cm
+  // (outdoor) while the heading updates moved the foot by their revision of the whole path walked and the
+  // smoother put that into the stride ending there (algorithm 0.4.7, navigation_filter.cpp's
+  // updateHoldingTheFoot). 0.03-0.08 cm now.
+  EXPECT_LE(s.lengthRmseM, 0.001);
   EXPECT_LE(std::abs(s.distanceErrorPct), 0.3);  // distance error <= 0.3 %
   EXPECT_LE(s.heelStrikeMaeS, 0.015);
   EXPECT_LE(s.strideTimeMaeS, 0.015);
-  // The outdoor route (680 m, magnetic disturbances) ends 0.23 % from truth with the unit's own
+  // The outdoor route (680 m, magnetic disturbances) ends 0.10 % from truth with the unit's own
   // calibration (1.0 % before the magnetometer was aligned with the accelerometer): issue 4 asks 0.5 %.
   if (name == "outdoor")
     EXPECT_LE(s.endErrorPct, 0.5);
@@ -888,8 +893,7 @@ TEST(FootAnalysis, StandingStillMidWalk) {
 // of that bias with the whole walk's drift it did, sample after sample with the foot's tiny turns
 // (x-io's long loop: 17 cm down and 8 cm sideways in the 14 s standing at its end, and back up 5 cm), and so
 // did the magnetometer's heading updates (the simulated pause of StandingStillMidWalk: 26 mm). A pause carried
-// that into the next stride; held, the simulated loop's, TUG's and outdoor route's stride lengths are
-// 0.31 -> 0.18, 0.18 -> 0.10 and 0.14 -> 0.09 cm RMSE.
+// that into the next stride (and every stance its heading update's: SimulatedWalk's strides).
 TEST(FootAnalysis, AStandingFootStaysWhereItStands) {
   PASSO_REQUIRE_FILE(test::sharedData() / "xio-gait-tracking" / "long_walk.csv");
   for (const char* file : {"short_walk.csv", "long_walk.csv"}) {
