@@ -22,12 +22,36 @@
 
 namespace passo {
 
+namespace {
+
+// A walk of the clinic's length drawn at true size: the path's tube, a selected stride's, the foot-flat dots.
+constexpr double kPathRadiusM = 0.035;
+constexpr double kHighlightRadiusM = 0.08;
+constexpr double kFootFlatRadiusM = 0.06;
+
+// The grid's spacing: 1 m, or the 1-2-5 step that keeps about 20 lines across a long walk (a 680 m route in
+// 1 m squares is a grey sheet with the path lost in it).
+double gridSpacingFor(double extentM) {
+  constexpr double kLinesAcross = 20;
+  double spacing = 1.0;
+  for (double decade = 1.0; spacing * kLinesAcross < extentM; decade *= 10) {
+    for (double m : {1.0, 2.0, 5.0}) {
+      spacing = m * decade;
+      if (spacing * kLinesAcross >= extentM) break;
+    }
+  }
+  return spacing;
+}
+
+}  // namespace
+
 PathView::PathView(QWidget* parent) : VtkView(parent) {
   // Path: tubes rather than lines, since core-profile GL ignores line widths.
   vtkNew<vtkTubeFilter> tube;
   tube->SetInputData(m_path);
-  tube->SetRadius(0.035);
+  tube->SetRadius(kPathRadiusM);
   tube->SetNumberOfSides(8);
+  m_pathTube = tube;
   vtkNew<vtkLookupTable> speedColours;
   m_speedColours = speedColours;
   speedColours->SetHueRange(0.66, 0.0);  // blue (slow) to red (fast)
@@ -45,7 +69,7 @@ PathView::PathView(QWidget* parent) : VtkView(parent) {
 
   vtkNew<vtkTubeFilter> highlightTube;
   highlightTube->SetInputData(m_highlight);
-  highlightTube->SetRadius(0.08);
+  highlightTube->SetRadius(kHighlightRadiusM);
   highlightTube->SetNumberOfSides(10);
   m_highlightTube = highlightTube;
   vtkNew<vtkPolyDataMapper> highlightMapper;
@@ -59,7 +83,8 @@ PathView::PathView(QWidget* parent) : VtkView(parent) {
   renderer()->AddActor(highlightActor);
 
   vtkNew<vtkSphereSource> sphere;
-  sphere->SetRadius(0.06);
+  sphere->SetRadius(kFootFlatRadiusM);
+  m_footFlatSphere = sphere;
   vtkNew<vtkGlyph3D> glyphs;
   glyphs->SetInputData(m_footFlats);
   glyphs->SetSourceConnection(sphere->GetOutputPort());
@@ -100,6 +125,15 @@ void PathView::setPath(const std::vector<Eigen::Vector3d>& position_m, const std
     if (i > 0) travelled += (position_m[i] - position_m[i - 1]).norm();
   }
   const double kMinSpacingM = std::clamp(travelled / 40000.0, 0.005, 0.05);
+  // Drawn at their true size (a 7 cm tube, 12 cm dots) up to 12 m across, a clinic's loop; a longer walk's
+  // path would be thinner than a pixel (the 680 m outdoor route's was a faint dotted trace), so its tubes
+  // grow with it. Its dots grow too, but never past a quarter of a stride: beyond, they ran into a dark line
+  // over the path.
+  const Eigen::Vector3d extent = position_m.empty() ? Eigen::Vector3d::Zero() : Eigen::Vector3d(extentHi - extentLo);
+  const double thickness = std::max(1.0, std::max(extent.x(), extent.y()) / 12.0);
+  m_pathTube->SetRadius(kPathRadiusM * thickness);
+  m_highlightTube->SetRadius(kHighlightRadiusM * thickness);
+  m_footFlatSphere->SetRadius(std::min(kFootFlatRadiusM * thickness, 0.3));
   std::vector<vtkIdType> ids;
   for (std::size_t i = 0; i < position_m.size(); ++i) {
     const Eigen::Vector3d& p = position_m[i];
@@ -232,10 +266,12 @@ void PathView::viewFollow() {
 }
 
 void PathView::rebuildGrid(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
-  const double x0 = std::floor(lo.x()) - 1;
-  const double x1 = std::ceil(hi.x()) + 1;
-  const double y0 = std::floor(lo.y()) - 1;
-  const double y1 = std::ceil(hi.y()) + 1;
+  const double step = gridSpacingFor(std::max(hi.x() - lo.x(), hi.y() - lo.y()));
+  m_gridSpacing_m = step;
+  const double x0 = step * (std::floor(lo.x() / step) - 1);
+  const double x1 = step * (std::ceil(hi.x() / step) + 1);
+  const double y0 = step * (std::floor(lo.y() / step) - 1);
+  const double y1 = step * (std::ceil(hi.y() / step) + 1);
   const double z = lo.z() - 0.02;  // just under the lowest foot position
   vtkNew<vtkPoints> points;
   vtkNew<vtkCellArray> lines;
@@ -245,8 +281,10 @@ void PathView::rebuildGrid(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi)
     const vtkIdType ids[2] = {a, b};
     lines->InsertNextCell(2, ids);
   };
-  for (double x = x0; x <= x1; x += 1.0) segment(x, y0, x, y1);
-  for (double y = y0; y <= y1; y += 1.0) segment(x0, y, x1, y);
+  // Lines counted, not stepped by adding `step`: its sums drift off the grid over a long walk.
+  const auto count = [step](double from, double to) { return static_cast<int>(std::lround((to - from) / step)); };
+  for (int i = 0; i <= count(x0, x1); ++i) segment(x0 + i * step, y0, x0 + i * step, y1);
+  for (int i = 0; i <= count(y0, y1); ++i) segment(x0, y0 + i * step, x1, y0 + i * step);
   m_grid->SetPoints(points);
   m_grid->SetLines(lines);
   m_grid->Modified();

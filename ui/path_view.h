@@ -10,6 +10,7 @@
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkScalarBarActor.h>
+#include <vtkSphereSource.h>
 #include <vtkTubeFilter.h>
 
 #include "vtk_view.h"
@@ -17,8 +18,8 @@
 namespace passo {
 
 // The 3D foot path: a polyline coloured by speed (blue slow, red fast, with its scale in a corner),
-// foot-flat positions as small spheres, and a 1 m floor grid under it. Coordinates are the navigation
-// frame (x, y horizontal, z up).
+// foot-flat positions as small spheres, and a floor grid under it (1 m squares, larger for a long walk:
+// gridSpacingM()). Coordinates are the navigation frame (x, y horizontal, z up).
 class PathView : public VtkView {
   Q_OBJECT
 
@@ -39,15 +40,19 @@ class PathView : public VtkView {
   [[nodiscard]] std::size_t sourcePointCount() const;  // given to setPath
   [[nodiscard]] const std::vector<Eigen::Vector3d>& sourcePositions() const { return m_positions; }
   [[nodiscard]] int highlightPointCount() const;
+  [[nodiscard]] double gridSpacingM() const { return m_gridSpacing_m; }
+  [[nodiscard]] int gridLineCount() const { return static_cast<int>(m_grid->GetNumberOfLines()); }
 
  private:
   void rebuildGrid(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
   void addSpeedScale();
 
-  vtkPolyDataMapper* m_pathMapper = nullptr;  // owned by the renderer's actor
-  vtkLookupTable* m_speedColours = nullptr;   // owned by the path's mapper
-  vtkScalarBarActor* m_speedScale = nullptr;  // owned by the renderer
-  vtkTubeFilter* m_highlightTube = nullptr;   // owned by its mapper
+  vtkPolyDataMapper* m_pathMapper = nullptr;    // owned by the renderer's actor
+  vtkLookupTable* m_speedColours = nullptr;     // owned by the path's mapper
+  vtkScalarBarActor* m_speedScale = nullptr;    // owned by the renderer
+  vtkTubeFilter* m_highlightTube = nullptr;     // owned by its mapper
+  vtkTubeFilter* m_pathTube = nullptr;          // owned by the path's mapper
+  vtkSphereSource* m_footFlatSphere = nullptr;  // owned by the foot-flats' glyphs
   vtkNew<vtkPolyData> m_path;
   vtkNew<vtkPolyData> m_grid;
   vtkNew<vtkPolyData> m_footFlats;
@@ -55,6 +60,7 @@ class PathView : public VtkView {
   std::vector<Eigen::Vector3d> m_positions;
   std::vector<std::size_t> m_kept;  // the samples drawn
   std::optional<std::pair<std::size_t, std::size_t>> m_highlighted;
+  double m_gridSpacing_m = 1.0;
 };
 
 }  // namespace passo

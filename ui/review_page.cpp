@@ -227,11 +227,18 @@ QWidget* ReviewPage::buildToolbar() {
   return bar;
 }
 
+// The 3D view's title says the grid's spacing: 1 m squares, larger for a long walk's path.
+void ReviewPage::showPathTitle() {
+  m_pathTitle->setText(tr("3D path (colour: speed; grid %1 m)").arg(m_pathView->gridSpacingM()));
+}
+
 QWidget* ReviewPage::buildPathPanel() {
   m_pathView = new PathView;
   m_pathView->setMinimumSize(320, 240);
   auto* cameraBar = new QHBoxLayout;
-  cameraBar->addWidget(new QLabel(tr("3D path (colour: speed; grid 1 m)")));
+  m_pathTitle = new QLabel;
+  showPathTitle();
+  cameraBar->addWidget(m_pathTitle);
   cameraBar->addStretch();
   auto add = [&](const QString& text, auto slot) {
     auto* b = new QPushButton(text);
@@ -862,6 +869,7 @@ void ReviewPage::refresh() {
     std::vector<Eigen::Vector3d> flats;
     for (const StanceEvents& e : a.events) flats.push_back(nav.position_m[e.stance.first]);
     m_pathView->setPath(nav.position_m, speed, flats);
+    showPathTitle();
   }
   m_phase->setAnalysis(a);
   std::vector<double> heelStrikes, toeOffs;

@@ -146,6 +146,7 @@ class ReviewPage : public QWidget {
  private:
   QWidget* buildToolbar();
   QWidget* buildPathPanel();
+  void showPathTitle();
   void refresh();
   Result<FootAnalysis> analyzeWithProgress(const Recording& si);
   // openRecording, with `placement` for a file that does not name its own.
@@ -193,6 +194,7 @@ class ReviewPage : public QWidget {
   SignalChart* m_gyroChart = nullptr;
   SignalChart* m_accChart = nullptr;
   PathView* m_pathView = nullptr;
+  QLabel* m_pathTitle = nullptr;
   QImage m_pathViewAsLeft;
   VisitsView* m_visits = nullptr;
   QString m_signalText;

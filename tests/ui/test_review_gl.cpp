@@ -16,6 +16,7 @@
 #include <QTest>
 #include <QTranslator>
 
+#include <algorithm>
 #include <cstdlib>
 #include <iostream>
 #include <set>
@@ -108,6 +109,11 @@ class ReviewGlTest : public QObject {
     QVERIFY(review->gyroChart()->seriesPointCount() > 1000);
     QCOMPARE(review->pathView()->sourcePointCount(), std::size_t{16539});
     QVERIFY(review->pathView()->pathPointCount() > 2000);  // standing still merged into one point
+    QCOMPARE(review->pathView()->gridSpacingM(), 1.0);
+    const auto titles = review->findChildren<QLabel*>();
+    QVERIFY(std::any_of(titles.begin(), titles.end(), [](const QLabel* l) {
+      return l->text() == QStringLiteral("3D path (colour: speed; grid 1 m)");
+    }));
     QVERIFY(review->summaryText().contains(QStringLiteral("xio_short_walk.csv")));
     // Its 16 holes are a few lost samples each (integrated across), not gaps.
     QVERIFY2(review->summaryText().contains(QStringLiteral("205 repeated timestamps, 0 gaps, 16 short holes")),
@@ -209,6 +215,35 @@ class ReviewGlTest : public QObject {
     window.reviewPage()->pathView()->viewFromSide();
     QTest::qWait(300);
     QVERIFY(distinctColours(window.reviewPage()->pathView()->grabFramebuffer()) > 10);
+  }
+
+  // A long walk's grid keeps its path in sight: the 680 m outdoor route in 1 m squares was a grey sheet with
+  // the path lost in it (3D views of a long walk looked at under Xvfb). The squares grow in 1-2-5 steps to
+  // keep about 20 lines across, and the title says how large they are.
+  void aLongWalksGridKeepsItsPathInSight() {
+    PathView view;
+    view.resize(400, 300);
+    view.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    auto walk = [&](double length_m) {
+      std::vector<Eigen::Vector3d> path;
+      for (double x = 0; x <= length_m; x += 0.5) path.emplace_back(x, 0.4 * x, 0.0);
+      view.setPath(path, std::vector<double>(path.size(), 1.2), {});
+    };
+    walk(20);
+    QCOMPARE(view.gridSpacingM(), 1.0);
+    walk(600);
+    QCOMPARE(view.gridSpacingM(), 50.0);  // 600 m across: 50 m squares
+    QVERIFY2(view.gridLineCount() < 60, qPrintable(QString::number(view.gridLineCount())));
+    QTest::qWait(200);
+    // The path's colour, in the upper half (the speed scale's are in the lower corner): a trace of a pixel
+    // or less, before its tube grew with the walk, showed next to none.
+    const QImage frame = view.grabFramebuffer();
+    int coloured = 0;
+    for (int y = 0; y < frame.height() / 2; ++y) {
+      for (int x = 0; x < frame.width(); ++x) coloured += frame.pixelColor(x, y).hsvSaturation() > 128;
+    }
+    QVERIFY2(coloured > 100, qPrintable(QString::number(coloured)));  // 276; 0 drawn 7 cm thick
   }
 };
 
