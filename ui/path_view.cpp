@@ -20,6 +20,8 @@
 #include <vtkTextProperty.h>
 #include <vtkTubeFilter.h>
 
+#include "report_plot.h"
+
 namespace passo {
 
 namespace {
@@ -28,20 +30,6 @@ namespace {
 constexpr double kPathRadiusM = 0.035;
 constexpr double kHighlightRadiusM = 0.08;
 constexpr double kFootFlatRadiusM = 0.06;
-
-// The grid's spacing: 1 m, or the 1-2-5 step that keeps about 20 lines across a long walk (a 680 m route in
-// 1 m squares is a grey sheet with the path lost in it).
-double gridSpacingFor(double extentM) {
-  constexpr double kLinesAcross = 20;
-  double spacing = 1.0;
-  for (double decade = 1.0; spacing * kLinesAcross < extentM; decade *= 10) {
-    for (double m : {1.0, 2.0, 5.0}) {
-      spacing = m * decade;
-      if (spacing * kLinesAcross >= extentM) break;
-    }
-  }
-  return spacing;
-}
 
 }  // namespace
 
@@ -266,7 +254,7 @@ void PathView::viewFollow() {
 }
 
 void PathView::rebuildGrid(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
-  const double step = gridSpacingFor(std::max(hi.x() - lo.x(), hi.y() - lo.y()));
+  const double step = floorGridSpacingM(std::max(hi.x() - lo.x(), hi.y() - lo.y()));
   m_gridSpacing_m = step;
   const double x0 = step * (std::floor(lo.x() / step) - 1);
   const double x1 = step * (std::ceil(hi.x() / step) + 1);

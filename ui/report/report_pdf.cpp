@@ -233,7 +233,8 @@ class ReportWriter : public ReportPainter {
          7.5, false, Qt::AlignLeft, Qt::darkGray);
   }
 
-  // The foot path from above, coloured by speed, with the foot-flat positions and a 1 m grid.
+  // The foot path from above, coloured by speed, with the foot-flat positions and a grid (1 m squares, larger
+  // for a long walk: floorGridSpacingM).
   void paintTopView(const QRectF& area) {
     const auto& pos = m_a.navigation.position_m;
     if (pos.empty()) return;
@@ -244,17 +245,24 @@ class ReportWriter : public ReportPainter {
       y0 = std::min(y0, p.y());
       y1 = std::max(y1, p.y());
     }
-    x0 = std::floor(x0) - 1;
-    x1 = std::ceil(x1) + 1;
-    y0 = std::floor(y0) - 1;
-    y1 = std::ceil(y1) + 1;
+    const double step = floorGridSpacingM(std::max(x1 - x0, y1 - y0));
+    x0 = step * (std::floor(x0 / step) - 1);
+    x1 = step * (std::ceil(x1 / step) + 1);
+    y0 = step * (std::floor(y0 / step) - 1);
+    y1 = step * (std::ceil(y1 / step) + 1);
     const double scale = std::min(area.width() / (x1 - x0), area.height() / (y1 - y0));
     const QPointF origin(area.center().x() - scale * (x0 + x1) / 2, area.center().y() + scale * (y0 + y1) / 2);
     auto at = [&](const Eigen::Vector3d& p) { return QPointF(origin.x() + scale * p.x(), origin.y() - scale * p.y()); };
     m_p.setPen(QPen(QColor(0xdd, 0xe1, 0xe6), mm(0.15)));
-    const double step = (x1 - x0) > 60 ? 10 : 1;
-    for (double x = std::ceil(x0 / step) * step; x <= x1; x += step) m_p.drawLine(at({x, y0, 0}), at({x, y1, 0}));
-    for (double y = std::ceil(y0 / step) * step; y <= y1; y += step) m_p.drawLine(at({x0, y, 0}), at({x1, y, 0}));
+    // Lines counted, not stepped by adding `step`: its sums drift off the grid over a long walk.
+    for (long i = 0; i <= std::lround((x1 - x0) / step); ++i) {
+      const double x = x0 + static_cast<double>(i) * step;
+      m_p.drawLine(at({x, y0, 0}), at({x, y1, 0}));
+    }
+    for (long i = 0; i <= std::lround((y1 - y0) / step); ++i) {
+      const double y = y0 + static_cast<double>(i) * step;
+      m_p.drawLine(at({x0, y, 0}), at({x1, y, 0}));
+    }
     double top = 0.1;
     for (const auto& v : m_a.navigation.velocity_mps) top = std::max(top, v.norm());
     const std::size_t stride = std::max<std::size_t>(1, pos.size() / 4000);
@@ -263,9 +271,15 @@ class ReportWriter : public ReportPainter {
       m_p.setPen(QPen(QColor::fromHsvF(static_cast<float>(0.66 * (1 - s)), 0.85f, 0.85f), mm(0.5)));
       m_p.drawLine(at(pos[i - stride]), at(pos[i]));
     }
+    // The foot-flats' dots: 0.7 mm, and at most a quarter of the shortest stride on the page (strides under
+    // 0.3 m counted as 0.3 m): a long walk's dots ran into a black line over the path's colours.
+    double strideOnPage = 1e300;
+    for (const StrideResult& st : m_a.strides)
+      strideOnPage = std::min(strideOnPage, std::max(st.length_m, 0.3) * scale);
+    const double dot = std::min(mm(0.7), strideOnPage / 4);
     m_p.setPen(Qt::NoPen);
     m_p.setBrush(kInk);
-    for (const StanceEvents& e : m_a.events) m_p.drawEllipse(at(pos[e.stance.first]), mm(0.7), mm(0.7));
+    for (const StanceEvents& e : m_a.events) m_p.drawEllipse(at(pos[e.stance.first]), dot, dot);
     m_p.setBrush(Qt::NoBrush);
     text(area.left() / m_mm, area.bottom() / m_mm - kRowMm, 120,
          tr("Top view; grid %1 m; colour: speed, blue slow to red fast; dots: foot-flat").arg(step), 7.5, false,

@@ -22,6 +22,18 @@ std::vector<double> niceTicks(double lo, double hi, int count) {
   return ticks;
 }
 
+double floorGridSpacingM(double extentM) {
+  constexpr double kLinesAcross = 20;
+  double spacing = 1.0;
+  for (double decade = 1.0; spacing * kLinesAcross < extentM; decade *= 10) {
+    for (double m : {1.0, 2.0, 5.0}) {
+      spacing = m * decade;
+      if (spacing * kLinesAcross >= extentM) break;
+    }
+  }
+  return spacing;
+}
+
 namespace {
 
 struct Range {
