@@ -115,13 +115,10 @@ void PathView::setPath(const std::vector<Eigen::Vector3d>& position_m, const std
   const double kMinSpacingM = std::clamp(travelled / 40000.0, 0.005, 0.05);
   // Drawn at their true size (a 7 cm tube, 12 cm dots) up to 12 m across, a clinic's loop; a longer walk's
   // path would be thinner than a pixel (the 680 m outdoor route's was a faint dotted trace), so its tubes
-  // grow with it. Its dots grow too, but never past a quarter of a stride: beyond, they ran into a dark line
-  // over the path.
+  // grow with it while the whole walk is in view (the top and side views; Follow draws them true). Its dots
+  // grow too, but never past a quarter of a stride: beyond, they ran into a dark line over the path.
   const Eigen::Vector3d extent = position_m.empty() ? Eigen::Vector3d::Zero() : Eigen::Vector3d(extentHi - extentLo);
-  const double thickness = std::max(1.0, std::max(extent.x(), extent.y()) / 12.0);
-  m_pathTube->SetRadius(kPathRadiusM * thickness);
-  m_highlightTube->SetRadius(kHighlightRadiusM * thickness);
-  m_footFlatSphere->SetRadius(std::min(kFootFlatRadiusM * thickness, 0.3));
+  m_wholeWalkThickness = std::max(1.0, std::max(extent.x(), extent.y()) / 12.0);
   std::vector<vtkIdType> ids;
   for (std::size_t i = 0; i < position_m.size(); ++i) {
     const Eigen::Vector3d& p = position_m[i];
@@ -233,8 +230,15 @@ void PathView::highlight(std::optional<std::pair<std::size_t, std::size_t>> samp
   update();
 }
 
+void PathView::drawThickness(double thickness) {
+  m_pathTube->SetRadius(kPathRadiusM * thickness);
+  m_highlightTube->SetRadius(kHighlightRadiusM * thickness);
+  m_footFlatSphere->SetRadius(std::min(kFootFlatRadiusM * thickness, 0.3));
+}
+
 void PathView::viewFollow() {
   if (m_positions.size() < 2) return;
+  drawThickness(1.0);  // a few strides in view: true size
   const std::size_t first = m_highlighted ? m_highlighted->first : 0;
   const std::size_t last = m_highlighted ? m_highlighted->second : std::min<std::size_t>(m_positions.size() - 1, 400);
   const Eigen::Vector3d a = m_positions[first];
@@ -279,6 +283,7 @@ void PathView::rebuildGrid(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi)
 }
 
 void PathView::viewFromTop() {
+  drawThickness(m_wholeWalkThickness);
   vtkCamera* camera = renderer()->GetActiveCamera();
   camera->SetPosition(0, 0, 1);
   camera->SetFocalPoint(0, 0, 0);
@@ -289,6 +294,7 @@ void PathView::viewFromTop() {
 }
 
 void PathView::viewFromSide() {
+  drawThickness(m_wholeWalkThickness);
   vtkCamera* camera = renderer()->GetActiveCamera();
   camera->SetPosition(0, -1, 0.3);
   camera->SetFocalPoint(0, 0, 0);

@@ -41,10 +41,14 @@ class PathView : public VtkView {
   [[nodiscard]] const std::vector<Eigen::Vector3d>& sourcePositions() const { return m_positions; }
   [[nodiscard]] int highlightPointCount() const;
   [[nodiscard]] double gridSpacingM() const { return m_gridSpacing_m; }
+  [[nodiscard]] double pathRadiusM() const { return m_pathTube->GetRadius(); }  // as drawn now
   [[nodiscard]] int gridLineCount() const { return static_cast<int>(m_grid->GetNumberOfLines()); }
 
  private:
   void rebuildGrid(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
+  // The tubes and dots at `thickness` times their true size: the whole of a long walk in view needs them
+  // thicker (m_wholeWalkThickness), a few strides followed need them true.
+  void drawThickness(double thickness);
   void addSpeedScale();
 
   vtkPolyDataMapper* m_pathMapper = nullptr;    // owned by the renderer's actor
@@ -61,6 +65,7 @@ class PathView : public VtkView {
   std::vector<std::size_t> m_kept;  // the samples drawn
   std::optional<std::pair<std::size_t, std::size_t>> m_highlighted;
   double m_gridSpacing_m = 1.0;
+  double m_wholeWalkThickness = 1.0;
 };
 
 }  // namespace passo

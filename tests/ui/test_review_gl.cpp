@@ -244,6 +244,12 @@ class ReviewGlTest : public QObject {
       for (int x = 0; x < frame.width(); ++x) coloured += frame.pixelColor(x, y).hsvSaturation() > 128;
     }
     QVERIFY2(coloured > 100, qPrintable(QString::number(coloured)));  // 276; 0 drawn 7 cm thick
+    // Following a few strides, the path is drawn at its true size again (a 2 m tube would fill the view).
+    QVERIFY(view.pathRadiusM() > 1.0);
+    view.viewFollow();
+    QCOMPARE(view.pathRadiusM(), 0.035);
+    view.viewFromTop();
+    QVERIFY(view.pathRadiusM() > 1.0);
   }
 };
 
