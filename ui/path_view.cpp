@@ -258,12 +258,8 @@ void PathView::viewFollow() {
 }
 
 void PathView::rebuildGrid(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
-  const double step = floorGridSpacingM(std::max(hi.x() - lo.x(), hi.y() - lo.y()));
-  m_gridSpacing_m = step;
-  const double x0 = step * (std::floor(lo.x() / step) - 1);
-  const double x1 = step * (std::ceil(hi.x() / step) + 1);
-  const double y0 = step * (std::floor(lo.y() / step) - 1);
-  const double y1 = step * (std::ceil(hi.y() / step) + 1);
+  const FloorGrid g = floorGrid(lo.x(), hi.x(), lo.y(), hi.y());
+  m_gridSpacing_m = g.step_m;
   const double z = lo.z() - 0.02;  // just under the lowest foot position
   vtkNew<vtkPoints> points;
   vtkNew<vtkCellArray> lines;
@@ -273,10 +269,8 @@ void PathView::rebuildGrid(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi)
     const vtkIdType ids[2] = {a, b};
     lines->InsertNextCell(2, ids);
   };
-  // Lines counted, not stepped by adding `step`: its sums drift off the grid over a long walk.
-  const auto count = [step](double from, double to) { return static_cast<int>(std::lround((to - from) / step)); };
-  for (int i = 0; i <= count(x0, x1); ++i) segment(x0 + i * step, y0, x0 + i * step, y1);
-  for (int i = 0; i <= count(y0, y1); ++i) segment(x0, y0 + i * step, x1, y0 + i * step);
+  for (double x : g.xs) segment(x, g.y0, x, g.y1);
+  for (double y : g.ys) segment(g.x0, y, g.x1, y);
   m_grid->SetPoints(points);
   m_grid->SetLines(lines);
   m_grid->Modified();

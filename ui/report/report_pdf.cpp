@@ -234,7 +234,7 @@ class ReportWriter : public ReportPainter {
   }
 
   // The foot path from above, coloured by speed, with the foot-flat positions and a grid (1 m squares, larger
-  // for a long walk: floorGridSpacingM).
+  // for a long walk: floorGrid).
   void paintTopView(const QRectF& area) {
     const auto& pos = m_a.navigation.position_m;
     if (pos.empty()) return;
@@ -245,24 +245,17 @@ class ReportWriter : public ReportPainter {
       y0 = std::min(y0, p.y());
       y1 = std::max(y1, p.y());
     }
-    const double step = floorGridSpacingM(std::max(x1 - x0, y1 - y0));
-    x0 = step * (std::floor(x0 / step) - 1);
-    x1 = step * (std::ceil(x1 / step) + 1);
-    y0 = step * (std::floor(y0 / step) - 1);
-    y1 = step * (std::ceil(y1 / step) + 1);
+    const FloorGrid g = floorGrid(x0, x1, y0, y1);
+    x0 = g.x0;
+    x1 = g.x1;
+    y0 = g.y0;
+    y1 = g.y1;
     const double scale = std::min(area.width() / (x1 - x0), area.height() / (y1 - y0));
     const QPointF origin(area.center().x() - scale * (x0 + x1) / 2, area.center().y() + scale * (y0 + y1) / 2);
     auto at = [&](const Eigen::Vector3d& p) { return QPointF(origin.x() + scale * p.x(), origin.y() - scale * p.y()); };
     m_p.setPen(QPen(QColor(0xdd, 0xe1, 0xe6), mm(0.15)));
-    // Lines counted, not stepped by adding `step`: its sums drift off the grid over a long walk.
-    for (long i = 0; i <= std::lround((x1 - x0) / step); ++i) {
-      const double x = x0 + static_cast<double>(i) * step;
-      m_p.drawLine(at({x, y0, 0}), at({x, y1, 0}));
-    }
-    for (long i = 0; i <= std::lround((y1 - y0) / step); ++i) {
-      const double y = y0 + static_cast<double>(i) * step;
-      m_p.drawLine(at({x0, y, 0}), at({x1, y, 0}));
-    }
+    for (double x : g.xs) m_p.drawLine(at({x, y0, 0}), at({x, y1, 0}));
+    for (double y : g.ys) m_p.drawLine(at({x0, y, 0}), at({x1, y, 0}));
     double top = 0.1;
     for (const auto& v : m_a.navigation.velocity_mps) top = std::max(top, v.norm());
     const std::size_t stride = std::max<std::size_t>(1, pos.size() / 4000);
@@ -282,7 +275,7 @@ class ReportWriter : public ReportPainter {
     for (const StanceEvents& e : m_a.events) m_p.drawEllipse(at(pos[e.stance.first]), dot, dot);
     m_p.setBrush(Qt::NoBrush);
     text(area.left() / m_mm, area.bottom() / m_mm - kRowMm, 120,
-         tr("Top view; grid %1 m; colour: speed, blue slow to red fast; dots: foot-flat").arg(step), 7.5, false,
+         tr("Top view; grid %1 m; colour: speed, blue slow to red fast; dots: foot-flat").arg(g.step_m), 7.5, false,
          Qt::AlignLeft, Qt::darkGray);
   }
 

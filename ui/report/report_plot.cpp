@@ -22,16 +22,30 @@ std::vector<double> niceTicks(double lo, double hi, int count) {
   return ticks;
 }
 
-double floorGridSpacingM(double extentM) {
+FloorGrid floorGrid(double xLo, double xHi, double yLo, double yHi) {
   constexpr double kLinesAcross = 20;
-  double spacing = 1.0;
-  for (double decade = 1.0; spacing * kLinesAcross < extentM; decade *= 10) {
+  const double extent = std::max(xHi - xLo, yHi - yLo);
+  FloorGrid g;
+  for (double decade = 1.0; g.step_m * kLinesAcross < extent; decade *= 10) {
     for (double m : {1.0, 2.0, 5.0}) {
-      spacing = m * decade;
-      if (spacing * kLinesAcross >= extentM) break;
+      g.step_m = m * decade;
+      if (g.step_m * kLinesAcross >= extent) break;
     }
   }
-  return spacing;
+  const double step = g.step_m;
+  g.x0 = step * (std::floor(xLo / step) - 1);
+  g.x1 = step * (std::ceil(xHi / step) + 1);
+  g.y0 = step * (std::floor(yLo / step) - 1);
+  g.y1 = step * (std::ceil(yHi / step) + 1);
+  // Lines counted, not stepped by adding `step`: its sums drift off the grid over a long walk.
+  const auto lines = [step](double from, double to) {
+    std::vector<double> at;
+    for (long i = 0; i <= std::lround((to - from) / step); ++i) at.push_back(from + static_cast<double>(i) * step);
+    return at;
+  };
+  g.xs = lines(g.x0, g.x1);
+  g.ys = lines(g.y0, g.y1);
+  return g;
 }
 
 namespace {

@@ -57,8 +57,13 @@ void paintPlot(QPainter& painter, const QRectF& area, const Plot& plot, double u
 std::vector<double> niceTicks(double lo, double hi, int count);
 
 // A foot path's floor grid, for the 3D view and the report's top view: 1 m squares, or the 1-2-5 step (in m)
-// that keeps about 20 lines across a walk `extentM` wide (a 680 m route in 1 m squares is a grey sheet with
-// the path lost in it).
-double floorGridSpacingM(double extentM);
+// that keeps about 20 lines across the walk (a 680 m route in 1 m squares is a grey sheet with the path lost
+// in it), over the walk's extent [xLo, xHi] x [yLo, yHi] and one square more on each side.
+struct FloorGrid {
+  double step_m = 1;
+  double x0 = 0, x1 = 0, y0 = 0, y1 = 0;  // the grid's edges
+  std::vector<double> xs, ys;             // its lines, x = const and y = const, edges included
+};
+FloorGrid floorGrid(double xLo, double xHi, double yLo, double yHi);
 
 }  // namespace passo
