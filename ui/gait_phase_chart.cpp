@@ -20,6 +20,10 @@ namespace passo {
 namespace {
 constexpr std::size_t kBuckets = 2000;
 constexpr double kDeg = 180.0 / std::numbers::pi;
+// A walk of more strides than kWholeWalkStrides opens at its first kOpeningStrides: a dozen strides with
+// their four events each keep their markers apart across the half-width pane (about 450 px).
+constexpr std::size_t kWholeWalkStrides = 24;
+constexpr std::size_t kOpeningStrides = 12;
 // The foot's events: heel strike, foot-flat, heel-off, toe-off; a shape each as well as a colour, so that
 // they are told apart without colour too.
 const std::array<QColor, 4> kEventColours{event_colours::kHeelStrike, event_colours::kFootFlat, event_colours::kHeelOff,
@@ -116,6 +120,7 @@ void GaitPhaseChart::clear() {
   m_highlight->lowerSeries()->clear();
   for (QScatterSeries* s : m_events) s->clear();
   m_strideSpans.clear();
+  emit extentChanged(0, 0);
   // No signal, no scale: the axes' default 0..1 in whole numbers read "0 0 1 1 1".
   m_time->setLabelsVisible(false);
   m_value->setLabelsVisible(false);
@@ -217,10 +222,7 @@ void GaitPhaseChart::setAnalysis(const FootAnalysis& a) {
   m_stance->lowerSeries()->replace({QPointF(t.front(), m_lo), QPointF(t.back(), m_lo)});
   for (std::size_t i = 0; i < 4; ++i) m_events[i]->replace(markers[i]);
   for (const StrideResult& s : a.strides) m_strideSpans.emplace_back(s.start_s, s.end_s);
-  m_time->setRange(t.front(), t.back());
-  m_time->applyNiceNumbers();
-  m_time->setLabelFormat(QStringLiteral("%.0f"));
-  redraw(m_time->min(), m_time->max());
+  showOpening(t.front(), t.back());
 }
 
 void GaitPhaseChart::setSegmentAnalysis(const SegmentAnalysis& a) {
@@ -269,9 +271,23 @@ void GaitPhaseChart::setSegmentAnalysis(const SegmentAnalysis& a) {
   for (std::size_t i = 0; i < 4; ++i) showEvents(i, m_events[i]->count() > 0);
   m_stance->upperSeries()->replace(upper);
   m_stance->lowerSeries()->replace({QPointF(t.front(), m_lo), QPointF(t.back(), m_lo)});
-  m_time->setRange(t.front(), t.back());
+  showOpening(t.front(), t.back());
+}
+
+void GaitPhaseChart::showOpening(double from_s, double to_s) {
+  m_time->setRange(from_s, to_s);
   m_time->applyNiceNumbers();
   m_time->setLabelFormat(QStringLiteral("%.0f"));
+  emit extentChanged(m_time->min(), m_time->max());
+  if (m_strideSpans.size() > kWholeWalkStrides) {
+    // From a little before the first stride (the patient standing, the first step) to the end of the last
+    // one in view, with the same margin.
+    const double first = m_strideSpans.front().first;
+    const double last = m_strideSpans[kOpeningStrides - 1].second;
+    const double margin = 0.05 * (last - first);
+    m_time->setRange(std::max(m_time->min(), first - margin), last + margin);
+    m_time->applyNiceNumbers();  // whole seconds on the ticks (0, 6, 11, 17 before)
+  }
   redraw(m_time->min(), m_time->max());
 }
 

@@ -17,7 +17,9 @@ namespace passo {
 
 // The foot's pitch rate with the gait events (HS, FF, HO, TO) as markers and stance shaded, or a shank's,
 // thigh's or lower back's event signal with its contacts; a selected stride is highlighted and zoomed to.
-// Min/max-decimated: an hour stays fluid. Rubber-band zoom with the mouse, right click zooms out.
+// Min/max-decimated: an hour stays fluid. Rubber-band zoom with the mouse, right click zooms out. A long
+// walk opens at its first strides (timeAxis() with a TimeScrollBar pans over the rest): five hundred
+// strides across the plot's width had drawn one solid block of signal and markers.
 class GaitPhaseChart : public QChartView {
   Q_OBJECT
 
@@ -31,8 +33,13 @@ class GaitPhaseChart : public QChartView {
   void clear();
   void highlightStride(std::optional<std::size_t> stride);
   [[nodiscard]] std::pair<double, double> visibleTimeRange() const;
+  [[nodiscard]] QValueAxis* timeAxis() const { return m_time; }
   [[nodiscard]] int eventMarkerCount() const;
   [[nodiscard]] int ratePointCount() const;
+
+ signals:
+  // The time span of the signal set (nothing: from = to), emitted before the opening view is shown.
+  void extentChanged(double from_s, double to_s);
 
  protected:
   void resizeEvent(QResizeEvent* event) override;
@@ -46,6 +53,8 @@ class GaitPhaseChart : public QChartView {
   void setSignal(std::vector<double> time_s, std::vector<double> values);
   void nameSeries(bool foot, bool sides);
   void showEvents(std::size_t series, bool shown);
+  // The whole signal on the time axis, then its first strides if there are too many to read at once.
+  void showOpening(double from_s, double to_s);
 
   std::vector<double> m_t;
   std::vector<double> m_values;  // as plotted: deg/s, or m/s^2 for the lower back

@@ -61,6 +61,7 @@
 #include "stride_table_model.h"
 #include "stride_table_view.h"
 #include "stride_trend_chart.h"
+#include "time_scroll_bar.h"
 #include "visits_view.h"
 
 namespace passo {
@@ -91,8 +92,16 @@ ReviewPage::ReviewPage(QWidget* parent) : QWidget(parent) {
   auto* signalPanel = new QSplitter(Qt::Vertical);
   signalPanel->addWidget(m_gyroChart);
   signalPanel->addWidget(m_accChart);
+  auto* phaseWithScroll = new QWidget;
+  auto* phaseLayout = new QVBoxLayout(phaseWithScroll);
+  phaseLayout->setContentsMargins(0, 0, 0, 0);
+  phaseLayout->setSpacing(0);
+  phaseLayout->addWidget(m_phase, 1);
+  m_phaseScroll = new TimeScrollBar(m_phase->timeAxis());
+  phaseLayout->addWidget(m_phaseScroll);
+  connect(m_phase, &GaitPhaseChart::extentChanged, m_phaseScroll, &TimeScrollBar::setExtent);
   auto* phases = new QSplitter(Qt::Vertical);
-  phases->addWidget(m_phase);
+  phases->addWidget(phaseWithScroll);
   phases->addWidget(cycles);
   m_cycles = cycles;
   m_tabs = new QTabWidget;

@@ -28,6 +28,7 @@ namespace passo {
 
 class GaitCycleChart;
 class GaitPhaseChart;
+class TimeScrollBar;
 class PathView;
 class ReviewSession;
 class SegmentStrideTableModel;
@@ -122,6 +123,7 @@ class ReviewPage : public QWidget {
   [[nodiscard]] StrideTableView* strideTable() const { return m_table; }
   [[nodiscard]] SegmentStrideTableModel* segmentStrideModel() const { return m_segmentModel; }
   [[nodiscard]] GaitPhaseChart* phaseChart() const { return m_phase; }
+  [[nodiscard]] TimeScrollBar* phaseScrollBar() const { return m_phaseScroll; }
   [[nodiscard]] SignalChart* gyroChart() const { return m_gyroChart; }
   [[nodiscard]] SignalChart* accChart() const { return m_accChart; }
   [[nodiscard]] PathView* pathView() const { return m_pathView; }
@@ -188,6 +190,7 @@ class ReviewPage : public QWidget {
   QLabel* m_summary = nullptr;
   QTabWidget* m_tabs = nullptr;
   GaitPhaseChart* m_phase = nullptr;
+  TimeScrollBar* m_phaseScroll = nullptr;  // under the gait-phase plot
   GaitCycleChart* m_pitchCycle = nullptr;
   GaitCycleChart* m_rateCycle = nullptr;
   StrideTrendChart* m_trend = nullptr;

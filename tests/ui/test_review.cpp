@@ -61,6 +61,7 @@
 #include "stride_table_model.h"
 #include "stride_table_view.h"
 #include "test_data.h"
+#include "time_scroll_bar.h"
 #include "visits_view.h"
 
 using namespace passo;
@@ -255,6 +256,47 @@ class ReviewTest : public QObject {
     const QString copied = page.strideTable()->selectionAsText();
     QVERIFY(copied.startsWith(QStringLiteral("Stride\tHeel strike (s)")));
     QVERIFY(copied.contains(QStringLiteral("\n8\t")));
+  }
+
+  // A long walk opens at its first strides, a scroll bar under the plot to pan over the rest: the simulated
+  // outdoor route's 512 strides across the pane had drawn one solid block of signal and markers. A walk of
+  // a couple of dozen strides is shown whole, without the bar.
+  void aLongWalkOpensAtItsFirstStrides() {
+    auto session = simulateScenario("loop", 9);  // 56 strides, 70 s
+    QVERIFY(session);
+    auto si = applyCalibration(session->recording, truthCalibration(session->model, session->site.fieldUt));
+    QVERIFY(si);
+    const QString loop = m_dir.filePath(QStringLiteral("loop.csv"));
+    QVERIFY(writeRecordingCsv(*si, loop.toStdString()));
+    ReviewPage page;
+    QString error;
+    QVERIFY2(page.openRecording(loop, &error), qPrintable(error));
+    const auto& strides = page.session()->analysis().strides;
+    QCOMPARE(strides.size(), std::size_t{56});
+    auto [from, to] = page.phaseChart()->visibleTimeRange();
+    QVERIFY(from <= strides[0].start_s && to >= strides[11].end_s);
+    QVERIFY2(to < strides[20].end_s, qPrintable(QString::number(to)));  // a dozen or so, not the walk
+    TimeScrollBar* bar = page.phaseScrollBar();
+    QVERIFY(!bar->isHidden());
+    QCOMPARE(bar->value(), 0);
+    // The handle at the end of the groove shows the walk's end, the span kept.
+    bar->setValue(bar->maximum());
+    const auto [endFrom, endTo] = page.phaseChart()->visibleTimeRange();
+    QVERIFY(endTo >= page.session()->analysis().navigation.time_s.back());
+    QVERIFY(std::abs((endTo - endFrom) - (to - from)) < 0.01);
+    // A stride selected zooms to it, and the bar follows it there.
+    page.strideTable()->selectRow(40);
+    std::tie(from, to) = page.phaseChart()->visibleTimeRange();
+    QVERIFY(from < strides[40].start_s && to > strides[40].end_s);
+    QVERIFY(!bar->isHidden());
+    QVERIFY(std::abs(bar->value() / 1000.0 - from) < 0.01);  // the groove starts at 0 s
+    QVERIFY(std::abs(bar->pageStep() / 1000.0 - (to - from)) < 0.01);
+
+    QVERIFY(page.openRecording(m_walk, &error));  // 20 strides: whole
+    const auto& walk = page.session()->analysis();
+    std::tie(from, to) = page.phaseChart()->visibleTimeRange();
+    QVERIFY(from <= walk.navigation.time_s.front() && to >= walk.navigation.time_s.back());
+    QVERIFY(bar->isHidden());
   }
 
   void movingAnEventIsUndoableAndAudited() {
