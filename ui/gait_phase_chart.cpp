@@ -9,20 +9,24 @@
 #include <QValueAxis>
 
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 
 #include "chart_text_fit.h"
 #include "estimation/decimation.h"
 #include "event_colours.h"
+#include "report_plot.h"
 
 namespace passo {
 
 namespace {
 constexpr std::size_t kBuckets = 2000;
 constexpr double kDeg = 180.0 / std::numbers::pi;
-// A walk of more strides than kWholeWalkStrides opens at its first kOpeningStrides: a dozen strides with
-// their four events each keep their markers apart across the half-width pane (about 450 px).
-constexpr std::size_t kWholeWalkStrides = 24;
+// The plot opens at the walking, not at the standing before and after it (the demo's strides took 19 of
+// its 50 s across), and a walk of more strides than kWholeWalkStrides at its first kOpeningStrides: a
+// dozen or two strides with their four events each keep their markers apart across the half-width pane
+// (about 450 px).
+constexpr std::size_t kWholeWalkStrides = 20;
 constexpr std::size_t kOpeningStrides = 12;
 // The foot's events: heel strike, foot-flat, heel-off, toe-off; a shape each as well as a colour, so that
 // they are told apart without colour too.
@@ -55,7 +59,8 @@ GaitPhaseChart::GaitPhaseChart(QWidget* parent) : QChartView(parent) {
 
   m_time = new QValueAxis;
   m_time->setTitleText(tr("Time (s)"));
-  m_time->setLabelFormat(QStringLiteral("%.0f"));
+  m_time->setTickType(QValueAxis::TicksDynamic);  // round seconds at any zoom (followTicks)
+  m_time->setTickAnchor(0);
   m_value = new QValueAxis;
   m_value->setTitleText(tr("deg/s"));
   m_value->setLabelFormat(QStringLiteral("%.0f"));
@@ -97,8 +102,20 @@ GaitPhaseChart::GaitPhaseChart(QWidget* parent) : QChartView(parent) {
   m_value->setLabelsVisible(false);
 }
 
+// The time axis's ticks at a round step (1, 2 or 5 times a power of ten) for the stretch in view, three to six
+// of them, with as many decimals as the step needs: the axis's own "nice numbers" widen the range to fit
+// their ticks (a 27 s walk opened as 0-40 s), and a fixed tick count puts them at 6, 11, 17 s.
+void GaitPhaseChart::followTicks(double from_s, double to_s) {
+  const std::vector<double> ticks = niceTicks(from_s, to_s, 6);
+  const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : std::max(1e-3, to_s - from_s);
+  m_time->setTickInterval(step);
+  const int decimals = std::clamp(static_cast<int>(std::ceil(-std::log10(step) - 1e-9)), 0, 3);
+  m_time->setLabelFormat(QStringLiteral("%.") + QString::number(decimals) + QStringLiteral("f"));
+}
+
 // The visible stretch of the pitch rate from the full signal: an hour zoomed to a stride shows every sample.
 void GaitPhaseChart::redraw(double from_s, double to_s) {
+  followTicks(from_s, to_s);
   if (m_t.empty()) return;
   const auto [first, last] = visibleSamples(m_t, from_s, to_s);
   QList<QPointF> points;
@@ -276,17 +293,20 @@ void GaitPhaseChart::setSegmentAnalysis(const SegmentAnalysis& a) {
 
 void GaitPhaseChart::showOpening(double from_s, double to_s) {
   m_time->setRange(from_s, to_s);
-  m_time->applyNiceNumbers();
-  m_time->setLabelFormat(QStringLiteral("%.0f"));
   emit extentChanged(m_time->min(), m_time->max());
-  if (m_strideSpans.size() > kWholeWalkStrides) {
-    // From a little before the first stride (the patient standing, the first step) to the end of the last
-    // one in view, with the same margin.
-    const double first = m_strideSpans.front().first;
-    const double last = m_strideSpans[kOpeningStrides - 1].second;
+  if (!m_strideSpans.empty()) {
+    // From a little before the first stride to the end of the last one in view, with the same margin. A
+    // partial stride (the first, from standing; the last, into standing) spans the standing too: it counts
+    // for a typical stride's duration at most.
+    const std::size_t shown = m_strideSpans.size() > kWholeWalkStrides ? kOpeningStrides : m_strideSpans.size();
+    std::vector<double> durations;
+    for (const auto& [from, to] : m_strideSpans) durations.push_back(to - from);
+    std::nth_element(durations.begin(), durations.begin() + durations.size() / 2, durations.end());
+    const double typical = durations[durations.size() / 2];
+    const double first = std::max(m_strideSpans.front().first, m_strideSpans.front().second - typical);
+    const double last = std::min(m_strideSpans[shown - 1].second, m_strideSpans[shown - 1].first + typical);
     const double margin = 0.05 * (last - first);
-    m_time->setRange(std::max(m_time->min(), first - margin), last + margin);
-    m_time->applyNiceNumbers();  // whole seconds on the ticks (0, 6, 11, 17 before)
+    m_time->setRange(std::max(m_time->min(), first - margin), std::min(m_time->max(), last + margin));
   }
   redraw(m_time->min(), m_time->max());
 }
@@ -300,7 +320,6 @@ void GaitPhaseChart::highlightStride(std::optional<std::size_t> stride) {
   m_highlight->lowerSeries()->replace({QPointF(from, m_lo), QPointF(to, m_lo)});
   const double pad = 0.6 * (to - from);
   m_time->setRange(from - pad, to + pad);
-  m_time->setLabelFormat(QStringLiteral("%.1f"));  // a few seconds: whole seconds would repeat
 }
 
 std::pair<double, double> GaitPhaseChart::visibleTimeRange() const {

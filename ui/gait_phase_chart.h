@@ -17,9 +17,9 @@ namespace passo {
 
 // The foot's pitch rate with the gait events (HS, FF, HO, TO) as markers and stance shaded, or a shank's,
 // thigh's or lower back's event signal with its contacts; a selected stride is highlighted and zoomed to.
-// Min/max-decimated: an hour stays fluid. Rubber-band zoom with the mouse, right click zooms out. A long
-// walk opens at its first strides (timeAxis() with a TimeScrollBar pans over the rest): five hundred
-// strides across the plot's width had drawn one solid block of signal and markers.
+// Min/max-decimated: an hour stays fluid. Rubber-band zoom with the mouse, right click zooms out. It opens
+// at the strides, a long walk at its first ones (timeAxis() with a TimeScrollBar pans over the rest): five
+// hundred strides across the plot's width had drawn one solid block of signal and markers.
 class GaitPhaseChart : public QChartView {
   Q_OBJECT
 
@@ -50,10 +50,11 @@ class GaitPhaseChart : public QChartView {
   // half-width pane.
   void fitLegend();
   void redraw(double from_s, double to_s);
+  void followTicks(double from_s, double to_s);
   void setSignal(std::vector<double> time_s, std::vector<double> values);
   void nameSeries(bool foot, bool sides);
   void showEvents(std::size_t series, bool shown);
-  // The whole signal on the time axis, then its first strides if there are too many to read at once.
+  // The whole signal is the scroll extent; the view opens at its strides, the first dozen of a long walk.
   void showOpening(double from_s, double to_s);
 
   std::vector<double> m_t;

@@ -258,10 +258,10 @@ class ReviewTest : public QObject {
     QVERIFY(copied.contains(QStringLiteral("\n8\t")));
   }
 
-  // A long walk opens at its first strides, a scroll bar under the plot to pan over the rest: the simulated
-  // outdoor route's 512 strides across the pane had drawn one solid block of signal and markers. A walk of
-  // a couple of dozen strides is shown whole, without the bar.
-  void aLongWalkOpensAtItsFirstStrides() {
+  // The gait-phase plot opens at the strides, a long walk at its first dozen, a scroll bar under the plot to
+  // pan over the rest: the simulated outdoor route's 512 strides across the pane had drawn one solid block of
+  // signal and markers, and the demo's 16 strides took 19 of its 50 s across.
+  void thePhasePlotOpensAtTheStrides() {
     auto session = simulateScenario("loop", 9);  // 56 strides, 70 s
     QVERIFY(session);
     auto si = applyCalibration(session->recording, truthCalibration(session->model, session->site.fieldUt));
@@ -274,11 +274,15 @@ class ReviewTest : public QObject {
     const auto& strides = page.session()->analysis().strides;
     QCOMPARE(strides.size(), std::size_t{56});
     auto [from, to] = page.phaseChart()->visibleTimeRange();
-    QVERIFY(from <= strides[0].start_s && to >= strides[11].end_s);
+    // The first stride (from standing) in view, and 11 more.
+    QVERIFY(from < strides[0].end_s - 0.5 && to >= strides[11].end_s);
     QVERIFY2(to < strides[20].end_s, qPrintable(QString::number(to)));  // a dozen or so, not the walk
+    QValueAxis* time = page.phaseChart()->timeAxis();
+    QCOMPARE(time->tickInterval(), 5.0);  // round seconds (the axis's own tick count had put them at 6, 11, 17)
+    QCOMPARE(time->labelFormat(), QStringLiteral("%.0f"));
     TimeScrollBar* bar = page.phaseScrollBar();
     QVERIFY(!bar->isHidden());
-    QCOMPARE(bar->value(), 0);
+    QVERIFY(std::abs(bar->value() / 1000.0 - from) < 0.01);  // the groove starts at the recording's 0 s
     // The handle at the end of the groove shows the walk's end, the span kept.
     bar->setValue(bar->maximum());
     const auto [endFrom, endTo] = page.phaseChart()->visibleTimeRange();
@@ -289,13 +293,22 @@ class ReviewTest : public QObject {
     std::tie(from, to) = page.phaseChart()->visibleTimeRange();
     QVERIFY(from < strides[40].start_s && to > strides[40].end_s);
     QVERIFY(!bar->isHidden());
-    QVERIFY(std::abs(bar->value() / 1000.0 - from) < 0.01);  // the groove starts at 0 s
+    QVERIFY(std::abs(bar->value() / 1000.0 - from) < 0.01);
     QVERIFY(std::abs(bar->pageStep() / 1000.0 - (to - from)) < 0.01);
+    QCOMPARE(time->tickInterval(), 0.5);  // a stride's few seconds: half seconds, one decimal
+    QCOMPARE(time->labelFormat(), QStringLiteral("%.1f"));
 
-    QVERIFY(page.openRecording(m_walk, &error));  // 20 strides: whole
-    const auto& walk = page.session()->analysis();
+    // A walk of 20 strides opens at all of them, without the standing before and after (a scroll away).
+    QVERIFY(page.openRecording(m_walk, &error));
+    const auto& walk = page.session()->analysis().strides;
+    QCOMPARE(walk.size(), std::size_t{20});
     std::tie(from, to) = page.phaseChart()->visibleTimeRange();
-    QVERIFY(from <= walk.navigation.time_s.front() && to >= walk.navigation.time_s.back());
+    QVERIFY(from < walk.front().end_s - 0.5 && to >= walk[18].end_s);
+    // The 3.7 s of standing before the first heel strike are out of view but for a stride's time and a margin.
+    QVERIFY2(from > 1.0, qPrintable(QString::number(from)));
+    QVERIFY(!bar->isHidden());
+    // Zoomed out past the recording (a right click), nothing is left to scroll to.
+    page.phaseChart()->timeAxis()->setRange(-10, 100);
     QVERIFY(bar->isHidden());
   }
 
