@@ -18,7 +18,7 @@ namespace passo {
 // contacts; finish() counts the last strides when the recording stops. Constant cost per run, whatever
 // the recording's length: an hour is not analysed again every second (0.2-0.4 ms of work per second
 // recorded). The legs' and a straight walk's count is Review's; in daily activities the lower back's may
-// be a few per cent off (mobgap's Test11: 94 against 91): weak loading peaks near a window's edges come
+// be a few per cent off (mobgap's Test11: 87 against 86): weak loading peaks near a window's edges come
 // and go.
 class LiveSegmentStrideCounter {
  public:

@@ -193,6 +193,26 @@ std::size_t steepestRise(const std::vector<double>& x, std::size_t peak, std::si
   return best;
 }
 
+// The loading peaks that rise at least `minRise` from the trough before them (the single support's, since
+// the previous peak, at most `window` back). The peaks' own threshold is against gravity, whose estimate is
+// off where the posture changes within its window (sitting down, standing up: the mean of two directions is
+// shorter than either): mobgap's HA001 sits its first 4 s with the vertical signal flat at +0.5 m/s^2, and
+// the bumps on it had been taken for 4 steps. A loading peak is a rise from the trough of the step before;
+// on the reference's walking bouts this rule keeps every contact found (F1 unchanged).
+std::vector<std::size_t> risingFromTheirTrough(const std::vector<double>& x, const std::vector<std::size_t>& peaks,
+                                               double minRise, std::size_t window) {
+  std::vector<std::size_t> kept;
+  std::size_t previous = 0;
+  for (std::size_t p : peaks) {
+    const std::size_t from = std::max(previous, p > window ? p - window : 0);
+    previous = p;
+    const double trough = *std::min_element(x.begin() + static_cast<std::ptrdiff_t>(from),
+                                            x.begin() + static_cast<std::ptrdiff_t>(p) + 1);
+    if (x[p] - trough >= minRise) kept.push_back(p);
+  }
+  return kept;
+}
+
 struct Detection {
   SegmentAnalysis analysis;
   std::vector<std::size_t> contacts;  // sample indices
@@ -230,6 +250,7 @@ Result<Detection> detect(const Recording& si, const WaistSettings& s) {
   const double fs = a.sampleRateHz;
   d.smoothAcc = gaussianSmooth(d.vertical.acc, s.smoothingS * fs);
   auto peaks = dominantPeaks(d.smoothAcc, static_cast<std::size_t>(s.minStepS * fs), s.minPeakMps2);
+  peaks = risingFromTheirTrough(d.smoothAcc, peaks, s.minPeakMps2, static_cast<std::size_t>(s.maxStepS * fs));
   for (std::size_t& p : peaks) p = steepestRise(d.smoothAcc, p, static_cast<std::size_t>(0.15 * fs));
   a.bouts = walkingBouts(peaks, si.time_s, a.timing, s.maxStepS, kMinBoutSteps);
   d.contacts = contactsInBouts(peaks, si.time_s, a.bouts);

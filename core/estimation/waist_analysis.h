@@ -51,7 +51,7 @@ struct WaistSettings {
   std::optional<double> k;
   double verticalWindowS = 2.0;    // gravity direction: the mean specific force over this window
   double smoothingS = 0.04;        // sigma of the Gaussian low-pass of the vertical acceleration
-  double minPeakMps2 = 0.4;        // a step's loading peak rises at least this far above gravity
+  double minPeakMps2 = 0.4;        // a step's loading peak rises at least this far above gravity and its trough
   double minStepS = 0.25;          // faster than 4 steps a second is not walking
   double maxStepS = 1.6;           // a longer pause between initial contacts ends a walking bout
   double maxTrunkRateRadps = 3.5;  // 200 deg/s: beyond this (99th percentile) the sensor is not on the trunk
@@ -62,7 +62,8 @@ struct WaistSettings {
 // comes from gravity, and it is all the method needs).
 // - Initial contacts: the loading peak of the vertical acceleration in each double support (the centre
 //   of mass is lowest and decelerating its fall just after a heel strikes; Zijlstra and Hof 2003, and the
-//   vertical-acceleration detectors of McCamley et al. 2012 that Mobilise-D evaluated).
+//   vertical-acceleration detectors of McCamley et al. 2012 that Mobilise-D evaluated), rising from the
+//   trough of the step before it (a still posture's offset is no step).
 // - Left/right: the pelvis turns about the vertical with each step; after a right heel strike it turns
 //   clockwise seen from above (the left hip comes forward), after a left one anticlockwise (McCamley et
 //   al. 2012 use the sign of the vertical-axis angular rate the same way).

@@ -55,7 +55,8 @@ TEST(LiveSegmentStrides, CountTheSimulatedShankAndThighAsReviewDoes) {
 
 // Real lower-back walks, a straight walk and daily activities with turns and shuffles (mobgap, McRoberts
 // at 100 Hz). The straight walk's live count is the whole analysis's. In daily activities weak loading
-// peaks near a window's edges come and go: measured 94 live against 91 (97 when a stride was counted 2.5 s
+// peaks near a window's edges come and go: measured 87 live against 86 (94 against 91 before a loading peak
+// had to rise from its trough, algorithm 0.4.8; 97 when a stride was counted 2.5 s
 // after its end, before the +-5 s gravity average over it was complete).
 TEST(LiveSegmentStrides, CountTheRealLowerBackWalks) {
   const auto csv = test::sharedData() / "mobgap-lowerback" / "data_csv" / "HA" / "001";

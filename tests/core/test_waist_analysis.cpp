@@ -536,6 +536,21 @@ TEST(WaistAnalysis, TimedUpAndGoPhasesFromTheTrunk) {
   EXPECT_FALSE((*untimed)->breakdown);
 }
 
+// A change of posture is no walking: HA001's daily activities open with 4 s of stillness in a posture 12-20
+// deg from its walking's (neither reference walks before 6.33 s), where the gravity estimate of the next
+// 10 s, shortened by averaging the two directions, left the vertical signal flat at +0.5 m/s^2, over the
+// loading peaks' threshold: its small bumps had been 4 contacts, at 0.2-2.5 s.
+TEST(WaistAnalysis, AStillPostureIsNoWalkingBout) {
+  PASSO_REQUIRE_FILE(mobgap() / "reference_parameters.json");
+  auto rec = readMobgapTrial(trialCsv("HA/001/TimeMeasure1/Test11/Trial1"));
+  ASSERT_TRUE(rec);
+  auto a = analyzeWaist(*rec);
+  ASSERT_TRUE(a) << a.error().describe();
+  ASSERT_FALSE(a->initialContacts_s.empty());
+  EXPECT_GE(a->initialContacts_s.front(), 4.0);
+  EXPECT_GE(a->bouts.front().start_s, 4.0);
+}
+
 // On real walks: the straight walks (Test5) turn only where a walk ends in a turn, the daily activities
 // (Test11: turns, shuffles, stops) turn in about half their strides, and the trunk turns many times.
 TEST(WaistAnalysis, MobgapTurnsAreWhereTheWalksTurn) {
