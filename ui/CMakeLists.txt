@@ -30,6 +30,7 @@ set(PASSO_UI_SOURCES
   stride_table_model.cpp stride_table_model.h
   stride_table_view.cpp stride_table_view.h
   stride_trend_chart.cpp stride_trend_chart.h
+  time_axis_ticks.cpp time_axis_ticks.h
   time_scroll_bar.cpp time_scroll_bar.h
   visits_view.cpp visits_view.h
   vtk_view.cpp vtk_view.h

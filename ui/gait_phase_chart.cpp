@@ -9,13 +9,12 @@
 #include <QValueAxis>
 
 #include <algorithm>
-#include <cmath>
 #include <numbers>
 
 #include "chart_text_fit.h"
 #include "estimation/decimation.h"
 #include "event_colours.h"
-#include "report_plot.h"
+#include "time_axis_ticks.h"
 
 namespace passo {
 
@@ -59,8 +58,6 @@ GaitPhaseChart::GaitPhaseChart(QWidget* parent) : QChartView(parent) {
 
   m_time = new QValueAxis;
   m_time->setTitleText(tr("Time (s)"));
-  m_time->setTickType(QValueAxis::TicksDynamic);  // round seconds at any zoom (followTicks)
-  m_time->setTickAnchor(0);
   m_value = new QValueAxis;
   m_value->setTitleText(tr("deg/s"));
   m_value->setLabelFormat(QStringLiteral("%.0f"));
@@ -102,20 +99,9 @@ GaitPhaseChart::GaitPhaseChart(QWidget* parent) : QChartView(parent) {
   m_value->setLabelsVisible(false);
 }
 
-// The time axis's ticks at a round step (1, 2 or 5 times a power of ten) for the stretch in view, three to six
-// of them, with as many decimals as the step needs: the axis's own "nice numbers" widen the range to fit
-// their ticks (a 27 s walk opened as 0-40 s), and a fixed tick count puts them at 6, 11, 17 s.
-void GaitPhaseChart::followTicks(double from_s, double to_s) {
-  const std::vector<double> ticks = niceTicks(from_s, to_s, 6);
-  const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : std::max(1e-3, to_s - from_s);
-  m_time->setTickInterval(step);
-  const int decimals = std::clamp(static_cast<int>(std::ceil(-std::log10(step) - 1e-9)), 0, 3);
-  m_time->setLabelFormat(QStringLiteral("%.") + QString::number(decimals) + QStringLiteral("f"));
-}
-
 // The visible stretch of the pitch rate from the full signal: an hour zoomed to a stride shows every sample.
 void GaitPhaseChart::redraw(double from_s, double to_s) {
-  followTicks(from_s, to_s);
+  followRoundTicks(m_time, from_s, to_s);
   if (m_t.empty()) return;
   const auto [first, last] = visibleSamples(m_t, from_s, to_s);
   QList<QPointF> points;

@@ -50,7 +50,6 @@ class GaitPhaseChart : public QChartView {
   // half-width pane.
   void fitLegend();
   void redraw(double from_s, double to_s);
-  void followTicks(double from_s, double to_s);
   void setSignal(std::vector<double> time_s, std::vector<double> values);
   void nameSeries(bool foot, bool sides);
   void showEvents(std::size_t series, bool shown);

@@ -89,19 +89,17 @@ ReviewPage::ReviewPage(QWidget* parent) : QWidget(parent) {
   auto* cycles = new QSplitter(Qt::Horizontal);
   cycles->addWidget(m_pitchCycle);
   cycles->addWidget(m_rateCycle);
+  // Each time plot with a scroll bar under it, shown while part of the recording is out of view.
   auto* signalPanel = new QSplitter(Qt::Vertical);
-  signalPanel->addWidget(m_gyroChart);
-  signalPanel->addWidget(m_accChart);
-  auto* phaseWithScroll = new QWidget;
-  auto* phaseLayout = new QVBoxLayout(phaseWithScroll);
-  phaseLayout->setContentsMargins(0, 0, 0, 0);
-  phaseLayout->setSpacing(0);
-  phaseLayout->addWidget(m_phase, 1);
+  for (SignalChart* chart : {m_gyroChart, m_accChart}) {
+    auto* bar = new TimeScrollBar(chart->timeAxis());
+    connect(chart, &SignalChart::extentChanged, bar, &TimeScrollBar::setExtent);
+    signalPanel->addWidget(withScrollBarBelow(chart, bar));
+  }
   m_phaseScroll = new TimeScrollBar(m_phase->timeAxis());
-  phaseLayout->addWidget(m_phaseScroll);
   connect(m_phase, &GaitPhaseChart::extentChanged, m_phaseScroll, &TimeScrollBar::setExtent);
   auto* phases = new QSplitter(Qt::Vertical);
-  phases->addWidget(phaseWithScroll);
+  phases->addWidget(withScrollBarBelow(m_phase, m_phaseScroll));
   phases->addWidget(cycles);
   m_cycles = cycles;
   m_tabs = new QTabWidget;
@@ -493,13 +491,17 @@ void ReviewPage::markEventsInSignals(const QString& contactName, const std::vect
   m_accChart->setEvents(marks);
 }
 
-// A segment's stride in the signals it came from: the stride with half a second either side.
+// A stride in the signals it came from: the stride with half a second either side (both times from the
+// first sample, as the signals').
+void ReviewPage::zoomSignalsTo(double start_s, double end_s) {
+  m_gyroChart->zoomTo(start_s - 0.5, end_s + 0.5);
+  m_accChart->zoomTo(start_s - 0.5, end_s + 0.5);
+}
+
 void ReviewPage::showSegmentStride(std::size_t stride) {
   if (!m_segment || stride >= m_segment->strides.size()) return;
   const SegmentStride& s = m_segment->strides[stride];
-  const double from = s.start_s - 0.5, to = s.end_s + 0.5;  // both from the first sample
-  m_gyroChart->zoomTo(from, to);
-  m_accChart->zoomTo(from, to);
+  zoomSignalsTo(s.start_s, s.end_s);
   m_phase->highlightStride(stride);
   m_trend->highlightStride(stride);
 }
@@ -1076,6 +1078,7 @@ void ReviewPage::selectStride(std::optional<std::size_t> stride) {
   const StrideResult& s = a.strides[*stride];
   const auto& t = a.navigation.time_s;
   m_pathView->highlight(std::make_pair(nearestSample(t, s.start_s), nearestSample(t, s.end_s)));
+  zoomSignalsTo(s.start_s, s.end_s);
   // Keep the table's current row on this stride (the proxy may sort it anywhere).
   const QModelIndex row = m_proxy->mapFromSource(m_model->index(static_cast<int>(*stride), 0));
   if (m_table->currentIndex().row() != row.row()) {

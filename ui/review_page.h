@@ -180,6 +180,7 @@ class ReviewPage : public QWidget {
   // The analysis refused the recording: the reason where the results would be, the raw signals in view,
   // and nothing offered that needs strides.
   void showNoAnalysis(const std::string& reason);
+  void zoomSignalsTo(double start_s, double end_s);
   void showSegmentStride(std::size_t stride);
 
   ReviewSession* m_session = nullptr;

@@ -8,6 +8,7 @@
 #include <algorithm>
 
 #include "estimation/decimation.h"
+#include "time_axis_ticks.h"
 
 namespace passo {
 
@@ -20,6 +21,14 @@ SignalChart::SignalChart(QWidget* parent) : QChartView(parent) {
   setRubberBand(QChartView::HorizontalRubberBand);
   chart()->legend()->setAlignment(Qt::AlignTop);
   setMinimumHeight(220);
+  // One pair of axes for every signal shown, so that a TimeScrollBar stays bound to the time axis.
+  m_timeAxis = new QValueAxis;
+  m_timeAxis->setTitleText(tr("Time (s)"));
+  m_valueAxis = new QValueAxis;
+  chart()->addAxis(m_timeAxis, Qt::AlignBottom);
+  chart()->addAxis(m_valueAxis, Qt::AlignLeft);
+  // A zoom (rubber band, zoomTo, a scroll) redraws the visible stretch from the full signal.
+  connect(m_timeAxis, &QValueAxis::rangeChanged, this, &SignalChart::redraw);
 }
 
 void SignalChart::clear() {
@@ -28,13 +37,13 @@ void SignalChart::clear() {
   m_events.clear();
   m_time.clear();
   for (auto& c : m_channels) c.clear();
+  emit extentChanged(0, 0);
 }
 
 void SignalChart::setSignal(const std::vector<double>& time_s, const std::vector<Eigen::Vector3d>& values,
                             const QString& title, const QString& unit) {
   QChart* c = chart();
   clear();
-  for (QAbstractAxis* axis : c->axes()) c->removeAxis(axis);
   c->setTitle(title);
   m_time = time_s;
   double lo = 0;
@@ -50,12 +59,8 @@ void SignalChart::setSignal(const std::vector<double>& time_s, const std::vector
     }
   }
 
-  m_timeAxis = new QValueAxis;
-  m_timeAxis->setTitleText(tr("Time (s)"));
-  auto* valueAxis = m_valueAxis = new QValueAxis;
+  QValueAxis* valueAxis = m_valueAxis;
   valueAxis->setTitleText(unit);
-  c->addAxis(m_timeAxis, Qt::AlignBottom);
-  c->addAxis(valueAxis, Qt::AlignLeft);
   const std::array<QString, 3> names{QStringLiteral("x"), QStringLiteral("y"), QStringLiteral("z")};
   const std::array<QColor, 3> colours{QColor(0xd6, 0x27, 0x28), QColor(0x2c, 0xa0, 0x2c), QColor(0x1f, 0x77, 0xb4)};
   for (std::size_t axis = 0; axis < 3; ++axis) {
@@ -70,15 +75,17 @@ void SignalChart::setSignal(const std::vector<double>& time_s, const std::vector
   const double margin = 0.05 * std::max(1e-9, hi - lo);
   valueAxis->setRange(lo - margin, hi + margin);
   valueAxis->applyNiceNumbers();
+  valueAxis->setLabelFormat(QString::fromLatin1(
+      labelFormatForStep((valueAxis->max() - valueAxis->min()) / std::max(1, valueAxis->tickCount() - 1))));
   if (!m_time.empty()) {
     m_timeAxis->setRange(m_time.front(), m_time.back());
+    emit extentChanged(m_time.front(), m_time.back());
     redraw(m_time.front(), m_time.back());
   }
-  // A zoom (rubber band, zoomTo) redraws the visible stretch from the full signal.
-  connect(m_timeAxis, &QValueAxis::rangeChanged, this, &SignalChart::redraw);
 }
 
 void SignalChart::redraw(double from_s, double to_s) {
+  followRoundTicks(m_timeAxis, from_s, to_s);
   if (m_time.empty() || !m_series[0]) return;
   const auto [first, last] = visibleSamples(m_time, from_s, to_s);
   for (std::size_t axis = 0; axis < 3; ++axis) {
@@ -96,7 +103,7 @@ void SignalChart::setEvents(const std::vector<EventMarks>& kinds) {
     delete old;
   }
   m_events.clear();
-  if (!m_timeAxis || !m_valueAxis) return;
+  if (m_time.empty()) return;
   const double top = m_valueAxis->max();  // on the edge, where they never hide the signal's peaks
   for (const EventMarks& kind : kinds) {
     auto* series = new QScatterSeries;
@@ -120,11 +127,11 @@ int SignalChart::eventMarkerCount() const {
 }
 
 std::pair<double, double> SignalChart::visibleRange_s() const {
-  return m_timeAxis ? std::pair{m_timeAxis->min(), m_timeAxis->max()} : std::pair{0.0, 0.0};
+  return m_time.empty() ? std::pair{0.0, 0.0} : std::pair{m_timeAxis->min(), m_timeAxis->max()};
 }
 
 void SignalChart::zoomTo(double from_s, double to_s) {
-  if (m_timeAxis) m_timeAxis->setRange(from_s, to_s);
+  m_timeAxis->setRange(from_s, to_s);
 }
 
 int SignalChart::seriesPointCount() const {

@@ -17,7 +17,7 @@ namespace passo {
 
 // A three-axis signal over time (x, y, z in three colours), min/max-decimated to the visible time range
 // so that an hour stays fluid and a zoom shows every sample. Rubber-band zoom with the mouse; right click
-// zooms out.
+// zooms out; a TimeScrollBar on timeAxis() pans a zoom along the recording.
 class SignalChart : public QChartView {
   Q_OBJECT
 
@@ -39,6 +39,11 @@ class SignalChart : public QChartView {
   void zoomTo(double from_s, double to_s);
   [[nodiscard]] int seriesPointCount() const;
   [[nodiscard]] std::pair<double, double> visibleRange_s() const;  // the time axis's, {0, 0} when empty
+  [[nodiscard]] QValueAxis* timeAxis() const { return m_timeAxis; }
+
+ signals:
+  // The time span of the signal set (nothing: from = to).
+  void extentChanged(double from_s, double to_s);
 
  private:
   void redraw(double from_s, double to_s);

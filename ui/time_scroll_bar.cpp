@@ -1,5 +1,6 @@
 #include "time_scroll_bar.h"
 
+#include <QVBoxLayout>
 #include <QValueAxis>
 
 #include <algorithm>
@@ -47,6 +48,16 @@ void TimeScrollBar::pan(int value_ms) {
   const double span = m_axis->max() - m_axis->min();
   const double from = m_from_s + value_ms / 1000.0;
   m_axis->setRange(from, from + span);
+}
+
+QWidget* withScrollBarBelow(QWidget* chart, TimeScrollBar* bar) {
+  auto* box = new QWidget;
+  auto* layout = new QVBoxLayout(box);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->setSpacing(0);
+  layout->addWidget(chart, 1);
+  layout->addWidget(bar);
+  return box;
 }
 
 }  // namespace passo

@@ -28,4 +28,7 @@ class TimeScrollBar : public QScrollBar {
   bool m_following = false;  // the bar is being set from the axis: its valueChanged is not a pan
 };
 
+// A chart with `bar` under it, as one widget for a splitter or a tab.
+QWidget* withScrollBarBelow(QWidget* chart, TimeScrollBar* bar);
+
 }  // namespace passo

@@ -23,6 +23,7 @@
 #include "recording_page.h"
 #include "review_page.h"
 #include "signal_chart.h"
+#include "time_scroll_bar.h"
 #include "translations.h"
 #include "workflow.h"
 #include "workspace_location.h"
@@ -204,6 +205,9 @@ class MainWindowTest : public QObject {
 
   void chartDecimatesLongSignals() {
     SignalChart chart;
+    QWidget host;
+    TimeScrollBar bar(chart.timeAxis(), &host);
+    connect(&chart, &SignalChart::extentChanged, &bar, &TimeScrollBar::setExtent);
     std::vector<double> t(720000);
     std::vector<Eigen::Vector3d> v(t.size());
     for (std::size_t i = 0; i < t.size(); ++i) {
@@ -214,10 +218,20 @@ class MainWindowTest : public QObject {
     QVERIFY(chart.seriesPointCount() > 3 * 1000);
     QVERIFY(chart.seriesPointCount() <= 3 * 3000);
     // Zoomed to 5 s of the hour: every sample of the stretch (1000 and the two neighbours).
+    QVERIFY(bar.isHidden());  // the hour seen whole
     chart.zoomTo(100.0, 105.0);
     QCOMPARE(chart.seriesPointCount(), 3 * 1003);
+    // The scroll bar pans the 5 s along the hour, down to its last sample.
+    QVERIFY(!bar.isHidden());
+    QCOMPARE(bar.value(), 100000);
+    QCOMPARE(bar.pageStep(), 5000);
+    bar.setValue(bar.maximum());
+    const auto [from, to] = chart.visibleRange_s();
+    QVERIFY(std::abs(to - t.back()) < 0.001 && std::abs(to - from - 5) < 0.001);
+    QCOMPARE(chart.seriesPointCount(), 3 * 1002);  // the last sample has no neighbour after it
     chart.zoomTo(0.0, 3600.0);
     QVERIFY(chart.seriesPointCount() <= 3 * 3000);
+    QVERIFY(bar.isHidden());
   }
 
  private:

@@ -297,6 +297,11 @@ class ReviewTest : public QObject {
     QVERIFY(std::abs(bar->pageStep() / 1000.0 - (to - from)) < 0.01);
     QCOMPARE(time->tickInterval(), 0.5);  // a stride's few seconds: half seconds, one decimal
     QCOMPARE(time->labelFormat(), QStringLiteral("%.1f"));
+    // The raw signals zoom to it too, with a scroll bar of their own.
+    const auto* signalBar = page.gyroChart()->parentWidget()->findChild<TimeScrollBar*>();
+    QVERIFY(signalBar && !signalBar->isHidden());
+    QVERIFY(std::abs(signalBar->pageStep() / 1000.0 -
+                     (page.gyroChart()->visibleRange_s().second - page.gyroChart()->visibleRange_s().first)) < 0.01);
 
     // A walk of 20 strides opens at all of them, without the standing before and after (a scroll away).
     QVERIFY(page.openRecording(m_walk, &error));
