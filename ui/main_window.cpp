@@ -13,6 +13,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QRegularExpression>
+#include <QScreen>
 #include <QStackedWidget>
 #include <QStatusBar>
 #include <QVBoxLayout>
@@ -43,7 +44,12 @@ namespace passo {
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setWindowTitle(tr("Passo — gait assessment"));
-  resize(1400, 860);
+  // 1400 x 860 where the screen has room; on a laptop's 1366 x 768 the window had run off the screen's
+  // bottom and right edges: there it takes what the screen offers, less a title bar and frame (the
+  // window's smallest, 884 x 664, fits it with a taskbar).
+  const QSize preferred(1400, 860);
+  const QScreen* screen = QGuiApplication::primaryScreen();
+  resize(screen ? preferred.boundedTo(screen->availableGeometry().size() - QSize(16, 40)) : preferred);
 
   m_steps = new QListWidget;
   m_steps->setObjectName(QStringLiteral("workflowList"));

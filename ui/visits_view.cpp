@@ -117,8 +117,9 @@ VisitsView::VisitsView(QWidget* parent) : QWidget(parent) {
   split->setStretchFactor(1, 2);
   split->setStretchFactor(2, 1);
   split->setSizes({400, 260, 160});  // in proportion: the table scrolls, the plots need the height
-  m_chart->setMinimumHeight(260);
-  m_symmetryChart->setMinimumHeight(220);
+  // Small enough for Review to fit a 1366 x 768 laptop's screen (at 260 and 220 this tab set its height).
+  m_chart->setMinimumHeight(200);
+  m_symmetryChart->setMinimumHeight(170);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(split);

@@ -4,6 +4,7 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QListWidget>
+#include <QScreen>
 #include <QSettings>
 #include <QStackedWidget>
 #include <QStandardPaths>
@@ -52,6 +53,18 @@ class MainWindowTest : public QObject {
     QCOMPARE(steps->item(4)->text(), QStringLiteral("Report"));
     steps->setCurrentRow(3);
     QCOMPARE(window.findChild<QStackedWidget*>()->currentIndex(), 3);
+  }
+
+  // A clinic's laptop, 1366 x 768 with a taskbar and a title bar, holds the whole window: its smallest size
+  // fits (it was 884 x 712, Review's Visits tab setting the height), and the window opens within the screen.
+  void theWindowFitsALaptopScreen() {
+    MainWindow window;
+    const QSize smallest = window.minimumSizeHint();
+    QVERIFY2(smallest.width() <= 1366 && smallest.height() <= 768 - 40 - 30,
+             qPrintable(QStringLiteral("%1 x %2").arg(smallest.width()).arg(smallest.height())));
+    const QSize screen = QGuiApplication::primaryScreen()->availableGeometry().size();
+    QVERIFY(window.width() <= std::max(screen.width(), smallest.width()));
+    QVERIFY(window.height() <= std::max(screen.height(), smallest.height()));
   }
 
   // File > Export patient and Import patient: the patient of one clinic's workspace, with their session,
