@@ -7,6 +7,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
 add_subdirectory(report)
 
 set(PASSO_UI_SOURCES
+  axis_ticks.cpp axis_ticks.h
   app_settings.cpp app_settings.h
   audit_log_view.cpp audit_log_view.h
   calibration_page.cpp calibration_page.h
@@ -30,7 +31,6 @@ set(PASSO_UI_SOURCES
   stride_table_model.cpp stride_table_model.h
   stride_table_view.cpp stride_table_view.h
   stride_trend_chart.cpp stride_trend_chart.h
-  time_axis_ticks.cpp time_axis_ticks.h
   time_scroll_bar.cpp time_scroll_bar.h
   visits_view.cpp visits_view.h
   vtk_view.cpp vtk_view.h

@@ -11,10 +11,10 @@
 #include <algorithm>
 #include <numbers>
 
+#include "axis_ticks.h"
 #include "chart_text_fit.h"
 #include "estimation/decimation.h"
 #include "event_colours.h"
-#include "time_axis_ticks.h"
 
 namespace passo {
 

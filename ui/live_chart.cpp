@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <vector>
 
+#include "axis_ticks.h"
 #include "estimation/decimation.h"
 
 namespace passo {
@@ -29,6 +30,8 @@ LiveChart::LiveChart(const QString& title, const QString& unit, double range, QW
   m_value = new QValueAxis;
   m_value->setTitleText(unit);
   m_value->setRange(-range, range);
+  followRoundTicks(m_time, 0, kWindowS);
+  followRoundTicks(m_value, -range, range);
   chart()->addAxis(m_time, Qt::AlignBottom);
   chart()->addAxis(m_value, Qt::AlignLeft);
   const std::array<QColor, 3> colours{QColor(0xd6, 0x27, 0x28), QColor(0x2c, 0xa0, 0x2c), QColor(0x1f, 0x77, 0xb4)};
@@ -71,7 +74,9 @@ bool LiveChart::redraw() {
   }
   const double end = m_samples.back().first;
   m_time->setRange(std::max(0.0, end - kWindowS), std::max(kWindowS, end));
-  m_value->setRange(-peak, peak);  // grows for a stronger signal, never jitters smaller
+  m_value->setRange(-peak, peak);                          // grows for a stronger signal, never jitters smaller
+  followRoundTicks(m_time, m_time->min(), m_time->max());  // whole seconds that scroll with the signal
+  followRoundTicks(m_value, -peak, peak);
   m_range = peak;
   return true;
 }

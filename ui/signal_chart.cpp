@@ -7,8 +7,8 @@
 
 #include <algorithm>
 
+#include "axis_ticks.h"
 #include "estimation/decimation.h"
-#include "time_axis_ticks.h"
 
 namespace passo {
 

@@ -1,4 +1,4 @@
-#include "time_axis_ticks.h"
+#include "axis_ticks.h"
 
 #include <QValueAxis>
 
