@@ -18,7 +18,7 @@ const char* labelFormatForStep(double step) {
 }
 
 void followRoundTicks(QValueAxis* axis, double from, double to) {
-  const std::vector<double> ticks = niceTicks(from, to, 6);
+  const std::vector<double> ticks = niceTicks(from, to, 8);
   const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : std::max(1e-3, to - from);
   axis->setTickType(QValueAxis::TicksDynamic);
   axis->setTickAnchor(0);

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 
+#include "axis_ticks.h"
 #include "report_labels.h"
 
 namespace passo {
@@ -97,6 +98,8 @@ void StrideTrendChart::plot() {
   for (QAbstractAxis* axis : c->axes()) c->removeAxis(axis);
   auto* x = new QValueAxis;
   x->setTitleText(tr("Time (s)"));
+  // Round seconds on the ticks, a rubber-band zoom's too.
+  connect(x, &QValueAxis::rangeChanged, x, [x](double from, double to) { followRoundTicks(x, from, to); });
   auto* y = new QValueAxis;
   y->setTitleText(tr("m, m/s, s"));
   c->addAxis(x, Qt::AlignBottom);
@@ -146,6 +149,7 @@ void StrideTrendChart::plot() {
     x->setRange(first - 1, last + 1);
   }
   y->setRange(0, hi * 1.1);
+  followRoundTicks(y, 0, hi * 1.1);
   for (QLegendMarker* m : c->legend()->markers(m_selected)) m->setVisible(false);
 }
 

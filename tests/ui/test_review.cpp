@@ -278,7 +278,7 @@ class ReviewTest : public QObject {
     QVERIFY(from < strides[0].end_s - 0.5 && to >= strides[11].end_s);
     QVERIFY2(to < strides[20].end_s, qPrintable(QString::number(to)));  // a dozen or so, not the walk
     QValueAxis* time = page.phaseChart()->timeAxis();
-    QCOMPARE(time->tickInterval(), 5.0);  // round seconds (the axis's own tick count had put them at 6, 11, 17)
+    QCOMPARE(time->tickInterval(), 2.0);  // round seconds (the axis's own tick count had put them at 6, 11, 17)
     QCOMPARE(time->labelFormat(), QStringLiteral("%.0f"));
     TimeScrollBar* bar = page.phaseScrollBar();
     QVERIFY(!bar->isHidden());
