@@ -262,7 +262,8 @@ class RecordingTest : public QObject {
       if (step && item.key == step->key) continue;
       if (doubleSupport && item.key == doubleSupport->key) continue;
       QVERIFY2(std::abs(item.indexPct) < 3,
-               qPrintable(QString::fromStdString(item.key) + QStringLiteral(" SI ") + QString::number(item.indexPct)));
+               qPrintable(QString::fromStdString(item.key) + QStringLiteral(" SI ") + QString::number(item.indexPct) +
+                          QStringLiteral(": ") + window.reviewPage()->summaryText()));
     }
     QVERIFY2(step && doubleSupport, qPrintable(window.reviewPage()->summaryText()));
     // The devices' start, milliseconds apart on the host, is 4 times as far apart in the walk (the simulator
