@@ -34,6 +34,14 @@
     </message>
     <message numerus="yes">
         <location filename="../ui/report/core_text.cpp" line="38"/>
+        <source>%n stride(s) lost samples for over %1 s in the swing: left out of the summary (their lengths are off by centimetres)</source>
+        <translation>
+            <numerusform>%n Doppelschritt hat in der Schwungphase über %1 s Messwerte verloren: nicht in der Zusammenfassung (seine Länge weicht um Zentimeter ab)</numerusform>
+            <numerusform>%n Doppelschritte haben in der Schwungphase über %1 s Messwerte verloren: nicht in der Zusammenfassung (ihre Länge weicht um Zentimeter ab)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../ui/report/core_text.cpp" line="43"/>
         <source>%n short hole(s) in the recording (under %1 s: lost samples) bridged</source>
         <translation>
             <numerusform>%n kurze Lücke in der Aufnahme (unter %1 s: verlorene Messwerte) überbrückt</numerusform>
@@ -41,17 +49,17 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="40"/>
+        <location filename="../ui/report/core_text.cpp" line="45"/>
         <source>gap of %1 s at %2 s: walking bouts end there</source>
         <translation>Lücke von %1 s bei %2 s: dort enden die Gehabschnitte</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="42"/>
+        <location filename="../ui/report/core_text.cpp" line="47"/>
         <source>the accelerometer reads %1 g at rest, not 1 g: its calibration is off (stride lengths may be off by as much): calibrate the unit</source>
         <translation>der Beschleunigungssensor misst in Ruhe %1 g, nicht 1 g: seine Kalibrierung stimmt nicht (die Doppelschrittlängen können um ebenso viel abweichen): kalibrieren Sie die Einheit</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="47"/>
+        <location filename="../ui/report/core_text.cpp" line="52"/>
         <source>%n stride(s) with a sensor axis at its limit (saturated): left out of the summary; this walk needs a sensor with a wider range</source>
         <translation>
             <numerusform>%n Doppelschritt mit einer Sensorachse an ihrer Grenze (gesättigt): nicht in der Zusammenfassung; dieser Gang braucht einen Sensor mit größerem Messbereich</numerusform>
@@ -59,57 +67,57 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="52"/>
+        <location filename="../ui/report/core_text.cpp" line="57"/>
         <source>no stride qualifies for the summary (all are partial, turns or low quality)</source>
         <translation>kein Doppelschritt kommt für die Zusammenfassung in Frage (alle unvollständig, Kurven oder geringe Qualität)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="55"/>
+        <location filename="../ui/report/core_text.cpp" line="60"/>
         <source>the magnetometer has no calibration (its nominal gain only, no hard- and soft-iron correction): heading from the gyro only; calibrate it (the magnetometer rotation) to have the heading from it</source>
         <translation>das Magnetometer ist nicht kalibriert (nur seine Nennverstärkung, keine Hart- und Weicheisenkorrektur): Gehrichtung nur aus dem Gyroskop; kalibrieren Sie es (die Magnetometer-Drehung), um die Gehrichtung daraus zu erhalten</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="61"/>
+        <location filename="../ui/report/core_text.cpp" line="66"/>
         <source>the magnetic field was disturbed at most stances: heading from the gyro only</source>
         <translation>das Magnetfeld war in den meisten Standphasen gestört: Gehrichtung nur aus dem Gyroskop</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="64"/>
+        <location filename="../ui/report/core_text.cpp" line="69"/>
         <source>stride length from the general constant K = 1, not validated for a shank alone (13 % long on the simulated leg): fit the patient&apos;s K on a walk of known distance, or add the thigh sensor</source>
         <translation>Doppelschrittlänge aus der allgemeinen Konstante K = 1, für den Unterschenkel allein nicht validiert (13 % zu lang am simulierten Bein): bestimmen Sie das K des Patienten an einem Gang bekannter Länge, oder fügen Sie den Oberschenkelsensor hinzu</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="69"/>
+        <location filename="../ui/report/core_text.cpp" line="74"/>
         <source>no stride length: the pendulum model needs the leg length (or the body height)</source>
         <translation>keine Doppelschrittlänge: das Pendelmodell braucht die Beinlänge (oder die Körpergröße)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="72"/>
+        <location filename="../ui/report/core_text.cpp" line="77"/>
         <source>the sensor stands still for %1 % of each gait cycle, as a foot does through its foot-flat, where a shank turns through its stance: is the sensor on the foot (analyse it as foot_%2)?</source>
         <translation>der Sensor steht %1 % jedes Gangzyklus still, wie ein Fuß mit voller Sohle am Boden, wo sich ein Unterschenkel durch seine Standphase dreht: ist der Sensor am Fuß (analysieren Sie ihn als foot_%2)?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="77"/>
+        <location filename="../ui/report/core_text.cpp" line="82"/>
         <source>the sensor stands still for %1 % of each gait cycle, as a foot does through its foot-flat, where a thigh turns through its stance: is the sensor on the foot (analyse it as foot_%2)?</source>
         <translation>der Sensor steht %1 % jedes Gangzyklus still, wie ein Fuß mit voller Sohle am Boden, wo sich ein Oberschenkel durch seine Standphase dreht: ist der Sensor am Fuß (analysieren Sie ihn als foot_%2)?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="82"/>
+        <location filename="../ui/report/core_text.cpp" line="87"/>
         <source>no stride length: the inverted pendulum needs the sensor&apos;s height (leg length)</source>
         <translation>keine Doppelschrittlänge: das inverse Pendel braucht die Höhe des Sensors (Beinlänge)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="85"/>
+        <location filename="../ui/report/core_text.cpp" line="90"/>
         <source>no stride length: the peak-to-peak model needs the person&apos;s constant K</source>
         <translation>keine Doppelschrittlänge: das Spitze-Spitze-Modell braucht die Konstante K der Person</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="87"/>
+        <location filename="../ui/report/core_text.cpp" line="92"/>
         <source>%1:%2: the last line is incomplete (file cut off?) and was ignored</source>
         <translation>%1:%2: die letzte Zeile ist unvollständig (Datei abgeschnitten?) und wurde ignoriert</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="89"/>
+        <location filename="../ui/report/core_text.cpp" line="94"/>
         <source>%n sample(s) of &apos;%1&apos; with empty or NaN cells left out (lost samples: holes in the timing)</source>
         <translation>
             <numerusform>%n Messwert von &apos;%1&apos; mit leeren oder NaN-Zellen ausgelassen (verlorene Messwerte: Lücken in der Zeitbasis)</numerusform>
@@ -117,147 +125,147 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="95"/>
+        <location filename="../ui/report/core_text.cpp" line="100"/>
         <source>the gyroscope reads up to %1 deg/s, beyond what any gyroscope measures (4000 deg/s): are its units right (deg/s written as rad/s)?</source>
         <translation>das Gyroskop misst bis zu %1 deg/s, mehr als jedes Gyroskop misst (4000 deg/s): stimmen seine Einheiten (deg/s als rad/s geschrieben)?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="100"/>
+        <location filename="../ui/report/core_text.cpp" line="105"/>
         <source>the header declares %1 Hz but the timestamps are %2 s apart (%3 Hz): is time_s in milliseconds or microseconds?</source>
         <translation>der Kopf gibt %1 Hz an, aber die Zeitstempel liegen %2 s auseinander (%3 Hz): ist time_s in Millisekunden oder Mikrosekunden?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="105"/>
+        <location filename="../ui/report/core_text.cpp" line="110"/>
         <source>the header declares %1 Hz but the timestamps are %2 s apart (%3 Hz): is the header&apos;s sample rate right?</source>
         <translation>der Kopf gibt %1 Hz an, aber die Zeitstempel liegen %2 s auseinander (%3 Hz): stimmt die Abtastrate im Kopf?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="111"/>
+        <location filename="../ui/report/core_text.cpp" line="116"/>
         <source>the samples are %1 s apart (%2 Hz): gait analysis needs 10 Hz at least (is time_s in milliseconds or microseconds?)</source>
         <translation>die Messwerte liegen %1 s auseinander (%2 Hz): die Ganganalyse braucht mindestens 10 Hz (ist time_s in Millisekunden oder Mikrosekunden?)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="116"/>
+        <location filename="../ui/report/core_text.cpp" line="121"/>
         <source>the recording is too short to analyse: %1 s (at least %2 s)</source>
         <translation>die Aufnahme ist zu kurz für eine Analyse: %1 s (mindestens %2 s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="118"/>
+        <location filename="../ui/report/core_text.cpp" line="123"/>
         <source>too short to analyse: %1 s (at least 3 s of walking)</source>
         <translation>zu kurz für eine Analyse: %1 s (mindestens 3 s Gehen)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="120"/>
+        <location filename="../ui/report/core_text.cpp" line="125"/>
         <source>no walking found: the foot never left the ground (only standing?)</source>
         <translation>kein Gehen gefunden: der Fuß hat den Boden nie verlassen (nur Stehen?)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="122"/>
+        <location filename="../ui/report/core_text.cpp" line="127"/>
         <source>no walking found: the foot never left the ground, and the gyroscope never turns faster than %1 deg/s while the accelerometer shows movement: are its units right (rad/s written as deg/s)?</source>
         <translation>kein Gehen gefunden: der Fuß hat den Boden nie verlassen, und das Gyroskop dreht nie schneller als %1 deg/s, während der Beschleunigungssensor Bewegung zeigt: stimmen seine Einheiten (rad/s als deg/s geschrieben)?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="127"/>
+        <location filename="../ui/report/core_text.cpp" line="132"/>
         <source>the sensor stands still for only %1 % of each gait cycle, where a foot stands still through its foot-flat (20-30 %): is the sensor on the thigh or the shank (analyse it with that placement), or has this gait no foot-flat to measure strides from?</source>
         <translation>der Sensor steht nur %1 % jedes Gangzyklus still, wo ein Fuß mit voller Sohle am Boden stillsteht (20-30 %): ist der Sensor am Ober- oder Unterschenkel (analysieren Sie ihn mit dieser Position), oder hat dieser Gang keine Phase mit voller Sohle, aus der sich Doppelschritte messen lassen?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="134"/>
+        <location filename="../ui/report/core_text.cpp" line="139"/>
         <source>no valid stride: a sensor axis was at its limit (saturated) in %1 of %2 swings, so they cannot be tracked: this walk needs a sensor with a wider range</source>
         <translation>kein gültiger Doppelschritt: eine Sensorachse war in %1 von %2 Schwungphasen an ihrer Grenze (gesättigt), die sich daher nicht verfolgen lassen: dieser Gang braucht einen Sensor mit größerem Messbereich</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="139"/>
+        <location filename="../ui/report/core_text.cpp" line="144"/>
         <source>no valid stride found in %1 stance-to-stance movements: is the sensor on a foot, and did the patient walk?</source>
         <translation>kein gültiger Doppelschritt in %1 Bewegungen von Standphase zu Standphase gefunden: ist der Sensor an einem Fuß, und ist der Patient gegangen?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="144"/>
+        <location filename="../ui/report/core_text.cpp" line="149"/>
         <source>no valid stride found in %1 stance-to-stance movements, and the gyroscope never turns faster than %2 deg/s while the accelerometer shows movement: are its units right (rad/s written as deg/s)?</source>
         <translation>kein gültiger Doppelschritt in %1 Bewegungen von Standphase zu Standphase gefunden, und das Gyroskop dreht nie schneller als %2 deg/s, während der Beschleunigungssensor Bewegung zeigt: stimmen seine Einheiten (rad/s als deg/s geschrieben)?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="150"/>
+        <location filename="../ui/report/core_text.cpp" line="155"/>
         <source>the movements between the still moments do not rotate about one axis as a foot&apos;s swings do (%1 % about the main axis): is the sensor on a foot?</source>
         <translation>die Bewegungen zwischen den Ruhemomenten drehen sich nicht um eine Achse wie die Schwungphasen eines Fußes (%1 % um die Hauptachse): ist der Sensor an einem Fuß?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="155"/>
+        <location filename="../ui/report/core_text.cpp" line="160"/>
         <source>the foot never stands still: the gyroscope never reads under %1 deg/s, where a sensor at rest reads about 0: are the columns right (the accelerometer&apos;s in the gyroscope&apos;s?), or its bias?</source>
         <translation>der Fuß steht nie still: das Gyroskop misst nie unter %1 deg/s, wo ein ruhender Sensor etwa 0 misst: stimmen die Spalten (die des Beschleunigungssensors in denen des Gyroskops?), oder sein Offset?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="160"/>
+        <location filename="../ui/report/core_text.cpp" line="165"/>
         <source>the foot never stands still: no zero-velocity period (is the sensor on a foot?)</source>
         <translation>der Fuß steht nie still: keine Phase ohne Geschwindigkeit (ist der Sensor an einem Fuß?)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="163"/>
+        <location filename="../ui/report/core_text.cpp" line="168"/>
         <source>the accelerometer reads %1 g (%2 m/s^2) while the gyroscope shows the sensor at rest, where it must read 1 g: are the recording&apos;s units or its calibration right?</source>
         <translation>der Beschleunigungssensor misst %1 g (%2 m/s^2), während das Gyroskop den Sensor in Ruhe zeigt, wo er 1 g messen muss: stimmen die Einheiten der Aufnahme oder ihre Kalibrierung?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="168"/>
+        <location filename="../ui/report/core_text.cpp" line="173"/>
         <source>does not move like a lower back: its angular rate reaches %1 deg/s (99th percentile; a trunk turns below %2 deg/s): is the sensor on a foot or a leg?</source>
         <translation>bewegt sich nicht wie ein unterer Rücken: seine Winkelgeschwindigkeit erreicht %1 deg/s (99. Perzentil; ein Rumpf dreht sich unter %2 deg/s): ist der Sensor an einem Fuß oder einem Bein?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="173"/>
+        <location filename="../ui/report/core_text.cpp" line="178"/>
         <source>no walking found: no %1 steps in a row (a lower-back sensor shows a loading peak at each heel strike)</source>
         <translation>kein Gehen gefunden: keine %1 Schritte in Folge (ein Sensor am unteren Rücken zeigt bei jedem Fersenkontakt eine Belastungsspitze)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="178"/>
+        <location filename="../ui/report/core_text.cpp" line="183"/>
         <source>does not move like a shank: %1 % of its rotation is about the vertical, as a trunk turns (a leg swings about a horizontal axis): is the sensor on the lower back?</source>
         <translation>bewegt sich nicht wie ein Unterschenkel: %1 % seiner Drehung ist um die Vertikale, wie ein Rumpf sich dreht (ein Bein schwingt um eine horizontale Achse): ist der Sensor am unteren Rücken?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="184"/>
+        <location filename="../ui/report/core_text.cpp" line="189"/>
         <source>does not move like a thigh: %1 % of its rotation is about the vertical, as a trunk turns (a leg swings about a horizontal axis): is the sensor on the lower back?</source>
         <translation>bewegt sich nicht wie ein Oberschenkel: %1 % seiner Drehung ist um die Vertikale, wie ein Rumpf sich dreht (ein Bein schwingt um eine horizontale Achse): ist der Sensor am unteren Rücken?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="190"/>
+        <location filename="../ui/report/core_text.cpp" line="195"/>
         <source>does not move like a shank: only %1 % of its rotation is about one axis (a leg&apos;s swing is): is the sensor on the leg?</source>
         <translation>bewegt sich nicht wie ein Unterschenkel: nur %1 % seiner Drehung ist um eine Achse (wie der Schwung eines Beins): ist der Sensor am Bein?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="195"/>
+        <location filename="../ui/report/core_text.cpp" line="200"/>
         <source>does not move like a thigh: only %1 % of its rotation is about one axis (a leg&apos;s swing is): is the sensor on the leg?</source>
         <translation>bewegt sich nicht wie ein Oberschenkel: nur %1 % seiner Drehung ist um eine Achse (wie der Schwung eines Beins): ist der Sensor am Bein?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="200"/>
+        <location filename="../ui/report/core_text.cpp" line="205"/>
         <source>no walking found: fewer than three swings in a row (a sensor on the shank shows one fast sagittal rotation at each swing)</source>
         <translation>kein Gehen gefunden: weniger als drei Schwungphasen in Folge (ein Sensor am Unterschenkel zeigt bei jedem Schwung eine schnelle sagittale Drehung)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="205"/>
+        <location filename="../ui/report/core_text.cpp" line="210"/>
         <source>no walking found: fewer than three swings in a row (a sensor on the thigh shows one fast sagittal rotation at each swing)</source>
         <translation>kein Gehen gefunden: weniger als drei Schwungphasen in Folge (ein Sensor am Oberschenkel zeigt bei jedem Schwung eine schnelle sagittale Drehung)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="211"/>
+        <location filename="../ui/report/core_text.cpp" line="216"/>
         <source>the pose at %1 s does not fit the calibration (|f| - g = %2 m/s^2): was the sensor still?</source>
         <translation>die Lage bei %1 s passt nicht zur Kalibrierung (|f| - g = %2 m/s^2): lag der Sensor still?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="215"/>
+        <location filename="../ui/report/core_text.cpp" line="220"/>
         <source>the gyro bias changed by %1 deg/s during the session: let the sensor warm up and calibrate again</source>
         <translation>der Nullpunkt des Gyroskops änderte sich während der Sitzung um %1 deg/s: lassen Sie den Sensor warm werden und kalibrieren Sie erneut</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="220"/>
+        <location filename="../ui/report/core_text.cpp" line="225"/>
         <source>turns were found about some axes only: gain left at the nominal value</source>
         <translation>Drehungen nur um einige Achsen gefunden: Verstärkung auf dem Nennwert belassen</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="222"/>
+        <location filename="../ui/report/core_text.cpp" line="227"/>
         <source>the magnetometer could not be aligned with the accelerometer (too few slow moments): headings may be off by the axes&apos; misalignment</source>
         <translation>das Magnetometer konnte nicht am Beschleunigungssensor ausgerichtet werden (zu wenige langsame Momente): die Richtungen können um die Fehlausrichtung der Achsen abweichen</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="227"/>
+        <location filename="../ui/report/core_text.cpp" line="232"/>
         <source>%n sample(s) were rejected as disturbed (most between %1 and %2 s): calibrate away from metal and electronics</source>
         <translation>
             <numerusform>%n Messwert wurde als gestört verworfen (meist zwischen %1 und %2 s): kalibrieren Sie entfernt von Metall und Elektronik</numerusform>
@@ -265,112 +273,112 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="232"/>
+        <location filename="../ui/report/core_text.cpp" line="237"/>
         <source>not enough static poses: no pose with the %1 axis along gravity, and fewer than %2 distinct poses for a free-hand calibration (looked at %3 s, found %4 static poses of at least %5 s)</source>
         <translation>zu wenige ruhende Lagen: keine Lage mit der Achse %1 entlang der Schwerkraft, und weniger als %2 verschiedene Lagen für eine Kalibrierung aus freier Hand (%3 s betrachtet, %4 ruhende Lagen von mindestens %5 s gefunden)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="237"/>
+        <location filename="../ui/report/core_text.cpp" line="242"/>
         <source>free-hand calibration needs at least 9 static poses, found %1</source>
         <translation>die Kalibrierung aus freier Hand braucht mindestens 9 ruhende Lagen, gefunden %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="239"/>
+        <location filename="../ui/report/core_text.cpp" line="244"/>
         <source>the gyro was never still long enough: %1 s of rest found in %2 s, at least %3 s needed</source>
         <translation>das Gyroskop lag nie lange genug still: %1 s Ruhe in %2 s gefunden, mindestens %3 s nötig</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="243"/>
+        <location filename="../ui/report/core_text.cpp" line="248"/>
         <source>the session has no magnetometer columns (mag_x, mag_y, mag_z)</source>
         <translation>die Sitzung hat keine Magnetometer-Spalten (mag_x, mag_y, mag_z)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="245"/>
+        <location filename="../ui/report/core_text.cpp" line="250"/>
         <source>too few magnetometer samples for a calibration: %1, at least %2 needed</source>
         <translation>zu wenige Magnetometer-Messwerte für eine Kalibrierung: %1, mindestens %2 nötig</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="247"/>
+        <location filename="../ui/report/core_text.cpp" line="252"/>
         <source>the rotation covered only %1 % of the sphere (at least %2 % needed, %3 samples over %4 s): turn the sensor through every orientation and calibrate again</source>
         <translation>die Drehung deckte nur %1 % der Kugel ab (mindestens %2 % nötig, %3 Messwerte über %4 s): drehen Sie den Sensor in jede Richtung und kalibrieren Sie erneut</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="253"/>
+        <location filename="../ui/report/core_text.cpp" line="258"/>
         <source>the rotation stayed mostly in one plane (%1 s looked at): tilt the sensor through every orientation, not only about one axis</source>
         <translation>die Drehung blieb meist in einer Ebene (%1 s betrachtet): kippen Sie den Sensor in jede Richtung, nicht nur um eine Achse</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="258"/>
+        <location filename="../ui/report/core_text.cpp" line="263"/>
         <source>the magnetometer never changed: no rotation in the session</source>
         <translation>das Magnetometer änderte sich nie: keine Drehung in der Sitzung</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="260"/>
+        <location filename="../ui/report/core_text.cpp" line="265"/>
         <source>the magnetometer samples do not lie on an ellipsoid</source>
         <translation>die Magnetometer-Messwerte liegen nicht auf einem Ellipsoid</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="262"/>
+        <location filename="../ui/report/core_text.cpp" line="267"/>
         <source>the moves between the poses do not turn the sensor about every axis (turn it over different edges between the poses)</source>
         <translation>die Bewegungen zwischen den Lagen drehen den Sensor nicht um jede Achse (kippen Sie ihn zwischen den Lagen über verschiedene Kanten)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="267"/>
+        <location filename="../ui/report/core_text.cpp" line="272"/>
         <source>the gyro&apos;s turns and the accelerometer&apos;s gravity disagree by %1 deg RMS over the %2 moves between the poses (at most %3): a pose not still, or an accelerometer calibrated from too few poses</source>
         <translation>die Drehungen des Gyroskops und die Schwerkraft des Beschleunigungssensors weichen um %1 deg RMS über die %2 Bewegungen zwischen den Lagen ab (höchstens %3): eine Lage nicht ruhig, oder ein Beschleunigungssensor aus zu wenigen Lagen kalibriert</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="273"/>
+        <location filename="../ui/report/core_text.cpp" line="278"/>
         <source>%1 moves between still poses turned the sensor by 20 deg or more; %2 are needed (six faces alone give five: add the edges)</source>
         <translation>%1 Bewegungen zwischen ruhenden Lagen drehten den Sensor um 20 deg oder mehr; %2 sind nötig (die sechs Flächen allein ergeben fünf: fügen Sie die Kanten hinzu)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="279"/>
+        <location filename="../ui/report/core_text.cpp" line="284"/>
         <source>sagittal angular rate: mid-swing peaks, contacts at the minima around them (Aminian et al. 2002; Salarian et al. 2004)</source>
         <translation>sagittale Winkelgeschwindigkeit: Spitzen in der Mitte der Schwungphase, Kontakte an den Minima um sie herum (Aminian et al. 2002; Salarian et al. 2004)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="284"/>
+        <location filename="../ui/report/core_text.cpp" line="289"/>
         <source>vertical acceleration loading peaks (Zijlstra and Hof 2003; McCamley et al. 2012)</source>
         <translation>Belastungsspitzen der vertikalen Beschleunigung (Zijlstra und Hof 2003; McCamley et al. 2012)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="286"/>
+        <location filename="../ui/report/core_text.cpp" line="291"/>
         <source>sagittal angular rate (rad/s)</source>
         <translation>sagittale Winkelgeschwindigkeit (rad/s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="287"/>
+        <location filename="../ui/report/core_text.cpp" line="292"/>
         <source>vertical acceleration (m/s^2)</source>
         <translation>vertikale Beschleunigung (m/s^2)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="289"/>
+        <location filename="../ui/report/core_text.cpp" line="294"/>
         <source>thigh pendulum (Miyazaki 1997), L = %1 m, K = %2</source>
         <translation>Oberschenkelpendel (Miyazaki 1997), L = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="291"/>
+        <location filename="../ui/report/core_text.cpp" line="296"/>
         <source>leg pendulum over stance from the shank&apos;s excursion, L = %1 m, K = %2</source>
         <translation>Beinpendel über die Standphase aus der Auslenkung des Unterschenkels, L = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="293"/>
+        <location filename="../ui/report/core_text.cpp" line="298"/>
         <source>thigh and shank double segment (Aminian et al. 2002), thigh %1 m, shank %2 m, K = %3</source>
         <translation>Doppelsegment Ober- und Unterschenkel (Aminian et al. 2002), Oberschenkel %1 m, Unterschenkel %2 m, K = %3</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="297"/>
+        <location filename="../ui/report/core_text.cpp" line="302"/>
         <source>inverted pendulum (Zijlstra and Hof 2003), l = %1 m, K = %2</source>
         <translation>inverses Pendel (Zijlstra und Hof 2003), l = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="299"/>
+        <location filename="../ui/report/core_text.cpp" line="304"/>
         <source>peak-to-peak vertical acceleration (Fang et al. 2005), K = %1</source>
         <translation>Spitze-Spitze der vertikalen Beschleunigung (Fang et al. 2005), K = %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="301"/>
+        <location filename="../ui/report/core_text.cpp" line="306"/>
         <source>personal speed regression L = %1 V + %2 m (the seed&apos;s walking-speed calibration), from each stride&apos;s time</source>
         <translation>persönliche Geschwindigkeitsregression L = %1 V + %2 m (die Gehgeschwindigkeits-Kalibrierung der Vorlesung), aus der Dauer jedes Doppelschritts</translation>
     </message>
@@ -1084,22 +1092,22 @@
         <translation>HS Fersenaufsatz, FF Fußsohlenkontakt, HO Fersenablösung, TO Zehenablösung (Sabatini et al. 2005). Nickwinkel: Zehen hoch positiv.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="271"/>
+        <location filename="../ui/report/report_pdf.cpp" line="278"/>
         <source>Top view; grid %1 m; colour: speed, blue slow to red fast; dots: foot-flat</source>
         <translation>Draufsicht; Raster %1 m; Farbe: Geschwindigkeit, blau langsam bis rot schnell; Punkte: Fußsohlenkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="282"/>
+        <location filename="../ui/report/report_pdf.cpp" line="289"/>
         <source>Flags</source>
         <translation>Markierungen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="303"/>
+        <location filename="../ui/report/report_pdf.cpp" line="310"/>
         <source>Foot path</source>
         <translation>Fußbahn</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="313"/>
+        <location filename="../ui/report/report_pdf.cpp" line="320"/>
         <source>Stride table</source>
         <translation>Doppelschritt-Tabelle</translation>
     </message>
@@ -1453,101 +1461,101 @@
 <context>
     <name>passo::GaitPhaseChart</name>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="45"/>
-        <location filename="../ui/gait_phase_chart.cpp" line="194"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="52"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="202"/>
         <source>Gait phases: foot pitch rate, stance shaded</source>
         <translation>Gangphasen: Nickrate des Fußes, Standphase schattiert</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="53"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="60"/>
         <source>Time (s)</source>
         <translation>Zeit (s)</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="56"/>
-        <location filename="../ui/gait_phase_chart.cpp" line="197"/>
-        <location filename="../ui/gait_phase_chart.cpp" line="245"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="62"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="205"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="250"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="68"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="74"/>
         <source>stance</source>
         <translation>Standphase</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="73"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="79"/>
         <source>selected stride</source>
         <translation>gewählter Doppelschritt</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="78"/>
-        <location filename="../ui/gait_phase_chart.cpp" line="196"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="84"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="204"/>
         <source>pitch rate</source>
         <translation>Nickrate</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="147"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="155"/>
         <source>heel strike</source>
         <translation>Fersenaufsatz</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="148"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="156"/>
         <source>foot-flat</source>
         <translation>Fußsohlenkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="149"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="157"/>
         <source>heel-off</source>
         <translation>Fersenablösung</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="150"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="158"/>
         <source>toe-off</source>
         <translation>Zehenablösung</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="152"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="160"/>
         <source>initial contact</source>
         <translation>Initialkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="152"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="160"/>
         <source>initial contact, left</source>
         <translation>Initialkontakt, links</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="153"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="161"/>
         <source>initial contact, right</source>
         <translation>Initialkontakt, rechts</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="154"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="162"/>
         <source>initial contact, side unknown</source>
         <translation>Initialkontakt, Seite unbekannt</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="155"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="163"/>
         <source>final contact</source>
         <translation>Endkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="241"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="246"/>
         <source>Gait events: vertical acceleration of the lower back</source>
         <translation>Gangereignisse: vertikale Beschleunigung des unteren Rückens</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="242"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="247"/>
         <source>Gait events: sagittal angular rate of the shank, stance shaded</source>
         <translation>Gangereignisse: sagittale Winkelgeschwindigkeit des Unterschenkels, Standphase schattiert</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="243"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="248"/>
         <source>Gait events: sagittal angular rate of the thigh</source>
         <translation>Gangereignisse: sagittale Winkelgeschwindigkeit des Oberschenkels</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="245"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="250"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
@@ -1568,7 +1576,7 @@
 <context>
     <name>passo::LiveChart</name>
     <message>
-        <location filename="../ui/live_chart.cpp" line="27"/>
+        <location filename="../ui/live_chart.cpp" line="28"/>
         <source>Device time (s)</source>
         <translation>Gerätezeit (s)</translation>
     </message>
@@ -1609,27 +1617,27 @@
 <context>
     <name>passo::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="45"/>
+        <location filename="../ui/main_window.cpp" line="46"/>
         <source>Passo — gait assessment</source>
         <translation>Passo — Ganganalyse</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="95"/>
+        <location filename="../ui/main_window.cpp" line="101"/>
         <source>Ready</source>
         <translation>Bereit</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="124"/>
+        <location filename="../ui/main_window.cpp" line="130"/>
         <source>Session started for %1: calibrate, then record</source>
         <translation>Sitzung für %1 begonnen: kalibrieren, dann aufnehmen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="135"/>
+        <location filename="../ui/main_window.cpp" line="141"/>
         <source>The workspace could not be opened: %1</source>
         <translation>Der Arbeitsbereich konnte nicht geöffnet werden: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="141"/>
+        <location filename="../ui/main_window.cpp" line="147"/>
         <source>%n unfinished recording(s) recovered in the workspace</source>
         <translation>
             <numerusform>%n unvollendete Aufnahme im Arbeitsbereich wiederhergestellt</numerusform>
@@ -1637,219 +1645,219 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="158"/>
+        <location filename="../ui/main_window.cpp" line="164"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="159"/>
+        <location filename="../ui/main_window.cpp" line="165"/>
         <source>&amp;Open recording…</source>
         <translation>Aufnahme ö&amp;ffnen…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="161"/>
+        <location filename="../ui/main_window.cpp" line="167"/>
         <source>&amp;Import APDM or Xsens export…</source>
         <translation>APDM- oder Xsens-Export &amp;importieren…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="163"/>
+        <location filename="../ui/main_window.cpp" line="169"/>
         <source>E&amp;xport patient…</source>
         <translation>Patient e&amp;xportieren…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="164"/>
+        <location filename="../ui/main_window.cpp" line="170"/>
         <source>Im&amp;port patient…</source>
         <translation>Patient im&amp;portieren…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="166"/>
+        <location filename="../ui/main_window.cpp" line="172"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="169"/>
+        <location filename="../ui/main_window.cpp" line="175"/>
         <source>&amp;Settings</source>
         <translation>&amp;Einstellungen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="170"/>
+        <location filename="../ui/main_window.cpp" line="176"/>
         <source>&amp;Language…</source>
         <translation>&amp;Sprache…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="172"/>
+        <location filename="../ui/main_window.cpp" line="178"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="173"/>
+        <location filename="../ui/main_window.cpp" line="179"/>
         <source>Audit &amp;log…</source>
         <translation>Prüf&amp;protokoll…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="174"/>
+        <location filename="../ui/main_window.cpp" line="180"/>
         <source>&amp;About Passo</source>
         <translation>Ü&amp;ber Passo</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="180"/>
+        <location filename="../ui/main_window.cpp" line="186"/>
         <source>choose the patient on the Patient &amp; session page first</source>
         <translation>zuerst den Patienten auf der Seite Patient und Sitzung wählen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="192"/>
+        <location filename="../ui/main_window.cpp" line="198"/>
         <source>%1 exported to %2</source>
         <translation>%1 exportiert nach %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="198"/>
-        <location filename="../ui/main_window.cpp" line="359"/>
+        <location filename="../ui/main_window.cpp" line="204"/>
+        <location filename="../ui/main_window.cpp" line="365"/>
         <source>no workspace is open</source>
         <translation>kein Arbeitsbereich ist geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="208"/>
+        <location filename="../ui/main_window.cpp" line="214"/>
         <source>%1 is not a patient export (not JSON)</source>
         <translation>%1 ist kein Patientenexport (kein JSON)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="217"/>
+        <location filename="../ui/main_window.cpp" line="223"/>
         <source>%1 imported with their sessions</source>
         <translation>%1 mit den Sitzungen importiert</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="226"/>
-        <location filename="../ui/main_window.cpp" line="229"/>
+        <location filename="../ui/main_window.cpp" line="232"/>
+        <location filename="../ui/main_window.cpp" line="235"/>
         <source>Export patient</source>
         <translation>Patient exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="226"/>
-        <location filename="../ui/main_window.cpp" line="234"/>
+        <location filename="../ui/main_window.cpp" line="232"/>
+        <location filename="../ui/main_window.cpp" line="240"/>
         <source>Passo patient exports (*.json)</source>
         <translation>Passo-Patientenexporte (*.json)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="234"/>
-        <location filename="../ui/main_window.cpp" line="237"/>
+        <location filename="../ui/main_window.cpp" line="240"/>
+        <location filename="../ui/main_window.cpp" line="243"/>
         <source>Import patient</source>
         <translation>Patient importieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="243"/>
-        <location filename="../ui/main_window.cpp" line="244"/>
+        <location filename="../ui/main_window.cpp" line="249"/>
+        <location filename="../ui/main_window.cpp" line="250"/>
         <source>Could not open the recording</source>
         <translation>Die Aufnahme konnte nicht geöffnet werden</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="249"/>
+        <location filename="../ui/main_window.cpp" line="255"/>
         <source>Opened %1</source>
         <translation>%1 geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="258"/>
+        <location filename="../ui/main_window.cpp" line="264"/>
         <source>Opened %1 with the %2 sensor&apos;s %3</source>
         <translation>%1 geöffnet, mit %3 des Sensors %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="261"/>
+        <location filename="../ui/main_window.cpp" line="267"/>
         <source>The thigh recording was not added: %1</source>
         <translation>Die Oberschenkelaufnahme wurde nicht hinzugefügt: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="263"/>
+        <location filename="../ui/main_window.cpp" line="269"/>
         <source>The other foot&apos;s recording was not compared: %1</source>
         <translation>Die Aufnahme des anderen Fußes wurde nicht verglichen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="275"/>
+        <location filename="../ui/main_window.cpp" line="281"/>
         <source>Opened %1; the %2 sensor&apos;s recording is %3 (File &gt; Open recording)</source>
         <translation>%1 geöffnet; die Aufnahme des Sensors %2 ist %3 (Datei &gt; Aufnahme öffnen)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="280"/>
+        <location filename="../ui/main_window.cpp" line="286"/>
         <source>Open recording</source>
         <translation>Aufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="281"/>
+        <location filename="../ui/main_window.cpp" line="287"/>
         <source>Passo recordings (*.csv)</source>
         <translation>Passo-Aufnahmen (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="296"/>
+        <location filename="../ui/main_window.cpp" line="302"/>
         <source>The export holds %1 sensors: choose one.</source>
         <translation>Der Export enthält %1 Sensoren: einen wählen.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="297"/>
+        <location filename="../ui/main_window.cpp" line="303"/>
         <source>The export holds no sensor &apos;%1&apos;.</source>
         <translation>Der Export enthält keinen Sensor &apos;%1&apos;.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="312"/>
+        <location filename="../ui/main_window.cpp" line="318"/>
         <source>Import an export</source>
         <translation>Export importieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="313"/>
+        <location filename="../ui/main_window.cpp" line="319"/>
         <source>APDM or Xsens exports (*.csv *.txt)</source>
         <translation>APDM- oder Xsens-Exporte (*.csv *.txt)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="320"/>
+        <location filename="../ui/main_window.cpp" line="326"/>
         <source>Sample rate</source>
         <translation>Abtastrate</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="321"/>
+        <location filename="../ui/main_window.cpp" line="327"/>
         <source>The export does not say its sample rate. Sample rate (Hz):</source>
         <translation>Der Export nennt seine Abtastrate nicht. Abtastrate (Hz):</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="331"/>
+        <location filename="../ui/main_window.cpp" line="337"/>
         <source>Sensor</source>
         <translation>Sensor</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="331"/>
+        <location filename="../ui/main_window.cpp" line="337"/>
         <source>The export holds several sensors. Sensor:</source>
         <translation>Der Export enthält mehrere Sensoren. Sensor:</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="342"/>
-        <location filename="../ui/main_window.cpp" line="343"/>
+        <location filename="../ui/main_window.cpp" line="348"/>
+        <location filename="../ui/main_window.cpp" line="349"/>
         <source>Could not import the export</source>
         <translation>Der Export konnte nicht importiert werden</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="352"/>
+        <location filename="../ui/main_window.cpp" line="358"/>
         <source>Language</source>
         <translation>Sprache</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="352"/>
+        <location filename="../ui/main_window.cpp" line="358"/>
         <source>Language (applies at the next start):</source>
         <translation>Sprache (gilt ab dem nächsten Start):</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="359"/>
-        <location filename="../ui/main_window.cpp" line="368"/>
+        <location filename="../ui/main_window.cpp" line="365"/>
+        <location filename="../ui/main_window.cpp" line="374"/>
         <source>Audit log</source>
         <translation>Prüfprotokoll</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="363"/>
+        <location filename="../ui/main_window.cpp" line="369"/>
         <source>Audit log of %1</source>
         <translation>Prüfprotokoll von %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="382"/>
+        <location filename="../ui/main_window.cpp" line="388"/>
         <source>About Passo</source>
         <translation>Über Passo</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="383"/>
+        <location filename="../ui/main_window.cpp" line="389"/>
         <source>&lt;h3&gt;Passo %1&lt;/h3&gt;&lt;p&gt;Clinical gait assessment with body-worn inertial sensors.&lt;/p&gt;&lt;p&gt;Algorithm version %2&lt;/p&gt;&lt;p&gt;Open source. The demo walk is x-io Technologies&apos; Gait-Tracking recording (MIT licence).&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Passo %1&lt;/h3&gt;&lt;p&gt;Klinische Ganganalyse mit am Körper getragenen Inertialsensoren.&lt;/p&gt;&lt;p&gt;Algorithmusversion %2&lt;/p&gt;&lt;p&gt;Open Source. Der Demo-Gang ist die Gait-Tracking-Aufnahme von x-io Technologies (MIT-Lizenz).&lt;/p&gt;</translation>
     </message>
@@ -1857,7 +1865,7 @@
 <context>
     <name>passo::PathView</name>
     <message>
-        <location filename="../ui/path_view.cpp" line="154"/>
+        <location filename="../ui/path_view.cpp" line="173"/>
         <source>speed (m/s)</source>
         <translation>Geschwindigkeit (m/s)</translation>
     </message>
@@ -2497,263 +2505,263 @@
 <context>
     <name>passo::ReviewPage</name>
     <message>
-        <location filename="../ui/review_page.cpp" line="78"/>
+        <location filename="../ui/review_page.cpp" line="79"/>
         <source>No recording open. Use File &gt; Open recording, or start Passo with --demo.</source>
         <translation>Keine Aufnahme geöffnet. Verwenden Sie Datei &gt; Aufnahme öffnen oder starten Sie Passo mit --demo.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="248"/>
+        <location filename="../ui/review_page.cpp" line="255"/>
         <source>Top view</source>
         <translation>Draufsicht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="249"/>
+        <location filename="../ui/review_page.cpp" line="256"/>
         <source>Side view</source>
         <translation>Seitenansicht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="99"/>
+        <location filename="../ui/review_page.cpp" line="106"/>
         <source>Gait phases and cycle</source>
         <translation>Gangphasen und Zyklus</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="100"/>
+        <location filename="../ui/review_page.cpp" line="107"/>
         <source>Over the walk</source>
         <translation>Im Verlauf</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="101"/>
+        <location filename="../ui/review_page.cpp" line="108"/>
         <source>Signals</source>
         <translation>Signale</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="103"/>
+        <location filename="../ui/review_page.cpp" line="110"/>
         <source>Visits</source>
         <translation>Besuche</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="124"/>
-        <location filename="../ui/review_page.cpp" line="1090"/>
+        <location filename="../ui/review_page.cpp" line="131"/>
+        <location filename="../ui/review_page.cpp" line="1102"/>
         <source>Correction refused: %1</source>
         <translation>Korrektur abgelehnt: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="169"/>
+        <location filename="../ui/review_page.cpp" line="176"/>
         <source>Undo</source>
         <translation>Rückgängig</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="169"/>
+        <location filename="../ui/review_page.cpp" line="176"/>
         <source>Undo the last correction</source>
         <translation>Letzte Korrektur rückgängig machen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="171"/>
+        <location filename="../ui/review_page.cpp" line="178"/>
         <source>Redo</source>
         <translation>Wiederholen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="171"/>
+        <location filename="../ui/review_page.cpp" line="178"/>
         <source>Redo the correction</source>
         <translation>Korrektur wiederholen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="178"/>
+        <location filename="../ui/review_page.cpp" line="185"/>
         <source>Exclude / include</source>
         <translation>Ausschließen / einschließen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="178"/>
+        <location filename="../ui/review_page.cpp" line="185"/>
         <source>Leave the selected stride out of the summary, or take it back</source>
         <translation>Den gewählten Doppelschritt aus der Zusammenfassung nehmen oder wieder aufnehmen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="181"/>
+        <location filename="../ui/review_page.cpp" line="188"/>
         <source>HS ◀</source>
         <translation>HS ◀</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="181"/>
+        <location filename="../ui/review_page.cpp" line="188"/>
         <source>Heel strike of the selected stride 10 ms earlier</source>
         <translation>Fersenaufsatz des gewählten Doppelschritts 10 ms früher</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="184"/>
+        <location filename="../ui/review_page.cpp" line="191"/>
         <source>HS ▶</source>
         <translation>HS ▶</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="184"/>
+        <location filename="../ui/review_page.cpp" line="191"/>
         <source>Heel strike of the selected stride 10 ms later</source>
         <translation>Fersenaufsatz des gewählten Doppelschritts 10 ms später</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="187"/>
+        <location filename="../ui/review_page.cpp" line="194"/>
         <source>TO ◀</source>
         <translation>TO ◀</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="187"/>
+        <location filename="../ui/review_page.cpp" line="194"/>
         <source>Toe-off of the selected stride 10 ms earlier</source>
         <translation>Zehenablösung des gewählten Doppelschritts 10 ms früher</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="190"/>
+        <location filename="../ui/review_page.cpp" line="197"/>
         <source>TO ▶</source>
         <translation>TO ▶</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="190"/>
+        <location filename="../ui/review_page.cpp" line="197"/>
         <source>Toe-off of the selected stride 10 ms later</source>
         <translation>Zehenablösung des gewählten Doppelschritts 10 ms später</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="193"/>
+        <location filename="../ui/review_page.cpp" line="200"/>
         <source>Personal K…</source>
         <translation>Persönliches K…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="194"/>
+        <location filename="../ui/review_page.cpp" line="201"/>
         <source>This recording is a walk of known distance (a 10 m walk test): fit the patient&apos;s stride-length constant for this sensor and store it with the patient</source>
         <translation>Diese Aufnahme ist ein Gang bekannter Länge (ein 10-m-Gehtest): die Schrittlängenkonstante des Patienten für diesen Sensor anpassen und beim Patienten speichern</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="198"/>
+        <location filename="../ui/review_page.cpp" line="205"/>
         <source>Speed calibration…</source>
         <translation>Geschwindigkeitskalibrierung…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="199"/>
+        <location filename="../ui/review_page.cpp" line="206"/>
         <source>This recording and two or more of the same sensor at other paces, each a walk of known distance: fit the patient&apos;s stride length against walking speed (L = a V + b) and store it with the patient</source>
         <translation>Diese Aufzeichnung und zwei oder mehr desselben Sensors in anderen Tempi, jede eine Gehstrecke bekannter Länge: die Doppelschrittlänge des Patienten über der Gehgeschwindigkeit anpassen (L = a V + b) und beim Patienten speichern</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="204"/>
+        <location filename="../ui/review_page.cpp" line="211"/>
         <source>Thigh sensor…</source>
         <translation>Oberschenkelsensor…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="205"/>
+        <location filename="../ui/review_page.cpp" line="212"/>
         <source>Add the same leg&apos;s thigh recording (one time base): stride length from the thigh and shank double-segment model (Aminian et al. 2002)</source>
         <translation>Die Oberschenkelaufnahme desselben Beins hinzufügen (eine Zeitbasis): Doppelschrittlänge aus dem Zwei-Segment-Modell von Ober- und Unterschenkel (Aminian et al. 2002)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="209"/>
+        <location filename="../ui/review_page.cpp" line="216"/>
         <source>Other foot…</source>
         <translation>Anderer Fuß…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="210"/>
+        <location filename="../ui/review_page.cpp" line="217"/>
         <source>Add the other foot&apos;s recording of the same walk: left-right symmetry in the summary and the report</source>
         <translation>Die Aufnahme des anderen Fußes desselben Gangs hinzufügen: Links-rechts-Symmetrie in Zusammenfassung und Bericht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="213"/>
+        <location filename="../ui/review_page.cpp" line="220"/>
         <source>Show the other foot</source>
         <translation>Anderen Fuß zeigen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="214"/>
+        <location filename="../ui/review_page.cpp" line="221"/>
         <source>Show the other foot&apos;s strides, plots and path; this foot&apos;s stay compared</source>
         <translation>Doppelschritte, Diagramme und Pfad des anderen Fußes zeigen; die dieses Fußes bleiben im Vergleich</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="222"/>
+        <location filename="../ui/review_page.cpp" line="229"/>
         <source>Report (PDF)…</source>
         <translation>Befund (PDF)…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="222"/>
+        <location filename="../ui/review_page.cpp" line="229"/>
         <source>Export the gait report as PDF</source>
         <translation>Den Gangbefund als PDF exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="225"/>
+        <location filename="../ui/review_page.cpp" line="232"/>
         <source>CSV…</source>
         <translation>CSV…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="225"/>
+        <location filename="../ui/review_page.cpp" line="232"/>
         <source>Export the stride table and the summary as CSV</source>
         <translation>Doppelschritt-Tabelle und Zusammenfassung als CSV exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="226"/>
+        <location filename="../ui/review_page.cpp" line="233"/>
         <source>BIDS…</source>
         <translation>BIDS…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="226"/>
+        <location filename="../ui/review_page.cpp" line="233"/>
         <source>Export the raw recording as a BIDS motion dataset</source>
         <translation>Die Rohaufzeichnung als BIDS-Motion-Datensatz exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="250"/>
+        <location filename="../ui/review_page.cpp" line="257"/>
         <source>Follow</source>
         <translation>Folgen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="251"/>
+        <location filename="../ui/review_page.cpp" line="258"/>
         <source>PNG…</source>
         <translation>PNG…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="252"/>
+        <location filename="../ui/review_page.cpp" line="259"/>
         <source>Save the 3D view as a PNG image</source>
         <translation>Die 3D-Ansicht als PNG-Bild speichern</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="254"/>
+        <location filename="../ui/review_page.cpp" line="261"/>
         <source>Save the 3D view</source>
         <translation>3D-Ansicht speichern</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="254"/>
+        <location filename="../ui/review_page.cpp" line="261"/>
         <source>PNG image (*.png)</source>
         <translation>PNG-Bild (*.png)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="255"/>
+        <location filename="../ui/review_page.cpp" line="262"/>
         <source>Could not save %1</source>
         <translation>%1 konnte nicht gespeichert werden</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="311"/>
+        <location filename="../ui/review_page.cpp" line="318"/>
         <source>The analysis was not stored in the workspace: %1</source>
         <translation>Die Analyse wurde nicht im Arbeitsbereich gespeichert: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="329"/>
+        <location filename="../ui/review_page.cpp" line="336"/>
         <source>the model&apos;s general constant</source>
         <translation>der allgemeinen Konstante des Modells</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="338"/>
+        <location filename="../ui/review_page.cpp" line="345"/>
         <source>the patient&apos;s speed regression (fitted %1)</source>
         <translation>der Geschwindigkeitsregression des Patienten (bestimmt am %1)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="339"/>
+        <location filename="../ui/review_page.cpp" line="346"/>
         <source>the patient&apos;s constant K = %1 (fitted %2)</source>
         <translation>der Konstante des Patienten K = %1 (bestimmt am %2)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="344"/>
+        <location filename="../ui/review_page.cpp" line="351"/>
         <source> — fitted by algorithm %1, this is %2: fit it again</source>
         <translation> — angepasst mit Algorithmus %1, dies ist %2: bitte neu anpassen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="346"/>
+        <location filename="../ui/review_page.cpp" line="353"/>
         <source> — fitted by an earlier algorithm (not recorded), this is %1: fit it again</source>
         <translation> — angepasst mit einem früheren Algorithmus (nicht erfasst), dies ist %1: bitte neu anpassen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="368"/>
+        <location filename="../ui/review_page.cpp" line="375"/>
         <source>%1 &lt;b&gt;%2&lt;/b&gt; steps/min</source>
         <translation>%1 &lt;b&gt;%2&lt;/b&gt; Schritte/min</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/review_page.cpp" line="378"/>
+        <location filename="../ui/review_page.cpp" line="385"/>
         <source>&lt;b&gt;%1&lt;/b&gt;: %2 strides (%3 in the summary) in %n walking bout(s)</source>
         <translation>
             <numerusform>&lt;b&gt;%1&lt;/b&gt;: %2 Doppelschritte (%3 in der Zusammenfassung) in %n Gehabschnitt</numerusform>
@@ -2761,448 +2769,448 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="384"/>
+        <location filename="../ui/review_page.cpp" line="391"/>
         <source>Stride length: %1, with %2.</source>
         <translation>Doppelschrittlänge: %1, mit %2.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="387"/>
+        <location filename="../ui/review_page.cpp" line="394"/>
         <source>Turns (El-Gohary et al. 2014): %1.</source>
         <translation>Drehungen (El-Gohary et al. 2014): %1.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="391"/>
+        <location filename="../ui/review_page.cpp" line="398"/>
         <source>Warning: %1</source>
         <translation>Warnung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="393"/>
+        <location filename="../ui/review_page.cpp" line="400"/>
         <source>Events from %1. The gait-cycle plots and 3D path are for foot sensors; the raw signals are in the Signals tab.</source>
         <translation>Ereignisse aus %1. Die Gangzyklusdiagramme und der 3D-Pfad gelten für Fußsensoren; die Rohsignale stehen im Register Signale.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="401"/>
+        <location filename="../ui/review_page.cpp" line="408"/>
         <source>initial contact</source>
         <translation>Initialkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="401"/>
+        <location filename="../ui/review_page.cpp" line="408"/>
         <source>final contact</source>
         <translation>Endkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="447"/>
+        <location filename="../ui/review_page.cpp" line="454"/>
         <source>Show the left foot</source>
         <translation>Linken Fuß zeigen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="448"/>
+        <location filename="../ui/review_page.cpp" line="455"/>
         <source>Show the right foot</source>
         <translation>Rechten Fuß zeigen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="501"/>
+        <location filename="../ui/review_page.cpp" line="512"/>
         <source>open a shank, thigh or lower-back recording first (a foot sensor measures its strides)</source>
         <translation>zuerst eine Aufnahme von Unterschenkel, Oberschenkel oder unterem Rücken öffnen (ein Fußsensor misst seine Doppelschritte selbst)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="521"/>
+        <location filename="../ui/review_page.cpp" line="532"/>
         <source>choose the patient first: the constant is stored with them</source>
         <translation>zuerst den Patienten wählen: die Konstante wird bei ihm gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="545"/>
+        <location filename="../ui/review_page.cpp" line="556"/>
         <source>K = %1 from %2 %3 over %4 m, stored with the patient</source>
         <translation>K = %1 aus %2 %3 über %4 m, beim Patienten gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="548"/>
+        <location filename="../ui/review_page.cpp" line="559"/>
         <source>steps</source>
         <translation>Schritten</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="548"/>
+        <location filename="../ui/review_page.cpp" line="559"/>
         <source>strides</source>
         <translation>Doppelschritten</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="558"/>
+        <location filename="../ui/review_page.cpp" line="569"/>
         <source>choose the patient first: the regression is stored with them</source>
         <translation>zuerst den Patienten wählen: die Regression wird bei ihm gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="573"/>
+        <location filename="../ui/review_page.cpp" line="584"/>
         <source>%1 is a %2 recording, this one %3</source>
         <translation>%1 ist eine %2-Aufzeichnung, diese %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="581"/>
+        <location filename="../ui/review_page.cpp" line="592"/>
         <source>three or more walks at different paces (this one and two others)</source>
         <translation>drei oder mehr Gehstrecken in verschiedenen Tempi (diese und zwei weitere)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="585"/>
+        <location filename="../ui/review_page.cpp" line="596"/>
         <source>a distance for each walk</source>
         <translation>eine Strecke für jede Gehstrecke</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="592"/>
+        <location filename="../ui/review_page.cpp" line="603"/>
         <source>this recording</source>
         <translation>diese Aufzeichnung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="616"/>
+        <location filename="../ui/review_page.cpp" line="627"/>
         <source>L = %1 V + %2 m (r² %3) from %4 walks, stored with the patient</source>
         <translation>L = %1 V + %2 m (r² %3) aus %4 Gehstrecken, beim Patienten gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="627"/>
+        <location filename="../ui/review_page.cpp" line="638"/>
         <source>The same sensor&apos;s walks at other paces</source>
         <translation>Die Gehstrecken desselben Sensors in anderen Tempi</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="631"/>
-        <location filename="../ui/review_page.cpp" line="654"/>
+        <location filename="../ui/review_page.cpp" line="642"/>
+        <location filename="../ui/review_page.cpp" line="665"/>
         <source>Speed calibration</source>
         <translation>Geschwindigkeitskalibrierung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="633"/>
+        <location filename="../ui/review_page.cpp" line="644"/>
         <source>Distance of each walk between its first and its last initial contact (m):</source>
         <translation>Strecke jeder Gehstrecke zwischen ihrem ersten und letzten Initialkontakt (m):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="635"/>
+        <location filename="../ui/review_page.cpp" line="646"/>
         <source>This recording</source>
         <translation>Diese Aufzeichnung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="654"/>
+        <location filename="../ui/review_page.cpp" line="665"/>
         <source>No regression was stored: %1</source>
         <translation>Keine Regression gespeichert: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="660"/>
+        <location filename="../ui/review_page.cpp" line="671"/>
         <source>open the shank recording first: the thigh goes with the same leg&apos;s shank</source>
         <translation>zuerst die Unterschenkelaufnahme öffnen: der Oberschenkel gehört zum Unterschenkel desselben Beins</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="681"/>
+        <location filename="../ui/review_page.cpp" line="692"/>
         <source>Thigh recording %1 added: double-segment stride length</source>
         <translation>Oberschenkelaufnahme %1 hinzugefügt: Doppelschrittlänge aus zwei Segmenten</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="687"/>
+        <location filename="../ui/review_page.cpp" line="698"/>
         <source>The same leg&apos;s thigh recording</source>
         <translation>Die Oberschenkelaufnahme desselben Beins</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="628"/>
-        <location filename="../ui/review_page.cpp" line="687"/>
-        <location filename="../ui/review_page.cpp" line="1033"/>
+        <location filename="../ui/review_page.cpp" line="639"/>
+        <location filename="../ui/review_page.cpp" line="698"/>
+        <location filename="../ui/review_page.cpp" line="1044"/>
         <source>Recording (*.csv)</source>
         <translation>Aufnahme (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="691"/>
+        <location filename="../ui/review_page.cpp" line="702"/>
         <source>Thigh sensor</source>
         <translation>Oberschenkelsensor</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="691"/>
+        <location filename="../ui/review_page.cpp" line="702"/>
         <source>The thigh recording was not used: %1</source>
         <translation>Die Oberschenkelaufnahme wurde nicht verwendet: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="698"/>
-        <location filename="../ui/review_page.cpp" line="703"/>
+        <location filename="../ui/review_page.cpp" line="709"/>
+        <location filename="../ui/review_page.cpp" line="714"/>
         <source>Personal K</source>
         <translation>Persönliches K</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="698"/>
+        <location filename="../ui/review_page.cpp" line="709"/>
         <source>Distance walked between the first and the last heel strike of this recording (m):</source>
         <translation>Gehstrecke zwischen dem ersten und dem letzten Fersenauftritt dieser Aufnahme (m):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="703"/>
+        <location filename="../ui/review_page.cpp" line="714"/>
         <source>No constant was stored: %1</source>
         <translation>Keine Konstante gespeichert: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="736"/>
+        <location filename="../ui/review_page.cpp" line="747"/>
         <source>Analysing %1 min of walking…</source>
         <translation>Analyse von %1 min Gehen…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="736"/>
+        <location filename="../ui/review_page.cpp" line="747"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="788"/>
+        <location filename="../ui/review_page.cpp" line="799"/>
         <source>Angular rate</source>
         <translation>Drehrate</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="788"/>
-        <location filename="../ui/review_page.cpp" line="882"/>
+        <location filename="../ui/review_page.cpp" line="799"/>
+        <location filename="../ui/review_page.cpp" line="893"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="789"/>
+        <location filename="../ui/review_page.cpp" line="800"/>
         <source>Specific force</source>
         <translation>Spezifische Kraft</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="789"/>
+        <location filename="../ui/review_page.cpp" line="800"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="794"/>
+        <location filename="../ui/review_page.cpp" line="805"/>
         <source>&lt;b&gt;%1&lt;/b&gt; — %2 samples at %3 Hz, %4 s; %5 repeated timestamps, %6 gaps, %7 short holes</source>
         <translation>&lt;b&gt;%1&lt;/b&gt; — %2 Messwerte mit %3 Hz, %4 s; %5 wiederholte Zeitstempel, %6 Lücken, %7 kurze Aussetzer</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="761"/>
+        <location filename="../ui/review_page.cpp" line="772"/>
         <source>nominal gains of the recording</source>
         <translation>Nennverstärkungen der Aufnahme</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="467"/>
+        <location filename="../ui/review_page.cpp" line="474"/>
         <source>No gait analysis: %1</source>
         <translation>Keine Ganganalyse: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="802"/>
+        <location filename="../ui/review_page.cpp" line="813"/>
         <source>calibration: %1</source>
         <translation>Kalibrierung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="880"/>
+        <location filename="../ui/review_page.cpp" line="891"/>
         <source>heel strike</source>
         <translation>Fersenaufsatz</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="880"/>
+        <location filename="../ui/review_page.cpp" line="891"/>
         <source>toe-off</source>
         <translation>Zehenablösung</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="881"/>
+        <location filename="../ui/review_page.cpp" line="892"/>
         <source>Foot pitch</source>
         <translation>Nickwinkel des Fußes</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="881"/>
+        <location filename="../ui/review_page.cpp" line="892"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="882"/>
+        <location filename="../ui/review_page.cpp" line="893"/>
         <source>Pitch rate</source>
         <translation>Nickrate</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="914"/>
+        <location filename="../ui/review_page.cpp" line="925"/>
         <source> (CV %1 %)</source>
         <translation> (VK %1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="924"/>
+        <location filename="../ui/review_page.cpp" line="935"/>
         <source>paced at &lt;b&gt;%1&lt;/b&gt; steps/min (%2 strides/min), walked at %3</source>
         <translation>Takt &lt;b&gt;%1&lt;/b&gt; Schritte/min (%2 Doppelschritte/min), gegangen mit %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="935"/>
+        <location filename="../ui/review_page.cpp" line="946"/>
         <source>; %1 events moved, %2 strides excluded by you</source>
         <translation>; %1 Ereignisse verschoben, %2 Doppelschritte von Ihnen ausgeschlossen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="945"/>
+        <location filename="../ui/review_page.cpp" line="956"/>
         <source>%1 strides (%2 in the summary)%3</source>
         <translation>%1 Doppelschritte (%2 in der Zusammenfassung)%3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="970"/>
+        <location filename="../ui/review_page.cpp" line="981"/>
         <source>open one foot&apos;s recording first: the other foot&apos;s is compared with it</source>
         <translation>zuerst die Aufnahme eines Fußes öffnen: die des anderen Fußes wird mit ihr verglichen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="902"/>
+        <location filename="../ui/review_page.cpp" line="913"/>
         <source>right foot (triangles)</source>
         <translation>rechter Fuß (Dreiecke)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="232"/>
+        <location filename="../ui/review_page.cpp" line="239"/>
         <source>3D path (colour: speed; grid %1 m)</source>
         <translation>3D-Bahn (Farbe: Geschwindigkeit; Raster %1 m)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="902"/>
+        <location filename="../ui/review_page.cpp" line="913"/>
         <source>left foot (triangles)</source>
         <translation>linker Fuß (Dreiecke)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="940"/>
+        <location filename="../ui/review_page.cpp" line="951"/>
         <source>&lt;b&gt;Left foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Linker Fuß&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="940"/>
+        <location filename="../ui/review_page.cpp" line="951"/>
         <source>&lt;b&gt;Right foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Rechter Fuß&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="953"/>
+        <location filename="../ui/review_page.cpp" line="964"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry, step time and double support</source>
         <translation>Aufnahme des anderen Fußes %1 hinzugefügt: Links-rechts-Symmetrie, Schrittzeit und Doppelstandphase</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="956"/>
+        <location filename="../ui/review_page.cpp" line="967"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry of the means (the feet do not keep one rhythm: no step time or double support)</source>
         <translation>Aufnahme des anderen Fußes %1 hinzugefügt: Links-rechts-Symmetrie der Mittelwerte (die Füße halten keinen gemeinsamen Rhythmus: keine Schrittzeit, keine Doppelstandphase)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="960"/>
+        <location filename="../ui/review_page.cpp" line="971"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry of the means (the two recordings are not on one clock: no step time or double support)</source>
         <translation>Aufnahme des anderen Fußes %1 hinzugefügt: Links-rechts-Symmetrie der Mittelwerte (die beiden Aufnahmen laufen nicht auf einer Uhr: keine Schrittzeit, keine Doppelstandphase)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="980"/>
+        <location filename="../ui/review_page.cpp" line="991"/>
         <source>%1 is a %2 recording; the other foot&apos;s (%3) is needed</source>
         <translation>%1 ist eine %2-Aufnahme; die des anderen Fußes (%3) wird gebraucht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1009"/>
+        <location filename="../ui/review_page.cpp" line="1020"/>
         <source>add the other foot&apos;s recording first</source>
         <translation>zuerst die Aufnahme des anderen Fußes hinzufügen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1027"/>
+        <location filename="../ui/review_page.cpp" line="1038"/>
         <source>Showing %1; %2 is compared with it</source>
         <translation>%1 wird gezeigt; %2 wird damit verglichen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1032"/>
+        <location filename="../ui/review_page.cpp" line="1043"/>
         <source>The other foot&apos;s recording of this walk</source>
         <translation>Die Aufnahme des anderen Fußes dieses Gangs</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1037"/>
+        <location filename="../ui/review_page.cpp" line="1048"/>
         <source>Other foot</source>
         <translation>Anderer Fuß</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1037"/>
+        <location filename="../ui/review_page.cpp" line="1048"/>
         <source>The other foot&apos;s recording was not used: %1</source>
         <translation>Die Aufnahme des anderen Fußes wurde nicht verwendet: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1044"/>
+        <location filename="../ui/review_page.cpp" line="1055"/>
         <source>&lt;b&gt;Left / right&lt;/b&gt;: %1</source>
         <translation>&lt;b&gt;Links / rechts&lt;/b&gt;: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1079"/>
+        <location filename="../ui/review_page.cpp" line="1091"/>
         <source>select a stride first</source>
         <translation>zuerst einen Doppelschritt wählen</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1085"/>
+        <location filename="../ui/review_page.cpp" line="1097"/>
         <source>this stride has no such event</source>
         <translation>dieser Doppelschritt hat dieses Ereignis nicht</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1129"/>
+        <location filename="../ui/review_page.cpp" line="1141"/>
         <source>no analysis to report</source>
         <translation>keine Analyse für einen Befund</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1149"/>
+        <location filename="../ui/review_page.cpp" line="1161"/>
         <source>no analysis to export</source>
         <translation>keine Analyse zum Exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1171"/>
+        <location filename="../ui/review_page.cpp" line="1183"/>
         <source>no recording open</source>
         <translation>keine Aufnahme geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1186"/>
+        <location filename="../ui/review_page.cpp" line="1198"/>
         <source>Export the report</source>
         <translation>Befund exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1186"/>
+        <location filename="../ui/review_page.cpp" line="1198"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1190"/>
+        <location filename="../ui/review_page.cpp" line="1202"/>
         <source>Report</source>
         <translation>Befund</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1190"/>
+        <location filename="../ui/review_page.cpp" line="1202"/>
         <source>The report could not be written: %1</source>
         <translation>Der Befund konnte nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1192"/>
+        <location filename="../ui/review_page.cpp" line="1204"/>
         <source>Report written to %1</source>
         <translation>Befund geschrieben nach %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1197"/>
+        <location filename="../ui/review_page.cpp" line="1209"/>
         <source>Export the stride table</source>
         <translation>Doppelschritt-Tabelle exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1197"/>
+        <location filename="../ui/review_page.cpp" line="1209"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1201"/>
+        <location filename="../ui/review_page.cpp" line="1213"/>
         <source>CSV</source>
         <translation>CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1201"/>
+        <location filename="../ui/review_page.cpp" line="1213"/>
         <source>The CSV files could not be written: %1</source>
         <translation>Die CSV-Dateien konnten nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1203"/>
+        <location filename="../ui/review_page.cpp" line="1215"/>
         <source>Stride table and summary written beside %1</source>
         <translation>Doppelschritt-Tabelle und Zusammenfassung neben %1 geschrieben</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1208"/>
+        <location filename="../ui/review_page.cpp" line="1220"/>
         <source>BIDS dataset folder</source>
         <translation>Ordner des BIDS-Datensatzes</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1211"/>
-        <location filename="../ui/review_page.cpp" line="1216"/>
+        <location filename="../ui/review_page.cpp" line="1223"/>
+        <location filename="../ui/review_page.cpp" line="1228"/>
         <source>BIDS</source>
         <translation>BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1211"/>
+        <location filename="../ui/review_page.cpp" line="1223"/>
         <source>Subject label (letters and digits):</source>
         <translation>Probandenkennung (Buchstaben und Ziffern):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1216"/>
+        <location filename="../ui/review_page.cpp" line="1228"/>
         <source>The BIDS files could not be written: %1</source>
         <translation>Die BIDS-Dateien konnten nicht geschrieben werden: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1218"/>
+        <location filename="../ui/review_page.cpp" line="1230"/>
         <source>BIDS motion files written to %1</source>
         <translation>BIDS-Motion-Dateien geschrieben nach %1</translation>
     </message>
@@ -3241,7 +3249,7 @@
 <context>
     <name>passo::SignalChart</name>
     <message>
-        <location filename="../ui/signal_chart.cpp" line="54"/>
+        <location filename="../ui/signal_chart.cpp" line="26"/>
         <source>Time (s)</source>
         <translation>Zeit (s)</translation>
     </message>
@@ -3280,17 +3288,17 @@
 <context>
     <name>passo::StrideTrendChart</name>
     <message>
-        <location filename="../ui/stride_trend_chart.cpp" line="19"/>
+        <location filename="../ui/stride_trend_chart.cpp" line="20"/>
         <source>Stride parameters over the walk</source>
         <translation>Doppelschrittparameter im Verlauf</translation>
     </message>
     <message>
-        <location filename="../ui/stride_trend_chart.cpp" line="99"/>
+        <location filename="../ui/stride_trend_chart.cpp" line="100"/>
         <source>Time (s)</source>
         <translation>Zeit (s)</translation>
     </message>
     <message>
-        <location filename="../ui/stride_trend_chart.cpp" line="101"/>
+        <location filename="../ui/stride_trend_chart.cpp" line="104"/>
         <source>m, m/s, s</source>
         <translation>m, m/s, s</translation>
     </message>
@@ -3308,32 +3316,32 @@
         <translation>Symmetrieindex links / rechts über die Besuche (%: + links größer, 0 symmetrisch)</translation>
     </message>
     <message>
-        <location filename="../ui/visits_view.cpp" line="179"/>
+        <location filename="../ui/visits_view.cpp" line="180"/>
         <source>SI (%)</source>
         <translation>SI (%)</translation>
     </message>
     <message>
-        <location filename="../ui/visits_view.cpp" line="199"/>
+        <location filename="../ui/visits_view.cpp" line="200"/>
         <source>symmetric</source>
         <translation>symmetrisch</translation>
     </message>
     <message>
-        <location filename="../ui/visits_view.cpp" line="211"/>
+        <location filename="../ui/visits_view.cpp" line="212"/>
         <source>Date</source>
         <translation>Datum</translation>
     </message>
     <message>
-        <location filename="../ui/visits_view.cpp" line="211"/>
+        <location filename="../ui/visits_view.cpp" line="212"/>
         <source>Protocol</source>
         <translation>Protokoll</translation>
     </message>
     <message>
-        <location filename="../ui/visits_view.cpp" line="213"/>
+        <location filename="../ui/visits_view.cpp" line="214"/>
         <source>%1, left / right (SI %)</source>
         <translation>%1, links / rechts (SI %)</translation>
     </message>
     <message>
-        <location filename="../ui/visits_view.cpp" line="214"/>
+        <location filename="../ui/visits_view.cpp" line="215"/>
         <source>Algorithm</source>
         <translation>Algorithmus</translation>
     </message>
@@ -3343,12 +3351,12 @@
         <translation>Besuch</translation>
     </message>
     <message>
-        <location filename="../ui/visits_view.cpp" line="150"/>
+        <location filename="../ui/visits_view.cpp" line="151"/>
         <source>m, m/s, s</source>
         <translation>m, m/s, s</translation>
     </message>
     <message>
-        <location filename="../ui/visits_view.cpp" line="227"/>
+        <location filename="../ui/visits_view.cpp" line="228"/>
         <source>not analysed</source>
         <translation>nicht analysiert</translation>
     </message>

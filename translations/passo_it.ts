@@ -34,6 +34,14 @@
     </message>
     <message numerus="yes">
         <location filename="../ui/report/core_text.cpp" line="38"/>
+        <source>%n stride(s) lost samples for over %1 s in the swing: left out of the summary (their lengths are off by centimetres)</source>
+        <translation>
+            <numerusform>%n ciclo ha perso campioni per oltre %1 s nella fase di volo: escluso dal riepilogo (la sua lunghezza è errata di centimetri)</numerusform>
+            <numerusform>%n cicli hanno perso campioni per oltre %1 s nella fase di volo: esclusi dal riepilogo (la loro lunghezza è errata di centimetri)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../ui/report/core_text.cpp" line="43"/>
         <source>%n short hole(s) in the recording (under %1 s: lost samples) bridged</source>
         <translation>
             <numerusform>%n breve lacuna nella registrazione (sotto %1 s: campioni persi), colmata</numerusform>
@@ -41,17 +49,17 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="40"/>
+        <location filename="../ui/report/core_text.cpp" line="45"/>
         <source>gap of %1 s at %2 s: walking bouts end there</source>
         <translation>interruzione di %1 s a %2 s: lì terminano i tratti di cammino</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="42"/>
+        <location filename="../ui/report/core_text.cpp" line="47"/>
         <source>the accelerometer reads %1 g at rest, not 1 g: its calibration is off (stride lengths may be off by as much): calibrate the unit</source>
         <translation>l&apos;accelerometro legge %1 g a riposo, non 1 g: la sua calibrazione è errata (le lunghezze dei cicli possono esserlo altrettanto): calibrate l&apos;unità</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="47"/>
+        <location filename="../ui/report/core_text.cpp" line="52"/>
         <source>%n stride(s) with a sensor axis at its limit (saturated): left out of the summary; this walk needs a sensor with a wider range</source>
         <translation>
             <numerusform>%n ciclo con un asse del sensore al suo limite (saturato): escluso dal riepilogo; questo cammino richiede un sensore con una portata maggiore</numerusform>
@@ -59,57 +67,57 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="52"/>
+        <location filename="../ui/report/core_text.cpp" line="57"/>
         <source>no stride qualifies for the summary (all are partial, turns or low quality)</source>
         <translation>nessun ciclo è idoneo per il riepilogo (tutti parziali, in curva o di bassa qualità)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="55"/>
+        <location filename="../ui/report/core_text.cpp" line="60"/>
         <source>the magnetometer has no calibration (its nominal gain only, no hard- and soft-iron correction): heading from the gyro only; calibrate it (the magnetometer rotation) to have the heading from it</source>
         <translation>il magnetometro non è calibrato (solo il guadagno nominale, nessuna correzione hard e soft iron): direzione dal solo giroscopio; calibratelo (la rotazione del magnetometro) per avere la direzione da esso</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="61"/>
+        <location filename="../ui/report/core_text.cpp" line="66"/>
         <source>the magnetic field was disturbed at most stances: heading from the gyro only</source>
         <translation>il campo magnetico era disturbato nella maggior parte degli appoggi: direzione dal solo giroscopio</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="64"/>
+        <location filename="../ui/report/core_text.cpp" line="69"/>
         <source>stride length from the general constant K = 1, not validated for a shank alone (13 % long on the simulated leg): fit the patient&apos;s K on a walk of known distance, or add the thigh sensor</source>
         <translation>lunghezza del ciclo dalla costante generale K = 1, non validata per la sola gamba (13 % più lunga sulla gamba simulata): stimate la K del paziente su un cammino di distanza nota, o aggiungete il sensore della coscia</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="69"/>
+        <location filename="../ui/report/core_text.cpp" line="74"/>
         <source>no stride length: the pendulum model needs the leg length (or the body height)</source>
         <translation>nessuna lunghezza del ciclo: il modello a pendolo richiede la lunghezza della gamba (o la statura)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="72"/>
+        <location filename="../ui/report/core_text.cpp" line="77"/>
         <source>the sensor stands still for %1 % of each gait cycle, as a foot does through its foot-flat, where a shank turns through its stance: is the sensor on the foot (analyse it as foot_%2)?</source>
         <translation>il sensore resta fermo per il %1 % di ogni ciclo del passo, come un piede durante l&apos;appoggio completo, mentre una gamba ruota durante l&apos;appoggio: il sensore è sul piede (analizzatelo come foot_%2)?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="77"/>
+        <location filename="../ui/report/core_text.cpp" line="82"/>
         <source>the sensor stands still for %1 % of each gait cycle, as a foot does through its foot-flat, where a thigh turns through its stance: is the sensor on the foot (analyse it as foot_%2)?</source>
         <translation>il sensore resta fermo per il %1 % di ogni ciclo del passo, come un piede durante l&apos;appoggio completo, mentre una coscia ruota durante l&apos;appoggio: il sensore è sul piede (analizzatelo come foot_%2)?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="82"/>
+        <location filename="../ui/report/core_text.cpp" line="87"/>
         <source>no stride length: the inverted pendulum needs the sensor&apos;s height (leg length)</source>
         <translation>nessuna lunghezza del ciclo: il pendolo inverso richiede l&apos;altezza del sensore (lunghezza della gamba)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="85"/>
+        <location filename="../ui/report/core_text.cpp" line="90"/>
         <source>no stride length: the peak-to-peak model needs the person&apos;s constant K</source>
         <translation>nessuna lunghezza del ciclo: il modello picco-picco richiede la costante K della persona</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="87"/>
+        <location filename="../ui/report/core_text.cpp" line="92"/>
         <source>%1:%2: the last line is incomplete (file cut off?) and was ignored</source>
         <translation>%1:%2: l&apos;ultima riga è incompleta (file troncato?) ed è stata ignorata</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="89"/>
+        <location filename="../ui/report/core_text.cpp" line="94"/>
         <source>%n sample(s) of &apos;%1&apos; with empty or NaN cells left out (lost samples: holes in the timing)</source>
         <translation>
             <numerusform>%n campione di &apos;%1&apos; con celle vuote o NaN escluso (campioni persi: lacune nei tempi)</numerusform>
@@ -117,147 +125,147 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="95"/>
+        <location filename="../ui/report/core_text.cpp" line="100"/>
         <source>the gyroscope reads up to %1 deg/s, beyond what any gyroscope measures (4000 deg/s): are its units right (deg/s written as rad/s)?</source>
         <translation>il giroscopio legge fino a %1 deg/s, oltre ciò che qualsiasi giroscopio misura (4000 deg/s): le sue unità sono giuste (deg/s scritti come rad/s)?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="100"/>
+        <location filename="../ui/report/core_text.cpp" line="105"/>
         <source>the header declares %1 Hz but the timestamps are %2 s apart (%3 Hz): is time_s in milliseconds or microseconds?</source>
         <translation>l&apos;intestazione dichiara %1 Hz ma i tempi distano %2 s (%3 Hz): time_s è in millisecondi o microsecondi?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="105"/>
+        <location filename="../ui/report/core_text.cpp" line="110"/>
         <source>the header declares %1 Hz but the timestamps are %2 s apart (%3 Hz): is the header&apos;s sample rate right?</source>
         <translation>l&apos;intestazione dichiara %1 Hz ma i tempi distano %2 s (%3 Hz): la frequenza di campionamento dell&apos;intestazione è giusta?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="111"/>
+        <location filename="../ui/report/core_text.cpp" line="116"/>
         <source>the samples are %1 s apart (%2 Hz): gait analysis needs 10 Hz at least (is time_s in milliseconds or microseconds?)</source>
         <translation>i campioni distano %1 s (%2 Hz): l&apos;analisi del cammino richiede almeno 10 Hz (time_s è in millisecondi o microsecondi?)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="116"/>
+        <location filename="../ui/report/core_text.cpp" line="121"/>
         <source>the recording is too short to analyse: %1 s (at least %2 s)</source>
         <translation>la registrazione è troppo breve per essere analizzata: %1 s (almeno %2 s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="118"/>
+        <location filename="../ui/report/core_text.cpp" line="123"/>
         <source>too short to analyse: %1 s (at least 3 s of walking)</source>
         <translation>troppo breve per essere analizzata: %1 s (almeno 3 s di cammino)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="120"/>
+        <location filename="../ui/report/core_text.cpp" line="125"/>
         <source>no walking found: the foot never left the ground (only standing?)</source>
         <translation>nessun cammino trovato: il piede non ha mai lasciato il suolo (solo in piedi?)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="122"/>
+        <location filename="../ui/report/core_text.cpp" line="127"/>
         <source>no walking found: the foot never left the ground, and the gyroscope never turns faster than %1 deg/s while the accelerometer shows movement: are its units right (rad/s written as deg/s)?</source>
         <translation>nessun cammino trovato: il piede non ha mai lasciato il suolo, e il giroscopio non ruota mai più veloce di %1 deg/s mentre l&apos;accelerometro mostra movimento: le sue unità sono giuste (rad/s scritti come deg/s)?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="127"/>
+        <location filename="../ui/report/core_text.cpp" line="132"/>
         <source>the sensor stands still for only %1 % of each gait cycle, where a foot stands still through its foot-flat (20-30 %): is the sensor on the thigh or the shank (analyse it with that placement), or has this gait no foot-flat to measure strides from?</source>
         <translation>il sensore resta fermo solo per il %1 % di ogni ciclo del passo, dove un piede resta fermo durante l&apos;appoggio completo (20-30 %): il sensore è sulla coscia o sulla gamba (analizzatelo con quella posizione), o questo cammino non ha un appoggio completo da cui misurare i cicli?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="134"/>
+        <location filename="../ui/report/core_text.cpp" line="139"/>
         <source>no valid stride: a sensor axis was at its limit (saturated) in %1 of %2 swings, so they cannot be tracked: this walk needs a sensor with a wider range</source>
         <translation>nessun ciclo valido: un asse del sensore era al suo limite (saturato) in %1 di %2 oscillazioni, che quindi non si possono seguire: questo cammino richiede un sensore con una portata maggiore</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="139"/>
+        <location filename="../ui/report/core_text.cpp" line="144"/>
         <source>no valid stride found in %1 stance-to-stance movements: is the sensor on a foot, and did the patient walk?</source>
         <translation>nessun ciclo valido trovato in %1 movimenti da appoggio ad appoggio: il sensore è su un piede, e il paziente ha camminato?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="144"/>
+        <location filename="../ui/report/core_text.cpp" line="149"/>
         <source>no valid stride found in %1 stance-to-stance movements, and the gyroscope never turns faster than %2 deg/s while the accelerometer shows movement: are its units right (rad/s written as deg/s)?</source>
         <translation>nessun ciclo valido trovato in %1 movimenti da appoggio ad appoggio, e il giroscopio non ruota mai più veloce di %2 deg/s mentre l&apos;accelerometro mostra movimento: le sue unità sono giuste (rad/s scritti come deg/s)?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="150"/>
+        <location filename="../ui/report/core_text.cpp" line="155"/>
         <source>the movements between the still moments do not rotate about one axis as a foot&apos;s swings do (%1 % about the main axis): is the sensor on a foot?</source>
         <translation>i movimenti tra i momenti di quiete non ruotano attorno a un asse come le oscillazioni di un piede (%1 % attorno all&apos;asse principale): il sensore è su un piede?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="155"/>
+        <location filename="../ui/report/core_text.cpp" line="160"/>
         <source>the foot never stands still: the gyroscope never reads under %1 deg/s, where a sensor at rest reads about 0: are the columns right (the accelerometer&apos;s in the gyroscope&apos;s?), or its bias?</source>
         <translation>il piede non resta mai fermo: il giroscopio non legge mai meno di %1 deg/s, dove un sensore a riposo legge circa 0: le colonne sono giuste (quelle dell&apos;accelerometro al posto di quelle del giroscopio?), o il suo offset?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="160"/>
+        <location filename="../ui/report/core_text.cpp" line="165"/>
         <source>the foot never stands still: no zero-velocity period (is the sensor on a foot?)</source>
         <translation>il piede non resta mai fermo: nessun periodo a velocità nulla (il sensore è su un piede?)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="163"/>
+        <location filename="../ui/report/core_text.cpp" line="168"/>
         <source>the accelerometer reads %1 g (%2 m/s^2) while the gyroscope shows the sensor at rest, where it must read 1 g: are the recording&apos;s units or its calibration right?</source>
         <translation>l&apos;accelerometro legge %1 g (%2 m/s^2) mentre il giroscopio mostra il sensore a riposo, dove deve leggere 1 g: le unità della registrazione o la sua calibrazione sono giuste?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="168"/>
+        <location filename="../ui/report/core_text.cpp" line="173"/>
         <source>does not move like a lower back: its angular rate reaches %1 deg/s (99th percentile; a trunk turns below %2 deg/s): is the sensor on a foot or a leg?</source>
         <translation>non si muove come una zona lombare: la sua velocità angolare raggiunge %1 deg/s (99° percentile; un tronco ruota sotto %2 deg/s): il sensore è su un piede o su una gamba?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="173"/>
+        <location filename="../ui/report/core_text.cpp" line="178"/>
         <source>no walking found: no %1 steps in a row (a lower-back sensor shows a loading peak at each heel strike)</source>
         <translation>nessun cammino trovato: nessuna sequenza di %1 passi (un sensore lombare mostra un picco di carico a ogni contatto del tallone)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="178"/>
+        <location filename="../ui/report/core_text.cpp" line="183"/>
         <source>does not move like a shank: %1 % of its rotation is about the vertical, as a trunk turns (a leg swings about a horizontal axis): is the sensor on the lower back?</source>
         <translation>non si muove come una gamba: il %1 % della sua rotazione è attorno alla verticale, come ruota un tronco (una gamba oscilla attorno a un asse orizzontale): il sensore è sulla zona lombare?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="184"/>
+        <location filename="../ui/report/core_text.cpp" line="189"/>
         <source>does not move like a thigh: %1 % of its rotation is about the vertical, as a trunk turns (a leg swings about a horizontal axis): is the sensor on the lower back?</source>
         <translation>non si muove come una coscia: il %1 % della sua rotazione è attorno alla verticale, come ruota un tronco (una gamba oscilla attorno a un asse orizzontale): il sensore è sulla zona lombare?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="190"/>
+        <location filename="../ui/report/core_text.cpp" line="195"/>
         <source>does not move like a shank: only %1 % of its rotation is about one axis (a leg&apos;s swing is): is the sensor on the leg?</source>
         <translation>non si muove come una gamba: solo il %1 % della sua rotazione è attorno a un asse (come l&apos;oscillazione di una gamba): il sensore è sulla gamba?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="195"/>
+        <location filename="../ui/report/core_text.cpp" line="200"/>
         <source>does not move like a thigh: only %1 % of its rotation is about one axis (a leg&apos;s swing is): is the sensor on the leg?</source>
         <translation>non si muove come una coscia: solo il %1 % della sua rotazione è attorno a un asse (come l&apos;oscillazione di una gamba): il sensore è sulla gamba?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="200"/>
+        <location filename="../ui/report/core_text.cpp" line="205"/>
         <source>no walking found: fewer than three swings in a row (a sensor on the shank shows one fast sagittal rotation at each swing)</source>
         <translation>nessun cammino trovato: meno di tre oscillazioni di seguito (un sensore sulla gamba mostra una rotazione sagittale rapida a ogni oscillazione)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="205"/>
+        <location filename="../ui/report/core_text.cpp" line="210"/>
         <source>no walking found: fewer than three swings in a row (a sensor on the thigh shows one fast sagittal rotation at each swing)</source>
         <translation>nessun cammino trovato: meno di tre oscillazioni di seguito (un sensore sulla coscia mostra una rotazione sagittale rapida a ogni oscillazione)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="211"/>
+        <location filename="../ui/report/core_text.cpp" line="216"/>
         <source>the pose at %1 s does not fit the calibration (|f| - g = %2 m/s^2): was the sensor still?</source>
         <translation>la posa a %1 s non concorda con la calibrazione (|f| - g = %2 m/s^2): il sensore era fermo?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="215"/>
+        <location filename="../ui/report/core_text.cpp" line="220"/>
         <source>the gyro bias changed by %1 deg/s during the session: let the sensor warm up and calibrate again</source>
         <translation>l&apos;offset del giroscopio è cambiato di %1 deg/s durante la sessione: lasciate scaldare il sensore e calibrate di nuovo</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="220"/>
+        <location filename="../ui/report/core_text.cpp" line="225"/>
         <source>turns were found about some axes only: gain left at the nominal value</source>
         <translation>rotazioni trovate solo attorno ad alcuni assi: guadagno lasciato al valore nominale</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="222"/>
+        <location filename="../ui/report/core_text.cpp" line="227"/>
         <source>the magnetometer could not be aligned with the accelerometer (too few slow moments): headings may be off by the axes&apos; misalignment</source>
         <translation>non è stato possibile allineare il magnetometro con l&apos;accelerometro (troppo pochi momenti lenti): le direzioni possono essere sbagliate del disallineamento degli assi</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="227"/>
+        <location filename="../ui/report/core_text.cpp" line="232"/>
         <source>%n sample(s) were rejected as disturbed (most between %1 and %2 s): calibrate away from metal and electronics</source>
         <translation>
             <numerusform>%n campione è stato scartato perché disturbato (per lo più tra %1 e %2 s): calibrate lontano da metalli ed elettronica</numerusform>
@@ -265,112 +273,112 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="232"/>
+        <location filename="../ui/report/core_text.cpp" line="237"/>
         <source>not enough static poses: no pose with the %1 axis along gravity, and fewer than %2 distinct poses for a free-hand calibration (looked at %3 s, found %4 static poses of at least %5 s)</source>
         <translation>pose statiche insufficienti: nessuna posa con l&apos;asse %1 lungo la gravità, e meno di %2 pose distinte per una calibrazione a mano libera (esaminati %3 s, trovate %4 pose statiche di almeno %5 s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="237"/>
+        <location filename="../ui/report/core_text.cpp" line="242"/>
         <source>free-hand calibration needs at least 9 static poses, found %1</source>
         <translation>la calibrazione a mano libera richiede almeno 9 pose statiche, trovate %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="239"/>
+        <location filename="../ui/report/core_text.cpp" line="244"/>
         <source>the gyro was never still long enough: %1 s of rest found in %2 s, at least %3 s needed</source>
         <translation>il giroscopio non è mai rimasto fermo abbastanza a lungo: %1 s di riposo trovati in %2 s, ne servono almeno %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="243"/>
+        <location filename="../ui/report/core_text.cpp" line="248"/>
         <source>the session has no magnetometer columns (mag_x, mag_y, mag_z)</source>
         <translation>la sessione non ha colonne del magnetometro (mag_x, mag_y, mag_z)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="245"/>
+        <location filename="../ui/report/core_text.cpp" line="250"/>
         <source>too few magnetometer samples for a calibration: %1, at least %2 needed</source>
         <translation>troppo pochi campioni del magnetometro per una calibrazione: %1, ne servono almeno %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="247"/>
+        <location filename="../ui/report/core_text.cpp" line="252"/>
         <source>the rotation covered only %1 % of the sphere (at least %2 % needed, %3 samples over %4 s): turn the sensor through every orientation and calibrate again</source>
         <translation>la rotazione ha coperto solo il %1 % della sfera (ne serve almeno il %2 %, %3 campioni in %4 s): ruotate il sensore in ogni orientamento e calibrate di nuovo</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="253"/>
+        <location filename="../ui/report/core_text.cpp" line="258"/>
         <source>the rotation stayed mostly in one plane (%1 s looked at): tilt the sensor through every orientation, not only about one axis</source>
         <translation>la rotazione è rimasta per lo più in un piano (%1 s esaminati): inclinate il sensore in ogni orientamento, non solo attorno a un asse</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="258"/>
+        <location filename="../ui/report/core_text.cpp" line="263"/>
         <source>the magnetometer never changed: no rotation in the session</source>
         <translation>il magnetometro non è mai cambiato: nessuna rotazione nella sessione</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="260"/>
+        <location filename="../ui/report/core_text.cpp" line="265"/>
         <source>the magnetometer samples do not lie on an ellipsoid</source>
         <translation>i campioni del magnetometro non giacciono su un ellissoide</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="262"/>
+        <location filename="../ui/report/core_text.cpp" line="267"/>
         <source>the moves between the poses do not turn the sensor about every axis (turn it over different edges between the poses)</source>
         <translation>i movimenti tra le pose non ruotano il sensore attorno a ogni asse (giratelo su spigoli diversi tra le pose)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="267"/>
+        <location filename="../ui/report/core_text.cpp" line="272"/>
         <source>the gyro&apos;s turns and the accelerometer&apos;s gravity disagree by %1 deg RMS over the %2 moves between the poses (at most %3): a pose not still, or an accelerometer calibrated from too few poses</source>
         <translation>le rotazioni del giroscopio e la gravità dell&apos;accelerometro differiscono di %1 deg RMS sui %2 movimenti tra le pose (al massimo %3): una posa non ferma, o un accelerometro calibrato da troppo poche pose</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="273"/>
+        <location filename="../ui/report/core_text.cpp" line="278"/>
         <source>%1 moves between still poses turned the sensor by 20 deg or more; %2 are needed (six faces alone give five: add the edges)</source>
         <translation>%1 movimenti tra pose ferme hanno ruotato il sensore di 20 deg o più; ne servono %2 (le sei facce da sole ne danno cinque: aggiungete gli spigoli)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="279"/>
+        <location filename="../ui/report/core_text.cpp" line="284"/>
         <source>sagittal angular rate: mid-swing peaks, contacts at the minima around them (Aminian et al. 2002; Salarian et al. 2004)</source>
         <translation>velocità angolare sagittale: picchi di metà oscillazione, contatti ai minimi attorno a essi (Aminian et al. 2002; Salarian et al. 2004)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="284"/>
+        <location filename="../ui/report/core_text.cpp" line="289"/>
         <source>vertical acceleration loading peaks (Zijlstra and Hof 2003; McCamley et al. 2012)</source>
         <translation>picchi di carico dell&apos;accelerazione verticale (Zijlstra e Hof 2003; McCamley et al. 2012)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="286"/>
+        <location filename="../ui/report/core_text.cpp" line="291"/>
         <source>sagittal angular rate (rad/s)</source>
         <translation>velocità angolare sagittale (rad/s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="287"/>
+        <location filename="../ui/report/core_text.cpp" line="292"/>
         <source>vertical acceleration (m/s^2)</source>
         <translation>accelerazione verticale (m/s^2)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="289"/>
+        <location filename="../ui/report/core_text.cpp" line="294"/>
         <source>thigh pendulum (Miyazaki 1997), L = %1 m, K = %2</source>
         <translation>pendolo della coscia (Miyazaki 1997), L = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="291"/>
+        <location filename="../ui/report/core_text.cpp" line="296"/>
         <source>leg pendulum over stance from the shank&apos;s excursion, L = %1 m, K = %2</source>
         <translation>pendolo della gamba in appoggio dall&apos;escursione della gamba, L = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="293"/>
+        <location filename="../ui/report/core_text.cpp" line="298"/>
         <source>thigh and shank double segment (Aminian et al. 2002), thigh %1 m, shank %2 m, K = %3</source>
         <translation>doppio segmento coscia e gamba (Aminian et al. 2002), coscia %1 m, gamba %2 m, K = %3</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="297"/>
+        <location filename="../ui/report/core_text.cpp" line="302"/>
         <source>inverted pendulum (Zijlstra and Hof 2003), l = %1 m, K = %2</source>
         <translation>pendolo inverso (Zijlstra e Hof 2003), l = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="299"/>
+        <location filename="../ui/report/core_text.cpp" line="304"/>
         <source>peak-to-peak vertical acceleration (Fang et al. 2005), K = %1</source>
         <translation>accelerazione verticale picco-picco (Fang et al. 2005), K = %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="301"/>
+        <location filename="../ui/report/core_text.cpp" line="306"/>
         <source>personal speed regression L = %1 V + %2 m (the seed&apos;s walking-speed calibration), from each stride&apos;s time</source>
         <translation>regressione personale sulla velocità L = %1 V + %2 m (la calibrazione della velocità di cammino della lezione), dalla durata di ogni ciclo</translation>
     </message>
@@ -1084,22 +1092,22 @@
         <translation>HS contatto del tallone, FF piede piatto, HO sollevamento del tallone, TO distacco delle dita (Sabatini et al. 2005). Beccheggio: positivo con le punte in su.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="271"/>
+        <location filename="../ui/report/report_pdf.cpp" line="278"/>
         <source>Top view; grid %1 m; colour: speed, blue slow to red fast; dots: foot-flat</source>
         <translation>Vista dall&apos;alto; griglia %1 m; colore: velocità, blu lento, rosso veloce; punti: piede piatto</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="282"/>
+        <location filename="../ui/report/report_pdf.cpp" line="289"/>
         <source>Flags</source>
         <translation>Segnalazioni</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="303"/>
+        <location filename="../ui/report/report_pdf.cpp" line="310"/>
         <source>Foot path</source>
         <translation>Traiettoria del piede</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="313"/>
+        <location filename="../ui/report/report_pdf.cpp" line="320"/>
         <source>Stride table</source>
         <translation>Tabella dei cicli</translation>
     </message>
@@ -1453,101 +1461,101 @@
 <context>
     <name>passo::GaitPhaseChart</name>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="45"/>
-        <location filename="../ui/gait_phase_chart.cpp" line="194"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="52"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="202"/>
         <source>Gait phases: foot pitch rate, stance shaded</source>
         <translation>Fasi del cammino: velocità di beccheggio del piede, appoggio ombreggiato</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="53"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="60"/>
         <source>Time (s)</source>
         <translation>Tempo (s)</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="56"/>
-        <location filename="../ui/gait_phase_chart.cpp" line="197"/>
-        <location filename="../ui/gait_phase_chart.cpp" line="245"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="62"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="205"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="250"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="68"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="74"/>
         <source>stance</source>
         <translation>appoggio</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="73"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="79"/>
         <source>selected stride</source>
         <translation>ciclo selezionato</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="78"/>
-        <location filename="../ui/gait_phase_chart.cpp" line="196"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="84"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="204"/>
         <source>pitch rate</source>
         <translation>velocità di beccheggio</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="147"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="155"/>
         <source>heel strike</source>
         <translation>contatto del tallone</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="148"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="156"/>
         <source>foot-flat</source>
         <translation>piede piatto</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="149"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="157"/>
         <source>heel-off</source>
         <translation>sollevamento del tallone</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="150"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="158"/>
         <source>toe-off</source>
         <translation>distacco</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="152"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="160"/>
         <source>initial contact</source>
         <translation>contatto iniziale</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="152"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="160"/>
         <source>initial contact, left</source>
         <translation>contatto iniziale, sinistro</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="153"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="161"/>
         <source>initial contact, right</source>
         <translation>contatto iniziale, destro</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="154"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="162"/>
         <source>initial contact, side unknown</source>
         <translation>contatto iniziale, lato sconosciuto</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="155"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="163"/>
         <source>final contact</source>
         <translation>contatto finale</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="241"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="246"/>
         <source>Gait events: vertical acceleration of the lower back</source>
         <translation>Eventi del passo: accelerazione verticale della zona lombare</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="242"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="247"/>
         <source>Gait events: sagittal angular rate of the shank, stance shaded</source>
         <translation>Eventi del passo: velocità angolare sagittale della gamba, appoggio ombreggiato</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="243"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="248"/>
         <source>Gait events: sagittal angular rate of the thigh</source>
         <translation>Eventi del passo: velocità angolare sagittale della coscia</translation>
     </message>
     <message>
-        <location filename="../ui/gait_phase_chart.cpp" line="245"/>
+        <location filename="../ui/gait_phase_chart.cpp" line="250"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
@@ -1568,7 +1576,7 @@
 <context>
     <name>passo::LiveChart</name>
     <message>
-        <location filename="../ui/live_chart.cpp" line="27"/>
+        <location filename="../ui/live_chart.cpp" line="28"/>
         <source>Device time (s)</source>
         <translation>Tempo del dispositivo (s)</translation>
     </message>
@@ -1609,27 +1617,27 @@
 <context>
     <name>passo::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="45"/>
+        <location filename="../ui/main_window.cpp" line="46"/>
         <source>Passo — gait assessment</source>
         <translation>Passo — analisi del cammino</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="95"/>
+        <location filename="../ui/main_window.cpp" line="101"/>
         <source>Ready</source>
         <translation>Pronto</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="124"/>
+        <location filename="../ui/main_window.cpp" line="130"/>
         <source>Session started for %1: calibrate, then record</source>
         <translation>Sessione avviata per %1: calibrate, poi registrate</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="135"/>
+        <location filename="../ui/main_window.cpp" line="141"/>
         <source>The workspace could not be opened: %1</source>
         <translation>Impossibile aprire l&apos;archivio: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="141"/>
+        <location filename="../ui/main_window.cpp" line="147"/>
         <source>%n unfinished recording(s) recovered in the workspace</source>
         <translation>
             <numerusform>%n registrazione non terminata recuperata nell&apos;archivio</numerusform>
@@ -1637,219 +1645,219 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="158"/>
+        <location filename="../ui/main_window.cpp" line="164"/>
         <source>&amp;File</source>
         <translation>&amp;File</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="159"/>
+        <location filename="../ui/main_window.cpp" line="165"/>
         <source>&amp;Open recording…</source>
         <translation>&amp;Apri registrazione…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="161"/>
+        <location filename="../ui/main_window.cpp" line="167"/>
         <source>&amp;Import APDM or Xsens export…</source>
         <translation>&amp;Importa un export APDM o Xsens…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="163"/>
+        <location filename="../ui/main_window.cpp" line="169"/>
         <source>E&amp;xport patient…</source>
         <translation>E&amp;sporta paziente…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="164"/>
+        <location filename="../ui/main_window.cpp" line="170"/>
         <source>Im&amp;port patient…</source>
         <translation>Im&amp;porta paziente…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="166"/>
+        <location filename="../ui/main_window.cpp" line="172"/>
         <source>&amp;Quit</source>
         <translation>&amp;Esci</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="169"/>
+        <location filename="../ui/main_window.cpp" line="175"/>
         <source>&amp;Settings</source>
         <translation>&amp;Impostazioni</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="170"/>
+        <location filename="../ui/main_window.cpp" line="176"/>
         <source>&amp;Language…</source>
         <translation>&amp;Lingua…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="172"/>
+        <location filename="../ui/main_window.cpp" line="178"/>
         <source>&amp;Help</source>
         <translation>&amp;Aiuto</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="173"/>
+        <location filename="../ui/main_window.cpp" line="179"/>
         <source>Audit &amp;log…</source>
         <translation>Registro di &amp;controllo…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="174"/>
+        <location filename="../ui/main_window.cpp" line="180"/>
         <source>&amp;About Passo</source>
         <translation>&amp;Informazioni su Passo</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="180"/>
+        <location filename="../ui/main_window.cpp" line="186"/>
         <source>choose the patient on the Patient &amp; session page first</source>
         <translation>scegliere prima il paziente nella pagina Paziente e sessione</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="192"/>
+        <location filename="../ui/main_window.cpp" line="198"/>
         <source>%1 exported to %2</source>
         <translation>%1 esportato in %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="198"/>
-        <location filename="../ui/main_window.cpp" line="359"/>
+        <location filename="../ui/main_window.cpp" line="204"/>
+        <location filename="../ui/main_window.cpp" line="365"/>
         <source>no workspace is open</source>
         <translation>nessun archivio è aperto</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="208"/>
+        <location filename="../ui/main_window.cpp" line="214"/>
         <source>%1 is not a patient export (not JSON)</source>
         <translation>%1 non è un export di paziente (non è JSON)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="217"/>
+        <location filename="../ui/main_window.cpp" line="223"/>
         <source>%1 imported with their sessions</source>
         <translation>%1 importato con le sue sessioni</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="226"/>
-        <location filename="../ui/main_window.cpp" line="229"/>
+        <location filename="../ui/main_window.cpp" line="232"/>
+        <location filename="../ui/main_window.cpp" line="235"/>
         <source>Export patient</source>
         <translation>Esporta paziente</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="226"/>
-        <location filename="../ui/main_window.cpp" line="234"/>
+        <location filename="../ui/main_window.cpp" line="232"/>
+        <location filename="../ui/main_window.cpp" line="240"/>
         <source>Passo patient exports (*.json)</source>
         <translation>Export di pazienti Passo (*.json)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="234"/>
-        <location filename="../ui/main_window.cpp" line="237"/>
+        <location filename="../ui/main_window.cpp" line="240"/>
+        <location filename="../ui/main_window.cpp" line="243"/>
         <source>Import patient</source>
         <translation>Importa paziente</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="243"/>
-        <location filename="../ui/main_window.cpp" line="244"/>
+        <location filename="../ui/main_window.cpp" line="249"/>
+        <location filename="../ui/main_window.cpp" line="250"/>
         <source>Could not open the recording</source>
         <translation>Impossibile aprire la registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="249"/>
+        <location filename="../ui/main_window.cpp" line="255"/>
         <source>Opened %1</source>
         <translation>Aperto %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="258"/>
+        <location filename="../ui/main_window.cpp" line="264"/>
         <source>Opened %1 with the %2 sensor&apos;s %3</source>
         <translation>Aperto %1 con %3 del sensore %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="261"/>
+        <location filename="../ui/main_window.cpp" line="267"/>
         <source>The thigh recording was not added: %1</source>
         <translation>La registrazione della coscia non è stata aggiunta: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="263"/>
+        <location filename="../ui/main_window.cpp" line="269"/>
         <source>The other foot&apos;s recording was not compared: %1</source>
         <translation>La registrazione dell&apos;altro piede non è stata confrontata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="275"/>
+        <location filename="../ui/main_window.cpp" line="281"/>
         <source>Opened %1; the %2 sensor&apos;s recording is %3 (File &gt; Open recording)</source>
         <translation>Aperto %1; la registrazione del sensore %2 è %3 (File &gt; Apri registrazione)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="280"/>
+        <location filename="../ui/main_window.cpp" line="286"/>
         <source>Open recording</source>
         <translation>Apri registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="281"/>
+        <location filename="../ui/main_window.cpp" line="287"/>
         <source>Passo recordings (*.csv)</source>
         <translation>Registrazioni Passo (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="296"/>
+        <location filename="../ui/main_window.cpp" line="302"/>
         <source>The export holds %1 sensors: choose one.</source>
         <translation>L&apos;export contiene %1 sensori: sceglierne uno.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="297"/>
+        <location filename="../ui/main_window.cpp" line="303"/>
         <source>The export holds no sensor &apos;%1&apos;.</source>
         <translation>L&apos;export non contiene il sensore &apos;%1&apos;.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="312"/>
+        <location filename="../ui/main_window.cpp" line="318"/>
         <source>Import an export</source>
         <translation>Importa un export</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="313"/>
+        <location filename="../ui/main_window.cpp" line="319"/>
         <source>APDM or Xsens exports (*.csv *.txt)</source>
         <translation>Export APDM o Xsens (*.csv *.txt)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="320"/>
+        <location filename="../ui/main_window.cpp" line="326"/>
         <source>Sample rate</source>
         <translation>Frequenza di campionamento</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="321"/>
+        <location filename="../ui/main_window.cpp" line="327"/>
         <source>The export does not say its sample rate. Sample rate (Hz):</source>
         <translation>L&apos;export non indica la frequenza di campionamento. Frequenza (Hz):</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="331"/>
+        <location filename="../ui/main_window.cpp" line="337"/>
         <source>Sensor</source>
         <translation>Sensore</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="331"/>
+        <location filename="../ui/main_window.cpp" line="337"/>
         <source>The export holds several sensors. Sensor:</source>
         <translation>L&apos;export contiene più sensori. Sensore:</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="342"/>
-        <location filename="../ui/main_window.cpp" line="343"/>
+        <location filename="../ui/main_window.cpp" line="348"/>
+        <location filename="../ui/main_window.cpp" line="349"/>
         <source>Could not import the export</source>
         <translation>Impossibile importare l&apos;export</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="352"/>
+        <location filename="../ui/main_window.cpp" line="358"/>
         <source>Language</source>
         <translation>Lingua</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="352"/>
+        <location filename="../ui/main_window.cpp" line="358"/>
         <source>Language (applies at the next start):</source>
         <translation>Lingua (attiva dal prossimo avvio):</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="359"/>
-        <location filename="../ui/main_window.cpp" line="368"/>
+        <location filename="../ui/main_window.cpp" line="365"/>
+        <location filename="../ui/main_window.cpp" line="374"/>
         <source>Audit log</source>
         <translation>Registro di controllo</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="363"/>
+        <location filename="../ui/main_window.cpp" line="369"/>
         <source>Audit log of %1</source>
         <translation>Registro di controllo di %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="382"/>
+        <location filename="../ui/main_window.cpp" line="388"/>
         <source>About Passo</source>
         <translation>Informazioni su Passo</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="383"/>
+        <location filename="../ui/main_window.cpp" line="389"/>
         <source>&lt;h3&gt;Passo %1&lt;/h3&gt;&lt;p&gt;Clinical gait assessment with body-worn inertial sensors.&lt;/p&gt;&lt;p&gt;Algorithm version %2&lt;/p&gt;&lt;p&gt;Open source. The demo walk is x-io Technologies&apos; Gait-Tracking recording (MIT licence).&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Passo %1&lt;/h3&gt;&lt;p&gt;Analisi clinica del cammino con sensori inerziali indossabili.&lt;/p&gt;&lt;p&gt;Versione degli algoritmi %2&lt;/p&gt;&lt;p&gt;Open source. Il cammino dimostrativo è la registrazione Gait-Tracking di x-io Technologies (licenza MIT).&lt;/p&gt;</translation>
     </message>
@@ -1857,7 +1865,7 @@
 <context>
     <name>passo::PathView</name>
     <message>
-        <location filename="../ui/path_view.cpp" line="154"/>
+        <location filename="../ui/path_view.cpp" line="173"/>
         <source>speed (m/s)</source>
         <translation>velocità (m/s)</translation>
     </message>
@@ -2497,263 +2505,263 @@
 <context>
     <name>passo::ReviewPage</name>
     <message>
-        <location filename="../ui/review_page.cpp" line="78"/>
+        <location filename="../ui/review_page.cpp" line="79"/>
         <source>No recording open. Use File &gt; Open recording, or start Passo with --demo.</source>
         <translation>Nessuna registrazione aperta. Usate File &gt; Apri registrazione, o avviate Passo con --demo.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="248"/>
+        <location filename="../ui/review_page.cpp" line="255"/>
         <source>Top view</source>
         <translation>Vista dall&apos;alto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="249"/>
+        <location filename="../ui/review_page.cpp" line="256"/>
         <source>Side view</source>
         <translation>Vista laterale</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="99"/>
+        <location filename="../ui/review_page.cpp" line="106"/>
         <source>Gait phases and cycle</source>
         <translation>Fasi e ciclo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="100"/>
+        <location filename="../ui/review_page.cpp" line="107"/>
         <source>Over the walk</source>
         <translation>Lungo il cammino</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="101"/>
+        <location filename="../ui/review_page.cpp" line="108"/>
         <source>Signals</source>
         <translation>Segnali</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="103"/>
+        <location filename="../ui/review_page.cpp" line="110"/>
         <source>Visits</source>
         <translation>Visite</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="124"/>
-        <location filename="../ui/review_page.cpp" line="1090"/>
+        <location filename="../ui/review_page.cpp" line="131"/>
+        <location filename="../ui/review_page.cpp" line="1102"/>
         <source>Correction refused: %1</source>
         <translation>Correzione rifiutata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="169"/>
+        <location filename="../ui/review_page.cpp" line="176"/>
         <source>Undo</source>
         <translation>Annulla</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="169"/>
+        <location filename="../ui/review_page.cpp" line="176"/>
         <source>Undo the last correction</source>
         <translation>Annulla l&apos;ultima correzione</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="171"/>
+        <location filename="../ui/review_page.cpp" line="178"/>
         <source>Redo</source>
         <translation>Ripeti</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="171"/>
+        <location filename="../ui/review_page.cpp" line="178"/>
         <source>Redo the correction</source>
         <translation>Ripeti la correzione</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="178"/>
+        <location filename="../ui/review_page.cpp" line="185"/>
         <source>Exclude / include</source>
         <translation>Escludi / includi</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="178"/>
+        <location filename="../ui/review_page.cpp" line="185"/>
         <source>Leave the selected stride out of the summary, or take it back</source>
         <translation>Escludi il ciclo selezionato dal riepilogo, o reinseriscilo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="181"/>
+        <location filename="../ui/review_page.cpp" line="188"/>
         <source>HS ◀</source>
         <translation>HS ◀</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="181"/>
+        <location filename="../ui/review_page.cpp" line="188"/>
         <source>Heel strike of the selected stride 10 ms earlier</source>
         <translation>Contatto del tallone del ciclo selezionato 10 ms prima</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="184"/>
+        <location filename="../ui/review_page.cpp" line="191"/>
         <source>HS ▶</source>
         <translation>HS ▶</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="184"/>
+        <location filename="../ui/review_page.cpp" line="191"/>
         <source>Heel strike of the selected stride 10 ms later</source>
         <translation>Contatto del tallone del ciclo selezionato 10 ms dopo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="187"/>
+        <location filename="../ui/review_page.cpp" line="194"/>
         <source>TO ◀</source>
         <translation>TO ◀</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="187"/>
+        <location filename="../ui/review_page.cpp" line="194"/>
         <source>Toe-off of the selected stride 10 ms earlier</source>
         <translation>Distacco delle dita del ciclo selezionato 10 ms prima</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="190"/>
+        <location filename="../ui/review_page.cpp" line="197"/>
         <source>TO ▶</source>
         <translation>TO ▶</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="190"/>
+        <location filename="../ui/review_page.cpp" line="197"/>
         <source>Toe-off of the selected stride 10 ms later</source>
         <translation>Distacco delle dita del ciclo selezionato 10 ms dopo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="193"/>
+        <location filename="../ui/review_page.cpp" line="200"/>
         <source>Personal K…</source>
         <translation>K personale…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="194"/>
+        <location filename="../ui/review_page.cpp" line="201"/>
         <source>This recording is a walk of known distance (a 10 m walk test): fit the patient&apos;s stride-length constant for this sensor and store it with the patient</source>
         <translation>Questa registrazione è una camminata di distanza nota (un test dei 10 m): stima la costante della lunghezza del ciclo del paziente per questo sensore e salvala con il paziente</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="198"/>
+        <location filename="../ui/review_page.cpp" line="205"/>
         <source>Speed calibration…</source>
         <translation>Calibrazione della velocità…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="199"/>
+        <location filename="../ui/review_page.cpp" line="206"/>
         <source>This recording and two or more of the same sensor at other paces, each a walk of known distance: fit the patient&apos;s stride length against walking speed (L = a V + b) and store it with the patient</source>
         <translation>Questa registrazione e altre due o più dello stesso sensore a velocità diverse, ciascuna un cammino di distanza nota: stima la lunghezza del ciclo del paziente in funzione della velocità del cammino (L = a V + b) e la salva con il paziente</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="204"/>
+        <location filename="../ui/review_page.cpp" line="211"/>
         <source>Thigh sensor…</source>
         <translation>Sensore sulla coscia…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="205"/>
+        <location filename="../ui/review_page.cpp" line="212"/>
         <source>Add the same leg&apos;s thigh recording (one time base): stride length from the thigh and shank double-segment model (Aminian et al. 2002)</source>
         <translation>Aggiungi la registrazione della coscia dello stesso arto (stessa base dei tempi): lunghezza del ciclo dal modello a due segmenti coscia e gamba (Aminian et al. 2002)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="209"/>
+        <location filename="../ui/review_page.cpp" line="216"/>
         <source>Other foot…</source>
         <translation>Altro piede…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="210"/>
+        <location filename="../ui/review_page.cpp" line="217"/>
         <source>Add the other foot&apos;s recording of the same walk: left-right symmetry in the summary and the report</source>
         <translation>Aggiungi la registrazione dell&apos;altro piede dello stesso cammino: simmetria sinistra-destra nel riepilogo e nel referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="213"/>
+        <location filename="../ui/review_page.cpp" line="220"/>
         <source>Show the other foot</source>
         <translation>Mostra l&apos;altro piede</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="214"/>
+        <location filename="../ui/review_page.cpp" line="221"/>
         <source>Show the other foot&apos;s strides, plots and path; this foot&apos;s stay compared</source>
         <translation>Mostra i cicli, i grafici e il percorso dell&apos;altro piede; quelli di questo piede restano nel confronto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="222"/>
+        <location filename="../ui/review_page.cpp" line="229"/>
         <source>Report (PDF)…</source>
         <translation>Referto (PDF)…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="222"/>
+        <location filename="../ui/review_page.cpp" line="229"/>
         <source>Export the gait report as PDF</source>
         <translation>Esporta il referto del cammino in PDF</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="225"/>
+        <location filename="../ui/review_page.cpp" line="232"/>
         <source>CSV…</source>
         <translation>CSV…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="225"/>
+        <location filename="../ui/review_page.cpp" line="232"/>
         <source>Export the stride table and the summary as CSV</source>
         <translation>Esporta la tabella dei cicli e il riepilogo in CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="226"/>
+        <location filename="../ui/review_page.cpp" line="233"/>
         <source>BIDS…</source>
         <translation>BIDS…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="226"/>
+        <location filename="../ui/review_page.cpp" line="233"/>
         <source>Export the raw recording as a BIDS motion dataset</source>
         <translation>Esporta la registrazione grezza come dataset BIDS motion</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="250"/>
+        <location filename="../ui/review_page.cpp" line="257"/>
         <source>Follow</source>
         <translation>Segui</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="251"/>
+        <location filename="../ui/review_page.cpp" line="258"/>
         <source>PNG…</source>
         <translation>PNG…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="252"/>
+        <location filename="../ui/review_page.cpp" line="259"/>
         <source>Save the 3D view as a PNG image</source>
         <translation>Salva la vista 3D come immagine PNG</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="254"/>
+        <location filename="../ui/review_page.cpp" line="261"/>
         <source>Save the 3D view</source>
         <translation>Salva la vista 3D</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="254"/>
+        <location filename="../ui/review_page.cpp" line="261"/>
         <source>PNG image (*.png)</source>
         <translation>Immagine PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="255"/>
+        <location filename="../ui/review_page.cpp" line="262"/>
         <source>Could not save %1</source>
         <translation>Impossibile salvare %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="311"/>
+        <location filename="../ui/review_page.cpp" line="318"/>
         <source>The analysis was not stored in the workspace: %1</source>
         <translation>L&apos;analisi non è stata salvata nell&apos;archivio: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="329"/>
+        <location filename="../ui/review_page.cpp" line="336"/>
         <source>the model&apos;s general constant</source>
         <translation>la costante generale del modello</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="338"/>
+        <location filename="../ui/review_page.cpp" line="345"/>
         <source>the patient&apos;s speed regression (fitted %1)</source>
         <translation>la regressione sulla velocità del paziente (stimata il %1)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="339"/>
+        <location filename="../ui/review_page.cpp" line="346"/>
         <source>the patient&apos;s constant K = %1 (fitted %2)</source>
         <translation>la costante del paziente K = %1 (stimata il %2)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="344"/>
+        <location filename="../ui/review_page.cpp" line="351"/>
         <source> — fitted by algorithm %1, this is %2: fit it again</source>
         <translation> — stimata con l&apos;algoritmo %1, questo è il %2: stimatela di nuovo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="346"/>
+        <location filename="../ui/review_page.cpp" line="353"/>
         <source> — fitted by an earlier algorithm (not recorded), this is %1: fit it again</source>
         <translation> — stimata con un algoritmo precedente (non registrato), questo è il %1: stimatela di nuovo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="368"/>
+        <location filename="../ui/review_page.cpp" line="375"/>
         <source>%1 &lt;b&gt;%2&lt;/b&gt; steps/min</source>
         <translation>%1 &lt;b&gt;%2&lt;/b&gt; passi/min</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/review_page.cpp" line="378"/>
+        <location filename="../ui/review_page.cpp" line="385"/>
         <source>&lt;b&gt;%1&lt;/b&gt;: %2 strides (%3 in the summary) in %n walking bout(s)</source>
         <translation>
             <numerusform>&lt;b&gt;%1&lt;/b&gt;: %2 cicli (%3 nel riepilogo) in %n tratto di cammino</numerusform>
@@ -2761,448 +2769,448 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="384"/>
+        <location filename="../ui/review_page.cpp" line="391"/>
         <source>Stride length: %1, with %2.</source>
         <translation>Lunghezza del ciclo: %1, con %2.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="387"/>
+        <location filename="../ui/review_page.cpp" line="394"/>
         <source>Turns (El-Gohary et al. 2014): %1.</source>
         <translation>Rotazioni (El-Gohary et al. 2014): %1.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="391"/>
+        <location filename="../ui/review_page.cpp" line="398"/>
         <source>Warning: %1</source>
         <translation>Avviso: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="393"/>
+        <location filename="../ui/review_page.cpp" line="400"/>
         <source>Events from %1. The gait-cycle plots and 3D path are for foot sensors; the raw signals are in the Signals tab.</source>
         <translation>Eventi da %1. I grafici del ciclo del passo e il percorso 3D sono per i sensori sul piede; i segnali grezzi sono nella scheda Segnali.</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="401"/>
+        <location filename="../ui/review_page.cpp" line="408"/>
         <source>initial contact</source>
         <translation>contatto iniziale</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="401"/>
+        <location filename="../ui/review_page.cpp" line="408"/>
         <source>final contact</source>
         <translation>contatto finale</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="447"/>
+        <location filename="../ui/review_page.cpp" line="454"/>
         <source>Show the left foot</source>
         <translation>Mostra il piede sinistro</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="448"/>
+        <location filename="../ui/review_page.cpp" line="455"/>
         <source>Show the right foot</source>
         <translation>Mostra il piede destro</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="501"/>
+        <location filename="../ui/review_page.cpp" line="512"/>
         <source>open a shank, thigh or lower-back recording first (a foot sensor measures its strides)</source>
         <translation>apri prima una registrazione di gamba, coscia o zona lombare (un sensore sul piede misura direttamente i suoi cicli)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="521"/>
+        <location filename="../ui/review_page.cpp" line="532"/>
         <source>choose the patient first: the constant is stored with them</source>
         <translation>scegli prima il paziente: la costante viene salvata con lui</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="545"/>
+        <location filename="../ui/review_page.cpp" line="556"/>
         <source>K = %1 from %2 %3 over %4 m, stored with the patient</source>
         <translation>K = %1 da %2 %3 su %4 m, salvata con il paziente</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="548"/>
+        <location filename="../ui/review_page.cpp" line="559"/>
         <source>steps</source>
         <translation>passi</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="548"/>
+        <location filename="../ui/review_page.cpp" line="559"/>
         <source>strides</source>
         <translation>cicli</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="558"/>
+        <location filename="../ui/review_page.cpp" line="569"/>
         <source>choose the patient first: the regression is stored with them</source>
         <translation>scegliere prima il paziente: la regressione viene salvata con lui</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="573"/>
+        <location filename="../ui/review_page.cpp" line="584"/>
         <source>%1 is a %2 recording, this one %3</source>
         <translation>%1 è una registrazione %2, questa %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="581"/>
+        <location filename="../ui/review_page.cpp" line="592"/>
         <source>three or more walks at different paces (this one and two others)</source>
         <translation>tre o più cammini a velocità diverse (questo e altri due)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="585"/>
+        <location filename="../ui/review_page.cpp" line="596"/>
         <source>a distance for each walk</source>
         <translation>una distanza per ogni cammino</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="592"/>
+        <location filename="../ui/review_page.cpp" line="603"/>
         <source>this recording</source>
         <translation>questa registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="616"/>
+        <location filename="../ui/review_page.cpp" line="627"/>
         <source>L = %1 V + %2 m (r² %3) from %4 walks, stored with the patient</source>
         <translation>L = %1 V + %2 m (r² %3) da %4 cammini, salvata con il paziente</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="627"/>
+        <location filename="../ui/review_page.cpp" line="638"/>
         <source>The same sensor&apos;s walks at other paces</source>
         <translation>I cammini dello stesso sensore ad altre velocità</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="631"/>
-        <location filename="../ui/review_page.cpp" line="654"/>
+        <location filename="../ui/review_page.cpp" line="642"/>
+        <location filename="../ui/review_page.cpp" line="665"/>
         <source>Speed calibration</source>
         <translation>Calibrazione della velocità</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="633"/>
+        <location filename="../ui/review_page.cpp" line="644"/>
         <source>Distance of each walk between its first and its last initial contact (m):</source>
         <translation>Distanza di ogni cammino tra il primo e l&apos;ultimo contatto iniziale (m):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="635"/>
+        <location filename="../ui/review_page.cpp" line="646"/>
         <source>This recording</source>
         <translation>Questa registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="654"/>
+        <location filename="../ui/review_page.cpp" line="665"/>
         <source>No regression was stored: %1</source>
         <translation>Nessuna regressione salvata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="660"/>
+        <location filename="../ui/review_page.cpp" line="671"/>
         <source>open the shank recording first: the thigh goes with the same leg&apos;s shank</source>
         <translation>apri prima la registrazione della gamba: la coscia va con la gamba dello stesso arto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="681"/>
+        <location filename="../ui/review_page.cpp" line="692"/>
         <source>Thigh recording %1 added: double-segment stride length</source>
         <translation>Registrazione della coscia %1 aggiunta: lunghezza del ciclo a due segmenti</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="687"/>
+        <location filename="../ui/review_page.cpp" line="698"/>
         <source>The same leg&apos;s thigh recording</source>
         <translation>La registrazione della coscia dello stesso arto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="628"/>
-        <location filename="../ui/review_page.cpp" line="687"/>
-        <location filename="../ui/review_page.cpp" line="1033"/>
+        <location filename="../ui/review_page.cpp" line="639"/>
+        <location filename="../ui/review_page.cpp" line="698"/>
+        <location filename="../ui/review_page.cpp" line="1044"/>
         <source>Recording (*.csv)</source>
         <translation>Registrazione (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="691"/>
+        <location filename="../ui/review_page.cpp" line="702"/>
         <source>Thigh sensor</source>
         <translation>Sensore sulla coscia</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="691"/>
+        <location filename="../ui/review_page.cpp" line="702"/>
         <source>The thigh recording was not used: %1</source>
         <translation>La registrazione della coscia non è stata usata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="698"/>
-        <location filename="../ui/review_page.cpp" line="703"/>
+        <location filename="../ui/review_page.cpp" line="709"/>
+        <location filename="../ui/review_page.cpp" line="714"/>
         <source>Personal K</source>
         <translation>K personale</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="698"/>
+        <location filename="../ui/review_page.cpp" line="709"/>
         <source>Distance walked between the first and the last heel strike of this recording (m):</source>
         <translation>Distanza percorsa tra il primo e l&apos;ultimo appoggio del tallone di questa registrazione (m):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="703"/>
+        <location filename="../ui/review_page.cpp" line="714"/>
         <source>No constant was stored: %1</source>
         <translation>Nessuna costante salvata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="736"/>
+        <location filename="../ui/review_page.cpp" line="747"/>
         <source>Analysing %1 min of walking…</source>
         <translation>Analisi di %1 min di cammino…</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="736"/>
+        <location filename="../ui/review_page.cpp" line="747"/>
         <source>Cancel</source>
         <translation>Annulla</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="788"/>
+        <location filename="../ui/review_page.cpp" line="799"/>
         <source>Angular rate</source>
         <translation>Velocità angolare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="788"/>
-        <location filename="../ui/review_page.cpp" line="882"/>
+        <location filename="../ui/review_page.cpp" line="799"/>
+        <location filename="../ui/review_page.cpp" line="893"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="789"/>
+        <location filename="../ui/review_page.cpp" line="800"/>
         <source>Specific force</source>
         <translation>Forza specifica</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="789"/>
+        <location filename="../ui/review_page.cpp" line="800"/>
         <source>m/s²</source>
         <translation>m/s²</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="794"/>
+        <location filename="../ui/review_page.cpp" line="805"/>
         <source>&lt;b&gt;%1&lt;/b&gt; — %2 samples at %3 Hz, %4 s; %5 repeated timestamps, %6 gaps, %7 short holes</source>
         <translation>&lt;b&gt;%1&lt;/b&gt; — %2 campioni a %3 Hz, %4 s; %5 tempi ripetuti, %6 interruzioni, %7 brevi perdite di campioni</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="761"/>
+        <location filename="../ui/review_page.cpp" line="772"/>
         <source>nominal gains of the recording</source>
         <translation>guadagni nominali della registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="467"/>
+        <location filename="../ui/review_page.cpp" line="474"/>
         <source>No gait analysis: %1</source>
         <translation>Nessuna analisi del cammino: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="802"/>
+        <location filename="../ui/review_page.cpp" line="813"/>
         <source>calibration: %1</source>
         <translation>calibrazione: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="880"/>
+        <location filename="../ui/review_page.cpp" line="891"/>
         <source>heel strike</source>
         <translation>contatto del tallone</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="880"/>
+        <location filename="../ui/review_page.cpp" line="891"/>
         <source>toe-off</source>
         <translation>distacco</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="881"/>
+        <location filename="../ui/review_page.cpp" line="892"/>
         <source>Foot pitch</source>
         <translation>Beccheggio del piede</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="881"/>
+        <location filename="../ui/review_page.cpp" line="892"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="882"/>
+        <location filename="../ui/review_page.cpp" line="893"/>
         <source>Pitch rate</source>
         <translation>Velocità di beccheggio</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="914"/>
+        <location filename="../ui/review_page.cpp" line="925"/>
         <source> (CV %1 %)</source>
         <translation> (CV %1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="924"/>
+        <location filename="../ui/review_page.cpp" line="935"/>
         <source>paced at &lt;b&gt;%1&lt;/b&gt; steps/min (%2 strides/min), walked at %3</source>
         <translation>ritmo imposto &lt;b&gt;%1&lt;/b&gt; passi/min (%2 cicli/min), camminato a %3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="935"/>
+        <location filename="../ui/review_page.cpp" line="946"/>
         <source>; %1 events moved, %2 strides excluded by you</source>
         <translation>; %1 eventi spostati, %2 cicli esclusi da te</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="945"/>
+        <location filename="../ui/review_page.cpp" line="956"/>
         <source>%1 strides (%2 in the summary)%3</source>
         <translation>%1 cicli (%2 nel riepilogo)%3</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="970"/>
+        <location filename="../ui/review_page.cpp" line="981"/>
         <source>open one foot&apos;s recording first: the other foot&apos;s is compared with it</source>
         <translation>aprite prima la registrazione di un piede: quella dell&apos;altro piede è confrontata con essa</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="902"/>
+        <location filename="../ui/review_page.cpp" line="913"/>
         <source>right foot (triangles)</source>
         <translation>piede destro (triangoli)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="232"/>
+        <location filename="../ui/review_page.cpp" line="239"/>
         <source>3D path (colour: speed; grid %1 m)</source>
         <translation>Traiettoria 3D (colore: velocità; griglia %1 m)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="902"/>
+        <location filename="../ui/review_page.cpp" line="913"/>
         <source>left foot (triangles)</source>
         <translation>piede sinistro (triangoli)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="940"/>
+        <location filename="../ui/review_page.cpp" line="951"/>
         <source>&lt;b&gt;Left foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Piede sinistro&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="940"/>
+        <location filename="../ui/review_page.cpp" line="951"/>
         <source>&lt;b&gt;Right foot&lt;/b&gt;</source>
         <translation>&lt;b&gt;Piede destro&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="953"/>
+        <location filename="../ui/review_page.cpp" line="964"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry, step time and double support</source>
         <translation>Registrazione dell&apos;altro piede %1 aggiunta: simmetria sinistra-destra, durata del passo e doppio appoggio</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="956"/>
+        <location filename="../ui/review_page.cpp" line="967"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry of the means (the feet do not keep one rhythm: no step time or double support)</source>
         <translation>Registrazione dell&apos;altro piede %1 aggiunta: simmetria sinistra-destra delle medie (i piedi non tengono un unico ritmo: niente durata del passo né doppio appoggio)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="960"/>
+        <location filename="../ui/review_page.cpp" line="971"/>
         <source>The other foot&apos;s recording %1 added: left-right symmetry of the means (the two recordings are not on one clock: no step time or double support)</source>
         <translation>Registrazione dell&apos;altro piede %1 aggiunta: simmetria sinistra-destra delle medie (le due registrazioni non sono su un unico orologio: niente durata del passo né doppio appoggio)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="980"/>
+        <location filename="../ui/review_page.cpp" line="991"/>
         <source>%1 is a %2 recording; the other foot&apos;s (%3) is needed</source>
         <translation>%1 è una registrazione %2; serve quella dell&apos;altro piede (%3)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1009"/>
+        <location filename="../ui/review_page.cpp" line="1020"/>
         <source>add the other foot&apos;s recording first</source>
         <translation>aggiungi prima la registrazione dell&apos;altro piede</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1027"/>
+        <location filename="../ui/review_page.cpp" line="1038"/>
         <source>Showing %1; %2 is compared with it</source>
         <translation>Mostrato %1; %2 è confrontato con esso</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1032"/>
+        <location filename="../ui/review_page.cpp" line="1043"/>
         <source>The other foot&apos;s recording of this walk</source>
         <translation>La registrazione dell&apos;altro piede di questo cammino</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1037"/>
+        <location filename="../ui/review_page.cpp" line="1048"/>
         <source>Other foot</source>
         <translation>Altro piede</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1037"/>
+        <location filename="../ui/review_page.cpp" line="1048"/>
         <source>The other foot&apos;s recording was not used: %1</source>
         <translation>La registrazione dell&apos;altro piede non è stata usata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1044"/>
+        <location filename="../ui/review_page.cpp" line="1055"/>
         <source>&lt;b&gt;Left / right&lt;/b&gt;: %1</source>
         <translation>&lt;b&gt;Sinistra / destra&lt;/b&gt;: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1079"/>
+        <location filename="../ui/review_page.cpp" line="1091"/>
         <source>select a stride first</source>
         <translation>seleziona prima un ciclo</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1085"/>
+        <location filename="../ui/review_page.cpp" line="1097"/>
         <source>this stride has no such event</source>
         <translation>questo ciclo non ha questo evento</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1129"/>
+        <location filename="../ui/review_page.cpp" line="1141"/>
         <source>no analysis to report</source>
         <translation>nessuna analisi da refertare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1149"/>
+        <location filename="../ui/review_page.cpp" line="1161"/>
         <source>no analysis to export</source>
         <translation>nessuna analisi da esportare</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1171"/>
+        <location filename="../ui/review_page.cpp" line="1183"/>
         <source>no recording open</source>
         <translation>nessuna registrazione aperta</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1186"/>
+        <location filename="../ui/review_page.cpp" line="1198"/>
         <source>Export the report</source>
         <translation>Esporta il referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1186"/>
+        <location filename="../ui/review_page.cpp" line="1198"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1190"/>
+        <location filename="../ui/review_page.cpp" line="1202"/>
         <source>Report</source>
         <translation>Referto</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1190"/>
+        <location filename="../ui/review_page.cpp" line="1202"/>
         <source>The report could not be written: %1</source>
         <translation>Impossibile scrivere il referto: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1192"/>
+        <location filename="../ui/review_page.cpp" line="1204"/>
         <source>Report written to %1</source>
         <translation>Referto scritto in %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1197"/>
+        <location filename="../ui/review_page.cpp" line="1209"/>
         <source>Export the stride table</source>
         <translation>Esporta la tabella dei cicli</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1197"/>
+        <location filename="../ui/review_page.cpp" line="1209"/>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1201"/>
+        <location filename="../ui/review_page.cpp" line="1213"/>
         <source>CSV</source>
         <translation>CSV</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1201"/>
+        <location filename="../ui/review_page.cpp" line="1213"/>
         <source>The CSV files could not be written: %1</source>
         <translation>Impossibile scrivere i file CSV: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1203"/>
+        <location filename="../ui/review_page.cpp" line="1215"/>
         <source>Stride table and summary written beside %1</source>
         <translation>Tabella dei cicli e riepilogo scritti accanto a %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1208"/>
+        <location filename="../ui/review_page.cpp" line="1220"/>
         <source>BIDS dataset folder</source>
         <translation>Cartella del dataset BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1211"/>
-        <location filename="../ui/review_page.cpp" line="1216"/>
+        <location filename="../ui/review_page.cpp" line="1223"/>
+        <location filename="../ui/review_page.cpp" line="1228"/>
         <source>BIDS</source>
         <translation>BIDS</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1211"/>
+        <location filename="../ui/review_page.cpp" line="1223"/>
         <source>Subject label (letters and digits):</source>
         <translation>Etichetta del soggetto (lettere e cifre):</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1216"/>
+        <location filename="../ui/review_page.cpp" line="1228"/>
         <source>The BIDS files could not be written: %1</source>
         <translation>Impossibile scrivere i file BIDS: %1</translation>
     </message>
     <message>
-        <location filename="../ui/review_page.cpp" line="1218"/>
+        <location filename="../ui/review_page.cpp" line="1230"/>
         <source>BIDS motion files written to %1</source>
         <translation>File BIDS motion scritti in %1</translation>
     </message>
@@ -3241,7 +3249,7 @@
 <context>
     <name>passo::SignalChart</name>
     <message>
-        <location filename="../ui/signal_chart.cpp" line="54"/>
+        <location filename="../ui/signal_chart.cpp" line="26"/>
         <source>Time (s)</source>
         <translation>Tempo (s)</translation>
     </message>
@@ -3280,17 +3288,17 @@
 <context>
     <name>passo::StrideTrendChart</name>
     <message>
-        <location filename="../ui/stride_trend_chart.cpp" line="19"/>
+        <location filename="../ui/stride_trend_chart.cpp" line="20"/>
         <source>Stride parameters over the walk</source>
         <translation>Parametri del ciclo lungo il cammino</translation>
     </message>
     <message>
-        <location filename="../ui/stride_trend_chart.cpp" line="99"/>
+        <location filename="../ui/stride_trend_chart.cpp" line="100"/>
         <source>Time (s)</source>
         <translation>Tempo (s)</translation>
     </message>
     <message>
-        <location filename="../ui/stride_trend_chart.cpp" line="101"/>
+        <location filename="../ui/stride_trend_chart.cpp" line="104"/>
         <source>m, m/s, s</source>
         <translation>m, m/s, s</translation>
     </message>
@@ -3308,32 +3316,32 @@
         <translation>Indice di simmetria sinistra / destra nelle visite (%: + il sinistro maggiore, 0 simmetrico)</translation>
     </message>
     <message>
-        <location filename="../ui/visits_view.cpp" line="179"/>
+        <location filename="../ui/visits_view.cpp" line="180"/>
         <source>SI (%)</source>
         <translation>IS (%)</translation>
     </message>
     <message>
-        <location filename="../ui/visits_view.cpp" line="199"/>
+        <location filename="../ui/visits_view.cpp" line="200"/>
         <source>symmetric</source>
         <translation>simmetrico</translation>
     </message>
     <message>
-        <location filename="../ui/visits_view.cpp" line="211"/>
+        <location filename="../ui/visits_view.cpp" line="212"/>
         <source>Date</source>
         <translation>Data</translation>
     </message>
     <message>
-        <location filename="../ui/visits_view.cpp" line="211"/>
+        <location filename="../ui/visits_view.cpp" line="212"/>
         <source>Protocol</source>
         <translation>Protocollo</translation>
     </message>
     <message>
-        <location filename="../ui/visits_view.cpp" line="213"/>
+        <location filename="../ui/visits_view.cpp" line="214"/>
         <source>%1, left / right (SI %)</source>
         <translation>%1, sinistra / destra (SI %)</translation>
     </message>
     <message>
-        <location filename="../ui/visits_view.cpp" line="214"/>
+        <location filename="../ui/visits_view.cpp" line="215"/>
         <source>Algorithm</source>
         <translation>Algoritmo</translation>
     </message>
@@ -3343,12 +3351,12 @@
         <translation>Visita</translation>
     </message>
     <message>
-        <location filename="../ui/visits_view.cpp" line="150"/>
+        <location filename="../ui/visits_view.cpp" line="151"/>
         <source>m, m/s, s</source>
         <translation>m, m/s, s</translation>
     </message>
     <message>
-        <location filename="../ui/visits_view.cpp" line="227"/>
+        <location filename="../ui/visits_view.cpp" line="228"/>
         <source>not analysed</source>
         <translation>non analizzato</translation>
     </message>

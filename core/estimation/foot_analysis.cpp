@@ -220,6 +220,14 @@ Result<FootAnalysis> analyzeFoot(const Recording& si, const FootAnalysisSettings
         << settings.navigation.maxIntegrationGapS << " s: lost samples) integrated across";
     out.warnings.push_back(why.str());
   }
+  if (const auto holed =
+          std::count_if(out.strides.begin(), out.strides.end(), [](const StrideResult& s) { return s.holeInSwing; });
+      holed > 0) {
+    std::ostringstream why;
+    why << holed << " stride(s) lost samples for over " << settings.strides.maxSwingHoleS
+        << " s in the swing: left out of the summary (their lengths are off by centimetres)";
+    out.warnings.push_back(why.str());
+  }
   if (const auto rest = accelerationAtGyroRest(si);
       rest && std::abs(*rest / settings.zeroVelocity.gravityMps2 - 1) > kRestReadingTolerance) {
     std::ostringstream why;

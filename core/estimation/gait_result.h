@@ -14,7 +14,7 @@ struct StrideFlags {
   bool partial = false;     // gait initiation or termination: next to standing (first, last, pauses)
   bool turn = false;        // the foot turned by more than kTurnDeg during the stride
   bool saturated = false;   // a sensor axis clipped during the stride
-  bool lowQuality = false;  // implausible length or time, a gap, or a large zero-velocity correction
+  bool lowQuality = false;  // implausible length or time, a gap or a hole in its swing, a large ZUPT correction
   bool backward = false;    // the foot moved against its heading: a step back, not a stride of walking
   bool excluded = false;    // excluded by the clinician in Review (analysis_corrections.h)
   // Left out by the documented rule, whatever the clinician decided.
@@ -54,7 +54,8 @@ struct StrideResult {
   std::optional<double> toeOffAngleDeg;      // foot pitch at toe-off
   double turnDeg = 0;                        // heading change of the foot (left positive)
   double lateralDeviation_m = 0;             // largest distance of the swing path from the straight line
-  bool acrossGap = false;  // a gap in the recording inside it (never integrated across): its length is unknown
+  bool acrossGap = false;    // a gap in the recording inside it (never integrated across): its length is unknown
+  bool holeInSwing = false;  // samples lost in its swing for over StrideSettings::maxSwingHoleS (low quality)
   StrideFlags flags;
 };
 

@@ -256,6 +256,49 @@ TEST(FootAnalysis, AStepBackIsTrackedAndFlagged) {
   EXPECT_EQ(flagNames(a->strides[8].flags), std::vector<std::string>{"backward"});
 }
 
+// Samples lost in a swing (a radio link's dropped packets) are integrated across, which misses the swing's
+// acceleration in them: 50 ms lost put a walk-100 stride 1.5-2.7 cm off (80 ms: 5-13 cm) and it stayed in
+// the summary. Over 30 ms between two samples of its swing, a stride is low quality, left out with a
+// warning; 20 ms lost (25 ms between two samples at 200 Hz) cost it a millimetre and it stays. The other
+// strides are as before.
+TEST(FootAnalysis, AStrideThatLostSamplesInItsSwingIsLeftOut) {
+  auto session = simulateScenario("walk-100", 21);
+  ASSERT_TRUE(session);
+  auto si = applyCalibration(session->recording, calibrateUnit(21));
+  ASSERT_TRUE(si);
+  const auto whole = analyzeFoot(*si);
+  ASSERT_TRUE(whole);
+  const StrideTruth& truth = session->strides[10];
+  for (const int lost : {4, 10}) {  // 20 and 50 ms at 200 Hz, a third into the swing
+    Recording holed = *si;
+    const double at =
+        holed.time_s.front() + truth.previousToeOff_s + 0.3 * (truth.heelStrike_s - truth.previousToeOff_s);
+    const auto k = std::lower_bound(holed.time_s.begin(), holed.time_s.end(), at) - holed.time_s.begin();
+    for (auto* channel : {&holed.acc, &holed.gyr, &holed.mag})
+      channel->erase(channel->begin() + k, channel->begin() + k + lost);
+    holed.time_s.erase(holed.time_s.begin() + k, holed.time_s.begin() + k + lost);
+    holed.clipped.clear();
+    auto a = analyzeFoot(holed);
+    ASSERT_TRUE(a) << a.error().describe();
+    ASSERT_EQ(a->strides.size(), whole->strides.size());
+    const StrideResult& s = a->strides[10];
+    std::cout << "[ figures ] " << 5 * lost << " ms lost in a swing: stride " << 100 * (s.length_m - truth.length_m)
+              << " cm off\n";
+    const bool left = lost > 5;
+    EXPECT_EQ(s.holeInSwing, left) << lost;
+    EXPECT_EQ(s.flags.lowQuality, left) << lost;
+    EXPECT_EQ(a->summary.strideLength_m.n, whole->summary.strideLength_m.n - (left ? 1 : 0)) << lost;
+    if (!left) EXPECT_LT(std::abs(s.length_m - truth.length_m), 0.003);
+    EXPECT_EQ(std::any_of(a->warnings.begin(), a->warnings.end(),
+                          [](const std::string& w) { return w.find("lost samples for over") != std::string::npos; }),
+              left)
+        << lost;
+    for (std::size_t i = 0; i < a->strides.size(); ++i) {
+      if (i != 10) EXPECT_NEAR(a->strides[i].length_m, whole->strides[i].length_m, 0.002) << lost << " " << i;
+    }
+  }
+}
+
 // A unit whose gyro range is too small for this walk's swings (the simulated foot turns at up to 509
 // deg/s): at 500 deg/s every swing clips a little, at 300 deg/s badly. The strides are found and flagged
 // saturated, left out of the summary with a warning; swings clipped beyond tracking are refused with the
