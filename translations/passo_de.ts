@@ -34,10 +34,10 @@
     </message>
     <message numerus="yes">
         <location filename="../ui/report/core_text.cpp" line="38"/>
-        <source>%n stride(s) lost samples for over %1 s in the swing: left out of the summary (their lengths are off by centimetres)</source>
+        <source>%n stride(s) lost samples for over %1 s: left out of the summary (their lengths are off by centimetres)</source>
         <translation>
-            <numerusform>%n Doppelschritt hat in der Schwungphase über %1 s Messwerte verloren: nicht in der Zusammenfassung (seine Länge weicht um Zentimeter ab)</numerusform>
-            <numerusform>%n Doppelschritte haben in der Schwungphase über %1 s Messwerte verloren: nicht in der Zusammenfassung (ihre Länge weicht um Zentimeter ab)</numerusform>
+            <numerusform>%n Doppelschritt hat über %1 s Messwerte verloren: nicht in der Zusammenfassung (seine Länge weicht um Zentimeter ab)</numerusform>
+            <numerusform>%n Doppelschritte haben über %1 s Messwerte verloren: nicht in der Zusammenfassung (ihre Länge weicht um Zentimeter ab)</numerusform>
         </translation>
     </message>
     <message numerus="yes">

@@ -34,10 +34,10 @@
     </message>
     <message numerus="yes">
         <location filename="../ui/report/core_text.cpp" line="38"/>
-        <source>%n stride(s) lost samples for over %1 s in the swing: left out of the summary (their lengths are off by centimetres)</source>
+        <source>%n stride(s) lost samples for over %1 s: left out of the summary (their lengths are off by centimetres)</source>
         <translation>
-            <numerusform>%n ciclo ha perso campioni per oltre %1 s nella fase di volo: escluso dal riepilogo (la sua lunghezza è errata di centimetri)</numerusform>
-            <numerusform>%n cicli hanno perso campioni per oltre %1 s nella fase di volo: esclusi dal riepilogo (la loro lunghezza è errata di centimetri)</numerusform>
+            <numerusform>%n ciclo ha perso campioni per oltre %1 s: escluso dal riepilogo (la sua lunghezza è errata di centimetri)</numerusform>
+            <numerusform>%n cicli hanno perso campioni per oltre %1 s: esclusi dal riepilogo (la loro lunghezza è errata di centimetri)</numerusform>
         </translation>
     </message>
     <message numerus="yes">

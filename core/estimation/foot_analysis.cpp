@@ -225,7 +225,7 @@ Result<FootAnalysis> analyzeFoot(const Recording& si, const FootAnalysisSettings
       holed > 0) {
     std::ostringstream why;
     why << holed << " stride(s) lost samples for over " << settings.strides.maxSwingHoleS
-        << " s in the swing: left out of the summary (their lengths are off by centimetres)";
+        << " s: left out of the summary (their lengths are off by centimetres)";
     out.warnings.push_back(why.str());
   }
   if (const auto rest = accelerationAtGyroRest(si);

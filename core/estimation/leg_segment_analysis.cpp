@@ -297,7 +297,7 @@ Result<SegmentAnalysis> analyzeLeg(const Recording& si, Side side, const LegSegm
   if (auto footLike = footLikeWarning(si, segment == Segment::Shank ? "shank" : "thigh", side)) {
     a.warnings.push_back(*footLike);
   }
-  addGapWarnings(a);
+  addGapWarnings(a, si.time_s);
   a.summary = summarizeSegment(a.strides, a.bouts, 2.0);  // one leg's contacts: an interval is a stride
   return a;
 }

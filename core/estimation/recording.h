@@ -75,6 +75,11 @@ struct TimingReport {
 };
 
 inline constexpr double kGapFactor = 3.0;
+// Samples lost inside a stride for longer than this (between two samples, and over kGapFactor of the usual
+// interval) leave its length centimetres off, though integrated or bridged across: the stride is low
+// quality. At 200 Hz, 20 ms lost cost a foot's stride 1-2 mm, 50 ms 1.4-2.7 cm, 80 ms 5-13 cm (a shank's or
+// thigh's 1-2 and 2-4 cm); x-io's NGIMU at 400 Hz skips up to 17.6 ms.
+inline constexpr double kMaxStrideHoleS = 0.03;
 
 TimingReport analyzeTiming(const std::vector<double>& time_s);
 

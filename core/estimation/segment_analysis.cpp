@@ -36,7 +36,23 @@ void timesFromFirstSample(SegmentAnalysis& a, double t0) {
   }
 }
 
-void addGapWarnings(SegmentAnalysis& a) {
+void addGapWarnings(SegmentAnalysis& a, const std::vector<double>& time_s) {
+  std::size_t holed = 0;
+  for (SegmentStride& stride : a.strides) {
+    const bool hole = std::any_of(a.timing.gaps.begin(), a.timing.gaps.end(), [&](const Gap& g) {
+      const double at = time_s[g.beforeIndex];
+      return g.duration_s > kMaxStrideHoleS && g.duration_s <= kMaxBridgedGapS && at >= stride.start_s &&
+             at < stride.end_s;
+    });
+    if (hole && !stride.flags.lowQuality) ++holed;
+    stride.flags.lowQuality = stride.flags.lowQuality || hole;
+  }
+  if (holed > 0) {
+    std::ostringstream why;
+    why << holed << " stride(s) lost samples for over " << kMaxStrideHoleS
+        << " s: left out of the summary (their lengths are off by centimetres)";
+    a.warnings.push_back(why.str());
+  }
   const std::size_t bridged = a.timing.gaps.size() - gapsLongerThan(a.timing, kMaxBridgedGapS);
   for (const Gap& g : a.timing.gaps) {
     if (g.duration_s <= kMaxBridgedGapS) continue;

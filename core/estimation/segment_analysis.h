@@ -90,8 +90,10 @@ SegmentSummary summarizeSegment(const std::vector<SegmentStride>& strides, const
 // own times, which need not start at 0.
 void timesFromFirstSample(SegmentAnalysis& a, double t0);
 
-// The recording's gaps as warnings: each one that ends a walking bout, and how many short holes were bridged.
-void addGapWarnings(SegmentAnalysis& a);
+// The recording's gaps as warnings: each one that ends a walking bout, and how many short holes were bridged;
+// a stride with a hole over kMaxStrideHoleS in it is low quality (said once). `time_s`: the recording's
+// sample times, in which the strides still are.
+void addGapWarnings(SegmentAnalysis& a, const std::vector<double>& time_s);
 
 // Walking bouts from initial contacts (sample indices into `time_s`): consecutive contacts at most
 // `maxIntervalS` apart with no gap longer than kMaxBridgedGapS in the recording between them, at least

@@ -15,11 +15,10 @@ struct StrideSettings {
   double maxLengthM = 2.8;
   double maxStrideTimeS = 3.0;
   double maxZuptResidualMps = 0.6;  // speed left at stance start: beyond it the swing was not tracked
-  // Lost samples in a swing are integrated across (a hole under NavigationSettings::maxIntegrationGapS),
-  // which misses the swing's acceleration in them: at walk-100 (200 Hz), 20 ms lost cost the stride 1-2 mm,
-  // 50 ms 1.5-2.7 cm, 80 ms 5-13 cm. A stride whose swing has a longer interval between two samples than
-  // this (and than 3 of its usual ones) is low quality; x-io's NGIMU at 400 Hz skips up to 17.6 ms.
-  double maxSwingHoleS = 0.03;
+  // A stride whose swing has a longer interval between two samples than this (and than kGapFactor of its
+  // usual ones) is low quality: the navigation integrates across a hole under maxIntegrationGapS, missing
+  // the swing's acceleration in it (recording.h).
+  double maxSwingHoleS = kMaxStrideHoleS;
 };
 
 // Per-stride parameters from the events and the navigation solution. `clipped` flags samples where a

@@ -274,7 +274,7 @@ Result<Detection> detect(const Recording& si, const WaistSettings& s) {
   a.turns = trunkTurns(d.vertical.yawRate, si.time_s, fs);
   a.signal = d.smoothAcc;
   a.signalTime_s = si.time_s;
-  addGapWarnings(a);
+  addGapWarnings(a, si.time_s);
   return d;
 }
 

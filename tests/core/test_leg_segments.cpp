@@ -86,6 +86,38 @@ EventErrors compare(const SegmentAnalysis& a, const WalkTruth& truth, double tol
   return e;
 }
 
+// Samples lost inside a stride (over kMaxStrideHoleS between two samples): its excursion, integrated
+// across the hole, misses the rotation in it (50 ms in a swing: the shank's stride 1-2 cm off, 80 ms 3.5
+// cm), so the stride is low quality, left out of the summary with a warning; the others are as before.
+TEST(LegSegments, AStrideThatLostSamplesIsLeftOut) {
+  const LegWalk w = legWalk(100, 20);
+  LegSegmentSettings settings;
+  settings.legLength_m = w.legLength_m;
+  auto whole = analyzeShank(w.shank, Side::Right, settings);
+  ASSERT_TRUE(whole) << whole.error().describe();
+  const StrideTruth& truth = w.truth.strides[10];
+  Recording holed = w.shank;
+  const double at = truth.previousToeOff_s + 0.3 * (truth.heelStrike_s - truth.previousToeOff_s);
+  const auto k = std::lower_bound(holed.time_s.begin(), holed.time_s.end(), at) - holed.time_s.begin();
+  for (auto* channel : {&holed.acc, &holed.gyr}) channel->erase(channel->begin() + k, channel->begin() + k + 10);
+  holed.time_s.erase(holed.time_s.begin() + k, holed.time_s.begin() + k + 10);  // 50 ms at 200 Hz
+  auto a = analyzeShank(holed, Side::Right, settings);
+  ASSERT_TRUE(a) << a.error().describe();
+  ASSERT_EQ(a->strides.size(), whole->strides.size());
+  std::size_t flagged = 0;
+  for (std::size_t i = 0; i < a->strides.size(); ++i) {
+    const bool holedStride = a->strides[i].start_s <= at && at < a->strides[i].end_s;
+    if (holedStride) ++flagged;
+    EXPECT_EQ(a->strides[i].flags.lowQuality, holedStride || whole->strides[i].flags.lowQuality) << i;
+    if (!holedStride) EXPECT_NEAR(*a->strides[i].length_m, *whole->strides[i].length_m, 0.002) << i;
+  }
+  EXPECT_EQ(flagged, 1u);
+  EXPECT_EQ(a->summary.strides, whole->summary.strides - 1);
+  EXPECT_TRUE(std::any_of(a->warnings.begin(), a->warnings.end(), [](const std::string& m) {
+    return m.find("1 stride(s) lost samples for over 0.03 s") != std::string::npos;
+  }));
+}
+
 TEST(LegSegments, ShankFindsEveryStrideAndItsEvents) {
   const LegWalk w = legWalk(100, 20);
   LegSegmentSettings settings;

@@ -1162,7 +1162,7 @@ class ReviewTest : public QObject {
     collectCoreSentences(warnings);
     if (QTest::currentTestFailed()) return;
     for (const char* expected : {"short hole(s)",
-                                 "lost samples for over 0.03 s in the swing",
+                                 "lost samples for over 0.03 s",
                                  "gap(s) over",
                                  "the accelerometer reads 1.05",
                                  "the magnetometer has no calibration",

@@ -34,10 +34,10 @@ const KnownSentence kKnown[] = {
     {R"((\d+) short hole\(s\) in the recording \(under # s: lost samples\) integrated across)",
      QT_TRANSLATE_N_NOOP("CoreText", "%n short hole(s) in the recording (under %1 s: lost samples) integrated across"),
      true},
-    {R"((\d+) stride\(s\) lost samples for over # s in the swing: left out of the summary \(their lengths are off by centimetres\))",
+    {R"((\d+) stride\(s\) lost samples for over # s: left out of the summary \(their lengths are off by centimetres\))",
      QT_TRANSLATE_N_NOOP("CoreText",
-                         "%n stride(s) lost samples for over %1 s in the swing: left out of the summary (their lengths "
-                         "are off by centimetres)"),
+                         "%n stride(s) lost samples for over %1 s: left out of the summary (their lengths are off by "
+                         "centimetres)"),
      true},
     {R"((\d+) short hole\(s\) in the recording \(under # s: lost samples\) bridged)",
      QT_TRANSLATE_N_NOOP("CoreText", "%n short hole(s) in the recording (under %1 s: lost samples) bridged"), true},
