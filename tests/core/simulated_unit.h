@@ -29,6 +29,19 @@ inline void carryAPhonePast(Recording& r, double from_s, double to_s, double sha
   }
 }
 
+// `r` with `count` samples lost from the first one at or after `at_s` (its own clock): a radio link's
+// dropped packets, as a hole between the samples either side.
+inline Recording withSamplesLost(Recording r, double at_s, std::size_t count) {
+  const auto k = std::lower_bound(r.time_s.begin(), r.time_s.end(), at_s) - r.time_s.begin();
+  const auto n = static_cast<std::ptrdiff_t>(count);
+  r.time_s.erase(r.time_s.begin() + k, r.time_s.begin() + k + n);
+  for (auto* channel : {&r.acc, &r.gyr, &r.mag}) {
+    if (!channel->empty()) channel->erase(channel->begin() + k, channel->begin() + k + n);
+  }
+  if (!r.clipped.empty()) r.clipped.erase(r.clipped.begin() + k, r.clipped.begin() + k + n);
+  return r;
+}
+
 // The unit is calibrated the way a clinic would, through Passo's own calibration of sessions simulated
 // for the same unit: 18 free-hand poses (accelerometer), a Ferraris session (gyro turns) and a free
 // rotation (magnetometer).

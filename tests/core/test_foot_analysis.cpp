@@ -270,15 +270,8 @@ TEST(FootAnalysis, AStrideThatLostSamplesInItsSwingIsLeftOut) {
   ASSERT_TRUE(whole);
   const StrideTruth& truth = session->strides[10];
   for (const int lost : {4, 10}) {  // 20 and 50 ms at 200 Hz, a third into the swing
-    Recording holed = *si;
-    const double at =
-        holed.time_s.front() + truth.previousToeOff_s + 0.3 * (truth.heelStrike_s - truth.previousToeOff_s);
-    const auto k = std::lower_bound(holed.time_s.begin(), holed.time_s.end(), at) - holed.time_s.begin();
-    for (auto* channel : {&holed.acc, &holed.gyr, &holed.mag})
-      channel->erase(channel->begin() + k, channel->begin() + k + lost);
-    holed.time_s.erase(holed.time_s.begin() + k, holed.time_s.begin() + k + lost);
-    holed.clipped.clear();
-    auto a = analyzeFoot(holed);
+    const double at = si->time_s.front() + truth.previousToeOff_s + 0.3 * (truth.heelStrike_s - truth.previousToeOff_s);
+    auto a = analyzeFoot(test::withSamplesLost(*si, at, static_cast<std::size_t>(lost)));
     ASSERT_TRUE(a) << a.error().describe();
     ASSERT_EQ(a->strides.size(), whole->strides.size());
     const StrideResult& s = a->strides[10];

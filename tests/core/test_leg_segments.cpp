@@ -15,6 +15,7 @@
 #include "estimation/stride_models.h"
 #include "estimation/units.h"
 #include "io/recording_csv.h"
+#include "simulated_unit.h"
 #include "test_data.h"
 
 namespace passo {
@@ -96,12 +97,8 @@ TEST(LegSegments, AStrideThatLostSamplesIsLeftOut) {
   auto whole = analyzeShank(w.shank, Side::Right, settings);
   ASSERT_TRUE(whole) << whole.error().describe();
   const StrideTruth& truth = w.truth.strides[10];
-  Recording holed = w.shank;
   const double at = truth.previousToeOff_s + 0.3 * (truth.heelStrike_s - truth.previousToeOff_s);
-  const auto k = std::lower_bound(holed.time_s.begin(), holed.time_s.end(), at) - holed.time_s.begin();
-  for (auto* channel : {&holed.acc, &holed.gyr}) channel->erase(channel->begin() + k, channel->begin() + k + 10);
-  holed.time_s.erase(holed.time_s.begin() + k, holed.time_s.begin() + k + 10);  // 50 ms at 200 Hz
-  auto a = analyzeShank(holed, Side::Right, settings);
+  auto a = analyzeShank(test::withSamplesLost(w.shank, at, 10), Side::Right, settings);  // 50 ms at 200 Hz
   ASSERT_TRUE(a) << a.error().describe();
   ASSERT_EQ(a->strides.size(), whole->strides.size());
   std::size_t flagged = 0;

@@ -1436,17 +1436,8 @@ class ReviewTest : public QObject {
     gap.clipped.clear();
     for (Eigen::Vector3d& f : heavy.acc) f *= 1.05;
     keep(analyzeFoot(gap));
-    {  // 50 ms lost in a swing: the stride is left out
-      Recording holed = *loop;
-      const double at = raw->strides[10].previousToeOff_s + 0.1 + holed.time_s.front();
-      const auto k = static_cast<std::ptrdiff_t>(std::lower_bound(holed.time_s.begin(), holed.time_s.end(), at) -
-                                                 holed.time_s.begin());
-      holed.time_s.erase(holed.time_s.begin() + k, holed.time_s.begin() + k + 10);
-      for (auto* channel : {&holed.acc, &holed.gyr, &holed.mag})
-        channel->erase(channel->begin() + k, channel->begin() + k + 10);
-      holed.clipped.clear();
-      keep(analyzeFoot(holed));
-    }
+    // 50 ms lost in a swing: the stride is left out.
+    keep(analyzeFoot(test::withSamplesLost(*loop, loop->time_s.front() + raw->strides[10].previousToeOff_s + 0.1, 10)));
     keep(analyzeFoot(heavy));
     keep(analyzeFoot(*toSi(raw->recording)));
     const QString cut = m_dir.filePath(QStringLiteral("cut_off.csv"));
