@@ -195,10 +195,10 @@ std::size_t steepestRise(const std::vector<double>& x, std::size_t peak, std::si
 
 // The loading peaks that rise at least `minRise` from the trough before them (the single support's, since
 // the previous peak, at most `window` back). The peaks' own threshold is against gravity, whose estimate is
-// off where the posture changes within its window (sitting down, standing up: the mean of two directions is
-// shorter than either): mobgap's HA001 sits its first 4 s with the vertical signal flat at +0.5 m/s^2, and
-// the bumps on it had been taken for 4 steps. A loading peak is a rise from the trough of the step before;
-// on the reference's walking bouts this rule keeps every contact found (F1 unchanged).
+// off where the posture changes within its window (the mean of two directions is shorter than either):
+// mobgap's HA001 holds still for its first 4 s in a posture 12-20 deg from its walking's, the vertical
+// signal flat at +0.5 m/s^2, and the bumps on it had been taken for 4 steps. A loading peak is a rise from the trough
+// of the step before; on the reference's walking bouts this rule keeps every contact found (F1 unchanged).
 std::vector<std::size_t> risingFromTheirTrough(const std::vector<double>& x, const std::vector<std::size_t>& peaks,
                                                double minRise, std::size_t window) {
   std::vector<std::size_t> kept;
