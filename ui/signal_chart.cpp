@@ -29,6 +29,7 @@ SignalChart::SignalChart(QWidget* parent) : QChartView(parent) {
   chart()->addAxis(m_valueAxis, Qt::AlignLeft);
   // A zoom (rubber band, zoomTo, a scroll) redraws the visible stretch from the full signal.
   connect(m_timeAxis, &QValueAxis::rangeChanged, this, &SignalChart::redraw);
+  clear();
 }
 
 void SignalChart::clear() {
@@ -37,6 +38,9 @@ void SignalChart::clear() {
   m_events.clear();
   m_time.clear();
   for (auto& c : m_channels) c.clear();
+  // No signal, no scale (the axes' default 0..1 would be labelled).
+  m_timeAxis->setLabelsVisible(false);
+  m_valueAxis->setLabelsVisible(false);
   emit extentChanged(0, 0);
 }
 
@@ -61,6 +65,8 @@ void SignalChart::setSignal(const std::vector<double>& time_s, const std::vector
 
   QValueAxis* valueAxis = m_valueAxis;
   valueAxis->setTitleText(unit);
+  m_timeAxis->setLabelsVisible(true);
+  valueAxis->setLabelsVisible(true);
   const std::array<QString, 3> names{QStringLiteral("x"), QStringLiteral("y"), QStringLiteral("z")};
   const std::array<QColor, 3> colours{QColor(0xd6, 0x27, 0x28), QColor(0x2c, 0xa0, 0x2c), QColor(0x1f, 0x77, 0xb4)};
   for (std::size_t axis = 0; axis < 3; ++axis) {
