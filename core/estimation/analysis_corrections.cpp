@@ -60,7 +60,7 @@ Result<FootAnalysis> applyCorrections(const FootAnalysis& automatic, const Analy
   }
   if (!corrections.moves.empty()) {
     out.strides = strideParameters(out.navigation, out.footFrame, out.pitchAngle_rad, out.events, out.clipped,
-                                   out.strideSettings);
+                                   out.timing, out.strideSettings);
   }
   for (std::size_t k : corrections.excludedStrides) out.strides[k].flags.excluded = true;
   out.summary = summarize(out.strides);

@@ -173,8 +173,8 @@ Result<FootAnalysis> analyzeFoot(const Recording& si, const FootAnalysisSettings
   out.events = detectGaitEvents(out.navigation.time_s, out.pitchRate_radps, stances);
   out.clipped = si.clipped.size() == si.size() ? si.clipped : clippedSamples(si);
   out.strideSettings = settings.strides;
-  out.strides =
-      strideParameters(out.navigation, out.footFrame, out.pitchAngle_rad, out.events, out.clipped, settings.strides);
+  out.strides = strideParameters(out.navigation, out.footFrame, out.pitchAngle_rad, out.events, out.clipped, out.timing,
+                                 settings.strides);
   out.summary = summarize(out.strides);
 
   const auto valid =

@@ -16,6 +16,12 @@ double Recording::sampleRateHz() const {
   return median > 0 ? 1.0 / median : 0.0;
 }
 
+bool holeBetween(const TimingReport& timing, std::size_t first, std::size_t last, double over_s, double upTo_s) {
+  return std::any_of(timing.gaps.begin(), timing.gaps.end(), [&](const Gap& g) {
+    return g.beforeIndex >= first && g.beforeIndex < last && g.duration_s > over_s && g.duration_s <= upTo_s;
+  });
+}
+
 TimingReport analyzeTiming(const std::vector<double>& time_s) {
   TimingReport report;
   if (time_s.size() < 2) return report;

@@ -83,6 +83,10 @@ inline constexpr double kMaxStrideHoleS = 0.03;
 
 TimingReport analyzeTiming(const std::vector<double>& time_s);
 
+// Whether the timing report has a hole longer than `over_s` and at most `upTo_s` between samples `first`
+// and `last` (a stride's lost samples: over kMaxStrideHoleS, short of a gap).
+bool holeBetween(const TimingReport& timing, std::size_t first, std::size_t last, double over_s, double upTo_s);
+
 // The gaps longer than `limit_s`; the others are short holes (a few lost samples) that the analyses
 // integrate or bridge across.
 std::size_t gapsLongerThan(const TimingReport& timing, double limit_s);

@@ -38,12 +38,12 @@ void timesFromFirstSample(SegmentAnalysis& a, double t0) {
 
 void addGapWarnings(SegmentAnalysis& a, const std::vector<double>& time_s) {
   std::size_t holed = 0;
+  auto sample = [&](double t) {
+    return static_cast<std::size_t>(std::lower_bound(time_s.begin(), time_s.end(), t) - time_s.begin());
+  };
   for (SegmentStride& stride : a.strides) {
-    const bool hole = std::any_of(a.timing.gaps.begin(), a.timing.gaps.end(), [&](const Gap& g) {
-      const double at = time_s[g.beforeIndex];
-      return g.duration_s > kMaxStrideHoleS && g.duration_s <= kMaxBridgedGapS && at >= stride.start_s &&
-             at < stride.end_s;
-    });
+    const bool hole =
+        holeBetween(a.timing, sample(stride.start_s), sample(stride.end_s), kMaxStrideHoleS, kMaxBridgedGapS);
     if (hole && !stride.flags.lowQuality) ++holed;
     stride.flags.lowQuality = stride.flags.lowQuality || hole;
   }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace passo {
@@ -37,18 +38,6 @@ void swingShape(const NavigationSolution& nav, std::size_t from, std::size_t to,
   }
 }
 
-// Whether samples were lost in the swing from sample `from` to `to`: an interval longer than `limit` and
-// than kGapFactor of the swing's usual interval (a 25 Hz unit's 40 ms is its rate, not a hole).
-bool holeInSwing(const std::vector<double>& t, std::size_t from, std::size_t to, double limit) {
-  std::vector<double> intervals;
-  for (std::size_t k = from + 1; k <= to && k < t.size(); ++k) intervals.push_back(t[k] - t[k - 1]);
-  if (intervals.empty()) return false;
-  const double longest = *std::max_element(intervals.begin(), intervals.end());
-  std::nth_element(intervals.begin(), intervals.begin() + static_cast<std::ptrdiff_t>(intervals.size() / 2),
-                   intervals.end());
-  return longest > std::max(limit, kGapFactor * intervals[intervals.size() / 2]);
-}
-
 }  // namespace
 
 Statistic statistic(const std::vector<double>& values) {
@@ -67,7 +56,8 @@ Statistic statistic(const std::vector<double>& values) {
 
 std::vector<StrideResult> strideParameters(const NavigationSolution& nav, const FootFrame& frame,
                                            const std::vector<double>& pitch, const std::vector<StanceEvents>& events,
-                                           const std::vector<bool>& clipped, const StrideSettings& settings) {
+                                           const std::vector<bool>& clipped, const TimingReport& timing,
+                                           const StrideSettings& settings) {
   std::vector<StrideResult> strides;
   const auto& t = nav.time_s;
   for (std::size_t i = 1; i < events.size(); ++i) {
@@ -121,7 +111,8 @@ std::vector<StrideResult> strideParameters(const NavigationSolution& nav, const 
                                        [&](const auto& r) { return r.first == after.stance.first; });
     const bool untracked = residual != nav.zuptResidualMps.end() && residual->second > settings.maxZuptResidualMps;
     s.acrossGap = gap;
-    s.holeInSwing = !gap && holeInSwing(t, before.stance.last, after.stance.first, settings.maxSwingHoleS);
+    s.holeInSwing = !gap && holeBetween(timing, before.stance.last, after.stance.first, settings.maxSwingHoleS,
+                                        std::numeric_limits<double>::infinity());
     s.flags.lowQuality = gap || s.holeInSwing || untracked || s.length_m < settings.minLengthM ||
                          s.length_m > settings.maxLengthM ||
                          (s.duration_s && (*s.duration_s <= 0 || *s.duration_s > settings.maxStrideTimeS)) ||

@@ -15,18 +15,19 @@ struct StrideSettings {
   double maxLengthM = 2.8;
   double maxStrideTimeS = 3.0;
   double maxZuptResidualMps = 0.6;  // speed left at stance start: beyond it the swing was not tracked
-  // A stride whose swing has a longer interval between two samples than this (and than kGapFactor of its
-  // usual ones) is low quality: the navigation integrates across a hole under maxIntegrationGapS, missing
-  // the swing's acceleration in it (recording.h).
+  // A stride whose swing has a hole (the timing report's: over kGapFactor of the usual interval) longer than
+  // this is low quality: the navigation integrates across a hole under maxIntegrationGapS, missing the
+  // swing's acceleration in it (recording.h).
   double maxSwingHoleS = kMaxStrideHoleS;
 };
 
 // Per-stride parameters from the events and the navigation solution. `clipped` flags samples where a
-// sensor axis was at its limit; `zuptResidual` is the filter's speed at each stance start.
+// sensor axis was at its limit; `timing` is the recording's (its holes); `zuptResidual` is the filter's
+// speed at each stance start.
 std::vector<StrideResult> strideParameters(const NavigationSolution& nav, const FootFrame& frame,
                                            const std::vector<double>& pitchAngleRad,
                                            const std::vector<StanceEvents>& events, const std::vector<bool>& clipped,
-                                           const StrideSettings& settings = {});
+                                           const TimingReport& timing, const StrideSettings& settings = {});
 
 // Mean, SD (n - 1) and CV of a set of values; n = 0 when empty.
 Statistic statistic(const std::vector<double>& values);
