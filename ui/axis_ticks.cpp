@@ -3,18 +3,14 @@
 #include <QValueAxis>
 
 #include <algorithm>
-#include <array>
-#include <cmath>
 #include <vector>
 
 #include "report_plot.h"
 
 namespace passo {
 
-const char* labelFormatForStep(double step) {
-  static constexpr std::array<const char*, 4> kFormats{"%.0f", "%.1f", "%.2f", "%.3f"};
-  const int decimals = step > 0 ? static_cast<int>(std::ceil(-std::log10(step) - 1e-9)) : 0;
-  return kFormats[static_cast<std::size_t>(std::clamp(decimals, 0, 3))];
+QString labelFormatForStep(double step) {
+  return QStringLiteral("%.%1f").arg(decimalsForStep(step));
 }
 
 void followRoundTicks(QValueAxis* axis, double from, double to) {
@@ -23,7 +19,7 @@ void followRoundTicks(QValueAxis* axis, double from, double to) {
   axis->setTickType(QValueAxis::TicksDynamic);
   axis->setTickAnchor(0);
   axis->setTickInterval(step);
-  axis->setLabelFormat(QString::fromLatin1(labelFormatForStep(step)));
+  axis->setLabelFormat(labelFormatForStep(step));
 }
 
 }  // namespace passo

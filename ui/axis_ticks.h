@@ -1,5 +1,7 @@
 #pragma once
 
+#include <QString>
+
 class QValueAxis;
 
 namespace passo {
@@ -10,7 +12,7 @@ namespace passo {
 // fixed tick count labels them where they fall (6, 11, 17 s; 47.77, 48.31, 48.87 s; +-347.2 deg/s).
 void followRoundTicks(QValueAxis* axis, double from, double to);
 
-// "%.Nf" with the decimals a tick step of `step` needs: 0 for 1 and above, 1 for 0.5, 2 for 0.05.
-const char* labelFormatForStep(double step);
+// "%.Nf" with the decimals a tick step of `step` needs (decimalsForStep, as the report's plots label theirs).
+QString labelFormatForStep(double step);
 
 }  // namespace passo

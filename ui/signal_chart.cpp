@@ -81,8 +81,8 @@ void SignalChart::setSignal(const std::vector<double>& time_s, const std::vector
   const double margin = 0.05 * std::max(1e-9, hi - lo);
   valueAxis->setRange(lo - margin, hi + margin);
   valueAxis->applyNiceNumbers();
-  valueAxis->setLabelFormat(QString::fromLatin1(
-      labelFormatForStep((valueAxis->max() - valueAxis->min()) / std::max(1, valueAxis->tickCount() - 1))));
+  valueAxis->setLabelFormat(
+      labelFormatForStep((valueAxis->max() - valueAxis->min()) / std::max(1, valueAxis->tickCount() - 1)));
   if (!m_time.empty()) {
     m_timeAxis->setRange(m_time.front(), m_time.back());
     emit extentChanged(m_time.front(), m_time.back());

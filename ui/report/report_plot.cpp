@@ -71,11 +71,15 @@ struct Range {
 };
 
 QString tickText(double v, double step) {
-  const int decimals = step >= 1 ? 0 : static_cast<int>(std::ceil(-std::log10(step) - 1e-9));
-  return QString::number(v, 'f', std::clamp(decimals, 0, 4));
+  return QString::number(v, 'f', decimalsForStep(step));
 }
 
 }  // namespace
+
+int decimalsForStep(double step) {
+  const int decimals = step >= 1 || step <= 0 ? 0 : static_cast<int>(std::ceil(-std::log10(step) - 1e-9));
+  return std::clamp(decimals, 0, 4);
+}
 
 void paintPlot(QPainter& p, const QRectF& area, const Plot& plot, double mm) {
   Range xr;

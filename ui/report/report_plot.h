@@ -56,6 +56,9 @@ void paintPlot(QPainter& painter, const QRectF& area, const Plot& plot, double u
 // Round tick positions covering [lo, hi], about `count` of them (1, 2, 5 times a power of ten).
 std::vector<double> niceTicks(double lo, double hi, int count);
 
+// The decimals a tick label needs at tick step `step`: 0 for 1 and above, 1 for 0.5, 2 for 0.05 (at most 4).
+int decimalsForStep(double step);
+
 // A foot path's floor grid, for the 3D view and the report's top view: 1 m squares, or the 1-2-5 step (in m)
 // that keeps about 20 lines across the walk (a 680 m route in 1 m squares is a grey sheet with the path lost
 // in it), over the walk's extent [xLo, xHi] x [yLo, yHi] and one square more on each side.
