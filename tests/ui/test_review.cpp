@@ -109,12 +109,8 @@ class ReviewTest : public QObject {
  private slots:
   void initTestCase() {
     QVERIFY(m_dir.isValid());
-    auto session = simulateScenario("walk-100", 9);
-    QVERIFY(session);
-    auto si = applyCalibration(session->recording, truthCalibration(session->model, session->site.fieldUt));
-    QVERIFY(si);
-    m_walk = m_dir.filePath(QStringLiteral("walk.csv"));
-    QVERIFY(writeRecordingCsv(*si, m_walk.toStdString()));
+    m_walk = writeSimulated("walk-100", 9, QStringLiteral("walk.csv"));
+    QVERIFY(!m_walk.isEmpty());
   }
 
   // The guided workflow's in-room calibration applies to the walks recorded after it: Review reads the
@@ -262,12 +258,8 @@ class ReviewTest : public QObject {
   // pan over the rest: the simulated outdoor route's 512 strides across the pane had drawn one solid block of
   // signal and markers, and the demo's 16 strides took 19 of its 50 s across.
   void thePhasePlotOpensAtTheStrides() {
-    auto session = simulateScenario("loop", 9);  // 56 strides, 70 s
-    QVERIFY(session);
-    auto si = applyCalibration(session->recording, truthCalibration(session->model, session->site.fieldUt));
-    QVERIFY(si);
-    const QString loop = m_dir.filePath(QStringLiteral("loop.csv"));
-    QVERIFY(writeRecordingCsv(*si, loop.toStdString()));
+    const QString loop = writeSimulated("loop", 9, QStringLiteral("loop.csv"));  // 56 strides, 70 s
+    QVERIFY(!loop.isEmpty());
     ReviewPage page;
     QString error;
     QVERIFY2(page.openRecording(loop, &error), qPrintable(error));
@@ -631,12 +623,8 @@ class ReviewTest : public QObject {
 
   // Two devices recording at once give files of as many samples: the path shown is the open one's.
   void aRecordingOfAsManySamplesRedrawsThePath() {
-    auto session = simulateScenario("walk-100", 10);
-    QVERIFY(session);
-    auto si = applyCalibration(session->recording, truthCalibration(session->model, session->site.fieldUt));
-    QVERIFY(si);
-    const QString second = m_dir.filePath(QStringLiteral("same_length.csv"));
-    QVERIFY(writeRecordingCsv(*si, second.toStdString()));
+    const QString second = writeSimulated("walk-100", 10, QStringLiteral("same_length.csv"));
+    QVERIFY(!second.isEmpty());
     ReviewPage page;
     QString error;
     QVERIFY(page.openRecording(m_walk, &error));
@@ -1361,12 +1349,8 @@ class ReviewTest : public QObject {
   }
 
   void aTranslatedReportKeepsItsLayout() {
-    auto session = simulateScenario("left-walk-100", 10);
-    QVERIFY(session);
-    auto si = applyCalibration(session->recording, truthCalibration(session->model, session->site.fieldUt));
-    QVERIFY(si);
-    const QString left = m_dir.filePath(QStringLiteral("left_translated.csv"));
-    QVERIFY(writeRecordingCsv(*si, left.toStdString()));
+    const QString left = writeSimulated("left-walk-100", 10, QStringLiteral("left_translated.csv"));
+    QVERIFY(!left.isEmpty());
     for (const QString& code : {QStringLiteral("it"), QStringLiteral("de")}) {
       QTranslator translator;
       QVERIFY(translator.load(QStringLiteral(":/i18n/passo_%1.qm").arg(code)));
@@ -1541,17 +1525,22 @@ class ReviewTest : public QObject {
     return page.openRecording(m_walk, &error);
   }
 
-  // The simulator walks one foot: a "left" foot is walk-90 (1.16 m strides in 1.33 s) to stand beside the
-  // right foot's walk-100 (1.27 m, 1.2 s), a known asymmetry. Its path in m_dir; empty when not written.
-  QString writeSlowerLeftFoot(const QString& name) {
-    auto slower = simulateScenario("walk-90", 9);
-    if (!slower) return {};
-    auto si = applyCalibration(slower->recording, truthCalibration(slower->model, slower->site.fieldUt));
+  // A simulated scenario through its unit's true calibration, as `name` in m_dir (on `placement` when
+  // given); its path, empty when not written.
+  QString writeSimulated(const char* scenario, std::uint64_t seed, const QString& name,
+                         const std::string& placement = {}) {
+    auto session = simulateScenario(scenario, seed);
+    if (!session) return {};
+    auto si = applyCalibration(session->recording, truthCalibration(session->model, session->site.fieldUt));
     if (!si) return {};
-    si->placement = "foot_left";
+    if (!placement.empty()) si->placement = placement;
     const QString path = m_dir.filePath(name);
     return writeRecordingCsv(*si, path.toStdString()) ? path : QString();
   }
+
+  // The simulator walks one foot: a "left" foot is walk-90 (1.16 m strides in 1.33 s) to stand beside the
+  // right foot's walk-100 (1.27 m, 1.2 s), a known asymmetry. Its path in m_dir; empty when not written.
+  QString writeSlowerLeftFoot(const QString& name) { return writeSimulated("walk-90", 9, name, "foot_left"); }
 
   QTemporaryDir m_dir;
   QString m_walk;
