@@ -281,13 +281,17 @@ TEST(FootAnalysis, AStrideThatLostSamplesInItsSwingIsLeftOut) {
     EXPECT_EQ(s.holeInSwing, left) << lost;
     EXPECT_EQ(s.flags.lowQuality, left) << lost;
     EXPECT_EQ(a->summary.strideLength_m.n, whole->summary.strideLength_m.n - (left ? 1 : 0)) << lost;
-    if (!left) EXPECT_LT(std::abs(s.length_m - truth.length_m), 0.003);
+    if (!left) {
+      EXPECT_LT(std::abs(s.length_m - truth.length_m), 0.003);
+    }
     EXPECT_EQ(std::any_of(a->warnings.begin(), a->warnings.end(),
                           [](const std::string& w) { return w.find("lost samples for over") != std::string::npos; }),
               left)
         << lost;
     for (std::size_t i = 0; i < a->strides.size(); ++i) {
-      if (i != 10) EXPECT_NEAR(a->strides[i].length_m, whole->strides[i].length_m, 0.002) << lost << " " << i;
+      if (i != 10) {
+        EXPECT_NEAR(a->strides[i].length_m, whole->strides[i].length_m, 0.002) << lost << " " << i;
+      }
     }
   }
 }

@@ -106,7 +106,9 @@ TEST(LegSegments, AStrideThatLostSamplesIsLeftOut) {
     const bool holedStride = a->strides[i].start_s <= at && at < a->strides[i].end_s;
     if (holedStride) ++flagged;
     EXPECT_EQ(a->strides[i].flags.lowQuality, holedStride || whole->strides[i].flags.lowQuality) << i;
-    if (!holedStride) EXPECT_NEAR(*a->strides[i].length_m, *whole->strides[i].length_m, 0.002) << i;
+    if (!holedStride) {
+      EXPECT_NEAR(*a->strides[i].length_m, *whole->strides[i].length_m, 0.002) << i;
+    }
   }
   EXPECT_EQ(flagged, 1u);
   EXPECT_EQ(a->summary.strides, whole->summary.strides - 1);
