@@ -4,7 +4,7 @@ cmake_minimum_required(VERSION 3.25)
 project(passo VERSION 0.1.0 DESCRIPTION "Clinical gait assessment with body-worn IMUs" LANGUAGES C CXX)
 
 # The algorithm version tags every analysis result, so a stored result can be recomputed and compared.
-set(PASSO_ALGORITHM_VERSION "0.4.9")
+set(PASSO_ALGORITHM_VERSION "0.4.10")
 
 option(PASSO_BUILD_GUI "Build the Qt GUI (passo, passo_ui) and the device layer" ON)
 option(PASSO_BUILD_TESTS "Build the test suite" ON)

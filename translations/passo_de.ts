@@ -339,46 +339,46 @@
     </message>
     <message>
         <location filename="../ui/report/core_text.cpp" line="289"/>
-        <source>vertical acceleration loading peaks (Zijlstra and Hof 2003; McCamley et al. 2012)</source>
-        <translation>Belastungsspitzen der vertikalen Beschleunigung (Zijlstra und Hof 2003; McCamley et al. 2012)</translation>
+        <source>vertical acceleration loading peaks (Zijlstra and Hof 2003; McCamley et al. 2012), turning the lateral weight transfers (Hof et al. 2005)</source>
+        <translation>Belastungsspitzen der vertikalen Beschleunigung (Zijlstra und Hof 2003; McCamley et al. 2012), in Drehungen die seitlichen Gewichtsverlagerungen (Hof et al. 2005)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="291"/>
+        <location filename="../ui/report/core_text.cpp" line="293"/>
         <source>sagittal angular rate (rad/s)</source>
         <translation>sagittale Winkelgeschwindigkeit (rad/s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="292"/>
+        <location filename="../ui/report/core_text.cpp" line="294"/>
         <source>vertical acceleration (m/s^2)</source>
         <translation>vertikale Beschleunigung (m/s^2)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="294"/>
+        <location filename="../ui/report/core_text.cpp" line="296"/>
         <source>thigh pendulum (Miyazaki 1997), L = %1 m, K = %2</source>
         <translation>Oberschenkelpendel (Miyazaki 1997), L = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="296"/>
+        <location filename="../ui/report/core_text.cpp" line="298"/>
         <source>leg pendulum over stance from the shank&apos;s excursion, L = %1 m, K = %2</source>
         <translation>Beinpendel über die Standphase aus der Auslenkung des Unterschenkels, L = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="298"/>
+        <location filename="../ui/report/core_text.cpp" line="300"/>
         <source>thigh and shank double segment (Aminian et al. 2002), thigh %1 m, shank %2 m, K = %3</source>
         <translation>Doppelsegment Ober- und Unterschenkel (Aminian et al. 2002), Oberschenkel %1 m, Unterschenkel %2 m, K = %3</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="302"/>
+        <location filename="../ui/report/core_text.cpp" line="304"/>
         <source>inverted pendulum (Zijlstra and Hof 2003), l = %1 m, K = %2</source>
         <translation>inverses Pendel (Zijlstra und Hof 2003), l = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="304"/>
+        <location filename="../ui/report/core_text.cpp" line="306"/>
         <source>peak-to-peak vertical acceleration (Fang et al. 2005), K = %1</source>
         <translation>Spitze-Spitze der vertikalen Beschleunigung (Fang et al. 2005), K = %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="306"/>
+        <location filename="../ui/report/core_text.cpp" line="308"/>
         <source>personal speed regression L = %1 V + %2 m (the seed&apos;s walking-speed calibration), from each stride&apos;s time</source>
         <translation>persönliche Geschwindigkeitsregression L = %1 V + %2 m (die Gehgeschwindigkeits-Kalibrierung der Vorlesung), aus der Dauer jedes Doppelschritts</translation>
     </message>

@@ -339,46 +339,46 @@
     </message>
     <message>
         <location filename="../ui/report/core_text.cpp" line="289"/>
-        <source>vertical acceleration loading peaks (Zijlstra and Hof 2003; McCamley et al. 2012)</source>
-        <translation>picchi di carico dell&apos;accelerazione verticale (Zijlstra e Hof 2003; McCamley et al. 2012)</translation>
+        <source>vertical acceleration loading peaks (Zijlstra and Hof 2003; McCamley et al. 2012), turning the lateral weight transfers (Hof et al. 2005)</source>
+        <translation>picchi di carico dell&apos;accelerazione verticale (Zijlstra e Hof 2003; McCamley et al. 2012), in curva i trasferimenti laterali del peso (Hof et al. 2005)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="291"/>
+        <location filename="../ui/report/core_text.cpp" line="293"/>
         <source>sagittal angular rate (rad/s)</source>
         <translation>velocità angolare sagittale (rad/s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="292"/>
+        <location filename="../ui/report/core_text.cpp" line="294"/>
         <source>vertical acceleration (m/s^2)</source>
         <translation>accelerazione verticale (m/s^2)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="294"/>
+        <location filename="../ui/report/core_text.cpp" line="296"/>
         <source>thigh pendulum (Miyazaki 1997), L = %1 m, K = %2</source>
         <translation>pendolo della coscia (Miyazaki 1997), L = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="296"/>
+        <location filename="../ui/report/core_text.cpp" line="298"/>
         <source>leg pendulum over stance from the shank&apos;s excursion, L = %1 m, K = %2</source>
         <translation>pendolo della gamba in appoggio dall&apos;escursione della gamba, L = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="298"/>
+        <location filename="../ui/report/core_text.cpp" line="300"/>
         <source>thigh and shank double segment (Aminian et al. 2002), thigh %1 m, shank %2 m, K = %3</source>
         <translation>doppio segmento coscia e gamba (Aminian et al. 2002), coscia %1 m, gamba %2 m, K = %3</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="302"/>
+        <location filename="../ui/report/core_text.cpp" line="304"/>
         <source>inverted pendulum (Zijlstra and Hof 2003), l = %1 m, K = %2</source>
         <translation>pendolo inverso (Zijlstra e Hof 2003), l = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="304"/>
+        <location filename="../ui/report/core_text.cpp" line="306"/>
         <source>peak-to-peak vertical acceleration (Fang et al. 2005), K = %1</source>
         <translation>accelerazione verticale picco-picco (Fang et al. 2005), K = %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="306"/>
+        <location filename="../ui/report/core_text.cpp" line="308"/>
         <source>personal speed regression L = %1 V + %2 m (the seed&apos;s walking-speed calibration), from each stride&apos;s time</source>
         <translation>regressione personale sulla velocità L = %1 V + %2 m (la calibrazione della velocità di cammino della lezione), dalla durata di ogni ciclo</translation>
     </message>

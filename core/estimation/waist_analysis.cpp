@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <sstream>
+
+#include <Eigen/Geometry>
 
 #include "estimation/signal_filters.h"
 #include "estimation/stride_models.h"
@@ -14,8 +17,10 @@ namespace {
 
 // The signals the method works on, in the gravity frame of the moment.
 struct VerticalSignals {
-  std::vector<double> acc;      // vertical acceleration, gravity removed, up positive, m/s^2
-  std::vector<double> yawRate;  // angular rate about the vertical, anticlockwise seen from above, rad/s
+  std::vector<double> acc;                  // vertical acceleration, gravity removed, up positive, m/s^2
+  std::vector<double> yawRate;              // angular rate about the vertical, anticlockwise seen from above, rad/s
+  std::vector<Eigen::Vector3d> up;          // the vertical in the sensor's frame
+  std::vector<Eigen::Vector3d> horizontal;  // the specific force's horizontal part, in the sensor's frame, m/s^2
 };
 
 Result<VerticalSignals> verticalSignals(const Recording& si, double windowS) {
@@ -28,6 +33,8 @@ Result<VerticalSignals> verticalSignals(const Recording& si, double windowS) {
   VerticalSignals v;
   v.acc.resize(si.size());
   v.yawRate.resize(si.size());
+  v.up.resize(si.size());
+  v.horizontal.resize(si.size());
   for (std::size_t k = 0; k < si.size(); ++k) {
     const double g = slowGravity[k].norm();
     if (g < 4.0) {
@@ -37,32 +44,177 @@ Result<VerticalSignals> verticalSignals(const Recording& si, double windowS) {
     const Eigen::Vector3d up = gravity[k].normalized();  // specific force at rest points up
     v.acc[k] = si.acc[k].dot(up) - g;
     v.yawRate[k] = si.gyr[k].dot(up);
+    v.up[k] = up;
+    v.horizontal[k] = si.acc[k] - si.acc[k].dot(up) * up;
   }
   return v;
 }
 
-// How much of the bout's turning must agree with the alternation for the sides to be named.
-constexpr double kSideAgreement = 0.3;
+constexpr double kForwardLagS = 0.25;         // the walking direction's cross-covariance lags, either side
+constexpr double kLateralSmoothingS = 0.12;   // sigma: the step frequency falls to 0.4, the stride's to 0.8
+constexpr double kLateralBaselineS = 1.5;     // sigma of the sway's baseline: a few strides
+constexpr double kDoubleSupportMiddle = 0.1;  // of the step, from the contact
+constexpr double kTransferToContactS = 0.1;   // a loading contact this close to where a transfer puts its contact is it
+constexpr double kSameStepS = 0.25;           // a transfer this close to a loading contact is that step's
 
-// Left/right of a bout's contacts: the pelvis turns clockwise (seen from above) after a right heel strike.
-// The sides alternate, so the bout's phase is the one that agrees best with every step's mean yaw rate;
-// a bout whose steps disagree among themselves stays unknown.
-void assignSides(const std::vector<std::size_t>& contacts, std::size_t from, std::size_t to,
-                 const std::vector<double>& yawRate, std::vector<Side>& sides) {
-  double score = 0, total = 0;
-  for (std::size_t k = from; k + 1 < to; ++k) {
-    double sum = 0;
-    for (std::size_t i = contacts[k]; i < contacts[k + 1]; ++i) sum += yawRate[i];
-    const double mean = sum / static_cast<double>(contacts[k + 1] - contacts[k]);
-    score += ((k - from) % 2 == 0 ? 1.0 : -1.0) * mean;
-    total += std::abs(mean);
+// The walking direction in the sensor's frame, forwards: the horizontal direction whose acceleration leads
+// the vertical one. The trunk is thrown forwards until a heel strikes and braked after it, and the vertical
+// acceleration peaks after the strike, in the loading (Zijlstra and Hof 2003): the forward acceleration
+// runs a fifth of a second ahead of the vertical, at the step frequency. The sway sideways comes once a
+// stride, at half that frequency, and averages out of the cross-covariance with the vertical. So forwards
+// is where the cross-covariance with the vertical later is positive and with the vertical earlier
+// negative: its odd part over lags of up to a quarter of a second. (On mobgap's nine trials, straight and
+// daily, the odd part has the same sign at every lag from 50 to 200 ms.)
+// Over the `walking` samples only.
+Eigen::Vector3d walkingDirection(const VerticalSignals& v, const std::vector<bool>& walking, std::size_t maxLag) {
+  std::vector<double> sum(v.acc.size() + 1, 0.0);  // sum[k]: the vertical's over samples 0..k-1
+  for (std::size_t k = 0; k < v.acc.size(); ++k) sum[k + 1] = sum[k] + v.acc[k];
+  Eigen::Vector3d odd = Eigen::Vector3d::Zero();
+  for (std::size_t k = maxLag; k + maxLag < v.acc.size(); ++k) {
+    if (!walking[k]) continue;
+    // The vertical over the lags after k less the vertical over the lags before it.
+    const double laterMinusEarlier = (sum[k + maxLag + 1] - sum[k + 1]) - (sum[k] - sum[k - maxLag]);
+    odd += v.horizontal[k] * laterMinusEarlier;
   }
-  const bool consistent = total > 0 && std::abs(score) > kSideAgreement * total;
-  for (std::size_t k = from; k < to; ++k) {
-    const bool even = (k - from) % 2 == 0;
-    const bool clockwiseAfterEven = score < 0;
-    sides[k] = !consistent ? Side::Unknown : (even == clockwiseAfterEven) ? Side::Right : Side::Left;
+  return odd.isZero() ? odd : odd.normalized();  // zero: no walking to tell it
+}
+
+// The samples of the loading contacts' walking bouts: where the trunk walks, and its forward acceleration
+// is the walk's (not a sit-to-stand's or a bend's, which move it forwards and up together too).
+std::vector<bool> whileLoading(const std::vector<std::size_t>& loadingContacts, const std::vector<double>& time_s,
+                               const TimingReport& timing, double maxStepS) {
+  std::vector<bool> walking(time_s.size(), false);
+  for (const WalkingBout& bout : walkingBouts(loadingContacts, time_s, timing, maxStepS, kMinBoutSteps)) {
+    const auto from = std::lower_bound(time_s.begin(), time_s.end(), bout.start_s) - time_s.begin();
+    const auto to = std::upper_bound(time_s.begin(), time_s.end(), bout.end_s) - time_s.begin();
+    std::fill(walking.begin() + from, walking.begin() + to, true);
   }
+  return walking;
+}
+
+// The trunk's lateral acceleration, the sway of a stride: low-passed (kLateralSmoothingS) to keep the
+// stride's fundamental, less its slow baseline (kLateralBaselineS), which a turn's centripetal acceleration
+// and a lean of the posture put there.
+std::vector<double> lateralSway(const VerticalSignals& v, const Eigen::Vector3d& forward, double fs) {
+  std::vector<double> lateral(v.acc.size());
+  for (std::size_t k = 0; k < lateral.size(); ++k)
+    lateral[k] = v.horizontal[k].dot(v.up[k].cross(forward).normalized());
+  std::vector<double> sway = gaussianSmooth(lateral, kLateralSmoothingS * fs);
+  const std::vector<double> baseline = boxGaussianSmooth(lateral, kLateralBaselineS * fs);
+  for (std::size_t k = 0; k < sway.size(); ++k) sway[k] -= baseline[k];
+  return sway;
+}
+
+struct WeightTransfer {
+  std::size_t sample;  // where the sway crosses zero
+  int towards;         // the sign of the sway after it: +1 along the lateral axis
+};
+
+// The weight transfers: where the lateral sway changes sign, each counted once the sway has gone past
+// `minSway` on the new side (a hysteresis: standing's small sway, and noise about zero, are no steps).
+// In the frontal plane the trunk moves as an inverted pendulum over the stance foot: it accelerates away
+// from that foot until the other foot lands and takes the weight, then away from the new one; the
+// acceleration crosses zero in the double support, when the centre of mass passes between the feet
+// (Hof, Gazendam and Sinke 2005, "The condition for dynamic stability", J Biomech 38(1)).
+std::vector<WeightTransfer> weightTransfers(const std::vector<double>& sway, double minSway) {
+  std::vector<WeightTransfer> transfers;
+  int side = 0;  // the side the sway was last past minSway on: -1, +1, or 0 before it ever was
+  std::size_t crossing = 0;
+  for (std::size_t k = 1; k < sway.size(); ++k) {
+    if ((sway[k - 1] > 0) != (sway[k] > 0)) crossing = k;
+    const int now = sway[k] > minSway ? 1 : sway[k] < -minSway ? -1 : 0;
+    if (now == 0 || now == side) continue;
+    if (side != 0) transfers.push_back({crossing, now});
+    side = now;
+  }
+  return transfers;
+}
+
+struct TransferContacts {
+  std::vector<std::size_t> contacts;  // sample indices, in time order
+  std::vector<int> towards;           // each one's WeightTransfer::towards (0: no transfer's)
+};
+
+// Each weight transfer's initial contact: the loading contact (the vertical signal's heel strike) where the
+// transfer puts one, else the transfer less the time from the contact to the double support's middle: a
+// tenth of the step (a double support is about a fifth of it; Perry and Burnfield 2010).
+TransferContacts contactsAtTransfers(const std::vector<WeightTransfer>& transfers,
+                                     const std::vector<std::size_t>& loadingContacts, const std::vector<double>& time_s,
+                                     double maxStepS) {
+  TransferContacts out;
+  for (std::size_t i = 0; i < transfers.size(); ++i) {
+    const double at = time_s[transfers[i].sample];
+    const double step = i > 0 ? std::min(at - time_s[transfers[i - 1].sample], maxStepS) : 0.5;
+    const double expected = at - kDoubleSupportMiddle * step;
+    auto index = static_cast<std::size_t>(std::lower_bound(time_s.begin(), time_s.end(), expected) - time_s.begin());
+    // The loading contacts either side of the expected time, the nearer taken if close enough.
+    const auto next = std::lower_bound(loadingContacts.begin(), loadingContacts.end(), index);
+    double nearest = kTransferToContactS;
+    for (auto c = next == loadingContacts.begin() ? next : next - 1; c != loadingContacts.end() && c <= next; ++c) {
+      if (const double e = std::abs(time_s[*c] - expected); e <= nearest) {
+        nearest = e;
+        index = *c;
+      }
+    }
+    if (out.contacts.empty() || index > out.contacts.back()) {
+      out.contacts.push_back(index);
+      out.towards.push_back(transfers[i].towards);
+    }
+  }
+  return out;
+}
+
+// The steps: a step is a loading contact, a weight transfer's contact, or both when they lie within
+// kSameStepS of each other. Its contact is the loading one while the trunk goes straight and the
+// transfer's while it turns (the smoothed yaw rate at the loading contact over kTrunkTurnPeakDegps, a
+// turn's peak): walking straight, the loading peak times each heel strike within a sample or two and is
+// there even for a person who hardly sways (mobgap's HA002, whose sway at 0.1-0.3 m/s^2 misses every other
+// step of its straight walks); turning and shuffling, it is out of step with the feet (half a step from
+// the contacts, or two bumps in one step), while the weight still goes from foot to foot. A step with a
+// loading contact alone counts only straight, one with a transfer alone only turning. The side is the
+// transfer's, when the step has one.
+TransferContacts stepsByTurning(const TransferContacts& transfers, const std::vector<std::size_t>& loadingContacts,
+                                const std::vector<double>& turningRate, const std::vector<double>& time_s) {
+  const double peak = kTrunkTurnPeakDegps * std::numbers::pi / 180;
+  auto turning = [&](std::size_t k) { return std::abs(turningRate[k]) > peak; };
+  TransferContacts steps;
+  auto take = [&](std::size_t contact, int towards) {
+    steps.contacts.push_back(contact);
+    steps.towards.push_back(towards);
+  };
+  std::size_t t = 0;  // the first transfer not yet taken or passed
+  for (std::size_t v = 0; v < loadingContacts.size(); ++v) {
+    const std::size_t c = loadingContacts[v];
+    // The transfers before this loading contact's step are steps of their own.
+    for (; t < transfers.contacts.size() && time_s[transfers.contacts[t]] < time_s[c] - kSameStepS; ++t) {
+      if (turning(transfers.contacts[t])) take(transfers.contacts[t], transfers.towards[t]);
+    }
+    // This step's transfer: the one within kSameStepS, nearer to it than to the next loading contact.
+    const bool paired = t < transfers.contacts.size() && [&] {
+      const double at = time_s[transfers.contacts[t]];
+      return at <= time_s[c] + kSameStepS &&
+             (v + 1 == loadingContacts.size() || at - time_s[c] <= time_s[loadingContacts[v + 1]] - at);
+    }();
+    if (!turning(c)) {
+      take(c, paired ? transfers.towards[t] : 0);
+    } else if (paired) {
+      take(transfers.contacts[t], transfers.towards[t]);
+    }
+    if (paired) ++t;
+  }
+  for (; t < transfers.contacts.size(); ++t) {
+    if (turning(transfers.contacts[t])) take(transfers.contacts[t], transfers.towards[t]);
+  }
+  return steps;
+}
+
+// Left/right of the contacts: the side each weight transfer goes to. Along the lateral axis up x forward
+// (the left), the sway turns from leftwards to rightwards at a left heel strike (the weight is on the left
+// foot and the trunk accelerates away from it), and the other way at a right one.
+std::vector<Side> contactSides(const std::vector<int>& towards) {
+  std::vector<Side> sides;
+  for (int t : towards) sides.push_back(t == 0 ? Side::Unknown : t < 0 ? Side::Left : Side::Right);
+  return sides;
 }
 
 // The vertical excursion of the trunk over one step, peak to peak: the step's fundamental, one period of
@@ -228,7 +380,9 @@ Result<Detection> detect(const Recording& si, const WaistSettings& s) {
   a.sampleRateHz = si.sampleRateHz();
   a.duration_s = si.durationS();
   a.timing = analyzeTiming(si.time_s);
-  a.eventMethod = "vertical acceleration loading peaks (Zijlstra and Hof 2003; McCamley et al. 2012)";
+  a.eventMethod =
+      "vertical acceleration loading peaks (Zijlstra and Hof 2003; McCamley et al. 2012), turning the lateral weight "
+      "transfers (Hof et al. 2005)";
   a.signalName = "vertical acceleration (m/s^2)";
   if (auto ok = checkSampleTiming(si, a.timing); !ok) return tl::unexpected(ok.error());
   if (si.size() < 10 || a.duration_s < 3) {
@@ -252,19 +406,26 @@ Result<Detection> detect(const Recording& si, const WaistSettings& s) {
   auto peaks = dominantPeaks(d.smoothAcc, static_cast<std::size_t>(s.minStepS * fs), s.minPeakMps2);
   peaks = risingFromTheirTrough(d.smoothAcc, peaks, s.minPeakMps2, static_cast<std::size_t>(s.maxStepS * fs));
   for (std::size_t& p : peaks) p = steepestRise(d.smoothAcc, p, static_cast<std::size_t>(0.15 * fs));
-  a.bouts = walkingBouts(peaks, si.time_s, a.timing, s.maxStepS, kMinBoutSteps);
-  d.contacts = contactsInBouts(peaks, si.time_s, a.bouts);
+  const Eigen::Vector3d forward = walkingDirection(d.vertical, whileLoading(peaks, si.time_s, a.timing, s.maxStepS),
+                                                   static_cast<std::size_t>(kForwardLagS * fs));
+  const auto transfers = forward.isZero() ? std::vector<WeightTransfer>{}
+                                          : weightTransfers(lateralSway(d.vertical, forward, fs), s.minSwayMps2);
+  const std::vector<double> turning = boxGaussianSmooth(d.vertical.yawRate, kTrunkTurnSmoothingS * fs);
+  const TransferContacts steps =
+      stepsByTurning(contactsAtTransfers(transfers, peaks, si.time_s, s.maxStepS), peaks, turning, si.time_s);
+  a.bouts = walkingBouts(steps.contacts, si.time_s, a.timing, s.maxStepS, kMinBoutSteps);
+  d.contacts = contactsInBouts(steps.contacts, si.time_s, a.bouts);
   if (a.bouts.empty()) {
     return fail("no walking found: no " + std::to_string(kMinBoutSteps) +
                 " steps in a row (a lower-back sensor shows a loading peak at each heel strike)");
   }
   for (std::size_t c : d.contacts) a.initialContacts_s.push_back(si.time_s[c]);
-  a.initialContactSides.assign(d.contacts.size(), Side::Unknown);
-  std::size_t from = 0;
-  for (const WalkingBout& b : a.bouts) {
-    assignSides(d.contacts, from, from + b.steps, d.vertical.yawRate, a.initialContactSides);
-    from += b.steps;
+  std::vector<int> towards;
+  for (std::size_t c : d.contacts) {
+    const auto at = std::lower_bound(steps.contacts.begin(), steps.contacts.end(), c) - steps.contacts.begin();
+    towards.push_back(steps.towards[static_cast<std::size_t>(at)]);
   }
+  a.initialContactSides = contactSides(towards);
   a.strides = stridesFromContacts(a.initialContacts_s, a.initialContactSides, a.bouts);
   for (SegmentStride& stride : a.strides) {
     if (stride.duration_s > 2 * s.maxStepS) stride.flags.lowQuality = true;

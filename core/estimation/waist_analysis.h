@@ -52,6 +52,7 @@ struct WaistSettings {
   double verticalWindowS = 2.0;    // gravity direction: the mean specific force over this window
   double smoothingS = 0.04;        // sigma of the Gaussian low-pass of the vertical acceleration
   double minPeakMps2 = 0.4;        // a step's loading peak rises at least this far above gravity and its trough
+  double minSwayMps2 = 0.2;        // a weight transfer: the lateral sway goes at least this far to the new side
   double minStepS = 0.25;          // faster than 4 steps a second is not walking
   double maxStepS = 1.6;           // a longer pause between initial contacts ends a walking bout
   double maxTrunkRateRadps = 3.5;  // 200 deg/s: beyond this (99th percentile) the sensor is not on the trunk
@@ -59,14 +60,16 @@ struct WaistSettings {
 
 // Lower-back (waist, L4-L5) analysis: initial contacts, left/right, walking bouts, cadence, strides and
 // their length and speed. Expects SI units; the sensor may be mounted at any orientation (the vertical
-// comes from gravity, and it is all the method needs).
-// - Initial contacts: the loading peak of the vertical acceleration in each double support (the centre
-//   of mass is lowest and decelerating its fall just after a heel strikes; Zijlstra and Hof 2003, and the
-//   vertical-acceleration detectors of McCamley et al. 2012 that Mobilise-D evaluated), rising from the
-//   trough of the step before it (a still posture's offset is no step).
-// - Left/right: the pelvis turns about the vertical with each step; after a right heel strike it turns
-//   clockwise seen from above (the left hip comes forward), after a left one anticlockwise (McCamley et
-//   al. 2012 use the sign of the vertical-axis angular rate the same way).
+// comes from gravity, the walking direction from the walking itself).
+// - Initial contacts: walking straight, the loading peak of the vertical acceleration in each double
+//   support (the centre of mass is lowest and decelerating its fall just after a heel strikes; Zijlstra and
+//   Hof 2003, and the vertical-acceleration detectors of McCamley et al. 2012 that Mobilise-D evaluated),
+//   rising from the trough of the step before it (a still posture's offset is no step). Turning, where
+//   those peaks fall out of step with the feet, the weight transfers: the trunk's lateral acceleration
+//   changes sign in each double support as the weight goes from one foot to the other (the frontal
+//   plane's inverted pendulum; Hof, Gazendam and Sinke 2005).
+// - Left/right: the side the weight goes to at each transfer, with the walking direction's sense from the
+//   forward acceleration running ahead of the vertical one (the trunk thrown forwards until a heel strikes).
 // - Turns: from the trunk's yaw rate (El-Gohary et al. 2014, above), in SegmentAnalysis::turns.
 // - Step length: the inverted pendulum (Zijlstra and Hof 2003), h from the vertical acceleration
 //   integrated twice: its fundamental over each step, one period per step (waist_analysis.cpp); or the seed's

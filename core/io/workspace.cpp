@@ -446,8 +446,9 @@ namespace {
 // 0.4.4: a foot's turn paused for a stride is one turn; 0.4.5: a slow walk's foot-flats and a stance's rolling;
 // 0.4.6: a frail walk's swing is no foot-flat, and its thigh's slow swings are found; 0.4.7: a foot that
 // stands stays where it stands, the heading updates leave the strides alone; 0.4.8: a lower-back loading
-// peak rises from its trough; 0.4.9: a stride that lost samples in its swing is low quality; the foot's,
-// the legs' and the lower back's strides, not how a model is fitted to them).
+// peak rises from its trough; 0.4.9: a stride that lost samples in its swing is low quality; 0.4.10: the lower
+// back's turning steps from the weight transfers, its sides from their directions; the foot's, the legs' and
+// the lower back's strides, not how a model is fitted to them).
 std::string majorMinor(std::string_view version) {
   const std::size_t first = version.find('.');
   return std::string(first == std::string_view::npos ? version : version.substr(0, version.find('.', first + 1)));

@@ -54,10 +54,11 @@ TEST(LiveSegmentStrides, CountTheSimulatedShankAndThighAsReviewDoes) {
 }
 
 // Real lower-back walks, a straight walk and daily activities with turns and shuffles (mobgap, McRoberts
-// at 100 Hz). The straight walk's live count is the whole analysis's. In daily activities weak loading
-// peaks near a window's edges come and go: measured 87 live against 86 (94 against 91 before a loading peak
-// had to rise from its trough, algorithm 0.4.8; 97 when a stride was counted 2.5 s
-// after its end, before the +-5 s gravity average over it was complete).
+// at 100 Hz). The straight walk's live count is the whole analysis's. In daily activities steps near a
+// window's edges come and go: measured 95 live against 92 (87 against 86 at algorithm 0.4.9, before the
+// turning steps' weight transfers; 134 against 122 while their walking direction came from all of a 20 s
+// window, sit-to-stands too; 94 against 91 before a loading peak had to rise from its trough, algorithm 0.4.8;
+// 97 when a stride was counted 2.5 s after its end, before the +-5 s gravity average over it was complete).
 TEST(LiveSegmentStrides, CountTheRealLowerBackWalks) {
   const auto csv = test::sharedData() / "mobgap-lowerback" / "data_csv" / "HA" / "001";
   PASSO_REQUIRE_FILE(csv / "TimeMeasure1_Test5_Trial1.csv");

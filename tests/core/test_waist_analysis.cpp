@@ -288,33 +288,38 @@ TEST(WaistAnalysis, MobgapInitialContactsAndBoutParameters) {
   EXPECT_LE(medianAbs(s.indip5.timingErrors_s), 0.04);
   EXPECT_LE(mean(s.indip5.cadenceErrorPct), 3.0);
   EXPECT_LE(mean(s.stereo5.cadenceErrorPct), 3.0);
-  // Stride length per straight bout with the general constant (3.8 % and 3.7 %; 4.6 % and 5.1 % from the
+  // Stride length per straight bout with the general constant (4.7 % and 3.6 %; 4.6 % and 5.1 % from the
   // whole double-integrated excursion; 8.5 % and 10.6 % with Zijlstra and Hof's 1.25), and per daily
-  // activity's bout (35.3 % and 22.6 %; 41.3 % and 28.0 % from the whole excursion).
+  // activity's bout (35.6 % and 24.2 %; 41.3 % and 28.0 % from the whole excursion).
   EXPECT_LE(mean(s.indip5.lengthErrorPct), 5.0);
   EXPECT_LE(mean(s.stereo5.lengthErrorPct), 5.0);
   EXPECT_LE(mean(s.indip11.lengthErrorPct), 38.0);
-  EXPECT_LE(mean(s.stereo11.lengthErrorPct), 25.0);
+  EXPECT_LE(mean(s.stereo11.lengthErrorPct), 26.0);
+  // Every contact of the straight walks has its side (36 of 36 and 39 of 40 right), and the daily
+  // activities' nearly all (176 of 178 and 155 of 155): the weight transfers' directions. With the bouts'
+  // alternation fitted to the pelvis's yaw before (algorithm 0.4.9), 27 of 27 and 37 of 38 + 38 of 38.
   EXPECT_EQ(s.indip5.sidesRight, s.indip5.sidesCompared);
-  EXPECT_GE(s.indip5.sidesCompared, 25u);
+  EXPECT_GE(s.indip5.sidesCompared, 34u);
+  EXPECT_GE(s.stereo5.sidesCompared, 38u);
   const Scores daily = [&] {
     Scores d = s.indip11;
     d.sidesRight += s.stereo11.sidesRight;
     d.sidesCompared += s.stereo11.sidesCompared;
     return d;
   }();
-  EXPECT_GE(daily.sidesRight, 0.95 * static_cast<double>(daily.sidesCompared));
-  EXPECT_GE(daily.sidesCompared, 60u);
-  // Daily activities: a floor that catches a regression (the 0.9 is not reached here: turning
-  // and shuffling steps inside the reference bouts show no loading peak).
-  EXPECT_GE(combined(s.indip11, s.stereo11).f1(), 0.80);
-  EXPECT_GE(combined(s.indip11, s.stereo11).f1CoveredByReference(), 0.88);
+  EXPECT_GE(daily.sidesRight, 0.98 * static_cast<double>(daily.sidesCompared));
+  EXPECT_GE(daily.sidesCompared, 300u);
+  // Daily activities: F1 0.857 and 0.899 (0.831 and 0.850 from the loading peaks alone, algorithm 0.4.9);
+  // the 0.9 against INDIP is not reached: the person with MS's slow turning steps (45-55 s,
+  // 123-128 s, 213-221 s), where the two references disagree too, and INDIP's holes.
+  EXPECT_GE(combined(s.indip11, s.stereo11).f1(), 0.86);
+  EXPECT_GE(combined(s.indip11, s.stereo11).f1CoveredByReference(), 0.92);
   // Where the insoles saw a step they could not time, a contact is found between its neighbours (13 of 13
-  // and 8 of 8); against the contacts the reference gives, F1 is 0.864 and 0.870.
+  // and 8 of 8); against the contacts the reference gives, F1 is 0.891 and 0.920.
   const Scores daily11 = combined(s.indip11, s.stereo11);
   EXPECT_EQ(daily11.untimedReferenceContacts, daily11.untimedInReference);
   EXPECT_GE(daily11.untimedInReference, 10u);
-  EXPECT_GE(daily11.f1AsTheReferenceKnowsThem(), 0.85);
+  EXPECT_GE(daily11.f1AsTheReferenceKnowsThem(), 0.89);
   EXPECT_LE(medianAbs(combined(s.indip11, s.stereo11).timingErrors_s), 0.05);
 }
 
@@ -360,7 +365,7 @@ TEST(WaistAnalysis, MobgapPersonalCalibration) {
   // On the other straight walk the general constant is already within 3-5 %, and a constant fitted on one
   // 4-5 m walk (its distance itself derived from the reference's speed) does not beat it (8-9 %); on the
   // slow, turning daily activities, where the general constant over-estimates, the person's own lowers the
-  // error by a quarter to a third (35.3 -> 23.2 %, 22.6 -> 16.5 %).
+  // error by a fifth to a third (35.6 -> 22.6 %, 24.2 -> 18.7 %).
   EXPECT_LT(mean(general.indip5.lengthErrorPct), 7.0);
   EXPECT_LT(mean(personal.indip5.lengthErrorPct), 12.0);
   EXPECT_LT(mean(personal.stereo5.lengthErrorPct), 10.0);
@@ -386,9 +391,15 @@ Recording pendulumWalk(double turnFrom_s = 0, double turnTo_s = 0, double turn_r
     // Right heel strikes at even n: the pelvis then turns clockwise (negative yaw rate) for a step.
     double yaw = walking ? -0.3 * std::sin(w * t / 2) : 0.0;
     if (t >= turnFrom_s && t < turnTo_s) yaw += turn_radps;
+    // The trunk sways over the stance foot, accelerating away from it: leftwards (+) from a right heel
+    // strike to the next left one, crossing zero in the double support a tenth of a step after each
+    // contact. Forwards it is thrown until each heel strike and braked after it.
+    const double lateral = walking ? 0.5 * std::sin(w / 2 * (t - 0.1 * step)) : 0.0;
+    const double forward = walking ? -1.0 * std::sin(w * t) : 0.0;
     rec.time_s.push_back(t);
-    // Mounted upside down and turned: the method needs only gravity to find the vertical.
-    rec.acc.emplace_back(0, 0, -(kStandardGravity + az));
+    // Mounted upside down and turned (x forwards, y to the right, z down): the method needs only gravity
+    // to find the vertical, and the walking itself for the rest.
+    rec.acc.emplace_back(forward, -lateral, -(kStandardGravity + az));
     rec.gyr.emplace_back(0, 0, -yaw);
   }
   return rec;
@@ -465,6 +476,34 @@ TEST(WaistAnalysis, TurningStridesAreFlagged) {
   ASSERT_TRUE(straight);
   EXPECT_TRUE(std::none_of(straight->strides.begin(), straight->strides.end(),
                            [](const SegmentStride& s) { return s.flags.turn; }));
+}
+
+// Turning, the loading peaks fall out of step with the feet (mobgap's daily activities: half a step from
+// the contacts), while the weight still goes from foot to foot: inside a 90 deg turn the synthetic trunk's
+// vertical acceleration runs half a step late, and the contacts are still every heel strike's, on its side,
+// from the lateral sway's weight transfers.
+TEST(WaistAnalysis, TurningStepsAreTheWeightTransfers) {
+  const double turnFrom = 9, turnTo = 11, step = kPendulumStep_s, h = kPendulumH_m;
+  Recording rec = pendulumWalk(turnFrom, turnTo, std::numbers::pi / 4);
+  const double w = 2 * std::numbers::pi / step;
+  for (std::size_t k = 0; k < rec.size(); ++k) {
+    const double t = rec.time_s[k];
+    if (t >= turnFrom && t < turnTo)
+      rec.acc[k].z() = -(kStandardGravity + 0.5 * h * w * w * std::cos(w * (t - step / 2)));
+  }
+  auto a = analyzeWaist(rec);
+  ASSERT_TRUE(a) << a.error().describe();
+  std::size_t inTurn = 0;
+  for (std::size_t i = 0; i < a->initialContacts_s.size(); ++i) {
+    const double t = a->initialContacts_s[i];
+    if (t < turnFrom + 0.3 || t > turnTo - 0.3) continue;  // the turn's smoothed rate rises and falls at its edges
+    ++inTurn;
+    const double n = std::round(t / step);
+    EXPECT_NEAR(t, n * step, 0.05) << i;  // half a step (0.275 s) off from the loading peaks
+    EXPECT_EQ(a->initialContactSides[i], static_cast<long>(n) % 2 == 0 ? Side::Right : Side::Left) << i << " at " << t;
+  }
+  EXPECT_GE(inTurn, 2u);
+  EXPECT_LE(inTurn, 3u);
 }
 
 // The trunk's turns (El-Gohary et al. 2014): a walk turning 180 deg left and then 90 deg right, each with
@@ -643,9 +682,13 @@ TEST(WaistAnalysis, AShortHoleIsBridgedAGapEndsTheBout) {
   settings.pendulumLength_m = participantOf("HA/001/TimeMeasure1/Test5/Trial1").sensorHeight_m;
   auto intact = analyzeWaist(*rec, settings);
   ASSERT_TRUE(intact);
+  // Between the bout's middle two contacts: both halves keep their steps.
+  const std::size_t middle = intact->initialContacts_s.size() / 2;
+  const double gapAt_s =
+      rec->time_s.front() + (intact->initialContacts_s[middle - 1] + intact->initialContacts_s[middle]) / 2;
   auto without = [&](std::size_t samples) {
     Recording r = *rec;
-    const auto at = static_cast<std::ptrdiff_t>(r.size() / 2);
+    const auto at = std::lower_bound(r.time_s.begin(), r.time_s.end(), gapAt_s) - r.time_s.begin();
     r.time_s.erase(r.time_s.begin() + at, r.time_s.begin() + at + static_cast<std::ptrdiff_t>(samples));
     r.acc.erase(r.acc.begin() + at, r.acc.begin() + at + static_cast<std::ptrdiff_t>(samples));
     r.gyr.erase(r.gyr.begin() + at, r.gyr.begin() + at + static_cast<std::ptrdiff_t>(samples));

@@ -716,12 +716,12 @@ class ReviewTest : public QObject {
     ReviewPage page;
     QString error;
     QVERIFY2(page.openRecording(path, &error), qPrintable(error));
-    QVERIFY2(page.summaryText().contains(QStringLiteral("<b>Left / right</b>: Step time 0.58 / 0.61 s (SI -3.6 %)")),
+    QVERIFY2(page.summaryText().contains(QStringLiteral("<b>Left / right</b>: Step time 0.58 / 0.62 s (SI -6.5 %)")),
              qPrintable(page.summaryText()));
     const QString pdf = m_dir.filePath(QStringLiteral("lower_back.pdf"));
     QVERIFY2(page.exportPdf(pdf, &error), qPrintable(error));
     const QString printed = pdfText(pdf);
-    QVERIFY2(QRegularExpression(QStringLiteral("Step time \\(s\\) +0\\.58 +0\\.61 +-3\\.6")).match(printed).hasMatch(),
+    QVERIFY2(QRegularExpression(QStringLiteral("Step time \\(s\\) +0\\.58 +0\\.62 +-6\\.5")).match(printed).hasMatch(),
              qPrintable(printed));
   }
 

@@ -285,8 +285,10 @@ const KnownSentence kKnown[] = {
                        "sagittal angular rate: mid-swing peaks, contacts at the minima around them (Aminian et al. "
                        "2002; Salarian et al. 2004)"),
      false},
-    {R"(vertical acceleration loading peaks \(Zijlstra and Hof 2003; McCamley et al\. 2012\))",
-     QT_TRANSLATE_NOOP("CoreText", "vertical acceleration loading peaks (Zijlstra and Hof 2003; McCamley et al. 2012)"),
+    {R"(vertical acceleration loading peaks \(Zijlstra and Hof 2003; McCamley et al\. 2012\), turning the lateral weight transfers \(Hof et al\. 2005\))",
+     QT_TRANSLATE_NOOP("CoreText",
+                       "vertical acceleration loading peaks (Zijlstra and Hof 2003; McCamley et al. 2012), turning the "
+                       "lateral weight transfers (Hof et al. 2005)"),
      false},
     {R"(sagittal angular rate \(rad/s\))", QT_TRANSLATE_NOOP("CoreText", "sagittal angular rate (rad/s)"), false},
     {R"(vertical acceleration \(m/s\^2\))", QT_TRANSLATE_NOOP("CoreText", "vertical acceleration (m/s^2)"), false},
