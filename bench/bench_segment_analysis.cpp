@@ -1,6 +1,7 @@
 // The placements that are not a foot, on one hour of walking: the shank and the thigh of the simulated
 // leg at 200 Hz (3000 strides of walk-100), and a lower-back signal at 100 Hz (the trunk rising and
-// falling with each step, turning with each step; Mobilise-D records at 100 Hz). ns per sample.
+// falling, thrown forwards and swaying with each step, turning with each step; Mobilise-D records at 100 Hz). ns per
+// sample.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -42,7 +43,9 @@ const passo::Recording& hourOfLowerBack() {
     for (int k = 0; k < static_cast<int>(3600 * fs); ++k) {
       const double t = k / fs;
       r.time_s.push_back(t);
-      r.acc.emplace_back(0, 0, passo::kStandardGravity + 0.5 * h * w * w * std::cos(w * t));
+      // Forwards (x) thrown and braked at every step, sideways (y, the left) swaying once a stride.
+      r.acc.emplace_back(-std::sin(w * t), 0.5 * std::sin(w / 2 * (t - 0.1 * step)),
+                         passo::kStandardGravity + 0.5 * h * w * w * std::cos(w * t));
       r.gyr.emplace_back(0, 0, -0.3 * std::sin(w * t / 2));
     }
     r.headerSampleRateHz = fs;
