@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <numbers>
 #include <sstream>
 
@@ -130,7 +129,8 @@ std::vector<WeightTransfer> weightTransfers(const std::vector<double>& sway, dou
   return transfers;
 }
 
-struct TransferContacts {
+// Initial contacts with the direction of the weight transfer that goes with each.
+struct SidedContacts {
   std::vector<std::size_t> contacts;  // sample indices, in time order
   std::vector<int> towards;           // each one's WeightTransfer::towards (0: no transfer's)
 };
@@ -138,12 +138,13 @@ struct TransferContacts {
 // Each weight transfer's initial contact: the loading contact (the vertical signal's heel strike) where the
 // transfer puts one, else the transfer less the time from the contact to the double support's middle: a
 // tenth of the step (a double support is about a fifth of it; Perry and Burnfield 2010).
-TransferContacts contactsAtTransfers(const std::vector<WeightTransfer>& transfers,
-                                     const std::vector<std::size_t>& loadingContacts, const std::vector<double>& time_s,
-                                     double maxStepS) {
-  TransferContacts out;
+SidedContacts contactsAtTransfers(const std::vector<WeightTransfer>& transfers,
+                                  const std::vector<std::size_t>& loadingContacts, const std::vector<double>& time_s,
+                                  double maxStepS) {
+  SidedContacts out;
   for (std::size_t i = 0; i < transfers.size(); ++i) {
     const double at = time_s[transfers[i].sample];
+    // The step: since the transfer before (the first: a typical half second).
     const double step = i > 0 ? std::min(at - time_s[transfers[i - 1].sample], maxStepS) : 0.5;
     const double expected = at - kDoubleSupportMiddle * step;
     auto index = static_cast<std::size_t>(std::lower_bound(time_s.begin(), time_s.end(), expected) - time_s.begin());
@@ -173,11 +174,11 @@ TransferContacts contactsAtTransfers(const std::vector<WeightTransfer>& transfer
 // the contacts, or two bumps in one step), while the weight still goes from foot to foot. A step with a
 // loading contact alone counts only straight, one with a transfer alone only turning. The side is the
 // transfer's, when the step has one.
-TransferContacts stepsByTurning(const TransferContacts& transfers, const std::vector<std::size_t>& loadingContacts,
-                                const std::vector<double>& turningRate, const std::vector<double>& time_s) {
+SidedContacts stepsByTurning(const SidedContacts& transfers, const std::vector<std::size_t>& loadingContacts,
+                             const std::vector<double>& turningRate, const std::vector<double>& time_s) {
   const double peak = kTrunkTurnPeakDegps * std::numbers::pi / 180;
   auto turning = [&](std::size_t k) { return std::abs(turningRate[k]) > peak; };
-  TransferContacts steps;
+  SidedContacts steps;
   auto take = [&](std::size_t contact, int towards) {
     steps.contacts.push_back(contact);
     steps.towards.push_back(towards);
@@ -411,7 +412,7 @@ Result<Detection> detect(const Recording& si, const WaistSettings& s) {
   const auto transfers = forward.isZero() ? std::vector<WeightTransfer>{}
                                           : weightTransfers(lateralSway(d.vertical, forward, fs), s.minSwayMps2);
   const std::vector<double> turning = boxGaussianSmooth(d.vertical.yawRate, kTrunkTurnSmoothingS * fs);
-  const TransferContacts steps =
+  const SidedContacts steps =
       stepsByTurning(contactsAtTransfers(transfers, peaks, si.time_s, s.maxStepS), peaks, turning, si.time_s);
   a.bouts = walkingBouts(steps.contacts, si.time_s, a.timing, s.maxStepS, kMinBoutSteps);
   d.contacts = contactsInBouts(steps.contacts, si.time_s, a.bouts);

@@ -310,8 +310,8 @@ TEST(WaistAnalysis, MobgapInitialContactsAndBoutParameters) {
   EXPECT_GE(daily.sidesRight, 0.98 * static_cast<double>(daily.sidesCompared));
   EXPECT_GE(daily.sidesCompared, 300u);
   // Daily activities: F1 0.857 and 0.899 (0.831 and 0.850 from the loading peaks alone, algorithm 0.4.9);
-  // the 0.9 against INDIP is not reached: the person with MS's slow turning steps (45-55 s,
-  // 123-128 s, 213-221 s), where the two references disagree too, and INDIP's holes.
+  // the 0.9 against INDIP is not reached: 27 of the 38 false contacts fall in INDIP's own holes,
+  // and most of the rest of the errors are HA002's and the person with MS's turning and shuffling.
   EXPECT_GE(combined(s.indip11, s.stereo11).f1(), 0.86);
   EXPECT_GE(combined(s.indip11, s.stereo11).f1CoveredByReference(), 0.92);
   // Where the insoles saw a step they could not time, a contact is found between its neighbours (13 of 13
