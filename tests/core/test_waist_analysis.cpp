@@ -9,6 +9,7 @@
 #include <set>
 
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
 #include "estimation/gait_symmetry.h"
@@ -573,6 +574,34 @@ TEST(WaistAnalysis, TimedUpAndGoPhasesFromTheTrunk) {
   auto untimed = protocolOutcome("Timed Up and Go", progressOf(shank));
   ASSERT_TRUE(untimed && untimed->has_value());
   EXPECT_FALSE((*untimed)->breakdown);
+}
+
+// The sensor may sit on the lower back at any orientation: the vertical comes from gravity, the walking
+// direction from the walking itself. HA001's daily activities turned by an arbitrary rotation (as if
+// strapped on sideways and tilted) give the same contacts and sides.
+TEST(WaistAnalysis, AnyMountingGivesTheSameStepsAndSides) {
+  PASSO_REQUIRE_FILE(mobgap() / "reference_parameters.json");
+  auto rec = readMobgapTrial(trialCsv("HA/001/TimeMeasure1/Test11/Trial1"));
+  ASSERT_TRUE(rec);
+  auto upright = analyzeWaist(*rec);
+  ASSERT_TRUE(upright) << upright.error().describe();
+  const Eigen::Matrix3d turned =
+      (Eigen::AngleAxisd(1.9, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 1, 0).normalized()))
+          .toRotationMatrix();
+  Recording other = *rec;
+  for (std::size_t k = 0; k < other.size(); ++k) {
+    other.acc[k] = turned * other.acc[k];
+    other.gyr[k] = turned * other.gyr[k];
+  }
+  auto a = analyzeWaist(other);
+  ASSERT_TRUE(a) << a.error().describe();
+  ASSERT_EQ(a->initialContacts_s.size(), upright->initialContacts_s.size());
+  std::size_t sameSide = 0;
+  for (std::size_t i = 0; i < a->initialContacts_s.size(); ++i) {
+    EXPECT_NEAR(a->initialContacts_s[i], upright->initialContacts_s[i], 0.011) << i;
+    if (a->initialContactSides[i] == upright->initialContactSides[i]) ++sameSide;
+  }
+  EXPECT_EQ(sameSide, a->initialContacts_s.size());
 }
 
 // A change of posture is no walking: HA001's daily activities open with 4 s of stillness in a posture 12-20
