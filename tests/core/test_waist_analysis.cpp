@@ -167,8 +167,10 @@ void scoreBout(const SegmentAnalysis& a, const nlohmann::json& wb, Scores& s, do
     }
   }
   if (ours.size() < 3 || times.empty()) return;
-  const double cadence = 60.0 * static_cast<double>(ours.size() - 1) /
-                         (a.initialContacts_s[ours.back()] - a.initialContacts_s[ours.front()]);
+  // Cadence as the reference's bouts and our summary have it, from the strides: 120 / mean stride time
+  // (steps counted over the bout's span read 8.8 % and 6.0 % on Test11: a pause inside a bout, where the
+  // reference has a hole, counts as walking time there).
+  const double cadence = 120.0 / mean(times);
   auto pct = [](double est, double truth) { return 100.0 * std::abs(est - truth) / truth; };
   s.cadenceErrorPct.push_back(pct(cadence, wb["Cadence"].get<double>()));
   if (!lengths.empty() && wb["AverageStrideLength"].is_number()) {
@@ -289,6 +291,9 @@ TEST(WaistAnalysis, MobgapInitialContactsAndBoutParameters) {
   EXPECT_LE(medianAbs(s.indip5.timingErrors_s), 0.04);
   EXPECT_LE(mean(s.indip5.cadenceErrorPct), 3.0);
   EXPECT_LE(mean(s.stereo5.cadenceErrorPct), 3.0);
+  // Daily activities: 7.7 % and 6.8 %; Mobilise-D reports under 8.5 %.
+  EXPECT_LE(mean(s.indip11.cadenceErrorPct), 8.5);
+  EXPECT_LE(mean(s.stereo11.cadenceErrorPct), 8.5);
   // Stride length per straight bout with the general constant (4.7 % and 3.6 %; 4.6 % and 5.1 % from the
   // whole double-integrated excursion; 8.5 % and 10.6 % with Zijlstra and Hof's 1.25), and per daily
   // activity's bout (35.6 % and 24.2 %; 41.3 % and 28.0 % from the whole excursion).
