@@ -172,12 +172,21 @@ SidedContacts contactsAtTransfers(const std::vector<WeightTransfer>& transfers,
 // there even for a person who hardly sways (mobgap's HA002, whose sway at 0.1-0.3 m/s^2 misses every other
 // step of its straight walks); turning and shuffling, it is out of step with the feet (half a step from
 // the contacts, or two bumps in one step), while the weight still goes from foot to foot. A step with a
-// loading contact alone counts only straight, one with a transfer alone only turning. The side is the
-// transfer's, when the step has one.
+// loading contact alone counts straight, and turning only where the sway shows no steps at all; one with a
+// transfer alone counts only turning. The side is the transfer's, when the step has one.
 SidedContacts stepsByTurning(const SidedContacts& transfers, const std::vector<std::size_t>& loadingContacts,
-                             const std::vector<double>& turningRate, const std::vector<double>& time_s) {
+                             const std::vector<double>& turningRate, const std::vector<double>& time_s,
+                             double maxStepS) {
   const double peak = kTrunkTurnPeakDegps * std::numbers::pi / 180;
   auto turning = [&](std::size_t k) { return std::abs(turningRate[k]) > peak; };
+  // Whether the sway shows steps around a loading contact: a transfer within the longest step either side.
+  // Where it shows none (a sensor or a walker with no sway to read), the loading contacts are all there is.
+  auto swaying = [&](std::size_t c) {
+    const auto next = std::lower_bound(transfers.contacts.begin(), transfers.contacts.end(), c);
+    const bool after = next != transfers.contacts.end() && time_s[*next] - time_s[c] <= maxStepS;
+    const bool before = next != transfers.contacts.begin() && time_s[c] - time_s[*(next - 1)] <= maxStepS;
+    return after || before;
+  };
   SidedContacts steps;
   auto take = [&](std::size_t contact, int towards) {
     steps.contacts.push_back(contact);
@@ -196,7 +205,7 @@ SidedContacts stepsByTurning(const SidedContacts& transfers, const std::vector<s
       return at <= time_s[c] + kSameStepS &&
              (v + 1 == loadingContacts.size() || at - time_s[c] <= time_s[loadingContacts[v + 1]] - at);
     }();
-    if (!turning(c)) {
+    if (!turning(c) || (!paired && !swaying(c))) {
       take(c, paired ? transfers.towards[t] : 0);
     } else if (paired) {
       take(transfers.contacts[t], transfers.towards[t]);
@@ -412,8 +421,8 @@ Result<Detection> detect(const Recording& si, const WaistSettings& s) {
   const auto transfers = forward.isZero() ? std::vector<WeightTransfer>{}
                                           : weightTransfers(lateralSway(d.vertical, forward, fs), s.minSwayMps2);
   const std::vector<double> turning = boxGaussianSmooth(d.vertical.yawRate, kTrunkTurnSmoothingS * fs);
-  const SidedContacts steps =
-      stepsByTurning(contactsAtTransfers(transfers, peaks, si.time_s, s.maxStepS), peaks, turning, si.time_s);
+  const SidedContacts steps = stepsByTurning(contactsAtTransfers(transfers, peaks, si.time_s, s.maxStepS), peaks,
+                                             turning, si.time_s, s.maxStepS);
   a.bouts = walkingBouts(steps.contacts, si.time_s, a.timing, s.maxStepS, kMinBoutSteps);
   d.contacts = contactsInBouts(steps.contacts, si.time_s, a.bouts);
   if (a.bouts.empty()) {

@@ -384,8 +384,9 @@ TEST(WaistAnalysis, MobgapPersonalCalibration) {
 // those the equations give.
 constexpr double kPendulumStep_s = 0.55, kPendulumH_m = 0.03;
 
-// Walking from 2 s to 18 s; `turn_radps` added to the yaw rate from `turnFrom_s` to `turnTo_s`.
-Recording pendulumWalk(double turnFrom_s = 0, double turnTo_s = 0, double turn_radps = 0) {
+// Walking from 2 s to 18 s; `turn_radps` added to the yaw rate from `turnFrom_s` to `turnTo_s`; the trunk's
+// sideways sway `sway_mps2` at its peak.
+Recording pendulumWalk(double turnFrom_s = 0, double turnTo_s = 0, double turn_radps = 0, double sway_mps2 = 0.5) {
   const double fs = 100, step = kPendulumStep_s, h = kPendulumH_m;
   Recording rec;
   const double w = 2 * std::numbers::pi / step;
@@ -400,7 +401,7 @@ Recording pendulumWalk(double turnFrom_s = 0, double turnTo_s = 0, double turn_r
     // The trunk sways over the stance foot, accelerating away from it: leftwards (+) from a right heel
     // strike to the next left one, crossing zero in the double support a tenth of a step after each
     // contact. Forwards it is thrown until each heel strike and braked after it.
-    const double lateral = walking ? 0.5 * std::sin(w / 2 * (t - 0.1 * step)) : 0.0;
+    const double lateral = walking ? sway_mps2 * std::sin(w / 2 * (t - 0.1 * step)) : 0.0;
     const double forward = walking ? -1.0 * std::sin(w * t) : 0.0;
     rec.time_s.push_back(t);
     // Mounted upside down and turned (x forwards, y to the right, z down): the method needs only gravity
@@ -510,6 +511,22 @@ TEST(WaistAnalysis, TurningStepsAreTheWeightTransfers) {
   }
   EXPECT_GE(inTurn, 2u);
   EXPECT_LE(inTurn, 3u);
+}
+
+// Where the sway shows no steps (a walker who does not sway, a sensor that reads none), the loading peaks
+// are all there is, turning too: the same walk and turn with no sway keeps every heel strike, sides unknown.
+TEST(WaistAnalysis, AWalkWithoutSwayKeepsItsTurningSteps) {
+  const double turnFrom = 9, turnTo = 11, step = kPendulumStep_s;
+  auto a = analyzeWaist(pendulumWalk(turnFrom, turnTo, std::numbers::pi / 4, 0.0));
+  ASSERT_TRUE(a) << a.error().describe();
+  ASSERT_EQ(a->bouts.size(), 1u);
+  EXPECT_NEAR(static_cast<double>(a->initialContacts_s.size()), std::floor(16 / step), 2.0);
+  std::size_t inTurn = 0;
+  for (std::size_t i = 0; i < a->initialContacts_s.size(); ++i) {
+    if (a->initialContacts_s[i] > turnFrom && a->initialContacts_s[i] < turnTo) ++inTurn;
+    EXPECT_EQ(a->initialContactSides[i], Side::Unknown) << i;
+  }
+  EXPECT_GE(inTurn, 3u);  // 2 s of 0.55 s steps
 }
 
 // The trunk's turns (El-Gohary et al. 2014): a walk turning 180 deg left and then 90 deg right, each with
