@@ -50,6 +50,7 @@ struct Scores {
   std::size_t untimedInReference = 0;  // the reference's untimed contacts, taken by a detection or not
   std::vector<double> timingErrors_s;
   std::vector<double> cadenceErrorPct, lengthErrorPct, speedErrorPct, strideTimeErrorPct;
+  std::vector<double> contactCountErrorPct;  // per bout: our contacts against all the reference's, untimed too
   std::size_t sidesRight = 0, sidesCompared = 0;
   [[nodiscard]] double f1() const {
     return 2.0 * static_cast<double>(truePositives) /
@@ -166,6 +167,8 @@ void scoreBout(const SegmentAnalysis& a, const nlohmann::json& wb, Scores& s, do
       if (st.length_m) lengths.push_back(*st.length_m);
     }
   }
+  const auto theirs = static_cast<double>(wb["InitialContact_Event"].size());
+  s.contactCountErrorPct.push_back(100.0 * std::abs(static_cast<double>(ours.size()) - theirs) / theirs);
   if (ours.size() < 3 || times.empty()) return;
   // Cadence as the reference's bouts and our summary have it, from the strides: 120 / mean stride time
   // (steps counted over the bout's span read 8.8 % and 6.0 % on Test11: a pause inside a bout, where the
@@ -246,7 +249,8 @@ void print(const char* name, const Scores& s) {
       "%s: F1 %.3f (TP %zu FP %zu FN %zu; %.3f with the reference's %zu untimed contacts matched and %zu repeated "
       "ones once; %.3f without the %zu FP in reference holes), IC timing median %+.3f s, "
       "median |e| %.3f s; sides %zu/%zu; "
-      "per bout |rel. error| mean: cadence %.1f %%, stride length %.1f %%, speed %.1f %% (%zu bouts)\n",
+      "per bout |rel. error| mean: contacts %.1f %%, cadence %.1f %%, stride length %.1f %%, speed %.1f %% (%zu "
+      "bouts)\n",
       name, s.f1(), s.truePositives, s.falsePositives, s.falseNegatives, s.f1AsTheReferenceKnowsThem(),
       s.untimedReferenceContacts, s.repeatedReferenceContacts, s.f1CoveredByReference(), s.inReferenceHoles,
       median(s.timingErrors_s),
@@ -255,8 +259,8 @@ void print(const char* name, const Scores& s) {
         for (double e : s.timingErrors_s) m.push_back(std::abs(e));
         return median(m);
       }(),
-      s.sidesRight, s.sidesCompared, mean(s.cadenceErrorPct), mean(s.lengthErrorPct), mean(s.speedErrorPct),
-      s.cadenceErrorPct.size());
+      s.sidesRight, s.sidesCompared, mean(s.contactCountErrorPct), mean(s.cadenceErrorPct), mean(s.lengthErrorPct),
+      mean(s.speedErrorPct), s.cadenceErrorPct.size());
 }
 
 Scores combined(const Scores& a, const Scores& b) {
@@ -291,9 +295,14 @@ TEST(WaistAnalysis, MobgapInitialContactsAndBoutParameters) {
   EXPECT_LE(medianAbs(s.indip5.timingErrors_s), 0.04);
   EXPECT_LE(mean(s.indip5.cadenceErrorPct), 3.0);
   EXPECT_LE(mean(s.stereo5.cadenceErrorPct), 3.0);
-  // Daily activities: 7.7 % and 6.8 %; Mobilise-D reports under 8.5 %.
+  // Daily activities: 7.7 % and 6.8 %; Mobilise-D reports under 8.5 %. The number of contacts in a bout,
+  // against all the reference's (its untimed ones too): 10.4 % and 3.2 %; Mobilise-D reports an IC relative
+  // error under 11 % (0.0 % on the straight walks).
   EXPECT_LE(mean(s.indip11.cadenceErrorPct), 8.5);
   EXPECT_LE(mean(s.stereo11.cadenceErrorPct), 8.5);
+  EXPECT_LE(mean(s.indip11.contactCountErrorPct), 11.0);
+  EXPECT_LE(mean(s.stereo11.contactCountErrorPct), 11.0);
+  EXPECT_LE(mean(s.indip5.contactCountErrorPct), 1.0);
   // Stride length per straight bout with the general constant (4.7 % and 3.6 %; 4.6 % and 5.1 % from the
   // whole double-integrated excursion; 8.5 % and 10.6 % with Zijlstra and Hof's 1.25), and per daily
   // activity's bout (35.6 % and 24.2 %; 41.3 % and 28.0 % from the whole excursion).
