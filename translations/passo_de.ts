@@ -1131,8 +1131,8 @@
     </message>
     <message>
         <location filename="../ui/report/report_segment_pdf.cpp" line="69"/>
-        <source>Each step from one initial contact to the next, the side of the foot that lands (from the pelvis&apos;s turning); the steps of the strides in the summary.</source>
-        <translation>Jeder Schritt von einem Erstkontakt zum nächsten, die Seite des aufsetzenden Fußes (aus der Drehung des Beckens); die Schritte der Doppelschritte in der Zusammenfassung.</translation>
+        <source>Each step from one initial contact to the next, the side of the foot that lands (the side the weight goes to); the steps of the strides in the summary.</source>
+        <translation>Jeder Schritt von einem Erstkontakt zum nächsten, die Seite des aufsetzenden Fußes (die Seite, auf die das Gewicht geht); die Schritte der Doppelschritte in der Zusammenfassung.</translation>
     </message>
     <message>
         <location filename="../ui/report/report_segment_pdf.cpp" line="73"/>

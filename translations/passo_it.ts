@@ -1131,8 +1131,8 @@
     </message>
     <message>
         <location filename="../ui/report/report_segment_pdf.cpp" line="69"/>
-        <source>Each step from one initial contact to the next, the side of the foot that lands (from the pelvis&apos;s turning); the steps of the strides in the summary.</source>
-        <translation>Ogni passo da un contatto iniziale al successivo, il lato del piede che appoggia (dalla rotazione del bacino); i passi dei cicli nella sintesi.</translation>
+        <source>Each step from one initial contact to the next, the side of the foot that lands (the side the weight goes to); the steps of the strides in the summary.</source>
+        <translation>Ogni passo da un contatto iniziale al successivo, il lato del piede che appoggia (il lato verso cui va il peso); i passi dei cicli nella sintesi.</translation>
     </message>
     <message>
         <location filename="../ui/report/report_segment_pdf.cpp" line="73"/>

@@ -43,7 +43,7 @@ std::vector<SymmetryItem> twoFeetSymmetry(const std::string& placement, const Ga
 bool timesSteps(const std::vector<SymmetryItem>& items);
 
 // One sensor's left / right step times, where its initial contacts know their sides (the lower back's, from
-// the pelvis's turning): each step runs from one initial contact to the next and is the side of the foot
+// the side the weight goes to at each): each step runs from one initial contact to the next and is the side of the foot
 // that lands, as BTS G-Walk reports a step's symmetry. The steps that end a stride in the summary count
 // (strides flagged as turns, partial or low quality are left out, as from the summary); empty with fewer
 // than kMinStepsPerSide on either side.

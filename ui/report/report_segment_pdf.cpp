@@ -66,8 +66,8 @@ class SegmentReportWriter : public ReportPainter {
     if (!m_c.symmetry.empty()) {  // the lower back's steps by the side that lands (gait_symmetry.h)
       y += 2;
       symmetryTable(y, m_c.symmetry,
-                    tr("Each step from one initial contact to the next, the side of the foot that lands (from the "
-                       "pelvis's turning); the steps of the strides in the summary."));
+                    tr("Each step from one initial contact to the next, the side of the foot that lands (the side the "
+                       "weight goes to); the steps of the strides in the summary."));
     }
     y += 4;
     lastSectionOfTheFirstPage(y, tr("Strides, method and warnings"), [this](double& at) { methodAndWarnings(at); });
