@@ -227,6 +227,35 @@ std::vector<Side> contactSides(const std::vector<int>& towards) {
   return sides;
 }
 
+// How much of a bout's turning must agree with the alternation for the pelvis's yaw to name its sides.
+constexpr double kYawSideAgreement = 0.3;
+
+// The sides of a bout the sway names none of (no weight transfer read in it): the pelvis turns clockwise
+// (seen from above) in the step after a right heel strike (McCamley et al. 2012), and the sides alternate,
+// so the bout's phase is the one that agrees best with every step's mean yaw rate; a bout whose steps
+// disagree among themselves stays unknown. A weaker cue than the sway (on mobgap it named a fifth of the
+// contacts), for where the sway is silent.
+void sidesFromYaw(const std::vector<std::size_t>& contacts, std::size_t from, std::size_t to,
+                  const std::vector<double>& yawRate, std::vector<Side>& sides) {
+  if (std::any_of(sides.begin() + static_cast<std::ptrdiff_t>(from), sides.begin() + static_cast<std::ptrdiff_t>(to),
+                  [](Side s) { return s != Side::Unknown; })) {
+    return;
+  }
+  double score = 0, total = 0;
+  for (std::size_t k = from; k + 1 < to; ++k) {
+    double sum = 0;
+    for (std::size_t i = contacts[k]; i < contacts[k + 1]; ++i) sum += yawRate[i];
+    const double mean = sum / static_cast<double>(contacts[k + 1] - contacts[k]);
+    score += ((k - from) % 2 == 0 ? 1.0 : -1.0) * mean;
+    total += std::abs(mean);
+  }
+  if (total <= 0 || std::abs(score) <= kYawSideAgreement * total) return;
+  for (std::size_t k = from; k < to; ++k) {
+    const bool even = (k - from) % 2 == 0;
+    sides[k] = (even == (score < 0)) ? Side::Right : Side::Left;  // clockwise after the even ones: they are right
+  }
+}
+
 // The vertical excursion of the trunk over one step, peak to peak: the step's fundamental, one period of
 // the vertical acceleration per step, integrated twice (a sinusoid's displacement is its acceleration over
 // w^2). The centre of mass rises and falls close to a sinusoid at the step frequency (Gard, Miff and Kuo
@@ -436,6 +465,11 @@ Result<Detection> detect(const Recording& si, const WaistSettings& s) {
     towards.push_back(steps.towards[static_cast<std::size_t>(at)]);
   }
   a.initialContactSides = contactSides(towards);
+  std::size_t from = 0;
+  for (const WalkingBout& b : a.bouts) {
+    sidesFromYaw(d.contacts, from, from + b.steps, d.vertical.yawRate, a.initialContactSides);
+    from += b.steps;
+  }
   a.strides = stridesFromContacts(a.initialContacts_s, a.initialContactSides, a.bouts);
   for (SegmentStride& stride : a.strides) {
     if (stride.duration_s > 2 * s.maxStepS) stride.flags.lowQuality = true;

@@ -523,7 +523,8 @@ TEST(WaistAnalysis, TurningStepsAreTheWeightTransfers) {
 }
 
 // Where the sway shows no steps (a walker who does not sway, a sensor that reads none), the loading peaks
-// are all there is, turning too: the same walk and turn with no sway keeps every heel strike, sides unknown.
+// are all there is, turning too: the same walk and turn with no sway keeps every heel strike, and the
+// pelvis's turning with each step names their sides.
 TEST(WaistAnalysis, AWalkWithoutSwayKeepsItsTurningSteps) {
   const double turnFrom = 9, turnTo = 11, step = kPendulumStep_s;
   auto a = analyzeWaist(pendulumWalk(turnFrom, turnTo, std::numbers::pi / 4, 0.0));
@@ -532,8 +533,10 @@ TEST(WaistAnalysis, AWalkWithoutSwayKeepsItsTurningSteps) {
   EXPECT_NEAR(static_cast<double>(a->initialContacts_s.size()), std::floor(16 / step), 2.0);
   std::size_t inTurn = 0;
   for (std::size_t i = 0; i < a->initialContacts_s.size(); ++i) {
-    if (a->initialContacts_s[i] > turnFrom && a->initialContacts_s[i] < turnTo) ++inTurn;
-    EXPECT_EQ(a->initialContactSides[i], Side::Unknown) << i;
+    const double t = a->initialContacts_s[i];
+    if (t > turnFrom && t < turnTo) ++inTurn;
+    const auto n = static_cast<long>(std::round(t / step));
+    EXPECT_EQ(a->initialContactSides[i], n % 2 == 0 ? Side::Right : Side::Left) << i << " at " << t;
   }
   EXPECT_GE(inTurn, 3u);  // 2 s of 0.55 s steps
 }
