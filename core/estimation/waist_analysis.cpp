@@ -411,6 +411,40 @@ struct Detection {
   std::vector<double> smoothAcc;
 };
 
+// The steps of the walk and their transfers' directions: the loading contacts (the vertical's peaks that rise
+// from their trough, each at its steepest rise) and the weight transfers of the sway along the walking
+// direction, taken by turning (stepsByTurning).
+SidedContacts findSteps(const Recording& si, const Detection& d, const TimingReport& timing, const WaistSettings& s) {
+  const double fs = si.sampleRateHz();
+  auto peaks = dominantPeaks(d.smoothAcc, static_cast<std::size_t>(s.minStepS * fs), s.minPeakMps2);
+  peaks = risingFromTheirTrough(d.smoothAcc, peaks, s.minPeakMps2, static_cast<std::size_t>(s.maxStepS * fs));
+  for (std::size_t& p : peaks) p = steepestRise(d.smoothAcc, p, static_cast<std::size_t>(0.15 * fs));
+  const Eigen::Vector3d forward = walkingDirection(d.vertical, whileLoading(peaks, si.time_s, timing, s.maxStepS),
+                                                   static_cast<std::size_t>(kForwardLagS * fs));
+  const auto transfers = forward.isZero() ? std::vector<WeightTransfer>{}
+                                          : weightTransfers(lateralSway(d.vertical, forward, fs), s.minSwayMps2);
+  const std::vector<double> turning = boxGaussianSmooth(d.vertical.yawRate, kTrunkTurnSmoothingS * fs);
+  return stepsByTurning(contactsAtTransfers(transfers, peaks, si.time_s, s.maxStepS), peaks, turning, si.time_s,
+                        s.maxStepS);
+}
+
+// The sides of the bouts' contacts: their transfers', else the pelvis's yaw's for a bout with none.
+std::vector<Side> boutSides(const SidedContacts& steps, const std::vector<std::size_t>& contacts,
+                            const std::vector<WalkingBout>& bouts, const std::vector<double>& yawRate) {
+  std::vector<int> towards;
+  for (std::size_t c : contacts) {
+    const auto at = std::lower_bound(steps.contacts.begin(), steps.contacts.end(), c) - steps.contacts.begin();
+    towards.push_back(steps.towards[static_cast<std::size_t>(at)]);
+  }
+  std::vector<Side> sides = contactSides(towards);
+  std::size_t from = 0;
+  for (const WalkingBout& b : bouts) {
+    sidesFromYaw(contacts, from, from + b.steps, yawRate, sides);
+    from += b.steps;
+  }
+  return sides;
+}
+
 Result<Detection> detect(const Recording& si, const WaistSettings& s) {
   Detection d;
   SegmentAnalysis& a = d.analysis;
@@ -442,16 +476,7 @@ Result<Detection> detect(const Recording& si, const WaistSettings& s) {
   d.vertical = std::move(*vertical);
   const double fs = a.sampleRateHz;
   d.smoothAcc = gaussianSmooth(d.vertical.acc, s.smoothingS * fs);
-  auto peaks = dominantPeaks(d.smoothAcc, static_cast<std::size_t>(s.minStepS * fs), s.minPeakMps2);
-  peaks = risingFromTheirTrough(d.smoothAcc, peaks, s.minPeakMps2, static_cast<std::size_t>(s.maxStepS * fs));
-  for (std::size_t& p : peaks) p = steepestRise(d.smoothAcc, p, static_cast<std::size_t>(0.15 * fs));
-  const Eigen::Vector3d forward = walkingDirection(d.vertical, whileLoading(peaks, si.time_s, a.timing, s.maxStepS),
-                                                   static_cast<std::size_t>(kForwardLagS * fs));
-  const auto transfers = forward.isZero() ? std::vector<WeightTransfer>{}
-                                          : weightTransfers(lateralSway(d.vertical, forward, fs), s.minSwayMps2);
-  const std::vector<double> turning = boxGaussianSmooth(d.vertical.yawRate, kTrunkTurnSmoothingS * fs);
-  const SidedContacts steps = stepsByTurning(contactsAtTransfers(transfers, peaks, si.time_s, s.maxStepS), peaks,
-                                             turning, si.time_s, s.maxStepS);
+  const SidedContacts steps = findSteps(si, d, a.timing, s);
   a.bouts = walkingBouts(steps.contacts, si.time_s, a.timing, s.maxStepS, kMinBoutSteps);
   d.contacts = contactsInBouts(steps.contacts, si.time_s, a.bouts);
   if (a.bouts.empty()) {
@@ -459,17 +484,7 @@ Result<Detection> detect(const Recording& si, const WaistSettings& s) {
                 " steps in a row (a lower-back sensor shows a loading peak at each heel strike)");
   }
   for (std::size_t c : d.contacts) a.initialContacts_s.push_back(si.time_s[c]);
-  std::vector<int> towards;
-  for (std::size_t c : d.contacts) {
-    const auto at = std::lower_bound(steps.contacts.begin(), steps.contacts.end(), c) - steps.contacts.begin();
-    towards.push_back(steps.towards[static_cast<std::size_t>(at)]);
-  }
-  a.initialContactSides = contactSides(towards);
-  std::size_t from = 0;
-  for (const WalkingBout& b : a.bouts) {
-    sidesFromYaw(d.contacts, from, from + b.steps, d.vertical.yawRate, a.initialContactSides);
-    from += b.steps;
-  }
+  a.initialContactSides = boutSides(steps, d.contacts, a.bouts, d.vertical.yawRate);
   a.strides = stridesFromContacts(a.initialContacts_s, a.initialContactSides, a.bouts);
   for (SegmentStride& stride : a.strides) {
     if (stride.duration_s > 2 * s.maxStepS) stride.flags.lowQuality = true;
