@@ -13,6 +13,7 @@
 #include "estimation/simulation_scenarios.h"
 #include "estimation/units.h"
 #include "estimation/waist_analysis.h"
+#include "peak_memory.h"
 
 namespace {
 
@@ -86,8 +87,10 @@ void BM_LowerBackAnalysisOneHour100Hz(benchmark::State& state) {
   const passo::Recording& rec = hourOfLowerBack();
   passo::WaistSettings settings;
   settings.pendulumLength_m = 0.95;
+  passo::bench::resetPeakMemory();  // the hour's recording stays in
   for (auto _ : state) benchmark::DoNotOptimize(passo::analyzeWaist(rec, settings));
   perSample(state, rec.size());
+  state.counters["peak_rss_MB"] = passo::bench::peakMemoryMb();
 }
 BENCHMARK(BM_LowerBackAnalysisOneHour100Hz)->Unit(benchmark::kMillisecond)->Iterations(3);
 
