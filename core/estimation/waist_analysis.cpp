@@ -16,10 +16,9 @@ namespace {
 
 // The signals the method works on, in the gravity frame of the moment.
 struct VerticalSignals {
-  std::vector<double> acc;                  // vertical acceleration, gravity removed, up positive, m/s^2
-  std::vector<double> yawRate;              // angular rate about the vertical, anticlockwise seen from above, rad/s
-  std::vector<Eigen::Vector3d> up;          // the vertical in the sensor's frame
-  std::vector<Eigen::Vector3d> horizontal;  // the specific force's horizontal part, in the sensor's frame, m/s^2
+  std::vector<double> acc;          // vertical acceleration, gravity removed, up positive, m/s^2
+  std::vector<double> yawRate;      // angular rate about the vertical, anticlockwise seen from above, rad/s
+  std::vector<Eigen::Vector3d> up;  // the vertical in the sensor's frame
 };
 
 Result<VerticalSignals> verticalSignals(const Recording& si, double windowS) {
@@ -33,7 +32,6 @@ Result<VerticalSignals> verticalSignals(const Recording& si, double windowS) {
   v.acc.resize(si.size());
   v.yawRate.resize(si.size());
   v.up.resize(si.size());
-  v.horizontal.resize(si.size());
   for (std::size_t k = 0; k < si.size(); ++k) {
     const double g = slowGravity[k].norm();
     if (g < 4.0) {
@@ -44,7 +42,6 @@ Result<VerticalSignals> verticalSignals(const Recording& si, double windowS) {
     v.acc[k] = si.acc[k].dot(up) - g;
     v.yawRate[k] = si.gyr[k].dot(up);
     v.up[k] = up;
-    v.horizontal[k] = si.acc[k] - si.acc[k].dot(up) * up;
   }
   return v;
 }
@@ -65,7 +62,8 @@ constexpr double kSameStepS = 0.25;           // a transfer this close to a load
 // negative: its odd part over lags of up to a quarter of a second. (On mobgap's nine trials, straight and
 // daily, the odd part has the same sign at every lag from 50 to 200 ms.)
 // Over the `walking` samples only.
-Eigen::Vector3d walkingDirection(const VerticalSignals& v, const std::vector<bool>& walking, std::size_t maxLag) {
+Eigen::Vector3d walkingDirection(const std::vector<Eigen::Vector3d>& acc, const VerticalSignals& v,
+                                 const std::vector<bool>& walking, std::size_t maxLag) {
   std::vector<double> sum(v.acc.size() + 1, 0.0);  // sum[k]: the vertical's over samples 0..k-1
   for (std::size_t k = 0; k < v.acc.size(); ++k) sum[k + 1] = sum[k] + v.acc[k];
   Eigen::Vector3d odd = Eigen::Vector3d::Zero();
@@ -73,7 +71,8 @@ Eigen::Vector3d walkingDirection(const VerticalSignals& v, const std::vector<boo
     if (!walking[k]) continue;
     // The vertical over the lags after k less the vertical over the lags before it.
     const double laterMinusEarlier = (sum[k + maxLag + 1] - sum[k + 1]) - (sum[k] - sum[k - maxLag]);
-    odd += v.horizontal[k] * laterMinusEarlier;
+    const Eigen::Vector3d horizontal = acc[k] - acc[k].dot(v.up[k]) * v.up[k];  // the specific force's
+    odd += horizontal * laterMinusEarlier;
   }
   return odd.isZero() ? odd : odd.normalized();  // zero: no walking to tell it
 }
@@ -94,10 +93,10 @@ std::vector<bool> whileLoading(const std::vector<std::size_t>& loadingContacts, 
 // The trunk's lateral acceleration, the sway of a stride: low-passed (kLateralSmoothingS) to keep the
 // stride's fundamental, less its slow baseline (kLateralBaselineS), which a turn's centripetal acceleration
 // and a lean of the posture put there.
-std::vector<double> lateralSway(const VerticalSignals& v, const Eigen::Vector3d& forward, double fs) {
+std::vector<double> lateralSway(const std::vector<Eigen::Vector3d>& acc, const VerticalSignals& v,
+                                const Eigen::Vector3d& forward, double fs) {
   std::vector<double> lateral(v.acc.size());
-  for (std::size_t k = 0; k < lateral.size(); ++k)
-    lateral[k] = v.horizontal[k].dot(v.up[k].cross(forward).normalized());
+  for (std::size_t k = 0; k < lateral.size(); ++k) lateral[k] = acc[k].dot(v.up[k].cross(forward).normalized());
   std::vector<double> sway = gaussianSmooth(lateral, kLateralSmoothingS * fs);
   const std::vector<double> baseline = boxGaussianSmooth(lateral, kLateralBaselineS * fs);
   for (std::size_t k = 0; k < sway.size(); ++k) sway[k] -= baseline[k];
@@ -419,10 +418,12 @@ SidedContacts findSteps(const Recording& si, const Detection& d, const TimingRep
   auto peaks = dominantPeaks(d.smoothAcc, static_cast<std::size_t>(s.minStepS * fs), s.minPeakMps2);
   peaks = risingFromTheirTrough(d.smoothAcc, peaks, s.minPeakMps2, static_cast<std::size_t>(s.maxStepS * fs));
   for (std::size_t& p : peaks) p = steepestRise(d.smoothAcc, p, static_cast<std::size_t>(0.15 * fs));
-  const Eigen::Vector3d forward = walkingDirection(d.vertical, whileLoading(peaks, si.time_s, timing, s.maxStepS),
-                                                   static_cast<std::size_t>(kForwardLagS * fs));
-  const auto transfers = forward.isZero() ? std::vector<WeightTransfer>{}
-                                          : weightTransfers(lateralSway(d.vertical, forward, fs), s.minSwayMps2);
+  const Eigen::Vector3d forward =
+      walkingDirection(si.acc, d.vertical, whileLoading(peaks, si.time_s, timing, s.maxStepS),
+                       static_cast<std::size_t>(kForwardLagS * fs));
+  const auto transfers = forward.isZero()
+                             ? std::vector<WeightTransfer>{}
+                             : weightTransfers(lateralSway(si.acc, d.vertical, forward, fs), s.minSwayMps2);
   const std::vector<double> turning = boxGaussianSmooth(d.vertical.yawRate, kTrunkTurnSmoothingS * fs);
   return stepsByTurning(contactsAtTransfers(transfers, peaks, si.time_s, s.maxStepS), peaks, turning, si.time_s,
                         s.maxStepS);
