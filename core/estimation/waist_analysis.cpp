@@ -60,8 +60,8 @@ constexpr double kSameStepS = 0.25;           // a transfer this close to a load
 // stride, at half that frequency, and averages out of the cross-covariance with the vertical. So forwards
 // is where the cross-covariance with the vertical later is positive and with the vertical earlier
 // negative: its odd part over lags of up to a quarter of a second. (On mobgap's nine trials, straight and
-// daily, the odd part has the same sign at every lag from 50 to 200 ms.)
-// Over the `walking` samples only.
+// daily, the odd part has the same sign at every lag from 50 to 200 ms.) From `acc`, the specific force in
+// the sensor's frame, over the `walking` samples only.
 Eigen::Vector3d walkingDirection(const std::vector<Eigen::Vector3d>& acc, const VerticalSignals& v,
                                  const std::vector<bool>& walking, std::size_t maxLag) {
   std::vector<double> sum(v.acc.size() + 1, 0.0);  // sum[k]: the vertical's over samples 0..k-1
@@ -71,7 +71,7 @@ Eigen::Vector3d walkingDirection(const std::vector<Eigen::Vector3d>& acc, const 
     if (!walking[k]) continue;
     // The vertical over the lags after k less the vertical over the lags before it.
     const double laterMinusEarlier = (sum[k + maxLag + 1] - sum[k + 1]) - (sum[k] - sum[k - maxLag]);
-    const Eigen::Vector3d horizontal = acc[k] - acc[k].dot(v.up[k]) * v.up[k];  // the specific force's
+    const Eigen::Vector3d horizontal = acc[k] - acc[k].dot(v.up[k]) * v.up[k];
     odd += horizontal * laterMinusEarlier;
   }
   return odd.isZero() ? odd : odd.normalized();  // zero: no walking to tell it
@@ -90,9 +90,9 @@ std::vector<bool> whileLoading(const std::vector<std::size_t>& loadingContacts, 
   return walking;
 }
 
-// The trunk's lateral acceleration, the sway of a stride: low-passed (kLateralSmoothingS) to keep the
-// stride's fundamental, less its slow baseline (kLateralBaselineS), which a turn's centripetal acceleration
-// and a lean of the posture put there.
+// The trunk's lateral acceleration (the specific force along up x forward), the sway of a stride: low-passed
+// (kLateralSmoothingS) to keep the stride's fundamental, less its slow baseline (kLateralBaselineS), which a turn's
+// centripetal acceleration and a lean of the posture put there.
 std::vector<double> lateralSway(const std::vector<Eigen::Vector3d>& acc, const VerticalSignals& v,
                                 const Eigen::Vector3d& forward, double fs) {
   std::vector<double> lateral(v.acc.size());
