@@ -223,10 +223,7 @@ Result<FootAnalysis> analyzeFoot(const Recording& si, const FootAnalysisSettings
   if (const auto holed =
           std::count_if(out.strides.begin(), out.strides.end(), [](const StrideResult& s) { return s.holeInSwing; });
       holed > 0) {
-    std::ostringstream why;
-    why << holed << " stride(s) lost samples for over " << settings.strides.maxSwingHoleS
-        << " s: left out of the summary (their lengths are off by centimetres)";
-    out.warnings.push_back(why.str());
+    out.warnings.push_back(lostSamplesWarning(static_cast<std::size_t>(holed), settings.strides.maxSwingHoleS));
   }
   if (const auto rest = accelerationAtGyroRest(si);
       rest && std::abs(*rest / settings.zeroVelocity.gravityMps2 - 1) > kRestReadingTolerance) {

@@ -16,6 +16,13 @@ double Recording::sampleRateHz() const {
   return median > 0 ? 1.0 / median : 0.0;
 }
 
+std::string lostSamplesWarning(std::size_t strides, double over_s) {
+  std::ostringstream why;
+  why << strides << " stride(s) lost samples for over " << over_s
+      << " s: left out of the summary (their lengths are off by centimetres)";
+  return why.str();
+}
+
 bool holeBetween(const TimingReport& timing, std::size_t first, std::size_t last, double over_s, double upTo_s) {
   return std::any_of(timing.gaps.begin(), timing.gaps.end(), [&](const Gap& g) {
     return g.beforeIndex >= first && g.beforeIndex < last && g.duration_s > over_s && g.duration_s <= upTo_s;

@@ -83,6 +83,10 @@ inline constexpr double kMaxStrideHoleS = 0.03;
 
 TimingReport analyzeTiming(const std::vector<double>& time_s);
 
+// The warning for `strides` strides left out for their holes over `over_s` (one sentence for every placement,
+// which the GUI translates).
+std::string lostSamplesWarning(std::size_t strides, double over_s);
+
 // Whether the timing report has a hole longer than `over_s` and at most `upTo_s` between samples `first`
 // and `last` (a stride's lost samples: over kMaxStrideHoleS, short of a gap).
 bool holeBetween(const TimingReport& timing, std::size_t first, std::size_t last, double over_s, double upTo_s);

@@ -47,12 +47,7 @@ void addGapWarnings(SegmentAnalysis& a, const std::vector<double>& time_s) {
     if (hole && !stride.flags.lowQuality) ++holed;
     stride.flags.lowQuality = stride.flags.lowQuality || hole;
   }
-  if (holed > 0) {
-    std::ostringstream why;
-    why << holed << " stride(s) lost samples for over " << kMaxStrideHoleS
-        << " s: left out of the summary (their lengths are off by centimetres)";
-    a.warnings.push_back(why.str());
-  }
+  if (holed > 0) a.warnings.push_back(lostSamplesWarning(holed, kMaxStrideHoleS));
   const std::size_t bridged = a.timing.gaps.size() - gapsLongerThan(a.timing, kMaxBridgedGapS);
   for (const Gap& g : a.timing.gaps) {
     if (g.duration_s <= kMaxBridgedGapS) continue;
