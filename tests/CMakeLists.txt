@@ -19,6 +19,7 @@ add_executable(core_tests
   core/test_foot_analysis.cpp
   core/test_gait_symmetry.cpp
   core/test_foot_trajectory.cpp
+  core/test_gyro_axes_check.cpp
   core/test_imucal_reference.cpp
   core/test_leg_segments.cpp
   core/test_live_segment_strides.cpp

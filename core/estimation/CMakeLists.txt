@@ -11,6 +11,7 @@ add_library(passo_core STATIC
   error.cpp
   foot_analysis.cpp
   foot_frame.cpp
+  gyro_axes_check.cpp
   foot_trajectory.cpp
   gait_cycle.cpp
   gait_events.cpp

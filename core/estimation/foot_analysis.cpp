@@ -7,6 +7,8 @@
 #include <optional>
 #include <sstream>
 
+#include "estimation/gyro_axes_check.h"
+
 namespace passo {
 
 namespace {
@@ -72,6 +74,19 @@ std::string slowGyroHint(const Recording& si) {
   hint << std::fixed << std::setprecision(1) << ", and the gyroscope never turns faster than "
        << fastest * 180 / std::numbers::pi
        << " deg/s while the accelerometer shows movement: are its units right (rad/s written as deg/s)?";
+  return hint.str();
+}
+
+// When the gyroscope's axes are not the accelerometer's (gyro_axes_check.h): the clause that says which
+// reading of them brings the foot to rest, after the reason an analysis found no stride. Empty otherwise.
+std::string gyroAxesHint(const Recording& si, const std::vector<Stance>& stances) {
+  const auto mismatch = gyroAxesMismatch(si, stances);
+  if (!mismatch) return {};
+  std::ostringstream hint;
+  hint << std::fixed << std::setprecision(2) << ": the gyroscope's axes do not seem to be the accelerometer's: read as "
+       << describeAxes(mismatch->axes) << ", the movements come to rest at the next stance (" << mismatch->remappedMps
+       << " m/s left, " << mismatch->asRecordedMps
+       << " m/s as recorded): check how the device or its export maps the gyroscope's axes";
   return hint.str();
 }
 
@@ -187,7 +202,8 @@ Result<FootAnalysis> analyzeFoot(const Recording& si, const FootAnalysisSettings
                 " swings, so they cannot be tracked: this walk needs a sensor with a wider range");
   }
   if (valid == 0) {
-    const std::string hint = slowGyroHint(si);
+    std::string hint = slowGyroHint(si);
+    if (hint.empty()) hint = gyroAxesHint(si, stances);
     return fail("no valid stride found in " + std::to_string(out.strides.size()) + " stance-to-stance movements" +
                 (hint.empty() ? ": is the sensor on a foot, and did the patient walk?" : hint));
   }
