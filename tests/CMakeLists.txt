@@ -27,6 +27,7 @@ add_executable(core_tests
   core/test_orientation_filter.cpp
   core/test_protocol_decoders.cpp
   core/test_protocol_outcome.cpp
+  core/test_real_two_feet.cpp
   core/test_recording_csv.cpp
   core/test_review_values.cpp
   core/test_stride_models.cpp
