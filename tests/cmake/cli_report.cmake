@@ -214,7 +214,8 @@ if(NOT text MATCHES "Stride length and speed, both feet \\(the left foot's as tr
   message(FATAL_ERROR "the report's plot over the walk does not show both feet:\n${text}")
 endif()
 # A crowded first page (both feet's comparison, the test's result and the normal ranges for an age and
-# sex): the strides, flags and warnings go to a page of their own rather than into the signature block.
+# sex): the strides, flags and warnings go to page 2 rather than into the signature block, and the plots
+# follow them there (they had a page of their own: three lines on it, and a fourth page).
 run(0 "20 strides" analyze walk.csv --other-foot leftwalk.csv --age 60 --sex male --protocol "10 m walk"
     --pdf crowded.pdf)
 execute_process(COMMAND ${PDFTOTEXT} -layout -f 1 -l 1 crowded.pdf crowded1.txt WORKING_DIRECTORY ${WORK})
@@ -222,8 +223,9 @@ execute_process(COMMAND ${PDFTOTEXT} -layout -f 2 -l 2 crowded.pdf crowded2.txt 
 file(READ ${WORK}/crowded1.txt first)
 file(READ ${WORK}/crowded2.txt second)
 # (pdftotext writes the "fl" of "flags" as its ligature.)
-if(NOT first MATCHES "and warnings: on page 2\\.[^\n]*\n.*Clinical interpretation.*Page 1 of 4"
-   OR first MATCHES "strides found" OR NOT second MATCHES "^[ \n]*Strides, [^\n]*and warnings *\n+ *20 strides found")
+if(NOT first MATCHES "and warnings: on page 2\\.[^\n]*\n.*Clinical interpretation.*Page 1 of 3"
+   OR first MATCHES "strides found" OR NOT second MATCHES "^[ \n]*Strides, [^\n]*and warnings *\n+ *20 strides found"
+   OR NOT second MATCHES "No warnings\\.[ \n]*Gait phases and gait cycle.*Page 2 of 3")
   message(FATAL_ERROR "the crowded report's first pages:\n${first}\n----\n${second}")
 endif()
 

@@ -37,7 +37,7 @@ double ReportPainter::paragraph(double x, double y, double w, const QString& s, 
   m_p.setFont(font(points));
   m_p.setPen(colour);
   const QRectF bounds = m_p.boundingRect(box(x, y, w, 200), Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap, s);
-  m_p.drawText(box(x, y, w, 200), Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap, s);
+  if (!m_measuring) m_p.drawText(box(x, y, w, 200), Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap, s);
   return bounds.height() / m_mm + 1.2;
 }
 
@@ -232,9 +232,20 @@ void ReportPainter::warnings(double& y, const std::vector<std::string>& list) {
   }
 }
 
-void ReportPainter::lastSectionOfTheFirstPage(double& y, const QString& title,
-                                              const std::function<void(double&)>& body) {
-  constexpr double kLeastMm = 8 + 3 * kRowMm;  // the heading and three lines
+double ReportPainter::heightOf(const std::function<void(double&)>& body, double y) {
+  m_measuring = true;
+  double at = y;
+  body(at);
+  m_measuring = false;
+  return at - y;
+}
+
+bool ReportPainter::lastSectionOfTheFirstPage(double& y, const QString& title, const std::function<void(double&)>& body,
+                                              double nextMm) {
+  constexpr double kLeastMm = 8 + 3 * kRowMm;                          // the heading and three lines
+  constexpr double kPageTextBottomMm = kPageHeightMm - kMarginMm - 3;  // above the footer
+  constexpr double kGapMm = 6;                                         // between the section and what follows
+  bool nextShares = false;
   if (y + kLeastMm > kSignatureTopMm - 2) {
     // Where the section went: under the page's text, or beside the signature's heading when no room is left.
     const QString pointer = tr("%1: on page 2.").arg(title);
@@ -244,16 +255,19 @@ void ReportPainter::lastSectionOfTheFirstPage(double& y, const QString& title,
       text(kMarginMm + 70, kSignatureTopMm, kTextWidthMm - 70, pointer, 7.5, false, Qt::AlignRight, Qt::darkGray);
     }
     signature();
-    ++m_pages;
+    m_textBottomMm = kPageTextBottomMm;  // page 2 has no signature
+    nextShares = nextMm >= 0 && kMarginMm + 8 + heightOf(body, kMarginMm + 8) + kGapMm + nextMm <= kPageTextBottomMm;
+    if (!nextShares) ++m_pages;
     newPage();
     y = kMarginMm;
-    m_textBottomMm = kPageHeightMm - kMarginMm - 3;  // above the footer: this page has no signature
   }
   heading(y, title);
   y += 8;
   body(y);
   if (m_page == 1) signature();
   m_textBottomMm = kSignatureTopMm;
+  if (nextShares) y += kGapMm;
+  return nextShares;
 }
 
 void ReportPainter::signature() {

@@ -67,8 +67,15 @@ class ReportPainter {
   // heading and `body`, below `y` when it starts with room above the signature; else the first page says
   // where it is and ends with the signature, and the section gets a page of its own (the report grows by a
   // page: call it on the first page, before its footer is drawn). A long summary with both feet's
-  // comparison and the patient's age and sex had run the section into the signature block.
-  void lastSectionOfTheFirstPage(double& y, const QString& title, const std::function<void(double&)>& body);
+  // comparison and the patient's age and sex had run the section into the signature block. `nextMm`: the
+  // height of the next page's content; when the section went to page 2 and that fits under it, it shares
+  // page 2 (no page of its own: two feet's report had a page with three lines on it) and this returns
+  // true: draw it from `y`, with no new page. The body must draw with paragraph() alone (it is measured
+  // first, heightOf()).
+  bool lastSectionOfTheFirstPage(double& y, const QString& title, const std::function<void(double&)>& body,
+                                 double nextMm = -1);
+  // The height `body` takes from `y` down, measured without drawing (paragraph() draws nothing meanwhile).
+  double heightOf(const std::function<void(double&)>& body, double y);
   // A row's light background (tables shade every other row).
   void shade(double y);
   // The summary against the normal ranges: parameter, mean, SD, CV, band, strides; `notes` under it (the
@@ -97,6 +104,7 @@ class ReportPainter {
   int m_page = 1;
   int m_pages = 0;                          // set before the first page is painted: the footers say "of N"
   double m_textBottomMm = kSignatureTopMm;  // where this page's text must end
+  bool m_measuring = false;                 // heightOf(): paragraph() measures, draws nothing
 };
 
 // Writes a PDF through a temporary file (complete or absent): A4, no printer margins, 300 dpi; `paint`

@@ -48,9 +48,12 @@ class ReportWriter : public ReportPainter {
     m_pages = 3 + tablePagesAfterTheFirst() + (hasVisitsPage() ? 1 : 0);
     if (!m_p.begin(&m_pdf)) return;
     m_p.setFont(font(9));
-    summaryPage();
-    newPage();
-    plotsPage();
+    double y = 0;
+    if (!summaryPage(y)) {
+      newPage();
+      y = kMarginMm;
+    }
+    plotsPage(y);
     newPage();
     pathAndTablePages();
     if (hasVisitsPage()) {
@@ -81,7 +84,8 @@ class ReportWriter : public ReportPainter {
   }
 
  private:
-  void summaryPage() {
+  // Whether the plots follow the summary's last section on its page (page 2), from `plotsTop`.
+  bool summaryPage(double& plotsTop) {
     double y = titleAndHeader(tr("Foot-mounted inertial sensor, zero-velocity-aided navigation"), m_a.samples,
                               m_a.sampleRateHz, m_a.duration_s);
     heading(y, tr("Summary"));
@@ -104,7 +108,10 @@ class ReportWriter : public ReportPainter {
       symmetryTable(y, m_c.symmetry, note);
     }
     y += 4;
-    lastSectionOfTheFirstPage(y, tr("Strides, flags and warnings"), [this](double& at) { flagsAndWarnings(at); });
+    const bool plotsFollow = lastSectionOfTheFirstPage(
+        y, tr("Strides, flags and warnings"), [this](double& at) { flagsAndWarnings(at); }, kPlotsPageMm);
+    plotsTop = y;
+    return plotsFollow;
   }
 
   void flagsAndWarnings(double& y) {
@@ -215,8 +222,9 @@ class ReportWriter : public ReportPainter {
     return plot;
   }
 
-  void plotsPage() {
-    double y = kMarginMm;
+  // The gait phases, the mean cycles and the strides over the walk: kPlotsPageMm from `y` down.
+  static constexpr double kPlotsPageMm = 8 + 3 * 66 + 5;
+  void plotsPage(double y) {
     heading(y, tr("Gait phases and gait cycle"));
     y += 8;
     const double w = kPageWidthMm - 2 * kMarginMm;
