@@ -857,57 +857,57 @@
         <translation>Untersucher</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="268"/>
+        <location filename="../ui/report/report_painter.cpp" line="282"/>
         <source>Reviewed by: %1, ____________________</source>
         <translation>Geprüft von: %1, ____________________</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="339"/>
+        <location filename="../ui/report/report_painter.cpp" line="353"/>
         <source>The patient&apos;s visits</source>
         <translation>Die Besuche des Patienten</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="342"/>
+        <location filename="../ui/report/report_painter.cpp" line="356"/>
         <source>Each visit&apos;s analysis as stored in the workspace (as the clinician left it); this report&apos;s in bold. SI: the left / right symmetry index (Robinson et al. 1987), where both feet or the lower back&apos;s steps by side were measured.</source>
         <translation>Die Analyse jedes Besuchs, wie sie im Arbeitsbereich gespeichert ist (wie der Kliniker sie hinterlassen hat); die dieses Berichts fett. SI: der Symmetrieindex links / rechts (Robinson et al. 1987), wo beide Füße oder die Schritte des unteren Rückens nach Seite gemessen wurden.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="348"/>
+        <location filename="../ui/report/report_painter.cpp" line="362"/>
         <source>This report&apos;s walk is not one of the workspace&apos;s sessions: it is stored nowhere.</source>
         <translation>Der Gang dieses Befunds ist keine Sitzung des Arbeitsbereichs: er ist nirgends gespeichert.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="350"/>
+        <location filename="../ui/report/report_painter.cpp" line="364"/>
         <source>The latest %1 of %2 visits.</source>
         <translation>Die letzten %1 von %2 Besuchen.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="357"/>
+        <location filename="../ui/report/report_painter.cpp" line="371"/>
         <source>Date</source>
         <translation>Datum</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="358"/>
+        <location filename="../ui/report/report_painter.cpp" line="372"/>
         <source>Protocol</source>
         <translation>Protokoll</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="361"/>
+        <location filename="../ui/report/report_painter.cpp" line="375"/>
         <source>%1 SI (%)</source>
         <translation>%1 SI (%)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="389"/>
+        <location filename="../ui/report/report_painter.cpp" line="403"/>
         <source>Speed and stride length over the visits</source>
         <translation>Geschwindigkeit und Doppelschrittlänge über die Besuche</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="395"/>
+        <location filename="../ui/report/report_painter.cpp" line="409"/>
         <source>Days since the first of these visits (%1)</source>
         <translation>Tage seit dem ersten dieser Besuche (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="396"/>
+        <location filename="../ui/report/report_painter.cpp" line="410"/>
         <source>m/s, m</source>
         <translation>m/s, m</translation>
     </message>
@@ -945,22 +945,22 @@
         <translation>Warnung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="240"/>
+        <location filename="../ui/report/report_painter.cpp" line="251"/>
         <source>%1: on page 2.</source>
         <translation>%1: auf Seite 2.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="261"/>
+        <location filename="../ui/report/report_painter.cpp" line="275"/>
         <source>Clinical interpretation</source>
         <translation>Klinische Beurteilung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="267"/>
+        <location filename="../ui/report/report_painter.cpp" line="281"/>
         <source>Reviewed by: ____________________</source>
         <translation>Geprüft von: ____________________</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="272"/>
+        <location filename="../ui/report/report_painter.cpp" line="286"/>
         <source>Date: ______________</source>
         <translation>Datum: ______________</translation>
     </message>
@@ -968,146 +968,151 @@
 <context>
     <name>ReportWriter</name>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="85"/>
+        <location filename="../ui/report/report_pdf.cpp" line="89"/>
         <source>Foot-mounted inertial sensor, zero-velocity-aided navigation</source>
         <translation>Inertialsensor am Fuß, Navigation mit Nullgeschwindigkeits-Stützung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="87"/>
+        <location filename="../ui/report/report_pdf.cpp" line="91"/>
         <source>Summary</source>
         <translation>Zusammenfassung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="107"/>
+        <location filename="../ui/report/report_pdf.cpp" line="116"/>
         <source>Strides, flags and warnings</source>
         <translation>Doppelschritte, Markierungen und Warnungen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="90"/>
+        <location filename="../ui/report/report_pdf.cpp" line="94"/>
         <source>Strides in the summary: those with no flag. Variability (CV) only from %1 strides. Cadence in strides (one foot) per minute.</source>
         <translation>In der Zusammenfassung: Doppelschritte ohne Markierung. Variabilität (VK) erst ab %1 Doppelschritten. Kadenz in Doppelschritten (ein Fuß) pro Minute.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="95"/>
+        <location filename="../ui/report/report_pdf.cpp" line="99"/>
         <source>The strides, plots and path of this report are the %1&apos;s.</source>
         <translation>Die Doppelschritte, Diagramme und der Pfad dieses Berichts sind die des %1.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="96"/>
-        <location filename="../ui/report/report_pdf.cpp" line="191"/>
+        <location filename="../ui/report/report_pdf.cpp" line="100"/>
+        <location filename="../ui/report/report_pdf.cpp" line="202"/>
         <source>left foot</source>
         <translation>linken Fußes</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="96"/>
-        <location filename="../ui/report/report_pdf.cpp" line="191"/>
+        <location filename="../ui/report/report_pdf.cpp" line="100"/>
+        <location filename="../ui/report/report_pdf.cpp" line="202"/>
         <source>right foot</source>
         <translation>rechten Fußes</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="99"/>
+        <location filename="../ui/report/report_pdf.cpp" line="103"/>
         <source>Step time: from the other foot&apos;s heel strike to this foot&apos;s. Double support: both feet on the ground, from this foot&apos;s heel strike to the other&apos;s toe-off and from the other&apos;s heel strike to this foot&apos;s toe-off, in % of this foot&apos;s gait cycle (Perry 1992); from both recordings on one clock.</source>
         <translation>Schrittzeit: vom Fersenaufsatz des anderen Fußes bis zu dem dieses Fußes. Doppelstandphase: beide Füße am Boden, vom Fersenaufsatz dieses Fußes bis zur Zehenablösung des anderen und vom Fersenaufsatz des anderen bis zur Zehenablösung dieses Fußes, in % seines Gangzyklus (Perry 1992); aus beiden Aufzeichnungen auf einer Uhr.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="122"/>
+        <location filename="../ui/report/report_pdf.cpp" line="109"/>
+        <source>No step time or double support: on one clock the two feet do not keep one rhythm (their strides do not alternate).</source>
+        <translation>Keine Schrittzeit, keine Doppelstandphase: auf einer gemeinsamen Uhr halten die beiden Füße keinen gemeinsamen Rhythmus (ihre Doppelschritte wechseln sich nicht ab).</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_pdf.cpp" line="133"/>
         <source>%1 strides found, %2 in the summary. Flagged: %3 partial (gait initiation or termination), %4 turns, %5 saturated, %6 low quality, %7 excluded by the clinician.</source>
         <translation>%1 Doppelschritte gefunden, %2 in der Zusammenfassung. Markiert: %3 unvollständig (Gangbeginn oder -ende), %4 Kurven, %5 gesättigt, %6 geringe Qualität, %7 vom Untersucher ausgeschlossen.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="131"/>
+        <location filename="../ui/report/report_pdf.cpp" line="142"/>
         <source>%1 steps back (walked backwards).</source>
         <translation>%1 Schritte zurück (rückwärts gegangen).</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="138"/>
+        <location filename="../ui/report/report_pdf.cpp" line="149"/>
         <source>Gait phases: foot pitch rate, stance shaded</source>
         <translation>Gangphasen: Nickrate des Fußes, Standphase schattiert</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="139"/>
-        <location filename="../ui/report/report_pdf.cpp" line="193"/>
+        <location filename="../ui/report/report_pdf.cpp" line="150"/>
+        <location filename="../ui/report/report_pdf.cpp" line="204"/>
         <source>Time (s)</source>
         <translation>Zeit (s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="140"/>
-        <location filename="../ui/report/report_pdf.cpp" line="227"/>
+        <location filename="../ui/report/report_pdf.cpp" line="151"/>
+        <location filename="../ui/report/report_pdf.cpp" line="239"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="170"/>
+        <location filename="../ui/report/report_pdf.cpp" line="181"/>
         <source>%1, mean ± SD of %2 cycles</source>
         <translation>%1, Mittelwert ± SA von %2 Zyklen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="171"/>
+        <location filename="../ui/report/report_pdf.cpp" line="182"/>
         <source>Gait cycle (%), heel strike to heel strike</source>
         <translation>Gangzyklus (%), Fersenaufsatz bis Fersenaufsatz</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="183"/>
+        <location filename="../ui/report/report_pdf.cpp" line="194"/>
         <source>toe-off</source>
         <translation>Zehenablösung</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="190"/>
+        <location filename="../ui/report/report_pdf.cpp" line="201"/>
         <source>Stride length and speed, both feet (the %1&apos;s as triangles)</source>
         <translation>Doppelschrittlänge und Geschwindigkeit, beide Füße (die des %1 als Dreiecke)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="192"/>
+        <location filename="../ui/report/report_pdf.cpp" line="203"/>
         <source>Stride length and speed over the walk (strides in the summary)</source>
         <translation>Doppelschrittlänge und Geschwindigkeit im Verlauf (Doppelschritte der Zusammenfassung)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="194"/>
+        <location filename="../ui/report/report_pdf.cpp" line="205"/>
         <source>m, m/s</source>
         <translation>m, m/s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="220"/>
+        <location filename="../ui/report/report_pdf.cpp" line="232"/>
         <source>Gait phases and gait cycle</source>
         <translation>Gangphasen und Gangzyklus</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="225"/>
+        <location filename="../ui/report/report_pdf.cpp" line="237"/>
         <source>Foot pitch</source>
         <translation>Nickwinkel des Fußes</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="225"/>
+        <location filename="../ui/report/report_pdf.cpp" line="237"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="227"/>
+        <location filename="../ui/report/report_pdf.cpp" line="239"/>
         <source>Pitch rate</source>
         <translation>Nickrate</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="232"/>
+        <location filename="../ui/report/report_pdf.cpp" line="244"/>
         <source>HS heel strike, FF foot-flat, HO heel-off, TO toe-off (Sabatini et al. 2005). Pitch: toes up positive.</source>
         <translation>HS Fersenaufsatz, FF Fußsohlenkontakt, HO Fersenablösung, TO Zehenablösung (Sabatini et al. 2005). Nickwinkel: Zehen hoch positiv.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="278"/>
+        <location filename="../ui/report/report_pdf.cpp" line="290"/>
         <source>Top view; grid %1 m; colour: speed, blue slow to red fast; dots: foot-flat</source>
         <translation>Draufsicht; Raster %1 m; Farbe: Geschwindigkeit, blau langsam bis rot schnell; Punkte: Fußsohlenkontakt</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="289"/>
+        <location filename="../ui/report/report_pdf.cpp" line="301"/>
         <source>Flags</source>
         <translation>Markierungen</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="310"/>
+        <location filename="../ui/report/report_pdf.cpp" line="322"/>
         <source>Foot path</source>
         <translation>Fußbahn</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="320"/>
+        <location filename="../ui/report/report_pdf.cpp" line="332"/>
         <source>Stride table</source>
         <translation>Doppelschritt-Tabelle</translation>
     </message>

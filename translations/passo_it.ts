@@ -857,57 +857,57 @@
         <translation>Clinico</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="268"/>
+        <location filename="../ui/report/report_painter.cpp" line="282"/>
         <source>Reviewed by: %1, ____________________</source>
         <translation>Revisionato da: %1, ____________________</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="339"/>
+        <location filename="../ui/report/report_painter.cpp" line="353"/>
         <source>The patient&apos;s visits</source>
         <translation>Le visite del paziente</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="342"/>
+        <location filename="../ui/report/report_painter.cpp" line="356"/>
         <source>Each visit&apos;s analysis as stored in the workspace (as the clinician left it); this report&apos;s in bold. SI: the left / right symmetry index (Robinson et al. 1987), where both feet or the lower back&apos;s steps by side were measured.</source>
         <translation>L&apos;analisi di ogni visita com&apos;è conservata nell&apos;archivio (come l&apos;ha lasciata il clinico); quella di questo referto in grassetto. IS: l&apos;indice di simmetria sinistra / destra (Robinson et al. 1987), dove sono stati misurati entrambi i piedi o i passi per lato della zona lombare.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="348"/>
+        <location filename="../ui/report/report_painter.cpp" line="362"/>
         <source>This report&apos;s walk is not one of the workspace&apos;s sessions: it is stored nowhere.</source>
         <translation>Il cammino di questo referto non è una delle sessioni dell&apos;archivio: non è salvato da nessuna parte.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="350"/>
+        <location filename="../ui/report/report_painter.cpp" line="364"/>
         <source>The latest %1 of %2 visits.</source>
         <translation>Le ultime %1 di %2 visite.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="357"/>
+        <location filename="../ui/report/report_painter.cpp" line="371"/>
         <source>Date</source>
         <translation>Data</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="358"/>
+        <location filename="../ui/report/report_painter.cpp" line="372"/>
         <source>Protocol</source>
         <translation>Protocollo</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="361"/>
+        <location filename="../ui/report/report_painter.cpp" line="375"/>
         <source>%1 SI (%)</source>
         <translation>%1 IS (%)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="389"/>
+        <location filename="../ui/report/report_painter.cpp" line="403"/>
         <source>Speed and stride length over the visits</source>
         <translation>Velocità e lunghezza del ciclo nelle visite</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="395"/>
+        <location filename="../ui/report/report_painter.cpp" line="409"/>
         <source>Days since the first of these visits (%1)</source>
         <translation>Giorni dalla prima di queste visite (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="396"/>
+        <location filename="../ui/report/report_painter.cpp" line="410"/>
         <source>m/s, m</source>
         <translation>m/s, m</translation>
     </message>
@@ -945,22 +945,22 @@
         <translation>Avviso: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="240"/>
+        <location filename="../ui/report/report_painter.cpp" line="251"/>
         <source>%1: on page 2.</source>
         <translation>%1: a pagina 2.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="261"/>
+        <location filename="../ui/report/report_painter.cpp" line="275"/>
         <source>Clinical interpretation</source>
         <translation>Interpretazione clinica</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="267"/>
+        <location filename="../ui/report/report_painter.cpp" line="281"/>
         <source>Reviewed by: ____________________</source>
         <translation>Revisionato da: ____________________</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_painter.cpp" line="272"/>
+        <location filename="../ui/report/report_painter.cpp" line="286"/>
         <source>Date: ______________</source>
         <translation>Data: ______________</translation>
     </message>
@@ -968,146 +968,151 @@
 <context>
     <name>ReportWriter</name>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="85"/>
+        <location filename="../ui/report/report_pdf.cpp" line="89"/>
         <source>Foot-mounted inertial sensor, zero-velocity-aided navigation</source>
         <translation>Sensore inerziale sul piede, navigazione con aggiornamenti a velocità nulla</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="87"/>
+        <location filename="../ui/report/report_pdf.cpp" line="91"/>
         <source>Summary</source>
         <translation>Riepilogo</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="107"/>
+        <location filename="../ui/report/report_pdf.cpp" line="116"/>
         <source>Strides, flags and warnings</source>
         <translation>Cicli, segnalazioni e avvisi</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="90"/>
+        <location filename="../ui/report/report_pdf.cpp" line="94"/>
         <source>Strides in the summary: those with no flag. Variability (CV) only from %1 strides. Cadence in strides (one foot) per minute.</source>
         <translation>Cicli nel riepilogo: quelli senza segnalazioni. Variabilità (CV) solo da %1 cicli. Cadenza in cicli (un piede) al minuto.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="95"/>
+        <location filename="../ui/report/report_pdf.cpp" line="99"/>
         <source>The strides, plots and path of this report are the %1&apos;s.</source>
         <translation>I cicli, i grafici e il percorso di questo referto sono del %1.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="96"/>
-        <location filename="../ui/report/report_pdf.cpp" line="191"/>
+        <location filename="../ui/report/report_pdf.cpp" line="100"/>
+        <location filename="../ui/report/report_pdf.cpp" line="202"/>
         <source>left foot</source>
         <translation>piede sinistro</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="96"/>
-        <location filename="../ui/report/report_pdf.cpp" line="191"/>
+        <location filename="../ui/report/report_pdf.cpp" line="100"/>
+        <location filename="../ui/report/report_pdf.cpp" line="202"/>
         <source>right foot</source>
         <translation>piede destro</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="99"/>
+        <location filename="../ui/report/report_pdf.cpp" line="103"/>
         <source>Step time: from the other foot&apos;s heel strike to this foot&apos;s. Double support: both feet on the ground, from this foot&apos;s heel strike to the other&apos;s toe-off and from the other&apos;s heel strike to this foot&apos;s toe-off, in % of this foot&apos;s gait cycle (Perry 1992); from both recordings on one clock.</source>
         <translation>Durata del passo: dal contatto del tallone dell&apos;altro piede a quello di questo piede. Doppio appoggio: entrambi i piedi a terra, dal contatto del tallone di questo piede al distacco dell&apos;altro e dal contatto del tallone dell&apos;altro al distacco di questo piede, in % del suo ciclo (Perry 1992); dalle due registrazioni su un unico orologio.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="122"/>
+        <location filename="../ui/report/report_pdf.cpp" line="109"/>
+        <source>No step time or double support: on one clock the two feet do not keep one rhythm (their strides do not alternate).</source>
+        <translation>Niente durata del passo né doppio appoggio: su un unico orologio i due piedi non tengono un unico ritmo (i loro cicli non si alternano).</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/report_pdf.cpp" line="133"/>
         <source>%1 strides found, %2 in the summary. Flagged: %3 partial (gait initiation or termination), %4 turns, %5 saturated, %6 low quality, %7 excluded by the clinician.</source>
         <translation>%1 cicli trovati, %2 nel riepilogo. Segnalati: %3 parziali (inizio o fine del cammino), %4 in curva, %5 saturati, %6 di bassa qualità, %7 esclusi dal clinico.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="131"/>
+        <location filename="../ui/report/report_pdf.cpp" line="142"/>
         <source>%1 steps back (walked backwards).</source>
         <translation>%1 passi indietro (camminato all&apos;indietro).</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="138"/>
+        <location filename="../ui/report/report_pdf.cpp" line="149"/>
         <source>Gait phases: foot pitch rate, stance shaded</source>
         <translation>Fasi del cammino: velocità di beccheggio del piede, appoggio ombreggiato</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="139"/>
-        <location filename="../ui/report/report_pdf.cpp" line="193"/>
+        <location filename="../ui/report/report_pdf.cpp" line="150"/>
+        <location filename="../ui/report/report_pdf.cpp" line="204"/>
         <source>Time (s)</source>
         <translation>Tempo (s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="140"/>
-        <location filename="../ui/report/report_pdf.cpp" line="227"/>
+        <location filename="../ui/report/report_pdf.cpp" line="151"/>
+        <location filename="../ui/report/report_pdf.cpp" line="239"/>
         <source>deg/s</source>
         <translation>°/s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="170"/>
+        <location filename="../ui/report/report_pdf.cpp" line="181"/>
         <source>%1, mean ± SD of %2 cycles</source>
         <translation>%1, media ± DS di %2 cicli</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="171"/>
+        <location filename="../ui/report/report_pdf.cpp" line="182"/>
         <source>Gait cycle (%), heel strike to heel strike</source>
         <translation>Ciclo del passo (%), da contatto a contatto del tallone</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="183"/>
+        <location filename="../ui/report/report_pdf.cpp" line="194"/>
         <source>toe-off</source>
         <translation>distacco</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="190"/>
+        <location filename="../ui/report/report_pdf.cpp" line="201"/>
         <source>Stride length and speed, both feet (the %1&apos;s as triangles)</source>
         <translation>Lunghezza del ciclo e velocità, entrambi i piedi (quelli del %1 come triangoli)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="192"/>
+        <location filename="../ui/report/report_pdf.cpp" line="203"/>
         <source>Stride length and speed over the walk (strides in the summary)</source>
         <translation>Lunghezza del ciclo e velocità lungo il cammino (cicli nel riepilogo)</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="194"/>
+        <location filename="../ui/report/report_pdf.cpp" line="205"/>
         <source>m, m/s</source>
         <translation>m, m/s</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="220"/>
+        <location filename="../ui/report/report_pdf.cpp" line="232"/>
         <source>Gait phases and gait cycle</source>
         <translation>Fasi e ciclo del cammino</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="225"/>
+        <location filename="../ui/report/report_pdf.cpp" line="237"/>
         <source>Foot pitch</source>
         <translation>Beccheggio del piede</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="225"/>
+        <location filename="../ui/report/report_pdf.cpp" line="237"/>
         <source>deg</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="227"/>
+        <location filename="../ui/report/report_pdf.cpp" line="239"/>
         <source>Pitch rate</source>
         <translation>Velocità di beccheggio</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="232"/>
+        <location filename="../ui/report/report_pdf.cpp" line="244"/>
         <source>HS heel strike, FF foot-flat, HO heel-off, TO toe-off (Sabatini et al. 2005). Pitch: toes up positive.</source>
         <translation>HS contatto del tallone, FF piede piatto, HO sollevamento del tallone, TO distacco delle dita (Sabatini et al. 2005). Beccheggio: positivo con le punte in su.</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="278"/>
+        <location filename="../ui/report/report_pdf.cpp" line="290"/>
         <source>Top view; grid %1 m; colour: speed, blue slow to red fast; dots: foot-flat</source>
         <translation>Vista dall&apos;alto; griglia %1 m; colore: velocità, blu lento, rosso veloce; punti: piede piatto</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="289"/>
+        <location filename="../ui/report/report_pdf.cpp" line="301"/>
         <source>Flags</source>
         <translation>Segnalazioni</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="310"/>
+        <location filename="../ui/report/report_pdf.cpp" line="322"/>
         <source>Foot path</source>
         <translation>Traiettoria del piede</translation>
     </message>
     <message>
-        <location filename="../ui/report/report_pdf.cpp" line="320"/>
+        <location filename="../ui/report/report_pdf.cpp" line="332"/>
         <source>Stride table</source>
         <translation>Tabella dei cicli</translation>
     </message>

@@ -112,7 +112,8 @@ nlohmann::ordered_json AnalysisRun::json(const std::string& walk) const {
     if (otherFoot) {
       j["other_foot"] = {{"file", otherFoot->file},
                          {"placement", otherFoot->placement},
-                         {"summary", summaryJson(otherFoot->analysis.summary)}};
+                         {"summary", summaryJson(otherFoot->analysis.summary)},
+                         {"warnings", otherFoot->analysis.warnings}};
       j["symmetry"] = symmetryJson(symmetry());
     }
     if (!protocol.empty()) j["protocol_result"] = protocolResultJson(protocol, progressOf(*foot));
@@ -121,6 +122,15 @@ nlohmann::ordered_json AnalysisRun::json(const std::string& walk) const {
   auto j = segmentAnalysisJson(*segment, walk);
   if (!protocol.empty()) j["protocol_result"] = protocolResultJson(protocol, progressOf(*segment));
   return j;
+}
+
+void AnalysisRun::setOtherFoot(OtherFoot other) {
+  otherFoot = std::move(other);
+  if (otherFootOffset() && !timesSteps(symmetry())) {
+    otherFoot->analysis.warnings.push_back(
+        "no step time or double support: on one clock the two feet do not keep one rhythm (their strides do not "
+        "alternate): were they recorded at once, of one walk?");
+  }
 }
 
 std::vector<SymmetryItem> AnalysisRun::symmetry() const {

@@ -38,6 +38,9 @@ struct AnalysisRun {
   std::optional<OtherFoot> otherFoot;          // analyze --other-foot: both feet recorded
   std::string protocol;                        // the test protocol (--protocol): its result goes into the JSON
 
+  // The other foot of this foot's walk; on one time base but keeping no one rhythm with this foot (no
+  // cycle timed: two walks, or files not recorded at once), its warnings say why there is no step time.
+  void setOtherFoot(OtherFoot other);
   // Left / right of a foot and its other foot; empty with one foot.
   [[nodiscard]] std::vector<SymmetryItem> symmetry() const;
   // The other foot's first sample on this recording's clock, from this one's first; none without both feet

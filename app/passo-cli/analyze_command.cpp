@@ -51,7 +51,7 @@ int analyze(const AnalyzeOptions& o) {
   if (!o.otherFootFile.empty()) {
     auto other = analyzeOtherFoot(o.otherFootFile, o.otherFootCalibration, *si, placement, o.workspace, foot);
     if (!other) return badInput(other.error().describe());
-    run->otherFoot = std::move(*other);
+    run->setOtherFoot(std::move(*other));
   }
   if (o.treadmill) {
     if (!run->foot) return badInput("--treadmill: belt speed and incline come from a foot sensor");

@@ -134,7 +134,7 @@ Result<AnalysisRun> analyseWithOtherFoot(const Item& item, std::string& note) {
   if (!run || !run->foot || !item.otherFoot) return run;
   auto other = analyzeOtherFoot(item.otherFoot->path.string(), item.otherFootCalibration.string(), *si, placement, "");
   if (other) {
-    run->otherFoot = std::move(*other);
+    run->setOtherFoot(std::move(*other));
   } else {
     note = "analysed without the other foot: " + other.error().describe();
   }

@@ -182,6 +182,13 @@ endif()
 if(NOT text MATCHES "Other foot +left\\.csv [^\n]+ in the left / right comparison")
   message(FATAL_ERROR "the report's header does not name the other foot's recording:\n${text}")
 endif()
+# The two walks do not keep one rhythm on their one clock: no step time, and the JSON and the report say why.
+string(JSON otherWarning ERROR_VARIABLE noWarning GET "${both}" other_foot warnings 0)
+string(REGEX REPLACE "[ \n]+" " " flowing "${text}")
+if(NOT otherWarning MATCHES "^no step time or double support: on one clock the two feet do not keep one rhythm"
+   OR NOT flowing MATCHES "No step time or double support: on one clock the two feet do not keep one rhythm")
+  message(FATAL_ERROR "two walks side by side: the missing step time is not explained (${otherWarning}):\n${text}")
+endif()
 # Both feet of one walk: walk-110's right foot and left-walk-110's left foot, landing half a stride later on
 # the same clock. Step time (a stride of 1.09 s: 0.545 s a step) and double support (toe-off at 60 % of
 # the stride: 20 %), left and right, in the JSON's symmetry and the report's table.
@@ -201,7 +208,8 @@ foreach(i RANGE ${last})
     list(APPEND found ${key})
   endif()
 endforeach()
-if(NOT found STREQUAL "step_time_s;double_support_pct")
+string(JSON walkedWarnings GET "${walked}" other_foot warnings)
+if(NOT found STREQUAL "step_time_s;double_support_pct" OR NOT walkedWarnings STREQUAL "[]")
   message(FATAL_ERROR "both feet of one walk: step time and double support not found as expected (${found}):\n"
                       "${walked}")
 endif()

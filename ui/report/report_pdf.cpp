@@ -104,6 +104,10 @@ class ReportWriter : public ReportPainter {
                    "ground, from this foot's heel strike to the other's toe-off and from the other's heel strike "
                    "to this foot's toe-off, in % of this foot's gait cycle (Perry 1992); from both recordings on "
                    "one clock.");
+      } else if (m_c.otherFootOffset_s) {
+        note += QStringLiteral(" ") +
+                tr("No step time or double support: on one clock the two feet do not keep one rhythm (their strides "
+                   "do not alternate).");
       }
       symmetryTable(y, m_c.symmetry, note);
     }
