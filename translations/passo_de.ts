@@ -186,86 +186,91 @@
     </message>
     <message>
         <location filename="../ui/report/core_text.cpp" line="155"/>
+        <source>no valid stride found in %1 stance-to-stance movements: the gyroscope&apos;s axes do not seem to be the accelerometer&apos;s: read as %2, the movements come to rest at the next stance (%3 m/s left, %4 m/s as recorded): check how the device or its export maps the gyroscope&apos;s axes</source>
+        <translation>kein gültiger Doppelschritt in %1 Bewegungen von Standphase zu Standphase gefunden: die Achsen des Gyroskops scheinen nicht die des Beschleunigungssensors zu sein: gelesen als %2 kommen die Bewegungen in der nächsten Standphase zur Ruhe (%3 m/s übrig, %4 m/s wie aufgezeichnet): prüfen Sie, wie das Gerät oder sein Export die Achsen des Gyroskops zuordnet</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="161"/>
         <source>the movements between the still moments do not rotate about one axis as a foot&apos;s swings do (%1 % about the main axis): is the sensor on a foot?</source>
         <translation>die Bewegungen zwischen den Ruhemomenten drehen sich nicht um eine Achse wie die Schwungphasen eines Fußes (%1 % um die Hauptachse): ist der Sensor an einem Fuß?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="160"/>
+        <location filename="../ui/report/core_text.cpp" line="166"/>
         <source>the foot never stands still: the gyroscope never reads under %1 deg/s, where a sensor at rest reads about 0: are the columns right (the accelerometer&apos;s in the gyroscope&apos;s?), or its bias?</source>
         <translation>der Fuß steht nie still: das Gyroskop misst nie unter %1 deg/s, wo ein ruhender Sensor etwa 0 misst: stimmen die Spalten (die des Beschleunigungssensors in denen des Gyroskops?), oder sein Offset?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="165"/>
+        <location filename="../ui/report/core_text.cpp" line="171"/>
         <source>the foot never stands still: no zero-velocity period (is the sensor on a foot?)</source>
         <translation>der Fuß steht nie still: keine Phase ohne Geschwindigkeit (ist der Sensor an einem Fuß?)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="168"/>
+        <location filename="../ui/report/core_text.cpp" line="174"/>
         <source>the accelerometer reads %1 g (%2 m/s^2) while the gyroscope shows the sensor at rest, where it must read 1 g: are the recording&apos;s units or its calibration right?</source>
         <translation>der Beschleunigungssensor misst %1 g (%2 m/s^2), während das Gyroskop den Sensor in Ruhe zeigt, wo er 1 g messen muss: stimmen die Einheiten der Aufnahme oder ihre Kalibrierung?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="173"/>
+        <location filename="../ui/report/core_text.cpp" line="179"/>
         <source>does not move like a lower back: its angular rate reaches %1 deg/s (99th percentile; a trunk turns below %2 deg/s): is the sensor on a foot or a leg?</source>
         <translation>bewegt sich nicht wie ein unterer Rücken: seine Winkelgeschwindigkeit erreicht %1 deg/s (99. Perzentil; ein Rumpf dreht sich unter %2 deg/s): ist der Sensor an einem Fuß oder einem Bein?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="178"/>
+        <location filename="../ui/report/core_text.cpp" line="184"/>
         <source>no walking found: no %1 steps in a row (a lower-back sensor shows a loading peak at each heel strike)</source>
         <translation>kein Gehen gefunden: keine %1 Schritte in Folge (ein Sensor am unteren Rücken zeigt bei jedem Fersenkontakt eine Belastungsspitze)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="183"/>
+        <location filename="../ui/report/core_text.cpp" line="189"/>
         <source>does not move like a shank: %1 % of its rotation is about the vertical, as a trunk turns (a leg swings about a horizontal axis): is the sensor on the lower back?</source>
         <translation>bewegt sich nicht wie ein Unterschenkel: %1 % seiner Drehung ist um die Vertikale, wie ein Rumpf sich dreht (ein Bein schwingt um eine horizontale Achse): ist der Sensor am unteren Rücken?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="189"/>
+        <location filename="../ui/report/core_text.cpp" line="195"/>
         <source>does not move like a thigh: %1 % of its rotation is about the vertical, as a trunk turns (a leg swings about a horizontal axis): is the sensor on the lower back?</source>
         <translation>bewegt sich nicht wie ein Oberschenkel: %1 % seiner Drehung ist um die Vertikale, wie ein Rumpf sich dreht (ein Bein schwingt um eine horizontale Achse): ist der Sensor am unteren Rücken?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="195"/>
+        <location filename="../ui/report/core_text.cpp" line="201"/>
         <source>does not move like a shank: only %1 % of its rotation is about one axis (a leg&apos;s swing is): is the sensor on the leg?</source>
         <translation>bewegt sich nicht wie ein Unterschenkel: nur %1 % seiner Drehung ist um eine Achse (wie der Schwung eines Beins): ist der Sensor am Bein?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="200"/>
+        <location filename="../ui/report/core_text.cpp" line="206"/>
         <source>does not move like a thigh: only %1 % of its rotation is about one axis (a leg&apos;s swing is): is the sensor on the leg?</source>
         <translation>bewegt sich nicht wie ein Oberschenkel: nur %1 % seiner Drehung ist um eine Achse (wie der Schwung eines Beins): ist der Sensor am Bein?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="205"/>
+        <location filename="../ui/report/core_text.cpp" line="211"/>
         <source>no walking found: fewer than three swings in a row (a sensor on the shank shows one fast sagittal rotation at each swing)</source>
         <translation>kein Gehen gefunden: weniger als drei Schwungphasen in Folge (ein Sensor am Unterschenkel zeigt bei jedem Schwung eine schnelle sagittale Drehung)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="210"/>
+        <location filename="../ui/report/core_text.cpp" line="216"/>
         <source>no walking found: fewer than three swings in a row (a sensor on the thigh shows one fast sagittal rotation at each swing)</source>
         <translation>kein Gehen gefunden: weniger als drei Schwungphasen in Folge (ein Sensor am Oberschenkel zeigt bei jedem Schwung eine schnelle sagittale Drehung)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="216"/>
+        <location filename="../ui/report/core_text.cpp" line="222"/>
         <source>the pose at %1 s does not fit the calibration (|f| - g = %2 m/s^2): was the sensor still?</source>
         <translation>die Lage bei %1 s passt nicht zur Kalibrierung (|f| - g = %2 m/s^2): lag der Sensor still?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="220"/>
+        <location filename="../ui/report/core_text.cpp" line="226"/>
         <source>the gyro bias changed by %1 deg/s during the session: let the sensor warm up and calibrate again</source>
         <translation>der Nullpunkt des Gyroskops änderte sich während der Sitzung um %1 deg/s: lassen Sie den Sensor warm werden und kalibrieren Sie erneut</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="225"/>
+        <location filename="../ui/report/core_text.cpp" line="231"/>
         <source>turns were found about some axes only: gain left at the nominal value</source>
         <translation>Drehungen nur um einige Achsen gefunden: Verstärkung auf dem Nennwert belassen</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="227"/>
+        <location filename="../ui/report/core_text.cpp" line="233"/>
         <source>the magnetometer could not be aligned with the accelerometer (too few slow moments): headings may be off by the axes&apos; misalignment</source>
         <translation>das Magnetometer konnte nicht am Beschleunigungssensor ausgerichtet werden (zu wenige langsame Momente): die Richtungen können um die Fehlausrichtung der Achsen abweichen</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="232"/>
+        <location filename="../ui/report/core_text.cpp" line="238"/>
         <source>%n sample(s) were rejected as disturbed (most between %1 and %2 s): calibrate away from metal and electronics</source>
         <translation>
             <numerusform>%n Messwert wurde als gestört verworfen (meist zwischen %1 und %2 s): kalibrieren Sie entfernt von Metall und Elektronik</numerusform>
@@ -273,112 +278,112 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="237"/>
+        <location filename="../ui/report/core_text.cpp" line="243"/>
         <source>not enough static poses: no pose with the %1 axis along gravity, and fewer than %2 distinct poses for a free-hand calibration (looked at %3 s, found %4 static poses of at least %5 s)</source>
         <translation>zu wenige ruhende Lagen: keine Lage mit der Achse %1 entlang der Schwerkraft, und weniger als %2 verschiedene Lagen für eine Kalibrierung aus freier Hand (%3 s betrachtet, %4 ruhende Lagen von mindestens %5 s gefunden)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="242"/>
+        <location filename="../ui/report/core_text.cpp" line="248"/>
         <source>free-hand calibration needs at least 9 static poses, found %1</source>
         <translation>die Kalibrierung aus freier Hand braucht mindestens 9 ruhende Lagen, gefunden %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="244"/>
+        <location filename="../ui/report/core_text.cpp" line="250"/>
         <source>the gyro was never still long enough: %1 s of rest found in %2 s, at least %3 s needed</source>
         <translation>das Gyroskop lag nie lange genug still: %1 s Ruhe in %2 s gefunden, mindestens %3 s nötig</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="248"/>
+        <location filename="../ui/report/core_text.cpp" line="254"/>
         <source>the session has no magnetometer columns (mag_x, mag_y, mag_z)</source>
         <translation>die Sitzung hat keine Magnetometer-Spalten (mag_x, mag_y, mag_z)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="250"/>
+        <location filename="../ui/report/core_text.cpp" line="256"/>
         <source>too few magnetometer samples for a calibration: %1, at least %2 needed</source>
         <translation>zu wenige Magnetometer-Messwerte für eine Kalibrierung: %1, mindestens %2 nötig</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="252"/>
+        <location filename="../ui/report/core_text.cpp" line="258"/>
         <source>the rotation covered only %1 % of the sphere (at least %2 % needed, %3 samples over %4 s): turn the sensor through every orientation and calibrate again</source>
         <translation>die Drehung deckte nur %1 % der Kugel ab (mindestens %2 % nötig, %3 Messwerte über %4 s): drehen Sie den Sensor in jede Richtung und kalibrieren Sie erneut</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="258"/>
+        <location filename="../ui/report/core_text.cpp" line="264"/>
         <source>the rotation stayed mostly in one plane (%1 s looked at): tilt the sensor through every orientation, not only about one axis</source>
         <translation>die Drehung blieb meist in einer Ebene (%1 s betrachtet): kippen Sie den Sensor in jede Richtung, nicht nur um eine Achse</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="263"/>
+        <location filename="../ui/report/core_text.cpp" line="269"/>
         <source>the magnetometer never changed: no rotation in the session</source>
         <translation>das Magnetometer änderte sich nie: keine Drehung in der Sitzung</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="265"/>
+        <location filename="../ui/report/core_text.cpp" line="271"/>
         <source>the magnetometer samples do not lie on an ellipsoid</source>
         <translation>die Magnetometer-Messwerte liegen nicht auf einem Ellipsoid</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="267"/>
+        <location filename="../ui/report/core_text.cpp" line="273"/>
         <source>the moves between the poses do not turn the sensor about every axis (turn it over different edges between the poses)</source>
         <translation>die Bewegungen zwischen den Lagen drehen den Sensor nicht um jede Achse (kippen Sie ihn zwischen den Lagen über verschiedene Kanten)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="272"/>
+        <location filename="../ui/report/core_text.cpp" line="278"/>
         <source>the gyro&apos;s turns and the accelerometer&apos;s gravity disagree by %1 deg RMS over the %2 moves between the poses (at most %3): a pose not still, or an accelerometer calibrated from too few poses</source>
         <translation>die Drehungen des Gyroskops und die Schwerkraft des Beschleunigungssensors weichen um %1 deg RMS über die %2 Bewegungen zwischen den Lagen ab (höchstens %3): eine Lage nicht ruhig, oder ein Beschleunigungssensor aus zu wenigen Lagen kalibriert</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="278"/>
+        <location filename="../ui/report/core_text.cpp" line="284"/>
         <source>%1 moves between still poses turned the sensor by 20 deg or more; %2 are needed (six faces alone give five: add the edges)</source>
         <translation>%1 Bewegungen zwischen ruhenden Lagen drehten den Sensor um 20 deg oder mehr; %2 sind nötig (die sechs Flächen allein ergeben fünf: fügen Sie die Kanten hinzu)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="284"/>
+        <location filename="../ui/report/core_text.cpp" line="290"/>
         <source>sagittal angular rate: mid-swing peaks, contacts at the minima around them (Aminian et al. 2002; Salarian et al. 2004)</source>
         <translation>sagittale Winkelgeschwindigkeit: Spitzen in der Mitte der Schwungphase, Kontakte an den Minima um sie herum (Aminian et al. 2002; Salarian et al. 2004)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="289"/>
+        <location filename="../ui/report/core_text.cpp" line="295"/>
         <source>vertical acceleration loading peaks (Zijlstra and Hof 2003; McCamley et al. 2012), turning the lateral weight transfers (Hof et al. 2005)</source>
         <translation>Belastungsspitzen der vertikalen Beschleunigung (Zijlstra und Hof 2003; McCamley et al. 2012), in Drehungen die seitlichen Gewichtsverlagerungen (Hof et al. 2005)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="293"/>
+        <location filename="../ui/report/core_text.cpp" line="299"/>
         <source>sagittal angular rate (rad/s)</source>
         <translation>sagittale Winkelgeschwindigkeit (rad/s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="294"/>
+        <location filename="../ui/report/core_text.cpp" line="300"/>
         <source>vertical acceleration (m/s^2)</source>
         <translation>vertikale Beschleunigung (m/s^2)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="296"/>
+        <location filename="../ui/report/core_text.cpp" line="302"/>
         <source>thigh pendulum (Miyazaki 1997), L = %1 m, K = %2</source>
         <translation>Oberschenkelpendel (Miyazaki 1997), L = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="298"/>
+        <location filename="../ui/report/core_text.cpp" line="304"/>
         <source>leg pendulum over stance from the shank&apos;s excursion, L = %1 m, K = %2</source>
         <translation>Beinpendel über die Standphase aus der Auslenkung des Unterschenkels, L = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="300"/>
+        <location filename="../ui/report/core_text.cpp" line="306"/>
         <source>thigh and shank double segment (Aminian et al. 2002), thigh %1 m, shank %2 m, K = %3</source>
         <translation>Doppelsegment Ober- und Unterschenkel (Aminian et al. 2002), Oberschenkel %1 m, Unterschenkel %2 m, K = %3</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="304"/>
+        <location filename="../ui/report/core_text.cpp" line="310"/>
         <source>inverted pendulum (Zijlstra and Hof 2003), l = %1 m, K = %2</source>
         <translation>inverses Pendel (Zijlstra und Hof 2003), l = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="306"/>
+        <location filename="../ui/report/core_text.cpp" line="312"/>
         <source>peak-to-peak vertical acceleration (Fang et al. 2005), K = %1</source>
         <translation>Spitze-Spitze der vertikalen Beschleunigung (Fang et al. 2005), K = %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="308"/>
+        <location filename="../ui/report/core_text.cpp" line="314"/>
         <source>personal speed regression L = %1 V + %2 m (the seed&apos;s walking-speed calibration), from each stride&apos;s time</source>
         <translation>persönliche Geschwindigkeitsregression L = %1 V + %2 m (die Gehgeschwindigkeits-Kalibrierung der Vorlesung), aus der Dauer jedes Doppelschritts</translation>
     </message>

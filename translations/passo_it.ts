@@ -186,86 +186,91 @@
     </message>
     <message>
         <location filename="../ui/report/core_text.cpp" line="155"/>
+        <source>no valid stride found in %1 stance-to-stance movements: the gyroscope&apos;s axes do not seem to be the accelerometer&apos;s: read as %2, the movements come to rest at the next stance (%3 m/s left, %4 m/s as recorded): check how the device or its export maps the gyroscope&apos;s axes</source>
+        <translation>nessun ciclo valido trovato in %1 movimenti da appoggio ad appoggio: gli assi del giroscopio non sembrano quelli dell&apos;accelerometro: letti come %2, i movimenti tornano a fermarsi all&apos;appoggio successivo (%3 m/s residui, %4 m/s come registrati): verificare come il dispositivo o la sua esportazione assegna gli assi del giroscopio</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/core_text.cpp" line="161"/>
         <source>the movements between the still moments do not rotate about one axis as a foot&apos;s swings do (%1 % about the main axis): is the sensor on a foot?</source>
         <translation>i movimenti tra i momenti di quiete non ruotano attorno a un asse come le oscillazioni di un piede (%1 % attorno all&apos;asse principale): il sensore è su un piede?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="160"/>
+        <location filename="../ui/report/core_text.cpp" line="166"/>
         <source>the foot never stands still: the gyroscope never reads under %1 deg/s, where a sensor at rest reads about 0: are the columns right (the accelerometer&apos;s in the gyroscope&apos;s?), or its bias?</source>
         <translation>il piede non resta mai fermo: il giroscopio non legge mai meno di %1 deg/s, dove un sensore a riposo legge circa 0: le colonne sono giuste (quelle dell&apos;accelerometro al posto di quelle del giroscopio?), o il suo offset?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="165"/>
+        <location filename="../ui/report/core_text.cpp" line="171"/>
         <source>the foot never stands still: no zero-velocity period (is the sensor on a foot?)</source>
         <translation>il piede non resta mai fermo: nessun periodo a velocità nulla (il sensore è su un piede?)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="168"/>
+        <location filename="../ui/report/core_text.cpp" line="174"/>
         <source>the accelerometer reads %1 g (%2 m/s^2) while the gyroscope shows the sensor at rest, where it must read 1 g: are the recording&apos;s units or its calibration right?</source>
         <translation>l&apos;accelerometro legge %1 g (%2 m/s^2) mentre il giroscopio mostra il sensore a riposo, dove deve leggere 1 g: le unità della registrazione o la sua calibrazione sono giuste?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="173"/>
+        <location filename="../ui/report/core_text.cpp" line="179"/>
         <source>does not move like a lower back: its angular rate reaches %1 deg/s (99th percentile; a trunk turns below %2 deg/s): is the sensor on a foot or a leg?</source>
         <translation>non si muove come una zona lombare: la sua velocità angolare raggiunge %1 deg/s (99° percentile; un tronco ruota sotto %2 deg/s): il sensore è su un piede o su una gamba?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="178"/>
+        <location filename="../ui/report/core_text.cpp" line="184"/>
         <source>no walking found: no %1 steps in a row (a lower-back sensor shows a loading peak at each heel strike)</source>
         <translation>nessun cammino trovato: nessuna sequenza di %1 passi (un sensore lombare mostra un picco di carico a ogni contatto del tallone)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="183"/>
+        <location filename="../ui/report/core_text.cpp" line="189"/>
         <source>does not move like a shank: %1 % of its rotation is about the vertical, as a trunk turns (a leg swings about a horizontal axis): is the sensor on the lower back?</source>
         <translation>non si muove come una gamba: il %1 % della sua rotazione è attorno alla verticale, come ruota un tronco (una gamba oscilla attorno a un asse orizzontale): il sensore è sulla zona lombare?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="189"/>
+        <location filename="../ui/report/core_text.cpp" line="195"/>
         <source>does not move like a thigh: %1 % of its rotation is about the vertical, as a trunk turns (a leg swings about a horizontal axis): is the sensor on the lower back?</source>
         <translation>non si muove come una coscia: il %1 % della sua rotazione è attorno alla verticale, come ruota un tronco (una gamba oscilla attorno a un asse orizzontale): il sensore è sulla zona lombare?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="195"/>
+        <location filename="../ui/report/core_text.cpp" line="201"/>
         <source>does not move like a shank: only %1 % of its rotation is about one axis (a leg&apos;s swing is): is the sensor on the leg?</source>
         <translation>non si muove come una gamba: solo il %1 % della sua rotazione è attorno a un asse (come l&apos;oscillazione di una gamba): il sensore è sulla gamba?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="200"/>
+        <location filename="../ui/report/core_text.cpp" line="206"/>
         <source>does not move like a thigh: only %1 % of its rotation is about one axis (a leg&apos;s swing is): is the sensor on the leg?</source>
         <translation>non si muove come una coscia: solo il %1 % della sua rotazione è attorno a un asse (come l&apos;oscillazione di una gamba): il sensore è sulla gamba?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="205"/>
+        <location filename="../ui/report/core_text.cpp" line="211"/>
         <source>no walking found: fewer than three swings in a row (a sensor on the shank shows one fast sagittal rotation at each swing)</source>
         <translation>nessun cammino trovato: meno di tre oscillazioni di seguito (un sensore sulla gamba mostra una rotazione sagittale rapida a ogni oscillazione)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="210"/>
+        <location filename="../ui/report/core_text.cpp" line="216"/>
         <source>no walking found: fewer than three swings in a row (a sensor on the thigh shows one fast sagittal rotation at each swing)</source>
         <translation>nessun cammino trovato: meno di tre oscillazioni di seguito (un sensore sulla coscia mostra una rotazione sagittale rapida a ogni oscillazione)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="216"/>
+        <location filename="../ui/report/core_text.cpp" line="222"/>
         <source>the pose at %1 s does not fit the calibration (|f| - g = %2 m/s^2): was the sensor still?</source>
         <translation>la posa a %1 s non concorda con la calibrazione (|f| - g = %2 m/s^2): il sensore era fermo?</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="220"/>
+        <location filename="../ui/report/core_text.cpp" line="226"/>
         <source>the gyro bias changed by %1 deg/s during the session: let the sensor warm up and calibrate again</source>
         <translation>l&apos;offset del giroscopio è cambiato di %1 deg/s durante la sessione: lasciate scaldare il sensore e calibrate di nuovo</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="225"/>
+        <location filename="../ui/report/core_text.cpp" line="231"/>
         <source>turns were found about some axes only: gain left at the nominal value</source>
         <translation>rotazioni trovate solo attorno ad alcuni assi: guadagno lasciato al valore nominale</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="227"/>
+        <location filename="../ui/report/core_text.cpp" line="233"/>
         <source>the magnetometer could not be aligned with the accelerometer (too few slow moments): headings may be off by the axes&apos; misalignment</source>
         <translation>non è stato possibile allineare il magnetometro con l&apos;accelerometro (troppo pochi momenti lenti): le direzioni possono essere sbagliate del disallineamento degli assi</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/report/core_text.cpp" line="232"/>
+        <location filename="../ui/report/core_text.cpp" line="238"/>
         <source>%n sample(s) were rejected as disturbed (most between %1 and %2 s): calibrate away from metal and electronics</source>
         <translation>
             <numerusform>%n campione è stato scartato perché disturbato (per lo più tra %1 e %2 s): calibrate lontano da metalli ed elettronica</numerusform>
@@ -273,112 +278,112 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="237"/>
+        <location filename="../ui/report/core_text.cpp" line="243"/>
         <source>not enough static poses: no pose with the %1 axis along gravity, and fewer than %2 distinct poses for a free-hand calibration (looked at %3 s, found %4 static poses of at least %5 s)</source>
         <translation>pose statiche insufficienti: nessuna posa con l&apos;asse %1 lungo la gravità, e meno di %2 pose distinte per una calibrazione a mano libera (esaminati %3 s, trovate %4 pose statiche di almeno %5 s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="242"/>
+        <location filename="../ui/report/core_text.cpp" line="248"/>
         <source>free-hand calibration needs at least 9 static poses, found %1</source>
         <translation>la calibrazione a mano libera richiede almeno 9 pose statiche, trovate %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="244"/>
+        <location filename="../ui/report/core_text.cpp" line="250"/>
         <source>the gyro was never still long enough: %1 s of rest found in %2 s, at least %3 s needed</source>
         <translation>il giroscopio non è mai rimasto fermo abbastanza a lungo: %1 s di riposo trovati in %2 s, ne servono almeno %3 s</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="248"/>
+        <location filename="../ui/report/core_text.cpp" line="254"/>
         <source>the session has no magnetometer columns (mag_x, mag_y, mag_z)</source>
         <translation>la sessione non ha colonne del magnetometro (mag_x, mag_y, mag_z)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="250"/>
+        <location filename="../ui/report/core_text.cpp" line="256"/>
         <source>too few magnetometer samples for a calibration: %1, at least %2 needed</source>
         <translation>troppo pochi campioni del magnetometro per una calibrazione: %1, ne servono almeno %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="252"/>
+        <location filename="../ui/report/core_text.cpp" line="258"/>
         <source>the rotation covered only %1 % of the sphere (at least %2 % needed, %3 samples over %4 s): turn the sensor through every orientation and calibrate again</source>
         <translation>la rotazione ha coperto solo il %1 % della sfera (ne serve almeno il %2 %, %3 campioni in %4 s): ruotate il sensore in ogni orientamento e calibrate di nuovo</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="258"/>
+        <location filename="../ui/report/core_text.cpp" line="264"/>
         <source>the rotation stayed mostly in one plane (%1 s looked at): tilt the sensor through every orientation, not only about one axis</source>
         <translation>la rotazione è rimasta per lo più in un piano (%1 s esaminati): inclinate il sensore in ogni orientamento, non solo attorno a un asse</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="263"/>
+        <location filename="../ui/report/core_text.cpp" line="269"/>
         <source>the magnetometer never changed: no rotation in the session</source>
         <translation>il magnetometro non è mai cambiato: nessuna rotazione nella sessione</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="265"/>
+        <location filename="../ui/report/core_text.cpp" line="271"/>
         <source>the magnetometer samples do not lie on an ellipsoid</source>
         <translation>i campioni del magnetometro non giacciono su un ellissoide</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="267"/>
+        <location filename="../ui/report/core_text.cpp" line="273"/>
         <source>the moves between the poses do not turn the sensor about every axis (turn it over different edges between the poses)</source>
         <translation>i movimenti tra le pose non ruotano il sensore attorno a ogni asse (giratelo su spigoli diversi tra le pose)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="272"/>
+        <location filename="../ui/report/core_text.cpp" line="278"/>
         <source>the gyro&apos;s turns and the accelerometer&apos;s gravity disagree by %1 deg RMS over the %2 moves between the poses (at most %3): a pose not still, or an accelerometer calibrated from too few poses</source>
         <translation>le rotazioni del giroscopio e la gravità dell&apos;accelerometro differiscono di %1 deg RMS sui %2 movimenti tra le pose (al massimo %3): una posa non ferma, o un accelerometro calibrato da troppo poche pose</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="278"/>
+        <location filename="../ui/report/core_text.cpp" line="284"/>
         <source>%1 moves between still poses turned the sensor by 20 deg or more; %2 are needed (six faces alone give five: add the edges)</source>
         <translation>%1 movimenti tra pose ferme hanno ruotato il sensore di 20 deg o più; ne servono %2 (le sei facce da sole ne danno cinque: aggiungete gli spigoli)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="284"/>
+        <location filename="../ui/report/core_text.cpp" line="290"/>
         <source>sagittal angular rate: mid-swing peaks, contacts at the minima around them (Aminian et al. 2002; Salarian et al. 2004)</source>
         <translation>velocità angolare sagittale: picchi di metà oscillazione, contatti ai minimi attorno a essi (Aminian et al. 2002; Salarian et al. 2004)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="289"/>
+        <location filename="../ui/report/core_text.cpp" line="295"/>
         <source>vertical acceleration loading peaks (Zijlstra and Hof 2003; McCamley et al. 2012), turning the lateral weight transfers (Hof et al. 2005)</source>
         <translation>picchi di carico dell&apos;accelerazione verticale (Zijlstra e Hof 2003; McCamley et al. 2012), in curva i trasferimenti laterali del peso (Hof et al. 2005)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="293"/>
+        <location filename="../ui/report/core_text.cpp" line="299"/>
         <source>sagittal angular rate (rad/s)</source>
         <translation>velocità angolare sagittale (rad/s)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="294"/>
+        <location filename="../ui/report/core_text.cpp" line="300"/>
         <source>vertical acceleration (m/s^2)</source>
         <translation>accelerazione verticale (m/s^2)</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="296"/>
+        <location filename="../ui/report/core_text.cpp" line="302"/>
         <source>thigh pendulum (Miyazaki 1997), L = %1 m, K = %2</source>
         <translation>pendolo della coscia (Miyazaki 1997), L = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="298"/>
+        <location filename="../ui/report/core_text.cpp" line="304"/>
         <source>leg pendulum over stance from the shank&apos;s excursion, L = %1 m, K = %2</source>
         <translation>pendolo della gamba in appoggio dall&apos;escursione della gamba, L = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="300"/>
+        <location filename="../ui/report/core_text.cpp" line="306"/>
         <source>thigh and shank double segment (Aminian et al. 2002), thigh %1 m, shank %2 m, K = %3</source>
         <translation>doppio segmento coscia e gamba (Aminian et al. 2002), coscia %1 m, gamba %2 m, K = %3</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="304"/>
+        <location filename="../ui/report/core_text.cpp" line="310"/>
         <source>inverted pendulum (Zijlstra and Hof 2003), l = %1 m, K = %2</source>
         <translation>pendolo inverso (Zijlstra e Hof 2003), l = %1 m, K = %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="306"/>
+        <location filename="../ui/report/core_text.cpp" line="312"/>
         <source>peak-to-peak vertical acceleration (Fang et al. 2005), K = %1</source>
         <translation>accelerazione verticale picco-picco (Fang et al. 2005), K = %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/core_text.cpp" line="308"/>
+        <location filename="../ui/report/core_text.cpp" line="314"/>
         <source>personal speed regression L = %1 V + %2 m (the seed&apos;s walking-speed calibration), from each stride&apos;s time</source>
         <translation>regressione personale sulla velocità L = %1 V + %2 m (la calibrazione della velocità di cammino della lezione), dalla durata di ogni ciclo</translation>
     </message>

@@ -1090,9 +1090,6 @@ class ReviewTest : public QObject {
     QVERIFY(!otherText.contains(QStringLiteral("The patient's visits")) && otherText.contains(QStringLiteral("of 3")));
   }
 
-  // The reports in Italian and German (longer words): both feet, the test's result and the normal ranges
-  // for an age and sex crowd the first page, whose last section then has a page of its own, in any
-  // language. The pages are rendered for a look (build/screenshots/report_<language>-N.png).
   // The workflow's Report step: which walk it is of (or that there is none), and the clinician's name and
   // interpretation in the PDF, the header's "Clinician" line and the interpretation box; an interpretation
   // longer than its box is cut there with an ellipsis, above the signature.
@@ -1162,6 +1159,7 @@ class ReviewTest : public QObject {
                                  "too short to analyse",
                                  "the foot never left the ground",
                                  "no valid stride found",
+                                 "do not seem to be the accelerometer's: read as (",
                                  "does not move like a lower back",
                                  "does not move like a shank",
                                  "does not fit the calibration",
@@ -1348,6 +1346,9 @@ class ReviewTest : public QObject {
     QCOMPARE(x->tickCount(), 5);
   }
 
+  // The reports in Italian and German (longer words): both feet, the test's result and the normal ranges
+  // for an age and sex crowd the first page, whose last section then goes to page 2 (the plots under it when
+  // they fit), in any language. The pages are rendered for a look (build/screenshots/report_<language>-N.png).
   void aTranslatedReportKeepsItsLayout() {
     const QString left = writeSimulated("left-walk-100", 10, QStringLiteral("left_translated.csv"));
     QVERIFY(!left.isEmpty());
@@ -1455,8 +1456,8 @@ class ReviewTest : public QObject {
       withHeight.pendulumLength_m = 0.95;
       keep(analyzeWaist(*toSi(*trunk), withHeight));
     }
-    // And the refusals: a gyroscope in the wrong units, times in milliseconds (with a header's rate and
-    // without), a walk too short, a foot only standing, a shank read as a foot, a foot read as a lower back,
+    // And the refusals: a gyroscope in the wrong units or another frame's axes, times in milliseconds (with a header's
+    // rate and without), a walk too short, a foot only standing, a shank read as a foot, a foot read as a lower back,
     // a lower back read as a shank.
     auto refused = [&](const auto& analysis) {
       QVERIFY(!analysis);
@@ -1473,12 +1474,14 @@ class ReviewTest : public QObject {
       standing.acc.emplace_back(0.01 * std::sin(k), 0, 9.81);
       standing.gyr.emplace_back(0, 0.001 * std::cos(k), 0);
     }
-    Recording degrees = *loop, milliseconds = *loop, undeclared = *loop;
-    for (Eigen::Vector3d& w : degrees.gyr) w *= 180 / std::numbers::pi;  // deg/s read as rad/s
+    Recording degrees = *loop, milliseconds = *loop, undeclared = *loop, exchanged = *loop;
+    for (Eigen::Vector3d& w : degrees.gyr) w *= 180 / std::numbers::pi;                  // deg/s read as rad/s
+    for (Eigen::Vector3d& w : exchanged.gyr) w = Eigen::Vector3d(w.y(), w.x(), -w.z());  // another frame's axes
     for (double& t : milliseconds.time_s) t *= 1000;
     undeclared.headerSampleRateHz.reset();
     for (double& t : undeclared.time_s) t *= 1000;
     refused(analyzeFoot(degrees));
+    refused(analyzeFoot(exchanged));
     refused(analyzeFoot(milliseconds));
     refused(analyzeFoot(undeclared));
     refused(analyzeFoot(brief));

@@ -151,6 +151,12 @@ const KnownSentence kKnown[] = {
                        "than %2 deg/s while the accelerometer shows movement: are its units right (rad/s written as "
                        "deg/s)?"),
      false},
+    {R"(no valid stride found in (\d+) stance-to-stance movements: the gyroscope's axes do not seem to be the accelerometer's: read as (\([-xyz, ]+\)), the movements come to rest at the next stance \(# m/s left, # m/s as recorded\): check how the device or its export maps the gyroscope's axes)",
+     QT_TRANSLATE_NOOP("CoreText",
+                       "no valid stride found in %1 stance-to-stance movements: the gyroscope's axes do not seem to be "
+                       "the accelerometer's: read as %2, the movements come to rest at the next stance (%3 m/s left, "
+                       "%4 m/s as recorded): check how the device or its export maps the gyroscope's axes"),
+     false},
     {R"(the movements between the still moments do not rotate about one axis as a foot's swings do \((\d+) % about the main axis\): is the sensor on a foot\?)",
      QT_TRANSLATE_NOOP("CoreText",
                        "the movements between the still moments do not rotate about one axis as a foot's swings do (%1 "
