@@ -1383,6 +1383,11 @@ class ReviewTest : public QObject {
       QVERIFY2(first.contains(QStringLiteral("%1 2").arg(code == QStringLiteral("it") ? QStringLiteral("pagina")
                                                                                       : QStringLiteral("Seite"))),
                qPrintable(first));
+      // The plot over the walk: its long title whole (the legend under it), not cut with an ellipsis.
+      const QString second = pdfText(pdf, 2);
+      const QString titleEnd =
+          code == QStringLiteral("it") ? QStringLiteral("come triangoli)") : QStringLiteral("als Dreiecke)");
+      QVERIFY2(second.contains(titleEnd) && !second.contains(QStringLiteral("…")), qPrintable(second));
     }
   }
 

@@ -108,25 +108,34 @@ void paintPlot(QPainter& p, const QRectF& area, const Plot& plot, double mm) {
   font.setPointSizeF(7.5);
   p.setFont(font);
   const QFontMetricsF fm(font, p.device());
-  const QRectF frame(area.left() + 13 * mm, area.top() + 6 * mm, area.width() - 16 * mm, area.height() - 15 * mm);
-  auto X = [&](double x) { return frame.left() + (x - xr.lo) / (xr.hi - xr.lo) * frame.width(); };
-  auto Y = [&](double y) { return frame.bottom() - (y - yr.lo) / (yr.hi - yr.lo) * frame.height(); };
-
   // The title ends before the legend (drawn last, top right): a long one (German's) is set smaller, down to
-  // 6.5 pt, and then cut with an ellipsis, rather than run under the legend or into the next plot.
+  // 6.5 pt; one still too long has the whole width, the legend a line of its own under it (the frame a line
+  // lower); only a title too long for the whole width is cut with an ellipsis.
   double legendWidth = 0;
   for (const PlotLine& l : plot.lines) {
     if (!l.name.isEmpty()) legendWidth += fm.horizontalAdvance(l.name) + 8 * mm;
   }
-  const double titleRoom = frame.right() - legendWidth - 2 * mm - area.left();
   QFont titleFont = font;
   titleFont.setBold(true);
+  auto titleWidth = [&](double points) {
+    titleFont.setPointSizeF(points);
+    return QFontMetricsF(titleFont, p.device()).horizontalAdvance(plot.title);
+  };
+  constexpr double kSmallestTitlePoints = 6.5;
+  const double right = area.right() - 3 * mm;  // the frame's right edge
+  const bool legendUnder =
+      legendWidth > 0 && titleWidth(kSmallestTitlePoints) > right - legendWidth - 2 * mm - area.left();
+  const double titleRoom = right - (legendUnder ? 0 : legendWidth + 2 * mm) - area.left();
   double titlePoints = 8.5;
-  for (; titlePoints > 6.5; titlePoints -= 0.25) {
-    titleFont.setPointSizeF(titlePoints);
-    if (QFontMetricsF(titleFont, p.device()).horizontalAdvance(plot.title) <= titleRoom) break;
+  for (; titlePoints > kSmallestTitlePoints; titlePoints -= 0.25) {
+    if (titleWidth(titlePoints) <= titleRoom) break;
   }
   titleFont.setPointSizeF(titlePoints);
+  const double top = legendUnder ? 4 * mm : 0;  // the legend's own line
+  const QRectF frame(area.left() + 13 * mm, area.top() + 6 * mm + top, area.width() - 16 * mm,
+                     area.height() - 15 * mm - top);
+  auto X = [&](double x) { return frame.left() + (x - xr.lo) / (xr.hi - xr.lo) * frame.width(); };
+  auto Y = [&](double y) { return frame.bottom() - (y - yr.lo) / (yr.hi - yr.lo) * frame.height(); };
   p.setFont(titleFont);
   p.setPen(Qt::black);
   p.drawText(QRectF(area.left(), area.top(), titleRoom, 5 * mm), Qt::AlignLeft | Qt::AlignVCenter,
