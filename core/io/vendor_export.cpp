@@ -4,6 +4,8 @@
 #include <array>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include "io/text_fields.h"
 #include "io/text_file.h"
@@ -39,11 +41,21 @@ std::optional<std::string> startedAt(double epoch_s) {
   return isoUtc(static_cast<std::time_t>(std::floor(epoch_s)));
 }
 
+// A quantity the export has beside the inertial channels, kept as an extra column of the recording under
+// Passo's name for it: the vendor's own orientation estimate (quaternion, sensor to its earth frame; Euler
+// angles; the rotation matrix), the barometer, the temperature.
+struct ExtraSource {
+  std::string name;  // "orientation_w", "pressure_kpa", ...
+  int column = -1;
+  bool bitPattern = false;  // Mobility Lab's Format 7 barometer: a double's 64 bits written as an integer
+};
+
 // Where a sensor's channels are in a row: a column per axis, -1 where the export has none.
 struct Columns {
   std::array<int, 3> acc{-1, -1, -1};
   std::array<int, 3> gyr{-1, -1, -1};
   std::array<int, 3> mag{-1, -1, -1};
+  std::vector<ExtraSource> extra;
   [[nodiscard]] static bool complete(const std::array<int, 3>& c) {
     return std::all_of(c.begin(), c.end(), [](int i) { return i >= 0; });
   }
@@ -89,11 +101,23 @@ Row readVector(const std::vector<std::string_view>& fields, const std::array<int
   return lost ? Row::Lost : Row::Sample;
 }
 
+// Mobility Lab's Format 7 exports write the barometer's value (a double, kPa) as its 64-bit pattern printed
+// as an integer: 4636858284341460992 is 0x40596E0AE0000000, 101.72 kPa (the older layout of the same
+// sensors gives its 100.54 kPa as a number). A value that is no such pattern stays as it is.
+double fromBitPattern(double value) {
+  if (!(value >= 0x1p62 && value < 0x1p64)) return value;
+  const auto bits = static_cast<std::uint64_t>(value);
+  double decoded = 0;
+  std::memcpy(&decoded, &bits, sizeof decoded);
+  return std::isfinite(decoded) ? decoded : value;
+}
+
 // One sensor's samples being read: a row at a time, with its time in seconds.
 struct SensorReader {
   ExportedSensor sensor;
   Columns columns;
   std::size_t lost = 0;
+  std::vector<std::vector<double>> extra;  // one per columns.extra, NaN where a kept sample's cell is lost
 
   Result<void> add(const std::vector<std::string_view>& fields, double time_s, const std::string& file,
                    std::size_t line) {
@@ -115,11 +139,36 @@ struct SensorReader {
     if (!r.time_s.empty() && time_s < r.time_s.back()) {
       return fail("time goes backwards", file, line, 1);
     }
+    extra.resize(columns.extra.size());
+    for (std::size_t e = 0; e < columns.extra.size(); ++e) {
+      const ExtraSource& source = columns.extra[e];
+      const auto c = static_cast<std::size_t>(source.column);
+      double value = NAN;
+      if (c < fields.size() && readCell(fields[c], value) == Cell::Bad) {
+        return fail("not a number: '" + std::string(fields[c]) + "'", file, line, c + 1);
+      }
+      extra[e].push_back(source.bitPattern ? fromBitPattern(value) : value);
+    }
     r.time_s.push_back(time_s);
     r.acc.push_back(acc);
     r.gyr.push_back(gyr);
     if (withMag) r.mag.push_back(mag);
     return {};
+  }
+
+  // The extra columns of the recording: those with a number for every sample kept (a quantity exported
+  // for some samples only is left out, and said so).
+  void keepExtraColumns() {
+    Recording& r = sensor.recording;
+    for (std::size_t e = 0; e < extra.size(); ++e) {
+      const auto missing = std::count_if(extra[e].begin(), extra[e].end(), [](double v) { return !std::isfinite(v); });
+      if (missing == 0) {
+        r.extraColumns.push_back({columns.extra[e].name, std::move(extra[e])});
+      } else {
+        r.warnings.push_back(columns.extra[e].name + " of '" + sensor.label + "' not kept: " + std::to_string(missing) +
+                             " of its samples have no number");
+      }
+    }
   }
 
   // The finished recording: time from its first sample, the lost samples said.
@@ -130,6 +179,7 @@ struct SensorReader {
     }
     const double t0 = r.time_s.front();
     for (double& t : r.time_s) t -= t0;
+    keepExtraColumns();
     if (lost > 0) {
       r.warnings.push_back(std::to_string(lost) + " samples of '" + sensor.label +
                            "' with empty or NaN cells left out (lost samples: holes in the timing)");
@@ -164,6 +214,13 @@ Result<std::vector<ExportedSensor>> finishAll(std::vector<SensorReader>& readers
   return out;
 }
 
+// The quaternion's part an APDM axis names ("S" or "Scalar", "X", "Y", "Z") as Passo's extra column.
+std::optional<std::string> quaternionPart(std::string_view axis) {
+  if (axis == "S" || axis == "Scalar") return "orientation_w";
+  if (const int a = axisIndex(axis); a >= 0) return std::string("orientation_") + static_cast<char>('x' + a);
+  return std::nullopt;
+}
+
 // APDM "Format=7": line 1 holds each sensor's id and label above its block, line 2 the quantities, line 3
 // the axes; then the rows, time in microseconds. Units: m/s^2, rad/s, uT (Mobility Lab's).
 Result<std::vector<ExportedSensor>> parseApdmFormat7(const std::vector<std::string_view>& lines,
@@ -188,7 +245,13 @@ Result<std::vector<ExportedSensor>> parseApdmFormat7(const std::vector<std::stri
         s.sensor.label = std::string(cell);
       }
     }
-    const int axis = c < axes.size() ? axisIndex(trim(axes[c])) : -1;
+    const std::string_view axisName = c < axes.size() ? trim(axes[c]) : std::string_view{};
+    if (quantity == "Barometer" && axisName.empty())
+      s.columns.extra.push_back({"pressure_kpa", static_cast<int>(c), true});
+    if (quantity == "Orientation") {
+      if (const auto name = quaternionPart(axisName)) s.columns.extra.push_back({*name, static_cast<int>(c)});
+    }
+    const int axis = axisIndex(axisName);
     if (axis < 0) continue;
     const auto a = static_cast<std::size_t>(axis);
     if (quantity == "Accelerometer") s.columns.acc[a] = static_cast<int>(c);
@@ -242,10 +305,18 @@ Result<std::vector<ExportedSensor>> parseApdmLabelled(const std::vector<std::str
       describe(readers.back().sensor.recording, "APDM Mobility Lab export", "");
       reader = readers.end() - 1;
     }
-    const int axis = axisIndex(trim(parts[2]));
-    if (axis < 0) continue;
     const std::string_view quantity = trim(parts[1]);
     const std::string_view unit = c < units.size() ? trim(units[c]) : std::string_view{};
+    if (quantity == "Orientation") {
+      if (const auto name = quaternionPart(trim(parts[2])))
+        reader->columns.extra.push_back({*name, static_cast<int>(c)});
+    }
+    if (quantity == "Pressure" && unit == "kPa") reader->columns.extra.push_back({"pressure_kpa", static_cast<int>(c)});
+    if (quantity == "Temperature" && unit == "deg C") {
+      reader->columns.extra.push_back({"temperature_c", static_cast<int>(c)});
+    }
+    const int axis = axisIndex(trim(parts[2]));
+    if (axis < 0) continue;
     Recording& r = reader->sensor.recording;
     auto place = [&](std::array<int, 3>& columns, Quantity q, Unit& declared) -> Result<void> {
       const auto parsed = parseUnit(q, unit);
@@ -275,6 +346,20 @@ Result<std::vector<ExportedSensor>> parseApdmLabelled(const std::vector<std::str
     }
   }
   return finishAll(readers, file);
+}
+
+// Passo's name for an Xsens orientation column: Quat_q0..q3 (q0 the scalar), Roll / Pitch / Yaw (deg),
+// Mat[i][j] (row i, column j of the rotation matrix).
+std::optional<std::string> xsensExtra(std::string_view name) {
+  if (name.size() == 7 && name.starts_with("Quat_q") && name[6] >= '0' && name[6] <= '3') {
+    return std::string("orientation_") + "wxyz"[name[6] - '0'];
+  }
+  if (name == "Roll" || name == "Pitch" || name == "Yaw") return lowered(name) + "_deg";
+  if (name.size() == 9 && name.starts_with("Mat[") && name[5] == ']' && name[6] == '[' && name[8] == ']' &&
+      name[4] >= '1' && name[4] <= '3' && name[7] >= '1' && name[7] <= '3') {
+    return std::string("orientation_m") + name[4] + name[7];
+  }
+  return std::nullopt;
 }
 
 // The one error the user can mend by giving the sample rate (needsSampleRate).
@@ -313,6 +398,7 @@ Result<std::vector<ExportedSensor>> parseXsens(const std::vector<std::string_vie
     const std::string_view name = trim(columns[c]);
     if (name == "PacketCounter") counter = static_cast<int>(c);
     if (name == "SampleTimeFine") fine = static_cast<int>(c);
+    if (const auto extra = xsensExtra(name)) reader.columns.extra.push_back({*extra, static_cast<int>(c)});
     if (name.size() != 5 || name[3] != '_') continue;
     const int axis = axisIndex(name.substr(4));
     if (axis < 0) continue;

@@ -4,6 +4,7 @@
 #include <iterator>
 
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include "io/recording_csv.h"
 #include "io/vendor_export.h"
@@ -120,6 +121,90 @@ TEST(VendorExport, XsensInEveryDelimiterWithLostSamples) {
   ASSERT_TRUE(mt46) << mt46.error().describe();
   EXPECT_EQ(mt46->front().recording.headerSampleRateHz, 100.0);
   EXPECT_NEAR(mt46->front().recording.time_s.back(), 0.04, 1e-12);
+}
+
+const ExtraColumn* extraColumn(const Recording& r, const std::string& name) {
+  for (const ExtraColumn& c : r.extraColumns) {
+    if (c.name == name) return &c;
+  }
+  return nullptr;
+}
+
+// The vendor's own orientation quaternion of sample k (w, x, y, z), from the recording's extra columns.
+std::optional<Eigen::Quaterniond> vendorQuaternion(const Recording& r, std::size_t k) {
+  const ExtraColumn *w = extraColumn(r, "orientation_w"), *x = extraColumn(r, "orientation_x"),
+                    *y = extraColumn(r, "orientation_y"), *z = extraColumn(r, "orientation_z");
+  if (!w || !x || !y || !z) return std::nullopt;
+  return Eigen::Quaterniond(w->values[k], x->values[k], y->values[k], z->values[k]);
+}
+
+// What the exports hold beside the inertial channels is kept, as the recording's extra columns (written
+// to and read back from Passo's CSV): the vendor's orientation (quaternion, Euler angles, matrix), the
+// barometer and the temperature.
+TEST(VendorExport, TheVendorsOrientationAndBarometerAreKept) {
+  PASSO_REQUIRE_FILE(exportFile("APDM/apdm_format7.csv"));
+  // Format 7 writes the barometer's double as its 64-bit pattern (4636858284341460992): 101.72 kPa.
+  auto format7 = readVendorExport(exportFile("APDM/apdm_format7.csv"));
+  ASSERT_TRUE(format7) << format7.error().describe();
+  for (const ExportedSensor& sensor : *format7) {
+    const ExtraColumn* pressure = extraColumn(sensor.recording, "pressure_kpa");
+    ASSERT_NE(pressure, nullptr) << sensor.label;
+    for (double p : pressure->values) EXPECT_TRUE(p > 95 && p < 105) << sensor.label << ": " << p << " kPa";
+    for (std::size_t k = 0; k < sensor.recording.size(); ++k) {
+      const auto q = vendorQuaternion(sensor.recording, k);
+      ASSERT_TRUE(q) << sensor.label;
+      EXPECT_NEAR(q->norm(), 1.0, 1e-3) << sensor.label;
+    }
+  }
+  EXPECT_NEAR(extraColumn(format7->front().recording, "pressure_kpa")->values[0], 101.7194, 1e-4);
+  // The older layout names its units: kPa and deg C (the same lab's 100.54 kPa).
+  auto labelled = readVendorExport(exportFile("APDM/imuData01.csv"));
+  ASSERT_TRUE(labelled);
+  const Recording& still = sensorNamed(*labelled, "Static")->recording;
+  EXPECT_DOUBLE_EQ(extraColumn(still, "pressure_kpa")->values[0], 100.5398712);
+  EXPECT_DOUBLE_EQ(extraColumn(still, "temperature_c")->values[0], 22.75069427);
+  ASSERT_TRUE(vendorQuaternion(still, 0));
+  EXPECT_NEAR(vendorQuaternion(still, 0)->norm(), 1.0, 1e-3);
+  // Xsens: the quaternion (q0 the scalar), Euler angles and the matrix, Mat[i][j] row i, column j: the
+  // quaternion's own rotation matrix.
+  auto xsens = readVendorExport(exportFile("Xsens/MT2022_ACC_GYRO_ROT_ALL_TAB_NAN_00B42D4B.txt"), 100.0);
+  ASSERT_TRUE(xsens);
+  const Recording& r = xsens->front().recording;
+  ASSERT_EQ(r.extraColumns.size(), 4u + 3u + 9u);
+  for (std::size_t k = 0; k < r.size(); ++k) {
+    const Eigen::Matrix3d fromQuaternion = vendorQuaternion(r, k)->normalized().toRotationMatrix();
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) {
+        const std::string name = "orientation_m" + std::to_string(i + 1) + std::to_string(j + 1);
+        EXPECT_NEAR(extraColumn(r, name)->values[k], fromQuaternion(i, j), 1e-4) << name;
+      }
+    }
+  }
+  EXPECT_DOUBLE_EQ(extraColumn(r, "yaw_deg")->values[0], -116.105209);
+  // Through Passo's recording CSV and back.
+  auto back = parseRecordingCsv(formatRecordingCsv(r), "roundtrip.csv");
+  ASSERT_TRUE(back) << back.error().describe();
+  ASSERT_EQ(back->extraColumns.size(), r.extraColumns.size());
+  for (std::size_t c = 0; c < r.extraColumns.size(); ++c) {
+    EXPECT_EQ(back->extraColumns[c].name, r.extraColumns[c].name);
+    EXPECT_EQ(back->extraColumns[c].values, r.extraColumns[c].values);
+  }
+  // A quantity with no number for a sample kept is left out, and said so (the recording's CSV has no
+  // empty cells).
+  std::ifstream in(exportFile("Xsens/MT46_01-000_00B42D4D.txt"));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto at = text.find("0.414280");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 8, "NaN");
+  auto holed = parseVendorExport(text, "holed.txt");
+  ASSERT_TRUE(holed) << holed.error().describe();
+  const Recording& h = holed->front().recording;
+  EXPECT_EQ(h.size(), 5u);
+  EXPECT_EQ(extraColumn(h, "orientation_w"), nullptr);
+  EXPECT_NE(extraColumn(h, "orientation_x"), nullptr);
+  ASSERT_EQ(h.warnings.size(), 1u);
+  EXPECT_NE(h.warnings[0].find("orientation_w of 'Xsens' not kept: 1 of its samples have no number"), std::string::npos)
+      << h.warnings[0];
 }
 
 TEST(VendorExport, WhatCannotBeAnalysedIsNamed) {
