@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -7,6 +8,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <Eigen/Core>
 
 namespace passo::test {
 
@@ -42,6 +44,24 @@ inline std::string xioAsPassoRecording(const std::filesystem::path& path) {
     out += c[0] + ',' + c[4] + ',' + c[5] + ',' + c[6] + ',' + c[1] + ',' + c[2] + ',' + c[3] + '\n';
   }
   return out;
+}
+
+// An eGait unit's compact calibration file (../shared/data/egait-calibration): +1 g counts, -1 g counts and
+// gyro bias counts, one row each, x y z.
+inline std::array<Eigen::Vector3d, 3> readEgaitUnit(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::array<Eigen::Vector3d, 3> rows;
+  std::string line;
+  for (Eigen::Vector3d& row : rows) {
+    std::getline(in, line);
+    std::stringstream ss(line);
+    std::string cell;
+    for (int c = 0; c < 3; ++c) {
+      std::getline(ss, cell, ',');
+      row[c] = std::stod(cell);
+    }
+  }
+  return rows;
 }
 
 // A mobgap example CSV ("samples,acc_x..z (g),gyr_x..z (deg/s)" at 100 Hz, a lower-back sensor) as the

@@ -206,25 +206,10 @@ TEST(ImucalReference, TheRealSessionsFlipsAreCheckedAgainstGravity) {
 TEST(EgaitReference, TwoPointCalibrationReproducesTheCalibratedCsv) {
   const auto dir = test::sharedData() / "egait-calibration";
   PASSO_REQUIRE_FILE(dir / "A917.csv");
-  auto readUnit = [](const std::filesystem::path& path) {
-    std::ifstream in(path);
-    std::array<Eigen::Vector3d, 3> rows;
-    std::string line;
-    for (auto& row : rows) {
-      std::getline(in, line);
-      std::stringstream ss(line);
-      std::string cell;
-      for (int c = 0; c < 3; ++c) {
-        std::getline(ss, cell, ',');
-        row[c] = std::stod(cell);
-      }
-    }
-    return rows;
-  };
   // P115_E4_left was recorded with unit A917, the right foot with A6DF.
   for (const auto& [recording, unit] :
        std::map<std::string, std::string>{{"P115_E4_left", "A917"}, {"P115_E4_right", "A6DF"}}) {
-    const auto u = readUnit(dir / (unit + ".csv"));
+    const auto u = test::readEgaitUnit(dir / (unit + ".csv"));
     const Calibration cal = twoPointCalibration(u[0], u[1], u[2], 2.731);
     auto raw = readRows(dir / (recording + ".csv"), Layout::AccFirst);
     auto calibrated = readRows(dir / (recording + "_calibrated.csv"), Layout::AccFirst);

@@ -45,23 +45,6 @@ std::vector<std::array<double, 6>> readCounts(const std::filesystem::path& path)
   return rows;
 }
 
-// The unit's file: +1 g counts, -1 g counts, gyro bias counts, one row each, x y z.
-std::array<Eigen::Vector3d, 3> readUnit(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::array<Eigen::Vector3d, 3> rows;
-  std::string line;
-  for (Eigen::Vector3d& row : rows) {
-    std::getline(in, line);
-    std::stringstream ss(line);
-    std::string cell;
-    for (int c = 0; c < 3; ++c) {
-      std::getline(ss, cell, ',');
-      row[c] = std::stod(cell);
-    }
-  }
-  return rows;
-}
-
 struct AsRecorded {
   bool unitsAxesAsListed = false;  // the unit file's accelerometer entries in its own order
   bool gyroInItsOwnFrame = false;  // the Shimmer2R's gyro axes as they come
@@ -76,7 +59,7 @@ struct AsRecorded {
 //   dataset's note): in its own frame no stride of the walk is valid.
 std::string egaitAsPassoRecording(const std::string& side, AsRecorded as = {}) {
   const std::string unit = side == "left" ? "A917" : "A6DF";
-  auto [plusG, minusG, bias] = readUnit(egait() / (unit + ".csv"));
+  auto [plusG, minusG, bias] = test::readEgaitUnit(egait() / (unit + ".csv"));
   if (!as.unitsAxesAsListed) {
     std::swap(plusG.x(), plusG.y());
     std::swap(minusG.x(), minusG.y());
