@@ -21,10 +21,6 @@ constexpr std::array<std::string_view, 7> kRequiredColumns{"time_s", "acc_x", "a
                                                            "gyr_x",  "gyr_y", "gyr_z"};
 constexpr std::array<std::string_view, 3> kMagColumns{"mag_x", "mag_y", "mag_z"};
 
-// Beyond any raw count of a 32-bit converter and any clock in seconds: such a value is a corrupt file, and
-// letting it through would overflow to infinity in the unit conversion.
-constexpr double kLargestPlausibleValue = 1e12;
-
 // A byte-order mark, as spreadsheet programs write at the start of a UTF-8 file.
 constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
 

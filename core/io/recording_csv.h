@@ -8,6 +8,10 @@
 
 namespace passo {
 
+// Beyond any raw count of a 32-bit converter and any clock in seconds: a value the recording CSV refuses,
+// as a corrupt file's (letting it through would overflow to infinity in the unit conversion).
+inline constexpr double kLargestPlausibleValue = 1e12;
+
 // Passo's recording CSV, exactly as interfaces.md ("Recording CSV") defines it.
 // Errors name the file, the line and the column (1-based).
 Result<Recording> readRecordingCsv(const std::string& path);

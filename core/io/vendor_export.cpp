@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstring>
 
+#include "io/recording_csv.h"
 #include "io/text_fields.h"
 #include "io/text_file.h"
 
@@ -156,17 +157,18 @@ struct SensorReader {
     return {};
   }
 
-  // The extra columns of the recording: those with a number for every sample kept (a quantity exported
-  // for some samples only is left out, and said so).
+  // The extra columns of the recording: those with a number for every sample kept that the recording CSV
+  // can hold (a quantity exported for some samples only, or out of range, is left out, and said so).
   void keepExtraColumns() {
     Recording& r = sensor.recording;
     for (std::size_t e = 0; e < extra.size(); ++e) {
-      const auto missing = std::count_if(extra[e].begin(), extra[e].end(), [](double v) { return !std::isfinite(v); });
+      const auto missing = std::count_if(extra[e].begin(), extra[e].end(),
+                                         [](double v) { return !(std::abs(v) <= kLargestPlausibleValue); });
       if (missing == 0) {
         r.extraColumns.push_back({columns.extra[e].name, std::move(extra[e])});
       } else {
         r.warnings.push_back(columns.extra[e].name + " of '" + sensor.label + "' not kept: " + std::to_string(missing) +
-                             " of its samples have no number");
+                             " of its samples have no usable number");
       }
     }
   }
@@ -246,8 +248,9 @@ Result<std::vector<ExportedSensor>> parseApdmFormat7(const std::vector<std::stri
       }
     }
     const std::string_view axisName = c < axes.size() ? trim(axes[c]) : std::string_view{};
-    if (quantity == "Barometer" && axisName.empty())
+    if (quantity == "Barometer" && axisName.empty()) {
       s.columns.extra.push_back({"pressure_kpa", static_cast<int>(c), true});
+    }
     if (quantity == "Orientation") {
       if (const auto name = quaternionPart(axisName)) s.columns.extra.push_back({*name, static_cast<int>(c)});
     }

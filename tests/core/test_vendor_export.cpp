@@ -203,7 +203,8 @@ TEST(VendorExport, TheVendorsOrientationAndBarometerAreKept) {
   EXPECT_EQ(extraColumn(h, "orientation_w"), nullptr);
   EXPECT_NE(extraColumn(h, "orientation_x"), nullptr);
   ASSERT_EQ(h.warnings.size(), 1u);
-  EXPECT_NE(h.warnings[0].find("orientation_w of 'Xsens' not kept: 1 of its samples have no number"), std::string::npos)
+  EXPECT_NE(h.warnings[0].find("orientation_w of 'Xsens' not kept: 1 of its samples have no usable number"),
+            std::string::npos)
       << h.warnings[0];
 }
 
