@@ -35,6 +35,19 @@ struct Channel {
   std::string name, component, type, units;
 };
 
+// The vendor's own orientation quaternion an import kept (vendor_export.h: the extra columns orientation_x,
+// _y, _z, _w), as BIDS's ORNT channels quat_x, quat_y, quat_z, quat_w in that order; empty without all four.
+std::vector<const ExtraColumn*> vendorQuaternion(const Recording& r) {
+  std::vector<const ExtraColumn*> parts;
+  for (const char* part : {"orientation_x", "orientation_y", "orientation_z", "orientation_w"}) {
+    const auto c = std::find_if(r.extraColumns.begin(), r.extraColumns.end(),
+                                [&](const ExtraColumn& e) { return e.name == part && e.values.size() == r.size(); });
+    if (c == r.extraColumns.end()) return {};
+    parts.push_back(&*c);
+  }
+  return parts;
+}
+
 }  // namespace
 
 Result<std::string> writeBidsMotion(const std::string& root, const BidsNames& n, const Recording& si,
@@ -69,6 +82,10 @@ Result<std::string> writeBidsMotion(const std::string& root, const BidsNames& n,
   if (mag) {
     for (const char* axis : {"x", "y", "z"}) channels.push_back({point + "_MAG_" + axis, axis, "MAGN", "uT"});
   }
+  const std::vector<const ExtraColumn*> quaternion = vendorQuaternion(si);
+  for (const char* part : {"quat_x", "quat_y", "quat_z", "quat_w"}) {
+    if (!quaternion.empty()) channels.push_back({point + "_ORNT_" + part, part, "ORNT", "n/a"});
+  }
 
   std::string tsv;
   tsv.reserve(si.size() * 100);
@@ -88,6 +105,10 @@ Result<std::string> writeBidsMotion(const std::string& root, const BidsNames& n,
         appendNumber(tsv, si.mag[i][a]);
       }
     }
+    for (const ExtraColumn* part : quaternion) {
+      tsv += '\t';
+      appendNumber(tsv, part->values[i]);
+    }
     tsv += '\n';
   }
   std::string channelsTsv = "name\tcomponent\ttype\ttracked_point\tunits\tplacement\n";
@@ -106,12 +127,14 @@ Result<std::string> writeBidsMotion(const std::string& root, const BidsNames& n,
       {"ACCELChannelCount", 3},
       {"GYROChannelCount", 3},
       {"MAGNChannelCount", mag ? 3 : 0},
+      {"ORNTChannelCount", quaternion.size()},
       {"RecordingDuration", si.durationS()},
       {"RecordingType", "continuous"},
       {"MissingValues", "n/a"},
       {"SoftwareVersions", "Passo"},
       {"Description", "Exported by Passo from " + fs::path(sourceFile).filename().string() +
-                          "; sensor frame, calibrated, specific force (+9.81 m/s^2 up at rest)"},
+                          "; sensor frame, calibrated, specific force (+9.81 m/s^2 up at rest)" +
+                          (quaternion.empty() ? "" : "; ORNT: the exporting vendor's own orientation estimate")},
   };
   const fs::path description = fs::path(root) / "dataset_description.json";
   if (!fs::exists(description)) {

@@ -22,6 +22,23 @@ if(NOT header MATCHES "sample_rate_hz: 128" OR NOT header MATCHES "source: APDM 
   message(FATAL_ERROR "static.csv header: ${header}")
 endif()
 run(2 "no walking found" analyze static.csv --placement foot_left)
+# The vendor's orientation, barometer and temperature stay as extra columns; the BIDS export gives the
+# orientation as its ORNT channels.
+file(STRINGS ${WORK}/static.csv columns REGEX "^time_s,")
+if(NOT columns MATCHES ",orientation_w,orientation_x,orientation_y,orientation_z,temperature_c,pressure_kpa$")
+  message(FATAL_ERROR "static.csv columns: ${columns}")
+endif()
+run(0 "1024 samples" bids static.csv --out bids --subject 01)
+file(READ ${WORK}/bids/sub-01/motion/sub-01_task-walk_tracksys-imu_channels.tsv channels)
+file(READ ${WORK}/bids/sub-01/motion/sub-01_task-walk_tracksys-imu_motion.json sidecar)
+file(STRINGS ${WORK}/bids/sub-01/motion/sub-01_task-walk_tracksys-imu_motion.tsv first LIMIT_COUNT 1)
+string(REPLACE "\t" ";" cells "${first}")
+list(LENGTH cells count)
+string(JSON ornt GET "${sidecar}" ORNTChannelCount)
+if(NOT channels MATCHES "Sensor_ORNT_quat_w\tquat_w\tORNT\t" OR NOT ornt EQUAL 4 OR NOT count EQUAL 14
+   OR NOT first MATCHES "\t0\\.979286375$")
+  message(FATAL_ERROR "BIDS orientation: ${ornt} ORNT channels, ${count} cells (${first}):\n${channels}")
+endif()
 run(0 "'Left Foot': 3 samples, foot_left -> foot.csv"
     import ${EXPORTS}/APDM/apdm_format7.csv --sensor "Left Foot" -o foot.csv)
 run(2 "no sensor 'Left Hand'" import ${EXPORTS}/APDM/apdm_format7.csv --sensor "Left Hand" -o hand.csv)
