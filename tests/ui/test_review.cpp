@@ -53,6 +53,7 @@
 #include "io/workspace.h"
 #include "path_view.h"
 #include "report_page.h"
+#include "report_plot.h"
 #include "review_page.h"
 #include "review_session.h"
 #include "segment_stride_table_model.h"
@@ -1344,6 +1345,33 @@ class ReviewTest : public QObject {
     const auto* x = qobject_cast<const QValueAxis*>(chart.chart()->axes(Qt::Horizontal).value(0));
     QVERIFY(x);
     QCOMPARE(x->tickCount(), 5);
+  }
+
+  // A report's per-stride dots are whole at the ends of the walk: the first and last strides' as many
+  // pixels as a stride's in the middle (half of them, cut by the frame, before).
+  void theFirstAndLastStridesDotsAreWhole() {
+    constexpr double kMm = 10;  // pixels a millimetre
+    QImage image(static_cast<int>(180 * kMm), static_cast<int>(60 * kMm), QImage::Format_RGB32);
+    image.fill(Qt::white);
+    Plot plot;
+    plot.title = QStringLiteral("Stride length over the walk");
+    PlotLine strides{{10, 20, 30}, {1.4, 1.5, 1.3}, QColor(255, 0, 0), {}, true};
+    plot.lines.push_back(strides);
+    {
+      QPainter painter(&image);
+      paintPlot(painter, QRectF(0, 0, image.width(), image.height()), plot, kMm);
+    }
+    // The dots' pixels in the left, middle and right thirds of the image.
+    std::array<int, 3> red{};
+    for (int y = 0; y < image.height(); ++y) {
+      for (int x = 0; x < image.width(); ++x) {
+        const QColor c = image.pixelColor(x, y);
+        if (c.red() > 200 && c.green() < 120 && c.blue() < 120) ++red[static_cast<std::size_t>(3 * x / image.width())];
+      }
+    }
+    QVERIFY2(red[1] > 80, qPrintable(QString::number(red[1])));
+    QVERIFY2(red[0] >= 0.8 * red[1] && red[2] >= 0.8 * red[1],
+             qPrintable(QStringLiteral("%1 %2 %3").arg(red[0]).arg(red[1]).arg(red[2])));
   }
 
   // The reports in Italian and German (longer words): both feet, the test's result and the normal ranges

@@ -95,9 +95,6 @@ void paintPlot(QPainter& p, const QRectF& area, const Plot& plot, double mm) {
   }
   xr.pad();
   yr.pad();
-  const double xMargin = plot.xMargin * (xr.hi - xr.lo);
-  xr.lo -= xMargin;
-  xr.hi += xMargin;
   const double margin = 0.06 * (yr.hi - yr.lo);
   yr.lo -= margin;
   yr.hi += margin;
@@ -134,6 +131,12 @@ void paintPlot(QPainter& p, const QRectF& area, const Plot& plot, double mm) {
   const double top = legendUnder ? 4 * mm : 0;  // the legend's own line
   const QRectF frame(area.left() + 13 * mm, area.top() + 6 * mm + top, area.width() - 16 * mm,
                      area.height() - 15 * mm - top);
+  // Per-stride dots are drawn whole: the first and last strides' sit a marker's width inside the frame, not
+  // cut in half by its edge.
+  const bool dots = std::any_of(plot.lines.begin(), plot.lines.end(), [](const PlotLine& l) { return l.dots; });
+  const double xMargin = std::max(plot.xMargin, dots ? 1.5 * mm / frame.width() : 0.0) * (xr.hi - xr.lo);
+  xr.lo -= xMargin;
+  xr.hi += xMargin;
   auto X = [&](double x) { return frame.left() + (x - xr.lo) / (xr.hi - xr.lo) * frame.width(); };
   auto Y = [&](double y) { return frame.bottom() - (y - yr.lo) / (yr.hi - yr.lo) * frame.height(); };
   p.setFont(titleFont);
