@@ -142,8 +142,8 @@ Result<FootAnalysis> analyzeFoot(const Recording& si, const FootAnalysisSettings
   if (auto ok = checkSampleTiming(si, out.timing); !ok) return tl::unexpected(ok.error());
   if (out.duration_s < settings.minDurationS) {
     std::ostringstream why;
-    why << "the recording is too short to analyse: " << out.duration_s << " s (at least " << settings.minDurationS
-        << " s)";
+    why << std::fixed << std::setprecision(2) << "the recording is too short to analyse: " << out.duration_s
+        << " s (at least " << std::defaultfloat << settings.minDurationS << " s)";
     return fail(why.str());
   }
   if (auto ok = checkAngularRateRange(si); !ok) return tl::unexpected(ok.error());

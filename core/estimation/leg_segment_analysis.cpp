@@ -207,9 +207,7 @@ Result<SegmentAnalysis> analyzeLeg(const Recording& si, Side side, const LegSegm
       "2002; Salarian et al. 2004)";
   a.signalName = "sagittal angular rate (rad/s)";
   if (auto ok = checkSampleTiming(si, a.timing); !ok) return tl::unexpected(ok.error());
-  if (si.size() < 10 || a.duration_s < 3) {
-    return fail("too short to analyse: " + std::to_string(a.duration_s) + " s (at least 3 s of walking)");
-  }
+  if (auto tooShort = tooShortForASegment(si.size(), a.duration_s)) return tl::unexpected(*tooShort);
   if (auto ok = checkAngularRateRange(si); !ok) return tl::unexpected(ok.error());
   const RotationShape shape = rotationShape(si);
   if (auto ok = checkTurnsLikeALeg(shape, segment == Segment::Shank ? "shank" : "thigh"); !ok) {

@@ -1,6 +1,7 @@
 #include "estimation/segment_analysis.h"
 
 #include <algorithm>
+#include <iomanip>
 #include <sstream>
 
 #include "estimation/stride_parameters.h"
@@ -34,6 +35,13 @@ void timesFromFirstSample(SegmentAnalysis& a, double t0) {
     s.end_s -= t0;
     if (s.toeOff_s) *s.toeOff_s -= t0;
   }
+}
+
+std::optional<Error> tooShortForASegment(std::size_t samples, double duration_s) {
+  if (samples >= 10 && duration_s >= 3) return std::nullopt;
+  std::ostringstream why;
+  why << std::fixed << std::setprecision(2) << "too short to analyse: " << duration_s << " s (at least 3 s of walking)";
+  return Error{why.str()};
 }
 
 void addGapWarnings(SegmentAnalysis& a, const std::vector<double>& time_s) {

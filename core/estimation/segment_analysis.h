@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "estimation/error.h"
 #include "estimation/gait_result.h"
 #include "estimation/recording.h"
 
@@ -89,6 +90,10 @@ SegmentSummary summarizeSegment(const std::vector<SegmentStride>& strides, const
 // from the recording's first sample `t0`, as interfaces.md has them: the analyses work in the recording's
 // own times, which need not start at 0.
 void timesFromFirstSample(SegmentAnalysis& a, double t0);
+
+// The refusal of a recording too short for a segment's analysis: under 10 samples or 3 s, `duration_s` said
+// to the hundredth (a vendor export's sample file of three samples lasts 0.015625 s).
+std::optional<Error> tooShortForASegment(std::size_t samples, double duration_s);
 
 // The recording's gaps as warnings: each one that ends a walking bout, and how many short holes were bridged;
 // a stride with a hole over kMaxStrideHoleS in it is low quality (said once). `time_s`: the recording's

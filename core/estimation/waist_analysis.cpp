@@ -459,9 +459,7 @@ Result<Detection> detect(const Recording& si, const WaistSettings& s) {
       "transfers (Hof et al. 2005)";
   a.signalName = "vertical acceleration (m/s^2)";
   if (auto ok = checkSampleTiming(si, a.timing); !ok) return tl::unexpected(ok.error());
-  if (si.size() < 10 || a.duration_s < 3) {
-    return fail("too short to analyse: " + std::to_string(a.duration_s) + " s (at least 3 s of walking)");
-  }
+  if (auto tooShort = tooShortForASegment(si.size(), a.duration_s)) return tl::unexpected(*tooShort);
   if (auto ok = checkAngularRateRange(si); !ok) return tl::unexpected(ok.error());
   // The trunk turns slowly: a sensor whose angular rate often exceeds what a pelvis does in walking is on
   // a foot or a shank, and its loading peaks would be swings.

@@ -6,7 +6,9 @@
 #include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <iomanip>
 #include <numbers>
+#include <sstream>
 
 #include "estimation/accel_calibration.h"
 #include "estimation/calibration_sessions.h"
@@ -383,7 +385,11 @@ TEST(FootAnalysis, RefusesWhatIsNotWalking) {
   shortOne.mag.resize(100);
   auto tooShort = analyzeFoot(shortOne);
   ASSERT_FALSE(tooShort);
-  EXPECT_NE(tooShort.error().message.find("too short"), std::string::npos);
+  std::ostringstream expected;  // the duration to the hundredth
+  expected << std::fixed << std::setprecision(2)
+           << "the recording is too short to analyse: " << shortOne.time_s.back() - shortOne.time_s.front()
+           << " s (at least 3 s)";
+  EXPECT_EQ(tooShort.error().message, expected.str());
 }
 
 // A leg sensor opened as a foot: the simulated thigh at 90 steps/min is still for an instant at each

@@ -14,6 +14,7 @@
 #include "estimation/simulation_scenarios.h"
 #include "estimation/stride_models.h"
 #include "estimation/units.h"
+#include "estimation/waist_analysis.h"
 #include "io/recording_csv.h"
 #include "simulated_unit.h"
 #include "test_data.h"
@@ -115,6 +116,22 @@ TEST(LegSegments, AStrideThatLostSamplesIsLeftOut) {
   EXPECT_TRUE(std::any_of(a->warnings.begin(), a->warnings.end(), [](const std::string& m) {
     return m.find("1 stride(s) lost samples for over 0.03 s") != std::string::npos;
   }));
+}
+
+// A recording too short for a segment (a vendor export's sample file: three samples at 128 Hz) is refused with
+// its duration to the hundredth, by the shank, the thigh and the lower back alike.
+TEST(LegSegments, ARecordingTooShortIsRefusedWithItsDuration) {
+  const LegWalk w = legWalk(100, 20);
+  Recording three = w.shank;
+  three.time_s = {0, 1.0 / 128, 2.0 / 128};
+  three.acc.resize(3);
+  three.gyr.resize(3);
+  three.mag.clear();
+  const std::string expected = "too short to analyse: 0.02 s (at least 3 s of walking)";
+  for (const auto& a : {analyzeShank(three, Side::Left), analyzeThigh(three, Side::Left), analyzeWaist(three)}) {
+    ASSERT_FALSE(a);
+    EXPECT_EQ(a.error().message, expected);
+  }
 }
 
 TEST(LegSegments, ShankFindsEveryStrideAndItsEvents) {
