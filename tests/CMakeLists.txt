@@ -33,6 +33,7 @@ add_executable(core_tests
   core/test_stride_models.cpp
   core/test_treadmill.cpp
   core/test_units.cpp
+  core/test_mapped_csv.cpp
   core/test_vendor_export.cpp
   core/test_waist_analysis.cpp
   core/test_walk_simulator.cpp

@@ -98,6 +98,11 @@ struct ImportOptions {
   double rateHz = 0;      // 0: from the export
   std::string placement;  // empty: guessed from the sensor's label
   std::string out;
+  // Another CSV layout, mapped (io/mapped_csv.h): its columns, x y z each, and their units.
+  std::vector<std::string> acc, gyr, mag;
+  std::string accUnit, gyrUnit, magUnit;
+  std::string time;            // the time column; empty: the rows are at --rate
+  std::string timeUnit = "s";  // s, ms, us
 };
 
 int importExport(const ImportOptions& options);

@@ -190,7 +190,8 @@ int main(int argc, char** argv) {
   bids->add_option("--task", bidsOptions.task, "Task label (default: walk)");
   bids->add_option("--calibration", bidsOptions.calibration, "Calibration file (.json)");
 
-  CLI::App* import = app.add_subcommand("import", "One sensor of an APDM or Xsens export as a Passo recording");
+  CLI::App* import = app.add_subcommand(
+      "import", "One sensor of an APDM or Xsens export, or a CSV of another layout, as a Passo recording");
   ImportOptions importOptions;
   import->add_option("export", importOptions.file, "APDM Mobility Lab CSV or Xsens MT Manager text export")->required();
   import->add_option("--sensor", importOptions.sensor, "The sensor's label in the export (e.g. 'Left Foot')");
@@ -199,6 +200,18 @@ int main(int argc, char** argv) {
   import->add_option("--placement", importOptions.placement,
                      "foot_left, shank_right, waist, ... (default: from the label)");
   import->add_option("-o,--output", importOptions.out, "Passo recording (.csv)")->required();
+  // Another CSV layout, read through an explicit mapping of its columns and units.
+  import->add_option("--acc", importOptions.acc, "Another layout: its accelerometer's x,y,z columns")
+      ->expected(3)
+      ->delimiter(',');
+  import->add_option("--gyr", importOptions.gyr, "... its gyroscope's x,y,z columns")->expected(3)->delimiter(',');
+  import->add_option("--mag", importOptions.mag, "... its magnetometer's x,y,z columns")->expected(3)->delimiter(',');
+  import->add_option("--acc-unit", importOptions.accUnit, "... their units: m/s^2 or g");
+  import->add_option("--gyr-unit", importOptions.gyrUnit, "... rad/s or deg/s");
+  import->add_option("--mag-unit", importOptions.magUnit, "... uT, gauss or mG");
+  import->add_option("--time", importOptions.time, "... its time column (without one, the rows are at --rate)");
+  import->add_option("--time-unit", importOptions.timeUnit, "... the time column's unit")
+      ->check(CLI::IsMember({"s", "ms", "us"}));
 
   CLI::App* patient = app.add_subcommand("patient", "Move a patient between workspaces: export, import");
   patient->require_subcommand(1);

@@ -25,6 +25,7 @@ add_library(passo_io STATIC
   workspace.cpp
   ximu3_decoder.cpp
   text_file.cpp
+  mapped_csv.cpp
   vendor_export.cpp
   visit_history.cpp
   walk_outcome_json.cpp

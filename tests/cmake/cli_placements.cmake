@@ -106,22 +106,23 @@ if(NOT EXISTS ${TRIAL})
   return()
 endif()
 
-# mobgap's "samples,acc (g),gyr (deg/s)" at 100 Hz as a Passo recording.
-file(STRINGS ${TRIAL} lines)
-list(REMOVE_AT lines 0)
-set(text "# passo-recording: 1\n# sample_rate_hz: 100\n# units: acc=g gyr=deg/s\n# placement: waist\ntime_s,acc_x,acc_y,acc_z,gyr_x,gyr_y,gyr_z\n")
-foreach(line IN LISTS lines)
-  string(FIND "${line}" "," comma)
-  string(SUBSTRING "${line}" 0 ${comma} sample)
-  string(SUBSTRING "${line}" ${comma} -1 rest)
-  math(EXPR whole "${sample} / 100")
-  math(EXPR frac "${sample} % 100")
-  if(frac LESS 10)
-    set(frac "0${frac}")
-  endif()
-  string(APPEND text "${whole}.${frac}${rest}\n")
-endforeach()
-file(WRITE ${WORK}/waist.csv "${text}")
+# mobgap's own table ("samples,acc_x..gyr_z", acc in g, gyr in deg/s, 100 Hz) imported through a mapping of
+# its columns and units; its rows at 100 Hz.
+run(2 "--gyr-unit: give the unit of the columns" import ${TRIAL} --acc acc_x,acc_y,acc_z --acc-unit g
+    --gyr gyr_x,gyr_y,gyr_z --rate 100 -o refused.csv)
+run(2 "TimeMeasure1_Test5_Trial1.csv:1: no column 'gyro_x' in the header" import ${TRIAL} --acc acc_x,acc_y,acc_z
+    --acc-unit g --gyr gyro_x,gyro_y,gyro_z --gyr-unit deg/s --rate 100 -o refused.csv)
+if(EXISTS ${WORK}/refused.csv)
+  message(FATAL_ERROR "a refused import left a file")
+endif()
+run(0 "1246 samples, waist -> waist.csv"
+    import ${TRIAL} --acc acc_x,acc_y,acc_z --acc-unit g --gyr gyr_x,gyr_y,gyr_z --gyr-unit deg/s
+    --rate 100 --placement waist -o waist.csv)
+file(STRINGS ${WORK}/waist.csv header LIMIT_COUNT 5)
+file(STRINGS ${WORK}/waist.csv last REGEX "^12\\.45,")
+if(NOT header MATCHES "sample_rate_hz: 100;# units: acc=g gyr=deg/s;# placement: waist" OR NOT last)
+  message(FATAL_ERROR "the imported mobgap trial: ${header} ... ${last}")
+endif()
 
 
 run(0 "strides .* walking bouts" analyze waist.csv --sensor-height 0.964 --json a.json --csv a.csv --summary-csv s.csv)

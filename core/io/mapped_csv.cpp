@@ -1,0 +1,124 @@
+#include "io/mapped_csv.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "io/text_fields.h"
+#include "io/text_file.h"
+
+namespace passo {
+
+namespace {
+
+// The file's lines without their line ends, with their 1-based numbers.
+std::vector<std::pair<std::size_t, std::string_view>> linesOf(std::string_view text) {
+  std::vector<std::pair<std::size_t, std::string_view>> lines;
+  std::size_t number = 0;
+  while (!text.empty()) {
+    const std::size_t end = std::min(text.find('\n'), text.size());
+    std::string_view line = text.substr(0, end);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    lines.emplace_back(++number, line);
+    text.remove_prefix(std::min(end + 1, text.size()));
+  }
+  return lines;
+}
+
+char delimiterOf(std::string_view header) {
+  for (char d : {'\t', ';'}) {
+    if (header.find(d) != std::string_view::npos) return d;
+  }
+  return ',';
+}
+
+// The header's index of each named column; an error naming the first the header lacks.
+Result<std::vector<std::size_t>> columnIndices(const std::vector<std::string_view>& header,
+                                               const std::vector<std::string>& names, const std::string& file,
+                                               std::size_t line) {
+  std::vector<std::size_t> at;
+  for (const std::string& name : names) {
+    const auto it = std::find_if(header.begin(), header.end(), [&](std::string_view h) { return trim(h) == name; });
+    if (it == header.end()) return fail("no column '" + name + "' in the header", file, line);
+    at.push_back(static_cast<std::size_t>(it - header.begin()));
+  }
+  return at;
+}
+
+}  // namespace
+
+Result<Recording> parseMappedCsv(std::string_view text, const std::string& file, const CsvMapping& m) {
+  if (m.time.empty() && !(m.rateHz && *m.rateHz > 0)) {
+    return fail("the samples' times are unknown: map a time column or give the sample rate", file);
+  }
+  const auto lines = linesOf(text);
+  auto header = std::find_if(lines.begin(), lines.end(), [](const auto& l) {
+    const std::string_view t = trim(l.second);
+    return !t.empty() && t.front() != '#';
+  });
+  if (header == lines.end()) return fail("empty file: no header line", file);
+  const char delimiter = delimiterOf(header->second);
+  std::vector<std::string> names(m.acc.begin(), m.acc.end());
+  names.insert(names.end(), m.gyr.begin(), m.gyr.end());
+  if (m.mag) names.insert(names.end(), m.mag->begin(), m.mag->end());
+  if (!m.time.empty()) names.push_back(m.time);
+  auto columns = columnIndices(splitFields(header->second, delimiter), names, file, header->first);
+  if (!columns) return tl::unexpected(columns.error());
+
+  Recording r;
+  r.accUnit = m.accUnit;
+  r.gyrUnit = m.gyrUnit;
+  r.magUnit = m.magUnit;
+  r.headerSampleRateHz = m.rateHz;
+  std::size_t row = 0, lost = 0;
+  for (auto it = header + 1; it != lines.end(); ++it) {
+    const auto [number, line] = *it;
+    if (trim(line).empty() || trim(line).front() == '#') continue;
+    const auto fields = splitFields(line, delimiter);
+    std::vector<double> values(columns->size(), NAN);
+    bool missing = false;
+    for (std::size_t i = 0; i < columns->size(); ++i) {
+      const std::size_t c = (*columns)[i];
+      const std::string_view cell = c < fields.size() ? trim(fields[c]) : std::string_view{};
+      if (cell.empty() || cell == "NaN" || cell == "nan" || cell == "NAN") {
+        missing = true;
+        continue;
+      }
+      const auto value = fieldNumber(cell);
+      if (!value) return fail("not a number: '" + std::string(cell) + "'", file, number, c + 1);
+      values[i] = *value;
+    }
+    // The time column's own value until the first sample's is taken from it (a logger's epoch milliseconds
+    // keep their precision), in seconds after.
+    const double t = m.time.empty() ? static_cast<double>(row) / *m.rateHz : values.back();
+    ++row;
+    if (missing || !std::isfinite(t)) {
+      ++lost;
+      continue;
+    }
+    if (!r.time_s.empty() && t < r.time_s.back()) {
+      return fail("time goes backwards", file, number, (*columns).back() + 1);
+    }
+    r.time_s.push_back(t);
+    r.acc.emplace_back(values[0], values[1], values[2]);
+    r.gyr.emplace_back(values[3], values[4], values[5]);
+    if (m.mag) r.mag.emplace_back(values[6], values[7], values[8]);
+  }
+  if (r.time_s.empty()) return fail("no samples: the header is the file's last line", file, header->first);
+  const double t0 = r.time_s.front();
+  const double toSeconds = m.time.empty() ? 1.0 : m.timeToSeconds;
+  for (double& t : r.time_s) t = (t - t0) * toSeconds;
+  if (lost > 0) {
+    r.warnings.push_back(std::to_string(lost) +
+                         " rows with empty or NaN cells left out (lost samples: holes in the timing)");
+  }
+  return r;
+}
+
+Result<Recording> readMappedCsv(const std::string& path, const CsvMapping& mapping) {
+  auto text = readTextFile(path);
+  if (!text) return tl::unexpected(text.error());
+  return parseMappedCsv(*text, path, mapping);
+}
+
+}  // namespace passo
