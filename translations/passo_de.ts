@@ -1428,6 +1428,94 @@
     </message>
 </context>
 <context>
+    <name>passo::CsvMappingDialog</name>
+    <message>
+        <location filename="../ui/csv_mapping_dialog.cpp" line="37"/>
+        <source>Import another CSV layout</source>
+        <translation>CSV in anderem Format importieren</translation>
+    </message>
+    <message>
+        <location filename="../ui/csv_mapping_dialog.cpp" line="39"/>
+        <source>Which of the file&apos;s columns hold each sensor&apos;s x, y and z, and in which units. The accelerometer reads specific force (+1 g up at rest).</source>
+        <translation>Welche Spalten der Datei x, y und z jedes Sensors enthalten, und in welchen Einheiten. Der Beschleunigungssensor misst die spezifische Kraft (+1 g nach oben in Ruhe).</translation>
+    </message>
+    <message>
+        <location filename="../ui/csv_mapping_dialog.cpp" line="43"/>
+        <source>Accelerometer x, y, z</source>
+        <translation>Beschleunigungssensor x, y, z</translation>
+    </message>
+    <message>
+        <location filename="../ui/csv_mapping_dialog.cpp" line="43"/>
+        <source>Gyroscope x, y, z</source>
+        <translation>Gyroskop x, y, z</translation>
+    </message>
+    <message>
+        <location filename="../ui/csv_mapping_dialog.cpp" line="43"/>
+        <source>Magnetometer x, y, z</source>
+        <translation>Magnetometer x, y, z</translation>
+    </message>
+    <message>
+        <location filename="../ui/csv_mapping_dialog.cpp" line="50"/>
+        <source>none</source>
+        <translation>keine</translation>
+    </message>
+    <message>
+        <location filename="../ui/csv_mapping_dialog.cpp" line="50"/>
+        <source>choose</source>
+        <translation>wählen</translation>
+    </message>
+    <message>
+        <location filename="../ui/csv_mapping_dialog.cpp" line="61"/>
+        <source>none: rows at the sample rate</source>
+        <translation>keine: Zeilen mit der Abtastrate</translation>
+    </message>
+    <message>
+        <location filename="../ui/csv_mapping_dialog.cpp" line="67"/>
+        <source>Time</source>
+        <translation>Zeit</translation>
+    </message>
+    <message>
+        <location filename="../ui/csv_mapping_dialog.cpp" line="71"/>
+        <source> Hz</source>
+        <translation> Hz</translation>
+    </message>
+    <message>
+        <location filename="../ui/csv_mapping_dialog.cpp" line="73"/>
+        <source>Sample rate</source>
+        <translation>Abtastrate</translation>
+    </message>
+    <message>
+        <location filename="../ui/csv_mapping_dialog.cpp" line="76"/>
+        <source>not known</source>
+        <translation>unbekannt</translation>
+    </message>
+    <message>
+        <location filename="../ui/csv_mapping_dialog.cpp" line="78"/>
+        <source>Sensor placement</source>
+        <translation>Sensorposition</translation>
+    </message>
+    <message>
+        <location filename="../ui/csv_mapping_dialog.cpp" line="84"/>
+        <source>Import</source>
+        <translation>Importieren</translation>
+    </message>
+    <message>
+        <location filename="../ui/csv_mapping_dialog.cpp" line="100"/>
+        <source>Choose the accelerometer&apos;s x, y and z columns.</source>
+        <translation>Die Spalten x, y und z des Beschleunigungssensors wählen.</translation>
+    </message>
+    <message>
+        <location filename="../ui/csv_mapping_dialog.cpp" line="101"/>
+        <source>Choose the gyroscope&apos;s x, y and z columns.</source>
+        <translation>Die Spalten x, y und z des Gyroskops wählen.</translation>
+    </message>
+    <message>
+        <location filename="../ui/csv_mapping_dialog.cpp" line="102"/>
+        <source>Choose all three magnetometer columns, or none.</source>
+        <translation>Alle drei Spalten des Magnetometers wählen, oder keine.</translation>
+    </message>
+</context>
+<context>
     <name>passo::DeviceStream</name>
     <message>
         <location filename="../ui/device_stream.cpp" line="60"/>
@@ -1627,27 +1715,27 @@
 <context>
     <name>passo::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="46"/>
+        <location filename="../ui/main_window.cpp" line="48"/>
         <source>Passo — gait assessment</source>
         <translation>Passo — Ganganalyse</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="101"/>
+        <location filename="../ui/main_window.cpp" line="103"/>
         <source>Ready</source>
         <translation>Bereit</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="130"/>
+        <location filename="../ui/main_window.cpp" line="132"/>
         <source>Session started for %1: calibrate, then record</source>
         <translation>Sitzung für %1 begonnen: kalibrieren, dann aufnehmen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="141"/>
+        <location filename="../ui/main_window.cpp" line="143"/>
         <source>The workspace could not be opened: %1</source>
         <translation>Der Arbeitsbereich konnte nicht geöffnet werden: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="147"/>
+        <location filename="../ui/main_window.cpp" line="149"/>
         <source>%n unfinished recording(s) recovered in the workspace</source>
         <translation>
             <numerusform>%n unvollendete Aufnahme im Arbeitsbereich wiederhergestellt</numerusform>
@@ -1655,219 +1743,240 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="164"/>
+        <location filename="../ui/main_window.cpp" line="166"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="165"/>
+        <location filename="../ui/main_window.cpp" line="167"/>
         <source>&amp;Open recording…</source>
         <translation>Aufnahme ö&amp;ffnen…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="167"/>
+        <location filename="../ui/main_window.cpp" line="169"/>
         <source>&amp;Import APDM or Xsens export…</source>
         <translation>APDM- oder Xsens-Export &amp;importieren…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="169"/>
+        <location filename="../ui/main_window.cpp" line="170"/>
+        <source>Import another CSV &amp;layout…</source>
+        <translation>CSV in anderem &amp;Format importieren…</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="172"/>
         <source>E&amp;xport patient…</source>
         <translation>Patient e&amp;xportieren…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="170"/>
+        <location filename="../ui/main_window.cpp" line="173"/>
         <source>Im&amp;port patient…</source>
         <translation>Patient im&amp;portieren…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="172"/>
+        <location filename="../ui/main_window.cpp" line="175"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="175"/>
+        <location filename="../ui/main_window.cpp" line="178"/>
         <source>&amp;Settings</source>
         <translation>&amp;Einstellungen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="176"/>
+        <location filename="../ui/main_window.cpp" line="179"/>
         <source>&amp;Language…</source>
         <translation>&amp;Sprache…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="178"/>
+        <location filename="../ui/main_window.cpp" line="181"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="179"/>
+        <location filename="../ui/main_window.cpp" line="182"/>
         <source>Audit &amp;log…</source>
         <translation>Prüf&amp;protokoll…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="180"/>
+        <location filename="../ui/main_window.cpp" line="183"/>
         <source>&amp;About Passo</source>
         <translation>Ü&amp;ber Passo</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="186"/>
+        <location filename="../ui/main_window.cpp" line="189"/>
         <source>choose the patient on the Patient &amp; session page first</source>
         <translation>zuerst den Patienten auf der Seite Patient und Sitzung wählen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="198"/>
+        <location filename="../ui/main_window.cpp" line="201"/>
         <source>%1 exported to %2</source>
         <translation>%1 exportiert nach %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="204"/>
-        <location filename="../ui/main_window.cpp" line="365"/>
+        <location filename="../ui/main_window.cpp" line="207"/>
+        <location filename="../ui/main_window.cpp" line="406"/>
         <source>no workspace is open</source>
         <translation>kein Arbeitsbereich ist geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="214"/>
+        <location filename="../ui/main_window.cpp" line="217"/>
         <source>%1 is not a patient export (not JSON)</source>
         <translation>%1 ist kein Patientenexport (kein JSON)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="223"/>
+        <location filename="../ui/main_window.cpp" line="226"/>
         <source>%1 imported with their sessions</source>
         <translation>%1 mit den Sitzungen importiert</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="232"/>
         <location filename="../ui/main_window.cpp" line="235"/>
+        <location filename="../ui/main_window.cpp" line="238"/>
         <source>Export patient</source>
         <translation>Patient exportieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="232"/>
-        <location filename="../ui/main_window.cpp" line="240"/>
+        <location filename="../ui/main_window.cpp" line="235"/>
+        <location filename="../ui/main_window.cpp" line="243"/>
         <source>Passo patient exports (*.json)</source>
         <translation>Passo-Patientenexporte (*.json)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="240"/>
         <location filename="../ui/main_window.cpp" line="243"/>
+        <location filename="../ui/main_window.cpp" line="246"/>
         <source>Import patient</source>
         <translation>Patient importieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="249"/>
-        <location filename="../ui/main_window.cpp" line="250"/>
+        <location filename="../ui/main_window.cpp" line="252"/>
+        <location filename="../ui/main_window.cpp" line="253"/>
         <source>Could not open the recording</source>
         <translation>Die Aufnahme konnte nicht geöffnet werden</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="255"/>
+        <location filename="../ui/main_window.cpp" line="258"/>
         <source>Opened %1</source>
         <translation>%1 geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="264"/>
+        <location filename="../ui/main_window.cpp" line="267"/>
         <source>Opened %1 with the %2 sensor&apos;s %3</source>
         <translation>%1 geöffnet, mit %3 des Sensors %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="267"/>
+        <location filename="../ui/main_window.cpp" line="270"/>
         <source>The thigh recording was not added: %1</source>
         <translation>Die Oberschenkelaufnahme wurde nicht hinzugefügt: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="269"/>
+        <location filename="../ui/main_window.cpp" line="272"/>
         <source>The other foot&apos;s recording was not compared: %1</source>
         <translation>Die Aufnahme des anderen Fußes wurde nicht verglichen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="281"/>
+        <location filename="../ui/main_window.cpp" line="284"/>
         <source>Opened %1; the %2 sensor&apos;s recording is %3 (File &gt; Open recording)</source>
         <translation>%1 geöffnet; die Aufnahme des Sensors %2 ist %3 (Datei &gt; Aufnahme öffnen)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="286"/>
+        <location filename="../ui/main_window.cpp" line="289"/>
         <source>Open recording</source>
         <translation>Aufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="287"/>
+        <location filename="../ui/main_window.cpp" line="290"/>
         <source>Passo recordings (*.csv)</source>
         <translation>Passo-Aufnahmen (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="302"/>
+        <location filename="../ui/main_window.cpp" line="305"/>
         <source>The export holds %1 sensors: choose one.</source>
         <translation>Der Export enthält %1 Sensoren: einen wählen.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="303"/>
+        <location filename="../ui/main_window.cpp" line="306"/>
         <source>The export holds no sensor &apos;%1&apos;.</source>
         <translation>Der Export enthält keinen Sensor &apos;%1&apos;.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="318"/>
+        <location filename="../ui/main_window.cpp" line="315"/>
         <source>Import an export</source>
         <translation>Export importieren</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="319"/>
+        <location filename="../ui/main_window.cpp" line="316"/>
         <source>APDM or Xsens exports (*.csv *.txt)</source>
         <translation>APDM- oder Xsens-Exporte (*.csv *.txt)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="326"/>
+        <location filename="../ui/main_window.cpp" line="323"/>
         <source>Sample rate</source>
         <translation>Abtastrate</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="327"/>
+        <location filename="../ui/main_window.cpp" line="324"/>
         <source>The export does not say its sample rate. Sample rate (Hz):</source>
         <translation>Der Export nennt seine Abtastrate nicht. Abtastrate (Hz):</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="337"/>
+        <location filename="../ui/main_window.cpp" line="334"/>
         <source>Sensor</source>
         <translation>Sensor</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="337"/>
+        <location filename="../ui/main_window.cpp" line="334"/>
         <source>The export holds several sensors. Sensor:</source>
         <translation>Der Export enthält mehrere Sensoren. Sensor:</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="348"/>
-        <location filename="../ui/main_window.cpp" line="349"/>
+        <location filename="../ui/main_window.cpp" line="345"/>
+        <location filename="../ui/main_window.cpp" line="346"/>
         <source>Could not import the export</source>
         <translation>Der Export konnte nicht importiert werden</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="358"/>
+        <location filename="../ui/main_window.cpp" line="373"/>
+        <source>Import another CSV layout</source>
+        <translation>CSV in anderem Format importieren</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="374"/>
+        <source>CSV files (*.csv *.txt)</source>
+        <translation>CSV-Dateien (*.csv *.txt)</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="389"/>
+        <location filename="../ui/main_window.cpp" line="390"/>
+        <source>Could not import the file</source>
+        <translation>Die Datei konnte nicht importiert werden</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="399"/>
         <source>Language</source>
         <translation>Sprache</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="358"/>
+        <location filename="../ui/main_window.cpp" line="399"/>
         <source>Language (applies at the next start):</source>
         <translation>Sprache (gilt ab dem nächsten Start):</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="365"/>
-        <location filename="../ui/main_window.cpp" line="374"/>
+        <location filename="../ui/main_window.cpp" line="406"/>
+        <location filename="../ui/main_window.cpp" line="415"/>
         <source>Audit log</source>
         <translation>Prüfprotokoll</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="369"/>
+        <location filename="../ui/main_window.cpp" line="410"/>
         <source>Audit log of %1</source>
         <translation>Prüfprotokoll von %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="388"/>
+        <location filename="../ui/main_window.cpp" line="429"/>
         <source>About Passo</source>
         <translation>Über Passo</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="389"/>
+        <location filename="../ui/main_window.cpp" line="430"/>
         <source>&lt;h3&gt;Passo %1&lt;/h3&gt;&lt;p&gt;Clinical gait assessment with body-worn inertial sensors.&lt;/p&gt;&lt;p&gt;Algorithm version %2&lt;/p&gt;&lt;p&gt;Open source. The demo walk is x-io Technologies&apos; Gait-Tracking recording (MIT licence).&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Passo %1&lt;/h3&gt;&lt;p&gt;Klinische Ganganalyse mit am Körper getragenen Inertialsensoren.&lt;/p&gt;&lt;p&gt;Algorithmusversion %2&lt;/p&gt;&lt;p&gt;Open Source. Der Demo-Gang ist die Gait-Tracking-Aufnahme von x-io Technologies (MIT-Lizenz).&lt;/p&gt;</translation>
     </message>

@@ -1428,6 +1428,94 @@
     </message>
 </context>
 <context>
+    <name>passo::CsvMappingDialog</name>
+    <message>
+        <location filename="../ui/csv_mapping_dialog.cpp" line="37"/>
+        <source>Import another CSV layout</source>
+        <translation>Importa un CSV di altro formato</translation>
+    </message>
+    <message>
+        <location filename="../ui/csv_mapping_dialog.cpp" line="39"/>
+        <source>Which of the file&apos;s columns hold each sensor&apos;s x, y and z, and in which units. The accelerometer reads specific force (+1 g up at rest).</source>
+        <translation>Quali colonne del file contengono x, y e z di ciascun sensore, e in quali unità. L&apos;accelerometro misura la forza specifica (+1 g verso l&apos;alto a riposo).</translation>
+    </message>
+    <message>
+        <location filename="../ui/csv_mapping_dialog.cpp" line="43"/>
+        <source>Accelerometer x, y, z</source>
+        <translation>Accelerometro x, y, z</translation>
+    </message>
+    <message>
+        <location filename="../ui/csv_mapping_dialog.cpp" line="43"/>
+        <source>Gyroscope x, y, z</source>
+        <translation>Giroscopio x, y, z</translation>
+    </message>
+    <message>
+        <location filename="../ui/csv_mapping_dialog.cpp" line="43"/>
+        <source>Magnetometer x, y, z</source>
+        <translation>Magnetometro x, y, z</translation>
+    </message>
+    <message>
+        <location filename="../ui/csv_mapping_dialog.cpp" line="50"/>
+        <source>none</source>
+        <translation>nessuna</translation>
+    </message>
+    <message>
+        <location filename="../ui/csv_mapping_dialog.cpp" line="50"/>
+        <source>choose</source>
+        <translation>scegliere</translation>
+    </message>
+    <message>
+        <location filename="../ui/csv_mapping_dialog.cpp" line="61"/>
+        <source>none: rows at the sample rate</source>
+        <translation>nessuna: righe alla frequenza di campionamento</translation>
+    </message>
+    <message>
+        <location filename="../ui/csv_mapping_dialog.cpp" line="67"/>
+        <source>Time</source>
+        <translation>Tempo</translation>
+    </message>
+    <message>
+        <location filename="../ui/csv_mapping_dialog.cpp" line="71"/>
+        <source> Hz</source>
+        <translation> Hz</translation>
+    </message>
+    <message>
+        <location filename="../ui/csv_mapping_dialog.cpp" line="73"/>
+        <source>Sample rate</source>
+        <translation>Frequenza di campionamento</translation>
+    </message>
+    <message>
+        <location filename="../ui/csv_mapping_dialog.cpp" line="76"/>
+        <source>not known</source>
+        <translation>non nota</translation>
+    </message>
+    <message>
+        <location filename="../ui/csv_mapping_dialog.cpp" line="78"/>
+        <source>Sensor placement</source>
+        <translation>Posizione del sensore</translation>
+    </message>
+    <message>
+        <location filename="../ui/csv_mapping_dialog.cpp" line="84"/>
+        <source>Import</source>
+        <translation>Importa</translation>
+    </message>
+    <message>
+        <location filename="../ui/csv_mapping_dialog.cpp" line="100"/>
+        <source>Choose the accelerometer&apos;s x, y and z columns.</source>
+        <translation>Scegliere le colonne x, y e z dell&apos;accelerometro.</translation>
+    </message>
+    <message>
+        <location filename="../ui/csv_mapping_dialog.cpp" line="101"/>
+        <source>Choose the gyroscope&apos;s x, y and z columns.</source>
+        <translation>Scegliere le colonne x, y e z del giroscopio.</translation>
+    </message>
+    <message>
+        <location filename="../ui/csv_mapping_dialog.cpp" line="102"/>
+        <source>Choose all three magnetometer columns, or none.</source>
+        <translation>Scegliere tutte e tre le colonne del magnetometro, o nessuna.</translation>
+    </message>
+</context>
+<context>
     <name>passo::DeviceStream</name>
     <message>
         <location filename="../ui/device_stream.cpp" line="60"/>
@@ -1627,27 +1715,27 @@
 <context>
     <name>passo::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="46"/>
+        <location filename="../ui/main_window.cpp" line="48"/>
         <source>Passo — gait assessment</source>
         <translation>Passo — analisi del cammino</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="101"/>
+        <location filename="../ui/main_window.cpp" line="103"/>
         <source>Ready</source>
         <translation>Pronto</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="130"/>
+        <location filename="../ui/main_window.cpp" line="132"/>
         <source>Session started for %1: calibrate, then record</source>
         <translation>Sessione avviata per %1: calibrate, poi registrate</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="141"/>
+        <location filename="../ui/main_window.cpp" line="143"/>
         <source>The workspace could not be opened: %1</source>
         <translation>Impossibile aprire l&apos;archivio: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="147"/>
+        <location filename="../ui/main_window.cpp" line="149"/>
         <source>%n unfinished recording(s) recovered in the workspace</source>
         <translation>
             <numerusform>%n registrazione non terminata recuperata nell&apos;archivio</numerusform>
@@ -1655,219 +1743,240 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="164"/>
+        <location filename="../ui/main_window.cpp" line="166"/>
         <source>&amp;File</source>
         <translation>&amp;File</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="165"/>
+        <location filename="../ui/main_window.cpp" line="167"/>
         <source>&amp;Open recording…</source>
         <translation>&amp;Apri registrazione…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="167"/>
+        <location filename="../ui/main_window.cpp" line="169"/>
         <source>&amp;Import APDM or Xsens export…</source>
         <translation>&amp;Importa un export APDM o Xsens…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="169"/>
+        <location filename="../ui/main_window.cpp" line="170"/>
+        <source>Import another CSV &amp;layout…</source>
+        <translation>Importa un CSV di altro &amp;formato…</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="172"/>
         <source>E&amp;xport patient…</source>
         <translation>E&amp;sporta paziente…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="170"/>
+        <location filename="../ui/main_window.cpp" line="173"/>
         <source>Im&amp;port patient…</source>
         <translation>Im&amp;porta paziente…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="172"/>
+        <location filename="../ui/main_window.cpp" line="175"/>
         <source>&amp;Quit</source>
         <translation>&amp;Esci</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="175"/>
+        <location filename="../ui/main_window.cpp" line="178"/>
         <source>&amp;Settings</source>
         <translation>&amp;Impostazioni</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="176"/>
+        <location filename="../ui/main_window.cpp" line="179"/>
         <source>&amp;Language…</source>
         <translation>&amp;Lingua…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="178"/>
+        <location filename="../ui/main_window.cpp" line="181"/>
         <source>&amp;Help</source>
         <translation>&amp;Aiuto</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="179"/>
+        <location filename="../ui/main_window.cpp" line="182"/>
         <source>Audit &amp;log…</source>
         <translation>Registro di &amp;controllo…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="180"/>
+        <location filename="../ui/main_window.cpp" line="183"/>
         <source>&amp;About Passo</source>
         <translation>&amp;Informazioni su Passo</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="186"/>
+        <location filename="../ui/main_window.cpp" line="189"/>
         <source>choose the patient on the Patient &amp; session page first</source>
         <translation>scegliere prima il paziente nella pagina Paziente e sessione</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="198"/>
+        <location filename="../ui/main_window.cpp" line="201"/>
         <source>%1 exported to %2</source>
         <translation>%1 esportato in %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="204"/>
-        <location filename="../ui/main_window.cpp" line="365"/>
+        <location filename="../ui/main_window.cpp" line="207"/>
+        <location filename="../ui/main_window.cpp" line="406"/>
         <source>no workspace is open</source>
         <translation>nessun archivio è aperto</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="214"/>
+        <location filename="../ui/main_window.cpp" line="217"/>
         <source>%1 is not a patient export (not JSON)</source>
         <translation>%1 non è un export di paziente (non è JSON)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="223"/>
+        <location filename="../ui/main_window.cpp" line="226"/>
         <source>%1 imported with their sessions</source>
         <translation>%1 importato con le sue sessioni</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="232"/>
         <location filename="../ui/main_window.cpp" line="235"/>
+        <location filename="../ui/main_window.cpp" line="238"/>
         <source>Export patient</source>
         <translation>Esporta paziente</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="232"/>
-        <location filename="../ui/main_window.cpp" line="240"/>
+        <location filename="../ui/main_window.cpp" line="235"/>
+        <location filename="../ui/main_window.cpp" line="243"/>
         <source>Passo patient exports (*.json)</source>
         <translation>Export di pazienti Passo (*.json)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="240"/>
         <location filename="../ui/main_window.cpp" line="243"/>
+        <location filename="../ui/main_window.cpp" line="246"/>
         <source>Import patient</source>
         <translation>Importa paziente</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="249"/>
-        <location filename="../ui/main_window.cpp" line="250"/>
+        <location filename="../ui/main_window.cpp" line="252"/>
+        <location filename="../ui/main_window.cpp" line="253"/>
         <source>Could not open the recording</source>
         <translation>Impossibile aprire la registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="255"/>
+        <location filename="../ui/main_window.cpp" line="258"/>
         <source>Opened %1</source>
         <translation>Aperto %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="264"/>
+        <location filename="../ui/main_window.cpp" line="267"/>
         <source>Opened %1 with the %2 sensor&apos;s %3</source>
         <translation>Aperto %1 con %3 del sensore %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="267"/>
+        <location filename="../ui/main_window.cpp" line="270"/>
         <source>The thigh recording was not added: %1</source>
         <translation>La registrazione della coscia non è stata aggiunta: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="269"/>
+        <location filename="../ui/main_window.cpp" line="272"/>
         <source>The other foot&apos;s recording was not compared: %1</source>
         <translation>La registrazione dell&apos;altro piede non è stata confrontata: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="281"/>
+        <location filename="../ui/main_window.cpp" line="284"/>
         <source>Opened %1; the %2 sensor&apos;s recording is %3 (File &gt; Open recording)</source>
         <translation>Aperto %1; la registrazione del sensore %2 è %3 (File &gt; Apri registrazione)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="286"/>
+        <location filename="../ui/main_window.cpp" line="289"/>
         <source>Open recording</source>
         <translation>Apri registrazione</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="287"/>
+        <location filename="../ui/main_window.cpp" line="290"/>
         <source>Passo recordings (*.csv)</source>
         <translation>Registrazioni Passo (*.csv)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="302"/>
+        <location filename="../ui/main_window.cpp" line="305"/>
         <source>The export holds %1 sensors: choose one.</source>
         <translation>L&apos;export contiene %1 sensori: sceglierne uno.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="303"/>
+        <location filename="../ui/main_window.cpp" line="306"/>
         <source>The export holds no sensor &apos;%1&apos;.</source>
         <translation>L&apos;export non contiene il sensore &apos;%1&apos;.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="318"/>
+        <location filename="../ui/main_window.cpp" line="315"/>
         <source>Import an export</source>
         <translation>Importa un export</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="319"/>
+        <location filename="../ui/main_window.cpp" line="316"/>
         <source>APDM or Xsens exports (*.csv *.txt)</source>
         <translation>Export APDM o Xsens (*.csv *.txt)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="326"/>
+        <location filename="../ui/main_window.cpp" line="323"/>
         <source>Sample rate</source>
         <translation>Frequenza di campionamento</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="327"/>
+        <location filename="../ui/main_window.cpp" line="324"/>
         <source>The export does not say its sample rate. Sample rate (Hz):</source>
         <translation>L&apos;export non indica la frequenza di campionamento. Frequenza (Hz):</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="337"/>
+        <location filename="../ui/main_window.cpp" line="334"/>
         <source>Sensor</source>
         <translation>Sensore</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="337"/>
+        <location filename="../ui/main_window.cpp" line="334"/>
         <source>The export holds several sensors. Sensor:</source>
         <translation>L&apos;export contiene più sensori. Sensore:</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="348"/>
-        <location filename="../ui/main_window.cpp" line="349"/>
+        <location filename="../ui/main_window.cpp" line="345"/>
+        <location filename="../ui/main_window.cpp" line="346"/>
         <source>Could not import the export</source>
         <translation>Impossibile importare l&apos;export</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="358"/>
+        <location filename="../ui/main_window.cpp" line="373"/>
+        <source>Import another CSV layout</source>
+        <translation>Importa un CSV di altro formato</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="374"/>
+        <source>CSV files (*.csv *.txt)</source>
+        <translation>File CSV (*.csv *.txt)</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="389"/>
+        <location filename="../ui/main_window.cpp" line="390"/>
+        <source>Could not import the file</source>
+        <translation>Impossibile importare il file</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="399"/>
         <source>Language</source>
         <translation>Lingua</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="358"/>
+        <location filename="../ui/main_window.cpp" line="399"/>
         <source>Language (applies at the next start):</source>
         <translation>Lingua (attiva dal prossimo avvio):</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="365"/>
-        <location filename="../ui/main_window.cpp" line="374"/>
+        <location filename="../ui/main_window.cpp" line="406"/>
+        <location filename="../ui/main_window.cpp" line="415"/>
         <source>Audit log</source>
         <translation>Registro di controllo</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="369"/>
+        <location filename="../ui/main_window.cpp" line="410"/>
         <source>Audit log of %1</source>
         <translation>Registro di controllo di %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="388"/>
+        <location filename="../ui/main_window.cpp" line="429"/>
         <source>About Passo</source>
         <translation>Informazioni su Passo</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="389"/>
+        <location filename="../ui/main_window.cpp" line="430"/>
         <source>&lt;h3&gt;Passo %1&lt;/h3&gt;&lt;p&gt;Clinical gait assessment with body-worn inertial sensors.&lt;/p&gt;&lt;p&gt;Algorithm version %2&lt;/p&gt;&lt;p&gt;Open source. The demo walk is x-io Technologies&apos; Gait-Tracking recording (MIT licence).&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Passo %1&lt;/h3&gt;&lt;p&gt;Analisi clinica del cammino con sensori inerziali indossabili.&lt;/p&gt;&lt;p&gt;Versione degli algoritmi %2&lt;/p&gt;&lt;p&gt;Open source. Il cammino dimostrativo è la registrazione Gait-Tracking di x-io Technologies (licenza MIT).&lt;/p&gt;</translation>
     </message>

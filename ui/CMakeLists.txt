@@ -17,6 +17,7 @@ set(PASSO_UI_SOURCES
   chart_text_fit.cpp chart_text_fit.h
   flow_layout.cpp flow_layout.h
   gait_phase_chart.cpp gait_phase_chart.h
+  csv_mapping_dialog.cpp csv_mapping_dialog.h
   main_window.cpp main_window.h
   path_view.cpp path_view.h
   patient_page.cpp patient_page.h

@@ -25,12 +25,14 @@
 #include "app_settings.h"
 #include "audit_log_view.h"
 #include "estimation/version.h"
+#include "io/mapped_csv.h"
 #include "io/recording_csv.h"
 #include "io/text_file.h"
 #include "io/vendor_export.h"
 #include "io/workspace.h"
 
 #include "calibration_page.h"
+#include "csv_mapping_dialog.h"
 #include "patient_page.h"
 #include "recording_page.h"
 #include "recording_pair.h"
@@ -165,6 +167,7 @@ void MainWindow::buildMenus() {
   QAction* open = file->addAction(tr("&Open recording…"), this, &MainWindow::chooseRecording);
   open->setShortcut(QKeySequence::Open);
   file->addAction(tr("&Import APDM or Xsens export…"), this, &MainWindow::chooseExport);
+  file->addAction(tr("Import another CSV &layout…"), this, &MainWindow::chooseMappedCsv);
   file->addSeparator();
   file->addAction(tr("E&xport patient…"), this, &MainWindow::choosePatientExport);
   file->addAction(tr("Im&port patient…"), this, &MainWindow::choosePatientImport);
@@ -303,15 +306,9 @@ bool MainWindow::importExport(const QString& path, const QString& sensor, double
                               : tr("The export holds no sensor '%1'.").arg(sensor);
     return false;
   }
-  QString name = QFileInfo(path).completeBaseName() + QStringLiteral("-") + QString::fromStdString(chosen->label);
-  name.replace(QRegularExpression(QStringLiteral("[^A-Za-z0-9_.-]+")), QStringLiteral("_"));
-  QDir().mkpath(recordingsFolder());
-  const QString out = recordingsFolder() + QStringLiteral("/") + name + QStringLiteral(".csv");
-  if (auto ok = writeRecordingCsv(chosen->recording, out.toStdString()); !ok) {
-    *error = QString::fromStdString(ok.error().describe());
-    return false;
-  }
-  return openRecording(out);
+  return writeAndOpen(chosen->recording,
+                      QFileInfo(path).completeBaseName() + QStringLiteral("-") + QString::fromStdString(chosen->label),
+                      error);
 }
 
 void MainWindow::chooseExport() {
@@ -347,6 +344,50 @@ void MainWindow::chooseExport() {
   if (error.isEmpty()) return;  // imported; Review already said why it could not open it
   statusBar()->showMessage(tr("Could not import the export"));
   QMessageBox::warning(this, tr("Could not import the export"), error);
+}
+
+// The recording written into the recordings folder as `name`.csv (made file-name safe) and opened in Review.
+bool MainWindow::writeAndOpen(const Recording& recording, QString name, QString* error) {
+  name.replace(QRegularExpression(QStringLiteral("[^A-Za-z0-9_.-]+")), QStringLiteral("_"));
+  QDir().mkpath(recordingsFolder());
+  const QString out = recordingsFolder() + QStringLiteral("/") + name + QStringLiteral(".csv");
+  if (auto ok = writeRecordingCsv(recording, out.toStdString()); !ok) {
+    *error = QString::fromStdString(ok.error().describe());
+    return false;
+  }
+  return openRecording(out);
+}
+
+bool MainWindow::importMappedCsv(const QString& path, const CsvMapping& mapping, const QString& placement,
+                                 QString* error) {
+  auto recording = readMappedCsv(path.toStdString(), mapping);
+  if (!recording) {
+    *error = QString::fromStdString(recording.error().describe());
+    return false;
+  }
+  recording->placement = placement.toStdString();
+  return writeAndOpen(*recording, QFileInfo(path).completeBaseName() + QStringLiteral("-imported"), error);
+}
+
+void MainWindow::chooseMappedCsv() {
+  const QString path = QFileDialog::getOpenFileName(this, tr("Import another CSV layout"),
+                                                    AppSettings::lastRecordingPath(), tr("CSV files (*.csv *.txt)"));
+  if (path.isEmpty()) return;
+  QString error;
+  const auto text = readTextFile(path.toStdString());
+  const auto columns = text ? mappedCsvColumns(*text, path.toStdString()) : Result<std::vector<std::string>>{};
+  if (!text || !columns) {
+    error = QString::fromStdString((text ? columns.error() : text.error()).describe());
+  } else {
+    QStringList names;
+    for (const std::string& c : *columns) names << QString::fromStdString(c);
+    CsvMappingDialog dialog(names, guessCsvMapping(*text), this);
+    if (dialog.exec() != QDialog::Accepted) return;
+    if (importMappedCsv(path, dialog.mapping(), dialog.placement(), &error)) return;
+  }
+  if (error.isEmpty()) return;  // imported; Review already said why it could not open it
+  statusBar()->showMessage(tr("Could not import the file"));
+  QMessageBox::warning(this, tr("Could not import the file"), error);
 }
 
 void MainWindow::chooseLanguage() {

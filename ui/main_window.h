@@ -17,6 +17,8 @@ class RecordingPage;
 class ReportPage;
 class ReviewPage;
 class Workspace;
+struct CsvMapping;
+struct Recording;
 
 // The main window: the clinician's workflow on the left, the current step's page on the right,
 // a status bar below.
@@ -38,6 +40,9 @@ class MainWindow : public QMainWindow {
   // into the workspace's recordings folder and opened in Review. `rateHz` 0: the export's own. On failure
   // `error` says why (no message box: chooseExport shows it).
   bool importExport(const QString& path, const QString& sensor, double rateHz, QString* error);
+  // A CSV of another layout read through `mapping` (io/mapped_csv.h), worn at `placement` (empty: not
+  // known), written as a Passo recording into the recordings folder and opened in Review; `error` as above.
+  bool importMappedCsv(const QString& path, const CsvMapping& mapping, const QString& placement, QString* error);
   // The patient chosen on the Patient & session page, with everything of theirs, as one JSON file for
   // another clinic's workspace (Workspace::exportPatient); and such a file into this workspace as a new
   // patient, who is then listed. On failure `error` says why; nothing is written.
@@ -60,6 +65,8 @@ class MainWindow : public QMainWindow {
   void joinSecondSensor(const QString& path, const PairedRecording& pair);
   void chooseRecording();
   void chooseExport();
+  void chooseMappedCsv();
+  bool writeAndOpen(const Recording& recording, QString name, QString* error);
   void choosePatientExport();
   void choosePatientImport();
   void chooseLanguage();

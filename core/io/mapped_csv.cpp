@@ -1,7 +1,9 @@
 #include "io/mapped_csv.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <initializer_list>
 #include <vector>
 
 #include "io/text_fields.h"
@@ -11,9 +13,11 @@ namespace passo {
 
 namespace {
 
+using Lines = std::vector<std::pair<std::size_t, std::string_view>>;
+
 // The file's lines without their line ends, with their 1-based numbers.
-std::vector<std::pair<std::size_t, std::string_view>> linesOf(std::string_view text) {
-  std::vector<std::pair<std::size_t, std::string_view>> lines;
+Lines linesOf(std::string_view text) {
+  Lines lines;
   std::size_t number = 0;
   while (!text.empty()) {
     const std::size_t end = std::min(text.find('\n'), text.size());
@@ -23,6 +27,14 @@ std::vector<std::pair<std::size_t, std::string_view>> linesOf(std::string_view t
     text.remove_prefix(std::min(end + 1, text.size()));
   }
   return lines;
+}
+
+// The first line that is not empty and not a '#' comment.
+Lines::const_iterator headerLine(const Lines& lines) {
+  return std::find_if(lines.begin(), lines.end(), [](const auto& l) {
+    const std::string_view t = trim(l.second);
+    return !t.empty() && t.front() != '#';
+  });
 }
 
 char delimiterOf(std::string_view header) {
@@ -45,17 +57,92 @@ Result<std::vector<std::size_t>> columnIndices(const std::vector<std::string_vie
   return at;
 }
 
+// A column name as compared: lower case, letters and digits only, without a unit in brackets ("Acc X (g)"
+// is "accx").
+std::string plainName(std::string_view name) {
+  std::string plain;
+  for (char c : name) {
+    if (c == '(' || c == '[') break;
+    if (std::isalnum(static_cast<unsigned char>(c)))
+      plain += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  }
+  return plain;
+}
+
+// The three columns named one of `prefixes` followed by x, y and z; nothing unless all three are there.
+std::optional<std::array<std::string, 3>> axesNamed(const std::vector<std::string>& columns,
+                                                    std::initializer_list<std::string_view> prefixes) {
+  for (std::string_view prefix : prefixes) {
+    std::array<std::string, 3> found;
+    for (const std::string& c : columns) {
+      const std::string plain = plainName(c);
+      for (int a = 0; a < 3; ++a) {
+        if (plain.size() == prefix.size() + 1 && plain.starts_with(prefix) && plain.back() == "xyz"[a] &&
+            found[static_cast<std::size_t>(a)].empty()) {
+          found[static_cast<std::size_t>(a)] = c;
+        }
+      }
+    }
+    if (std::none_of(found.begin(), found.end(), [](const std::string& f) { return f.empty(); })) return found;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
+
+Result<std::vector<std::string>> mappedCsvColumns(std::string_view text, const std::string& file) {
+  const auto lines = linesOf(text);
+  const auto header = headerLine(lines);
+  if (header == lines.end()) return fail("empty file: no header line", file);
+  std::vector<std::string> columns;
+  for (std::string_view f : splitFields(header->second, delimiterOf(header->second))) columns.emplace_back(trim(f));
+  return columns;
+}
+
+CsvMapping guessCsvMapping(std::string_view text) {
+  CsvMapping m;
+  const auto columns = mappedCsvColumns(text, "");
+  if (!columns) return m;
+  if (auto acc = axesNamed(*columns, {"acc", "accel", "acceleration", "accelerometer"})) m.acc = *acc;
+  if (auto gyr = axesNamed(*columns, {"gyr", "gyro", "gyroscope", "angularrate", "rateofturn"})) m.gyr = *gyr;
+  m.mag = axesNamed(*columns, {"mag", "magn", "magnetometer", "magneticfield"});
+  for (const std::string& c : *columns) {
+    const std::string plain = plainName(c);
+    if (plain == "t" || plain.starts_with("time")) {
+      m.time = c;
+      std::string unit;  // the whole name, its bracketed unit too: "time (ms)", "time_us"
+      for (char ch : c) unit += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+      m.timeToSeconds = unit.find("us") != std::string::npos ? 1e-6 : unit.find("ms") != std::string::npos ? 1e-3 : 1;
+      break;
+    }
+  }
+  if (m.acc[0].empty() || m.gyr[0].empty()) return m;
+  // The values, read as SI at an arbitrary rate, for the units.
+  CsvMapping asRead = m;
+  asRead.time.clear();
+  asRead.rateHz = 100;
+  asRead.mag.reset();
+  const auto values = parseMappedCsv(text, "", asRead);
+  if (!values || values->size() == 0) return m;
+  std::vector<double> magnitudes;
+  double fastest = 0;
+  for (std::size_t k = 0; k < values->size(); ++k) {
+    magnitudes.push_back(values->acc[k].norm());
+    fastest = std::max(fastest, values->gyr[k].cwiseAbs().maxCoeff());
+  }
+  std::nth_element(magnitudes.begin(), magnitudes.begin() + static_cast<std::ptrdiff_t>(magnitudes.size() / 2),
+                   magnitudes.end());
+  m.accUnit = magnitudes[magnitudes.size() / 2] < 3 ? Unit::StandardGravity : Unit::MetresPerSecond2;
+  m.gyrUnit = fastest > 40 ? Unit::DegreesPerSecond : Unit::RadiansPerSecond;
+  return m;
+}
 
 Result<Recording> parseMappedCsv(std::string_view text, const std::string& file, const CsvMapping& m) {
   if (m.time.empty() && !(m.rateHz && *m.rateHz > 0)) {
     return fail("the samples' times are unknown: map a time column or give the sample rate", file);
   }
   const auto lines = linesOf(text);
-  auto header = std::find_if(lines.begin(), lines.end(), [](const auto& l) {
-    const std::string_view t = trim(l.second);
-    return !t.empty() && t.front() != '#';
-  });
+  const auto header = headerLine(lines);
   if (header == lines.end()) return fail("empty file: no header line", file);
   const char delimiter = delimiterOf(header->second);
   std::vector<std::string> names(m.acc.begin(), m.acc.end());

@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "estimation/recording.h"
 
@@ -30,5 +31,16 @@ struct CsvMapping {
 // the header lacks, or time going backwards is an error naming the file, line and column.
 Result<Recording> parseMappedCsv(std::string_view text, const std::string& file, const CsvMapping& mapping);
 Result<Recording> readMappedCsv(const std::string& path, const CsvMapping& mapping);
+
+// The header's column names, trimmed: those a mapping can name.
+Result<std::vector<std::string>> mappedCsvColumns(std::string_view text, const std::string& file);
+
+// A first mapping of a file's columns, for a person to check before it is read (File > Import another CSV
+// layout): each channel's x, y and z by their names (acc_x, Accel X (g), Gyr_Y, gyroscope_z, mag_x, ...),
+// the time column by its (time, time_s, t, timestamp; "ms" or "us" in it for its unit); the units from the
+// values: an accelerometer whose median magnitude is under 3 reads in g (1 at rest), else m/s^2; a gyroscope
+// that reaches over 40 reads in deg/s (40 rad/s is beyond a body's and most gyroscopes' range). Channels not
+// found stay empty.
+CsvMapping guessCsvMapping(std::string_view text);
 
 }  // namespace passo

@@ -5,6 +5,7 @@
 
 #include "io/mapped_csv.h"
 #include "io/recording_csv.h"
+#include "io/text_file.h"
 #include "test_data.h"
 
 namespace passo {
@@ -79,6 +80,48 @@ TEST(MappedCsv, DelimitersUnitsAndLostRows) {
     ASSERT_EQ(r->warnings.size(), 1u);
     EXPECT_EQ(r->warnings[0], "2 rows with empty or NaN cells left out (lost samples: holes in the timing)");
   }
+}
+
+// The first mapping offered for a person to check: mobgap's table (acc in g, gyr in deg/s, a sample index
+// and no time), and a logger's names with units in brackets, in m/s^2 and rad/s, timed in milliseconds.
+TEST(MappedCsv, AMappingIsGuessedFromTheNamesAndTheValues) {
+  const auto file =
+      test::sharedData() / "mobgap-lowerback" / "data_csv" / "HA" / "001" / "TimeMeasure1_Test5_Trial1.csv";
+  PASSO_REQUIRE_FILE(file);
+  const std::string mobgap = readTextFile(file.string()).value();
+  auto columns = mappedCsvColumns(mobgap, file.string());
+  ASSERT_TRUE(columns);
+  EXPECT_EQ(*columns, (std::vector<std::string>{"samples", "acc_x", "acc_y", "acc_z", "gyr_x", "gyr_y", "gyr_z"}));
+  const CsvMapping m = guessCsvMapping(mobgap);
+  EXPECT_EQ(m.acc, (std::array<std::string, 3>{"acc_x", "acc_y", "acc_z"}));
+  EXPECT_EQ(m.gyr, (std::array<std::string, 3>{"gyr_x", "gyr_y", "gyr_z"}));
+  EXPECT_FALSE(m.mag);
+  EXPECT_TRUE(m.time.empty());  // "samples" is an index, not a time
+  EXPECT_EQ(m.accUnit, Unit::StandardGravity);
+  EXPECT_EQ(m.gyrUnit, Unit::DegreesPerSecond);
+
+  const std::string logger =
+      "Time (ms);Gyro Z [rad/s];Accel X (m/s^2);Accel Y (m/s^2);Accel Z (m/s^2);Gyro X [rad/s];Gyro Y [rad/s];"
+      "Mag X;Mag Y;Mag Z\n"
+      "0;0.1;0.2;0.1;9.8;0.3;-0.2;20;1;-40\n"
+      "10;12.5;0.3;0.2;9.7;-3;0.1;20;1;-40\n";
+  const CsvMapping l = guessCsvMapping(logger);
+  EXPECT_EQ(l.acc, (std::array<std::string, 3>{"Accel X (m/s^2)", "Accel Y (m/s^2)", "Accel Z (m/s^2)"}));
+  EXPECT_EQ(l.gyr, (std::array<std::string, 3>{"Gyro X [rad/s]", "Gyro Y [rad/s]", "Gyro Z [rad/s]"}));
+  ASSERT_TRUE(l.mag);
+  EXPECT_EQ((*l.mag)[2], "Mag Z");
+  EXPECT_EQ(l.time, "Time (ms)");
+  EXPECT_DOUBLE_EQ(l.timeToSeconds, 1e-3);
+  EXPECT_EQ(l.accUnit, Unit::MetresPerSecond2);
+  EXPECT_EQ(l.gyrUnit, Unit::RadiansPerSecond);
+  auto read = parseMappedCsv(logger, "logger.csv", l);
+  ASSERT_TRUE(read) << read.error().describe();
+  EXPECT_DOUBLE_EQ(read->time_s[1], 0.01);
+  EXPECT_EQ(read->gyr[1], Eigen::Vector3d(-3, 0.1, 12.5));
+
+  const CsvMapping none = guessCsvMapping("a,b,c\n1,2,3\n");
+  EXPECT_TRUE(none.acc[0].empty());
+  EXPECT_TRUE(none.gyr[0].empty());
 }
 
 TEST(MappedCsv, RefusalsNameTheFileLineAndColumn) {

@@ -1,9 +1,12 @@
 // Widget tests that need no display (QT_QPA_PLATFORM=offscreen).
 #include <QApplication>
 #include <QComboBox>
+#include <QDialogButtonBox>
 #include <QDir>
+#include <QDoubleSpinBox>
 #include <QFileInfo>
 #include <QListWidget>
+#include <QPushButton>
 #include <QScreen>
 #include <QSettings>
 #include <QStackedWidget>
@@ -16,9 +19,12 @@
 
 #include "app_settings.h"
 #include "audit_log_view.h"
+#include "csv_mapping_dialog.h"
 #include "estimation/calibration.h"
 #include "estimation/simulation_scenarios.h"
+#include "io/mapped_csv.h"
 #include "io/recording_csv.h"
+#include "io/text_file.h"
 #include "main_window.h"
 #include "patient_page.h"
 #include "recording_page.h"
@@ -214,6 +220,59 @@ class MainWindowTest : public QObject {
     QVERIFY2(window.reviewPage()->summaryText().contains(QStringLiteral("imuData01-Upper.csv")),
              qPrintable(window.reviewPage()->summaryText()));
     QVERIFY(window.reviewPage()->summaryText().contains(QStringLiteral("128")));  // its sample rate, Hz
+  }
+
+  // File > Import another CSV layout: mobgap's own table (samples, acc in g, gyr in deg/s, 100 Hz), its
+  // mapping guessed from the names and the values, checked in the dialog, becomes a lower-back recording in
+  // Review. The dialog is saved for a look (build/screenshots/csv_mapping.png).
+  void anotherCsvLayoutIsMappedImportedAndReviewed() {
+    const QString trial =
+        QStringLiteral(PASSO_SHARED_DATA_DIR "/mobgap-lowerback/data_csv/HA/001/TimeMeasure1_Test5_Trial1.csv");
+    if (!QFileInfo::exists(trial)) QSKIP("no ../shared/data/mobgap-lowerback");
+    const auto text = readTextFile(trial.toStdString());
+    QVERIFY(text);
+    const auto columns = mappedCsvColumns(*text, trial.toStdString());
+    QVERIFY(columns);
+    QStringList names;
+    for (const std::string& c : *columns) names << QString::fromStdString(c);
+    CsvMappingDialog dialog(names, guessCsvMapping(*text));
+    QCOMPARE(dialog.columnBox(0, 0)->currentText(), QStringLiteral("acc_x"));
+    QCOMPARE(dialog.columnBox(1, 2)->currentText(), QStringLiteral("gyr_z"));
+    QCOMPARE(dialog.columnBox(2, 0)->currentData().toString(), QString());  // no magnetometer
+    QCOMPARE(dialog.unitBox(0)->currentText(), QStringLiteral("g"));
+    QCOMPARE(dialog.unitBox(1)->currentText(), QStringLiteral("deg/s"));
+    QCOMPARE(dialog.timeBox()->currentData().toString(), QString());  // "samples" is an index: rows at a rate
+    QVERIFY(dialog.rateBox()->isEnabled());
+    QPushButton* ok = dialog.findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok);
+    QVERIFY(ok->isEnabled());
+    dialog.columnBox(1, 0)->setCurrentIndex(0);  // a gyroscope axis not chosen
+    QVERIFY(!ok->isEnabled());
+    dialog.columnBox(1, 0)->setCurrentIndex(dialog.columnBox(1, 0)->findData(QStringLiteral("gyr_x")));
+    QVERIFY(ok->isEnabled());
+    dialog.placementBox()->setCurrentIndex(dialog.placementBox()->findData(QStringLiteral("waist")));
+    dialog.rateBox()->setValue(100);
+    dialog.show();
+    QDir().mkpath(QStringLiteral(PASSO_SCREENSHOT_DIR));
+    QVERIFY(dialog.grab().save(QStringLiteral(PASSO_SCREENSHOT_DIR "/csv_mapping.png")));
+
+    MainWindow window;
+    QString error;
+    CsvMapping wrong = dialog.mapping();
+    wrong.gyr[2] = "gyro_z";
+    QVERIFY(!window.importMappedCsv(trial, wrong, dialog.placement(), &error));
+    QVERIFY2(error.endsWith(QStringLiteral("TimeMeasure1_Test5_Trial1.csv:1: no column 'gyro_z' in the header")),
+             qPrintable(error));
+    QVERIFY2(window.importMappedCsv(trial, dialog.mapping(), dialog.placement(), &error), qPrintable(error));
+    QCOMPARE(window.currentStep(), static_cast<int>(WorkflowStep::Review));
+    const QString imported = recordingsFolder() + QStringLiteral("/TimeMeasure1_Test5_Trial1-imported.csv");
+    auto written = readRecordingCsv(imported.toStdString());
+    QVERIFY(written);
+    QCOMPARE(written->placement, std::string("waist"));
+    QCOMPARE(written->size(), std::size_t{1246});
+    QVERIFY2(window.reviewPage()->summaryText().contains(QStringLiteral("TimeMeasure1_Test5_Trial1-imported.csv")),
+             qPrintable(window.reviewPage()->summaryText()));
+    QVERIFY2(window.reviewPage()->summaryText().contains(QStringLiteral("walking bout")),
+             qPrintable(window.reviewPage()->summaryText()));
   }
 
   void chartDecimatesLongSignals() {
