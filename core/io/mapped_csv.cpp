@@ -191,7 +191,11 @@ Result<Recording> parseMappedCsv(std::string_view text, const std::string& file,
     r.gyr.emplace_back(values[3], values[4], values[5]);
     if (m.mag) r.mag.emplace_back(values[6], values[7], values[8]);
   }
-  if (r.time_s.empty()) return fail("no samples: the header is the file's last line", file, header->first);
+  if (r.time_s.empty()) {
+    return fail(lost == 0 ? "no samples: the header is the file's last line"
+                          : "no samples: every row lacks a number in a mapped column",
+                file, header->first);
+  }
   const double t0 = r.time_s.front();
   const double toSeconds = m.time.empty() ? 1.0 : m.timeToSeconds;
   for (double& t : r.time_s) t = (t - t0) * toSeconds;

@@ -136,6 +136,8 @@ TEST(MappedCsv, RefusalsNameTheFileLineAndColumn) {
   EXPECT_EQ(refused(header + "0,0,0,9.8,0,0,0\n0.01,0,zero,9.8,0,0,0\n"), "walk.csv:3:3: not a number: 'zero'");
   EXPECT_EQ(refused(header + "0.02,0,0,9.8,0,0,0\n0.01,0,0,9.8,0,0,0\n"), "walk.csv:3:1: time goes backwards");
   EXPECT_EQ(refused(header), "walk.csv:1: no samples: the header is the file's last line");
+  EXPECT_EQ(refused(header + "0,0,0,9.8,0,,0\n0.01,0,0,NaN,0,0,0\n"),
+            "walk.csv:1: no samples: every row lacks a number in a mapped column");
   EXPECT_EQ(refused("\n# only a comment\n"), "walk.csv: empty file: no header line");
   CsvMapping noTime = inertial(Unit::MetresPerSecond2, Unit::RadiansPerSecond);
   EXPECT_EQ(refused(header + "0,0,0,9.8,0,0,0\n", noTime),
