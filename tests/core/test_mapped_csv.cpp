@@ -119,6 +119,27 @@ TEST(MappedCsv, AMappingIsGuessedFromTheNamesAndTheValues) {
   EXPECT_DOUBLE_EQ(read->time_s[1], 0.01);
   EXPECT_EQ(read->gyr[1], Eigen::Vector3d(-3, 0.1, 12.5));
 
+  // x-io's own export (its gyroscope before its accelerometer, units in brackets): the guess reads it as the
+  // tests' conversion of it does, repeated timestamps and all.
+  const auto xio = test::sharedData() / "xio-gait-tracking" / "short_walk.csv";
+  PASSO_REQUIRE_FILE(xio);
+  const std::string xioText = readTextFile(xio.string()).value();
+  const CsvMapping x = guessCsvMapping(xioText);
+  EXPECT_EQ(x.time, "Time (s)");
+  EXPECT_EQ(x.gyr[0], "Gyroscope X (deg/s)");
+  EXPECT_EQ(x.acc[2], "Accelerometer Z (g)");
+  EXPECT_EQ(x.accUnit, Unit::StandardGravity);
+  EXPECT_EQ(x.gyrUnit, Unit::DegreesPerSecond);
+  auto mapped = parseMappedCsv(xioText, xio.string(), x);
+  auto converted = parseRecordingCsv(test::xioAsPassoRecording(xio), xio.string());
+  ASSERT_TRUE(mapped && converted);
+  ASSERT_EQ(mapped->size(), converted->size());
+  for (std::size_t k = 0; k < mapped->size(); ++k) {
+    ASSERT_DOUBLE_EQ(mapped->time_s[k], converted->time_s[k]) << k;
+    ASSERT_EQ(mapped->acc[k], converted->acc[k]) << k;
+    ASSERT_EQ(mapped->gyr[k], converted->gyr[k]) << k;
+  }
+
   const CsvMapping none = guessCsvMapping("a,b,c\n1,2,3\n");
   EXPECT_TRUE(none.acc[0].empty());
   EXPECT_TRUE(none.gyr[0].empty());
