@@ -162,11 +162,24 @@ Result<Recording> parseMappedCsv(std::string_view text, const std::string& file,
     const auto [number, line] = *it;
     if (trim(line).empty() || trim(line).front() == '#') continue;
     const auto fields = splitFields(line, delimiter);
+    const std::size_t needed = *std::max_element(columns->begin(), columns->end()) + 1;
+    if (fields.size() < needed) {
+      if (std::next(it) == lines.end() && text.back() != '\n') {
+        // A file cut off in its last line (a copy interrupted, a logger's battery): the complete rows are the
+        // recording; the fragment is dropped and said so.
+        r.warnings.push_back(file + ":" + std::to_string(number) +
+                             ": the last line is incomplete (file cut off?) and was ignored");
+        break;
+      }
+      return fail(
+          "short row: " + std::to_string(fields.size()) + " fields, the mapping reads " + std::to_string(needed), file,
+          number, fields.size() + 1);
+    }
     std::vector<double> values(columns->size(), NAN);
     bool missing = false;
     for (std::size_t i = 0; i < columns->size(); ++i) {
       const std::size_t c = (*columns)[i];
-      const std::string_view cell = c < fields.size() ? trim(fields[c]) : std::string_view{};
+      const std::string_view cell = trim(fields[c]);
       if (cell.empty() || cell == "NaN" || cell == "nan" || cell == "NAN") {
         missing = true;
         continue;

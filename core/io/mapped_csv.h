@@ -27,8 +27,9 @@ struct CsvMapping {
 };
 
 // The recording, times from its first sample. A row with an empty or NaN cell in a mapped column is a lost
-// sample (left out, counted in a warning: a hole in the timing); a cell that is not a number, a mapped column
-// the header lacks, or time going backwards is an error naming the file, line and column.
+// sample (left out, counted in a warning: a hole in the timing); a cell that is not a number, a row short of a
+// mapped column (but a cut-off last line, left out with a warning), a mapped column the header lacks, or time
+// going backwards is an error naming the file, line and column.
 Result<Recording> parseMappedCsv(std::string_view text, const std::string& file, const CsvMapping& mapping);
 Result<Recording> readMappedCsv(const std::string& path, const CsvMapping& mapping);
 

@@ -156,6 +156,14 @@ TEST(MappedCsv, RefusalsNameTheFileLineAndColumn) {
   EXPECT_EQ(refused("t,acc_x,acc_y,acc_z,gyr_x,gyr_y\n0,0,0,9.8,0,0\n"), "walk.csv:1: no column 'gyr_z' in the header");
   EXPECT_EQ(refused(header + "0,0,0,9.8,0,0,0\n0.01,0,zero,9.8,0,0,0\n"), "walk.csv:3:3: not a number: 'zero'");
   EXPECT_EQ(refused(header + "0.02,0,0,9.8,0,0,0\n0.01,0,0,9.8,0,0,0\n"), "walk.csv:3:1: time goes backwards");
+  EXPECT_EQ(refused(header + "0,0,0,9.8,0,0\n0.01,0,0,9.8,0,0,0\n"),
+            "walk.csv:2:7: short row: 6 fields, the mapping reads 7");
+  // ... but a last line cut off is left out, and said so.
+  auto cut = parseMappedCsv(header + "0,0,0,9.8,0,0,0\n0.01,0,0,9.8,0,0,0\n0.02,0,0,9", "walk.csv", m);
+  ASSERT_TRUE(cut) << cut.error().describe();
+  EXPECT_EQ(cut->size(), 2u);
+  ASSERT_EQ(cut->warnings.size(), 1u);
+  EXPECT_EQ(cut->warnings[0], "walk.csv:4: the last line is incomplete (file cut off?) and was ignored");
   EXPECT_EQ(refused(header), "walk.csv:1: no samples: the header is the file's last line");
   EXPECT_EQ(refused(header + "0,0,0,9.8,0,,0\n0.01,0,0,NaN,0,0,0\n"),
             "walk.csv:1: no samples: every row lacks a number in a mapped column");
