@@ -21,6 +21,21 @@ std::string labels(const std::vector<ExportedSensor>& sensors) {
   return out;
 }
 
+// The imported recording at --placement (when given) written to -o; its warnings and what was written said
+// on stderr, after `label` (the export's sensor).
+int writeImported(Recording recording, const std::string& label, const ImportOptions& o) {
+  if (!o.placement.empty()) {
+    if (!isKnownPlacement(o.placement)) return badInput("unknown placement '" + o.placement + "'");
+    recording.placement = o.placement;
+  }
+  if (auto ok = writeRecordingCsv(recording, o.out); !ok) return badInput(ok.error().describe());
+  for (const std::string& w : recording.warnings) std::cerr << "passo-cli: warning: " << w << '\n';
+  std::cerr << "passo-cli: " << label << recording.size() << " samples"
+            << (recording.placement.empty() ? " (no placement: give --placement)" : ", " + recording.placement)
+            << " -> " << o.out << '\n';
+  return kExitOk;
+}
+
 // The mapping the options give: every mapped channel's three columns and its unit, the time's source.
 Result<CsvMapping> mappingOf(const ImportOptions& o) {
   CsvMapping m;
@@ -62,16 +77,7 @@ int importMapped(const ImportOptions& o) {
   if (!mapping) return badInput(mapping.error().describe());
   auto recording = readMappedCsv(o.file, *mapping);
   if (!recording) return badInput(recording.error().describe());
-  if (!o.placement.empty()) {
-    if (!isKnownPlacement(o.placement)) return badInput("unknown placement '" + o.placement + "'");
-    recording->placement = o.placement;
-  }
-  if (auto ok = writeRecordingCsv(*recording, o.out); !ok) return badInput(ok.error().describe());
-  for (const std::string& w : recording->warnings) std::cerr << "passo-cli: warning: " << w << '\n';
-  std::cerr << "passo-cli: " << recording->size() << " samples"
-            << (recording->placement.empty() ? " (no placement: give --placement)" : ", " + recording->placement)
-            << " -> " << o.out << '\n';
-  return kExitOk;
+  return writeImported(std::move(*recording), "", o);
 }
 
 }  // namespace
@@ -88,17 +94,7 @@ int importExport(const ImportOptions& o) {
     return badInput(o.file + ": " + (o.sensor.empty() ? "" : "no sensor '" + o.sensor + "': ") + "the export holds " +
                     std::to_string(sensors->size()) + " sensors (" + labels(*sensors) + "): choose one with --sensor");
   }
-  Recording recording = chosen->recording;
-  if (!o.placement.empty()) {
-    if (!isKnownPlacement(o.placement)) return badInput("unknown placement '" + o.placement + "'");
-    recording.placement = o.placement;
-  }
-  if (auto ok = writeRecordingCsv(recording, o.out); !ok) return badInput(ok.error().describe());
-  for (const std::string& w : recording.warnings) std::cerr << "passo-cli: warning: " << w << '\n';
-  std::cerr << "passo-cli: '" << chosen->label << "': " << recording.size() << " samples"
-            << (recording.placement.empty() ? " (no placement: give --placement)" : ", " + recording.placement)
-            << " -> " << o.out << '\n';
-  return kExitOk;
+  return writeImported(chosen->recording, "'" + chosen->label + "': ", o);
 }
 
 }  // namespace passo::cli

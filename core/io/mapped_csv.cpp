@@ -13,35 +13,11 @@ namespace passo {
 
 namespace {
 
-using Lines = std::vector<std::pair<std::size_t, std::string_view>>;
-
-// The file's lines without their line ends, with their 1-based numbers.
-Lines linesOf(std::string_view text) {
-  Lines lines;
-  std::size_t number = 0;
-  while (!text.empty()) {
-    const std::size_t end = std::min(text.find('\n'), text.size());
-    std::string_view line = text.substr(0, end);
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    lines.emplace_back(++number, line);
-    text.remove_prefix(std::min(end + 1, text.size()));
-  }
-  return lines;
-}
-
-// The first line that is not empty and not a '#' comment.
-Lines::const_iterator headerLine(const Lines& lines) {
-  return std::find_if(lines.begin(), lines.end(), [](const auto& l) {
-    const std::string_view t = trim(l.second);
-    return !t.empty() && t.front() != '#';
-  });
-}
-
-char delimiterOf(std::string_view header) {
-  for (char d : {'\t', ';'}) {
-    if (header.find(d) != std::string_view::npos) return d;
-  }
-  return ',';
+// The first line that is not empty and not a '#' comment: its index, or lines.size().
+std::size_t headerLine(const std::vector<std::string_view>& lines) {
+  std::size_t h = 0;
+  while (h < lines.size() && (trim(lines[h]).empty() || trim(lines[h]).front() == '#')) ++h;
+  return h;
 }
 
 // The header's index of each named column; an error naming the first the header lacks.
@@ -91,11 +67,11 @@ std::optional<std::array<std::string, 3>> axesNamed(const std::vector<std::strin
 }  // namespace
 
 Result<std::vector<std::string>> mappedCsvColumns(std::string_view text, const std::string& file) {
-  const auto lines = linesOf(text);
-  const auto header = headerLine(lines);
-  if (header == lines.end()) return fail("empty file: no header line", file);
+  const auto lines = splitLines(text);
+  const std::size_t header = headerLine(lines);
+  if (header == lines.size()) return fail("empty file: no header line", file);
   std::vector<std::string> columns;
-  for (std::string_view f : splitFields(header->second, delimiterOf(header->second))) columns.emplace_back(trim(f));
+  for (std::string_view f : splitFields(lines[header], headerDelimiter(lines[header]))) columns.emplace_back(trim(f));
   return columns;
 }
 
@@ -110,8 +86,7 @@ CsvMapping guessCsvMapping(std::string_view text) {
     const std::string plain = plainName(c);
     if (plain == "t" || plain.starts_with("time")) {
       m.time = c;
-      std::string unit;  // the whole name, its bracketed unit too: "time (ms)", "time_us"
-      for (char ch : c) unit += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+      const std::string unit = lowered(c);  // the whole name, its bracketed unit too: "time (ms)", "time_us"
       m.timeToSeconds = unit.find("us") != std::string::npos ? 1e-6 : unit.find("ms") != std::string::npos ? 1e-3 : 1;
       break;
     }
@@ -141,15 +116,15 @@ Result<Recording> parseMappedCsv(std::string_view text, const std::string& file,
   if (m.time.empty() && !(m.rateHz && *m.rateHz > 0)) {
     return fail("the samples' times are unknown: map a time column or give the sample rate", file);
   }
-  const auto lines = linesOf(text);
-  const auto header = headerLine(lines);
-  if (header == lines.end()) return fail("empty file: no header line", file);
-  const char delimiter = delimiterOf(header->second);
+  const auto lines = splitLines(text);
+  const std::size_t header = headerLine(lines);
+  if (header == lines.size()) return fail("empty file: no header line", file);
+  const char delimiter = headerDelimiter(lines[header]);
   std::vector<std::string> names(m.acc.begin(), m.acc.end());
   names.insert(names.end(), m.gyr.begin(), m.gyr.end());
   if (m.mag) names.insert(names.end(), m.mag->begin(), m.mag->end());
   if (!m.time.empty()) names.push_back(m.time);
-  auto columns = columnIndices(splitFields(header->second, delimiter), names, file, header->first);
+  auto columns = columnIndices(splitFields(lines[header], delimiter), names, file, header + 1);
   if (!columns) return tl::unexpected(columns.error());
 
   Recording r;
@@ -158,13 +133,14 @@ Result<Recording> parseMappedCsv(std::string_view text, const std::string& file,
   r.magUnit = m.magUnit;
   r.headerSampleRateHz = m.rateHz;
   std::size_t row = 0, lost = 0;
-  for (auto it = header + 1; it != lines.end(); ++it) {
-    const auto [number, line] = *it;
+  for (std::size_t l = header + 1; l < lines.size(); ++l) {
+    const std::string_view line = lines[l];
+    const std::size_t number = l + 1;
     if (trim(line).empty() || trim(line).front() == '#') continue;
     const auto fields = splitFields(line, delimiter);
     const std::size_t needed = *std::max_element(columns->begin(), columns->end()) + 1;
     if (fields.size() < needed) {
-      if (std::next(it) == lines.end() && text.back() != '\n') {
+      if (l + 1 == lines.size() && text.back() != '\n') {
         // A file cut off in its last line (a copy interrupted, a logger's battery): the complete rows are the
         // recording; the fragment is dropped and said so.
         r.warnings.push_back(file + ":" + std::to_string(number) +
@@ -180,7 +156,7 @@ Result<Recording> parseMappedCsv(std::string_view text, const std::string& file,
     for (std::size_t i = 0; i < columns->size(); ++i) {
       const std::size_t c = (*columns)[i];
       const std::string_view cell = trim(fields[c]);
-      if (cell.empty() || cell == "NaN" || cell == "nan" || cell == "NAN") {
+      if (isLostCell(cell)) {
         missing = true;
         continue;
       }
@@ -207,7 +183,7 @@ Result<Recording> parseMappedCsv(std::string_view text, const std::string& file,
   if (r.time_s.empty()) {
     return fail(lost == 0 ? "no samples: the header is the file's last line"
                           : "no samples: every row lacks a number in a mapped column",
-                file, header->first);
+                file, header + 1);
   }
   const double t0 = r.time_s.front();
   const double toSeconds = m.time.empty() ? 1.0 : m.timeToSeconds;

@@ -15,26 +15,6 @@ namespace passo {
 
 namespace {
 
-std::vector<std::string_view> splitLines(std::string_view text) {
-  std::vector<std::string_view> lines;
-  std::size_t start = 0;
-  while (start < text.size()) {
-    std::size_t end = text.find('\n', start);
-    if (end == std::string_view::npos) end = text.size();
-    std::string_view line = text.substr(start, end - start);
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    lines.push_back(line);
-    start = end + 1;
-  }
-  return lines;
-}
-
-std::string lowered(std::string_view text) {
-  std::string out(text);
-  std::transform(out.begin(), out.end(), out.begin(), [](unsigned char c) { return std::tolower(c); });
-  return out;
-}
-
 // Seconds since 1970 as the recorder's `# started:` (the workspace's calibration of the day); nothing for a
 // time no recording can have started at (before 1970 or after the year 5000).
 std::optional<std::string> startedAt(double epoch_s) {
@@ -74,9 +54,8 @@ int axisIndex(std::string_view axis) {
 enum class Cell { Number, Lost, Bad };
 
 Cell readCell(std::string_view field, double& value) {
-  field = trim(field);
-  if (field.empty() || lowered(field) == "nan") return Cell::Lost;
-  const auto number = fieldNumber(field);
+  if (isLostCell(field)) return Cell::Lost;
+  const auto number = fieldNumber(trim(field));
   if (!number) return Cell::Bad;
   value = *number;
   return Cell::Number;
@@ -389,9 +368,7 @@ Result<std::vector<ExportedSensor>> parseXsens(const std::vector<std::string_vie
   }
   if (header + 1 >= lines.size()) return fail("an Xsens export without column names and samples", file, header + 1);
   const std::string_view names = lines[header];
-  const char delimiter = names.find('\t') != std::string_view::npos  ? '\t'
-                         : names.find(';') != std::string_view::npos ? ';'
-                                                                     : ',';
+  const char delimiter = headerDelimiter(names);
   const auto columns = splitFields(names, delimiter);
   SensorReader reader;
   reader.sensor.label = device.empty() ? "Xsens" : device;
